@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(Fourveo VERSION 0.1.0 DESCRIPTION "Animation in four spatial dimensions" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FOURVEO_WERROR "Treat warnings as errors" OFF)
+option(FOURVEO_BUILD_TESTS "Build the tests" ON)
+option(FOURVEO_BUILD_BENCH "Build the benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+include(GNUInstallDirs)
+# Everything lands in one tree so the executables find the libraries and plugins without installing.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(FOURVEO_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/fourveo/plugins")
+set(FOURVEO_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${FOURVEO_PLUGIN_SUBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+find_package(tinyobjloader REQUIRED)
+
+include(cmake/FourveoTargets.cmake)
+
+add_subdirectory(libs)
+add_subdirectory(plugins)
+add_subdirectory(app)
+
+if(FOURVEO_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(FOURVEO_BUILD_BENCH)
+    find_package(benchmark REQUIRED)
+    add_subdirectory(bench)
+endif()
+
+install(DIRECTORY resources/demo DESTINATION ${CMAKE_INSTALL_DATADIR}/fourveo)

@@ -1,0 +1,8 @@
+# fourveo-bench: Google Benchmark suites for the hot paths, plus `fourveo-bench slice --mesh F`.
+# Every bench_*.cpp here is part of the one executable.
+file(GLOB FOURVEO_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(FOURVEO_BENCH_SOURCES)
+    add_executable(fourveo-bench ${FOURVEO_BENCH_SOURCES})
+    target_link_libraries(fourveo-bench PRIVATE fourveo_mesh benchmark::benchmark Threads::Threads)
+    fourveo_warnings(fourveo-bench)
+endif()

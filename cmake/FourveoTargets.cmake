@@ -1,0 +1,43 @@
+# Helpers that give every Fourveo target the same layout, warnings and output folders.
+
+function(fourveo_warnings target)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+    if(FOURVEO_WERROR)
+        target_compile_options(${target} PRIVATE -Werror)
+    endif()
+endfunction()
+
+# fourveo_add_library(<name> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
+# Creates the shared library fourveo_<name> with public headers in include/fourveo/<name>/.
+function(fourveo_add_library name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+    set(target fourveo_${name})
+    add_library(${target} SHARED ${ARG_SOURCES})
+    add_library(Fourveo::${name} ALIAS ${target})
+    target_include_directories(${target} PUBLIC
+        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
+    set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+    fourveo_warnings(${target})
+    install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
+# fourveo_add_test(<name> SOURCES ... LIBS ... [LABELS ...])
+# A QtTest executable registered with CTest; tests run from the build tree.
+function(fourveo_add_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+    set(target test_${name})
+    add_executable(${target} ${ARG_SOURCES})
+    target_link_libraries(${target} PRIVATE Qt6::Test ${ARG_LIBS})
+    target_compile_definitions(${target} PRIVATE
+        FOURVEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        FOURVEO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+    set_target_properties(${target} PROPERTIES AUTOMOC ON)
+    fourveo_warnings(${target})
+    add_test(NAME ${name} COMMAND ${target})
+    set_tests_properties(${name} PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+        LABELS "${ARG_LABELS}")
+endfunction()

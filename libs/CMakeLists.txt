@@ -1,0 +1,3 @@
+add_subdirectory(math)
+add_subdirectory(mesh)
+add_subdirectory(sdk)

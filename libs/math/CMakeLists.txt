@@ -1,0 +1,8 @@
+# Plain C++ and Eigen: no Qt here (DESIGN.md, layers).
+fourveo_add_library(math
+    SOURCES
+        src/transform.cpp
+        src/vector4.cpp
+        src/view.cpp
+        src/rotor4.cpp
+    PUBLIC_LIBS Eigen3::Eigen)

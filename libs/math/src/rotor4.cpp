@@ -1,0 +1,1 @@
+#include <fourveo/math/rotor4.h>

@@ -1,0 +1,36 @@
+#pragma once
+// Wavefront OBJ writing for slices and projections: Y up, x y z straight from view space,
+// faces counter-clockwise seen from outside, 1-based indices, floats in shortest round-trip form.
+#include <fourveo/mesh/tetmesh4.h>
+
+#include <string>
+#include <string_view>
+
+namespace fourveo {
+
+struct ObjWriteOptions {
+    bool normals = true;   ///< vn and f v//vn (or v/vt/vn) when the mesh has normals
+    bool texcoords = true; ///< vt u v w when the mesh has texture coordinates
+    bool segments = true;  ///< l lines for the mesh's segments
+};
+
+/// Running 1-based index bases, so several objects can share one OBJ file.
+struct ObjIndexBase {
+    std::size_t position = 1;
+    std::size_t normal = 1;
+    std::size_t texcoord = 1;
+};
+
+/// Appends `# line` for every line of `comment` (may be empty).
+void appendObjComment(std::string &out, std::string_view comment);
+/// Appends one object: `o name`, optional `usemtl`, then v, vt, vn, f and l lines.
+/// Coordinates are written as the shortest text that reads back as the same float.
+void appendObjObject(std::string &out, const TriMesh3 &mesh, std::string_view name,
+                     std::string_view material, ObjIndexBase &base,
+                     const ObjWriteOptions &options = {});
+
+/// A whole single-object file: header comment, optional mtllib, the object.
+std::string formatObj(const TriMesh3 &mesh, std::string_view headerComment = {},
+                      std::string_view objectName = "fourveo", const ObjWriteOptions &options = {});
+
+} // namespace fourveo

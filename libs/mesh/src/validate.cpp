@@ -1,0 +1,110 @@
+#include <fourveo/mesh/validate.h>
+
+#include "tet_faces.h"
+
+#include <fourveo/math/vector4.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fourveo {
+
+bool MeshReport::valid() const {
+    return closed && oriented && outward && degenerateTets == 0 && invalidIndices == 0;
+}
+
+namespace detail {
+
+// Shared with repair: 0 for a usable tetrahedron, 1 for invalid indices, 2 for degenerate.
+// Accumulates the 4-volume of the usable ones.
+std::vector<std::uint8_t> classifyTets(const TetMesh4 &mesh, double tolerance, double *volume) {
+    const std::size_t nv = mesh.positions.size();
+    std::vector<std::uint8_t> state(mesh.tets.size(), 0);
+    double sum = 0.0;
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+        const Tet &k = mesh.tets[t];
+        if (k[0] >= nv || k[1] >= nv || k[2] >= nv || k[3] >= nv) {
+            state[t] = 1;
+            continue;
+        }
+        if (k[0] == k[1] || k[0] == k[2] || k[0] == k[3] || k[1] == k[2] || k[1] == k[3] ||
+            k[2] == k[3]) {
+            state[t] = 2;
+            continue;
+        }
+        const Vec4 &v0 = mesh.positions[k[0]];
+        const Vec4 &v1 = mesh.positions[k[1]];
+        const Vec4 &v2 = mesh.positions[k[2]];
+        const Vec4 &v3 = mesh.positions[k[3]];
+        const Vec4 e1 = v1 - v0, e2 = v2 - v0, e3 = v3 - v0;
+        const Vec4 n = cross4(e1, e2, e3);
+        // |cross4(e1, e2, e3)|² is the Gram determinant of the edges, so the 3-volume is |n| / 6.
+        const double longest2 =
+            std::max({e1.squaredNorm(), e2.squaredNorm(), e3.squaredNorm(), (v2 - v1).squaredNorm(),
+                      (v3 - v1).squaredNorm(), (v3 - v2).squaredNorm()});
+        const double volume3 = n.norm() / 6.0;
+        const double longest = std::sqrt(longest2);
+        if (!(volume3 >= tolerance * longest2 * longest) || !(volume3 > 0.0)) {
+            state[t] = 2;
+            continue;
+        }
+        // det[e1, e2, e3, v0] = v0 · cross4(e1, e2, e3) (TetMesh4::signedVolumeTerm).
+        sum += v0.dot(n) / 24.0;
+    }
+    if (volume)
+        *volume = sum;
+    return state;
+}
+
+} // namespace detail
+
+MeshReport validateMesh(const TetMesh4 &mesh, double degenerateTolerance) {
+    MeshReport report;
+    report.vertexCount = mesh.positions.size();
+    report.tetCount = mesh.tets.size();
+    if (!mesh.positions.empty()) {
+        Vec4 lo = mesh.positions.front(), hi = lo;
+        for (const Vec4 &p : mesh.positions) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        report.boundsMin = lo;
+        report.boundsMax = hi;
+    }
+
+    std::vector<std::uint8_t> state =
+        detail::classifyTets(mesh, degenerateTolerance, &report.volume);
+    std::vector<std::uint8_t> skip(state.size(), 0);
+    for (std::size_t t = 0; t < state.size(); ++t) {
+        if (state[t] == 1) {
+            ++report.invalidIndices;
+            skip[t] = 1;
+        } else if (state[t] == 2) {
+            ++report.degenerateTets;
+            // A flat tetrahedron with distinct vertices still joins the surface: its faces take
+            // part in matching. Repeated vertices have no proper faces.
+            const Tet &k = mesh.tets[t];
+            skip[t] = (k[0] == k[1] || k[0] == k[2] || k[0] == k[3] || k[1] == k[2] ||
+                       k[1] == k[3] || k[2] == k[3])
+                          ? 1
+                          : 0;
+        }
+    }
+    // Flat tetrahedra with distinct vertices are not summed by classifyTets; their share of the
+    // volume is (nearly) zero but add it for an exact total.
+    for (std::size_t t = 0; t < state.size(); ++t) {
+        if (state[t] == 2 && skip[t] == 0)
+            report.volume += mesh.signedVolumeTerm(t);
+    }
+
+    const detail::FaceMatch faces = detail::matchFaces(mesh, skip, false);
+    report.boundaryFaces = faces.boundaryFaces;
+    report.nonManifoldFaces = faces.nonManifoldFaces;
+    report.misorientedFaces = faces.misorientedFaces;
+    report.closed = faces.faceCount > 0 && faces.boundaryFaces == 0 && faces.nonManifoldFaces == 0;
+    report.oriented = faces.misorientedFaces == 0;
+    report.outward = report.closed && report.oriented && report.volume > 0.0;
+    return report;
+}
+
+} // namespace fourveo

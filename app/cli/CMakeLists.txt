@@ -1,1 +1,16 @@
-# (filled in by its owner)
+# fourveo-cli, the batch tool: QtCore only, never Widgets or Qt3D (DESIGN.md).
+add_executable(fourveo-cli
+    src/main.cpp
+    src/arguments.cpp
+    src/transform_options.cpp
+    src/mesh_files.cpp
+    src/command_shapes.cpp
+    src/command_generate.cpp
+    src/command_info.cpp
+    src/command_slice.cpp
+    src/command_convert.cpp
+    src/command_plugins.cpp)
+target_link_libraries(fourveo-cli PRIVATE fourveo_sdk fourveo_mesh Qt6::Core)
+target_compile_definitions(fourveo-cli PRIVATE FOURVEO_VERSION="${PROJECT_VERSION}")
+fourveo_warnings(fourveo-cli)
+install(TARGETS fourveo-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

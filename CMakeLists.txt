@@ -32,6 +32,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
 find_package(tinyobjloader REQUIRED)
 
 include(cmake/FourveoTargets.cmake)
+include(cmake/FourveoPlugin.cmake)
 
 add_subdirectory(libs)
 add_subdirectory(plugins)

@@ -1,1 +1,12 @@
-# (filled in by its owner)
+# Plugin interfaces, typed parameters and the plugin registry. QtCore only: no Gui, no Widgets.
+fourveo_add_library(sdk
+    SOURCES
+        src/parameters.cpp
+        src/plugin_metadata.cpp
+        src/plugin_registry.cpp
+    PUBLIC_LIBS fourveo_mesh Qt6::Core)
+# Where the registry looks besides FOURVEO_PLUGIN_PATH: the build tree, then the installed tree
+# relative to the executable (<bindir>/../<plugin subdir>).
+target_compile_definitions(fourveo_sdk PRIVATE
+    FOURVEO_BUILD_PLUGIN_DIR="${FOURVEO_BUILD_PLUGIN_DIR}"
+    FOURVEO_INSTALL_PLUGIN_SUBDIR="${FOURVEO_PLUGIN_SUBDIR}")

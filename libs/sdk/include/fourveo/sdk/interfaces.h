@@ -28,8 +28,7 @@ public:
 /// What a format holds: a 4D tetrahedral mesh or a 3D triangle mesh.
 using MeshData = std::variant<TetMesh4, TriMesh3>;
 enum class MeshKind { Tet4, Tri3 };
-inline MeshKind kindOf(const MeshData &data)
-{
+inline MeshKind kindOf(const MeshData &data) {
     return std::holds_alternative<TetMesh4>(data) ? MeshKind::Tet4 : MeshKind::Tri3;
 }
 

@@ -14,10 +14,11 @@ struct ParameterSpec {
     std::string label; ///< shown in a UI
     std::string description;
     ParameterType type = ParameterType::Double;
-    double defaultValue = 0.0;
+    double defaultValue = 0.0; ///< for Int, Double and Bool (0 or 1)
+    /// Inclusive range for Int and Double; it applies only when minimum < maximum.
     double minimum = 0.0;
     double maximum = 0.0;
-    std::string defaultText;          ///< for String and Choice
+    std::string defaultText;          ///< for String and Choice (empty Choice: the first choice)
     std::vector<std::string> choices; ///< for Choice
 };
 
@@ -25,6 +26,9 @@ struct ParameterSpec {
 using ParameterValues = std::map<std::string, std::string>;
 
 /// A fully resolved set of values: every declared parameter present, checked against its range.
+/// Int, Double and Bool live in `numbers`; String and Choice in `texts`, and a Choice also stores
+/// the index of the chosen entry in `numbers`. Asking for an id that was not declared gives 0 or
+/// an empty string.
 class ResolvedParameters {
 public:
     double number(const std::string &id) const;
@@ -36,8 +40,10 @@ public:
     std::map<std::string, std::string> texts;
 };
 
-/// Checks `values` against `specs`: unknown ids, unparsable numbers, values out of range and
-/// non-integers for Int parameters give false with a message naming the parameter.
+/// Checks `values` against `specs`: unknown ids, unparsable numbers, values out of range,
+/// non-integers for Int parameters and unknown Choice entries give false with a message naming
+/// the parameter, and leave `out` unchanged. Numbers use the C locale ("0.5", "1e-3").
+/// Bool accepts 1/0, true/false, yes/no, on/off.
 bool resolveParameters(const std::vector<ParameterSpec> &specs, const ParameterValues &values,
                        ResolvedParameters &out, std::string *error);
 

@@ -15,9 +15,15 @@ struct PluginInfo {
     std::string name;
     std::string version;
     std::string compatVersion;
+    std::string description;
     int apiVersion = 0;
+    int compatApiVersion = 0;
     bool loaded = false;
     std::string error; ///< why it was refused or failed to load; empty when loaded
+    /// Ids of what a loaded plugin provides: generator ids, importer and exporter format ids.
+    std::vector<std::string> shapeGenerators;
+    std::vector<std::string> importers;
+    std::vector<std::string> exporters;
 };
 
 class PluginRegistry {
@@ -28,19 +34,24 @@ public:
     PluginRegistry &operator=(const PluginRegistry &) = delete;
 
     /// The default folders, in order: FOURVEO_PLUGIN_PATH (':'-separated), the build tree's plugin
-    /// folder, and <executable>/../lib/fourveo/plugins for an installed program.
+    /// folder, and <executable>/../lib/fourveo/plugins for an installed program. Works without a
+    /// QCoreApplication (the executable is then found through /proc/self/exe).
     static std::vector<std::string> defaultSearchPaths();
 
-    /// Scans every folder for plugin libraries, reads their metadata first, refuses incompatible
-    /// ones (recording why) and loads the rest. A second plugin with an id already loaded is refused.
+    /// Scans every folder for plugin libraries (files named like shared libraries, in name
+    /// order), reads their metadata first, refuses incompatible ones (recording why) and loads
+    /// the rest. A plugin whose id, generator id or format id is already registered is refused
+    /// whole. A file already seen (same canonical path) is skipped; missing folders are skipped.
     void loadFrom(const std::vector<std::string> &folders);
     void loadDefault() { loadFrom(defaultSearchPaths()); }
 
-    /// Registers providers that live in the program itself (tests, built-ins).
-    void addShapeGenerator(std::unique_ptr<ShapeGenerator> generator);
-    void addImporter(std::unique_ptr<MeshImporter> importer);
-    void addExporter(std::unique_ptr<MeshExporter> exporter);
+    /// Registers providers that live in the program itself (tests, built-ins). Refuses (false,
+    /// with a message) an id that is already registered.
+    bool addShapeGenerator(std::unique_ptr<ShapeGenerator> generator, std::string *error = nullptr);
+    bool addImporter(std::unique_ptr<MeshImporter> importer, std::string *error = nullptr);
+    bool addExporter(std::unique_ptr<MeshExporter> exporter, std::string *error = nullptr);
 
+    /// Every plugin file seen, in scan order, loaded or refused.
     const std::vector<PluginInfo> &plugins() const;
     /// Every load error, as "path: reason".
     std::vector<std::string> errors() const;
@@ -49,6 +60,9 @@ public:
     const ShapeGenerator *shapeGenerator(const std::string &id) const;
     std::vector<const MeshImporter *> importers() const;
     std::vector<const MeshExporter *> exporters() const;
+    /// By format id ("obj"); nullptr when none.
+    const MeshImporter *importer(const std::string &formatId) const;
+    const MeshExporter *exporter(const std::string &formatId) const;
     /// By the file's extension (case-insensitive); nullptr when no plugin handles it.
     const MeshImporter *importerForPath(const std::string &path) const;
     const MeshExporter *exporterForPath(const std::string &path) const;

@@ -1,3 +1,4 @@
 # Mesh data, validation, repair and the 4DO / OBJ formats (owned by the mesh I/O engineer).
 fourveo_add_test(mesh_conventions SOURCES test_mesh_conventions.cpp LIBS fourveo_mesh LABELS mesh)
 fourveo_add_test(mesh_validate SOURCES test_mesh_validate.cpp LIBS fourveo_mesh LABELS mesh)
+fourveo_add_test(mesh_repair SOURCES test_mesh_repair.cpp LIBS fourveo_mesh LABELS mesh)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <vector>
 
 namespace fourveo::test {
 
@@ -48,6 +49,59 @@ inline TetMesh4 makeTesseract(double h = 1.0) {
                 mesh.tets.push_back(t);
             } while (std::next_permutation(perm.begin(), perm.end()));
             mesh.addCell(cell);
+        }
+    }
+    return mesh;
+}
+
+/// The boundary of [−1, 1]⁴ with every cubic cell cut into n³ cubes of 6 tetrahedra
+/// (48·n³ tetrahedra), wound like makeTesseract. For large-mesh tests and benchmarks.
+inline TetMesh4 makeSubdividedTesseract(int n) {
+    TetMesh4 mesh;
+    const int side = n + 1;
+    std::vector<Index> vertexOf(static_cast<std::size_t>(side) * side * side * side, ~Index(0));
+    auto vertex = [&](const std::array<int, 4> &g) {
+        const std::size_t key =
+            ((static_cast<std::size_t>(g[3]) * side + g[2]) * side + g[1]) * side + g[0];
+        if (vertexOf[key] == ~Index(0)) {
+            vertexOf[key] = static_cast<Index>(mesh.positions.size());
+            mesh.positions.emplace_back(2.0 * g[0] / n - 1.0, 2.0 * g[1] / n - 1.0,
+                                        2.0 * g[2] / n - 1.0, 2.0 * g[3] / n - 1.0);
+        }
+        return vertexOf[key];
+    };
+    for (int axis = 0; axis < 4; ++axis) {
+        for (int s : {-1, 1}) {
+            std::array<int, 3> local{};
+            int m = 0;
+            for (int k = 0; k < 4; ++k)
+                if (k != axis)
+                    local[m++] = k;
+            const int frameSign = s * (((3 - axis) % 2) ? -1 : 1);
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < n; ++j)
+                    for (int k = 0; k < n; ++k) {
+                        std::array<int, 3> perm = {0, 1, 2};
+                        do {
+                            const int inversions =
+                                (perm[0] > perm[1]) + (perm[0] > perm[2]) + (perm[1] > perm[2]);
+                            const int permSign = (inversions % 2) ? -1 : 1;
+                            std::array<int, 4> g{};
+                            g[axis] = s > 0 ? n : 0;
+                            g[local[0]] = i;
+                            g[local[1]] = j;
+                            g[local[2]] = k;
+                            Tet t{};
+                            t[0] = vertex(g);
+                            for (int step = 0; step < 3; ++step) {
+                                ++g[local[perm[step]]];
+                                t[step + 1] = vertex(g);
+                            }
+                            if (permSign * frameSign < 0)
+                                std::swap(t[2], t[3]);
+                            mesh.tets.push_back(t);
+                        } while (std::next_permutation(perm.begin(), perm.end()));
+                    }
         }
     }
     return mesh;

@@ -33,4 +33,8 @@ struct FaceMatch {
 /// Tetrahedra must have valid, pairwise distinct indices unless skipped.
 FaceMatch matchFaces(const TetMesh4 &mesh, const std::vector<std::uint8_t> &skip, bool wantPairs);
 
+/// Per tetrahedron: 0 usable, 1 invalid indices, 2 degenerate (repeated vertices, or 3-volume
+/// below tolerance·longestEdge³). Sums the 4-volume of the usable ones into *volume if given.
+std::vector<std::uint8_t> classifyTets(const TetMesh4 &mesh, double tolerance, double *volume);
+
 } // namespace fourveo::detail

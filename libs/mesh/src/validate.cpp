@@ -15,8 +15,6 @@ bool MeshReport::valid() const {
 
 namespace detail {
 
-// Shared with repair: 0 for a usable tetrahedron, 1 for invalid indices, 2 for degenerate.
-// Accumulates the 4-volume of the usable ones.
 std::vector<std::uint8_t> classifyTets(const TetMesh4 &mesh, double tolerance, double *volume) {
     const std::size_t nv = mesh.positions.size();
     std::vector<std::uint8_t> state(mesh.tets.size(), 0);

@@ -18,9 +18,9 @@ struct MeshReport {
     std::size_t misorientedFaces = 0;
     /// Closed, oriented and with a positive 4-volume.
     bool outward = false;
-    double volume = 0.0; ///< (1/24)·Σ det[v1 − v0, v2 − v0, v3 − v0, v0]
-    std::size_t degenerateTets = 0;   ///< zero 3-volume or repeated vertices
-    std::size_t invalidIndices = 0;   ///< tetrahedra referring past the vertex array
+    double volume = 0.0;            ///< (1/24)·Σ det[v1 − v0, v2 − v0, v3 − v0, v0]
+    std::size_t degenerateTets = 0; ///< zero 3-volume or repeated vertices
+    std::size_t invalidIndices = 0; ///< tetrahedra referring past the vertex array
     Vec4 boundsMin = Vec4::Zero();
     Vec4 boundsMax = Vec4::Zero();
     /// Closed, oriented, outward, no degenerate tetrahedra, no invalid indices.
@@ -31,10 +31,18 @@ struct MeshReport {
 MeshReport validateMesh(const TetMesh4 &mesh, double degenerateTolerance = 1e-10);
 
 struct RepairOptions {
+    /// Merges vertices closer than weldTolerance (Euclidean, absolute; 0 merges exact copies
+    /// only) into the lowest-numbered one, which keeps its normal, texture coordinate and colour.
     bool weldVertices = true;
-    double weldTolerance = 1e-9; ///< absolute distance under which vertices merge
+    double weldTolerance = 1e-9;
+    /// Drops degenerate tetrahedra (as validateMesh defines them, with degenerateTolerance)
+    /// and tetrahedra with invalid indices.
     bool dropDegenerate = true;
-    bool orient = true; ///< make orientation consistent per component, then outward
+    double degenerateTolerance = 1e-10;
+    /// Makes the orientation consistent per connected component (across faces shared by exactly
+    /// two tetrahedra), then flips each component whose 4-volume is negative. A component that
+    /// cannot be oriented consistently is left as it was.
+    bool orient = true;
 };
 
 struct RepairReport {
@@ -45,7 +53,8 @@ struct RepairReport {
     std::size_t unorientableComponents = 0;
 };
 
-/// Repairs in place. Cells, polylines and per-tetrahedron data follow the tetrahedra they belong to.
+/// Repairs in place. Cells, polylines and per-tetrahedron data follow the tetrahedra they belong
+/// to.
 RepairReport repairMesh(TetMesh4 &mesh, const RepairOptions &options = {});
 
 /// Reverses the winding of tetrahedron t (swaps v2 and v3).

@@ -1,1 +1,9 @@
-# (filled in by its owner)
+# The shape generators. fourveo_shapes_core holds the geometry (no Qt) so tests and benchmarks can
+# link it directly; the plugin module wraps it in the SDK's ShapeGenerator interface.
+file(GLOB FOURVEO_SHAPES_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/src/*.cpp)
+add_library(fourveo_shapes_core STATIC ${FOURVEO_SHAPES_CORE_SOURCES})
+add_library(Fourveo::shapes_core ALIAS fourveo_shapes_core)
+set_target_properties(fourveo_shapes_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(fourveo_shapes_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+target_link_libraries(fourveo_shapes_core PUBLIC fourveo_mesh)
+fourveo_warnings(fourveo_shapes_core)

@@ -203,6 +203,120 @@ private slots:
         }
     }
 
+    void pentachoronHasTheRegularSimplexVolume() {
+        for (double r : {1.0, 0.7, 3.0}) {
+            const TetMesh4 mesh = shapes::makePentachoron(r);
+            QCOMPARE(mesh.vertexCount(), std::size_t(5));
+            QCOMPARE(mesh.tetCount(), std::size_t(5));
+            // Regular 5-cell with circumradius r: edge a = r·√(5/2), volume √5/96·a⁴.
+            const double a = r * std::sqrt(2.5);
+            verifySolid(mesh, std::sqrt(5.0) / 96.0 * a * a * a * a, 1e-12);
+            verifyCells(mesh, 5, 1);
+            verifyEdges(mesh, 10, a);
+            for (const Vec4 &p : mesh.positions)
+                QVERIFY(std::abs(p.norm() - r) < 1e-12);
+        }
+    }
+    void hexadecachoronHasVolumeTwoThirdsRToTheFourth() {
+        for (double r : {1.0, 2.0}) {
+            const TetMesh4 mesh = shapes::makeHexadecachoron(r);
+            QCOMPARE(mesh.vertexCount(), std::size_t(8));
+            QCOMPARE(mesh.tetCount(), std::size_t(16));
+            verifySolid(mesh, 2.0 / 3.0 * r * r * r * r);
+            verifyCells(mesh, 16, 1);
+            verifyEdges(mesh, 24, std::sqrt(2.0) * r);
+            for (const Vec4 &p : mesh.positions)
+                QCOMPARE(p.cwiseAbs().maxCoeff(), r);
+        }
+    }
+    void icositetrachoronHasVolumeEightScaleToTheFourth() {
+        for (double scale : {1.0, 0.5}) {
+            const TetMesh4 mesh = shapes::makeIcositetrachoron(scale);
+            QCOMPARE(mesh.vertexCount(), std::size_t(24));
+            verifySolid(mesh, 8.0 * scale * scale * scale * scale);
+            // Each octahedron is pulled from one vertex to the 4 faces away from it.
+            verifyCells(mesh, 24, 4);
+            verifyEdges(mesh, 96, std::sqrt(2.0) * scale);
+            for (const Vec4 &p : mesh.positions) {
+                QCOMPARE((p.cwiseAbs().array() == scale).count(), Eigen::Index(2));
+                QCOMPARE((p.array() == 0.0).count(), Eigen::Index(2));
+            }
+        }
+    }
+    void icositetrachoronCellsAreFlatOctahedra() {
+        // Every cell's tetrahedra lie in one hyperplane and add up to the octahedron of edge √2:
+        // 3-volume (√2/3)·(√2)³ = 4/3.
+        const TetMesh4 mesh = shapes::makeIcositetrachoron(1.0);
+        for (std::size_t c = 0; c < mesh.cellCount(); ++c) {
+            const Vec4 n = mesh.tetNormal(mesh.cellTets[mesh.cellOffsets[c]]).normalized();
+            double volume3 = 0.0;
+            for (Index i = mesh.cellOffsets[c]; i < mesh.cellOffsets[c + 1]; ++i) {
+                const Vec4 ni = mesh.tetNormal(mesh.cellTets[i]);
+                QVERIFY((ni.normalized() - n).norm() < 1e-12);
+                volume3 += ni.norm() / 6.0;
+            }
+            QVERIFY(std::abs(volume3 - 4.0 / 3.0) < 1e-12);
+        }
+    }
+    void hypercrystalIsADodecahedralPrism() {
+        for (auto [edge, height] :
+             {std::pair{1.0, 1.0}, std::pair{0.5, 2.0}, std::pair{2.0, 0.3}}) {
+            const TetMesh4 mesh = shapes::makeHypercrystal(edge, height);
+            QCOMPARE(mesh.vertexCount(), std::size_t(40));
+            const double dodecahedron = (15.0 + 7.0 * std::sqrt(5.0)) / 4.0 * edge * edge * edge;
+            verifySolid(mesh, dodecahedron * height);
+            verifyCells(mesh, 14);
+            // 30 edges on each dodecahedron and 20 along w.
+            QCOMPARE(mesh.polylineCount(), std::size_t(80));
+            std::size_t alongW = 0, inDodecahedra = 0;
+            for (std::size_t p = 0; p < mesh.polylineCount(); ++p) {
+                const Vec4 d = mesh.positions[mesh.polylineVertices[mesh.polylineOffsets[p]]] -
+                               mesh.positions[mesh.polylineVertices[mesh.polylineOffsets[p] + 1]];
+                if (std::abs(std::abs(d.w()) - height) < 1e-12 && d.head<3>().norm() < 1e-12)
+                    ++alongW;
+                else if (d.w() == 0.0 && std::abs(d.norm() - edge) < 1e-12)
+                    ++inDodecahedra;
+            }
+            QCOMPARE(alongW, std::size_t(20));
+            QCOMPARE(inDodecahedra, std::size_t(60));
+            for (const Vec4 &p : mesh.positions)
+                QCOMPARE(std::abs(p.w()), 0.5 * height);
+        }
+    }
+    void hypercrystalCellsAreTwoDodecahedraAndTwelvePrisms() {
+        // The cells at w = ±h/2 are dodecahedra (3-volume V), the others pentagonal prisms of
+        // 3-volume (pentagon area)·h with pentagon area √(25 + 10√5)/4·a².
+        const double edge = 1.0, height = 1.5;
+        const TetMesh4 mesh = shapes::makeHypercrystal(edge, height);
+        const double dodecahedron = (15.0 + 7.0 * std::sqrt(5.0)) / 4.0;
+        const double prism = std::sqrt(25.0 + 10.0 * std::sqrt(5.0)) / 4.0 * height;
+        int dodecahedra = 0, prisms = 0;
+        for (std::size_t c = 0; c < mesh.cellCount(); ++c) {
+            double volume3 = 0.0;
+            for (Index i = mesh.cellOffsets[c]; i < mesh.cellOffsets[c + 1]; ++i)
+                volume3 += mesh.tetNormal(mesh.cellTets[i]).norm() / 6.0;
+            if (std::abs(volume3 - dodecahedron) < 1e-12)
+                ++dodecahedra;
+            else if (std::abs(volume3 - prism) < 1e-12)
+                ++prisms;
+        }
+        QCOMPARE(dodecahedra, 2);
+        QCOMPARE(prisms, 12);
+    }
+    void hypercubeGridIsSeparateTesseracts() {
+        const TetMesh4 mesh = shapes::makeHypercubeGrid(2, 3, 1, 2, 1.0, 1.5);
+        const std::size_t count = 2 * 3 * 1 * 2;
+        QCOMPARE(mesh.vertexCount(), 16 * count);
+        QCOMPARE(mesh.tetCount(), 48 * count);
+        verifySolid(mesh, 1.0 * count);
+        verifyCells(mesh, 8 * count, 6);
+        verifyEdges(mesh, 32 * count, 1.0);
+        // Centred on the origin: the bounds are ±(spacing·(n − 1) + size)/2 per axis.
+        const MeshReport r = validateMesh(mesh);
+        QVERIFY((r.boundsMax - Vec4(1.25, 2.0, 0.5, 1.25)).norm() < 1e-12);
+        QVERIFY((r.boundsMin + r.boundsMax).norm() < 1e-12);
+    }
+
     void badArgumentsThrowWithAMessage() {
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, shapes::makeHypercube(0.0));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, shapes::makeHypercube(-1.0));
@@ -211,6 +325,17 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                                  shapes::makeHypersphere(1.0, shapes::kMaxHypersphereSegments + 1));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, shapes::makeHypersphere(INFINITY, 4));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, shapes::makeHypercrystal(1.0, 0.0));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, shapes::makeHypercrystal(-2.0, 1.0));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, shapes::makePentachoron(0.0));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, shapes::makeHexadecachoron(-1.0));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, shapes::makeIcositetrachoron(0.0));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 shapes::makeHypercubeGrid(0, 1, 1, 1, 1.0, 2.0));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 shapes::makeHypercubeGrid(2, 2, 2, 2, 1.0, 0.5));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 shapes::makeHypercubeGrid(2000, 2000, 1, 1, 1.0, 2.0));
         try {
             shapes::makeHypersphere(1.0, -3);
             QFAIL("no exception");

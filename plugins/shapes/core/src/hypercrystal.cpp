@@ -40,11 +40,11 @@ Dodecahedron dodecahedron(double edge) {
     for (Vec3 &v : d.vertices)
         v *= scale;
 
-    // Face centres point at the icosahedron's vertices, the cyclic permutations of (0, ±1, ±φ);
+    // Face centres point at the icosahedron's vertices, the cyclic permutations of (0, ±φ, ±1);
     // a face is the five vertices furthest along its centre direction.
     std::vector<Vec3> directions;
-    for (double a : {-1.0, 1.0}) {
-        for (double b : {-phi, phi}) {
+    for (double a : {-phi, phi}) {
+        for (double b : {-1.0, 1.0}) {
             directions.emplace_back(0.0, a, b);
             directions.emplace_back(a, b, 0.0);
             directions.emplace_back(b, 0.0, a);

@@ -4,15 +4,13 @@
 
 namespace fourveo {
 
-double det4(const Vec4 &a, const Vec4 &b, const Vec4 &c, const Vec4 &d)
-{
+double det4(const Vec4 &a, const Vec4 &b, const Vec4 &c, const Vec4 &d) {
     Mat4 m;
     m << a, b, c, d;
     return m.determinant();
 }
 
-Vec4 cross4(const Vec4 &a, const Vec4 &b, const Vec4 &c)
-{
+Vec4 cross4(const Vec4 &a, const Vec4 &b, const Vec4 &c) {
     // n_i = det[a, b, c, e_i], the cofactors of the last column: expanding det[a, b, c, x] along
     // x gives x·n. Each entry is a signed 3x3 minor of the rows that remain.
     auto minor3 = [&](int r0, int r1, int r2) {

@@ -15,6 +15,7 @@ using Bivector4 = PlaneAngles;
 class Rotor4 {
 public:
     Rotor4(); ///< identity
+    /// Normalises both quaternions.
     Rotor4(const Eigen::Quaterniond &left, const Eigen::Quaterniond &right);
 
     /// A simple rotation R_ab(θ) with the sign convention of planeRotation().
@@ -22,6 +23,9 @@ public:
     /// A double rotation: θ1 in `plane`, θ2 in the plane orthogonal to it (xy ⟂ zw, xz ⟂ yw,
     /// xw ⟂ yz), with the orthogonal plane's orientation as in planeRotation().
     static Rotor4 fromDoubleRotation(Plane plane, double radians1, double radians2);
+    /// The six channel angles in the fixed rotate order: fromPlaneAngles(a).toMatrix() ==
+    /// rotationMatrix(a).
+    static Rotor4 fromPlaneAngles(const PlaneAngles &radians);
     /// From a rotation matrix (orthogonal, det +1).
     static Rotor4 fromMatrix(const Mat4 &rotation);
     /// exp of a bivector: exp(log(r)) is the same rotation as r.
@@ -34,8 +38,14 @@ public:
     Rotor4 inverse() const;
     /// The bivector of the shortest rotation to this orientation (angles in [0, π]).
     Bivector4 log() const;
-    /// The two rotation angles (θ1 ≥ θ2 ≥ 0) of the invariant planes.
+    /// The two rotation angles (π ≥ θ1 ≥ θ2 ≥ 0) of the invariant planes.
     std::array<double, 2> angles() const;
+    /// The same rotation with the sign of (qL, qR) chosen jointly so that qL.w + qR.w ≥ 0, the
+    /// representative whose angles are at most π.
+    Rotor4 canonical() const;
+    /// True when both rotors are the same rotation: (qL, qR) or (−qL, −qR) within `tolerance`
+    /// (max-norm of the coefficient differences, summed over both quaternions).
+    bool isSameRotation(const Rotor4 &other, double tolerance = 1e-12) const;
 
     /// Spherical interpolation along the shorter path: returns a at t = 0 and b at t = 1, and
     /// both angles of the relative double rotation scale linearly with t.

@@ -43,8 +43,9 @@ struct TransformComponents {
 Mat5 composeTransform(const TransformComponents &c);
 
 /// Splits an affine matrix back into T·R·H·S. The linear part L = R·H·S is a QR factorisation
-/// (R orthogonal, H·S upper triangular); a mirroring matrix gets a negative scale x. Rotation angles
-/// are recovered for the fixed rotate order. Returns false when the matrix is not affine or singular.
+/// (R orthogonal, H·S upper triangular); a mirroring matrix gets a negative scale x. Rotation
+/// angles are recovered for the fixed rotate order. Returns false when the matrix is not affine or
+/// singular.
 bool decomposeTransform(const Mat5 &m, TransformComponents &out);
 
 /// Extracts the six plane angles from a rotation matrix (det +1) in the fixed rotate order,

@@ -71,6 +71,8 @@ function(fourveo_add_plugin name)
 
     add_library(${target} MODULE ${ARG_SOURCES})
     target_link_libraries(${target} PRIVATE fourveo_sdk ${ARG_LIBS})
+    # A symbol the plugin uses but nothing provides fails the build, not the user's next start.
+    target_link_options(${target} PRIVATE "LINKER:--no-undefined")
     # moc resolves Q_PLUGIN_METADATA(FILE ...) through the include path; AUTOMOC then also
     # re-runs moc when the generated JSON changes.
     target_include_directories(${target} PRIVATE "${metadata_dir}")

@@ -1,1 +1,22 @@
-# (filled in by its owner)
+# The SDK: typed parameters, plugin metadata checks and the plugin registry.
+add_subdirectory(fixtures)
+
+fourveo_add_test(sdk_parameters SOURCES test_sdk_parameters.cpp LIBS fourveo_sdk LABELS sdk)
+
+# The metadata reader is internal to the library; its header sits in libs/sdk/src.
+fourveo_add_test(sdk_metadata SOURCES test_sdk_metadata.cpp LIBS fourveo_sdk LABELS sdk)
+target_include_directories(test_sdk_metadata PRIVATE ${PROJECT_SOURCE_DIR}/libs/sdk/src)
+
+fourveo_add_test(sdk_registry SOURCES test_sdk_registry.cpp LIBS fourveo_sdk LABELS sdk)
+target_compile_definitions(test_sdk_registry PRIVATE
+    FIXTURE_PLUGIN_DIR="${FOURVEO_FIXTURE_PLUGIN_DIR}"
+    FOURVEO_BUILD_PLUGIN_DIR="${FOURVEO_BUILD_PLUGIN_DIR}"
+    FOURVEO_PLUGIN_SUBDIR="${FOURVEO_PLUGIN_SUBDIR}"
+    FOURVEO_VERSION="${PROJECT_VERSION}")
+# The test loads these files at run time, so building it builds them.
+add_dependencies(test_sdk_registry fourveo_sdk_fixtures)
+foreach(plugin fourveo_formats_plugin fourveo_shapes_plugin)
+    if(TARGET ${plugin})
+        add_dependencies(test_sdk_registry ${plugin})
+    endif()
+endforeach()

@@ -50,6 +50,13 @@ std::string executableDir() {
     return self.canonicalFilePath().isEmpty() ? std::string() : self.canonicalPath().toStdString();
 }
 
+// Qt's messages repeat the full path, which errors() already puts in front.
+std::string qtReason(QString message, const QString &path) {
+    message.replace(QLatin1Char('\'') + path + QLatin1Char('\''), QStringLiteral("the file"));
+    message.replace(path, QStringLiteral("the file"));
+    return message.toStdString();
+}
+
 // The longest extension of `formats` that `path` ends with (".tar.gz" before ".gz").
 template <typename Provider>
 const Provider *forPath(const std::vector<std::unique_ptr<Provider>> &providers,
@@ -212,7 +219,7 @@ void PluginRegistry::Private::loadFile(const QString &path) {
     QPluginLoader loader(path);
     const QJsonObject qtMetaData = loader.metaData();
     if (qtMetaData.isEmpty())
-        return refuse("not a Qt plugin (" + loader.errorString().toStdString() + ")");
+        return refuse("not a Qt plugin (" + qtReason(loader.errorString(), path) + ")");
     std::string error;
     if (!detail::readPluginMetadata(qtMetaData, kApiVersion, info, &error))
         return refuse(error);
@@ -221,7 +228,7 @@ void PluginRegistry::Private::loadFile(const QString &path) {
 
     QObject *instance = loader.instance();
     if (!instance)
-        return refuse("cannot load the library: " + loader.errorString().toStdString());
+        return refuse("cannot load the library: " + qtReason(loader.errorString(), path));
     auto *plugin = qobject_cast<Plugin *>(instance);
     if (!plugin)
         return refuse("its instance (" + std::string(instance->metaObject()->className()) +

@@ -1,0 +1,32 @@
+// The "formats" plugin: 4DO (TetMesh4) and OBJ (TriMesh3) importers and exporters.
+#include "fourdo_format.h"
+#include "obj_format.h"
+
+#include <fourveo/sdk/plugin.h>
+
+#include <QObject>
+
+namespace fourveo::formats {
+
+class FormatsPlugin : public QObject, public sdk::Plugin {
+    Q_OBJECT
+    Q_PLUGIN_METADATA(IID FOURVEO_PLUGIN_IID FILE "formats.json")
+    Q_INTERFACES(fourveo::sdk::Plugin)
+public:
+    std::vector<std::unique_ptr<sdk::MeshImporter>> importers() override {
+        std::vector<std::unique_ptr<sdk::MeshImporter>> out;
+        out.push_back(std::make_unique<FourdoImporter>());
+        out.push_back(std::make_unique<ObjImporter>());
+        return out;
+    }
+    std::vector<std::unique_ptr<sdk::MeshExporter>> exporters() override {
+        std::vector<std::unique_ptr<sdk::MeshExporter>> out;
+        out.push_back(std::make_unique<FourdoExporter>());
+        out.push_back(std::make_unique<ObjExporter>());
+        return out;
+    }
+};
+
+} // namespace fourveo::formats
+
+#include "formats_plugin.moc"

@@ -1,0 +1,51 @@
+#include "fourdo_format.h"
+
+#include "progress.h"
+
+#include <fourveo/mesh/file_io.h>
+#include <fourveo/mesh/fourdo.h>
+
+namespace fourveo::formats {
+
+sdk::FileFormat fourdoFormat() {
+    return {"4do", "4DO tetrahedral mesh", {"4do"}, sdk::MeshKind::Tet4};
+}
+
+bool FourdoImporter::read(const std::string &path, const sdk::ResolvedParameters &,
+                          sdk::MeshData &out, const sdk::ProgressCallback &progress,
+                          std::string *error) const {
+    if (!reportProgress(progress, 0.0, path, error))
+        return false;
+    std::string text;
+    if (!readFile(path, text, error))
+        return false;
+    if (!reportProgress(progress, 0.3, path, error))
+        return false;
+    TetMesh4 mesh;
+    if (!parse4do(text, path, mesh, error))
+        return false;
+    out = std::move(mesh);
+    finishProgress(progress);
+    return true;
+}
+
+bool FourdoExporter::write(const std::string &path, const sdk::MeshData &data,
+                           const sdk::ResolvedParameters &, const sdk::ProgressCallback &progress,
+                           std::string *error) const {
+    const auto *mesh = std::get_if<TetMesh4>(&data);
+    if (!mesh)
+        return fail(error, path + ": 4DO holds 4D tetrahedral meshes and this is a 3D triangle "
+                                  "mesh; export it as OBJ instead");
+    if (!reportProgress(progress, 0.0, path, error))
+        return false;
+    const std::string text = format4do(*mesh, headerComment());
+    // Last chance to stop before the file is touched.
+    if (!reportProgress(progress, 0.5, path, error))
+        return false;
+    if (!writeFileAtomically(path, text, error))
+        return false;
+    finishProgress(progress);
+    return true;
+}
+
+} // namespace fourveo::formats

@@ -1,0 +1,86 @@
+#include "obj_format.h"
+
+#include "obj_import.h"
+#include "progress.h"
+
+#include <fourveo/mesh/file_io.h>
+#include <fourveo/mesh/obj.h>
+
+namespace fourveo::formats {
+
+sdk::FileFormat objFormat() {
+    return {"obj", "Wavefront OBJ triangle mesh", {"obj"}, sdk::MeshKind::Tri3};
+}
+
+bool ObjImporter::read(const std::string &path, const sdk::ResolvedParameters &, sdk::MeshData &out,
+                       const sdk::ProgressCallback &progress, std::string *error) const {
+    if (!reportProgress(progress, 0.0, path, error))
+        return false;
+    std::string text;
+    if (!readFile(path, text, error))
+        return false;
+    if (!reportProgress(progress, 0.2, path, error))
+        return false;
+    TriMesh3 mesh;
+    if (!parseObj(text, path, mesh, error))
+        return false;
+    out = std::move(mesh);
+    finishProgress(progress);
+    return true;
+}
+
+namespace {
+
+sdk::ParameterSpec flag(const char *id, const char *label, const char *description) {
+    sdk::ParameterSpec spec;
+    spec.id = id;
+    spec.label = label;
+    spec.description = description;
+    spec.type = sdk::ParameterType::Bool;
+    spec.defaultValue = 1.0;
+    return spec;
+}
+
+} // namespace
+
+std::vector<sdk::ParameterSpec> ObjExporter::options() const {
+    sdk::ParameterSpec object;
+    object.id = "object";
+    object.label = "Object name";
+    object.description = "The name on the file's `o` line";
+    object.type = sdk::ParameterType::String;
+    object.defaultText = "fourveo";
+    return {flag("normals", "Normals", "Write vn lines when the mesh has normals"),
+            flag("texcoords", "Texture coordinates", "Write vt lines when the mesh has them"),
+            flag("segments", "Segments", "Write feature edges as l lines"), object};
+}
+
+bool ObjExporter::write(const std::string &path, const sdk::MeshData &data,
+                        const sdk::ResolvedParameters &options,
+                        const sdk::ProgressCallback &progress, std::string *error) const {
+    const auto *mesh = std::get_if<TriMesh3>(&data);
+    if (!mesh)
+        return fail(error, path + ": OBJ holds 3D triangle meshes; slice or project the 4D mesh "
+                                  "first (fourveo-cli slice/project), or export it as 4DO");
+    if (!reportProgress(progress, 0.0, path, error))
+        return false;
+    // Options that were not resolved (an empty ResolvedParameters) keep the defaults.
+    auto option = [&](const char *id) {
+        return options.numbers.count(id) ? options.flag(id) : true;
+    };
+    ObjWriteOptions write;
+    write.normals = option("normals");
+    write.texcoords = option("texcoords");
+    write.segments = option("segments");
+    const std::string name = options.texts.count("object") ? options.text("object") : "fourveo";
+    const std::string text = formatObj(*mesh, headerComment(), name, write);
+    // Last chance to stop before the file is touched.
+    if (!reportProgress(progress, 0.5, path, error))
+        return false;
+    if (!writeFileAtomically(path, text, error))
+        return false;
+    finishProgress(progress);
+    return true;
+}
+
+} // namespace fourveo::formats

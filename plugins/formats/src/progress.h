@@ -1,0 +1,22 @@
+#pragma once
+// Progress reporting shared by the formats: a null callback means "nobody listens".
+#include <fourveo/sdk/interfaces.h>
+
+#include <string>
+
+namespace fourveo::formats {
+
+/// Reports `fraction`; returns false (and sets "<path>: cancelled") when the caller asked to stop.
+bool reportProgress(const sdk::ProgressCallback &progress, double fraction, const std::string &path,
+                    std::string *error);
+
+/// Reports completion; the work is done, so a request to stop comes too late to matter.
+void finishProgress(const sdk::ProgressCallback &progress);
+
+/// Sets *error (when error is not null) and returns false.
+bool fail(std::string *error, const std::string &message);
+
+/// The comment written at the top of exported files.
+std::string headerComment();
+
+} // namespace fourveo::formats

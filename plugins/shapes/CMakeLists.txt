@@ -7,3 +7,10 @@ set_target_properties(fourveo_shapes_core PROPERTIES POSITION_INDEPENDENT_CODE O
 target_include_directories(fourveo_shapes_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(fourveo_shapes_core PUBLIC fourveo_mesh)
 fourveo_warnings(fourveo_shapes_core)
+
+# The plugin module the registry loads.
+fourveo_add_plugin(shapes
+    SOURCES shapes_plugin.cpp
+    METADATA shapes.json.in
+    NAME "Shapes"
+    LIBS fourveo_shapes_core)

@@ -3,3 +3,12 @@ fourveo_add_test(shapes_generators
     SOURCES test_shapes_generators.cpp
     LIBS fourveo_shapes_core fourveo_mesh
     LABELS shapes)
+
+# The plugin module, loaded through the SDK's registry from the build tree's plugin folder.
+fourveo_add_test(shapes_plugin
+    SOURCES test_shapes_plugin.cpp
+    LIBS fourveo_sdk fourveo_shapes_core fourveo_mesh
+    LABELS shapes)
+add_dependencies(test_shapes_plugin fourveo_shapes_plugin)
+target_compile_definitions(test_shapes_plugin PRIVATE
+    FOURVEO_SHAPES_PLUGIN_DIR="$<TARGET_FILE_DIR:fourveo_shapes_plugin>")

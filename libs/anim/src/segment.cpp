@@ -15,10 +15,11 @@ bool equivalent(double a, double b, double tolerance = kEpsilon) {
     return std::abs(a - b) <= tolerance;
 }
 
-// With the control vector [0, x1, 1 − x2, 1] written as [0, x1, x2, 1] in the symmetric form
-// x2 = 1 − X2, the cubic is monotonic exactly inside x1² + x2² + x1·x2 − 2(x1 + x2) + 1 ≤ 0.
-// Moves x2 (keeping x1) to just inside that ellipse, or both to its corner when x1 is out of
-// reach (x1 ≥ 4/3).
+// In symmetric form, x1 = X1 (the first inner control's distance from the span start) and
+// x2 = 1 − X2 (the second's distance from the span end), both normalised by the span: when one of
+// them exceeds 1, the cubic x(u) is monotonic only inside x1² + x2² + x1·x2 − 2(x1 + x2) + 1 ≤ 0.
+// Moves x2 (keeping x1) to just inside that ellipse, or both to its corner (4/3, 1/3) when no x2
+// works for this x1 (x1 ≥ 4/3).
 void constrainInsideEllipse(double &x1, double &x2) {
     if (x1 + kEpsilon < 4.0 / 3.0) {
         // For fixed x1 the boundary is x2² + (x1 − 2)·x2 + (x1 − 1)² = 0.

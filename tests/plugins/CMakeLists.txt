@@ -1,1 +1,2 @@
 add_subdirectory(shapes)
+add_subdirectory(formats)

@@ -41,8 +41,8 @@ TetMesh4 makeHexadecachoron(double circumradius = 1.0);
 /// 96 edges, 4-volume 8·scale⁴.
 TetMesh4 makeIcositetrachoron(double scale = 1.0);
 
-/// Largest number of tesseracts makeHypercubeGrid builds (48 tetrahedra each).
-constexpr long long kMaxHypercubeGridCount = 1 << 20;
+/// Largest number of tesseracts makeHypercubeGrid builds (48 tetrahedra each: about 12.6M).
+constexpr long long kMaxHypercubeGridCount = 1 << 18;
 
 /// nx·ny·nz·nw separate tesseracts of edge `size`, centred spacing apart on a grid centred on
 /// the origin (spacing ≥ size, so they do not overlap). Counts ≥ 1, product ≤

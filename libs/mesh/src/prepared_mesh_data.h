@@ -1,0 +1,106 @@
+#pragma once
+// Private layout of a PreparedMesh (see fourveo/mesh/prepared_mesh.h).
+//
+// Order: tetrahedra are sorted along the 4D Hilbert curve of their centroids; vertices and edges
+// are numbered by first appearance in that tetrahedron order. Consecutive runs of kChunkTets
+// tetrahedra form chunks. Because of the first-appearance numbering, the vertices and edges that
+// first appear in a chunk are one contiguous range of ids: the chunk "owns" them. Everything else
+// a chunk uses (vertices and edges first seen in an earlier chunk) is listed as "foreign".
+// Inside a chunk, a tetrahedron refers to its vertices and edges by 16-bit local indices: owned
+// ones first (id − begin), then the foreign ones in list order.
+#include <fourveo/mesh/tetmesh4.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace fourveo {
+
+namespace detail {
+struct SliceScratch;
+struct ProjectionData;
+void destroy(SliceScratch *scratch);
+void destroy(ProjectionData *data);
+struct ScratchDeleter {
+    void operator()(SliceScratch *p) const { destroy(p); }
+    void operator()(ProjectionData *p) const { destroy(p); }
+};
+} // namespace detail
+
+/// Edge slots of a tetrahedron: slot s joins local vertices kEdgeSlot[s][0] < kEdgeSlot[s][1].
+inline constexpr std::array<std::array<int, 2>, 6> kEdgeSlot = {
+    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
+
+/// Tetrahedra per chunk. Small chunks cull tightly; large ones share more vertices and edges.
+inline constexpr std::size_t kChunkTets = 512;
+
+struct MeshChunk {
+    /// The 4D bounding box of every vertex the chunk uses, as centre and half extent.
+    std::array<double, 4> centre{};
+    std::array<double, 4> halfExtent{};
+    Index tetBegin = 0, tetEnd = 0;
+    Index vertexBegin = 0, vertexEnd = 0;               ///< owned vertices (global ids)
+    Index edgeBegin = 0, edgeEnd = 0;                   ///< owned edges (global ids)
+    Index foreignVertexBegin = 0, foreignVertexEnd = 0; ///< into foreignVertices
+    Index foreignEdgeBegin = 0, foreignEdgeEnd = 0;     ///< into foreignEdges
+
+    Index ownedVertexCount() const { return vertexEnd - vertexBegin; }
+    Index ownedEdgeCount() const { return edgeEnd - edgeBegin; }
+    Index localVertexCount() const {
+        return ownedVertexCount() + (foreignVertexEnd - foreignVertexBegin);
+    }
+    Index localEdgeCount() const { return ownedEdgeCount() + (foreignEdgeEnd - foreignEdgeBegin); }
+};
+
+struct PreparedMeshData {
+    TetMesh4 mesh; ///< reordered
+
+    std::vector<std::array<Index, 2>> edges; ///< endpoints of every unique edge (smaller id first)
+    /// Smallest cosine between the outward unit normals of any two tetrahedra around the edge
+    /// (1 when fewer than two non-degenerate tetrahedra use it): the edge is smooth for crease
+    /// angle α when edgeMinCos ≥ cos α.
+    std::vector<float> edgeMinCos;
+
+    std::vector<MeshChunk> chunks;
+    std::vector<std::array<std::uint16_t, 4>> localTetVertices; ///< per tetrahedron, chunk-local
+    std::vector<std::array<std::uint16_t, 6>> localTetEdges;    ///< per tetrahedron, chunk-local
+    std::vector<Index> foreignVertices;                         ///< global vertex ids
+    std::vector<Index> foreignEdges;                            ///< global edge ids
+    std::vector<Index> foreignEdgeOwner; ///< the chunk that owns foreignEdges[i]
+    Index maxLocalVertices = 0;
+    Index maxLocalEdges = 0;
+    /// Tetrahedra dropped while preparing because they referred past the vertex array.
+    std::size_t droppedTets = 0;
+
+    /// Global vertex id of a chunk-local vertex index.
+    Index globalVertex(const MeshChunk &c, Index local) const {
+        const Index owned = c.ownedVertexCount();
+        return local < owned ? c.vertexBegin + local
+                             : foreignVertices[c.foreignVertexBegin + local - owned];
+    }
+    /// Global edge id of a chunk-local edge index.
+    Index globalEdge(const MeshChunk &c, Index local) const {
+        const Index owned = c.ownedEdgeCount();
+        return local < owned ? c.edgeBegin + local
+                             : foreignEdges[c.foreignEdgeBegin + local - owned];
+    }
+    std::size_t chunkOfTet(std::size_t t) const { return t / kChunkTets; }
+
+    /// Reusable slicing buffers. Slices of one mesh from several threads at once take turns for
+    /// it; a slice that finds it busy uses buffers of its own.
+    mutable std::mutex scratchMutex;
+    mutable std::unique_ptr<detail::SliceScratch, detail::ScratchDeleter> scratch;
+
+    /// Cell faces and feature edges, built on the first projection.
+    mutable std::once_flag projectionOnce;
+    mutable std::unique_ptr<detail::ProjectionData, detail::ScratchDeleter> projection;
+};
+
+namespace detail {
+/// Builds everything above from a mesh (prepared_mesh.cpp).
+void buildPreparedMesh(TetMesh4 input, PreparedMeshData &out);
+} // namespace detail
+
+} // namespace fourveo

@@ -1,0 +1,18 @@
+#pragma once
+// Private: the 4D Hilbert curve, used to order tetrahedra and vertices so that tetrahedra that are
+// close in the index order are close in space (chunks get tight bounding boxes, and the slicer
+// reads memory mostly in order).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace fourveo::detail {
+
+/// The position of the grid cell (x, y, z, w) (16 bits each) along the 4D Hilbert curve.
+/// Neighbouring keys are neighbouring cells.
+std::uint64_t hilbertKey4(const std::array<std::uint32_t, 4> &cell);
+
+/// Indices 0..keys.size()−1 sorted by key; equal keys keep their order (stable radix sort).
+std::vector<std::uint32_t> sortByKey(const std::vector<std::uint64_t> &keys);
+
+} // namespace fourveo::detail

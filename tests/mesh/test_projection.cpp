@@ -1,0 +1,189 @@
+// Projections: cell faces (interior faces skipped; cells from the mesh or from coplanar
+// neighbours), feature edges (polylines, or derived from the cell faces), parallel and
+// perspective scaling d/(d − w), the near clip, and the cross-section inside (withSlice).
+#include "projection_data.h"
+#include "slice_test_util.h"
+#include "trimesh_measure.h"
+
+#include <fourveo/math/transform.h>
+#include <fourveo/mesh/prepared_mesh.h>
+#include <fourveo/mesh/projection.h>
+#include <fourveo/shapes/shapes.h>
+
+#include <QtTest/QtTest>
+
+#include <random>
+
+using namespace fourveo;
+
+namespace {
+
+ProjectionOptions parallel() {
+    ProjectionOptions o;
+    o.slice.threads = 1;
+    return o;
+}
+
+ProjectionOptions perspective(double d) {
+    ProjectionOptions o = parallel();
+    o.kind = ProjectionKind::Perspective;
+    o.eyeDistance = d;
+    return o;
+}
+
+bool contains(const TriMesh3 &m, const Vec3 &p) {
+    for (const Vec3 &q : m.positions)
+        if ((q - p).norm() < 1e-12)
+            return true;
+    return false;
+}
+
+} // namespace
+
+class ProjectionTest : public QObject {
+    Q_OBJECT
+    PreparedMesh m_tesseract{shapes::makeHypercube(2.0)};
+
+private slots:
+    void tesseractCellFacesAre24SquaresAndInteriorFacesAreSkipped() {
+        // 48 tetrahedra have 96 faces: 48 inside the cubic cells, 48 on the 24 squares.
+        const auto &pd = detail::projectionData(m_tesseract.data());
+        QCOMPARE(pd.faces.size(), std::size_t(48));
+        QCOMPARE(pd.cellCount, std::size_t(8));
+        QCOMPARE(pd.derivedCellCount, std::size_t(0));
+        std::mt19937 rng(1);
+        const Mat4 r = test::randomRotation(rng);
+        const TriMesh3 p = project(m_tesseract, affineFromLinear(r), parallel());
+        QCOMPARE(p.triangles.size(), std::size_t(48));
+        QCOMPARE(p.positions.size(), std::size_t(16));
+        // Bounds: the rotated vertices with w dropped.
+        Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+        for (const Vec4 &v : m_tesseract.mesh().positions) {
+            lo = lo.cwiseMin((r * v).head<3>());
+            hi = hi.cwiseMax((r * v).head<3>());
+        }
+        const auto meas = test::measureTriMesh(p);
+        QVERIFY((meas.boundsMin - lo).norm() < 1e-12 && (meas.boundsMax - hi).norm() < 1e-12);
+        // Area: 24 unit... squares of side 2 seen at an angle; each triangle's projected area
+        // is at most its true area 2.
+        QVERIFY(meas.area > 0 && meas.area < 48 * 2.0 + 1e-9);
+    }
+
+    void identityParallelProjectionDropsSquaresSeenEdgeOn() {
+        // The 12 squares spanning w collapse to segments (zero area, dropped); the 12 others
+        // project onto the 6 faces of the cube [−1, 1]³, twice each.
+        const TriMesh3 p = project(m_tesseract, Mat5::Identity(), parallel());
+        QCOMPARE(p.triangles.size(), std::size_t(24));
+        const auto meas = test::measureTriMesh(p);
+        QVERIFY(std::abs(meas.area - 48.0) < 1e-12);
+        QVERIFY((meas.boundsMin - Vec3(-1, -1, -1)).norm() == 0);
+        QVERIFY((meas.boundsMax - Vec3(1, 1, 1)).norm() == 0);
+    }
+
+    void featureEdgesAreThe32TesseractEdgesFromPolylinesOrDerived() {
+        const TriMesh3 p = project(m_tesseract, Mat5::Identity(), parallel());
+        QCOMPARE(p.segments.size(), std::size_t(32));
+        // Without polylines and without cells: cells come from coplanar neighbours, edges from
+        // the creases between cell faces; the result is the same.
+        TetMesh4 bare = shapes::makeHypercube(2.0);
+        bare.polylineOffsets.clear();
+        bare.polylineVertices.clear();
+        bare.cellOffsets.clear();
+        bare.cellTets.clear();
+        const PreparedMesh prepared(std::move(bare));
+        const auto &pd = detail::projectionData(prepared.data());
+        QVERIFY(pd.derivedEdges);
+        QCOMPARE(pd.derivedCellCount, std::size_t(8));
+        QCOMPARE(pd.faces.size(), std::size_t(48));
+        QCOMPARE(pd.edges.size(), std::size_t(32));
+        for (const auto &e : pd.edges) {
+            const Vec4 d = prepared.mesh().positions[pd.vertices[e[1]]] -
+                           prepared.mesh().positions[pd.vertices[e[0]]];
+            QCOMPARE(d.norm(), 2.0); // an edge of the tesseract, not a diagonal
+        }
+    }
+
+    void perspectiveScalesByEyeDistanceOverDistanceToEye() {
+        const double d = 3.0;
+        const TriMesh3 p = project(m_tesseract, Mat5::Identity(), perspective(d));
+        // Vertex (1, 1, 1, w): scaled by d/(d − w).
+        QVERIFY(contains(p, Vec3(1, 1, 1) * (d / (d - 1.0))));
+        QVERIFY(contains(p, Vec3(1, -1, 1) * (d / (d + 1.0))));
+        QCOMPARE(p.positions.size(), std::size_t(16));
+        // At w = 0 the projection is unscaled: a tesseract squashed to w = 0 projects as is.
+        const TriMesh3 flat = project(m_tesseract, scaleMatrix(Vec4(1, 1, 1, 0)), perspective(d));
+        QVERIFY(contains(flat, Vec3(1, 1, 1)));
+    }
+
+    void nearClipDropsElementsThatReachTheEye() {
+        // Eye at w = 1.5; tesseract moved up by 0.7: its top cell (w = 1.7) is past the eye,
+        // only the bottom cube (w = −0.3) survives: its 12 edges and 6 squares.
+        const Mat5 up = translationMatrix(Vec4(0, 0, 0, 0.7));
+        const TriMesh3 p = project(m_tesseract, up, perspective(1.5));
+        QCOMPARE(p.segments.size(), std::size_t(12));
+        QCOMPARE(p.triangles.size(), std::size_t(12));
+        QCOMPARE(p.positions.size(), std::size_t(8));
+        const double s = 1.5 / (1.5 + 0.3);
+        QVERIFY(contains(p, Vec3(1, 1, 1) * s));
+        // The closed cube surface (projection faces have no outside, so no orientation check).
+        const auto meas = test::measureTriMesh(p);
+        QCOMPARE(meas.boundaryEdges, std::size_t(0));
+        QCOMPARE(meas.nonManifoldEdges, std::size_t(0));
+        QVERIFY(std::abs(meas.area - 24 * s * s) < 1e-12);
+        // An eye below the object sees nothing; an invalid distance too.
+        QVERIFY(project(m_tesseract, translationMatrix(Vec4(0, 0, 0, 5)), perspective(3)).empty());
+        QVERIFY(project(m_tesseract, Mat5::Identity(), perspective(-1)).empty());
+    }
+
+    void withSlicePutsTheCrossSectionInGroupOne() {
+        ProjectionOptions o = parallel();
+        o.withSlice = true;
+        o.slice.w = 0.0;
+        std::mt19937 rng(2);
+        const Mat5 m = affineFromLinear(test::randomRotation(rng));
+        const TriMesh3 p = project(m_tesseract, m, o);
+        const TriMesh3 s = slice(m_tesseract, m, o.slice);
+        QCOMPARE(p.triangleGroup.size(), p.triangles.size());
+        const auto ones = std::count(p.triangleGroup.begin(), p.triangleGroup.end(), 1);
+        QCOMPARE(std::size_t(ones), s.triangles.size());
+        QCOMPARE(p.triangles.size() - s.triangles.size(), std::size_t(48));
+        // The group-1 part is the slice, watertight and outward.
+        TriMesh3 part;
+        part.positions = p.positions;
+        for (std::size_t t = 0; t < p.triangles.size(); ++t)
+            if (p.triangleGroup[t] == 1)
+                part.triangles.push_back(p.triangles[t]);
+        const auto meas = test::measureTriMesh(part);
+        QVERIFY2(meas.outward(), meas.summary().c_str());
+        QVERIFY(std::abs(meas.volume - test::measureTriMesh(s).volume) < 1e-12);
+        // Normals index every triangle (flat ones for the projection faces).
+        QCOMPARE(p.triangleNormals.size(), p.triangles.size());
+        for (const auto &tn : p.triangleNormals)
+            for (Index n : tn)
+                QVERIFY(n < p.normals.size());
+        // Perspective: the slice at w = W is scaled like everything at w = W.
+        ProjectionOptions q = perspective(3.0);
+        q.withSlice = true;
+        q.slice.w = 0.5;
+        const TriMesh3 pq = project(m_tesseract, Mat5::Identity(), q);
+        const auto cut = std::count(pq.triangleGroup.begin(), pq.triangleGroup.end(), 1);
+        QVERIFY(cut > 0);
+        QVERIFY(contains(pq, Vec3(1, 1, 1) * (3.0 / 2.5)));
+    }
+
+    void largeMeshProjectionIsIdenticalForOneAndTwoThreads() {
+        const PreparedMesh grid(shapes::makeHypercubeGrid(6, 6, 6, 6, 1.0, 1.5));
+        std::mt19937 rng(3);
+        const Mat5 m = affineFromLinear(test::randomRotation(rng), Vec4(0, 0, 0, -2));
+        ProjectionOptions o = perspective(12.0);
+        const TriMesh3 one = project(grid, m, o);
+        o.slice.threads = 2;
+        const TriMesh3 two = project(grid, m, o);
+        QVERIFY(one.positions == two.positions && one.triangles == two.triangles &&
+                one.segments == two.segments);
+        QCOMPARE(one.segments.size(), std::size_t(1296 * 32));
+    }
+};
+
+QTEST_APPLESS_MAIN(ProjectionTest)
+#include "test_projection.moc"

@@ -1,0 +1,101 @@
+#include <fourveo/mesh/file_io.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace fourveo {
+
+namespace {
+
+bool fail(std::string *error, const std::string &path, const char *what, int err) {
+    if (error) {
+        *error = path + ": " + what;
+        if (err != 0)
+            *error += std::string(": ") + std::strerror(err);
+    }
+    return false;
+}
+
+} // namespace
+
+bool readFile(const std::string &path, std::string &out, std::string *error) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return fail(error, path, "cannot open", errno);
+    struct stat info {};
+    if (::fstat(fd, &info) != 0) {
+        const int err = errno;
+        ::close(fd);
+        return fail(error, path, "cannot read", err);
+    }
+    if (S_ISDIR(info.st_mode)) {
+        ::close(fd);
+        return fail(error, path, "is a directory", 0);
+    }
+    std::string data;
+    // The size is a hint: the file may grow or shrink while it is read.
+    data.resize(info.st_size > 0 ? static_cast<std::size_t>(info.st_size) : 0);
+    std::size_t used = 0;
+    for (;;) {
+        if (used == data.size())
+            data.resize(data.empty() ? 65536 : data.size() * 2);
+        const ssize_t n = ::read(fd, data.data() + used, data.size() - used);
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            const int err = errno;
+            ::close(fd);
+            return fail(error, path, "cannot read", err);
+        }
+        if (n == 0)
+            break;
+        used += static_cast<std::size_t>(n);
+    }
+    ::close(fd);
+    data.resize(used);
+    out = std::move(data);
+    return true;
+}
+
+bool writeFileAtomically(const std::string &path, std::string_view data, std::string *error) {
+    const std::string tmp = path + ".tmp";
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0)
+        return fail(error, tmp, "cannot create", errno);
+    auto abandon = [&](const char *what, int err) {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        return fail(error, tmp, what, err);
+    };
+    std::size_t written = 0;
+    while (written < data.size()) {
+        const ssize_t n = ::write(fd, data.data() + written, data.size() - written);
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            return abandon("cannot write", errno);
+        }
+        written += static_cast<std::size_t>(n);
+    }
+    // The data must be on disk before the rename makes it visible under the real name.
+    if (::fsync(fd) != 0)
+        return abandon("cannot flush", errno);
+    if (::close(fd) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        return fail(error, tmp, "cannot close", err);
+    }
+    if (::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        return fail(error, path, "cannot replace", err);
+    }
+    return true;
+}
+
+} // namespace fourveo

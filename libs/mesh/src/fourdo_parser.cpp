@@ -1,0 +1,851 @@
+// 4DO v1 reader. One pass over the text, line by line, with std::from_chars and no streams.
+//
+// TetMesh4 keeps normals, texture coordinates and colours per vertex, while 4DO may index them
+// separately from positions (`tformat v/vn/vt`) or give them per tetrahedron (`tformat vt v`) or
+// per polyline (`pformat co v`). Every tetrahedron and polyline corner is therefore resolved to a
+// vertex after parsing: a position keeps its own index for the first attribute combination it is
+// used with, and each further, different combination gets a copy of the position appended to the
+// vertex array, so no information is lost. A vertex that no corner references takes the attribute
+// with its own index when the file lists exactly as many of that attribute as positions (what
+// format4do writes). Per-tetrahedron colours (`tformat co ...`) go to tetColors.
+#include <fourveo/mesh/file_io.h>
+#include <fourveo/mesh/fourdo.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+
+namespace fourveo {
+
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+enum Attr : int { kPos = 0, kNormal = 1, kTex = 2, kColor = 3, kAttrCount = 4 };
+constexpr const char *kAttrName[kAttrCount] = {"v", "vn", "vt", "co"};
+
+// A tformat or pformat: attributes given once per element, then per vertex (in file order).
+struct ElementFormat {
+    std::vector<Attr> perElement;
+    std::vector<Attr> perVertex = {kPos};
+    bool explicitlySet = false;
+    int line = 0; ///< where it was set
+    std::string text = "v";
+    bool operator==(const ElementFormat &o) const {
+        return perElement == o.perElement && perVertex == o.perVertex;
+    }
+};
+
+// Attribute indices of one corner (a tetrahedron or polyline vertex); kNone when absent.
+struct Corner {
+    std::uint32_t normal = kNone, tex = kNone, color = kNone;
+    bool plain() const { return normal == kNone && tex == kNone && color == kNone; }
+};
+
+struct ParseError {
+    std::string message;
+};
+
+class Parser {
+public:
+    Parser(std::string_view text, const std::string &name)
+        : text_(text)
+        , name_(name) {}
+
+    bool run(TetMesh4 &out, std::string *error);
+
+private:
+    // --- tokens of the current line ---
+    bool nextToken(std::string_view &token) {
+        while (cur_ < end_ && (*cur_ == ' ' || *cur_ == '\t' || *cur_ == '\v' || *cur_ == '\f'))
+            ++cur_;
+        if (cur_ == end_)
+            return false;
+        const char *start = cur_;
+        while (cur_ < end_ && *cur_ != ' ' && *cur_ != '\t' && *cur_ != '\v' && *cur_ != '\f')
+            ++cur_;
+        token = std::string_view(start, static_cast<std::size_t>(cur_ - start));
+        return true;
+    }
+    std::size_t countRemainingTokens() {
+        const char *save = cur_;
+        std::size_t n = 0;
+        std::string_view t;
+        while (nextToken(t))
+            ++n;
+        cur_ = save;
+        return n;
+    }
+
+    [[noreturn]] void fail(const std::string &what) { throw ParseError{what}; }
+
+    static bool iequals(std::string_view a, std::string_view b) {
+        if (a.size() != b.size())
+            return false;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const char c = (a[i] >= 'A' && a[i] <= 'Z') ? static_cast<char>(a[i] + 32) : a[i];
+            if (c != b[i])
+                return false;
+        }
+        return true;
+    }
+
+    double parseNumber(std::string_view token, const char *what) {
+        const char *first = token.data();
+        const char *last = first + token.size();
+        if (first != last && *first == '+')
+            ++first; // from_chars does not take a leading '+', 4DO allows it
+        double value = 0.0;
+        const auto [ptr, ec] = std::from_chars(first, last, value);
+        if (ec == std::errc::result_out_of_range)
+            fail(std::string(what) + " '" + std::string(token) + "' is out of range");
+        if (ec != std::errc() || ptr != last || first == last || *first == '+')
+            fail(std::string(what) + " '" + std::string(token) + "' is not a number");
+        if (!std::isfinite(value))
+            fail(std::string(what) + " '" + std::string(token) +
+                 "' is not finite (NaN and infinity are invalid)");
+        return value;
+    }
+
+    static std::string plural(std::string_view what) {
+        if (what == "vertex")
+            return "vertices";
+        if (what == "tetrahedron")
+            return "tetrahedra";
+        return std::string(what) + "s";
+    }
+
+    // A 0-based index into a list of `count` items of kind `what` defined so far.
+    std::uint32_t parseIndex(std::string_view token, std::size_t count, const char *command,
+                             const char *what) {
+        if (!token.empty() && token[0] == '-')
+            fail(std::string(command) + " has negative index " + std::string(token) +
+                 " (indices are 0-based and non-negative; relative indices are not supported)");
+        std::uint64_t value = 0;
+        const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+        if (ec == std::errc::result_out_of_range)
+            fail(std::string(command) + " index " + std::string(token) + " is too large");
+        if (ec != std::errc() || ptr != token.data() + token.size())
+            fail(std::string(command) + " has a bad index '" + std::string(token) + "'");
+        if (value >= count)
+            fail(std::string(command) + " refers to " + what + " " + std::to_string(value) +
+                 " but only " + std::to_string(count) + " " + (count == 1 ? what : plural(what)) +
+                 (count == 1 ? " is" : " are") + " defined so far");
+        return static_cast<std::uint32_t>(value);
+    }
+
+    void expectArity(const char *command, std::size_t minimum, std::size_t maximum,
+                     const char *what) {
+        const std::size_t n = countRemainingTokens();
+        if (n < minimum || n > maximum) {
+            std::string expected = std::to_string(minimum);
+            if (maximum != minimum)
+                expected += " or " + std::to_string(maximum);
+            fail(std::string(command) + " takes " + expected + " " + what + ", found " +
+                 std::to_string(n));
+        }
+    }
+
+    void noteData(const char *command) {
+        if (!firstData_)
+            firstData_ = command;
+    }
+
+    // --- commands ---
+    void header();
+    void orient();
+    void vertex();
+    void normal();
+    void texcoord();
+    void color();
+    void format(ElementFormat &format, const char *command, bool used);
+    void tet();
+    void polyline();
+    void cell();
+    void mtllib();
+    void usemtl();
+
+    std::uint32_t corner(std::string_view token, const ElementFormat &format, Corner &corner,
+                         const char *command, std::size_t which);
+    void elementAttrs(const ElementFormat &format, const char *command, Corner &shared,
+                      std::uint32_t *elementColor);
+    void resolve(TetMesh4 &mesh);
+
+    std::string_view text_;
+    const std::string &name_;
+    const char *cur_ = nullptr;
+    const char *end_ = nullptr;
+    int line_ = 0;
+    bool sawCommand_ = false;
+    const char *firstData_ = nullptr;
+
+    bool orientSet_ = false;
+    std::array<int, 4> orientAxis_ = {0, 1, 2, 3}; ///< file axis giving Fourveo axis i
+    std::array<double, 4> orientSign_ = {1, 1, 1, 1};
+
+    TetMesh4 mesh_;
+    std::vector<Vec4> normals_;
+    std::vector<Vec3> texcoords_;
+    std::vector<Rgba8> colors_;
+
+    ElementFormat tformat_, pformat_;
+    bool tetSeen_ = false, polylineSeen_ = false;
+    int firstTetLine_ = 0, firstPolylineLine_ = 0;
+    std::vector<Corner> tetCorners_;      ///< 4 per tetrahedron, only when any is not plain
+    std::vector<Corner> polylineCorners_; ///< one per polyline vertex, likewise
+    bool tetCornersUsed_ = false, polylineCornersUsed_ = false;
+    std::vector<std::uint32_t> tetColorIndex_;
+    std::int32_t currentMaterial_ = -1;
+    bool materialSeen_ = false;
+};
+
+void Parser::header() {
+    if (sawCommand_)
+        fail("the 4DO header must be the first command of the file");
+    std::string_view version;
+    if (!nextToken(version))
+        fail("the 4DO header needs a version: '4DO 1'");
+    std::string_view extra;
+    if (version != "1")
+        fail("unsupported 4DO version '" + std::string(version) + "' (only '4DO 1' is known)");
+    if (nextToken(extra))
+        fail("unexpected '" + std::string(extra) + "' after '4DO 1'");
+}
+
+void Parser::orient() {
+    if (orientSet_)
+        fail("orient may be given only once");
+    if (firstData_)
+        fail(std::string("orient must come before any vertex data, but '") + firstData_ +
+             "' came first");
+    expectArity("orient", 4, 4, "signed axes (for example 'orient X Y Z W')");
+    bool used[4] = {false, false, false, false};
+    for (int i = 0; i < 4; ++i) {
+        std::string_view token;
+        nextToken(token);
+        double sign = 1.0;
+        std::string_view axis = token;
+        if (!axis.empty() && (axis[0] == '-' || axis[0] == '+')) {
+            sign = axis[0] == '-' ? -1.0 : 1.0;
+            axis.remove_prefix(1);
+        }
+        int index = -1;
+        if (axis.size() == 1) {
+            const char c = static_cast<char>(axis[0] | 0x20);
+            index = c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : c == 'w' ? 3 : -1;
+        }
+        if (index < 0)
+            fail("orient axis '" + std::string(token) +
+                 "' is not one of X Y Z W (optionally signed)");
+        if (used[index])
+            fail("orient names axis " + std::string(1, "XYZW"[index]) + " twice");
+        used[index] = true;
+        orientAxis_[i] = index;
+        orientSign_[i] = sign;
+    }
+    orientSet_ = true;
+}
+
+void Parser::vertex() {
+    noteData("v");
+    std::string_view t[4], extra;
+    for (int i = 0; i < 4; ++i)
+        if (!nextToken(t[i]))
+            fail("v takes 4 coordinates (x y z w), found " + std::to_string(i));
+    if (nextToken(extra))
+        fail("v takes 4 coordinates (x y z w), found " +
+             std::to_string(4 + 1 + countRemainingTokens()));
+    Vec4 p;
+    for (int i = 0; i < 4; ++i)
+        p[i] = parseNumber(t[i], "v coordinate");
+    if (orientSet_) {
+        Vec4 q;
+        for (int i = 0; i < 4; ++i)
+            q[i] = orientSign_[i] * p[orientAxis_[i]];
+        p = q;
+    }
+    if (mesh_.positions.size() >= kNone)
+        fail("too many vertices");
+    mesh_.positions.push_back(p);
+}
+
+void Parser::normal() {
+    noteData("vn");
+    expectArity("vn", 4, 4, "components (x y z w)");
+    std::string_view t;
+    Vec4 n;
+    for (int i = 0; i < 4; ++i) {
+        nextToken(t);
+        n[i] = parseNumber(t, "vn component");
+    }
+    if (orientSet_) {
+        Vec4 q;
+        for (int i = 0; i < 4; ++i)
+            q[i] = orientSign_[i] * n[orientAxis_[i]];
+        n = q;
+    }
+    normals_.push_back(n);
+}
+
+void Parser::texcoord() {
+    noteData("vt");
+    expectArity("vt", 3, 3, "texture coordinates (u v w)");
+    std::string_view t;
+    Vec3 uvw;
+    for (int i = 0; i < 3; ++i) {
+        nextToken(t);
+        uvw[i] = parseNumber(t, "vt coordinate");
+    }
+    texcoords_.push_back(uvw);
+}
+
+void Parser::color() {
+    noteData("co");
+    const std::size_t n = countRemainingTokens();
+    std::string_view t;
+    Rgba8 c;
+    if (n == 1) {
+        nextToken(t);
+        if (t.size() < 2 || t[0] != '0' || (t[1] != 'x' && t[1] != 'X'))
+            fail("co takes 3 or 4 components (r g b [a], 0..255) or one 0xRRGGBB[AA] value, found "
+                 "'" +
+                 std::string(t) + "'");
+        const std::string_view hex = t.substr(2);
+        if (hex.size() != 6 && hex.size() != 8)
+            fail("co value '" + std::string(t) +
+                 "' needs 6 or 8 hex digits (0xRRGGBB or 0xRRGGBBAA)");
+        std::uint32_t value = 0;
+        const auto [ptr, ec] = std::from_chars(hex.data(), hex.data() + hex.size(), value, 16);
+        if (ec != std::errc() || ptr != hex.data() + hex.size())
+            fail("co value '" + std::string(t) + "' is not hexadecimal");
+        if (hex.size() == 6)
+            value = (value << 8) | 0xffu;
+        c = Rgba8{static_cast<std::uint8_t>(value >> 24), static_cast<std::uint8_t>(value >> 16),
+                  static_cast<std::uint8_t>(value >> 8), static_cast<std::uint8_t>(value)};
+    } else if (n == 3 || n == 4) {
+        std::uint8_t v[4] = {255, 255, 255, 255};
+        for (std::size_t i = 0; i < n; ++i) {
+            nextToken(t);
+            unsigned value = 0;
+            const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+            if (ec == std::errc() && ptr == t.data() + t.size() && value > 255)
+                fail("co component " + std::string(t) + " is out of range 0..255");
+            if (ec != std::errc() || ptr != t.data() + t.size())
+                fail("co component '" + std::string(t) +
+                     "' is not an integer 0..255 (or use one 0xRRGGBB[AA] value)");
+            v[i] = static_cast<std::uint8_t>(value);
+        }
+        c = Rgba8{v[0], v[1], v[2], v[3]};
+    } else {
+        fail("co takes 3 or 4 components (r g b [a]) or one 0xRRGGBB[AA] value, found " +
+             std::to_string(n));
+    }
+    colors_.push_back(c);
+}
+
+void Parser::format(ElementFormat &format, const char *command, bool used) {
+    const char *element = command[0] == 't' ? "t" : "p";
+    ElementFormat f;
+    f.explicitlySet = true;
+    f.line = line_;
+    f.perVertex.clear();
+    std::vector<std::string_view> tokens;
+    std::string_view token;
+    while (nextToken(token))
+        tokens.push_back(token);
+    if (tokens.empty())
+        fail(std::string(command) + " needs at least the per-vertex list (for example '" + command +
+             " v')");
+    auto attrOf = [&](std::string_view name) {
+        for (int a = 0; a < kAttrCount; ++a)
+            if (iequals(name, kAttrName[a]))
+                return static_cast<Attr>(a);
+        fail(std::string(command) + " keyword '" + std::string(name) +
+             "' is not one of v vn vt co");
+    };
+    bool seenElement[kAttrCount] = {false, false, false, false};
+    bool seen[kAttrCount] = {false, false, false, false};
+    for (std::size_t i = 0; i + 1 < tokens.size(); ++i) {
+        if (tokens[i].find('/') != std::string_view::npos)
+            fail(std::string(command) + ": the slash-separated per-vertex list must come last");
+        const Attr a = attrOf(tokens[i]);
+        if (a == kPos)
+            fail(std::string(command) + ": 'v' belongs to the per-vertex list (the last item)");
+        if (seenElement[a])
+            fail(std::string(command) + " lists '" + kAttrName[a] + "' twice");
+        seenElement[a] = true;
+        f.perElement.push_back(a);
+    }
+    std::string_view list = tokens.back();
+    while (true) {
+        const std::size_t slash = list.find('/');
+        const Attr a = attrOf(list.substr(0, slash));
+        if (seen[a])
+            fail(std::string(command) + " lists '" + kAttrName[a] + "' twice");
+        // Per-element data that Fourveo keeps per vertex would clash with per-vertex data; only a
+        // tetrahedron colour has a place of its own.
+        const bool ownPlace = command[0] == 't' && a == kColor;
+        if (seenElement[a] && !ownPlace)
+            fail(std::string(command) + " gives '" + kAttrName[a] + "' both per " +
+                 (command[0] == 't' ? "tetrahedron" : "polyline") + " and per vertex");
+        seen[a] = true;
+        f.perVertex.push_back(a);
+        if (slash == std::string_view::npos)
+            break;
+        list.remove_prefix(slash + 1);
+    }
+    if (!seen[kPos])
+        fail(std::string(command) +
+             ": every vertex needs a position, the per-vertex list must include 'v'");
+    f.text.clear();
+    for (const std::string_view t : tokens) {
+        if (!f.text.empty())
+            f.text += ' ';
+        for (char c : t)
+            f.text += static_cast<char>((c >= 'A' && c <= 'Z') ? c + 32 : c);
+    }
+    if (format.explicitlySet) {
+        if (f == format)
+            return; // repeating the same format changes nothing
+        fail(std::string(command) + " cannot change within a file: '" + format.text +
+             "' was set at line " + std::to_string(format.line) + ", now '" + f.text + "'");
+    }
+    if (used && !(f == format))
+        fail(std::string(command) + " '" + f.text + "' comes after the first " + element +
+             " (line " + std::to_string(command[0] == 't' ? firstTetLine_ : firstPolylineLine_) +
+             "), which used the default format 'v'");
+    format = std::move(f);
+}
+
+// One corner token such as "3/1/0" against the per-vertex list; returns the position index.
+std::uint32_t Parser::corner(std::string_view token, const ElementFormat &format, Corner &c,
+                             const char *command, std::size_t which) {
+    std::uint32_t position = kNone;
+    std::string_view rest = token;
+    const std::size_t fields = format.perVertex.size();
+    for (std::size_t i = 0; i < fields; ++i) {
+        const std::size_t slash = rest.find('/');
+        if ((slash == std::string_view::npos) != (i + 1 == fields)) {
+            const std::size_t found =
+                static_cast<std::size_t>(std::count(token.begin(), token.end(), '/')) + 1;
+            fail(std::string(command) + " vertex " + std::to_string(which + 1) + " '" +
+                 std::string(token) + "' has " + std::to_string(found) + " field" +
+                 (found == 1 ? "" : "s") + " but the format '" + format.text + "' needs " +
+                 std::to_string(fields) + " (all vertices use the same format)");
+        }
+        const std::string_view field = rest.substr(0, slash);
+        if (field.empty())
+            fail(std::string(command) + " vertex " + std::to_string(which + 1) + " '" +
+                 std::string(token) + "' has an empty field");
+        switch (format.perVertex[i]) {
+        case kPos:
+            position = parseIndex(field, mesh_.positions.size(), command, "vertex");
+            break;
+        case kNormal:
+            c.normal = parseIndex(field, normals_.size(), command, "normal");
+            break;
+        case kTex:
+            c.tex = parseIndex(field, texcoords_.size(), command, "texture coordinate");
+            break;
+        case kColor:
+            c.color = parseIndex(field, colors_.size(), command, "colour");
+            break;
+        default:
+            break;
+        }
+        if (slash != std::string_view::npos)
+            rest.remove_prefix(slash + 1);
+    }
+    return position;
+}
+
+// The per-element items at the start of a t or p command.
+void Parser::elementAttrs(const ElementFormat &format, const char *command, Corner &shared,
+                          std::uint32_t *elementColor) {
+    std::string_view token;
+    for (const Attr a : format.perElement) {
+        nextToken(token);
+        switch (a) {
+        case kNormal:
+            shared.normal = parseIndex(token, normals_.size(), command, "normal");
+            break;
+        case kTex:
+            shared.tex = parseIndex(token, texcoords_.size(), command, "texture coordinate");
+            break;
+        case kColor: {
+            const std::uint32_t c = parseIndex(token, colors_.size(), command, "colour");
+            if (elementColor)
+                *elementColor = c;
+            else
+                shared.color = c; // a polyline colour applies to its vertices
+            break;
+        }
+        default:
+            break;
+        }
+    }
+}
+
+void Parser::tet() {
+    noteData("t");
+    if (!tetSeen_) {
+        tetSeen_ = true;
+        firstTetLine_ = line_;
+    }
+    const ElementFormat &f = tformat_;
+    const std::size_t expected = f.perElement.size() + 4;
+    const std::size_t n = countRemainingTokens();
+    if (n != expected)
+        fail("t takes " + std::to_string(expected) + " items with the format '" + f.text + "' (" +
+             (f.perElement.empty() ? std::string() : "per-tetrahedron data, then ") +
+             "4 vertices), found " + std::to_string(n));
+    Corner shared;
+    std::uint32_t tetColor = kNone;
+    elementAttrs(f, "t", shared, &tetColor);
+    Tet tet{};
+    Corner corners[4];
+    std::string_view token;
+    for (std::size_t i = 0; i < 4; ++i) {
+        nextToken(token);
+        corners[i] = shared;
+        if (f.perVertex.size() == 1) {
+            tet[i] = parseIndex(token, mesh_.positions.size(), "t", "vertex");
+        } else {
+            tet[i] = corner(token, f, corners[i], "t", i);
+        }
+    }
+    const std::size_t t = mesh_.tets.size();
+    if (t >= (std::size_t(1) << 31))
+        fail("too many tetrahedra");
+    mesh_.tets.push_back(tet);
+    const bool plain =
+        corners[0].plain() && corners[1].plain() && corners[2].plain() && corners[3].plain();
+    if (!plain && !tetCornersUsed_) {
+        tetCornersUsed_ = true;
+        tetCorners_.resize(4 * t);
+    }
+    if (tetCornersUsed_)
+        tetCorners_.insert(tetCorners_.end(), corners, corners + 4);
+    if (tetColor != kNone) {
+        tetColorIndex_.resize(t, kNone);
+        tetColorIndex_.push_back(tetColor);
+    }
+    if (materialSeen_) {
+        mesh_.tetMaterial.resize(t, -1);
+        mesh_.tetMaterial.push_back(currentMaterial_);
+    }
+}
+
+void Parser::polyline() {
+    noteData("p");
+    if (!polylineSeen_) {
+        polylineSeen_ = true;
+        firstPolylineLine_ = line_;
+    }
+    const ElementFormat &f = pformat_;
+    const std::size_t n = countRemainingTokens();
+    if (n < f.perElement.size() + 2)
+        fail("p needs " + std::string(f.perElement.empty() ? "" : "its per-polyline data and ") +
+             "at least 2 vertices with the format '" + f.text + "', found " + std::to_string(n) +
+             " item" + (n == 1 ? "" : "s"));
+    Corner shared;
+    elementAttrs(f, "p", shared, nullptr);
+    std::string_view token;
+    std::vector<Index> vertices;
+    const std::size_t before = mesh_.polylineVertices.size();
+    std::size_t which = 0;
+    while (nextToken(token)) {
+        Corner c = shared;
+        const std::uint32_t v = f.perVertex.size() == 1
+                                    ? parseIndex(token, mesh_.positions.size(), "p", "vertex")
+                                    : corner(token, f, c, "p", which);
+        vertices.push_back(v);
+        if (!c.plain() && !polylineCornersUsed_) {
+            polylineCornersUsed_ = true;
+            polylineCorners_.resize(before + vertices.size() - 1);
+        }
+        if (polylineCornersUsed_)
+            polylineCorners_.push_back(c);
+        ++which;
+    }
+    mesh_.addPolyline(vertices);
+}
+
+void Parser::cell() {
+    noteData("c");
+    std::string_view token;
+    std::vector<Index> members;
+    while (nextToken(token))
+        members.push_back(parseIndex(token, mesh_.tets.size(), "c", "tetrahedron"));
+    if (members.empty())
+        fail("c needs at least one tetrahedron index");
+    mesh_.addCell(members);
+}
+
+// A material or library name: the rest of the line, with surrounding quotes removed.
+static std::string_view nameArgument(const char *&cur, const char *end) {
+    while (cur < end && (*cur == ' ' || *cur == '\t'))
+        ++cur;
+    const char *last = end;
+    while (last > cur && (last[-1] == ' ' || last[-1] == '\t'))
+        --last;
+    std::string_view name(cur, static_cast<std::size_t>(last - cur));
+    cur = end;
+    return name;
+}
+
+void Parser::mtllib() {
+    std::string_view name = nameArgument(cur_, end_);
+    if (name.empty())
+        fail("mtllib needs a file name");
+    if (name.front() == '"') {
+        if (name.size() < 2 || name.back() != '"')
+            fail("mtllib name " + std::string(name) + " has an unmatched quote");
+        name = name.substr(1, name.size() - 2);
+    } else if (name.find_first_of(" \t") != std::string_view::npos) {
+        fail("mtllib name '" + std::string(name) + "' contains spaces and must be quoted");
+    }
+    if (name.find('/') != std::string_view::npos || name.find('\\') != std::string_view::npos)
+        fail("mtllib name '" + std::string(name) + "' must not contain directories");
+    mesh_.materialLibraries.emplace_back(name);
+}
+
+void Parser::usemtl() {
+    std::string_view name = nameArgument(cur_, end_);
+    if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
+        name = name.substr(1, name.size() - 2);
+    materialSeen_ = true;
+    if (name.empty()) {
+        // Fourveo extension written by format4do: back to no material.
+        currentMaterial_ = -1;
+        return;
+    }
+    const auto it = std::find(mesh_.materials.begin(), mesh_.materials.end(), name);
+    if (it != mesh_.materials.end()) {
+        currentMaterial_ = static_cast<std::int32_t>(it - mesh_.materials.begin());
+    } else {
+        currentMaterial_ = static_cast<std::int32_t>(mesh_.materials.size());
+        mesh_.materials.emplace_back(name);
+    }
+}
+
+void Parser::resolve(TetMesh4 &mesh) {
+    const std::size_t nv = mesh.positions.size();
+    const std::size_t nt = mesh.tets.size();
+    if (!tetColorIndex_.empty()) {
+        tetColorIndex_.resize(nt, kNone);
+        mesh.tetColors.resize(nt);
+        for (std::size_t t = 0; t < nt; ++t)
+            if (tetColorIndex_[t] != kNone)
+                mesh.tetColors[t] = colors_[tetColorIndex_[t]];
+    }
+    if (!mesh.tetMaterial.empty())
+        mesh.tetMaterial.resize(nt, currentMaterial_ < 0 ? -1 : mesh.tetMaterial.back());
+    if (tetCornersUsed_)
+        tetCorners_.resize(4 * nt);
+    if (polylineCornersUsed_)
+        polylineCorners_.resize(mesh.polylineVertices.size());
+
+    // Which attribute arrays the mesh gets.
+    bool referenced[kAttrCount] = {false, false, false, false};
+    for (const std::vector<Corner> *list : {&tetCorners_, &polylineCorners_}) {
+        for (const Corner &c : *list) {
+            referenced[kNormal] |= c.normal != kNone;
+            referenced[kTex] |= c.tex != kNone;
+            referenced[kColor] |= c.color != kNone;
+        }
+    }
+    const bool withNormals = referenced[kNormal] || (nv > 0 && normals_.size() == nv);
+    const bool withTex = referenced[kTex] || (nv > 0 && texcoords_.size() == nv);
+    const bool withColors = referenced[kColor] || (nv > 0 && colors_.size() == nv);
+    if (!withNormals && !withTex && !withColors)
+        return;
+    if (withNormals)
+        mesh.normals.assign(nv, Vec4::Zero());
+    if (withTex)
+        mesh.texcoords.assign(nv, Vec3::Zero());
+    if (withColors)
+        mesh.colors.assign(nv, Rgba8{});
+
+    // Values of the first corner at each position; later different corners split the vertex.
+    std::vector<std::uint8_t> assigned(nv, 0);
+    struct Key {
+        std::uint32_t position;
+        Corner corner;
+    };
+    auto hashKey = [](const Key &k) {
+        std::uint64_t h = k.position;
+        h = h * 0x9e3779b97f4a7c15ull ^ k.corner.normal;
+        h = h * 0x9e3779b97f4a7c15ull ^ k.corner.tex;
+        h = h * 0x9e3779b97f4a7c15ull ^ k.corner.color;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    };
+    auto equalKey = [](const Key &a, const Key &b) {
+        return a.position == b.position && a.corner.normal == b.corner.normal &&
+               a.corner.tex == b.corner.tex && a.corner.color == b.corner.color;
+    };
+    std::unordered_map<Key, Index, decltype(hashKey), decltype(equalKey)> splits(16, hashKey,
+                                                                                 equalKey);
+    auto valuesMatch = [&](Index v, const Corner &c) {
+        if (withNormals &&
+            mesh.normals[v] != (c.normal != kNone ? normals_[c.normal] : Vec4::Zero()))
+            return false;
+        if (withTex && mesh.texcoords[v] != (c.tex != kNone ? texcoords_[c.tex] : Vec3::Zero()))
+            return false;
+        if (withColors && !(mesh.colors[v] == (c.color != kNone ? colors_[c.color] : Rgba8{})))
+            return false;
+        return true;
+    };
+    auto setValues = [&](Index v, const Corner &c) {
+        if (withNormals)
+            mesh.normals[v] = c.normal != kNone ? normals_[c.normal] : Vec4::Zero();
+        if (withTex)
+            mesh.texcoords[v] = c.tex != kNone ? texcoords_[c.tex] : Vec3::Zero();
+        if (withColors)
+            mesh.colors[v] = c.color != kNone ? colors_[c.color] : Rgba8{};
+    };
+    auto resolveCorner = [&](Index position, const Corner &c) -> Index {
+        if (!assigned[position]) {
+            assigned[position] = 1;
+            setValues(position, c);
+            return position;
+        }
+        if (valuesMatch(position, c))
+            return position;
+        const Key key{position, c};
+        const auto it = splits.find(key);
+        if (it != splits.end())
+            return it->second;
+        const Index copy = static_cast<Index>(mesh.positions.size());
+        mesh.positions.push_back(mesh.positions[position]);
+        if (withNormals)
+            mesh.normals.emplace_back();
+        if (withTex)
+            mesh.texcoords.emplace_back();
+        if (withColors)
+            mesh.colors.emplace_back();
+        setValues(copy, c);
+        splits.emplace(key, copy);
+        return copy;
+    };
+    const Corner none;
+    for (std::size_t t = 0; t < nt; ++t)
+        for (int i = 0; i < 4; ++i)
+            mesh.tets[t][i] =
+                resolveCorner(mesh.tets[t][i], tetCornersUsed_ ? tetCorners_[4 * t + i] : none);
+    for (std::size_t i = 0; i < mesh.polylineVertices.size(); ++i)
+        mesh.polylineVertices[i] = resolveCorner(mesh.polylineVertices[i],
+                                                 polylineCornersUsed_ ? polylineCorners_[i] : none);
+
+    // Vertices no corner uses: the attribute with the same index when the counts match.
+    for (std::size_t v = 0; v < nv; ++v) {
+        if (assigned[v])
+            continue;
+        if (withNormals && normals_.size() == nv)
+            mesh.normals[v] = normals_[v];
+        if (withTex && texcoords_.size() == nv)
+            mesh.texcoords[v] = texcoords_[v];
+        if (withColors && colors_.size() == nv)
+            mesh.colors[v] = colors_[v];
+    }
+}
+
+bool Parser::run(TetMesh4 &out, std::string *error) {
+    const char *p = text_.data();
+    const char *const textEnd = p + text_.size();
+    // A UTF-8 byte order mark is not part of the first command.
+    if (text_.size() >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0)
+        p += 3;
+    try {
+        while (p < textEnd) {
+            ++line_;
+            const char *lineEnd = static_cast<const char *>(
+                std::memchr(p, '\n', static_cast<std::size_t>(textEnd - p)));
+            if (!lineEnd)
+                lineEnd = textEnd;
+            cur_ = p;
+            end_ = lineEnd;
+            p = lineEnd < textEnd ? lineEnd + 1 : textEnd;
+            if (end_ > cur_ && end_[-1] == '\r')
+                --end_;
+            if (const char *hash = static_cast<const char *>(
+                    std::memchr(cur_, '#', static_cast<std::size_t>(end_ - cur_))))
+                end_ = hash;
+            std::string_view keyword;
+            if (!nextToken(keyword))
+                continue;
+            if (std::memchr(keyword.data(), '\0', keyword.size()))
+                fail("the file contains a NUL byte (not a text file?)");
+            // The hot commands first.
+            const char k0 = static_cast<char>(keyword[0] | 0x20);
+            if (keyword.size() == 1 && k0 == 'v')
+                vertex();
+            else if (keyword.size() == 1 && k0 == 't')
+                tet();
+            else if (iequals(keyword, "vn"))
+                normal();
+            else if (iequals(keyword, "vt"))
+                texcoord();
+            else if (iequals(keyword, "co"))
+                color();
+            else if (keyword.size() == 1 && k0 == 'p')
+                polyline();
+            else if (keyword.size() == 1 && k0 == 'c')
+                cell();
+            else if (iequals(keyword, "4do"))
+                header();
+            else if (iequals(keyword, "tformat"))
+                format(tformat_, "tformat", tetSeen_);
+            else if (iequals(keyword, "pformat"))
+                format(pformat_, "pformat", polylineSeen_);
+            else if (iequals(keyword, "orient"))
+                orient();
+            else if (iequals(keyword, "mtllib"))
+                mtllib();
+            else if (iequals(keyword, "usemtl"))
+                usemtl();
+            else {
+                std::string shown(keyword.substr(0, 40));
+                for (char &c : shown)
+                    if (static_cast<unsigned char>(c) < 0x20 ||
+                        static_cast<unsigned char>(c) >= 0x7f)
+                        c = '?';
+                fail("unknown command '" + shown + "'");
+            }
+            sawCommand_ = true;
+        }
+        resolve(mesh_);
+    } catch (const ParseError &e) {
+        if (error)
+            *error = name_ + ":" + std::to_string(line_) + ": " + e.message;
+        return false;
+    } catch (const std::bad_alloc &) {
+        if (error)
+            *error = name_ + ":" + std::to_string(line_) + ": out of memory";
+        return false;
+    }
+    out = std::move(mesh_);
+    return true;
+}
+
+} // namespace
+
+bool parse4do(std::string_view text, const std::string &sourceName, TetMesh4 &out,
+              std::string *error) {
+    Parser parser(text, sourceName);
+    return parser.run(out, error);
+}
+
+bool read4do(const std::string &path, TetMesh4 &out, std::string *error) {
+    std::string text;
+    if (!readFile(path, text, error))
+        return false;
+    return parse4do(text, path, out, error);
+}
+
+} // namespace fourveo

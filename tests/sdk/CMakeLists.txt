@@ -20,3 +20,10 @@ foreach(plugin fourveo_formats_plugin fourveo_shapes_plugin)
         add_dependencies(test_sdk_registry ${plugin})
     endif()
 endforeach()
+
+fourveo_add_test(sdk_registry_without_app
+    SOURCES test_sdk_registry_without_app.cpp LIBS fourveo_sdk LABELS sdk)
+target_compile_definitions(test_sdk_registry_without_app PRIVATE
+    FIXTURE_PLUGIN_DIR="${FOURVEO_FIXTURE_PLUGIN_DIR}"
+    FOURVEO_PLUGIN_SUBDIR="${FOURVEO_PLUGIN_SUBDIR}")
+add_dependencies(test_sdk_registry_without_app fourveo_sdk_fixtures)

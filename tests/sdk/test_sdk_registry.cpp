@@ -192,7 +192,8 @@ private slots:
         QVERIFY(registry.plugins()[0].loaded);
         const PluginInfo &second = registry.plugins()[1];
         QVERIFY(!second.loaded);
-        QCOMPARE(second.error, std::string("a plugin with id 'fixture.good' is already loaded"));
+        QCOMPARE(second.error, "a plugin with id 'fixture.good' is already loaded from " +
+                                   registry.plugins()[0].path);
         QVERIFY(!registry.shapeGenerator("fixture-other")); // nothing of it was registered
     }
 

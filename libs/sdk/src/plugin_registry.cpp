@@ -27,7 +27,7 @@ struct PluginRegistry::Private {
     std::vector<std::unique_ptr<MeshExporter>> exporters;
     std::vector<PluginInfo> plugins;
     std::set<std::string> seenFiles;
-    std::set<std::string> pluginIds;
+    std::map<std::string, std::string> pluginPaths; // id of each loaded plugin -> its file
     // "shape:<id>", "import:<format>", "export:<format>" -> who provides it, for messages.
     std::map<std::string, std::string> owners;
 
@@ -48,6 +48,17 @@ std::string executableDir() {
         return QCoreApplication::applicationDirPath().toStdString();
     const QFileInfo self(QStringLiteral("/proc/self/exe"));
     return self.canonicalFilePath().isEmpty() ? std::string() : self.canonicalPath().toStdString();
+}
+
+// `path` is `folder` or lies below it (both compared as canonical paths when they exist).
+bool isInside(const QString &path, const QString &folder) {
+    auto canonical = [](const QString &p) {
+        const QString c = QFileInfo(p).canonicalFilePath();
+        return c.isEmpty() ? QDir::cleanPath(p) : c;
+    };
+    const QString a = canonical(path);
+    const QString b = canonical(folder);
+    return a == b || a.startsWith(b + QLatin1Char('/'));
 }
 
 // Qt's messages repeat the full path, which errors() already puts in front.
@@ -177,10 +188,13 @@ std::vector<std::string> PluginRegistry::defaultSearchPaths() {
     const QString env = qEnvironmentVariable("FOURVEO_PLUGIN_PATH");
     for (const QString &part : env.split(QLatin1Char(':'), Qt::SkipEmptyParts))
         paths.push_back(part.toStdString());
-#ifdef FOURVEO_BUILD_PLUGIN_DIR
-    paths.push_back(FOURVEO_BUILD_PLUGIN_DIR);
-#endif
     const std::string exeDir = executableDir();
+    // The build tree's folder only serves programs that run from that build tree: an installed
+    // program would otherwise pick up a developer's build and then refuse its own plugins as
+    // duplicates.
+    if (exeDir.empty() ||
+        isInside(QString::fromStdString(exeDir), QStringLiteral(FOURVEO_BUILD_DIR)))
+        paths.push_back(FOURVEO_BUILD_PLUGIN_DIR);
     if (!exeDir.empty())
         paths.push_back(
             QDir::cleanPath(QString::fromStdString(exeDir + "/../" + FOURVEO_INSTALL_PLUGIN_SUBDIR))
@@ -223,8 +237,8 @@ void PluginRegistry::Private::loadFile(const QString &path) {
     std::string error;
     if (!detail::readPluginMetadata(qtMetaData, kApiVersion, info, &error))
         return refuse(error);
-    if (pluginIds.count(info.id))
-        return refuse("a plugin with id '" + info.id + "' is already loaded");
+    if (auto first = pluginPaths.find(info.id); first != pluginPaths.end())
+        return refuse("a plugin with id '" + info.id + "' is already loaded from " + first->second);
 
     QObject *instance = loader.instance();
     if (!instance)
@@ -237,7 +251,7 @@ void PluginRegistry::Private::loadFile(const QString &path) {
         return refuse(info.error);
     info.loaded = true;
     info.error.clear();
-    pluginIds.insert(info.id);
+    pluginPaths[info.id] = info.path;
     plugins.push_back(info);
 }
 

@@ -34,7 +34,8 @@ public:
     PluginRegistry &operator=(const PluginRegistry &) = delete;
 
     /// The default folders, in order: FOURVEO_PLUGIN_PATH (':'-separated), the build tree's plugin
-    /// folder, and <executable>/../lib/fourveo/plugins for an installed program. Works without a
+    /// folder (only for an executable inside that build tree), and
+    /// <executable>/../lib/fourveo/plugins for an installed program. Works without a
     /// QCoreApplication (the executable is then found through /proc/self/exe).
     static std::vector<std::string> defaultSearchPaths();
 

@@ -1,4 +1,5 @@
 add_subdirectory(math)
 add_subdirectory(anim)
 add_subdirectory(mesh)
+add_subdirectory(document)
 add_subdirectory(sdk)

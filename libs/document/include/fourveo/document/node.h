@@ -1,0 +1,113 @@
+#pragma once
+// A node of the scene tree. Read-only to everyone but the commands: the setters live in the
+// library's internal SceneEditor, so every edit goes through the undo stack.
+#include <fourveo/document/channels.h>
+#include <fourveo/document/shape_source.h>
+#include <fourveo/document/shared_mesh.h>
+#include <fourveo/document/types.h>
+
+#include <fourveo/math/types.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fourveo::anim {
+class Curve;
+class RotorTrack;
+} // namespace fourveo::anim
+
+namespace fourveo::doc {
+
+/// Everything about a node that animates: static values, curves and the rotation source.
+/// Curves and the rotor track are shared immutable values, so copying an Animation (undo
+/// snapshots) copies pointers, and an edit replaces a curve instead of changing it.
+struct Animation {
+    std::array<double, kChannelCount> values{}; ///< static values, used where there is no curve
+    std::array<std::shared_ptr<const anim::Curve>, kChannelCount> curves; ///< null: not animated
+    RotationMode rotationMode = RotationMode::Euler;
+    std::shared_ptr<const anim::RotorTrack> rotorTrack; ///< null or with at least one key
+
+    /// Every channel at its default value, no curves, Euler rotation.
+    static Animation defaults();
+};
+
+/// Same content: values bit for bit, curves and rotor keys equal key by key.
+bool sameAnimation(const Animation &a, const Animation &b);
+bool sameCurve(const anim::Curve *a, const anim::Curve *b);
+bool sameRotorTrack(const anim::RotorTrack *a, const anim::RotorTrack *b);
+
+/// Where a 4D shape's mesh comes from: a generator with parameters, or (empty generatorId) an
+/// imported mesh stored with the scene.
+struct ShapeSpec {
+    std::string generatorId;
+    ShapeParameters parameters;
+    bool isImported() const { return generatorId.empty(); }
+    friend bool operator==(const ShapeSpec &, const ShapeSpec &) = default;
+};
+
+class Node {
+public:
+    ~Node();
+    Node(const Node &) = delete;
+    Node &operator=(const Node &) = delete;
+
+    NodeId id() const { return m_id; }
+    NodeType type() const { return m_type; }
+    const std::string &name() const { return m_name; }
+
+    /// The parent; the scene's invisible root for top-level nodes, null for the root itself.
+    const Node *parent() const { return m_parent; }
+    /// kNoNode for top-level nodes.
+    NodeId parentId() const;
+    std::size_t childCount() const { return m_children.size(); }
+    const Node *child(std::size_t index) const { return m_children[index].get(); }
+    /// Position among the parent's children, −1 for the root.
+    int indexInParent() const;
+    /// True when `other` is this node or below it.
+    bool isAncestorOf(const Node &other) const;
+
+    bool hasChannel(Channel channel) const { return nodeHasChannel(m_type, channel); }
+    const Animation &animation() const { return m_animation; }
+    /// The static value (degrees for angles).
+    double value(Channel channel) const { return m_animation.values[channelIndex(channel)]; }
+    /// The curve of a channel, or null.
+    const anim::Curve *curve(Channel channel) const;
+    /// The curve's (sanitised) value at `frame`, or the static value.
+    double valueAt(Channel channel, double frame) const;
+    RotationMode rotationMode() const { return m_animation.rotationMode; }
+    /// Null when the node has no rotor keys.
+    const anim::RotorTrack *rotorTrack() const { return m_animation.rotorTrack.get(); }
+
+    /// The local matrix T·R·H·S at `frame` (for a 3D object, its 3D transform embedded in 5x5
+    /// with w untouched; for a camera T·R).
+    Mat5 localMatrix(double frame) const;
+
+    /// 4D shapes only.
+    const ShapeSpec &shape() const { return m_shape; }
+    /// 4D shapes: the generated or imported mesh (null when a generator was unavailable).
+    const Mesh4Ptr &mesh4() const { return m_mesh4; }
+    /// 3D objects: the imported mesh.
+    const Mesh3Ptr &mesh3() const { return m_mesh3; }
+
+    /// The node's index in Scene::nodes() (and EvaluatedScene::nodes).
+    std::uint32_t slot() const { return m_slot; }
+
+private:
+    friend class SceneEditor;
+    Node(NodeId id, NodeType type, std::string name);
+
+    NodeId m_id;
+    NodeType m_type;
+    std::string m_name;
+    Node *m_parent = nullptr;
+    std::vector<std::unique_ptr<Node>> m_children;
+    Animation m_animation;
+    ShapeSpec m_shape;
+    Mesh4Ptr m_mesh4;
+    Mesh3Ptr m_mesh3;
+    std::uint32_t m_slot = 0; ///< index in the scene's id-ordered node list
+};
+
+} // namespace fourveo::doc

@@ -1,0 +1,44 @@
+#pragma once
+// Meshes as the document shares them: immutable, reference counted, so undo commands, the scene
+// and any number of evaluated scenes hand out the same mesh without copying it.
+#include <fourveo/mesh/tetmesh4.h>
+
+#include <memory>
+#include <mutex>
+
+namespace fourveo {
+class PreparedMesh;
+}
+
+namespace fourveo::doc {
+
+/// An immutable 4D mesh with its slicing acceleration (PreparedMesh) built on first use.
+class SharedMesh4 {
+public:
+    explicit SharedMesh4(TetMesh4 mesh);
+    ~SharedMesh4();
+    SharedMesh4(const SharedMesh4 &) = delete;
+    SharedMesh4 &operator=(const SharedMesh4 &) = delete;
+
+    const TetMesh4 &mesh() const { return m_mesh; }
+    /// Built once, on the first call, from a copy of mesh(); safe to call from several threads
+    /// at once (later callers wait for the first and get the same pointer).
+    std::shared_ptr<const PreparedMesh> prepared() const;
+
+private:
+    TetMesh4 m_mesh;
+    mutable std::once_flag m_preparedOnce;
+    mutable std::shared_ptr<const PreparedMesh> m_prepared;
+};
+
+using Mesh4Ptr = std::shared_ptr<const SharedMesh4>;
+using Mesh3Ptr = std::shared_ptr<const TriMesh3>;
+
+inline Mesh4Ptr makeMesh4(TetMesh4 mesh) {
+    return std::make_shared<const SharedMesh4>(std::move(mesh));
+}
+inline Mesh3Ptr makeMesh3(TriMesh3 mesh) {
+    return std::make_shared<const TriMesh3>(std::move(mesh));
+}
+
+} // namespace fourveo::doc

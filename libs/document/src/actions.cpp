@@ -1,0 +1,87 @@
+#include <fourveo/document/actions.h>
+
+#include <fourveo/document/node_commands.h>
+#include <fourveo/document/scene.h>
+
+#include "edit_rules.h"
+
+#include <QCoreApplication>
+#include <QUndoStack>
+
+namespace fourveo::doc {
+
+namespace {
+
+bool refuse(std::string *error, std::string message) {
+    if (error)
+        *error = std::move(message);
+    return false;
+}
+
+} // namespace
+
+NodeId groupNodes(Scene &scene, const std::vector<NodeId> &ids, const std::string &name,
+                  std::string *error) {
+    std::vector<NodeId> top;
+    std::string why;
+    if (!topMostNodes(scene, ids, top, why))
+        return refuse(error, "group: " + why), kNoNode;
+    for (NodeId id : top)
+        if (scene.node(id)->type() == NodeType::Object3)
+            return refuse(error, "group: 3D objects cannot go under a 4D group"), kNoNode;
+    const Node *first = scene.node(top.front());
+    NodeId parent = first->parentId();
+    for (NodeId id : top)
+        if (scene.node(id)->parentId() != parent)
+            parent = kNoNode;
+    const int index = parent == first->parentId() ? first->indexInParent() : -1;
+
+    auto *add = new AddNodeCommand(scene, NodeType::Group, name, parent, {}, index);
+    if (!add->isValid()) {
+        refuse(error, add->error());
+        delete add;
+        return kNoNode;
+    }
+    const NodeId group = add->nodeId();
+    QUndoStack *stack = scene.undoStack();
+    stack->beginMacro(QCoreApplication::translate("fourveo::doc::Commands", "Group"));
+    stack->push(add);
+    auto *reparent = new ReparentNodesCommand(scene, top, group, true);
+    const bool ok = scene.push(reparent, &why);
+    stack->endMacro();
+    if (!ok) {
+        // Cannot happen for a fresh identity group; if it does, take the half step back.
+        stack->undo();
+        return refuse(error, "group: " + why), kNoNode;
+    }
+    return group;
+}
+
+bool ungroupNode(Scene &scene, NodeId group, std::string *error) {
+    const Node *node = group == kNoNode ? nullptr : scene.node(group);
+    if (!node || node->type() != NodeType::Group)
+        return refuse(error, "ungroup: no group " + std::to_string(group));
+    std::vector<NodeId> children;
+    for (std::size_t i = 0; i < node->childCount(); ++i)
+        children.push_back(node->child(i)->id());
+    QUndoStack *stack = scene.undoStack();
+    // The children take the group's place: inserted before it, then the group goes.
+    ReparentNodesCommand *reparent = nullptr;
+    if (!children.empty()) {
+        reparent = new ReparentNodesCommand(scene, children, node->parentId(), true,
+                                            node->indexInParent());
+        if (!reparent->isValid()) {
+            refuse(error, "ungroup: " + reparent->error());
+            delete reparent;
+            return false;
+        }
+    }
+    stack->beginMacro(QCoreApplication::translate("fourveo::doc::Commands", "Ungroup"));
+    if (reparent)
+        stack->push(reparent);
+    stack->push(new DeleteNodesCommand(scene, {group}));
+    stack->endMacro();
+    return true;
+}
+
+} // namespace fourveo::doc

@@ -1,0 +1,437 @@
+#include <fourveo/document/animation_commands.h>
+
+#include <fourveo/document/scene.h>
+
+#include "edit_rules.h"
+
+#include <fourveo/anim/curve.h>
+#include <fourveo/anim/rotor_track.h>
+#include <fourveo/math/transform.h>
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace fourveo::doc {
+
+namespace {
+
+QString tr(const char *text) {
+    return QCoreApplication::translate("fourveo::doc::Commands", text);
+}
+
+std::string channelLabel(const Node &node, Channel channel) {
+    return node.name() + "." + std::string(channelInfo(channel).name);
+}
+
+std::string frameText(double frame) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", frame);
+    return buffer;
+}
+
+/// Working copies of the curves a command edits, one per channel, frozen into the after-state
+/// by commit().
+class CurveEdits {
+public:
+    /// The node's curve for `channel` to change (copied on first use), or null when the channel
+    /// is not animated.
+    anim::Curve *curve(const Node &node, Channel channel) {
+        const auto key = std::make_pair(node.id(), channelIndex(channel));
+        auto it = m_curves.find(key);
+        if (it != m_curves.end())
+            return it->second.get();
+        const anim::Curve *current = node.curve(channel);
+        if (!current)
+            return nullptr;
+        return m_curves.emplace(key, std::make_shared<anim::Curve>(*current)).first->second.get();
+    }
+    /// The curve, created empty when the channel is not animated yet.
+    anim::Curve &curveOrNew(const Node &node, Channel channel) {
+        if (anim::Curve *c = curve(node, channel))
+            return *c;
+        const auto key = std::make_pair(node.id(), channelIndex(channel));
+        return *m_curves.emplace(key, std::make_shared<anim::Curve>()).first->second;
+    }
+    /// Writes the curves into the after-states. A curve left empty goes away; its channel
+    /// keeps the value the old curve had at `frame`.
+    template <typename Edit>
+    void commit(const Scene &scene, double frame, Edit &&edit) {
+        for (auto &[key, curve] : m_curves) {
+            const Node *node = scene.node(key.first);
+            const Channel channel = channelAt(key.second);
+            Animation &animation = edit(key.first);
+            if (curve->empty()) {
+                animation.curves[key.second] = nullptr;
+                animation.values[key.second] = node->valueAt(channel, frame);
+            } else {
+                animation.curves[key.second] = curve;
+            }
+        }
+    }
+
+private:
+    std::map<std::pair<NodeId, int>, std::shared_ptr<anim::Curve>> m_curves;
+};
+
+const Node *existingNode(const Scene &scene, NodeId id) {
+    return id == kNoNode ? nullptr : scene.node(id);
+}
+
+} // namespace
+
+// --- AnimationCommand ----------------------------------------------------------------------
+
+void AnimationCommand::undo() {
+    m_changes.apply(scene(), false);
+}
+
+void AnimationCommand::redo() {
+    m_changes.apply(scene(), true);
+}
+
+bool AnimationCommand::mergeWith(const QUndoCommand *other) {
+    // The stack only offers commands with the same id(), that is of the same class.
+    const auto *o = static_cast<const AnimationCommand *>(other);
+    if (!o->isMergeable() || &o->scene() != &scene() || o->m_changes.nodes != m_changes.nodes)
+        return false;
+    m_changes.after = o->m_changes.after;
+    setObsolete(m_changes.isNoOp());
+    return true;
+}
+
+Animation &AnimationCommand::edit(NodeId node) {
+    return m_changes.edit(scene(), node);
+}
+
+void AnimationCommand::finish() {
+    if (isValid() && m_changes.isNoOp())
+        setObsolete(true);
+}
+
+// --- SetKeysCommand ------------------------------------------------------------------------
+
+SetKeysCommand::SetKeysCommand(Scene &scene, const std::vector<KeySpec> &keys, bool snapToFrames)
+    : AnimationCommand(scene, tr("Set Key")) {
+    if (keys.empty()) {
+        fail("set key: no keys given");
+        return;
+    }
+    CurveEdits edits;
+    for (const KeySpec &k : keys) {
+        const Node *node = existingNode(scene, k.node);
+        if (!node) {
+            fail("set key: no node " + std::to_string(k.node));
+            return;
+        }
+        const ChannelInfo &info = channelInfo(k.channel);
+        if (!node->hasChannel(k.channel) || !info.keyable) {
+            fail("set key: " + channelLabel(*node, k.channel) + " is not keyable");
+            return;
+        }
+        if (!std::isfinite(k.frame)) {
+            fail("set key: the frame is not finite");
+            return;
+        }
+        if (!isValidValue(k.channel, k.value)) {
+            fail("set key: " + frameText(k.value) + " is not a valid " + std::string(info.name));
+            return;
+        }
+        const bool discrete = info.kind == ValueKind::Bool || info.kind == ValueKind::Enum;
+        const anim::TangentType type =
+            discrete ? anim::TangentType::Stepped : anim::TangentType::Auto;
+        edits.curveOrNew(*node, k.channel)
+            .setKey(snapToFrames ? anim::snapToFrame(k.frame) : k.frame, k.value, type, type);
+    }
+    edits.commit(scene, scene.currentFrame(),
+                 [this](NodeId id) -> Animation & { return edit(id); });
+    finish();
+}
+
+std::vector<KeySpec> keysAtCurrentValues(const Scene &scene, NodeId node,
+                                         const std::vector<Channel> &channels, double frame) {
+    std::vector<KeySpec> keys;
+    const Node *n = scene.node(node);
+    if (!n)
+        return keys;
+    for (Channel c : channels)
+        keys.push_back({node, c, frame, n->valueAt(c, frame)});
+    return keys;
+}
+
+// --- DeleteKeysCommand ---------------------------------------------------------------------
+
+DeleteKeysCommand::DeleteKeysCommand(Scene &scene, const std::vector<KeyRef> &keys)
+    : AnimationCommand(scene, tr("Delete Keys")) {
+    if (keys.empty()) {
+        fail("delete keys: no keys given");
+        return;
+    }
+    CurveEdits edits;
+    for (const KeyRef &k : keys) {
+        const Node *node = existingNode(scene, k.node);
+        if (!node) {
+            fail("delete keys: no node " + std::to_string(k.node));
+            return;
+        }
+        anim::Curve *curve = edits.curve(*node, k.channel);
+        const auto index = curve ? curve->findKey(k.frame) : std::nullopt;
+        if (!index) {
+            fail("delete keys: " + channelLabel(*node, k.channel) + " has no key at " +
+                 frameText(k.frame));
+            return;
+        }
+        curve->removeKey(*index);
+    }
+    edits.commit(scene, scene.currentFrame(),
+                 [this](NodeId id) -> Animation & { return edit(id); });
+    finish();
+}
+
+// --- MoveKeysCommand -----------------------------------------------------------------------
+
+MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, double frameOffset,
+                                 double valueOffset, bool snapToFrames)
+    : AnimationCommand(scene, tr("Move Keys")) {
+    if (keys.empty()) {
+        fail("move keys: no keys given");
+        return;
+    }
+    if (!std::isfinite(frameOffset) || !std::isfinite(valueOffset)) {
+        fail("move keys: the offsets are not finite");
+        return;
+    }
+    // Take every moving key out of its curve first, then put them back at their new places, so
+    // keys may pass each other but never land on a key that stays.
+    struct Moving {
+        const Node *node;
+        Channel channel;
+        anim::Key key;
+    };
+    std::vector<Moving> moving;
+    CurveEdits edits;
+    for (const KeyRef &k : keys) {
+        const Node *node = existingNode(scene, k.node);
+        if (!node) {
+            fail("move keys: no node " + std::to_string(k.node));
+            return;
+        }
+        anim::Curve *curve = edits.curve(*node, k.channel);
+        const auto index = curve ? curve->findKey(k.frame) : std::nullopt;
+        if (!index) {
+            fail("move keys: " + channelLabel(*node, k.channel) + " has no key at " +
+                 frameText(k.frame));
+            return;
+        }
+        moving.push_back({node, k.channel, curve->key(*index)});
+        curve->removeKey(*index);
+    }
+    for (Moving &m : moving) {
+        anim::Key key = m.key;
+        key.frame = key.frame + frameOffset;
+        if (snapToFrames)
+            key.frame = anim::snapToFrame(key.frame);
+        key.value += valueOffset;
+        if (!isValidValue(m.channel, key.value)) {
+            fail("move keys: " + frameText(key.value) + " is not a valid " +
+                 std::string(channelInfo(m.channel).name));
+            return;
+        }
+        anim::Curve *curve = edits.curve(*m.node, m.channel);
+        if (curve->findKey(key.frame)) {
+            fail("move keys: " + channelLabel(*m.node, m.channel) + " already has a key at " +
+                 frameText(key.frame));
+            return;
+        }
+        if (!curve->insertKey(key)) {
+            fail("move keys: cannot place the key at " + frameText(key.frame));
+            return;
+        }
+    }
+    edits.commit(scene, scene.currentFrame(),
+                 [this](NodeId id) -> Animation & { return edit(id); });
+    finish();
+}
+
+// --- SetTangentsCommand --------------------------------------------------------------------
+
+SetTangentsCommand::SetTangentsCommand(Scene &scene, const std::vector<KeyRef> &keys,
+                                       const TangentChange &change)
+    : AnimationCommand(scene, tr("Change Tangents")) {
+    if (keys.empty()) {
+        fail("tangents: no keys given");
+        return;
+    }
+    CurveEdits edits;
+    for (const KeyRef &k : keys) {
+        const Node *node = existingNode(scene, k.node);
+        if (!node) {
+            fail("tangents: no node " + std::to_string(k.node));
+            return;
+        }
+        anim::Curve *curve = edits.curve(*node, k.channel);
+        const auto index = curve ? curve->findKey(k.frame) : std::nullopt;
+        if (!index) {
+            fail("tangents: " + channelLabel(*node, k.channel) + " has no key at " +
+                 frameText(k.frame));
+            return;
+        }
+        if (change.inType || change.outType) {
+            const anim::Key &key = curve->key(*index);
+            curve->setTangentTypes(*index, change.inType.value_or(key.in.type),
+                                   change.outType.value_or(key.out.type));
+        }
+        if (change.inVector &&
+            !curve->setInTangent(*index, (*change.inVector)[0], (*change.inVector)[1])) {
+            fail("tangents: the in vector needs finite numbers and x >= 0");
+            return;
+        }
+        if (change.outVector &&
+            !curve->setOutTangent(*index, (*change.outVector)[0], (*change.outVector)[1])) {
+            fail("tangents: the out vector needs finite numbers and x >= 0");
+            return;
+        }
+    }
+    edits.commit(scene, scene.currentFrame(),
+                 [this](NodeId id) -> Animation & { return edit(id); });
+    finish();
+}
+
+// --- SetInfinityCommand, SetCurveWeightedCommand -------------------------------------------
+
+SetInfinityCommand::SetInfinityCommand(Scene &scene, const std::vector<ChannelRef> &channels,
+                                       std::optional<anim::InfinityType> pre,
+                                       std::optional<anim::InfinityType> post)
+    : AnimationCommand(scene, tr("Change Infinity")) {
+    if (channels.empty()) {
+        fail("infinity: no channels given");
+        return;
+    }
+    CurveEdits edits;
+    for (const ChannelRef &c : channels) {
+        const Node *node = existingNode(scene, c.node);
+        anim::Curve *curve = node ? edits.curve(*node, c.channel) : nullptr;
+        if (!curve) {
+            fail("infinity: no curve on node " + std::to_string(c.node) + " " +
+                 std::string(channelInfo(c.channel).name));
+            return;
+        }
+        if (pre)
+            curve->setPreInfinity(*pre);
+        if (post)
+            curve->setPostInfinity(*post);
+    }
+    edits.commit(scene, scene.currentFrame(),
+                 [this](NodeId id) -> Animation & { return edit(id); });
+    finish();
+}
+
+SetCurveWeightedCommand::SetCurveWeightedCommand(Scene &scene,
+                                                 const std::vector<ChannelRef> &channels,
+                                                 bool weighted)
+    : AnimationCommand(scene, weighted ? tr("Weighted Tangents") : tr("Non-weighted Tangents")) {
+    if (channels.empty()) {
+        fail("weighted: no channels given");
+        return;
+    }
+    CurveEdits edits;
+    for (const ChannelRef &c : channels) {
+        const Node *node = existingNode(scene, c.node);
+        anim::Curve *curve = node ? edits.curve(*node, c.channel) : nullptr;
+        if (!curve) {
+            fail("weighted: no curve on node " + std::to_string(c.node) + " " +
+                 std::string(channelInfo(c.channel).name));
+            return;
+        }
+        curve->setWeighted(weighted);
+    }
+    edits.commit(scene, scene.currentFrame(),
+                 [this](NodeId id) -> Animation & { return edit(id); });
+    finish();
+}
+
+// --- Rotor keys ----------------------------------------------------------------------------
+
+SetRotorKeyCommand::SetRotorKeyCommand(Scene &scene, NodeId node, double frame, const Rotor4 &rotor,
+                                       bool snapToFrames)
+    : AnimationCommand(scene, tr("Set Rotation Key")) {
+    const Node *n = existingNode(scene, node);
+    if (!n || !n->hasChannel(Channel::Rxw)) {
+        fail("rotor key: no node with a 4D rotation " + std::to_string(node));
+        return;
+    }
+    if (!std::isfinite(frame)) {
+        fail("rotor key: the frame is not finite");
+        return;
+    }
+    Animation &animation = edit(node);
+    auto track = animation.rotorTrack ? std::make_shared<anim::RotorTrack>(*animation.rotorTrack)
+                                      : std::make_shared<anim::RotorTrack>();
+    if (!track->setKey(snapToFrames ? anim::snapToFrame(frame) : frame, stableRotor(rotor))) {
+        fail("rotor key: the rotor is not finite");
+        return;
+    }
+    animation.rotorTrack = std::move(track);
+    finish();
+}
+
+DeleteRotorKeysCommand::DeleteRotorKeysCommand(Scene &scene, NodeId node,
+                                               const std::vector<double> &frames)
+    : AnimationCommand(scene, tr("Delete Rotation Keys")) {
+    const Node *n = existingNode(scene, node);
+    if (!n || !n->rotorTrack()) {
+        fail("rotor keys: node " + std::to_string(node) + " has no rotor keys");
+        return;
+    }
+    if (frames.empty()) {
+        fail("rotor keys: no frames given");
+        return;
+    }
+    auto track = std::make_shared<anim::RotorTrack>(*n->rotorTrack());
+    for (double frame : frames) {
+        const auto &keys = track->keys();
+        const auto it = std::find_if(keys.begin(), keys.end(), [&](const anim::RotorKey &k) {
+            return std::abs(k.frame - frame) <= 1e-10;
+        });
+        if (it == keys.end()) {
+            fail("rotor keys: " + n->name() + " has no rotor key at " + frameText(frame));
+            return;
+        }
+        track->removeKey(std::size_t(it - keys.begin()));
+    }
+    Animation &animation = edit(node);
+    animation.rotorTrack = track->empty() ? nullptr : std::move(track);
+    finish();
+}
+
+// --- CameraLookAtCommand -------------------------------------------------------------------
+
+CameraLookAtCommand::CameraLookAtCommand(Scene &scene, NodeId camera, const Camera4 &lookAtArgs)
+    : AnimationCommand(scene, tr("Look At")) {
+    const Node *node = existingNode(scene, camera);
+    if (!node || node->type() != NodeType::Camera4) {
+        fail("look at: no camera " + std::to_string(camera));
+        return;
+    }
+    const std::optional<Mat5> view = lookAt(lookAtArgs);
+    if (!view) {
+        fail("look at: From, To, Up and Over are degenerate");
+        return;
+    }
+    const double frame = scene.currentFrame();
+    const Mat5 world = inverseAffine(*view);
+    const Mat5 local = inverseAffine(scene.worldMatrix(node->parentId(), frame)) * world;
+    Animation after = node->animation();
+    std::string error;
+    if (!writeLocalTransform(*node, local, frame, after, error)) {
+        fail("look at: " + error);
+        return;
+    }
+    writeChannel(after, Channel::EyeDistance, frame, (lookAtArgs.from - lookAtArgs.to).norm());
+    edit(camera) = std::move(after);
+    finish();
+}
+
+} // namespace fourveo::doc

@@ -1,0 +1,95 @@
+#include <fourveo/document/evaluate.h>
+
+#include <fourveo/document/scene.h>
+
+#include <fourveo/math/transform.h>
+
+#include <algorithm>
+
+namespace fourveo::doc {
+
+const EvaluatedNode *EvaluatedScene::find(NodeId id) const {
+    const auto it = std::lower_bound(nodes.begin(), nodes.end(), id,
+                                     [](const EvaluatedNode &n, NodeId v) { return n.id < v; });
+    return it != nodes.end() && it->id == id ? &*it : nullptr;
+}
+
+EvaluatedScene evaluate(const Scene &scene, double frame) {
+    EvaluatedScene out;
+    evaluate(scene, frame, out);
+    return out;
+}
+
+void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
+    const auto nodes = scene.nodes();
+    out.frame = frame;
+    out.nodes.resize(nodes.size());
+    out.shapes.clear();
+    out.objects.clear();
+    out.view = Mat5::Identity();
+    out.perspectiveDistance = channelInfo(Channel::EyeDistance).defaultValue;
+    out.camera = kNoNode;
+    const NodeId activeCamera = scene.activeCamera();
+
+    // Depth first from the root, so a parent is done before its children and the shape lists
+    // come out in tree order. The stack holds nodes still to visit.
+    std::vector<const Node *> pending;
+    pending.reserve(64);
+    const Node &root = scene.root();
+    for (std::size_t i = root.childCount(); i-- > 0;)
+        pending.push_back(root.child(i));
+    while (!pending.empty()) {
+        const Node &node = *pending.back();
+        pending.pop_back();
+        EvaluatedNode &e = out.nodes[node.slot()];
+        e.id = node.id();
+        e.type = node.type();
+        e.parent = node.parentId();
+        const bool ownVisible = node.valueAt(Channel::Visibility, frame) >= 0.5;
+        if (e.parent == kNoNode) {
+            e.world = node.localMatrix(frame);
+            e.visible = ownVisible;
+        } else {
+            const EvaluatedNode &parent = out.nodes[node.parent()->slot()];
+            e.world = parent.world * node.localMatrix(frame);
+            e.visible = parent.visible && ownVisible;
+        }
+
+        auto color = [&] {
+            return Color4{
+                node.valueAt(Channel::ColorR, frame), node.valueAt(Channel::ColorG, frame),
+                node.valueAt(Channel::ColorB, frame), node.valueAt(Channel::ColorA, frame)};
+        };
+        switch (node.type()) {
+        case NodeType::Shape4: {
+            const auto mode =
+                static_cast<DisplayMode>(int(node.valueAt(Channel::DisplayMode, frame)));
+            if (e.visible && node.mesh4() && mode != DisplayMode::Hidden)
+                out.shapes.push_back({e.id, node.mesh4(), e.world, color(), mode,
+                                      node.valueAt(Channel::Marker, frame) >= 0.5});
+            break;
+        }
+        case NodeType::Object3:
+            if (e.visible && node.mesh3()) {
+                EvaluatedObject3 object{e.id, node.mesh3(), Eigen::Matrix4d::Identity(), color()};
+                object.transform.topLeftCorner<3, 3>() = e.world.topLeftCorner<3, 3>();
+                object.transform.topRightCorner<3, 1>() = e.world.block<3, 1>(0, 4);
+                out.objects.push_back(std::move(object));
+            }
+            break;
+        case NodeType::Camera4:
+            if (e.id == activeCamera) {
+                out.view = inverseAffine(e.world);
+                out.perspectiveDistance = node.valueAt(Channel::EyeDistance, frame);
+                out.camera = e.id;
+            }
+            break;
+        case NodeType::Group:
+            break;
+        }
+        for (std::size_t i = node.childCount(); i-- > 0;)
+            pending.push_back(node.child(i));
+    }
+}
+
+} // namespace fourveo::doc

@@ -1,0 +1,188 @@
+#include <fourveo/document/value_commands.h>
+
+#include <fourveo/document/scene.h>
+
+#include "scene_editor.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fourveo::doc {
+
+namespace {
+
+QString tr(const char *text) {
+    return QCoreApplication::translate("fourveo::doc::Commands", text);
+}
+
+std::string nodeLabel(NodeId id) {
+    return "node " + std::to_string(id);
+}
+
+} // namespace
+
+// --- SetAttributeCommand -------------------------------------------------------------------
+
+SetAttributeCommand::SetAttributeCommand(Scene &scene, NodeId node, Channel channel, double value)
+    : ChangeValue(scene, tr("Set %1").arg(
+                             QString::fromUtf8(channelInfo(channel).label.data(),
+                                               qsizetype(channelInfo(channel).label.size())))) {
+    init({{node, channel}}, {value});
+}
+
+SetAttributeCommand::SetAttributeCommand(Scene &scene, std::vector<ChannelRef> targets,
+                                         std::vector<double> values)
+    : ChangeValue(scene, tr("Set Attributes")) {
+    init(std::move(targets), std::move(values));
+}
+
+void SetAttributeCommand::init(std::vector<ChannelRef> targets, std::vector<double> values) {
+    if (targets.empty() || targets.size() != values.size()) {
+        fail("set attribute: need one value per target");
+        return;
+    }
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        const ChannelRef &t = targets[i];
+        const Node *node = t.node == kNoNode ? nullptr : scene().node(t.node);
+        const ChannelInfo &info = channelInfo(t.channel);
+        if (!node) {
+            fail("set attribute: no " + nodeLabel(t.node));
+            return;
+        }
+        if (!node->hasChannel(t.channel)) {
+            fail("set attribute: " + node->name() + " has no channel " + std::string(info.name));
+            return;
+        }
+        if (!isValidValue(t.channel, values[i])) {
+            fail("set attribute: " + std::to_string(values[i]) + " is not a valid " +
+                 std::string(info.name));
+            return;
+        }
+        if (std::count(targets.begin(), targets.end(), t) > 1) {
+            fail("set attribute: " + node->name() + "." + std::string(info.name) + " given twice");
+            return;
+        }
+    }
+    setChange(std::move(targets), std::move(values));
+}
+
+double SetAttributeCommand::getValue(const ChannelRef &target) const {
+    return scene().node(target.node)->value(target.channel);
+}
+
+void SetAttributeCommand::setValue(const ChannelRef &target, const double &value) {
+    Animation animation = scene().node(target.node)->animation();
+    animation.values[channelIndex(target.channel)] = value;
+    SceneEditor::setAnimation(scene(), target.node, animation);
+}
+
+// --- SetRotationModeCommand ----------------------------------------------------------------
+
+SetRotationModeCommand::SetRotationModeCommand(Scene &scene, NodeId node, RotationMode mode)
+    : ChangeValue(scene, tr("Set Rotation Mode")) {
+    const Node *n = node == kNoNode ? nullptr : scene.node(node);
+    if (!n) {
+        fail("rotation mode: no " + nodeLabel(node));
+        return;
+    }
+    if (n->type() == NodeType::Object3 && mode != RotationMode::Euler) {
+        fail("rotation mode: " + n->name() + " is a 3D object (Euler channels only)");
+        return;
+    }
+    setChange({node}, {mode});
+}
+
+RotationMode SetRotationModeCommand::getValue(const NodeId &node) const {
+    return scene().node(node)->rotationMode();
+}
+
+void SetRotationModeCommand::setValue(const NodeId &node, const RotationMode &mode) {
+    Animation animation = scene().node(node)->animation();
+    animation.rotationMode = mode;
+    SceneEditor::setAnimation(scene(), node, animation);
+}
+
+// --- ChangeShapeCommand --------------------------------------------------------------------
+
+ChangeShapeCommand::ChangeShapeCommand(Scene &scene, NodeId node, const ShapeSpec &spec)
+    : ChangeValue(scene, tr("Change Shape")) {
+    const Node *n = node == kNoNode ? nullptr : scene.node(node);
+    if (!n || n->type() != NodeType::Shape4) {
+        fail("change shape: no 4D shape " + nodeLabel(node));
+        return;
+    }
+    if (spec.isImported()) {
+        fail("change shape: a generator id is needed");
+        return;
+    }
+    if (spec == n->shape()) {
+        setChange({node}, {ShapeState{spec, n->mesh4()}});
+        return;
+    }
+    if (!scene.shapeSource()) {
+        fail("change shape: no shape source");
+        return;
+    }
+    TetMesh4 mesh;
+    std::string error;
+    if (!scene.shapeSource()->generate(spec.generatorId, spec.parameters, mesh, &error)) {
+        fail("change shape: " + spec.generatorId + ": " + error);
+        return;
+    }
+    setChange({node}, {ShapeState{spec, makeMesh4(std::move(mesh))}});
+}
+
+ShapeState ChangeShapeCommand::getValue(const NodeId &node) const {
+    const Node *n = scene().node(node);
+    return ShapeState{n->shape(), n->mesh4()};
+}
+
+void ChangeShapeCommand::setValue(const NodeId &node, const ShapeState &state) {
+    SceneEditor::setShape(scene(), node, state.spec, state.mesh);
+}
+
+// --- SetTimeSettingsCommand ----------------------------------------------------------------
+
+SetTimeSettingsCommand::SetTimeSettingsCommand(Scene &scene, const TimeSettings &settings)
+    : ChangeValue(scene, tr("Set Frame Range")) {
+    if (!std::isfinite(settings.start) || !std::isfinite(settings.end) ||
+        !std::isfinite(settings.fps) || settings.start > settings.end || settings.fps <= 0.0) {
+        fail("time settings: need finite start <= end and fps > 0");
+        return;
+    }
+    setChange({0}, {settings});
+}
+
+TimeSettings SetTimeSettingsCommand::getValue(const int &) const {
+    return scene().timeSettings();
+}
+
+void SetTimeSettingsCommand::setValue(const int &, const TimeSettings &settings) {
+    SceneEditor::setTimeSettings(scene(), settings);
+}
+
+// --- SetActiveCameraCommand ----------------------------------------------------------------
+
+SetActiveCameraCommand::SetActiveCameraCommand(Scene &scene, NodeId camera)
+    : ChangeValue(scene, tr("Set Active Camera")) {
+    if (camera != kNoNode) {
+        const Node *n = scene.node(camera);
+        if (!n || n->type() != NodeType::Camera4) {
+            fail("active camera: no camera " + nodeLabel(camera));
+            return;
+        }
+    }
+    setChange({0}, {camera});
+}
+
+NodeId SetActiveCameraCommand::getValue(const int &) const {
+    return scene().activeCamera();
+}
+
+void SetActiveCameraCommand::setValue(const int &, const NodeId &camera) {
+    SceneEditor::setActiveCamera(scene(), camera);
+}
+
+} // namespace fourveo::doc

@@ -3,3 +3,4 @@ fourveo_add_test(mesh_conventions SOURCES test_mesh_conventions.cpp LIBS fourveo
 fourveo_add_test(mesh_validate SOURCES test_mesh_validate.cpp LIBS fourveo_mesh LABELS mesh)
 fourveo_add_test(mesh_repair SOURCES test_mesh_repair.cpp LIBS fourveo_mesh LABELS mesh)
 fourveo_add_test(mesh_fourdo SOURCES test_mesh_fourdo.cpp LIBS fourveo_mesh LABELS mesh)
+fourveo_add_test(mesh_obj SOURCES test_mesh_obj.cpp LIBS fourveo_mesh LABELS mesh)

@@ -53,10 +53,11 @@ inline char *writeUInt(char *p, std::uint64_t v) {
     return end;
 }
 
-/// Shortest text that reads back as the same float, byte for byte what std::to_chars(float)
-/// writes, several times faster: a double-precision fast path with a proven error margin, and
-/// std::to_chars itself for the rare values that lie too close to a rounding boundary.
-char *writeFloat(char *p, float v);
+/// Shortest text that reads back as the same float (std::to_chars without a format: libstdc++'s
+/// Ryu, about 20 ns a number here; a hand-written fast path measured slower).
+inline char *writeFloat(char *p, float v) {
+    return std::to_chars(p, p + kMaxFloatChars, v).ptr;
+}
 
 /// Shortest text that reads back as the same double.
 inline char *writeDouble(char *p, double v) {

@@ -12,3 +12,10 @@ fourveo_add_test(shapes_plugin
 add_dependencies(test_shapes_plugin fourveo_shapes_plugin)
 target_compile_definitions(test_shapes_plugin PRIVATE
     FOURVEO_SHAPES_PLUGIN_DIR="$<TARGET_FILE_DIR:fourveo_shapes_plugin>")
+
+# Cross-sections of the shapes, measured with the slicing engineer's shared TriMesh3 helper.
+fourveo_add_test(shapes_slices
+    SOURCES test_shapes_slices.cpp ${PROJECT_SOURCE_DIR}/tests/mesh/trimesh_measure.cpp
+    LIBS fourveo_shapes_core fourveo_mesh
+    LABELS shapes slicing)
+target_include_directories(test_shapes_slices PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesh)

@@ -1,0 +1,35 @@
+#include <fourveo/document/scene_file.h>
+
+#include <fourveo/document/scene.h>
+
+#include "scene_editor.h"
+
+#include <fourveo/mesh/file_io.h>
+
+namespace fourveo::doc {
+
+bool saveScene(Scene &scene, const std::string &path, std::string *error) {
+    if (!writeFileAtomically(path, serializeScene(scene), error))
+        return false;
+    scene.setClean();
+    return true;
+}
+
+bool loadScene(Scene &scene, const std::string &path, std::string *error,
+               std::vector<std::string> *warnings) {
+    std::string text;
+    if (!readFile(path, text, error))
+        return false;
+    // Read into a scene of its own: the open document changes only when everything is fine.
+    Scene loaded;
+    loaded.setShapeSource(scene.shapeSource());
+    std::vector<std::string> found;
+    if (!parseScene(text, path, loaded, error, &found))
+        return false;
+    SceneEditor::replaceContents(scene, loaded);
+    if (warnings)
+        *warnings = std::move(found);
+    return true;
+}
+
+} // namespace fourveo::doc

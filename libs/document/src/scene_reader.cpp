@@ -1,0 +1,698 @@
+// parseScene: the .fourveo reader. Every check names the JSON pointer of what is wrong; nothing
+// is built until the whole file has been checked.
+#include <fourveo/document/scene_file.h>
+
+#include <fourveo/document/scene.h>
+
+#include "edit_rules.h"
+#include "scene_editor.h"
+
+#include <fourveo/anim/curve.h>
+#include <fourveo/anim/rotor_track.h>
+#include <fourveo/mesh/fourdo.h>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonParseError>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+namespace fourveo::doc {
+
+namespace {
+
+std::string str(const QString &s) {
+    return s.toStdString();
+}
+
+const char *typeName(const QJsonValue &v) {
+    switch (v.type()) {
+    case QJsonValue::Null:
+        return "null";
+    case QJsonValue::Bool:
+        return "a boolean";
+    case QJsonValue::Double:
+        return "a number";
+    case QJsonValue::String:
+        return "a string";
+    case QJsonValue::Array:
+        return "an array";
+    case QJsonValue::Object:
+        return "an object";
+    case QJsonValue::Undefined:
+        break;
+    }
+    return "nothing";
+}
+
+/// One node as read, before the tree is built.
+struct NodeRecord {
+    std::string pointer;
+    NodeId id = kNoNode;
+    NodeId parent = kNoNode;
+    std::unique_ptr<Node> node;
+};
+
+class Reader {
+public:
+    Reader(std::string source, Scene &scene, std::vector<std::string> *warnings)
+        : m_source(std::move(source))
+        , m_scene(scene)
+        , m_warnings(warnings) {}
+
+    bool read(const QJsonObject &root);
+    const std::string &error() const { return m_error; }
+
+private:
+    bool fail(const std::string &pointer, const std::string &what) {
+        m_error = m_source + ": " + (pointer.empty() ? "/" : pointer) + ": " + what;
+        return false;
+    }
+    bool expected(const std::string &pointer, const char *what, const QJsonValue &got) {
+        return fail(pointer, std::string("expected ") + what + ", got " + typeName(got));
+    }
+    void warn(const std::string &pointer, const std::string &what) {
+        if (m_warnings)
+            m_warnings->push_back(m_source + ": " + pointer + ": " + what);
+    }
+
+    bool onlyKeys(const QJsonObject &object, const std::string &pointer,
+                  std::initializer_list<const char *> allowed);
+    bool number(const QJsonObject &object, const std::string &pointer, const char *key, double &out,
+                bool required = true);
+    bool string(const QJsonObject &object, const std::string &pointer, const char *key,
+                std::string &out);
+    bool nodeId(const QJsonValue &value, const std::string &pointer, NodeId &out, bool nullAllowed);
+
+    bool readTime(const QJsonObject &root);
+    bool readNode(const QJsonValue &value, const std::string &pointer, NodeRecord &record);
+    bool readAttributes(const QJsonValue &value, const std::string &pointer, Node &node);
+    bool readStatic(const QJsonValue &value, const std::string &pointer, Channel channel,
+                    double &out);
+    bool readCurve(const QJsonValue &value, const std::string &pointer, Channel channel,
+                   anim::Curve &out);
+    bool readTangent(const QJsonValue &value, const std::string &pointer, anim::Tangent &out);
+    bool readRotation(const QJsonValue &value, const std::string &pointer, Node &node);
+    bool readQuaternion(const QJsonValue &value, const std::string &pointer,
+                        Eigen::Quaterniond &out);
+    bool readShape(const QJsonObject &object, const std::string &pointer, Node &node);
+    bool readMesh3(const QJsonValue &value, const std::string &pointer, Node &node);
+    bool buildTree(std::vector<NodeRecord> &records);
+
+    std::string m_source;
+    Scene &m_scene;
+    std::vector<std::string> *m_warnings;
+    std::string m_error;
+};
+
+bool Reader::onlyKeys(const QJsonObject &object, const std::string &pointer,
+                      std::initializer_list<const char *> allowed) {
+    for (auto it = object.begin(); it != object.end(); ++it) {
+        bool known = false;
+        for (const char *key : allowed)
+            known = known || it.key() == QLatin1String(key);
+        if (!known)
+            return fail(pointer + "/" + str(it.key()), "unknown key");
+    }
+    return true;
+}
+
+bool Reader::number(const QJsonObject &object, const std::string &pointer, const char *key,
+                    double &out, bool required) {
+    const QJsonValue v = object.value(QLatin1String(key));
+    if (v.isUndefined()) {
+        if (!required)
+            return true;
+        return fail(pointer + "/" + key, "missing");
+    }
+    if (!v.isDouble())
+        return expected(pointer + "/" + key, "a number", v);
+    out = v.toDouble();
+    if (!std::isfinite(out))
+        return fail(pointer + "/" + key, "expected a finite number");
+    return true;
+}
+
+bool Reader::string(const QJsonObject &object, const std::string &pointer, const char *key,
+                    std::string &out) {
+    const QJsonValue v = object.value(QLatin1String(key));
+    if (v.isUndefined())
+        return fail(pointer + "/" + key, "missing");
+    if (!v.isString())
+        return expected(pointer + "/" + key, "a string", v);
+    out = str(v.toString());
+    return true;
+}
+
+bool Reader::nodeId(const QJsonValue &v, const std::string &pointer, NodeId &out,
+                    bool nullAllowed) {
+    if (nullAllowed && v.isNull()) {
+        out = kNoNode;
+        return true;
+    }
+    if (v.isUndefined())
+        return fail(pointer, "missing");
+    const double d = v.toDouble(-1.0);
+    // Ids are positive integers below 2^53, where doubles hold every integer.
+    if (!v.isDouble() || d < 1.0 || d != std::floor(d) || d > 9007199254740992.0)
+        return fail(pointer, nullAllowed ? "expected a node id (a positive integer) or null"
+                                         : "expected a node id (a positive integer)");
+    out = NodeId(d);
+    return true;
+}
+
+bool Reader::read(const QJsonObject &root) {
+    const QJsonValue format = root.value(QLatin1String("format"));
+    if (format.isUndefined())
+        return fail("/format", "missing (not a Fourveo scene)");
+    if (format.toString() != QLatin1String("fourveo-scene"))
+        return fail("/format", "expected \"fourveo-scene\" (not a Fourveo scene)");
+    const QJsonValue version = root.value(QLatin1String("version"));
+    if (version.isUndefined())
+        return fail("/version", "missing");
+    const double v = version.toDouble(-1.0);
+    if (!version.isDouble() || v != std::floor(v) || v < 1.0)
+        return fail("/version", "expected a positive integer");
+    if (v > kSceneFormatVersion)
+        return fail("/version", "version " + std::to_string(std::int64_t(v)) +
+                                    " is newer than this program reads (up to " +
+                                    std::to_string(kSceneFormatVersion) + ")");
+    if (!onlyKeys(root, "", {"format", "version", "time", "activeCamera", "nodes"}))
+        return false;
+    if (!readTime(root))
+        return false;
+
+    const QJsonValue nodes = root.value(QLatin1String("nodes"));
+    if (nodes.isUndefined())
+        return fail("/nodes", "missing");
+    if (!nodes.isArray())
+        return expected("/nodes", "an array", nodes);
+    const QJsonArray list = nodes.toArray();
+    std::vector<NodeRecord> records(std::size_t(list.size()));
+    for (qsizetype i = 0; i < list.size(); ++i)
+        if (!readNode(list.at(i), "/nodes/" + std::to_string(i), records[std::size_t(i)]))
+            return false;
+    if (!buildTree(records))
+        return false;
+
+    NodeId camera = kNoNode;
+    const QJsonValue active = root.value(QLatin1String("activeCamera"));
+    if (!active.isUndefined()) {
+        if (!nodeId(active, "/activeCamera", camera, true))
+            return false;
+        const Node *node = m_scene.node(camera);
+        if (camera != kNoNode && (!node || node->type() != NodeType::Camera4))
+            return fail("/activeCamera", "no camera with id " + std::to_string(camera));
+    }
+    SceneEditor::setActiveCamera(m_scene, camera);
+    return true;
+}
+
+bool Reader::readTime(const QJsonObject &root) {
+    const QJsonValue value = root.value(QLatin1String("time"));
+    if (value.isUndefined())
+        return fail("/time", "missing");
+    if (!value.isObject())
+        return expected("/time", "an object", value);
+    const QJsonObject time = value.toObject();
+    if (!onlyKeys(time, "/time", {"start", "end", "fps", "current"}))
+        return false;
+    TimeSettings settings;
+    double current = settings.start;
+    if (!number(time, "/time", "start", settings.start) ||
+        !number(time, "/time", "end", settings.end) ||
+        !number(time, "/time", "fps", settings.fps) ||
+        !number(time, "/time", "current", current, false))
+        return false;
+    if (settings.end < settings.start)
+        return fail("/time/end", "the end comes before the start");
+    if (settings.fps <= 0.0)
+        return fail("/time/fps", "expected a number > 0");
+    SceneEditor::setTimeSettings(m_scene, settings);
+    m_scene.setCurrentFrame(current);
+    return true;
+}
+
+bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord &record) {
+    record.pointer = p;
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(
+            object, p,
+            {"id", "name", "type", "parent", "attributes", "rotation", "shape", "mesh4", "mesh3"}))
+        return false;
+    if (!nodeId(object.value(QLatin1String("id")), p + "/id", record.id, false) ||
+        !nodeId(object.value(QLatin1String("parent")), p + "/parent", record.parent, true))
+        return false;
+    std::string name, type;
+    if (!string(object, p, "name", name) || !string(object, p, "type", type))
+        return false;
+    if (name.empty())
+        return fail(p + "/name", "the name is empty");
+    const std::optional<NodeType> nodeType = nodeTypeFromName(type);
+    if (!nodeType)
+        return fail(p + "/type", "unknown node type \"" + type + "\"");
+    record.node = SceneEditor::createNode(record.id, *nodeType, name);
+    Node &node = *record.node;
+
+    const QJsonValue attributes = object.value(QLatin1String("attributes"));
+    if (!attributes.isUndefined() && !readAttributes(attributes, p + "/attributes", node))
+        return false;
+    const QJsonValue rotation = object.value(QLatin1String("rotation"));
+    if (!rotation.isUndefined()) {
+        if (*nodeType == NodeType::Object3)
+            return fail(p + "/rotation", "a 3D object has no rotor rotation");
+        if (!readRotation(rotation, p + "/rotation", node))
+            return false;
+    }
+    const bool hasShape = object.contains(QLatin1String("shape"));
+    const bool hasMesh4 = object.contains(QLatin1String("mesh4"));
+    const bool hasMesh3 = object.contains(QLatin1String("mesh3"));
+    if (*nodeType == NodeType::Shape4) {
+        if (hasShape == hasMesh4)
+            return fail(p, "a 4D shape needs either \"shape\" or \"mesh4\"");
+        if (hasMesh3)
+            return fail(p + "/mesh3", "a 4D shape has no 3D mesh");
+        if (!readShape(object, p, node))
+            return false;
+    } else if (hasShape || hasMesh4) {
+        return fail(p + (hasShape ? "/shape" : "/mesh4"), "only 4D shapes have one");
+    }
+    if (*nodeType == NodeType::Object3) {
+        if (!hasMesh3)
+            return fail(p + "/mesh3", "missing");
+        if (!readMesh3(object.value(QLatin1String("mesh3")), p + "/mesh3", node))
+            return false;
+    } else if (hasMesh3) {
+        return fail(p + "/mesh3", "only 3D objects have one");
+    }
+    return true;
+}
+
+bool Reader::readAttributes(const QJsonValue &value, const std::string &p, Node &node) {
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    Animation &animation = SceneEditor::animationOf(node);
+    for (auto it = object.begin(); it != object.end(); ++it) {
+        const std::string name = str(it.key());
+        const std::string q = p + "/" + name;
+        const std::optional<Channel> channel = channelFromName(name);
+        if (!channel)
+            return fail(q, "unknown attribute");
+        if (!node.hasChannel(*channel))
+            return fail(q, "a " + std::string(nodeTypeName(node.type())) + " has no attribute " +
+                               name);
+        const int i = channelIndex(*channel);
+        if (!it.value().isObject()) {
+            if (!readStatic(it.value(), q, *channel, animation.values[i]))
+                return false;
+            continue;
+        }
+        const QJsonObject animated = it.value().toObject();
+        if (!onlyKeys(animated, q, {"value", "curve"}))
+            return false;
+        const QJsonValue staticValue = animated.value(QLatin1String("value"));
+        if (!staticValue.isUndefined() &&
+            !readStatic(staticValue, q + "/value", *channel, animation.values[i]))
+            return false;
+        const QJsonValue curve = animated.value(QLatin1String("curve"));
+        if (curve.isUndefined())
+            return fail(q + "/curve", "missing");
+        if (!channelInfo(*channel).keyable)
+            return fail(q + "/curve", name + " is not keyable");
+        auto c = std::make_shared<anim::Curve>();
+        if (!readCurve(curve, q + "/curve", *channel, *c))
+            return false;
+        animation.curves[i] = std::move(c);
+    }
+    return true;
+}
+
+bool Reader::readStatic(const QJsonValue &v, const std::string &p, Channel channel, double &out) {
+    const ChannelInfo &info = channelInfo(channel);
+    switch (info.kind) {
+    case ValueKind::Bool:
+        if (!v.isBool())
+            return expected(p, "true or false", v);
+        out = v.toBool() ? 1.0 : 0.0;
+        return true;
+    case ValueKind::Enum: {
+        if (!v.isString())
+            return expected(p, "a display mode name", v);
+        const std::optional<DisplayMode> mode = displayModeFromName(str(v.toString()));
+        if (!mode)
+            return fail(p, "unknown display mode \"" + str(v.toString()) +
+                               "\" (slice, projection, both, hidden)");
+        out = double(int(*mode));
+        return true;
+    }
+    default:
+        if (!v.isDouble())
+            return expected(p, "a number", v);
+        if (!isValidValue(channel, v.toDouble()))
+            return fail(p, "the value is out of range");
+        out = v.toDouble();
+        return true;
+    }
+}
+
+bool Reader::readTangent(const QJsonValue &value, const std::string &p, anim::Tangent &out) {
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(object, p, {"type", "x", "y"}))
+        return false;
+    std::string type;
+    if (!string(object, p, "type", type) || !number(object, p, "x", out.x) ||
+        !number(object, p, "y", out.y))
+        return false;
+    const auto t = anim::tangentTypeFromName(type);
+    if (!t)
+        return fail(p + "/type", "unknown tangent type \"" + type + "\"");
+    out.type = *t;
+    return true;
+}
+
+bool Reader::readCurve(const QJsonValue &value, const std::string &p, Channel channel,
+                       anim::Curve &out) {
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(object, p, {"weighted", "preInfinity", "postInfinity", "keys"}))
+        return false;
+    const QJsonValue weighted = object.value(QLatin1String("weighted"));
+    if (!weighted.isUndefined() && !weighted.isBool())
+        return expected(p + "/weighted", "true or false", weighted);
+    out.setWeighted(weighted.toBool(false));
+    for (const char *side : {"preInfinity", "postInfinity"}) {
+        const QJsonValue v = object.value(QLatin1String(side));
+        if (v.isUndefined())
+            continue;
+        const auto type = anim::infinityTypeFromName(str(v.toString()));
+        if (!v.isString() || !type)
+            return fail(p + "/" + side,
+                        "expected constant, linear, cycle, cycle-with-offset or oscillate");
+        if (side[1] == 'r')
+            out.setPreInfinity(*type);
+        else
+            out.setPostInfinity(*type);
+    }
+    const QJsonValue keysValue = object.value(QLatin1String("keys"));
+    if (!keysValue.isArray())
+        return expected(p + "/keys", "an array", keysValue);
+    const QJsonArray list = keysValue.toArray();
+    if (list.isEmpty())
+        return fail(p + "/keys", "a curve needs at least one key");
+    std::vector<anim::Key> keys(std::size_t(list.size()));
+    for (qsizetype i = 0; i < list.size(); ++i) {
+        const std::string q = p + "/keys/" + std::to_string(i);
+        if (!list.at(i).isObject())
+            return expected(q, "an object", list.at(i));
+        const QJsonObject k = list.at(i).toObject();
+        anim::Key &key = keys[std::size_t(i)];
+        if (!onlyKeys(k, q, {"time", "value", "in", "out"}) || !number(k, q, "time", key.frame) ||
+            !number(k, q, "value", key.value))
+            return false;
+        if (!isValidValue(channel, key.value))
+            return fail(q + "/value", "the value is out of range");
+        if (!readTangent(k.value(QLatin1String("in")), q + "/in", key.in) ||
+            !readTangent(k.value(QLatin1String("out")), q + "/out", key.out))
+            return false;
+    }
+    std::string error;
+    if (!out.setKeys(std::move(keys), &error))
+        return fail(p + "/keys", error);
+    return true;
+}
+
+bool Reader::readQuaternion(const QJsonValue &value, const std::string &p,
+                            Eigen::Quaterniond &out) {
+    const QJsonArray a = value.toArray();
+    if (!value.isArray() || a.size() != 4)
+        return fail(p, "expected [w, x, y, z]");
+    double c[4];
+    for (int k = 0; k < 4; ++k) {
+        if (!a.at(k).isDouble())
+            return fail(p + "/" + std::to_string(k), "expected a number");
+        c[k] = a.at(k).toDouble();
+    }
+    out = Eigen::Quaterniond(c[0], c[1], c[2], c[3]);
+    if (!std::isfinite(out.norm()) || out.norm() < 0.5 || out.norm() > 2.0)
+        return fail(p, "expected a unit quaternion");
+    return true;
+}
+
+bool Reader::readRotation(const QJsonValue &value, const std::string &p, Node &node) {
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(object, p, {"mode", "keys"}))
+        return false;
+    std::string modeName;
+    if (!string(object, p, "mode", modeName))
+        return false;
+    const auto mode = rotationModeFromName(modeName);
+    if (!mode)
+        return fail(p + "/mode", "expected euler or rotor");
+    Animation &animation = SceneEditor::animationOf(node);
+    animation.rotationMode = *mode;
+    const QJsonValue keysValue = object.value(QLatin1String("keys"));
+    if (keysValue.isUndefined())
+        return true;
+    if (!keysValue.isArray())
+        return expected(p + "/keys", "an array", keysValue);
+    const QJsonArray list = keysValue.toArray();
+    auto track = std::make_shared<anim::RotorTrack>();
+    for (qsizetype i = 0; i < list.size(); ++i) {
+        const std::string q = p + "/keys/" + std::to_string(i);
+        if (!list.at(i).isObject())
+            return expected(q, "an object", list.at(i));
+        const QJsonObject k = list.at(i).toObject();
+        double frame = 0.0;
+        Eigen::Quaterniond left, right;
+        if (!onlyKeys(k, q, {"time", "left", "right"}) || !number(k, q, "time", frame) ||
+            !readQuaternion(k.value(QLatin1String("left")), q + "/left", left) ||
+            !readQuaternion(k.value(QLatin1String("right")), q + "/right", right))
+            return false;
+        const std::size_t before = track->size();
+        if (!track->setKey(frame, Rotor4(left, right)) || track->size() == before)
+            return fail(q + "/time", "two rotor keys at one frame");
+    }
+    if (!track->empty())
+        animation.rotorTrack = std::move(track);
+    return true;
+}
+
+bool Reader::readShape(const QJsonObject &object, const std::string &p, Node &node) {
+    if (object.contains(QLatin1String("mesh4"))) {
+        const QJsonValue text = object.value(QLatin1String("mesh4"));
+        if (!text.isString())
+            return expected(p + "/mesh4", "4DO text (a string)", text);
+        TetMesh4 mesh;
+        std::string error;
+        if (!parse4do(text.toString().toStdString(), "4DO", mesh, &error))
+            return fail(p + "/mesh4", error);
+        SceneEditor::setShapeOf(node, ShapeSpec{}, makeMesh4(std::move(mesh)));
+        return true;
+    }
+    const std::string q = p + "/shape";
+    const QJsonValue value = object.value(QLatin1String("shape"));
+    if (!value.isObject())
+        return expected(q, "an object", value);
+    const QJsonObject shape = value.toObject();
+    if (!onlyKeys(shape, q, {"generator", "parameters"}))
+        return false;
+    ShapeSpec spec;
+    if (!string(shape, q, "generator", spec.generatorId))
+        return false;
+    if (spec.generatorId.empty())
+        return fail(q + "/generator", "the generator id is empty");
+    const QJsonValue params = shape.value(QLatin1String("parameters"));
+    if (!params.isUndefined()) {
+        if (!params.isObject())
+            return expected(q + "/parameters", "an object", params);
+        const QJsonObject map = params.toObject();
+        for (auto it = map.begin(); it != map.end(); ++it) {
+            if (!it.value().isDouble())
+                return expected(q + "/parameters/" + str(it.key()), "a number", it.value());
+            spec.parameters[str(it.key())] = it.value().toDouble();
+        }
+    }
+    Mesh4Ptr mesh;
+    TetMesh4 generated;
+    std::string error;
+    if (!m_scene.shapeSource())
+        warn(q, "no shape source: " + spec.generatorId + " was not generated");
+    else if (!m_scene.shapeSource()->generate(spec.generatorId, spec.parameters, generated, &error))
+        warn(q, spec.generatorId + ": " + error);
+    else
+        mesh = makeMesh4(std::move(generated));
+    SceneEditor::setShapeOf(node, std::move(spec), std::move(mesh));
+    return true;
+}
+
+bool Reader::readMesh3(const QJsonValue &value, const std::string &p, Node &node) {
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(object, p,
+                  {"positions", "triangles", "normals", "triangleNormals", "texcoords", "segments",
+                   "triangleGroups"}))
+        return false;
+    // Reads a flat array of numbers, `width` per item.
+    auto numbers = [&](const char *key, int width, bool required, std::vector<double> &out) {
+        const QJsonValue v = object.value(QLatin1String(key));
+        const std::string q = p + "/" + key;
+        if (v.isUndefined())
+            return !required || fail(q, "missing");
+        if (!v.isArray())
+            return expected(q, "an array", v);
+        const QJsonArray a = v.toArray();
+        if (a.size() % width != 0)
+            return fail(q, "expected a multiple of " + std::to_string(width) + " numbers");
+        out.resize(std::size_t(a.size()));
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            if (!a.at(i).isDouble() || !std::isfinite(a.at(i).toDouble()))
+                return fail(q + "/" + std::to_string(i), "expected a number");
+            out[std::size_t(i)] = a.at(i).toDouble();
+        }
+        return true;
+    };
+    auto indices = [&](const char *key, const std::vector<double> &in, std::size_t limit) {
+        for (std::size_t i = 0; i < in.size(); ++i)
+            if (in[i] < 0 || in[i] != std::floor(in[i]) || in[i] >= double(limit))
+                return fail(p + "/" + key + "/" + std::to_string(i),
+                            "expected an index below " + std::to_string(limit));
+        return true;
+    };
+    std::vector<double> positions, triangles, normals, triangleNormals, texcoords, segments, groups;
+    if (!numbers("positions", 3, true, positions) || !numbers("triangles", 3, true, triangles) ||
+        !numbers("normals", 3, false, normals) ||
+        !numbers("triangleNormals", 3, false, triangleNormals) ||
+        !numbers("texcoords", 3, false, texcoords) || !numbers("segments", 2, false, segments) ||
+        !numbers("triangleGroups", 1, false, groups))
+        return false;
+    const std::size_t vertexCount = positions.size() / 3;
+    if (!indices("triangles", triangles, vertexCount) ||
+        !indices("segments", segments, vertexCount) ||
+        !indices("triangleNormals", triangleNormals, normals.size() / 3))
+        return false;
+    if (!triangleNormals.empty() && triangleNormals.size() != triangles.size())
+        return fail(p + "/triangleNormals", "expected three per triangle");
+    if (!texcoords.empty() && texcoords.size() != positions.size())
+        return fail(p + "/texcoords", "expected one per position");
+    if (!groups.empty() && groups.size() * 3 != triangles.size())
+        return fail(p + "/triangleGroups", "expected one per triangle");
+    for (std::size_t i = 0; i < groups.size(); ++i)
+        if (groups[i] != std::floor(groups[i]) || std::abs(groups[i]) > 2147483647.0)
+            return fail(p + "/triangleGroups/" + std::to_string(i), "expected an integer");
+    TriMesh3 mesh;
+    for (std::size_t i = 0; i < positions.size(); i += 3)
+        mesh.positions.emplace_back(positions[i], positions[i + 1], positions[i + 2]);
+    for (std::size_t i = 0; i < normals.size(); i += 3)
+        mesh.normals.emplace_back(normals[i], normals[i + 1], normals[i + 2]);
+    for (std::size_t i = 0; i < texcoords.size(); i += 3)
+        mesh.texcoords.emplace_back(texcoords[i], texcoords[i + 1], texcoords[i + 2]);
+    for (std::size_t i = 0; i < triangles.size(); i += 3)
+        mesh.triangles.push_back(
+            {Index(triangles[i]), Index(triangles[i + 1]), Index(triangles[i + 2])});
+    for (std::size_t i = 0; i < triangleNormals.size(); i += 3)
+        mesh.triangleNormals.push_back({Index(triangleNormals[i]), Index(triangleNormals[i + 1]),
+                                        Index(triangleNormals[i + 2])});
+    for (std::size_t i = 0; i < segments.size(); i += 2)
+        mesh.segments.push_back({Index(segments[i]), Index(segments[i + 1])});
+    for (double g : groups)
+        mesh.triangleGroup.push_back(std::int32_t(g));
+    SceneEditor::setMesh3Of(node, makeMesh3(std::move(mesh)));
+    return true;
+}
+
+bool Reader::buildTree(std::vector<NodeRecord> &records) {
+    std::map<NodeId, std::size_t> byId;
+    for (std::size_t i = 0; i < records.size(); ++i) {
+        const auto [it, inserted] = byId.emplace(records[i].id, i);
+        if (!inserted)
+            return fail(records[i].pointer + "/id", "duplicate id " +
+                                                        std::to_string(records[i].id) + " (also " +
+                                                        records[it->second].pointer + ")");
+    }
+    for (const NodeRecord &r : records) {
+        if (r.parent == kNoNode)
+            continue;
+        const auto it = byId.find(r.parent);
+        if (it == byId.end())
+            return fail(r.pointer + "/parent", "unknown parent id " + std::to_string(r.parent));
+        // Walk up: a chain longer than the node count is a cycle.
+        NodeId up = r.parent;
+        for (std::size_t steps = 0; up != kNoNode; ++steps) {
+            if (up == r.id || steps > records.size())
+                return fail(r.pointer + "/parent", "cyclic parents (node " + std::to_string(r.id) +
+                                                       " ends up under itself)");
+            const auto next = byId.find(up);
+            up = next == byId.end() ? kNoNode : records[next->second].parent;
+        }
+        const Node &parent = *records[it->second].node;
+        if (!canParent(parent, r.node->type()))
+            return fail(r.pointer + "/parent", "a " + std::string(nodeTypeName(r.node->type())) +
+                                                   " cannot go under a " +
+                                                   std::string(nodeTypeName(parent.type())));
+    }
+    // Insert in file order, a parent before its children wherever it is listed.
+    std::set<NodeId> inserted;
+    std::function<void(std::size_t)> insert = [&](std::size_t i) {
+        NodeRecord &r = records[i];
+        if (inserted.count(r.id))
+            return;
+        if (r.parent != kNoNode)
+            insert(byId.at(r.parent));
+        inserted.insert(r.id);
+        SceneEditor::insertNode(m_scene, r.parent, -1, std::move(r.node));
+    };
+    for (std::size_t i = 0; i < records.size(); ++i)
+        insert(i);
+    return true;
+}
+
+/// 1-based line of a byte offset.
+int lineOf(std::string_view text, qsizetype offset) {
+    int line = 1;
+    for (qsizetype i = 0; i < offset && i < qsizetype(text.size()); ++i)
+        if (text[std::size_t(i)] == '\n')
+            ++line;
+    return line;
+}
+
+} // namespace
+
+bool parseScene(std::string_view text, const std::string &sourceName, Scene &scene,
+                std::string *error, std::vector<std::string> *warnings) {
+    QJsonParseError parseError;
+    const QJsonDocument document = QJsonDocument::fromJson(
+        QByteArray::fromRawData(text.data(), qsizetype(text.size())), &parseError);
+    if (parseError.error != QJsonParseError::NoError) {
+        if (error)
+            *error = sourceName + ":" + std::to_string(lineOf(text, parseError.offset)) + ": " +
+                     str(parseError.errorString());
+        return false;
+    }
+    if (!document.isObject()) {
+        if (error)
+            *error = sourceName + ": /: expected an object (not a Fourveo scene)";
+        return false;
+    }
+    Reader reader(sourceName, scene, warnings);
+    if (!reader.read(document.object())) {
+        if (error)
+            *error = reader.error();
+        return false;
+    }
+    return true;
+}
+
+} // namespace fourveo::doc

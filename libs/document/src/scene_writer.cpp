@@ -1,0 +1,269 @@
+// serializeScene: the .fourveo writer. The layout is fixed (docs/scene-format.md) so that
+// writing a scene that was just read gives the same bytes.
+#include <fourveo/document/scene_file.h>
+
+#include <fourveo/document/scene.h>
+
+#include "json_writer.h"
+
+#include <fourveo/anim/curve.h>
+#include <fourveo/anim/rotor_track.h>
+#include <fourveo/mesh/fourdo.h>
+
+namespace fourveo::doc {
+
+namespace {
+
+using detail::JsonWriter;
+
+void writeTangent(JsonWriter &w, const anim::Tangent &t) {
+    w.beginObject(true);
+    w.key("type");
+    w.value(anim::tangentTypeName(t.type));
+    w.key("x");
+    w.value(t.x);
+    w.key("y");
+    w.value(t.y);
+    w.endObject();
+}
+
+void writeCurve(JsonWriter &w, const anim::Curve &curve) {
+    w.beginObject();
+    w.key("weighted");
+    w.value(curve.isWeighted());
+    w.key("preInfinity");
+    w.value(anim::infinityTypeName(curve.preInfinity()));
+    w.key("postInfinity");
+    w.value(anim::infinityTypeName(curve.postInfinity()));
+    w.key("keys");
+    w.beginArray();
+    for (const anim::Key &key : curve.keys()) {
+        w.beginObject(true);
+        w.key("time");
+        w.value(key.frame);
+        w.key("value");
+        w.value(key.value);
+        w.key("in");
+        writeTangent(w, key.in);
+        w.key("out");
+        writeTangent(w, key.out);
+        w.endObject();
+    }
+    w.endArray();
+    w.endObject();
+}
+
+void writeStaticValue(JsonWriter &w, Channel channel, double value) {
+    switch (channelInfo(channel).kind) {
+    case ValueKind::Bool:
+        w.value(value != 0.0);
+        break;
+    case ValueKind::Enum:
+        w.value(displayModeName(static_cast<DisplayMode>(int(value))));
+        break;
+    default:
+        w.value(value);
+    }
+}
+
+void writeAttributes(JsonWriter &w, const Node &node) {
+    // Only what differs from a new node: defaults are implied.
+    bool any = false;
+    for (int i = 0; i < kChannelCount; ++i) {
+        const Channel c = channelAt(i);
+        const anim::Curve *curve = node.curve(c);
+        const double value = node.value(c);
+        if (!node.hasChannel(c) || (!curve && value == channelInfo(c).defaultValue))
+            continue;
+        if (!any) {
+            w.key("attributes");
+            w.beginObject();
+            any = true;
+        }
+        w.key(channelInfo(c).name);
+        if (!curve) {
+            writeStaticValue(w, c, value);
+            continue;
+        }
+        w.beginObject();
+        w.key("value");
+        writeStaticValue(w, c, value);
+        w.key("curve");
+        writeCurve(w, *curve);
+        w.endObject();
+    }
+    if (any)
+        w.endObject();
+}
+
+void writeQuaternion(JsonWriter &w, const Eigen::Quaterniond &q) {
+    w.beginArray(true);
+    w.value(q.w());
+    w.value(q.x());
+    w.value(q.y());
+    w.value(q.z());
+    w.endArray();
+}
+
+void writeRotation(JsonWriter &w, const Node &node) {
+    const anim::RotorTrack *track = node.rotorTrack();
+    if (node.rotationMode() == RotationMode::Euler && !track)
+        return;
+    w.key("rotation");
+    w.beginObject();
+    w.key("mode");
+    w.value(rotationModeName(node.rotationMode()));
+    w.key("keys");
+    w.beginArray();
+    if (track) {
+        for (const anim::RotorKey &key : track->keys()) {
+            w.beginObject(true);
+            w.key("time");
+            w.value(key.frame);
+            w.key("left");
+            writeQuaternion(w, key.rotor.left());
+            w.key("right");
+            writeQuaternion(w, key.rotor.right());
+            w.endObject();
+        }
+    }
+    w.endArray();
+    w.endObject();
+}
+
+template <typename Vector>
+void writeVectors(JsonWriter &w, const char *name, const std::vector<Vector> &vectors) {
+    if (vectors.empty())
+        return;
+    w.key(name);
+    w.beginArray(true);
+    for (const Vector &v : vectors)
+        for (int k = 0; k < v.size(); ++k)
+            w.value(v[k]);
+    w.endArray();
+}
+
+template <typename Indices>
+void writeIndices(JsonWriter &w, const char *name, const std::vector<Indices> &items) {
+    if (items.empty())
+        return;
+    w.key(name);
+    w.beginArray(true);
+    for (const Indices &item : items)
+        for (auto index : item)
+            w.value(std::uint64_t(index));
+    w.endArray();
+}
+
+void writeMesh3(JsonWriter &w, const TriMesh3 &mesh) {
+    w.key("mesh3");
+    w.beginObject();
+    w.key("positions");
+    w.beginArray(true);
+    for (const Vec3 &p : mesh.positions)
+        for (int k = 0; k < 3; ++k)
+            w.value(p[k]);
+    w.endArray();
+    w.key("triangles");
+    w.beginArray(true);
+    for (const auto &t : mesh.triangles)
+        for (Index i : t)
+            w.value(std::uint64_t(i));
+    w.endArray();
+    writeVectors(w, "normals", mesh.normals);
+    writeIndices(w, "triangleNormals", mesh.triangleNormals);
+    writeVectors(w, "texcoords", mesh.texcoords);
+    writeIndices(w, "segments", mesh.segments);
+    if (!mesh.triangleGroup.empty()) {
+        w.key("triangleGroups");
+        w.beginArray(true);
+        for (std::int32_t g : mesh.triangleGroup)
+            w.value(double(g));
+        w.endArray();
+    }
+    w.endObject();
+}
+
+void writeNode(JsonWriter &w, const Node &node) {
+    w.beginObject();
+    w.key("id");
+    w.value(std::uint64_t(node.id()));
+    w.key("name");
+    w.value(node.name());
+    w.key("type");
+    w.value(nodeTypeName(node.type()));
+    w.key("parent");
+    if (node.parentId() == kNoNode)
+        w.null();
+    else
+        w.value(std::uint64_t(node.parentId()));
+    writeAttributes(w, node);
+    writeRotation(w, node);
+    if (node.type() == NodeType::Shape4) {
+        if (node.shape().isImported()) {
+            w.key("mesh4");
+            w.value(node.mesh4() ? format4do(node.mesh4()->mesh()) : format4do(TetMesh4{}));
+        } else {
+            w.key("shape");
+            w.beginObject();
+            w.key("generator");
+            w.value(node.shape().generatorId);
+            w.key("parameters");
+            w.beginObject();
+            for (const auto &[id, value] : node.shape().parameters) {
+                w.key(id);
+                w.value(value);
+            }
+            w.endObject();
+            w.endObject();
+        }
+    }
+    if (node.type() == NodeType::Object3)
+        writeMesh3(w, node.mesh3() ? *node.mesh3() : TriMesh3{});
+    w.endObject();
+}
+
+void writeSubtree(JsonWriter &w, const Node &node) {
+    writeNode(w, node);
+    for (std::size_t i = 0; i < node.childCount(); ++i)
+        writeSubtree(w, *node.child(i));
+}
+
+} // namespace
+
+std::string serializeScene(const Scene &scene) {
+    JsonWriter w;
+    w.beginObject();
+    w.key("format");
+    w.value("fourveo-scene");
+    w.key("version");
+    w.value(std::uint64_t(kSceneFormatVersion));
+    w.key("time");
+    w.beginObject();
+    const TimeSettings &time = scene.timeSettings();
+    w.key("start");
+    w.value(time.start);
+    w.key("end");
+    w.value(time.end);
+    w.key("fps");
+    w.value(time.fps);
+    w.key("current");
+    w.value(scene.currentFrame());
+    w.endObject();
+    w.key("activeCamera");
+    if (scene.activeCamera() == kNoNode)
+        w.null();
+    else
+        w.value(std::uint64_t(scene.activeCamera()));
+    // Parents before children, siblings in order: reading the list back rebuilds the tree.
+    w.key("nodes");
+    w.beginArray();
+    const Node &root = scene.root();
+    for (std::size_t i = 0; i < root.childCount(); ++i)
+        writeSubtree(w, *root.child(i));
+    w.endArray();
+    w.endObject();
+    return w.take();
+}
+
+} // namespace fourveo::doc

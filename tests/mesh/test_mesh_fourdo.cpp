@@ -228,6 +228,28 @@ private slots:
         QVERIFY((mesh.tets[1] == Tet{5, 1, 2, 4}));
         QVERIFY((mesh.tets[2] == Tet{5, 2, 3, 4}));
     }
+    void laterCornerWithOtherIndexSplitsAfterSameIndexCorners() {
+        // The first tetrahedra index normals like positions (nothing is stored for them); the
+        // third uses normal 4 at position 0, which splits position 0.
+        const std::string text = "4DO 1\n"
+                                 "v 0 0 0 0\nv 1 0 0 0\nv 0 1 0 0\nv 0 0 1 0\nv 0 0 0 1\n"
+                                 "vn 1 0 0 0\nvn 0 1 0 0\nvn 0 0 1 0\nvn 0 0 0 1\nvn 0 0 0 -1\n"
+                                 "tformat v/vn\n"
+                                 "t 0/0 1/1 2/2 3/3\n"
+                                 "t 1/1 2/2 3/3 4/4\n"
+                                 "t 0/4 1/1 2/2 4/4\n";
+        TetMesh4 mesh;
+        std::string error;
+        QVERIFY2(parse(text, mesh, &error), error.c_str());
+        QCOMPARE(mesh.vertexCount(), std::size_t(6));
+        QVERIFY((mesh.tets[0] == Tet{0, 1, 2, 3}));
+        QVERIFY((mesh.tets[1] == Tet{1, 2, 3, 4}));
+        QVERIFY((mesh.tets[2] == Tet{5, 1, 2, 4}));
+        QCOMPARE(mesh.normals[0], Vec4(1, 0, 0, 0));
+        QCOMPARE(mesh.normals[4], Vec4(0, 0, 0, -1));
+        QCOMPARE(mesh.normals[5], Vec4(0, 0, 0, -1));
+        QCOMPARE(mesh.positions[5], Vec4(0, 0, 0, 0));
+    }
     void perTetTexcoordAppliesToItsCorners() {
         const std::string text = "4DO 1\n"
                                  "v 0 0 0 0\nv 1 0 0 0\nv 0 1 0 0\nv 0 0 1 0\nv 0 0 0 1\n"

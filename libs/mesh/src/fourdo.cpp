@@ -88,7 +88,27 @@ std::string format4do(const TetMesh4 &mesh, std::string_view headerComment) {
     std::string out;
     const std::size_t nv = mesh.positions.size();
     const std::size_t nt = mesh.tets.size();
-    out.resize(64 + nv * 80 + nt * 40);
+    {
+        // A close estimate up front (doubles average about 20 characters), so the buffer is
+        // allocated once; the writer still grows it if the estimate falls short.
+        const std::size_t fieldCount = 1 + (mesh.normals.size() == nv && nv) +
+                                       (mesh.texcoords.size() == nv && nv) +
+                                       (mesh.colors.size() == nv && nv);
+        const std::size_t indexChars = static_cast<std::size_t>(detail::decimalDigits(nv)) + 1;
+        std::size_t estimate = 4096 + headerComment.size() + nv * 2 + 4 * 21 * nv;
+        if (mesh.normals.size() == nv)
+            estimate += nv * (3 + 4 * 21);
+        if (mesh.texcoords.size() == nv)
+            estimate += nv * (3 + 3 * 21);
+        if (mesh.colors.size() == nv)
+            estimate += nv * 16;
+        estimate +=
+            nt * (3 + (mesh.tetColors.size() == nt ? indexChars : 0) + 4 * fieldCount * indexChars);
+        estimate += mesh.cellTets.size() * indexChars + mesh.cellCount() * 3;
+        estimate += mesh.polylineVertices.size() * fieldCount * indexChars;
+        detail::reserveLargeBuffer(out, estimate);
+        out.resize(estimate);
+    }
     {
         Writer w(out);
         w.text("4DO 1\n");

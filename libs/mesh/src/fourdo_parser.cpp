@@ -176,6 +176,18 @@ private:
                       std::uint32_t *elementColor);
     void resolve(TetMesh4 &mesh);
 
+    /// The corner of position p when every per-vertex attribute of the tformat has p's index.
+    Corner identityCorner(std::uint32_t p) const {
+        Corner c;
+        if (tformatVertexHas_[kNormal])
+            c.normal = p;
+        if (tformatVertexHas_[kTex])
+            c.tex = p;
+        if (tformatVertexHas_[kColor])
+            c.color = p;
+        return c;
+    }
+
     std::string_view text_;
     const std::string &name_;
     const char *cur_ = nullptr;
@@ -199,7 +211,7 @@ private:
     std::vector<Corner> tetCorners_;      ///< 4 per tetrahedron, only when any is not plain
     std::vector<Corner> polylineCorners_; ///< one per polyline vertex, likewise
     bool tetCornersUsed_ = false, polylineCornersUsed_ = false;
-    std::vector<std::uint32_t> tetColorIndex_;
+    bool tformatVertexHas_[kAttrCount] = {true, false, false, false};
     std::int32_t currentMaterial_ = -1;
     bool materialSeen_ = false;
 };
@@ -420,6 +432,12 @@ void Parser::format(ElementFormat &format, const char *command, bool used) {
              " (line " + std::to_string(command[0] == 't' ? firstTetLine_ : firstPolylineLine_) +
              "), which used the default format 'v'");
     format = std::move(f);
+    if (&format == &tformat_) {
+        for (int a = 0; a < kAttrCount; ++a)
+            tformatVertexHas_[a] = false;
+        for (const Attr a : tformat_.perVertex)
+            tformatVertexHas_[a] = true;
+    }
 }
 
 // One corner token such as "3/1/0" against the per-vertex list; returns the position index.
@@ -498,43 +516,72 @@ void Parser::tet() {
         firstTetLine_ = line_;
     }
     const ElementFormat &f = tformat_;
+    // One pass over the tokens (at most 3 per-tetrahedron items and 4 vertices).
     const std::size_t expected = f.perElement.size() + 4;
-    const std::size_t n = countRemainingTokens();
-    if (n != expected)
+    std::string_view tokens[8];
+    std::size_t n = 0;
+    while (n < expected && nextToken(tokens[n]))
+        ++n;
+    std::string_view extra;
+    if (n != expected || nextToken(extra)) {
+        if (n == expected)
+            n += 1 + countRemainingTokens();
         fail("t takes " + std::to_string(expected) + " items with the format '" + f.text + "' (" +
              (f.perElement.empty() ? std::string() : "per-tetrahedron data, then ") +
              "4 vertices), found " + std::to_string(n));
+    }
     Corner shared;
     std::uint32_t tetColor = kNone;
-    elementAttrs(f, "t", shared, &tetColor);
+    for (std::size_t i = 0; i < f.perElement.size(); ++i) {
+        switch (f.perElement[i]) {
+        case kNormal:
+            shared.normal = parseIndex(tokens[i], normals_.size(), "t", "normal");
+            break;
+        case kTex:
+            shared.tex = parseIndex(tokens[i], texcoords_.size(), "t", "texture coordinate");
+            break;
+        case kColor:
+            tetColor = parseIndex(tokens[i], colors_.size(), "t", "colour");
+            break;
+        default:
+            break;
+        }
+    }
     Tet tet{};
     Corner corners[4];
-    std::string_view token;
+    const std::string_view *vertexTokens = tokens + f.perElement.size();
     for (std::size_t i = 0; i < 4; ++i) {
-        nextToken(token);
         corners[i] = shared;
-        if (f.perVertex.size() == 1) {
-            tet[i] = parseIndex(token, mesh_.positions.size(), "t", "vertex");
-        } else {
-            tet[i] = corner(token, f, corners[i], "t", i);
-        }
+        if (f.perVertex.size() == 1)
+            tet[i] = parseIndex(vertexTokens[i], mesh_.positions.size(), "t", "vertex");
+        else
+            tet[i] = corner(vertexTokens[i], f, corners[i], "t", i);
     }
     const std::size_t t = mesh_.tets.size();
     if (t >= (std::size_t(1) << 31))
         fail("too many tetrahedra");
     mesh_.tets.push_back(tet);
-    const bool plain =
-        corners[0].plain() && corners[1].plain() && corners[2].plain() && corners[3].plain();
-    if (!plain && !tetCornersUsed_) {
-        tetCornersUsed_ = true;
-        tetCorners_.resize(4 * t);
+    // Corners are stored only once one differs from what identityCorner() rebuilds from the
+    // position (the common `v/vn` with equal indices, as format4do writes, stores nothing).
+    if (!tetCornersUsed_) {
+        for (std::size_t i = 0; i < 4; ++i) {
+            const Corner same = identityCorner(tet[i]);
+            if (corners[i].normal != same.normal || corners[i].tex != same.tex ||
+                corners[i].color != same.color) {
+                tetCornersUsed_ = true;
+                tetCorners_.reserve(4 * (t + 1));
+                for (std::size_t u = 0; u < t; ++u)
+                    for (int k = 0; k < 4; ++k)
+                        tetCorners_.push_back(identityCorner(mesh_.tets[u][k]));
+                break;
+            }
+        }
     }
     if (tetCornersUsed_)
         tetCorners_.insert(tetCorners_.end(), corners, corners + 4);
-    if (tetColor != kNone) {
-        tetColorIndex_.resize(t, kNone);
-        tetColorIndex_.push_back(tetColor);
-    }
+    // The format is fixed from the first t on, so either every tetrahedron has a colour or none.
+    if (tetColor != kNone)
+        mesh_.tetColors.push_back(colors_[tetColor]);
     if (materialSeen_) {
         mesh_.tetMaterial.resize(t, -1);
         mesh_.tetMaterial.push_back(currentMaterial_);
@@ -637,17 +684,8 @@ void Parser::usemtl() {
 void Parser::resolve(TetMesh4 &mesh) {
     const std::size_t nv = mesh.positions.size();
     const std::size_t nt = mesh.tets.size();
-    if (!tetColorIndex_.empty()) {
-        tetColorIndex_.resize(nt, kNone);
-        mesh.tetColors.resize(nt);
-        for (std::size_t t = 0; t < nt; ++t)
-            if (tetColorIndex_[t] != kNone)
-                mesh.tetColors[t] = colors_[tetColorIndex_[t]];
-    }
     if (!mesh.tetMaterial.empty())
         mesh.tetMaterial.resize(nt, currentMaterial_ < 0 ? -1 : mesh.tetMaterial.back());
-    if (tetCornersUsed_)
-        tetCorners_.resize(4 * nt);
     if (polylineCornersUsed_)
         polylineCorners_.resize(mesh.polylineVertices.size());
 
@@ -660,6 +698,9 @@ void Parser::resolve(TetMesh4 &mesh) {
             referenced[kColor] |= c.color != kNone;
         }
     }
+    if (!tetCornersUsed_ && nt > 0)
+        for (int a = kNormal; a < kAttrCount; ++a)
+            referenced[a] |= tformatVertexHas_[a];
     const bool withNormals = referenced[kNormal] || (nv > 0 && normals_.size() == nv);
     const bool withTex = referenced[kTex] || (nv > 0 && texcoords_.size() == nv);
     const bool withColors = referenced[kColor] || (nv > 0 && colors_.size() == nv);
@@ -737,7 +778,8 @@ void Parser::resolve(TetMesh4 &mesh) {
     for (std::size_t t = 0; t < nt; ++t)
         for (int i = 0; i < 4; ++i)
             mesh.tets[t][i] =
-                resolveCorner(mesh.tets[t][i], tetCornersUsed_ ? tetCorners_[4 * t + i] : none);
+                resolveCorner(mesh.tets[t][i], tetCornersUsed_ ? tetCorners_[4 * t + i]
+                                                               : identityCorner(mesh.tets[t][i]));
     for (std::size_t i = 0; i < mesh.polylineVertices.size(); ++i)
         mesh.polylineVertices[i] = resolveCorner(mesh.polylineVertices[i],
                                                  polylineCornersUsed_ ? polylineCorners_[i] : none);

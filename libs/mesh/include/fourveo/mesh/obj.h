@@ -23,8 +23,11 @@ struct ObjIndexBase {
 
 /// Appends `# line` for every line of `comment` (may be empty).
 void appendObjComment(std::string &out, std::string_view comment);
-/// Appends one object: `o name`, optional `usemtl`, then v, vt, vn, f and l lines.
-/// Coordinates are written as the shortest text that reads back as the same float.
+/// Appends one object: `o name`, optional `usemtl`, then v, vt, vn, f (`a b c`, `a//n` or
+/// `a/t/n`, 1-based from `base`, counter-clockwise as stored) and l lines.
+/// Coordinates are rounded to float, since OBJ consumers (Blender, Maya, Houdini, tinyobjloader)
+/// read floats, and written as the shortest text that reads back as that float
+/// (std::to_chars(float)). Control characters in names become spaces.
 void appendObjObject(std::string &out, const TriMesh3 &mesh, std::string_view name,
                      std::string_view material, ObjIndexBase &base,
                      const ObjWriteOptions &options = {});

@@ -147,9 +147,10 @@ bool Converter::run(const std::vector<tinyobj::shape_t> &shapes, TriMesh3 &out,
     m_texcoordOfPosition.assign(mesh.positions.size(), -1);
     if (m_withNormals) {
         mesh.normals = m_scan.normals;
-        // Keep unit normals bit for bit; scale the others (TriMesh3 holds unit normals).
+        // Keep normals that are unit to float precision (OBJ holds floats) bit for bit; scale
+        // the others (TriMesh3 holds unit normals).
         for (Vec3 &normal : mesh.normals)
-            if (normal.squaredNorm() > 0 && std::abs(normal.squaredNorm() - 1.0) > 1e-9)
+            if (normal.squaredNorm() > 0 && std::abs(normal.squaredNorm() - 1.0) > 1e-6)
                 normal.normalize();
     }
 

@@ -235,11 +235,19 @@ private slots:
         MeshData data;
         QVERIFY2(m_objIn->read(file, {}, data, {}, &error), error.c_str());
         const TriMesh3 &back = std::get<TriMesh3>(data);
-        QCOMPARE(back.positions, mesh.positions);
+        // OBJ holds floats (obj.h writes the shortest text of the float nearest each double), so
+        // the coordinates agree as floats.
+        auto asFloats = [](const std::vector<Vec3> &v) {
+            std::vector<Eigen::Vector3f> out;
+            for (const Vec3 &p : v)
+                out.push_back(p.cast<float>());
+            return out;
+        };
+        QVERIFY(asFloats(back.positions) == asFloats(mesh.positions));
         QVERIFY(back.triangles == mesh.triangles);
-        QCOMPARE(back.normals, mesh.normals);
+        QVERIFY(asFloats(back.normals) == asFloats(mesh.normals));
         QVERIFY(back.triangleNormals == mesh.triangleNormals);
-        QCOMPARE(back.texcoords, mesh.texcoords);
+        QVERIFY(asFloats(back.texcoords) == asFloats(mesh.texcoords));
         QVERIFY(back.segments == mesh.segments);
     }
 

@@ -2,6 +2,7 @@
 add_subdirectory(math)
 add_subdirectory(anim)
 add_subdirectory(mesh)
+add_subdirectory(document)
 add_subdirectory(sdk)
 add_subdirectory(plugins)
 add_subdirectory(cli)

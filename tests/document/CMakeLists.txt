@@ -1,0 +1,13 @@
+# The document: undo behaviour, tree edits, animation commands, evaluation, random edit sequences
+# and scene files. The shapes core supplies real meshes through a test ShapeSource.
+set(FOURVEO_DOCUMENT_TEST_LIBS fourveo_document fourveo_shapes_core)
+fourveo_add_test(document_undo SOURCES test_document_undo.cpp
+    LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
+fourveo_add_test(document_tree SOURCES test_document_tree.cpp
+    LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
+fourveo_add_test(document_animation SOURCES test_document_animation.cpp
+    LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
+fourveo_add_test(document_evaluate SOURCES test_document_evaluate.cpp
+    LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
+fourveo_add_test(document_random SOURCES test_document_random.cpp
+    LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)

@@ -1,0 +1,67 @@
+#pragma once
+// Shared by the document tests: a ShapeSource over fourveo_shapes_core and small helpers.
+#include <fourveo/document/scene.h>
+#include <fourveo/document/shape_source.h>
+
+#include <fourveo/shapes/shapes.h>
+
+#include <QtTest>
+
+#include <stdexcept>
+
+namespace fourveo::doc::test {
+
+/// "hypercube" (size) and "hypersphere" (radius, segments), as the shapes plugin offers them.
+class TestShapeSource : public ShapeSource {
+public:
+    bool generate(const std::string &generatorId, const ShapeParameters &params, TetMesh4 &out,
+                  std::string *error) const override {
+        auto get = [&](const char *id, double fallback) {
+            const auto it = params.find(id);
+            return it == params.end() ? fallback : it->second;
+        };
+        try {
+            if (generatorId == "hypercube") {
+                out = shapes::makeHypercube(get("size", 2.0));
+                return true;
+            }
+            if (generatorId == "hypersphere") {
+                out = shapes::makeHypersphere(get("radius", 1.0), int(get("segments", 2)));
+                return true;
+            }
+        } catch (const std::invalid_argument &e) {
+            if (error)
+                *error = e.what();
+            return false;
+        }
+        if (error)
+            *error = "unknown generator";
+        return false;
+    }
+};
+
+inline const TestShapeSource &shapeSource() {
+    static const TestShapeSource source;
+    return source;
+}
+
+inline bool near(const Mat5 &a, const Mat5 &b, double tolerance = 1e-9) {
+    return (a - b).cwiseAbs().maxCoeff() <= tolerance;
+}
+
+inline QByteArray printable(const Mat5 &m) {
+    QByteArray text;
+    for (int r = 0; r < 5; ++r) {
+        for (int c = 0; c < 5; ++c)
+            text += QByteArray::number(m(r, c), 'g', 12) + ' ';
+        text += '\n';
+    }
+    return text;
+}
+
+} // namespace fourveo::doc::test
+
+#define FOURVEO_COMPARE_MAT5(actual, expected, tolerance)                                          \
+    QVERIFY2(::fourveo::doc::test::near((actual), (expected), (tolerance)),                        \
+             ::fourveo::doc::test::printable(actual) + "expected\n" +                              \
+                 ::fourveo::doc::test::printable(expected))

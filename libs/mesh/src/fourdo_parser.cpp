@@ -798,26 +798,27 @@ void Parser::resolve(TetMesh4 &mesh) {
 }
 
 bool Parser::run(TetMesh4 &out, std::string *error) {
-    const char *p = text_.data();
-    const char *const textEnd = p + text_.size();
+    const std::size_t size = text_.size();
+    std::size_t offset = 0;
     // A UTF-8 byte order mark is not part of the first command.
-    if (text_.size() >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0)
-        p += 3;
+    if (size >= 3 && std::memcmp(text_.data(), "\xEF\xBB\xBF", 3) == 0)
+        offset = 3;
     try {
-        while (p < textEnd) {
+        while (offset < size) {
             ++line_;
-            const char *lineEnd = static_cast<const char *>(
-                std::memchr(p, '\n', static_cast<std::size_t>(textEnd - p)));
-            if (!lineEnd)
-                lineEnd = textEnd;
-            cur_ = p;
-            end_ = lineEnd;
-            p = lineEnd < textEnd ? lineEnd + 1 : textEnd;
-            if (end_ > cur_ && end_[-1] == '\r')
-                --end_;
-            if (const char *hash = static_cast<const char *>(
-                    std::memchr(cur_, '#', static_cast<std::size_t>(end_ - cur_))))
-                end_ = hash;
+            const char *base = text_.data() + offset;
+            const std::size_t remaining = size - offset;
+            const void *newline = std::memchr(base, '\n', remaining);
+            std::size_t length =
+                newline ? static_cast<std::size_t>(static_cast<const char *>(newline) - base)
+                        : remaining;
+            offset += newline ? length + 1 : length;
+            if (length > 0 && base[length - 1] == '\r')
+                --length;
+            if (const void *hash = std::memchr(base, '#', length))
+                length = static_cast<std::size_t>(static_cast<const char *>(hash) - base);
+            cur_ = base;
+            end_ = base + length;
             std::string_view keyword;
             if (!nextToken(keyword))
                 continue;

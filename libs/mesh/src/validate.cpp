@@ -5,7 +5,9 @@
 #include <fourveo/math/vector4.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 namespace fourveo {
 
@@ -15,11 +17,14 @@ bool MeshReport::valid() const {
 
 namespace detail {
 
-std::vector<std::uint8_t> classifyTets(const TetMesh4 &mesh, double tolerance, double *volume) {
+namespace {
+
+// Classifies tetrahedra [first, last) and returns the sum of their volume terms.
+double classifyRange(const TetMesh4 &mesh, double tolerance, std::size_t first, std::size_t last,
+                     std::uint8_t *state) {
     const std::size_t nv = mesh.positions.size();
-    std::vector<std::uint8_t> state(mesh.tets.size(), 0);
     double sum = 0.0;
-    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    for (std::size_t t = first; t < last; ++t) {
         const Tet &k = mesh.tets[t];
         if (k[0] >= nv || k[1] >= nv || k[2] >= nv || k[3] >= nv) {
             state[t] = 1;
@@ -48,7 +53,37 @@ std::vector<std::uint8_t> classifyTets(const TetMesh4 &mesh, double tolerance, d
         }
         // det[e1, e2, e3, v0] = v0 · cross4(e1, e2, e3) (TetMesh4::signedVolumeTerm).
         sum += v0.dot(n) / 24.0;
+        state[t] = 0;
     }
+    return sum;
+}
+
+} // namespace
+
+std::vector<std::uint8_t> classifyTets(const TetMesh4 &mesh, double tolerance, double *volume) {
+    const std::size_t nt = mesh.tets.size();
+    std::vector<std::uint8_t> state(nt);
+    // Fixed blocks summed in block order: the volume does not depend on the thread count.
+    constexpr std::size_t kBlock = std::size_t(1) << 16;
+    const std::size_t blocks = (nt + kBlock - 1) / kBlock;
+    std::vector<double> sums(blocks, 0.0);
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t b; (b = next.fetch_add(1)) < blocks;)
+            sums[b] = classifyRange(mesh, tolerance, b * kBlock, std::min(nt, (b + 1) * kBlock),
+                                    state.data());
+    };
+    const std::size_t threads =
+        std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), blocks);
+    std::vector<std::thread> pool;
+    for (std::size_t i = 1; i < threads; ++i)
+        pool.emplace_back(work);
+    work();
+    for (std::thread &t : pool)
+        t.join();
+    double sum = 0.0;
+    for (double s : sums)
+        sum += s;
     if (volume)
         *volume = sum;
     return state;

@@ -11,3 +11,5 @@ fourveo_add_test(document_evaluate SOURCES test_document_evaluate.cpp
     LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
 fourveo_add_test(document_random SOURCES test_document_random.cpp
     LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
+fourveo_add_test(document_file SOURCES test_document_file.cpp
+    LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)

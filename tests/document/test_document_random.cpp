@@ -288,7 +288,11 @@ class TestDocumentRandom : public QObject {
         QUndoStack *stack = scene.undoStack();
         std::map<int, std::string> states{{initialIndex, initial}};
         while (editor.pushes < edits) {
-            editor.step();
+            try {
+                editor.step();
+            } catch (const std::exception &e) {
+                qFatal("edit after %d pushes: %s (top: %s)", editor.pushes, e.what(), qPrintable(stack->text(stack->index() - 1)));
+            }
             states[stack->index()] = snapshot(scene);
         }
         const std::string final = snapshot(scene);
@@ -298,7 +302,11 @@ class TestDocumentRandom : public QObject {
             QVERIFY2(editor.kinds[kind] > 0, qPrintable(QString::number(kind)));
 
         while (stack->index() > initialIndex) {
-            stack->undo();
+            try {
+                stack->undo();
+            } catch (const std::exception &e) {
+                qFatal("undo of %d (%s): %s", stack->index(), qPrintable(stack->text(stack->index() - 1)), e.what());
+            }
             QVERIFY2(snapshot(scene) == states.at(stack->index()),
                      qPrintable(QString("undo to %1: %2")
                                     .arg(stack->index())
@@ -306,7 +314,11 @@ class TestDocumentRandom : public QObject {
         }
         QCOMPARE(snapshot(scene), initial);
         while (stack->canRedo()) {
-            stack->redo();
+            try {
+                stack->redo();
+            } catch (const std::exception &e) {
+                qFatal("redo of %d (%s): %s", stack->index(), qPrintable(stack->text(stack->index())), e.what());
+            }
             QVERIFY2(snapshot(scene) == states.at(stack->index()),
                      qPrintable(QString("redo to %1: %2")
                                     .arg(stack->index())

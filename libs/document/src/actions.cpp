@@ -5,6 +5,8 @@
 
 #include "edit_rules.h"
 
+#include <fourveo/math/transform.h>
+
 #include <QCoreApplication>
 #include <QUndoStack>
 
@@ -35,6 +37,18 @@ NodeId groupNodes(Scene &scene, const std::vector<NodeId> &ids, const std::strin
         if (scene.node(id)->parentId() != parent)
             parent = kNoNode;
     const int index = parent == first->parentId() ? first->indexInParent() : -1;
+    // The new group's world is its parent's; check now that every node can keep its world
+    // under it, so the macro below never stops halfway.
+    const double frame = scene.currentFrame();
+    const Mat5 parentInverse = inverseAffine(scene.worldMatrix(parent, frame));
+    for (NodeId id : top) {
+        const Node *node = scene.node(id);
+        Animation scratch = node->animation();
+        if (scene.worldMatrix(node->parentId(), frame) != scene.worldMatrix(parent, frame) &&
+            !writeLocalTransform(*node, parentInverse * scene.worldMatrix(id, frame), frame,
+                                 scratch, why))
+            return refuse(error, "group: " + why), kNoNode;
+    }
 
     auto *add = new AddNodeCommand(scene, NodeType::Group, name, parent, {}, index);
     if (!add->isValid()) {

@@ -12,7 +12,7 @@
 namespace fourveo::doc {
 
 bool canParent(const Node &parent, NodeType childType) {
-    if (!parent.parent()) // the root
+    if (parent.id() == kNoNode) // the root
         return true;
     const bool parentIs3d = parent.type() == NodeType::Object3;
     const bool childIs3d = childType == NodeType::Object3;

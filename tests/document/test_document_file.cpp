@@ -1,0 +1,446 @@
+// .fourveo files: byte-identical round trips, the schema, atomic saves, loading that replaces the
+// document only on success, a message of its own for every kind of bad file, and the version-1
+// fixture that every later version must still read.
+#include "document_test_util.h"
+#include "schema_check.h"
+
+#include <fourveo/document/animation_commands.h>
+#include <fourveo/document/evaluate.h>
+#include <fourveo/document/node_commands.h>
+#include <fourveo/document/scene_file.h>
+#include <fourveo/document/selection_model.h>
+#include <fourveo/document/value_commands.h>
+
+#include <fourveo/anim/curve.h>
+#include <fourveo/anim/rotor_track.h>
+#include <fourveo/math/transform.h>
+#include <fourveo/mesh/file_io.h>
+
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+#include <random>
+
+using namespace fourveo;
+using namespace fourveo::doc;
+
+namespace {
+
+const std::string kFixture = FOURVEO_SOURCE_DIR "/tests/document/fixtures/scene-v1.fourveo";
+const QString kSchema = FOURVEO_SOURCE_DIR "/docs/scene-format.schema.json";
+
+void push(Scene &scene, SceneCommand *command) {
+    std::string error;
+    if (!scene.push(command, &error))
+        qFatal("push: %s", error.c_str());
+}
+
+NodeId add(Scene &scene, SceneCommand *command) {
+    NodeId id = kNoNode;
+    if (auto *a = dynamic_cast<AddNodeCommand *>(command))
+        id = a->nodeId();
+    push(scene, command);
+    return id;
+}
+
+/// A scene with one of everything and awkward numbers: random keys of every tangent type,
+/// random rotors, names that need escaping, and both kinds of imported mesh.
+void buildRichScene(Scene &scene) {
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const NodeId group =
+        add(scene, new AddNodeCommand(scene, NodeType::Group, "rig \"main\"\n\ttab ünï"));
+    const NodeId cube = add(scene, new AddNodeCommand(scene, NodeType::Shape4, "cube", group,
+                                                      {"hypercube", {{"size", 1.0 / 3.0}}}));
+    const NodeId ball =
+        add(scene, new AddNodeCommand(scene, NodeType::Shape4, "ball", group,
+                                      {"hypersphere", {{"radius", 0.1}, {"segments", 2}}}));
+    const NodeId imported =
+        add(scene, new ImportMeshCommand(scene, shapes::makeHexadecachoron(0.7), "imp"));
+    TriMesh3 tri;
+    tri.positions = {Vec3(0.1, 0.2, 0.3), Vec3(1e-300, -0.0, 5e20), Vec3(0, 1, 0), Vec3(2, 2, 2)};
+    tri.triangles = {{0, 1, 2}, {1, 3, 2}};
+    tri.normals = {Vec3(0, 0, 1), Vec3(0.6, 0.8, 0)};
+    tri.triangleNormals = {{0, 0, 1}, {1, 1, 0}};
+    tri.texcoords = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0.5)};
+    tri.segments = {{0, 3}};
+    tri.triangleGroup = {-1, 7};
+    const NodeId floor = add(scene, new ImportMeshCommand(scene, tri, "floor"));
+    const NodeId camera = add(scene, new AddNodeCommand(scene, NodeType::Camera4, "cam"));
+
+    push(scene,
+         new SetAttributeCommand(scene,
+                                 {{cube, Channel::Tx},
+                                  {cube, Channel::Rxw},
+                                  {cube, Channel::Hyw},
+                                  {cube, Channel::ColorG},
+                                  {cube, Channel::DisplayMode},
+                                  {cube, Channel::Marker},
+                                  {floor, Channel::Sz},
+                                  {camera, Channel::EyeDistance},
+                                  {group, Channel::Visibility}},
+                                 {0.1 + 0.2, -1e-7, 1.0 / 7.0, 0.3, 2.0, 0.0, 3.5, 4.25, 0.0}));
+    const Channel channels[] = {Channel::Tw, Channel::Ryz, Channel::Sx, Channel::ColorA};
+    for (NodeId node : {cube, ball, imported}) {
+        for (Channel c : channels) {
+            std::vector<KeySpec> keys;
+            for (int k = 0; k < 5; ++k)
+                keys.push_back({node, c, k * 7.3 + u(rng),
+                                c == Channel::ColorA ? 0.5 + 0.5 * u(rng) : 10 * u(rng)});
+            push(scene, new SetKeysCommand(scene, keys, node != ball));
+        }
+    }
+    const anim::Curve *tw = scene.node(cube)->curve(Channel::Tw);
+    for (std::size_t k = 0; k < tw->size(); ++k) {
+        TangentChange change;
+        change.inType = anim::TangentType(k % 6);
+        change.outType = anim::TangentType((k + 3) % 6);
+        push(scene, new SetTangentsCommand(scene, {{cube, Channel::Tw, tw->key(k).frame}}, change));
+    }
+    push(scene,
+         new SetTangentsCommand(
+             scene, {{cube, Channel::Ryz, scene.node(cube)->curve(Channel::Ryz)->key(2).frame}},
+             {std::nullopt, std::nullopt, std::array<double, 2>{2.5, u(rng)},
+              std::array<double, 2>{0.3, u(rng)}}));
+    push(scene, new SetCurveWeightedCommand(scene, {{cube, Channel::Ryz}}, true));
+    push(scene,
+         new SetInfinityCommand(scene, {{ball, Channel::Sx}}, anim::InfinityType::CycleWithOffset,
+                                anim::InfinityType::Oscillate));
+    push(scene, new SetKeysCommand(scene, {{floor, Channel::Visibility, 3, 1},
+                                           {floor, Channel::Visibility, 9, 0}}));
+    push(scene, new SetRotationModeCommand(scene, ball, RotationMode::Rotor));
+    for (int k = 0; k < 6; ++k) {
+        PlaneAngles a;
+        for (double &x : a)
+            x = 3 * u(rng);
+        push(scene,
+             new SetRotorKeyCommand(scene, ball, k * 5.5, Rotor4::fromPlaneAngles(a), false));
+    }
+    push(scene, new SetRotorKeyCommand(scene, imported, 2, Rotor4::fromPlaneAngle(Plane::YW, 0.3)));
+    Camera4 eye;
+    eye.from = Vec4(0.3, 1.7, -2.2, 4.1);
+    eye.to = Vec4(0.1, 0.0, 0.2, -0.3);
+    push(scene, new CameraLookAtCommand(scene, camera, eye));
+    push(scene, new SetTimeSettingsCommand(scene, {-12.5, 250, 29.97}));
+    scene.setCurrentFrame(17.25);
+}
+
+std::string readText(const std::string &path) {
+    std::string text, error;
+    if (!readFile(path, text, &error))
+        qFatal("%s", error.c_str());
+    return text;
+}
+
+QJsonValue readJson(const QString &path) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        qFatal("cannot open %s", qPrintable(path));
+    return QJsonDocument::fromJson(file.readAll()).object();
+}
+
+} // namespace
+
+class TestDocumentFile : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    std::string path(const char *name) const { return (m_dir.path() + "/" + name).toStdString(); }
+
+    void write(const std::string &file, const std::string &text) {
+        std::string error;
+        QVERIFY2(writeFileAtomically(file, text, &error), error.c_str());
+    }
+
+private slots:
+    void saveLoadSaveGivesByteIdenticalFiles() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        buildRichScene(scene);
+        const std::string first = path("rich.fourveo");
+        std::string error;
+        QVERIFY2(saveScene(scene, first, &error), error.c_str());
+
+        Scene loaded;
+        loaded.setShapeSource(&test::shapeSource());
+        QVERIFY2(loadScene(loaded, first, &error), error.c_str());
+        const std::string second = path("rich2.fourveo");
+        QVERIFY2(saveScene(loaded, second, &error), error.c_str());
+        QCOMPARE(readText(second), readText(first));
+        QCOMPARE(serializeScene(loaded), serializeScene(scene));
+        // The loaded scene is the same scene, not only the same text.
+        QCOMPARE(loaded.nodeCount(), scene.nodeCount());
+        for (double frame : {-20.0, 0.0, 3.3, 17.25, 40.0}) {
+            const EvaluatedScene a = evaluate(scene, frame);
+            const EvaluatedScene b = evaluate(loaded, frame);
+            QCOMPARE(a.nodes.size(), b.nodes.size());
+            for (std::size_t i = 0; i < a.nodes.size(); ++i)
+                QVERIFY(a.nodes[i].world == b.nodes[i].world);
+            QVERIFY(a.view == b.view);
+            QCOMPARE(a.shapes.size(), b.shapes.size());
+            for (std::size_t i = 0; i < a.shapes.size(); ++i)
+                QCOMPARE(a.shapes[i].mesh->mesh().tetCount(), b.shapes[i].mesh->mesh().tetCount());
+        }
+        const Node *floor = nullptr;
+        for (const Node *n : loaded.nodes())
+            if (n->type() == NodeType::Object3)
+                floor = n;
+        QVERIFY(floor);
+        QCOMPARE(floor->mesh3()->triangleGroup, (std::vector<std::int32_t>{-1, 7}));
+        QCOMPARE(floor->mesh3()->positions[1].z(), 5e20);
+    }
+
+    void savedFilesAndTheFixtureMatchTheSchema() {
+        const QJsonObject schema = readJson(kSchema).toObject();
+        QVERIFY(!schema.isEmpty());
+        const QJsonObject fixture = readJson(QString::fromStdString(kFixture)).toObject();
+        // The schema's required keys are present in the fixture, at the top and on every node.
+        for (const QJsonValue &key : schema.value("required").toArray())
+            QVERIFY2(fixture.contains(key.toString()), qPrintable(key.toString()));
+        const QJsonArray nodeRequired =
+            schema.value("$defs").toObject().value("node").toObject().value("required").toArray();
+        QVERIFY(!nodeRequired.isEmpty());
+        for (const QJsonValue &node : fixture.value("nodes").toArray())
+            for (const QJsonValue &key : nodeRequired)
+                QVERIFY2(node.toObject().contains(key.toString()), qPrintable(key.toString()));
+        // And everything else matches too, for the fixture and for what we write.
+        const test::SchemaCheck check(schema);
+        QCOMPARE(check.check(fixture), QString());
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        buildRichScene(scene);
+        const std::string text = serializeScene(scene);
+        const QJsonObject written =
+            QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
+        QCOMPARE(check.check(written), QString());
+        // The checker does fail.
+        QJsonObject broken = written;
+        broken.insert("version", "one");
+        QVERIFY(!check.check(broken).isEmpty());
+    }
+
+    void saveIsAtomicAndMarksTheSceneClean() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        push(scene, new AddNodeCommand(scene, NodeType::Group, "g"));
+        QVERIFY(scene.isModified());
+        QSignalSpy modified(&scene, &Scene::modifiedChanged);
+        const std::string file = path("atomic.fourveo");
+        write(file, "old contents");
+        std::string error;
+        QVERIFY2(saveScene(scene, file, &error), error.c_str());
+        QVERIFY(!scene.isModified());
+        QCOMPARE(modified.count(), 1);
+        QVERIFY(!QFile::exists(QString::fromStdString(file + ".tmp")));
+        QCOMPARE(readText(file), serializeScene(scene));
+        // A save that cannot write leaves the scene modified.
+        push(scene, new AddNodeCommand(scene, NodeType::Group, "h"));
+        QVERIFY(!saveScene(scene, path("no/such/dir/x.fourveo"), &error));
+        QVERIFY(scene.isModified());
+    }
+
+    void loadReplacesTheDocumentWithACleanEmptyStack() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        SelectionModel selection(scene);
+        const NodeId g = add(scene, new AddNodeCommand(scene, NodeType::Group, "old"));
+        selection.setSelection({g});
+        QSignalSpy changed(&scene, &Scene::changed);
+        std::string error;
+        QVERIFY2(loadScene(scene, kFixture, &error), error.c_str());
+        QCOMPARE(scene.undoStack()->count(), 0);
+        QVERIFY(scene.undoStack()->isClean());
+        QVERIFY(!scene.isModified());
+        QVERIFY(selection.selected().empty());
+        QCOMPARE(changed.count(), 1);
+        QCOMPARE(changed.at(0).at(0).value<ChangeEvent>().kind, ChangeEvent::Kind::SceneReset);
+        QCOMPARE(scene.nodeCount(), std::size_t(6));
+        // New nodes get ids after the file's.
+        auto *cmd = new AddNodeCommand(scene, NodeType::Group, "new");
+        QCOMPARE(cmd->nodeId(), NodeId(7));
+        push(scene, cmd);
+    }
+
+    void badFilesGetTheirOwnMessageAndLeaveTheDocumentUnchanged_data() {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<QString>("message"); // after "<file>"
+        const QString head =
+            R"({"format": "fourveo-scene", "version": 1, "time": {"start": 1, "end": 10, "fps": 24}, )";
+        QTest::newRow("syntax error, with its line")
+            << QString("{\n  \"format\": \"fourveo-scene\",\n  \"version\": 1,,\n}\n") << ":3: ";
+        QTest::newRow("not an object") << "[1, 2]"
+                                       << ": /: expected an object (not a Fourveo scene)";
+        QTest::newRow("wrong format tag")
+            << R"({"format": "blender", "version": 1})"
+            << ": /format: expected \"fourveo-scene\" (not a Fourveo scene)";
+        QTest::newRow("newer version")
+            << R"({"format": "fourveo-scene", "version": 2, "time": {}, "nodes": []})"
+            << ": /version: version 2 is newer than this program reads (up to 1)";
+        QTest::newRow("wrong type of value")
+            << head +
+                   R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null, "attributes": {"tx": "far"}}]})"
+            << ": /nodes/0/attributes/tx: expected a number, got a string";
+        QTest::newRow("wrong type of flag")
+            << head +
+                   R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null, "attributes": {"visibility": 1}}]})"
+            << ": /nodes/0/attributes/visibility: expected true or false, got a number";
+        QTest::newRow("attribute the type lacks")
+            << head +
+                   R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null, "attributes": {"colorR": 1}}]})"
+            << ": /nodes/0/attributes/colorR: a group has no attribute colorR";
+        QTest::newRow("unknown parent id")
+            << head + R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null},
+                                   {"id": 2, "name": "b", "type": "group", "parent": 9}]})"
+            << ": /nodes/1/parent: unknown parent id 9";
+        QTest::newRow("duplicate ids")
+            << head + R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null},
+                                   {"id": 1, "name": "b", "type": "group", "parent": null}]})"
+            << ": /nodes/1/id: duplicate id 1 (also /nodes/0)";
+        QTest::newRow("cyclic parents")
+            << head + R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": 2},
+                                   {"id": 2, "name": "b", "type": "group", "parent": 1}]})"
+            << ": /nodes/0/parent: cyclic parents (node 1 ends up under itself)";
+        QTest::newRow("missing nodes") << head.chopped(2) + "}"
+                                       << ": /nodes: missing";
+        QTest::newRow("bad id")
+            << head + R"("nodes": [{"id": -3, "name": "a", "type": "group", "parent": null}]})"
+            << ": /nodes/0/id: expected a node id (a positive integer)";
+        QTest::newRow("unknown node type")
+            << head + R"("nodes": [{"id": 1, "name": "a", "type": "light", "parent": null}]})"
+            << ": /nodes/0/type: unknown node type \"light\"";
+        QTest::newRow("two keys on one frame")
+            << head +
+                   R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null, "attributes": {"tx": {"curve": {"keys": [
+                  {"time": 1, "value": 0, "in": {"type": "auto", "x": 1, "y": 0}, "out": {"type": "auto", "x": 1, "y": 0}},
+                  {"time": 1, "value": 2, "in": {"type": "auto", "x": 1, "y": 0}, "out": {"type": "auto", "x": 1, "y": 0}}]}}}}]})"
+            << ": /nodes/0/attributes/tx/curve/keys: ";
+        QTest::newRow("bad embedded 4DO")
+            << head +
+                   R"("nodes": [{"id": 1, "name": "a", "type": "shape4", "parent": null, "mesh4": "4DO 1\nv 0 0 0\n"}]})"
+            << ": /nodes/0/mesh4: 4DO:2: ";
+        QTest::newRow("3D object under a 4D group")
+            << head + R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null},
+                                   {"id": 2, "name": "b", "type": "object3", "parent": 1, "mesh3": {"positions": [], "triangles": []}}]})"
+            << ": /nodes/1/parent: a object3 cannot go under a group";
+        QTest::newRow("index out of range")
+            << head +
+                   R"("nodes": [{"id": 1, "name": "a", "type": "object3", "parent": null, "mesh3": {"positions": [0, 0, 0], "triangles": [0, 0, 1]}}]})"
+            << ": /nodes/0/mesh3/triangles/2: expected an index below 1";
+        QTest::newRow("active camera that is no camera")
+            << head +
+                   R"("activeCamera": 1, "nodes": [{"id": 1, "name": "a", "type": "group", "parent": null}]})"
+            << ": /activeCamera: no camera with id 1";
+        QTest::newRow("unknown key") << head + R"("nodes": [], "colour": 3})"
+                                     << ": /colour: unknown key";
+    }
+
+    void badFilesGetTheirOwnMessageAndLeaveTheDocumentUnchanged() {
+        QFETCH(QString, text);
+        QFETCH(QString, message);
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        std::string error;
+        QVERIFY2(loadScene(scene, kFixture, &error), error.c_str());
+        push(scene, new SetAttributeCommand(scene, 1, Channel::Tx, 4.0)); // an unsaved edit
+        const std::string before = serializeScene(scene);
+        const std::string file = path("bad.fourveo");
+        write(file, text.toStdString());
+        QVERIFY(!loadScene(scene, file, &error));
+        QVERIFY2(QString::fromStdString(error).startsWith(QString::fromStdString(file) + message),
+                 error.c_str());
+        QCOMPARE(serializeScene(scene), before);
+        QCOMPARE(scene.undoStack()->count(), 1);
+        QVERIFY(scene.isModified());
+    }
+
+    void aMissingFileIsAnError() {
+        Scene scene;
+        std::string error;
+        QVERIFY(!loadScene(scene, path("absent.fourveo"), &error));
+        QVERIFY2(error.find("absent.fourveo: cannot open") != std::string::npos, error.c_str());
+    }
+
+    void unknownGeneratorsLoadWithAWarning() {
+        const std::string file = path("plugin-missing.fourveo");
+        write(
+            file,
+            R"({"format": "fourveo-scene", "version": 1, "time": {"start": 1, "end": 10, "fps": 24},
+            "nodes": [{"id": 4, "name": "knot", "type": "shape4", "parent": null, "shape": {"generator": "torus", "parameters": {"r": 1}}}]})");
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        std::string error;
+        std::vector<std::string> warnings;
+        QVERIFY2(loadScene(scene, file, &error, &warnings), error.c_str());
+        QCOMPARE(warnings.size(), std::size_t(1));
+        QVERIFY2(warnings[0].find("/nodes/0/shape: torus: unknown generator") != std::string::npos,
+                 warnings[0].c_str());
+        QVERIFY(!scene.node(4)->mesh4());
+        QCOMPARE(scene.node(4)->shape().generatorId, std::string("torus"));
+        QVERIFY(evaluate(scene, 1).shapes.empty());
+        // It is kept as it was, so saving does not lose it.
+        QVERIFY(serializeScene(scene).find("\"torus\"") != std::string::npos);
+    }
+
+    void versionOneFixtureLoads() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        std::string error;
+        std::vector<std::string> warnings;
+        QVERIFY2(loadScene(scene, kFixture, &error, &warnings), error.c_str());
+        QVERIFY(warnings.empty());
+        QCOMPARE(scene.timeSettings(), (TimeSettings{1, 48, 24}));
+        QCOMPARE(scene.currentFrame(), 12.0);
+        QCOMPARE(scene.activeCamera(), NodeId(5));
+
+        const Node *rig = scene.node(1);
+        const Node *tesseract = scene.node(2);
+        const Node *ball = scene.node(6);
+        const Node *simplex = scene.node(3);
+        const Node *floor = scene.node(4);
+        QVERIFY(rig && tesseract && ball && simplex && floor);
+        QCOMPARE(rig->name(), std::string("rig"));
+        QCOMPARE(tesseract->parentId(), NodeId(1));
+        QCOMPARE(rig->child(0)->id(), NodeId(2));
+        QCOMPARE(rig->child(1)->id(), NodeId(6));
+        QCOMPARE(tesseract->mesh4()->mesh().tetCount(), std::size_t(48));
+        QCOMPARE(ball->mesh4()->mesh().tetCount(), std::size_t(48 * 8));
+        QCOMPARE(simplex->mesh4()->mesh().tetCount(), std::size_t(5));
+        QVERIFY(simplex->shape().isImported());
+        QCOMPARE(floor->mesh3()->triangles.size(), std::size_t(2));
+
+        // tw runs linearly from −2 at 1 to 2 at 25, then oscillates back.
+        QCOMPARE(tesseract->valueAt(Channel::Tw, 13), 0.0);
+        QVERIFY(std::abs(tesseract->valueAt(Channel::Tw, 31) - 1.0) < 1e-12);
+        const EvaluatedScene e = evaluate(scene, 13);
+        TransformComponents rigTransform;
+        rigTransform.translate = Vec4(0, 0, 0, 1);
+        rigTransform.rotate[int(Plane::XW)] = degToRad(30);
+        FOURVEO_COMPARE_MAT5(e.find(2)->world, composeTransform(rigTransform), 1e-12);
+        QCOMPARE(e.shapes.size(), std::size_t(3));
+        QCOMPARE(e.shapes[0].displayMode, DisplayMode::Both);
+        QCOMPARE(e.shapes[0].marker, false);
+        QCOMPARE(e.shapes[0].color, (Color4{1, 0.25, 0, 1}));
+        // The simplex turns by rotor keys: halfway, 45° in xw.
+        FOURVEO_COMPARE_MAT5(e.find(3)->world, affineFromLinear(planeRotation(Plane::XW, kPi / 4)),
+                             1e-12);
+        // The weighted sx curve on the ball: fixed tangents, stepped out of the last key.
+        QCOMPARE(ball->curve(Channel::Sx)->isWeighted(), true);
+        QCOMPARE(ball->curve(Channel::Sx)->key(0).out.type, anim::TangentType::Fixed);
+        QCOMPARE(ball->curve(Channel::Sx)->preInfinity(), anim::InfinityType::Cycle);
+        QCOMPARE(ball->valueAt(Channel::Sx, 12), 2.0);
+        // The camera sits at w = 3 looking down −w: the view moves w by −3.
+        FOURVEO_COMPARE_MAT5(e.view, translationMatrix(Vec4(0, 0, 0, -3)), 1e-15);
+        QCOMPARE(e.perspectiveDistance, 3.0);
+        QCOMPARE(e.objects.size(), std::size_t(1));
+        QCOMPARE(e.objects[0].transform(1, 3), -1.0);
+        QCOMPARE(e.objects[0].transform(0, 0), 4.0);
+        QCOMPARE(e.objects[0].color[3], 0.5);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDocumentFile)
+#include "test_document_file.moc"

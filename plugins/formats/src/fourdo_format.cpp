@@ -30,15 +30,15 @@ bool FourdoImporter::read(const std::string &path, const sdk::ResolvedParameters
 }
 
 bool FourdoExporter::write(const std::string &path, const sdk::MeshData &data,
-                           const sdk::ResolvedParameters &, const sdk::ProgressCallback &progress,
-                           std::string *error) const {
+                           const sdk::ResolvedParameters &options,
+                           const sdk::ProgressCallback &progress, std::string *error) const {
     const auto *mesh = std::get_if<TetMesh4>(&data);
     if (!mesh)
         return fail(error, path + ": 4DO holds 4D tetrahedral meshes and this is a 3D triangle "
                                   "mesh; export it as OBJ instead");
     if (!reportProgress(progress, 0.0, path, error))
         return false;
-    const std::string text = format4do(*mesh, headerComment());
+    const std::string text = format4do(*mesh, headerComment(options));
     // Last chance to stop before the file is touched.
     if (!reportProgress(progress, 0.5, path, error))
         return false;

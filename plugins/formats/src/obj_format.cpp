@@ -52,7 +52,8 @@ std::vector<sdk::ParameterSpec> ObjExporter::options() const {
     object.defaultText = "fourveo";
     return {flag("normals", "Normals", "Write vn lines when the mesh has normals"),
             flag("texcoords", "Texture coordinates", "Write vt lines when the mesh has them"),
-            flag("segments", "Segments", "Write feature edges as l lines"), object};
+            flag("segments", "Segments", "Write feature edges as l lines"), object,
+            commentOption()};
 }
 
 bool ObjExporter::write(const std::string &path, const sdk::MeshData &data,
@@ -73,7 +74,7 @@ bool ObjExporter::write(const std::string &path, const sdk::MeshData &data,
     write.texcoords = option("texcoords");
     write.segments = option("segments");
     const std::string name = options.texts.count("object") ? options.text("object") : "fourveo";
-    const std::string text = formatObj(*mesh, headerComment(), name, write);
+    const std::string text = formatObj(*mesh, headerComment(options), name, write);
     // Last chance to stop before the file is touched.
     if (!reportProgress(progress, 0.5, path, error))
         return false;

@@ -16,7 +16,8 @@ public:
 class ObjExporter : public sdk::MeshExporter {
 public:
     sdk::FileFormat format() const override { return objFormat(); }
-    /// normals, texcoords, segments (Bool, default on) and object (the `o` name).
+    /// normals, texcoords, segments (Bool, default on), object (the `o` name) and comment (the
+    /// header comment).
     std::vector<sdk::ParameterSpec> options() const override;
     bool write(const std::string &path, const sdk::MeshData &data,
                const sdk::ResolvedParameters &options, const sdk::ProgressCallback &progress,

@@ -20,8 +20,18 @@ bool fail(std::string *error, const std::string &message) {
     return false;
 }
 
-std::string headerComment() {
-    return "Written by Fourveo " FOURVEO_VERSION;
+sdk::ParameterSpec commentOption() {
+    sdk::ParameterSpec spec;
+    spec.id = "comment";
+    spec.label = "Header comment";
+    spec.description = "Written as # lines at the top of the file; empty: the program and version";
+    spec.type = sdk::ParameterType::String;
+    return spec;
+}
+
+std::string headerComment(const sdk::ResolvedParameters &options) {
+    const std::string &comment = options.text("comment");
+    return comment.empty() ? std::string("Written by Fourveo " FOURVEO_VERSION) : comment;
 }
 
 } // namespace fourveo::formats

@@ -16,7 +16,12 @@ void finishProgress(const sdk::ProgressCallback &progress);
 /// Sets *error (when error is not null) and returns false.
 bool fail(std::string *error, const std::string &message);
 
-/// The comment written at the top of exported files.
-std::string headerComment();
+/// The "comment" option of the exporters: the header comment of the written file (a program
+/// records its name and version, the frame, the camera and the transforms there).
+sdk::ParameterSpec commentOption();
+
+/// The header comment for an export: the "comment" option when given, else the program and
+/// version.
+std::string headerComment(const sdk::ResolvedParameters &options);
 
 } // namespace fourveo::formats

@@ -114,9 +114,13 @@ private slots:
         const TetMesh4 mesh = decoratedSimplex();
         const std::string file = path("simplex.4do");
         std::string error;
-        QVERIFY2(m_fourdoOut->write(file, mesh, {}, {}, &error), error.c_str());
-        QVERIFY(readText(file).rfind("4DO 1", 0) != std::string::npos ||
-                readText(file).find("\n4DO 1") != std::string::npos);
+        ResolvedParameters options;
+        QVERIFY(resolveParameters(m_fourdoOut->options(), {{"comment", "Fourveo 4D test"}}, options,
+                                  &error));
+        QVERIFY2(m_fourdoOut->write(file, mesh, options, {}, &error), error.c_str());
+        const std::string text = readText(file);
+        QVERIFY(text.rfind("4DO 1", 0) == 0);
+        QVERIFY(text.find("\n# Fourveo 4D test\n") != std::string::npos);
         MeshData data;
         QVERIFY2(m_fourdoIn->read(file, {}, data, {}, &error), error.c_str());
         QCOMPARE(kindOf(data), MeshKind::Tet4);
@@ -255,12 +259,16 @@ private slots:
         ResolvedParameters options;
         std::string error;
         QVERIFY2(resolveParameters(m_objOut->options(),
-                                   {{"normals", "false"}, {"texcoords", "no"}, {"object", "plate"}},
+                                   {{"normals", "false"},
+                                    {"texcoords", "no"},
+                                    {"object", "plate"},
+                                    {"comment", "Fourveo test\nframe 7"}},
                                    options, &error),
                  error.c_str());
         const std::string file = path("plain.obj");
         QVERIFY2(m_objOut->write(file, texturedSquare(), options, {}, &error), error.c_str());
         const std::string text = readText(file);
+        QVERIFY(text.rfind("# Fourveo test\n# frame 7\n", 0) == 0);
         QVERIFY(text.find("\nvn ") == std::string::npos);
         QVERIFY(text.find("\nvt ") == std::string::npos);
         QVERIFY(text.find("\no plate") != std::string::npos);

@@ -244,7 +244,7 @@ private slots:
         registry.loadDefault();
         qputenv("FOURVEO_PLUGIN_PATH", saved);
 
-        QVERIFY(paths.size() >= 4);
+        QVERIFY(paths.size() >= 3);
         QCOMPARE(paths[0], fixtureDir("good"));
         QCOMPARE(paths[1], std::string("/nonexistent/plugins"));
         QCOMPARE(paths[2], std::string(FOURVEO_BUILD_PLUGIN_DIR));
@@ -254,10 +254,12 @@ private slots:
     }
 
     void installedFolderIsNextToTheExecutable() {
+        // In the build tree <bin>/../lib/fourveo/plugins is the build folder, listed once.
         const std::vector<std::string> paths = PluginRegistry::defaultSearchPaths();
         const QString expected =
             QDir::cleanPath(QCoreApplication::applicationDirPath() + "/../" FOURVEO_PLUGIN_SUBDIR);
         QCOMPARE(QString::fromStdString(paths.back()), expected);
+        QCOMPARE(std::count(paths.begin(), paths.end(), paths.back()), std::ptrdiff_t(1));
     }
 
     void builtInProvidersAreLookedUpByExtension() {

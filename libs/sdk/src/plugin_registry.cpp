@@ -185,20 +185,27 @@ PluginRegistry::~PluginRegistry() = default;
 
 std::vector<std::string> PluginRegistry::defaultSearchPaths() {
     std::vector<std::string> paths;
+    // Each folder once: in the build tree <bin>/../lib/fourveo/plugins is the build folder.
+    auto add = [&paths](const QString &folder) {
+        const QString clean = QDir::cleanPath(folder);
+        for (const std::string &known : paths)
+            if (isInside(clean, QString::fromStdString(known)) &&
+                isInside(QString::fromStdString(known), clean))
+                return;
+        paths.push_back(clean.toStdString());
+    };
     const QString env = qEnvironmentVariable("FOURVEO_PLUGIN_PATH");
     for (const QString &part : env.split(QLatin1Char(':'), Qt::SkipEmptyParts))
-        paths.push_back(part.toStdString());
+        add(part);
     const std::string exeDir = executableDir();
     // The build tree's folder only serves programs that run from that build tree: an installed
     // program would otherwise pick up a developer's build and then refuse its own plugins as
     // duplicates.
     if (exeDir.empty() ||
         isInside(QString::fromStdString(exeDir), QStringLiteral(FOURVEO_BUILD_DIR)))
-        paths.push_back(FOURVEO_BUILD_PLUGIN_DIR);
+        add(QStringLiteral(FOURVEO_BUILD_PLUGIN_DIR));
     if (!exeDir.empty())
-        paths.push_back(
-            QDir::cleanPath(QString::fromStdString(exeDir + "/../" + FOURVEO_INSTALL_PLUGIN_SUBDIR))
-                .toStdString());
+        add(QString::fromStdString(exeDir + "/../" + FOURVEO_INSTALL_PLUGIN_SUBDIR));
     return paths;
 }
 

@@ -1,6 +1,6 @@
 #include "transform_options.h"
 
-#include <charconv>
+#include <cstdio>
 
 namespace fourveo::cli {
 
@@ -101,6 +101,17 @@ bool parseTransformOptions(const Arguments &args, TransformComponents &out, std:
     return true;
 }
 
+namespace {
+/// Degrees went through radians and back; 12 significant digits hide the rounding (30, not
+/// 29.999999999999996) while keeping every digit a user could have typed.
+std::string degrees(double radians)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.12g", radToDeg(radians));
+    return buffer;
+}
+} // namespace
+
 std::string describeTransform(const TransformComponents &c)
 {
     std::string text = "translate " + formatNumber(c.translate.x()) + "," + formatNumber(c.translate.y()) +
@@ -108,7 +119,7 @@ std::string describeTransform(const TransformComponents &c)
     text += " rotate";
     for (int i = 0; i < kPlaneCount; ++i)
         text += std::string(i ? "," : " ") + planeName(static_cast<Plane>(i)) + "=" +
-                formatNumber(radToDeg(c.rotate[i]));
+                degrees(c.rotate[i]);
     text += " scale " + formatNumber(c.scale.x()) + "," + formatNumber(c.scale.y()) + "," +
             formatNumber(c.scale.z()) + "," + formatNumber(c.scale.w());
     text += " shear";

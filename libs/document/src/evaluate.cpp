@@ -26,6 +26,8 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
     out.nodes.resize(nodes.size());
     out.shapes.clear();
     out.objects.clear();
+    // At most one entry per node: no reallocation while filling.
+    out.shapes.reserve(nodes.size());
     out.view = Mat5::Identity();
     out.perspectiveDistance = channelInfo(Channel::EyeDistance).defaultValue;
     out.camera = kNoNode;

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
+#include <unordered_set>
 
 namespace fourveo::doc {
 
@@ -119,15 +121,12 @@ NodeId SceneEditor::allocateId(Scene &scene) {
 
 std::string SceneEditor::uniqueName(const Scene &scene, const std::string &name,
                                     const std::vector<std::string> &alsoTaken) {
-    auto taken = [&](const std::string &candidate) {
-        if (std::find(alsoTaken.begin(), alsoTaken.end(), candidate) != alsoTaken.end())
-            return true;
-        for (const Node *n : scene.d->ordered)
-            if (n->m_name == candidate)
-                return true;
-        return false;
-    };
-    if (!taken(name))
+    // One pass to collect the names, then probes: linear in the scene, also for the 1000th
+    // "cube".
+    std::unordered_set<std::string_view> taken(alsoTaken.begin(), alsoTaken.end());
+    for (const Node *n : scene.d->ordered)
+        taken.insert(n->m_name);
+    if (!taken.count(name))
         return name;
     std::size_t end = name.size();
     while (end > 0 && name[end - 1] >= '0' && name[end - 1] <= '9')
@@ -135,7 +134,7 @@ std::string SceneEditor::uniqueName(const Scene &scene, const std::string &name,
     const std::string base = name.substr(0, end);
     for (std::size_t n = 1;; ++n) {
         std::string candidate = base + std::to_string(n);
-        if (!taken(candidate))
+        if (!taken.count(candidate))
             return candidate;
     }
 }

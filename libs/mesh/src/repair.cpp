@@ -149,6 +149,56 @@ void compactByVertex(std::vector<T> &values, const std::vector<Index> &target) {
     values.resize(out);
 }
 
+// Rewrites the polylines through `map` (old vertex → new vertex, kNone to drop it): neighbours
+// that became one vertex collapse, and a polyline left with fewer than two vertices is dropped.
+template <typename Map>
+void rebuildPolylines(TetMesh4 &mesh, Map &&map) {
+    if (mesh.polylineOffsets.empty())
+        return;
+    std::vector<Index> offsets{0};
+    std::vector<Index> vertices;
+    for (std::size_t p = 0; p + 1 < mesh.polylineOffsets.size(); ++p) {
+        const std::size_t start = vertices.size();
+        for (Index i = mesh.polylineOffsets[p]; i < mesh.polylineOffsets[p + 1]; ++i) {
+            if (i >= mesh.polylineVertices.size())
+                break;
+            const Index v = map(mesh.polylineVertices[i]);
+            if (v != kNone && (vertices.size() == start || vertices.back() != v))
+                vertices.push_back(v);
+        }
+        if (vertices.size() - start < 2)
+            vertices.resize(start);
+        else
+            offsets.push_back(static_cast<Index>(vertices.size()));
+    }
+    mesh.polylineVertices = std::move(vertices);
+    mesh.polylineOffsets = offsets.size() > 1 ? std::move(offsets) : std::vector<Index>{};
+}
+
+// Rewrites the cells through `map` (old tetrahedron → new, kNone to drop it); a cell left empty
+// is dropped (a 4DO cell needs at least one tetrahedron).
+template <typename Map>
+void rebuildCells(TetMesh4 &mesh, Map &&map) {
+    if (mesh.cellOffsets.empty())
+        return;
+    std::vector<Index> offsets{0};
+    std::vector<Index> members;
+    for (std::size_t c = 0; c + 1 < mesh.cellOffsets.size(); ++c) {
+        const std::size_t start = members.size();
+        for (Index i = mesh.cellOffsets[c]; i < mesh.cellOffsets[c + 1]; ++i) {
+            if (i >= mesh.cellTets.size())
+                break;
+            const Index t = map(mesh.cellTets[i]);
+            if (t != kNone)
+                members.push_back(t);
+        }
+        if (members.size() > start)
+            offsets.push_back(static_cast<Index>(members.size()));
+    }
+    mesh.cellTets = std::move(members);
+    mesh.cellOffsets = offsets.size() > 1 ? std::move(offsets) : std::vector<Index>{};
+}
+
 std::size_t weld(TetMesh4 &mesh, double tolerance) {
     std::vector<Index> target;
     const std::size_t kept = findWelds(mesh.positions, tolerance, target);
@@ -169,26 +219,7 @@ std::size_t weld(TetMesh4 &mesh, double tolerance) {
     for (Tet &t : mesh.tets)
         for (Index &v : t)
             v = remap(v);
-    // Polylines: merged neighbours collapse into one vertex; a polyline left with fewer than two
-    // vertices is dropped.
-    if (!mesh.polylineOffsets.empty()) {
-        std::vector<Index> offsets{0};
-        std::vector<Index> vertices;
-        for (std::size_t p = 0; p + 1 < mesh.polylineOffsets.size(); ++p) {
-            const std::size_t start = vertices.size();
-            for (Index i = mesh.polylineOffsets[p]; i < mesh.polylineOffsets[p + 1]; ++i) {
-                const Index v = remap(mesh.polylineVertices[i]);
-                if (vertices.size() == start || vertices.back() != v)
-                    vertices.push_back(v);
-            }
-            if (vertices.size() - start < 2)
-                vertices.resize(start);
-            else
-                offsets.push_back(static_cast<Index>(vertices.size()));
-        }
-        mesh.polylineVertices = std::move(vertices);
-        mesh.polylineOffsets = offsets.size() > 1 ? std::move(offsets) : std::vector<Index>{};
-    }
+    rebuildPolylines(mesh, remap);
     return welded;
 }
 
@@ -216,22 +247,7 @@ std::size_t removeTets(TetMesh4 &mesh, const std::vector<std::uint8_t> &remove) 
         mesh.tetColors.resize(out);
     if (mesh.tetMaterial.size() == nt)
         mesh.tetMaterial.resize(out);
-    if (!mesh.cellOffsets.empty()) {
-        std::vector<Index> offsets{0};
-        std::vector<Index> members;
-        for (std::size_t c = 0; c + 1 < mesh.cellOffsets.size(); ++c) {
-            const std::size_t start = members.size();
-            for (Index i = mesh.cellOffsets[c]; i < mesh.cellOffsets[c + 1]; ++i) {
-                const Index t = mesh.cellTets[i];
-                if (t < nt && renumber[t] != kNone)
-                    members.push_back(renumber[t]);
-            }
-            if (members.size() > start) // a cell needs at least one tetrahedron
-                offsets.push_back(static_cast<Index>(members.size()));
-        }
-        mesh.cellTets = std::move(members);
-        mesh.cellOffsets = offsets.size() > 1 ? std::move(offsets) : std::vector<Index>{};
-    }
+    rebuildCells(mesh, [&](Index t) { return t < nt ? renumber[t] : kNone; });
     return dropped;
 }
 
@@ -332,6 +348,13 @@ RepairReport repairMesh(TetMesh4 &mesh, const RepairOptions &options) {
     }
     if (options.orient)
         orient(mesh, report);
+    // Cell and polyline entries that refer past the arrays cannot be repaired: drop them.
+    const std::size_t nv = mesh.positions.size(), nt = mesh.tets.size();
+    if (std::any_of(mesh.cellTets.begin(), mesh.cellTets.end(), [&](Index t) { return t >= nt; }))
+        rebuildCells(mesh, [&](Index t) { return t < nt ? t : kNone; });
+    if (std::any_of(mesh.polylineVertices.begin(), mesh.polylineVertices.end(),
+                    [&](Index v) { return v >= nv; }))
+        rebuildPolylines(mesh, [&](Index v) { return v < nv ? v : kNone; });
     return report;
 }
 

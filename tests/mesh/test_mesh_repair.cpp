@@ -212,6 +212,20 @@ private slots:
         QCOMPARE(mesh.cellCount(), std::size_t(1));
         QVERIFY(validateMesh(mesh).valid());
     }
+    void referencesPastTheArraysAreDropped() {
+        TetMesh4 mesh = test::makePentachoron();
+        mesh.tets.push_back({0, 1, 2, 9}); // invalid vertex: dropped with the degenerate ones
+        mesh.addCell({0, 1, 7});           // tetrahedron 7 does not exist
+        mesh.addCell({8});                 // nothing left: the cell goes
+        mesh.addPolyline({0, 12, 1});      // vertex 12 does not exist
+        const RepairReport r = repairMesh(mesh);
+        QCOMPARE(r.droppedTets, std::size_t(1));
+        QCOMPARE(mesh.cellCount(), std::size_t(1));
+        QCOMPARE(mesh.cellTets, (std::vector<Index>{0, 1}));
+        QCOMPARE(mesh.polylineVertices, (std::vector<Index>{0, 1}));
+        const MeshReport v = validateMesh(mesh);
+        QVERIFY(v.valid());
+    }
     void nonOrientableComponentIsReportedAndLeftAlone() {
         TetMesh4 mesh = solidKleinBottle(5);
         const std::vector<Tet> before = mesh.tets;

@@ -37,12 +37,14 @@ public:
         : m_scene(scene)
         , m_rng(seed) {}
 
-    int pushes = 0;  ///< edits that went on the stack (valid commands, no-ops included)
-    int refused = 0; ///< invalid ones (unknown keys, cycles, ...), which must change nothing
-    int kinds[24] = {};
+    int pushes = 0;       ///< edits that went on the stack (valid commands, no-ops included)
+    int refused = 0;      ///< invalid ones (unknown keys, cycles, ...), which must change nothing
+    int kinds[24] = {};   ///< tries per kind of edit
+    int applied[24] = {}; ///< valid pushes per kind of edit
 
     void step() {
         const int kind = uniform(0, 23);
+        m_kind = kind;
         ++kinds[kind];
         switch (kind) {
         case 0: {
@@ -85,13 +87,19 @@ public:
         case 6: {
             const int before = m_scene.undoStack()->count();
             const NodeId group = groupNodes(m_scene, someNodes(), "grp");
-            ++(group == kNoNode && m_scene.undoStack()->count() == before ? refused : pushes);
+            if (group == kNoNode && m_scene.undoStack()->count() == before) {
+                ++refused;
+            } else {
+                ++pushes;
+                ++applied[kind];
+            }
             break;
         }
         case 7: {
-            if (ungroupNode(m_scene, anyNode()))
+            if (ungroupNode(m_scene, anyNode())) {
                 ++pushes;
-            else
+                ++applied[kind];
+            } else
                 ++refused;
             break;
         }
@@ -218,10 +226,12 @@ private:
     }
 
     void push(SceneCommand *command) {
-        if (m_scene.push(command))
+        if (m_scene.push(command)) {
             ++pushes;
-        else
+            ++applied[m_kind];
+        } else {
             ++refused;
+        }
     }
     NodeId anyNode() {
         const auto nodes = m_scene.nodes();
@@ -265,6 +275,7 @@ private:
 
     Scene &m_scene;
     std::mt19937 m_rng;
+    int m_kind = 0;
 };
 
 } // namespace
@@ -291,21 +302,23 @@ class TestDocumentRandom : public QObject {
             try {
                 editor.step();
             } catch (const std::exception &e) {
-                qFatal("edit after %d pushes: %s (top: %s)", editor.pushes, e.what(), qPrintable(stack->text(stack->index() - 1)));
+                qFatal("edit after %d pushes: %s (top: %s)", editor.pushes, e.what(),
+                       qPrintable(stack->text(stack->index() - 1)));
             }
             states[stack->index()] = snapshot(scene);
         }
         const std::string final = snapshot(scene);
         QVERIFY(stack->index() > initialIndex);
-        // Every kind of edit was tried.
+        // Every kind of edit was made, not only tried.
         for (int kind = 0; kind < 24; ++kind)
-            QVERIFY2(editor.kinds[kind] > 0, qPrintable(QString::number(kind)));
+            QVERIFY2(editor.applied[kind] > 0, qPrintable(QString("kind %1").arg(kind)));
 
         while (stack->index() > initialIndex) {
             try {
                 stack->undo();
             } catch (const std::exception &e) {
-                qFatal("undo of %d (%s): %s", stack->index(), qPrintable(stack->text(stack->index() - 1)), e.what());
+                qFatal("undo of %d (%s): %s", stack->index(),
+                       qPrintable(stack->text(stack->index() - 1)), e.what());
             }
             QVERIFY2(snapshot(scene) == states.at(stack->index()),
                      qPrintable(QString("undo to %1: %2")
@@ -317,7 +330,8 @@ class TestDocumentRandom : public QObject {
             try {
                 stack->redo();
             } catch (const std::exception &e) {
-                qFatal("redo of %d (%s): %s", stack->index(), qPrintable(stack->text(stack->index())), e.what());
+                qFatal("redo of %d (%s): %s", stack->index(),
+                       qPrintable(stack->text(stack->index())), e.what());
             }
             QVERIFY2(snapshot(scene) == states.at(stack->index()),
                      qPrintable(QString("redo to %1: %2")

@@ -357,6 +357,42 @@ private slots:
         QVERIFY(scene.isModified());
     }
 
+    void corruptedFilesGiveAMessageAndNeverCrash() {
+        Scene rich;
+        rich.setShapeSource(&test::shapeSource());
+        buildRichScene(rich);
+        const std::string good = serializeScene(rich);
+        std::mt19937 rng(3);
+        const std::string alphabet = "{}[]\",:.-+e0123456789truefalsnl \n\\";
+        int failures = 0;
+        for (int i = 0; i < 400; ++i) {
+            std::string text = good;
+            const std::size_t at =
+                std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
+            switch (i % 4) {
+            case 0:
+                text.resize(at);
+                break;
+            case 1:
+                text.erase(at, 1 + at % 7);
+                break;
+            case 2:
+                text[at] = alphabet[at % alphabet.size()];
+                break;
+            default:
+                text.insert(at, std::string(1, alphabet[(at / 3) % alphabet.size()]));
+            }
+            Scene scene;
+            scene.setShapeSource(&test::shapeSource());
+            std::string error;
+            if (!parseScene(text, "corrupt.fourveo", scene, &error)) {
+                ++failures;
+                QVERIFY2(error.rfind("corrupt.fourveo:", 0) == 0, error.c_str());
+            }
+        }
+        QVERIFY(failures > 200); // most mutations break the file, and each one says where
+    }
+
     void aMissingFileIsAnError() {
         Scene scene;
         std::string error;

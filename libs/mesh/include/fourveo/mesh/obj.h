@@ -32,7 +32,8 @@ void appendObjObject(std::string &out, const TriMesh3 &mesh, std::string_view na
                      std::string_view material, ObjIndexBase &base,
                      const ObjWriteOptions &options = {});
 
-/// A whole single-object file: header comment, optional mtllib, the object.
+/// A whole single-object file: the header comment (see appendObjComment), then the object with
+/// 1-based indices and no material.
 std::string formatObj(const TriMesh3 &mesh, std::string_view headerComment = {},
                       std::string_view objectName = "fourveo", const ObjWriteOptions &options = {});
 

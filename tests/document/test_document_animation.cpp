@@ -61,6 +61,22 @@ private slots:
         QCOMPARE(scene.node(c)->valueAt(Channel::Visibility, 10), 0.0);
     }
 
+    void keyingCurrentValuesKeepsTheAnimationWhereItIs() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        const NodeId c = cube(scene);
+        QVERIFY(scene.push(new SetAttributeCommand(scene, c, Channel::Ryw, 25)));
+        QVERIFY(scene.push(
+            new SetKeysCommand(scene, {{c, Channel::Tx, 1, 0}, {c, Channel::Tx, 21, 8}})));
+        const double at11 = scene.node(c)->valueAt(Channel::Tx, 11);
+        const auto keys = keysAtCurrentValues(scene, c, {Channel::Tx, Channel::Ryw}, 11);
+        QCOMPARE(keys.size(), std::size_t(2));
+        QVERIFY(scene.push(new SetKeysCommand(scene, keys)));
+        QCOMPARE(scene.node(c)->curve(Channel::Tx)->size(), std::size_t(3));
+        QCOMPARE(scene.node(c)->valueAt(Channel::Tx, 11), at11);
+        QCOMPARE(scene.node(c)->curve(Channel::Ryw)->key(0).value, 25.0);
+    }
+
     void deletingTheLastKeyRemovesTheCurveAndKeepsTheCurrentValue() {
         Scene scene;
         scene.setShapeSource(&test::shapeSource());

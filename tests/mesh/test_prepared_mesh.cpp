@@ -135,7 +135,7 @@ private slots:
                         QVERIFY(g < ch.vertexBegin);
                     const Vec4 &p = m.positions[g];
                     for (int a = 0; a < 4; ++a)
-                        QVERIFY(std::abs(p[a] - ch.centre[a]) <= ch.halfExtent[a]);
+                        QVERIFY(p[a] >= ch.box.lo[a] && p[a] <= ch.box.hi[a]);
                 }
                 for (int s = 0; s < 6; ++s) {
                     const Index e = d.globalEdge(ch, d.localTetEdges[t][s]);
@@ -157,21 +157,31 @@ private slots:
         QCOMPARE(d.edges.size(), std::size_t(256 * 64));
     }
 
-    void spatialOrderMakesChunksCompact() {
-        // 4⁴ tesseracts in a random order: after preparation a chunk of 512 tetrahedra (10.7
-        // tesseracts) spans a few neighbouring tesseracts (2 or 3 per axis: half extent 1.25 or
-        // 2), not the whole grid (2.75).
+    void spatialOrderMakesBlocksAndChunksCompact() {
+        // 4⁴ tesseracts (edge 1, spacing 1.5; the grid spans half extent 2.75) in a random
+        // order. After preparation a block of 32 tetrahedra lies within one or two neighbouring
+        // tesseracts (half extent 0.5 or 1.25 per axis), and a chunk of 1024 (21 tesseracts) within
+        // a few per axis, never the whole grid.
         TetMesh4 mesh = shapes::makeHypercubeGrid(4, 4, 4, 4, 1.0, 1.5);
         std::mt19937 rng(1);
         std::shuffle(mesh.tets.begin(), mesh.tets.end(), rng);
         mesh.cellOffsets.clear();
         mesh.cellTets.clear();
         const PreparedMesh prepared(std::move(mesh));
-        double sum = 0;
+        auto meanHalfExtent = [](const std::vector<Box4> &boxes) {
+            double sum = 0;
+            for (const Box4 &b : boxes)
+                for (int a = 0; a < 4; ++a)
+                    sum += 0.5 * (b.hi[a] - b.lo[a]);
+            return sum / boxes.size() / 4;
+        };
+        std::vector<Box4> chunkBoxes;
         for (const MeshChunk &ch : prepared.data().chunks)
-            sum += ch.halfExtent[0] + ch.halfExtent[1] + ch.halfExtent[2] + ch.halfExtent[3];
-        const double mean = sum / prepared.chunkCount() / 4; // whole grid: 2.75
-        QVERIFY2(mean < 1.6, qPrintable(QString("mean half extent %1").arg(mean)));
+            chunkBoxes.push_back(ch.box);
+        const double block = meanHalfExtent(prepared.data().blocks);
+        const double chunk = meanHalfExtent(chunkBoxes);
+        QVERIFY2(block < 0.9, qPrintable(QString("mean block half extent %1").arg(block)));
+        QVERIFY2(chunk < 2.0, qPrintable(QString("mean chunk half extent %1").arg(chunk)));
     }
 
     void badIndicesAndInconsistentArraysAreDroppedNotFatal() {

@@ -19,8 +19,9 @@ namespace {
 constexpr Index kNone = std::numeric_limits<Index>::max();
 
 /// Makes the mesh safe to index: optional arrays of the wrong length are dropped, tetrahedra that
-/// refer past the vertex array are removed (cells follow), and malformed cell or polyline lists
-/// are dropped. Returns the number of tetrahedra removed.
+/// refer past the vertex array or to a vertex with a non-finite coordinate are removed (cells
+/// follow), and malformed cell or polyline lists are dropped. Returns the number of tetrahedra
+/// removed.
 std::size_t sanitize(TetMesh4 &m) {
     const std::size_t nv = m.positions.size();
     if (m.normals.size() != nv)
@@ -65,11 +66,16 @@ std::size_t sanitize(TetMesh4 &m) {
         m.polylineVertices = std::move(vertices);
     }
 
+    std::vector<std::uint8_t> finite(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+        finite[v] = m.positions[v].allFinite();
     std::vector<Index> newIndex(m.tets.size(), kNone);
     std::size_t kept = 0;
     for (std::size_t t = 0; t < m.tets.size(); ++t) {
         const Tet &k = m.tets[t];
-        if (k[0] < nv && k[1] < nv && k[2] < nv && k[3] < nv)
+        // Out-of-range indices, or a vertex that is not a finite point: no tetrahedron.
+        if (k[0] < nv && k[1] < nv && k[2] < nv && k[3] < nv && finite[k[0]] && finite[k[1]] &&
+            finite[k[2]] && finite[k[3]])
             newIndex[t] = static_cast<Index>(kept++);
     }
     const std::size_t dropped = m.tets.size() - kept;
@@ -122,7 +128,8 @@ std::vector<std::uint32_t> curveOrder(const TetMesh4 &m) {
     Vec4 scale = Vec4::Zero();
     for (int a = 0; a < 4; ++a) {
         const double extent = hi[a] - lo[a];
-        scale[a] = (std::isfinite(extent) && extent > 0) ? 65535.0 / extent : 0.0;
+        scale[a] =
+            (std::isfinite(extent) && extent > 0) ? double((1u << kHilbertBits) - 1) / extent : 0.0;
         if (!std::isfinite(lo[a]))
             lo[a] = 0;
     }
@@ -136,8 +143,9 @@ std::vector<std::uint32_t> curveOrder(const TetMesh4 &m) {
             std::array<std::uint32_t, 4> cell{};
             for (int a = 0; a < 4; ++a) {
                 const double q = (c[a] - lo[a]) * scale[a];
-                cell[a] = q >= 0 && q <= 65535.0 ? static_cast<std::uint32_t>(q)
-                                                 : (q > 65535.0 ? 65535u : 0u);
+                const double top = double((1u << kHilbertBits) - 1);
+                cell[a] = q >= 0 && q <= top ? static_cast<std::uint32_t>(q)
+                                             : (q > top ? (1u << kHilbertBits) - 1 : 0u);
             }
             keys[t] = hilbertKey4(cell);
         }
@@ -201,99 +209,141 @@ void reorder(TetMesh4 &m) {
         std::sort(m.cellTets.begin() + m.cellOffsets[c], m.cellTets.begin() + m.cellOffsets[c + 1]);
 }
 
-/// Numbers the unique edges by first appearance (tetrahedron order, then slot order) and
-/// returns the 6 edge ids of every tetrahedron.
-std::vector<std::array<Index, 6>> numberEdges(const TetMesh4 &m,
-                                              std::vector<std::array<Index, 2>> &edges) {
-    const std::size_t nv = m.positions.size();
-    // Each edge is filed under its smaller vertex; a vertex's list holds its distinct
-    // (other vertex, edge id) pairs, with room for one entry per use.
+/// Numbers the unique edges by first appearance (tetrahedron order, then slot order), returns
+/// the 6 edge ids of every tetrahedron, and finds for every edge the smallest cosine between the
+/// outward unit normals of two tetrahedra around it (degenerate tetrahedra, without a normal,
+/// are ignored).
+///
+/// Vertex by vertex: the edges whose smaller endpoint is vertex a are found among the
+/// tetrahedra around a, with a stamp per other endpoint (no search, no hash), and the
+/// tetrahedra around each such edge are exactly the ones met on the way. Ids are then
+/// renumbered by first use.
+std::vector<std::array<Index, 6>> buildEdges(const TetMesh4 &m,
+                                             std::vector<std::array<Index, 2>> &edges,
+                                             std::vector<float> &minCos) {
+    const std::size_t nv = m.positions.size(), nt = m.tets.size();
+    // Tetrahedra around each vertex, in tetrahedron order (a repeated vertex counts once).
     std::vector<Index> offset(nv + 1, 0);
+    auto distinct = [](const Tet &k, int j) {
+        for (int i = 0; i < j; ++i)
+            if (k[i] == k[j])
+                return false;
+        return true;
+    };
     for (const Tet &k : m.tets)
-        for (const auto &s : kEdgeSlot)
-            ++offset[std::min(k[s[0]], k[s[1]]) + 1];
+        for (int j = 0; j < 4; ++j)
+            offset[k[j] + 1] += distinct(k, j);
     for (std::size_t v = 0; v < nv; ++v)
         offset[v + 1] += offset[v];
-    std::vector<std::array<Index, 2>> lists(offset[nv]);
-    std::vector<Index> fill(nv, 0);
-    std::vector<std::array<Index, 6>> tetEdges(m.tets.size());
-    edges.clear();
-    for (std::size_t t = 0; t < m.tets.size(); ++t) {
-        const Tet &k = m.tets[t];
-        for (int s = 0; s < 6; ++s) {
-            const Index a = std::min(k[kEdgeSlot[s][0]], k[kEdgeSlot[s][1]]);
-            const Index b = std::max(k[kEdgeSlot[s][0]], k[kEdgeSlot[s][1]]);
-            std::array<Index, 2> *list = lists.data() + offset[a];
-            Index id = kNone;
-            for (Index i = 0; i < fill[a]; ++i) {
-                if (list[i][0] == b) {
-                    id = list[i][1];
-                    break;
-                }
-            }
-            if (id == kNone) {
-                id = static_cast<Index>(edges.size());
-                edges.push_back({a, b});
-                list[fill[a]++] = {b, id};
-            }
-            tetEdges[t][s] = id;
-        }
+    std::vector<Index> around(offset[nv]);
+    {
+        std::vector<Index> fill(offset.begin(), offset.end() - 1);
+        for (std::size_t t = 0; t < nt; ++t)
+            for (int j = 0; j < 4; ++j)
+                if (distinct(m.tets[t], j))
+                    around[fill[m.tets[t][j]]++] = static_cast<Index>(t);
     }
-    return tetEdges;
-}
-
-/// For every edge, the smallest cosine between the outward unit normals of two tetrahedra
-/// around it (degenerate tetrahedra, with no normal, are ignored).
-std::vector<float> edgeMinCosines(const TetMesh4 &m,
-                                  const std::vector<std::array<Index, 6>> &tetEdges,
-                                  std::size_t edgeCount) {
-    const std::size_t nt = m.tets.size();
     std::vector<std::array<float, 4>> unit(nt);
-    std::vector<std::uint8_t> valid(nt);
     parallelFor(hardwareThreads(), nt, 1 << 15, [&](std::size_t b, std::size_t e) {
         for (std::size_t t = b; t < e; ++t) {
             const Vec4 n = m.tetNormal(t);
             const double len = n.norm();
-            valid[t] = len > 0 && std::isfinite(len);
+            const bool ok = len > 0 && std::isfinite(len);
             for (int a = 0; a < 4; ++a)
-                unit[t][a] = valid[t] ? static_cast<float>(n[a] / len) : 0.0f;
+                unit[t][a] = ok ? static_cast<float>(n[a] / len) : 0.0f;
         }
     });
-    std::vector<Index> offset(edgeCount + 1, 0);
-    for (const auto &te : tetEdges)
-        for (Index e : te)
-            ++offset[e + 1];
-    for (std::size_t e = 0; e < edgeCount; ++e)
-        offset[e + 1] += offset[e];
-    std::vector<Index> around(offset[edgeCount]);
-    {
-        std::vector<Index> fill(offset.begin(), offset.end() - 1);
-        for (std::size_t t = 0; t < nt; ++t)
-            for (Index e : tetEdges[t])
-                around[fill[e]++] = static_cast<Index>(t);
-    }
-    std::vector<float> minCos(edgeCount, 1.0f);
-    parallelFor(hardwareThreads(), edgeCount, 1 << 15, [&](std::size_t b, std::size_t e) {
-        for (std::size_t edge = b; edge < e; ++edge) {
-            float lowest = 1.0f;
-            for (Index i = offset[edge]; i < offset[edge + 1]; ++i) {
-                const Index ti = around[i];
-                if (!valid[ti])
+
+    std::vector<std::array<Index, 6>> tetEdges(nt);
+    std::vector<std::uint64_t> firstUse; // 6·tet + slot
+    std::vector<float> cosines;
+    std::vector<Index> stamp(nv, kNone), local(nv);
+    std::vector<std::vector<Index>> tetsOf; // per edge of the current vertex
+    for (std::size_t a = 0; a < nv; ++a) {
+        std::size_t count = 0;
+        for (Index i = offset[a]; i < offset[a + 1]; ++i) {
+            const Index t = around[i];
+            const Tet &k = m.tets[t];
+            for (int s = 0; s < 6; ++s) {
+                const Index p = k[kEdgeSlot[s][0]], q = k[kEdgeSlot[s][1]];
+                if (std::min(p, q) != a)
                     continue;
-                for (Index j = i + 1; j < offset[edge + 1]; ++j) {
-                    const Index tj = around[j];
-                    if (!valid[tj] || ti == tj)
-                        continue;
-                    const float c = unit[ti][0] * unit[tj][0] + unit[ti][1] * unit[tj][1] +
-                                    unit[ti][2] * unit[tj][2] + unit[ti][3] * unit[tj][3];
-                    lowest = std::min(lowest, c);
+                const Index b = std::max(p, q);
+                if (stamp[b] != a) {
+                    stamp[b] = static_cast<Index>(a);
+                    local[b] = static_cast<Index>(count++);
+                    if (tetsOf.size() < count)
+                        tetsOf.resize(count);
+                    tetsOf[local[b]].clear();
+                    edges.push_back({static_cast<Index>(a), b});
+                    firstUse.push_back(6 * std::uint64_t(t) + s);
+                }
+                const Index e = static_cast<Index>(edges.size() - count + local[b]);
+                tetEdges[t][s] = e;
+                auto &list = tetsOf[local[b]];
+                if (list.empty() || list.back() != t)
+                    list.push_back(t);
+            }
+        }
+        for (std::size_t l = 0; l < count; ++l) {
+            const auto &list = tetsOf[l];
+            float lowest = 1.0f;
+            for (std::size_t i = 0; i < list.size(); ++i) {
+                const auto &ni = unit[list[i]];
+                for (std::size_t j = i + 1; j < list.size(); ++j) {
+                    const auto &nj = unit[list[j]];
+                    const float c = ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2] + ni[3] * nj[3];
+                    const bool degenerate =
+                        (ni[0] == 0 && ni[1] == 0 && ni[2] == 0 && ni[3] == 0) ||
+                        (nj[0] == 0 && nj[1] == 0 && nj[2] == 0 && nj[3] == 0);
+                    if (!degenerate)
+                        lowest = std::min(lowest, c);
                 }
             }
-            minCos[edge] = lowest;
+            cosines.push_back(lowest);
         }
-    });
-    return minCos;
+    }
+
+    // Renumber by first use.
+    const std::size_t ne = edges.size();
+    std::vector<Index> newId(ne);
+    Index next = 0;
+    for (std::size_t t = 0; t < nt; ++t)
+        for (int s = 0; s < 6; ++s) {
+            const Index e = tetEdges[t][s];
+            if (firstUse[e] == 6 * std::uint64_t(t) + s)
+                newId[e] = next++;
+        }
+    std::vector<std::array<Index, 2>> ordered(ne);
+    minCos.assign(ne, 1.0f);
+    for (std::size_t e = 0; e < ne; ++e) {
+        ordered[newId[e]] = edges[e];
+        minCos[newId[e]] = cosines[e];
+    }
+    edges = std::move(ordered);
+    for (auto &te : tetEdges)
+        for (Index &e : te)
+            e = newId[e];
+    return tetEdges;
 }
+
+/// Accumulates a 4D bounding box.
+struct BoxBuilder {
+    Vec4 lo = Vec4::Constant(std::numeric_limits<double>::infinity());
+    Vec4 hi = Vec4::Constant(-std::numeric_limits<double>::infinity());
+    void add(const Vec4 &p) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    Box4 box() const {
+        Box4 b;
+        for (int i = 0; i < 4; ++i) {
+            b.lo[i] = lo[i];
+            b.hi[i] = hi[i];
+        }
+        return b;
+    }
+};
 
 /// Cuts the tetrahedron sequence into chunks and fills the chunk-local tables.
 void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &tetEdges) {
@@ -306,6 +356,7 @@ void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &t
     d.foreignVertices.clear();
     d.foreignEdges.clear();
     d.foreignEdgeOwner.clear();
+    d.localEdgeEnds.clear();
 
     // Owned ranges: by first-appearance numbering, the ids first used in chunk c are the ones
     // between the largest id used before c and the largest id used up to c.
@@ -334,6 +385,7 @@ void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &t
         const Index stamp = static_cast<Index>(c);
         ch.foreignVertexBegin = static_cast<Index>(d.foreignVertices.size());
         ch.foreignEdgeBegin = static_cast<Index>(d.foreignEdges.size());
+        ch.localEdgeBegin = static_cast<Index>(d.localEdgeEnds.size());
         const Index ownedV = ch.ownedVertexCount(), ownedE = ch.ownedEdgeCount();
         for (Index t = ch.tetBegin; t < ch.tetEnd; ++t) {
             for (int j = 0; j < 4; ++j) {
@@ -368,6 +420,10 @@ void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &t
                     local = edgeLocal[e];
                 }
                 d.localTetEdges[t][s] = static_cast<std::uint16_t>(local);
+                if (ch.localEdgeBegin + local >= d.localEdgeEnds.size())
+                    d.localEdgeEnds.resize(ch.localEdgeBegin + local + 1);
+                d.localEdgeEnds[ch.localEdgeBegin + local] = {
+                    d.localTetVertices[t][kEdgeSlot[s][0]], d.localTetVertices[t][kEdgeSlot[s][1]]};
             }
         }
         ch.foreignVertexEnd = static_cast<Index>(d.foreignVertices.size());
@@ -375,17 +431,19 @@ void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &t
         d.maxLocalVertices = std::max(d.maxLocalVertices, ch.localVertexCount());
         d.maxLocalEdges = std::max(d.maxLocalEdges, ch.localEdgeCount());
 
-        Vec4 lo = Vec4::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-        for (Index l = 0; l < ch.localVertexCount(); ++l) {
-            const Vec4 &p = m.positions[d.globalVertex(ch, l)];
-            lo = lo.cwiseMin(p);
-            hi = hi.cwiseMax(p);
-        }
-        for (int a = 0; a < 4; ++a) {
-            ch.centre[a] = 0.5 * (lo[a] + hi[a]);
-            // Rounding of the centre is covered: the half extent reaches both ends.
-            ch.halfExtent[a] = std::max(hi[a] - ch.centre[a], ch.centre[a] - lo[a]);
-        }
+        BoxBuilder box;
+        for (Index l = 0; l < ch.localVertexCount(); ++l)
+            box.add(m.positions[d.globalVertex(ch, l)]);
+        ch.box = box.box();
+    }
+
+    d.blocks.resize((nt + kBlockTets - 1) / kBlockTets);
+    for (std::size_t b = 0; b < d.blocks.size(); ++b) {
+        BoxBuilder box;
+        for (std::size_t t = b * kBlockTets; t < std::min(nt, (b + 1) * kBlockTets); ++t)
+            for (Index v : m.tets[t])
+                box.add(m.positions[v]);
+        d.blocks[b] = box.box();
     }
 }
 
@@ -395,8 +453,8 @@ void buildPreparedMesh(TetMesh4 input, PreparedMeshData &d) {
     d.droppedTets = sanitize(input);
     reorder(input);
     d.mesh = std::move(input);
-    const std::vector<std::array<Index, 6>> tetEdges = numberEdges(d.mesh, d.edges);
-    d.edgeMinCos = edgeMinCosines(d.mesh, tetEdges, d.edges.size());
+    d.edges.clear();
+    const std::vector<std::array<Index, 6>> tetEdges = buildEdges(d.mesh, d.edges, d.edgeMinCos);
     buildChunks(d, tetEdges);
 }
 

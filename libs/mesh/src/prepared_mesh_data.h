@@ -33,18 +33,28 @@ struct ScratchDeleter {
 inline constexpr std::array<std::array<int, 2>, 6> kEdgeSlot = {
     {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
 
-/// Tetrahedra per chunk. Small chunks cull tightly; large ones share more vertices and edges.
-inline constexpr std::size_t kChunkTets = 512;
+/// Tetrahedra per chunk: the unit of work and of the local vertex and edge tables. Large chunks
+/// share more vertices and edges (fewer foreign ones); culling is finer, per block.
+inline constexpr std::size_t kChunkTets = 1024;
+/// Tetrahedra per block: each block has its own box, so a slice classifies only the blocks that
+/// can meet the hyperplane.
+inline constexpr std::size_t kBlockTets = 32;
+static_assert(kChunkTets % kBlockTets == 0 && kChunkTets <= 4096, "local indices are 16-bit");
+
+/// A 4D bounding box: the exact smallest and largest coordinates of its points.
+struct Box4 {
+    std::array<double, 4> lo{};
+    std::array<double, 4> hi{};
+};
 
 struct MeshChunk {
-    /// The 4D bounding box of every vertex the chunk uses, as centre and half extent.
-    std::array<double, 4> centre{};
-    std::array<double, 4> halfExtent{};
+    Box4 box; ///< of every vertex the chunk uses
     Index tetBegin = 0, tetEnd = 0;
     Index vertexBegin = 0, vertexEnd = 0;               ///< owned vertices (global ids)
     Index edgeBegin = 0, edgeEnd = 0;                   ///< owned edges (global ids)
     Index foreignVertexBegin = 0, foreignVertexEnd = 0; ///< into foreignVertices
     Index foreignEdgeBegin = 0, foreignEdgeEnd = 0;     ///< into foreignEdges
+    Index localEdgeBegin = 0; ///< into localEdgeEnds: this chunk's local edges, in local order
 
     Index ownedVertexCount() const { return vertexEnd - vertexBegin; }
     Index ownedEdgeCount() const { return edgeEnd - edgeBegin; }
@@ -64,10 +74,13 @@ struct PreparedMeshData {
     std::vector<float> edgeMinCos;
 
     std::vector<MeshChunk> chunks;
+    std::vector<Box4> blocks; ///< block b holds tetrahedra [b·kBlockTets, (b + 1)·kBlockTets)
     std::vector<std::array<std::uint16_t, 4>> localTetVertices; ///< per tetrahedron, chunk-local
     std::vector<std::array<std::uint16_t, 6>> localTetEdges;    ///< per tetrahedron, chunk-local
-    std::vector<Index> foreignVertices;                         ///< global vertex ids
-    std::vector<Index> foreignEdges;                            ///< global edge ids
+    /// The two local vertices of every chunk-local edge (chunk.localEdgeBegin + local edge).
+    std::vector<std::array<std::uint16_t, 2>> localEdgeEnds;
+    std::vector<Index> foreignVertices;  ///< global vertex ids
+    std::vector<Index> foreignEdges;     ///< global edge ids
     std::vector<Index> foreignEdgeOwner; ///< the chunk that owns foreignEdges[i]
     Index maxLocalVertices = 0;
     Index maxLocalEdges = 0;

@@ -1,15 +1,18 @@
 // The slicer: the cross-section of a prepared mesh by the hyperplane view w = W (paper section 3).
 //
-// Work is done per chunk, in two passes over the chunks whose transformed bounding box meets the
-// hyperplane:
-//  1. cut: transform the chunk's vertices, classify its tetrahedra (tie rule w ≥ W is above), and
-//     for every cut one emit the polygon of its case (kSliceCases, already oriented). A cut edge
-//     gets one output vertex, made by the chunk that owns the edge; the owner records the vertex's
-//     rank among its outputs in edgeRank[edge]. Everything goes to the thread's arena in
+// Work is done per chunk, over the chunks whose transformed bounding box meets the hyperplane:
+//  1. cut: transform the chunk's vertices, classify its tetrahedra (tie rule: w ≥ W is above),
+//     list its cut edges once each, compute one point per cut edge, and emit the polygon of every
+//     cut tetrahedron's case (kSliceCases, already oriented) as triangles. A cut edge gets one
+//     output vertex, made by the chunk that owns the edge; the owner records the vertex's rank
+//     among its outputs in edgeRank[edge]. Everything goes to the thread's arena in
 //     chunk-relative form.
+//     A cut exactly at a vertex (w = W) is keyed by the mesh vertex instead, so the slice is
+//     welded there too: every chunk that cuts at the vertex claims it (an atomic maximum), and
+//  1.5 (only when there were such cuts) the first chunk that claimed it makes the output vertex.
 //  2. copy: after prefix sums over the chunks (in chunk order), every chunk's arena part is copied
-//     to its place in the output; references to edges owned by other chunks are resolved as
-//     vertexBase[owner] + edgeRank[edge].
+//     to its place in the output; references to outputs of other chunks are resolved as
+//     vertexBase[owner] + edgeRank[edge] (or the vertex's winner and rank).
 // The output therefore depends only on the chunk order, never on the threads.
 #include <fourveo/mesh/slice.h>
 
@@ -24,6 +27,10 @@
 #include <atomic>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace fourveo {
 
 namespace detail {
@@ -34,52 +41,157 @@ void destroy(SliceScratch *scratch) {
 
 namespace {
 
-constexpr std::uint32_t kForeign = 0x80000000u; // vertex code: a foreign edge
-constexpr std::uint32_t kTagShift = 30;         // normal code tags
+// Codes of a chunk's cut edges: two tag bits and an index.
+constexpr std::uint32_t kTagShift = 30;
+constexpr std::uint32_t kLowMask = (1u << kTagShift) - 1;
+constexpr std::uint32_t kTagMask = ~kLowMask;
+// Vertex codes: an owned edge's rank, a foreign edge's slot, or an atVertex list index.
+constexpr std::uint32_t kOwned = 0u << kTagShift;
+constexpr std::uint32_t kForeign = 1u << kTagShift;
+constexpr std::uint32_t kAtVertex = 2u << kTagShift;
+// Normal codes: smooth (owned edge, foreign edge, at a vertex) or flat.
 constexpr std::uint32_t kSmoothOwned = 0u << kTagShift;
 constexpr std::uint32_t kSmoothForeign = 1u << kTagShift;
-constexpr std::uint32_t kFlat = 2u << kTagShift;
-constexpr std::uint32_t kLowMask = (1u << kTagShift) - 1;
+constexpr std::uint32_t kSmoothAtVertex = 2u << kTagShift;
+constexpr std::uint32_t kFlat = 3u << kTagShift;
 /// Below this many tetrahedra in the chunks to cut, waking the pool costs more than it saves.
 constexpr std::size_t kParallelMinTets = 8192;
 
+/// objectToView applied to points, as one fixed sequence of operations per coordinate:
+/// (((L0·x + L1·y) + L2·z) + L3·w) + t. Every chunk transforms a vertex with this same code, so
+/// all of them agree on its view position to the last bit.
+struct PointTransform {
+    alignas(16) double columns[4][4]; ///< column j of the linear part
+    alignas(16) double translation[4];
+
+    explicit PointTransform(const Mat5 &m) {
+        for (int j = 0; j < 4; ++j) {
+            for (int i = 0; i < 4; ++i)
+                columns[j][i] = m(i, j);
+            translation[j] = m(j, 4);
+        }
+    }
+
+    void apply(const Vec4 &p, double *out) const {
+#if defined(__SSE2__)
+        for (int half = 0; half < 4; half += 2) {
+            __m128d r = _mm_mul_pd(_mm_load_pd(columns[0] + half), _mm_set1_pd(p[0]));
+            r = _mm_add_pd(r, _mm_mul_pd(_mm_load_pd(columns[1] + half), _mm_set1_pd(p[1])));
+            r = _mm_add_pd(r, _mm_mul_pd(_mm_load_pd(columns[2] + half), _mm_set1_pd(p[2])));
+            r = _mm_add_pd(r, _mm_mul_pd(_mm_load_pd(columns[3] + half), _mm_set1_pd(p[3])));
+            _mm_storeu_pd(out + half, _mm_add_pd(r, _mm_load_pd(translation + half)));
+        }
+#else
+        for (int i = 0; i < 4; ++i)
+            out[i] = columns[0][i] * p[0] + columns[1][i] * p[1] + columns[2][i] * p[2] +
+                     columns[3][i] * p[3] + translation[i];
+#endif
+    }
+};
+
+/// How the slicer tests boxes against the hyperplane view w = W.
+struct BoxTest {
+    Vec4 row = Vec4::Zero();    ///< the view-w row of the linear part
+    Vec4 absRow = Vec4::Zero(); ///< |row|
+    double t = 0;               ///< the view-w translation
+    double W = 0;
+    /// When view w is exactly ±(one object axis) (row ±e_axis, t = 0, as for the default
+    /// camera), boxes are tested exactly; −1 otherwise.
+    int axis = -1;
+    bool negate = false;
+
+    /// Whether a box can hold a tetrahedron with a vertex below W and one at or above it.
+    bool meets(const Box4 &box) const {
+        if (axis >= 0) {
+            const double lo = negate ? -box.hi[axis] : box.lo[axis];
+            const double hi = negate ? -box.lo[axis] : box.hi[axis];
+            return lo < W && hi >= W;
+        }
+        // Under the affine map the view w of a box is centre·row + t ± |row|·halfExtent; a margin
+        // covers all rounding, so a box with a cut tetrahedron is never skipped.
+        double centre = t, radius = 0, magnitude = std::abs(t) + std::abs(W);
+        for (int a = 0; a < 4; ++a) {
+            const double c = 0.5 * (box.lo[a] + box.hi[a]), h = 0.5 * (box.hi[a] - box.lo[a]);
+            centre += row[a] * c;
+            radius += absRow[a] * h;
+            magnitude += absRow[a] * std::abs(c);
+        }
+        const double margin = 1e-9 * (magnitude + radius) + 1e-300;
+        return centre - radius - margin < W && centre + radius + margin >= W;
+    }
+};
+
 struct SliceParams {
-    double L[4][4]; ///< linear part of objectToView
-    double T[4];    ///< translation
-    double N[3][4]; ///< first three rows of the inverse transpose (normals)
+    explicit SliceParams(const Mat5 &m)
+        : transform(m) {}
+    PointTransform transform;
+    Mat4 L = Mat4::Identity(); ///< linear part of objectToView
+    Vec4 T = Vec4::Zero();     ///< translation
+    BoxTest boxTest;
+    Eigen::Matrix<double, 3, 4> N; ///< first three rows of the inverse transpose (normals)
     double W = 0;
     int mirror = 0; ///< 1 when det L < 0
     bool texcoords = false;
     bool normals = false;
     bool vertexNormals = false; ///< smooth normals possible (the mesh has vertex normals)
     float smoothCos = 1.0f;
+    std::uint32_t stamp = 0; ///< this slice, for vertex claims
 };
 
-inline Vec3 normalised(double x, double y, double z, bool &ok) {
-    const double len2 = x * x + y * y + z * z;
-    ok = len2 > 0 && std::isfinite(len2);
-    if (!ok)
-        return Vec3::Zero();
+inline bool normalise(Point3 &n) {
+    const double len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    if (!(len2 > 0) || !std::isfinite(len2))
+        return false;
     const double inv = 1.0 / std::sqrt(len2);
-    return Vec3(x * inv, y * inv, z * inv);
+    n = {n[0] * inv, n[1] * inv, n[2] * inv};
+    return true;
+}
+
+/// The view-space unit normal of a 4D normal with w dropped; a normal along w only (the surface
+/// touches the hyperplane there) falls back to `fallback`, then to +z.
+Point3 viewNormal(const SliceParams &P, const Vec4 &n, const Vec4 &fallback) {
+    const Vec3 v = P.N * n;
+    Point3 unit = {v[0], v[1], v[2]};
+    if (normalise(unit))
+        return unit;
+    const Vec3 f = P.N * fallback;
+    unit = {f[0], f[1], f[2]};
+    if (normalise(unit))
+        return unit;
+    return {0, 0, 1};
+}
+
+inline std::uint64_t claimValue(std::uint32_t stamp, Index chunk) {
+    return (std::uint64_t(stamp) << 32) | (0xffffffffu - chunk);
+}
+
+inline Index claimWinner(std::uint64_t claim) {
+    return 0xffffffffu - Index(claim & 0xffffffffu);
 }
 
 void prepareWorkspace(SliceWorkspace &ws, const PreparedMeshData &d) {
     const std::size_t nv = d.maxLocalVertices, ne = d.maxLocalEdges;
-    if (ws.w.size() < nv) {
-        ws.w.resize(nv);
+    if (ws.view.size() < nv) {
+        ws.view.resize(nv);
         ws.up.resize(nv);
-        ws.xyz.resize(3 * nv);
+        ws.vertexStamp.assign(nv, 0);
+        ws.vertexSlot.resize(nv);
+        ws.stamp = 0;
     }
     if (ws.edgeStamp.size() < ne) {
         ws.edgeStamp.assign(ne, 0);
-        ws.edgeCode.resize(ne);
-        ws.normalCode.resize(ne);
-        ws.edgePos.resize(ne);
+        ws.edgeSlot.resize(ne);
+        ws.cutEdges.resize(ne);
+        ws.cutPos.resize(ne);
+        ws.vertexOf.resize(ne);
+        ws.normalOf.resize(ne);
+        std::fill(ws.vertexStamp.begin(), ws.vertexStamp.end(), 0);
         ws.stamp = 0;
     }
-    if (ws.cut.size() < kChunkTets)
-        ws.cut.resize(kChunkTets);
+    if (ws.cutTets.size() < kChunkTets) {
+        ws.cutTets.resize(kChunkTets);
+        ws.corners.resize(kChunkTets);
+    }
     ws.clearArena();
 }
 
@@ -92,305 +204,340 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
     const Index localV = ch.localVertexCount();
     const Index ownedE = ch.ownedEdgeCount();
     const double W = P.W;
-    const double r30 = P.L[3][0], r31 = P.L[3][1], r32 = P.L[3][2], r33 = P.L[3][3], t3 = P.T[3];
-    double *w = ws.w.data();
-    std::uint8_t *up = ws.up.data();
 
-    // View w of every local vertex (owned ones are contiguous, foreign ones gathered). Every
-    // chunk computes a vertex's w with this same expression, so all agree on its side.
-    auto viewW = [&](const Vec4 &p) {
-        return r30 * p[0] + r31 * p[1] + r32 * p[2] + r33 * p[3] + t3;
-    };
-    const Vec4 *owned = positions + ch.vertexBegin;
-    for (Index l = 0; l < ownedV; ++l)
-        w[l] = viewW(owned[l]);
-    const Index *foreign = d.foreignVertices.data() + ch.foreignVertexBegin;
-    for (Index l = ownedV; l < localV; ++l)
-        w[l] = viewW(positions[foreign[l - ownedV]]);
-    for (Index l = 0; l < localV; ++l)
-        up[l] = w[l] >= W;
-
-    // Classify.
-    const auto *ltv = d.localTetVertices.data();
-    std::uint32_t *cut = ws.cut.data();
-    std::uint32_t cutCount = 0;
-    for (Index t = ch.tetBegin; t < ch.tetEnd; ++t) {
-        const auto &v = ltv[t];
-        const unsigned mask = up[v[0]] | (up[v[1]] << 1) | (up[v[2]] << 2) | (up[v[3]] << 3);
-        cut[cutCount] = ((t - ch.tetBegin) << 4) | mask;
-        cutCount += (mask - 1u) < 14u; // 1..14: the tetrahedron meets the hyperplane
-    }
-
+    r = ChunkSliceResult{};
     r.position0 = static_cast<std::uint32_t>(ws.positions.size());
+    r.code0 = static_cast<std::uint32_t>(ws.codes.size());
     r.triangle0 = static_cast<std::uint32_t>(ws.triangles.size());
     r.smooth0 = static_cast<std::uint32_t>(ws.smoothNormals.size());
     r.flat0 = static_cast<std::uint32_t>(ws.flatNormals.size());
-    r.onPlane0 = static_cast<std::uint32_t>(ws.onPlane.size());
-    r.dropped = 0;
-    if (cutCount == 0) {
-        r.positionCount = r.triangleCount = r.smoothCount = r.flatCount = r.onPlaneCount = 0;
-        return;
+    r.atVertex0 = static_cast<std::uint32_t>(ws.atVertex.size());
+
+    // View positions of the local vertices (owned ones contiguous, foreign ones gathered). Every
+    // chunk computes a vertex with this same expression, so all agree on its side and position.
+    Vec4 *view = ws.view.data();
+    std::uint8_t *up = ws.up.data();
+    const PointTransform &X = P.transform;
+    const Vec4 *owned = positions + ch.vertexBegin;
+    for (Index l = 0; l < ownedV; ++l) {
+        X.apply(owned[l], view[l].data());
+        up[l] = view[l][3] >= W;
+    }
+    const Index *foreign = d.foreignVertices.data() + ch.foreignVertexBegin;
+    for (Index l = ownedV; l < localV; ++l) {
+        X.apply(positions[foreign[l - ownedV]], view[l].data());
+        up[l] = view[l][3] >= W;
     }
 
-    // View x, y, z of the local vertices.
-    double *xyz = ws.xyz.data();
-    auto viewXyz = [&](const Vec4 &p, double *o) {
-        for (int i = 0; i < 3; ++i)
-            o[i] =
-                P.L[i][0] * p[0] + P.L[i][1] * p[1] + P.L[i][2] * p[2] + P.L[i][3] * p[3] + P.T[i];
-    };
-    for (Index l = 0; l < ownedV; ++l)
-        viewXyz(owned[l], xyz + 3 * l);
-    for (Index l = ownedV; l < localV; ++l)
-        viewXyz(positions[foreign[l - ownedV]], xyz + 3 * l);
+    // Classify the tetrahedra of the blocks whose box meets the hyperplane.
+    const auto *ltv = d.localTetVertices.data();
+    std::uint32_t *cut = ws.cutTets.data();
+    std::uint32_t cutCount = 0;
+    for (Index b0 = ch.tetBegin; b0 < ch.tetEnd; b0 += kBlockTets) {
+        if (!P.boxTest.meets(d.blocks[b0 / kBlockTets]))
+            continue;
+        const Index b1 = std::min<Index>(ch.tetEnd, b0 + kBlockTets);
+        for (Index t = b0; t < b1; ++t) {
+            const auto &v = ltv[t];
+            const unsigned mask = up[v[0]] | (up[v[1]] << 1) | (up[v[2]] << 2) | (up[v[3]] << 3);
+            cut[cutCount] = ((t - ch.tetBegin) << 4) | mask;
+            cutCount += (mask - 1u) < 14u; // 1..14: the tetrahedron meets the hyperplane
+        }
+    }
+    if (cutCount == 0)
+        return;
 
+    // A: the cut edges, each once, in order of first appearance; corners as cut-list indices.
     if (++ws.stamp == 0) {
         std::fill(ws.edgeStamp.begin(), ws.edgeStamp.end(), 0);
+        std::fill(ws.vertexStamp.begin(), ws.vertexStamp.end(), 0);
         ws.stamp = 1;
     }
     const std::uint32_t stamp = ws.stamp;
     std::uint32_t *edgeStamp = ws.edgeStamp.data();
-    std::uint32_t *edgeCode = ws.edgeCode.data();
-    std::uint32_t *normalCode = ws.normalCode.data();
-    auto *edgePos = ws.edgePos.data();
-    std::uint32_t *edgeRank = s.edgeRank.get();
-    std::uint32_t *smoothRank = s.smoothRank.get();
+    std::uint16_t *edgeSlot = ws.edgeSlot.data();
+    std::uint16_t *cutEdges = ws.cutEdges.data();
+    auto *corners = ws.corners.data();
     const auto *lte = d.localTetEdges.data();
     const auto &table = kSliceCases[P.mirror];
+    std::uint32_t n = 0;
+    auto corner = [&](std::uint16_t e) {
+        const bool fresh = edgeStamp[e] != stamp;
+        cutEdges[n] = e;
+        const std::uint16_t index = fresh ? static_cast<std::uint16_t>(n) : edgeSlot[e];
+        edgeSlot[e] = index;
+        edgeStamp[e] = stamp;
+        n += fresh;
+        return index;
+    };
+    for (std::uint32_t c = 0; c < cutCount; ++c) {
+        const SliceCase &sc = table[cut[c] & 15u];
+        const auto &le = lte[ch.tetBegin + (cut[c] >> 4)];
+        auto &k4 = corners[c];
+        k4[0] = corner(le[sc.corners[0]]);
+        k4[1] = corner(le[sc.corners[1]]);
+        k4[2] = corner(le[sc.corners[2]]);
+        if (sc.cornerCount == 4)
+            k4[3] = corner(le[sc.corners[3]]);
+    }
+
+    // B: one point per cut edge; the owned ones are this chunk's output vertices.
+    Point3 *pos = ws.cutPos.data();
+    std::uint32_t *codes = ws.codes.reserveMore(n);
+    Point3 *outPos = ws.positions.reserveMore(n);
+    Point3 *outTex = P.texcoords ? ws.texcoords.reserveMore(n) : nullptr;
+    std::uint32_t *normalCodes = P.normals ? ws.normalCodes.reserveMore(n) : nullptr;
+    Point3 *outSmooth = P.normals ? ws.smoothNormals.reserveMore(n) : nullptr;
+    std::uint32_t *edgeRank = s.edgeRank.get();
+    std::uint32_t *smoothRank = s.smoothRank.get();
     const Vec4 *meshNormals = d.mesh.normals.data();
     const Vec3 *meshTex = d.mesh.texcoords.data();
     const float *minCos = d.edgeMinCos.data();
-    const std::uint32_t positionBase = r.position0, smoothBase = r.smooth0, flatBase = r.flat0;
-
-    for (std::uint32_t c = 0; c < cutCount; ++c) {
-        const Index t = ch.tetBegin + (cut[c] >> 4);
-        const SliceCase &sc = table[cut[c] & 15u];
-        const auto &lv = ltv[t];
-        const auto &le = lte[t];
-        std::uint32_t codes[4], ncodes[4];
-        const double *corner[4];
-        int pendingFallback[4];
-        int pendingCount = 0;
-        bool anyFlat = !P.vertexNormals;
-        for (int k = 0; k < sc.cornerCount; ++k) {
-            const int slot = sc.corners[k];
-            const Index e = le[slot];
-            if (edgeStamp[e] != stamp) {
-                edgeStamp[e] = stamp;
-                Index a = lv[kEdgeSlot[slot][0]], b = lv[kEdgeSlot[slot][1]];
-                if (up[a])
-                    std::swap(a, b); // a below, b above
-                const double *xa = xyz + 3 * a, *xb = xyz + 3 * b;
-                double *p = edgePos[e].data();
-                // A cut exactly at vertex b is vertex b itself (bit for bit), so cuts of
-                // different edges at one vertex coincide exactly and can be welded.
-                const bool atVertex = w[b] == W;
-                const double f = atVertex ? 1.0 : (W - w[a]) / (w[b] - w[a]);
-                if (atVertex) {
-                    p[0] = xb[0];
-                    p[1] = xb[1];
-                    p[2] = xb[2];
-                } else {
-                    p[0] = xa[0] + f * (xb[0] - xa[0]);
-                    p[1] = xa[1] + f * (xb[1] - xa[1]);
-                    p[2] = xa[2] + f * (xb[2] - xa[2]);
-                }
-                const bool isOwned = e < ownedE;
-                const Index ge =
-                    isOwned ? ch.edgeBegin + e : d.foreignEdges[ch.foreignEdgeBegin + e - ownedE];
-                Index ga = 0, gb = 0;
-                if (isOwned && (P.texcoords || P.normals || atVertex)) {
-                    ga = d.globalVertex(ch, a);
-                    gb = d.globalVertex(ch, b);
-                }
-                if (isOwned) {
-                    const std::uint32_t rank =
-                        static_cast<std::uint32_t>(ws.positions.size()) - positionBase;
-                    ws.positions.emplace_back(p[0], p[1], p[2]);
-                    edgeRank[ge] = rank;
-                    edgeCode[e] = rank;
-                    if (P.texcoords) {
-                        const Vec3 &ta = meshTex[ga], &tb = meshTex[gb];
-                        ws.texcoords.push_back(atVertex ? tb : Vec3(ta + f * (tb - ta)));
-                    }
-                    if (atVertex)
-                        ws.onPlane.push_back({rank, gb});
-                } else {
-                    edgeCode[e] = kForeign | (ch.foreignEdgeBegin + e - ownedE);
-                }
-                if (P.normals) {
-                    const bool smooth = P.vertexNormals && minCos[ge] >= P.smoothCos;
-                    if (!smooth) {
-                        normalCode[e] = kFlat;
-                    } else if (!isOwned) {
-                        normalCode[e] = kSmoothForeign | (ch.foreignEdgeBegin + e - ownedE);
-                    } else {
-                        const Vec4 &na = meshNormals[ga], &nb = meshNormals[gb];
-                        const Vec4 n = atVertex ? nb : Vec4(na + f * (nb - na));
-                        bool ok = false;
-                        const Vec3 nv = normalised(P.N[0][0] * n[0] + P.N[0][1] * n[1] +
-                                                       P.N[0][2] * n[2] + P.N[0][3] * n[3],
-                                                   P.N[1][0] * n[0] + P.N[1][1] * n[1] +
-                                                       P.N[1][2] * n[2] + P.N[1][3] * n[3],
-                                                   P.N[2][0] * n[0] + P.N[2][1] * n[1] +
-                                                       P.N[2][2] * n[2] + P.N[2][3] * n[3],
-                                                   ok);
-                        const std::uint32_t rank =
-                            static_cast<std::uint32_t>(ws.smoothNormals.size()) - smoothBase;
-                        ws.smoothNormals.push_back(nv);
-                        smoothRank[ge] = rank;
-                        normalCode[e] = kSmoothOwned | rank;
-                        if (!ok) // normal along w only: takes this polygon's flat normal below
-                            pendingFallback[pendingCount++] = static_cast<int>(smoothBase + rank);
-                    }
+    const auto *edgeEnds = d.localEdgeEnds.data() + ch.localEdgeBegin;
+    std::uint32_t ownedCount = 0, smoothCount = 0;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint16_t e = cutEdges[i];
+        const auto &ends = edgeEnds[e];
+        const std::uint16_t a = up[ends[0]] ? ends[1] : ends[0]; // below
+        const std::uint16_t b = up[ends[0]] ? ends[0] : ends[1]; // above
+        const Vec4 &va = view[a], &vb = view[b];
+        const bool isOwned = e < ownedE;
+        const Index foreignSlot = ch.foreignEdgeBegin + e - ownedE;
+        const Index ge = isOwned ? ch.edgeBegin + e : d.foreignEdges[foreignSlot];
+        const bool smooth = P.normals && P.vertexNormals && minCos[ge] >= P.smoothCos;
+        Point3 &p = pos[i];
+        if (vb[3] == W) {
+            // A cut exactly at vertex b is vertex b itself, whichever edge it came by.
+            p = {vb[0], vb[1], vb[2]};
+            std::uint32_t slot = ws.vertexSlot[b];
+            if (ws.vertexStamp[b] != stamp) {
+                ws.vertexStamp[b] = stamp;
+                slot = ws.vertexSlot[b] =
+                    static_cast<std::uint32_t>(ws.atVertex.size() - r.atVertex0);
+                AtVertex &at = *ws.atVertex.reserveMore(1);
+                ws.atVertex.commit(1);
+                at.vertex = d.globalVertex(ch, b);
+                at.won = 0;
+                at.position = p;
+                // Claim the vertex: the largest claim is this slice's smallest chunk.
+                std::atomic<std::uint64_t> &claim = s.vertexClaim[at.vertex];
+                const std::uint64_t mine = claimValue(P.stamp, chunkIndex);
+                std::uint64_t seen = claim.load(std::memory_order_relaxed);
+                while (seen < mine &&
+                       !claim.compare_exchange_weak(seen, mine, std::memory_order_relaxed)) {
                 }
             }
-            codes[k] = edgeCode[e];
-            corner[k] = edgePos[e].data();
-            if (P.normals) {
-                ncodes[k] = normalCode[e];
-                anyFlat |= ncodes[k] == kFlat;
+            codes[i] = kAtVertex | slot;
+            if (P.normals)
+                normalCodes[i] = smooth ? (kSmoothAtVertex | slot) : kFlat;
+            continue;
+        }
+        const double f = (W - va[3]) / (vb[3] - va[3]);
+        p = {va[0] + f * (vb[0] - va[0]), va[1] + f * (vb[1] - va[1]), va[2] + f * (vb[2] - va[2])};
+        if (!isOwned) {
+            codes[i] = kForeign | foreignSlot;
+            if (P.normals)
+                normalCodes[i] = smooth ? (kSmoothForeign | foreignSlot) : kFlat;
+            continue;
+        }
+        const std::uint32_t rank = ownedCount++;
+        outPos[rank] = p;
+        edgeRank[ge] = rank;
+        codes[i] = kOwned | rank;
+        if (P.texcoords || smooth) {
+            const Index ga = d.globalVertex(ch, a), gb = d.globalVertex(ch, b);
+            if (P.texcoords) {
+                const Vec3 &ta = meshTex[ga], &tb = meshTex[gb];
+                outTex[rank] = {ta[0] + f * (tb[0] - ta[0]), ta[1] + f * (tb[1] - ta[1]),
+                                ta[2] + f * (tb[2] - ta[2])};
+            }
+            if (smooth) {
+                const Vec4 &na = meshNormals[ga], &nb = meshNormals[gb];
+                const std::uint32_t srank = smoothCount++;
+                outSmooth[srank] = viewNormal(P, na + f * (nb - na), f < 0.5 ? na : nb);
+                smoothRank[ge] = srank;
+                normalCodes[i] = kSmoothOwned | srank;
             }
         }
+        if (P.normals && !smooth)
+            normalCodes[i] = kFlat;
+    }
+    ws.codes.commit(n);
+    ws.positions.commit(ownedCount);
+    if (P.texcoords)
+        ws.texcoords.commit(ownedCount);
+    if (P.normals) {
+        ws.normalCodes.commit(n);
+        ws.smoothNormals.commit(smoothCount);
+    }
 
-        // Triangles 0-1-2 and, for a quadrilateral, 0-2-3; zero-area ones are dropped.
-        std::uint32_t flatCode = 0;
+    // C: the triangles, 0-1-2 and for a quadrilateral 0-2-3; zero-area ones are dropped (which
+    // also drops those with a repeated corner: two cuts at one vertex have the same position).
+    std::array<std::uint16_t, 3> *tris = ws.triangles.reserveMore(2 * cutCount);
+    std::uint32_t *triFlat = P.normals ? ws.triangleFlat.reserveMore(2 * cutCount) : nullptr;
+    Point3 *flat = P.normals ? ws.flatNormals.reserveMore(cutCount) : nullptr;
+    std::uint32_t triCount = 0, flatCount = 0, dropped = 0;
+    for (std::uint32_t c = 0; c < cutCount; ++c) {
+        const SliceCase &sc = table[cut[c] & 15u];
+        const auto &k4 = corners[c];
         bool haveFlat = false;
         for (int tri = 0; tri + 2 < sc.cornerCount; ++tri) {
-            const double *p0 = corner[0], *p1 = corner[tri + 1], *p2 = corner[tri + 2];
+            const std::uint16_t i0 = k4[0], i1 = k4[tri + 1], i2 = k4[tri + 2];
+            const Point3 &p0 = pos[i0], &p1 = pos[i1], &p2 = pos[i2];
             const double ux = p1[0] - p0[0], uy = p1[1] - p0[1], uz = p1[2] - p0[2];
             const double vx = p2[0] - p0[0], vy = p2[1] - p0[1], vz = p2[2] - p0[2];
             const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
             if (nx == 0 && ny == 0 && nz == 0) {
-                ++r.dropped;
+                ++dropped;
                 continue;
             }
-            ws.triangles.push_back({codes[0], codes[tri + 1], codes[tri + 2]});
-            if (!P.normals)
-                continue;
-            if ((anyFlat || pendingCount > 0) && !haveFlat) {
-                bool ok = false;
-                const Vec3 fn = normalised(nx, ny, nz, ok);
-                haveFlat = true;
-                flatCode = kFlat | (static_cast<std::uint32_t>(ws.flatNormals.size()) - flatBase);
-                ws.flatNormals.push_back(fn);
-                for (int i = 0; i < pendingCount; ++i)
-                    ws.smoothNormals[pendingFallback[i]] = fn;
-                pendingCount = 0;
+            tris[triCount] = {i0, i1, i2};
+            if (P.normals) {
+                const unsigned mask = (normalCodes[i0] == kFlat ? 1u : 0u) |
+                                      (normalCodes[i1] == kFlat ? 2u : 0u) |
+                                      (normalCodes[i2] == kFlat ? 4u : 0u);
+                if (mask && !haveFlat) {
+                    Point3 fn = {nx, ny, nz};
+                    normalise(fn);
+                    flat[flatCount++] = fn;
+                    haveFlat = true;
+                }
+                triFlat[triCount] = mask ? ((flatCount - 1) << 3) | mask : 0u;
             }
-            auto pick = [&](std::uint32_t code) { return code == kFlat ? flatCode : code; };
-            ws.triangleNormals.push_back(
-                {pick(ncodes[0]), pick(ncodes[tri + 1]), pick(ncodes[tri + 2])});
+            ++triCount;
         }
-        // A degenerate smooth normal whose polygon was dropped whole: any unit vector will do,
-        // no triangle of this polygon uses it (others sharing the edge may).
-        for (int i = 0; i < pendingCount; ++i)
-            ws.smoothNormals[pendingFallback[i]] = Vec3::UnitZ();
     }
-    r.positionCount = static_cast<std::uint32_t>(ws.positions.size()) - r.position0;
-    r.triangleCount = static_cast<std::uint32_t>(ws.triangles.size()) - r.triangle0;
-    r.smoothCount = static_cast<std::uint32_t>(ws.smoothNormals.size()) - r.smooth0;
-    r.flatCount = static_cast<std::uint32_t>(ws.flatNormals.size()) - r.flat0;
-    r.onPlaneCount = static_cast<std::uint32_t>(ws.onPlane.size()) - r.onPlane0;
+    ws.triangles.commit(triCount);
+    if (P.normals) {
+        ws.triangleFlat.commit(triCount);
+        ws.flatNormals.commit(flatCount);
+    }
+    r.positionCount = ownedCount;
+    r.codeCount = n;
+    r.triangleCount = triCount;
+    r.smoothCount = smoothCount;
+    r.flatCount = flatCount;
+    r.atVertexCount = static_cast<std::uint32_t>(ws.atVertex.size()) - r.atVertex0;
+    r.dropped = dropped;
+}
+
+/// Pass 1.5 for one chunk: which of its cuts at vertices it makes (it claimed them first).
+void rankAtVertices(const SliceParams &P, SliceScratch &s, Index chunkIndex, ChunkSliceResult &r) {
+    AtVertex *at = s.workspaces[r.workspace].atVertex.data() + r.atVertex0;
+    std::uint32_t won = 0;
+    for (std::uint32_t i = 0; i < r.atVertexCount; ++i) {
+        const std::uint64_t claim = s.vertexClaim[at[i].vertex].load(std::memory_order_relaxed);
+        at[i].won = claim == claimValue(P.stamp, chunkIndex);
+        if (at[i].won)
+            s.vertexRank[at[i].vertex] = won++;
+    }
+    r.wonCount = won;
 }
 
 /// Pass 2 for one chunk: copy its arena part to the output, resolving chunk-relative codes.
-void copyChunk(const PreparedMeshData &d, const SliceParams &P, const SliceScratch &s,
-               Index chunkIndex, const ChunkSliceResult &r, TriMesh3 &out) {
+void copyChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, Index chunkIndex,
+               const ChunkSliceResult &r, SliceWorkspace &local, TriMesh3 &out) {
     const SliceWorkspace &ws = s.workspaces[r.workspace];
     const Index vb = s.vertexBase[chunkIndex];
-    std::copy_n(ws.positions.begin() + r.position0, r.positionCount, out.positions.begin() + vb);
-    if (P.texcoords)
-        std::copy_n(ws.texcoords.begin() + r.position0, r.positionCount,
-                    out.texcoords.begin() + vb);
+    const Point3 *pos = ws.positions.data() + r.position0;
+    Vec3 *dstPos = out.positions.data() + vb;
+    for (std::uint32_t i = 0; i < r.positionCount; ++i)
+        dstPos[i] = Vec3(pos[i][0], pos[i][1], pos[i][2]);
+    if (P.texcoords) {
+        const Point3 *tex = ws.texcoords.data() + r.position0;
+        Vec3 *dstTex = out.texcoords.data() + vb;
+        for (std::uint32_t i = 0; i < r.positionCount; ++i)
+            dstTex[i] = Vec3(tex[i][0], tex[i][1], tex[i][2]);
+    }
+    const AtVertex *at = ws.atVertex.data() + r.atVertex0;
+    if (r.wonCount > 0) {
+        Index v = s.atVertexBase[chunkIndex], nrm = s.atNormalBase[chunkIndex];
+        for (std::uint32_t i = 0; i < r.atVertexCount; ++i) {
+            if (!at[i].won)
+                continue;
+            const Point3 &p = at[i].position;
+            out.positions[v] = Vec3(p[0], p[1], p[2]);
+            const Index mv = at[i].vertex;
+            if (P.texcoords)
+                out.texcoords[v] = d.mesh.texcoords[mv];
+            if (P.normals && P.vertexNormals) {
+                const Point3 n = viewNormal(P, d.mesh.normals[mv], d.mesh.normals[mv]);
+                out.normals[nrm++] = Vec3(n[0], n[1], n[2]);
+            }
+            ++v;
+        }
+    }
     const Index *foreignEdges = d.foreignEdges.data();
     const Index *owner = d.foreignEdgeOwner.data();
     const Index *vertexBase = s.vertexBase.data();
     const std::uint32_t *edgeRank = s.edgeRank.get();
-    auto vertex = [&](std::uint32_t code) -> Index {
-        if (code & kForeign) {
-            const std::uint32_t f = code & ~kForeign;
-            return vertexBase[owner[f]] + edgeRank[foreignEdges[f]];
-        }
-        return vb + code;
+    auto atVertexWinner = [&](std::uint32_t slot) {
+        return claimWinner(s.vertexClaim[at[slot].vertex].load(std::memory_order_relaxed));
     };
+    const std::uint32_t *codes = ws.codes.data() + r.code0;
+    Index *vertexOf = local.vertexOf.data();
+    for (std::uint32_t i = 0; i < r.codeCount; ++i) {
+        const std::uint32_t code = codes[i], low = code & kLowMask;
+        switch (code & kTagMask) {
+        case kOwned:
+            vertexOf[i] = vb + low;
+            break;
+        case kForeign:
+            vertexOf[i] = vertexBase[owner[low]] + edgeRank[foreignEdges[low]];
+            break;
+        default:
+            vertexOf[i] = s.atVertexBase[atVertexWinner(low)] + s.vertexRank[at[low].vertex];
+            break;
+        }
+    }
     const auto *src = ws.triangles.data() + r.triangle0;
     auto *dst = out.triangles.data() + r.triangleBase;
     for (std::uint32_t i = 0; i < r.triangleCount; ++i)
-        dst[i] = {vertex(src[i][0]), vertex(src[i][1]), vertex(src[i][2])};
+        dst[i] = {vertexOf[src[i][0]], vertexOf[src[i][1]], vertexOf[src[i][2]]};
 
     if (!P.normals)
         return;
     const Index nb = s.normalBase[chunkIndex];
-    const Index fb = nb + r.smoothCount;
-    std::copy_n(ws.smoothNormals.begin() + r.smooth0, r.smoothCount, out.normals.begin() + nb);
-    std::copy_n(ws.flatNormals.begin() + r.flat0, r.flatCount, out.normals.begin() + fb);
+    const Index fb = nb + r.smoothCount + (P.vertexNormals ? r.wonCount : 0);
+    const Point3 *smooth = ws.smoothNormals.data() + r.smooth0;
+    for (std::uint32_t i = 0; i < r.smoothCount; ++i)
+        out.normals[nb + i] = Vec3(smooth[i][0], smooth[i][1], smooth[i][2]);
+    const Point3 *flat = ws.flatNormals.data() + r.flat0;
+    for (std::uint32_t i = 0; i < r.flatCount; ++i)
+        out.normals[fb + i] = Vec3(flat[i][0], flat[i][1], flat[i][2]);
     const Index *normalBase = s.normalBase.data();
     const std::uint32_t *smoothRank = s.smoothRank.get();
-    auto normal = [&](std::uint32_t code) -> Index {
-        const std::uint32_t low = code & kLowMask;
-        switch (code & ~kLowMask) {
+    const std::uint32_t *normalCodes = ws.normalCodes.data() + r.code0;
+    Index *normalOf = local.normalOf.data();
+    for (std::uint32_t i = 0; i < r.codeCount; ++i) {
+        const std::uint32_t code = normalCodes[i], low = code & kLowMask;
+        switch (code & kTagMask) {
         case kSmoothOwned:
-            return nb + low;
+            normalOf[i] = nb + low;
+            break;
         case kSmoothForeign:
-            return normalBase[owner[low]] + smoothRank[foreignEdges[low]];
+            normalOf[i] = normalBase[owner[low]] + smoothRank[foreignEdges[low]];
+            break;
+        case kSmoothAtVertex:
+            normalOf[i] = s.atNormalBase[atVertexWinner(low)] + s.vertexRank[at[low].vertex];
+            break;
         default:
-            return fb + low;
+            normalOf[i] = 0; // flat: never read
+            break;
         }
-    };
-    const auto *nsrc = ws.triangleNormals.data() + r.triangle0;
+    }
+    const std::uint32_t *triFlat = ws.triangleFlat.data() + r.triangle0;
     auto *ndst = out.triangleNormals.data() + r.triangleBase;
-    for (std::uint32_t i = 0; i < r.triangleCount; ++i)
-        ndst[i] = {normal(nsrc[i][0]), normal(nsrc[i][1]), normal(nsrc[i][2])};
+    for (std::uint32_t i = 0; i < r.triangleCount; ++i) {
+        const std::uint32_t mask = triFlat[i] & 7u;
+        const Index flatIndex = fb + (triFlat[i] >> 3);
+        for (int k = 0; k < 3; ++k)
+            ndst[i][k] = (mask >> k) & 1u ? flatIndex : normalOf[src[i][k]];
+    }
 }
 
-/// Cuts exactly at a mesh vertex: every cut edge ending there produced its own (identical)
-/// output vertex. Merge them into the first, so the slice is welded there too, and renumber.
-/// Only runs when some vertex lies exactly on the hyperplane.
-void weldAtVertices(const SliceScratch &s, TriMesh3 &out) {
-    std::vector<std::array<Index, 2>> at; // (mesh vertex, output vertex)
-    for (std::size_t k = 0; k < s.active.size(); ++k) {
-        const ChunkSliceResult &r = s.results[k];
-        const SliceWorkspace &ws = s.workspaces[r.workspace];
-        const Index vb = s.vertexBase[s.active[k]];
-        for (std::uint32_t i = 0; i < r.onPlaneCount; ++i) {
-            const auto &op = ws.onPlane[r.onPlane0 + i];
-            at.push_back({op[1], vb + op[0]});
-        }
-    }
-    if (at.empty())
-        return;
-    std::sort(at.begin(), at.end());
-    std::vector<Index> target(out.positions.size());
-    for (std::size_t i = 0; i < target.size(); ++i)
-        target[i] = static_cast<Index>(i);
-    for (std::size_t i = 1; i < at.size(); ++i)
-        if (at[i][0] == at[i - 1][0])
-            target[at[i][1]] = target[at[i - 1][1]];
-    // Renumber the survivors in order; merged vertices always point to an earlier survivor.
-    std::vector<Index> newIndex(out.positions.size());
-    Index n = 0;
-    for (std::size_t i = 0; i < target.size(); ++i) {
-        if (target[i] == i) {
-            newIndex[i] = n;
-            out.positions[n] = out.positions[i];
-            if (!out.texcoords.empty())
-                out.texcoords[n] = out.texcoords[i];
-            ++n;
-        } else {
-            newIndex[i] = newIndex[target[i]];
-        }
-    }
-    out.positions.resize(n);
-    if (!out.texcoords.empty())
-        out.texcoords.resize(n);
-    for (auto &t : out.triangles)
-        for (Index &v : t)
-            v = newIndex[v];
-}
-
-/// After zero-area triangles were dropped (a point or a segment of the cross-section, where
-/// vertices lie on the hyperplane) some vertices and normals may be used by no triangle any more:
+/// After zero-area triangles were dropped (where the cross-section degenerates to a point or a
+/// segment at vertices on the hyperplane) some vertices and normals may be used by no triangle:
 /// remove them, keeping the order of the others.
 void dropUnreferenced(TriMesh3 &out) {
     auto compact = [](std::size_t count, auto &&forEachIndex, auto &&move) {
@@ -439,21 +586,31 @@ void dropUnreferenced(TriMesh3 &out) {
 
 void makeParams(const PreparedMeshData &d, const Mat5 &objectToView, const SliceOptions &o,
                 SliceParams &P) {
-    const Mat4 L = objectToView.topLeftCorner<4, 4>();
-    for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 4; ++j)
-            P.L[i][j] = L(i, j);
-        P.T[i] = objectToView(i, 4);
+    P.L = objectToView.topLeftCorner<4, 4>();
+    P.T = objectToView.topRightCorner<4, 1>();
+    BoxTest &bt = P.boxTest;
+    bt.row = P.L.row(3).transpose();
+    bt.absRow = bt.row.cwiseAbs();
+    bt.t = P.T[3];
+    bt.W = o.w;
+    // Exact when view w = ±x_axis: 0·x + … ± 1·x_axis + 0 is computed without rounding.
+    for (int a = 0; a < 4 && bt.t == 0; ++a) {
+        const bool unit = bt.absRow[a] == 1.0;
+        int others = 0;
+        for (int b = 0; b < 4; ++b)
+            others += b != a && bt.row[b] != 0.0;
+        if (unit && others == 0) {
+            bt.axis = a;
+            bt.negate = bt.row[a] < 0;
+        }
     }
-    const double det = L.determinant();
+    const double det = P.L.determinant();
     P.mirror = det < 0 ? 1 : 0;
     // Normals are covectors: they map by the inverse transpose, which keeps them outward even for
     // a mirroring transform.
     const Mat4 N =
-        (det != 0 && std::isfinite(det)) ? Mat4(L.inverse().transpose()) : Mat4::Identity();
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 4; ++j)
-            P.N[i][j] = N(i, j);
+        (det != 0 && std::isfinite(det)) ? Mat4(P.L.inverse().transpose()) : Mat4::Identity();
+    P.N = N.topRows<3>();
     P.W = o.w;
     P.texcoords = o.texcoords && !d.mesh.texcoords.empty();
     P.normals = o.normals;
@@ -464,26 +621,14 @@ void makeParams(const PreparedMeshData &d, const Mat5 &objectToView, const Slice
         P.smoothCos = -2.0f; // everything smooth
 }
 
-/// The chunks whose transformed box can meet the hyperplane. Under the affine map the view w of
-/// a box is centre·row + t ± |row|·halfExtent; a small margin covers rounding, so a chunk with a
-/// cut tetrahedron is never skipped.
+/// The chunks whose transformed box can meet the hyperplane.
 void findActiveChunks(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s,
                       std::size_t &activeTets) {
     s.active.clear();
     activeTets = 0;
-    const double *row = P.L[3];
-    const double absRow[4] = {std::abs(row[0]), std::abs(row[1]), std::abs(row[2]),
-                              std::abs(row[3])};
     for (std::size_t c = 0; c < d.chunks.size(); ++c) {
         const MeshChunk &ch = d.chunks[c];
-        double centre = P.T[3], radius = 0, magnitude = std::abs(P.T[3]) + std::abs(P.W);
-        for (int a = 0; a < 4; ++a) {
-            centre += row[a] * ch.centre[a];
-            radius += absRow[a] * ch.halfExtent[a];
-            magnitude += absRow[a] * std::abs(ch.centre[a]);
-        }
-        const double margin = 1e-9 * (magnitude + radius) + 1e-300;
-        if (centre - radius - margin < P.W && centre + radius + margin >= P.W) {
+        if (P.boxTest.meets(ch.box)) {
             s.active.push_back(static_cast<Index>(c));
             activeTets += ch.tetEnd - ch.tetBegin;
         }
@@ -492,7 +637,7 @@ void findActiveChunks(const PreparedMeshData &d, const SliceParams &P, SliceScra
 
 void runSlice(const PreparedMeshData &d, const Mat5 &objectToView, const SliceOptions &options,
               SliceScratch &s, TriMesh3 &out) {
-    SliceParams P;
+    SliceParams P(objectToView);
     makeParams(d, objectToView, options, P);
     std::size_t activeTets = 0;
     findActiveChunks(d, P, s, activeTets);
@@ -503,14 +648,28 @@ void runSlice(const PreparedMeshData &d, const Mat5 &objectToView, const SliceOp
     participants = static_cast<int>(std::min<std::size_t>(participants, s.active.size()));
     participants = std::max(participants, 1);
 
+    // Never cleared: only entries written earlier in the same slice are ever read.
     if (s.edgeCapacity < d.edges.size()) {
-        // Never cleared: only entries written earlier in the same slice are ever read.
         s.edgeRank.reset(new std::uint32_t[d.edges.size()]);
         s.smoothRank.reset(new std::uint32_t[d.edges.size()]);
         s.edgeCapacity = d.edges.size();
     }
+    if (s.vertexCapacity < d.mesh.vertexCount()) {
+        s.vertexClaim.reset(new std::atomic<std::uint64_t>[d.mesh.vertexCount()]); // zeroed
+        s.vertexRank.reset(new std::uint32_t[d.mesh.vertexCount()]);
+        s.vertexCapacity = d.mesh.vertexCount();
+        s.stamp = 0;
+    }
+    if (++s.stamp == 0) { // after 2³² slices: old claims could look current
+        for (std::size_t v = 0; v < s.vertexCapacity; ++v)
+            s.vertexClaim[v].store(0, std::memory_order_relaxed);
+        s.stamp = 1;
+    }
+    P.stamp = s.stamp;
     s.vertexBase.resize(d.chunks.size());
     s.normalBase.resize(d.chunks.size());
+    s.atVertexBase.resize(d.chunks.size());
+    s.atNormalBase.resize(d.chunks.size());
     s.results.resize(s.active.size());
     if (s.workspaces.size() < static_cast<std::size_t>(participants))
         s.workspaces.resize(participants);
@@ -518,25 +677,41 @@ void runSlice(const PreparedMeshData &d, const Mat5 &objectToView, const SliceOp
         prepareWorkspace(s.workspaces[i], d);
 
     const std::size_t activeCount = s.active.size();
-    std::atomic<std::size_t> nextCut{0}, nextCopy{0};
+    std::atomic<std::size_t> nextCut{0}, nextRank{0}, nextCopy{0};
+    std::atomic<bool> anyAtVertex{false};
     SpinBarrier barrier;
     runParallel(participants, [&](int index, int count) {
         SliceWorkspace &ws = s.workspaces[index];
+        bool atVertex = false;
         for (std::size_t k; (k = nextCut.fetch_add(1, std::memory_order_relaxed)) < activeCount;) {
             cutChunk(d, P, s, s.active[k], ws, s.results[k]);
             s.results[k].workspace = static_cast<std::uint32_t>(index);
+            atVertex |= s.results[k].atVertexCount > 0;
         }
+        if (atVertex)
+            anyAtVertex.store(true, std::memory_order_relaxed);
         barrier.arriveAndWait(count);
+        if (anyAtVertex.load(std::memory_order_relaxed)) {
+            for (std::size_t k;
+                 (k = nextRank.fetch_add(1, std::memory_order_relaxed)) < activeCount;)
+                rankAtVertices(P, s, s.active[k], s.results[k]);
+            barrier.arriveAndWait(count);
+        }
         if (index == 0) {
+            // Per chunk: its edge outputs, then the vertex outputs it won; normals likewise,
+            // then its flat normals.
             Index vertices = 0, triangles = 0, normals = 0;
             for (std::size_t k = 0; k < activeCount; ++k) {
                 ChunkSliceResult &r = s.results[k];
-                s.vertexBase[s.active[k]] = vertices;
-                s.normalBase[s.active[k]] = normals;
+                const Index c = s.active[k];
+                s.vertexBase[c] = vertices;
+                s.atVertexBase[c] = vertices + r.positionCount;
+                s.normalBase[c] = normals;
+                s.atNormalBase[c] = normals + r.smoothCount;
                 r.triangleBase = triangles;
-                vertices += r.positionCount;
+                vertices += r.positionCount + r.wonCount;
                 triangles += r.triangleCount;
-                normals += r.smoothCount + r.flatCount;
+                normals += r.smoothCount + (P.vertexNormals ? r.wonCount : 0) + r.flatCount;
             }
             // resize() instead of clear() + resize(): only growth writes new elements.
             out.positions.resize(vertices);
@@ -557,9 +732,8 @@ void runSlice(const PreparedMeshData &d, const Mat5 &objectToView, const SliceOp
         }
         barrier.arriveAndWait(count);
         for (std::size_t k; (k = nextCopy.fetch_add(1, std::memory_order_relaxed)) < activeCount;)
-            copyChunk(d, P, s, s.active[k], s.results[k], out);
+            copyChunk(d, P, s, s.active[k], s.results[k], ws, out);
     });
-    weldAtVertices(s, out);
     for (std::size_t k = 0; k < activeCount; ++k) {
         if (s.results[k].dropped > 0) {
             dropUnreferenced(out);

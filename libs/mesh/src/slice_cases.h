@@ -22,6 +22,8 @@ namespace fourveo::detail {
 struct SliceCase {
     std::uint8_t cornerCount = 0;          ///< 0, 3 or 4
     std::array<std::uint8_t, 4> corners{}; ///< edge slots (kEdgeSlot), counter-clockwise
+    /// The tetrahedron vertices at the ends of each corner's edge (kEdgeSlot[corners[k]]).
+    std::array<std::array<std::uint8_t, 2>, 4> ends{};
 };
 
 constexpr int edgeSlotOf(int a, int b) {
@@ -141,8 +143,12 @@ constexpr SliceCase mirrored(SliceCase sc) {
 
 constexpr std::array<SliceCase, 16> makeTable(bool mirror) {
     std::array<SliceCase, 16> table{};
-    for (int m = 0; m < 16; ++m)
+    for (int m = 0; m < 16; ++m) {
         table[m] = mirror ? mirrored(makeCase(m)) : makeCase(m);
+        for (int k = 0; k < table[m].cornerCount; ++k)
+            table[m].ends[k] = {static_cast<std::uint8_t>(kEdgeSlot[table[m].corners[k]][0]),
+                                static_cast<std::uint8_t>(kEdgeSlot[table[m].corners[k]][1])};
+    }
     return table;
 }
 

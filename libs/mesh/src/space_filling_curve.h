@@ -8,7 +8,12 @@
 
 namespace fourveo::detail {
 
-/// The position of the grid cell (x, y, z, w) (16 bits each) along the 4D Hilbert curve.
+/// Bits per axis of the curve's grid: 1024⁴ cells, far finer than the tetrahedra of any mesh
+/// the slicer meets (a 3-manifold of 10M tetrahedra is a few hundred across), and 10 rounds per
+/// key instead of 16.
+inline constexpr int kHilbertBits = 10;
+
+/// The position of the grid cell (x, y, z, w) (kHilbertBits each) along the 4D Hilbert curve.
 /// Neighbouring keys are neighbouring cells.
 std::uint64_t hilbertKey4(const std::array<std::uint32_t, 4> &cell);
 

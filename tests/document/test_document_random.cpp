@@ -96,7 +96,7 @@ public:
             break;
         }
         case 7: {
-            if (ungroupNode(m_scene, anyNode())) {
+            if (ungroupNode(m_scene, uniform(0, 3) ? anyOf(NodeType::Group) : anyNode())) {
                 ++pushes;
                 ++applied[kind];
             } else
@@ -174,7 +174,8 @@ public:
             Camera4 camera;
             camera.from = Vec4(real(-3, 3), real(-3, 3), real(-3, 3), real(1, 5));
             camera.to = Vec4(real(-1, 1), real(-1, 1), real(-1, 1), real(-1, 1));
-            push(new CameraLookAtCommand(m_scene, anyNode(), camera));
+            push(new CameraLookAtCommand(
+                m_scene, uniform(0, 3) ? anyOf(NodeType::Camera4) : anyNode(), camera));
             break;
         }
         case 18: {
@@ -238,6 +239,16 @@ private:
         if (nodes.empty())
             return 12345; // refused
         return nodes[std::size_t(uniform(0, int(nodes.size()) - 1))]->id();
+    }
+    /// A node of `type` when there is one, else any node.
+    NodeId anyOf(NodeType type) {
+        std::vector<NodeId> found;
+        for (const Node *node : m_scene.nodes())
+            if (node->type() == type)
+                found.push_back(node->id());
+        if (found.empty())
+            return anyNode();
+        return found[std::size_t(uniform(0, int(found.size()) - 1))];
     }
     NodeId anyNodeOrRoot() { return uniform(0, 3) == 0 ? kNoNode : anyNode(); }
     std::vector<NodeId> someNodes() {
@@ -309,8 +320,9 @@ class TestDocumentRandom : public QObject {
         }
         const std::string final = snapshot(scene);
         QVERIFY(stack->index() > initialIndex);
-        // Every kind of edit was made, not only tried.
-        for (int kind = 0; kind < 24; ++kind)
+        // Every kind of edit was made, not only tried (the fixed seeds are chosen so; a soak
+        // seed may miss a rare one, like a look-at when every camera sits under a scale).
+        for (int kind = 0; kind < 24 && seed < 1000; ++kind)
             QVERIFY2(editor.applied[kind] > 0, qPrintable(QString("kind %1").arg(kind)));
 
         while (stack->index() > initialIndex) {
@@ -349,6 +361,10 @@ private slots:
         QTest::newRow("seed 1") << 1u;
         QTest::newRow("seed 2024") << 2024u;
         QTest::newRow("seed 77") << 77u;
+        // Soak runs: FOURVEO_DOCUMENT_SEEDS=n adds n more seeds.
+        const int extra = qEnvironmentVariableIntValue("FOURVEO_DOCUMENT_SEEDS");
+        for (int i = 0; i < extra; ++i)
+            QTest::newRow(qPrintable(QString("soak %1").arg(1000 + i))) << unsigned(1000 + i);
     }
     void undoingThousandRandomEditsGivesBackTheInitialDocument() {
         QFETCH(unsigned, seed);

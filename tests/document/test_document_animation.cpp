@@ -9,6 +9,7 @@
 #include <fourveo/anim/curve.h>
 #include <fourveo/anim/rotor_track.h>
 #include <fourveo/math/transform.h>
+#include <fourveo/mesh/prepared_mesh.h>
 
 #include <QUndoStack>
 
@@ -177,6 +178,11 @@ private slots:
         QVERIFY(a);
         QCOMPARE(a, b);
         QCOMPARE(mesh->prepared(), a);
+        QCOMPARE(a->mesh().tetCount(), mesh->mesh().tetCount());
+        // A plain shared mesh pointer keeps the shared mesh alive.
+        const std::shared_ptr<const TetMesh4> plain = sharedTetMesh(mesh);
+        QCOMPARE(plain.get(), &mesh->mesh());
+        QCOMPARE(mesh.use_count(), 3L); // the node, `mesh` and `plain`
     }
 
     void cameraLookAtMakesTheViewTheLookAtMatrix() {

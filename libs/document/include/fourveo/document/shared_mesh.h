@@ -37,6 +37,11 @@ using Mesh3Ptr = std::shared_ptr<const TriMesh3>;
 inline Mesh4Ptr makeMesh4(TetMesh4 mesh) {
     return std::make_shared<const SharedMesh4>(std::move(mesh));
 }
+/// The mesh as a std::shared_ptr<const TetMesh4> that shares ownership with `mesh` (aliasing),
+/// for code that takes plain meshes.
+inline std::shared_ptr<const TetMesh4> sharedTetMesh(const Mesh4Ptr &mesh) {
+    return mesh ? std::shared_ptr<const TetMesh4>(mesh, &mesh->mesh()) : nullptr;
+}
 inline Mesh3Ptr makeMesh3(TriMesh3 mesh) {
     return std::make_shared<const TriMesh3>(std::move(mesh));
 }

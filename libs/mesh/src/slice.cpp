@@ -277,8 +277,8 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
         k4[0] = corner(le[sc.corners[0]]);
         k4[1] = corner(le[sc.corners[1]]);
         k4[2] = corner(le[sc.corners[2]]);
-        if (sc.cornerCount == 4)
-            k4[3] = corner(le[sc.corners[3]]);
+        // A triangle repeats its last corner: its second triangle (0, 2, 2) has no area.
+        k4[3] = sc.cornerCount == 4 ? corner(le[sc.corners[3]]) : k4[2];
     }
 
     // B: one point per cut edge; the owned ones are this chunk's output vertices.
@@ -376,37 +376,51 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
     std::array<std::uint16_t, 3> *tris = ws.triangles.reserveMore(2 * cutCount);
     std::uint32_t *triFlat = P.normals ? ws.triangleFlat.reserveMore(2 * cutCount) : nullptr;
     Point3 *flat = P.normals ? ws.flatNormals.reserveMore(cutCount) : nullptr;
-    std::uint32_t triCount = 0, flatCount = 0, dropped = 0;
-    for (std::uint32_t c = 0; c < cutCount; ++c) {
-        const SliceCase &sc = table[cut[c] & 15u];
-        const auto &k4 = corners[c];
-        bool haveFlat = false;
-        for (int tri = 0; tri + 2 < sc.cornerCount; ++tri) {
-            const std::uint16_t i0 = k4[0], i1 = k4[tri + 1], i2 = k4[tri + 2];
-            const Point3 &p0 = pos[i0], &p1 = pos[i1], &p2 = pos[i2];
-            const double ux = p1[0] - p0[0], uy = p1[1] - p0[1], uz = p1[2] - p0[2];
-            const double vx = p2[0] - p0[0], vy = p2[1] - p0[1], vz = p2[2] - p0[2];
-            const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-            if (nx == 0 && ny == 0 && nz == 0) {
-                ++dropped;
-                continue;
-            }
-            tris[triCount] = {i0, i1, i2};
-            if (P.normals) {
+    std::uint32_t triCount = 0, flatCount = 0, expected = 0;
+    auto area = [](const Point3 &p0, const Point3 &p1, const Point3 &p2) {
+        const double ux = p1[0] - p0[0], uy = p1[1] - p0[1], uz = p1[2] - p0[2];
+        const double vx = p2[0] - p0[0], vy = p2[1] - p0[1], vz = p2[2] - p0[2];
+        return Point3{uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+    };
+    auto isZero = [](const Point3 &n) { return (n[0] == 0) & (n[1] == 0) & (n[2] == 0); };
+    if (!P.normals) {
+        // Both triangles of every polygon, kept when their area is not zero (branch-free).
+        for (std::uint32_t c = 0; c < cutCount; ++c) {
+            const auto &k4 = corners[c];
+            expected += table[cut[c] & 15u].cornerCount - 2u;
+            const Point3 &p0 = pos[k4[0]], &p2 = pos[k4[2]];
+            tris[triCount] = {k4[0], k4[1], k4[2]};
+            triCount += !isZero(area(p0, pos[k4[1]], p2));
+            tris[triCount] = {k4[0], k4[2], k4[3]};
+            triCount += !isZero(area(p0, p2, pos[k4[3]]));
+        }
+    } else {
+        for (std::uint32_t c = 0; c < cutCount; ++c) {
+            const SliceCase &sc = table[cut[c] & 15u];
+            const auto &k4 = corners[c];
+            expected += sc.cornerCount - 2u;
+            bool haveFlat = false;
+            for (int tri = 0; tri + 2 < sc.cornerCount; ++tri) {
+                const std::uint16_t i0 = k4[0], i1 = k4[tri + 1], i2 = k4[tri + 2];
+                const Point3 fn = area(pos[i0], pos[i1], pos[i2]);
+                if (isZero(fn))
+                    continue;
+                tris[triCount] = {i0, i1, i2};
                 const unsigned mask = (normalCodes[i0] == kFlat ? 1u : 0u) |
                                       (normalCodes[i1] == kFlat ? 2u : 0u) |
                                       (normalCodes[i2] == kFlat ? 4u : 0u);
                 if (mask && !haveFlat) {
-                    Point3 fn = {nx, ny, nz};
-                    normalise(fn);
-                    flat[flatCount++] = fn;
+                    Point3 unit = fn;
+                    normalise(unit);
+                    flat[flatCount++] = unit;
                     haveFlat = true;
                 }
                 triFlat[triCount] = mask ? ((flatCount - 1) << 3) | mask : 0u;
+                ++triCount;
             }
-            ++triCount;
         }
     }
+    const std::uint32_t dropped = expected - triCount;
     ws.triangles.commit(triCount);
     if (P.normals) {
         ws.triangleFlat.commit(triCount);

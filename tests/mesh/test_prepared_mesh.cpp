@@ -5,6 +5,7 @@
 
 #include <fourveo/math/vector4.h>
 #include <fourveo/mesh/prepared_mesh.h>
+#include <fourveo/mesh/slice.h>
 #include <fourveo/mesh/validate.h>
 #include <fourveo/shapes/shapes.h>
 
@@ -187,6 +188,8 @@ private slots:
     void badIndicesAndInconsistentArraysAreDroppedNotFatal() {
         TetMesh4 mesh = shapes::makeHypercube(2.0);
         mesh.tets.push_back({0, 1, 2, 99}); // past the vertex array
+        mesh.positions.push_back(Vec4(0, std::nan(""), 0, 0));
+        mesh.tets.push_back({0, 1, 2, 16}); // a vertex that is no point
         mesh.normals.resize(3);             // wrong length: ignored
         mesh.tetColors.resize(5);
         mesh.addCell({0, 48, 1000});
@@ -194,13 +197,15 @@ private slots:
         const PreparedMesh prepared(std::move(mesh));
         const TetMesh4 &m = prepared.mesh();
         QCOMPARE(m.tetCount(), std::size_t(48));
-        QCOMPARE(prepared.data().droppedTets, std::size_t(1));
+        QCOMPARE(prepared.droppedTetCount(), std::size_t(2));
         QVERIFY(m.normals.empty());
         QVERIFY(m.tetColors.empty());
         QCOMPARE(m.cellCount(), std::size_t(9));
         QCOMPARE(m.cellOffsets.back() - m.cellOffsets[8], Index(1)); // only tetrahedron 0 is left
         QCOMPARE(m.polylineCount(), std::size_t(32));
-        QVERIFY(validateMesh(m).valid());
+        const MeshReport report = validateMesh(m);
+        QVERIFY(report.closed && report.oriented && report.invalidIndices == 0);
+        QVERIFY(slice(prepared, Mat5::Identity()).triangles.size() > 0);
     }
 
     void emptyMeshPreparesToNothing() {

@@ -4,6 +4,7 @@
 // and be counter-clockwise seen from outside: face normal · xyz(outward 4D normal in view) > 0.
 #include "slice_cases.h"
 #include "slice_test_util.h"
+#include "trimesh_measure.h"
 
 #include <fourveo/math/transform.h>
 #include <fourveo/math/vector4.h>
@@ -219,6 +220,42 @@ private slots:
                 affineFromLinear(linear, Vec4(shift(rng), shift(rng), shift(rng), shift(rng)));
             runCases(m, false, 60, 100 + i);
         }
+    }
+
+    void zeroAreaTrianglesAreDroppedForSliversAndNearTies() {
+        // A flat tetrahedron (all four vertices in the x-w plane): its cut is a segment.
+        TetMesh4 flat;
+        flat.positions = {Vec4(0, 0, 0, -1), Vec4(1, 0, 0, -1), Vec4(0, 0, 0, 1), Vec4(1, 0, 0, 1)};
+        flat.tets.push_back({0, 1, 2, 3});
+        QVERIFY(slice(flat, Mat5::Identity()).triangles.empty());
+
+        // Vertices a hair above or below the hyperplane (down to the smallest subnormal): cut
+        // points crowd at those vertices, and no triangle of exactly zero area may come out.
+        std::mt19937 rng(31);
+        std::uniform_real_distribution<double> coord(-1.0, 1.0), coin(0.0, 1.0);
+        const double hairs[] = {4.9e-324, 1e-300, 1e-200, 1e-30, 1e-17, 1e-15};
+        int triangles = 0;
+        for (int i = 0; i < 4000; ++i) {
+            TetMesh4 mesh;
+            for (int v = 0; v < 4; ++v) {
+                const double hair = hairs[static_cast<int>(coin(rng) * 6)];
+                const double r = coin(rng);
+                const double w = r < 0.3 ? hair : (r < 0.5 ? -hair : (r < 0.75 ? coord(rng) : 0.0));
+                mesh.positions.emplace_back(coord(rng), coord(rng), coord(rng), w);
+            }
+            mesh.tets.push_back({0, 1, 2, 3});
+            SliceOptions o;
+            o.threads = 1;
+            for (const bool normals : {false, true}) {
+                o.normals = normals;
+                const TriMesh3 s = slice(mesh, Mat5::Identity(), o);
+                const auto meas = test::measureTriMesh(s);
+                QCOMPARE(meas.zeroAreaTriangles, std::size_t(0));
+                QCOMPARE(meas.unusedVertices, std::size_t(0));
+                triangles += static_cast<int>(s.triangles.size());
+            }
+        }
+        QVERIFY(triangles > 1000);
     }
 };
 

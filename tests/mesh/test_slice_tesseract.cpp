@@ -130,6 +130,7 @@ private slots:
             QVERIFY2(meas.outward(), qPrintable(QString("orientation %1: ").arg(i) +
                                                 QString::fromStdString(meas.summary())));
             QCOMPARE(meas.unusedVertices, std::size_t(0));
+            QCOMPARE(meas.zeroAreaTriangles, std::size_t(0));
             // A slice of a unit-size convex body by a hyperplane through it: at most the
             // largest cross-section of the tesseract.
             QVERIFY(meas.volume > 0 && meas.volume <= 8.0 * std::sqrt(3.0) + 1e-9);

@@ -14,9 +14,10 @@ namespace fourveo::test {
 std::string TriMeshMeasure::summary() const {
     std::ostringstream s;
     s << "triangles " << triangles << ", invalid " << invalidIndices << ", repeated "
-      << repeatedIndexTriangles << ", boundary edges " << boundaryEdges << ", non-manifold "
-      << nonManifoldEdges << ", misoriented " << misorientedEdges << ", unused vertices "
-      << unusedVertices << ", volume " << volume << ", area " << area;
+      << repeatedIndexTriangles << ", zero-area " << zeroAreaTriangles << ", boundary edges "
+      << boundaryEdges << ", non-manifold " << nonManifoldEdges << ", misoriented "
+      << misorientedEdges << ", unused vertices " << unusedVertices << ", volume " << volume
+      << ", area " << area;
     return s.str();
 }
 
@@ -39,7 +40,9 @@ TriMeshMeasure measureTriMesh(const TriMesh3 &mesh) {
         const Vec3 &p0 = mesh.positions[t[0]], &p1 = mesh.positions[t[1]],
                    &p2 = mesh.positions[t[2]];
         r.volume += p0.dot(p1.cross(p2)) / 6.0;
-        r.area += 0.5 * (p1 - p0).cross(p2 - p0).norm();
+        const Vec3 n = (p1 - p0).cross(p2 - p0);
+        r.area += 0.5 * n.norm();
+        r.zeroAreaTriangles += n.isZero(0.0);
         for (int i = 0; i < 3; ++i) {
             const Index a = t[i], b = t[(i + 1) % 3];
             used[a] = 1;

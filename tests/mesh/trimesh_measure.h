@@ -18,6 +18,7 @@ struct TriMeshMeasure {
     std::size_t triangles = 0;
     std::size_t invalidIndices = 0;         ///< triangles referring past the position array
     std::size_t repeatedIndexTriangles = 0; ///< a corner index used twice
+    std::size_t zeroAreaTriangles = 0;      ///< (p1 − p0) × (p2 − p0) is exactly zero
     std::size_t boundaryEdges = 0;          ///< undirected edges used by one triangle
     std::size_t nonManifoldEdges = 0;       ///< used by three or more
     std::size_t misorientedEdges = 0;       ///< used twice, but both times in the same direction

@@ -438,12 +438,24 @@ void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &t
     }
 
     d.blocks.resize((nt + kBlockTets - 1) / kBlockTets);
+    d.blockHasSliver.resize(d.blocks.size());
     for (std::size_t b = 0; b < d.blocks.size(); ++b) {
         BoxBuilder box;
         for (std::size_t t = b * kBlockTets; t < std::min(nt, (b + 1) * kBlockTets); ++t)
             for (Index v : m.tets[t])
                 box.add(m.positions[v]);
         d.blocks[b] = box.box();
+        std::uint8_t sliver = 0;
+        for (std::size_t t = b * kBlockTets; t < std::min(nt, (b + 1) * kBlockTets); ++t) {
+            const Tet &k = m.tets[t];
+            double longest = 0;
+            for (const auto &slot : kEdgeSlot)
+                longest =
+                    std::max(longest, (m.positions[k[slot[1]]] - m.positions[k[slot[0]]]).norm());
+            const double volume = m.tetNormal(t).norm();
+            sliver |= !(volume >= kSliverQuality * longest * longest * longest) || longest == 0;
+        }
+        d.blockHasSliver[b] = sliver;
     }
 }
 
@@ -480,6 +492,9 @@ std::size_t PreparedMesh::chunkCount() const {
 }
 std::size_t PreparedMesh::edgeCount() const {
     return m_data->edges.size();
+}
+std::size_t PreparedMesh::droppedTetCount() const {
+    return m_data->droppedTets;
 }
 
 } // namespace fourveo

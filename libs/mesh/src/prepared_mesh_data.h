@@ -41,6 +41,10 @@ inline constexpr std::size_t kChunkTets = 1024;
 inline constexpr std::size_t kBlockTets = 32;
 static_assert(kChunkTets % kBlockTets == 0 && kChunkTets <= 4096, "local indices are 16-bit");
 
+/// Below this ratio |cross4(e1, e2, e3)| / (longest edge)³ (0.71 for a regular tetrahedron) a
+/// tetrahedron counts as a sliver.
+inline constexpr double kSliverQuality = 1e-3;
+
 /// A 4D bounding box: the exact smallest and largest coordinates of its points.
 struct Box4 {
     std::array<double, 4> lo{};
@@ -75,6 +79,9 @@ struct PreparedMeshData {
 
     std::vector<MeshChunk> chunks;
     std::vector<Box4> blocks; ///< block b holds tetrahedra [b·kBlockTets, (b + 1)·kBlockTets)
+    /// Per block: 1 when it holds a sliver (3-volume below kSliverQuality·(longest edge)³), whose
+    /// cross-sections can have zero area anywhere, so the slicer tests all of them.
+    std::vector<std::uint8_t> blockHasSliver;
     std::vector<std::array<std::uint16_t, 4>> localTetVertices; ///< per tetrahedron, chunk-local
     std::vector<std::array<std::uint16_t, 6>> localTetEdges;    ///< per tetrahedron, chunk-local
     /// The two local vertices of every chunk-local edge (chunk.localEdgeBegin + local edge).

@@ -22,6 +22,7 @@
 #include "slice_scratch.h"
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <atomic>
@@ -54,6 +55,14 @@ constexpr std::uint32_t kSmoothOwned = 0u << kTagShift;
 constexpr std::uint32_t kSmoothForeign = 1u << kTagShift;
 constexpr std::uint32_t kSmoothAtVertex = 2u << kTagShift;
 constexpr std::uint32_t kFlat = 3u << kTagShift;
+/// Cut points closer than this (as a fraction of their edge) to an endpoint make their polygon
+/// one to test for zero area. Away from the endpoints, the polygon of a tetrahedron that is not
+/// a sliver (kSliverQuality), under a transform that is not badly conditioned
+/// (kTestAllConditionNumber), has an area some nine orders of magnitude above rounding.
+constexpr double kNearVertex = 1e-3;
+/// Transforms whose linear part has a larger condition number may turn any tetrahedron into a
+/// sliver: then every polygon is tested.
+constexpr double kTestAllConditionNumber = 1e3;
 /// Below this many tetrahedra in the chunks to cut, waking the pool costs more than it saves.
 constexpr std::size_t kParallelMinTets = 8192;
 
@@ -135,7 +144,8 @@ struct SliceParams {
     bool normals = false;
     bool vertexNormals = false; ///< smooth normals possible (the mesh has vertex normals)
     float smoothCos = 1.0f;
-    std::uint32_t stamp = 0; ///< this slice, for vertex claims
+    std::uint32_t stamp = 0;        ///< this slice, for vertex claims
+    std::uint32_t testAllAreas = 0; ///< 1: test every polygon for zero area
 };
 
 inline bool normalise(Point3 &n) {
@@ -183,6 +193,7 @@ void prepareWorkspace(SliceWorkspace &ws, const PreparedMeshData &d) {
         ws.edgeSlot.resize(ne);
         ws.cutEdges.resize(ne);
         ws.cutPos.resize(ne);
+        ws.cutNearVertex.resize(ne);
         ws.vertexOf.resize(ne);
         ws.normalOf.resize(ne);
         std::fill(ws.vertexStamp.begin(), ws.vertexStamp.end(), 0);
@@ -237,10 +248,11 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
         if (!P.boxTest.meets(d.blocks[b0 / kBlockTets]))
             continue;
         const Index b1 = std::min<Index>(ch.tetEnd, b0 + kBlockTets);
+        const std::uint32_t sliver = d.blockHasSliver[b0 / kBlockTets] ? 16u : 0u;
         for (Index t = b0; t < b1; ++t) {
             const auto &v = ltv[t];
             const unsigned mask = up[v[0]] | (up[v[1]] << 1) | (up[v[2]] << 2) | (up[v[3]] << 3);
-            cut[cutCount] = ((t - ch.tetBegin) << 4) | mask;
+            cut[cutCount] = ((t - ch.tetBegin) << 5) | sliver | mask;
             cutCount += (mask - 1u) < 14u; // 1..14: the tetrahedron meets the hyperplane
         }
     }
@@ -272,7 +284,7 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
     };
     for (std::uint32_t c = 0; c < cutCount; ++c) {
         const SliceCase &sc = table[cut[c] & 15u];
-        const auto &le = lte[ch.tetBegin + (cut[c] >> 4)];
+        const auto &le = lte[ch.tetBegin + (cut[c] >> 5)];
         auto &k4 = corners[c];
         k4[0] = corner(le[sc.corners[0]]);
         k4[1] = corner(le[sc.corners[1]]);
@@ -306,6 +318,8 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
         const Index ge = isOwned ? ch.edgeBegin + e : d.foreignEdges[foreignSlot];
         const bool smooth = P.normals && P.vertexNormals && minCos[ge] >= P.smoothCos;
         Point3 &p = pos[i];
+        std::uint8_t &nearVertex = ws.cutNearVertex[i];
+        nearVertex = 1;
         if (vb[3] == W) {
             // A cut exactly at vertex b is vertex b itself, whichever edge it came by.
             p = {vb[0], vb[1], vb[2]};
@@ -334,6 +348,7 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
         }
         const double f = (W - va[3]) / (vb[3] - va[3]);
         p = {va[0] + f * (vb[0] - va[0]), va[1] + f * (vb[1] - va[1]), va[2] + f * (vb[2] - va[2])};
+        nearVertex = !(f > kNearVertex && f < 1 - kNearVertex);
         if (!isOwned) {
             codes[i] = kForeign | foreignSlot;
             if (P.normals)
@@ -383,11 +398,22 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
         return Point3{uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
     };
     auto isZero = [](const Point3 &n) { return (n[0] == 0) & (n[1] == 0) & (n[2] == 0); };
+    const std::uint8_t *nearVertex = ws.cutNearVertex.data();
     if (!P.normals) {
-        // Both triangles of every polygon, kept when their area is not zero (branch-free).
         for (std::uint32_t c = 0; c < cutCount; ++c) {
             const auto &k4 = corners[c];
-            expected += table[cut[c] & 15u].cornerCount - 2u;
+            const unsigned count = table[cut[c] & 15u].cornerCount - 2u;
+            expected += count;
+            // A polygon of a well-shaped tetrahedron, with every corner well inside its edge,
+            // has an area far above rounding: no test needed (see kNearVertex).
+            if (!(P.testAllAreas | (cut[c] & 16u) | nearVertex[k4[0]] | nearVertex[k4[1]] |
+                  nearVertex[k4[2]] | nearVertex[k4[3]])) {
+                tris[triCount] = {k4[0], k4[1], k4[2]};
+                tris[triCount + 1] = {k4[0], k4[2], k4[3]};
+                triCount += count;
+                continue;
+            }
+            // Both triangles, kept when their area is not zero (branch-free).
             const Point3 &p0 = pos[k4[0]], &p2 = pos[k4[2]];
             tris[triCount] = {k4[0], k4[1], k4[2]};
             triCount += !isZero(area(p0, pos[k4[1]], p2));
@@ -619,6 +645,9 @@ void makeParams(const PreparedMeshData &d, const Mat5 &objectToView, const Slice
         }
     }
     const double det = P.L.determinant();
+    const Eigen::JacobiSVD<Mat4> svd(P.L);
+    const double smallest = svd.singularValues()[3], largest = svd.singularValues()[0];
+    P.testAllAreas = !(smallest > 0 && largest <= kTestAllConditionNumber * smallest);
     P.mirror = det < 0 ? 1 : 0;
     // Normals are covectors: they map by the inverse transpose, which keeps them outward even for
     // a mirroring transform.

@@ -63,7 +63,8 @@ struct SliceWorkspace {
     std::vector<std::uint32_t> vertexSlot;  ///< per local vertex: its index in the atVertex list
     std::vector<std::uint16_t> cutEdges;    ///< the chunk's cut (local) edges, by first appearance
     std::vector<Point3> cutPos;             ///< their view x, y, z
-    std::vector<std::uint32_t> cutTets;     ///< local tetrahedron << 4 | case
+    std::vector<std::uint8_t> cutNearVertex; ///< 1 when the cut point is at or near an endpoint
+    std::vector<std::uint32_t> cutTets; ///< local tetrahedron << 5 | in a sliver block << 4 | case
     std::vector<std::array<std::uint16_t, 4>> corners; ///< per cut tetrahedron: cut-list indices
     std::uint32_t stamp = 0;
     // Pass-2 table: cut-list index → output vertex / normal.

@@ -1,9 +1,14 @@
 #pragma once
 // PreparedMesh: a TetMesh4 with everything the slicer and projector need, built once per mesh.
 //
-// Tetrahedra and vertices are reordered along a 4D space-filling curve and grouped in chunks with a
-// 4D bounding box each, so a slice only visits chunks that can meet the hyperplane. Unique edges are
-// numbered once, so welding a slice is an array lookup per cut edge instead of a hash.
+// Tetrahedra are reordered along the 4D Hilbert curve of their centroids, and vertices and edges
+// numbered by first appearance in that order; runs of tetrahedra form chunks and blocks with a 4D
+// bounding box each, so a slice only visits the parts that can meet the hyperplane. Unique edges
+// are numbered once, so welding a slice is an array lookup per cut edge instead of a hash.
+//
+// Preparation never fails: tetrahedra that refer past the vertex array or to a vertex with a
+// non-finite coordinate are left out (validateMesh reports them), and optional arrays of the wrong
+// length are dropped. A prepared mesh may be sliced and projected from several threads at once.
 #include <fourveo/mesh/tetmesh4.h>
 
 #include <memory>
@@ -15,16 +20,20 @@ struct PreparedMeshData; // private layout, see src/prepared_mesh_data.h
 class PreparedMesh {
 public:
     PreparedMesh();
-    /// Takes the mesh, reorders it along the space-filling curve and builds the acceleration data.
+    /// Takes the mesh, reorders it and builds the acceleration data.
     explicit PreparedMesh(TetMesh4 mesh);
     ~PreparedMesh();
+    /// A moved-from PreparedMesh may only be assigned to or destroyed.
     PreparedMesh(PreparedMesh &&) noexcept;
     PreparedMesh &operator=(PreparedMesh &&) noexcept;
 
-    /// The reordered mesh (same geometry and attributes as the input, other index order).
+    /// The reordered mesh (same geometry and attributes as the input, other index order; cells,
+    /// polylines and per-tetrahedron data follow).
     const TetMesh4 &mesh() const;
     std::size_t chunkCount() const;
     std::size_t edgeCount() const;
+    /// Tetrahedra left out of mesh() because they were unusable (see above).
+    std::size_t droppedTetCount() const;
 
     const PreparedMeshData &data() const { return *m_data; }
 

@@ -81,6 +81,31 @@ private slots:
         QVERIFY(slice(m_tesseract, Mat5::Identity(), at(1.0 + 1e-12)).triangles.empty());
     }
 
+    void turnsThatPutVerticesOnTheHyperplaneStayWelded() {
+        // Turned 45° in xw, yw or zw, half the vertices lie on w = 0 in exact arithmetic but a
+        // rounding error away in doubles (cos 45° ≠ sin 45° there). They must still be treated as
+        // the ties they are: a watertight slice with volume 8/cos 45° = 8√2.
+        for (const Plane plane : {Plane::XW, Plane::YW, Plane::ZW}) {
+            for (const double degrees : {45.0, -45.0, 135.0}) {
+                PlaneAngles angles{};
+                angles[static_cast<int>(plane)] = degToRad(degrees);
+                const TriMesh3 s =
+                    slice(m_tesseract, affineFromLinear(rotationMatrix(angles)), at(0.0));
+                const auto meas = test::measureTriMesh(s);
+                QVERIFY2(meas.outward(), meas.summary().c_str());
+                QCOMPARE(meas.zeroAreaTriangles, std::size_t(0));
+                QVERIFY(std::abs(meas.volume - 8.0 * std::sqrt(2.0)) < 1e-9);
+            }
+        }
+        // Two such turns at once.
+        PlaneAngles both{};
+        both[static_cast<int>(Plane::XW)] = degToRad(45.0);
+        both[static_cast<int>(Plane::YW)] = degToRad(45.0);
+        const TriMesh3 s = slice(m_tesseract, affineFromLinear(rotationMatrix(both)), at(0.0));
+        const auto meas = test::measureTriMesh(s);
+        QVERIFY2(meas.outward(), meas.summary().c_str());
+    }
+
     void rotatedSliceVolumeMatchesMonteCarlo() {
         std::mt19937 rng(2024);
         for (int trial = 0; trial < 4; ++trial) {

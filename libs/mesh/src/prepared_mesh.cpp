@@ -437,6 +437,11 @@ void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &t
         ch.box = box.box();
     }
 
+    BoxBuilder all;
+    for (const Tet &k : m.tets)
+        for (Index v : k)
+            all.add(m.positions[v]);
+    d.bounds = nt ? all.box() : Box4{};
     d.blocks.resize((nt + kBlockTets - 1) / kBlockTets);
     d.blockHasSliver.resize(d.blocks.size());
     for (std::size_t b = 0; b < d.blocks.size(); ++b) {

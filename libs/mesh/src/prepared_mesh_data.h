@@ -77,6 +77,7 @@ struct PreparedMeshData {
     /// angle α when edgeMinCos ≥ cos α.
     std::vector<float> edgeMinCos;
 
+    Box4 bounds; ///< of every vertex used by a tetrahedron
     std::vector<MeshChunk> chunks;
     std::vector<Box4> blocks; ///< block b holds tetrahedra [b·kBlockTets, (b + 1)·kBlockTets)
     /// Per block: 1 when it holds a sliver (3-volume below kSliverQuality·(longest edge)³), whose

@@ -60,6 +60,9 @@ constexpr std::uint32_t kFlat = 3u << kTagShift;
 /// a sliver (kSliverQuality), under a transform that is not badly conditioned
 /// (kTestAllConditionNumber), has an area some nine orders of magnitude above rounding.
 constexpr double kNearVertex = 1e-3;
+/// Snap tolerance for vertices on the hyperplane, relative to the largest view |w| the mesh can
+/// reach: far above the rounding of the transform (~1e-16), far below any modelled feature.
+constexpr double kSnapRelative = 1e-12;
 /// Transforms whose linear part has a larger condition number may turn any tetrahedron into a
 /// sliver: then every polygon is tested.
 constexpr double kTestAllConditionNumber = 1e3;
@@ -146,6 +149,11 @@ struct SliceParams {
     float smoothCos = 1.0f;
     std::uint32_t stamp = 0;        ///< this slice, for vertex claims
     std::uint32_t testAllAreas = 0; ///< 1: test every polygon for zero area
+    /// Vertices with |view w − W| at most this count as on the hyperplane for welding: cuts of
+    /// their edges are placed at them. It covers the rounding of the view transform, so a vertex
+    /// that lies on the hyperplane in exact arithmetic (a 45° turn, say) is treated as the exact
+    /// tie it is, and the slice stays welded there. The sides (the tie rule) are not changed.
+    double snapTolerance = 0;
 };
 
 inline bool normalise(Point3 &n) {
@@ -184,6 +192,7 @@ void prepareWorkspace(SliceWorkspace &ws, const PreparedMeshData &d) {
     if (ws.view.size() < nv) {
         ws.view.resize(nv);
         ws.up.resize(nv);
+        ws.onPlane.resize(nv);
         ws.vertexStamp.assign(nv, 0);
         ws.vertexSlot.resize(nv);
         ws.stamp = 0;
@@ -228,16 +237,20 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
     // chunk computes a vertex with this same expression, so all agree on its side and position.
     Vec4 *view = ws.view.data();
     std::uint8_t *up = ws.up.data();
+    std::uint8_t *onPlane = ws.onPlane.data();
+    const double snap = P.snapTolerance;
     const PointTransform &X = P.transform;
     const Vec4 *owned = positions + ch.vertexBegin;
     for (Index l = 0; l < ownedV; ++l) {
         X.apply(owned[l], view[l].data());
         up[l] = view[l][3] >= W;
+        onPlane[l] = std::abs(view[l][3] - W) <= snap;
     }
     const Index *foreign = d.foreignVertices.data() + ch.foreignVertexBegin;
     for (Index l = ownedV; l < localV; ++l) {
         X.apply(positions[foreign[l - ownedV]], view[l].data());
         up[l] = view[l][3] >= W;
+        onPlane[l] = std::abs(view[l][3] - W) <= snap;
     }
 
     // Classify the tetrahedra of the blocks whose box meets the hyperplane.
@@ -320,17 +333,20 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
         Point3 &p = pos[i];
         std::uint8_t &nearVertex = ws.cutNearVertex[i];
         nearVertex = 1;
-        if (vb[3] == W) {
-            // A cut exactly at vertex b is vertex b itself, whichever edge it came by.
-            p = {vb[0], vb[1], vb[2]};
-            std::uint32_t slot = ws.vertexSlot[b];
-            if (ws.vertexStamp[b] != stamp) {
-                ws.vertexStamp[b] = stamp;
-                slot = ws.vertexSlot[b] =
+        if (onPlane[a] | onPlane[b]) {
+            // A cut at a vertex on the hyperplane (exactly, or within rounding: see snapTolerance)
+            // is that vertex itself, bit for bit, whichever edge it came by.
+            const std::uint16_t v = onPlane[b] ? b : a;
+            const Vec4 &vv = view[v];
+            p = {vv[0], vv[1], vv[2]};
+            std::uint32_t slot = ws.vertexSlot[v];
+            if (ws.vertexStamp[v] != stamp) {
+                ws.vertexStamp[v] = stamp;
+                slot = ws.vertexSlot[v] =
                     static_cast<std::uint32_t>(ws.atVertex.size() - r.atVertex0);
                 AtVertex &at = *ws.atVertex.reserveMore(1);
                 ws.atVertex.commit(1);
-                at.vertex = d.globalVertex(ch, b);
+                at.vertex = d.globalVertex(ch, v);
                 at.won = 0;
                 at.position = p;
                 // Claim the vertex: the largest claim is this slice's smallest chunk.
@@ -655,6 +671,11 @@ void makeParams(const PreparedMeshData &d, const Mat5 &objectToView, const Slice
         (det != 0 && std::isfinite(det)) ? Mat4(P.L.inverse().transpose()) : Mat4::Identity();
     P.N = N.topRows<3>();
     P.W = o.w;
+    double magnitude = std::abs(P.T[3]) + std::abs(o.w);
+    for (int a = 0; a < 4; ++a)
+        magnitude +=
+            std::abs(P.L(3, a)) * std::max(std::abs(d.bounds.lo[a]), std::abs(d.bounds.hi[a]));
+    P.snapTolerance = std::isfinite(magnitude) ? kSnapRelative * magnitude : 0.0;
     P.texcoords = o.texcoords && !d.mesh.texcoords.empty();
     P.normals = o.normals;
     P.vertexNormals = !d.mesh.normals.empty();

@@ -57,6 +57,7 @@ struct SliceWorkspace {
     // Chunk-local tables, sized for the largest chunk.
     std::vector<Vec4> view;                 ///< view position per local vertex
     std::vector<std::uint8_t> up;           ///< 1 when view w ≥ W (the tie rule)
+    std::vector<std::uint8_t> onPlane;      ///< 1 when view w is W within snapTolerance
     std::vector<std::uint32_t> edgeStamp;   ///< per local edge: stamp of the chunk that saw it cut
     std::vector<std::uint16_t> edgeSlot;    ///< per local edge: its index in the cut list
     std::vector<std::uint32_t> vertexStamp; ///< per local vertex: stamp of the chunk that cut at it

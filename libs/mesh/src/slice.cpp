@@ -735,19 +735,25 @@ void runSlice(const PreparedMeshData &d, const Mat5 &objectToView, const SliceOp
     s.atVertexBase.resize(d.chunks.size());
     s.atNormalBase.resize(d.chunks.size());
     s.results.resize(s.active.size());
+    if (s.copied.size() < s.active.size())
+        s.copied = std::vector<std::atomic<std::uint8_t>>(s.active.size());
+    for (std::size_t k = 0; k < s.active.size(); ++k)
+        s.copied[k].store(0, std::memory_order_relaxed);
     if (s.workspaces.size() < static_cast<std::size_t>(participants))
         s.workspaces.resize(participants);
     for (int i = 0; i < participants; ++i)
         prepareWorkspace(s.workspaces[i], d);
 
     const std::size_t activeCount = s.active.size();
-    std::atomic<std::size_t> nextCut{0}, nextRank{0}, nextCopy{0};
+    std::atomic<std::size_t> nextCut{0}, nextRank{0};
     std::atomic<bool> anyAtVertex{false};
     SpinBarrier barrier;
     runParallel(participants, [&](int index, int count) {
         SliceWorkspace &ws = s.workspaces[index];
         bool atVertex = false;
+        ws.mine.clear();
         for (std::size_t k; (k = nextCut.fetch_add(1, std::memory_order_relaxed)) < activeCount;) {
+            ws.mine.push_back(static_cast<Index>(k));
             cutChunk(d, P, s, s.active[k], ws, s.results[k]);
             s.results[k].workspace = static_cast<std::uint32_t>(index);
             atVertex |= s.results[k].atVertexCount > 0;
@@ -795,8 +801,17 @@ void runSlice(const PreparedMeshData &d, const Mat5 &objectToView, const SliceOp
             out.triangleGroup.clear();
         }
         barrier.arriveAndWait(count);
-        for (std::size_t k; (k = nextCopy.fetch_add(1, std::memory_order_relaxed)) < activeCount;)
-            copyChunk(d, P, s, s.active[k], s.results[k], ws, out);
+        // Each participant first copies what it cut (that part of its arena is still in its
+        // cache), then helps with whatever is left (a participant may have been descheduled).
+        auto copy = [&](std::size_t k) {
+            if (s.copied[k].load(std::memory_order_relaxed) == 0 &&
+                s.copied[k].exchange(1, std::memory_order_relaxed) == 0)
+                copyChunk(d, P, s, s.active[k], s.results[k], ws, out);
+        };
+        for (const Index k : ws.mine)
+            copy(k);
+        for (std::size_t k = 0; k < activeCount; ++k)
+            copy((k + static_cast<std::size_t>(index) * activeCount / count) % activeCount);
     });
     for (std::size_t k = 0; k < activeCount; ++k) {
         if (s.results[k].dropped > 0) {

@@ -71,6 +71,8 @@ struct SliceWorkspace {
     // Pass-2 table: cut-list index → output vertex / normal.
     std::vector<Index> vertexOf, normalOf;
 
+    std::vector<Index> mine; ///< the active chunks (indices into SliceScratch::active) it cut
+
     // Arena.
     PodBuffer<Point3> positions, texcoords, smoothNormals, flatNormals;
     PodBuffer<std::uint32_t> codes;       ///< per cut edge: owned rank, or kForeign | foreign slot
@@ -122,6 +124,7 @@ struct SliceScratch {
     std::uint32_t stamp = 0;               ///< this slice, for vertexClaim
     std::vector<Index> active;             ///< chunks whose box meets the hyperplane, in order
     std::vector<ChunkSliceResult> results; ///< per active chunk
+    std::vector<std::atomic<std::uint8_t>> copied; ///< per active chunk: taken for the copy
     std::vector<SliceWorkspace> workspaces;
 };
 

@@ -12,6 +12,7 @@
 #include <QtTest/QtTest>
 
 #include <random>
+#include <thread>
 
 using namespace fourveo;
 
@@ -205,6 +206,26 @@ private slots:
                 QVERIFY2(meas.outward(), meas.summary().c_str());
             }
         }
+    }
+
+    void concurrentSlicesOfOneMeshAgreeWithASerialOne() {
+        // Several threads slicing one prepared mesh at once (each with its own output): one of
+        // them uses the mesh's buffers, the others their own, and the pool serves one at a time.
+        const PreparedMesh sphere(shapes::makeHypersphere(1.0, 12));
+        std::mt19937 rng(21);
+        const Mat5 m = affineFromLinear(test::randomRotation(rng));
+        const TriMesh3 reference = slice(sphere, m, at(0.1, 0));
+        std::vector<TriMesh3> results(4);
+        std::vector<std::thread> threads;
+        for (std::size_t i = 0; i < results.size(); ++i)
+            threads.emplace_back([&, i] {
+                for (int repeat = 0; repeat < 20; ++repeat)
+                    slice(sphere, m, at(0.1, 0), results[i]);
+            });
+        for (std::thread &t : threads)
+            t.join();
+        for (const TriMesh3 &r : results)
+            QVERIFY(identical(r, reference));
     }
 
     void reusedOutputBuffersGiveTheSameResultAsFreshOnes() {

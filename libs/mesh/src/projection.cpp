@@ -73,7 +73,10 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
     detail::parallelFor(participants, nv, kGrain, [&](std::size_t b, std::size_t e) {
         bool any = false;
         for (std::size_t i = b; i < e; ++i) {
-            const Vec4 v = L * m.positions[pd.vertices[i]] + T;
+            const Vec4 &p = m.positions[pd.vertices[i]];
+            Vec4 v;
+            for (int r = 0; r < 4; ++r)
+                v[r] = L(r, 0) * p[0] + L(r, 1) * p[1] + L(r, 2) * p[2] + L(r, 3) * p[3] + T[r];
             if (!perspective) {
                 out.positions[i] = v.head<3>();
                 continue;
@@ -93,8 +96,12 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
 
     std::vector<std::uint8_t> flags;
     const auto &P = out.positions;
-    auto faceNormal = [&](const std::array<Index, 3> &f) -> Vec3 {
-        return (P[f[1]] - P[f[0]]).cross(P[f[2]] - P[f[0]]);
+    // (p1 − p0) × (p2 − p0), written out: this runs once or twice per face of a large mesh.
+    auto faceNormal = [&](const std::array<Index, 3> &f) {
+        const double *p0 = P[f[0]].data(), *p1 = P[f[1]].data(), *p2 = P[f[2]].data();
+        const double ux = p1[0] - p0[0], uy = p1[1] - p0[1], uz = p1[2] - p0[2];
+        const double vx = p2[0] - p0[0], vy = p2[1] - p0[1], vz = p2[2] - p0[2];
+        return std::array<double, 3>{uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
     };
     std::size_t faceCount = 0;
     if (options.cellFaces && eyeValid) {
@@ -107,12 +114,15 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
                 const auto &f = pd.faces[i];
                 if (clipped[f[0]] | clipped[f[1]] | clipped[f[2]])
                     return false;
-                return !faceNormal(f).isZero(0.0); // zero-area projections are dropped
+                const auto n = faceNormal(f); // zero-area projections are dropped
+                return !((n[0] == 0) & (n[1] == 0) & (n[2] == 0));
             },
             [&](std::size_t i, std::size_t j) {
                 out.triangles[j] = pd.faces[i];
-                if (wantNormals)
-                    out.normals[j] = faceNormal(pd.faces[i]).normalized();
+                if (wantNormals) {
+                    const auto n = faceNormal(pd.faces[i]);
+                    out.normals[j] = Vec3(n[0], n[1], n[2]).normalized();
+                }
             });
     }
     out.triangles.resize(faceCount);

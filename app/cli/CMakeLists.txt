@@ -9,8 +9,12 @@ add_executable(fourveo-cli
     src/command_info.cpp
     src/command_slice.cpp
     src/command_convert.cpp
-    src/command_plugins.cpp)
-target_link_libraries(fourveo-cli PRIVATE fourveo_sdk fourveo_mesh Qt6::Core)
+    src/command_plugins.cpp
+    src/scene_files.cpp
+    src/scene_info.cpp
+    src/command_export.cpp
+    src/command_eval.cpp)
+target_link_libraries(fourveo-cli PRIVATE fourveo_sdk fourveo_viz fourveo_mesh Qt6::Core Threads::Threads)
 target_compile_definitions(fourveo-cli PRIVATE FOURVEO_VERSION="${PROJECT_VERSION}")
 fourveo_warnings(fourveo-cli)
 install(TARGETS fourveo-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,7 +4,8 @@ fourveo_add_library(sdk
         src/parameters.cpp
         src/plugin_metadata.cpp
         src/plugin_registry.cpp
-    PUBLIC_LIBS fourveo_mesh Qt6::Core)
+        src/registry_shape_source.cpp
+    PUBLIC_LIBS fourveo_document fourveo_mesh Qt6::Core)
 # Where the registry looks besides FOURVEO_PLUGIN_PATH: the build tree (for programs that run from
 # it), then the installed tree relative to the executable (<bindir>/../<plugin subdir>).
 target_compile_definitions(fourveo_sdk PRIVATE

@@ -47,5 +47,7 @@ Command sliceCommand();
 Command projectCommand();
 Command convertCommand();
 Command pluginsCommand();
+Command exportCommand();
+Command evalCommand();
 
 } // namespace fourveo::cli

@@ -2,6 +2,7 @@
 #include "command.h"
 #include "exit_codes.h"
 #include "mesh_files.h"
+#include "scene_files.h"
 
 #include <fourveo/mesh/validate.h>
 #include <fourveo/sdk/plugin_registry.h>
@@ -119,6 +120,8 @@ int report3d(const std::string &path, const TriMesh3 &mesh, bool json)
 int run(Context &context, const Arguments &args)
 {
     const std::string &path = args.positionals[0];
+    if (isScenePath(path))
+        return reportScene(context, path, args.has("json"));
     sdk::MeshData data;
     if (const int code = loadMesh(context.registry(), path, data); code != ExitOk)
         return code;
@@ -133,11 +136,13 @@ int run(Context &context, const Arguments &args)
 Command infoCommand()
 {
     return {"info",
-            "describe a mesh: counts, closed / oriented / outward, 4-volume, bounds",
-            "info MESH [--json]",
+            "describe a mesh or a scene: counts, closed / oriented / outward, 4-volume, bounds",
+            "info MESH|SCENE.fourveo [--json]",
             "For a 4D mesh: vertex, tetrahedron, cell and polyline counts; whether every face is\n"
             "shared by exactly two tetrahedra (closed), with opposite orientations (oriented),\n"
             "and the 4-volume is positive (outward); degenerate tetrahedra; the bounds.\n"
+            "For a scene (.fourveo): the frame range, the camera, the node tree with each node's\n"
+            "shape and keyed channels, and the frames the keys span.\n"
             "The exit code is 0 whenever the file could be read, valid or not.",
             {{"json", 0, "", "print one JSON object instead of text"}},
             &run,

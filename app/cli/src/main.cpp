@@ -29,7 +29,7 @@ const std::vector<Command> &commands()
 {
     static const std::vector<Command> list{shapesCommand(),  generateCommand(), infoCommand(),
                                            sliceCommand(),   projectCommand(),  convertCommand(),
-                                           pluginsCommand()};
+                                           pluginsCommand(), exportCommand(), evalCommand()};
     return list;
 }
 

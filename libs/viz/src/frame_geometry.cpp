@@ -1,0 +1,137 @@
+#include <fourveo/viz/frame_geometry.h>
+
+#include <fourveo/mesh/prepared_mesh.h>
+#include <fourveo/mesh/slice.h>
+
+#include <Eigen/LU>
+
+#include <cmath>
+
+namespace fourveo::viz {
+
+const char *geometryModeName(GeometryMode mode) {
+    switch (mode) {
+    case GeometryMode::Slice:
+        return "slice";
+    case GeometryMode::Projection:
+        return "projection";
+    case GeometryMode::Both:
+        return "both";
+    }
+    return "slice";
+}
+
+std::optional<GeometryMode> geometryModeFromName(const std::string &name) {
+    for (const GeometryMode m : {GeometryMode::Slice, GeometryMode::Projection, GeometryMode::Both})
+        if (name == geometryModeName(m))
+            return m;
+    return std::nullopt;
+}
+
+namespace {
+
+GeometryMode modeOf(doc::DisplayMode mode) {
+    switch (mode) {
+    case doc::DisplayMode::Projection:
+        return GeometryMode::Projection;
+    case doc::DisplayMode::Both:
+        return GeometryMode::Both;
+    case doc::DisplayMode::Slice:
+    case doc::DisplayMode::Hidden: // evaluate() leaves hidden shapes out
+        break;
+    }
+    return GeometryMode::Slice;
+}
+
+void shapeGeometry(const doc::EvaluatedScene &scene, const doc::EvaluatedShape &shape,
+                   const FrameGeometryOptions &options, ObjectGeometry &out) {
+    out.id = shape.id;
+    out.is3D = false;
+    out.color = shape.color;
+    out.mode = options.mode ? *options.mode : modeOf(shape.displayMode);
+    const std::shared_ptr<const PreparedMesh> prepared = shape.mesh->prepared();
+    const Mat5 objectToView = scene.view * shape.world;
+
+    SliceOptions slicing;
+    slicing.w = 0.0;
+    slicing.normals = options.normals;
+    slicing.texcoords = options.texcoords;
+    slicing.threads = options.threads;
+    if (out.mode == GeometryMode::Slice) {
+        slice(*prepared, objectToView, slicing, out.mesh);
+        return;
+    }
+    ProjectionOptions projection;
+    projection.kind = options.projection;
+    projection.eyeDistance = scene.perspectiveDistance;
+    projection.edges = options.edges;
+    projection.cellFaces = true;
+    projection.withSlice = out.mode == GeometryMode::Both;
+    projection.slice = slicing;
+    project(*prepared, objectToView, projection, out.mesh);
+}
+
+} // namespace
+
+void transformMesh3(const TriMesh3 &mesh, const Eigen::Matrix4d &transform, TriMesh3 &out) {
+    const Eigen::Matrix3d linear = transform.topLeftCorner<3, 3>();
+    const Vec3 offset = transform.topRightCorner<3, 1>();
+    const double det = linear.determinant();
+
+    out.positions.resize(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+        out.positions[i] = linear * mesh.positions[i] + offset;
+
+    const bool mirrored = det < 0;
+    out.triangles = mesh.triangles;
+    if (mirrored)
+        for (auto &t : out.triangles)
+            std::swap(t[1], t[2]);
+
+    // Normals follow the inverse transpose; a singular transform flattens the mesh and leaves no
+    // meaningful normal, so they are dropped rather than written as NaN.
+    out.normals.clear();
+    out.triangleNormals.clear();
+    if (!mesh.normals.empty() && det != 0.0 && std::isfinite(det)) {
+        const Eigen::Matrix3d normalMatrix = linear.inverse().transpose();
+        out.normals.resize(mesh.normals.size());
+        for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
+            const Vec3 n = normalMatrix * mesh.normals[i];
+            const double length = n.norm();
+            out.normals[i] = length > 0 ? Vec3(n / length) : Vec3(mesh.normals[i]);
+        }
+        out.triangleNormals = mesh.triangleNormals;
+        if (mirrored)
+            for (auto &t : out.triangleNormals)
+                std::swap(t[1], t[2]);
+    }
+    out.texcoords = mesh.texcoords;
+    out.segments = mesh.segments;
+    out.triangleGroup = mesh.triangleGroup;
+}
+
+void computeFrameGeometry(const doc::EvaluatedScene &scene, const FrameGeometryOptions &options,
+                          FrameGeometry &out) {
+    // resize keeps the leading entries, and with them their meshes' buffers.
+    out.objects.resize(scene.shapes.size() + scene.objects.size());
+    std::size_t k = 0;
+    for (const doc::EvaluatedShape &shape : scene.shapes)
+        shapeGeometry(scene, shape, options, out.objects[k++]);
+    for (const doc::EvaluatedObject3 &object : scene.objects) {
+        ObjectGeometry &g = out.objects[k++];
+        g.id = object.id;
+        g.is3D = true;
+        g.mode = GeometryMode::Slice;
+        g.color = object.color;
+        transformMesh3(*object.mesh, object.transform, g.mesh);
+    }
+}
+
+FrameGeometry computeFrameGeometry(const doc::EvaluatedScene &scene,
+                                   const FrameGeometryOptions &options) {
+    FrameGeometry out;
+    computeFrameGeometry(scene, options, out);
+    return out;
+}
+
+} // namespace fourveo::viz

@@ -1,0 +1,265 @@
+#include <fourveo/viz/obj_frame.h>
+
+#include <fourveo/viz/frame_geometry.h>
+
+#include <fourveo/anim/rotor_track.h>
+#include <fourveo/document/scene.h>
+
+#include <charconv>
+#include <unordered_set>
+
+namespace fourveo::viz {
+
+namespace {
+
+void appendNumber(std::string &out, double value) {
+    if (value == 0.0)
+        value = 0.0; // -0 is written 0
+    char buffer[32];
+    out.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
+}
+
+void appendVec4(std::string &out, const Vec4 &v) {
+    for (int i = 0; i < 4; ++i) {
+        if (i)
+            out += ',';
+        appendNumber(out, v[i]);
+    }
+}
+
+std::string sanitized(const std::string &name) {
+    std::string out = name;
+    for (char &c : out) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u <= 0x20 || u == 0x7f)
+            c = '_';
+    }
+    return out;
+}
+
+bool exported(doc::NodeType type) {
+    return type == doc::NodeType::Shape4 || type == doc::NodeType::Object3;
+}
+
+// "tx,ty,tz,tw"-style list of the node's channels at `frame`, only those its type has.
+void appendChannels(std::string &out, const doc::Node &node, double frame,
+                    std::initializer_list<doc::Channel> channels, bool withNames) {
+    bool first = true;
+    for (const doc::Channel c : channels) {
+        if (!node.hasChannel(c))
+            continue;
+        if (!first)
+            out += ',';
+        first = false;
+        if (withNames) {
+            // "rxy" → "xy=": the plane, as the CLI's --rotate and --shear flags take it.
+            out += doc::channelInfo(c).name.substr(1);
+            out += '=';
+        }
+        appendNumber(out, node.valueAt(c, frame));
+    }
+}
+
+using doc::Channel;
+
+void appendTransform(std::string &out, const doc::Node &node, double frame) {
+    out += "translate ";
+    appendChannels(out, node, frame, {Channel::Tx, Channel::Ty, Channel::Tz, Channel::Tw}, false);
+    out += " rotate ";
+    if (node.rotationMode() == doc::RotationMode::Rotor && node.rotorTrack()) {
+        const Rotor4 r = node.rotorTrack()->evaluate(frame).canonical();
+        const auto quaternion = [&](const Eigen::Quaterniond &q) {
+            appendVec4(out, Vec4(q.w(), q.x(), q.y(), q.z()));
+        };
+        out += "rotor left=";
+        quaternion(r.left());
+        out += " right=";
+        quaternion(r.right());
+    } else {
+        appendChannels(
+            out, node, frame,
+            {Channel::Rxy, Channel::Rxz, Channel::Rxw, Channel::Ryz, Channel::Ryw, Channel::Rzw},
+            true);
+    }
+    if (node.hasChannel(Channel::Sx)) {
+        out += " scale ";
+        appendChannels(out, node, frame, {Channel::Sx, Channel::Sy, Channel::Sz, Channel::Sw},
+                       false);
+    }
+    if (node.hasChannel(Channel::Hxy)) {
+        out += " shear ";
+        appendChannels(
+            out, node, frame,
+            {Channel::Hxy, Channel::Hxz, Channel::Hxw, Channel::Hyz, Channel::Hyw, Channel::Hzw},
+            true);
+    }
+}
+
+void appendCamera(std::string &out, const doc::Scene &scene, const doc::EvaluatedScene &frame) {
+    out += "camera: ";
+    const doc::EvaluatedNode *camera = frame.find(frame.camera);
+    const doc::Node *node = scene.node(frame.camera);
+    Mat5 world = Mat5::Identity();
+    if (camera && node && frame.camera != doc::kNoNode) {
+        out += node->name();
+        world = camera->world;
+    } else {
+        out += "default";
+    }
+    // View space is the camera's frame: To at its origin, the eye (From) on its w axis at the
+    // eye distance, Up and Over its y and z axes.
+    const double d = frame.perspectiveDistance;
+    const Vec4 to = world.block<4, 1>(0, 4);
+    const Vec4 from = to + world.block<4, 1>(0, 3) * d;
+    out += ": from ";
+    appendVec4(out, from);
+    out += " to ";
+    appendVec4(out, to);
+    out += " up ";
+    appendVec4(out, world.block<4, 1>(0, 1));
+    out += " over ";
+    appendVec4(out, world.block<4, 1>(0, 2));
+    out += ", eye distance ";
+    appendNumber(out, d);
+    out += '\n';
+}
+
+} // namespace
+
+ObjNames::ObjNames(const doc::Scene &scene) {
+    std::unordered_set<std::string> taken;
+    // Id order, so the first node with a name keeps it whatever the tree looks like.
+    for (const doc::Node *node : scene.nodes()) {
+        if (!exported(node->type()))
+            continue;
+        std::string name = sanitized(node->name());
+        if (!taken.insert(name).second) {
+            name += "_" + std::to_string(node->id());
+            while (!taken.insert(name).second)
+                name += "_";
+        }
+        m_names.emplace(node->id(), std::move(name));
+    }
+}
+
+std::string ObjNames::name(doc::NodeId id) const {
+    const auto it = m_names.find(id);
+    return it != m_names.end() ? it->second : "node" + std::to_string(id);
+}
+
+void MaterialLibrary::add(const doc::EvaluatedScene &frame, const ObjNames &names) {
+    auto addOne = [&](doc::NodeId id, const doc::Color4 &color) {
+        if (m_index.count({id, color}))
+            return;
+        const int n = ++m_countPerNode[id];
+        std::string name = names.name(id);
+        if (n > 1)
+            name += "_" + std::to_string(n);
+        m_index.emplace(std::make_pair(id, color), m_order.size());
+        m_order.push_back({std::move(name), color});
+    };
+    for (const auto &shape : frame.shapes)
+        addOne(shape.id, shape.color);
+    for (const auto &object : frame.objects)
+        addOne(object.id, object.color);
+}
+
+const std::string *MaterialLibrary::material(doc::NodeId id, const doc::Color4 &color) const {
+    const auto it = m_index.find({id, color});
+    return it == m_index.end() ? nullptr : &m_order[it->second].name;
+}
+
+std::string MaterialLibrary::format(const std::string &comment) const {
+    std::string out;
+    appendObjComment(out, comment);
+    for (const Entry &e : m_order) {
+        out += "\nnewmtl ";
+        out += e.name;
+        out += "\nKd ";
+        for (int i = 0; i < 3; ++i) {
+            if (i)
+                out += ' ';
+            appendNumber(out, e.color[i]);
+        }
+        out += "\nd ";
+        appendNumber(out, e.color[3]);
+        out += '\n';
+    }
+    return out;
+}
+
+std::string objFrameHeader(const doc::Scene &scene, const doc::EvaluatedScene &frame,
+                           const FrameGeometry &geometry, const ObjNames &names,
+                           const ObjFrameSettings &settings) {
+    std::string out;
+    out.reserve(256 + 160 * geometry.objects.size());
+    out += settings.program;
+    out += "\nsource: ";
+    out += settings.source;
+    out += "\nframe: ";
+    appendNumber(out, frame.frame);
+    out += '\n';
+    appendCamera(out, scene, frame);
+    out += "view: ";
+    out += settings.view;
+
+    // Visible groups and the drawn objects, depth first like the outliner, indented by depth.
+    std::unordered_map<doc::NodeId, const ObjectGeometry *> drawn;
+    for (const ObjectGeometry &g : geometry.objects)
+        drawn.emplace(g.id, &g);
+    std::vector<std::pair<const doc::Node *, int>> pending;
+    const doc::Node &root = scene.root();
+    for (std::size_t i = root.childCount(); i-- > 0;)
+        pending.push_back({root.child(i), 0});
+    while (!pending.empty()) {
+        const auto [node, depth] = pending.back();
+        pending.pop_back();
+        const doc::EvaluatedNode *e = frame.find(node->id());
+        const auto it = drawn.find(node->id());
+        const bool isGroup = node->type() == doc::NodeType::Group;
+        if (!e || !e->visible || (!isGroup && it == drawn.end()))
+            continue; // hidden nodes hide their children too
+        out += '\n';
+        out.append(2 * static_cast<std::size_t>(depth), ' ');
+        if (isGroup) {
+            out += "group ";
+            out += sanitized(node->name());
+        } else {
+            const ObjectGeometry &g = *it->second;
+            out += "object ";
+            out += names.name(node->id());
+            out += g.is3D ? " (3D" : " (4D, ";
+            if (!g.is3D)
+                out += geometryModeName(g.mode);
+            out += g.mesh.empty() ? ", nothing at this frame)" : ")";
+        }
+        out += ": ";
+        appendTransform(out, *node, frame.frame);
+        for (std::size_t i = node->childCount(); i-- > 0;)
+            pending.push_back({node->child(i), depth + 1});
+    }
+    return out;
+}
+
+void appendObjFrame(std::string &out, const doc::Scene &scene, const doc::EvaluatedScene &frame,
+                    const FrameGeometry &geometry, const ObjNames &names,
+                    const MaterialLibrary &materials, const ObjFrameSettings &settings) {
+    appendObjComment(out, objFrameHeader(scene, frame, geometry, names, settings));
+    if (!settings.materialLibrary.empty()) {
+        out += "mtllib ";
+        out += settings.materialLibrary;
+        out += '\n';
+    }
+    ObjIndexBase base;
+    for (const ObjectGeometry &g : geometry.objects) {
+        if (g.mesh.empty())
+            continue; // an object away from the hyperplane leaves no group behind
+        const std::string *material =
+            settings.materialLibrary.empty() ? nullptr : materials.material(g.id, g.color);
+        appendObjObject(out, g.mesh, names.name(g.id),
+                        material ? std::string_view(*material) : std::string_view(), base,
+                        settings.write);
+    }
+}
+
+} // namespace fourveo::viz

@@ -1,0 +1,178 @@
+// fourveo-make-demo-scenes OUT_DIR: writes the demo scenes of resources/scenes/ in the document's
+// canonical form. The scenes are described here as JSON, read with the document's own reader
+// (which checks them) and written with its writer, so save → load → save gives the same bytes.
+// The demo_scenes test runs this and compares with the committed files; to change a scene, edit
+// it here and run `fourveo-make-demo-scenes resources/scenes`.
+#include <fourveo/document/scene.h>
+#include <fourveo/document/scene_file.h>
+#include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/sdk/registry_shape_source.h>
+
+#include <QCoreApplication>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+namespace {
+
+std::string num(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+}
+
+/// A two-key linear curve, constant outside its keys.
+std::string linear(double t0, double v0, double t1, double v1) {
+    const std::string tangent = R"({"type": "linear", "x": 1, "y": 0})";
+    return R"({"value": )" + num(v0) +
+           R"(, "curve": {"weighted": false, "preInfinity": "constant", "postInfinity": "constant", "keys": [)" +
+           R"({"time": )" + num(t0) + R"(, "value": )" + num(v0) + R"(, "in": )" + tangent +
+           R"(, "out": )" + tangent + "}, " + R"({"time": )" + num(t1) + R"(, "value": )" +
+           num(v1) + R"(, "in": )" + tangent + R"(, "out": )" + tangent + "}]}}";
+}
+
+std::string node(int id, const std::string &name, const std::string &type, int parent,
+                 const std::string &attributes, const std::string &extra) {
+    return R"({"id": )" + std::to_string(id) + R"(, "name": ")" + name + R"(", "type": ")" + type +
+           R"(", "parent": )" + (parent ? std::to_string(parent) : "null") +
+           (attributes.empty() ? "" : R"(, "attributes": {)" + attributes + "}") + extra + "}";
+}
+
+std::string scene(double start, double end, const std::string &nodes) {
+    return R"({"format": "fourveo-scene", "version": 1, "time": {"start": )" + num(start) +
+           R"(, "end": )" + num(end) + R"(, "fps": 24, "current": )" + num(start) +
+           R"(}, "activeCamera": null, "nodes": [)" + nodes + "]}";
+}
+
+/// A closed slab: an n×n grid of quads on top (y = 0) and bottom (y = −thickness) over
+/// [−half, half]², joined by side strips, so the ground is a manifold mesh Blender can check.
+std::string groundSlab(int n, double half, double thickness) {
+    std::string positions, triangles;
+    const int row = n + 1;
+    auto vertex = [&](double x, double y, double z) {
+        positions += (positions.empty() ? "" : ", ") + num(x) + ", " + num(y) + ", " + num(z);
+    };
+    for (int layer = 0; layer < 2; ++layer)
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i <= n; ++i)
+                vertex(-half + 2 * half * i / n, layer == 0 ? 0.0 : -thickness,
+                       -half + 2 * half * j / n);
+    auto index = [&](int layer, int i, int j) { return layer * row * row + j * row + i; };
+    auto triangle = [&](int a, int b, int c) {
+        triangles += (triangles.empty() ? "" : ", ") + std::to_string(a) + ", " +
+                     std::to_string(b) + ", " + std::to_string(c);
+    };
+    // Counter-clockwise seen from outside: the top faces +y, the bottom −y.
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const int a = index(0, i, j), b = index(0, i + 1, j), c = index(0, i + 1, j + 1),
+                      d = index(0, i, j + 1);
+            triangle(a, c, b);
+            triangle(a, d, c);
+            const int e = index(1, i, j), f = index(1, i + 1, j), g = index(1, i + 1, j + 1),
+                      h = index(1, i, j + 1);
+            triangle(e, f, g);
+            triangle(e, g, h);
+        }
+    // The four sides, each a strip of n quads between the top and bottom rims.
+    auto side = [&](auto rim, bool flip) {
+        for (int k = 0; k < n; ++k) {
+            const int t0 = rim(0, k), t1 = rim(0, k + 1), b0 = rim(1, k), b1 = rim(1, k + 1);
+            if (flip) {
+                triangle(t0, t1, b1);
+                triangle(t0, b1, b0);
+            } else {
+                triangle(t0, b1, t1);
+                triangle(t0, b0, b1);
+            }
+        }
+    };
+    side([&](int layer, int k) { return index(layer, k, 0); }, false); // z = −half
+    side([&](int layer, int k) { return index(layer, k, n); }, true);  // z = +half
+    side([&](int layer, int k) { return index(layer, 0, k); }, true);  // x = −half
+    side([&](int layer, int k) { return index(layer, n, k); }, false); // x = +half
+    return R"(, "mesh3": {"positions": [)" + positions + R"(], "triangles": [)" + triangles + "]}";
+}
+
+/// A hypercube rotating in xw as it travels along w through the 3D world, a hypersphere rising
+/// through it, and a 3D ground slab: 120 frames.
+std::string passingThrough() {
+    std::string nodes;
+    nodes += node(1, "hypercube", "shape4", 0,
+                  R"("tw": )" + linear(1, -2.5, 120, 2.5) + R"(, "rxw": )" +
+                      linear(1, 0, 120, 360) + R"(, "colorR": 1, "colorG": 0.45, "colorB": 0.1)",
+                  R"(, "shape": {"generator": "hypercube", "parameters": {"size": 2}})");
+    nodes +=
+        ", " +
+        node(
+            2, "hypersphere", "shape4", 0,
+            R"("ty": )" + linear(1, -2.5, 120, 2.5) +
+                R"(, "colorR": 0.2, "colorG": 0.5, "colorB": 1)",
+            R"(, "shape": {"generator": "hypersphere", "parameters": {"radius": 0.75, "segments": 8}})");
+    nodes += ", " + node(3, "ground", "object3", 0,
+                         R"("ty": -1.5, "colorR": 0.55, "colorG": 0.55, "colorB": 0.5)",
+                         groundSlab(8, 5, 0.1));
+    return scene(1, 120, nodes);
+}
+
+/// After the original Fourveo prototype's hypergrid sequence: a 3×3×3 grid of hypercubes in a
+/// group turning in xy, yw and zw over 240 frames (keys at 1 and 241, so it loops).
+std::string hypergrid() {
+    std::string nodes = node(1, "hypergrid", "group", 0,
+                             R"("rxy": )" + linear(1, 0, 241, 360) + R"(, "ryw": )" +
+                                 linear(1, 0, 241, 360) + R"(, "rzw": )" + linear(1, 0, 241, 720),
+                             "");
+    int id = 2;
+    for (int k = -1; k <= 1; ++k)
+        for (int j = -1; j <= 1; ++j)
+            for (int i = -1; i <= 1; ++i) {
+                const std::string name =
+                    "cube_" + std::to_string(i + 1) + std::to_string(j + 1) + std::to_string(k + 1);
+                nodes +=
+                    ", " +
+                    node(id++, name, "shape4", 1,
+                         R"("tx": )" + num(2.0 * i) + R"(, "ty": )" + num(2.0 * j) + R"(, "tz": )" +
+                             num(2.0 * k) + R"(, "colorR": )" + num(0.3 + 0.3 * (i + 1)) +
+                             R"(, "colorG": )" + num(0.3 + 0.3 * (j + 1)) + R"(, "colorB": )" +
+                             num(0.3 + 0.3 * (k + 1)),
+                         R"(, "shape": {"generator": "hypercube", "parameters": {"size": 1}})");
+            }
+    return scene(1, 240, nodes);
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+    QCoreApplication app(argc, argv);
+    if (argc != 2) {
+        std::cerr << "usage: fourveo-make-demo-scenes OUT_DIR\n";
+        return 2;
+    }
+    fourveo::sdk::PluginRegistry registry;
+    registry.loadDefault();
+    const fourveo::sdk::RegistryShapeSource source(registry);
+    const std::string out = argv[1];
+    for (const auto &[name, text] :
+         {std::pair<std::string, std::string>{"passing-through.fourveo", passingThrough()},
+          {"hypergrid.fourveo", hypergrid()}}) {
+        fourveo::doc::Scene scene;
+        scene.setShapeSource(&source);
+        std::string error;
+        std::vector<std::string> warnings;
+        if (!fourveo::doc::parseScene(text, name, scene, &error, &warnings)) {
+            std::cerr << error << "\n";
+            return 1;
+        }
+        for (const auto &w : warnings) {
+            std::cerr << name << ": " << w << "\n";
+            return 1; // a demo scene must load without a missing generator
+        }
+        if (!fourveo::doc::saveScene(scene, out + "/" + name, &error)) {
+            std::cerr << error << "\n";
+            return 1;
+        }
+        std::cout << "wrote " << out << "/" << name << "\n";
+    }
+    return 0;
+}

@@ -1,0 +1,12 @@
+# libs/viz: frame geometry (slices, projections, 3D objects), OBJ frames and materials, frame sets
+# and sequence paths. Real meshes come from fourveo_shapes_core through a test ShapeSource;
+# trimesh_measure (tests/mesh) measures what comes out.
+set(FOURVEO_VIZ_TEST_LIBS fourveo_viz fourveo_shapes_core)
+foreach(name frame_geometry obj_frame)
+    fourveo_add_test(viz_${name}
+        SOURCES test_viz_${name}.cpp ${PROJECT_SOURCE_DIR}/tests/mesh/trimesh_measure.cpp
+        LIBS ${FOURVEO_VIZ_TEST_LIBS}
+        LABELS viz)
+    target_include_directories(test_viz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesh)
+endforeach()
+fourveo_add_test(viz_frame_set SOURCES test_viz_frame_set.cpp LIBS fourveo_viz LABELS viz)

@@ -1,0 +1,121 @@
+// Frame sets: OpenCue's grammar (single frames, ranges, x/y steps, staggered ':'), A..B ranges,
+// comma lists, and messages for every kind of bad spec.
+#include <fourveo/viz/frame_set.h>
+
+#include <QtTest>
+
+using namespace fourveo::viz;
+
+using Frames = std::vector<int>;
+Q_DECLARE_METATYPE(Frames)
+
+class VizFrameSetTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void everyFormGivesItsFrames_data() {
+        QTest::addColumn<QString>("spec");
+        QTest::addColumn<Frames>("frames");
+        QTest::newRow("single") << "7" << Frames{7};
+        QTest::newRow("negative single") << "-3" << Frames{-3};
+        QTest::newRow("zero") << "0" << Frames{0};
+        QTest::newRow("range") << "1-5" << Frames{1, 2, 3, 4, 5};
+        QTest::newRow("dots") << "1..5" << Frames{1, 2, 3, 4, 5};
+        QTest::newRow("one-frame range") << "4-4" << Frames{4};
+        QTest::newRow("falling range") << "5-1" << Frames{5, 4, 3, 2, 1};
+        QTest::newRow("negative range") << "-5--2" << Frames{-5, -4, -3, -2};
+        QTest::newRow("negative dots") << "-2..1" << Frames{-2, -1, 0, 1};
+        QTest::newRow("every 3rd") << "1-10x3" << Frames{1, 4, 7, 10};
+        QTest::newRow("every 3rd, end off the step") << "1-9x3" << Frames{1, 4, 7};
+        QTest::newRow("dots with step") << "1..10x3" << Frames{1, 4, 7, 10};
+        QTest::newRow("inverted step") << "1-10y3" << Frames{2, 3, 5, 6, 8, 9};
+        QTest::newRow("falling step") << "10-1x-1" << Frames{10, 9, 8, 7, 6, 5, 4, 3, 2, 1};
+        QTest::newRow("falling step 3") << "10-1x-3" << Frames{10, 7, 4, 1};
+        QTest::newRow("falling inverted") << "10-1y-3" << Frames{9, 8, 6, 5, 3, 2};
+        QTest::newRow("staggered 3") << "1-10:3" << Frames{1, 4, 7, 10, 2, 3, 5, 6, 8, 9};
+        // OpenCue's own example: 1-10:5 == 1, 6, 3, 5, 7, 9, 2, 4, 8, 10.
+        QTest::newRow("staggered 5") << "1-10:5" << Frames{1, 6, 3, 5, 7, 9, 2, 4, 8, 10};
+        QTest::newRow("list") << "1-3,10,20-22" << Frames{1, 2, 3, 10, 20, 21, 22};
+        QTest::newRow("list keeps order") << "9,1-2" << Frames{9, 1, 2};
+        QTest::newRow("repeats kept once") << "1-4,3-6" << Frames{1, 2, 3, 4, 5, 6};
+        QTest::newRow("spaces") << " 1-2 , 5 " << Frames{1, 2, 5};
+        QTest::newRow("step on a one-frame range") << "3-3x2" << Frames{3};
+    }
+    void everyFormGivesItsFrames() {
+        QFETCH(QString, spec);
+        QFETCH(Frames, frames);
+        Frames out;
+        std::string error;
+        QVERIFY2(parseFrameSet(spec.toStdString(), out, &error), error.c_str());
+        QCOMPARE(out, frames);
+    }
+
+    void badSpecsSayWhatIsWrong_data() {
+        QTest::addColumn<QString>("spec");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("empty") << ""
+                               << "the frame set is empty";
+        QTest::newRow("blank") << "  "
+                               << "the frame set is empty";
+        QTest::newRow("empty entry") << "1,,3"
+                                     << "'1,,3': entry 2 is empty";
+        QTest::newRow("trailing comma") << "1-3,"
+                                        << "'1-3,': entry 2 is empty";
+        QTest::newRow("word") << "abc"
+                              << "'abc': expected a frame number at 'abc'";
+        QTest::newRow("no end") << "1-"
+                                << "'1-': expected an end frame at the end";
+        QTest::newRow("bad end") << "1-b"
+                                 << "'1-b': expected an end frame at 'b'";
+        QTest::newRow("step without range")
+            << "5x2"
+            << "'5x2': expected '-' or '..' and an end frame after 5";
+        QTest::newRow("missing step") << "1-10x"
+                                      << "'1-10x': expected a step after 'x' at the end";
+        QTest::newRow("zero step") << "1-10x0"
+                                   << "'1-10x0': the step must not be 0";
+        QTest::newRow("zero stagger") << "1-10:0"
+                                      << "'1-10:0': the step must not be 0";
+        QTest::newRow("negative step rising")
+            << "1-10x-1"
+            << "'1-10x-1': a negative step needs a falling range (1 to 10)";
+        QTest::newRow("positive step falling")
+            << "10-1x2"
+            << "'10-1x2': a positive step needs a rising range (10 to 1)";
+        QTest::newRow("unknown step kind")
+            << "1-10z2"
+            << "'1-10z2': unexpected 'z' (a step is written x3, y3 or :3)";
+        QTest::newRow("junk after step") << "1-10x2x"
+                                         << "'1-10x2x': unexpected 'x' after the step";
+        QTest::newRow("y1 selects nothing")
+            << "1-10y1"
+            << "'1-10y1': selects no frames (y1 drops every frame x1 keeps)";
+        QTest::newRow("huge number") << "99999999999"
+                                     << "'99999999999': the number 99999999999 is too large";
+        QTest::newRow("too many") << "1-20000000"
+                                  << "'1-20000000': more than 10000000 frames";
+        QTest::newRow("plus sign") << "+5"
+                                   << "'+5': expected a frame number at '+5'";
+        QTest::newRow("decimal") << "1.5"
+                                 << "'1.5': expected '-' or '..' and an end frame after 1";
+    }
+    void badSpecsSayWhatIsWrong() {
+        QFETCH(QString, spec);
+        QFETCH(QString, message);
+        Frames out{42};
+        std::string error;
+        QVERIFY(!parseFrameSet(spec.toStdString(), out, &error));
+        QCOMPARE(QString::fromStdString(error), message);
+        QCOMPARE(out, Frames{42}); // untouched
+    }
+
+    void frameRangeCountsUpByTheStep() {
+        QCOMPARE(frameRange(1, 10, 4), (Frames{1, 5, 9}));
+        QCOMPARE(frameRange(-2, 0), (Frames{-2, -1, 0}));
+        QVERIFY(frameRange(5, 1).empty());
+        QVERIFY(frameRange(1, 5, 0).empty());
+    }
+};
+
+QTEST_GUILESS_MAIN(VizFrameSetTest)
+#include "test_viz_frame_set.moc"

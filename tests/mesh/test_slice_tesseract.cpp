@@ -11,6 +11,7 @@
 
 #include <QtTest/QtTest>
 
+#include <limits>
 #include <random>
 #include <thread>
 
@@ -226,6 +227,21 @@ private slots:
             t.join();
         for (const TriMesh3 &r : results)
             QVERIFY(identical(r, reference));
+    }
+
+    void unusableTransformsAndHyperplanesGiveEmptySlices() {
+        Mat5 nan = Mat5::Identity();
+        nan(3, 3) = std::nan("");
+        QVERIFY(slice(m_tesseract, nan, at(0.0)).triangles.empty());
+        Mat5 inf = Mat5::Identity();
+        inf(0, 4) = std::numeric_limits<double>::infinity();
+        QVERIFY(slice(m_tesseract, inf, at(0.0)).positions.size() <= 64); // no crash, no hang
+        QVERIFY(slice(m_tesseract, Mat5::Identity(), at(std::nan(""))).triangles.empty());
+        QVERIFY(slice(m_tesseract, Mat5::Zero(), at(0.0)).triangles.empty()); // all at w = 0: above
+        // A singular (flattening) transform: no crash; whatever is cut stays welded.
+        const auto flat =
+            test::measureTriMesh(slice(m_tesseract, scaleMatrix(Vec4(1, 1, 0, 1)), at(0.2)));
+        QCOMPARE(flat.invalidIndices, std::size_t(0));
     }
 
     void reusedOutputBuffersGiveTheSameResultAsFreshOnes() {

@@ -7,8 +7,9 @@
 //     output vertex, made by the chunk that owns the edge; the owner records the vertex's rank
 //     among its outputs in edgeRank[edge]. Everything goes to the thread's arena in
 //     chunk-relative form.
-//     A cut exactly at a vertex (w = W) is keyed by the mesh vertex instead, so the slice is
-//     welded there too: every chunk that cuts at the vertex claims it (an atomic maximum), and
+//     A cut at a vertex on the hyperplane (w = W, or within the rounding of the transform) is
+//     keyed by the mesh vertex instead, so the slice is welded there too: every chunk that cuts
+//     at the vertex claims it (an atomic maximum over chunk order), and
 //  1.5 (only when there were such cuts) the first chunk that claimed it makes the output vertex.
 //  2. copy: after prefix sums over the chunks (in chunk order), every chunk's arena part is copied
 //     to its place in the output; references to outputs of other chunks are resolved as
@@ -661,9 +662,12 @@ void makeParams(const PreparedMeshData &d, const Mat5 &objectToView, const Slice
         }
     }
     const double det = P.L.determinant();
-    const Eigen::JacobiSVD<Mat4> svd(P.L);
-    const double smallest = svd.singularValues()[3], largest = svd.singularValues()[0];
-    P.testAllAreas = !(smallest > 0 && largest <= kTestAllConditionNumber * smallest);
+    P.testAllAreas = 1;
+    if (P.L.allFinite() && P.T.allFinite()) { // (a transform that is not finite cuts nothing)
+        const Eigen::JacobiSVD<Mat4> svd(P.L);
+        const double smallest = svd.singularValues()[3], largest = svd.singularValues()[0];
+        P.testAllAreas = !(smallest > 0 && largest <= kTestAllConditionNumber * smallest);
+    }
     P.mirror = det < 0 ? 1 : 0;
     // Normals are covectors: they map by the inverse transpose, which keeps them outward even for
     // a mirroring transform.

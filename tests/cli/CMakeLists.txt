@@ -7,3 +7,13 @@ add_dependencies(test_cli fourveo-cli)
 add_executable(fourveo-make-demo-scenes make_demo_scenes.cpp)
 target_link_libraries(fourveo-make-demo-scenes PRIVATE fourveo_sdk fourveo_document Qt6::Core)
 fourveo_warnings(fourveo-make-demo-scenes)
+
+# export, eval and info SCENE; the demo scenes; Blender reading an exported sequence.
+fourveo_add_test(cli_export SOURCES export_test.cpp cli_test_util.cpp LIBS Qt6::Core LABELS cli)
+target_compile_definitions(test_cli_export PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
+add_dependencies(test_cli_export fourveo-cli)
+
+fourveo_add_test(cli_scenes SOURCES scenes_test.cpp LIBS fourveo_sdk fourveo_document LABELS cli)
+target_compile_definitions(test_cli_scenes PRIVATE
+    FOURVEO_MAKE_SCENES_PATH="$<TARGET_FILE:fourveo-make-demo-scenes>")
+add_dependencies(test_cli_scenes fourveo-make-demo-scenes)

@@ -80,11 +80,11 @@ std::string groundSlab(int n, double half, double thickness) {
         for (int k = 0; k < n; ++k) {
             const int t0 = rim(0, k), t1 = rim(0, k + 1), b0 = rim(1, k), b1 = rim(1, k + 1);
             if (flip) {
-                triangle(t0, t1, b1);
-                triangle(t0, b1, b0);
-            } else {
                 triangle(t0, b1, t1);
                 triangle(t0, b0, b1);
+            } else {
+                triangle(t0, t1, b1);
+                triangle(t0, b1, b0);
             }
         }
     };

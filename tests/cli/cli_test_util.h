@@ -1,0 +1,72 @@
+#pragma once
+// Shared by the export, scene and Blender tests: running fourveo-cli and reading what it wrote.
+#include <QDir>
+#include <QFile>
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace fourveo::cli::test {
+
+struct Run {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+inline Run cli(const QStringList &args, int timeoutMs = 120000) {
+    QProcess p;
+    p.start(QStringLiteral(FOURVEO_CLI_PATH), args);
+    p.waitForFinished(timeoutMs);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+            QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+inline QByteArray readAll(const QString &path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+inline void writeText(const QString &path, const QByteArray &text) {
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(text) != text.size())
+        qFatal("cannot write %s", qPrintable(path));
+}
+
+/// One `o` group of an OBJ file: its material, its vertices (1-based indices are global in OBJ,
+/// so faces here are made local to the group) and triangles.
+struct ObjGroup {
+    std::string name;
+    std::string material;
+    std::vector<std::array<double, 3>> v;
+    std::vector<std::array<long, 3>> f; ///< 0-based, local to the group
+    std::size_t lines = 0;
+};
+
+struct ObjFile {
+    std::vector<std::string> comments;
+    std::vector<std::string> mtllib;
+    std::vector<ObjGroup> groups;
+    std::size_t vertices = 0; ///< all v lines
+    bool ok = true;           ///< false when a face refers outside its own group's vertices
+};
+
+ObjFile readObjFile(const QString &path);
+
+/// Signed volume by the divergence theorem (positive when outward).
+double signedVolume(const ObjGroup &g);
+/// Every directed edge once, its reverse once: closed and consistently oriented.
+bool watertight(const ObjGroup &g);
+
+/// The files in a folder, by name.
+inline QStringList filesIn(const QString &dir) {
+    return QDir(dir).entryList(QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
+}
+
+} // namespace fourveo::cli::test

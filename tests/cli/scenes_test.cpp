@@ -1,0 +1,221 @@
+// Scenes through the plugins: RegistryShapeSource (the document's shapes from the registry's
+// generators) and the demo scenes of resources/scenes/ (canonical, and what the brief asks for).
+#include <fourveo/anim/curve.h>
+#include <fourveo/document/scene.h>
+#include <fourveo/document/scene_file.h>
+#include <fourveo/mesh/file_io.h>
+#include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/sdk/registry_shape_source.h>
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace fourveo;
+
+namespace {
+
+/// Reports what it was given as the position of its one vertex: (n, scale, flag, kind index).
+class ProbeGenerator : public sdk::ShapeGenerator {
+public:
+    std::string id() const override { return "probe"; }
+    std::string label() const override { return "Probe"; }
+    std::string description() const override { return "echoes its parameters"; }
+    std::vector<sdk::ParameterSpec> parameters() const override {
+        sdk::ParameterSpec n{"n", "N", "", sdk::ParameterType::Int, 2, 1, 10, {}, {}};
+        sdk::ParameterSpec scale{"scale", "Scale", "", sdk::ParameterType::Double, 1, 0, 5, {}, {}};
+        sdk::ParameterSpec flag{"flag", "Flag", "", sdk::ParameterType::Bool, 0, 0, 0, {}, {}};
+        sdk::ParameterSpec kind{"kind", "Kind",         "", sdk::ParameterType::Choice, 0, 0, 0,
+                                {},     {"a", "b", "c"}};
+        sdk::ParameterSpec label{"label", "Label", "", sdk::ParameterType::String, 0, 0,
+                                 0,       "x",     {}};
+        return {n, scale, flag, kind, label};
+    }
+    bool generate(const sdk::ResolvedParameters &p, TetMesh4 &out,
+                  std::string *error) const override {
+        if (p.number("scale") == 4) {
+            *error = "scale 4 is unlucky";
+            return false;
+        }
+        out = TetMesh4();
+        out.positions.push_back(
+            Vec4(p.number("n"), p.number("scale"), p.number("flag"), p.number("kind")));
+        lastKind = p.text("kind");
+        return true;
+    }
+    static inline std::string lastKind;
+};
+
+std::string sceneDir() {
+    return FOURVEO_SOURCE_DIR "/resources/scenes/";
+}
+
+struct Loaded {
+    sdk::PluginRegistry registry;
+    std::unique_ptr<sdk::RegistryShapeSource> source;
+    doc::Scene scene;
+    std::vector<std::string> warnings;
+    std::string error;
+    bool ok = false;
+    explicit Loaded(const std::string &path) {
+        registry.loadDefault();
+        source = std::make_unique<sdk::RegistryShapeSource>(registry);
+        scene.setShapeSource(source.get());
+        ok = doc::loadScene(scene, path, &error, &warnings);
+    }
+};
+
+const doc::Node *byName(const doc::Scene &scene, const std::string &name) {
+    for (const doc::Node *n : scene.nodes())
+        if (n->name() == name)
+            return n;
+    return nullptr;
+}
+
+} // namespace
+
+class ScenesTest : public QObject {
+    Q_OBJECT
+
+private:
+    sdk::PluginRegistry m_probes;
+
+private slots:
+    void initTestCase() { QVERIFY(m_probes.addShapeGenerator(std::make_unique<ProbeGenerator>())); }
+
+    void numbersReachTheGeneratorExactly() {
+        const sdk::RegistryShapeSource source(m_probes);
+        TetMesh4 mesh;
+        std::string error;
+        QVERIFY2(source.generate("probe", {{"n", 3}, {"scale", 0.1}, {"flag", 1}, {"kind", 2}},
+                                 mesh, &error),
+                 error.c_str());
+        QCOMPARE(mesh.positions.at(0), Vec4(3, 0.1, 1, 2)); // 0.1 exactly, through its text
+        QCOMPARE(ProbeGenerator::lastKind, std::string("c"));
+        QVERIFY(source.generate("probe", {}, mesh, &error)); // defaults
+        QCOMPARE(mesh.positions.at(0), Vec4(2, 1, 0, 0));
+    }
+
+    void badShapesAreRefusedWithAMessage_data() {
+        QTest::addColumn<QString>("generator");
+        QTest::addColumn<QString>("parameter");
+        QTest::addColumn<double>("value");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("unknown generator") << "nope"
+                                           << "" << 0.0 << "no shape generator 'nope'";
+        QTest::newRow("unknown parameter") << "probe"
+                                           << "size" << 1.0 << "size";
+        QTest::newRow("out of range") << "probe"
+                                      << "n" << 11.0 << "n";
+        QTest::newRow("not whole") << "probe"
+                                   << "n" << 2.5 << "n";
+        QTest::newRow("choice index") << "probe"
+                                      << "kind" << 1.5 << "not the index of one of its 3 choices";
+        QTest::newRow("choice past the end") << "probe"
+                                             << "kind" << 3.0 << "not the index";
+        QTest::newRow("text") << "probe"
+                              << "label" << 1.0 << "takes text";
+        QTest::newRow("generator fails") << "probe"
+                                         << "scale" << 4.0 << "probe: scale 4 is unlucky";
+    }
+    void badShapesAreRefusedWithAMessage() {
+        QFETCH(QString, generator);
+        QFETCH(QString, parameter);
+        QFETCH(double, value);
+        QFETCH(QString, message);
+        const sdk::RegistryShapeSource source(m_probes);
+        doc::ShapeParameters params;
+        if (!parameter.isEmpty())
+            params[parameter.toStdString()] = value;
+        TetMesh4 mesh;
+        mesh.positions.push_back(Vec4(9, 9, 9, 9));
+        std::string error;
+        QVERIFY(!source.generate(generator.toStdString(), params, mesh, &error));
+        QVERIFY2(QString::fromStdString(error).contains(message), error.c_str());
+        QCOMPARE(mesh.positions.size(), std::size_t(1)); // untouched
+        QCOMPARE(mesh.positions[0], Vec4(9, 9, 9, 9));
+    }
+
+    void thePluginsHypercubeComesThroughTheSource() {
+        sdk::PluginRegistry registry;
+        registry.loadDefault();
+        const sdk::RegistryShapeSource source(registry);
+        TetMesh4 mesh;
+        std::string error;
+        QVERIFY2(source.generate("hypercube", {{"size", 2}}, mesh, &error), error.c_str());
+        QCOMPARE(mesh.tetCount(), std::size_t(48));
+    }
+
+    void theGeneratorWritesTheCommittedScenes() {
+        QTemporaryDir dir;
+        QProcess p;
+        p.start(QStringLiteral(FOURVEO_MAKE_SCENES_PATH), {dir.path()});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 0);
+        for (const char *name : {"passing-through.fourveo", "hypergrid.fourveo"}) {
+            std::string made, committed, error;
+            QVERIFY2(readFile(dir.filePath(name).toStdString(), made, &error), error.c_str());
+            QVERIFY2(readFile(sceneDir() + name, committed, &error), error.c_str());
+            QVERIFY2(made == committed, name);
+        }
+    }
+
+    void eachDemoSceneLoadsAndSavesToTheSameBytes_data() {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("passing-through") << "passing-through.fourveo";
+        QTest::newRow("hypergrid") << "hypergrid.fourveo";
+    }
+    void eachDemoSceneLoadsAndSavesToTheSameBytes() {
+        QFETCH(QString, name);
+        const std::string path = sceneDir() + name.toStdString();
+        Loaded loaded(path);
+        QVERIFY2(loaded.ok, loaded.error.c_str());
+        QVERIFY(loaded.warnings.empty());
+        std::string text, error;
+        QVERIFY(readFile(path, text, &error));
+        QVERIFY(doc::serializeScene(loaded.scene) == text);
+    }
+
+    void passingThroughHasItsCast() {
+        Loaded l(sceneDir() + "passing-through.fourveo");
+        QVERIFY(l.ok);
+        QCOMPARE(l.scene.timeSettings().start, 1.0);
+        QCOMPARE(l.scene.timeSettings().end, 120.0);
+        const doc::Node *cube = byName(l.scene, "hypercube");
+        QVERIFY(cube && cube->mesh4());
+        QCOMPARE(cube->shape().generatorId, std::string("hypercube"));
+        QVERIFY(cube->curve(doc::Channel::Rxw) && cube->curve(doc::Channel::Tw));
+        // It travels along w through the 3D world: behind it at the start, past it at the end.
+        QCOMPARE(cube->valueAt(doc::Channel::Tw, 1), -2.5);
+        QCOMPARE(cube->valueAt(doc::Channel::Tw, 120), 2.5);
+        const doc::Node *sphere = byName(l.scene, "hypersphere");
+        QVERIFY(sphere && sphere->mesh4() && sphere->curve(doc::Channel::Ty));
+        QVERIFY(sphere->valueAt(doc::Channel::Ty, 120) > sphere->valueAt(doc::Channel::Ty, 1));
+        const doc::Node *ground = byName(l.scene, "ground");
+        QVERIFY(ground && ground->type() == doc::NodeType::Object3 && ground->mesh3());
+        QCOMPARE(ground->mesh3()->triangles.size(), std::size_t(320));
+    }
+
+    void hypergridIs27HypercubesInAGroupTurningInXyYwZw() {
+        Loaded l(sceneDir() + "hypergrid.fourveo");
+        QVERIFY(l.ok);
+        QCOMPARE(l.scene.timeSettings().end, 240.0);
+        const doc::Node *grid = byName(l.scene, "hypergrid");
+        QVERIFY(grid && grid->type() == doc::NodeType::Group);
+        QCOMPARE(grid->childCount(), std::size_t(27));
+        for (const doc::Channel c : {doc::Channel::Rxy, doc::Channel::Ryw, doc::Channel::Rzw})
+            QVERIFY(grid->curve(c) && grid->valueAt(c, 241) > grid->valueAt(c, 1));
+        for (std::size_t i = 0; i < grid->childCount(); ++i) {
+            const doc::Node *cube = grid->child(i);
+            QCOMPARE(cube->shape().generatorId, std::string("hypercube"));
+            QVERIFY(cube->mesh4());
+            for (const doc::Channel c : {doc::Channel::Tx, doc::Channel::Ty, doc::Channel::Tz}) {
+                const double v = cube->value(c);
+                QVERIFY(v == -2 || v == 0 || v == 2);
+            }
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(ScenesTest)
+#include "scenes_test.moc"

@@ -217,8 +217,11 @@ void prepareWorkspace(SliceWorkspace &ws, const PreparedMeshData &d) {
 }
 
 /// Pass 1 for one chunk.
-void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, Index chunkIndex,
-              SliceWorkspace &ws, ChunkSliceResult &r) {
+/// (Compiled once per combination of normals and texture coordinates, so the common
+/// positions-only slice carries no attribute code.)
+template <bool kNormals, bool kTexcoords>
+void cutChunkWith(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s,
+                  Index chunkIndex, SliceWorkspace &ws, ChunkSliceResult &r) {
     const MeshChunk &ch = d.chunks[chunkIndex];
     const Vec4 *positions = d.mesh.positions.data();
     const Index ownedV = ch.ownedVertexCount();
@@ -311,9 +314,9 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
     Point3 *pos = ws.cutPos.data();
     std::uint32_t *codes = ws.codes.reserveMore(n);
     Point3 *outPos = ws.positions.reserveMore(n);
-    Point3 *outTex = P.texcoords ? ws.texcoords.reserveMore(n) : nullptr;
-    std::uint32_t *normalCodes = P.normals ? ws.normalCodes.reserveMore(n) : nullptr;
-    Point3 *outSmooth = P.normals ? ws.smoothNormals.reserveMore(n) : nullptr;
+    Point3 *outTex = kTexcoords ? ws.texcoords.reserveMore(n) : nullptr;
+    std::uint32_t *normalCodes = kNormals ? ws.normalCodes.reserveMore(n) : nullptr;
+    Point3 *outSmooth = kNormals ? ws.smoothNormals.reserveMore(n) : nullptr;
     std::uint32_t *edgeRank = s.edgeRank.get();
     std::uint32_t *smoothRank = s.smoothRank.get();
     const Vec4 *meshNormals = d.mesh.normals.data();
@@ -329,8 +332,9 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
         const Vec4 &va = view[a], &vb = view[b];
         const bool isOwned = e < ownedE;
         const Index foreignSlot = ch.foreignEdgeBegin + e - ownedE;
-        const Index ge = isOwned ? ch.edgeBegin + e : d.foreignEdges[foreignSlot];
-        const bool smooth = P.normals && P.vertexNormals && minCos[ge] >= P.smoothCos;
+        // The global edge: for the owner's rank, and for the crease test of normals.
+        const Index ge = isOwned ? ch.edgeBegin + e : (kNormals ? d.foreignEdges[foreignSlot] : 0);
+        const bool smooth = kNormals && P.vertexNormals && minCos[ge] >= P.smoothCos;
         Point3 &p = pos[i];
         std::uint8_t &nearVertex = ws.cutNearVertex[i];
         nearVertex = 1;
@@ -359,7 +363,7 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
                 }
             }
             codes[i] = kAtVertex | slot;
-            if (P.normals)
+            if constexpr (kNormals)
                 normalCodes[i] = smooth ? (kSmoothAtVertex | slot) : kFlat;
             continue;
         }
@@ -368,7 +372,7 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
         nearVertex = !(f > kNearVertex && f < 1 - kNearVertex);
         if (!isOwned) {
             codes[i] = kForeign | foreignSlot;
-            if (P.normals)
+            if constexpr (kNormals)
                 normalCodes[i] = smooth ? (kSmoothForeign | foreignSlot) : kFlat;
             continue;
         }
@@ -376,9 +380,9 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
         outPos[rank] = p;
         edgeRank[ge] = rank;
         codes[i] = kOwned | rank;
-        if (P.texcoords || smooth) {
+        if (kTexcoords || smooth) {
             const Index ga = d.globalVertex(ch, a), gb = d.globalVertex(ch, b);
-            if (P.texcoords) {
+            if constexpr (kTexcoords) {
                 const Vec3 &ta = meshTex[ga], &tb = meshTex[gb];
                 outTex[rank] = {ta[0] + f * (tb[0] - ta[0]), ta[1] + f * (tb[1] - ta[1]),
                                 ta[2] + f * (tb[2] - ta[2])};
@@ -391,14 +395,14 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
                 normalCodes[i] = kSmoothOwned | srank;
             }
         }
-        if (P.normals && !smooth)
+        if (kNormals && !smooth)
             normalCodes[i] = kFlat;
     }
     ws.codes.commit(n);
     ws.positions.commit(ownedCount);
-    if (P.texcoords)
+    if constexpr (kTexcoords)
         ws.texcoords.commit(ownedCount);
-    if (P.normals) {
+    if constexpr (kNormals) {
         ws.normalCodes.commit(n);
         ws.smoothNormals.commit(smoothCount);
     }
@@ -406,8 +410,8 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
     // C: the triangles, 0-1-2 and for a quadrilateral 0-2-3; zero-area ones are dropped (which
     // also drops those with a repeated corner: two cuts at one vertex have the same position).
     std::array<std::uint16_t, 3> *tris = ws.triangles.reserveMore(2 * cutCount);
-    std::uint32_t *triFlat = P.normals ? ws.triangleFlat.reserveMore(2 * cutCount) : nullptr;
-    Point3 *flat = P.normals ? ws.flatNormals.reserveMore(cutCount) : nullptr;
+    std::uint32_t *triFlat = kNormals ? ws.triangleFlat.reserveMore(2 * cutCount) : nullptr;
+    Point3 *flat = kNormals ? ws.flatNormals.reserveMore(cutCount) : nullptr;
     std::uint32_t triCount = 0, flatCount = 0, expected = 0;
     auto area = [](const Point3 &p0, const Point3 &p1, const Point3 &p2) {
         const double ux = p1[0] - p0[0], uy = p1[1] - p0[1], uz = p1[2] - p0[2];
@@ -416,7 +420,7 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
     };
     auto isZero = [](const Point3 &n) { return (n[0] == 0) & (n[1] == 0) & (n[2] == 0); };
     const std::uint8_t *nearVertex = ws.cutNearVertex.data();
-    if (!P.normals) {
+    if constexpr (!kNormals) {
         for (std::uint32_t c = 0; c < cutCount; ++c) {
             const auto &k4 = corners[c];
             const unsigned count = table[cut[c] & 15u].cornerCount - 2u;
@@ -465,7 +469,7 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
     }
     const std::uint32_t dropped = expected - triCount;
     ws.triangles.commit(triCount);
-    if (P.normals) {
+    if constexpr (kNormals) {
         ws.triangleFlat.commit(triCount);
         ws.flatNormals.commit(flatCount);
     }
@@ -476,6 +480,16 @@ void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, 
     r.flatCount = flatCount;
     r.atVertexCount = static_cast<std::uint32_t>(ws.atVertex.size()) - r.atVertex0;
     r.dropped = dropped;
+}
+
+void cutChunk(const PreparedMeshData &d, const SliceParams &P, SliceScratch &s, Index chunkIndex,
+              SliceWorkspace &ws, ChunkSliceResult &r) {
+    if (P.normals)
+        P.texcoords ? cutChunkWith<true, true>(d, P, s, chunkIndex, ws, r)
+                    : cutChunkWith<true, false>(d, P, s, chunkIndex, ws, r);
+    else
+        P.texcoords ? cutChunkWith<false, true>(d, P, s, chunkIndex, ws, r)
+                    : cutChunkWith<false, false>(d, P, s, chunkIndex, ws, r);
 }
 
 /// Pass 1.5 for one chunk: which of its cuts at vertices it makes (it claimed them first).

@@ -17,3 +17,8 @@ fourveo_add_test(cli_scenes SOURCES scenes_test.cpp LIBS fourveo_sdk fourveo_doc
 target_compile_definitions(test_cli_scenes PRIVATE
     FOURVEO_MAKE_SCENES_PATH="$<TARGET_FILE:fourveo-make-demo-scenes>")
 add_dependencies(test_cli_scenes fourveo-make-demo-scenes)
+
+# Needs `blender` on PATH (skipped otherwise); run with ctest -L blender.
+fourveo_add_test(cli_blender SOURCES blender_test.cpp cli_test_util.cpp LIBS Qt6::Core LABELS blender)
+target_compile_definitions(test_cli_blender PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
+add_dependencies(test_cli_blender fourveo-cli)

@@ -1,0 +1,93 @@
+// Blender reads an exported sequence: ten frames of passing-through imported with Blender's own
+// OBJ importers in background mode, object by object: counts, bounds (forward −Z, up Y),
+// manifold meshes, materials. Skipped when `blender` is not on PATH (ctest -L blender).
+#include "cli_test_util.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+
+using namespace fourveo::cli::test;
+
+class BlenderTest : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_blender;
+    QJsonArray m_files;
+
+    QString path(const QString &name) const { return m_dir.filePath(name); }
+
+    /// Blender with the check script on a manifest for `importer` ("new" or "legacy").
+    Run runBlender(const QString &importer) {
+        QJsonObject manifest{{"importer", importer}, {"files", m_files}};
+        const QString manifestPath = path("manifest-" + importer + ".json");
+        writeText(manifestPath, QJsonDocument(manifest).toJson());
+        QProcess p;
+        p.start(m_blender, {"-b", "--factory-startup", "--python-exit-code", "1", "--python",
+                            QStringLiteral(FOURVEO_SOURCE_DIR "/tests/cli/blender_import_check.py"),
+                            "--", manifestPath});
+        p.waitForFinished(300000);
+        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+                QString::fromUtf8(p.readAllStandardOutput()),
+                QString::fromUtf8(p.readAllStandardError())};
+    }
+
+private slots:
+    void initTestCase() {
+        m_blender = QStandardPaths::findExecutable("blender");
+        if (m_blender.isEmpty())
+            QSKIP("blender is not on PATH");
+        QVERIFY(m_dir.isValid());
+        // Frames 55-64: the hypercube is inside the 3D world, the hypersphere crosses it, the
+        // ground is there throughout.
+        const Run r =
+            cli({"export",
+                 QStringLiteral(FOURVEO_SOURCE_DIR "/resources/scenes/passing-through.fourveo"),
+                 "-o", path("seq/pt.####.obj"), "--frames", "55-64"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        for (int frame = 55; frame <= 64; ++frame) {
+            const QString file = path("seq/pt.00%1.obj").arg(frame);
+            const ObjFile obj = readObjFile(file);
+            QVERIFY(obj.ok);
+            QJsonObject objects;
+            for (const ObjGroup &g : obj.groups) {
+                std::array<double, 3> lo = g.v.at(0), hi = g.v.at(0);
+                for (const auto &v : g.v)
+                    for (int a = 0; a < 3; ++a) {
+                        lo[a] = std::min(lo[a], v[a]);
+                        hi[a] = std::max(hi[a], v[a]);
+                    }
+                objects[QString::fromStdString(g.name)] =
+                    QJsonObject{{"vertices", qint64(g.v.size())},
+                                {"faces", qint64(g.f.size())},
+                                {"min", QJsonArray{lo[0], lo[1], lo[2]}},
+                                {"max", QJsonArray{hi[0], hi[1], hi[2]}},
+                                {"material", QString::fromStdString(g.material)}};
+            }
+            QCOMPARE(objects.size(), 3);
+            m_files.append(QJsonObject{{"file", file}, {"objects", objects}});
+        }
+    }
+
+    void blendersObjImporterReadsEveryFrameAsExported() {
+        const Run r = runBlender("new");
+        QVERIFY2(r.exitCode == 0, qPrintable(r.out.right(2000) + r.err.right(2000)));
+        QVERIFY2(r.out.contains("FOURVEO-BLENDER-OK 10 files, 30 objects"), qPrintable(r.out));
+    }
+
+    void theLegacyImporterReadsThemToo() {
+        const Run r = runBlender("legacy");
+        QVERIFY2(r.exitCode == 0, qPrintable(r.out.right(2000) + r.err.right(2000)));
+        QVERIFY2(r.out.contains("FOURVEO-BLENDER-OK 10 files, 30 objects"), qPrintable(r.out));
+    }
+};
+
+QTEST_GUILESS_MAIN(BlenderTest)
+#include "blender_test.moc"

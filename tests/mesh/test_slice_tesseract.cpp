@@ -207,6 +207,15 @@ private slots:
                 QVERIFY2(meas.outward(), meas.summary().c_str());
             }
         }
+        // The hypersphere at w = 0 exactly: a whole layer of vertices on the hyperplane, welded
+        // by claims that several threads make at once.
+        SliceOptions o = at(0.0, 1);
+        const TriMesh3 one = slice(sphere, Mat5::Identity(), o);
+        QVERIFY(test::measureTriMesh(one).outward());
+        for (int threads : {2, 4}) {
+            o.threads = threads;
+            QVERIFY(identical(one, slice(sphere, Mat5::Identity(), o)));
+        }
     }
 
     void concurrentSlicesOfOneMeshAgreeWithASerialOne() {

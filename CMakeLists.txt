@@ -48,3 +48,4 @@ if(FOURVEO_BUILD_BENCH)
 endif()
 
 install(DIRECTORY resources/demo DESTINATION ${CMAKE_INSTALL_DATADIR}/fourveo)
+install(DIRECTORY resources/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/fourveo)

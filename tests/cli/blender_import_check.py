@@ -3,7 +3,8 @@
 # MANIFEST (JSON) lists OBJ files with, per object, the vertex and face counts and the bounds
 # fourveo-cli wrote. Each file is imported into an empty scene with Blender's own OBJ importer
 # (forward -Z, up Y) and checked: same objects, same counts, bounds turned to Blender's Z up,
-# every edge shared by exactly two faces (manifold), and the object's material from the .mtl.
+# every edge shared by exactly two faces (manifold), and the object's material from the .mtl
+# with its Kd as the Principled BSDF's base colour.
 # Any mismatch raises, so Blender exits with code 1.
 import json
 import sys
@@ -63,6 +64,10 @@ for entry in manifest["files"]:
         if material is None or material.name.split(".")[0] != want["material"]:
             fail("%s: %s has material %s, expected %s" % (
                 path, name, material.name if material else None, want["material"]))
+        bsdf = [n for n in material.node_tree.nodes if n.type == "BSDF_PRINCIPLED"]
+        colour = list(bsdf[0].inputs["Base Color"].default_value)[:3] if bsdf else None
+        if colour is None or max(abs(a - b) for a, b in zip(colour, want["kd"])) > 1e-5:
+            fail("%s: %s has base colour %s, expected Kd %s" % (path, name, colour, want["kd"]))
         checked += 1
 
 print("FOURVEO-BLENDER-OK %d files, %d objects" % (len(manifest["files"]), checked))

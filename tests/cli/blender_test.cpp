@@ -1,6 +1,7 @@
 // Blender reads an exported sequence: ten frames of passing-through imported with Blender's own
 // OBJ importers in background mode, object by object: counts, bounds (forward −Z, up Y),
-// manifold meshes, materials. Skipped when `blender` is not on PATH (ctest -L blender).
+// manifold meshes, materials and their colours. Skipped when `blender` is not on PATH (ctest -L
+// blender).
 #include "cli_test_util.h"
 
 #include <QJsonArray>
@@ -52,6 +53,18 @@ private slots:
                  QStringLiteral(FOURVEO_SOURCE_DIR "/resources/scenes/passing-through.fourveo"),
                  "-o", path("seq/pt.####.obj"), "--frames", "55-64"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        // Kd per material, from the shared library.
+        std::map<std::string, QJsonArray> kd;
+        std::string material;
+        for (const QByteArray &line : readAll(path("seq/pt.mtl")).split('\n')) {
+            const QList<QByteArray> words = line.split(' ');
+            if (words.size() == 2 && words[0] == "newmtl")
+                material = words[1].toStdString();
+            else if (words.size() == 4 && words[0] == "Kd")
+                kd[material] =
+                    QJsonArray{words[1].toDouble(), words[2].toDouble(), words[3].toDouble()};
+        }
+        QCOMPARE(kd.size(), std::size_t(3));
         for (int frame = 55; frame <= 64; ++frame) {
             const QString file = path("seq/pt.00%1.obj").arg(frame);
             const ObjFile obj = readObjFile(file);
@@ -69,7 +82,8 @@ private slots:
                                 {"faces", qint64(g.f.size())},
                                 {"min", QJsonArray{lo[0], lo[1], lo[2]}},
                                 {"max", QJsonArray{hi[0], hi[1], hi[2]}},
-                                {"material", QString::fromStdString(g.material)}};
+                                {"material", QString::fromStdString(g.material)},
+                                {"kd", kd.at(g.material)}};
             }
             QCOMPARE(objects.size(), 3);
             m_files.append(QJsonObject{{"file", file}, {"objects", objects}});

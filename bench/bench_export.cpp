@@ -1,0 +1,144 @@
+// OBJ sequence export, per frame: evaluate the scene, compute the frame geometry (slices of
+// every visible shape, 3D objects placed) and format the OBJ text, for the demo scenes of
+// resources/scenes/. items_per_second is frames per second, bytes_per_second the OBJ text made.
+// The Write variants also write each frame atomically (FILE.tmp, fsync, rename) into a
+// temporary folder, as `fourveo-cli export` does. Threads(2) runs two frames side by side, as
+// `export --jobs 2` does; each thread keeps its own buffers.
+#include <fourveo/document/evaluate.h>
+#include <fourveo/document/scene.h>
+#include <fourveo/document/scene_file.h>
+#include <fourveo/mesh/file_io.h>
+#include <fourveo/viz/frame_geometry.h>
+#include <fourveo/viz/obj_frame.h>
+
+#include <fourveo/shapes/shapes.h>
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace {
+
+using namespace fourveo;
+
+class DemoShapeSource : public doc::ShapeSource {
+public:
+    bool generate(const std::string &id, const doc::ShapeParameters &params, TetMesh4 &out,
+                  std::string *error) const override {
+        auto get = [&](const char *name, double fallback) {
+            const auto it = params.find(name);
+            return it == params.end() ? fallback : it->second;
+        };
+        if (id == "hypercube") {
+            out = shapes::makeHypercube(get("size", 2.0));
+            return true;
+        }
+        if (id == "hypersphere") {
+            out = shapes::makeHypersphere(get("radius", 1.0), int(get("segments", 8)));
+            return true;
+        }
+        *error = "the benchmark has no generator '" + id + "'";
+        return false;
+    }
+};
+
+/// The demo scene, loaded once (thread-safe static initialisation) and read-only afterwards.
+const doc::Scene &demoScene(const std::string &name) {
+    static const DemoShapeSource source;
+    static std::map<std::string, std::unique_ptr<doc::Scene>> scenes;
+    static std::mutex mutex;
+    std::lock_guard lock(mutex);
+    auto &scene = scenes[name];
+    if (!scene) {
+        // The scenes sit in resources/scenes/ of the source tree this file is in.
+        const auto path = std::filesystem::path(__FILE__).parent_path().parent_path() /
+                          "resources" / "scenes" / name;
+        scene = std::make_unique<doc::Scene>();
+        scene->setShapeSource(&source);
+        std::string error;
+        if (!doc::loadScene(*scene, path.string(), &error))
+            throw std::runtime_error(error);
+    }
+    return *scene;
+}
+
+void exportFrames(benchmark::State &state, const std::string &sceneName, bool write) {
+    const doc::Scene &scene = demoScene(sceneName);
+    const viz::ObjNames names(scene);
+    viz::MaterialLibrary materials;
+    const int first = static_cast<int>(scene.timeSettings().start);
+    const int last = static_cast<int>(scene.timeSettings().end);
+    doc::EvaluatedScene evaluated;
+    for (int f = first; f <= last; ++f) {
+        doc::evaluate(scene, f, evaluated);
+        materials.add(evaluated, names);
+    }
+    viz::ObjFrameSettings settings;
+    settings.program = "Fourveo bench";
+    settings.source = sceneName;
+    settings.view = "slice at view w = 0";
+    settings.materialLibrary = "bench.mtl";
+    const std::string folder = std::filesystem::temp_directory_path() /
+                               ("fourveo-bench-export-" + std::to_string(::getpid()) + "-" +
+                                std::to_string(state.thread_index()));
+    if (write)
+        std::filesystem::create_directories(folder);
+
+    viz::FrameGeometry geometry;
+    std::string text;
+    // Each thread walks the range from its own offset, so two threads make different frames.
+    int frame = first + state.thread_index() * (last - first + 1) / state.threads();
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        doc::evaluate(scene, frame, evaluated);
+        viz::computeFrameGeometry(evaluated, {}, geometry);
+        text.clear();
+        viz::appendObjFrame(text, scene, evaluated, geometry, names, materials, settings);
+        if (write) {
+            std::string error;
+            if (!writeFileAtomically(folder + "/f." + std::to_string(frame) + ".obj", text, &error))
+                state.SkipWithError(error.c_str());
+        }
+        bytes += text.size();
+        benchmark::DoNotOptimize(text.data());
+        frame = frame >= last ? first : frame + 1;
+    }
+    if (write)
+        std::filesystem::remove_all(folder);
+    state.SetItemsProcessed(state.iterations());
+    state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
+}
+
+void BM_ExportFrameHypergrid(benchmark::State &state) {
+    exportFrames(state, "hypergrid.fourveo", false);
+}
+BENCHMARK(BM_ExportFrameHypergrid)
+    ->Unit(benchmark::kMicrosecond)
+    ->Threads(1)
+    ->Threads(2)
+    ->UseRealTime();
+
+void BM_ExportFramePassingThrough(benchmark::State &state) {
+    exportFrames(state, "passing-through.fourveo", false);
+}
+BENCHMARK(BM_ExportFramePassingThrough)
+    ->Unit(benchmark::kMicrosecond)
+    ->Threads(1)
+    ->Threads(2)
+    ->UseRealTime();
+
+void BM_ExportFrameHypergridWrite(benchmark::State &state) {
+    exportFrames(state, "hypergrid.fourveo", true);
+}
+BENCHMARK(BM_ExportFrameHypergridWrite)
+    ->Unit(benchmark::kMicrosecond)
+    ->Threads(1)
+    ->Threads(2)
+    ->UseRealTime();
+
+} // namespace

@@ -51,6 +51,17 @@ private:
 private slots:
     void initTestCase() { QVERIFY(m_dir.isValid()); }
 
+    void exportAndEvalHaveHelpAndAreListed() {
+        for (const QString command : {"export", "eval"}) {
+            const Run r = cli({command, "--help"});
+            QCOMPARE(r.exitCode, 0);
+            QVERIFY2(r.out.startsWith("Usage: fourveo-cli " + command), qPrintable(r.out));
+            QVERIFY(cli({"--help"}).out.contains("\n  " + command + " "));
+        }
+        QVERIFY(
+            cli({"info", "--help"}).out.startsWith("Usage: fourveo-cli info MESH|SCENE.fourveo"));
+    }
+
     void writesOneFilePerFrameAndOneSharedMtl() {
         const Run r = cli({"export", demo("passing-through.fourveo"), "-o", path("pt/pt.####.obj"),
                            "-s", "58", "-e", "62"});

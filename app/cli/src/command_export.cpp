@@ -144,8 +144,12 @@ public:
             }
             const bool finished = m_running == 0;
             lock.unlock();
+            // Whole lines, written and flushed together as soon as their frames are done.
+            std::string out;
             for (const auto &[index, result] : ready)
-                report(index, result);
+                report(index, result, out);
+            if (!out.empty())
+                std::cout << out << std::flush;
             if (finished)
                 break;
         }
@@ -194,26 +198,29 @@ private:
         m_changed.notify_one();
     }
 
-    void report(std::size_t index, const FrameResult &result) {
+    /// Appends a frame's lines to `out`: Saved or Skipped, then PROGRESS. A failed frame's
+    /// ERROR goes to stderr at once, after what `out` already holds and before its PROGRESS.
+    void report(std::size_t index, const FrameResult &result, std::string &out) {
         const int frame = m_settings.frames[index];
-        const std::string path = m_settings.pattern.path(frame);
         const std::size_t total = m_results.size();
-        const std::string position = "Fra:" + std::to_string(frame) + " (" +
-                                     std::to_string(index + 1) + "/" + std::to_string(total) + ")";
         if (result.outcome == Outcome::Failed) {
             ++m_failed;
+            std::cout << out << std::flush;
+            out.clear();
             std::cerr << "ERROR: frame " << frame << ": " << result.message << std::endl;
         } else {
             if (result.outcome == Outcome::Saved)
                 ++m_written;
-            std::cout << position
-                      << (result.outcome == Outcome::Saved ? " Saved: '" : " Skipped: '") << path
-                      << (result.outcome == Outcome::Saved ? "'" : "' (exists)") << "\n";
+            out += "Fra:" + std::to_string(frame) + " (" + std::to_string(index + 1) + "/" +
+                   std::to_string(total) + ")";
+            out += result.outcome == Outcome::Saved ? " Saved: '" : " Skipped: '";
+            out += m_settings.pattern.path(frame);
+            out += result.outcome == Outcome::Saved ? "'\n" : "' (exists)\n";
         }
-        char percent[32];
-        std::snprintf(percent, sizeof percent, "%.1f",
+        char percent[48];
+        std::snprintf(percent, sizeof percent, "PROGRESS: %.1f%%\n",
                       100.0 * static_cast<double>(index + 1) / static_cast<double>(total));
-        std::cout << "PROGRESS: " << percent << "%" << std::endl;
+        out += percent;
     }
 
     const doc::Scene &m_scene;

@@ -1,4 +1,5 @@
-# Plugin interfaces, typed parameters and the plugin registry. QtCore only: no Gui, no Widgets.
+# Plugin interfaces, typed parameters, the plugin registry and the registry-backed ShapeSource of
+# the document. No Widgets (QtGui comes in through the document, for QUndoStack).
 fourveo_add_library(sdk
     SOURCES
         src/parameters.cpp

@@ -36,7 +36,9 @@ if ((${#missing[@]})); then
     DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# 2. Configure once, then build incrementally (ccache keeps rebuilds of clean clones fast).
+# 2. Configure once, then build incrementally. ccache keys on paths relative to the checkout and
+#    ignores the working directory, so a fresh clone elsewhere reuses the cache.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 if [ ! -f build/default/build.ninja ]; then
     cmake --preset default
 fi

@@ -1,5 +1,5 @@
 # fourveo-cli end to end: runs the real executable with the real plugins.
-fourveo_add_test(cli SOURCES cli_test.cpp LIBS Qt6::Core)
+fourveo_add_test(cli SOURCES cli_test.cpp cli_test_util.cpp LIBS Qt6::Core)
 target_compile_definitions(test_cli PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
 add_dependencies(test_cli fourveo-cli)
 

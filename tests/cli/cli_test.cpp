@@ -1,4 +1,6 @@
 // End-to-end tests of fourveo-cli: exit codes, option syntax, and geometry of what it writes.
+#include "cli_test_util.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -6,91 +8,17 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include <array>
 #include <cmath>
 #include <fstream>
-#include <map>
-#include <sstream>
-#include <vector>
+
+using namespace fourveo::cli::test;
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
-
-Run cli(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(FOURVEO_CLI_PATH), args);
-    p.waitForFinished(60000);
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-            QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
-
-/// Reads v and f lines of an OBJ file; enough to measure what the CLI wrote.
-struct Obj {
-    std::vector<std::array<double, 3>> v;
-    std::vector<std::array<int, 3>> f;
-    int lines = 0;
-};
-
-Obj readObj(const QString &path)
-{
-    Obj obj;
-    std::ifstream in(path.toStdString());
-    std::string line;
-    while (std::getline(in, line)) {
-        std::istringstream s(line);
-        std::string tag;
-        s >> tag;
-        if (tag == "v") {
-            std::array<double, 3> p{};
-            s >> p[0] >> p[1] >> p[2];
-            obj.v.push_back(p);
-        } else if (tag == "f") {
-            std::array<int, 3> t{};
-            for (int &i : t) {
-                std::string corner;
-                s >> corner;
-                i = std::stoi(corner.substr(0, corner.find('/'))) - 1;
-            }
-            obj.f.push_back(t);
-        } else if (tag == "l") {
-            ++obj.lines;
-        }
-    }
-    return obj;
-}
-
-/// Divergence theorem: the signed volume of a closed, outward triangle mesh.
-double signedVolume(const Obj &obj)
-{
-    double sum = 0;
-    for (const auto &t : obj.f) {
-        const auto &a = obj.v[t[0]], &b = obj.v[t[1]], &c = obj.v[t[2]];
-        sum += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-               a[2] * (b[0] * c[1] - b[1] * c[0]);
-    }
-    return sum / 6.0;
-}
-
-/// Every directed edge appears once and its reverse once: closed and consistently oriented.
-bool watertight(const Obj &obj)
-{
-    std::map<std::pair<int, int>, int> directed;
-    for (const auto &t : obj.f) {
-        for (int k = 0; k < 3; ++k)
-            ++directed[{t[k], t[(k + 1) % 3]}];
-    }
-    for (const auto &[edge, count] : directed) {
-        const auto reverse = directed.find({edge.second, edge.first});
-        if (count != 1 || reverse == directed.end() || reverse->second != 1)
-            return false;
-    }
-    return !obj.f.empty();
+/// The single object a slice or projection writes.
+ObjGroup readObj(const QString &path) {
+    const ObjFile file = readObjFile(path);
+    return file.groups.size() == 1 && file.ok ? file.groups.front() : ObjGroup{};
 }
 
 } // namespace
@@ -104,29 +32,26 @@ private:
     QString tesseract() const { return path("tesseract.4do"); }
 
 private slots:
-    void initTestCase()
-    {
+    void initTestCase() {
         QVERIFY(m_dir.isValid());
         const Run r = cli({"generate", "hypercube", "size=2", "-o", tesseract()});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(QFile::exists(tesseract()), qPrintable(r.err));
     }
 
-    void noArgumentsPrintsUsageAndExitsWithUsageError()
-    {
+    void noArgumentsPrintsUsageAndExitsWithUsageError() {
         const Run r = cli({});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.out.contains("Usage: fourveo-cli COMMAND"));
     }
 
-    void everyCommandHasHelp_data()
-    {
+    void everyCommandHasHelp_data() {
         QTest::addColumn<QString>("command");
-        for (const char *c : {"shapes", "generate", "info", "slice", "project", "convert", "plugins"})
+        for (const char *c :
+             {"shapes", "generate", "info", "slice", "project", "convert", "plugins"})
             QTest::newRow(c) << QString(c);
     }
-    void everyCommandHasHelp()
-    {
+    void everyCommandHasHelp() {
         QFETCH(QString, command);
         const Run r = cli({command, "--help"});
         QCOMPARE(r.exitCode, 0);
@@ -134,8 +59,7 @@ private slots:
         QCOMPARE(cli({"help", command}).out, r.out);
     }
 
-    void unknownCommandAndOptionAreUsageErrors()
-    {
+    void unknownCommandAndOptionAreUsageErrors() {
         QCOMPARE(cli({"frobnicate"}).exitCode, 2);
         const Run r = cli({"info", tesseract(), "--colour"});
         QCOMPARE(r.exitCode, 2);
@@ -143,19 +67,18 @@ private slots:
         QCOMPARE(cli({"slice", tesseract()}).exitCode, 2); // no -o
         QCOMPARE(cli({"slice", tesseract(), "--w", "abc", "-o", path("x.obj")}).exitCode, 2);
         QCOMPARE(cli({"slice", tesseract(), "--rotate", "xq=3", "-o", path("x.obj")}).exitCode, 2);
-        QCOMPARE(cli({"slice", tesseract(), "--translate", "1,2,3", "-o", path("x.obj")}).exitCode, 2);
+        QCOMPARE(cli({"slice", tesseract(), "--translate", "1,2,3", "-o", path("x.obj")}).exitCode,
+                 2);
         QVERIFY(!QFile::exists(path("x.obj")));
     }
 
-    void missingInputIsUnreadableInput()
-    {
+    void missingInputIsUnreadableInput() {
         const Run r = cli({"info", path("nowhere.4do")});
         QCOMPARE(r.exitCode, 3);
         QVERIFY2(r.err.contains("nowhere.4do"), qPrintable(r.err));
     }
 
-    void malformedFileReportsFileAndLine()
-    {
+    void malformedFileReportsFileAndLine() {
         const QString bad = path("bad.4do");
         {
             std::ofstream f(bad.toStdString());
@@ -168,8 +91,7 @@ private slots:
         QVERIFY(!QFile::exists(path("bad.obj")));
     }
 
-    void infoReportsTesseractAsClosedOutwardWithVolume16()
-    {
+    void infoReportsTesseractAsClosedOutwardWithVolume16() {
         const Run r = cli({"info", tesseract(), "--json"});
         QCOMPARE(r.exitCode, 0);
         const auto o = QJsonDocument::fromJson(r.out.toUtf8()).object();
@@ -182,17 +104,15 @@ private slots:
         QVERIFY(cli({"info", tesseract()}).out.contains("outward:       yes"));
     }
 
-    void sliceOfTesseractIsAWatertightCubeOfVolume8()
-    {
+    void sliceOfTesseractIsAWatertightCubeOfVolume8() {
         const Run r = cli({"slice", tesseract(), "--w", "0.5", "-o", path("cube.obj")});
         QCOMPARE(r.exitCode, 0);
-        const Obj obj = readObj(path("cube.obj"));
+        const ObjGroup obj = readObj(path("cube.obj"));
         QVERIFY(watertight(obj));
         QVERIFY(std::abs(signedVolume(obj) - 8.0) < 1e-5);
     }
 
-    void negativeNumbersWorkInBothOptionForms()
-    {
+    void negativeNumbersWorkInBothOptionForms() {
         QCOMPARE(cli({"slice", tesseract(), "--w", "-0.25", "--translate", "-0.5,0,0,0.25", "-o",
                       path("a.obj")})
                      .exitCode,
@@ -205,32 +125,31 @@ private slots:
         QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
         const QByteArray bytes = a.readAll();
         QCOMPARE(bytes, b.readAll());
-        const Obj obj = readObj(path("a.obj"));
+        const ObjGroup obj = readObj(path("a.obj"));
         double minX = 1e9;
         for (const auto &v : obj.v)
             minX = std::min(minX, v[0]);
         QVERIFY(std::abs(minX - (-1.5)) < 1e-6); // translated by −0.5 in x
     }
 
-    void sliceRotatedInXwHasTheAnalyticVolume()
-    {
+    void sliceRotatedInXwHasTheAnalyticVolume() {
         // R_xw(θ)⁻¹ maps (x, y, z, 0) to (x cos θ, y, z, −x sin θ): the cut spans
         // |x| ≤ 1 / max(cos θ, sin θ), so the volume is 8 / max(cos θ, sin θ).
         for (double degrees : {30.0, 45.0, 70.0}) {
             const QString out = path(QString("rot%1.obj").arg(degrees));
-            QCOMPARE(cli({"slice", tesseract(), "--rotate", QString("xw=%1").arg(degrees), "-o", out})
-                         .exitCode,
-                     0);
+            QCOMPARE(
+                cli({"slice", tesseract(), "--rotate", QString("xw=%1").arg(degrees), "-o", out})
+                    .exitCode,
+                0);
             const double t = degrees * M_PI / 180.0;
-            const Obj obj = readObj(out);
+            const ObjGroup obj = readObj(out);
             QVERIFY(watertight(obj));
             QVERIFY2(std::abs(signedVolume(obj) - 8.0 / std::max(std::cos(t), std::sin(t))) < 1e-5,
                      qPrintable(QString::number(signedVolume(obj))));
         }
     }
 
-    void objHeaderRecordsProgramTransformAndCamera()
-    {
+    void objHeaderRecordsProgramTransformAndCamera() {
         QCOMPARE(cli({"slice", tesseract(), "--rotate", "xw=30", "-o", path("h.obj")}).exitCode, 0);
         QFile f(path("h.obj"));
         QVERIFY(f.open(QIODevice::ReadOnly));
@@ -240,27 +159,30 @@ private slots:
         QVERIFY(text.contains("xw=30"));
     }
 
-    void projectNeedsExactlyOneKindAndWritesTheFeatureEdges()
-    {
+    void projectNeedsExactlyOneKindAndWritesTheFeatureEdges() {
         QCOMPARE(cli({"project", tesseract(), "-o", path("p.obj")}).exitCode, 2);
-        QCOMPARE(cli({"project", tesseract(), "--parallel", "--perspective", "3", "-o", path("p.obj")})
-                     .exitCode,
+        QCOMPARE(
+            cli({"project", tesseract(), "--parallel", "--perspective", "3", "-o", path("p.obj")})
+                .exitCode,
+            2);
+        QCOMPARE(cli({"project", tesseract(), "--perspective", "-1", "-o", path("p.obj")}).exitCode,
                  2);
-        QCOMPARE(cli({"project", tesseract(), "--perspective", "-1", "-o", path("p.obj")}).exitCode, 2);
         QCOMPARE(cli({"project", tesseract(), "--perspective", "3", "--rotate", "xw=20", "-o",
                       path("p.obj")})
                      .exitCode,
                  0);
-        const Obj obj = readObj(path("p.obj"));
-        QCOMPARE(obj.lines, 32); // the tesseract's 32 edges
+        const ObjGroup obj = readObj(path("p.obj"));
+        QCOMPARE(obj.lines, std::size_t(32)); // the tesseract's 32 edges
         QVERIFY(!obj.f.empty());
     }
 
-    void convertKeepsTheMeshAndRefusesAKindChange()
-    {
+    void convertKeepsTheMeshAndRefusesAKindChange() {
         QCOMPARE(cli({"convert", tesseract(), path("copy.4do")}).exitCode, 0);
-        const auto before = QJsonDocument::fromJson(cli({"info", tesseract(), "--json"}).out.toUtf8()).object();
-        const auto after = QJsonDocument::fromJson(cli({"info", path("copy.4do"), "--json"}).out.toUtf8()).object();
+        const auto before =
+            QJsonDocument::fromJson(cli({"info", tesseract(), "--json"}).out.toUtf8()).object();
+        const auto after =
+            QJsonDocument::fromJson(cli({"info", path("copy.4do"), "--json"}).out.toUtf8())
+                .object();
         QCOMPARE(after["tetrahedra"], before["tetrahedra"]);
         QCOMPARE(after["volume4"], before["volume4"]);
         const Run r = cli({"convert", tesseract(), path("flat.obj")});
@@ -269,8 +191,7 @@ private slots:
         QVERIFY(!QFile::exists(path("flat.obj")));
     }
 
-    void generateChecksShapeAndParameters()
-    {
+    void generateChecksShapeAndParameters() {
         QCOMPARE(cli({"generate", "hyperdonut", "-o", path("x.4do")}).exitCode, 2);
         QCOMPARE(cli({"generate", "hypercube", "size=abc", "-o", path("x.4do")}).exitCode, 2);
         QCOMPARE(cli({"generate", "hypercube", "edges=3", "-o", path("x.4do")}).exitCode, 2);
@@ -278,18 +199,17 @@ private slots:
         QVERIFY(!QFile::exists(path("x.4do")));
     }
 
-    void writeFailureIsARuntimeFailure()
-    {
+    void writeFailureIsARuntimeFailure() {
         const Run r = cli({"slice", tesseract(), "-o", "/nonexistent-folder/out.obj"});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(!r.err.isEmpty());
     }
 
-    void shapesAndPluginsListWhatIsLoaded()
-    {
+    void shapesAndPluginsListWhatIsLoaded() {
         const Run shapes = cli({"shapes"});
         QCOMPARE(shapes.exitCode, 0);
-        for (const char *id : {"hypercube", "hypersphere", "hypercrystal", "5-cell", "16-cell", "24-cell"})
+        for (const char *id :
+             {"hypercube", "hypersphere", "hypercrystal", "5-cell", "16-cell", "24-cell"})
             QVERIFY2(shapes.out.contains(id), id);
         QVERIFY(shapes.out.contains("size="));
         const Run plugins = cli({"plugins"});

@@ -80,6 +80,31 @@ const Node *existingNode(const Scene &scene, NodeId id) {
     return id == kNoNode ? nullptr : scene.node(id);
 }
 
+/// The key a KeyRef names, in the working copy of its curve.
+struct EditedKey {
+    const Node *node = nullptr;
+    anim::Curve *curve = nullptr;
+    std::size_t index = 0;
+};
+
+/// Finds the key `k` in `edits`; on failure returns nullopt with "<verb>: <what is wrong>".
+std::optional<EditedKey> findEditedKey(const Scene &scene, CurveEdits &edits, const KeyRef &k,
+                                       const char *verb, std::string &error) {
+    const Node *node = existingNode(scene, k.node);
+    if (!node) {
+        error = std::string(verb) + ": no node " + std::to_string(k.node);
+        return std::nullopt;
+    }
+    anim::Curve *curve = edits.curve(*node, k.channel);
+    const auto index = curve ? curve->findKey(k.frame) : std::nullopt;
+    if (!index) {
+        error = std::string(verb) + ": " + channelLabel(*node, k.channel) + " has no key at " +
+                frameText(k.frame);
+        return std::nullopt;
+    }
+    return EditedKey{node, curve, *index};
+}
+
 } // namespace
 
 // --- AnimationCommand ----------------------------------------------------------------------
@@ -171,19 +196,13 @@ DeleteKeysCommand::DeleteKeysCommand(Scene &scene, const std::vector<KeyRef> &ke
     }
     CurveEdits edits;
     for (const KeyRef &k : keys) {
-        const Node *node = existingNode(scene, k.node);
-        if (!node) {
-            fail("delete keys: no node " + std::to_string(k.node));
+        std::string error;
+        const auto found = findEditedKey(scene, edits, k, "delete keys", error);
+        if (!found) {
+            fail(error);
             return;
         }
-        anim::Curve *curve = edits.curve(*node, k.channel);
-        const auto index = curve ? curve->findKey(k.frame) : std::nullopt;
-        if (!index) {
-            fail("delete keys: " + channelLabel(*node, k.channel) + " has no key at " +
-                 frameText(k.frame));
-            return;
-        }
-        curve->removeKey(*index);
+        found->curve->removeKey(found->index);
     }
     edits.commit(scene, scene.currentFrame(),
                  [this](NodeId id) -> Animation & { return edit(id); });
@@ -213,20 +232,17 @@ MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, 
     std::vector<Moving> moving;
     CurveEdits edits;
     for (const KeyRef &k : keys) {
-        const Node *node = existingNode(scene, k.node);
-        if (!node) {
-            fail("move keys: no node " + std::to_string(k.node));
+        std::string error;
+        const auto found = findEditedKey(scene, edits, k, "move keys", error);
+        if (!found) {
+            fail(error);
             return;
         }
-        anim::Curve *curve = edits.curve(*node, k.channel);
-        const auto index = curve ? curve->findKey(k.frame) : std::nullopt;
-        if (!index) {
-            fail("move keys: " + channelLabel(*node, k.channel) + " has no key at " +
-                 frameText(k.frame));
-            return;
-        }
-        moving.push_back({node, k.channel, curve->key(*index)});
-        curve->removeKey(*index);
+        const Node *node = found->node;
+        anim::Curve *curve = found->curve;
+        const std::size_t index = found->index;
+        moving.push_back({node, k.channel, curve->key(index)});
+        curve->removeKey(index);
     }
     for (Moving &m : moving) {
         anim::Key key = m.key;
@@ -266,30 +282,26 @@ SetTangentsCommand::SetTangentsCommand(Scene &scene, const std::vector<KeyRef> &
     }
     CurveEdits edits;
     for (const KeyRef &k : keys) {
-        const Node *node = existingNode(scene, k.node);
-        if (!node) {
-            fail("tangents: no node " + std::to_string(k.node));
+        std::string error;
+        const auto found = findEditedKey(scene, edits, k, "tangents", error);
+        if (!found) {
+            fail(error);
             return;
         }
-        anim::Curve *curve = edits.curve(*node, k.channel);
-        const auto index = curve ? curve->findKey(k.frame) : std::nullopt;
-        if (!index) {
-            fail("tangents: " + channelLabel(*node, k.channel) + " has no key at " +
-                 frameText(k.frame));
-            return;
-        }
+        anim::Curve *curve = found->curve;
+        const std::size_t index = found->index;
         if (change.inType || change.outType) {
-            const anim::Key &key = curve->key(*index);
-            curve->setTangentTypes(*index, change.inType.value_or(key.in.type),
+            const anim::Key &key = curve->key(index);
+            curve->setTangentTypes(index, change.inType.value_or(key.in.type),
                                    change.outType.value_or(key.out.type));
         }
         if (change.inVector &&
-            !curve->setInTangent(*index, (*change.inVector)[0], (*change.inVector)[1])) {
+            !curve->setInTangent(index, (*change.inVector)[0], (*change.inVector)[1])) {
             fail("tangents: the in vector needs finite numbers and x >= 0");
             return;
         }
         if (change.outVector &&
-            !curve->setOutTangent(*index, (*change.outVector)[0], (*change.outVector)[1])) {
+            !curve->setOutTangent(index, (*change.outVector)[0], (*change.outVector)[1])) {
             fail("tangents: the out vector needs finite numbers and x >= 0");
             return;
         }

@@ -2,7 +2,6 @@
 
 #include "progress.h"
 
-#include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/fourdo.h>
 
 namespace fourveo::formats {
@@ -14,12 +13,8 @@ sdk::FileFormat fourdoFormat() {
 bool FourdoImporter::read(const std::string &path, const sdk::ResolvedParameters &,
                           sdk::MeshData &out, const sdk::ProgressCallback &progress,
                           std::string *error) const {
-    if (!reportProgress(progress, 0.0, path, error))
-        return false;
     std::string text;
-    if (!readFile(path, text, error))
-        return false;
-    if (!reportProgress(progress, 0.3, path, error))
+    if (!readTextWithProgress(progress, path, 0.3, text, error))
         return false;
     TetMesh4 mesh;
     if (!parse4do(text, path, mesh, error))
@@ -39,13 +34,7 @@ bool FourdoExporter::write(const std::string &path, const sdk::MeshData &data,
     if (!reportProgress(progress, 0.0, path, error))
         return false;
     const std::string text = format4do(*mesh, headerComment(options));
-    // Last chance to stop before the file is touched.
-    if (!reportProgress(progress, 0.5, path, error))
-        return false;
-    if (!writeFileAtomically(path, text, error))
-        return false;
-    finishProgress(progress);
-    return true;
+    return writeTextWithProgress(progress, path, text, error);
 }
 
 } // namespace fourveo::formats

@@ -3,7 +3,6 @@
 #include "obj_import.h"
 #include "progress.h"
 
-#include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/obj.h>
 
 namespace fourveo::formats {
@@ -14,12 +13,8 @@ sdk::FileFormat objFormat() {
 
 bool ObjImporter::read(const std::string &path, const sdk::ResolvedParameters &, sdk::MeshData &out,
                        const sdk::ProgressCallback &progress, std::string *error) const {
-    if (!reportProgress(progress, 0.0, path, error))
-        return false;
     std::string text;
-    if (!readFile(path, text, error))
-        return false;
-    if (!reportProgress(progress, 0.2, path, error))
+    if (!readTextWithProgress(progress, path, 0.2, text, error))
         return false;
     TriMesh3 mesh;
     if (!parseObj(text, path, mesh, error))
@@ -75,13 +70,7 @@ bool ObjExporter::write(const std::string &path, const sdk::MeshData &data,
     write.segments = option("segments");
     const std::string name = options.texts.count("object") ? options.text("object") : "fourveo";
     const std::string text = formatObj(*mesh, headerComment(options), name, write);
-    // Last chance to stop before the file is touched.
-    if (!reportProgress(progress, 0.5, path, error))
-        return false;
-    if (!writeFileAtomically(path, text, error))
-        return false;
-    finishProgress(progress);
-    return true;
+    return writeTextWithProgress(progress, path, text, error);
 }
 
 } // namespace fourveo::formats

@@ -1,5 +1,7 @@
 #include "progress.h"
 
+#include <fourveo/mesh/file_io.h>
+
 namespace fourveo::formats {
 
 bool reportProgress(const sdk::ProgressCallback &progress, double fraction, const std::string &path,
@@ -18,6 +20,20 @@ bool fail(std::string *error, const std::string &message) {
     if (error)
         *error = message;
     return false;
+}
+
+bool readTextWithProgress(const sdk::ProgressCallback &progress, const std::string &path,
+                          double afterRead, std::string &text, std::string *error) {
+    return reportProgress(progress, 0.0, path, error) && readFile(path, text, error) &&
+           reportProgress(progress, afterRead, path, error);
+}
+
+bool writeTextWithProgress(const sdk::ProgressCallback &progress, const std::string &path,
+                           const std::string &text, std::string *error) {
+    if (!reportProgress(progress, 0.5, path, error) || !writeFileAtomically(path, text, error))
+        return false;
+    finishProgress(progress);
+    return true;
 }
 
 sdk::ParameterSpec commentOption() {

@@ -55,6 +55,7 @@ void TriMesh3::clear()
     texcoords.clear();
     segments.clear();
     triangleGroup.clear();
+    w.clear();
 }
 
 } // namespace fourveo

@@ -84,6 +84,10 @@ struct TriMesh3 {
     /// Optional per-triangle group id (for example the cut cell, or the source object).
     std::vector<std::int32_t> triangleGroup;
 
+    /// Optional view w per position, before projecting (project() fills it, for a depth cue
+    /// along w; slice() leaves it empty: every slice vertex lies at the hyperplane's w).
+    std::vector<double> w;
+
     bool empty() const { return triangles.empty() && segments.empty(); }
     void clear();
 };

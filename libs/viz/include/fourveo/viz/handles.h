@@ -83,8 +83,9 @@ HandleSet computeHandles(const doc::EvaluatedScene &scene, doc::NodeId node, dou
 /// The same from precomputed axes.
 HandleSet computeHandles(const NodeAxes &axes, double size = 1.0);
 
-/// d/dθ of circle point k in 3D (per radian): the tangent a drag along the circle follows.
-/// Exact for the circle's parameterisation (central difference of its neighbours).
-Vec3 circleTangent(const RotationCircle &circle, int vertex, double size);
+/// d/dθ of circle point `vertex` (taken modulo 32) in 3D, per radian: the direction a drag
+/// along the circle follows. Exact for the circle's parameterisation (its neighbours' central
+/// difference over 2·sin(2π/32)); includes the size the circle was built with.
+Vec3 circleTangent(const RotationCircle &circle, int vertex);
 
 } // namespace fourveo::viz

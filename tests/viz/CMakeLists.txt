@@ -10,3 +10,11 @@ foreach(name frame_geometry obj_frame)
     target_include_directories(test_viz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesh)
 endforeach()
 fourveo_add_test(viz_frame_set SOURCES test_viz_frame_set.cpp LIBS fourveo_viz LABELS viz)
+# The viewport's GL-free parts: 3D camera and navigation, picking, GPU buffers.
+foreach(name camera3)
+    fourveo_add_test(viz_${name} SOURCES test_viz_${name}.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
+endforeach()
+# Overlays: projected markers, transform handles and the axis indicator, handle drag maths.
+foreach(name markers handles handle_drag)
+    fourveo_add_test(viz_${name} SOURCES test_viz_${name}.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
+endforeach()

@@ -31,8 +31,8 @@ struct Camera3 {
     double yawDegrees = 35.0;
     double pitchDegrees = 25.0;
     double fovYDegrees = 45.0; ///< vertical field of view
-    double nearPlane = 0.01;
-    double farPlane = 1000.0;
+    double nearPlane = 0.04;   ///< navigation keeps near = distance / 200, far = distance · 200
+    double farPlane = 1600.0;
 
     Vec3 eye() const;
     Vec3 forward() const; ///< unit, from the eye towards the target

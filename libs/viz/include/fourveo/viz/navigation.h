@@ -24,7 +24,8 @@ void tumble(Camera3 &camera, double yawDeltaDegrees, double pitchDeltaDegrees);
 /// (dxPixels right, dyPixels down) in a viewport `viewportHeight` pixels high.
 void track(Camera3 &camera, double dxPixels, double dyPixels, double viewportHeight);
 /// Moves the eye towards the target: distance ·= exp(−amount) (amount > 0 goes closer), kept in
-/// [kMinDistance, kMaxDistance]. The target does not move.
+/// [kMinDistance, kMaxDistance]. The target does not move; near/far follow the distance
+/// (distance / 200 and distance · 200).
 void dolly(Camera3 &camera, double amount);
 
 constexpr double kMinDistance = 1e-3;
@@ -50,7 +51,7 @@ struct Bounds3 {
     Vec3 centre() const { return (min + max) / 2; }
 };
 
-/// Bounds of the positions used by triangles or segments of the given objects (all objects when
+/// Bounds of the mesh positions of the given objects (all objects when
 /// `ids` is empty, so "frame selected" with nothing selected frames all, as in Maya). Non-finite
 /// positions are skipped.
 Bounds3 boundsOf(const FrameGeometry &geometry, const std::vector<doc::NodeId> &ids = {});

@@ -29,7 +29,8 @@ struct PickHit {
     std::size_t element = 0;
 };
 
-/// The nearest hit in front of the ray origin (distance > 0), or nullopt on empty space.
+/// The nearest hit in front of the ray origin (distance > 0; 0 inside a sphere), or nullopt on
+/// empty space.
 /// On equal distances a sphere wins over a triangle (a marker sits inside its object's slice).
 std::optional<PickHit> pick(const Ray &ray, const FrameGeometry &geometry,
                             const std::vector<PickSphere> &spheres = {});

@@ -10,12 +10,14 @@
 //   floats), shared by `lineIndices` (feature edges, pairs) and `faceIndices` (translucent cell
 //   faces, triples). The colour is the object's colour shifted with the vertex's view w (the
 //   depth cue): towards red above the 3D world (w > 0), towards blue below, unchanged at w = 0,
-//   so it reads like the projected markers. Faces take RenderBufferOptions::faceAlpha.
+//   so it reads like the projected markers. The vertex alpha is the object's; the material of
+//   the translucent faces scales it by kProjectionFaceAlpha (lines and faces share vertices).
 //
 // Buffers are reused: building into the same ObjectBuffers again allocates only when a frame
 // needs more room than any before.
 #include <fourveo/viz/frame_geometry.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +25,8 @@ namespace fourveo::viz {
 
 constexpr int kSolidStride = 10; ///< floats per solid vertex: px py pz nx ny nz r g b a
 constexpr int kLineStride = 7;   ///< floats per projection / grid vertex: px py pz r g b a
+/// What the translucent projection faces' material multiplies the vertex alpha by.
+constexpr float kProjectionFaceAlpha = 0.25f;
 
 struct RenderBufferOptions {
     bool depthCue = true;
@@ -32,8 +36,6 @@ struct RenderBufferOptions {
     double depthCueStrength = 0.65;
     doc::Color4 aboveColor{1.0, 0.15, 0.1, 1.0}; ///< cue colour for view w > 0
     doc::Color4 belowColor{0.1, 0.3, 1.0, 1.0};  ///< cue colour for view w < 0
-    float faceAlpha = 0.25f;                     ///< alpha of translucent projection faces
-    float lineAlpha = 1.0f;                      ///< alpha of projected feature edges
 };
 
 struct ObjectBuffers {
@@ -49,6 +51,12 @@ struct ObjectBuffers {
     bool empty() const {
         return solidIndices.empty() && lineIndices.empty() && faceIndices.empty();
     }
+
+    /// Working storage of the build, kept so that later frames do not allocate.
+    struct Scratch {
+        std::vector<std::uint32_t> normalOwner, normalVertex;
+        std::vector<std::array<std::uint32_t, 2>> corners; ///< (position, normal) per vertex
+    } scratch;
 };
 
 struct FrameBuffers {

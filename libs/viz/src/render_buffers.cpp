@@ -1,0 +1,231 @@
+#include <fourveo/viz/render_buffers.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace fourveo::viz {
+
+namespace {
+
+constexpr std::uint32_t kUnset = 0xffffffffu;
+
+bool isSolid(const ObjectGeometry &object, std::size_t triangle) {
+    if (object.is3D || object.mode == GeometryMode::Slice)
+        return true;
+    if (object.mode == GeometryMode::Projection)
+        return false;
+    // Both: the cross-section is group 1, the projection's cell faces group 0.
+    const auto &groups = object.mesh.triangleGroup;
+    return groups.size() == object.mesh.triangles.size() && groups[triangle] == 1;
+}
+
+inline float *putVec3(float *dst, const Vec3 &v) {
+    dst[0] = static_cast<float>(v.x());
+    dst[1] = static_cast<float>(v.y());
+    dst[2] = static_cast<float>(v.z());
+    return dst + 3;
+}
+
+inline float *putColor(float *dst, const std::array<float, 4> &c) {
+    std::copy(c.begin(), c.end(), dst);
+    return dst + 4;
+}
+
+std::array<float, 4> toFloat(const doc::Color4 &c) {
+    return {float(c[0]), float(c[1]), float(c[2]), float(c[3])};
+}
+
+void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
+    const TriMesh3 &mesh = object.mesh;
+    const std::size_t nv = mesh.positions.size();
+    const bool smooth =
+        !mesh.normals.empty() && mesh.triangleNormals.size() == mesh.triangles.size();
+    auto &corners = out.scratch.corners;
+    corners.clear();
+    out.solidIndices.clear();
+    if (smooth) {
+        // One vertex per (position, normal) pair. A normal index is nearly always used with one
+        // position (smooth normals belong to a cut edge), so the pair is found through the normal
+        // alone; a normal shared by several positions (flat) gets a vertex per position it meets
+        // last-wins, still correct, only less shared.
+        const std::size_t nn = mesh.normals.size();
+        out.scratch.normalOwner.assign(nn, kUnset);
+        out.scratch.normalVertex.resize(nn);
+        std::uint32_t *owner = out.scratch.normalOwner.data();
+        std::uint32_t *vertexOf = out.scratch.normalVertex.data();
+        for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+            const auto &t = mesh.triangles[i];
+            const auto &n = mesh.triangleNormals[i];
+            if (!isSolid(object, i) || t[0] >= nv || t[1] >= nv || t[2] >= nv || n[0] >= nn ||
+                n[1] >= nn || n[2] >= nn)
+                continue;
+            for (int c = 0; c < 3; ++c) {
+                if (owner[n[c]] != t[c]) {
+                    owner[n[c]] = t[c];
+                    vertexOf[n[c]] = static_cast<std::uint32_t>(corners.size());
+                    corners.push_back({t[c], n[c]});
+                }
+                out.solidIndices.push_back(vertexOf[n[c]]);
+            }
+        }
+    } else {
+        for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+            const auto &t = mesh.triangles[i];
+            if (!isSolid(object, i) || t[0] >= nv || t[1] >= nv || t[2] >= nv)
+                continue;
+            for (int c = 0; c < 3; ++c) {
+                out.solidIndices.push_back(static_cast<std::uint32_t>(corners.size()));
+                corners.push_back({t[c], static_cast<std::uint32_t>(i)}); // i: its face
+            }
+        }
+    }
+
+    const std::array<float, 4> color = toFloat(object.color);
+    out.solidVertices.resize(corners.size() * kSolidStride);
+    float *dst = out.solidVertices.data();
+    for (std::size_t v = 0; v < corners.size(); ++v) {
+        const auto [p, n] = corners[v];
+        dst = putVec3(dst, mesh.positions[p]);
+        if (smooth) {
+            dst = putVec3(dst, mesh.normals[n]);
+        } else if (v % 3 == 0) {
+            // Flat: the face normal, written once per face and copied to its other corners.
+            const auto &t = mesh.triangles[n];
+            const Vec3 e = (mesh.positions[t[1]] - mesh.positions[t[0]])
+                               .cross(mesh.positions[t[2]] - mesh.positions[t[0]]);
+            const double length = e.norm();
+            dst = putVec3(dst, length > 0 ? Vec3(e / length) : Vec3::Zero());
+        } else {
+            std::copy(dst - kSolidStride, dst - kSolidStride + 3, dst);
+            dst += 3;
+        }
+        dst = putColor(dst, color);
+    }
+}
+
+void buildProjection(const ObjectGeometry &object, const RenderBufferOptions &options,
+                     ObjectBuffers &out) {
+    out.lineIndices.clear();
+    out.faceIndices.clear();
+    out.projectionVertices.clear();
+    if (object.is3D || object.mode == GeometryMode::Slice)
+        return;
+    const TriMesh3 &mesh = object.mesh;
+    const std::size_t nv = mesh.positions.size();
+    std::uint32_t used = 0; // 1 + the highest position index used (the slice of "both" follows)
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const auto &t = mesh.triangles[i];
+        if (isSolid(object, i) || t[0] >= nv || t[1] >= nv || t[2] >= nv)
+            continue;
+        out.faceIndices.insert(out.faceIndices.end(), t.begin(), t.end());
+        used = std::max({used, t[0] + 1, t[1] + 1, t[2] + 1});
+    }
+    for (const auto &s : mesh.segments) {
+        if (s[0] >= nv || s[1] >= nv)
+            continue;
+        out.lineIndices.insert(out.lineIndices.end(), s.begin(), s.end());
+        used = std::max({used, s[0] + 1, s[1] + 1});
+    }
+
+    const bool cue = options.depthCue && mesh.w.size() == nv;
+    const std::array<float, 4> base = toFloat(object.color);
+    out.projectionVertices.resize(std::size_t(used) * kLineStride);
+    float *dst = out.projectionVertices.data();
+    for (std::uint32_t i = 0; i < used; ++i) {
+        dst = putVec3(dst, mesh.positions[i]);
+        dst = putColor(dst, cue ? toFloat(depthCueColor(object.color, mesh.w[i], options)) : base);
+    }
+}
+
+} // namespace
+
+doc::Color4 depthCueColor(const doc::Color4 &base, double viewW, const RenderBufferOptions &o) {
+    if (!std::isfinite(viewW) || viewW == 0)
+        return base;
+    const double t = o.depthCueRange > 0 ? std::min(std::abs(viewW) / o.depthCueRange, 1.0) : 1.0;
+    const double s = t * std::clamp(o.depthCueStrength, 0.0, 1.0);
+    const doc::Color4 &cue = viewW > 0 ? o.aboveColor : o.belowColor;
+    return {base[0] + s * (cue[0] - base[0]), base[1] + s * (cue[1] - base[1]),
+            base[2] + s * (cue[2] - base[2]), base[3]};
+}
+
+void buildObjectBuffers(const ObjectGeometry &object, const RenderBufferOptions &options,
+                        ObjectBuffers &out) {
+    out.id = object.id;
+    buildSolid(object, out);
+    buildProjection(object, options, out);
+}
+
+void buildRenderBuffers(const FrameGeometry &geometry, const RenderBufferOptions &options,
+                        FrameBuffers &out, int threads) {
+    const std::size_t n = geometry.objects.size();
+    out.objects.resize(n); // keeps the leading entries and their buffers
+    if (threads <= 0)
+        threads = std::max(1, int(std::thread::hardware_concurrency()));
+    std::size_t work = 0;
+    for (const ObjectGeometry &o : geometry.objects)
+        work += o.mesh.triangles.size() + o.mesh.segments.size();
+    // Below a few thousand elements a thread costs more than it saves.
+    if (threads == 1 || n < 2 || work < 20000) {
+        for (std::size_t k = 0; k < n; ++k)
+            buildObjectBuffers(geometry.objects[k], options, out.objects[k]);
+        return;
+    }
+    // Contiguous runs of objects of about equal work, one per thread.
+    std::vector<std::thread> pool;
+    const std::size_t share = (work + threads - 1) / threads;
+    std::size_t begin = 0;
+    for (int t = 0; t < threads && begin < n; ++t) {
+        std::size_t end = begin, sum = 0;
+        while (end < n && (sum < share || end == begin || t == threads - 1)) {
+            sum += geometry.objects[end].mesh.triangles.size() +
+                   geometry.objects[end].mesh.segments.size();
+            ++end;
+        }
+        auto run = [&, begin, end] {
+            for (std::size_t k = begin; k < end; ++k)
+                buildObjectBuffers(geometry.objects[k], options, out.objects[k]);
+        };
+        if (end == n) {
+            run(); // the last run on the calling thread
+        } else {
+            pool.emplace_back(run);
+        }
+        begin = end;
+    }
+    for (auto &thread : pool)
+        thread.join();
+}
+
+void buildGroundGrid(const GroundGridOptions &o, std::vector<float> &out) {
+    out.clear();
+    if (!std::isfinite(o.halfExtent) || !std::isfinite(o.spacing) || !(o.spacing > 0) ||
+        !(o.halfExtent >= 0) || o.halfExtent / o.spacing > 5000)
+        return;
+    const long half = static_cast<long>(std::floor(o.halfExtent / o.spacing + 1e-9));
+    const double h = o.halfExtent;
+    const std::array<float, 4> minor = toFloat(o.minorColor), major = toFloat(o.majorColor);
+    out.resize(std::size_t(2 * (2 * half + 1)) * 2 * kLineStride);
+    float *dst = out.data();
+    auto line = [&](const Vec3 &a, const Vec3 &b, const std::array<float, 4> &c) {
+        dst = putColor(putVec3(dst, a), c);
+        dst = putColor(putVec3(dst, b), c);
+    };
+    for (long k = -half; k <= half; ++k) {
+        const double s = double(k) * o.spacing;
+        const bool isMajor = o.majorEvery > 0 && k % o.majorEvery == 0;
+        line(Vec3(-h, 0, s), Vec3(h, 0, s),
+             k == 0    ? toFloat(o.xAxisColor)
+             : isMajor ? major
+                       : minor);
+        line(Vec3(s, 0, -h), Vec3(s, 0, h),
+             k == 0    ? toFloat(o.zAxisColor)
+             : isMajor ? major
+                       : minor);
+    }
+}
+
+} // namespace fourveo::viz

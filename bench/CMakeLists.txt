@@ -7,5 +7,7 @@ if(FOURVEO_BENCH_SOURCES)
         benchmark::benchmark Threads::Threads)
     # bench_slice.cpp reports how many bytes the slicer reads, from the prepared layout.
     target_include_directories(fourveo-bench PRIVATE ${PROJECT_SOURCE_DIR}/libs/mesh/src)
+    # The demo scenes are read from the source tree (__FILE__ is relative under ccache's basedir).
+    target_compile_definitions(fourveo-bench PRIVATE FOURVEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     fourveo_warnings(fourveo-bench)
 endif()

@@ -1,15 +1,17 @@
 // OBJ sequence export, per frame: evaluate the scene, compute the frame geometry (slices of
 // every visible shape, 3D objects placed) and format the OBJ text, for the demo scenes of
 // resources/scenes/. items_per_second is frames per second, bytes_per_second the OBJ text made.
-// The Write variants also write each frame atomically (FILE.tmp, fsync, rename) into a
-// temporary folder, as `fourveo-cli export` does. Threads(2) runs two frames side by side, as
-// `export --jobs 2` does; each thread keeps its own buffers.
+// Threads(2) runs two frames side by side, as `export --jobs 2` does; each thread keeps its own
+// buffers. BM_ExportSequence runs the whole export of `fourveo-cli export` (viz::exportSequence:
+// materials, workers, group-committed durable files) over the scene's range into a temporary
+// folder, with 1 and 2 jobs: frames per second and MB/s of files on disk, start-up of the
+// process excluded.
 #include <fourveo/document/evaluate.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
-#include <fourveo/mesh/file_io.h>
 #include <fourveo/viz/frame_geometry.h>
 #include <fourveo/viz/obj_frame.h>
+#include <fourveo/viz/sequence_export.h>
 
 #include <fourveo/shapes/shapes.h>
 
@@ -55,9 +57,7 @@ const doc::Scene &demoScene(const std::string &name) {
     std::lock_guard lock(mutex);
     auto &scene = scenes[name];
     if (!scene) {
-        // The scenes sit in resources/scenes/ of the source tree this file is in.
-        const auto path = std::filesystem::path(__FILE__).parent_path().parent_path() /
-                          "resources" / "scenes" / name;
+        const auto path = std::filesystem::path(FOURVEO_SOURCE_DIR) / "resources" / "scenes" / name;
         scene = std::make_unique<doc::Scene>();
         scene->setShapeSource(&source);
         std::string error;
@@ -67,7 +67,7 @@ const doc::Scene &demoScene(const std::string &name) {
     return *scene;
 }
 
-void exportFrames(benchmark::State &state, const std::string &sceneName, bool write) {
+void exportFrames(benchmark::State &state, const std::string &sceneName) {
     const doc::Scene &scene = demoScene(sceneName);
     const viz::ObjNames names(scene);
     viz::MaterialLibrary materials;
@@ -83,11 +83,6 @@ void exportFrames(benchmark::State &state, const std::string &sceneName, bool wr
     settings.source = sceneName;
     settings.view = "slice at view w = 0";
     settings.materialLibrary = "bench.mtl";
-    const std::string folder = std::filesystem::temp_directory_path() /
-                               ("fourveo-bench-export-" + std::to_string(::getpid()) + "-" +
-                                std::to_string(state.thread_index()));
-    if (write)
-        std::filesystem::create_directories(folder);
 
     viz::FrameGeometry geometry;
     std::string text;
@@ -99,23 +94,16 @@ void exportFrames(benchmark::State &state, const std::string &sceneName, bool wr
         viz::computeFrameGeometry(evaluated, {}, geometry);
         text.clear();
         viz::appendObjFrame(text, scene, evaluated, geometry, names, materials, settings);
-        if (write) {
-            std::string error;
-            if (!writeFileAtomically(folder + "/f." + std::to_string(frame) + ".obj", text, &error))
-                state.SkipWithError(error.c_str());
-        }
         bytes += text.size();
         benchmark::DoNotOptimize(text.data());
         frame = frame >= last ? first : frame + 1;
     }
-    if (write)
-        std::filesystem::remove_all(folder);
     state.SetItemsProcessed(state.iterations());
     state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
 }
 
 void BM_ExportFrameHypergrid(benchmark::State &state) {
-    exportFrames(state, "hypergrid.fourveo", false);
+    exportFrames(state, "hypergrid.fourveo");
 }
 BENCHMARK(BM_ExportFrameHypergrid)
     ->Unit(benchmark::kMicrosecond)
@@ -124,7 +112,7 @@ BENCHMARK(BM_ExportFrameHypergrid)
     ->UseRealTime();
 
 void BM_ExportFramePassingThrough(benchmark::State &state) {
-    exportFrames(state, "passing-through.fourveo", false);
+    exportFrames(state, "passing-through.fourveo");
 }
 BENCHMARK(BM_ExportFramePassingThrough)
     ->Unit(benchmark::kMicrosecond)
@@ -132,13 +120,60 @@ BENCHMARK(BM_ExportFramePassingThrough)
     ->Threads(2)
     ->UseRealTime();
 
-void BM_ExportFrameHypergridWrite(benchmark::State &state) {
-    exportFrames(state, "hypergrid.fourveo", true);
+/// The whole sequence, as `fourveo-cli export SCENE -o DIR/f.####.obj --jobs N` writes it.
+void exportSequence(benchmark::State &state, const std::string &sceneName) {
+    const doc::Scene &scene = demoScene(sceneName);
+    const auto folder = std::filesystem::temp_directory_path() /
+                        ("fourveo-bench-sequence-" + std::to_string(::getpid()));
+    viz::SequenceExportSettings settings;
+    std::string error;
+    if (!viz::SequencePattern::parse((folder / "f.####.obj").string(), settings.pattern, &error))
+        throw std::runtime_error(error);
+    for (int f = int(scene.timeSettings().start); f <= int(scene.timeSettings().end); ++f)
+        settings.frames.push_back(f);
+    settings.jobs = int(state.range(0));
+    settings.program = "Fourveo bench";
+    settings.source = sceneName;
+    std::size_t bytes = 0;
+    std::size_t frames = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::filesystem::remove_all(folder);
+        state.ResumeTiming();
+        const viz::SequenceExportResult result = viz::exportSequence(scene, settings);
+        if (!result.complete(settings.frames.size())) {
+            state.SkipWithError("the export failed");
+            break;
+        }
+        frames += settings.frames.size();
+        state.PauseTiming();
+        for (const auto &entry : std::filesystem::directory_iterator(folder))
+            bytes += entry.file_size();
+        state.ResumeTiming();
+    }
+    std::filesystem::remove_all(folder);
+    state.SetItemsProcessed(static_cast<std::int64_t>(frames));
+    state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
 }
-BENCHMARK(BM_ExportFrameHypergridWrite)
-    ->Unit(benchmark::kMicrosecond)
-    ->Threads(1)
-    ->Threads(2)
+
+void BM_ExportSequenceHypergrid(benchmark::State &state) {
+    exportSequence(state, "hypergrid.fourveo");
+}
+BENCHMARK(BM_ExportSequenceHypergrid)
+    ->ArgName("jobs")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_ExportSequencePassingThrough(benchmark::State &state) {
+    exportSequence(state, "passing-through.fourveo");
+}
+BENCHMARK(BM_ExportSequencePassingThrough)
+    ->ArgName("jobs")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 } // namespace

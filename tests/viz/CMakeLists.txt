@@ -18,3 +18,8 @@ endforeach()
 foreach(name markers handles handle_drag)
     fourveo_add_test(viz_${name} SOURCES test_viz_${name}.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
 endforeach()
+# The OBJ sequence engine of `fourveo-cli export`.
+fourveo_add_test(viz_sequence_export
+    SOURCES test_viz_sequence_export.cpp
+    LIBS ${FOURVEO_VIZ_TEST_LIBS}
+    LABELS viz)

@@ -3,22 +3,16 @@
 #include "exit_codes.h"
 #include "scene_files.h"
 
-#include <fourveo/document/evaluate.h>
 #include <fourveo/document/scene.h>
-#include <fourveo/mesh/file_io.h>
-#include <fourveo/viz/frame_geometry.h>
-#include <fourveo/viz/obj_frame.h>
-#include <fourveo/viz/sequence_path.h>
+#include <fourveo/viz/sequence_export.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cctype>
-#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <mutex>
 #include <thread>
 
 #ifndef FOURVEO_VERSION
@@ -57,184 +51,26 @@ bool stopRequested() {
     return g_stopSignal.load(std::memory_order_relaxed) != 0;
 }
 
-struct Settings {
-    viz::SequencePattern pattern;
-    std::vector<int> frames;
-    viz::FrameGeometryOptions geometry;
-    ObjWriteOptions write;
-    int jobs = 1;
-    bool skipExisting = false;
-    std::string source;          ///< the scene's file name, for the header
-    std::string materialLibrary; ///< file name for mtllib
-};
-
-enum class Outcome { Pending, Saved, Skipped, Failed };
-
-struct FrameResult {
-    Outcome outcome = Outcome::Pending;
-    std::string message; ///< the error of a failed frame
-};
-
-std::string projectionText(const viz::FrameGeometryOptions &options, double eyeDistance) {
-    if (options.projection == ProjectionKind::Parallel)
-        return "parallel projection";
-    return "perspective projection from the eye at view w = " + formatNumber(eyeDistance);
-}
-
-std::string viewText(const viz::FrameGeometryOptions &options, double eyeDistance) {
-    std::string modes = options.mode
-                            ? std::string("every shape as ") + viz::geometryModeName(*options.mode)
-                            : std::string("display modes from the scene");
-    return modes + "; slices at view w = 0; " + projectionText(options, eyeDistance);
-}
-
-/// What one worker keeps between frames, so a frame allocates almost nothing.
-struct Worker {
-    doc::EvaluatedScene evaluated;
-    viz::FrameGeometry geometry;
-    std::string text;
-    viz::ObjFrameSettings frameSettings;
-};
-
-bool exportFrame(const doc::Scene &scene, const Settings &settings, const viz::ObjNames &names,
-                 const viz::MaterialLibrary &materials, int frame, Worker &w, std::string *error) {
-    doc::evaluate(scene, frame, w.evaluated);
-    viz::computeFrameGeometry(w.evaluated, settings.geometry, w.geometry);
-    w.frameSettings.view = viewText(settings.geometry, w.evaluated.perspectiveDistance);
-    w.text.clear();
-    viz::appendObjFrame(w.text, scene, w.evaluated, w.geometry, names, materials, w.frameSettings);
-    return writeFileAtomically(settings.pattern.path(frame), w.text, error);
-}
-
-/// Frames are handed out in order from one counter and reported in order, whatever order the
-/// workers finish them in; each frame is computed from the scene alone, so the files are the
-/// same for any number of workers.
-class FrameQueue {
-public:
-    FrameQueue(const doc::Scene &scene, const Settings &settings, const viz::ObjNames &names,
-               const viz::MaterialLibrary &materials)
-        : m_scene(scene)
-        , m_settings(settings)
-        , m_names(names)
-        , m_materials(materials)
-        , m_results(settings.frames.size()) {}
-
-    /// Runs the workers and reports each frame as soon as it and every frame before it are done.
-    /// Returns the number of frames that were handed out (all of them unless stopped).
-    std::size_t run() {
-        const int jobs =
-            std::max(1, std::min<int>(m_settings.jobs, static_cast<int>(m_results.size())));
-        m_running = jobs; // before any worker can finish
-        std::vector<std::thread> threads;
-        threads.reserve(static_cast<std::size_t>(jobs));
-        for (int i = 0; i < jobs; ++i)
-            threads.emplace_back([this] { work(); });
-        std::size_t reported = 0;
-        while (true) {
-            std::unique_lock lock(m_mutex);
-            // The timeout lets the loop notice a stop request (a signal handler cannot notify).
-            m_changed.wait_for(lock, std::chrono::milliseconds(100), [&] {
-                return m_running == 0 || (reported < m_results.size() &&
-                                          m_results[reported].outcome != Outcome::Pending);
-            });
-            std::vector<std::pair<std::size_t, FrameResult>> ready;
-            while (reported < m_results.size() && m_results[reported].outcome != Outcome::Pending) {
-                ready.emplace_back(reported, m_results[reported]);
-                ++reported;
-            }
-            const bool finished = m_running == 0;
-            lock.unlock();
-            // Whole lines, written and flushed together as soon as their frames are done.
-            std::string out;
-            for (const auto &[index, result] : ready)
-                report(index, result, out);
-            if (!out.empty())
-                std::cout << out << std::flush;
-            if (finished)
-                break;
-        }
-        for (auto &t : threads)
-            t.join();
-        return std::min(m_taken.load(), m_results.size());
+/// Prints a frame's lines as it is committed: Saved or Skipped and PROGRESS on stdout, flushed
+/// together; a failed frame's ERROR on stderr, before its PROGRESS.
+void printFrame(const viz::FrameReport &report, std::size_t total) {
+    std::string out;
+    if (report.outcome == viz::FrameReport::Outcome::Failed) {
+        std::cerr << "ERROR: frame " << report.frame << ": " << report.error << std::endl;
+    } else {
+        const bool saved = report.outcome == viz::FrameReport::Outcome::Saved;
+        out += "Fra:" + std::to_string(report.frame) + " (" + std::to_string(report.index + 1) +
+               "/" + std::to_string(total) + ")";
+        out += saved ? " Saved: '" : " Skipped: '";
+        out += report.path;
+        out += saved ? "'\n" : "' (exists)\n";
     }
-
-    std::size_t failed() const { return m_failed; }
-    std::size_t written() const { return m_written; }
-
-private:
-    void work() {
-        Worker worker;
-        worker.frameSettings.program = "Fourveo " FOURVEO_VERSION " (fourveo-cli export)";
-        worker.frameSettings.source = m_settings.source;
-        worker.frameSettings.materialLibrary = m_settings.materialLibrary;
-        worker.frameSettings.write = m_settings.write;
-        while (!stopRequested()) {
-            const std::size_t index = m_taken.fetch_add(1);
-            if (index >= m_results.size())
-                break;
-            const int frame = m_settings.frames[index];
-            FrameResult result;
-            try {
-                const std::string path = m_settings.pattern.path(frame);
-                std::error_code ec;
-                if (m_settings.skipExisting && fs::is_regular_file(path, ec)) {
-                    result.outcome = Outcome::Skipped;
-                } else if (exportFrame(m_scene, m_settings, m_names, m_materials, frame, worker,
-                                       &result.message)) {
-                    result.outcome = Outcome::Saved;
-                } else {
-                    result.outcome = Outcome::Failed;
-                }
-            } catch (const std::exception &e) {
-                result.outcome = Outcome::Failed;
-                result.message = e.what();
-            }
-            std::lock_guard lock(m_mutex);
-            m_results[index] = std::move(result);
-            m_changed.notify_one();
-        }
-        std::lock_guard lock(m_mutex);
-        --m_running;
-        m_changed.notify_one();
-    }
-
-    /// Appends a frame's lines to `out`: Saved or Skipped, then PROGRESS. A failed frame's
-    /// ERROR goes to stderr at once, after what `out` already holds and before its PROGRESS.
-    void report(std::size_t index, const FrameResult &result, std::string &out) {
-        const int frame = m_settings.frames[index];
-        const std::size_t total = m_results.size();
-        if (result.outcome == Outcome::Failed) {
-            ++m_failed;
-            std::cout << out << std::flush;
-            out.clear();
-            std::cerr << "ERROR: frame " << frame << ": " << result.message << std::endl;
-        } else {
-            if (result.outcome == Outcome::Saved)
-                ++m_written;
-            out += "Fra:" + std::to_string(frame) + " (" + std::to_string(index + 1) + "/" +
-                   std::to_string(total) + ")";
-            out += result.outcome == Outcome::Saved ? " Saved: '" : " Skipped: '";
-            out += m_settings.pattern.path(frame);
-            out += result.outcome == Outcome::Saved ? "'\n" : "' (exists)\n";
-        }
-        char percent[48];
-        std::snprintf(percent, sizeof percent, "PROGRESS: %.1f%%\n",
-                      100.0 * static_cast<double>(index + 1) / static_cast<double>(total));
-        out += percent;
-    }
-
-    const doc::Scene &m_scene;
-    const Settings &m_settings;
-    const viz::ObjNames &m_names;
-    const viz::MaterialLibrary &m_materials;
-    std::vector<FrameResult> m_results;
-    std::atomic<std::size_t> m_taken{0};
-    std::mutex m_mutex;
-    std::condition_variable m_changed;
-    int m_running = 0;
-    std::size_t m_failed = 0;
-    std::size_t m_written = 0;
-};
+    char percent[48];
+    std::snprintf(percent, sizeof percent, "PROGRESS: %.1f%%\n",
+                  100.0 * static_cast<double>(report.index + 1) / static_cast<double>(total));
+    out += percent;
+    std::cout << out << std::flush;
+}
 
 bool endsWithObj(const std::string &path) {
     if (path.size() < 4)
@@ -249,7 +85,7 @@ int usage(const std::string &message) {
     return fail(ExitUsage, "export: " + message + " (see 'fourveo-cli export --help')");
 }
 
-int readSettings(const Arguments &args, Settings &s) {
+int readSettings(const Arguments &args, viz::SequenceExportSettings &s) {
     const auto output = args.value("output");
     if (!output)
         return usage("missing -o DIR/name.####.obj");
@@ -291,19 +127,8 @@ int readSettings(const Arguments &args, Settings &s) {
     return ExitOk;
 }
 
-/// Writes the .mtl unless an identical one is there already (farm tasks of one sequence all
-/// write the same library; the one that comes second finds it done).
-bool writeMaterialLibrary(const std::string &path, const std::string &text, std::string *error) {
-    std::string existing;
-    if (readFile(path, existing, nullptr) && existing == text)
-        return true;
-    if (writeFileAtomically(path, text, error))
-        return true;
-    return readFile(path, existing, nullptr) && existing == text;
-}
-
 int run(Context &context, const Arguments &args) {
-    Settings s;
+    viz::SequenceExportSettings s;
     if (const int code = readSettings(args, s); code != ExitOk)
         return code;
     const std::string &scenePath = args.positionals[0];
@@ -318,66 +143,38 @@ int run(Context &context, const Arguments &args) {
         return usage("the output has no #### for the frame number, but " +
                      std::to_string(s.frames.size()) +
                      " frames were asked for (write DIR/name.####.obj)");
+    s.program = "Fourveo " FOURVEO_VERSION " (fourveo-cli export)";
     s.source = fs::path(scenePath).filename().string();
-    s.materialLibrary = s.pattern.materialLibraryName();
+    // Materials come from the scene's whole range too, so every farm task of a sequence writes
+    // the same library.
+    resolveFrames(Arguments{}, scene, s.materialFrames, &error);
 
     installStopHandlers();
+    const std::size_t total = s.frames.size();
+    viz::SequenceExportCallbacks callbacks;
+    callbacks.frameDone = [total](const viz::FrameReport &report) { printFrame(report, total); };
+    callbacks.stopRequested = &stopRequested;
+    const viz::SequenceExportResult result = viz::exportSequence(scene, s, callbacks);
 
-    // Materials come from the scene's whole range (and any frame asked for outside it), so
-    // every farm task of a sequence writes the same library.
-    const viz::ObjNames names(scene);
-    viz::MaterialLibrary materials;
-    {
-        std::vector<int> all;
-        std::string unused;
-        resolveFrames(Arguments{}, scene, all, &unused);
-        all.insert(all.end(), s.frames.begin(), s.frames.end());
-        doc::EvaluatedScene evaluated;
-        for (const int frame : all) {
-            if (stopRequested())
-                break;
-            doc::evaluate(scene, frame, evaluated);
-            materials.add(evaluated, names);
-        }
-    }
-    if (stopRequested())
-        return fail(g_stopSignal == SIGTERM ? kExitTerminated : kExitInterrupted,
-                    "export: interrupted before the first frame");
-
-    bool libraryFailed = false;
-    std::error_code ec;
-    const std::string folder = s.pattern.folder();
-    if (!folder.empty())
-        fs::create_directories(folder, ec);
-    if (ec) {
-        std::cerr << "ERROR: cannot create the folder '" << folder << "': " << ec.message()
-                  << std::endl;
+    const int stopCode = g_stopSignal == SIGTERM ? kExitTerminated : kExitInterrupted;
+    if (!result.setupError.empty()) {
+        std::cerr << "ERROR: " << result.setupError << std::endl;
         return ExitFailure;
     }
-    const std::string mtlComment =
-        "Fourveo " FOURVEO_VERSION " (fourveo-cli export): materials of " + s.source;
-    if (!writeMaterialLibrary(s.pattern.materialLibraryPath(), materials.format(mtlComment),
-                              &error)) {
-        std::cerr << "ERROR: material library: " << error << std::endl;
-        libraryFailed = true;
-    }
-
-    FrameQueue queue(scene, s, names, materials);
-    queue.run();
-
-    const std::size_t total = s.frames.size();
-    if (stopRequested()) {
-        std::cerr << "fourveo-cli: export: interrupted: " << queue.written() << " of " << total
+    if (!result.libraryError.empty())
+        std::cerr << "ERROR: material library: " << result.libraryError << std::endl;
+    if (result.stopped) {
+        std::cerr << "fourveo-cli: export: interrupted: " << result.written << " of " << total
                   << " frames written, no partial files left" << std::endl;
-        return g_stopSignal == SIGTERM ? kExitTerminated : kExitInterrupted;
+        return stopCode;
     }
-    std::cout << "Done: " << queue.written() << " of " << total << " frames written";
-    if (queue.written() + queue.failed() < total)
-        std::cout << ", " << total - queue.written() - queue.failed() << " skipped";
-    if (queue.failed())
-        std::cout << ", " << queue.failed() << " failed";
+    std::cout << "Done: " << result.written << " of " << total << " frames written";
+    if (result.skipped)
+        std::cout << ", " << result.skipped << " skipped";
+    if (result.failed)
+        std::cout << ", " << result.failed << " failed";
     std::cout << std::endl;
-    return queue.failed() || libraryFailed ? ExitFailure : ExitOk;
+    return result.failed || !result.libraryError.empty() ? ExitFailure : ExitOk;
 }
 
 } // namespace

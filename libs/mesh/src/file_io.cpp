@@ -62,8 +62,10 @@ bool readFile(const std::string &path, std::string &out, std::string *error) {
     return true;
 }
 
-bool writeFileAtomically(const std::string &path, std::string_view data, std::string *error) {
-    const std::string tmp = path + ".tmp";
+namespace {
+
+/// Writes and closes `tmp`, flushing it first when asked; removes it on any failure.
+bool writeTemporary(const std::string &tmp, std::string_view data, bool flush, std::string *error) {
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd < 0)
         return fail(error, tmp, "cannot create", errno);
@@ -82,20 +84,50 @@ bool writeFileAtomically(const std::string &path, std::string_view data, std::st
         }
         written += static_cast<std::size_t>(n);
     }
-    // The data must be on disk before the rename makes it visible under the real name.
-    if (::fsync(fd) != 0)
+    if (flush && ::fsync(fd) != 0)
         return abandon("cannot flush", errno);
     if (::close(fd) != 0) {
         const int err = errno;
         ::unlink(tmp.c_str());
         return fail(error, tmp, "cannot close", err);
     }
-    if (::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int err = errno;
-        ::unlink(tmp.c_str());
-        return fail(error, path, "cannot replace", err);
-    }
     return true;
+}
+
+} // namespace
+
+bool writeFileAtomically(const std::string &path, std::string_view data, std::string *error) {
+    const std::string tmp = path + ".tmp";
+    // The data must be on disk before the rename makes it visible under the real name.
+    return writeTemporary(tmp, data, true, error) && renameIntoPlace(tmp, path, error);
+}
+
+bool writeUnflushedFile(const std::string &tmpPath, std::string_view data, std::string *error) {
+    return writeTemporary(tmpPath, data, false, error);
+}
+
+bool flushFileSystem(const std::string &folder, std::string *error) {
+    const std::string where = folder.empty() ? std::string(".") : folder;
+    const int fd = ::open(where.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0)
+        return fail(error, where, "cannot open", errno);
+#ifdef __linux__
+    const bool flushed = ::syncfs(fd) == 0;
+#else
+    ::sync(); // flushes every file system; POSIX has nothing narrower
+    const bool flushed = true;
+#endif
+    const int err = errno;
+    ::close(fd);
+    return flushed || fail(error, where, "cannot flush", err);
+}
+
+bool renameIntoPlace(const std::string &tmpPath, const std::string &path, std::string *error) {
+    if (::rename(tmpPath.c_str(), path.c_str()) == 0)
+        return true;
+    const int err = errno;
+    ::unlink(tmpPath.c_str());
+    return fail(error, path, "cannot replace", err);
 }
 
 } // namespace fourveo

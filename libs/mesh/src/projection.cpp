@@ -68,6 +68,7 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
 
     const std::size_t nv = pd.vertices.size();
     out.positions.resize(nv);
+    out.w.resize(nv); // view w before projecting, for a depth cue
     std::vector<std::uint8_t> clipped(nv, 0);
     std::atomic<bool> anyClipped{false};
     detail::parallelFor(participants, nv, kGrain, [&](std::size_t b, std::size_t e) {
@@ -77,6 +78,7 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
             Vec4 v;
             for (int r = 0; r < 4; ++r)
                 v[r] = L(r, 0) * p[0] + L(r, 1) * p[1] + L(r, 2) * p[2] + L(r, 3) * p[3] + T[r];
+            out.w[i] = v.w();
             if (!perspective) {
                 out.positions[i] = v.head<3>();
                 continue;
@@ -168,11 +170,13 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
                 continue;
             newIndex[i] = n;
             out.positions[n] = out.positions[i];
+            out.w[n] = out.w[i];
             if (wantTex)
                 out.texcoords[n] = out.texcoords[i];
             ++n;
         }
         out.positions.resize(n);
+        out.w.resize(n);
         if (wantTex)
             out.texcoords.resize(n);
         for (auto &t : out.triangles)
@@ -203,6 +207,7 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
     const Index normalOffset = static_cast<Index>(out.normals.size());
     for (const Vec3 &p : cut.positions)
         out.positions.push_back(p * scale);
+    out.w.resize(out.positions.size(), options.slice.w);
     for (const auto &t : cut.triangles)
         out.triangles.push_back({t[0] + vertexOffset, t[1] + vertexOffset, t[2] + vertexOffset});
     out.triangleGroup.resize(out.triangles.size(), 1);

@@ -846,6 +846,7 @@ void runSlice(const PreparedMeshData &d, const Mat5 &objectToView, const SliceOp
 void slice(const PreparedMesh &mesh, const Mat5 &objectToView, const SliceOptions &options,
            TriMesh3 &out) {
     const PreparedMeshData &d = mesh.data();
+    out.w.clear(); // a slice has no per-vertex view w (TriMesh3::w): it all lies at options.w
     std::unique_lock lock(d.scratchMutex, std::try_to_lock);
     if (lock.owns_lock()) {
         if (!d.scratch)

@@ -8,7 +8,9 @@
 
 #include <QtTest>
 
+#include <array>
 #include <cmath>
+#include <thread>
 
 using namespace fourveo;
 using namespace fourveo::viz;
@@ -94,6 +96,25 @@ private slots:
         const doc::Mesh4Ptr b = doc::makeMesh4(shapes::makeHypercube(2.0));
         QVERIFY(shapeCentroid(b).norm() < 1e-12);
         QVERIFY((shapeCentroid(a) - Vec4(1, 2, 3, 4)).norm() < 1e-12);
+    }
+
+    void concurrentFirstLookupsAgree() {
+        // Export workers compute markers side by side: the first use of a mesh from several
+        // threads at once gives every thread the same centroid.
+        TetMesh4 sphere = shapes::makeHypersphere(1.0, 6);
+        for (Vec4 &p : sphere.positions)
+            p += Vec4(0, 0, 0, -0.75);
+        const doc::Mesh4Ptr mesh = doc::makeMesh4(std::move(sphere));
+        std::array<Vec4, 4> results;
+        std::vector<std::thread> threads;
+        for (std::size_t i = 0; i < results.size(); ++i)
+            threads.emplace_back([&, i] { results[i] = shapeCentroid(mesh); });
+        for (auto &t : threads)
+            t.join();
+        for (const Vec4 &c : results) {
+            QCOMPARE(c, results[0]);
+            QVERIFY((c - Vec4(0, 0, 0, -0.75)).norm() < 1e-12); // symmetric mesh
+        }
     }
 
     void aShapeAboveTheHyperplaneHasARedMarkerAtItsProjectedCentroid() {

@@ -11,6 +11,8 @@ namespace fourveo::viz {
 namespace {
 
 constexpr std::uint32_t kUnset = 0xffffffffu;
+/// Below this many elements a thread costs more than it saves.
+constexpr std::size_t kMinShare = 1 << 15;
 
 bool isSolid(const ObjectGeometry &object, std::size_t triangle) {
     if (object.is3D || object.mode == GeometryMode::Slice)
@@ -106,38 +108,109 @@ void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
     }
 }
 
-void buildProjection(const ObjectGeometry &object, const RenderBufferOptions &options,
-                     ObjectBuffers &out) {
-    out.lineIndices.clear();
-    out.faceIndices.clear();
-    out.projectionVertices.clear();
-    if (object.is3D || object.mode == GeometryMode::Slice)
+constexpr int kMaxThreads = 64;
+
+/// Runs fn(part, begin, end) over [0, n) in up to `threads` contiguous parts, the last one on
+/// this thread.
+template <typename Fn>
+void parallelRanges(std::size_t n, int threads, const Fn &fn) {
+    const std::size_t parts = std::clamp<std::size_t>(n / kMinShare, 1, std::size_t(threads));
+    if (parts == 1) {
+        fn(std::size_t(0), std::size_t(0), n);
         return;
-    const TriMesh3 &mesh = object.mesh;
-    const std::size_t nv = mesh.positions.size();
-    std::uint32_t used = 0; // 1 + the highest position index used (the slice of "both" follows)
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-        const auto &t = mesh.triangles[i];
-        if (isSolid(object, i) || t[0] >= nv || t[1] >= nv || t[2] >= nv)
-            continue;
-        out.faceIndices.insert(out.faceIndices.end(), t.begin(), t.end());
-        used = std::max({used, t[0] + 1, t[1] + 1, t[2] + 1});
     }
-    for (const auto &s : mesh.segments) {
-        if (s[0] >= nv || s[1] >= nv)
-            continue;
-        out.lineIndices.insert(out.lineIndices.end(), s.begin(), s.end());
-        used = std::max({used, s[0] + 1, s[1] + 1});
+    std::vector<std::thread> pool;
+    for (std::size_t k = 0; k + 1 < parts; ++k)
+        pool.emplace_back([&, k] { fn(k, n * k / parts, n * (k + 1) / parts); });
+    fn(parts - 1, n * (parts - 1) / parts, n);
+    for (auto &t : pool)
+        t.join();
+}
+
+/// Copies `count` indices and returns 1 + the highest (0 for none).
+std::uint32_t copyIndices(const std::uint32_t *src, std::uint32_t *dst, std::size_t count,
+                          int threads) {
+    std::array<std::uint32_t, kMaxThreads> partEnd{};
+    parallelRanges(count, threads, [&](std::size_t part, std::size_t b, std::size_t e) {
+        std::uint32_t m = 0;
+        for (std::size_t i = b; i < e; ++i) {
+            dst[i] = src[i];
+            m = std::max(m, src[i]);
+        }
+        partEnd[part] = e > b ? m + 1 : 0;
+    });
+    return *std::max_element(partEnd.begin(), partEnd.end());
+}
+
+/// Projection vertices, face and line indices. The common case (every index in range, as
+/// project() makes them) is straight copies split between threads; a malformed mesh drops the
+/// elements with an index out of range.
+void buildProjection(const ObjectGeometry &object, const RenderBufferOptions &options,
+                     ObjectBuffers &out, int threads) {
+    // No clear() before the resizes below: resizing to about last frame's size writes nothing.
+    if (object.is3D || object.mode == GeometryMode::Slice) {
+        out.lineIndices.clear();
+        out.faceIndices.clear();
+        out.projectionVertices.clear();
+        return;
+    }
+    const TriMesh3 &mesh = object.mesh;
+    const std::size_t nv = mesh.positions.size(), nt = mesh.triangles.size();
+    const bool all = object.mode == GeometryMode::Projection;
+    // "both" without groups: isSolid() makes every triangle translucent.
+    const bool grouped = !all && mesh.triangleGroup.size() == nt;
+    const std::size_t faces =
+        grouped ? nt - static_cast<std::size_t>(
+                           std::count(mesh.triangleGroup.begin(), mesh.triangleGroup.end(), 1))
+                : nt;
+    // In "both" the cross-section's triangles follow the projection's (project() appends them),
+    // so the projection's faces are the leading ones and its vertices the leading positions.
+    const bool leading =
+        !grouped || std::none_of(mesh.triangleGroup.begin(), mesh.triangleGroup.begin() + faces,
+                                 [](std::int32_t g) { return g == 1; });
+    std::uint32_t used = 0; // 1 + the highest position index used
+    bool valid = true;
+    if (leading) {
+        out.faceIndices.resize(3 * faces);
+        out.lineIndices.resize(2 * mesh.segments.size());
+        static_assert(sizeof(mesh.triangles[0]) == 3 * sizeof(std::uint32_t));
+        static_assert(sizeof(mesh.segments[0]) == 2 * sizeof(std::uint32_t));
+        used = std::max(copyIndices(reinterpret_cast<const std::uint32_t *>(mesh.triangles.data()),
+                                    out.faceIndices.data(), 3 * faces, threads),
+                        copyIndices(reinterpret_cast<const std::uint32_t *>(mesh.segments.data()),
+                                    out.lineIndices.data(), 2 * mesh.segments.size(), threads));
+        valid = used <= nv;
+    }
+    if (!leading || !valid) {
+        out.faceIndices.clear();
+        out.lineIndices.clear();
+        used = 0;
+        for (std::size_t i = 0; i < nt; ++i) {
+            const auto &t = mesh.triangles[i];
+            if (isSolid(object, i) || t[0] >= nv || t[1] >= nv || t[2] >= nv)
+                continue;
+            out.faceIndices.insert(out.faceIndices.end(), t.begin(), t.end());
+            used = std::max({used, t[0] + 1, t[1] + 1, t[2] + 1});
+        }
+        for (const auto &s : mesh.segments) {
+            if (s[0] >= nv || s[1] >= nv)
+                continue;
+            out.lineIndices.insert(out.lineIndices.end(), s.begin(), s.end());
+            used = std::max({used, s[0] + 1, s[1] + 1});
+        }
     }
 
     const bool cue = options.depthCue && mesh.w.size() == nv;
     const std::array<float, 4> base = toFloat(object.color);
     out.projectionVertices.resize(std::size_t(used) * kLineStride);
-    float *dst = out.projectionVertices.data();
-    for (std::uint32_t i = 0; i < used; ++i) {
-        dst = putVec3(dst, mesh.positions[i]);
-        dst = putColor(dst, cue ? toFloat(depthCueColor(object.color, mesh.w[i], options)) : base);
-    }
+    parallelRanges(used, threads, [&](std::size_t, std::size_t b, std::size_t e) {
+        float *dst = out.projectionVertices.data() + b * kLineStride;
+        for (std::size_t i = b; i < e; ++i) {
+            dst = putVec3(dst, mesh.positions[i]);
+            dst = putColor(dst,
+                           cue ? toFloat(depthCueColor(object.color, mesh.w[i], options)) : base);
+        }
+    });
 }
 
 } // namespace
@@ -153,10 +226,10 @@ doc::Color4 depthCueColor(const doc::Color4 &base, double viewW, const RenderBuf
 }
 
 void buildObjectBuffers(const ObjectGeometry &object, const RenderBufferOptions &options,
-                        ObjectBuffers &out) {
+                        ObjectBuffers &out, int threads) {
     out.id = object.id;
     buildSolid(object, out);
-    buildProjection(object, options, out);
+    buildProjection(object, options, out, std::clamp(threads, 1, kMaxThreads));
 }
 
 void buildRenderBuffers(const FrameGeometry &geometry, const RenderBufferOptions &options,
@@ -164,36 +237,38 @@ void buildRenderBuffers(const FrameGeometry &geometry, const RenderBufferOptions
     const std::size_t n = geometry.objects.size();
     out.objects.resize(n); // keeps the leading entries and their buffers
     if (threads <= 0)
-        threads = std::max(1, int(std::thread::hardware_concurrency()));
-    std::size_t work = 0;
-    for (const ObjectGeometry &o : geometry.objects)
-        work += o.mesh.triangles.size() + o.mesh.segments.size();
-    // Below a few thousand elements a thread costs more than it saves.
-    if (threads == 1 || n < 2 || work < 20000) {
+        threads = int(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, kMaxThreads);
+    auto workOf = [&](std::size_t k) {
+        return geometry.objects[k].mesh.triangles.size() + geometry.objects[k].mesh.segments.size();
+    };
+    std::size_t work = 0, largest = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        work += workOf(k);
+        largest = std::max(largest, workOf(k));
+    }
+    // One object holding most of the work splits its own loops; otherwise whole objects go to
+    // the threads in contiguous runs of about equal work. Small frames stay on this thread.
+    if (threads == 1 || n < 2 || work < kMinShare || 2 * largest > work) {
         for (std::size_t k = 0; k < n; ++k)
-            buildObjectBuffers(geometry.objects[k], options, out.objects[k]);
+            buildObjectBuffers(geometry.objects[k], options, out.objects[k], threads);
         return;
     }
-    // Contiguous runs of objects of about equal work, one per thread.
     std::vector<std::thread> pool;
     const std::size_t share = (work + threads - 1) / threads;
     std::size_t begin = 0;
     for (int t = 0; t < threads && begin < n; ++t) {
         std::size_t end = begin, sum = 0;
-        while (end < n && (sum < share || end == begin || t == threads - 1)) {
-            sum += geometry.objects[end].mesh.triangles.size() +
-                   geometry.objects[end].mesh.segments.size();
-            ++end;
-        }
+        while (end < n && (sum < share || end == begin || t == threads - 1))
+            sum += workOf(end++);
         auto run = [&, begin, end] {
             for (std::size_t k = begin; k < end; ++k)
-                buildObjectBuffers(geometry.objects[k], options, out.objects[k]);
+                buildObjectBuffers(geometry.objects[k], options, out.objects[k], 1);
         };
-        if (end == n) {
+        if (end == n)
             run(); // the last run on the calling thread
-        } else {
+        else
             pool.emplace_back(run);
-        }
         begin = end;
     }
     for (auto &thread : pool)

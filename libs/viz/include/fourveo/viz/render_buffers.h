@@ -70,8 +70,9 @@ doc::Color4 depthCueColor(const doc::Color4 &base, double viewW, const RenderBuf
 /// triangles translucent, segments lines. Both: triangleGroup 1 solid, 0 translucent. A
 /// projection mesh without TriMesh3::w (view w per position) gets no depth cue.
 void buildObjectBuffers(const ObjectGeometry &object, const RenderBufferOptions &options,
-                        ObjectBuffers &out);
-/// Every object of a frame; `threads` ≤ 0: all cores (objects are split between threads).
+                        ObjectBuffers &out, int threads = 1);
+/// Every object of a frame; `threads` ≤ 0: all cores (whole objects are split between threads,
+/// or one large object's loops). The buffers never depend on the thread count.
 void buildRenderBuffers(const FrameGeometry &geometry, const RenderBufferOptions &options,
                         FrameBuffers &out, int threads = 1);
 

@@ -29,6 +29,8 @@ set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Test)
+# The viewport, the viewer and their GL tests only; libs below viz and fourveo-cli never link them.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets 3DCore 3DRender 3DExtras 3DInput)
 find_package(tinyobjloader REQUIRED)
 
 include(cmake/FourveoTargets.cmake)

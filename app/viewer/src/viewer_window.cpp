@@ -1,0 +1,237 @@
+#include "viewer_window.h"
+
+#include <fourveo/document/scene.h>
+#include <fourveo/document/selection_model.h>
+#include <fourveo/viewport/viewport.h>
+
+#include <QAction>
+#include <QActionGroup>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPainter>
+#include <QSlider>
+#include <QSplitter>
+#include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+#include <QWindow>
+
+#include <cmath>
+
+namespace fourveo::viewer {
+
+ViewerWindow::ViewerWindow(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent)
+    : QMainWindow(parent)
+    , m_scene(scene)
+    , m_selection(selection) {
+    setWindowTitle(QStringLiteral("Fourveo viewer"));
+
+    auto *splitter = new QSplitter(Qt::Horizontal);
+    splitter->addWidget(makeViewportPane(0));
+    splitter->addWidget(makeViewportPane(1));
+    m_viewports[0]->setMode(viz::GeometryMode::Slice);
+    m_viewports[1]->setMode(viz::GeometryMode::Both);
+
+    // Frame slider and playback.
+    auto *timeline = new QWidget;
+    auto *timeLayout = new QHBoxLayout(timeline);
+    timeLayout->setContentsMargins(6, 2, 6, 2);
+    m_play = new QToolButton;
+    m_play->setText(QStringLiteral("Play"));
+    m_play->setCheckable(true);
+    m_play->setToolTip(QStringLiteral("Play / pause (Space, Alt+V)"));
+    m_slider = new QSlider(Qt::Horizontal);
+    m_frameLabel = new QLabel;
+    m_frameLabel->setMinimumWidth(90);
+    timeLayout->addWidget(m_play);
+    timeLayout->addWidget(m_slider, 1);
+    timeLayout->addWidget(m_frameLabel);
+    connect(m_play, &QToolButton::toggled, this, &ViewerWindow::setPlaying);
+    connect(m_slider, &QSlider::valueChanged, this, [this](int frame) {
+        if (frame != int(std::lround(m_scene.currentFrame())))
+            m_scene.setCurrentFrame(frame);
+    });
+    connect(&m_scene, &doc::Scene::currentFrameChanged, this, [this] { updateFrameControls(); });
+    connect(&m_scene, &doc::Scene::changed, this, [this](const doc::ChangeEvent &e) {
+        if (e.kind == doc::ChangeEvent::Kind::TimeSettingsChanged ||
+            e.kind == doc::ChangeEvent::Kind::SceneReset)
+            updateFrameControls();
+    });
+    m_timer = new QTimer(this);
+    m_timer->setTimerType(Qt::PreciseTimer);
+    connect(m_timer, &QTimer::timeout, this, &ViewerWindow::step);
+
+    auto *central = new QWidget;
+    auto *layout = new QVBoxLayout(central);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(splitter, 1);
+    layout->addWidget(timeline);
+    setCentralWidget(central);
+
+    // Toolbar: undo/redo, tools (for both viewports), auto-key, markers, keymap, help.
+    QToolBar *bar = addToolBar(QStringLiteral("Main"));
+    QAction *undo = m_scene.undoStack()->createUndoAction(this);
+    undo->setShortcut(QKeySequence::Undo);
+    QAction *redo = m_scene.undoStack()->createRedoAction(this);
+    redo->setShortcuts(
+        {QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence(QStringLiteral("Ctrl+Y"))});
+    bar->addAction(undo);
+    bar->addAction(redo);
+    bar->addSeparator();
+    auto *tools = new QActionGroup(this);
+    const std::pair<const char *, viz::Tool> toolList[] = {{"Select (Q)", viz::Tool::Select},
+                                                           {"Move (W)", viz::Tool::Translate},
+                                                           {"Rotate (E)", viz::Tool::Rotate},
+                                                           {"Scale (R)", viz::Tool::Scale}};
+    for (const auto &[name, tool] : toolList) {
+        QAction *a = bar->addAction(QString::fromLatin1(name));
+        a->setCheckable(true);
+        a->setChecked(tool == viz::Tool::Select);
+        tools->addAction(a);
+        connect(a, &QAction::triggered, this, [this, t = tool] {
+            for (auto *v : m_viewports)
+                v->setTool(t);
+        });
+    }
+    bar->addSeparator();
+    auto *autoKey = new QCheckBox(QStringLiteral("Auto-key"));
+    connect(autoKey, &QCheckBox::toggled, this, [this](bool on) {
+        for (auto *v : m_viewports)
+            v->setAutoKey(on);
+    });
+    bar->addWidget(autoKey);
+    auto *markers = new QCheckBox(QStringLiteral("Markers"));
+    markers->setChecked(true);
+    connect(markers, &QCheckBox::toggled, this, [this](bool on) {
+        for (auto *v : m_viewports)
+            v->setMarkersVisible(on);
+    });
+    bar->addWidget(markers);
+    auto *keymap = new QComboBox;
+    keymap->addItems({QStringLiteral("Maya"), QStringLiteral("Blender")});
+    connect(keymap, &QComboBox::currentIndexChanged, this, [this](int index) {
+        for (auto *v : m_viewports)
+            v->setKeymap(index == 0 ? viz::KeymapPreset::Maya : viz::KeymapPreset::Blender);
+    });
+    bar->addWidget(keymap);
+    QAction *help = bar->addAction(QStringLiteral("Help"));
+    help->setShortcut(QKeySequence::HelpContents);
+    connect(help, &QAction::triggered, this, [this] {
+        QMessageBox::information(this, QStringLiteral("Viewport bindings"),
+                                 m_viewports[0]->helpText());
+    });
+
+    auto *playAction = new QAction(this);
+    playAction->setShortcuts({QKeySequence(Qt::Key_Space), QKeySequence(QStringLiteral("Alt+V"))});
+    playAction->setShortcutContext(Qt::ApplicationShortcut);
+    connect(playAction, &QAction::triggered, m_play, &QToolButton::toggle);
+    addAction(playAction);
+
+    updateFrameControls();
+}
+
+QWidget *ViewerWindow::makeViewportPane(int index) {
+    auto *pane = new QWidget;
+    auto *layout = new QVBoxLayout(pane);
+    layout->setContentsMargins(1, 1, 1, 1);
+    layout->setSpacing(0);
+    auto *v = new viewport::Viewport(m_scene, m_selection);
+    m_viewports[std::size_t(index)] = v;
+
+    auto *controls = new QWidget;
+    auto *row = new QHBoxLayout(controls);
+    row->setContentsMargins(4, 2, 4, 2);
+    auto *mode = new QComboBox;
+    mode->addItems({QStringLiteral("Slice"), QStringLiteral("Projection"), QStringLiteral("Both"),
+                    QStringLiteral("As set per shape")});
+    mode->setCurrentIndex(index == 0 ? 0 : 2);
+    connect(mode, &QComboBox::currentIndexChanged, v, [v](int i) {
+        v->setMode(i == 3 ? std::nullopt : std::optional(viz::GeometryMode(i)));
+    });
+    auto *projection = new QComboBox;
+    projection->addItems({QStringLiteral("Perspective"), QStringLiteral("Parallel")});
+    connect(projection, &QComboBox::currentIndexChanged, v, [v](int i) {
+        v->setProjection(i == 0 ? ProjectionKind::Perspective : ProjectionKind::Parallel);
+    });
+    row->addWidget(new QLabel(QStringLiteral("Viewport %1").arg(index + 1)));
+    row->addWidget(mode);
+    row->addWidget(projection);
+    row->addStretch(1);
+    layout->addWidget(controls);
+    layout->addWidget(v, 1);
+    return pane;
+}
+
+void ViewerWindow::updateFrameControls() {
+    const doc::TimeSettings &t = m_scene.timeSettings();
+    const QSignalBlocker block(m_slider);
+    m_slider->setRange(int(std::ceil(t.start)), int(std::floor(t.end)));
+    m_slider->setValue(int(std::lround(m_scene.currentFrame())));
+    m_frameLabel->setText(QStringLiteral("frame %1 / %2")
+                              .arg(m_scene.currentFrame(), 0, 'f', 0)
+                              .arg(t.end, 0, 'f', 0));
+}
+
+void ViewerWindow::setPlaying(bool playing) {
+    if (m_play->isChecked() != playing) {
+        m_play->setChecked(playing); // comes back here through toggled
+        return;
+    }
+    m_play->setText(playing ? QStringLiteral("Pause") : QStringLiteral("Play"));
+    if (playing) {
+        m_playStartFrame = m_scene.currentFrame();
+        m_clock.start();
+        m_timer->start(int(std::max(1.0, 500.0 / m_scene.timeSettings().fps)));
+    } else {
+        m_timer->stop();
+    }
+}
+
+void ViewerWindow::step() {
+    // Real-time playback: the frame follows the clock (frames are skipped when drawing is
+    // slower than the scene's rate, as in Maya's "real-time" playback).
+    const doc::TimeSettings &t = m_scene.timeSettings();
+    const double length = std::floor(t.end) - std::ceil(t.start) + 1;
+    double frame = m_playStartFrame + std::floor(m_clock.elapsed() * t.fps / 1000.0);
+    if (length > 0)
+        frame = std::ceil(t.start) + std::fmod(frame - std::ceil(t.start), length);
+    if (frame != m_scene.currentFrame())
+        m_scene.setCurrentFrame(frame);
+}
+
+QImage ViewerWindow::screenshot() {
+    QImage image = grab().toImage().convertToFormat(QImage::Format_RGB32);
+    QPainter painter(&image);
+    for (auto *v : m_viewports) {
+        const QImage view = v->capture();
+        const QPoint at = v->mapTo(this, QPoint(0, 0));
+        const QPoint viewAt = at + QPoint(0, v->height() - view.height());
+        painter.drawImage(viewAt, view);
+    }
+    return image;
+}
+
+double ViewerWindow::measurePlayback(int frames) {
+    const doc::TimeSettings &t = m_scene.timeSettings();
+    const int start = int(std::ceil(t.start));
+    const int count = std::max(1, frames);
+    QElapsedTimer clock;
+    clock.start();
+    for (int i = 0; i < count; ++i) {
+        m_scene.setCurrentFrame(start + i % std::max(1, int(std::floor(t.end)) - start + 1));
+        for (auto *v : m_viewports)
+            v->syncNow();
+        for (auto *v : m_viewports)
+            v->capture();
+    }
+    return count / (clock.nsecsElapsed() / 1e9);
+}
+
+} // namespace fourveo::viewer

@@ -1,0 +1,106 @@
+#pragma once
+// A 4D viewport (paper sections 2.3, 4.2, 4.3): a Qt3D window inside a widget that shows a
+// document's scene at its current frame as cross-sections, projections or both, with projected
+// markers, the transform handles of the current node, a ground grid, a 4D axis indicator and a
+// heads-up line. Mouse and keys navigate its own 3D camera, move through 4D (edits of the
+// scene's 4D camera), select, and drag handles; every edit is a command on the scene's undo
+// stack, one step per drag.
+//
+// Several viewports may show one scene; each has its own mode, tool, keymap and 3D camera.
+#include <fourveo/document/types.h>
+#include <fourveo/mesh/projection.h>
+#include <fourveo/viz/camera3.h>
+#include <fourveo/viz/frame_geometry.h>
+#include <fourveo/viz/handles.h>
+#include <fourveo/viz/navigation.h>
+
+#include <QImage>
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+
+class QWindow;
+
+namespace fourveo::doc {
+class Scene;
+class SelectionModel;
+} // namespace fourveo::doc
+
+namespace fourveo::viewport {
+
+struct ViewportPrivate;
+
+class Viewport : public QWidget {
+    Q_OBJECT
+public:
+    Viewport(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent = nullptr);
+    ~Viewport() override;
+
+    /// Every 4D shape drawn this way; nullopt: each as its own display mode says.
+    void setMode(std::optional<viz::GeometryMode> mode);
+    std::optional<viz::GeometryMode> mode() const;
+    void setProjection(ProjectionKind kind);
+    ProjectionKind projection() const;
+    void setTool(viz::Tool tool);
+    viz::Tool tool() const;
+    /// Projected markers on or off (paper 4.2: "he can hide these markers").
+    void setMarkersVisible(bool visible);
+    bool markersVisible() const;
+    /// The ground grid on or off (G).
+    void setGridVisible(bool visible);
+    bool gridVisible() const;
+    /// With auto-key on, a drag keys the channels it changes at the current frame.
+    void setAutoKey(bool on);
+    bool autoKey() const;
+    void setKeymap(viz::KeymapPreset preset);
+    viz::KeymapPreset keymap() const;
+    /// Handle length on screen, in pixels (+ and − multiply it by 1.25).
+    void setHandlePixels(double pixels);
+    double handlePixels() const;
+
+    viz::Camera3 camera() const;
+    void setCamera(const viz::Camera3 &camera);
+    void frameSelected();
+    void frameAll();
+
+    /// Moves the slicing hyperplane along view w / turns the 4D view in the plane (axis, w),
+    /// axis 0..2 for xw, yw, zw. One undo step each; `merge` joins it to the previous one (the
+    /// moves of one drag). Creates and activates a 4D camera first when the scene has none.
+    bool shiftHyperplane(double distance, bool merge = false);
+    bool turn4D(int axis, double degrees, bool merge = false);
+
+    /// "frame 12 · slice · hyperplane w +0.00 · translate", as the heads-up line shows it.
+    QString headsUpText() const;
+    /// The mouse and key bindings of the current keymap, 4D navigation and tools.
+    QString helpText() const;
+
+    /// The Qt3D window (input goes to it; tests send events there).
+    QWindow *renderWindow() const;
+    /// Brings the drawn scene up to date with the document now (normally done on the next turn
+    /// of the event loop after a change).
+    void syncNow();
+    /// Renders and reads back the current image (waits for the render thread, at most
+    /// timeoutMs); a null image on failure.
+    QImage capture(int timeoutMs = 5000);
+    /// Window pixel coordinates of a point of the 3D world (nullopt behind the camera).
+    std::optional<QPointF> toWindow(const Vec3 &world) const;
+    /// What was drawn at the last sync: the geometry picking uses.
+    const viz::FrameGeometry &frameGeometry() const;
+    /// The handles drawn at the last sync (valid only when a node is current and a transform
+    /// tool is active).
+    const viz::HandleSet &handles() const;
+
+signals:
+    /// Mode, tool, camera or anything else the heads-up line shows changed.
+    void headsUpChanged(const QString &text);
+
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
+private:
+    friend class RenderWindow;
+    std::unique_ptr<ViewportPrivate> d;
+};
+
+} // namespace fourveo::viewport

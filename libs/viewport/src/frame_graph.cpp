@@ -1,0 +1,97 @@
+#include "frame_graph.h"
+
+#include <Qt3DCore/QEntity>
+#include <Qt3DCore/QTransform>
+#include <Qt3DRender/QCameraLens>
+#include <Qt3DRender/QCameraSelector>
+#include <Qt3DRender/QClearBuffers>
+#include <Qt3DRender/QLayer>
+#include <Qt3DRender/QLayerFilter>
+#include <Qt3DRender/QNoDraw>
+#include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QSortPolicy>
+#include <Qt3DRender/QViewport>
+
+#include <algorithm>
+
+namespace fourveo::viewport {
+
+namespace {
+
+Qt3DRender::QLayerFilter *layerFilter(Qt3DRender::QFrameGraphNode *parent,
+                                      Qt3DRender::QLayer *layer) {
+    auto *filter = new Qt3DRender::QLayerFilter(parent);
+    filter->addLayer(layer);
+    return filter;
+}
+
+Qt3DRender::QLayer *layer(Qt3DCore::QEntity *owner) {
+    auto *l = new Qt3DRender::QLayer(owner);
+    l->setRecursive(true);
+    return l;
+}
+
+} // namespace
+
+FrameGraph buildFrameGraph(Qt3DCore::QEntity *sceneRoot, const QColor &background) {
+    using namespace Qt3DRender;
+    FrameGraph g;
+    g.opaque = layer(sceneRoot);
+    g.translucent = layer(sceneRoot);
+    g.onTop = layer(sceneRoot);
+    g.indicator = layer(sceneRoot);
+
+    g.camera = new Qt3DCore::QEntity(sceneRoot);
+    g.lens = new QCameraLens;
+    g.cameraTransform = new Qt3DCore::QTransform;
+    g.camera->addComponent(g.lens);
+    g.camera->addComponent(g.cameraTransform);
+
+    g.indicatorCamera = new Qt3DCore::QEntity(sceneRoot);
+    auto *indicatorLens = new QCameraLens;
+    indicatorLens->setOrthographicProjection(-1.2f, 1.2f, -1.2f, 1.2f, 0.1f, 10.0f);
+    g.indicatorCameraTransform = new Qt3DCore::QTransform;
+    g.indicatorCamera->addComponent(indicatorLens);
+    g.indicatorCamera->addComponent(g.indicatorCameraTransform);
+
+    auto *surface = new QRenderSurfaceSelector;
+    g.root = surface;
+
+    auto *main = new QViewport(surface);
+    main->setNormalizedRect(QRectF(0, 0, 1, 1));
+    auto *cameraSelector = new QCameraSelector(main);
+    cameraSelector->setCamera(g.camera);
+
+    auto *clear = new QClearBuffers(cameraSelector);
+    clear->setBuffers(QClearBuffers::ColorDepthBuffer);
+    clear->setClearColor(background);
+    new QNoDraw(clear);
+
+    layerFilter(cameraSelector, g.opaque);
+    auto *sort = new QSortPolicy(layerFilter(cameraSelector, g.translucent));
+    sort->setSortTypes(QList<QSortPolicy::SortType>{QSortPolicy::BackToFront});
+
+    auto *clearDepth = new QClearBuffers(cameraSelector);
+    clearDepth->setBuffers(QClearBuffers::DepthBuffer);
+    layerFilter(clearDepth, g.onTop);
+
+    g.indicatorViewport = new QViewport(surface);
+    auto *indicatorSelector = new QCameraSelector(g.indicatorViewport);
+    indicatorSelector->setCamera(g.indicatorCamera);
+    auto *indicatorClear = new QClearBuffers(indicatorSelector);
+    indicatorClear->setBuffers(QClearBuffers::DepthBuffer);
+    // The capture serves one render view per request: the last one, after everything is drawn.
+    g.capture = new QRenderCapture(layerFilter(indicatorClear, g.indicator));
+    placeIndicator(g, 4, 3);
+    return g;
+}
+
+void placeIndicator(const FrameGraph &graph, int width, int height) {
+    const double w = std::max(width, 1), h = std::max(height, 1);
+    const double side = kIndicatorFraction * h;
+    graph.indicatorViewport->setNormalizedRect(
+        QRectF(0.01, 1.0 - side / h - 0.01, side / w, side / h));
+}
+
+} // namespace fourveo::viewport

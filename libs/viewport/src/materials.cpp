@@ -1,0 +1,159 @@
+#include "materials.h"
+
+#include <Qt3DRender/QBlendEquation>
+#include <Qt3DRender/QBlendEquationArguments>
+#include <Qt3DRender/QCullFace>
+#include <Qt3DRender/QDepthTest>
+#include <Qt3DRender/QEffect>
+#include <Qt3DRender/QGraphicsApiFilter>
+#include <Qt3DRender/QLineWidth>
+#include <Qt3DRender/QMaterial>
+#include <Qt3DRender/QNoDepthMask>
+#include <Qt3DRender/QParameter>
+#include <Qt3DRender/QRenderPass>
+#include <Qt3DRender/QShaderProgram>
+#include <Qt3DRender/QTechnique>
+
+#include <QVector4D>
+
+namespace fourveo::viewport {
+
+namespace {
+
+// Lit: a key light from the upper left and a head light, both in camera space, so the shading
+// does not change as the artist tumbles. Back faces are lit as front faces.
+const char *kSolidVertex = R"(#version 330 core
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+in vec4 vertexColor;
+uniform mat4 modelView;
+uniform mat3 modelViewNormal;
+uniform mat4 mvp;
+uniform vec4 tint;
+out vec3 vNormal;
+out vec3 vPosition;
+out vec4 vColor;
+void main() {
+    vNormal = modelViewNormal * vertexNormal;
+    vPosition = (modelView * vec4(vertexPosition, 1.0)).xyz;
+    vColor = tint.a > 0.0 ? tint : vertexColor;
+    gl_Position = mvp * vec4(vertexPosition, 1.0);
+}
+)";
+
+const char *kSolidFragment = R"(#version 330 core
+in vec3 vNormal;
+in vec3 vPosition;
+in vec4 vColor;
+uniform float highlight;
+out vec4 fragColor;
+void main() {
+    vec3 n = normalize(vNormal);
+    if (!gl_FrontFacing)
+        n = -n;
+    vec3 v = normalize(-vPosition);
+    vec3 key = normalize(vec3(-0.45, 0.75, 0.5));
+    float diffuse = 0.6 * max(dot(n, key), 0.0) + 0.3 * max(dot(n, v), 0.0);
+    float specular = 0.2 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
+    vec3 c = vColor.rgb * (0.25 + diffuse) + vec3(specular);
+    float rim = pow(1.0 - max(dot(n, v), 0.0), 2.0);
+    c = mix(c, vec3(0.4, 1.0, 0.6), highlight * (0.15 + 0.7 * rim));
+    fragColor = vec4(c, 1.0);
+}
+)";
+
+const char *kUnlitVertex = R"(#version 330 core
+in vec3 vertexPosition;
+in vec4 vertexColor;
+uniform mat4 mvp;
+uniform vec4 tint;
+uniform float highlight;
+uniform float alphaScale;
+out vec4 vColor;
+void main() {
+    vec4 c = tint.a > 0.0 ? tint : vertexColor;
+    vColor = vec4(mix(c.rgb, vec3(0.55, 1.0, 0.7), highlight * 0.6), c.a * alphaScale);
+    gl_Position = mvp * vec4(vertexPosition, 1.0);
+}
+)";
+
+const char *kUnlitFragment = R"(#version 330 core
+in vec4 vColor;
+out vec4 fragColor;
+void main() { fragColor = vColor; }
+)";
+
+Qt3DRender::QEffect *makeEffect(EffectKind kind, Qt3DCore::QNode *owner) {
+    using namespace Qt3DRender;
+    auto *effect = new QEffect(owner);
+    auto *technique = new QTechnique;
+    technique->graphicsApiFilter()->setApi(QGraphicsApiFilter::OpenGL);
+    technique->graphicsApiFilter()->setProfile(QGraphicsApiFilter::CoreProfile);
+    technique->graphicsApiFilter()->setMajorVersion(3);
+    technique->graphicsApiFilter()->setMinorVersion(3);
+
+    auto *pass = new QRenderPass;
+    auto *program = new QShaderProgram;
+    const bool lit = kind == EffectKind::Solid;
+    program->setVertexShaderCode(lit ? kSolidVertex : kUnlitVertex);
+    program->setFragmentShaderCode(lit ? kSolidFragment : kUnlitFragment);
+    pass->setShaderProgram(program);
+
+    auto *depth = new QDepthTest;
+    depth->setDepthFunction(QDepthTest::LessOrEqual);
+    pass->addRenderState(depth);
+    auto *cull = new QCullFace;
+    cull->setMode(kind == EffectKind::Outline ? QCullFace::Front : QCullFace::NoCulling);
+    pass->addRenderState(cull);
+    if (kind == EffectKind::Translucent) {
+        auto *blend = new QBlendEquation;
+        blend->setBlendFunction(QBlendEquation::Add);
+        auto *args = new QBlendEquationArguments;
+        args->setSourceRgba(QBlendEquationArguments::SourceAlpha);
+        args->setDestinationRgba(QBlendEquationArguments::OneMinusSourceAlpha);
+        pass->addRenderState(blend);
+        pass->addRenderState(args);
+        pass->addRenderState(new QNoDepthMask);
+    }
+    if (kind == EffectKind::WideLines) {
+        auto *width = new QLineWidth;
+        width->setValue(2.0f);
+        pass->addRenderState(width);
+    }
+    technique->addRenderPass(pass);
+    effect->addTechnique(technique);
+    return effect;
+}
+
+} // namespace
+
+Effects::Effects(Qt3DCore::QNode *owner) {
+    for (int i = 0; i < 5; ++i)
+        m_effects[i] = makeEffect(EffectKind(i), owner);
+}
+
+void Material::setTint(const QColor &color) const {
+    tint->setValue(QVector4D(color.redF(), color.greenF(), color.blueF(), color.alphaF()));
+}
+
+void Material::setHighlight(float amount) const {
+    highlight->setValue(amount);
+}
+
+Material makeMaterial(const Effects &effects, EffectKind kind, Qt3DCore::QNode *parent) {
+    Material m;
+    m.material = new Qt3DRender::QMaterial(parent);
+    m.material->setEffect(effects.effect(kind));
+    m.tint = new Qt3DRender::QParameter(QStringLiteral("tint"), QVector4D(0, 0, 0, 0));
+    m.highlight = new Qt3DRender::QParameter(QStringLiteral("highlight"), 0.0f);
+    // Projection faces and edges share their vertices; the faces' material makes them faint.
+    // Fainter than viz::kProjectionFaceAlpha: a tesseract's projection stacks up to six faces
+    // over its centre, and the slice inside (mode "both") must still show through.
+    m.material->addParameter(new Qt3DRender::QParameter(
+        QStringLiteral("alphaScale"), kind == EffectKind::Translucent ? kFaceAlpha : 1.0f));
+    m.material->addParameter(m.tint);
+    m.material->addParameter(m.highlight);
+    return m;
+}
+
+} // namespace fourveo::viewport

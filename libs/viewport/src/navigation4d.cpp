@@ -1,0 +1,102 @@
+// 4D navigation: edits of the scene's active 4D camera, like any other edit of a node's
+// channels (undoable, keyed with auto-key or when the camera is animated).
+//
+// The camera's local matrix is T·R (node.h). Moving the hyperplane by δ along view w moves the
+// camera along its own w axis: T' = T + δ·R·e_w. Turning the view in the plane (a, w) turns the
+// camera about its origin in its own frame: R' = R·R_aw(θ), so the view turns by −θ.
+#include "viewport_private.h"
+
+#include <fourveo/document/node_commands.h>
+#include <fourveo/document/scene.h>
+#include <fourveo/document/value_commands.h>
+#include <fourveo/math/transform.h>
+
+namespace fourveo::viewport {
+
+namespace {
+
+constexpr doc::Channel kTranslate[] = {doc::Channel::Tx, doc::Channel::Ty, doc::Channel::Tz,
+                                       doc::Channel::Tw};
+constexpr doc::Channel kRotate[] = {doc::Channel::Rxy, doc::Channel::Rxz, doc::Channel::Rxw,
+                                    doc::Channel::Ryz, doc::Channel::Ryw, doc::Channel::Rzw};
+
+} // namespace
+
+doc::NodeId ViewportPrivate::ensureCamera() {
+    if (scene.activeCamera() != doc::kNoNode)
+        return scene.activeCamera();
+    // The new camera is the default one (From (0,0,0,2), To 0: the identity view), so the
+    // picture does not change; the first camera of a scene becomes active by itself.
+    auto *add = new doc::AddNodeCommand(scene, doc::NodeType::Camera4, "camera4d");
+    std::string error;
+    if (!scene.push(add, &error)) {
+        message = QString::fromStdString(error);
+        return doc::kNoNode;
+    }
+    const doc::NodeId id = add->nodeId();
+    if (scene.activeCamera() != id &&
+        !scene.push(new doc::SetActiveCameraCommand(scene, id), &error)) {
+        message = QString::fromStdString(error);
+        return doc::kNoNode;
+    }
+    drag.reset();
+    return id;
+}
+
+bool ViewportPrivate::editCamera(int kind, double amount, DragSession &session) {
+    if (!std::isfinite(amount))
+        return false;
+    const doc::NodeId id = ensureCamera();
+    const doc::Node *camera = scene.node(id);
+    if (!camera)
+        return false;
+    if (camera->rotationMode() == doc::RotationMode::Rotor) {
+        message = QStringLiteral("4D navigation needs a camera in Euler rotation mode");
+        updateHeadsUp();
+        return false;
+    }
+    const double frame = scene.currentFrame();
+    Vec4 t;
+    PlaneAngles angles;
+    for (int i = 0; i < 4; ++i)
+        t[i] = camera->valueAt(kTranslate[i], frame);
+    for (int i = 0; i < 6; ++i)
+        angles[std::size_t(i)] = degToRad(camera->valueAt(kRotate[i], frame));
+
+    std::vector<doc::Channel> channels;
+    std::vector<double> values;
+    if (kind == ShiftW) {
+        t += amount * rotationMatrix(angles).col(3);
+        for (int i = 0; i < 4; ++i) {
+            channels.push_back(kTranslate[i]);
+            values.push_back(t[i]);
+        }
+    } else {
+        const Plane plane = kind == TurnXW ? Plane::XW : kind == TurnYW ? Plane::YW : Plane::ZW;
+        const PlaneAngles turned = viz::rotateAfterDrag(angles, plane, degToRad(amount));
+        for (int i = 0; i < 6; ++i) {
+            channels.push_back(kRotate[i]);
+            values.push_back(radToDeg(turned[std::size_t(i)]));
+        }
+    }
+    std::string error;
+    const bool keys = editNeedsKeys(scene, id, channels, autoKey);
+    if (!pushChannelEdit(session, scene, id, channels, values, keys, &error)) {
+        message = QString::fromStdString(error);
+        updateHeadsUp();
+        return false;
+    }
+    return true;
+}
+
+double ViewportPrivate::hyperplaneOffset() const {
+    // The camera's world frame is the inverse of the view; the hyperplane passes through its
+    // origin To, and its offset along its own w axis is To · w.
+    const Mat5 world = inverseAffine(evaluated.view);
+    const Vec4 to = world.topRightCorner<4, 1>();
+    const Vec4 w = world.topLeftCorner<4, 4>().col(3).normalized();
+    const double offset = to.dot(w);
+    return std::abs(offset) < 5e-13 ? 0.0 : offset;
+}
+
+} // namespace fourveo::viewport

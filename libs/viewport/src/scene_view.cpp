@@ -1,0 +1,439 @@
+// Keeping the Qt3D scene in step with the document: a sync evaluates the scene at its current
+// frame, recomputes the geometry only of the objects whose inputs changed (mesh, world matrix,
+// view, mode), rebuilds buffers only where the geometry or the colour changed, and moves the
+// markers, handles and the axis indicator.
+#include "viewport_private.h"
+
+#include <fourveo/document/scene.h>
+#include <fourveo/document/selection_model.h>
+#include <fourveo/viz/axis_indicator.h>
+
+#include <Qt3DCore/QEntity>
+#include <Qt3DCore/QTransform>
+#include <Qt3DExtras/QConeMesh>
+#include <Qt3DExtras/QCuboidMesh>
+#include <Qt3DExtras/QSphereMesh>
+#include <Qt3DRender/QCameraLens>
+#include <Qt3DRender/QLayer>
+#include <Qt3DRender/QMaterial>
+#include <Qt3DRender/QRenderSettings>
+
+#include <QLabel>
+#include <QQuaternion>
+#include <QTimer>
+
+#include <Eigen/LU>
+
+#include <cmath>
+
+namespace fourveo::viewport {
+
+QColor toQColor(const doc::Color4 &c) {
+    auto clamp = [](double v) { return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; };
+    return QColor::fromRgbF(float(clamp(c[0])), float(clamp(c[1])), float(clamp(c[2])),
+                            float(clamp(c[3])));
+}
+
+namespace {
+
+constexpr VertexLayout kSolidLayout{viz::kSolidStride, true};
+constexpr VertexLayout kLineLayout{viz::kLineStride, false};
+
+QMatrix4x4 toQMatrix(const Eigen::Matrix4d &m) {
+    return QMatrix4x4(viz::toFloatRowMajor(m).data());
+}
+
+QVector3D toQVector(const Vec3 &v) {
+    return QVector3D(float(v.x()), float(v.y()), float(v.z()));
+}
+
+// The rotation taking +y (the axis of Qt3D's cone) to `direction`.
+QQuaternion rotationFromY(const Vec3 &direction) {
+    return QQuaternion::rotationTo(QVector3D(0, 1, 0), toQVector(direction.normalized()));
+}
+
+void pushLine(std::vector<float> &out, const Vec3 &a, const Vec3 &b, const doc::Color4 &c) {
+    for (const Vec3 *p : {&a, &b}) {
+        out.insert(out.end(), {float(p->x()), float(p->y()), float(p->z()), float(c[0]),
+                               float(c[1]), float(c[2]), float(c[3])});
+    }
+}
+
+std::unique_ptr<HandleTip> makeTip(ViewportPrivate &d, Qt3DRender::QLayer *layer) {
+    auto tip = std::make_unique<HandleTip>();
+    tip->material = makeMaterial(*d.effects, EffectKind::Solid, d.root);
+    auto make = [&](Qt3DRender::QGeometryRenderer *mesh, Qt3DCore::QTransform *&transform) {
+        auto *e = new Qt3DCore::QEntity(d.root);
+        transform = new Qt3DCore::QTransform;
+        e->addComponent(mesh);
+        e->addComponent(transform);
+        e->addComponent(tip->material.material);
+        e->addComponent(layer);
+        e->setEnabled(false);
+        return e;
+    };
+    tip->cone = make(d.coneMesh, tip->coneTransform);
+    tip->cube = make(d.cubeMesh, tip->cubeTransform);
+    return tip;
+}
+
+} // namespace
+
+// ---- ObjectView ---------------------------------------------------------------------------
+
+ObjectView::ObjectView(ViewportPrivate &d, Qt3DCore::QEntity *parent)
+    : holder(new Qt3DCore::QEntity(parent))
+    , solidVertices(holder, kSolidLayout)
+    , projectionVertices(holder, kLineLayout)
+    , solidMaterial(makeMaterial(*d.effects, EffectKind::Solid, holder))
+    , lineMaterial(makeMaterial(*d.effects, EffectKind::Lines, holder))
+    , faceMaterial(makeMaterial(*d.effects, EffectKind::Translucent, holder))
+    , solid(holder, solidVertices, Primitive::Triangles, solidMaterial.material, d.graph.opaque,
+            true)
+    , lines(holder, projectionVertices, Primitive::Lines, lineMaterial.material, d.graph.opaque,
+            true)
+    , faces(holder, projectionVertices, Primitive::Triangles, faceMaterial.material,
+            d.graph.translucent, true) {}
+
+ObjectView::~ObjectView() {
+    delete holder;
+}
+
+void ObjectView::upload(const viz::ObjectBuffers &b) {
+    solidVertices.set(b.solidVertices);
+    solid.setVertexCount(solidVertices.count());
+    solid.setIndices(b.solidIndices);
+    projectionVertices.set(b.projectionVertices);
+    lines.setVertexCount(projectionVertices.count());
+    lines.setIndices(b.lineIndices);
+    faces.setVertexCount(projectionVertices.count());
+    faces.setIndices(b.faceIndices);
+}
+
+void ObjectView::setHighlight(bool on) {
+    if (on == highlighted)
+        return;
+    highlighted = on;
+    solidMaterial.setHighlight(on ? 1.0f : 0.0f);
+    lineMaterial.setHighlight(on ? 1.0f : 0.0f);
+    faceMaterial.setHighlight(on ? 0.5f : 0.0f);
+}
+
+// ---- construction -------------------------------------------------------------------------
+
+void ViewportPrivate::buildScene() {
+    root = new Qt3DCore::QEntity;
+    effects = std::make_unique<Effects>(root);
+    graph = buildFrameGraph(root, QColor::fromRgbF(0.24f, 0.25f, 0.27f));
+    window->setActiveFrameGraph(graph.root);
+    // Software GL under Xvfb: draw only when something changed.
+    window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
+
+    auto *sphere = new Qt3DExtras::QSphereMesh(root);
+    sphere->setRadius(1.0f);
+    sphere->setRings(16);
+    sphere->setSlices(24);
+    sphereMesh = sphere;
+    auto *cone = new Qt3DExtras::QConeMesh(root);
+    cone->setBottomRadius(0.35f);
+    cone->setTopRadius(0.0f);
+    cone->setLength(1.0f);
+    cone->setSlices(16);
+    coneMesh = cone;
+    auto *cube = new Qt3DExtras::QCuboidMesh(root);
+    cubeMesh = cube;
+
+    gridVertices = std::make_unique<VertexBuffer>(root, kLineLayout);
+    gridMaterial = makeMaterial(*effects, EffectKind::Lines, root);
+    grid = std::make_unique<GpuMesh>(root, *gridVertices, Primitive::Lines, gridMaterial.material,
+                                     graph.opaque, false);
+    std::vector<float> gridData;
+    viz::buildGroundGrid({}, gridData);
+    gridVertices->set(gridData);
+    grid->setVertexCount(gridVertices->count());
+
+    handleLineVertices = std::make_unique<VertexBuffer>(root, kLineLayout);
+    handleLineMaterial = makeMaterial(*effects, EffectKind::WideLines, root);
+    handleLines = std::make_unique<GpuMesh>(root, *handleLineVertices, Primitive::Lines,
+                                            handleLineMaterial.material, graph.onTop, false);
+    for (int i = 0; i < 4; ++i)
+        tips.push_back(makeTip(*this, graph.onTop));
+
+    indicatorVertices = std::make_unique<VertexBuffer>(root, kLineLayout);
+    indicatorMaterial = makeMaterial(*effects, EffectKind::WideLines, root);
+    indicatorLines = std::make_unique<GpuMesh>(root, *indicatorVertices, Primitive::Lines,
+                                               indicatorMaterial.material, graph.indicator, false);
+    for (int i = 0; i < 4; ++i)
+        indicatorTips.push_back(makeTip(*this, graph.indicator));
+
+    window->setRootEntity(root);
+    updateCamera();
+}
+
+void ViewportPrivate::scheduleSync() {
+    if (syncPending)
+        return;
+    syncPending = true;
+    QTimer::singleShot(0, &q, [this] {
+        if (syncPending)
+            sync();
+    });
+}
+
+// ---- sync ---------------------------------------------------------------------------------
+
+void ViewportPrivate::sync() {
+    syncPending = false;
+    doc::evaluate(scene, scene.currentFrame(), evaluated);
+    syncObjects();
+    syncMarkers();
+    syncHandles();
+    syncIndicator();
+    updateHeadsUp();
+}
+
+void ViewportPrivate::syncObjects() {
+    const bool allStale = forceRecompute || evaluated.view != lastView ||
+                          evaluated.perspectiveDistance != lastPerspective || mode != lastMode ||
+                          projection != lastProjection;
+    forceRecompute = false;
+    lastView = evaluated.view;
+    lastPerspective = evaluated.perspectiveDistance;
+    lastMode = mode;
+    lastProjection = projection;
+
+    for (auto &[id, view] : objects)
+        view->seen = false;
+
+    // Which objects need new geometry: collect them into `stale` and compute only those.
+    stale.frame = evaluated.frame;
+    stale.view = evaluated.view;
+    stale.perspectiveDistance = evaluated.perspectiveDistance;
+    stale.camera = evaluated.camera;
+    stale.nodes.clear();
+    stale.shapes.clear();
+    stale.objects.clear();
+    auto viewOf = [&](doc::NodeId id, bool &isNew) -> ObjectView & {
+        auto &slot = objects[id];
+        isNew = !slot;
+        if (!slot)
+            slot = std::make_unique<ObjectView>(*this, root);
+        slot->seen = true;
+        return *slot;
+    };
+    for (const doc::EvaluatedShape &s : evaluated.shapes) {
+        bool isNew = false;
+        ObjectView &v = viewOf(s.id, isNew);
+        const viz::GeometryMode m =
+            mode                                            ? *mode
+            : s.displayMode == doc::DisplayMode::Projection ? viz::GeometryMode::Projection
+            : s.displayMode == doc::DisplayMode::Both       ? viz::GeometryMode::Both
+                                                            : viz::GeometryMode::Slice;
+        if (isNew || allStale || v.mesh4 != s.mesh || v.world != s.world || v.mode != m) {
+            stale.shapes.push_back(s);
+            v.mesh4 = s.mesh;
+            v.world = s.world;
+            v.mode = m;
+            v.color = {-1, -1, -1, -1}; // new geometry: new buffers
+        }
+    }
+    for (const doc::EvaluatedObject3 &o : evaluated.objects) {
+        bool isNew = false;
+        ObjectView &v = viewOf(o.id, isNew);
+        if (isNew || allStale || v.mesh3 != o.mesh || v.transform != o.transform) {
+            stale.objects.push_back(o);
+            v.mesh3 = o.mesh;
+            v.transform = o.transform;
+            v.color = {-1, -1, -1, -1};
+        }
+    }
+    for (auto it = objects.begin(); it != objects.end();)
+        it = it->second->seen ? std::next(it) : objects.erase(it);
+
+    viz::FrameGeometryOptions options;
+    options.mode = mode;
+    options.projection = projection;
+    if (!stale.shapes.empty() || !stale.objects.empty())
+        viz::computeFrameGeometry(stale, options, computed);
+    else
+        computed.objects.clear();
+
+    // Assemble this frame's geometry in evaluation order: recomputed objects from `computed`,
+    // the others moved over from the previous frame.
+    std::swap(previous, frame);
+    frame.objects.clear();
+    std::map<doc::NodeId, std::size_t> fresh;
+    for (std::size_t i = 0; i < computed.objects.size(); ++i)
+        fresh[computed.objects[i].id] = i;
+    auto place = [&](doc::NodeId id, const doc::Color4 &color) {
+        ObjectView &v = *objects[id];
+        const auto f = fresh.find(id);
+        if (f != fresh.end())
+            frame.objects.push_back(std::move(computed.objects[f->second]));
+        else
+            frame.objects.push_back(std::move(previous.objects[v.frameIndex]));
+        v.frameIndex = frame.objects.size() - 1;
+        viz::ObjectGeometry &g = frame.objects.back();
+        if (v.color != color) {
+            g.color = color;
+            v.color = color;
+            viz::buildObjectBuffers(g, bufferOptions, buffers);
+            v.upload(buffers);
+        }
+        v.setHighlight(selection.isSelected(id));
+    };
+    for (const doc::EvaluatedShape &s : evaluated.shapes)
+        place(s.id, s.color);
+    for (const doc::EvaluatedObject3 &o : evaluated.objects)
+        place(o.id, o.color);
+}
+
+void ViewportPrivate::syncMarkers() {
+    if (markersVisible)
+        viz::computeMarkers(evaluated, markers);
+    else
+        markers.clear();
+    while (markerViews.size() < markers.size()) {
+        auto m = std::make_unique<MarkerView>();
+        auto make = [&](Material &material, EffectKind kind, Qt3DCore::QTransform *&transform) {
+            material = makeMaterial(*effects, kind, root);
+            auto *e = new Qt3DCore::QEntity(root);
+            transform = new Qt3DCore::QTransform;
+            e->addComponent(sphereMesh);
+            e->addComponent(transform);
+            e->addComponent(material.material);
+            e->addComponent(graph.opaque);
+            return e;
+        };
+        m->sphere = make(m->sphereMaterial, EffectKind::Solid, m->sphereTransform);
+        m->outline = make(m->outlineMaterial, EffectKind::Outline, m->outlineTransform);
+        m->outlineMaterial.setTint(toQColor(viz::kMarkerOutlineColor));
+        markerViews.push_back(std::move(m));
+    }
+    for (std::size_t i = 0; i < markerViews.size(); ++i) {
+        MarkerView &v = *markerViews[i];
+        const bool on = i < markers.size();
+        v.sphere->setEnabled(on);
+        v.outline->setEnabled(on);
+        if (!on)
+            continue;
+        const viz::Marker &m = markers[i];
+        v.sphereTransform->setTranslation(toQVector(m.position));
+        v.sphereTransform->setScale(float(m.radius));
+        v.outlineTransform->setTranslation(toQVector(m.position));
+        // The outline is a fixed fraction of the radius, plus a little so the smallest
+        // markers still show a rim.
+        v.outlineTransform->setScale(float(m.radius * 1.25 + 0.004));
+        v.sphereMaterial.setTint(toQColor(m.color));
+    }
+}
+
+double ViewportPrivate::handleSize(const Vec3 &origin) const {
+    const double depth = std::max(camera.depthOf(origin), camera.nearPlane);
+    return handlePixels * camera.worldPerPixel(depth, windowHeight());
+}
+
+void ViewportPrivate::syncHandles() {
+    const doc::NodeId node = selection.current();
+    handles = {};
+    handleAxes.reset();
+    handleNode = doc::kNoNode;
+    if (tool != viz::Tool::Select && node != doc::kNoNode && selection.isSelected(node)) {
+        handleAxes = viz::nodeAxes(evaluated, node);
+        if (handleAxes) {
+            handles = viz::computeHandles(*handleAxes, handleSize(handleAxes->origin.head<3>()));
+            handleNode = node;
+        }
+    }
+    const HandlePick &shown = gesture == Gesture::Handle ? active : hover;
+    lineScratch.clear();
+    for (int a = 0; a < 4; ++a) {
+        HandleTip &tip = *tips[std::size_t(a)];
+        tip.cone->setEnabled(false);
+        tip.cube->setEnabled(false);
+        if (!handles.valid || tool == viz::Tool::Rotate)
+            continue;
+        const viz::AxisHandle &h = handles.axes[std::size_t(a)];
+        if (!h.enabled)
+            continue;
+        const bool lit = shown.kind == HandlePick::Kind::Axis && shown.index == a;
+        const doc::Color4 color = lit ? viz::handleHighlightColor() : h.color;
+        if (h.length > 1e-9)
+            pushLine(lineScratch, handles.origin, h.tip, color);
+        tip.material.setTint(toQColor(color));
+        const float s = float(handles.size);
+        // A collapsed axis (along view w) keeps its tip at the origin, pointing up, so it can
+        // still be grabbed (handle_drag.h falls back to vertical mouse motion).
+        const Vec3 dir = h.length > 1e-9 ? h.direction : Vec3(0, 1, 0);
+        if (tool == viz::Tool::Translate) {
+            tip.coneTransform->setTranslation(toQVector(h.tip + dir * 0.09 * handles.size));
+            tip.coneTransform->setRotation(rotationFromY(dir));
+            tip.coneTransform->setScale(0.18f * s);
+            tip.cone->setEnabled(true);
+        } else {
+            tip.cubeTransform->setTranslation(toQVector(h.tip));
+            tip.cubeTransform->setRotation(rotationFromY(dir));
+            tip.cubeTransform->setScale(0.1f * s);
+            tip.cube->setEnabled(true);
+        }
+    }
+    if (handles.valid && tool == viz::Tool::Rotate) {
+        for (int p = 0; p < 6; ++p) {
+            const viz::RotationCircle &c = handles.circles[std::size_t(p)];
+            if (!c.enabled)
+                continue;
+            const bool lit = shown.kind == HandlePick::Kind::Circle && shown.index == p;
+            const doc::Color4 color = lit ? viz::handleHighlightColor() : c.color;
+            for (int k = 0; k < viz::kCircleVertexCount; ++k)
+                pushLine(lineScratch, c.points[std::size_t(k)],
+                         c.points[std::size_t((k + 1) % viz::kCircleVertexCount)], color);
+        }
+    }
+    handleLineVertices->set(lineScratch);
+    handleLines->setVertexCount(handleLineVertices->count());
+}
+
+void ViewportPrivate::syncIndicator() {
+    const auto axes = viz::computeAxisIndicator(evaluated);
+    lineScratch.clear();
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+        const viz::IndicatorAxis &a = axes[i];
+        const Vec3 tip = a.direction * a.length;
+        if (a.length > 1e-9)
+            pushLine(lineScratch, Vec3::Zero(), tip, a.color);
+        HandleTip &t = *indicatorTips[i];
+        t.material.setTint(toQColor(a.color));
+        t.cubeTransform->setTranslation(toQVector(tip));
+        t.cubeTransform->setScale(0.16f);
+        t.cube->setEnabled(true);
+    }
+    indicatorVertices->set(lineScratch);
+    indicatorLines->setVertexCount(indicatorVertices->count());
+}
+
+void ViewportPrivate::updateCamera() {
+    const double w = windowWidth(), h = windowHeight();
+    graph.lens->setProjectionMatrix(toQMatrix(camera.projectionMatrix(w / h)));
+    const Eigen::Matrix4d view = camera.viewMatrix();
+    graph.cameraTransform->setMatrix(toQMatrix(view.inverse()));
+    // The indicator's camera turns with the main one, three units from the indicator's origin.
+    Eigen::Matrix4d indicatorView = Eigen::Matrix4d::Identity();
+    indicatorView.topLeftCorner<3, 3>() = view.topLeftCorner<3, 3>();
+    indicatorView(2, 3) = -3.0;
+    graph.indicatorCameraTransform->setMatrix(toQMatrix(indicatorView.inverse()));
+    placeIndicator(graph, int(w), int(h));
+    // Handles keep their size on screen.
+    if (handles.valid)
+        syncHandles();
+    updateHeadsUp();
+}
+
+void ViewportPrivate::updateHeadsUp() {
+    const QString text = q.headsUpText();
+    if (headsUp->text() != text) {
+        headsUp->setText(text);
+        emit q.headsUpChanged(text);
+    }
+}
+
+} // namespace fourveo::viewport

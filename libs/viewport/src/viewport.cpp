@@ -1,0 +1,281 @@
+// The Viewport widget: settings, the heads-up line, help, capture, and the wiring to the
+// document's signals.
+#include "viewport_private.h"
+
+#include <fourveo/document/scene.h>
+#include <fourveo/document/selection_model.h>
+
+#include <Qt3DCore/QEntity>
+#include <Qt3DRender/QRenderCapture>
+
+#include <QEventLoop>
+#include <QLabel>
+#include <QTimer>
+#include <QVBoxLayout>
+
+namespace fourveo::viewport {
+
+namespace {
+
+const char *toolName(viz::Tool tool) {
+    switch (tool) {
+    case viz::Tool::Select:
+        return "select";
+    case viz::Tool::Translate:
+        return "translate";
+    case viz::Tool::Rotate:
+        return "rotate";
+    case viz::Tool::Scale:
+        return "scale";
+    }
+    return "select";
+}
+
+} // namespace
+
+ViewportPrivate::ViewportPrivate(Viewport &q, doc::Scene &scene, doc::SelectionModel &selection)
+    : q(q)
+    , scene(scene)
+    , selection(selection)
+    , drag(scene) {
+    // A milder cue than the default keeps the object's own colour recognisable in projections.
+    bufferOptions.depthCueStrength = 0.5;
+}
+
+ViewportPrivate::~ViewportPrivate() = default;
+
+double ViewportPrivate::windowWidth() const {
+    return std::max(1, window ? window->width() : 1);
+}
+double ViewportPrivate::windowHeight() const {
+    return std::max(1, window ? window->height() : 1);
+}
+
+void ViewportPrivate::setTool(viz::Tool t) {
+    tool = t;
+    hover = {};
+    syncHandles();
+    updateHeadsUp();
+}
+
+Viewport::Viewport(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent)
+    : QWidget(parent)
+    , d(std::make_unique<ViewportPrivate>(*this, scene, selection)) {
+    d->window = new RenderWindow(*d);
+    d->container = QWidget::createWindowContainer(d->window, this);
+    d->container->setFocusPolicy(Qt::StrongFocus);
+    d->container->setMinimumSize(160, 120);
+    d->headsUp = new QLabel(this);
+    // A long line must not widen the viewport.
+    d->headsUp->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    d->headsUp->setStyleSheet(
+        QStringLiteral("QLabel { background: #2b2d31; color: #d8d8d8; padding: 2px 6px; "
+                       "font-family: monospace; }"));
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(d->headsUp);
+    layout->addWidget(d->container, 1);
+    d->buildScene();
+
+    connect(&scene, &doc::Scene::changed, this, [this](const doc::ChangeEvent &event) {
+        if (event.kind == doc::ChangeEvent::Kind::SceneReset)
+            d->forceRecompute = true;
+        d->scheduleSync();
+    });
+    connect(&scene, &doc::Scene::currentFrameChanged, this, [this] { d->scheduleSync(); });
+    connect(&selection, &doc::SelectionModel::selectionChanged, this,
+            [this] { d->scheduleSync(); });
+    connect(&selection, &doc::SelectionModel::currentChanged, this, [this] { d->scheduleSync(); });
+    d->sync();
+}
+
+Viewport::~Viewport() {
+    // The Qt3D scene belongs to the window's aspect engine; the window goes with the container.
+    d->objects.clear();
+}
+
+void Viewport::setMode(std::optional<viz::GeometryMode> mode) {
+    d->mode = mode;
+    d->scheduleSync();
+}
+std::optional<viz::GeometryMode> Viewport::mode() const {
+    return d->mode;
+}
+
+void Viewport::setProjection(ProjectionKind kind) {
+    d->projection = kind;
+    d->scheduleSync();
+}
+ProjectionKind Viewport::projection() const {
+    return d->projection;
+}
+
+void Viewport::setTool(viz::Tool tool) {
+    d->setTool(tool);
+}
+viz::Tool Viewport::tool() const {
+    return d->tool;
+}
+
+void Viewport::setMarkersVisible(bool visible) {
+    d->markersVisible = visible;
+    d->scheduleSync();
+}
+bool Viewport::markersVisible() const {
+    return d->markersVisible;
+}
+
+void Viewport::setGridVisible(bool visible) {
+    d->grid->setEnabled(visible);
+}
+bool Viewport::gridVisible() const {
+    return d->grid->entity()->isEnabled();
+}
+
+void Viewport::setAutoKey(bool on) {
+    d->autoKey = on;
+    d->updateHeadsUp();
+}
+bool Viewport::autoKey() const {
+    return d->autoKey;
+}
+
+void Viewport::setKeymap(viz::KeymapPreset preset) {
+    d->keymapPreset = preset;
+}
+viz::KeymapPreset Viewport::keymap() const {
+    return d->keymapPreset;
+}
+
+void Viewport::setHandlePixels(double pixels) {
+    d->handlePixels = std::clamp(pixels, 20.0, 600.0);
+    d->syncHandles();
+}
+double Viewport::handlePixels() const {
+    return d->handlePixels;
+}
+
+viz::Camera3 Viewport::camera() const {
+    return d->camera;
+}
+void Viewport::setCamera(const viz::Camera3 &camera) {
+    d->camera = camera;
+    d->updateCamera();
+}
+
+void Viewport::frameSelected() {
+    const viz::Bounds3 bounds = viz::boundsOf(d->frame, d->selection.selected());
+    if (viz::frameBounds(d->camera, bounds, d->windowWidth() / d->windowHeight()))
+        d->updateCamera();
+}
+
+void Viewport::frameAll() {
+    const viz::Bounds3 bounds = viz::boundsOf(d->frame);
+    if (viz::frameBounds(d->camera, bounds, d->windowWidth() / d->windowHeight()))
+        d->updateCamera();
+}
+
+bool Viewport::shiftHyperplane(double distance, bool merge) {
+    if (!merge)
+        d->drag.reset();
+    return d->editCamera(ShiftW, distance, d->drag);
+}
+
+bool Viewport::turn4D(int axis, double degrees, bool merge) {
+    if (axis < 0 || axis > 2)
+        return false;
+    if (!merge)
+        d->drag.reset();
+    return d->editCamera(axis, degrees, d->drag);
+}
+
+QString Viewport::headsUpText() const {
+    const QString mode =
+        d->mode ? QString::fromLatin1(viz::geometryModeName(*d->mode)) : QStringLiteral("as set");
+    const QString proj = d->projection == ProjectionKind::Perspective ? QStringLiteral("persp")
+                                                                      : QStringLiteral("parallel");
+    QString text = QStringLiteral("frame %1 · %2 (%3) · hyperplane w %4 · %5")
+                       .arg(d->scene.currentFrame(), 0, 'f', 0)
+                       .arg(mode, proj)
+                       .arg(d->hyperplaneOffset(), 0, 'f', 2)
+                       .arg(QString::fromLatin1(toolName(d->tool)));
+    if (d->hyperplaneOffset() >= 0)
+        text.replace(QStringLiteral("w -0.00"), QStringLiteral("w 0.00"));
+    if (d->autoKey)
+        text += QStringLiteral(" · auto-key");
+    if (!d->markersVisible)
+        text += QStringLiteral(" · markers off");
+    if (!d->message.isEmpty())
+        text += QStringLiteral(" · ") + d->message;
+    return text;
+}
+
+QString Viewport::helpText() const {
+    const viz::Keymap &k = viz::keymap(d->keymapPreset);
+    QString text = QStringLiteral("Keymap: %1\n").arg(QString::fromStdString(k.name));
+    if (d->keymapPreset == viz::KeymapPreset::Maya)
+        text += QStringLiteral("  Alt+LMB tumble, Alt+MMB track, Alt+RMB or wheel dolly\n"
+                               "  F frame selected, A frame all\n");
+    else
+        text += QStringLiteral("  MMB orbit, Shift+MMB pan, Ctrl+MMB or wheel zoom\n"
+                               "  Keypad . frame selected, Home frame all\n");
+    text += QStringLiteral(
+        "Tools: Q select, W translate, E rotate, R scale; + / - handle size; Ctrl snaps a drag\n"
+        "Select: click an object (its slice, projection or marker), Shift+click toggles,\n"
+        "  click on empty space clears\n"
+        "4D navigation (moves the scene's 4D camera; undoable, keyed with auto-key):\n"
+        "  Shift+Alt+LMB drag: turn in xw (left/right) and yw (up/down)\n"
+        "  Shift+Alt+RMB drag: turn in zw (left/right)\n"
+        "  Shift+Alt+MMB drag: move the hyperplane along view w (up/down)\n"
+        "  [ and ]: move the hyperplane by -0.1 / +0.1 along view w\n"
+        "  J / L: turn xw -5 / +5 degrees;  I / K: yw;  U / O: zw\n"
+        "Display: 1 slice, 2 projection, 3 both, 4 each shape's own mode;\n"
+        "  P parallel / perspective projection; M markers on / off; G grid on / off");
+    return text;
+}
+
+QWindow *Viewport::renderWindow() const {
+    return d->window;
+}
+
+void Viewport::syncNow() {
+    d->sync();
+}
+
+QImage Viewport::capture(int timeoutMs) {
+    if (d->syncPending)
+        d->sync();
+    Qt3DRender::QRenderCaptureReply *reply = d->graph.capture->requestCapture();
+    QEventLoop loop;
+    QTimer timer;
+    timer.setSingleShot(true);
+    connect(&timer, &QTimer::timeout, &loop, &QEventLoop::quit);
+    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
+    timer.start(timeoutMs);
+    if (!reply->isComplete())
+        loop.exec();
+    QImage image = reply->isComplete() ? reply->image() : QImage();
+    reply->deleteLater();
+    return image;
+}
+
+std::optional<QPointF> Viewport::toWindow(const Vec3 &world) const {
+    const auto p = d->camera.toScreen(world, d->windowWidth(), d->windowHeight());
+    if (!p)
+        return std::nullopt;
+    return QPointF(p->x(), p->y());
+}
+
+const viz::FrameGeometry &Viewport::frameGeometry() const {
+    return d->frame;
+}
+const viz::HandleSet &Viewport::handles() const {
+    return d->handles;
+}
+
+void Viewport::resizeEvent(QResizeEvent *event) {
+    QWidget::resizeEvent(event);
+}
+
+} // namespace fourveo::viewport

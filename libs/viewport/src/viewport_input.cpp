@@ -1,0 +1,435 @@
+// Mouse and keys: 3D navigation through the keymap, 4D navigation, click selection, and handle
+// drags measured from the press (handle_drag.h) and pushed as one merged undo step.
+#include "viewport_private.h"
+
+#include <fourveo/document/scene.h>
+#include <fourveo/document/selection_model.h>
+#include <fourveo/viz/picking.h>
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace fourveo::viewport {
+
+namespace {
+
+/// A press that moves less than this (pixels) before the release is a click.
+constexpr double kClickSlop = 4.0;
+/// How close (pixels) the cursor must be to a handle to grab it.
+constexpr double kHandleGrabPixels = 9.0;
+/// 4D drags: degrees per pixel and hyperplane units per pixel.
+constexpr double k4DTurnPerPixel = 0.4;
+constexpr double k4DShiftPerPixel = 0.01;
+
+constexpr doc::Channel kTranslate[] = {doc::Channel::Tx, doc::Channel::Ty, doc::Channel::Tz,
+                                       doc::Channel::Tw};
+constexpr doc::Channel kScale[] = {doc::Channel::Sx, doc::Channel::Sy, doc::Channel::Sz,
+                                   doc::Channel::Sw};
+constexpr doc::Channel kRotate[] = {doc::Channel::Rxy, doc::Channel::Rxz, doc::Channel::Rxw,
+                                    doc::Channel::Ryz, doc::Channel::Ryw, doc::Channel::Rzw};
+
+double segmentDistance(const viz::Vec2 &p, const viz::Vec2 &a, const viz::Vec2 &b) {
+    const viz::Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (p - (a + t * ab)).norm();
+}
+
+viz::Vec2 toVec2(const QPointF &p) {
+    return viz::Vec2(p.x(), p.y());
+}
+
+} // namespace
+
+// ---- RenderWindow -------------------------------------------------------------------------
+
+RenderWindow::RenderWindow(ViewportPrivate &d)
+    : Qt3DExtras::Qt3DWindow(nullptr, Qt3DRender::API::OpenGL)
+    , d(d) {}
+
+void RenderWindow::mousePressEvent(QMouseEvent *event) {
+    d.mousePress(event);
+}
+void RenderWindow::mouseMoveEvent(QMouseEvent *event) {
+    d.mouseMove(event);
+}
+void RenderWindow::mouseReleaseEvent(QMouseEvent *event) {
+    d.mouseRelease(event);
+}
+void RenderWindow::wheelEvent(QWheelEvent *event) {
+    d.wheel(event);
+}
+void RenderWindow::keyPressEvent(QKeyEvent *event) {
+    if (!d.key(event))
+        Qt3DExtras::Qt3DWindow::keyPressEvent(event);
+}
+void RenderWindow::resizeEvent(QResizeEvent *event) {
+    Qt3DExtras::Qt3DWindow::resizeEvent(event);
+    d.updateCamera();
+}
+
+// ---- helpers ------------------------------------------------------------------------------
+
+viz::Ray3 ViewportPrivate::ray3(const QPointF &pos) const {
+    const viz::Ray r = camera.rayThrough(pos.x(), pos.y(), windowWidth(), windowHeight());
+    return {r.origin, r.direction};
+}
+
+HandlePick ViewportPrivate::pickHandle(const QPointF &pos) const {
+    HandlePick best;
+    if (!handles.valid || tool == viz::Tool::Select)
+        return best;
+    const viz::Vec2 p = toVec2(pos);
+    const double w = windowWidth(), h = windowHeight();
+    double bestDistance = kHandleGrabPixels;
+    const auto origin = camera.toScreen(handles.origin, w, h);
+    if (!origin)
+        return best;
+    if (tool == viz::Tool::Rotate) {
+        for (int c = 0; c < 6; ++c) {
+            const viz::RotationCircle &circle = handles.circles[std::size_t(c)];
+            if (!circle.enabled)
+                continue;
+            for (int k = 0; k < viz::kCircleVertexCount; ++k) {
+                const auto a = camera.toScreen(circle.points[std::size_t(k)], w, h);
+                const auto b = camera.toScreen(
+                    circle.points[std::size_t((k + 1) % viz::kCircleVertexCount)], w, h);
+                if (!a || !b)
+                    continue;
+                const double dist = segmentDistance(p, *a, *b);
+                if (dist < bestDistance) {
+                    bestDistance = dist;
+                    best = {HandlePick::Kind::Circle, c,
+                            (p - *a).norm() <= (p - *b).norm() ? k
+                                                               : (k + 1) % viz::kCircleVertexCount};
+                }
+            }
+        }
+        return best;
+    }
+    // Tips first: a collapsed axis has its tip on the origin, where every shaft starts.
+    for (int pass = 0; pass < 2 && best.kind == HandlePick::Kind::None; ++pass) {
+        for (int a = 0; a < 4; ++a) {
+            const viz::AxisHandle &handle = handles.axes[std::size_t(a)];
+            if (!handle.enabled)
+                continue;
+            const auto tip = camera.toScreen(handle.tip, w, h);
+            if (!tip)
+                continue;
+            const double dist =
+                pass == 0 ? (p - *tip).norm() - 4.0 : segmentDistance(p, *origin, *tip);
+            if (dist < bestDistance) {
+                bestDistance = dist;
+                best = {HandlePick::Kind::Axis, a, 0};
+            }
+        }
+    }
+    return best;
+}
+
+void ViewportPrivate::clickSelect(const QPointF &pos, Qt::KeyboardModifiers modifiers) {
+    std::vector<viz::PickSphere> spheres;
+    spheres.reserve(markers.size());
+    for (const viz::Marker &m : markers)
+        spheres.push_back({m.id, m.position, m.radius});
+    const viz::Ray ray = camera.rayThrough(pos.x(), pos.y(), windowWidth(), windowHeight());
+    const auto hit = viz::pick(ray, frame, spheres);
+    if (modifiers & Qt::ShiftModifier) {
+        if (hit)
+            selection.toggle(hit->id);
+    } else if (hit) {
+        selection.setSelection({hit->id});
+    } else {
+        selection.clear();
+    }
+}
+
+// ---- handle drags -------------------------------------------------------------------------
+
+void ViewportPrivate::startHandleDrag(const HandlePick &pick, const QPointF &pos) {
+    const doc::Node *node = scene.node(handleNode);
+    if (!node || !handleAxes)
+        return;
+    if (pick.kind == HandlePick::Kind::Circle && node->rotationMode() == doc::RotationMode::Rotor) {
+        message = QStringLiteral("rotate handles need Euler rotation (this node uses a rotor)");
+        updateHeadsUp();
+        return;
+    }
+    gesture = Gesture::Handle;
+    active = pick;
+    dragNode = handleNode;
+    dragAxes = *handleAxes;
+    dragHandles = handles;
+    dragStartRay = ray3(pos);
+    drag.reset();
+    const double f = scene.currentFrame();
+    for (int i = 0; i < 4; ++i) {
+        startTranslate[i] = node->hasChannel(kTranslate[i]) ? node->valueAt(kTranslate[i], f) : 0;
+        startScale[i] = node->hasChannel(kScale[i]) ? node->valueAt(kScale[i], f) : 1;
+    }
+    for (int i = 0; i < 6; ++i)
+        startRotate[std::size_t(i)] =
+            node->hasChannel(kRotate[i]) ? degToRad(node->valueAt(kRotate[i], f)) : 0;
+    std::vector<doc::Channel> channels;
+    const doc::Channel *set = tool == viz::Tool::Translate ? kTranslate
+                              : tool == viz::Tool::Scale   ? kScale
+                                                           : kRotate;
+    for (int i = 0; i < (tool == viz::Tool::Rotate ? 6 : 4); ++i)
+        if (node->hasChannel(set[i]))
+            channels.push_back(set[i]);
+    dragKeys = editNeedsKeys(scene, dragNode, channels, autoKey);
+    syncHandles();
+}
+
+void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers modifiers) {
+    const doc::Node *node = scene.node(dragNode);
+    if (!node)
+        return;
+    const double w = windowWidth(), h = windowHeight();
+    const viz::Vec2 delta = toVec2(pos - pressPos);
+    const bool snap = modifiers & Qt::ControlModifier;
+    const viz::SnapIncrements increments;
+    const double size = dragHandles.size;
+    const double unitsPerPixel =
+        camera.worldPerPixel(std::max(camera.depthOf(dragHandles.origin), camera.nearPlane), h);
+    std::vector<doc::Channel> channels;
+    std::vector<double> values;
+
+    if (active.kind == HandlePick::Kind::Axis) {
+        const int a = active.index;
+        const viz::AxisHandle &handle = dragHandles.axes[std::size_t(a)];
+        std::optional<double> distance =
+            viz::axisDragDistance(handle, dragHandles.origin, dragStartRay, ray3(pos));
+        if (!distance) {
+            // One view unit along the 4D axis moves the handle by `length` in 3D.
+            const auto o = camera.toScreen(dragHandles.origin, w, h);
+            const auto t =
+                camera.toScreen(dragHandles.origin + handle.length * handle.direction, w, h);
+            const viz::Vec2 perUnit = o && t ? viz::Vec2(*t - *o) : viz::Vec2::Zero();
+            distance = viz::screenDragAmount(delta, perUnit, unitsPerPixel);
+        }
+        if (tool == viz::Tool::Translate) {
+            const double d =
+                snap ? viz::snapToIncrement(*distance, increments.translate) : *distance;
+            const Vec4 t = viz::translateAfterDrag(dragAxes, startTranslate, a, d);
+            for (int i = 0; i < 4; ++i)
+                if (node->hasChannel(kTranslate[i])) {
+                    channels.push_back(kTranslate[i]);
+                    values.push_back(t[i]);
+                }
+        } else {
+            double factor = viz::scaleFactorFromDrag(*distance, size);
+            if (snap)
+                factor = viz::snapScaleFactor(factor, increments.scale);
+            const Vec4 s = viz::scaleAfterDrag(startScale, a, factor);
+            for (int i = 0; i < 4; ++i)
+                if (node->hasChannel(kScale[i])) {
+                    channels.push_back(kScale[i]);
+                    values.push_back(s[i]);
+                }
+        }
+    } else if (active.kind == HandlePick::Kind::Circle) {
+        const viz::RotationCircle &circle = dragHandles.circles[std::size_t(active.index)];
+        const Vec3 point = circle.points[std::size_t(active.vertex)];
+        const Vec3 tangent = viz::circleTangent(circle, active.vertex);
+        // The grabbed point's movement on screen per radian (a small step, so perspective is
+        // followed closely).
+        constexpr double step = 1e-3;
+        const auto a = camera.toScreen(point, w, h);
+        const auto b = camera.toScreen(point + step * tangent, w, h);
+        const viz::Vec2 perRadian = a && b ? viz::Vec2((*b - *a) / step) : viz::Vec2::Zero();
+        double angle = viz::screenDragAmount(delta, perRadian, degToRad(0.5));
+        if (snap)
+            angle = viz::snapToIncrement(angle, degToRad(increments.rotateDegrees));
+        const PlaneAngles r = viz::rotateAfterDrag(startRotate, Plane(active.index), angle);
+        for (int i = 0; i < 6; ++i)
+            if (node->hasChannel(kRotate[i])) {
+                channels.push_back(kRotate[i]);
+                values.push_back(radToDeg(r[std::size_t(i)]));
+            }
+    }
+    if (channels.empty())
+        return;
+    std::string error;
+    if (!pushChannelEdit(drag, scene, dragNode, channels, values, dragKeys, &error)) {
+        message = QString::fromStdString(error);
+        updateHeadsUp();
+    }
+}
+
+// ---- events -------------------------------------------------------------------------------
+
+void ViewportPrivate::mousePress(QMouseEvent *event) {
+    if (gesture != Gesture::None)
+        return;
+    message.clear();
+    const QPointF pos = event->position();
+    pressPos = lastPos = pos;
+    gestureButton = event->button();
+    const Qt::KeyboardModifiers mods = event->modifiers() & ~Qt::KeypadModifier;
+    if (mods == k4DModifiers) {
+        gesture = Gesture::Navigate4D;
+        drag.reset();
+        return;
+    }
+    navAction = viz::dragAction(viz::keymap(keymapPreset), event->button(), mods);
+    if (navAction != viz::NavAction::None) {
+        gesture = Gesture::Navigate;
+        return;
+    }
+    if (event->button() != Qt::LeftButton)
+        return;
+    const HandlePick pick = pickHandle(pos);
+    if (pick.kind != HandlePick::Kind::None) {
+        startHandleDrag(pick, pos);
+        if (gesture == Gesture::Handle)
+            return;
+    }
+    gesture = Gesture::Click;
+}
+
+void ViewportPrivate::mouseMove(QMouseEvent *event) {
+    const QPointF pos = event->position();
+    const QPointF step = pos - lastPos;
+    lastPos = pos;
+    switch (gesture) {
+    case Gesture::None: {
+        const HandlePick pick = pickHandle(pos);
+        if (!(pick == hover)) {
+            hover = pick;
+            syncHandles();
+        }
+        return;
+    }
+    case Gesture::Click:
+        return;
+    case Gesture::Navigate:
+        viz::applyDrag(camera, viz::keymap(keymapPreset), navAction, step.x(), step.y(),
+                       windowHeight());
+        updateCamera();
+        return;
+    case Gesture::Navigate4D:
+        if (gestureButton == Qt::LeftButton) {
+            if (step.x() != 0)
+                editCamera(TurnXW, step.x() * k4DTurnPerPixel, drag);
+            if (step.y() != 0)
+                editCamera(TurnYW, step.y() * k4DTurnPerPixel, drag);
+        } else if (gestureButton == Qt::RightButton) {
+            if (step.x() != 0)
+                editCamera(TurnZW, step.x() * k4DTurnPerPixel, drag);
+        } else if (gestureButton == Qt::MiddleButton) {
+            if (step.y() != 0)
+                editCamera(ShiftW, -step.y() * k4DShiftPerPixel, drag);
+        }
+        return;
+    case Gesture::Handle:
+        moveHandleDrag(pos, event->modifiers());
+        return;
+    }
+}
+
+void ViewportPrivate::mouseRelease(QMouseEvent *event) {
+    if (event->button() != gestureButton)
+        return;
+    const Gesture ended = gesture;
+    gesture = Gesture::None;
+    gestureButton = Qt::NoButton;
+    drag.reset();
+    if (ended == Gesture::Click) {
+        const QPointF moved = event->position() - pressPos;
+        if (std::hypot(moved.x(), moved.y()) <= kClickSlop)
+            clickSelect(event->position(), event->modifiers());
+    }
+    if (ended == Gesture::Handle) {
+        active = {};
+        syncHandles();
+    }
+    updateHeadsUp();
+}
+
+void ViewportPrivate::wheel(QWheelEvent *event) {
+    viz::applyWheel(camera, viz::keymap(keymapPreset), event->angleDelta().y());
+    updateCamera();
+}
+
+bool ViewportPrivate::key(QKeyEvent *event) {
+    const Qt::KeyboardModifiers mods = event->modifiers() & ~Qt::KeypadModifier;
+    if (const viz::KeyBinding *b =
+            viz::keyAction(viz::keymap(keymapPreset), event->key(), event->modifiers())) {
+        if (b->action == viz::KeyBinding::Action::FrameSelected)
+            q.frameSelected();
+        else
+            q.frameAll();
+        return true;
+    }
+    if (mods != Qt::NoModifier && mods != Qt::ShiftModifier)
+        return false;
+    switch (event->key()) {
+    case Qt::Key_Q:
+        setTool(viz::Tool::Select);
+        return true;
+    case Qt::Key_W:
+        setTool(viz::Tool::Translate);
+        return true;
+    case Qt::Key_E:
+        setTool(viz::Tool::Rotate);
+        return true;
+    case Qt::Key_R:
+        setTool(viz::Tool::Scale);
+        return true;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+        q.setHandlePixels(handlePixels * 1.25);
+        return true;
+    case Qt::Key_Minus:
+        q.setHandlePixels(handlePixels / 1.25);
+        return true;
+    case Qt::Key_BracketLeft:
+        q.shiftHyperplane(-0.1);
+        return true;
+    case Qt::Key_BracketRight:
+        q.shiftHyperplane(0.1);
+        return true;
+    case Qt::Key_J:
+    case Qt::Key_L:
+        q.turn4D(0, event->key() == Qt::Key_L ? 5.0 : -5.0);
+        return true;
+    case Qt::Key_I:
+    case Qt::Key_K:
+        q.turn4D(1, event->key() == Qt::Key_K ? 5.0 : -5.0);
+        return true;
+    case Qt::Key_U:
+    case Qt::Key_O:
+        q.turn4D(2, event->key() == Qt::Key_O ? 5.0 : -5.0);
+        return true;
+    case Qt::Key_1:
+        q.setMode(viz::GeometryMode::Slice);
+        return true;
+    case Qt::Key_2:
+        q.setMode(viz::GeometryMode::Projection);
+        return true;
+    case Qt::Key_3:
+        q.setMode(viz::GeometryMode::Both);
+        return true;
+    case Qt::Key_4:
+        q.setMode(std::nullopt);
+        return true;
+    case Qt::Key_P:
+        q.setProjection(projection == ProjectionKind::Perspective ? ProjectionKind::Parallel
+                                                                  : ProjectionKind::Perspective);
+        return true;
+    case Qt::Key_M:
+        q.setMarkersVisible(!markersVisible);
+        return true;
+    case Qt::Key_G:
+        q.setGridVisible(!q.gridVisible());
+        return true;
+    default:
+        return false;
+    }
+}
+
+} // namespace fourveo::viewport

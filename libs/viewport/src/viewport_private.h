@@ -1,0 +1,231 @@
+#pragma once
+// The inside of a Viewport: the Qt3D entities it keeps in step with the document, the caches
+// that let a sync redo only what changed, and the state of the drag in progress.
+#include "channel_edit.h"
+#include "frame_graph.h"
+#include "gpu_mesh.h"
+#include "materials.h"
+
+#include <fourveo/viewport/viewport.h>
+
+#include <fourveo/document/evaluate.h>
+#include <fourveo/viz/handle_drag.h>
+#include <fourveo/viz/markers.h>
+#include <fourveo/viz/render_buffers.h>
+
+#include <Qt3DExtras/Qt3DWindow>
+
+#include <QPointF>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+class QLabel;
+
+namespace Qt3DCore {
+class QEntity;
+class QTransform;
+} // namespace Qt3DCore
+namespace Qt3DRender {
+class QGeometryRenderer;
+}
+
+namespace fourveo::viewport {
+
+/// The Qt3D window; hands its input to the viewport.
+class RenderWindow : public Qt3DExtras::Qt3DWindow {
+public:
+    explicit RenderWindow(ViewportPrivate &d);
+
+protected:
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
+
+private:
+    ViewportPrivate &d;
+};
+
+/// One object of the frame: its cached geometry inputs and its three drawables.
+struct ObjectView {
+    ObjectView(ViewportPrivate &d, Qt3DCore::QEntity *parent);
+    ~ObjectView();
+    void upload(const viz::ObjectBuffers &buffers);
+    void setHighlight(bool on);
+
+    Qt3DCore::QEntity *holder;
+    VertexBuffer solidVertices;
+    VertexBuffer projectionVertices;
+    Material solidMaterial, lineMaterial, faceMaterial;
+    GpuMesh solid, lines, faces;
+
+    // What the cached geometry was computed from (a change recomputes it).
+    doc::Mesh4Ptr mesh4;
+    doc::Mesh3Ptr mesh3;
+    Mat5 world = Mat5::Zero();
+    Eigen::Matrix4d transform = Eigen::Matrix4d::Zero();
+    viz::GeometryMode mode = viz::GeometryMode::Slice;
+    doc::Color4 color{-1, -1, -1, -1};
+    std::size_t frameIndex = 0; ///< where its geometry is in ViewportPrivate::frame
+    bool seen = false;
+    bool highlighted = false;
+};
+
+/// A projected marker: a lit sphere and, behind it, a larger dark one seen from inside.
+struct MarkerView {
+    Qt3DCore::QEntity *sphere;
+    Qt3DCore::QEntity *outline;
+    Qt3DCore::QTransform *sphereTransform;
+    Qt3DCore::QTransform *outlineTransform;
+    Material sphereMaterial, outlineMaterial;
+};
+
+/// A cone (translate) and a cube (scale) per axis; one is shown.
+struct HandleTip {
+    Qt3DCore::QEntity *cone;
+    Qt3DCore::QEntity *cube;
+    Qt3DCore::QTransform *coneTransform;
+    Qt3DCore::QTransform *cubeTransform;
+    Material material;
+};
+
+/// What the mouse is over or dragging among the handles.
+struct HandlePick {
+    enum class Kind { None, Axis, Circle } kind = Kind::None;
+    int index = 0;  ///< axis 0..3 or plane 0..5
+    int vertex = 0; ///< circle vertex nearest the press
+    bool operator==(const HandlePick &o) const {
+        return kind == o.kind && (kind == Kind::None || index == o.index);
+    }
+};
+
+struct ViewportPrivate {
+    ViewportPrivate(Viewport &q, doc::Scene &scene, doc::SelectionModel &selection);
+    ~ViewportPrivate();
+
+    // ---- drawing (scene_view.cpp) ----
+    void buildScene();
+    void scheduleSync();
+    void sync();
+    void syncObjects();
+    void syncMarkers();
+    void syncHandles();
+    void syncIndicator();
+    void updateCamera();
+    void updateHeadsUp();
+    double handleSize(const Vec3 &origin) const;
+
+    // ---- input (viewport_input.cpp) ----
+    void mousePress(QMouseEvent *event);
+    void mouseMove(QMouseEvent *event);
+    void mouseRelease(QMouseEvent *event);
+    void wheel(QWheelEvent *event);
+    bool key(QKeyEvent *event);
+    HandlePick pickHandle(const QPointF &pos) const;
+    void clickSelect(const QPointF &pos, Qt::KeyboardModifiers modifiers);
+    void startHandleDrag(const HandlePick &pick, const QPointF &pos);
+    void moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers modifiers);
+    viz::Ray3 ray3(const QPointF &pos) const;
+    double windowWidth() const;
+    double windowHeight() const;
+    void setTool(viz::Tool tool);
+
+    // ---- 4D navigation (navigation4d.cpp) ----
+    doc::NodeId ensureCamera();
+    bool editCamera(int kind, double amount, DragSession &session);
+    double hyperplaneOffset() const;
+
+    Viewport &q;
+    doc::Scene &scene;
+    doc::SelectionModel &selection;
+
+    // Settings.
+    std::optional<viz::GeometryMode> mode;
+    ProjectionKind projection = ProjectionKind::Perspective;
+    viz::Tool tool = viz::Tool::Select;
+    bool markersVisible = true;
+    bool autoKey = false;
+    viz::KeymapPreset keymapPreset = viz::KeymapPreset::Maya;
+    double handlePixels = 110.0;
+    viz::Camera3 camera;
+    viz::RenderBufferOptions bufferOptions;
+
+    // Widgets and Qt3D.
+    RenderWindow *window = nullptr;
+    QWidget *container = nullptr;
+    QLabel *headsUp = nullptr;
+    Qt3DCore::QEntity *root = nullptr;
+    FrameGraph graph;
+    std::unique_ptr<Effects> effects;
+    Qt3DRender::QGeometryRenderer *sphereMesh = nullptr;
+    Qt3DRender::QGeometryRenderer *coneMesh = nullptr;
+    Qt3DRender::QGeometryRenderer *cubeMesh = nullptr;
+
+    // What is drawn, and the caches.
+    doc::EvaluatedScene evaluated;
+    doc::EvaluatedScene stale; ///< the shapes and objects whose geometry must be recomputed
+    viz::FrameGeometry computed;
+    viz::FrameGeometry frame;    ///< every object's geometry, in evaluation order (picking)
+    viz::FrameGeometry previous; ///< last sync's, moved from
+    viz::ObjectBuffers buffers;
+    std::map<doc::NodeId, std::unique_ptr<ObjectView>> objects;
+    Mat5 lastView = Mat5::Zero();
+    double lastPerspective = -1;
+    std::optional<viz::GeometryMode> lastMode;
+    ProjectionKind lastProjection = ProjectionKind::Perspective;
+    bool forceRecompute = true;
+
+    std::vector<viz::Marker> markers;
+    std::vector<std::unique_ptr<MarkerView>> markerViews;
+
+    viz::HandleSet handles;
+    std::optional<viz::NodeAxes> handleAxes;
+    doc::NodeId handleNode = doc::kNoNode;
+    std::unique_ptr<VertexBuffer> handleLineVertices;
+    std::unique_ptr<GpuMesh> handleLines;
+    Material handleLineMaterial;
+    std::vector<std::unique_ptr<HandleTip>> tips;
+    std::vector<float> lineScratch;
+
+    std::unique_ptr<VertexBuffer> gridVertices;
+    std::unique_ptr<GpuMesh> grid;
+    Material gridMaterial;
+    std::unique_ptr<VertexBuffer> indicatorVertices;
+    std::unique_ptr<GpuMesh> indicatorLines;
+    Material indicatorMaterial;
+    std::vector<std::unique_ptr<HandleTip>> indicatorTips;
+
+    bool syncPending = false;
+
+    // The gesture in progress.
+    enum class Gesture { None, Click, Navigate, Handle, Navigate4D };
+    Gesture gesture = Gesture::None;
+    Qt::MouseButton gestureButton = Qt::NoButton;
+    viz::NavAction navAction = viz::NavAction::None;
+    int nav4DButton = 0;
+    QPointF pressPos, lastPos;
+    HandlePick hover, active;
+    DragSession drag;
+    bool dragKeys = false;
+    doc::NodeId dragNode = doc::kNoNode;
+    viz::NodeAxes dragAxes;
+    viz::HandleSet dragHandles;
+    viz::Ray3 dragStartRay;
+    Vec4 startTranslate = Vec4::Zero(), startScale = Vec4::Ones();
+    PlaneAngles startRotate{};
+    QString message; ///< the last refusal, shown on the heads-up line until the next gesture
+};
+
+/// The modifiers of a 4D navigation drag (the same in both keymaps): Shift+Alt.
+constexpr Qt::KeyboardModifiers k4DModifiers = Qt::ShiftModifier | Qt::AltModifier;
+
+/// Camera edit kinds for editCamera: shift the hyperplane along view w, or turn in xw/yw/zw.
+enum CameraEdit { ShiftW = -1, TurnXW = 0, TurnYW = 1, TurnZW = 2 };
+
+QColor toQColor(const doc::Color4 &c);
+
+} // namespace fourveo::viewport

@@ -1,0 +1,10 @@
+# libs/viewport under a real GL context: run under xvfb-run (./studio.sh test does), with the
+# OpenGL renderer (the RHI one crashes on Xvfb with Qt 6.4, DESIGN.md). Label gl.
+fourveo_add_test(viewport_render
+    SOURCES test_viewport_render.cpp
+    LIBS fourveo_viewport fourveo_shapes_core Qt6::Widgets
+    LABELS gl)
+target_include_directories(test_viewport_render PRIVATE ${PROJECT_SOURCE_DIR}/tests/viz)
+set_tests_properties(viewport_render PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+    TIMEOUT 120)

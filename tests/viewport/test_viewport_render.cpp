@@ -1,0 +1,201 @@
+// The viewport under a real GL context (Xvfb, Mesa): what it draws, read back with
+// QRenderCapture, and what clicks and drags on its window do to the document.
+#include "viz_test_util.h"
+
+#include <fourveo/document/scene.h>
+#include <fourveo/document/selection_model.h>
+#include <fourveo/viewport/viewport.h>
+
+#include <QApplication>
+#include <QUndoStack>
+#include <QWindow>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace fourveo;
+
+namespace {
+
+constexpr int kWidth = 400, kHeight = 300;
+
+/// A viewport on its own, shown at a fixed size, looking at the origin of the 3D world, without
+/// the ground grid (so what is not an object is background).
+struct Fixture {
+    std::unique_ptr<doc::Scene> scene;
+    std::unique_ptr<doc::SelectionModel> selection;
+    std::unique_ptr<viewport::Viewport> view;
+
+    explicit Fixture(const std::string &nodes) {
+        scene = viz::test::sceneFromNodes(nodes);
+        scene->setCurrentFrame(1);
+        selection = std::make_unique<doc::SelectionModel>(*scene);
+        view = std::make_unique<viewport::Viewport>(*scene, *selection);
+        view->resize(kWidth, kHeight + 30);
+        view->show();
+        if (!QTest::qWaitForWindowExposed(view->renderWindow()))
+            qFatal("the viewport's window is not exposed");
+        viz::Camera3 camera;
+        camera.target = Vec3::Zero();
+        camera.distance = 9.0;
+        camera.yawDegrees = 30;
+        camera.pitchDegrees = 20;
+        view->setCamera(camera);
+        view->setGridVisible(false);
+        view->syncNow();
+    }
+    QImage grab() {
+        view->syncNow();
+        // The first frames may still be in flight after a change: the second capture is after it.
+        view->capture();
+        return view->capture();
+    }
+    QWindow *window() const { return view->renderWindow(); }
+};
+
+/// The hue of a pixel: its colour as a unit vector (shading scales it, the hue stays).
+QVector3D hue(QRgb p) {
+    return QVector3D(float(qRed(p)), float(qGreen(p)), float(qBlue(p))).normalized();
+}
+
+float hueDistance(QRgb p, const QColor &c) {
+    return (hue(p) - QVector3D(float(c.redF()), float(c.greenF()), float(c.blueF())).normalized())
+        .length();
+}
+
+bool sameRgb(QRgb a, QRgb b, int tolerance = 3) {
+    return std::abs(qRed(a) - qRed(b)) <= tolerance &&
+           std::abs(qGreen(a) - qGreen(b)) <= tolerance &&
+           std::abs(qBlue(a) - qBlue(b)) <= tolerance;
+}
+
+/// Pixels (of a 4-px grid) that differ from the background (taken at a corner).
+int foregroundPixels(const QImage &image) {
+    const QRgb background = image.pixel(2, 2);
+    int n = 0;
+    for (int y = 0; y < image.height(); y += 4)
+        for (int x = 0; x < image.width(); x += 4)
+            n += !sameRgb(image.pixel(x, y), background, 6);
+    return n;
+}
+
+const std::string kTealCube = viz::test::hypercube(
+    1, "cube", R"("colorR": 0.1, "colorG": 0.7, "colorB": 0.6, "marker": false)");
+
+} // namespace
+
+class TestViewportRender : public QObject {
+    Q_OBJECT
+private slots:
+    void sliceOfHypercubeAtW0IsDrawnInItsColourAtTheCentreWithBackgroundCorners();
+    void projectionIsLargerThanTheSliceAndBothPutsTheSliceInside();
+    void clickAtProjectedCentreSelectsShiftTogglesEmptyClears();
+    void dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoStep();
+};
+
+void TestViewportRender::sliceOfHypercubeAtW0IsDrawnInItsColourAtTheCentreWithBackgroundCorners() {
+    Fixture f(kTealCube);
+    f.view->setMode(viz::GeometryMode::Slice);
+    const QImage image = f.grab();
+    QVERIFY(!image.isNull());
+    QCOMPARE(image.size(), f.window()->size());
+    const QRgb centre = image.pixel(image.width() / 2, image.height() / 2);
+    const QRgb corner = image.pixel(2, 2);
+    QVERIFY2(hueDistance(centre, QColor::fromRgbF(0.1f, 0.7f, 0.6f)) < 0.12f,
+             qPrintable(QColor(centre).name()));
+    for (const QPoint p :
+         {QPoint(2, 2), QPoint(image.width() - 3, 2), QPoint(2, image.height() - 3),
+          QPoint(image.width() - 3, image.height() - 3)})
+        QVERIFY2(sameRgb(image.pixel(p), corner), qPrintable(QColor(image.pixel(p)).name()));
+    // The background is the viewport's grey, not the cube's colour.
+    QVERIFY(hueDistance(corner, QColor::fromRgbF(0.1f, 0.7f, 0.6f)) > 0.2f);
+}
+
+void TestViewportRender::projectionIsLargerThanTheSliceAndBothPutsTheSliceInside() {
+    Fixture f(kTealCube);
+    const QColor teal = QColor::fromRgbF(0.1f, 0.7f, 0.6f);
+    f.view->setMode(viz::GeometryMode::Slice);
+    const QImage slice = f.grab();
+    f.view->setMode(viz::GeometryMode::Projection);
+    const QImage projection = f.grab();
+    f.view->setMode(viz::GeometryMode::Both);
+    const QImage both = f.grab();
+    const QPoint centre(slice.width() / 2, slice.height() / 2);
+    if (qEnvironmentVariableIsSet("FOURVEO_TEST_IMAGES")) {
+        slice.save(QStringLiteral("/tmp/viewport-slice.png"));
+        projection.save(QStringLiteral("/tmp/viewport-projection.png"));
+        both.save(QStringLiteral("/tmp/viewport-both.png"));
+    }
+
+    // Perspective from d = 2: the cell at w = +1 doubles in size, so the projection covers
+    // much more of the image than the slice (the cube of the cell at w = 0).
+    const int sliceArea = foregroundPixels(slice);
+    const int projectionArea = foregroundPixels(projection);
+    QVERIFY2(projectionArea > sliceArea * 3 / 2,
+             qPrintable(QStringLiteral("%1 vs %2").arg(projectionArea).arg(sliceArea)));
+    // Seen through translucent faces the centre is no longer the solid slice...
+    QVERIFY(!sameRgb(projection.pixel(centre), slice.pixel(centre), 10));
+    // ... and with both, the solid slice is back inside the projection.
+    QVERIFY2(hueDistance(both.pixel(centre), teal) < 0.2f,
+             qPrintable(QColor(both.pixel(centre)).name()));
+    QVERIFY(foregroundPixels(both) >= projectionArea * 9 / 10);
+    // A point inside the projection's big outer cell but outside the slice.
+    const auto outside = f.view->toWindow(Vec3(0, 1.6, 0));
+    QVERIFY(outside);
+    const QPoint p = outside->toPoint();
+    QVERIFY(sameRgb(slice.pixel(p), slice.pixel(2, 2), 6));
+    QVERIFY(!sameRgb(projection.pixel(p), projection.pixel(2, 2), 6));
+}
+
+void TestViewportRender::clickAtProjectedCentreSelectsShiftTogglesEmptyClears() {
+    Fixture f(viz::test::hypercube(1, "left", R"("tx": -2.5, "marker": false)") + ", " +
+              viz::test::hypercube(2, "right", R"("tx": 2.5, "marker": false)"));
+    f.view->setMode(viz::GeometryMode::Slice);
+    f.grab();
+    const auto right = f.view->toWindow(Vec3(2.5, 0, 0));
+    const auto left = f.view->toWindow(Vec3(-2.5, 0, 0));
+    QVERIFY(right && left);
+    QTest::mouseClick(f.window(), Qt::LeftButton, Qt::NoModifier, right->toPoint());
+    QCOMPARE(f.selection->selected(), std::vector<doc::NodeId>{2});
+    QTest::mouseClick(f.window(), Qt::LeftButton, Qt::ShiftModifier, left->toPoint());
+    QCOMPARE(f.selection->selected(), (std::vector<doc::NodeId>{2, 1}));
+    QTest::mouseClick(f.window(), Qt::LeftButton, Qt::ShiftModifier, right->toPoint());
+    QCOMPARE(f.selection->selected(), std::vector<doc::NodeId>{1});
+    QTest::mouseClick(f.window(), Qt::LeftButton, Qt::NoModifier, QPoint(3, 3));
+    QVERIFY(f.selection->selected().empty());
+}
+
+void TestViewportRender::dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoStep() {
+    Fixture f(kTealCube);
+    f.selection->setSelection({1});
+    f.view->setTool(viz::Tool::Translate);
+    f.grab();
+    const viz::HandleSet &handles = f.view->handles();
+    QVERIFY(handles.valid);
+    const viz::AxisHandle &x = handles.axes[0];
+    QVERIFY(std::abs(x.length - 1.0) < 1e-9);
+    // Grab the shaft at 70% of its length and drag so that the grabbed point goes 1.0 further
+    // along x: the cube must follow by 1.0.
+    const double grab = 0.7 * handles.size;
+    const auto from = f.view->toWindow(handles.origin + grab * x.direction);
+    const auto to = f.view->toWindow(handles.origin + (grab + 1.0) * x.direction);
+    QVERIFY(from && to);
+    QCOMPARE(f.scene->undoStack()->count(), 0);
+    QTest::mousePress(f.window(), Qt::LeftButton, Qt::NoModifier, from->toPoint());
+    for (int i = 1; i <= 5; ++i)
+        QTest::mouseMove(f.window(), (*from + (*to - *from) * (i / 5.0)).toPoint());
+    QTest::mouseRelease(f.window(), Qt::LeftButton, Qt::NoModifier, to->toPoint());
+    const doc::Node *cube = f.scene->node(1);
+    // Pixel rounding of the mouse positions: a few hundredths.
+    QVERIFY2(std::abs(cube->value(doc::Channel::Tx) - 1.0) < 0.05,
+             qPrintable(QString::number(cube->value(doc::Channel::Tx))));
+    QCOMPARE(cube->value(doc::Channel::Ty), 0.0);
+    QCOMPARE(cube->value(doc::Channel::Tz), 0.0);
+    QCOMPARE(cube->value(doc::Channel::Tw), 0.0);
+    QCOMPARE(f.scene->undoStack()->count(), 1);
+    f.scene->undoStack()->undo();
+    QCOMPARE(cube->value(doc::Channel::Tx), 0.0);
+}
+
+QTEST_MAIN(TestViewportRender)
+#include "test_viewport_render.moc"

@@ -28,6 +28,9 @@ struct NodeAxes {
     doc::NodeId id = doc::kNoNode;
     bool is3D = false; ///< a 3D object: no w axis, no xw/yw/zw rotation, no view transform
     /// The node's local rotation R (parent space): axis a of the node is R·e_a in its parent.
+    /// Recovered from the world matrices (QR of the local linear part, as decomposeTransform):
+    /// equal to the rotation channels' matrix for positive scales; a negative scale shows as a
+    /// half-turn (that axis's handle points the way the scaled axis does).
     Mat4 rotation = Mat4::Identity();
     /// Parent space → view space, linear part (view · parent world; for a 3D object only the
     /// parent's 3D part, since 3D objects live in view space).

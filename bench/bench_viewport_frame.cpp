@@ -4,13 +4,15 @@
 // hypersphere (48·28³ = 1 053 696 tetrahedra), and a 3 × 3 × 3 grid of hyperspheres of
 // 48·9³ = 34 992 each (944 784 in all). Every shape turns in xw over 120 frames, so each frame
 // cuts and projects a new pose. items_per_second is frames per second; the counters give the
-// milliseconds per frame of each step and the triangles drawn. The one-off work (preparing
-// meshes, the projection's face lists) happens before the timed loop.
+// milliseconds per frame of each step and the triangles drawn. BM_Pick* time one click's pick. The
+// one-off work (preparing meshes, the projection's face lists) happens before the timed loop.
 #include <fourveo/document/evaluate.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
 #include <fourveo/document/shape_source.h>
 #include <fourveo/viz/frame_geometry.h>
+#include <fourveo/viz/navigation.h>
+#include <fourveo/viz/picking.h>
 #include <fourveo/viz/render_buffers.h>
 
 #include <fourveo/shapes/shapes.h>
@@ -106,6 +108,9 @@ void viewportFrame(benchmark::State &state, const std::string &sceneName, viz::G
     options.mode = mode;
     options.projection = ProjectionKind::Perspective;
     options.threads = 0; // all cores for each shape's slice and projection
+    // Projection faces are drawn unlit (render_buffers.h): only slices need normals.
+    options.normals = mode != viz::GeometryMode::Projection;
+    options.texcoords = false;
     doc::EvaluatedScene evaluated;
     viz::FrameGeometry geometry;
     viz::FrameBuffers buffers;
@@ -169,6 +174,40 @@ void BM_ViewportFrameGridProjection(benchmark::State &s) {
 void BM_ViewportFrameGridBoth(benchmark::State &s) {
     viewportFrame(s, "grid", viz::GeometryMode::Both);
 }
+
+/// One click: the ray through a pixel near the centre against every triangle of the frame
+/// (the 1M-tetrahedron hypersphere's slice or projection), after framing it.
+void pickFrame(benchmark::State &state, viz::GeometryMode mode) {
+    const doc::Scene &scene = benchScene("sphere");
+    viz::FrameGeometryOptions options;
+    options.mode = mode;
+    options.threads = 0;
+    const viz::FrameGeometry geometry =
+        viz::computeFrameGeometry(doc::evaluate(scene, 10), options);
+    viz::Camera3 camera;
+    viz::frameBounds(camera, viz::boundsOf(geometry), 16.0 / 9.0);
+    const viz::Ray ray = camera.rayThrough(650, 370, 1280, 720);
+    std::size_t hits = 0, triangles = 0;
+    for (const auto &o : geometry.objects)
+        triangles += o.mesh.triangles.size();
+    for (auto _ : state) {
+        const auto hit = viz::pick(ray, geometry);
+        hits += hit.has_value();
+        benchmark::DoNotOptimize(hit);
+    }
+    state.counters["triangles"] = double(triangles);
+    state.counters["hit"] = double(hits) / double(state.iterations());
+}
+
+void BM_PickSphereSlice(benchmark::State &s) {
+    pickFrame(s, viz::GeometryMode::Slice);
+}
+void BM_PickSphereProjection(benchmark::State &s) {
+    pickFrame(s, viz::GeometryMode::Projection);
+}
+
+BENCHMARK(BM_PickSphereSlice)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PickSphereProjection)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_ViewportFrameSphereSlice)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ViewportFrameSphereProjection)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -40,11 +40,37 @@ std::array<float, 4> toFloat(const doc::Color4 &c) {
     return {float(c[0]), float(c[1]), float(c[2]), float(c[3])};
 }
 
+/// The triangles [begin, end) that may be solid; `checkEach`: test each one's group too.
+struct SolidRange {
+    std::size_t begin = 0, end = 0;
+    bool checkEach = false;
+};
+
+SolidRange solidRange(const ObjectGeometry &object) {
+    const TriMesh3 &mesh = object.mesh;
+    const std::size_t nt = mesh.triangles.size();
+    if (object.is3D || object.mode == GeometryMode::Slice)
+        return {0, nt, false};
+    const auto &groups = mesh.triangleGroup;
+    if (object.mode == GeometryMode::Projection || groups.size() != nt)
+        return {};
+    // project() appends the cross-section (group 1) after the cell faces: a trailing run.
+    std::size_t trailing = 0;
+    while (trailing < nt && groups[nt - 1 - trailing] == 1)
+        ++trailing;
+    if (std::find(groups.begin(), groups.end() - std::ptrdiff_t(trailing), 1) ==
+        groups.end() - std::ptrdiff_t(trailing))
+        return {nt - trailing, nt, false};
+    return {0, nt, true};
+}
+
 void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
     const TriMesh3 &mesh = object.mesh;
     const std::size_t nv = mesh.positions.size();
     const bool smooth =
         !mesh.normals.empty() && mesh.triangleNormals.size() == mesh.triangles.size();
+    const SolidRange range = solidRange(object);
+    auto solid = [&](std::size_t i) { return !range.checkEach || mesh.triangleGroup[i] == 1; };
     auto &corners = out.scratch.corners;
     corners.clear();
     out.solidIndices.clear();
@@ -52,31 +78,40 @@ void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
         // One vertex per (position, normal) pair. A normal index is nearly always used with one
         // position (smooth normals belong to a cut edge), so the pair is found through the normal
         // alone; a normal shared by several positions (flat) gets a vertex per position it meets
-        // last-wins, still correct, only less shared.
+        // last-wins, still correct, only less shared. The table covers only the normals the
+        // solid triangles use (in "both" the projection's face normals come first).
         const std::size_t nn = mesh.normals.size();
-        out.scratch.normalOwner.assign(nn, kUnset);
-        out.scratch.normalVertex.resize(nn);
+        std::size_t lo = nn, hi = 0;
+        for (std::size_t i = range.begin; i < range.end; ++i)
+            for (const Index n : mesh.triangleNormals[i]) {
+                lo = std::min<std::size_t>(lo, n);
+                hi = std::max<std::size_t>(hi, n);
+            }
+        const std::size_t span = lo <= hi ? hi - lo + 1 : 0;
+        out.scratch.normalOwner.assign(span, kUnset);
+        out.scratch.normalVertex.resize(span);
         std::uint32_t *owner = out.scratch.normalOwner.data();
         std::uint32_t *vertexOf = out.scratch.normalVertex.data();
-        for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        for (std::size_t i = range.begin; i < range.end; ++i) {
             const auto &t = mesh.triangles[i];
             const auto &n = mesh.triangleNormals[i];
-            if (!isSolid(object, i) || t[0] >= nv || t[1] >= nv || t[2] >= nv || n[0] >= nn ||
-                n[1] >= nn || n[2] >= nn)
+            if (!solid(i) || t[0] >= nv || t[1] >= nv || t[2] >= nv || n[0] >= nn || n[1] >= nn ||
+                n[2] >= nn)
                 continue;
             for (int c = 0; c < 3; ++c) {
-                if (owner[n[c]] != t[c]) {
-                    owner[n[c]] = t[c];
-                    vertexOf[n[c]] = static_cast<std::uint32_t>(corners.size());
+                const std::size_t k = n[c] - lo;
+                if (owner[k] != t[c]) {
+                    owner[k] = t[c];
+                    vertexOf[k] = static_cast<std::uint32_t>(corners.size());
                     corners.push_back({t[c], n[c]});
                 }
-                out.solidIndices.push_back(vertexOf[n[c]]);
+                out.solidIndices.push_back(vertexOf[k]);
             }
         }
     } else {
-        for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        for (std::size_t i = range.begin; i < range.end; ++i) {
             const auto &t = mesh.triangles[i];
-            if (!isSolid(object, i) || t[0] >= nv || t[1] >= nv || t[2] >= nv)
+            if (!solid(i) || t[0] >= nv || t[1] >= nv || t[2] >= nv)
                 continue;
             for (int c = 0; c < 3; ++c) {
                 out.solidIndices.push_back(static_cast<std::uint32_t>(corners.size()));

@@ -12,6 +12,8 @@
 //   depth cue): towards red above the 3D world (w > 0), towards blue below, unchanged at w = 0,
 //   so it reads like the projected markers. The vertex alpha is the object's; the material of
 //   the translucent faces scales it by kProjectionFaceAlpha (lines and faces share vertices).
+//   Faces are unlit and ignore the mesh's normals, so a viewport in projection mode computes its
+//   frame geometry with FrameGeometryOptions::normals off (no per-face normals to make).
 //
 // Buffers are reused: building into the same ObjectBuffers again allocates only when a frame
 // needs more room than any before.

@@ -215,6 +215,31 @@ private slots:
         QCOMPARE(b.projectionVertexCount(), std::size_t(16));
     }
 
+    void malformedIndicesAreDroppedNotRead() {
+        ObjectGeometry o;
+        o.mode = GeometryMode::Both;
+        o.mesh.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+        o.mesh.w = {0.5, -0.5, 0};
+        // A cross-section triangle (group 1) between two faces, one face out of range, one
+        // segment out of range, normals indexed out of range.
+        o.mesh.triangles = {{0, 1, 2}, {0, 2, 1}, {0, 1, 9}};
+        o.mesh.triangleGroup = {0, 1, 0};
+        o.mesh.normals = {Vec3(0, 0, 1)};
+        o.mesh.triangleNormals = {{0, 0, 0}, {0, 0, 0}, {0, 0, 5}};
+        o.mesh.segments = {{0, 1}, {1, 7}};
+        ObjectBuffers b;
+        buildObjectBuffers(o, {}, b);
+        QCOMPARE(b.solidIndices.size(), std::size_t(3)); // the group-1 triangle
+        QCOMPARE(b.solidVertexCount(), std::size_t(3));
+        QCOMPARE(b.faceIndices, (std::vector<std::uint32_t>{0, 1, 2}));
+        QCOMPARE(b.lineIndices, (std::vector<std::uint32_t>{0, 1}));
+        QCOMPARE(b.projectionVertexCount(), std::size_t(3));
+        o.mesh.triangleNormals.pop_back(); // normals no longer per triangle: flat
+        buildObjectBuffers(o, {}, b);
+        QCOMPARE(b.solidVertexCount(), std::size_t(3));
+        QVERIFY((at(b.solidVertices, 0, kSolidStride, 3) - Vec3(0, 0, -1)).norm() < 1e-6);
+    }
+
     void buffersAreReusedBetweenFrames() {
         const FrameGeometry g = frameOf(hypercube(1, "a", R"("rxw": 20)") + ", " +
                                             hypercube(2, "b", R"("tx": 3, "rxw": 40)"),

@@ -4,7 +4,8 @@
 // hypersphere (48·28³ = 1 053 696 tetrahedra), and a 3 × 3 × 3 grid of hyperspheres of
 // 48·9³ = 34 992 each (944 784 in all). Every shape turns in xw over 120 frames, so each frame
 // cuts and projects a new pose. items_per_second is frames per second; the counters give the
-// milliseconds per frame of each step and the triangles drawn. BM_Pick* time one click's pick. The
+// milliseconds per frame of each step and the triangles drawn. The argument is the thread
+// count (/0 all cores, /1 one thread). BM_Pick* time one click's pick. The
 // one-off work (preparing meshes, the projection's face lists) happens before the timed loop.
 #include <fourveo/document/evaluate.h>
 #include <fourveo/document/scene.h>
@@ -107,7 +108,10 @@ void viewportFrame(benchmark::State &state, const std::string &sceneName, viz::G
     viz::FrameGeometryOptions options;
     options.mode = mode;
     options.projection = ProjectionKind::Perspective;
-    options.threads = 0; // all cores for each shape's slice and projection
+    // The benchmark argument: threads for each shape's slice or projection and for the buffers
+    // (0: all cores, 1: the calling thread only).
+    const int threads = static_cast<int>(state.range(0));
+    options.threads = threads;
     // Projection faces are drawn unlit (render_buffers.h): only slices need normals.
     options.normals = mode != viz::GeometryMode::Projection;
     options.texcoords = false;
@@ -123,7 +127,7 @@ void viewportFrame(benchmark::State &state, const std::string &sceneName, viz::G
     // One frame before timing: the projection's face and edge lists are built on first use,
     // once per mesh, and the buffers reach their size.
     viz::computeFrameGeometry(evaluated, options, geometry);
-    viz::buildRenderBuffers(geometry, {}, buffers, 0);
+    viz::buildRenderBuffers(geometry, {}, buffers, threads);
     double evaluateMs = 0, geometryMs = 0, buffersMs = 0;
     std::size_t triangles = 0, segments = 0;
     int frame = 1;
@@ -133,7 +137,7 @@ void viewportFrame(benchmark::State &state, const std::string &sceneName, viz::G
         const auto t1 = std::chrono::steady_clock::now();
         viz::computeFrameGeometry(evaluated, options, geometry);
         const auto t2 = std::chrono::steady_clock::now();
-        viz::buildRenderBuffers(geometry, {}, buffers, 0);
+        viz::buildRenderBuffers(geometry, {}, buffers, threads);
         const auto t3 = std::chrono::steady_clock::now();
         evaluateMs += msBetween(t0, t1);
         geometryMs += msBetween(t1, t2);
@@ -209,11 +213,23 @@ void BM_PickSphereProjection(benchmark::State &s) {
 BENCHMARK(BM_PickSphereSlice)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PickSphereProjection)->Unit(benchmark::kMillisecond);
 
-BENCHMARK(BM_ViewportFrameSphereSlice)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ViewportFrameSphereProjection)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ViewportFrameSphereBoth)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ViewportFrameGridSlice)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ViewportFrameGridProjection)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ViewportFrameGridBoth)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ViewportFrameSphereSlice)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_ViewportFrameSphereProjection)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_ViewportFrameSphereBoth)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ViewportFrameGridSlice)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ViewportFrameGridProjection)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_ViewportFrameGridBoth)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 } // namespace

@@ -5,3 +5,7 @@ target_link_libraries(fourveo-viewer PRIVATE fourveo_viewport fourveo_sdk Qt6::W
 set_target_properties(fourveo-viewer PROPERTIES AUTOMOC ON)
 fourveo_warnings(fourveo-viewer)
 install(TARGETS fourveo-viewer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The viewer finds the shape generators in the build tree's plugin folder: build them with it.
+if(TARGET fourveo_shapes_plugin)
+    add_dependencies(fourveo-viewer fourveo_shapes_plugin)
+endif()

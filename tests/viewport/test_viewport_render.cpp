@@ -4,6 +4,7 @@
 
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
+#include <fourveo/document/value_commands.h>
 #include <fourveo/viewport/viewport.h>
 
 #include <QApplication>
@@ -91,6 +92,8 @@ private slots:
     void projectionIsLargerThanTheSliceAndBothPutsTheSliceInside();
     void clickAtProjectedCentreSelectsShiftTogglesEmptyClears();
     void dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoStep();
+    void editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUndoBringsItBack();
+    void shiftingTheHyperplaneCreatesACameraAndEachKeyPressIsOneUndoStep();
 };
 
 void TestViewportRender::sliceOfHypercubeAtW0IsDrawnInItsColourAtTheCentreWithBackgroundCorners() {
@@ -195,6 +198,50 @@ void TestViewportRender::dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoSte
     QCOMPARE(f.scene->undoStack()->count(), 1);
     f.scene->undoStack()->undo();
     QCOMPARE(cube->value(doc::Channel::Tx), 0.0);
+}
+
+void TestViewportRender::editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUndoBringsItBack() {
+    Fixture f(kTealCube);
+    f.view->setMode(viz::GeometryMode::Slice);
+    const QImage before = f.grab();
+    const QPoint centre(before.width() / 2, before.height() / 2);
+    const QRgb background = before.pixel(2, 2);
+    QVERIFY(!sameRgb(before.pixel(centre), background, 6));
+    // The edit arrives through the scene's change signal, not through the viewport.
+    std::string error;
+    QVERIFY2(
+        f.scene->push(new doc::SetAttributeCommand(*f.scene, 1, doc::Channel::Tw, 1.5), &error),
+        error.c_str());
+    QTest::qWait(1);
+    const QImage moved = f.grab();
+    QVERIFY(sameRgb(moved.pixel(centre), background, 6));
+    f.scene->undoStack()->undo();
+    const QImage back = f.grab();
+    QVERIFY(sameRgb(back.pixel(centre), before.pixel(centre), 3));
+}
+
+void TestViewportRender::shiftingTheHyperplaneCreatesACameraAndEachKeyPressIsOneUndoStep() {
+    Fixture f(kTealCube);
+    QCOMPARE(f.scene->activeCamera(), doc::kNoNode);
+    QVERIFY(f.window()->isExposed());
+    // ] moves the hyperplane +0.1 along view w: the camera (new, at the default identity view)
+    // moves along its w axis, so the cube is at view w = -0.1 and the heads-up line says so.
+    QTest::keyClick(f.window(), Qt::Key_BracketRight);
+    const doc::NodeId camera = f.scene->activeCamera();
+    QVERIFY(camera != doc::kNoNode);
+    QCOMPARE(f.scene->node(camera)->value(doc::Channel::Tw), 0.1);
+    QTest::keyClick(f.window(), Qt::Key_BracketRight);
+    QVERIFY(std::abs(f.scene->node(camera)->value(doc::Channel::Tw) - 0.2) < 1e-12);
+    f.view->syncNow();
+    QVERIFY2(f.view->headsUpText().contains(QStringLiteral("hyperplane w 0.20")),
+             qPrintable(f.view->headsUpText()));
+    // Adding the camera, then one step per key press.
+    QCOMPARE(f.scene->undoStack()->count(), 3);
+    f.scene->undoStack()->undo();
+    QVERIFY(std::abs(f.scene->node(camera)->value(doc::Channel::Tw) - 0.1) < 1e-12);
+    // L turns the view 5 degrees in xw: the camera's rxw channel.
+    QTest::keyClick(f.window(), Qt::Key_L);
+    QVERIFY(std::abs(f.scene->node(camera)->value(doc::Channel::Rxw) - 5.0) < 1e-9);
 }
 
 QTEST_MAIN(TestViewportRender)

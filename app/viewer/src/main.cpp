@@ -2,6 +2,7 @@
 //   --screenshot PATH   render once, save the window as an image, and quit
 //   --measure-playback N  play N frames (each rendered and read back), print the fps, and quit
 //   --size WxH          window size (default 1280x720)
+//   --select NAME       select the node called NAME;  --tool select|translate|rotate|scale
 #include "viewer_window.h"
 
 #include <fourveo/document/node_commands.h>
@@ -43,7 +44,12 @@ int main(int argc, char **argv) {
                              QStringLiteral("F"));
     QCommandLineOption size(QStringLiteral("size"), QStringLiteral("window size WxH"),
                             QStringLiteral("WxH"), QStringLiteral("1280x720"));
-    parser.addOptions({screenshot, measure, frame, size});
+    QCommandLineOption select(QStringLiteral("select"), QStringLiteral("select node NAME"),
+                              QStringLiteral("NAME"));
+    QCommandLineOption tool(QStringLiteral("tool"),
+                            QStringLiteral("select, translate, rotate or scale"),
+                            QStringLiteral("TOOL"));
+    parser.addOptions({screenshot, measure, frame, size, select, tool});
     parser.process(app);
 
     sdk::PluginRegistry registry;
@@ -78,6 +84,25 @@ int main(int argc, char **argv) {
     window.show();
     for (int i = 0; i < 2; ++i)
         window.viewport(i)->frameAll();
+    if (parser.isSet(select)) {
+        for (const doc::Node *node : scene.nodes())
+            if (node->name() == parser.value(select).toStdString())
+                selection.setSelection({node->id()});
+        if (selection.selected().empty()) {
+            std::cerr << "fourveo-viewer: --select: no node '" << parser.value(select).toStdString()
+                      << "'\n";
+            return 1;
+        }
+    }
+    if (parser.isSet(tool)) {
+        const QString name = parser.value(tool);
+        const viz::Tool t = name == QLatin1String("translate") ? viz::Tool::Translate
+                            : name == QLatin1String("rotate")  ? viz::Tool::Rotate
+                            : name == QLatin1String("scale")   ? viz::Tool::Scale
+                                                               : viz::Tool::Select;
+        for (int i = 0; i < 2; ++i)
+            window.viewport(i)->setTool(t);
+    }
 
     if (parser.isSet(screenshot) || parser.isSet(measure)) {
         int code = 0;
@@ -86,9 +111,19 @@ int main(int argc, char **argv) {
                 const int n = parser.value(measure).toInt();
                 window.measurePlayback(2); // warm-up: first uploads, shader compiles
                 const double fps = window.measurePlayback(n);
-                std::printf("playback: %d frames at %dx%d, two viewports, %.1f fps (each frame "
-                            "rendered and read back)\n",
-                            n, window.width(), window.height(), fps);
+                const double syncFps = window.measurePlayback(n, false);
+                double advanced = 0;
+                const double drawn =
+                    window.measureRealtime(n / scene.timeSettings().fps, &advanced);
+                std::printf("real-time playback at %.0f fps for %.1f s: %.1f scene frames shown "
+                            "per second, %.1f frames drawn per second per viewport\n",
+                            scene.timeSettings().fps, n / scene.timeSettings().fps, advanced,
+                            drawn);
+                std::printf(
+                    "playback: %d frames at %dx%d, two viewports: %.1f fps rendered (each "
+                    "frame waited for); %.1f fps for the CPU side alone (evaluate, geometry, "
+                    "buffers)\n",
+                    n, window.width(), window.height(), fps, syncFps);
             }
             if (parser.isSet(screenshot)) {
                 const QImage image = window.screenshot();

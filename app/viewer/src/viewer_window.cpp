@@ -9,6 +9,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
@@ -202,8 +203,40 @@ void ViewerWindow::step() {
     double frame = m_playStartFrame + std::floor(m_clock.elapsed() * t.fps / 1000.0);
     if (length > 0)
         frame = std::ceil(t.start) + std::fmod(frame - std::ceil(t.start), length);
-    if (frame != m_scene.currentFrame())
+    if (frame != m_scene.currentFrame()) {
         m_scene.setCurrentFrame(frame);
+        if (m_counting) {
+            ++m_advanced;
+            for (auto *v : m_viewports) {
+                v->syncNow();
+                v->requestRenderedSignal();
+            }
+        }
+    }
+}
+
+double ViewerWindow::measureRealtime(double seconds, double *advanced) {
+    m_rendered = {};
+    m_advanced = 0;
+    m_counting = true;
+    std::array<QMetaObject::Connection, 2> connections;
+    for (std::size_t i = 0; i < 2; ++i)
+        connections[i] = connect(m_viewports[i], &viewport::Viewport::rendered, this,
+                                 [this, i] { ++m_rendered[i]; });
+    QElapsedTimer clock;
+    clock.start();
+    setPlaying(true);
+    QEventLoop loop;
+    QTimer::singleShot(int(seconds * 1000), &loop, &QEventLoop::quit);
+    loop.exec();
+    setPlaying(false);
+    const double elapsed = clock.nsecsElapsed() / 1e9;
+    m_counting = false;
+    for (auto &c : connections)
+        disconnect(c);
+    if (advanced)
+        *advanced = m_advanced / elapsed;
+    return std::min(m_rendered[0], m_rendered[1]) / elapsed;
 }
 
 QImage ViewerWindow::screenshot() {
@@ -218,7 +251,7 @@ QImage ViewerWindow::screenshot() {
     return image;
 }
 
-double ViewerWindow::measurePlayback(int frames) {
+double ViewerWindow::measurePlayback(int frames, bool render) {
     const doc::TimeSettings &t = m_scene.timeSettings();
     const int start = int(std::ceil(t.start));
     const int count = std::max(1, frames);
@@ -228,8 +261,10 @@ double ViewerWindow::measurePlayback(int frames) {
         m_scene.setCurrentFrame(start + i % std::max(1, int(std::floor(t.end)) - start + 1));
         for (auto *v : m_viewports)
             v->syncNow();
-        for (auto *v : m_viewports)
-            v->capture();
+        // One pixel read back: the wait covers the whole frame's rendering, the copy nothing.
+        if (render)
+            for (auto *v : m_viewports)
+                v->capture(5000, QRect(0, 0, 1, 1));
     }
     return count / (clock.nsecsElapsed() / 1e9);
 }

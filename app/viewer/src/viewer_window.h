@@ -32,8 +32,13 @@ public:
     void setPlaying(bool playing);
     /// The whole window as it looks, Qt3D views included (they are read back from the GPU).
     QImage screenshot();
-    /// Plays every frame of the range once, each rendered and read back; frames per second.
-    double measurePlayback(int frames);
+    /// Plays `frames` frames from the start of the range, each synced (evaluated, sliced or
+    /// projected, uploaded) and, with `render`, rendered and waited for; frames per second.
+    double measurePlayback(int frames, bool render = true);
+    /// Real-time playback for `seconds`, as the Play button runs it; returns the frames drawn
+    /// per second by the slower viewport (counted with one-pixel captures) and, in `advanced`,
+    /// the scene frames shown per second.
+    double measureRealtime(double seconds, double *advanced);
 
 private:
     QWidget *makeViewportPane(int index);
@@ -49,6 +54,9 @@ private:
     QTimer *m_timer = nullptr;
     QElapsedTimer m_clock;
     double m_playStartFrame = 0;
+    bool m_counting = false;
+    std::array<int, 2> m_rendered{};
+    int m_advanced = 0;
 };
 
 } // namespace fourveo::viewer

@@ -23,7 +23,7 @@ class QTransform;
 namespace fourveo::viewport {
 
 /// Fraction of the viewport's height the axis indicator's square takes (bottom left).
-constexpr float kIndicatorFraction = 0.24f;
+constexpr float kIndicatorFraction = 0.16f;
 
 struct FrameGraph {
     Qt3DRender::QFrameGraphNode *root = nullptr;

@@ -243,10 +243,12 @@ void Viewport::syncNow() {
     d->sync();
 }
 
-QImage Viewport::capture(int timeoutMs) {
+QImage Viewport::capture(int timeoutMs, const QRect &region) {
     if (d->syncPending)
         d->sync();
-    Qt3DRender::QRenderCaptureReply *reply = d->graph.capture->requestCapture();
+    Qt3DRender::QRenderCaptureReply *reply = region.isValid()
+                                                 ? d->graph.capture->requestCapture(region)
+                                                 : d->graph.capture->requestCapture();
     QEventLoop loop;
     QTimer timer;
     timer.setSingleShot(true);
@@ -258,6 +260,14 @@ QImage Viewport::capture(int timeoutMs) {
     QImage image = reply->isComplete() ? reply->image() : QImage();
     reply->deleteLater();
     return image;
+}
+
+void Viewport::requestRenderedSignal() {
+    Qt3DRender::QRenderCaptureReply *reply = d->graph.capture->requestCapture(QRect(0, 0, 1, 1));
+    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply] {
+        reply->deleteLater();
+        emit rendered();
+    });
 }
 
 std::optional<QPointF> Viewport::toWindow(const Vec3 &world) const {

@@ -8,6 +8,7 @@
 
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QSurfaceFormat>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -48,7 +49,13 @@ viz::Vec2 toVec2(const QPointF &p) {
 
 RenderWindow::RenderWindow(ViewportPrivate &d)
     : Qt3DExtras::Qt3DWindow(nullptr, Qt3DRender::API::OpenGL)
-    , d(d) {}
+    , d(d) {
+    // Qt3DWindow asks for multisampling; with software GL (Xvfb, llvmpipe) that costs several
+    // times the fill rate, so it is only used when FOURVEO_VIEWPORT_SAMPLES asks for it.
+    QSurfaceFormat f = format();
+    f.setSamples(qEnvironmentVariableIntValue("FOURVEO_VIEWPORT_SAMPLES"));
+    setFormat(f);
+}
 
 void RenderWindow::mousePressEvent(QMouseEvent *event) {
     d.mousePress(event);

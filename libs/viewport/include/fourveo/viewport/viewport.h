@@ -80,9 +80,12 @@ public:
     /// Brings the drawn scene up to date with the document now (normally done on the next turn
     /// of the event loop after a change).
     void syncNow();
-    /// Renders and reads back the current image (waits for the render thread, at most
-    /// timeoutMs); a null image on failure.
-    QImage capture(int timeoutMs = 5000);
+    /// Renders and reads back the current image, or only `region` of it (waits for the render
+    /// thread, at most timeoutMs); a null image on failure.
+    QImage capture(int timeoutMs = 5000, const QRect &region = {});
+    /// Asks the render thread to signal rendered() once the next frame is drawn (a one-pixel
+    /// capture; for measuring the frame rate of playback without waiting).
+    void requestRenderedSignal();
     /// Window pixel coordinates of a point of the 3D world (nullopt behind the camera).
     std::optional<QPointF> toWindow(const Vec3 &world) const;
     /// What was drawn at the last sync: the geometry picking uses.
@@ -94,6 +97,8 @@ public:
 signals:
     /// Mode, tool, camera or anything else the heads-up line shows changed.
     void headsUpChanged(const QString &text);
+    /// A frame asked for by requestRenderedSignal() was drawn.
+    void rendered();
 
 protected:
     void resizeEvent(QResizeEvent *event) override;

@@ -87,6 +87,7 @@ ViewerWindow::ViewerWindow(doc::Scene &scene, doc::SelectionModel &selection, QW
     bar->addAction(redo);
     bar->addSeparator();
     auto *tools = new QActionGroup(this);
+    std::vector<std::pair<QAction *, viz::Tool>> toolActions;
     const std::pair<const char *, viz::Tool> toolList[] = {{"Select (Q)", viz::Tool::Select},
                                                            {"Move (W)", viz::Tool::Translate},
                                                            {"Rotate (E)", viz::Tool::Rotate},
@@ -96,11 +97,23 @@ ViewerWindow::ViewerWindow(doc::Scene &scene, doc::SelectionModel &selection, QW
         a->setCheckable(true);
         a->setChecked(tool == viz::Tool::Select);
         tools->addAction(a);
+        toolActions.emplace_back(a, tool);
         connect(a, &QAction::triggered, this, [this, t = tool] {
             for (auto *v : m_viewports)
                 v->setTool(t);
         });
     }
+    // The tool is global, as in Maya: a key (Q W E R) in one viewport sets it everywhere.
+    for (auto *source : m_viewports)
+        connect(source, &viewport::Viewport::headsUpChanged, this, [this, source, toolActions] {
+            const viz::Tool t = source->tool();
+            for (auto *v : m_viewports)
+                if (v->tool() != t)
+                    v->setTool(t);
+            for (const auto &[action, tool] : toolActions)
+                if (tool == t)
+                    action->setChecked(true);
+        });
     bar->addSeparator();
     auto *autoKey = new QCheckBox(QStringLiteral("Auto-key"));
     connect(autoKey, &QCheckBox::toggled, this, [this](bool on) {

@@ -112,8 +112,11 @@ void viewportFrame(benchmark::State &state, const std::string &sceneName, viz::G
     // (0: all cores, 1: the calling thread only).
     const int threads = static_cast<int>(state.range(0));
     options.threads = threads;
-    // Projection faces are drawn unlit (render_buffers.h): only slices need normals.
+    // Projection faces are drawn unlit (render_buffers.h): only slices need normals, and faces
+    // that project to zero area cost the GPU nothing, so the face list is taken as it is.
     options.normals = mode != viz::GeometryMode::Projection;
+    options.projectionFaceNormals = false;
+    options.dropDegenerateFaces = false;
     options.texcoords = false;
     doc::EvaluatedScene evaluated;
     viz::FrameGeometry geometry;

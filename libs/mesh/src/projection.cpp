@@ -61,7 +61,7 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
     const double eye = options.eyeDistance;
     // A perspective eye that is not above the 3D world (d ≤ 0, or not finite) sees nothing.
     const bool eyeValid = !perspective || (eye > 0 && std::isfinite(eye));
-    const bool wantNormals = options.slice.normals;
+    const bool wantNormals = options.faceNormals;
     const bool wantTex = options.slice.texcoords && !m.texcoords.empty();
     const Mat4 L = objectToView.topLeftCorner<4, 4>();
     const Vec4 T = objectToView.topRightCorner<4, 1>();
@@ -110,22 +110,35 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
         out.triangles.resize(pd.faces.size());
         if (wantNormals)
             out.normals.resize(pd.faces.size());
-        faceCount = filterInOrder(
-            participants, pd.faces.size(), flags,
-            [&](std::size_t i) {
-                const auto &f = pd.faces[i];
-                if (clipped[f[0]] | clipped[f[1]] | clipped[f[2]])
-                    return false;
-                const auto n = faceNormal(f); // zero-area projections are dropped
-                return !((n[0] == 0) & (n[1] == 0) & (n[2] == 0));
-            },
-            [&](std::size_t i, std::size_t j) {
-                out.triangles[j] = pd.faces[i];
-                if (wantNormals) {
-                    const auto n = faceNormal(pd.faces[i]);
-                    out.normals[j] = Vec3(n[0], n[1], n[2]).normalized();
-                }
-            });
+        if (!wantNormals && !options.dropDegenerateFaces && !anyClipped.load()) {
+            detail::parallelFor(participants, pd.faces.size(), kGrain,
+                                [&](std::size_t b, std::size_t e) {
+                                    std::copy(pd.faces.begin() + std::ptrdiff_t(b),
+                                              pd.faces.begin() + std::ptrdiff_t(e),
+                                              out.triangles.begin() + std::ptrdiff_t(b));
+                                });
+            faceCount = pd.faces.size();
+        } else {
+            const bool dropDegenerate = options.dropDegenerateFaces;
+            faceCount = filterInOrder(
+                participants, pd.faces.size(), flags,
+                [&](std::size_t i) {
+                    const auto &f = pd.faces[i];
+                    if (clipped[f[0]] | clipped[f[1]] | clipped[f[2]])
+                        return false;
+                    if (!dropDegenerate)
+                        return true;
+                    const auto n = faceNormal(f); // zero-area projections are dropped
+                    return !((n[0] == 0) & (n[1] == 0) & (n[2] == 0));
+                },
+                [&](std::size_t i, std::size_t j) {
+                    out.triangles[j] = pd.faces[i];
+                    if (wantNormals) {
+                        const auto n = faceNormal(pd.faces[i]);
+                        out.normals[j] = Vec3(n[0], n[1], n[2]).normalized();
+                    }
+                });
+        }
     }
     out.triangles.resize(faceCount);
     out.normals.resize(wantNormals ? faceCount : 0);

@@ -66,6 +66,8 @@ void shapeGeometry(const doc::EvaluatedScene &scene, const doc::EvaluatedShape &
     projection.eyeDistance = scene.perspectiveDistance;
     projection.edges = options.edges;
     projection.cellFaces = true;
+    projection.faceNormals = options.normals && options.projectionFaceNormals;
+    projection.dropDegenerateFaces = options.dropDegenerateFaces;
     projection.withSlice = out.mode == GeometryMode::Both;
     projection.slice = slicing;
     project(*prepared, objectToView, projection, out.mesh);

@@ -13,6 +13,11 @@ struct ProjectionOptions {
     double eyeDistance = 3.0; ///< d, for perspective
     bool edges = true;        ///< feature edges (polylines) as segments
     bool cellFaces = true;    ///< faces between different cells as triangles
+    bool faceNormals = true;  ///< flat unit normals of the faces (a viewport drawing them unlit
+                              ///< turns this off; the slice's normals follow slice.normals)
+    /// Drop faces that project to zero area. A viewport may keep them (the GPU draws nothing for
+    /// them): then, with nothing clipped, the faces are the prepared list as it is, copied whole.
+    bool dropDegenerateFaces = true;
     /// Also cut the mesh at view w = slice.w and put the cross-section inside the projection
     /// (the paper's figure 12). Slice triangles get triangleGroup 1, projection faces 0.
     bool withSlice = false;

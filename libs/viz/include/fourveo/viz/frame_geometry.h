@@ -30,6 +30,11 @@ struct FrameGeometryOptions {
     bool normals = true;   ///< vertex normals on slices (3D objects keep theirs)
     bool texcoords = true; ///< 3D texture coordinates when the mesh has them
     bool edges = true;     ///< feature edges of projections, as segments
+    /// Projection faces: their flat normals (with `normals`), and dropping those that project to
+    /// zero area. An OBJ export wants both; a viewport that draws the faces unlit wants neither,
+    /// and then gets the face list copied whole (see ProjectionOptions).
+    bool projectionFaceNormals = true;
+    bool dropDegenerateFaces = true;
     /// Threads for one mesh's slice; 1 when frames are computed side by side. The geometry never
     /// depends on it.
     int threads = 1;

@@ -92,6 +92,7 @@ private slots:
     void projectionIsLargerThanTheSliceAndBothPutsTheSliceInside();
     void clickAtProjectedCentreSelectsShiftTogglesEmptyClears();
     void dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoStep();
+    void dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep();
     void editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUndoBringsItBack();
     void shiftingTheHyperplaneCreatesACameraAndEachKeyPressIsOneUndoStep();
 };
@@ -198,6 +199,35 @@ void TestViewportRender::dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoSte
     QCOMPARE(f.scene->undoStack()->count(), 1);
     f.scene->undoStack()->undo();
     QCOMPARE(cube->value(doc::Channel::Tx), 0.0);
+}
+
+void TestViewportRender::dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep() {
+    Fixture f(kTealCube);
+    f.selection->setSelection({1});
+    f.view->setTool(viz::Tool::Rotate);
+    f.grab();
+    const viz::HandleSet &handles = f.view->handles();
+    QVERIFY(handles.valid);
+    // Circle xy of an unrotated node: origin + size·(cos θ, sin θ, 0). Grab it at θ = 45° (away
+    // from the other circles, which cross it on the axes) and move the mouse to where θ = 65° is
+    // on screen. The drag follows the circle's tangent on screen,
+    // so the angle is the tangential part of that chord: asin-like, sin 20° = 0.342 rad = 19.6°.
+    const double r = handles.size;
+    const double a0 = degToRad(45.0), a = degToRad(65.0);
+    const auto from = f.view->toWindow(handles.origin + r * Vec3(std::cos(a0), std::sin(a0), 0));
+    const auto to = f.view->toWindow(handles.origin + r * Vec3(std::cos(a), std::sin(a), 0));
+    QVERIFY(from && to);
+    QTest::mousePress(f.window(), Qt::LeftButton, Qt::NoModifier, from->toPoint());
+    for (int i = 1; i <= 4; ++i)
+        QTest::mouseMove(f.window(), (*from + (*to - *from) * (i / 4.0)).toPoint());
+    QTest::mouseRelease(f.window(), Qt::LeftButton, Qt::NoModifier, to->toPoint());
+    const doc::Node *cube = f.scene->node(1);
+    const double rxy = cube->value(doc::Channel::Rxy);
+    QVERIFY2(rxy > 17.0 && rxy < 22.0, qPrintable(QString::number(rxy)));
+    for (doc::Channel c : {doc::Channel::Rxz, doc::Channel::Rxw, doc::Channel::Ryz,
+                           doc::Channel::Ryw, doc::Channel::Rzw})
+        QVERIFY(std::abs(cube->value(c)) < 1e-9);
+    QCOMPARE(f.scene->undoStack()->count(), 1);
 }
 
 void TestViewportRender::editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUndoBringsItBack() {

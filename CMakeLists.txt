@@ -25,6 +25,10 @@ set(FOURVEO_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/fourveo/plugins")
 set(FOURVEO_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${FOURVEO_PLUGIN_SUBDIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+# The build tree has the install layout (bin/, lib/, lib/fourveo/plugins/), so it links with the
+# install RPATH: no padded build RPATH, whose empty entries make the loader search the current
+# folder first.
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)

@@ -78,6 +78,11 @@ function(fourveo_add_plugin name)
     target_include_directories(${target} PRIVATE "${metadata_dir}")
     if(NOT ARG_OUTPUT_DIRECTORY)
         set(ARG_OUTPUT_DIRECTORY "${FOURVEO_BUILD_PLUGIN_DIR}")
+    else()
+        # Outside <libdir>/fourveo/plugins (test fixtures) "two up" is not the library folder.
+        set_target_properties(${target} PROPERTIES
+            BUILD_WITH_INSTALL_RPATH OFF
+            BUILD_RPATH "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
     endif()
     set_target_properties(${target} PROPERTIES
         AUTOMOC ON

@@ -49,7 +49,7 @@ void shapeGeometry(const doc::EvaluatedScene &scene, const doc::EvaluatedShape &
     out.is3D = false;
     out.color = shape.color;
     out.mode = options.mode ? *options.mode : modeOf(shape.displayMode);
-    const std::shared_ptr<const PreparedMesh> prepared = shape.mesh->prepared();
+    const PreparedMesh &prepared = shape.mesh->preparedMesh();
     const Mat5 objectToView = scene.view * shape.world;
 
     SliceOptions slicing;
@@ -58,7 +58,7 @@ void shapeGeometry(const doc::EvaluatedScene &scene, const doc::EvaluatedShape &
     slicing.texcoords = options.texcoords;
     slicing.threads = options.threads;
     if (out.mode == GeometryMode::Slice) {
-        slice(*prepared, objectToView, slicing, out.mesh);
+        slice(prepared, objectToView, slicing, out.mesh);
         return;
     }
     ProjectionOptions projection;
@@ -70,7 +70,7 @@ void shapeGeometry(const doc::EvaluatedScene &scene, const doc::EvaluatedShape &
     projection.dropDegenerateFaces = options.dropDegenerateFaces;
     projection.withSlice = out.mode == GeometryMode::Both;
     projection.slice = slicing;
-    project(*prepared, objectToView, projection, out.mesh);
+    project(prepared, objectToView, projection, out.mesh);
 }
 
 } // namespace

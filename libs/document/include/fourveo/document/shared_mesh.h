@@ -24,6 +24,9 @@ public:
     /// Built once, on the first call, from a copy of mesh(); safe to call from several threads
     /// at once (later callers wait for the first and get the same pointer).
     std::shared_ptr<const PreparedMesh> prepared() const;
+    /// The same by reference, valid as long as this mesh: per-frame code on several threads
+    /// uses it to skip the shared count, whose atomic updates from every thread would contend.
+    const PreparedMesh &preparedMesh() const;
 
 private:
     TetMesh4 m_mesh;

@@ -24,7 +24,9 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace fourveo::viewport {
 
@@ -38,6 +40,8 @@ namespace {
 
 constexpr VertexLayout kSolidLayout{viz::kSolidStride, true};
 constexpr VertexLayout kLineLayout{viz::kLineStride, false};
+/// One large object's buffer loops are split over the cores (the output never depends on it).
+const int kBufferThreads = std::max(1, int(std::thread::hardware_concurrency()));
 
 QMatrix4x4 toQMatrix(const Eigen::Matrix4d &m) {
     return QMatrix4x4(viz::toFloatRowMajor(m).data());
@@ -253,6 +257,13 @@ void ViewportPrivate::syncObjects() {
     viz::FrameGeometryOptions options;
     options.mode = mode;
     options.projection = projection;
+    // The view runs on the GUI thread: each slice and projection uses every core. Projection
+    // faces are drawn unlit, so they need no normals, and faces that project to zero area cost
+    // the GPU nothing: the face list is taken as it is (the viewport frame benchmark's settings).
+    options.threads = 0;
+    options.texcoords = false;
+    options.projectionFaceNormals = false;
+    options.dropDegenerateFaces = false;
     if (!stale.shapes.empty() || !stale.objects.empty())
         viz::computeFrameGeometry(stale, options, computed);
     else
@@ -277,7 +288,7 @@ void ViewportPrivate::syncObjects() {
         if (v.color != color) {
             g.color = color;
             v.color = color;
-            viz::buildObjectBuffers(g, bufferOptions, buffers);
+            viz::buildObjectBuffers(g, bufferOptions, buffers, kBufferThreads);
             v.upload(buffers);
         }
         v.setHighlight(selection.isSelected(id));

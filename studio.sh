@@ -49,4 +49,10 @@ if [ "$mode" = test ]; then
     # Tests that need a GL context run under a virtual X server.
     exec xvfb-run -a -s "-screen 0 1280x720x24" ctest --preset default -j2
 fi
+# With a display, open the demo scene in the viewer; without one (ssh, a container), write the
+# demo's OBJ files instead.
+if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
+    exec build/default/bin/fourveo-viewer resources/scenes/passing-through.fourveo
+fi
+echo "studio.sh: no display (DISPLAY is not set), so the demo writes OBJ files instead of opening the viewer"
 exec resources/demo/hypercube-demo.sh build/default/bin/fourveo-cli build/demo

@@ -171,6 +171,42 @@ private slots:
         QVERIFY(contains(pq, Vec3(1, 1, 1) * (3.0 / 2.5)));
     }
 
+    void unlitFacesKeepTheCrossSectionsNormals() {
+        // The viewport's settings: faces without normals and taken whole, the slice lit.
+        ProjectionOptions o = parallel();
+        o.withSlice = true;
+        o.faceNormals = false;
+        o.dropDegenerateFaces = false;
+        std::mt19937 rng(3);
+        const Mat5 m = affineFromLinear(test::randomRotation(rng));
+        const TriMesh3 p = project(m_tesseract, m, o);
+        const TriMesh3 s = slice(m_tesseract, m, o.slice);
+        QCOMPARE(p.triangles.size() - s.triangles.size(), std::size_t(48));
+        QCOMPARE(p.triangleNormals.size(), p.triangles.size());
+        // Each cross-section corner has the normal the plain slice gives it; faces share one.
+        std::size_t k = 0;
+        for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+            for (int c = 0; c < 3; ++c)
+                QVERIFY(p.triangleNormals[t][c] < p.normals.size());
+            if (p.triangleGroup[t] == 0) {
+                QCOMPARE(p.triangleNormals[t], (std::array<Index, 3>{0, 0, 0}));
+                continue;
+            }
+            for (int c = 0; c < 3; ++c) {
+                const Vec3 &got = p.normals[p.triangleNormals[t][c]];
+                const Vec3 &want = s.normals[s.triangleNormals[k][c]];
+                QVERIFY((got - want).norm() < 1e-12);
+            }
+            ++k;
+        }
+        QCOMPARE(k, s.triangles.size());
+        // Without the slice the faces carry no normals at all.
+        o.withSlice = false;
+        const TriMesh3 bare = project(m_tesseract, m, o);
+        QVERIFY(bare.normals.empty() && bare.triangleNormals.empty());
+        QCOMPARE(bare.triangles.size(), std::size_t(48));
+    }
+
     void largeMeshProjectionIsIdenticalForOneAndTwoThreads() {
         const PreparedMesh grid(shapes::makeHypercubeGrid(6, 6, 6, 6, 1.0, 1.5));
         std::mt19937 rng(3);

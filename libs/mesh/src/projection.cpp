@@ -147,6 +147,13 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
         const Index n = static_cast<Index>(j);
         out.triangleNormals[j] = {n, n, n};
     }
+    // Faces without normals next to a cross-section with normals: every face corner refers to
+    // one zero normal, so the section's normal indices, appended below, stay aligned.
+    const bool sliceNormals = options.withSlice && options.slice.normals;
+    if (!wantNormals && sliceNormals && faceCount > 0) {
+        out.normals.assign(1, Vec3::Zero());
+        out.triangleNormals.assign(faceCount, {0, 0, 0});
+    }
 
     std::size_t edgeCount = 0;
     if (options.edges && eyeValid) {
@@ -230,7 +237,7 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
         else
             out.texcoords.resize(out.positions.size(), Vec3::Zero());
     }
-    if (wantNormals) {
+    if (sliceNormals) {
         out.normals.insert(out.normals.end(), cut.normals.begin(), cut.normals.end());
         for (const auto &t : cut.triangleNormals)
             out.triangleNormals.push_back(

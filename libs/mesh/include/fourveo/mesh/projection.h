@@ -13,8 +13,10 @@ struct ProjectionOptions {
     double eyeDistance = 3.0; ///< d, for perspective
     bool edges = true;        ///< feature edges (polylines) as segments
     bool cellFaces = true;    ///< faces between different cells as triangles
-    bool faceNormals = true;  ///< flat unit normals of the faces (a viewport drawing them unlit
-                              ///< turns this off; the slice's normals follow slice.normals)
+    /// Flat unit normals of the faces. A viewport drawing them unlit turns this off; with
+    /// withSlice and slice.normals the faces' corners then all refer to one zero normal (index 0)
+    /// and the cross-section keeps its own normals.
+    bool faceNormals = true;
     /// Drop faces that project to zero area. A viewport may keep them (the GPU draws nothing for
     /// them): then, with nothing clipped, the faces are the prepared list as it is, copied whole.
     bool dropDegenerateFaces = true;

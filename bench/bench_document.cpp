@@ -1,13 +1,13 @@
 // Scene evaluation: a scene of 1,000 animated nodes (each with 10 keyed channels) evaluated at
 // one frame; the brief's target is ≤ 1 ms. Also saving such a scene to text. Time per iteration is
 // the figure; items_per_second counts nodes.
+#include "bench_shape_source.h"
+
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/evaluate.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
-
-#include <fourveo/shapes/shapes.h>
 
 #include <benchmark/benchmark.h>
 
@@ -21,24 +21,13 @@ namespace {
 using namespace fourveo;
 using namespace fourveo::doc;
 
-class HypercubeSource : public ShapeSource {
-public:
-    bool generate(const std::string &, const ShapeParameters &params, TetMesh4 &out,
-                  std::string *) const override {
-        const auto it = params.find("size");
-        out = shapes::makeHypercube(it == params.end() ? 2.0 : it->second);
-        return true;
-    }
-};
-
 constexpr int kNodes = 1000;
 
 /// 100 groups of one group node and 9 shapes below it (a three-level tree), every node with
 /// 10 keyed channels of 4 keys each: translate x y z w, rotate xy xw yz zw, scale x and w.
 std::unique_ptr<Scene> animatedScene() {
-    static const HypercubeSource source;
     auto scene = std::make_unique<Scene>();
-    scene->setShapeSource(&source);
+    scene->setShapeSource(&bench::benchShapeSource());
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> value(-3.0, 3.0);
     const Channel channels[] = {Channel::Tx,  Channel::Ty,  Channel::Tz,  Channel::Tw, Channel::Rxy,

@@ -6,14 +6,14 @@
 // materials, workers, group-committed durable files) over the scene's range into a temporary
 // folder, with 1 and 2 jobs: frames per second and MB/s of files on disk, start-up of the
 // process excluded.
+#include "bench_shape_source.h"
+
 #include <fourveo/document/evaluate.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
 #include <fourveo/viz/frame_geometry.h>
 #include <fourveo/viz/obj_frame.h>
 #include <fourveo/viz/sequence_export.h>
-
-#include <fourveo/shapes/shapes.h>
 
 #include <benchmark/benchmark.h>
 
@@ -28,30 +28,8 @@ namespace {
 
 using namespace fourveo;
 
-class DemoShapeSource : public doc::ShapeSource {
-public:
-    bool generate(const std::string &id, const doc::ShapeParameters &params, TetMesh4 &out,
-                  std::string *error) const override {
-        auto get = [&](const char *name, double fallback) {
-            const auto it = params.find(name);
-            return it == params.end() ? fallback : it->second;
-        };
-        if (id == "hypercube") {
-            out = shapes::makeHypercube(get("size", 2.0));
-            return true;
-        }
-        if (id == "hypersphere") {
-            out = shapes::makeHypersphere(get("radius", 1.0), int(get("segments", 8)));
-            return true;
-        }
-        *error = "the benchmark has no generator '" + id + "'";
-        return false;
-    }
-};
-
 /// The demo scene, loaded once (thread-safe static initialisation) and read-only afterwards.
 const doc::Scene &demoScene(const std::string &name) {
-    static const DemoShapeSource source;
     static std::map<std::string, std::unique_ptr<doc::Scene>> scenes;
     static std::mutex mutex;
     std::lock_guard lock(mutex);
@@ -59,7 +37,7 @@ const doc::Scene &demoScene(const std::string &name) {
     if (!scene) {
         const auto path = std::filesystem::path(FOURVEO_SOURCE_DIR) / "resources" / "scenes" / name;
         scene = std::make_unique<doc::Scene>();
-        scene->setShapeSource(&source);
+        scene->setShapeSource(&bench::benchShapeSource());
         std::string error;
         if (!doc::loadScene(*scene, path.string(), &error))
             throw std::runtime_error(error);

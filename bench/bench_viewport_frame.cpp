@@ -7,16 +7,15 @@
 // milliseconds per frame of each step and the triangles drawn. The argument is the thread
 // count (/0 all cores, /1 one thread). BM_Pick* time one click's pick. The
 // one-off work (preparing meshes, the projection's face lists) happens before the timed loop.
+#include "bench_shape_source.h"
+
 #include <fourveo/document/evaluate.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
-#include <fourveo/document/shape_source.h>
 #include <fourveo/viz/frame_geometry.h>
 #include <fourveo/viz/navigation.h>
 #include <fourveo/viz/picking.h>
 #include <fourveo/viz/render_buffers.h>
-
-#include <fourveo/shapes/shapes.h>
 
 #include <benchmark/benchmark.h>
 
@@ -30,20 +29,6 @@
 namespace {
 
 using namespace fourveo;
-
-class HypersphereSource : public doc::ShapeSource {
-public:
-    bool generate(const std::string &id, const doc::ShapeParameters &params, TetMesh4 &out,
-                  std::string *error) const override {
-        const auto radius = params.find("radius"), segments = params.find("segments");
-        if (id != "hypersphere" || radius == params.end() || segments == params.end()) {
-            *error = "the viewport benchmark makes hyperspheres with radius and segments only";
-            return false;
-        }
-        out = shapes::makeHypersphere(radius->second, int(segments->second));
-        return true;
-    }
-};
 
 /// A hypersphere node turning once in xw over frames 1..121 (cycling), placed at (x, y, z, w).
 std::string turningSphere(int id, int segments, double x, double y, double z, double w) {
@@ -83,14 +68,13 @@ std::string sceneText(const std::string &name) {
 
 /// The scene, built once (thread-safe) and read-only afterwards.
 const doc::Scene &benchScene(const std::string &name) {
-    static const HypersphereSource source;
     static std::map<std::string, std::unique_ptr<doc::Scene>> scenes;
     static std::mutex mutex;
     std::lock_guard lock(mutex);
     auto &scene = scenes[name];
     if (!scene) {
         scene = std::make_unique<doc::Scene>();
-        scene->setShapeSource(&source);
+        scene->setShapeSource(&bench::benchShapeSource());
         std::string error;
         std::vector<std::string> warnings;
         if (!doc::parseScene(sceneText(name), name + ".fourveo", *scene, &error, &warnings))

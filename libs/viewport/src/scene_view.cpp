@@ -12,7 +12,6 @@
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QConeMesh>
 #include <Qt3DExtras/QCuboidMesh>
-#include <Qt3DExtras/QSphereMesh>
 #include <Qt3DRender/QCameraLens>
 #include <Qt3DRender/QLayer>
 #include <Qt3DRender/QMaterial>
@@ -38,7 +37,6 @@ QColor toQColor(const doc::Color4 &c) {
 
 namespace {
 
-constexpr VertexLayout kSolidLayout{viz::kSolidStride, true};
 constexpr VertexLayout kLineLayout{viz::kLineStride, false};
 /// One large object's buffer loops are split over the cores (the output never depends on it).
 const int kBufferThreads = std::max(1, int(std::thread::hardware_concurrency()));
@@ -83,46 +81,6 @@ std::unique_ptr<HandleTip> makeTip(ViewportPrivate &d, Qt3DRender::QLayer *layer
 
 } // namespace
 
-// ---- ObjectView ---------------------------------------------------------------------------
-
-ObjectView::ObjectView(ViewportPrivate &d, Qt3DCore::QEntity *parent)
-    : holder(new Qt3DCore::QEntity(parent))
-    , solidVertices(holder, kSolidLayout)
-    , projectionVertices(holder, kLineLayout)
-    , solidMaterial(makeMaterial(*d.effects, EffectKind::Solid, holder))
-    , lineMaterial(makeMaterial(*d.effects, EffectKind::Lines, holder))
-    , faceMaterial(makeMaterial(*d.effects, EffectKind::Translucent, holder))
-    , solid(holder, solidVertices, Primitive::Triangles, solidMaterial.material, d.graph.opaque,
-            true)
-    , lines(holder, projectionVertices, Primitive::Lines, lineMaterial.material, d.graph.opaque,
-            true)
-    , faces(holder, projectionVertices, Primitive::Triangles, faceMaterial.material,
-            d.graph.translucent, true) {}
-
-ObjectView::~ObjectView() {
-    delete holder;
-}
-
-void ObjectView::upload(const viz::ObjectBuffers &b) {
-    solidVertices.set(b.solidVertices);
-    solid.setVertexCount(solidVertices.count());
-    solid.setIndices(b.solidIndices);
-    projectionVertices.set(b.projectionVertices);
-    lines.setVertexCount(projectionVertices.count());
-    lines.setIndices(b.lineIndices);
-    faces.setVertexCount(projectionVertices.count());
-    faces.setIndices(b.faceIndices);
-}
-
-void ObjectView::setHighlight(bool on) {
-    if (on == highlighted)
-        return;
-    highlighted = on;
-    solidMaterial.setHighlight(on ? 1.0f : 0.0f);
-    lineMaterial.setHighlight(on ? 1.0f : 0.0f);
-    faceMaterial.setHighlight(on ? 0.5f : 0.0f);
-}
-
 // ---- construction -------------------------------------------------------------------------
 
 void ViewportPrivate::buildScene() {
@@ -133,11 +91,10 @@ void ViewportPrivate::buildScene() {
     // Software GL under Xvfb: draw only when something changed.
     window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
 
-    auto *sphere = new Qt3DExtras::QSphereMesh(root);
-    sphere->setRadius(1.0f);
-    sphere->setRings(16);
-    sphere->setSlices(24);
-    sphereMesh = sphere;
+    for (int selected = 0; selected < 2; ++selected)
+        batches[selected] = std::make_unique<ObjectBatch>(*effects, root, graph.opaque,
+                                                          graph.translucent, float(selected));
+    markerBatch = std::make_unique<MarkerBatch>(*effects, root, graph.opaque);
     auto *cone = new Qt3DExtras::QConeMesh(root);
     cone->setBottomRadius(0.35f);
     cone->setTopRadius(0.0f);
@@ -221,7 +178,7 @@ void ViewportPrivate::syncObjects() {
         auto &slot = objects[id];
         isNew = !slot;
         if (!slot)
-            slot = std::make_unique<ObjectView>(*this, root);
+            slot = std::make_unique<ObjectView>();
         slot->seen = true;
         return *slot;
     };
@@ -251,8 +208,16 @@ void ViewportPrivate::syncObjects() {
             v.color = {-1, -1, -1, -1};
         }
     }
-    for (auto it = objects.begin(); it != objects.end();)
-        it = it->second->seen ? std::next(it) : objects.erase(it);
+    // A batch is uploaded again only when one of its objects changed, came or went.
+    bool batchDirty[2] = {false, false};
+    for (auto it = objects.begin(); it != objects.end();) {
+        if (it->second->seen) {
+            ++it;
+            continue;
+        }
+        batchDirty[it->second->selected] = true;
+        it = objects.erase(it);
+    }
 
     viz::FrameGeometryOptions options;
     options.mode = mode;
@@ -276,8 +241,12 @@ void ViewportPrivate::syncObjects() {
     std::map<doc::NodeId, std::size_t> fresh;
     for (std::size_t i = 0; i < computed.objects.size(); ++i)
         fresh[computed.objects[i].id] = i;
+    std::vector<const ObjectView *> order;
+    order.reserve(objects.size());
     auto place = [&](doc::NodeId id, const doc::Color4 &color) {
         ObjectView &v = *objects[id];
+        order.push_back(&v);
+        const bool selected = selection.isSelected(id);
         const auto f = fresh.find(id);
         if (f != fresh.end())
             frame.objects.push_back(std::move(computed.objects[f->second]));
@@ -288,15 +257,33 @@ void ViewportPrivate::syncObjects() {
         if (v.color != color) {
             g.color = color;
             v.color = color;
-            viz::buildObjectBuffers(g, bufferOptions, buffers, kBufferThreads);
-            v.upload(buffers);
+            viz::buildObjectBuffers(g, bufferOptions, v.buffers, kBufferThreads);
+            batchDirty[selected] = true;
         }
-        v.setHighlight(selection.isSelected(id));
+        if (v.selected != selected) {
+            v.selected = selected;
+            batchDirty[0] = batchDirty[1] = true;
+        }
     };
     for (const doc::EvaluatedShape &s : evaluated.shapes)
         place(s.id, s.color);
     for (const doc::EvaluatedObject3 &o : evaluated.objects)
         place(o.id, o.color);
+    if (order != drawOrder) {
+        drawOrder = std::move(order);
+        batchDirty[0] = batchDirty[1] = true;
+    }
+
+    // Concatenate each changed batch in evaluation order (a memcpy per object, no rebuild).
+    for (int b = 0; b < 2; ++b) {
+        if (!batchDirty[b])
+            continue;
+        batchScratch.clear();
+        for (const ObjectView *v : drawOrder)
+            if (v->selected == bool(b))
+                batchScratch.push_back(&v->buffers);
+        batches[b]->upload(batchScratch);
+    }
 }
 
 void ViewportPrivate::syncMarkers() {
@@ -304,39 +291,7 @@ void ViewportPrivate::syncMarkers() {
         viz::computeMarkers(evaluated, markers);
     else
         markers.clear();
-    while (markerViews.size() < markers.size()) {
-        auto m = std::make_unique<MarkerView>();
-        auto make = [&](Material &material, EffectKind kind, Qt3DCore::QTransform *&transform) {
-            material = makeMaterial(*effects, kind, root);
-            auto *e = new Qt3DCore::QEntity(root);
-            transform = new Qt3DCore::QTransform;
-            e->addComponent(sphereMesh);
-            e->addComponent(transform);
-            e->addComponent(material.material);
-            e->addComponent(graph.opaque);
-            return e;
-        };
-        m->sphere = make(m->sphereMaterial, EffectKind::Solid, m->sphereTransform);
-        m->outline = make(m->outlineMaterial, EffectKind::Outline, m->outlineTransform);
-        m->outlineMaterial.setTint(toQColor(viz::kMarkerOutlineColor));
-        markerViews.push_back(std::move(m));
-    }
-    for (std::size_t i = 0; i < markerViews.size(); ++i) {
-        MarkerView &v = *markerViews[i];
-        const bool on = i < markers.size();
-        v.sphere->setEnabled(on);
-        v.outline->setEnabled(on);
-        if (!on)
-            continue;
-        const viz::Marker &m = markers[i];
-        v.sphereTransform->setTranslation(toQVector(m.position));
-        v.sphereTransform->setScale(float(m.radius));
-        v.outlineTransform->setTranslation(toQVector(m.position));
-        // The outline is a fixed fraction of the radius, plus a little so the smallest
-        // markers still show a rim.
-        v.outlineTransform->setScale(float(m.radius * 1.25 + 0.004));
-        v.sphereMaterial.setTint(toQColor(m.color));
-    }
+    markerBatch->upload(markers);
 }
 
 double ViewportPrivate::handleSize(const Vec3 &origin) const {

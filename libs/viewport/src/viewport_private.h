@@ -4,7 +4,9 @@
 #include "channel_edit.h"
 #include "frame_graph.h"
 #include "gpu_mesh.h"
+#include "marker_batch.h"
 #include "materials.h"
+#include "object_batch.h"
 
 #include <fourveo/viewport/viewport.h>
 
@@ -50,18 +52,10 @@ private:
     ViewportPrivate &d;
 };
 
-/// One object of the frame: its cached geometry inputs and its three drawables.
+/// One object of the frame: its cached geometry inputs and its buffers. Objects are drawn
+/// merged (object_batch.h): the unselected in one batch, the selected in another.
 struct ObjectView {
-    ObjectView(ViewportPrivate &d, Qt3DCore::QEntity *parent);
-    ~ObjectView();
-    void upload(const viz::ObjectBuffers &buffers);
-    void setHighlight(bool on);
-
-    Qt3DCore::QEntity *holder;
-    VertexBuffer solidVertices;
-    VertexBuffer projectionVertices;
-    Material solidMaterial, lineMaterial, faceMaterial;
-    GpuMesh solid, lines, faces;
+    viz::ObjectBuffers buffers;
 
     // What the cached geometry was computed from (a change recomputes it).
     doc::Mesh4Ptr mesh4;
@@ -72,16 +66,7 @@ struct ObjectView {
     doc::Color4 color{-1, -1, -1, -1};
     std::size_t frameIndex = 0; ///< where its geometry is in ViewportPrivate::frame
     bool seen = false;
-    bool highlighted = false;
-};
-
-/// A projected marker: a lit sphere and, behind it, a larger dark one seen from inside.
-struct MarkerView {
-    Qt3DCore::QEntity *sphere;
-    Qt3DCore::QEntity *outline;
-    Qt3DCore::QTransform *sphereTransform;
-    Qt3DCore::QTransform *outlineTransform;
-    Material sphereMaterial, outlineMaterial;
+    bool selected = false; ///< in which batch it is drawn
 };
 
 /// A cone (translate) and a cube (scale) per axis; one is shown.
@@ -161,7 +146,6 @@ struct ViewportPrivate {
     Qt3DCore::QEntity *root = nullptr;
     FrameGraph graph;
     std::unique_ptr<Effects> effects;
-    Qt3DRender::QGeometryRenderer *sphereMesh = nullptr;
     Qt3DRender::QGeometryRenderer *coneMesh = nullptr;
     Qt3DRender::QGeometryRenderer *cubeMesh = nullptr;
 
@@ -171,8 +155,11 @@ struct ViewportPrivate {
     viz::FrameGeometry computed;
     viz::FrameGeometry frame;    ///< every object's geometry, in evaluation order (picking)
     viz::FrameGeometry previous; ///< last sync's, moved from
-    viz::ObjectBuffers buffers;
     std::map<doc::NodeId, std::unique_ptr<ObjectView>> objects;
+    /// Unselected objects [0] and selected ones [1], each batch drawn as three entities.
+    std::unique_ptr<ObjectBatch> batches[2];
+    std::vector<const ObjectView *> drawOrder; ///< last sync's objects, in evaluation order
+    std::vector<const viz::ObjectBuffers *> batchScratch;
     Mat5 lastView = Mat5::Zero();
     double lastPerspective = -1;
     std::optional<viz::GeometryMode> lastMode;
@@ -180,7 +167,7 @@ struct ViewportPrivate {
     bool forceRecompute = true;
 
     std::vector<viz::Marker> markers;
-    std::vector<std::unique_ptr<MarkerView>> markerViews;
+    std::unique_ptr<MarkerBatch> markerBatch;
 
     viz::HandleSet handles;
     std::optional<viz::NodeAxes> handleAxes;

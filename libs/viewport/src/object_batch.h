@@ -1,0 +1,42 @@
+#pragma once
+// All objects of one kind drawn together: one solid, one line and one translucent-face entity
+// for many objects, whose buffers are concatenated (indices offset by the vertices before them).
+// Qt3D and software GL pay per entity and per draw, not per vertex: a scene of 27 hypercubes
+// drawn as 81 entities per viewport was held far below 24 fps by that overhead alone.
+#include "gpu_mesh.h"
+#include "materials.h"
+
+#include <fourveo/viz/render_buffers.h>
+
+#include <vector>
+
+namespace Qt3DCore {
+class QEntity;
+}
+namespace Qt3DRender {
+class QLayer;
+}
+
+namespace fourveo::viewport {
+
+/// Appends `objects`' buffers one after the other into `out` (cleared first; its storage is
+/// reused): vertices copied, each object's indices offset by the vertices before it.
+void concatenateBuffers(const std::vector<const viz::ObjectBuffers *> &objects,
+                        viz::ObjectBuffers &out);
+
+class ObjectBatch {
+public:
+    /// `highlight` marks the selection (materials.h): 0 for the others.
+    ObjectBatch(const Effects &effects, Qt3DCore::QEntity *parent, Qt3DRender::QLayer *opaque,
+                Qt3DRender::QLayer *translucent, float highlight);
+    /// Draws exactly these objects from now on (reuses the entities and the GPU buffers).
+    void upload(const std::vector<const viz::ObjectBuffers *> &objects);
+
+private:
+    VertexBuffer m_solidVertices, m_projectionVertices;
+    Material m_solidMaterial, m_lineMaterial, m_faceMaterial;
+    GpuMesh m_solid, m_lines, m_faces;
+    viz::ObjectBuffers m_merged;
+};
+
+} // namespace fourveo::viewport

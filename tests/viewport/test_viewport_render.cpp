@@ -12,6 +12,7 @@
 #include <QWindow>
 #include <QtTest>
 
+#include <array>
 #include <cmath>
 
 using namespace fourveo;
@@ -95,6 +96,8 @@ private slots:
     void dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep();
     void editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUndoBringsItBack();
     void shiftingTheHyperplaneCreatesACameraAndEachKeyPressIsOneUndoStep();
+    void objectsDrawnInOneBatchKeepTheirColoursAndOnlySelectedOnesAreHighlighted();
+    void markerOfAShapeAboveTheHyperplaneIsRedWithADarkRim();
 };
 
 void TestViewportRender::sliceOfHypercubeAtW0IsDrawnInItsColourAtTheCentreWithBackgroundCorners() {
@@ -276,3 +279,76 @@ void TestViewportRender::shiftingTheHyperplaneCreatesACameraAndEachKeyPressIsOne
 
 QTEST_MAIN(TestViewportRender)
 #include "test_viewport_render.moc"
+
+void TestViewportRender::objectsDrawnInOneBatchKeepTheirColoursAndOnlySelectedOnesAreHighlighted() {
+    // Three objects share one solid entity (object_batch.h): each must still be drawn from its
+    // own vertices (indices offset by the vertices before it) and in its own colour.
+    Fixture f(viz::test::hypercube(1, "left",
+                                   R"("tx": -2.5, "colorR": 0.9, "colorG": 0.2, "colorB": 0.1, )"
+                                   R"("marker": false)") +
+              ", " +
+              viz::test::hypercube(2, "middle",
+                                   R"("colorR": 0.1, "colorG": 0.7, "colorB": 0.6, )"
+                                   R"("marker": false)") +
+              ", " +
+              viz::test::hypercube(3, "right",
+                                   R"("tx": 2.5, "colorR": 0.2, "colorG": 0.3, "colorB": 0.9, )"
+                                   R"("marker": false)"));
+    f.view->setMode(viz::GeometryMode::Slice);
+    const std::array<QColor, 3> colours{QColor::fromRgbF(0.9f, 0.2f, 0.1f),
+                                        QColor::fromRgbF(0.1f, 0.7f, 0.6f),
+                                        QColor::fromRgbF(0.2f, 0.3f, 0.9f)};
+    std::array<QPoint, 3> at;
+    for (int i = 0; i < 3; ++i) {
+        const auto p = f.view->toWindow(Vec3(-2.5 + 2.5 * i, 0, 0));
+        QVERIFY(p);
+        at[std::size_t(i)] = p->toPoint();
+    }
+    const QImage plain = f.grab();
+    for (std::size_t i = 0; i < 3; ++i)
+        QVERIFY2(hueDistance(plain.pixel(at[i]), colours[i]) < 0.15f,
+                 qPrintable(QColor(plain.pixel(at[i])).name()));
+
+    f.selection->setSelection({3});
+    const QImage selected = f.grab();
+    // The others are drawn exactly as before; the selected one is tinted towards green.
+    QVERIFY(sameRgb(selected.pixel(at[0]), plain.pixel(at[0])));
+    QVERIFY(sameRgb(selected.pixel(at[1]), plain.pixel(at[1])));
+    QVERIFY2(qGreen(selected.pixel(at[2])) > qGreen(plain.pixel(at[2])) + 10,
+             qPrintable(QColor(selected.pixel(at[2])).name() + " vs " +
+                        QColor(plain.pixel(at[2])).name()));
+
+    f.selection->setSelection({});
+    const QImage cleared = f.grab();
+    for (std::size_t i = 0; i < 3; ++i)
+        QVERIFY(sameRgb(cleared.pixel(at[i]), plain.pixel(at[i])));
+}
+
+void TestViewportRender::markerOfAShapeAboveTheHyperplaneIsRedWithADarkRim() {
+    // The hypercube spans w in [0.5, 2.5]: no slice, only its marker at the origin, red (above),
+    // radius 0.03 + 0.12 / 2.5, inside a dark sphere 1.25 times larger plus 0.004.
+    Fixture f(viz::test::hypercube(1, "above", R"("tw": 1.5, "marker": true)"));
+    f.view->setMode(viz::GeometryMode::Slice);
+    viz::Camera3 camera;
+    camera.target = Vec3::Zero();
+    camera.distance = 1.5;
+    camera.yawDegrees = 0;
+    camera.pitchDegrees = 0;
+    f.view->setCamera(camera);
+    const QImage image = f.grab();
+    if (qEnvironmentVariableIsSet("FOURVEO_TEST_IMAGES"))
+        image.save(QStringLiteral("/tmp/viewport-marker.png"));
+    const double r = 0.03 + 0.12 / 2.5, rim = r * 1.25 + 0.004;
+    const auto centre = f.view->toWindow(Vec3::Zero());
+    // Half-way between the sphere and the rim's outer edge, along screen x (x is across the
+    // screen at yaw 0), and well outside the rim.
+    const auto onRim = f.view->toWindow(Vec3((r + rim) / 2, 0, 0));
+    const auto outside = f.view->toWindow(Vec3(rim * 2, 0, 0));
+    QVERIFY(centre && onRim && outside);
+    const QRgb c = image.pixel(centre->toPoint());
+    QVERIFY2(qRed(c) > 2 * qGreen(c) && qRed(c) > 2 * qBlue(c), qPrintable(QColor(c).name()));
+    const QRgb rimPixel = image.pixel(onRim->toPoint());
+    QVERIFY2(qRed(rimPixel) < 40 && qGreen(rimPixel) < 40 && qBlue(rimPixel) < 40,
+             qPrintable(QColor(rimPixel).name()));
+    QVERIFY(sameRgb(image.pixel(outside->toPoint()), image.pixel(2, 2)));
+}

@@ -11,8 +11,11 @@ namespace fourveo::viewport {
 
 namespace {
 
-constexpr int kRings = 16;  ///< latitude bands (as the QSphereMesh it replaces)
-constexpr int kSlices = 24; ///< longitude bands
+// Software GL pays per vertex and triangle: 27 markers of QSphereMesh's 16 x 24 (768 triangles,
+// twice with the outline) cost more than the rest of a frame of 27 hypercubes. A marker is at
+// most 0.15 in radius; 10 x 16 stays round at the sizes it is seen at and has 288 triangles.
+constexpr int kRings = 10;  ///< latitude bands
+constexpr int kSlices = 16; ///< longitude bands
 
 constexpr VertexLayout kFillLayout{viz::kSolidStride, true};
 constexpr VertexLayout kOutlineLayout{viz::kLineStride, false};
@@ -56,7 +59,11 @@ MarkerBatch::MarkerBatch(const Effects &effects, Qt3DCore::QEntity *parent,
         for (int j = 0; j < kSlices; ++j) {
             const auto a = std::uint32_t(i * (kSlices + 1) + j);
             const auto up = a + std::uint32_t(kSlices + 1);
-            m_unitIndices.insert(m_unitIndices.end(), {a, up, a + 1, a + 1, up, up + 1});
+            // At the poles one triangle of each band has two corners on the pole: left out.
+            if (i > 0)
+                m_unitIndices.insert(m_unitIndices.end(), {a, up, a + 1});
+            if (i < kRings - 1)
+                m_unitIndices.insert(m_unitIndices.end(), {a + 1, up, up + 1});
         }
     }
 }

@@ -5,7 +5,10 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 namespace fourveo::viz {
 
@@ -112,13 +115,51 @@ void transformMesh3(const TriMesh3 &mesh, const Eigen::Matrix4d &transform, TriM
     out.triangleGroup = mesh.triangleGroup;
 }
 
+namespace {
+
+/// Whether the shapes should be computed side by side, one thread each, rather than one after
+/// another with every thread on each: so when there are several and none holds most of the
+/// tetrahedra (a grid of shapes: many short slices, each too small to split well).
+bool shapesSideBySide(const doc::EvaluatedScene &scene, int threads) {
+    if (threads < 2 || scene.shapes.size() < 2)
+        return false;
+    std::size_t total = 0, largest = 0;
+    for (const doc::EvaluatedShape &shape : scene.shapes) {
+        const std::size_t tets = shape.mesh->mesh().tets.size();
+        total += tets;
+        largest = std::max(largest, tets);
+    }
+    return 2 * largest <= total;
+}
+
+} // namespace
+
 void computeFrameGeometry(const doc::EvaluatedScene &scene, const FrameGeometryOptions &options,
                           FrameGeometry &out) {
     // resize keeps the leading entries, and with them their meshes' buffers.
     out.objects.resize(scene.shapes.size() + scene.objects.size());
-    std::size_t k = 0;
-    for (const doc::EvaluatedShape &shape : scene.shapes)
-        shapeGeometry(scene, shape, options, out.objects[k++]);
+    const std::size_t shapes = scene.shapes.size();
+    const int threads = options.threads > 0 ? options.threads
+                                            : std::max(1, int(std::thread::hardware_concurrency()));
+    if (shapesSideBySide(scene, threads)) {
+        FrameGeometryOptions one = options;
+        one.threads = 1;
+        std::atomic<std::size_t> next{0};
+        auto work = [&] {
+            for (std::size_t i; (i = next.fetch_add(1)) < shapes;)
+                shapeGeometry(scene, scene.shapes[i], one, out.objects[i]);
+        };
+        std::vector<std::thread> helpers;
+        for (int t = 1; t < std::min<int>(threads, int(shapes)); ++t)
+            helpers.emplace_back(work);
+        work();
+        for (auto &h : helpers)
+            h.join();
+    } else {
+        for (std::size_t i = 0; i < shapes; ++i)
+            shapeGeometry(scene, scene.shapes[i], options, out.objects[i]);
+    }
+    std::size_t k = shapes;
     for (const doc::EvaluatedObject3 &object : scene.objects) {
         ObjectGeometry &g = out.objects[k++];
         g.id = object.id;

@@ -158,10 +158,21 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
     std::size_t edgeCount = 0;
     if (options.edges && eyeValid) {
         out.segments.resize(pd.edges.size());
-        edgeCount = filterInOrder(
-            participants, pd.edges.size(), flags,
-            [&](std::size_t i) { return !(clipped[pd.edges[i][0]] | clipped[pd.edges[i][1]]); },
-            [&](std::size_t i, std::size_t j) { out.segments[j] = pd.edges[i]; });
+        if (!anyClipped.load()) {
+            // Nothing clipped: every edge stays, in order.
+            detail::parallelFor(participants, pd.edges.size(), kGrain,
+                                [&](std::size_t b, std::size_t e) {
+                                    std::copy(pd.edges.begin() + std::ptrdiff_t(b),
+                                              pd.edges.begin() + std::ptrdiff_t(e),
+                                              out.segments.begin() + std::ptrdiff_t(b));
+                                });
+            edgeCount = pd.edges.size();
+        } else {
+            edgeCount = filterInOrder(
+                participants, pd.edges.size(), flags,
+                [&](std::size_t i) { return !(clipped[pd.edges[i][0]] | clipped[pd.edges[i][1]]); },
+                [&](std::size_t i, std::size_t j) { out.segments[j] = pd.edges[i]; });
+        }
     }
     out.segments.resize(edgeCount);
 

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <mutex>
 #include <thread>
+#include <unordered_set>
 
 namespace fourveo::viz {
 
@@ -242,9 +243,14 @@ SequenceExportResult exportSequence(const doc::Scene &scene, const SequenceExpor
     const ObjNames names(scene);
     MaterialLibrary materials;
     {
+        // The lists overlap (usually the frames are the scene's range): each frame is evaluated
+        // once; add() keeps the first-seen order either way.
+        std::unordered_set<int> seen;
         doc::EvaluatedScene evaluated;
         for (const auto *list : {&settings.materialFrames, &settings.frames})
             for (const int frame : *list) {
+                if (!seen.insert(frame).second)
+                    continue;
                 if (stop()) {
                     result.stopped = true;
                     return result;

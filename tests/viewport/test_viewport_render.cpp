@@ -2,6 +2,7 @@
 // QRenderCapture, and what clicks and drags on its window do to the document.
 #include "viz_test_util.h"
 
+#include <fourveo/anim/curve.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/document/value_commands.h>
@@ -94,6 +95,8 @@ private slots:
     void clickAtProjectedCentreSelectsShiftTogglesEmptyClears();
     void dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoStep();
     void dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep();
+    void ctrlDragOnXHandleSnapsTranslateXToQuarterUnits();
+    void scaleDragWithAutoKeyKeysScaleXAtTheCurrentFrameInOneUndoStep();
     void editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUndoBringsItBack();
     void shiftingTheHyperplaneCreatesACameraAndEachKeyPressIsOneUndoStep();
     void objectsDrawnInOneBatchKeepTheirColoursAndOnlySelectedOnesAreHighlighted();
@@ -202,6 +205,72 @@ void TestViewportRender::dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoSte
     QCOMPARE(f.scene->undoStack()->count(), 1);
     f.scene->undoStack()->undo();
     QCOMPARE(cube->value(doc::Channel::Tx), 0.0);
+}
+
+namespace {
+
+/// Drags from `from` to `to` on the viewport's window in five moves, with `modifiers` held.
+void dragHandle(Fixture &f, QPointF from, QPointF to, Qt::KeyboardModifiers modifiers) {
+    QTest::mousePress(f.window(), Qt::LeftButton, modifiers, from.toPoint());
+    for (int i = 1; i <= 5; ++i) {
+        QMouseEvent move(QEvent::MouseMove, from + (to - from) * (i / 5.0),
+                         f.window()->mapToGlobal(from + (to - from) * (i / 5.0)), Qt::NoButton,
+                         Qt::LeftButton, modifiers);
+        QCoreApplication::sendEvent(f.window(), &move);
+    }
+    QTest::mouseRelease(f.window(), Qt::LeftButton, modifiers, to.toPoint());
+}
+
+} // namespace
+
+void TestViewportRender::ctrlDragOnXHandleSnapsTranslateXToQuarterUnits() {
+    Fixture f(kTealCube);
+    f.selection->setSelection({1});
+    f.view->setTool(viz::Tool::Translate);
+    f.grab();
+    const viz::HandleSet &handles = f.view->handles();
+    QVERIFY(handles.valid);
+    const viz::AxisHandle &x = handles.axes[0];
+    const double grab = 0.7 * handles.size;
+    // 0.9 along x unsnapped; with Ctrl the move snaps to the 0.25 grid: 1.0.
+    const auto from = f.view->toWindow(handles.origin + grab * x.direction);
+    const auto to = f.view->toWindow(handles.origin + (grab + 0.9) * x.direction);
+    QVERIFY(from && to);
+    dragHandle(f, *from, *to, Qt::ControlModifier);
+    const double tx = f.scene->node(1)->value(doc::Channel::Tx);
+    QVERIFY2(std::abs(tx / 0.25 - std::round(tx / 0.25)) < 1e-9, qPrintable(QString::number(tx)));
+    QVERIFY2(std::abs(tx - 1.0) < 1e-9, qPrintable(QString::number(tx)));
+    QCOMPARE(f.scene->undoStack()->count(), 1);
+}
+
+void TestViewportRender::scaleDragWithAutoKeyKeysScaleXAtTheCurrentFrameInOneUndoStep() {
+    Fixture f(kTealCube);
+    f.scene->setCurrentFrame(5);
+    f.selection->setSelection({1});
+    f.view->setTool(viz::Tool::Scale);
+    f.view->setAutoKey(true);
+    f.grab();
+    const viz::HandleSet &handles = f.view->handles();
+    QVERIFY(handles.valid);
+    const viz::AxisHandle &x = handles.axes[0];
+    const auto from = f.view->toWindow(handles.origin + 0.7 * handles.size * x.direction);
+    const auto to = f.view->toWindow(handles.origin + 1.4 * handles.size * x.direction);
+    QVERIFY(from && to);
+    QVERIFY(!f.scene->node(1)->curve(doc::Channel::Sx));
+    dragHandle(f, *from, *to, Qt::NoModifier);
+    const doc::Node *cube = f.scene->node(1);
+    const anim::Curve *sx = cube->curve(doc::Channel::Sx);
+    QVERIFY(sx);
+    QCOMPARE(sx->size(), std::size_t(1));
+    QCOMPARE(sx->key(0).frame, 5.0);
+    QVERIFY2(sx->key(0).value > 1.2, qPrintable(QString::number(sx->key(0).value)));
+    // Only scale x changes, and only scale x is keyed.
+    QVERIFY(!cube->curve(doc::Channel::Sy) && !cube->curve(doc::Channel::Tx));
+    QCOMPARE(cube->valueAt(doc::Channel::Sy, 5), 1.0);
+    QCOMPARE(f.scene->undoStack()->count(), 1);
+    f.scene->undoStack()->undo();
+    QVERIFY(!f.scene->node(1)->curve(doc::Channel::Sx));
+    QCOMPARE(f.scene->node(1)->valueAt(doc::Channel::Sx, 5), 1.0);
 }
 
 void TestViewportRender::dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep() {

@@ -21,6 +21,8 @@ namespace {
 constexpr double kClickSlop = 4.0;
 /// How close (pixels) the cursor must be to a handle to grab it.
 constexpr double kHandleGrabPixels = 9.0;
+/// A channel a handle's probe drag moves by less than this is one the handle does not drive.
+constexpr double kUnchanged = 1e-9;
 /// 4D drags: degrees per pixel and hyperplane units per pixel.
 constexpr double k4DTurnPerPixel = 0.4;
 constexpr double k4DShiftPerPixel = 0.01;
@@ -222,8 +224,12 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
             const double d =
                 snap ? viz::snapToIncrement(*distance, increments.translate) : *distance;
             const Vec4 t = viz::translateAfterDrag(dragAxes, startTranslate, a, d);
+            // The channels this handle moves at all (a unit drag's change), the same for the
+            // whole drag: only they are written, so auto-key keys only what the drag changes.
+            const Vec4 unit = viz::translateAfterDrag(dragAxes, startTranslate, a, 1.0);
             for (int i = 0; i < 4; ++i)
-                if (node->hasChannel(kTranslate[i])) {
+                if (node->hasChannel(kTranslate[i]) &&
+                    std::abs(unit[i] - startTranslate[i]) > kUnchanged) {
                     channels.push_back(kTranslate[i]);
                     values.push_back(t[i]);
                 }
@@ -232,8 +238,10 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
             if (snap)
                 factor = viz::snapScaleFactor(factor, increments.scale);
             const Vec4 s = viz::scaleAfterDrag(startScale, a, factor);
+            const Vec4 doubled = viz::scaleAfterDrag(startScale, a, 2.0);
             for (int i = 0; i < 4; ++i)
-                if (node->hasChannel(kScale[i])) {
+                if (node->hasChannel(kScale[i]) &&
+                    std::abs(doubled[i] - startScale[i]) > kUnchanged) {
                     channels.push_back(kScale[i]);
                     values.push_back(s[i]);
                 }
@@ -252,8 +260,10 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
         if (snap)
             angle = viz::snapToIncrement(angle, degToRad(increments.rotateDegrees));
         const PlaneAngles r = viz::rotateAfterDrag(startRotate, Plane(active.index), angle);
+        const PlaneAngles turned = viz::rotateAfterDrag(startRotate, Plane(active.index), 0.5);
         for (int i = 0; i < 6; ++i)
-            if (node->hasChannel(kRotate[i])) {
+            if (node->hasChannel(kRotate[i]) &&
+                std::abs(turned[std::size_t(i)] - startRotate[std::size_t(i)]) > kUnchanged) {
                 channels.push_back(kRotate[i]);
                 values.push_back(radToDeg(r[std::size_t(i)]));
             }

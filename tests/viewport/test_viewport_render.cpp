@@ -82,6 +82,18 @@ int foregroundPixels(const QImage &image) {
     return n;
 }
 
+/// Drags from `from` to `to` on the viewport's window in five moves, with `modifiers` held.
+void dragHandle(Fixture &f, QPointF from, QPointF to, Qt::KeyboardModifiers modifiers) {
+    QTest::mousePress(f.window(), Qt::LeftButton, modifiers, from.toPoint());
+    for (int i = 1; i <= 5; ++i) {
+        QMouseEvent move(QEvent::MouseMove, from + (to - from) * (i / 5.0),
+                         f.window()->mapToGlobal(from + (to - from) * (i / 5.0)), Qt::NoButton,
+                         Qt::LeftButton, modifiers);
+        QCoreApplication::sendEvent(f.window(), &move);
+    }
+    QTest::mouseRelease(f.window(), Qt::LeftButton, modifiers, to.toPoint());
+}
+
 const std::string kTealCube = viz::test::hypercube(
     1, "cube", R"("colorR": 0.1, "colorG": 0.7, "colorB": 0.6, "marker": false)");
 
@@ -191,10 +203,7 @@ void TestViewportRender::dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoSte
     const auto to = f.view->toWindow(handles.origin + (grab + 1.0) * x.direction);
     QVERIFY(from && to);
     QCOMPARE(f.scene->undoStack()->count(), 0);
-    QTest::mousePress(f.window(), Qt::LeftButton, Qt::NoModifier, from->toPoint());
-    for (int i = 1; i <= 5; ++i)
-        QTest::mouseMove(f.window(), (*from + (*to - *from) * (i / 5.0)).toPoint());
-    QTest::mouseRelease(f.window(), Qt::LeftButton, Qt::NoModifier, to->toPoint());
+    dragHandle(f, *from, *to, Qt::NoModifier);
     const doc::Node *cube = f.scene->node(1);
     // Pixel rounding of the mouse positions: a few hundredths.
     QVERIFY2(std::abs(cube->value(doc::Channel::Tx) - 1.0) < 0.05,
@@ -206,22 +215,6 @@ void TestViewportRender::dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoSte
     f.scene->undoStack()->undo();
     QCOMPARE(cube->value(doc::Channel::Tx), 0.0);
 }
-
-namespace {
-
-/// Drags from `from` to `to` on the viewport's window in five moves, with `modifiers` held.
-void dragHandle(Fixture &f, QPointF from, QPointF to, Qt::KeyboardModifiers modifiers) {
-    QTest::mousePress(f.window(), Qt::LeftButton, modifiers, from.toPoint());
-    for (int i = 1; i <= 5; ++i) {
-        QMouseEvent move(QEvent::MouseMove, from + (to - from) * (i / 5.0),
-                         f.window()->mapToGlobal(from + (to - from) * (i / 5.0)), Qt::NoButton,
-                         Qt::LeftButton, modifiers);
-        QCoreApplication::sendEvent(f.window(), &move);
-    }
-    QTest::mouseRelease(f.window(), Qt::LeftButton, modifiers, to.toPoint());
-}
-
-} // namespace
 
 void TestViewportRender::ctrlDragOnXHandleSnapsTranslateXToQuarterUnits() {
     Fixture f(kTealCube);
@@ -289,10 +282,7 @@ void TestViewportRender::dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep() {
     const auto from = f.view->toWindow(handles.origin + r * Vec3(std::cos(a0), std::sin(a0), 0));
     const auto to = f.view->toWindow(handles.origin + r * Vec3(std::cos(a), std::sin(a), 0));
     QVERIFY(from && to);
-    QTest::mousePress(f.window(), Qt::LeftButton, Qt::NoModifier, from->toPoint());
-    for (int i = 1; i <= 4; ++i)
-        QTest::mouseMove(f.window(), (*from + (*to - *from) * (i / 4.0)).toPoint());
-    QTest::mouseRelease(f.window(), Qt::LeftButton, Qt::NoModifier, to->toPoint());
+    dragHandle(f, *from, *to, Qt::NoModifier);
     const doc::Node *cube = f.scene->node(1);
     const double rxy = cube->value(doc::Channel::Rxy);
     QVERIFY2(rxy > 17.0 && rxy < 22.0, qPrintable(QString::number(rxy)));

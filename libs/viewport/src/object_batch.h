@@ -1,8 +1,9 @@
 #pragma once
 // All objects of one kind drawn together: one solid, one line and one translucent-face entity
 // for many objects, whose buffers are concatenated (indices offset by the vertices before them).
-// Qt3D and software GL pay per entity and per draw, not per vertex: a scene of 27 hypercubes
-// drawn as 81 entities per viewport was held far below 24 fps by that overhead alone.
+// Fewer entities keep Qt3D's per-entity work and the draw calls constant however many objects
+// a scene has (27 hypercubes were 81 entities per viewport). Under software GL the frame rate is
+// bound by rasterising, so batching alone did not raise it there.
 #include "gpu_mesh.h"
 #include "materials.h"
 

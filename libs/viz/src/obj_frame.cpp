@@ -262,4 +262,18 @@ void appendObjFrame(std::string &out, const doc::Scene &scene, const doc::Evalua
     }
 }
 
+std::string describeView(const FrameGeometryOptions &options, double eyeDistance) {
+    std::string text = options.mode
+                           ? std::string("every shape as ") + geometryModeName(*options.mode)
+                           : std::string("display modes from the scene");
+    text += "; slices at view w = 0; ";
+    if (options.projection == ProjectionKind::Parallel) {
+        text += "parallel projection";
+    } else {
+        text += "perspective projection from the eye at view w = ";
+        appendNumber(text, eyeDistance);
+    }
+    return text;
+}
+
 } // namespace fourveo::viz

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
@@ -20,11 +19,6 @@ namespace fourveo::viz {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string number(double value) {
-    char buffer[32];
-    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
-}
 
 /// Where a frame is in its life. Workers move it Pending → Staged/Skipped/Failed; the committer
 /// moves Staged → Saved or Failed once the batch is flushed and renamed.
@@ -222,18 +216,6 @@ bool writeMaterialLibrary(const std::string &path, const std::string &text, std:
 }
 
 } // namespace
-
-std::string describeView(const FrameGeometryOptions &options, double eyeDistance) {
-    std::string text = options.mode
-                           ? std::string("every shape as ") + geometryModeName(*options.mode)
-                           : std::string("display modes from the scene");
-    text += "; slices at view w = 0; ";
-    if (options.projection == ProjectionKind::Parallel)
-        text += "parallel projection";
-    else
-        text += "perspective projection from the eye at view w = " + number(eyeDistance);
-    return text;
-}
 
 SequenceExportResult exportSequence(const doc::Scene &scene, const SequenceExportSettings &settings,
                                     const SequenceExportCallbacks &callbacks) {

@@ -18,6 +18,7 @@ class Scene;
 namespace fourveo::viz {
 
 struct FrameGeometry;
+struct FrameGeometryOptions;
 
 /// The names objects get in OBJ files: the node's name with whitespace and control characters
 /// turned into '_' (importers split `o` and `usemtl` lines at spaces), made unique over the
@@ -64,6 +65,10 @@ struct ObjFrameSettings {
     std::string materialLibrary; ///< the `mtllib` file name; empty for none (no usemtl either)
     ObjWriteOptions write;
 };
+
+/// How the geometry was drawn, for the header's "view" line (ObjFrameSettings::view), e.g.
+/// "display modes from the scene; slices at view w = 0; parallel projection".
+std::string describeView(const FrameGeometryOptions &options, double eyeDistance);
 
 /// The header comment of a frame (without the leading '#'s, one line per entry).
 std::string objFrameHeader(const doc::Scene &scene, const doc::EvaluatedScene &frame,

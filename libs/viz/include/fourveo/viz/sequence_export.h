@@ -70,9 +70,6 @@ struct SequenceExportResult {
     }
 };
 
-/// How the geometry was drawn, for the header's "view" line.
-std::string describeView(const FrameGeometryOptions &options, double eyeDistance);
-
 /// Writes the sequence. Never throws for a frame: a frame that fails is reported and the others
 /// are still written.
 SequenceExportResult exportSequence(const doc::Scene &scene, const SequenceExportSettings &settings,

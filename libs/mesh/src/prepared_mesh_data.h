@@ -19,12 +19,9 @@
 namespace fourveo {
 
 namespace detail {
-struct SliceScratch;
 struct ProjectionData;
-void destroy(SliceScratch *scratch);
 void destroy(ProjectionData *data);
 struct ScratchDeleter {
-    void operator()(SliceScratch *p) const { destroy(p); }
     void operator()(ProjectionData *p) const { destroy(p); }
 };
 } // namespace detail
@@ -108,11 +105,6 @@ struct PreparedMeshData {
                              : foreignEdges[c.foreignEdgeBegin + local - owned];
     }
     std::size_t chunkOfTet(std::size_t t) const { return t / kChunkTets; }
-
-    /// Reusable slicing buffers. Slices of one mesh from several threads at once take turns for
-    /// it; a slice that finds it busy uses buffers of its own.
-    mutable std::mutex scratchMutex;
-    mutable std::unique_ptr<detail::SliceScratch, detail::ScratchDeleter> scratch;
 
     /// Cell faces and feature edges, built on the first projection.
     mutable std::once_flag projectionOnce;

@@ -28,6 +28,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <memory>
+#include <mutex>
+#include <new>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -37,11 +40,58 @@ namespace fourveo {
 
 namespace detail {
 
-void destroy(SliceScratch *scratch) {
-    delete scratch;
+namespace {
+
+/// Slicing buffers kept between slices, shared by every mesh: a slice borrows one for its
+/// duration and gives it back. Their contents never carry over (stamps and capacities make any
+/// buffer fit any mesh), so what is kept is only warm, already-grown memory. Per-thread or
+/// per-call buffers would not do: the viewport slices from short-lived threads, and two export
+/// jobs slicing the same instanced mesh would otherwise have one of them allocate and zero
+/// fresh buffers every frame. The pool holds as many buffers as slices ever ran at once.
+class ScratchPool {
+public:
+    std::unique_ptr<SliceScratch> take() {
+        {
+            std::lock_guard lock(m_mutex);
+            if (!m_free.empty()) {
+                std::unique_ptr<SliceScratch> scratch = std::move(m_free.back());
+                m_free.pop_back();
+                return scratch;
+            }
+        }
+        return std::make_unique<SliceScratch>();
+    }
+    void give(std::unique_ptr<SliceScratch> scratch) noexcept {
+        std::lock_guard lock(m_mutex);
+        try {
+            m_free.push_back(std::move(scratch));
+        } catch (const std::bad_alloc &) {
+            // Out of memory: the buffers are freed instead of kept.
+        }
+    }
+
+private:
+    std::mutex m_mutex;
+    std::vector<std::unique_ptr<SliceScratch>> m_free;
+};
+
+ScratchPool &scratchPool() {
+    static ScratchPool *pool = new ScratchPool; // never destroyed: a slice may outlive main()
+    return *pool;
 }
 
-namespace {
+/// A scratch borrowed from the pool for one slice, returned even when the slice throws.
+class BorrowedScratch {
+public:
+    BorrowedScratch() : m_scratch(scratchPool().take()) {}
+    ~BorrowedScratch() { scratchPool().give(std::move(m_scratch)); }
+    BorrowedScratch(const BorrowedScratch &) = delete;
+    BorrowedScratch &operator=(const BorrowedScratch &) = delete;
+    SliceScratch &operator*() { return *m_scratch; }
+
+private:
+    std::unique_ptr<SliceScratch> m_scratch;
+};
 
 // Codes of a chunk's cut edges: two tag bits and an index.
 constexpr std::uint32_t kTagShift = 30;
@@ -847,15 +897,8 @@ void slice(const PreparedMesh &mesh, const Mat5 &objectToView, const SliceOption
            TriMesh3 &out) {
     const PreparedMeshData &d = mesh.data();
     out.w.clear(); // a slice has no per-vertex view w (TriMesh3::w): it all lies at options.w
-    std::unique_lock lock(d.scratchMutex, std::try_to_lock);
-    if (lock.owns_lock()) {
-        if (!d.scratch)
-            d.scratch.reset(new detail::SliceScratch);
-        detail::runSlice(d, objectToView, options, *d.scratch, out);
-        return;
-    }
-    detail::SliceScratch own; // another thread is slicing this mesh right now
-    detail::runSlice(d, objectToView, options, own, out);
+    detail::BorrowedScratch scratch;
+    detail::runSlice(d, objectToView, options, *scratch, out);
 }
 
 TriMesh3 slice(const PreparedMesh &mesh, const Mat5 &objectToView, const SliceOptions &options) {

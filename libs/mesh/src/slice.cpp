@@ -83,7 +83,8 @@ ScratchPool &scratchPool() {
 /// A scratch borrowed from the pool for one slice, returned even when the slice throws.
 class BorrowedScratch {
 public:
-    BorrowedScratch() : m_scratch(scratchPool().take()) {}
+    BorrowedScratch()
+        : m_scratch(scratchPool().take()) {}
     ~BorrowedScratch() { scratchPool().give(std::move(m_scratch)); }
     BorrowedScratch(const BorrowedScratch &) = delete;
     BorrowedScratch &operator=(const BorrowedScratch &) = delete;

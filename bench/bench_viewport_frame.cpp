@@ -131,7 +131,7 @@ void viewportFrame(benchmark::State &state, const std::string &sceneName, viz::G
         buffersMs += msBetween(t2, t3);
         triangles = segments = 0;
         for (const auto &o : geometry.objects) {
-            triangles += o.mesh.triangles.size();
+            triangles += o.mesh.triangles.size() + o.section.triangles.size();
             segments += o.mesh.segments.size();
         }
         benchmark::DoNotOptimize(buffers.objects.data());
@@ -180,7 +180,7 @@ void pickFrame(benchmark::State &state, viz::GeometryMode mode) {
     const viz::Ray ray = camera.rayThrough(650, 370, 1280, 720);
     std::size_t hits = 0, triangles = 0;
     for (const auto &o : geometry.objects)
-        triangles += o.mesh.triangles.size();
+        triangles += o.mesh.triangles.size() + o.section.triangles.size();
     for (auto _ : state) {
         const auto hit = viz::pick(ray, geometry);
         hits += hit.has_value();

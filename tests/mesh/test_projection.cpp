@@ -135,6 +135,47 @@ private slots:
         QVERIFY(project(m_tesseract, Mat5::Identity(), perspective(-1)).empty());
     }
 
+    void wholeProjectionsShareATopologyKeyAndClippedOnesHaveNone() {
+        ProjectionOptions o = perspective(3.0);
+        o.faceNormals = false;
+        o.dropDegenerateFaces = false;
+        PlaneAngles angles{};
+        angles[int(Plane::XW)] = 0.4;
+        const Mat5 turned = affineFromLinear(rotationMatrix(angles));
+        TriMesh3 a = project(m_tesseract, Mat5::Identity(), o);
+        const TriMesh3 b = project(m_tesseract, turned, o);
+        QVERIFY(a.topologyKey != 0);
+        QCOMPARE(b.topologyKey, a.topologyKey);
+        QCOMPARE(b.triangles, a.triangles);
+        QCOMPARE(b.segments, a.segments);
+        // Projecting into a mesh that holds the lists already gives what a fresh mesh gets.
+        project(m_tesseract, turned, o, a);
+        QCOMPARE(a.triangles, b.triangles);
+        QCOMPARE(a.segments, b.segments);
+        QCOMPARE(a.positions, b.positions);
+        // Another mesh never has the same key, even one with the same shape.
+        const PreparedMesh twin(shapes::makeHypercube(2.0));
+        QVERIFY(project(twin, Mat5::Identity(), o).topologyKey != a.topologyKey);
+        // Clipped, filtered or with a section inside: the lists are not the whole topology.
+        QCOMPARE(project(m_tesseract, translationMatrix(Vec4(0, 0, 0, 2.5)), o).topologyKey,
+                 std::uint64_t(0));
+        ProjectionOptions section = o;
+        section.withSlice = true;
+        QCOMPARE(project(m_tesseract, turned, section).topologyKey, std::uint64_t(0));
+        ProjectionOptions noEdges = o;
+        noEdges.edges = false;
+        QCOMPARE(project(m_tesseract, turned, noEdges).topologyKey, std::uint64_t(0));
+        // A clipped projection into a mesh that held the whole lists replaces them.
+        TriMesh3 c = b;
+        project(m_tesseract, translationMatrix(Vec4(0, 0, 0, 2.5)), o, c);
+        QCOMPARE(c.topologyKey, std::uint64_t(0));
+        QVERIFY(c.triangles.size() < b.triangles.size());
+        // A slice into it drops the key too.
+        TriMesh3 d = b;
+        slice(m_tesseract, turned, {}, d);
+        QCOMPARE(d.topologyKey, std::uint64_t(0));
+    }
+
     void withSlicePutsTheCrossSectionInGroupOne() {
         ProjectionOptions o = parallel();
         o.withSlice = true;

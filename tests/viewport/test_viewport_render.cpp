@@ -113,6 +113,7 @@ private slots:
     void shiftingTheHyperplaneCreatesACameraAndEachKeyPressIsOneUndoStep();
     void objectsDrawnInOneBatchKeepTheirColoursAndOnlySelectedOnesAreHighlighted();
     void markerOfAShapeAboveTheHyperplaneIsRedWithADarkRim();
+    void aTurnedProjectionKeepsItsIndexListsAndDrawsLikeAFreshViewport();
 };
 
 void TestViewportRender::sliceOfHypercubeAtW0IsDrawnInItsColourAtTheCentreWithBackgroundCorners() {
@@ -410,4 +411,28 @@ void TestViewportRender::markerOfAShapeAboveTheHyperplaneIsRedWithADarkRim() {
     QVERIFY2(qRed(rimPixel) < 40 && qGreen(rimPixel) < 40 && qBlue(rimPixel) < 40,
              qPrintable(QColor(rimPixel).name()));
     QVERIFY(sameRgb(image.pixel(outside->toPoint()), image.pixel(2, 2)));
+}
+
+void TestViewportRender::aTurnedProjectionKeepsItsIndexListsAndDrawsLikeAFreshViewport() {
+    // Turning a shape keeps its projection's topology (TriMesh3::topologyKey): the viewport
+    // then uploads only new vertices and keeps the index lists. The picture must be exactly
+    // what a viewport that draws the turned shape from scratch shows, in projection and both.
+    const std::string turned = viz::test::hypercube(
+        1, "cube", R"("colorR": 0.1, "colorG": 0.7, "colorB": 0.6, "marker": false, "rxw": 35)");
+    for (const viz::GeometryMode mode : {viz::GeometryMode::Projection, viz::GeometryMode::Both}) {
+        Fixture f(kTealCube);
+        f.view->setMode(mode);
+        const QImage before = f.grab();
+        std::string error;
+        QVERIFY2(
+            f.scene->push(new doc::SetAttributeCommand(*f.scene, 1, doc::Channel::Rxw, 35), &error),
+            error.c_str());
+        QTest::qWait(1);
+        const QImage kept = f.grab();
+        Fixture fresh(turned);
+        fresh.view->setMode(mode);
+        const QImage drawnFresh = fresh.grab();
+        QVERIFY(kept != before); // the turn is seen
+        QCOMPARE(kept, drawnFresh);
+    }
 }

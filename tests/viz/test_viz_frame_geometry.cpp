@@ -128,15 +128,18 @@ private slots:
         const FrameGeometry g = geometryAt(*scene, 1, options);
         const ObjectGeometry &o = g.objects[0];
         QCOMPARE(o.mode, GeometryMode::Both);
-        QCOMPARE(o.mesh.triangleGroup.size(), o.mesh.triangles.size());
-        TriMesh3 cut;
-        cut.positions = o.mesh.positions;
-        for (std::size_t i = 0; i < o.mesh.triangles.size(); ++i)
-            if (o.mesh.triangleGroup[i] == 1)
-                cut.triangles.push_back(o.mesh.triangles[i]);
-        const auto m = measureTriMesh(cut);
+        const auto m = measureTriMesh(o.section);
+        QVERIFY(m.outward());
         QVERIFY(std::abs(m.volume - 8.0) < 1e-9); // at w = 0 perspective does not scale
+        QCOMPARE(o.section.triangleNormals.size(), o.section.triangles.size());
         QCOMPARE(o.mesh.segments.size(), std::size_t(32));
+        QVERIFY(o.mesh.triangleGroup.empty());
+        // The projection is exactly what Projection mode gives.
+        options.mode = GeometryMode::Projection;
+        const FrameGeometry p = geometryAt(*scene, 1, options);
+        QCOMPARE(p.objects[0].mesh.triangles, o.mesh.triangles);
+        QCOMPARE(p.objects[0].mesh.positions, o.mesh.positions);
+        QVERIFY(p.objects[0].section.empty());
     }
 
     void parallelProjectionDropsW() {

@@ -1,6 +1,7 @@
 // GPU buffers of a frame: solid slices with their normals and colour, projections with lines,
 // translucent faces and the depth cue along view w, "both" split between the two, flat normals
-// where a mesh has none, buffers reused between frames, and the ground grid.
+// where a mesh has none, buffers reused between frames (index lists kept while the topology
+// key stays), and the ground grid.
 #include <fourveo/viz/render_buffers.h>
 
 #include "viz_test_util.h"
@@ -201,18 +202,25 @@ private slots:
                 1e-12);
     }
 
-    void bothSplitsTheCrossSectionFromTheProjection() {
+    void bothDrawsTheSectionSolidAndTheProjectionTranslucent() {
         const FrameGeometry g = frameOf(hypercube(1, "cube", R"("rxw": 30)"), GeometryMode::Both);
-        const TriMesh3 &mesh = g.objects.at(0).mesh;
-        const auto solid = std::count(mesh.triangleGroup.begin(), mesh.triangleGroup.end(), 1);
-        QVERIFY(solid > 0 && std::size_t(solid) < mesh.triangles.size());
+        const ObjectGeometry &o = g.objects.at(0);
+        QVERIFY(!o.section.triangles.empty() && !o.mesh.triangles.empty());
         ObjectBuffers b;
-        buildObjectBuffers(g.objects[0], {}, b);
-        QCOMPARE(b.solidIndices.size(), std::size_t(3 * solid));
-        QCOMPARE(b.faceIndices.size(), 3 * (mesh.triangles.size() - std::size_t(solid)));
-        QCOMPARE(b.lineIndices.size(), 2 * mesh.segments.size());
-        // The projection's vertices stop where the cross-section's begin.
-        QCOMPARE(b.projectionVertexCount(), std::size_t(16));
+        buildObjectBuffers(o, {}, b);
+        QCOMPARE(b.solidIndices.size(), 3 * o.section.triangles.size());
+        QCOMPARE(b.faceIndices.size(), 3 * o.mesh.triangles.size());
+        QCOMPARE(b.lineIndices.size(), 2 * o.mesh.segments.size());
+        QCOMPARE(b.projectionVertexCount(), std::size_t(16)); // the tesseract's vertices
+        // The solid vertices are the section's positions, each with a unit normal.
+        for (std::size_t v = 0; v < b.solidVertexCount(); ++v) {
+            const Vec3 p = at(b.solidVertices, v, kSolidStride, 0);
+            const bool onSection =
+                std::any_of(o.section.positions.begin(), o.section.positions.end(),
+                            [&](const Vec3 &q) { return (q - p).norm() < 1e-6; });
+            QVERIFY(onSection);
+            QVERIFY(std::abs(at(b.solidVertices, v, kSolidStride, 3).norm() - 1) < 1e-6);
+        }
     }
 
     void malformedIndicesAreDroppedNotRead() {
@@ -220,24 +228,60 @@ private slots:
         o.mode = GeometryMode::Both;
         o.mesh.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
         o.mesh.w = {0.5, -0.5, 0};
-        // A cross-section triangle (group 1) between two faces, one face out of range, one
-        // segment out of range, normals indexed out of range.
-        o.mesh.triangles = {{0, 1, 2}, {0, 2, 1}, {0, 1, 9}};
-        o.mesh.triangleGroup = {0, 1, 0};
-        o.mesh.normals = {Vec3(0, 0, 1)};
-        o.mesh.triangleNormals = {{0, 0, 0}, {0, 0, 0}, {0, 0, 5}};
+        // Projection: one face in range, one out; one segment in range, one out.
+        o.mesh.triangles = {{0, 1, 2}, {0, 1, 9}};
         o.mesh.segments = {{0, 1}, {1, 7}};
+        // Section: one triangle in range, one out, normals indexed out of range on the second.
+        o.section.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+        o.section.triangles = {{0, 2, 1}, {0, 1, 8}};
+        o.section.normals = {Vec3(0, 0, 1)};
+        o.section.triangleNormals = {{0, 0, 0}, {0, 0, 5}};
         ObjectBuffers b;
         buildObjectBuffers(o, {}, b);
-        QCOMPARE(b.solidIndices.size(), std::size_t(3)); // the group-1 triangle
+        QCOMPARE(b.solidIndices.size(), std::size_t(3));
         QCOMPARE(b.solidVertexCount(), std::size_t(3));
         QCOMPARE(b.faceIndices, (std::vector<std::uint32_t>{0, 1, 2}));
         QCOMPARE(b.lineIndices, (std::vector<std::uint32_t>{0, 1}));
         QCOMPARE(b.projectionVertexCount(), std::size_t(3));
-        o.mesh.triangleNormals.pop_back(); // normals no longer per triangle: flat
+        QCOMPARE(b.indexKey, std::uint64_t(0)); // a mesh without a key never names its lists
+        o.section.triangleNormals.pop_back();   // normals no longer per triangle: flat
         buildObjectBuffers(o, {}, b);
         QCOMPARE(b.solidVertexCount(), std::size_t(3));
         QVERIFY((at(b.solidVertices, 0, kSolidStride, 3) - Vec3(0, 0, -1)).norm() < 1e-6);
+    }
+
+    void unchangedTopologyKeepsTheIndexListsAndAChangedOneReplacesThem() {
+        const auto scene = sceneFromNodes(hypercube(1, "a", R"("rxw": 20)") + ", " +
+                                          hypercube(2, "b", R"("tx": 3, "rxw": 40)"));
+        FrameGeometryOptions options;
+        options.mode = GeometryMode::Projection;
+        options.projection = ProjectionKind::Parallel;
+        options.projectionFaceNormals = false;
+        options.dropDegenerateFaces = false;
+        FrameGeometry g;
+        computeFrameGeometry(doc::evaluate(*scene, 1), options, g);
+        const ObjectGeometry &a = g.objects.at(0);
+        QVERIFY(a.mesh.topologyKey != 0);
+        ObjectBuffers b;
+        buildObjectBuffers(a, {}, b);
+        QCOMPARE(b.indexKey, a.mesh.topologyKey);
+        const std::vector<std::uint32_t> faces = b.faceIndices, lines = b.lineIndices;
+        const std::vector<float> vertices = b.projectionVertices;
+        // The same mesh moved: same key, same lists, new vertices.
+        g.objects[0].mesh.positions[0] += Vec3(0.5, 0, 0);
+        buildObjectBuffers(g.objects[0], {}, b);
+        QCOMPARE(b.faceIndices, faces);
+        QCOMPARE(b.lineIndices, lines);
+        QVERIFY(b.projectionVertices != vertices);
+        QCOMPARE(at(b.projectionVertices, 0, kLineStride, 0).x(), vertices[0] + 0.5);
+        // Another mesh's lists in the same buffers: its key differs, so they are copied.
+        ObjectGeometry other = g.objects.at(1);
+        QVERIFY(other.mesh.topologyKey != 0 && other.mesh.topologyKey != a.mesh.topologyKey);
+        other.mesh.triangles.pop_back(); // and different lists, without a key
+        other.mesh.topologyKey = 0;
+        buildObjectBuffers(other, {}, b);
+        QCOMPARE(b.faceIndices.size(), 3 * other.mesh.triangles.size());
+        QCOMPARE(b.indexKey, std::uint64_t(0));
     }
 
     void buffersAreReusedBetweenFrames() {

@@ -66,6 +66,14 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
     const Mat4 L = objectToView.topLeftCorner<4, 4>();
     const Vec4 T = objectToView.topRightCorner<4, 1>();
 
+    // The key of the whole lists (TriMesh3::topologyKey). When `out` holds them already (the
+    // last frame's projection of this mesh), they are not copied again.
+    const std::uint64_t wholeKey = pd.id << 1 | 1;
+    const bool holdsWhole = out.topologyKey == wholeKey &&
+                            out.triangles.size() == pd.faces.size() &&
+                            out.segments.size() == pd.edges.size();
+    out.topologyKey = 0;
+
     const std::size_t nv = pd.vertices.size();
     out.positions.resize(nv);
     out.w.resize(nv); // view w before projecting, for a depth cue
@@ -111,12 +119,13 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
         if (wantNormals)
             out.normals.resize(pd.faces.size());
         if (!wantNormals && !options.dropDegenerateFaces && !anyClipped.load()) {
-            detail::parallelFor(participants, pd.faces.size(), kGrain,
-                                [&](std::size_t b, std::size_t e) {
-                                    std::copy(pd.faces.begin() + std::ptrdiff_t(b),
-                                              pd.faces.begin() + std::ptrdiff_t(e),
-                                              out.triangles.begin() + std::ptrdiff_t(b));
-                                });
+            if (!holdsWhole)
+                detail::parallelFor(participants, pd.faces.size(), kGrain,
+                                    [&](std::size_t b, std::size_t e) {
+                                        std::copy(pd.faces.begin() + std::ptrdiff_t(b),
+                                                  pd.faces.begin() + std::ptrdiff_t(e),
+                                                  out.triangles.begin() + std::ptrdiff_t(b));
+                                    });
             faceCount = pd.faces.size();
         } else {
             const bool dropDegenerate = options.dropDegenerateFaces;
@@ -160,12 +169,13 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
         out.segments.resize(pd.edges.size());
         if (!anyClipped.load()) {
             // Nothing clipped: every edge stays, in order.
-            detail::parallelFor(participants, pd.edges.size(), kGrain,
-                                [&](std::size_t b, std::size_t e) {
-                                    std::copy(pd.edges.begin() + std::ptrdiff_t(b),
-                                              pd.edges.begin() + std::ptrdiff_t(e),
-                                              out.segments.begin() + std::ptrdiff_t(b));
-                                });
+            if (!holdsWhole)
+                detail::parallelFor(participants, pd.edges.size(), kGrain,
+                                    [&](std::size_t b, std::size_t e) {
+                                        std::copy(pd.edges.begin() + std::ptrdiff_t(b),
+                                                  pd.edges.begin() + std::ptrdiff_t(e),
+                                                  out.segments.begin() + std::ptrdiff_t(b));
+                                    });
             edgeCount = pd.edges.size();
         } else {
             edgeCount = filterInOrder(
@@ -219,8 +229,13 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
     }
 
     out.triangleGroup.clear();
-    if (!options.withSlice)
+    if (!options.withSlice) {
+        // Every face and edge, in the prepared order, indexing the prepared vertices: the whole
+        // topology (also when the faces went through the filter and none was dropped).
+        if (complete)
+            out.topologyKey = wholeKey;
         return;
+    }
     // The cross-section at view w = W, projected like everything else (it lies at w = W, so a
     // perspective projection scales it by d/(d − W)), as triangle group 1.
     thread_local TriMesh3 cut;

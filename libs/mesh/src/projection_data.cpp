@@ -4,6 +4,7 @@
 #include <fourveo/math/vector4.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -167,6 +168,8 @@ bool coplanar(const Vec4 &a, const Vec4 &b, const Vec4 &c, const Vec4 &d) {
 const ProjectionData &projectionData(const PreparedMeshData &d) {
     std::call_once(d.projectionOnce, [&d] {
         auto p = std::unique_ptr<ProjectionData, ScratchDeleter>(new ProjectionData);
+        static std::atomic<std::uint64_t> lastId{0};
+        p->id = ++lastId;
         const TetMesh4 &m = d.mesh;
         const auto groups = matchFaces(m);
         assignCells(m, groups, *p);

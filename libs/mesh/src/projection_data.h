@@ -18,6 +18,9 @@ struct ProjectionData {
     std::size_t cellCount = 0;
     std::size_t derivedCellCount = 0; ///< cells grouped from coplanar tetrahedra
     bool derivedEdges = false;        ///< the mesh had no polylines: edges come from the faces
+    /// Unique in the process (never reused, even after the mesh is gone): the base of the
+    /// TriMesh3::topologyKey of its whole projections.
+    std::uint64_t id = 0;
 };
 
 /// Builds (once) and returns the projection data of a prepared mesh.

@@ -898,6 +898,7 @@ void slice(const PreparedMesh &mesh, const Mat5 &objectToView, const SliceOption
            TriMesh3 &out) {
     const PreparedMeshData &d = mesh.data();
     out.w.clear(); // a slice has no per-vertex view w (TriMesh3::w): it all lies at options.w
+    out.topologyKey = 0;
     detail::BorrowedScratch scratch;
     detail::runSlice(d, objectToView, options, *scratch, out);
 }

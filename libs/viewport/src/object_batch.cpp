@@ -19,12 +19,14 @@ void appendOffset(std::vector<std::uint32_t> &out, const std::vector<std::uint32
 } // namespace
 
 void concatenateBuffers(const std::vector<const viz::ObjectBuffers *> &objects,
-                        viz::ObjectBuffers &out) {
+                        viz::ObjectBuffers &out, bool projectionIndices) {
     out.solidVertices.clear();
     out.solidIndices.clear();
     out.projectionVertices.clear();
-    out.lineIndices.clear();
-    out.faceIndices.clear();
+    if (projectionIndices) {
+        out.lineIndices.clear();
+        out.faceIndices.clear();
+    }
     for (const viz::ObjectBuffers *b : objects) {
         const auto solidBase = std::uint32_t(out.solidVertexCount());
         const auto projectionBase = std::uint32_t(out.projectionVertexCount());
@@ -33,9 +35,26 @@ void concatenateBuffers(const std::vector<const viz::ObjectBuffers *> &objects,
         out.projectionVertices.insert(out.projectionVertices.end(), b->projectionVertices.begin(),
                                       b->projectionVertices.end());
         appendOffset(out.solidIndices, b->solidIndices, solidBase);
-        appendOffset(out.lineIndices, b->lineIndices, projectionBase);
-        appendOffset(out.faceIndices, b->faceIndices, projectionBase);
+        if (projectionIndices) {
+            appendOffset(out.lineIndices, b->lineIndices, projectionBase);
+            appendOffset(out.faceIndices, b->faceIndices, projectionBase);
+        }
     }
+}
+
+bool sameProjectionIndices(const std::vector<const viz::ObjectBuffers *> &objects,
+                           std::vector<std::uint64_t> &keys,
+                           const std::vector<std::uint64_t> &uploaded) {
+    keys.clear();
+    bool named = true;
+    for (const viz::ObjectBuffers *b : objects) {
+        // An object without projection lists (a slice) needs no key: it adds no index.
+        named = named && (b->indexKey != 0 || (b->lineIndices.empty() && b->faceIndices.empty()));
+        keys.push_back(b->indexKey);
+    }
+    if (!named)
+        keys.clear(); // unnamed lists: compare equal to nothing next time either
+    return named && !uploaded.empty() && keys == uploaded;
 }
 
 namespace {
@@ -62,15 +81,21 @@ ObjectBatch::ObjectBatch(const Effects &effects, Qt3DCore::QEntity *parent,
 }
 
 void ObjectBatch::upload(const std::vector<const viz::ObjectBuffers *> &objects) {
-    concatenateBuffers(objects, m_merged);
+    // While every projection keeps its topology (a shape turning or moving), only its vertices
+    // change: the merged index lists, and the GPU's copy of them, stay as they are.
+    const bool keepIndices = sameProjectionIndices(objects, m_keys, m_uploadedKeys);
+    concatenateBuffers(objects, m_merged, !keepIndices);
     m_solidVertices.set(m_merged.solidVertices);
     m_solid.setVertexCount(m_solidVertices.count());
     m_solid.setIndices(m_merged.solidIndices);
     m_projectionVertices.set(m_merged.projectionVertices);
     m_lines.setVertexCount(m_projectionVertices.count());
-    m_lines.setIndices(m_merged.lineIndices);
     m_faces.setVertexCount(m_projectionVertices.count());
-    m_faces.setIndices(m_merged.faceIndices);
+    if (!keepIndices) {
+        m_lines.setIndices(m_merged.lineIndices);
+        m_faces.setIndices(m_merged.faceIndices);
+    }
+    std::swap(m_uploadedKeys, m_keys);
 }
 
 } // namespace fourveo::viewport

@@ -21,9 +21,18 @@ class QLayer;
 namespace fourveo::viewport {
 
 /// Appends `objects`' buffers one after the other into `out` (cleared first; its storage is
-/// reused): vertices copied, each object's indices offset by the vertices before it.
+/// reused): vertices copied, each object's indices offset by the vertices before it. Without
+/// `projectionIndices` out's line and face indices are left as they are.
 void concatenateBuffers(const std::vector<const viz::ObjectBuffers *> &objects,
-                        viz::ObjectBuffers &out);
+                        viz::ObjectBuffers &out, bool projectionIndices = true);
+
+/// Whether the merged line and face indices of `objects` are those of the upload whose keys
+/// are `uploaded`: every object's lists are named by a topology key (ObjectBuffers::indexKey)
+/// and the keys are the same, in the same order. `keys` receives this upload's keys (empty
+/// when some lists are unnamed).
+bool sameProjectionIndices(const std::vector<const viz::ObjectBuffers *> &objects,
+                           std::vector<std::uint64_t> &keys,
+                           const std::vector<std::uint64_t> &uploaded);
 
 class ObjectBatch {
 public:
@@ -38,6 +47,7 @@ private:
     Material m_solidMaterial, m_lineMaterial, m_faceMaterial;
     GpuMesh m_solid, m_lines, m_faces;
     viz::ObjectBuffers m_merged;
+    std::vector<std::uint64_t> m_keys, m_uploadedKeys; ///< sameProjectionIndices()
 };
 
 } // namespace fourveo::viewport

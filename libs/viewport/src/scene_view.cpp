@@ -235,9 +235,12 @@ void ViewportPrivate::syncObjects() {
         computed.objects.clear();
 
     // Assemble this frame's geometry in evaluation order: recomputed objects from `computed`,
-    // the others moved over from the previous frame.
+    // the others from the previous frame. Entries are swapped, never moved out, so that every
+    // mesh keeps its storage: `computed` gets back what the same object had two syncs ago, and
+    // the next computation reuses it (a projection finds its lists there and keeps them).
     std::swap(previous, frame);
-    frame.objects.clear();
+    frame.objects.resize(evaluated.shapes.size() + evaluated.objects.size());
+    std::size_t placed = 0;
     std::map<doc::NodeId, std::size_t> fresh;
     for (std::size_t i = 0; i < computed.objects.size(); ++i)
         fresh[computed.objects[i].id] = i;
@@ -248,12 +251,10 @@ void ViewportPrivate::syncObjects() {
         order.push_back(&v);
         const bool selected = selection.isSelected(id);
         const auto f = fresh.find(id);
-        if (f != fresh.end())
-            frame.objects.push_back(std::move(computed.objects[f->second]));
-        else
-            frame.objects.push_back(std::move(previous.objects[v.frameIndex]));
-        v.frameIndex = frame.objects.size() - 1;
-        viz::ObjectGeometry &g = frame.objects.back();
+        viz::ObjectGeometry &g = frame.objects[placed];
+        std::swap(g,
+                  f != fresh.end() ? computed.objects[f->second] : previous.objects[v.frameIndex]);
+        v.frameIndex = placed++;
         if (v.color != color) {
             g.color = color;
             v.color = color;

@@ -154,7 +154,7 @@ struct ViewportPrivate {
     doc::EvaluatedScene stale; ///< the shapes and objects whose geometry must be recomputed
     viz::FrameGeometry computed;
     viz::FrameGeometry frame;    ///< every object's geometry, in evaluation order (picking)
-    viz::FrameGeometry previous; ///< last sync's, moved from
+    viz::FrameGeometry previous; ///< last sync's, swapped from (its storage is reused)
     std::map<doc::NodeId, std::unique_ptr<ObjectView>> objects;
     /// Unselected objects [0] and selected ones [1], each batch drawn as three entities.
     std::unique_ptr<ObjectBatch> batches[2];

@@ -1,5 +1,6 @@
 #include <fourveo/viz/frame_geometry.h>
 
+#include <fourveo/math/view.h>
 #include <fourveo/mesh/prepared_mesh.h>
 #include <fourveo/mesh/slice.h>
 
@@ -62,6 +63,7 @@ void shapeGeometry(const doc::EvaluatedScene &scene, const doc::EvaluatedShape &
     slicing.threads = options.threads;
     if (out.mode == GeometryMode::Slice) {
         slice(prepared, objectToView, slicing, out.mesh);
+        out.section.clear();
         return;
     }
     ProjectionOptions projection;
@@ -71,9 +73,17 @@ void shapeGeometry(const doc::EvaluatedScene &scene, const doc::EvaluatedShape &
     projection.cellFaces = true;
     projection.faceNormals = options.normals && options.projectionFaceNormals;
     projection.dropDegenerateFaces = options.dropDegenerateFaces;
-    projection.withSlice = out.mode == GeometryMode::Both;
     projection.slice = slicing;
     project(prepared, objectToView, projection, out.mesh);
+    // The section lies at view w = 0, where a perspective projection scales by d/(d − 0) = 1;
+    // an eye that is not above the 3D world sees nothing, the section included.
+    const bool eyeSees = options.projection == ProjectionKind::Parallel ||
+                         (scene.perspectiveDistance > kPerspectiveNearEpsilon &&
+                          std::isfinite(scene.perspectiveDistance));
+    if (out.mode == GeometryMode::Both && eyeSees)
+        slice(prepared, objectToView, slicing, out.section);
+    else
+        out.section.clear();
 }
 
 } // namespace
@@ -113,6 +123,7 @@ void transformMesh3(const TriMesh3 &mesh, const Eigen::Matrix4d &transform, TriM
     out.texcoords = mesh.texcoords;
     out.segments = mesh.segments;
     out.triangleGroup = mesh.triangleGroup;
+    out.topologyKey = 0; // a 3D object's lists are copied every time: they are small
 }
 
 namespace {
@@ -167,6 +178,7 @@ void computeFrameGeometry(const doc::EvaluatedScene &scene, const FrameGeometryO
         g.mode = GeometryMode::Slice;
         g.color = object.color;
         transformMesh3(*object.mesh, object.transform, g.mesh);
+        g.section.clear();
     }
 }
 

@@ -76,9 +76,10 @@ Bounds3 boundsOf(const FrameGeometry &geometry, const std::vector<doc::NodeId> &
     for (const ObjectGeometry &object : geometry.objects) {
         if (!ids.empty() && std::find(ids.begin(), ids.end(), object.id) == ids.end())
             continue;
-        for (const Vec3 &p : object.mesh.positions)
-            if (p.allFinite())
-                b.add(p);
+        for (const TriMesh3 *mesh : {&object.mesh, &object.section})
+            for (const Vec3 &p : mesh->positions)
+                if (p.allFinite())
+                    b.add(p);
     }
     return b;
 }

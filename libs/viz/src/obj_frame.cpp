@@ -124,6 +124,49 @@ void appendCamera(std::string &out, const doc::Scene &scene, const doc::Evaluate
     out += '\n';
 }
 
+/// A "both" object as one OBJ group: the projection, then the cross-section (its vertices,
+/// triangles and normals after the projection's). Faces without normals next to a section with
+/// normals all refer to one zero normal, so the section's normals keep their corners.
+const TriMesh3 &withSection(const ObjectGeometry &g, TriMesh3 &merged) {
+    if (g.section.empty())
+        return g.mesh;
+    const TriMesh3 &p = g.mesh, &c = g.section;
+    merged = p;
+    merged.topologyKey = 0;
+    const auto vertexOffset = static_cast<Index>(p.positions.size());
+    merged.positions.insert(merged.positions.end(), c.positions.begin(), c.positions.end());
+    for (const auto &t : c.triangles)
+        merged.triangles.push_back({t[0] + vertexOffset, t[1] + vertexOffset, t[2] + vertexOffset});
+    const bool textured = !p.texcoords.empty() || !c.texcoords.empty();
+    merged.texcoords.resize(textured ? p.positions.size() : 0, Vec3::Zero());
+    if (textured) {
+        if (c.texcoords.size() == c.positions.size())
+            merged.texcoords.insert(merged.texcoords.end(), c.texcoords.begin(), c.texcoords.end());
+        else
+            merged.texcoords.resize(merged.positions.size(), Vec3::Zero());
+    }
+    const bool sectionNormals =
+        !c.normals.empty() && c.triangleNormals.size() == c.triangles.size();
+    if (sectionNormals) {
+        if (p.normals.empty() || p.triangleNormals.size() != p.triangles.size()) {
+            merged.normals.assign(p.triangles.empty() ? 0 : 1, Vec3::Zero());
+            merged.triangleNormals.assign(p.triangles.size(), {0, 0, 0});
+        }
+        const auto normalOffset = static_cast<Index>(merged.normals.size());
+        merged.normals.insert(merged.normals.end(), c.normals.begin(), c.normals.end());
+        for (const auto &t : c.triangleNormals)
+            merged.triangleNormals.push_back(
+                {t[0] + normalOffset, t[1] + normalOffset, t[2] + normalOffset});
+    } else {
+        merged.normals.clear();
+        merged.triangleNormals.clear();
+    }
+    merged.triangleGroup.assign(p.triangles.size(), 0);
+    merged.triangleGroup.resize(merged.triangles.size(), 1);
+    merged.w.clear();
+    return merged;
+}
+
 } // namespace
 
 ObjNames::ObjNames(const doc::Scene &scene) {
@@ -231,7 +274,7 @@ std::string objFrameHeader(const doc::Scene &scene, const doc::EvaluatedScene &f
             out += g.is3D ? " (3D" : " (4D, ";
             if (!g.is3D)
                 out += geometryModeName(g.mode);
-            out += g.mesh.empty() ? ", nothing at this frame)" : ")";
+            out += g.empty() ? ", nothing at this frame)" : ")";
         }
         out += ": ";
         appendTransform(out, *node, frame.frame);
@@ -251,12 +294,13 @@ void appendObjFrame(std::string &out, const doc::Scene &scene, const doc::Evalua
         out += '\n';
     }
     ObjIndexBase base;
+    thread_local TriMesh3 merged; // a "both" object's two meshes as one; its storage is reused
     for (const ObjectGeometry &g : geometry.objects) {
-        if (g.mesh.empty())
+        if (g.empty())
             continue; // an object away from the hyperplane leaves no group behind
         const std::string *material =
             settings.materialLibrary.empty() ? nullptr : materials.material(g.id, g.color);
-        appendObjObject(out, g.mesh, names.name(g.id),
+        appendObjObject(out, withSection(g, merged), names.name(g.id),
                         material ? std::string_view(*material) : std::string_view(), base,
                         settings.write);
     }

@@ -66,6 +66,37 @@ std::optional<double> intersectSphere(const Ray &ray, const Vec3 &centre, double
     return -b - std::sqrt(disc);
 }
 
+namespace {
+
+/// The nearest triangle of `mesh` the ray meets closer than bestT (lowered to its distance).
+std::optional<std::size_t> nearestTriangle(const Ray &ray, const TriMesh3 &mesh, double &bestT) {
+    if (mesh.triangles.empty())
+        return std::nullopt;
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const Vec3 &p : mesh.positions) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    if (!rayMeetsBox(ray, lo, hi, bestT))
+        return std::nullopt;
+    std::optional<std::size_t> nearest;
+    const std::size_t nv = mesh.positions.size();
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const auto &t = mesh.triangles[i];
+        if (t[0] >= nv || t[1] >= nv || t[2] >= nv)
+            continue; // a malformed mesh is not picked, and never read out of bounds
+        const auto hit = intersectTriangle(ray, mesh.positions[t[0]], mesh.positions[t[1]],
+                                           mesh.positions[t[2]]);
+        if (hit && *hit < bestT) {
+            bestT = *hit;
+            nearest = i;
+        }
+    }
+    return nearest;
+}
+
+} // namespace
+
 std::optional<PickHit> pick(const Ray &ray, const FrameGeometry &geometry,
                             const std::vector<PickSphere> &spheres) {
     if (!ray.origin.allFinite() || !ray.direction.allFinite())
@@ -73,29 +104,15 @@ std::optional<PickHit> pick(const Ray &ray, const FrameGeometry &geometry,
     PickHit best;
     double bestT = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < geometry.objects.size(); ++k) {
-        const TriMesh3 &mesh = geometry.objects[k].mesh;
-        if (mesh.triangles.empty())
-            continue;
-        Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-        for (const Vec3 &p : mesh.positions) {
-            lo = lo.cwiseMin(p);
-            hi = hi.cwiseMax(p);
-        }
-        if (!rayMeetsBox(ray, lo, hi, bestT))
-            continue;
-        const std::size_t nv = mesh.positions.size();
-        for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-            const auto &t = mesh.triangles[i];
-            if (t[0] >= nv || t[1] >= nv || t[2] >= nv)
-                continue; // a malformed mesh is not picked, and never read out of bounds
-            const auto hit = intersectTriangle(ray, mesh.positions[t[0]], mesh.positions[t[1]],
-                                               mesh.positions[t[2]]);
-            if (hit && *hit < bestT) {
-                bestT = *hit;
-                best.id = geometry.objects[k].id;
+        const ObjectGeometry &object = geometry.objects[k];
+        for (const bool inSection : {false, true}) {
+            const TriMesh3 &mesh = inSection ? object.section : object.mesh;
+            if (const auto element = nearestTriangle(ray, mesh, bestT)) {
+                best.id = object.id;
                 best.kind = PickHit::Kind::Triangle;
                 best.object = k;
-                best.element = i;
+                best.element = *element;
+                best.inSection = inSection;
             }
         }
     }
@@ -107,6 +124,7 @@ std::optional<PickHit> pick(const Ray &ray, const FrameGeometry &geometry,
             best.kind = PickHit::Kind::Sphere;
             best.object = i;
             best.element = 0;
+            best.inSection = false;
         }
     }
     if (!std::isfinite(bestT))

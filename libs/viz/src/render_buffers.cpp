@@ -14,14 +14,12 @@ constexpr std::uint32_t kUnset = 0xffffffffu;
 /// Below this many elements a thread costs more than it saves.
 constexpr std::size_t kMinShare = 1 << 15;
 
-bool isSolid(const ObjectGeometry &object, std::size_t triangle) {
+/// The mesh drawn solid: the cross-section of a "both" view, a slice, a 3D object; none for a
+/// projection.
+const TriMesh3 *solidMesh(const ObjectGeometry &object) {
     if (object.is3D || object.mode == GeometryMode::Slice)
-        return true;
-    if (object.mode == GeometryMode::Projection)
-        return false;
-    // Both: the cross-section is group 1, the projection's cell faces group 0.
-    const auto &groups = object.mesh.triangleGroup;
-    return groups.size() == object.mesh.triangles.size() && groups[triangle] == 1;
+        return &object.mesh;
+    return object.mode == GeometryMode::Both ? &object.section : nullptr;
 }
 
 inline float *putVec3(float *dst, const Vec3 &v) {
@@ -40,37 +38,12 @@ std::array<float, 4> toFloat(const doc::Color4 &c) {
     return {float(c[0]), float(c[1]), float(c[2]), float(c[3])};
 }
 
-/// The triangles [begin, end) that may be solid; `checkEach`: test each one's group too.
-struct SolidRange {
-    std::size_t begin = 0, end = 0;
-    bool checkEach = false;
-};
-
-SolidRange solidRange(const ObjectGeometry &object) {
-    const TriMesh3 &mesh = object.mesh;
-    const std::size_t nt = mesh.triangles.size();
-    if (object.is3D || object.mode == GeometryMode::Slice)
-        return {0, nt, false};
-    const auto &groups = mesh.triangleGroup;
-    if (object.mode == GeometryMode::Projection || groups.size() != nt)
-        return {};
-    // project() appends the cross-section (group 1) after the cell faces: a trailing run.
-    std::size_t trailing = 0;
-    while (trailing < nt && groups[nt - 1 - trailing] == 1)
-        ++trailing;
-    if (std::find(groups.begin(), groups.end() - std::ptrdiff_t(trailing), 1) ==
-        groups.end() - std::ptrdiff_t(trailing))
-        return {nt - trailing, nt, false};
-    return {0, nt, true};
-}
-
 void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
-    const TriMesh3 &mesh = object.mesh;
-    const std::size_t nv = mesh.positions.size();
-    const bool smooth =
-        !mesh.normals.empty() && mesh.triangleNormals.size() == mesh.triangles.size();
-    const SolidRange range = solidRange(object);
-    auto solid = [&](std::size_t i) { return !range.checkEach || mesh.triangleGroup[i] == 1; };
+    static const TriMesh3 none;
+    const TriMesh3 *solid = solidMesh(object);
+    const TriMesh3 &mesh = solid ? *solid : none;
+    const std::size_t nv = mesh.positions.size(), nt = mesh.triangles.size();
+    const bool smooth = !mesh.normals.empty() && mesh.triangleNormals.size() == nt;
     auto &corners = out.scratch.corners;
     corners.clear();
     out.solidIndices.clear();
@@ -79,10 +52,10 @@ void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
         // position (smooth normals belong to a cut edge), so the pair is found through the normal
         // alone; a normal shared by several positions (flat) gets a vertex per position it meets
         // last-wins, still correct, only less shared. The table covers only the normals the
-        // solid triangles use (in "both" the projection's face normals come first).
+        // triangles use.
         const std::size_t nn = mesh.normals.size();
         std::size_t lo = nn, hi = 0;
-        for (std::size_t i = range.begin; i < range.end; ++i)
+        for (std::size_t i = 0; i < nt; ++i)
             for (const Index n : mesh.triangleNormals[i]) {
                 lo = std::min<std::size_t>(lo, n);
                 hi = std::max<std::size_t>(hi, n);
@@ -92,11 +65,10 @@ void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
         out.scratch.normalVertex.resize(span);
         std::uint32_t *owner = out.scratch.normalOwner.data();
         std::uint32_t *vertexOf = out.scratch.normalVertex.data();
-        for (std::size_t i = range.begin; i < range.end; ++i) {
+        for (std::size_t i = 0; i < nt; ++i) {
             const auto &t = mesh.triangles[i];
             const auto &n = mesh.triangleNormals[i];
-            if (!solid(i) || t[0] >= nv || t[1] >= nv || t[2] >= nv || n[0] >= nn || n[1] >= nn ||
-                n[2] >= nn)
+            if (t[0] >= nv || t[1] >= nv || t[2] >= nv || n[0] >= nn || n[1] >= nn || n[2] >= nn)
                 continue;
             for (int c = 0; c < 3; ++c) {
                 const std::size_t k = n[c] - lo;
@@ -109,9 +81,9 @@ void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
             }
         }
     } else {
-        for (std::size_t i = range.begin; i < range.end; ++i) {
+        for (std::size_t i = 0; i < nt; ++i) {
             const auto &t = mesh.triangles[i];
-            if (!solid(i) || t[0] >= nv || t[1] >= nv || t[2] >= nv)
+            if (t[0] >= nv || t[1] >= nv || t[2] >= nv)
                 continue;
             for (int c = 0; c < 3; ++c) {
                 out.solidIndices.push_back(static_cast<std::uint32_t>(corners.size()));
@@ -178,8 +150,9 @@ std::uint32_t copyIndices(const std::uint32_t *src, std::uint32_t *dst, std::siz
 }
 
 /// Projection vertices, face and line indices. The common case (every index in range, as
-/// project() makes them) is straight copies split between threads; a malformed mesh drops the
-/// elements with an index out of range.
+/// project() makes them) is straight copies split between threads, or no copy at all when the
+/// mesh has the same whole topology as the last build (TriMesh3::topologyKey); a malformed mesh
+/// drops the elements with an index out of range.
 void buildProjection(const ObjectGeometry &object, const RenderBufferOptions &options,
                      ObjectBuffers &out, int threads) {
     // No clear() before the resizes below: resizing to about last frame's size writes nothing.
@@ -187,51 +160,46 @@ void buildProjection(const ObjectGeometry &object, const RenderBufferOptions &op
         out.lineIndices.clear();
         out.faceIndices.clear();
         out.projectionVertices.clear();
+        out.indexKey = 0;
         return;
     }
     const TriMesh3 &mesh = object.mesh;
     const std::size_t nv = mesh.positions.size(), nt = mesh.triangles.size();
-    const bool all = object.mode == GeometryMode::Projection;
-    // "both" without groups: isSolid() makes every triangle translucent.
-    const bool grouped = !all && mesh.triangleGroup.size() == nt;
-    const std::size_t faces =
-        grouped ? nt - static_cast<std::size_t>(
-                           std::count(mesh.triangleGroup.begin(), mesh.triangleGroup.end(), 1))
-                : nt;
-    // In "both" the cross-section's triangles follow the projection's (project() appends them),
-    // so the projection's faces are the leading ones and its vertices the leading positions.
-    const bool leading =
-        !grouped || std::none_of(mesh.triangleGroup.begin(), mesh.triangleGroup.begin() + faces,
-                                 [](std::int32_t g) { return g == 1; });
     std::uint32_t used = 0; // 1 + the highest position index used
-    bool valid = true;
-    if (leading) {
-        out.faceIndices.resize(3 * faces);
+    const bool unchanged = mesh.topologyKey != 0 && mesh.topologyKey == out.indexKey &&
+                           out.faceIndices.size() == 3 * nt &&
+                           out.lineIndices.size() == 2 * mesh.segments.size() && out.indexEnd <= nv;
+    if (unchanged) {
+        used = out.indexEnd;
+    } else {
+        out.indexKey = 0;
+        out.faceIndices.resize(3 * nt);
         out.lineIndices.resize(2 * mesh.segments.size());
         static_assert(sizeof(mesh.triangles[0]) == 3 * sizeof(std::uint32_t));
         static_assert(sizeof(mesh.segments[0]) == 2 * sizeof(std::uint32_t));
         used = std::max(copyIndices(reinterpret_cast<const std::uint32_t *>(mesh.triangles.data()),
-                                    out.faceIndices.data(), 3 * faces, threads),
+                                    out.faceIndices.data(), 3 * nt, threads),
                         copyIndices(reinterpret_cast<const std::uint32_t *>(mesh.segments.data()),
                                     out.lineIndices.data(), 2 * mesh.segments.size(), threads));
-        valid = used <= nv;
-    }
-    if (!leading || !valid) {
-        out.faceIndices.clear();
-        out.lineIndices.clear();
-        used = 0;
-        for (std::size_t i = 0; i < nt; ++i) {
-            const auto &t = mesh.triangles[i];
-            if (isSolid(object, i) || t[0] >= nv || t[1] >= nv || t[2] >= nv)
-                continue;
-            out.faceIndices.insert(out.faceIndices.end(), t.begin(), t.end());
-            used = std::max({used, t[0] + 1, t[1] + 1, t[2] + 1});
-        }
-        for (const auto &s : mesh.segments) {
-            if (s[0] >= nv || s[1] >= nv)
-                continue;
-            out.lineIndices.insert(out.lineIndices.end(), s.begin(), s.end());
-            used = std::max({used, s[0] + 1, s[1] + 1});
+        if (used <= nv) {
+            out.indexKey = mesh.topologyKey;
+            out.indexEnd = used;
+        } else {
+            out.faceIndices.clear();
+            out.lineIndices.clear();
+            used = 0;
+            for (const auto &t : mesh.triangles) {
+                if (t[0] >= nv || t[1] >= nv || t[2] >= nv)
+                    continue;
+                out.faceIndices.insert(out.faceIndices.end(), t.begin(), t.end());
+                used = std::max({used, t[0] + 1, t[1] + 1, t[2] + 1});
+            }
+            for (const auto &s : mesh.segments) {
+                if (s[0] >= nv || s[1] >= nv)
+                    continue;
+                out.lineIndices.insert(out.lineIndices.end(), s.begin(), s.end());
+                used = std::max({used, s[0] + 1, s[1] + 1});
+            }
         }
     }
 
@@ -275,7 +243,8 @@ void buildRenderBuffers(const FrameGeometry &geometry, const RenderBufferOptions
         threads = int(std::thread::hardware_concurrency());
     threads = std::clamp(threads, 1, kMaxThreads);
     auto workOf = [&](std::size_t k) {
-        return geometry.objects[k].mesh.triangles.size() + geometry.objects[k].mesh.segments.size();
+        const ObjectGeometry &o = geometry.objects[k];
+        return o.mesh.triangles.size() + o.mesh.segments.size() + o.section.triangles.size();
     };
     std::size_t work = 0, largest = 0;
     for (std::size_t k = 0; k < n; ++k) {

@@ -48,8 +48,7 @@ struct TetMesh4 {
     std::size_t vertexCount() const { return positions.size(); }
     std::size_t tetCount() const { return tets.size(); }
     std::size_t cellCount() const { return cellOffsets.empty() ? 0 : cellOffsets.size() - 1; }
-    std::size_t polylineCount() const
-    {
+    std::size_t polylineCount() const {
         return polylineOffsets.empty() ? 0 : polylineOffsets.size() - 1;
     }
 
@@ -87,6 +86,14 @@ struct TriMesh3 {
     /// Optional view w per position, before projecting (project() fills it, for a depth cue
     /// along w; slice() leaves it empty: every slice vertex lies at the hyperplane's w).
     std::vector<double> w;
+
+    /// Names `triangles` and `segments` when they are exactly a prepared mesh's whole projection
+    /// topology (project() with nothing clipped, no face dropped and no cross-section inside):
+    /// meshes with the same nonzero key hold identical lists, and only positions and w change
+    /// from frame to frame. A consumer that kept the lists of a key (GPU index buffers) can skip
+    /// copying them again. 0 names nothing. Code that changes the triangles or segments of a mesh
+    /// that has a key must set it to 0; clear(), slice() and project() do.
+    std::uint64_t topologyKey = 0;
 
     bool empty() const { return triangles.empty() && segments.empty(); }
     void clear();

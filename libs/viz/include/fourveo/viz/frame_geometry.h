@@ -15,7 +15,7 @@ namespace fourveo::viz {
 enum class GeometryMode {
     Slice,      ///< the cross-section at view w = 0
     Projection, ///< the projection: feature edges and the faces between cells
-    Both,       ///< the projection with the cross-section inside (triangleGroup 1 = slice)
+    Both,       ///< the projection with the cross-section inside (ObjectGeometry::section)
 };
 
 /// "slice", "projection", "both".
@@ -45,7 +45,15 @@ struct ObjectGeometry {
     bool is3D = false;
     GeometryMode mode = GeometryMode::Slice; ///< how a 4D shape was drawn (Slice for 3D objects)
     doc::Color4 color{1, 1, 1, 1};
-    TriMesh3 mesh; ///< view space; may be empty (a shape away from the hyperplane)
+    /// View space; may be empty (a shape away from the hyperplane). The cross-section (Slice),
+    /// the projection (Projection and Both) or the placed mesh (a 3D object).
+    TriMesh3 mesh;
+    /// Both: the cross-section inside the projection, kept apart from it so that each is built
+    /// and drawn without sorting the other out (and the projection's lists stay the mesh's whole
+    /// topology, TriMesh3::topologyKey). Empty in the other modes.
+    TriMesh3 section;
+
+    bool empty() const { return mesh.empty() && section.empty(); }
 };
 
 struct FrameGeometry {

@@ -23,10 +23,11 @@ struct PickHit {
     double distance = 0.0; ///< along the ray (the ray's direction is unit length)
     Vec3 point = Vec3::Zero();
     enum class Kind { Triangle, Sphere } kind = Kind::Triangle;
-    /// Kind::Triangle: index into FrameGeometry::objects and into that mesh's triangles.
-    /// Kind::Sphere: index into the spheres.
+    /// Kind::Triangle: index into FrameGeometry::objects and into the triangles of that object's
+    /// mesh, or of its section when `inSection`. Kind::Sphere: index into the spheres.
     std::size_t object = 0;
     std::size_t element = 0;
+    bool inSection = false;
 };
 
 /// The nearest hit in front of the ray origin (distance > 0; 0 inside a sphere), or nullopt on

@@ -2,7 +2,8 @@
 // What the GPU gets per ObjectGeometry: interleaved float vertex arrays and 32-bit index
 // arrays, ready for Qt3D QBuffer/QAttribute (or glBufferData), and the ground grid.
 //
-// - solid: lit, opaque triangles (a slice, the cross-section of a "both" view, a 3D object).
+// - solid: lit, opaque triangles (a slice, the cross-section of a "both" view (its
+//   ObjectGeometry::section), a 3D object).
 //   Vertex = position xyz, normal xyz, colour rgba (kSolidStride floats). Per-corner normals
 //   from TriMesh3::normals/triangleNormals; a (position, normal) pair used by several corners
 //   is one vertex; flat face normals (one vertex per corner) when the mesh has none.
@@ -47,6 +48,11 @@ struct ObjectBuffers {
     std::vector<float> projectionVertices;
     std::vector<std::uint32_t> lineIndices; ///< segments, two per line
     std::vector<std::uint32_t> faceIndices; ///< translucent triangles, three per face
+    /// The TriMesh3::topologyKey whose lists lineIndices and faceIndices are (0: none). While it
+    /// stays the same from one build to the next the index lists are unchanged: they were not
+    /// copied again, and a GPU upload can skip them too.
+    std::uint64_t indexKey = 0;
+    std::uint32_t indexEnd = 0; ///< with indexKey: 1 + the highest index in the lists
 
     std::size_t solidVertexCount() const { return solidVertices.size() / kSolidStride; }
     std::size_t projectionVertexCount() const { return projectionVertices.size() / kLineStride; }
@@ -69,7 +75,7 @@ struct FrameBuffers {
 doc::Color4 depthCueColor(const doc::Color4 &base, double viewW, const RenderBufferOptions &o);
 
 /// Builds one object's buffers. Slice (and 3D objects): every triangle solid. Projection:
-/// triangles translucent, segments lines. Both: triangleGroup 1 solid, 0 translucent. A
+/// triangles translucent, segments lines. Both: the projection so, and the section solid. A
 /// projection mesh without TriMesh3::w (view w per position) gets no depth cue.
 void buildObjectBuffers(const ObjectGeometry &object, const RenderBufferOptions &options,
                         ObjectBuffers &out, int threads = 1);

@@ -63,8 +63,11 @@ FrameGraph buildFrameGraph(Qt3DCore::QEntity *sceneRoot, const QColor &backgroun
     auto *cameraSelector = new QCameraSelector(main);
     cameraSelector->setCamera(g.camera);
 
+    // Every clear takes the stencil with the depth although nothing uses the stencil: Mesa's
+    // software rasteriser clears a packed depth-stencil buffer with a fill when both go, but
+    // masks each word when only the depth does (that was a fifth of a software-GL frame).
     auto *clear = new QClearBuffers(cameraSelector);
-    clear->setBuffers(QClearBuffers::ColorDepthBuffer);
+    clear->setBuffers(QClearBuffers::ColorDepthStencilBuffer);
     clear->setClearColor(background);
     new QNoDraw(clear);
 
@@ -73,14 +76,14 @@ FrameGraph buildFrameGraph(Qt3DCore::QEntity *sceneRoot, const QColor &backgroun
     sort->setSortTypes(QList<QSortPolicy::SortType>{QSortPolicy::BackToFront});
 
     auto *clearDepth = new QClearBuffers(cameraSelector);
-    clearDepth->setBuffers(QClearBuffers::DepthBuffer);
+    clearDepth->setBuffers(QClearBuffers::DepthStencilBuffer);
     layerFilter(clearDepth, g.onTop);
 
     g.indicatorViewport = new QViewport(surface);
     auto *indicatorSelector = new QCameraSelector(g.indicatorViewport);
     indicatorSelector->setCamera(g.indicatorCamera);
     auto *indicatorClear = new QClearBuffers(indicatorSelector);
-    indicatorClear->setBuffers(QClearBuffers::DepthBuffer);
+    indicatorClear->setBuffers(QClearBuffers::DepthStencilBuffer);
     // The capture serves one render view per request: the last one, after everything is drawn.
     g.capture = new QRenderCapture(layerFilter(indicatorClear, g.indicator));
     placeIndicator(g, 4, 3);

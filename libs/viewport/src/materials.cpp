@@ -53,11 +53,16 @@ void main() {
         n = -n;
     vec3 v = normalize(-vPosition);
     vec3 key = normalize(vec3(-0.45, 0.75, 0.5));
-    float diffuse = 0.6 * max(dot(n, key), 0.0) + 0.3 * max(dot(n, v), 0.0);
-    float specular = 0.2 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
-    vec3 c = vColor.rgb * (0.25 + diffuse) + vec3(specular);
-    float rim = pow(1.0 - max(dot(n, v), 0.0), 2.0);
-    c = mix(c, vec3(0.4, 1.0, 0.6), highlight * (0.15 + 0.7 * rim));
+    float facing = max(dot(n, v), 0.0);
+    float diffuse = 0.6 * max(dot(n, key), 0.0) + 0.3 * facing;
+    // s^40 by squaring: pow() is a log and an exp per fragment, which software GL feels.
+    float s = max(dot(n, normalize(key + v)), 0.0);
+    float s2 = s * s, s4 = s2 * s2, s8 = s4 * s4, s32 = s8 * s8 * s8 * s8;
+    vec3 c = vColor.rgb * (0.25 + diffuse) + vec3(0.2 * s32 * s8);
+    if (highlight > 0.0) {
+        float rim = (1.0 - facing) * (1.0 - facing);
+        c = mix(c, vec3(0.4, 1.0, 0.6), highlight * (0.15 + 0.7 * rim));
+    }
     fragColor = vec4(c, 1.0);
 }
 )";

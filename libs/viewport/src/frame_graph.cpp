@@ -75,17 +75,18 @@ FrameGraph buildFrameGraph(Qt3DCore::QEntity *sceneRoot, const QColor &backgroun
     auto *sort = new QSortPolicy(layerFilter(cameraSelector, g.translucent));
     sort->setSortTypes(QList<QSortPolicy::SortType>{QSortPolicy::BackToFront});
 
+    // One depth clear (a render view of its own: a clear applies to every view below it) for
+    // what draws on top: the handles and the axis indicator, which do not overlap on screen.
     auto *clearDepth = new QClearBuffers(cameraSelector);
     clearDepth->setBuffers(QClearBuffers::DepthStencilBuffer);
-    layerFilter(clearDepth, g.onTop);
+    new QNoDraw(clearDepth);
+    layerFilter(cameraSelector, g.onTop);
 
     g.indicatorViewport = new QViewport(surface);
     auto *indicatorSelector = new QCameraSelector(g.indicatorViewport);
     indicatorSelector->setCamera(g.indicatorCamera);
-    auto *indicatorClear = new QClearBuffers(indicatorSelector);
-    indicatorClear->setBuffers(QClearBuffers::DepthStencilBuffer);
     // The capture serves one render view per request: the last one, after everything is drawn.
-    g.capture = new QRenderCapture(layerFilter(indicatorClear, g.indicator));
+    g.capture = new QRenderCapture(layerFilter(indicatorSelector, g.indicator));
     placeIndicator(g, 4, 3);
     return g;
 }

@@ -1,8 +1,8 @@
 #pragma once
-// Every projected marker in two entities: one mesh of lit spheres in the markers' colours and one
-// of slightly larger dark spheres seen from inside (front faces culled), which make the outline.
-// Each marker is a copy of one unit sphere, scaled and moved on the CPU (a few hundred vertices
-// each): far cheaper under software GL than two entities per marker.
+// Every projected marker in one entity: per marker a square that faces the camera, which the
+// marker effect (materials.h) shades as a lit sphere in the marker's colour inside a dark rim.
+// Two triangles a marker: under software GL a marker of real sphere geometry (a few hundred
+// triangles, twice with an outline sphere) cost as much as drawing the objects themselves.
 #include "gpu_mesh.h"
 #include "materials.h"
 
@@ -32,12 +32,10 @@ public:
     void upload(const std::vector<viz::Marker> &markers);
 
 private:
-    VertexBuffer m_fillVertices, m_outlineVertices;
-    Material m_fillMaterial, m_outlineMaterial;
-    GpuMesh m_fill, m_outline;
-    std::vector<float> m_unitPositions; ///< xyz per vertex of the unit sphere (= its normals)
-    std::vector<std::uint32_t> m_unitIndices;
-    std::vector<float> m_fillData, m_outlineData;
+    VertexBuffer m_vertices;
+    Material m_material;
+    GpuMesh m_squares;
+    std::vector<float> m_data;
     std::vector<std::uint32_t> m_indices;
     std::vector<viz::Marker> m_shown;
     bool m_uploaded = false;

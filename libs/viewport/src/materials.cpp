@@ -16,6 +16,8 @@
 
 #include <QVector4D>
 
+#include <iterator>
+
 namespace fourveo::viewport {
 
 namespace {
@@ -88,6 +90,56 @@ out vec4 fragColor;
 void main() { fragColor = vColor; }
 )";
 
+// A marker: a square facing the camera at the front of its sphere, as large as the rim
+// (markerOutlineRadius in marker_batch.h: r·1.25 + 0.004). Inside the radius the sphere's normal
+// follows from where the fragment is; between the radius and the rim, the tint.
+const char *kMarkerVertex = R"(#version 330 core
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+in vec4 vertexColor;
+uniform mat4 modelView;
+uniform mat4 projectionMatrix;
+out vec2 vCorner;
+out float vInner;
+out vec4 vColor;
+void main() {
+    float r = vertexNormal.z;
+    float rim = r * 1.25 + 0.004;
+    vec4 c = modelView * vec4(vertexPosition, 1.0);
+    c.xy += vertexNormal.xy * rim;
+    c.z += r;
+    vCorner = vertexNormal.xy;
+    vInner = r / rim;
+    vColor = vertexColor;
+    gl_Position = projectionMatrix * c;
+}
+)";
+
+const char *kMarkerFragment = R"(#version 330 core
+in vec2 vCorner;
+in float vInner;
+in vec4 vColor;
+uniform vec4 tint;
+out vec4 fragColor;
+void main() {
+    float d2 = dot(vCorner, vCorner);
+    if (d2 > 1.0)
+        discard;
+    vec2 q = vCorner / vInner;
+    float q2 = dot(q, q);
+    if (q2 > 1.0) {
+        fragColor = vec4(tint.rgb, 1.0);
+        return;
+    }
+    vec3 n = vec3(q, sqrt(1.0 - q2));
+    vec3 key = normalize(vec3(-0.45, 0.75, 0.5));
+    float diffuse = 0.6 * max(dot(n, key), 0.0) + 0.3 * n.z;
+    float s = max(dot(n, normalize(key + vec3(0.0, 0.0, 1.0))), 0.0);
+    float s2 = s * s, s4 = s2 * s2, s8 = s4 * s4, s32 = s8 * s8 * s8 * s8;
+    fragColor = vec4(vColor.rgb * (0.25 + diffuse) + vec3(0.2 * s32 * s8), 1.0);
+}
+)";
+
 Qt3DRender::QEffect *makeEffect(EffectKind kind, Qt3DCore::QNode *owner) {
     using namespace Qt3DRender;
     auto *effect = new QEffect(owner);
@@ -99,16 +151,18 @@ Qt3DRender::QEffect *makeEffect(EffectKind kind, Qt3DCore::QNode *owner) {
 
     auto *pass = new QRenderPass;
     auto *program = new QShaderProgram;
-    const bool lit = kind == EffectKind::Solid;
-    program->setVertexShaderCode(lit ? kSolidVertex : kUnlitVertex);
-    program->setFragmentShaderCode(lit ? kSolidFragment : kUnlitFragment);
+    const bool lit = kind == EffectKind::Solid, marker = kind == EffectKind::Marker;
+    program->setVertexShaderCode(marker ? kMarkerVertex : lit ? kSolidVertex : kUnlitVertex);
+    program->setFragmentShaderCode(marker ? kMarkerFragment
+                                   : lit  ? kSolidFragment
+                                          : kUnlitFragment);
     pass->setShaderProgram(program);
 
     auto *depth = new QDepthTest;
     depth->setDepthFunction(QDepthTest::LessOrEqual);
     pass->addRenderState(depth);
     auto *cull = new QCullFace;
-    cull->setMode(kind == EffectKind::Outline ? QCullFace::Front : QCullFace::NoCulling);
+    cull->setMode(QCullFace::NoCulling);
     pass->addRenderState(cull);
     if (kind == EffectKind::Translucent) {
         auto *blend = new QBlendEquation;
@@ -133,7 +187,7 @@ Qt3DRender::QEffect *makeEffect(EffectKind kind, Qt3DCore::QNode *owner) {
 } // namespace
 
 Effects::Effects(Qt3DCore::QNode *owner) {
-    for (int i = 0; i < 5; ++i)
+    for (int i = 0; i < int(std::size(m_effects)); ++i)
         m_effects[i] = makeEffect(EffectKind(i), owner);
 }
 

@@ -25,8 +25,11 @@ enum class EffectKind {
     Solid, ///< lit, opaque, both sides (slices are closed but may be cut open by the near plane)
     Lines, ///< unlit lines in vertex colour
     Translucent, ///< unlit, alpha-blended, no depth writes (projection cell faces)
-    Outline,     ///< unlit tint, front faces culled: a slightly larger copy makes a dark rim
     WideLines,   ///< like Lines, 2 px wide (handles and the axis indicator)
+    /// Projected markers as camera-facing squares shaded as lit spheres with a dark rim (the
+    /// tint): two triangles a marker. The vertex normal carries the square's corner (±1, ±1)
+    /// and the marker's radius; the position is the marker's centre.
+    Marker,
 };
 
 /// One effect per kind, shared by all materials of one viewport (owned by `owner`).
@@ -36,7 +39,7 @@ public:
     Qt3DRender::QEffect *effect(EffectKind kind) const { return m_effects[int(kind)]; }
 
 private:
-    Qt3DRender::QEffect *m_effects[5];
+    Qt3DRender::QEffect *m_effects[6];
 };
 
 /// A material with its two parameters at hand.

@@ -82,16 +82,29 @@ int foregroundPixels(const QImage &image) {
     return n;
 }
 
-/// Drags from `from` to `to` on the viewport's window in five moves, with `modifiers` held.
-void dragHandle(Fixture &f, QPointF from, QPointF to, Qt::KeyboardModifiers modifiers) {
-    QTest::mousePress(f.window(), Qt::LeftButton, modifiers, from.toPoint());
+/// Drags with `button` from `from` to `to` on the viewport's window in five moves, with
+/// `modifiers` held.
+void drag(Fixture &f, Qt::MouseButton button, QPointF from, QPointF to,
+          Qt::KeyboardModifiers modifiers) {
+    QTest::mousePress(f.window(), button, modifiers, from.toPoint());
     for (int i = 1; i <= 5; ++i) {
         QMouseEvent move(QEvent::MouseMove, from + (to - from) * (i / 5.0),
                          f.window()->mapToGlobal(from + (to - from) * (i / 5.0)), Qt::NoButton,
-                         Qt::LeftButton, modifiers);
+                         button, modifiers);
         QCoreApplication::sendEvent(f.window(), &move);
     }
-    QTest::mouseRelease(f.window(), Qt::LeftButton, modifiers, to.toPoint());
+    QTest::mouseRelease(f.window(), button, modifiers, to.toPoint());
+}
+
+void dragHandle(Fixture &f, QPointF from, QPointF to, Qt::KeyboardModifiers modifiers) {
+    drag(f, Qt::LeftButton, from, to, modifiers);
+}
+
+void wheel(Fixture &f, int angleDelta) {
+    const QPointF at(kWidth / 2.0, kHeight / 2.0);
+    QWheelEvent event(at, f.window()->mapToGlobal(at), QPoint(), QPoint(0, angleDelta),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(f.window(), &event);
 }
 
 const std::string kTealCube = viz::test::hypercube(
@@ -114,6 +127,9 @@ private slots:
     void objectsDrawnInOneBatchKeepTheirColoursAndOnlySelectedOnesAreHighlighted();
     void markerOfAShapeAboveTheHyperplaneIsRedWithADarkRim();
     void aTurnedProjectionKeepsItsIndexListsAndDrawsLikeAFreshViewport();
+    void mayaAltDragsTumbleTrackAndDollyAndTheWheelDollies();
+    void blenderMiddleDragsOrbitAndPanWhileAltLeftDragDoesNothing();
+    void shiftAltDragsTurnTheViewAndMoveTheHyperplaneOneUndoStepPerDrag();
 };
 
 void TestViewportRender::sliceOfHypercubeAtW0IsDrawnInItsColourAtTheCentreWithBackgroundCorners() {
@@ -435,4 +451,79 @@ void TestViewportRender::aTurnedProjectionKeepsItsIndexListsAndDrawsLikeAFreshVi
         QVERIFY(kept != before); // the turn is seen
         QCOMPARE(kept, drawnFresh);
     }
+}
+
+void TestViewportRender::mayaAltDragsTumbleTrackAndDollyAndTheWheelDollies() {
+    Fixture f(kTealCube);
+    QCOMPARE(f.view->keymap(), viz::KeymapPreset::Maya);
+    const QPointF centre(kWidth / 2.0, kHeight / 2.0);
+    const viz::Camera3 start = f.view->camera();
+    // Alt+LMB 50 px right: the eye goes 50 · 0.4 = 20 degrees left around the target.
+    drag(f, Qt::LeftButton, centre, centre + QPointF(50, 0), Qt::AltModifier);
+    viz::Camera3 c = f.view->camera();
+    QVERIFY(std::abs(c.yawDegrees - (start.yawDegrees - 20)) < 1e-9);
+    QVERIFY(std::abs(c.pitchDegrees - start.pitchDegrees) < 1e-9);
+    QVERIFY(std::abs(c.distance - start.distance) < 1e-9);
+    QVERIFY((c.target - start.target).norm() < 1e-12);
+    // Alt+MMB: the target moves, the orientation stays.
+    drag(f, Qt::MiddleButton, centre, centre + QPointF(0, 40), Qt::AltModifier);
+    const viz::Camera3 tracked = f.view->camera();
+    QVERIFY((tracked.target - c.target).norm() > 0.1);
+    QCOMPARE(tracked.yawDegrees, c.yawDegrees);
+    // Alt+RMB right, then the wheel forward: both come closer.
+    drag(f, Qt::RightButton, centre, centre + QPointF(60, 0), Qt::AltModifier);
+    const double dollied = f.view->camera().distance;
+    QVERIFY(dollied < tracked.distance);
+    wheel(f, 120);
+    QVERIFY(std::abs(f.view->camera().distance - dollied * std::exp(-0.15)) < 1e-9);
+    // Navigating the 3D camera is not an edit of the document, and selects nothing.
+    QCOMPARE(f.scene->undoStack()->count(), 0);
+    QVERIFY(f.selection->selected().empty());
+}
+
+void TestViewportRender::blenderMiddleDragsOrbitAndPanWhileAltLeftDragDoesNothing() {
+    Fixture f(kTealCube);
+    f.view->setKeymap(viz::KeymapPreset::Blender);
+    const QPointF centre(kWidth / 2.0, kHeight / 2.0);
+    const viz::Camera3 start = f.view->camera();
+    drag(f, Qt::LeftButton, centre, centre + QPointF(50, 30), Qt::AltModifier);
+    QCOMPARE(f.view->camera().yawDegrees, start.yawDegrees);
+    QVERIFY((f.view->camera().target - start.target).norm() < 1e-12);
+    drag(f, Qt::MiddleButton, centre, centre + QPointF(50, 0), Qt::NoModifier);
+    const viz::Camera3 orbited = f.view->camera();
+    QVERIFY(std::abs(orbited.yawDegrees - start.yawDegrees) > 5);
+    QVERIFY((orbited.target - start.target).norm() < 1e-12);
+    drag(f, Qt::MiddleButton, centre, centre + QPointF(0, 40), Qt::ShiftModifier);
+    QVERIFY((f.view->camera().target - orbited.target).norm() > 0.1);
+    QCOMPARE(f.view->camera().yawDegrees, orbited.yawDegrees);
+    QVERIFY(f.view->helpText().contains(QStringLiteral("MMB orbit")));
+}
+
+void TestViewportRender::shiftAltDragsTurnTheViewAndMoveTheHyperplaneOneUndoStepPerDrag() {
+    Fixture f(kTealCube);
+    const QPointF centre(kWidth / 2.0, kHeight / 2.0);
+    const Qt::KeyboardModifiers fourD = Qt::ShiftModifier | Qt::AltModifier;
+    const QImage before = f.grab();
+    // Shift+Alt+LMB 40 px right: the view turns 40 · 0.4 = 16 degrees in xw, in five moves
+    // merged into one step (after the step that adds the scene's first 4D camera).
+    drag(f, Qt::LeftButton, centre, centre + QPointF(40, 0), fourD);
+    const doc::NodeId camera = f.scene->activeCamera();
+    QVERIFY(camera != doc::kNoNode);
+    const doc::Node *node = f.scene->node(camera);
+    QVERIFY(std::abs(node->value(doc::Channel::Rxw) - 16.0) < 1e-9);
+    QCOMPARE(node->value(doc::Channel::Ryw), 0.0);
+    QCOMPARE(f.scene->undoStack()->count(), 2);
+    QVERIFY(f.grab() != before); // a hypercube turned in xw is cut differently
+    // Shift+Alt+MMB 30 px up: the hyperplane moves 30 · 0.01 = 0.3 along view w.
+    drag(f, Qt::MiddleButton, centre, centre + QPointF(0, -30), fourD);
+    f.view->syncNow();
+    QVERIFY2(f.view->headsUpText().contains(QStringLiteral("hyperplane w 0.30")),
+             qPrintable(f.view->headsUpText()));
+    QCOMPARE(f.scene->undoStack()->count(), 3);
+    // Each drag undoes as a whole.
+    f.scene->undoStack()->undo();
+    f.view->syncNow();
+    QVERIFY(f.view->headsUpText().contains(QStringLiteral("hyperplane w 0.00")));
+    f.scene->undoStack()->undo();
+    QCOMPARE(f.scene->node(camera)->value(doc::Channel::Rxw), 0.0);
 }

@@ -11,6 +11,7 @@
 #include <fourveo/document/evaluate.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
+#include <fourveo/mesh/file_io.h>
 #include <fourveo/viz/frame_geometry.h>
 #include <fourveo/viz/obj_frame.h>
 #include <fourveo/viz/sequence_export.h>
@@ -116,7 +117,11 @@ void exportSequence(benchmark::State &state, const std::string &sceneName) {
     std::size_t frames = 0;
     for (auto _ : state) {
         state.PauseTiming();
+        // The last run's files go, and their removal reaches the disk before the clock runs: a
+        // real export starts without another one's deletions waiting to be flushed.
         std::filesystem::remove_all(folder);
+        std::string unused;
+        flushFileSystem(std::filesystem::temp_directory_path().string(), &unused);
         state.ResumeTiming();
         const viz::SequenceExportResult result = viz::exportSequence(scene, settings);
         if (!result.complete(settings.frames.size())) {

@@ -3,6 +3,8 @@
 #include "viz_test_util.h"
 
 #include <fourveo/anim/curve.h>
+#include <fourveo/anim/rotor_track.h>
+#include <fourveo/document/animation_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/document/value_commands.h>
@@ -130,6 +132,8 @@ private slots:
     void mayaAltDragsTumbleTrackAndDollyAndTheWheelDollies();
     void blenderMiddleDragsOrbitAndPanWhileAltLeftDragDoesNothing();
     void shiftAltDragsTurnTheViewAndMoveTheHyperplaneOneUndoStepPerDrag();
+    void rotateDragOfARotorNodeKeysItsOrientationInTheDraggedPlaneInOneUndoStep();
+    void turningTheViewOfARotorCameraKeysItsTrack();
 };
 
 void TestViewportRender::sliceOfHypercubeAtW0IsDrawnInItsColourAtTheCentreWithBackgroundCorners() {
@@ -526,4 +530,83 @@ void TestViewportRender::shiftAltDragsTurnTheViewAndMoveTheHyperplaneOneUndoStep
     QVERIFY(f.view->headsUpText().contains(QStringLiteral("hyperplane w 0.00")));
     f.scene->undoStack()->undo();
     QCOMPARE(f.scene->node(camera)->value(doc::Channel::Rxw), 0.0);
+}
+
+namespace {
+
+/// Puts node `id` in rotor mode with one key, the identity, at frame 1; the undo stack is left
+/// clean so a test counts only its own steps.
+void makeRotorNode(Fixture &f, doc::NodeId id) {
+    std::string error;
+    QVERIFY2(f.scene->push(new doc::SetRotationModeCommand(*f.scene, id, doc::RotationMode::Rotor),
+                           &error),
+             error.c_str());
+    QVERIFY2(f.scene->push(new doc::SetRotorKeyCommand(*f.scene, id, 1, Rotor4()), &error),
+             error.c_str());
+    f.scene->undoStack()->clear();
+}
+
+/// How far a rotation matrix is from turning only in the plane of axes a and b.
+double offPlane(const Mat4 &m, int a, int b) {
+    double off = 0;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) {
+            const bool inPlane = (r == a || r == b) && (c == a || c == b);
+            if (!inPlane)
+                off = std::max(off, std::abs(m(r, c) - (r == c ? 1.0 : 0.0)));
+        }
+    return off;
+}
+
+} // namespace
+
+void TestViewportRender::rotateDragOfARotorNodeKeysItsOrientationInTheDraggedPlaneInOneUndoStep() {
+    Fixture f(kTealCube);
+    makeRotorNode(f, 1);
+    f.selection->setSelection({1});
+    f.view->setTool(viz::Tool::Rotate);
+    f.grab();
+    const viz::HandleSet &handles = f.view->handles();
+    QVERIFY(handles.valid);
+    // As for Euler channels (dragAlongTheXyCircle...): about 19.6 degrees in xy.
+    const double r = handles.size;
+    const double a0 = degToRad(45.0), a = degToRad(65.0);
+    const auto from = f.view->toWindow(handles.origin + r * Vec3(std::cos(a0), std::sin(a0), 0));
+    const auto to = f.view->toWindow(handles.origin + r * Vec3(std::cos(a), std::sin(a), 0));
+    QVERIFY(from && to);
+    dragHandle(f, *from, *to, Qt::NoModifier);
+    const anim::RotorTrack *track = f.scene->node(1)->rotorTrack();
+    QVERIFY(track);
+    QCOMPARE(track->size(), std::size_t(1));
+    const Mat4 m = track->evaluate(1).toMatrix();
+    const double turned = radToDeg(std::atan2(m(1, 0), m(0, 0)));
+    QVERIFY2(turned > 17.0 && turned < 22.0, qPrintable(QString::number(turned)));
+    QVERIFY(offPlane(m, 0, 1) < 1e-9);
+    // The Euler channels are not what a rotor node turns with: untouched.
+    QCOMPARE(f.scene->node(1)->value(doc::Channel::Rxy), 0.0);
+    QCOMPARE(f.scene->undoStack()->count(), 1);
+    f.scene->undoStack()->undo();
+    QVERIFY(f.scene->node(1)->rotorTrack()->evaluate(1).isSameRotation(Rotor4(), 1e-12));
+}
+
+void TestViewportRender::turningTheViewOfARotorCameraKeysItsTrack() {
+    Fixture f(kTealCube);
+    QVERIFY(f.view->shiftHyperplane(0.0)); // makes the scene's 4D camera
+    const doc::NodeId camera = f.scene->activeCamera();
+    QVERIFY(camera != doc::kNoNode);
+    makeRotorNode(f, camera);
+    // L turns the view 5 degrees in xw: the camera's orientation turns by 5 degrees in xw.
+    QTest::keyClick(f.window(), Qt::Key_L);
+    const Mat4 m = f.scene->node(camera)->rotorTrack()->evaluate(1).toMatrix();
+    QVERIFY(offPlane(m, 0, 3) < 1e-9);
+    QVERIFY2(std::abs(std::abs(radToDeg(std::atan2(m(3, 0), m(0, 0)))) - 5.0) < 1e-9,
+             qPrintable(QString::number(radToDeg(std::atan2(m(3, 0), m(0, 0))))));
+    QCOMPARE(f.scene->node(camera)->value(doc::Channel::Rxw), 0.0);
+    // ] still moves the hyperplane, along the turned view's w.
+    QTest::keyClick(f.window(), Qt::Key_BracketRight);
+    const doc::Node *c = f.scene->node(camera);
+    const Vec4 moved(c->value(doc::Channel::Tx), c->value(doc::Channel::Ty),
+                     c->value(doc::Channel::Tz), c->value(doc::Channel::Tw));
+    QVERIFY((moved - 0.1 * m.col(3)).norm() < 1e-9);
+    QCOMPARE(f.scene->undoStack()->count(), 2);
 }

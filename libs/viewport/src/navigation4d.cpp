@@ -6,6 +6,8 @@
 // camera about its origin in its own frame: R' = R·R_aw(θ), so the view turns by −θ.
 #include "viewport_private.h"
 
+#include <fourveo/anim/rotor_track.h>
+#include <fourveo/document/animation_commands.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/value_commands.h>
@@ -50,11 +52,6 @@ bool ViewportPrivate::editCamera(int kind, double amount, DragSession &session) 
     const doc::Node *camera = scene.node(id);
     if (!camera)
         return false;
-    if (camera->rotationMode() == doc::RotationMode::Rotor) {
-        message = QStringLiteral("4D navigation needs a camera in Euler rotation mode");
-        updateHeadsUp();
-        return false;
-    }
     const double frame = scene.currentFrame();
     Vec4 t;
     PlaneAngles angles;
@@ -62,11 +59,29 @@ bool ViewportPrivate::editCamera(int kind, double amount, DragSession &session) 
         t[i] = camera->valueAt(kTranslate[i], frame);
     for (int i = 0; i < 6; ++i)
         angles[std::size_t(i)] = degToRad(camera->valueAt(kRotate[i], frame));
+    // A camera in rotor mode turns on its rotor track while it has keys, or gets one with
+    // auto-key; otherwise its rotation is still the channels' (node.h).
+    const anim::RotorTrack *track = camera->rotorTrack();
+    const bool rotor = camera->rotationMode() == doc::RotationMode::Rotor && (track || autoKey);
+    const Rotor4 orientation = track && camera->rotationMode() == doc::RotationMode::Rotor
+                                   ? track->evaluate(frame)
+                                   : Rotor4::fromPlaneAngles(angles);
+    std::string error;
+    if (rotor && kind != ShiftW) {
+        const Plane plane = kind == TurnXW ? Plane::XW : kind == TurnYW ? Plane::YW : Plane::ZW;
+        const Rotor4 turned = orientation * Rotor4::fromPlaneAngle(plane, degToRad(amount));
+        if (!session.push(new doc::SetRotorKeyCommand(scene, id, frame, turned), &error)) {
+            message = QString::fromStdString(error);
+            updateHeadsUp();
+            return false;
+        }
+        return true;
+    }
 
     std::vector<doc::Channel> channels;
     std::vector<double> values;
     if (kind == ShiftW) {
-        t += amount * rotationMatrix(angles).col(3);
+        t += amount * orientation.toMatrix().col(3);
         for (int i = 0; i < 4; ++i) {
             channels.push_back(kTranslate[i]);
             values.push_back(t[i]);
@@ -79,7 +94,6 @@ bool ViewportPrivate::editCamera(int kind, double amount, DragSession &session) 
             values.push_back(radToDeg(turned[std::size_t(i)]));
         }
     }
-    std::string error;
     const bool keys = editNeedsKeys(scene, id, channels, autoKey);
     if (!pushChannelEdit(session, scene, id, channels, values, keys, &error)) {
         message = QString::fromStdString(error);

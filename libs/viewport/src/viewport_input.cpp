@@ -2,6 +2,8 @@
 // drags measured from the press (handle_drag.h) and pushed as one merged undo step.
 #include "viewport_private.h"
 
+#include <fourveo/anim/rotor_track.h>
+#include <fourveo/document/animation_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/viz/picking.h>
@@ -162,11 +164,6 @@ void ViewportPrivate::startHandleDrag(const HandlePick &pick, const QPointF &pos
     const doc::Node *node = scene.node(handleNode);
     if (!node || !handleAxes)
         return;
-    if (pick.kind == HandlePick::Kind::Circle && node->rotationMode() == doc::RotationMode::Rotor) {
-        message = QStringLiteral("rotate handles need Euler rotation (this node uses a rotor)");
-        updateHeadsUp();
-        return;
-    }
     gesture = Gesture::Handle;
     active = pick;
     dragNode = handleNode;
@@ -182,6 +179,11 @@ void ViewportPrivate::startHandleDrag(const HandlePick &pick, const QPointF &pos
     for (int i = 0; i < 6; ++i)
         startRotate[std::size_t(i)] =
             node->hasChannel(kRotate[i]) ? degToRad(node->valueAt(kRotate[i], f)) : 0;
+    // In rotor mode the rotation is the track's while it has keys (else the channels', node.h).
+    const anim::RotorTrack *track = node->rotorTrack();
+    rotorDrag = pick.kind == HandlePick::Kind::Circle &&
+                node->rotationMode() == doc::RotationMode::Rotor && (track || autoKey);
+    startRotor = track ? track->evaluate(f) : Rotor4::fromPlaneAngles(startRotate);
     std::vector<doc::Channel> channels;
     const doc::Channel *set = tool == viz::Tool::Translate ? kTranslate
                               : tool == viz::Tool::Scale   ? kScale
@@ -259,6 +261,18 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
         double angle = viz::screenDragAmount(delta, perRadian, degToRad(0.5));
         if (snap)
             angle = viz::snapToIncrement(angle, degToRad(increments.rotateDegrees));
+        if (rotorDrag) {
+            // R' = R·R_plane(δ), as for Euler channels (handle_drag.h), keyed on the track.
+            const Rotor4 turned = startRotor * Rotor4::fromPlaneAngle(Plane(active.index), angle);
+            std::string error;
+            if (!drag.push(
+                    new doc::SetRotorKeyCommand(scene, dragNode, scene.currentFrame(), turned),
+                    &error)) {
+                message = QString::fromStdString(error);
+                updateHeadsUp();
+            }
+            return;
+        }
         const PlaneAngles r = viz::rotateAfterDrag(startRotate, Plane(active.index), angle);
         const PlaneAngles turned = viz::rotateAfterDrag(startRotate, Plane(active.index), 0.5);
         for (int i = 0; i < 6; ++i)

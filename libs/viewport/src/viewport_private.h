@@ -11,6 +11,7 @@
 #include <fourveo/viewport/viewport.h>
 
 #include <fourveo/document/evaluate.h>
+#include <fourveo/math/rotor4.h>
 #include <fourveo/viz/handle_drag.h>
 #include <fourveo/viz/markers.h>
 #include <fourveo/viz/render_buffers.h>
@@ -204,6 +205,10 @@ struct ViewportPrivate {
     viz::Ray3 dragStartRay;
     Vec4 startTranslate = Vec4::Zero(), startScale = Vec4::Ones();
     PlaneAngles startRotate{};
+    /// A rotate drag of a node whose rotation is a rotor track (or becomes one: rotor mode with
+    /// auto-key) keys its orientation, startRotor turned in the dragged plane.
+    bool rotorDrag = false;
+    Rotor4 startRotor;
     QString message; ///< the last refusal, shown on the heads-up line until the next gesture
 };
 

@@ -5,4 +5,5 @@ fourveo_add_library(math
         src/vector4.cpp
         src/view.cpp
         src/rotor4.cpp
+        src/angle_continuity.cpp
     PUBLIC_LIBS Eigen3::Eigen)

@@ -256,6 +256,88 @@ private slots:
         scene.undoStack()->undo();
         QCOMPARE(scene.node(c)->rotorTrack()->size(), std::size_t(2));
     }
+
+    void convertingEulerKeysToRotorKeepsThePoseAtEveryKeyInOneStep() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        const NodeId c = cube(scene);
+        QVERIFY(scene.push(new SetKeysCommand(scene, {{c, Channel::Rxw, 1, 0},
+                                                      {c, Channel::Rxw, 11, 90},
+                                                      {c, Channel::Ryz, 11, 30},
+                                                      {c, Channel::Rxy, 21, -40}})));
+        const Node *node = scene.node(c);
+        const Mat5 at1 = node->localMatrix(1), at11 = node->localMatrix(11),
+                   at21 = node->localMatrix(21);
+        const Animation before = node->animation();
+        const int steps = scene.undoStack()->count();
+        QVERIFY(scene.push(new ConvertRotationCommand(scene, c, RotationMode::Rotor)));
+        QCOMPARE(scene.undoStack()->count(), steps + 1);
+        QCOMPARE(node->rotationMode(), RotationMode::Rotor);
+        QVERIFY(node->rotorTrack());
+        QCOMPARE(node->rotorTrack()->size(), std::size_t(3)); // frames 1, 11 and 21
+        FOURVEO_COMPARE_MAT5(node->localMatrix(1), at1, 1e-12);
+        FOURVEO_COMPARE_MAT5(node->localMatrix(11), at11, 1e-12);
+        FOURVEO_COMPARE_MAT5(node->localMatrix(21), at21, 1e-12);
+        for (Channel ch :
+             {Channel::Rxy, Channel::Rxz, Channel::Rxw, Channel::Ryz, Channel::Ryw, Channel::Rzw})
+            QVERIFY(!node->curve(ch));
+        scene.undoStack()->undo();
+        QVERIFY(sameAnimation(node->animation(), before));
+    }
+
+    void convertingRotorKeysToEulerKeysTheChannelsWithoutJumps() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        const NodeId c = cube(scene);
+        QVERIFY(scene.push(new SetRotationModeCommand(scene, c, RotationMode::Rotor)));
+        // A turn in xw in thirds of a circle: the matrix of the last key decomposes to −120°,
+        // which the Euler filter makes 240° so the channel keeps turning the same way.
+        for (int k = 0; k < 3; ++k)
+            QVERIFY(scene.push(new SetRotorKeyCommand(
+                scene, c, 1 + 10 * k, Rotor4::fromPlaneAngle(Plane::XW, k * 2 * kPi / 3))));
+        const Node *node = scene.node(c);
+        const Mat5 at21 = node->localMatrix(21);
+        QVERIFY(scene.push(new ConvertRotationCommand(scene, c, RotationMode::Euler)));
+        QCOMPARE(node->rotationMode(), RotationMode::Euler);
+        QVERIFY(!node->rotorTrack());
+        const anim::Curve *rxw = node->curve(Channel::Rxw);
+        QVERIFY(rxw);
+        QCOMPARE(rxw->keys().size(), std::size_t(3));
+        QVERIFY(std::abs(rxw->keys()[0].value - 0) < 1e-9);
+        QVERIFY(std::abs(rxw->keys()[1].value - 120) < 1e-9);
+        QVERIFY(std::abs(rxw->keys()[2].value - 240) < 1e-9);
+        QCOMPARE(rxw->keys()[2].out.type, anim::TangentType::Auto);
+        for (Channel ch : {Channel::Rxy, Channel::Rxz, Channel::Ryz, Channel::Ryw, Channel::Rzw})
+            for (const anim::Key &k : node->curve(ch)->keys())
+                QVERIFY2(std::abs(k.value) < 1e-9, qPrintable(QString::number(k.value)));
+        FOURVEO_COMPARE_MAT5(node->localMatrix(21), at21, 1e-9);
+        // Between keys the channels turn on the same way: at frame 16 the cube is turned in xw
+        // alone, by more than 120° and less than 240° (the curve's tangents decide how much).
+        const double rxw16 = node->valueAt(Channel::Rxw, 16);
+        QVERIFY2(rxw16 > 120 && rxw16 < 240, qPrintable(QString::number(rxw16)));
+        FOURVEO_COMPARE_MAT5(node->localMatrix(16),
+                             affineFromLinear(planeRotation(Plane::XW, degToRad(rxw16))), 1e-9);
+    }
+
+    void convertingWithoutKeysOrToTheSameModeOnlyChangesTheMode() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        const NodeId c = cube(scene);
+        QVERIFY(scene.push(new SetAttributeCommand(scene, c, Channel::Ryw, 25)));
+        const int steps = scene.undoStack()->count();
+        std::string error;
+        // Already Euler: nothing to do, no step.
+        QVERIFY(!scene.push(new ConvertRotationCommand(scene, c, RotationMode::Euler), &error) ||
+                scene.undoStack()->count() == steps);
+        QCOMPARE(scene.undoStack()->count(), steps);
+        QVERIFY(scene.push(new ConvertRotationCommand(scene, c, RotationMode::Rotor)));
+        QCOMPARE(scene.node(c)->rotationMode(), RotationMode::Rotor);
+        QVERIFY(!scene.node(c)->rotorTrack());
+        QCOMPARE(scene.node(c)->value(Channel::Ryw), 25.0);
+        // A node without 4D rotation is refused.
+        QVERIFY(!scene.push(new ConvertRotationCommand(scene, 999, RotationMode::Rotor), &error));
+        QVERIFY(!error.empty());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestDocumentAnimation)

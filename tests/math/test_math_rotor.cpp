@@ -3,11 +3,13 @@
 // double cover.
 #include "math_test_util.h"
 
+#include <fourveo/math/angle_continuity.h>
 #include <fourveo/math/rotor4.h>
 
 #include <Eigen/LU>
 #include <QTest>
 
+#include <random>
 #include <vector>
 
 using namespace fourveo;
@@ -365,6 +367,56 @@ private slots:
         const Rotor4 oneFlipped(Eigen::Quaterniond(-r.left().coeffs()), r.right());
         QVERIFY(!r.isSameRotation(oneFlipped)); // that is the rotation −M
         QVERIFY(maxAbsDiff(oneFlipped.toMatrix(), -r.toMatrix()) < 1e-15);
+    }
+
+    void rotationAnglesAlong_followsATurnPastWhereRotationAnglesJumps() {
+        // 0° → 120° → 240° in xw: rotationAngles() gives 60° in xw with half turns in xy, yz
+        // and zw for 120°; following the path keeps a pure xw turn.
+        PlaneAngles angles{};
+        for (int k = 1; k <= 2; ++k) {
+            const Rotor4 target = Rotor4::fromPlaneAngle(Plane::XW, k * 2 * kPi / 3);
+            angles = rotationAnglesAlong(angles, target);
+            QVERIFY(maxAbsDiff(rotationMatrix(angles), target.toMatrix()) < 1e-12);
+            QVERIFY(std::abs(angles[int(Plane::XW)] - k * 2 * kPi / 3) < 1e-9);
+            for (Plane p : {Plane::XY, Plane::XZ, Plane::YZ, Plane::YW, Plane::ZW})
+                QVERIFY(std::abs(angles[int(p)]) < 1e-9);
+        }
+    }
+
+    void rotationAnglesAlong_reachesRandomTargetsAndStaysNearForSmallTurns() {
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> angle(-kPi, kPi), small(-0.05, 0.05);
+        for (int n = 0; n < 200; ++n) {
+            PlaneAngles start, nudge;
+            for (int i = 0; i < kPlaneCount; ++i) {
+                start[std::size_t(i)] = angle(random);
+                nudge[std::size_t(i)] = small(random);
+            }
+            const Rotor4 from = Rotor4::fromPlaneAngles(start);
+            // Anywhere: the angles give the target's matrix.
+            PlaneAngles far;
+            for (double &a : far)
+                a = angle(random);
+            const Rotor4 target = Rotor4::fromPlaneAngles(far);
+            const PlaneAngles reached = rotationAnglesAlong(start, target);
+            QVERIFY2(maxAbsDiff(rotationMatrix(reached), target.toMatrix()) < 1e-9,
+                     qPrintable(QString::number(n)));
+            // A small turn: the angles move little (no jump to another angle set), unless the
+            // start is near a gimbal singularity, where small turns need large angle changes.
+            PlaneAngles near = start;
+            for (int i = 0; i < kPlaneCount; ++i)
+                near[std::size_t(i)] += nudge[std::size_t(i)];
+            const PlaneAngles stayed = rotationAnglesAlong(start, Rotor4::fromPlaneAngles(near));
+            QVERIFY(maxAbsDiff(rotationMatrix(stayed), rotationMatrix(near)) < 1e-9);
+            double moved = 0;
+            for (int i = 0; i < kPlaneCount; ++i)
+                moved = std::max(moved, std::abs(stayed[std::size_t(i)] - start[std::size_t(i)]));
+            Q_UNUSED(from);
+            if (std::abs(std::cos(start[int(Plane::XZ)])) > 0.3 &&
+                std::abs(std::cos(start[int(Plane::XW)])) > 0.3 &&
+                std::abs(std::cos(start[int(Plane::YW)])) > 0.3)
+                QVERIFY2(moved < 0.5, qPrintable(QString::number(moved)));
+        }
     }
 };
 

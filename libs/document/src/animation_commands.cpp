@@ -5,7 +5,9 @@
 #include "edit_rules.h"
 
 #include <fourveo/anim/curve.h>
+#include <fourveo/anim/euler_filter.h>
 #include <fourveo/anim/rotor_track.h>
+#include <fourveo/math/angle_continuity.h>
 #include <fourveo/math/transform.h>
 
 #include <QCoreApplication>
@@ -386,6 +388,74 @@ SetRotorKeyCommand::SetRotorKeyCommand(Scene &scene, NodeId node, double frame, 
         return;
     }
     animation.rotorTrack = std::move(track);
+    finish();
+}
+
+namespace {
+
+constexpr Channel kRotateChannels[kPlaneCount] = {Channel::Rxy, Channel::Rxz, Channel::Rxw,
+                                                  Channel::Ryz, Channel::Ryw, Channel::Rzw};
+
+} // namespace
+
+ConvertRotationCommand::ConvertRotationCommand(Scene &scene, NodeId node, RotationMode mode)
+    : AnimationCommand(scene, tr("Convert Rotation")) {
+    const Node *n = existingNode(scene, node);
+    if (!n || !n->hasChannel(Channel::Rxw)) {
+        fail("convert rotation: no node with a 4D rotation " + std::to_string(node));
+        return;
+    }
+    Animation &animation = edit(node);
+    if (animation.rotationMode == mode) {
+        finish();
+        return;
+    }
+    const double current = scene.currentFrame();
+    if (mode == RotationMode::Rotor) {
+        std::vector<double> frames;
+        for (const Channel c : kRotateChannels)
+            if (const anim::Curve *curve = n->curve(c))
+                for (const anim::Key &k : curve->keys())
+                    frames.push_back(k.frame);
+        std::sort(frames.begin(), frames.end());
+        frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+        if (!frames.empty()) {
+            auto track = std::make_shared<anim::RotorTrack>();
+            for (const double f : frames) {
+                PlaneAngles radians;
+                for (int i = 0; i < kPlaneCount; ++i)
+                    radians[std::size_t(i)] = degToRad(n->valueAt(kRotateChannels[i], f));
+                track->setKey(f, stableRotor(Rotor4::fromPlaneAngles(radians)));
+            }
+            for (const Channel c : kRotateChannels) {
+                animation.values[channelIndex(c)] = n->valueAt(c, current);
+                animation.curves[channelIndex(c)] = nullptr;
+            }
+            animation.rotorTrack = std::move(track);
+        }
+    } else if (const anim::RotorTrack *track = n->rotorTrack()) {
+        // Each key's angles continue from the last key's along the path the track turns by,
+        // so the curves turn as the orientations did (rotationAngles() alone can jump to
+        // another of the angle sets of a rotation); the Euler filter then removes ±360°.
+        const auto &keys = track->keys();
+        std::array<std::vector<double>, kPlaneCount> degrees;
+        PlaneAngles radians = rotationAngles(keys.front().rotor.toMatrix());
+        for (const anim::RotorKey &k : keys) {
+            radians = rotationAnglesAlong(radians, k.rotor);
+            for (int i = 0; i < kPlaneCount; ++i)
+                degrees[std::size_t(i)].push_back(radToDeg(radians[std::size_t(i)]));
+        }
+        for (int i = 0; i < kPlaneCount; ++i) {
+            anim::eulerFilterDegrees(degrees[std::size_t(i)]);
+            auto curve = std::make_shared<anim::Curve>();
+            for (std::size_t k = 0; k < keys.size(); ++k)
+                curve->setKey(keys[k].frame, degrees[std::size_t(i)][k], anim::TangentType::Auto,
+                              anim::TangentType::Auto);
+            animation.curves[channelIndex(kRotateChannels[i])] = std::move(curve);
+        }
+        animation.rotorTrack = nullptr;
+    }
+    animation.rotationMode = mode;
     finish();
 }
 

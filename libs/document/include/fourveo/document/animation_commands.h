@@ -113,6 +113,19 @@ public:
     DeleteRotorKeysCommand(Scene &scene, NodeId node, const std::vector<double> &frames);
 };
 
+/// Switches a node between Euler rotation channels and a rotor track, keeping its keyed poses
+/// (what Maya's "change rotation interpolation" does). To rotor: an orientation key at every
+/// frame where a rotation channel has a key, the pose the channels give there; the rotation
+/// curves go (the channels keep their values at the current frame). To Euler: the six rotation
+/// channels keyed at every rotor key with the key's angles, Euler-filtered so they turn on
+/// without ±360° jumps, clamped auto tangents; the track goes. Between keys the interpolation
+/// changes (rotor slerp against per-channel curves). Without keys only the mode changes; to the
+/// mode the node has already, nothing (no undo step).
+class ConvertRotationCommand : public AnimationCommand {
+public:
+    ConvertRotationCommand(Scene &scene, NodeId node, RotationMode mode);
+};
+
 /// Points a camera: its transform (at the scene's current frame) becomes the one whose inverse
 /// is lookAt(From, To, Up, Over), and its eye distance |From − To|, so the perspective eye sits
 /// at From. Refused for degenerate vectors and under a parent that is not rigid.

@@ -182,6 +182,17 @@ private slots:
                 1e-12);
     }
 
+    void dragPastAQuarterTurnKeepsTurningTheSameChannel() {
+        // rotationAngles() of a 120° xw turn is another angle set (60° xw and half turns in xy,
+        // yz, zw); the drag follows the turn, so only xw changes, by the whole drag.
+        for (const double degrees : {89.0, 90.0, 120.0, 170.0}) {
+            const PlaneAngles a = rotateAfterDrag(PlaneAngles{}, Plane::XW, degToRad(degrees));
+            for (int i = 0; i < kPlaneCount; ++i)
+                QVERIFY2(std::abs(a[i] - (i == int(Plane::XW) ? degToRad(degrees) : 0.0)) < 1e-9,
+                         qPrintable(QString::number(degrees)));
+        }
+    }
+
     void screenDragAlongACircleGivesTheAngle() {
         // The xy circle at its vertex 0 runs along +y; at 100 px per unit with screen y down,
         // its tangent is 100 px up per radian: 50 px up turns x towards y by 0.5 rad.

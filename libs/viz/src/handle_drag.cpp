@@ -1,5 +1,7 @@
 #include <fourveo/viz/handle_drag.h>
 
+#include <fourveo/math/angle_continuity.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -83,9 +85,12 @@ double nearestEquivalentAngle(double angle, double reference) {
 PlaneAngles rotateAfterDrag(const PlaneAngles &startRadians, Plane plane, double deltaRadians) {
     if (!std::isfinite(deltaRadians))
         return startRadians;
-    // R' = R·R_plane(δ): a turn in the node's own rotated plane, the one its circle shows.
-    const Mat4 rotated = rotationMatrix(startRadians) * planeRotation(plane, deltaRadians);
-    PlaneAngles out = rotationAngles(rotated);
+    // R' = R·R_plane(δ): a turn in the node's own rotated plane, the one its circle shows. The
+    // angles follow the turn from the start (rotationAnglesAlong), so a drag past a quarter
+    // turn keeps turning the same channels instead of jumping to another angle set.
+    const Rotor4 rotated =
+        Rotor4::fromPlaneAngles(startRadians) * Rotor4::fromPlaneAngle(plane, deltaRadians);
+    PlaneAngles out = rotationAnglesAlong(startRadians, rotated);
     for (int i = 0; i < kPlaneCount; ++i)
         out[i] = nearestEquivalentAngle(out[i], startRadians[i]);
     return out;

@@ -102,6 +102,28 @@ void dragHandle(Fixture &f, QPointF from, QPointF to, Qt::KeyboardModifiers modi
     drag(f, Qt::LeftButton, from, to, modifiers);
 }
 
+/// Selects node 1 (unrotated), takes the rotate tool and drags its xy circle: the circle is
+/// origin + size·(cos θ, sin θ, 0); it is grabbed at θ = 45° (away from the other circles, which
+/// cross it on the axes) and the mouse moves to where θ = 65° is on screen. The drag follows the
+/// circle's tangent on screen, so the angle is the tangential part of that chord: asin-like,
+/// sin 20° = 0.342 rad = 19.6°. False when the handles or the points are not on screen.
+bool dragXyCircleOfNode1From45To65Degrees(Fixture &f) {
+    f.selection->setSelection({1});
+    f.view->setTool(viz::Tool::Rotate);
+    f.grab();
+    const viz::HandleSet &handles = f.view->handles();
+    if (!handles.valid)
+        return false;
+    const double r = handles.size;
+    const double a0 = degToRad(45.0), a = degToRad(65.0);
+    const auto from = f.view->toWindow(handles.origin + r * Vec3(std::cos(a0), std::sin(a0), 0));
+    const auto to = f.view->toWindow(handles.origin + r * Vec3(std::cos(a), std::sin(a), 0));
+    if (!from || !to)
+        return false;
+    dragHandle(f, *from, *to, Qt::NoModifier);
+    return true;
+}
+
 void wheel(Fixture &f, int angleDelta) {
     const QPointF at(kWidth / 2.0, kHeight / 2.0);
     QWheelEvent event(at, f.window()->mapToGlobal(at), QPoint(), QPoint(0, angleDelta),
@@ -289,21 +311,7 @@ void TestViewportRender::scaleDragWithAutoKeyKeysScaleXAtTheCurrentFrameInOneUnd
 
 void TestViewportRender::dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep() {
     Fixture f(kTealCube);
-    f.selection->setSelection({1});
-    f.view->setTool(viz::Tool::Rotate);
-    f.grab();
-    const viz::HandleSet &handles = f.view->handles();
-    QVERIFY(handles.valid);
-    // Circle xy of an unrotated node: origin + size·(cos θ, sin θ, 0). Grab it at θ = 45° (away
-    // from the other circles, which cross it on the axes) and move the mouse to where θ = 65° is
-    // on screen. The drag follows the circle's tangent on screen,
-    // so the angle is the tangential part of that chord: asin-like, sin 20° = 0.342 rad = 19.6°.
-    const double r = handles.size;
-    const double a0 = degToRad(45.0), a = degToRad(65.0);
-    const auto from = f.view->toWindow(handles.origin + r * Vec3(std::cos(a0), std::sin(a0), 0));
-    const auto to = f.view->toWindow(handles.origin + r * Vec3(std::cos(a), std::sin(a), 0));
-    QVERIFY(from && to);
-    dragHandle(f, *from, *to, Qt::NoModifier);
+    QVERIFY(dragXyCircleOfNode1From45To65Degrees(f));
     const doc::Node *cube = f.scene->node(1);
     const double rxy = cube->value(doc::Channel::Rxy);
     QVERIFY2(rxy > 17.0 && rxy < 22.0, qPrintable(QString::number(rxy)));
@@ -563,18 +571,8 @@ double offPlane(const Mat4 &m, int a, int b) {
 void TestViewportRender::rotateDragOfARotorNodeKeysItsOrientationInTheDraggedPlaneInOneUndoStep() {
     Fixture f(kTealCube);
     makeRotorNode(f, 1);
-    f.selection->setSelection({1});
-    f.view->setTool(viz::Tool::Rotate);
-    f.grab();
-    const viz::HandleSet &handles = f.view->handles();
-    QVERIFY(handles.valid);
-    // As for Euler channels (dragAlongTheXyCircle...): about 19.6 degrees in xy.
-    const double r = handles.size;
-    const double a0 = degToRad(45.0), a = degToRad(65.0);
-    const auto from = f.view->toWindow(handles.origin + r * Vec3(std::cos(a0), std::sin(a0), 0));
-    const auto to = f.view->toWindow(handles.origin + r * Vec3(std::cos(a), std::sin(a), 0));
-    QVERIFY(from && to);
-    dragHandle(f, *from, *to, Qt::NoModifier);
+    // As for Euler channels: about 19.6 degrees in xy.
+    QVERIFY(dragXyCircleOfNode1From45To65Degrees(f));
     const anim::RotorTrack *track = f.scene->node(1)->rotorTrack();
     QVERIFY(track);
     QCOMPARE(track->size(), std::size_t(1));

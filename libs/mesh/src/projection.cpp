@@ -49,6 +49,15 @@ std::size_t filterInOrder(int participants, std::size_t n, std::vector<std::uint
                                 base[blocks]);
 }
 
+/// Copies `from` into `to` (already as long), split between threads.
+template <typename T>
+void copyWhole(int participants, const std::vector<T> &from, std::vector<T> &to) {
+    detail::parallelFor(participants, from.size(), kGrain, [&](std::size_t b, std::size_t e) {
+        std::copy(from.begin() + std::ptrdiff_t(b), from.begin() + std::ptrdiff_t(e),
+                  to.begin() + std::ptrdiff_t(b));
+    });
+}
+
 } // namespace
 
 void project(const PreparedMesh &mesh, const Mat5 &objectToView, const ProjectionOptions &options,
@@ -120,12 +129,7 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
             out.normals.resize(pd.faces.size());
         if (!wantNormals && !options.dropDegenerateFaces && !anyClipped.load()) {
             if (!holdsWhole)
-                detail::parallelFor(participants, pd.faces.size(), kGrain,
-                                    [&](std::size_t b, std::size_t e) {
-                                        std::copy(pd.faces.begin() + std::ptrdiff_t(b),
-                                                  pd.faces.begin() + std::ptrdiff_t(e),
-                                                  out.triangles.begin() + std::ptrdiff_t(b));
-                                    });
+                copyWhole(participants, pd.faces, out.triangles);
             faceCount = pd.faces.size();
         } else {
             const bool dropDegenerate = options.dropDegenerateFaces;
@@ -170,12 +174,7 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
         if (!anyClipped.load()) {
             // Nothing clipped: every edge stays, in order.
             if (!holdsWhole)
-                detail::parallelFor(participants, pd.edges.size(), kGrain,
-                                    [&](std::size_t b, std::size_t e) {
-                                        std::copy(pd.edges.begin() + std::ptrdiff_t(b),
-                                                  pd.edges.begin() + std::ptrdiff_t(e),
-                                                  out.segments.begin() + std::ptrdiff_t(b));
-                                    });
+                copyWhole(participants, pd.edges, out.segments);
             edgeCount = pd.edges.size();
         } else {
             edgeCount = filterInOrder(

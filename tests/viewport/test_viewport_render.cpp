@@ -156,6 +156,7 @@ private slots:
     void shiftAltDragsTurnTheViewAndMoveTheHyperplaneOneUndoStepPerDrag();
     void rotateDragOfARotorNodeKeysItsOrientationInTheDraggedPlaneInOneUndoStep();
     void turningTheViewOfARotorCameraKeysItsTrack();
+    void handlesInsideTheObjectAreDrawnOnTopOfIt();
 };
 
 void TestViewportRender::sliceOfHypercubeAtW0IsDrawnInItsColourAtTheCentreWithBackgroundCorners() {
@@ -607,4 +608,30 @@ void TestViewportRender::turningTheViewOfARotorCameraKeysItsTrack() {
                      c->value(doc::Channel::Tz), c->value(doc::Channel::Tw));
     QVERIFY((moved - 0.1 * m.col(3)).norm() < 1e-9);
     QCOMPARE(f.scene->undoStack()->count(), 2);
+}
+
+void TestViewportRender::handlesInsideTheObjectAreDrawnOnTopOfIt() {
+    // The handles start at the cube's centre, inside its slice: only drawing them on top (the
+    // front of the depth range, frame_graph.h) shows the x shaft where the teal cube is.
+    Fixture f(kTealCube);
+    f.selection->setSelection({1});
+    const QImage plain = f.grab();
+    f.view->setTool(viz::Tool::Translate);
+    const QImage withHandles = f.grab();
+    const viz::HandleSet &handles = f.view->handles();
+    QVERIFY(handles.valid);
+    const auto onShaft =
+        f.view->toWindow(handles.origin + 0.3 * handles.size * handles.axes[0].direction);
+    QVERIFY(onShaft);
+    const QPoint p = onShaft->toPoint();
+    const QColor teal = QColor::fromRgbF(0.1f, 0.7f, 0.6f);
+    QVERIFY2(hueDistance(plain.pixel(p), teal) < 0.2f, qPrintable(QColor(plain.pixel(p)).name()));
+    // The x handle is red: some pixel of the 2-px shaft next to p is red where the cube was teal.
+    bool red = false;
+    for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+            const QRgb c = withHandles.pixel(p + QPoint(dx, dy));
+            red = red || (qRed(c) > 2 * qGreen(c) && qRed(c) > 2 * qBlue(c));
+        }
+    QVERIFY(red);
 }

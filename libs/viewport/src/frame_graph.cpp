@@ -5,10 +5,12 @@
 #include <Qt3DRender/QCameraLens>
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
+#include <Qt3DRender/QDepthRange>
 #include <Qt3DRender/QLayer>
 #include <Qt3DRender/QLayerFilter>
 #include <Qt3DRender/QNoDraw>
 #include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderStateSet>
 #include <Qt3DRender/QRenderSurfaceSelector>
 #include <Qt3DRender/QSortPolicy>
 #include <Qt3DRender/QViewport>
@@ -30,6 +32,16 @@ Qt3DRender::QLayer *layer(Qt3DCore::QEntity *owner) {
     auto *l = new Qt3DRender::QLayer(owner);
     l->setRecursive(true);
     return l;
+}
+
+/// A branch whose draws use only the front hundredth of the depth range.
+Qt3DRender::QFrameGraphNode *inFront(Qt3DRender::QFrameGraphNode *parent) {
+    auto *states = new Qt3DRender::QRenderStateSet(parent);
+    auto *range = new Qt3DRender::QDepthRange;
+    range->setNearValue(0.0);
+    range->setFarValue(0.01);
+    states->addRenderState(range);
+    return states;
 }
 
 } // namespace
@@ -75,18 +87,17 @@ FrameGraph buildFrameGraph(Qt3DCore::QEntity *sceneRoot, const QColor &backgroun
     auto *sort = new QSortPolicy(layerFilter(cameraSelector, g.translucent));
     sort->setSortTypes(QList<QSortPolicy::SortType>{QSortPolicy::BackToFront});
 
-    // One depth clear (a render view of its own: a clear applies to every view below it) for
-    // what draws on top: the handles and the axis indicator, which do not overlap on screen.
-    auto *clearDepth = new QClearBuffers(cameraSelector);
-    clearDepth->setBuffers(QClearBuffers::DepthStencilBuffer);
-    new QNoDraw(clearDepth);
-    layerFilter(cameraSelector, g.onTop);
+    // What draws on top (the handles, and the axis indicator in its corner) goes to depths
+    // [0, 0.01] of the buffer, in front of the whole scene (which lies beyond 0.01 but for what
+    // is within about a hundredth of the near plane) while still depth-tested among itself: no
+    // depth clear of its own, which costs software GL a pass over the whole buffer.
+    layerFilter(inFront(cameraSelector), g.onTop);
 
     g.indicatorViewport = new QViewport(surface);
     auto *indicatorSelector = new QCameraSelector(g.indicatorViewport);
     indicatorSelector->setCamera(g.indicatorCamera);
     // The capture serves one render view per request: the last one, after everything is drawn.
-    g.capture = new QRenderCapture(layerFilter(indicatorSelector, g.indicator));
+    g.capture = new QRenderCapture(layerFilter(inFront(indicatorSelector), g.indicator));
     placeIndicator(g, 4, 3);
     return g;
 }

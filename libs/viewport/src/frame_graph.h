@@ -1,8 +1,9 @@
 #pragma once
 // The frame graph of a viewport, in order: clear; opaque geometry (slices, 3D objects, grid,
-// projected edges, markers); translucent projection faces back to front; then, after clearing
-// depth, the transform handles (always on top); finally the 4D axis indicator in a corner with
-// its own camera. A QRenderCapture on that last branch serves tests and screenshots.
+// projected edges, markers); translucent projection faces back to front; then the transform
+// handles, always on top (drawn into the front of the depth range); finally the 4D axis
+// indicator in a corner with its own camera, on top the same way. A QRenderCapture on that last
+// branch serves tests and screenshots.
 #include <QColor>
 
 namespace Qt3DCore {

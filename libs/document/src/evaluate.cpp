@@ -24,10 +24,27 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
     const auto nodes = scene.nodes();
     out.frame = frame;
     out.nodes.resize(nodes.size());
-    out.shapes.clear();
     out.objects.clear();
-    // At most one entry per node: no reallocation while filling.
-    out.shapes.reserve(nodes.size());
+    // Shape entries are overwritten in place, and their mesh pointers only when they differ:
+    // export jobs evaluating at once would otherwise contend on the reference counts of meshes
+    // many shapes share (every cube of a grid has the same mesh), twice per shape per frame.
+    std::size_t shapeCount = 0;
+    auto addShape = [&](EvaluatedShape shape, const Mesh4Ptr &mesh) {
+        if (shapeCount == out.shapes.size()) {
+            shape.mesh = mesh;
+            out.shapes.push_back(std::move(shape));
+        } else {
+            EvaluatedShape &slot = out.shapes[shapeCount];
+            if (slot.mesh != mesh)
+                slot.mesh = mesh;
+            slot.id = shape.id;
+            slot.world = shape.world;
+            slot.color = shape.color;
+            slot.displayMode = shape.displayMode;
+            slot.marker = shape.marker;
+        }
+        ++shapeCount;
+    };
     out.view = Mat5::Identity();
     out.perspectiveDistance = channelInfo(Channel::EyeDistance).defaultValue;
     out.camera = kNoNode;
@@ -67,8 +84,9 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
             const auto mode =
                 static_cast<DisplayMode>(int(node.valueAt(Channel::DisplayMode, frame)));
             if (e.visible && node.mesh4() && mode != DisplayMode::Hidden)
-                out.shapes.push_back({e.id, node.mesh4(), e.world, color(), mode,
-                                      node.valueAt(Channel::Marker, frame) >= 0.5});
+                addShape({e.id, nullptr, e.world, color(), mode,
+                          node.valueAt(Channel::Marker, frame) >= 0.5},
+                         node.mesh4());
             break;
         }
         case NodeType::Object3:
@@ -92,6 +110,7 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
         for (std::size_t i = node.childCount(); i-- > 0;)
             pending.push_back(node.child(i));
     }
+    out.shapes.resize(shapeCount);
 }
 
 } // namespace fourveo::doc

@@ -44,10 +44,10 @@ namespace {
 
 /// Slicing buffers kept between slices, shared by every mesh: a slice borrows one for its
 /// duration and gives it back. Their contents never carry over (stamps and capacities make any
-/// buffer fit any mesh), so what is kept is only warm, already-grown memory. Per-thread or
-/// per-call buffers would not do: the viewport slices from short-lived threads, and two export
-/// jobs slicing the same instanced mesh would otherwise have one of them allocate and zero
-/// fresh buffers every frame. The pool holds as many buffers as slices ever ran at once.
+/// buffer fit any mesh), so what is kept is only warm, already-grown memory. Buffers kept per
+/// mesh made two export jobs slicing the same instanced mesh allocate and zero fresh ones for
+/// one of them every time. The pool holds as many buffers as slices ever ran at once; in front
+/// of it each thread keeps its last one (ThreadScratch), so repeated slicing takes no lock.
 class ScratchPool {
 public:
     std::unique_ptr<SliceScratch> take() {
@@ -80,12 +80,30 @@ ScratchPool &scratchPool() {
     return *pool;
 }
 
-/// A scratch borrowed from the pool for one slice, returned even when the slice throws.
+/// Each thread keeps the buffers of its last slice, so a thread slicing again and again (an
+/// export job) takes no lock; what a thread holds goes back to the pool when it ends (the
+/// viewport's helper threads live for one frame).
+struct ThreadScratch {
+    std::unique_ptr<SliceScratch> scratch;
+    ~ThreadScratch() {
+        if (scratch)
+            scratchPool().give(std::move(scratch));
+    }
+};
+thread_local ThreadScratch t_scratch;
+
+/// A scratch borrowed for one slice (the thread's own, else one from the pool), returned even
+/// when the slice throws.
 class BorrowedScratch {
 public:
     BorrowedScratch()
-        : m_scratch(scratchPool().take()) {}
-    ~BorrowedScratch() { scratchPool().give(std::move(m_scratch)); }
+        : m_scratch(t_scratch.scratch ? std::move(t_scratch.scratch) : scratchPool().take()) {}
+    ~BorrowedScratch() {
+        if (!t_scratch.scratch)
+            t_scratch.scratch = std::move(m_scratch);
+        else
+            scratchPool().give(std::move(m_scratch));
+    }
     BorrowedScratch(const BorrowedScratch &) = delete;
     BorrowedScratch &operator=(const BorrowedScratch &) = delete;
     SliceScratch &operator*() { return *m_scratch; }

@@ -1,5 +1,7 @@
 #include "parallel.h"
 
+#include <fourveo/mesh/parallel_for.h>
+
 #include <algorithm>
 #include <condition_variable>
 #include <memory>
@@ -182,3 +184,12 @@ void SpinBarrier::arriveAndWait(int count) {
 }
 
 } // namespace fourveo::detail
+
+namespace fourveo {
+
+void parallelFor(int threads, std::size_t n, std::size_t grain,
+                 const std::function<void(std::size_t begin, std::size_t end)> &fn) {
+    detail::parallelFor(detail::resolveThreads(threads), n, grain, fn);
+}
+
+} // namespace fourveo

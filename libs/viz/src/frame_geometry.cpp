@@ -1,13 +1,13 @@
 #include <fourveo/viz/frame_geometry.h>
 
 #include <fourveo/math/view.h>
+#include <fourveo/mesh/parallel_for.h>
 #include <fourveo/mesh/prepared_mesh.h>
 #include <fourveo/mesh/slice.h>
 
 #include <Eigen/LU>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <thread>
 
@@ -155,17 +155,10 @@ void computeFrameGeometry(const doc::EvaluatedScene &scene, const FrameGeometryO
     if (shapesSideBySide(scene, threads)) {
         FrameGeometryOptions one = options;
         one.threads = 1;
-        std::atomic<std::size_t> next{0};
-        auto work = [&] {
-            for (std::size_t i; (i = next.fetch_add(1)) < shapes;)
+        parallelFor(threads, shapes, 1, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i)
                 shapeGeometry(scene, scene.shapes[i], one, out.objects[i]);
-        };
-        std::vector<std::thread> helpers;
-        for (int t = 1; t < std::min<int>(threads, int(shapes)); ++t)
-            helpers.emplace_back(work);
-        work();
-        for (auto &h : helpers)
-            h.join();
+        });
     } else {
         for (std::size_t i = 0; i < shapes; ++i)
             shapeGeometry(scene, scene.shapes[i], options, out.objects[i]);

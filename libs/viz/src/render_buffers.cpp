@@ -1,5 +1,7 @@
 #include <fourveo/viz/render_buffers.h>
 
+#include <fourveo/mesh/parallel_for.h>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -117,8 +119,8 @@ void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
 
 constexpr int kMaxThreads = 64;
 
-/// Runs fn(part, begin, end) over [0, n) in up to `threads` contiguous parts, the last one on
-/// this thread.
+/// Runs fn(part, begin, end) over [0, n) in up to `threads` contiguous parts (the mesh
+/// library's threads, parallel_for.h). The parts depend only on n and threads.
 template <typename Fn>
 void parallelRanges(std::size_t n, int threads, const Fn &fn) {
     const std::size_t parts = std::clamp<std::size_t>(n / kMinShare, 1, std::size_t(threads));
@@ -126,12 +128,10 @@ void parallelRanges(std::size_t n, int threads, const Fn &fn) {
         fn(std::size_t(0), std::size_t(0), n);
         return;
     }
-    std::vector<std::thread> pool;
-    for (std::size_t k = 0; k + 1 < parts; ++k)
-        pool.emplace_back([&, k] { fn(k, n * k / parts, n * (k + 1) / parts); });
-    fn(parts - 1, n * (parts - 1) / parts, n);
-    for (auto &t : pool)
-        t.join();
+    parallelFor(int(parts), parts, 1, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k)
+            fn(k, n * k / parts, n * (k + 1) / parts);
+    });
 }
 
 /// Copies `count` indices and returns 1 + the highest (0 for none).
@@ -258,25 +258,20 @@ void buildRenderBuffers(const FrameGeometry &geometry, const RenderBufferOptions
             buildObjectBuffers(geometry.objects[k], options, out.objects[k], threads);
         return;
     }
-    std::vector<std::thread> pool;
+    std::vector<std::pair<std::size_t, std::size_t>> runs;
     const std::size_t share = (work + threads - 1) / threads;
-    std::size_t begin = 0;
-    for (int t = 0; t < threads && begin < n; ++t) {
+    for (std::size_t begin = 0; int(runs.size()) < threads && begin < n;) {
         std::size_t end = begin, sum = 0;
-        while (end < n && (sum < share || end == begin || t == threads - 1))
+        while (end < n && (sum < share || end == begin || int(runs.size()) == threads - 1))
             sum += workOf(end++);
-        auto run = [&, begin, end] {
-            for (std::size_t k = begin; k < end; ++k)
-                buildObjectBuffers(geometry.objects[k], options, out.objects[k], 1);
-        };
-        if (end == n)
-            run(); // the last run on the calling thread
-        else
-            pool.emplace_back(run);
+        runs.emplace_back(begin, end);
         begin = end;
     }
-    for (auto &thread : pool)
-        thread.join();
+    parallelFor(threads, runs.size(), 1, [&](std::size_t first, std::size_t last) {
+        for (std::size_t r = first; r < last; ++r)
+            for (std::size_t k = runs[r].first; k < runs[r].second; ++k)
+                buildObjectBuffers(geometry.objects[k], options, out.objects[k], 1);
+    });
 }
 
 void buildGroundGrid(const GroundGridOptions &o, std::vector<float> &out) {

@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <map>
 
 using namespace fourveo;
 using namespace fourveo::viz;
@@ -241,6 +242,24 @@ private slots:
         QVERIFY(near(turned[3].direction, Vec3(1, 0, 0)));
         QVERIFY(std::abs(turned[3].length - 1) < 1e-12);
         QVERIFY(near(turned[1].direction, Vec3(0, 1, 0))); // translation does not matter
+    }
+
+    void axisLabelsAreStrokeLettersInsideTheUnitSquare() {
+        // x: two diagonals; y: a fork on a stem; z: top, diagonal, bottom; w: four zigzags.
+        const std::map<char, std::size_t> strokes{{'x', 2}, {'y', 3}, {'z', 3}, {'w', 4}};
+        for (const auto &[letter, count] : strokes) {
+            const auto s = labelStrokes(letter);
+            QCOMPARE(s.size(), count);
+            for (const auto &segment : s)
+                for (const Vec2 &p : segment)
+                    QVERIFY(p.cwiseAbs().maxCoeff() <= 0.5);
+            for (const auto &segment : s)
+                QVERIFY((segment[1] - segment[0]).norm() > 0.3); // no dot-sized strokes
+        }
+        // z is x's strokes turned into a Z, not the same letter; other characters draw nothing.
+        QVERIFY(labelStrokes('x')[0][0] != labelStrokes('z')[0][0] ||
+                labelStrokes('x')[0][1] != labelStrokes('z')[0][1]);
+        QVERIFY(labelStrokes('q').empty());
     }
 
     void axisIndicatorAt45DegreesSharesXBetweenXAndW() {

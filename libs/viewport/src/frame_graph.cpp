@@ -62,7 +62,8 @@ FrameGraph buildFrameGraph(Qt3DCore::QEntity *sceneRoot, const QColor &backgroun
 
     g.indicatorCamera = new Qt3DCore::QEntity(sceneRoot);
     auto *indicatorLens = new QCameraLens;
-    indicatorLens->setOrthographicProjection(-1.2f, 1.2f, -1.2f, 1.2f, 0.1f, 10.0f);
+    // Room for the axes (length 1) and their letters beyond the tips.
+    indicatorLens->setOrthographicProjection(-1.45f, 1.45f, -1.45f, 1.45f, 0.1f, 10.0f);
     g.indicatorCameraTransform = new Qt3DCore::QTransform;
     g.indicatorCamera->addComponent(indicatorLens);
     g.indicatorCamera->addComponent(g.indicatorCameraTransform);

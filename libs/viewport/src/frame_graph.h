@@ -24,7 +24,7 @@ class QTransform;
 namespace fourveo::viewport {
 
 /// Fraction of the viewport's height the axis indicator's square takes (bottom left).
-constexpr float kIndicatorFraction = 0.16f;
+constexpr float kIndicatorFraction = 0.2f;
 
 struct FrameGraph {
     Qt3DRender::QFrameGraphNode *root = nullptr;

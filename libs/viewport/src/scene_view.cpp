@@ -362,12 +362,22 @@ void ViewportPrivate::syncHandles() {
 
 void ViewportPrivate::syncIndicator() {
     const auto axes = viz::computeAxisIndicator(evaluated);
+    // Letters face the 3D camera: drawn along its right and up directions.
+    const Eigen::Matrix3d turn = camera.viewMatrix().topLeftCorner<3, 3>();
+    const Vec3 right = turn.row(0).transpose(), up = turn.row(1).transpose();
+    constexpr double kLetterSize = 0.24, kLetterGap = 0.2;
     lineScratch.clear();
     for (std::size_t i = 0; i < axes.size(); ++i) {
         const viz::IndicatorAxis &a = axes[i];
         const Vec3 tip = a.direction * a.length;
         if (a.length > 1e-9)
             pushLine(lineScratch, Vec3::Zero(), tip, a.color);
+        // Beyond the tip; an axis along view w (a dot at the centre) gets its letter beside it.
+        const Vec3 at = a.length > 1e-9 ? Vec3(tip + kLetterGap * a.direction)
+                                        : Vec3(kLetterGap * (right + up));
+        for (const auto &stroke : viz::labelStrokes(a.label))
+            pushLine(lineScratch, at + kLetterSize * (stroke[0].x() * right + stroke[0].y() * up),
+                     at + kLetterSize * (stroke[1].x() * right + stroke[1].y() * up), a.color);
         HandleTip &t = *indicatorTips[i];
         t.material.setTint(toQColor(a.color));
         t.cubeTransform->setTranslation(toQVector(tip));
@@ -389,6 +399,7 @@ void ViewportPrivate::updateCamera() {
     indicatorView(2, 3) = -3.0;
     graph.indicatorCameraTransform->setMatrix(toQMatrix(indicatorView.inverse()));
     placeIndicator(graph, int(w), int(h));
+    syncIndicator(); // its letters face the camera
     // Handles keep their size on screen.
     if (handles.valid)
         syncHandles();

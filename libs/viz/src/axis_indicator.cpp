@@ -26,4 +26,25 @@ std::array<IndicatorAxis, 4> computeAxisIndicator(const Mat5 &view) {
     return out;
 }
 
+std::vector<std::array<Vec2, 2>> labelStrokes(char label) {
+    const auto at = [](double x, double y) { return Vec2(x, y); };
+    switch (label) {
+    case 'x':
+        return {{at(-0.5, -0.5), at(0.5, 0.5)}, {at(-0.5, 0.5), at(0.5, -0.5)}};
+    case 'y':
+        return {{at(-0.5, 0.5), at(0, 0)}, {at(0.5, 0.5), at(0, 0)}, {at(0, 0), at(0, -0.5)}};
+    case 'z':
+        return {{at(-0.5, 0.5), at(0.5, 0.5)},
+                {at(0.5, 0.5), at(-0.5, -0.5)},
+                {at(-0.5, -0.5), at(0.5, -0.5)}};
+    case 'w':
+        return {{at(-0.5, 0.5), at(-0.25, -0.5)},
+                {at(-0.25, -0.5), at(0, 0.2)},
+                {at(0, 0.2), at(0.25, -0.5)},
+                {at(0.25, -0.5), at(0.5, 0.5)}};
+    default:
+        return {};
+    }
+}
+
 } // namespace fourveo::viz

@@ -6,8 +6,11 @@
 #include <fourveo/math/types.h>
 
 #include <array>
+#include <vector>
 
 namespace fourveo::viz {
+
+using Vec2 = Eigen::Vector2d;
 
 struct IndicatorAxis {
     int axis = 0; ///< 0..3 for world x, y, z, w
@@ -25,5 +28,9 @@ std::array<IndicatorAxis, 4> computeAxisIndicator(const Mat5 &view);
 inline std::array<IndicatorAxis, 4> computeAxisIndicator(const doc::EvaluatedScene &scene) {
     return computeAxisIndicator(scene.view);
 }
+
+/// The label letter ('x', 'y', 'z' or 'w') as straight strokes in the square [−½, ½]² (x right,
+/// y up), for drawing it with the indicator's lines; none for any other character.
+std::vector<std::array<Vec2, 2>> labelStrokes(char label);
 
 } // namespace fourveo::viz

@@ -102,16 +102,21 @@ void dragHandle(Fixture &f, QPointF from, QPointF to, Qt::KeyboardModifiers modi
     drag(f, Qt::LeftButton, from, to, modifiers);
 }
 
+/// Selects node 1, takes `tool` and draws: the handles as the viewport shows them then.
+const viz::HandleSet &handlesOfNode1(Fixture &f, viz::Tool tool) {
+    f.selection->setSelection({1});
+    f.view->setTool(tool);
+    f.grab();
+    return f.view->handles();
+}
+
 /// Selects node 1 (unrotated), takes the rotate tool and drags its xy circle: the circle is
 /// origin + size·(cos θ, sin θ, 0); it is grabbed at θ = 45° (away from the other circles, which
 /// cross it on the axes) and the mouse moves to where θ = 65° is on screen. The drag follows the
 /// circle's tangent on screen, so the angle is the tangential part of that chord: asin-like,
 /// sin 20° = 0.342 rad = 19.6°. False when the handles or the points are not on screen.
 bool dragXyCircleOfNode1From45To65Degrees(Fixture &f) {
-    f.selection->setSelection({1});
-    f.view->setTool(viz::Tool::Rotate);
-    f.grab();
-    const viz::HandleSet &handles = f.view->handles();
+    const viz::HandleSet &handles = handlesOfNode1(f, viz::Tool::Rotate);
     if (!handles.valid)
         return false;
     const double r = handles.size;
@@ -233,10 +238,7 @@ void TestViewportRender::clickAtProjectedCentreSelectsShiftTogglesEmptyClears() 
 
 void TestViewportRender::dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoStep() {
     Fixture f(kTealCube);
-    f.selection->setSelection({1});
-    f.view->setTool(viz::Tool::Translate);
-    f.grab();
-    const viz::HandleSet &handles = f.view->handles();
+    const viz::HandleSet &handles = handlesOfNode1(f, viz::Tool::Translate);
     QVERIFY(handles.valid);
     const viz::AxisHandle &x = handles.axes[0];
     QVERIFY(std::abs(x.length - 1.0) < 1e-9);
@@ -262,10 +264,7 @@ void TestViewportRender::dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoSte
 
 void TestViewportRender::ctrlDragOnXHandleSnapsTranslateXToQuarterUnits() {
     Fixture f(kTealCube);
-    f.selection->setSelection({1});
-    f.view->setTool(viz::Tool::Translate);
-    f.grab();
-    const viz::HandleSet &handles = f.view->handles();
+    const viz::HandleSet &handles = handlesOfNode1(f, viz::Tool::Translate);
     QVERIFY(handles.valid);
     const viz::AxisHandle &x = handles.axes[0];
     const double grab = 0.7 * handles.size;
@@ -283,11 +282,8 @@ void TestViewportRender::ctrlDragOnXHandleSnapsTranslateXToQuarterUnits() {
 void TestViewportRender::scaleDragWithAutoKeyKeysScaleXAtTheCurrentFrameInOneUndoStep() {
     Fixture f(kTealCube);
     f.scene->setCurrentFrame(5);
-    f.selection->setSelection({1});
-    f.view->setTool(viz::Tool::Scale);
     f.view->setAutoKey(true);
-    f.grab();
-    const viz::HandleSet &handles = f.view->handles();
+    const viz::HandleSet &handles = handlesOfNode1(f, viz::Tool::Scale);
     QVERIFY(handles.valid);
     const viz::AxisHandle &x = handles.axes[0];
     const auto from = f.view->toWindow(handles.origin + 0.7 * handles.size * x.direction);

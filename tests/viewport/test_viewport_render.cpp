@@ -102,6 +102,18 @@ void dragHandle(Fixture &f, QPointF from, QPointF to, Qt::KeyboardModifiers modi
     drag(f, Qt::LeftButton, from, to, modifiers);
 }
 
+/// Sets a channel of node 1 through the document, as an edit from elsewhere would (the view
+/// follows through the scene's change signal), and lets the event loop deliver it.
+bool setOnNode1(Fixture &f, doc::Channel channel, double value) {
+    std::string error;
+    if (!f.scene->push(new doc::SetAttributeCommand(*f.scene, 1, channel, value), &error)) {
+        qWarning("%s", error.c_str());
+        return false;
+    }
+    QTest::qWait(1);
+    return true;
+}
+
 /// Selects node 1, takes `tool` and draws: the handles as the viewport shows them then.
 const viz::HandleSet &handlesOfNode1(Fixture &f, viz::Tool tool) {
     f.selection->setSelection({1});
@@ -326,11 +338,7 @@ void TestViewportRender::editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUn
     const QRgb background = before.pixel(2, 2);
     QVERIFY(!sameRgb(before.pixel(centre), background, 6));
     // The edit arrives through the scene's change signal, not through the viewport.
-    std::string error;
-    QVERIFY2(
-        f.scene->push(new doc::SetAttributeCommand(*f.scene, 1, doc::Channel::Tw, 1.5), &error),
-        error.c_str());
-    QTest::qWait(1);
+    QVERIFY(setOnNode1(f, doc::Channel::Tw, 1.5));
     const QImage moved = f.grab();
     QVERIFY(sameRgb(moved.pixel(centre), background, 6));
     f.scene->undoStack()->undo();
@@ -448,11 +456,7 @@ void TestViewportRender::aTurnedProjectionKeepsItsIndexListsAndDrawsLikeAFreshVi
         Fixture f(kTealCube);
         f.view->setMode(mode);
         const QImage before = f.grab();
-        std::string error;
-        QVERIFY2(
-            f.scene->push(new doc::SetAttributeCommand(*f.scene, 1, doc::Channel::Rxw, 35), &error),
-            error.c_str());
-        QTest::qWait(1);
+        QVERIFY(setOnNode1(f, doc::Channel::Rxw, 35));
         const QImage kept = f.grab();
         Fixture fresh(turned);
         fresh.view->setMode(mode);

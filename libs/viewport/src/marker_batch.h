@@ -19,12 +19,6 @@ class QLayer;
 
 namespace fourveo::viewport {
 
-/// The outline sphere's radius for a marker of radius r: a fixed fraction of the radius plus a
-/// little, so the smallest markers still show a rim.
-inline double markerOutlineRadius(double r) {
-    return r * 1.25 + 0.004;
-}
-
 class MarkerBatch {
 public:
     MarkerBatch(const Effects &effects, Qt3DCore::QEntity *parent, Qt3DRender::QLayer *layer);

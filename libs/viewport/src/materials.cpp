@@ -91,7 +91,8 @@ void main() { fragColor = vColor; }
 )";
 
 // A marker: a square facing the camera at the front of its sphere, as large as the rim
-// (markerOutlineRadius in marker_batch.h: r·1.25 + 0.004). Inside the radius the sphere's normal
+// (r·1.25 + 0.004: a fixed fraction of the radius plus a little, so the smallest markers still
+// show a rim). Inside the radius the sphere's normal
 // follows from where the fragment is; between the radius and the rim, the tint.
 const char *kMarkerVertex = R"(#version 330 core
 in vec3 vertexPosition;

@@ -24,6 +24,7 @@
 #include <QWindow>
 
 #include <cmath>
+#include <ctime>
 
 namespace fourveo::viewer {
 
@@ -228,7 +229,15 @@ void ViewerWindow::step() {
     }
 }
 
-double ViewerWindow::measureRealtime(double seconds, double *advanced) {
+namespace {
+double processCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + t.tv_nsec / 1e9;
+}
+} // namespace
+
+double ViewerWindow::measureRealtime(double seconds, double *advanced, double *cpuMsPerFrame) {
     m_rendered = {};
     m_advanced = 0;
     m_counting = true;
@@ -238,6 +247,7 @@ double ViewerWindow::measureRealtime(double seconds, double *advanced) {
                                  [this, i] { ++m_rendered[i]; });
     QElapsedTimer clock;
     clock.start();
+    const double cpuStart = processCpuSeconds();
     setPlaying(true);
     QEventLoop loop;
     QTimer::singleShot(int(seconds * 1000), &loop, &QEventLoop::quit);
@@ -249,6 +259,8 @@ double ViewerWindow::measureRealtime(double seconds, double *advanced) {
         disconnect(c);
     if (advanced)
         *advanced = m_advanced / elapsed;
+    if (cpuMsPerFrame)
+        *cpuMsPerFrame = (processCpuSeconds() - cpuStart) * 1000.0 / std::max(1, m_advanced);
     return std::min(m_rendered[0], m_rendered[1]) / elapsed;
 }
 

@@ -37,8 +37,9 @@ public:
     double measurePlayback(int frames, bool render = true);
     /// Real-time playback for `seconds`, as the Play button runs it; returns the frames drawn
     /// per second by the slower viewport (counted with one-pixel captures) and, in `advanced`,
-    /// the scene frames shown per second.
-    double measureRealtime(double seconds, double *advanced);
+    /// the scene frames shown per second, and in `cpuMsPerFrame` the process's CPU time (every
+    /// thread, software GL's included) per scene frame shown.
+    double measureRealtime(double seconds, double *advanced, double *cpuMsPerFrame);
 
 private:
     QWidget *makeViewportPane(int index);

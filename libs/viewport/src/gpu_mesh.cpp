@@ -44,7 +44,6 @@ GpuMesh::GpuMesh(Qt3DCore::QEntity *parent, const VertexBuffer &vertices, Primit
                                  offsetFloats * sizeof(float), stride);
         a->setAttributeType(QAttribute::VertexAttribute);
         m_geometry->addAttribute(a);
-        m_vertexAttributes.push_back(a);
         if (offsetFloats == 0)
             m_geometry->setBoundingVolumePositionAttribute(a);
     };
@@ -70,17 +69,17 @@ GpuMesh::GpuMesh(Qt3DCore::QEntity *parent, const VertexBuffer &vertices, Primit
     updateEnabled();
 }
 
+// The draw count lives on the geometry renderer only; the attributes keep count 0 ("take it
+// from the renderer"). Qt3D marks everything dirty whenever an attribute changes, and a changed
+// count every frame of playback made each viewport render every frame twice.
 void GpuMesh::setIndices(const std::vector<std::uint32_t> &indices) {
     m_indexBuffer->setData(bytesOf(indices.data(), indices.size() * sizeof(std::uint32_t)));
-    m_indexAttribute->setCount(uint(indices.size()));
     m_drawCount = std::uint32_t(indices.size());
     m_renderer->setVertexCount(int(m_drawCount));
     updateEnabled();
 }
 
 void GpuMesh::setVertexCount(std::uint32_t count) {
-    for (auto *a : m_vertexAttributes)
-        a->setCount(count);
     if (!m_indexAttribute) {
         m_drawCount = count;
         m_renderer->setVertexCount(int(count));

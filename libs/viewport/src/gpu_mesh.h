@@ -50,7 +50,8 @@ public:
             Qt3DRender::QMaterial *material, Qt3DRender::QLayer *layer, bool indexed);
     /// Indexed meshes: the indices (into the shared vertex buffer).
     void setIndices(const std::vector<std::uint32_t> &indices);
-    /// After the vertex buffer changed: how many vertices there are now (and, unindexed, draws).
+    /// After the vertex buffer changed: how many vertices there are now; an unindexed mesh draws
+    /// them all (an indexed one draws its indices and ignores this).
     void setVertexCount(std::uint32_t count);
     void setEnabled(bool enabled);
     Qt3DCore::QEntity *entity() const { return m_entity; }
@@ -63,7 +64,6 @@ private:
     Qt3DCore::QTransform *m_transform;
     Qt3DCore::QGeometry *m_geometry;
     Qt3DRender::QGeometryRenderer *m_renderer;
-    std::vector<Qt3DCore::QAttribute *> m_vertexAttributes;
     Qt3DCore::QAttribute *m_indexAttribute = nullptr;
     Qt3DCore::QBuffer *m_indexBuffer = nullptr;
     std::uint32_t m_drawCount = 0;

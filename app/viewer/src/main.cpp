@@ -113,13 +113,14 @@ int main(int argc, char **argv) {
                 const double fps = window.measurePlayback(n);
                 const double syncFps = window.measurePlayback(n, false);
                 double advanced = 0, cpuMs = 0;
-                const double drawn =
-                    window.measureRealtime(n / scene.timeSettings().fps, &advanced, &cpuMs);
+                int skipped = 0;
+                const double drawn = window.measureRealtime(n / scene.timeSettings().fps, &advanced,
+                                                            &cpuMs, &skipped);
                 std::printf("real-time playback at %.0f fps for %.1f s: %.1f scene frames shown "
-                            "per second, %.1f frames drawn per second per viewport, %.1f ms "
-                            "of CPU (all threads) per frame shown\n",
-                            scene.timeSettings().fps, n / scene.timeSettings().fps, advanced, drawn,
-                            cpuMs);
+                            "per second (%d skipped), %.1f frames drawn per second per "
+                            "viewport, %.1f ms of CPU (all threads) per frame shown\n",
+                            scene.timeSettings().fps, n / scene.timeSettings().fps, advanced,
+                            skipped, drawn, cpuMs);
                 std::printf(
                     "playback: %d frames at %dx%d, two viewports: %.1f fps rendered (each "
                     "frame waited for); %.1f fps for the CPU side alone (evaluate, geometry, "

@@ -214,19 +214,22 @@ void ViewerWindow::step() {
     // slower than the scene's rate, as in Maya's "real-time" playback).
     const doc::TimeSettings &t = m_scene.timeSettings();
     const double length = std::floor(t.end) - std::ceil(t.start) + 1;
-    double frame = m_playStartFrame + std::floor(m_clock.elapsed() * t.fps / 1000.0);
+    const auto tick = static_cast<long long>(std::floor(m_clock.elapsed() * t.fps / 1000.0));
+    double frame = m_playStartFrame + double(tick);
     if (length > 0)
         frame = std::ceil(t.start) + std::fmod(frame - std::ceil(t.start), length);
     if (frame != m_scene.currentFrame()) {
         m_scene.setCurrentFrame(frame);
         if (m_counting) {
             ++m_advanced;
+            m_skipped += int(std::max(0LL, tick - m_lastTick - 1));
             for (auto *v : m_viewports) {
                 v->syncNow();
                 v->requestRenderedSignal();
             }
         }
     }
+    m_lastTick = tick;
 }
 
 namespace {
@@ -237,9 +240,11 @@ double processCpuSeconds() {
 }
 } // namespace
 
-double ViewerWindow::measureRealtime(double seconds, double *advanced, double *cpuMsPerFrame) {
+double ViewerWindow::measureRealtime(double seconds, double *advanced, double *cpuMsPerFrame,
+                                     int *skipped) {
     m_rendered = {};
     m_advanced = 0;
+    m_skipped = 0;
     m_counting = true;
     std::array<QMetaObject::Connection, 2> connections;
     for (std::size_t i = 0; i < 2; ++i)
@@ -259,6 +264,8 @@ double ViewerWindow::measureRealtime(double seconds, double *advanced, double *c
         disconnect(c);
     if (advanced)
         *advanced = m_advanced / elapsed;
+    if (skipped)
+        *skipped = m_skipped;
     if (cpuMsPerFrame)
         *cpuMsPerFrame = (processCpuSeconds() - cpuStart) * 1000.0 / std::max(1, m_advanced);
     return std::min(m_rendered[0], m_rendered[1]) / elapsed;

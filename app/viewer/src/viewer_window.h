@@ -38,8 +38,9 @@ public:
     /// Real-time playback for `seconds`, as the Play button runs it; returns the frames drawn
     /// per second by the slower viewport (counted with one-pixel captures) and, in `advanced`,
     /// the scene frames shown per second, and in `cpuMsPerFrame` the process's CPU time (every
-    /// thread, software GL's included) per scene frame shown.
-    double measureRealtime(double seconds, double *advanced, double *cpuMsPerFrame);
+    /// thread, software GL's included) per scene frame shown, and in `skipped` how many frames the
+    /// clock passed without showing them.
+    double measureRealtime(double seconds, double *advanced, double *cpuMsPerFrame, int *skipped);
 
 private:
     QWidget *makeViewportPane(int index);
@@ -58,6 +59,8 @@ private:
     bool m_counting = false;
     std::array<int, 2> m_rendered{};
     int m_advanced = 0;
+    int m_skipped = 0;
+    long long m_lastTick = 0; ///< the playback clock's frame count at the last step
 };
 
 } // namespace fourveo::viewer

@@ -36,7 +36,7 @@ const char *const kLabels[doc::kChannelCount] = {
     QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Color B"),
     QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Color A"),
     QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Display Mode"),
-    QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Marker"),
+    QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Projected Marker"),
     QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Eye Distance"),
 };
 

@@ -32,4 +32,10 @@ bool loadScene(Scene &scene, const std::string &path, std::string *error,
     return true;
 }
 
+void resetScene(Scene &scene) {
+    Scene empty;
+    empty.setShapeSource(scene.shapeSource());
+    SceneEditor::replaceContents(scene, empty);
+}
+
 } // namespace fourveo::doc

@@ -33,4 +33,8 @@ bool saveScene(Scene &scene, const std::string &path, std::string *error);
 bool loadScene(Scene &scene, const std::string &path, std::string *error,
                std::vector<std::string> *warnings = nullptr);
 
+/// Replaces `scene`'s contents with an empty scene (File > New): no nodes, default time
+/// settings, frame 1, an empty and clean undo stack (ChangeEvent::SceneReset).
+void resetScene(Scene &scene);
+
 } // namespace fourveo::doc

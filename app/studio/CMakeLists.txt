@@ -1,0 +1,14 @@
+# fourveo: the studio (issue 5). The main window puts the 4D viewports (libs/viewport) and the
+# panels (libs/ui) together; everything it edits goes through the document's undo stack.
+add_executable(fourveo src/main.cpp src/main_window.cpp src/main_window.h)
+target_link_libraries(fourveo PRIVATE fourveo_ui fourveo_viewport fourveo_sdk Qt6::Widgets)
+set_target_properties(fourveo PROPERTIES AUTOMOC ON)
+fourveo_warnings(fourveo)
+install(TARGETS fourveo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The studio finds the shape generators in the build tree's plugin folder: build them with it.
+if(TARGET fourveo_shapes_plugin)
+    add_dependencies(fourveo fourveo_shapes_plugin)
+endif()
+target_compile_definitions(fourveo PRIVATE
+    FOURVEO_VERSION="${PROJECT_VERSION}"
+    FOURVEO_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/resources/scenes")

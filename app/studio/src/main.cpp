@@ -1,0 +1,139 @@
+// fourveo [scene.fourveo]: the studio. Without a file it opens the demo scene
+// (passing-through.fourveo) as an untitled scene, so a newcomer sees an animation at once and
+// Save asks where to put it. After a crash it offers the autosave first.
+#include "main_window.h"
+
+#include <fourveo/document/scene.h>
+#include <fourveo/document/scene_file.h>
+#include <fourveo/document/selection_model.h>
+#include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/ui/document_session.h>
+#include <fourveo/viewport/viewport.h>
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTimer>
+
+#include <iostream>
+
+using namespace fourveo;
+
+namespace {
+
+/// The bundled demo: installed next to the program (<prefix>/share/fourveo/scenes), else the
+/// source tree's copy (a build that was not installed).
+QString demoScene() {
+    const QString installed = QDir(QCoreApplication::applicationDirPath())
+                                  .filePath(QStringLiteral("../share/fourveo/scenes/"
+                                                           "passing-through.fourveo"));
+    if (QFileInfo::exists(installed))
+        return installed;
+    return QStringLiteral(FOURVEO_SOURCE_SCENES "/passing-through.fourveo");
+}
+
+/// Offers the autosaves a crash left behind; true when one was opened.
+bool offerRecovery(ui::DocumentSession &session, const QString &folder) {
+    for (const ui::Recovery &r : ui::DocumentSession::findRecoveries(folder)) {
+        const QString what = r.originalPath.isEmpty()
+                                 ? QCoreApplication::translate("fourveo", "an untitled scene")
+                                 : r.originalPath;
+        const auto answer = QMessageBox::question(
+            nullptr, QCoreApplication::translate("fourveo", "Recover Unsaved Changes"),
+            QCoreApplication::translate("fourveo",
+                                        "Fourveo did not exit cleanly. Unsaved changes to %1 were "
+                                        "autosaved at %2. Recover them?")
+                .arg(what, r.savedAt),
+            QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Ignore, QMessageBox::Yes);
+        if (answer == QMessageBox::Discard) {
+            ui::DocumentSession::discardRecovery(r);
+            continue;
+        }
+        if (answer != QMessageBox::Yes)
+            continue; // kept for the next start
+        QString error;
+        if (session.recover(r, &error))
+            return true;
+        QMessageBox::warning(nullptr, QCoreApplication::translate("fourveo", "Recovery Failed"),
+                             error);
+    }
+    return false;
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+    // Qt 6.4's default RHI renderer crashes on Xvfb's software GL (DESIGN.md).
+    if (qEnvironmentVariableIsEmpty("QT3D_RENDERER"))
+        qputenv("QT3D_RENDERER", "opengl");
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Fourveo"));
+    QApplication::setApplicationName(QStringLiteral("fourveo"));
+    QApplication::setApplicationVersion(QStringLiteral(FOURVEO_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Fourveo 4D animation studio"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("scene"), QStringLiteral("a .fourveo scene"));
+    QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                  QStringLiteral("save the window to PATH once drawn, and quit"),
+                                  QStringLiteral("PATH"));
+    QCommandLineOption size(QStringLiteral("size"), QStringLiteral("window size WxH"),
+                            QStringLiteral("WxH"), QStringLiteral("1440x900"));
+    parser.addOptions({screenshot, size});
+    parser.process(app);
+
+    sdk::PluginRegistry registry;
+    registry.loadDefault();
+    for (const auto &error : registry.errors())
+        std::cerr << "WARNING: " << error << "\n";
+    sdk::RegistryShapeSource source(registry);
+    doc::Scene scene;
+    scene.setShapeSource(&source);
+    doc::SelectionModel selection(scene);
+    QSettings settings;
+    const QString recovery =
+        QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
+        QStringLiteral("/recovery");
+    ui::DocumentSession session(scene, &settings, recovery);
+    session.setAutosaveMinutes(settings.value(QStringLiteral("autosaveMinutes"), 3).toInt());
+
+    studio::MainWindow window(scene, selection, session, registry, settings);
+    const QStringList wh = parser.value(size).split(QLatin1Char('x'));
+    window.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1440,
+                  wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 900);
+    window.show();
+
+    if (!offerRecovery(session, recovery)) {
+        const QStringList args = parser.positionalArguments();
+        if (!args.isEmpty()) {
+            window.openFile(args.front());
+        } else {
+            // The demo opens untitled: Save asks where, the bundled file stays as it is.
+            std::string error;
+            if (!doc::loadScene(scene, demoScene().toStdString(), &error))
+                std::cerr << "fourveo: " << error << "\n";
+        }
+    }
+    for (int i = 0; i < 2; ++i)
+        window.viewport(i)->frameAll();
+    if (parser.isSet(screenshot)) {
+        int code = 0;
+        QTimer::singleShot(500, &window, [&] {
+            const QImage image = window.screenshot();
+            if (image.isNull() || !image.save(parser.value(screenshot))) {
+                std::cerr << "fourveo: cannot write " << parser.value(screenshot).toStdString()
+                          << "\n";
+                code = 1;
+            }
+            app.exit(code);
+        });
+    }
+    return app.exec();
+}

@@ -1,0 +1,434 @@
+#include "main_window.h"
+
+#include <fourveo/document/actions.h>
+#include <fourveo/document/node_commands.h>
+#include <fourveo/document/scene.h>
+#include <fourveo/document/selection_model.h>
+#include <fourveo/sdk/interfaces.h>
+#include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/ui/document_session.h>
+#include <fourveo/viewport/viewport.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPainter>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QUndoStack>
+#include <QUndoView>
+#include <QVBoxLayout>
+
+namespace fourveo::studio {
+
+namespace {
+
+const char *const kGeometryKey = "studio/geometry";
+const char *const kStateKey = "studio/windowState";
+
+QString fromStd(const std::string &s) {
+    return QString::fromStdString(s);
+}
+
+} // namespace
+
+MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
+                       ui::DocumentSession &session, const sdk::PluginRegistry &plugins,
+                       QSettings &settings, QWidget *parent)
+    : QMainWindow(parent)
+    , m_scene(scene)
+    , m_selection(selection)
+    , m_session(session)
+    , m_plugins(plugins)
+    , m_settings(settings) {
+    auto *splitter = new QSplitter(Qt::Horizontal);
+    splitter->addWidget(makeViewportPane(0));
+    splitter->addWidget(makeViewportPane(1));
+    setCentralWidget(splitter);
+
+    auto *history = new QUndoView(m_scene.undoStack());
+    history->setEmptyLabel(tr("<opened>"));
+    addPanel(tr("Undo History"), QStringLiteral("undoHistory"), history, Qt::LeftDockWidgetArea);
+
+    buildMenus();
+    statusBar()->showMessage(tr("Ready"));
+
+    connect(&m_session, &ui::DocumentSession::titleChanged, this, &MainWindow::updateTitle);
+    connect(&m_session, &ui::DocumentSession::recentFilesChanged, this,
+            &MainWindow::updateRecentMenu);
+    connect(&m_session, &ui::DocumentSession::autosaveFailed, this, [this](const QString &error) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(error));
+    });
+    connect(&m_selection, &doc::SelectionModel::selectionChanged, this,
+            &MainWindow::updateEditActions);
+    connect(&m_scene, &doc::Scene::changed, this, &MainWindow::updateEditActions);
+    updateTitle();
+    updateRecentMenu();
+    updateEditActions();
+
+    // The layout of a fresh install, kept for Windows > Reset Layout, then the saved one.
+    m_defaultState = saveState();
+    restoreGeometry(m_settings.value(QLatin1String(kGeometryKey)).toByteArray());
+    restoreState(m_settings.value(QLatin1String(kStateKey)).toByteArray());
+}
+
+MainWindow::~MainWindow() = default;
+
+QWidget *MainWindow::makeViewportPane(int index) {
+    auto *pane = new QWidget;
+    auto *layout = new QVBoxLayout(pane);
+    layout->setContentsMargins(1, 1, 1, 1);
+    layout->setSpacing(0);
+    auto *v = new viewport::Viewport(m_scene, m_selection);
+    m_viewports[std::size_t(index)] = v;
+    v->setMode(index == 0 ? viz::GeometryMode::Slice : viz::GeometryMode::Both);
+
+    auto *controls = new QWidget;
+    auto *row = new QHBoxLayout(controls);
+    row->setContentsMargins(4, 2, 4, 2);
+    auto *mode = new QComboBox;
+    mode->addItems({tr("Slice"), tr("Projection"), tr("Both"), tr("As set per shape")});
+    mode->setCurrentIndex(index == 0 ? 0 : 2);
+    connect(mode, &QComboBox::currentIndexChanged, v, [v](int i) {
+        v->setMode(i == 3 ? std::nullopt : std::optional(viz::GeometryMode(i)));
+    });
+    auto *projection = new QComboBox;
+    projection->addItems({tr("Perspective"), tr("Parallel")});
+    connect(projection, &QComboBox::currentIndexChanged, v, [v](int i) {
+        v->setProjection(i == 0 ? ProjectionKind::Perspective : ProjectionKind::Parallel);
+    });
+    row->addWidget(new QLabel(tr("Viewport %1").arg(index + 1)));
+    row->addWidget(mode);
+    row->addWidget(projection);
+    row->addStretch(1);
+    layout->addWidget(controls);
+    layout->addWidget(v, 1);
+    return pane;
+}
+
+QDockWidget *MainWindow::addPanel(const QString &title, const QString &objectName, QWidget *panel,
+                                  Qt::DockWidgetArea area) {
+    auto *dock = new QDockWidget(title, this);
+    dock->setObjectName(objectName); // saveState() keys the layout by it
+    dock->setWidget(panel);
+    addDockWidget(area, dock);
+    if (m_windowsMenu)
+        m_windowsMenu->insertAction(m_windowsMenu->actions().value(0), dock->toggleViewAction());
+    return dock;
+}
+
+void MainWindow::buildMenus() {
+    buildFileMenu();
+    buildEditMenu();
+    buildCreateMenu();
+    buildViewMenu();
+    buildWindowsMenu();
+    buildHelpMenu();
+}
+
+void MainWindow::buildFileMenu() {
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    QAction *newScene = file->addAction(tr("&New"), this, [this] {
+        if (maybeSave())
+            m_session.newScene();
+    });
+    newScene->setShortcut(QKeySequence::New);
+    QAction *open = file->addAction(tr("&Open..."), this, [this] {
+        if (!maybeSave())
+            return;
+        const QString dir = QFileInfo(m_session.filePath()).absolutePath();
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open Scene"), m_session.filePath().isEmpty() ? QString() : dir,
+            tr("Fourveo scenes (*.fourveo)"));
+        if (!path.isEmpty())
+            openFile(path);
+    });
+    open->setShortcut(QKeySequence::Open);
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    file->addSeparator();
+    QAction *saveAction = file->addAction(tr("&Save"), this, [this] { save(); });
+    saveAction->setShortcut(QKeySequence::Save);
+    QAction *saveAsAction = file->addAction(tr("Save &As..."), this, [this] { saveAs(); });
+    saveAsAction->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S")));
+    file->addSeparator();
+    QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+    // Viewports are windows of their own: the shortcuts must work while one has the focus.
+    for (QAction *a : {newScene, open, saveAction, saveAsAction, quit})
+        a->setShortcutContext(Qt::ApplicationShortcut);
+}
+
+void MainWindow::buildEditMenu() {
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    QAction *undo = m_scene.undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction *redo = m_scene.undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts(
+        {QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence(QStringLiteral("Ctrl+Y"))});
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    auto push = [this](doc::SceneCommand *command) {
+        std::string error;
+        if (!m_scene.push(command, &error))
+            statusBar()->showMessage(fromStd(error));
+    };
+    m_delete = edit->addAction(tr("&Delete"), this, [this, push] {
+        push(new doc::DeleteNodesCommand(m_scene, m_selection.selected()));
+    });
+    m_delete->setShortcut(QKeySequence::Delete);
+    m_duplicate = edit->addAction(tr("D&uplicate"), this, [this] {
+        auto *duplicate = new doc::DuplicateNodesCommand(m_scene, m_selection.selected());
+        std::string error;
+        if (!m_scene.push(duplicate, &error)) {
+            statusBar()->showMessage(fromStd(error));
+            return;
+        }
+        m_selection.setSelection(duplicate->duplicates());
+    });
+    m_duplicate->setShortcut(QKeySequence(QStringLiteral("Ctrl+D")));
+    m_group = edit->addAction(tr("&Group"), this, [this] {
+        std::string error;
+        const doc::NodeId group = doc::groupNodes(m_scene, m_selection.selected(), "group", &error);
+        if (group == doc::kNoNode)
+            statusBar()->showMessage(fromStd(error));
+        else
+            m_selection.setSelection({group});
+    });
+    m_group->setShortcut(QKeySequence(QStringLiteral("Ctrl+G")));
+    m_ungroup = edit->addAction(tr("U&ngroup"), this, [this] {
+        // Enabled only when every selected node is a group; several are one undo step.
+        std::string error;
+        const auto selected = m_selection.selected();
+        if (selected.size() > 1)
+            m_scene.undoStack()->beginMacro(tr("Ungroup"));
+        for (const doc::NodeId id : selected)
+            if (!doc::ungroupNode(m_scene, id, &error))
+                statusBar()->showMessage(fromStd(error));
+        if (selected.size() > 1)
+            m_scene.undoStack()->endMacro();
+    });
+    m_ungroup->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+G")));
+    edit->addSeparator();
+    QAction *selectAll = edit->addAction(tr("Select &All"), this, [this] {
+        std::vector<doc::NodeId> all;
+        for (const doc::Node *node : m_scene.nodes())
+            all.push_back(node->id());
+        m_selection.setSelection(all);
+    });
+    selectAll->setShortcut(QKeySequence::SelectAll);
+    for (QAction *a : {undo, redo, m_delete, m_duplicate, m_group, m_ungroup, selectAll})
+        a->setShortcutContext(Qt::ApplicationShortcut);
+}
+
+void MainWindow::buildCreateMenu() {
+    QMenu *create = menuBar()->addMenu(tr("&Create"));
+    auto add = [this](doc::NodeType type, const std::string &name, const doc::ShapeSpec &spec) {
+        auto *command = new doc::AddNodeCommand(m_scene, type, name, doc::kNoNode, spec);
+        std::string error;
+        if (!m_scene.push(command, &error)) {
+            showError(tr("Create"), fromStd(error));
+            return;
+        }
+        m_selection.setSelection({command->nodeId()});
+    };
+    // One entry per shape generator a plugin offers, in the registry's order.
+    for (const sdk::ShapeGenerator *generator : m_plugins.shapeGenerators()) {
+        const std::string id = generator->id();
+        QAction *a = create->addAction(fromStd(generator->label()), this, [add, id] {
+            add(doc::NodeType::Shape4, id, doc::ShapeSpec{id, {}});
+        });
+        a->setStatusTip(fromStd(generator->description()));
+    }
+    if (!create->isEmpty())
+        create->addSeparator();
+    create->addAction(tr("4D &Camera"), this,
+                      [add] { add(doc::NodeType::Camera4, "camera4d", {}); });
+    create->addAction(tr("&Group"), this, [add] { add(doc::NodeType::Group, "group", {}); });
+}
+
+void MainWindow::buildViewMenu() {
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    QAction *markers = view->addAction(tr("Projected &Markers"));
+    markers->setCheckable(true);
+    markers->setChecked(true);
+    connect(markers, &QAction::toggled, this, [this](bool on) {
+        for (auto *v : m_viewports)
+            v->setMarkersVisible(on);
+    });
+    QAction *grid = view->addAction(tr("&Grid"));
+    grid->setCheckable(true);
+    grid->setChecked(true);
+    connect(grid, &QAction::toggled, this, [this](bool on) {
+        for (auto *v : m_viewports)
+            v->setGridVisible(on);
+    });
+    view->addSeparator();
+    view->addAction(tr("Frame &Selected"), this, [this] {
+        for (auto *v : m_viewports)
+            v->frameSelected();
+    });
+    view->addAction(tr("Frame &All"), this, [this] {
+        for (auto *v : m_viewports)
+            v->frameAll();
+    });
+}
+
+void MainWindow::buildWindowsMenu() {
+    m_windowsMenu = menuBar()->addMenu(tr("&Windows"));
+    m_windowsMenu->addSeparator();
+    m_windowsMenu->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
+    // Docks made before the menu existed.
+    const auto docks = findChildren<QDockWidget *>();
+    for (QDockWidget *dock : docks)
+        m_windowsMenu->insertAction(m_windowsMenu->actions().value(0), dock->toggleViewAction());
+}
+
+void MainWindow::buildHelpMenu() {
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    QAction *keys = help->addAction(tr("&Keyboard Shortcuts"), this, [this] {
+        QMessageBox::information(this, tr("Keyboard Shortcuts"), m_viewports[0]->helpText());
+    });
+    keys->setShortcut(QKeySequence::HelpContents);
+    help->addAction(tr("&About Fourveo"), this, [this] {
+        QMessageBox::about(this, tr("About Fourveo"),
+                           tr("<b>Fourveo %1</b><p>A studio for animating objects in four "
+                              "spatial dimensions.</p>")
+                               .arg(QApplication::applicationVersion()));
+    });
+}
+
+void MainWindow::resetLayout() {
+    restoreState(m_defaultState);
+    const auto docks = findChildren<QDockWidget *>();
+    for (QDockWidget *dock : docks)
+        dock->show();
+}
+
+QImage MainWindow::screenshot() {
+    QImage image = grab().toImage().convertToFormat(QImage::Format_RGB32);
+    QPainter painter(&image);
+    for (auto *v : m_viewports) {
+        const QImage view = v->capture();
+        const QPoint at = v->mapTo(this, QPoint(0, 0));
+        painter.drawImage(at + QPoint(0, v->height() - view.height()), view);
+    }
+    return image;
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(m_session.windowTitle());
+    setWindowModified(m_session.isModified());
+}
+
+void MainWindow::updateRecentMenu() {
+    m_recentMenu->clear();
+    const QStringList files = m_session.recentFiles();
+    for (const QString &path : files) {
+        QAction *a = m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (maybeSave())
+                openFile(path);
+        });
+        a->setStatusTip(path);
+        a->setEnabled(QFileInfo::exists(path));
+    }
+    if (!files.isEmpty())
+        m_recentMenu->addSeparator();
+    QAction *clear = m_recentMenu->addAction(tr("&Clear Recent Files"), this,
+                                             [this] { m_session.clearRecentFiles(); });
+    clear->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::updateEditActions() {
+    const auto &selected = m_selection.selected();
+    const bool any = !selected.empty();
+    m_delete->setEnabled(any);
+    m_duplicate->setEnabled(any);
+    m_group->setEnabled(any);
+    bool groups = any;
+    for (const doc::NodeId id : selected) {
+        const doc::Node *node = m_scene.node(id);
+        groups = groups && node && node->type() == doc::NodeType::Group;
+    }
+    m_ungroup->setEnabled(groups);
+}
+
+bool MainWindow::openFile(const QString &path) {
+    QString error;
+    QStringList warnings;
+    if (!m_session.open(path, &error, &warnings)) {
+        showError(tr("Open Scene"), error);
+        return false;
+    }
+    for (auto *v : m_viewports)
+        v->frameAll();
+    statusBar()->showMessage(warnings.isEmpty() ? tr("Opened %1").arg(path)
+                                                : warnings.join(QLatin1Char('\n')));
+    return true;
+}
+
+bool MainWindow::save() {
+    if (m_session.filePath().isEmpty())
+        return saveAs();
+    QString error;
+    if (!m_session.save(&error)) {
+        showError(tr("Save Scene"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(m_session.filePath()));
+    return true;
+}
+
+bool MainWindow::saveAs() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Scene As"), m_session.filePath(),
+                                                tr("Fourveo scenes (*.fourveo)"));
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".fourveo");
+    QString error;
+    if (!m_session.saveAs(path, &error)) {
+        showError(tr("Save Scene"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(path));
+    return true;
+}
+
+bool MainWindow::maybeSave() {
+    if (!m_session.isModified())
+        return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved Changes"),
+        tr("%1 has unsaved changes. Save them?").arg(m_session.displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent *event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    m_settings.setValue(QLatin1String(kGeometryKey), saveGeometry());
+    m_settings.setValue(QLatin1String(kStateKey), saveState());
+    event->accept();
+}
+
+void MainWindow::showError(const QString &title, const QString &message) {
+    statusBar()->showMessage(message);
+    QMessageBox::warning(this, title, message);
+}
+
+} // namespace fourveo::studio

@@ -1,0 +1,85 @@
+#pragma once
+// The studio's main window: the 4D viewports in the centre, the panels in docks around them,
+// and the menus. It owns no document state of its own: the scene, the selection and the
+// session (file, autosave) are given to it.
+#include <QMainWindow>
+
+#include <array>
+
+class QAction;
+class QDockWidget;
+class QImage;
+class QMenu;
+class QSettings;
+
+namespace fourveo::doc {
+class Scene;
+class SelectionModel;
+} // namespace fourveo::doc
+namespace fourveo::sdk {
+class PluginRegistry;
+}
+namespace fourveo::viewport {
+class Viewport;
+}
+
+namespace fourveo::ui {
+class DocumentSession;
+}
+
+namespace fourveo::studio {
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    MainWindow(doc::Scene &scene, doc::SelectionModel &selection, ui::DocumentSession &session,
+               const sdk::PluginRegistry &plugins, QSettings &settings, QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    viewport::Viewport *viewport(int index) const { return m_viewports[std::size_t(index)]; }
+    /// Opens `path` (the error is shown when it cannot be read; the document stays as it was).
+    bool openFile(const QString &path);
+    /// Asks about unsaved changes: true when the caller may go on (saved or thrown away).
+    bool maybeSave();
+    /// The dock layout of a fresh install.
+    void resetLayout();
+    /// The whole window as it looks, the viewports read back from GL (docs and tests).
+    QImage screenshot();
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void buildMenus();
+    void buildFileMenu();
+    void buildEditMenu();
+    void buildCreateMenu();
+    void buildViewMenu();
+    void buildWindowsMenu();
+    void buildHelpMenu();
+    QDockWidget *addPanel(const QString &title, const QString &objectName, QWidget *panel,
+                          Qt::DockWidgetArea area);
+    QWidget *makeViewportPane(int index);
+    void updateTitle();
+    void updateRecentMenu();
+    void updateEditActions();
+    bool save();
+    bool saveAs();
+    void showError(const QString &title, const QString &message);
+
+    doc::Scene &m_scene;
+    doc::SelectionModel &m_selection;
+    ui::DocumentSession &m_session;
+    const sdk::PluginRegistry &m_plugins;
+    QSettings &m_settings;
+    std::array<viewport::Viewport *, 2> m_viewports{};
+    QByteArray m_defaultState;
+    QMenu *m_windowsMenu = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QAction *m_delete = nullptr;
+    QAction *m_duplicate = nullptr;
+    QAction *m_group = nullptr;
+    QAction *m_ungroup = nullptr;
+};
+
+} // namespace fourveo::studio

@@ -10,6 +10,7 @@
 #include <fourveo/viewport/viewport.h>
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -24,6 +25,7 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QToolBar>
 #include <QUndoStack>
 #include <QUndoView>
 #include <QVBoxLayout>
@@ -133,6 +135,52 @@ void MainWindow::buildMenus() {
     buildViewMenu();
     buildWindowsMenu();
     buildHelpMenu();
+    buildToolBar();
+}
+
+void MainWindow::buildToolBar() {
+    QToolBar *bar = addToolBar(tr("Tools"));
+    bar->setObjectName(QStringLiteral("toolsToolBar"));
+    auto *tools = new QActionGroup(this);
+    struct Entry {
+        QString label;
+        viz::Tool tool;
+    };
+    const Entry entries[] = {{tr("Select (Q)"), viz::Tool::Select},
+                             {tr("Move (W)"), viz::Tool::Translate},
+                             {tr("Rotate (E)"), viz::Tool::Rotate},
+                             {tr("Scale (R)"), viz::Tool::Scale}};
+    std::vector<std::pair<QAction *, viz::Tool>> actions;
+    for (const Entry &e : entries) {
+        QAction *a = bar->addAction(e.label);
+        a->setCheckable(true);
+        a->setChecked(e.tool == viz::Tool::Select);
+        tools->addAction(a);
+        actions.emplace_back(a, e.tool);
+        connect(a, &QAction::triggered, this, [this, t = e.tool] {
+            for (auto *v : m_viewports)
+                v->setTool(t);
+        });
+    }
+    // The tool is global, as in Maya: Q W E R in one viewport set it in all of them.
+    for (auto *source : m_viewports)
+        connect(source, &viewport::Viewport::headsUpChanged, this, [this, source, actions] {
+            const viz::Tool t = source->tool();
+            for (auto *v : m_viewports)
+                if (v->tool() != t)
+                    v->setTool(t);
+            for (const auto &[action, tool] : actions)
+                if (tool == t)
+                    action->setChecked(true);
+        });
+    bar->addSeparator();
+    QAction *autoKey = bar->addAction(tr("Auto Key"));
+    autoKey->setCheckable(true);
+    autoKey->setToolTip(tr("Drags key the channels they change at the current frame"));
+    connect(autoKey, &QAction::toggled, this, [this](bool on) {
+        for (auto *v : m_viewports)
+            v->setAutoKey(on);
+    });
 }
 
 void MainWindow::buildFileMenu() {

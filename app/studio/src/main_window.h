@@ -57,6 +57,7 @@ private:
     void buildViewMenu();
     void buildWindowsMenu();
     void buildHelpMenu();
+    void buildToolBar();
     QDockWidget *addPanel(const QString &title, const QString &objectName, QWidget *panel,
                           Qt::DockWidgetArea area);
     QWidget *makeViewportPane(int index);

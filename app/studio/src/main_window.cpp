@@ -5,8 +5,10 @@
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/sdk/interfaces.h>
+#include <fourveo/sdk/parameters.h>
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/ui/document_session.h>
+#include <fourveo/ui/export_dialog.h>
 #include <fourveo/viewport/viewport.h>
 
 #include <QAction>
@@ -208,12 +210,37 @@ void MainWindow::buildFileMenu() {
     QAction *saveAsAction = file->addAction(tr("Save &As..."), this, [this] { saveAs(); });
     saveAsAction->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S")));
     file->addSeparator();
-    QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
-    // Viewports are windows of their own: the shortcuts must work while one has the focus.
-    for (QAction *a : {newScene, open, saveAction, saveAsAction, quit})
-        a->setShortcutContext(Qt::ApplicationShortcut);
+    // One Import entry per importer plugin, named after its format.
+    QMenu *import = file->addMenu(tr("&Import"));
+    for (const sdk::MeshImporter *importer : m_plugins.importers()) {
+        const sdk::FileFormat format = importer->format();
+        QStringList patterns;
+        for (const std::string &ext : format.extensions)
+            patterns << QStringLiteral("*.") + fromStd(ext);
+        const QString filter = fromStd(format.name) + QStringLiteral(" (") +
+                               patterns.join(QLatin1Char(' ')) + QLatin1Char(')');
+        import->addAction(fromStd(format.name) + QStringLiteral("..."), this,
+                          [this, importer, filter] {
+                              const QString path = QFileDialog::getOpenFileName(
+                                  this, tr("Import"), QString(), filter);
+        if (!path.isEmpty())
+            importFile(*importer, path);
+    });
 }
+import->setEnabled(!import->isEmpty());
+QAction *exportSequence = file->addAction(tr("&Export OBJ Sequence..."), this, [this] {
+    ui::ExportDialog dialog(m_scene, m_session.filePath(), this);
+    dialog.exec();
+});
+exportSequence->setShortcut(QKeySequence(QStringLiteral("Ctrl+E")));
+exportSequence->setShortcutContext(Qt::ApplicationShortcut);
+file->addSeparator();
+QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+quit->setShortcut(QKeySequence::Quit);
+// Viewports are windows of their own: the shortcuts must work while one has the focus.
+for (QAction *a : {newScene, open, saveAction, saveAsAction, quit})
+    a->setShortcutContext(Qt::ApplicationShortcut);
+} // namespace fourveo::studio
 
 void MainWindow::buildEditMenu() {
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
@@ -408,6 +435,29 @@ void MainWindow::updateEditActions() {
         groups = groups && node && node->type() == doc::NodeType::Group;
     }
     m_ungroup->setEnabled(groups);
+}
+
+bool MainWindow::importFile(const sdk::MeshImporter &importer, const QString &path) {
+    sdk::ResolvedParameters options;
+    std::string error;
+    sdk::MeshData data;
+    if (!sdk::resolveParameters(importer.options(), {}, options, &error) ||
+        !importer.read(path.toStdString(), options, data, {}, &error)) {
+        showError(tr("Import"), fromStd(error));
+        return false;
+    }
+    const std::string name = QFileInfo(path).completeBaseName().toStdString();
+    doc::ImportMeshCommand *command =
+        std::holds_alternative<TetMesh4>(data)
+            ? new doc::ImportMeshCommand(m_scene, std::get<TetMesh4>(std::move(data)), name)
+            : new doc::ImportMeshCommand(m_scene, std::get<TriMesh3>(std::move(data)), name);
+    if (!m_scene.push(command, &error)) {
+        showError(tr("Import"), fromStd(error));
+        return false;
+    }
+    m_selection.setSelection({command->nodeId()});
+    statusBar()->showMessage(tr("Imported %1").arg(path));
+    return true;
 }
 
 bool MainWindow::openFile(const QString &path) {

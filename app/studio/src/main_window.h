@@ -17,8 +17,9 @@ class Scene;
 class SelectionModel;
 } // namespace fourveo::doc
 namespace fourveo::sdk {
+class MeshImporter;
 class PluginRegistry;
-}
+} // namespace fourveo::sdk
 namespace fourveo::viewport {
 class Viewport;
 }
@@ -39,6 +40,9 @@ public:
     viewport::Viewport *viewport(int index) const { return m_viewports[std::size_t(index)]; }
     /// Opens `path` (the error is shown when it cannot be read; the document stays as it was).
     bool openFile(const QString &path);
+    /// Reads a mesh through an importer plugin and adds it (one undo step); errors are shown and
+    /// change nothing.
+    bool importFile(const sdk::MeshImporter &importer, const QString &path);
     /// Asks about unsaved changes: true when the caller may go on (saved or thrown away).
     bool maybeSave();
     /// The dock layout of a fresh install.

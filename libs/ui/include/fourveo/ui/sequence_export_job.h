@@ -1,0 +1,59 @@
+#pragma once
+// An OBJ sequence export running on a thread of its own, so the studio stays responsive: the
+// export dialog starts it, shows its progress and can cancel it. The scene is only read; the
+// caller keeps it unedited until finished() (the dialog is modal while a job runs).
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+namespace fourveo::doc {
+class Scene;
+}
+namespace fourveo::viz {
+struct SequenceExportSettings;
+}
+
+namespace fourveo::ui {
+
+struct SequenceExportSummary {
+    int written = 0;
+    int skipped = 0;
+    int failed = 0;
+    bool cancelled = false;
+    QStringList errors; ///< "frame 12: …", the folder or the material library
+    bool complete(int frames) const {
+        return !cancelled && failed == 0 && errors.isEmpty() && written + skipped == frames;
+    }
+};
+
+class SequenceExportJob : public QObject {
+    Q_OBJECT
+public:
+    explicit SequenceExportJob(QObject *parent = nullptr);
+    /// Cancels a running export and waits for it (the frames in progress are finished).
+    ~SequenceExportJob() override;
+
+    /// Starts writing; false when a job is already running.
+    bool start(const doc::Scene &scene, const viz::SequenceExportSettings &settings);
+    bool isRunning() const { return m_running; }
+    /// No new frame is started; frames in progress are finished and no partial file is left.
+    void cancel() { m_cancel = true; }
+
+signals:
+    /// On the GUI thread, once per frame in frame order; `saved` is false for a frame that was
+    /// skipped or failed (its error is in the summary).
+    void frameDone(int done, int total, const QString &path, bool saved);
+    void finished(const fourveo::ui::SequenceExportSummary &summary);
+
+private:
+    std::unique_ptr<viz::SequenceExportSettings> m_settings;
+    std::thread m_thread;
+    std::atomic<bool> m_cancel{false};
+    bool m_running = false;
+};
+
+} // namespace fourveo::ui

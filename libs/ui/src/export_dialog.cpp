@@ -1,0 +1,204 @@
+#include <fourveo/ui/export_dialog.h>
+
+#include <fourveo/ui/sequence_export_job.h>
+
+#include <fourveo/document/scene.h>
+#include <fourveo/viz/sequence_export.h>
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QThread>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fourveo::ui {
+
+namespace {
+
+/// Modes in the order of the combo box; the first is "each shape's own display mode".
+const std::optional<viz::GeometryMode> kModes[] = {
+    std::nullopt, viz::GeometryMode::Slice, viz::GeometryMode::Projection, viz::GeometryMode::Both};
+
+} // namespace
+
+ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QWidget *parent)
+    : QDialog(parent)
+    , m_scene(scene)
+    , m_sceneFile(sceneFile)
+    , m_job(new SequenceExportJob(this)) {
+    setWindowTitle(tr("Export OBJ Sequence"));
+    const doc::TimeSettings &t = scene.timeSettings();
+    auto spin = [](int value) {
+        auto *box = new QSpinBox;
+        box->setRange(-1000000, 1000000);
+        box->setValue(value);
+        return box;
+    };
+    m_start = spin(int(std::ceil(t.start)));
+    m_end = spin(int(std::floor(t.end)));
+    m_step = spin(1);
+    m_step->setRange(1, 100000);
+    const QFileInfo file(sceneFile);
+    const QString base = sceneFile.isEmpty() ? QStringLiteral("untitled") : file.completeBaseName();
+    const QString folder = sceneFile.isEmpty() ? QDir::homePath() : file.absolutePath();
+    m_pattern = new QLineEdit(
+        QDir(folder).filePath(base + QStringLiteral("/") + base + QStringLiteral(".####.obj")));
+    auto *browse = new QPushButton(tr("Browse..."));
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export To"), m_pattern->text(),
+                                                          tr("OBJ files (*.obj)"));
+        if (!path.isEmpty())
+            m_pattern->setText(path);
+    });
+    auto *patternRow = new QHBoxLayout;
+    patternRow->addWidget(m_pattern, 1);
+    patternRow->addWidget(browse);
+    m_mode = new QComboBox;
+    m_mode->addItems(
+        {tr("As set per shape"), tr("Slice"), tr("Projection"), tr("Projection with slice")});
+    m_jobs = new QSpinBox;
+    m_jobs->setRange(1, 64);
+    m_jobs->setValue(std::max(1, QThread::idealThreadCount()));
+
+    auto *form = new QFormLayout;
+    form->addRow(tr("Start frame"), m_start);
+    form->addRow(tr("End frame"), m_end);
+    form->addRow(tr("Every"), m_step);
+    form->addRow(tr("Files (#### is the frame)"), patternRow);
+    form->addRow(tr("Geometry"), m_mode);
+    form->addRow(tr("Frames at once"), m_jobs);
+
+    m_progress = new QProgressBar;
+    m_progress->setRange(0, 1);
+    m_progress->setValue(0);
+    m_status = new QLabel;
+    m_status->setWordWrap(true);
+    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    auto *buttons = new QDialogButtonBox;
+    m_export = buttons->addButton(tr("Export"), QDialogButtonBox::AcceptRole);
+    m_cancel = buttons->addButton(tr("Cancel Export"), QDialogButtonBox::ActionRole);
+    m_close = buttons->addButton(QDialogButtonBox::Close);
+    m_export->setDefault(true);
+    connect(m_export, &QPushButton::clicked, this, &ExportDialog::startExport);
+    connect(m_cancel, &QPushButton::clicked, m_job, &SequenceExportJob::cancel);
+    connect(m_close, &QPushButton::clicked, this, &ExportDialog::reject);
+
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addWidget(m_progress);
+    layout->addWidget(m_status);
+    layout->addWidget(buttons);
+
+    connect(m_job, &SequenceExportJob::frameDone, this,
+            [this](int done, int total, const QString &path, bool saved) {
+                m_progress->setMaximum(total);
+                m_progress->setValue(done);
+                m_status->setText(saved ? tr("Saved %1").arg(path)
+                                        : tr("Frame %1 of %2 not saved").arg(done).arg(total));
+            });
+    connect(m_job, &SequenceExportJob::finished, this, &ExportDialog::onFinished);
+    setExporting(false);
+}
+
+ExportDialog::~ExportDialog() = default;
+
+bool ExportDialog::isExporting() const {
+    return m_job->isRunning();
+}
+
+QString ExportDialog::statusText() const {
+    return m_status->text();
+}
+
+bool ExportDialog::startExport() {
+    if (m_job->isRunning())
+        return false;
+    viz::SequenceExportSettings s;
+    std::string error;
+    const QString pattern = QFileInfo(m_pattern->text().trimmed()).absoluteFilePath();
+    if (!pattern.endsWith(QStringLiteral(".obj"), Qt::CaseInsensitive)) {
+        m_status->setText(tr("The file name must end in .obj."));
+        return false;
+    }
+    if (!viz::SequencePattern::parse(pattern.toStdString(), s.pattern, &error)) {
+        m_status->setText(QString::fromStdString(error));
+        return false;
+    }
+    if (m_end->value() < m_start->value()) {
+        m_status->setText(tr("The end frame comes before the start frame."));
+        return false;
+    }
+    for (int f = m_start->value(); f <= m_end->value(); f += m_step->value())
+        s.frames.push_back(f);
+    if (!s.pattern.hasFrameNumber() && s.frames.size() != 1) {
+        m_status->setText(tr("Several frames need #### in the file name for the frame number."));
+        return false;
+    }
+    const doc::TimeSettings &t = m_scene.timeSettings();
+    for (int f = int(std::ceil(t.start)); f <= int(std::floor(t.end)); ++f)
+        s.materialFrames.push_back(f);
+    s.geometry.mode = kModes[std::clamp(m_mode->currentIndex(), 0, 3)];
+    s.geometry.threads = 1; // frames run side by side, one thread each
+    s.jobs = m_jobs->value();
+    s.program = "Fourveo (studio export)";
+    s.source = m_sceneFile.isEmpty() ? std::string("untitled")
+                                     : QFileInfo(m_sceneFile).fileName().toStdString();
+    m_total = int(s.frames.size());
+    m_progress->setRange(0, m_total);
+    m_progress->setValue(0);
+    m_status->setText(tr("Exporting %n frame(s)...", nullptr, m_total));
+    setExporting(true);
+    m_job->start(m_scene, s);
+    return true;
+}
+
+void ExportDialog::onFinished(const SequenceExportSummary &summary) {
+    setExporting(false);
+    QString text;
+    if (summary.cancelled)
+        text = tr("Cancelled: %1 of %2 frames written, no partial file left.")
+                   .arg(summary.written)
+                   .arg(m_total);
+    else
+        text = tr("Exported %1 of %2 frames to %3.")
+                   .arg(summary.written)
+                   .arg(m_total)
+                   .arg(QFileInfo(m_pattern->text()).absolutePath());
+    if (!summary.errors.isEmpty())
+        text += QLatin1Char('\n') + summary.errors.join(QLatin1Char('\n'));
+    m_status->setText(text);
+    emit exportFinished(summary.complete(m_total));
+}
+
+void ExportDialog::setExporting(bool exporting) {
+    m_export->setEnabled(!exporting);
+    m_cancel->setEnabled(exporting);
+    m_close->setEnabled(!exporting);
+    for (QWidget *w :
+         std::initializer_list<QWidget *>{m_pattern, m_start, m_end, m_step, m_mode, m_jobs})
+        w->setEnabled(!exporting);
+}
+
+void ExportDialog::reject() {
+    // Escape or the window's close button while exporting cancels the export first.
+    if (m_job->isRunning()) {
+        m_job->cancel();
+        return;
+    }
+    QDialog::reject();
+}
+
+} // namespace fourveo::ui

@@ -1,0 +1,113 @@
+// File > Export OBJ Sequence: the dialog writes the frames a user asks for in the background,
+// reports progress, can be cancelled without leaving partial files, and refuses bad fields.
+#include "ui_test_util.h"
+
+#include <fourveo/document/animation_commands.h>
+#include <fourveo/document/node_commands.h>
+#include <fourveo/ui/export_dialog.h>
+
+#include <QComboBox>
+#include <QDir>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace fourveo;
+
+namespace {
+
+QStringList filesIn(const QString &folder, const QString &filter) {
+    return QDir(folder).entryList({filter}, QDir::Files, QDir::Name);
+}
+
+} // namespace
+
+class ExportDialogTest : public QObject {
+    Q_OBJECT
+private slots:
+    void init() {
+        m_scene = std::make_unique<doc::Scene>();
+        m_scene->setShapeSource(&doc::test::shapeSource());
+        auto *add = new doc::AddNodeCommand(*m_scene, doc::NodeType::Shape4, "cube", doc::kNoNode,
+                                            doc::ShapeSpec{"hypercube", {}});
+        QVERIFY(m_scene->push(add));
+        // The cube travels along w, so the frames differ.
+        QVERIFY(m_scene->push(
+            new doc::SetKeysCommand(*m_scene, {{add->nodeId(), doc::Channel::Tw, 1, -0.5},
+                                               {add->nodeId(), doc::Channel::Tw, 10, 0.5}})));
+    }
+    void cleanup() { m_scene.reset(); }
+
+    void exportingThroughTheDialogWritesEveryFrameAndTheMaterials() {
+        QTemporaryDir dir;
+        ui::ExportDialog dialog(*m_scene, dir.filePath("shot.fourveo"));
+        const QString folder = dir.filePath("out");
+        dialog.patternEdit()->setText(folder + "/cube.####.obj");
+        dialog.startBox()->setValue(2);
+        dialog.endBox()->setValue(5);
+        dialog.jobsBox()->setValue(2);
+        dialog.modeBox()->setCurrentIndex(1); // slice
+        QSignalSpy finished(&dialog, &ui::ExportDialog::exportFinished);
+        QTest::mouseClick(dialog.exportButton(), Qt::LeftButton);
+        QVERIFY(dialog.isExporting() || finished.count() == 1);
+        QVERIFY(finished.count() == 1 || finished.wait(10000));
+        QCOMPARE(finished.front().front().toBool(), true);
+        QCOMPARE(filesIn(folder, "*.obj"),
+                 QStringList({"cube.0002.obj", "cube.0003.obj", "cube.0004.obj", "cube.0005.obj"}));
+        QCOMPARE(filesIn(folder, "*.mtl"), QStringList({"cube.mtl"}));
+        QVERIFY(filesIn(folder, "*.tmp").isEmpty());
+        QFile frame(folder + "/cube.0003.obj");
+        QVERIFY(frame.open(QIODevice::ReadOnly));
+        const QByteArray text = frame.readAll();
+        QVERIFY(text.contains("\no cube"));
+        QVERIFY(text.contains("mtllib cube.mtl"));
+        QVERIFY2(dialog.statusText().contains("4 of 4"), qPrintable(dialog.statusText()));
+        QVERIFY(dialog.exportButton()->isEnabled());
+    }
+
+    void cancellingLeavesOnlyCompleteFrames() {
+        QTemporaryDir dir;
+        ui::ExportDialog dialog(*m_scene, QString());
+        const QString folder = dir.filePath("out");
+        dialog.patternEdit()->setText(folder + "/cube.####.obj");
+        dialog.startBox()->setValue(1);
+        dialog.endBox()->setValue(3000);
+        QSignalSpy finished(&dialog, &ui::ExportDialog::exportFinished);
+        QVERIFY(dialog.startExport());
+        QVERIFY(dialog.cancelButton()->isEnabled());
+        QTest::mouseClick(dialog.cancelButton(), Qt::LeftButton);
+        QVERIFY(finished.wait(20000));
+        QCOMPARE(finished.front().front().toBool(), false); // not every frame was written
+        QVERIFY(filesIn(folder, "*.tmp").isEmpty());
+        const int written = int(filesIn(folder, "cube.*.obj").size());
+        QVERIFY(written < 3000);
+        QVERIFY2(dialog.statusText().contains(QString::number(written) + " of 3000"),
+                 qPrintable(dialog.statusText()));
+    }
+
+    void badFieldsAreRefusedWithTheReasonAndWriteNothing() {
+        QTemporaryDir dir;
+        ui::ExportDialog dialog(*m_scene, QString());
+        const QString folder = dir.filePath("out");
+        dialog.patternEdit()->setText(folder + "/cube.####.obj");
+        dialog.startBox()->setValue(5);
+        dialog.endBox()->setValue(2);
+        QVERIFY(!dialog.startExport());
+        QVERIFY(dialog.statusText().contains("before the start"));
+        dialog.endBox()->setValue(9);
+        dialog.patternEdit()->setText(folder + "/cube.obj"); // several frames, no ####
+        QVERIFY(!dialog.startExport());
+        QVERIFY(dialog.statusText().contains("####"));
+        dialog.patternEdit()->setText(folder + "/cube.####.png");
+        QVERIFY(!dialog.startExport());
+        QVERIFY(!QDir(folder).exists());
+    }
+
+private:
+    std::unique_ptr<doc::Scene> m_scene;
+};
+
+QTEST_MAIN(ExportDialogTest)
+#include "test_ui_export_dialog.moc"

@@ -319,6 +319,35 @@ private slots:
                              affineFromLinear(planeRotation(Plane::XW, degToRad(rxw16))), 1e-9);
     }
 
+    void eulerFilterRemovesTurnJumpsInOneStepAndUndoBringsThemBack() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        const NodeId c = cube(scene);
+        QVERIFY(scene.push(new SetKeysCommand(scene, {{c, Channel::Rxw, 1, 10},
+                                                      {c, Channel::Rxw, 10, 350},
+                                                      {c, Channel::Rxw, 20, 700},
+                                                      {c, Channel::Ryz, 1, 0},
+                                                      {c, Channel::Ryz, 10, 90}})));
+        const int steps = scene.undoStack()->count();
+        QVERIFY(scene.push(new EulerFilterCommand(scene, {c})));
+        QCOMPARE(scene.undoStack()->count(), steps + 1);
+        const anim::Curve *rxw = scene.node(c)->curve(Channel::Rxw);
+        QCOMPARE(rxw->key(0).value, 10.0);
+        QCOMPARE(rxw->key(1).value, -10.0); // 350 − 360: within 180° of 10
+        QCOMPARE(rxw->key(2).value, -20.0); // 700 − 720
+        QCOMPARE(scene.node(c)->curve(Channel::Ryz)->key(1).value, 90.0); // no jump: kept
+        scene.undoStack()->undo();
+        QCOMPARE(scene.node(c)->curve(Channel::Rxw)->key(1).value, 350.0);
+        // Already continuous: no step at all.
+        scene.undoStack()->redo();
+        QVERIFY(scene.push(new EulerFilterCommand(scene, {c})));
+        QCOMPARE(scene.undoStack()->count(), steps + 1);
+        // An unknown node is refused.
+        std::string error;
+        QVERIFY(!scene.push(new EulerFilterCommand(scene, {c, NodeId(999)}), &error));
+        QVERIFY(error.find("no node 999") != std::string::npos);
+    }
+
     void convertingWithoutKeysOrToTheSameModeOnlyChangesTheMode() {
         Scene scene;
         scene.setShapeSource(&test::shapeSource());

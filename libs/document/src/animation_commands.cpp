@@ -315,6 +315,26 @@ SetTangentsCommand::SetTangentsCommand(Scene &scene, const std::vector<KeyRef> &
 
 // --- SetInfinityCommand, SetCurveWeightedCommand -------------------------------------------
 
+EulerFilterCommand::EulerFilterCommand(Scene &scene, const std::vector<NodeId> &nodes)
+    : AnimationCommand(scene, tr("Euler Filter")) {
+    constexpr Channel kRotations[] = {Channel::Rxy, Channel::Rxz, Channel::Rxw,
+                                      Channel::Ryz, Channel::Ryw, Channel::Rzw};
+    CurveEdits edits;
+    for (const NodeId id : nodes) {
+        const Node *node = existingNode(scene, id);
+        if (!node) {
+            fail("euler filter: no node " + std::to_string(id));
+            return;
+        }
+        for (const Channel c : kRotations)
+            if (anim::Curve *curve = edits.curve(*node, c))
+                anim::eulerFilter(*curve);
+    }
+    edits.commit(scene, scene.currentFrame(),
+                 [this](NodeId id) -> Animation & { return edit(id); });
+    finish();
+}
+
 SetInfinityCommand::SetInfinityCommand(Scene &scene, const std::vector<ChannelRef> &channels,
                                        std::optional<anim::InfinityType> pre,
                                        std::optional<anim::InfinityType> post)

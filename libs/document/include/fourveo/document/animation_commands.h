@@ -126,6 +126,14 @@ public:
     ConvertRotationCommand(Scene &scene, NodeId node, RotationMode mode);
 };
 
+/// Animate > Euler Filter: removes the ±360° jumps from the rotation curves of `nodes` (each
+/// key within 180° of the one before, anim::eulerFilter). Nodes without rotation curves are
+/// left alone; when no key moves, nothing happens (no undo step).
+class EulerFilterCommand : public AnimationCommand {
+public:
+    EulerFilterCommand(Scene &scene, const std::vector<NodeId> &nodes);
+};
+
 /// Points a camera: its transform (at the scene's current frame) becomes the one whose inverse
 /// is lookAt(From, To, Up, Over), and its eye distance |From − To|, so the perspective eye sits
 /// at From. Refused for degenerate vectors and under a parent that is not rigid.

@@ -1,0 +1,35 @@
+#include "timeline_number_field.h"
+
+#include <QSignalBlocker>
+
+namespace fourveo::ui {
+
+TimelineNumberField::TimelineNumberField(double minimum, double maximum, int decimals,
+                                         QWidget *parent)
+    : QDoubleSpinBox(parent) {
+    setDecimals(decimals);
+    setRange(minimum, maximum);
+    // The document changes on editingFinished only: one step per edit, not one per keystroke.
+    setKeyboardTracking(false);
+    setAccelerated(true);
+}
+
+void TimelineNumberField::showValue(double value) {
+    const QSignalBlocker block(this);
+    setValue(value);
+}
+
+QString TimelineNumberField::textFromValue(double value) const {
+    QString text = locale().toString(value, 'f', decimals());
+    const QChar point = locale().decimalPoint().front();
+    if (text.contains(point)) {
+        while (text.endsWith(QLatin1Char('0')))
+            text.chop(1);
+        if (text.endsWith(point))
+            text.chop(1);
+    }
+    text.remove(locale().groupSeparator());
+    return text;
+}
+
+} // namespace fourveo::ui

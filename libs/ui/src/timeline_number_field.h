@@ -1,0 +1,21 @@
+#pragma once
+// The timeline's number fields (frames, fps): a spin box that shows whole numbers without
+// decimals (Maya's "1", "120") and other values with as many decimals as they need.
+#include <QDoubleSpinBox>
+
+namespace fourveo::ui {
+
+class TimelineNumberField : public QDoubleSpinBox {
+    Q_OBJECT
+public:
+    /// `decimals`: the most decimals a value keeps.
+    TimelineNumberField(double minimum, double maximum, int decimals, QWidget *parent = nullptr);
+
+    /// Shows `value` without emitting valueChanged (the document changed, not the user).
+    void showValue(double value);
+
+protected:
+    QString textFromValue(double value) const override;
+};
+
+} // namespace fourveo::ui

@@ -1,0 +1,174 @@
+#include <fourveo/ui/timeline_time_slider.h>
+
+#include <fourveo/ui/timeline_keys.h>
+
+#include <fourveo/document/change_event.h>
+#include <fourveo/document/scene.h>
+#include <fourveo/document/selection_model.h>
+
+#include <QLocale>
+#include <QMouseEvent>
+#include <QPainter>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fourveo::ui {
+
+namespace {
+
+constexpr double kFrameEpsilon = 1e-9;
+const QColor kKeyColor(220, 40, 40);     // Maya's red key ticks
+const QColor kMarkerColor(60, 150, 220); // the current frame, translucent over the ticks
+
+/// The frame step between numbered ticks: the smallest of 1, 2, 5, 10, 20, 50, ... whose
+/// numbers do not touch at `pixelsPerFrame`.
+double labelStep(double pixelsPerFrame, double labelWidth) {
+    for (double decade = 1.0;; decade *= 10.0)
+        for (const double factor : {1.0, 2.0, 5.0})
+            if (decade * factor * pixelsPerFrame >= labelWidth || decade > 1e12)
+                return decade * factor;
+}
+
+} // namespace
+
+TimeSlider::TimeSlider(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent)
+    : QWidget(parent)
+    , m_scene(scene)
+    , m_selection(selection) {
+    setObjectName(QStringLiteral("timeSlider"));
+    setToolTip(tr("Time slider: click or drag to change the current frame"));
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    connect(&m_scene, &doc::Scene::changed, this, &TimeSlider::onSceneChanged);
+    connect(&m_scene, &doc::Scene::currentFrameChanged, this, qOverload<>(&QWidget::update));
+    connect(&m_selection, &doc::SelectionModel::selectionChanged, this,
+            &TimeSlider::updateKeyFrames);
+    updateKeyFrames();
+}
+
+double TimeSlider::pixelsPerFrame() const {
+    const doc::TimeSettings &t = m_scene.timeSettings();
+    const double frames = std::max(1.0, t.end - t.start + 1.0);
+    return std::max(1.0, double(width() - 2 * kMargin)) / frames;
+}
+
+double TimeSlider::xForFrame(double frame) const {
+    return kMargin + (frame - m_scene.timeSettings().start + 0.5) * pixelsPerFrame();
+}
+
+double TimeSlider::frameAt(double x) const {
+    const doc::TimeSettings &t = m_scene.timeSettings();
+    const double first = std::ceil(t.start - kFrameEpsilon);
+    const double last = std::floor(t.end + kFrameEpsilon);
+    if (last < first)
+        return t.start;
+    // Frame f's cell spans [f − start, f − start + 1) frames from the ruler's left end.
+    const double frame = std::floor(t.start + (x - kMargin) / pixelsPerFrame() + kFrameEpsilon);
+    return std::clamp(frame, first, last);
+}
+
+QSize TimeSlider::sizeHint() const {
+    return {600, fontMetrics().height() * 2 + 8};
+}
+
+QSize TimeSlider::minimumSizeHint() const {
+    return {100, fontMetrics().height() * 2 + 8};
+}
+
+void TimeSlider::onSceneChanged(const doc::ChangeEvent &event) {
+    using Kind = doc::ChangeEvent::Kind;
+    if (affectsKeyFrames(event, m_selection.selected()))
+        updateKeyFrames();
+    else if (event.kind == Kind::TimeSettingsChanged)
+        update();
+}
+
+void TimeSlider::updateKeyFrames() {
+    m_keyFrames = keyFramesOf(m_scene, m_selection.selected());
+    update();
+}
+
+void TimeSlider::scrubTo(double x) {
+    m_scene.setCurrentFrame(frameAt(x));
+}
+
+void TimeSlider::mousePressEvent(QMouseEvent *event) {
+    if (event->button() != Qt::LeftButton) {
+        QWidget::mousePressEvent(event);
+        return;
+    }
+    m_scrubbing = true;
+    emit scrubStarted();
+    scrubTo(event->position().x());
+}
+
+void TimeSlider::mouseMoveEvent(QMouseEvent *event) {
+    if (m_scrubbing && (event->buttons() & Qt::LeftButton))
+        scrubTo(event->position().x());
+}
+
+void TimeSlider::mouseReleaseEvent(QMouseEvent *event) {
+    if (event->button() == Qt::LeftButton)
+        m_scrubbing = false;
+}
+
+void TimeSlider::paintEvent(QPaintEvent *) {
+    QPainter painter(this);
+    const QPalette &pal = palette();
+    painter.fillRect(rect(), pal.color(QPalette::Window).darker(115));
+
+    const doc::TimeSettings &t = m_scene.timeSettings();
+    const double first = std::ceil(t.start - kFrameEpsilon);
+    const double last = std::floor(t.end + kFrameEpsilon);
+    const double ppf = pixelsPerFrame();
+    const QFontMetrics metrics = fontMetrics();
+    const int textHeight = metrics.height();
+    const int rulerTop = textHeight + 2; // numbers above, ticks below
+    const int bottom = height() - 1;
+
+    // Ticks: every frame while they stay 3 pixels apart, numbers where they do not touch.
+    const double widestLabel = metrics.horizontalAdvance(locale().toString(
+                                   qlonglong(std::max(std::abs(first), std::abs(last))))) +
+                               metrics.horizontalAdvance(QStringLiteral("-00"));
+    const double step = labelStep(ppf, widestLabel);
+    const double minorStep = ppf >= 3.0 ? 1.0 : (step / 5.0 * ppf >= 3.0 ? step / 5.0 : step);
+    painter.setPen(pal.color(QPalette::WindowText));
+    if (last >= first) {
+        for (double f = std::ceil(first / minorStep) * minorStep; f <= last; f += minorStep) {
+            const bool major = std::fmod(std::abs(f), step) < 0.5;
+            const int x = int(std::lround(xForFrame(f)));
+            painter.drawLine(x, major ? rulerTop : (rulerTop + bottom) / 2, x, bottom);
+            if (major) {
+                const QString label = locale().toString(qlonglong(f));
+                painter.drawText(x + 2, rulerTop - metrics.descent() - 1, label);
+            }
+        }
+    }
+
+    // The selected nodes' keys, over the ticks.
+    const int keyWidth = std::max(2, int(ppf * 0.3));
+    for (const double key : m_keyFrames) {
+        if (key < t.start - 0.5 || key > t.end + 0.5)
+            continue;
+        const int x = int(std::lround(xForFrame(key)));
+        painter.fillRect(x - keyWidth / 2, rulerTop, keyWidth, bottom - rulerTop + 1, kKeyColor);
+    }
+
+    // The current frame: a translucent cell-wide marker and its number beside it.
+    const double current = m_scene.currentFrame();
+    const double markerWidth = std::max(2.0, ppf);
+    const QRectF marker(xForFrame(current) - markerWidth / 2, rulerTop, markerWidth,
+                        bottom - rulerTop + 1);
+    QColor fill = kMarkerColor;
+    fill.setAlpha(150);
+    painter.fillRect(marker, fill);
+    painter.setPen(kMarkerColor.darker(130));
+    painter.drawRect(marker);
+    const QString currentLabel = current == std::floor(current)
+                                     ? locale().toString(qlonglong(current))
+                                     : locale().toString(current, 'f', 2);
+    painter.setPen(pal.color(QPalette::WindowText));
+    painter.drawText(QPointF(marker.right() + 3, bottom - metrics.descent() - 1), currentLabel);
+}
+
+} // namespace fourveo::ui

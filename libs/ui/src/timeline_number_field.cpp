@@ -2,6 +2,8 @@
 
 #include <QSignalBlocker>
 
+#include <algorithm>
+
 namespace fourveo::ui {
 
 TimelineNumberField::TimelineNumberField(double minimum, double maximum, int decimals,
@@ -17,6 +19,25 @@ TimelineNumberField::TimelineNumberField(double minimum, double maximum, int dec
 void TimelineNumberField::showValue(double value) {
     const QSignalBlocker block(this);
     setValue(value);
+}
+
+QSize TimelineNumberField::sizeHint() const {
+    return narrowed(QDoubleSpinBox::sizeHint());
+}
+
+QSize TimelineNumberField::minimumSizeHint() const {
+    return narrowed(QDoubleSpinBox::minimumSizeHint());
+}
+
+QSize TimelineNumberField::narrowed(QSize size) const {
+    // The spin box sizes itself for its range's longest text; swap that text for the sample.
+    const QFontMetrics metrics = fontMetrics();
+    const int longest = std::max(metrics.horizontalAdvance(textFromValue(minimum())),
+                                 metrics.horizontalAdvance(textFromValue(maximum())));
+    const int sample = metrics.horizontalAdvance(QStringLiteral("-00000.00"));
+    if (longest > sample)
+        size.setWidth(size.width() - longest + sample);
+    return size;
 }
 
 QString TimelineNumberField::textFromValue(double value) const {

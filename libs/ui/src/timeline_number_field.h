@@ -14,8 +14,15 @@ public:
     /// Shows `value` without emitting valueChanged (the document changed, not the user).
     void showValue(double value);
 
+    /// As wide as "-00000.00" whatever the range, so the fields leave the time slider room.
+    QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
+
 protected:
     QString textFromValue(double value) const override;
+
+private:
+    QSize narrowed(QSize size) const;
 };
 
 } // namespace fourveo::ui

@@ -139,8 +139,11 @@ void TimeSlider::paintEvent(QPaintEvent *) {
             const int x = int(std::lround(xForFrame(f)));
             painter.drawLine(x, major ? rulerTop : (rulerTop + bottom) / 2, x, bottom);
             if (major) {
+                // Right of its tick, or left of it where it would leave the widget.
                 const QString label = locale().toString(qlonglong(f));
-                painter.drawText(x + 2, rulerTop - metrics.descent() - 1, label);
+                const int labelWidth = metrics.horizontalAdvance(label);
+                const int labelX = x + 2 + labelWidth <= width() ? x + 2 : x - 2 - labelWidth;
+                painter.drawText(labelX, rulerTop - metrics.descent() - 1, label);
             }
         }
     }

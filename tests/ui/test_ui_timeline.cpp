@@ -21,6 +21,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <cmath>
 #include <vector>
 
 using namespace fourveo;
@@ -348,6 +349,24 @@ private slots:
         QVERIFY(slider.keyFrames().empty());
         f.selection.clear();
         QVERIFY(slider.keyFrames().empty());
+    }
+
+    void keyTicksArePaintedRedAtTheirFrames() {
+        Fixture f(1.0, 120.0);
+        ui::TimeSlider slider(f.scene, f.selection);
+        slider.resize(2 * ui::TimeSlider::kMargin + 1200, 40);
+        f.selection.setSelection({f.a});
+        f.scene.setCurrentFrame(60.0);
+        const QImage image = slider.grab().toImage();
+        const int y = image.height() - 3;
+        auto isRed = [&](double frame) {
+            const QColor c = image.pixelColor(int(std::lround(slider.xForFrame(frame))), y);
+            return c.red() > 180 && c.green() < 90 && c.blue() < 90;
+        };
+        for (const double key : {5.0, 12.0, 20.0, 30.0})
+            QVERIFY2(isRed(key), QByteArray::number(key));
+        for (const double other : {8.0, 25.0, 60.0, 100.0})
+            QVERIFY2(!isRed(other), QByteArray::number(other));
     }
 
     // --- RangeSlider ---------------------------------------------------------------------------

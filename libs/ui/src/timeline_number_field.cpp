@@ -1,0 +1,56 @@
+#include "timeline_number_field.h"
+
+#include <QSignalBlocker>
+
+#include <algorithm>
+
+namespace fourveo::ui {
+
+TimelineNumberField::TimelineNumberField(double minimum, double maximum, int decimals,
+                                         QWidget *parent)
+    : QDoubleSpinBox(parent) {
+    setDecimals(decimals);
+    setRange(minimum, maximum);
+    // The document changes on editingFinished only: one step per edit, not one per keystroke.
+    setKeyboardTracking(false);
+    setAccelerated(true);
+}
+
+void TimelineNumberField::showValue(double value) {
+    const QSignalBlocker block(this);
+    setValue(value);
+}
+
+QSize TimelineNumberField::sizeHint() const {
+    return narrowed(QDoubleSpinBox::sizeHint());
+}
+
+QSize TimelineNumberField::minimumSizeHint() const {
+    return narrowed(QDoubleSpinBox::minimumSizeHint());
+}
+
+QSize TimelineNumberField::narrowed(QSize size) const {
+    // The spin box sizes itself for its range's longest text; swap that text for the sample.
+    const QFontMetrics metrics = fontMetrics();
+    const int longest = std::max(metrics.horizontalAdvance(textFromValue(minimum())),
+                                 metrics.horizontalAdvance(textFromValue(maximum())));
+    const int sample = metrics.horizontalAdvance(QStringLiteral("-00000.00"));
+    if (longest > sample)
+        size.setWidth(size.width() - longest + sample);
+    return size;
+}
+
+QString TimelineNumberField::textFromValue(double value) const {
+    QString text = locale().toString(value, 'f', decimals());
+    const QChar point = locale().decimalPoint().front();
+    if (text.contains(point)) {
+        while (text.endsWith(QLatin1Char('0')))
+            text.chop(1);
+        if (text.endsWith(point))
+            text.chop(1);
+    }
+    text.remove(locale().groupSeparator());
+    return text;
+}
+
+} // namespace fourveo::ui

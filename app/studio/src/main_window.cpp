@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include <fourveo/document/actions.h>
+#include <fourveo/document/animation_commands.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
@@ -9,6 +10,8 @@
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/ui/document_session.h>
 #include <fourveo/ui/export_dialog.h>
+#include <fourveo/ui/keying.h>
+#include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
 
 #include <QAction>
@@ -62,7 +65,18 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     auto *history = new QUndoView(m_scene.undoStack());
     history->setEmptyLabel(tr("<opened>"));
     addPanel(tr("Undo History"), QStringLiteral("undoHistory"), history, Qt::LeftDockWidgetArea);
+    m_timeline = new ui::TimelinePanel(m_scene, m_selection);
+    addPanel(tr("Timeline"), QStringLiteral("timeline"), m_timeline, Qt::BottomDockWidgetArea);
+    connect(m_timeline, &ui::TimelinePanel::refused, this,
+            [this](const QString &message) { statusBar()->showMessage(message); });
 
+    m_autoKey = new QAction(tr("&Auto Key"), this);
+    m_autoKey->setCheckable(true);
+    m_autoKey->setToolTip(tr("Drags key the channels they change at the current frame"));
+    connect(m_autoKey, &QAction::toggled, this, [this](bool on) {
+        for (auto *v : m_viewports)
+            v->setAutoKey(on);
+    });
     buildMenus();
     statusBar()->showMessage(tr("Ready"));
 
@@ -134,6 +148,7 @@ void MainWindow::buildMenus() {
     buildFileMenu();
     buildEditMenu();
     buildCreateMenu();
+    buildAnimateMenu();
     buildViewMenu();
     buildWindowsMenu();
     buildHelpMenu();
@@ -176,13 +191,7 @@ void MainWindow::buildToolBar() {
                     action->setChecked(true);
         });
     bar->addSeparator();
-    QAction *autoKey = bar->addAction(tr("Auto Key"));
-    autoKey->setCheckable(true);
-    autoKey->setToolTip(tr("Drags key the channels they change at the current frame"));
-    connect(autoKey, &QAction::toggled, this, [this](bool on) {
-        for (auto *v : m_viewports)
-            v->setAutoKey(on);
-    });
+    bar->addAction(m_autoKey);
 }
 
 void MainWindow::buildFileMenu() {
@@ -329,6 +338,45 @@ void MainWindow::buildCreateMenu() {
     create->addAction(tr("4D &Camera"), this,
                       [add] { add(doc::NodeType::Camera4, "camera4d", {}); });
     create->addAction(tr("&Group"), this, [add] { add(doc::NodeType::Group, "group", {}); });
+}
+
+void MainWindow::buildAnimateMenu() {
+    QMenu *animate = menuBar()->addMenu(tr("&Animate"));
+    QAction *setKey = animate->addAction(tr("&Set Key"), this, [this] {
+        std::string error;
+        if (!ui::setTransformKeys(m_scene, m_selection.selected(), m_scene.currentFrame(), &error))
+            statusBar()->showMessage(fromStd(error));
+    });
+    setKey->setShortcut(QKeySequence(Qt::Key_S));
+    setKey->setStatusTip(tr("Keys the selected nodes' transform at the current frame"));
+    QAction *deleteKeys = animate->addAction(tr("&Delete Keys"), this, [this] {
+        std::string error;
+        if (!ui::deleteKeysAt(m_scene, m_selection.selected(), m_scene.currentFrame(), &error))
+            statusBar()->showMessage(fromStd(error));
+    });
+    deleteKeys->setStatusTip(tr("Deletes the selected nodes' keys at the current frame"));
+    animate->addAction(m_autoKey);
+    animate->addSeparator();
+    animate->addAction(tr("&Euler Filter"), this, [this] {
+        std::string error;
+        if (!m_scene.push(new doc::EulerFilterCommand(m_scene, m_selection.selected()), &error))
+            statusBar()->showMessage(fromStd(error));
+    });
+    animate->addSeparator();
+    // Playback, with the DESIGN.md keys (they work while a viewport has the focus too).
+    QAction *play = m_timeline->playAction();
+    play->setShortcuts({QKeySequence(QStringLiteral("Alt+V")), QKeySequence(Qt::Key_Space)});
+    m_timeline->stepBackAction()->setShortcut(QKeySequence(QStringLiteral("Alt+,")));
+    m_timeline->stepForwardAction()->setShortcut(QKeySequence(QStringLiteral("Alt+.")));
+    // No plain "." / "," for the key jumps: the Blender keymap frames the selection with ".".
+    for (QAction *a :
+         {play, m_timeline->goToStartAction(), m_timeline->stepBackAction(),
+          m_timeline->previousKeyAction(), m_timeline->nextKeyAction(),
+          m_timeline->stepForwardAction(), m_timeline->goToEndAction(), m_timeline->loopAction()}) {
+        a->setShortcutContext(Qt::ApplicationShortcut);
+        animate->addAction(a);
+    }
+    setKey->setShortcutContext(Qt::ApplicationShortcut);
 }
 
 void MainWindow::buildViewMenu() {

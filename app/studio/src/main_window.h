@@ -26,7 +26,8 @@ class Viewport;
 
 namespace fourveo::ui {
 class DocumentSession;
-}
+class TimelinePanel;
+} // namespace fourveo::ui
 
 namespace fourveo::studio {
 
@@ -58,6 +59,7 @@ private:
     void buildFileMenu();
     void buildEditMenu();
     void buildCreateMenu();
+    void buildAnimateMenu();
     void buildViewMenu();
     void buildWindowsMenu();
     void buildHelpMenu();
@@ -81,6 +83,8 @@ private:
     QByteArray m_defaultState;
     QMenu *m_windowsMenu = nullptr;
     QMenu *m_recentMenu = nullptr;
+    ui::TimelinePanel *m_timeline = nullptr;
+    QAction *m_autoKey = nullptr;
     QAction *m_delete = nullptr;
     QAction *m_duplicate = nullptr;
     QAction *m_group = nullptr;

@@ -1,14 +1,22 @@
 # fourveo: the studio (issue 5). The main window puts the 4D viewports (libs/viewport) and the
-# panels (libs/ui) together; everything it edits goes through the document's undo stack.
-add_executable(fourveo src/main.cpp src/main_window.cpp src/main_window.h)
-target_link_libraries(fourveo PRIVATE fourveo_ui fourveo_viewport fourveo_sdk Qt6::Widgets)
+# panels (libs/ui) together; everything it edits goes through the document's undo stack. The
+# window is a static library of its own so tests/studio can drive it as a user would.
+add_library(fourveo_studio_window STATIC src/main_window.cpp src/main_window.h)
+target_include_directories(fourveo_studio_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fourveo_studio_window PUBLIC fourveo_ui fourveo_viewport fourveo_sdk
+                                                   Qt6::Widgets)
+set_target_properties(fourveo_studio_window PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+fourveo_warnings(fourveo_studio_window)
+
+add_executable(fourveo src/main.cpp)
+target_link_libraries(fourveo PRIVATE fourveo_studio_window)
 set_target_properties(fourveo PROPERTIES AUTOMOC ON)
 fourveo_warnings(fourveo)
+target_compile_definitions(fourveo PRIVATE
+    FOURVEO_VERSION="${PROJECT_VERSION}"
+    FOURVEO_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/resources/scenes")
 install(TARGETS fourveo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The studio finds the shape generators in the build tree's plugin folder: build them with it.
 if(TARGET fourveo_shapes_plugin)
     add_dependencies(fourveo fourveo_shapes_plugin)
 endif()
-target_compile_definitions(fourveo PRIVATE
-    FOURVEO_VERSION="${PROJECT_VERSION}"
-    FOURVEO_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/resources/scenes")

@@ -15,7 +15,6 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
-#include <QMessageBox>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTimer>
@@ -35,34 +34,6 @@ QString demoScene() {
     if (QFileInfo::exists(installed))
         return installed;
     return QStringLiteral(FOURVEO_SOURCE_SCENES "/passing-through.fourveo");
-}
-
-/// Offers the autosaves a crash left behind; true when one was opened.
-bool offerRecovery(ui::DocumentSession &session, const QString &folder) {
-    for (const ui::Recovery &r : ui::DocumentSession::findRecoveries(folder)) {
-        const QString what = r.originalPath.isEmpty()
-                                 ? QCoreApplication::translate("fourveo", "an untitled scene")
-                                 : r.originalPath;
-        const auto answer = QMessageBox::question(
-            nullptr, QCoreApplication::translate("fourveo", "Recover Unsaved Changes"),
-            QCoreApplication::translate("fourveo",
-                                        "Fourveo did not exit cleanly. Unsaved changes to %1 were "
-                                        "autosaved at %2. Recover them?")
-                .arg(what, r.savedAt),
-            QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Ignore, QMessageBox::Yes);
-        if (answer == QMessageBox::Discard) {
-            ui::DocumentSession::discardRecovery(r);
-            continue;
-        }
-        if (answer != QMessageBox::Yes)
-            continue; // kept for the next start
-        QString error;
-        if (session.recover(r, &error))
-            return true;
-        QMessageBox::warning(nullptr, QCoreApplication::translate("fourveo", "Recovery Failed"),
-                             error);
-    }
-    return false;
 }
 
 } // namespace
@@ -110,7 +81,7 @@ int main(int argc, char **argv) {
                   wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 900);
     window.show();
 
-    if (!offerRecovery(session, recovery)) {
+    if (!window.offerRecovery(recovery)) {
         const QStringList args = parser.positionalArguments();
         if (!args.isEmpty()) {
             window.openFile(args.front());

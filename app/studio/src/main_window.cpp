@@ -550,6 +550,31 @@ bool MainWindow::saveAs() {
     return true;
 }
 
+bool MainWindow::offerRecovery(const QString &folder) {
+    for (const ui::Recovery &r : ui::DocumentSession::findRecoveries(folder)) {
+        const QString what = r.originalPath.isEmpty() ? tr("an untitled scene") : r.originalPath;
+        const auto answer = QMessageBox::question(
+            this, tr("Recover Unsaved Changes"),
+            tr("Fourveo did not exit cleanly. Unsaved changes to %1 were autosaved at %2. "
+               "Recover them?")
+                .arg(what, r.savedAt),
+            QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Ignore, QMessageBox::Yes);
+        if (answer == QMessageBox::Discard) {
+            ui::DocumentSession::discardRecovery(r);
+            continue;
+        }
+        if (answer != QMessageBox::Yes)
+            continue; // kept for the next start
+        QString error;
+        if (m_session.recover(r, &error)) {
+            statusBar()->showMessage(tr("Recovered the changes autosaved at %1").arg(r.savedAt));
+            return true;
+        }
+        showError(tr("Recovery Failed"), error);
+    }
+    return false;
+}
+
 bool MainWindow::maybeSave() {
     if (!m_session.isModified())
         return true;

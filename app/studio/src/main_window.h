@@ -44,6 +44,9 @@ public:
     /// Reads a mesh through an importer plugin and adds it (one undo step); errors are shown and
     /// change nothing.
     bool importFile(const sdk::MeshImporter &importer, const QString &path);
+    /// Offers the autosaves a crash left in `folder`, newest first: recover, discard or keep for
+    /// the next start. True when one was opened.
+    bool offerRecovery(const QString &folder);
     /// Asks about unsaved changes: true when the caller may go on (saved or thrown away).
     bool maybeSave();
     /// The dock layout of a fresh install.

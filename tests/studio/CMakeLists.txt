@@ -1,0 +1,10 @@
+# The studio's main window driven as a user would: menus, dialogs, files. It shows Qt3D
+# viewports, so it needs a GL context: run under xvfb-run (./studio.sh test does). Label gl.
+fourveo_add_test(studio_window
+    SOURCES test_studio_window.cpp
+    LIBS fourveo_studio_window
+    LABELS gl)
+add_dependencies(test_studio_window fourveo_shapes_plugin fourveo_formats_plugin)
+set_tests_properties(studio_window PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+    TIMEOUT 180)

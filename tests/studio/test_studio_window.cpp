@@ -1,0 +1,260 @@
+// The studio as an artist uses it: create from the Create menu, key at two frames, undo each
+// step, save and reopen, import a malformed file, export through the dialog, recover after a
+// crash. Dialogs are answered by a watcher, as a user would click them.
+#include "main_window.h"
+
+#include <fourveo/anim/curve.h>
+#include <fourveo/document/animation_commands.h>
+#include <fourveo/document/node.h>
+#include <fourveo/document/scene.h>
+#include <fourveo/document/scene_file.h>
+#include <fourveo/document/selection_model.h>
+#include <fourveo/document/value_commands.h>
+#include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/ui/document_session.h>
+#include <fourveo/ui/export_dialog.h>
+#include <fourveo/ui/timeline_panel.h>
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <functional>
+
+using namespace fourveo;
+
+namespace {
+
+QString plain(QString text) {
+    return text.remove(QLatin1Char('&')).remove(QStringLiteral("..."));
+}
+
+/// The menu bar's action `menu` > `item` (texts without '&' and "..."); an item whose text
+/// only starts with `item` ("Undo Add hypercube") when none is equal.
+QAction *menuAction(QMainWindow &window, const QString &menu, const QString &item) {
+    QAction *prefixed = nullptr;
+    for (QAction *top : window.menuBar()->actions())
+        if (plain(top->text()) == menu && top->menu())
+            for (QAction *a : top->menu()->actions()) {
+                if (plain(a->text()) == item)
+                    return a;
+                if (!prefixed && plain(a->text()).startsWith(item))
+                    prefixed = a;
+            }
+    if (!prefixed)
+        qWarning("no menu item %s > %s", qPrintable(menu), qPrintable(item));
+    return prefixed;
+}
+
+/// Answers the next modal dialog with `answer` once it is up (the way a user clicks it).
+void whenModal(std::function<void(QWidget *)> answer) {
+    auto *timer = new QTimer;
+    timer->setInterval(20);
+    QObject::connect(timer, &QTimer::timeout, [timer, answer] {
+        if (QWidget *modal = QApplication::activeModalWidget()) {
+            timer->stop();
+            timer->deleteLater();
+            answer(modal);
+        }
+    });
+    timer->start();
+}
+
+} // namespace
+
+class StudioWindowTest : public QObject {
+    Q_OBJECT
+private slots:
+    void init() {
+        m_dir = std::make_unique<QTemporaryDir>();
+        m_settings =
+            std::make_unique<QSettings>(m_dir->filePath("settings.ini"), QSettings::IniFormat);
+        m_registry = std::make_unique<sdk::PluginRegistry>();
+        m_registry->loadDefault();
+        QVERIFY2(m_registry->shapeGenerator("hypercube"), "the shapes plugin is not built");
+        m_source = std::make_unique<sdk::RegistryShapeSource>(*m_registry);
+        m_scene = std::make_unique<doc::Scene>();
+        m_scene->setShapeSource(m_source.get());
+        m_selection = std::make_unique<doc::SelectionModel>(*m_scene);
+        m_session = std::make_unique<ui::DocumentSession>(*m_scene, m_settings.get(),
+                                                          m_dir->filePath("recovery"));
+        m_window = std::make_unique<studio::MainWindow>(*m_scene, *m_selection, *m_session,
+                                                        *m_registry, *m_settings);
+        m_window->resize(1200, 800);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    }
+    void cleanup() {
+        m_window.reset();
+        m_session.reset();
+        m_selection.reset();
+        m_scene.reset();
+        m_source.reset();
+        m_registry.reset();
+        m_settings.reset();
+        m_dir.reset();
+    }
+
+    void createMenuMakesAHypercubeAndUndoTakesItAway() {
+        QAction *create = menuAction(*m_window, "Create", "Hypercube");
+        QVERIFY(create);
+        create->trigger();
+        QCOMPARE(m_scene->nodeCount(), std::size_t(1));
+        const doc::Node *cube = m_scene->nodes().front();
+        QCOMPARE(cube->type(), doc::NodeType::Shape4);
+        QVERIFY(cube->mesh4());
+        QCOMPARE(m_selection->selected(), std::vector<doc::NodeId>{cube->id()});
+        QCOMPARE(m_scene->undoStack()->count(), 1);
+        QVERIFY(m_window->isWindowModified());
+        menuAction(*m_window, "Edit", "Undo")->trigger();
+        QCOMPARE(m_scene->nodeCount(), std::size_t(0));
+        QVERIFY(!m_window->isWindowModified());
+    }
+
+    void settingKeysAtTwoFramesAnimatesAndEachUndoes() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        const doc::NodeId cube = m_scene->nodes().front()->id();
+        auto *timeline = m_window->findChild<ui::TimelinePanel *>();
+        QVERIFY(timeline);
+        QAction *setKey = menuAction(*m_window, "Animate", "Set Key");
+        QVERIFY(setKey);
+        setKey->trigger(); // frame 1, tw 0
+        // Frame 10 through the timeline's frame field, tw 1, key again.
+        QDoubleSpinBox *frame = timeline->currentFrameField();
+        frame->selectAll();
+        QTest::keyClicks(frame, "10");
+        QTest::keyClick(frame, Qt::Key_Return);
+        QCOMPARE(m_scene->currentFrame(), 10.0);
+        QVERIFY(
+            m_scene->push(new doc::SetKeysCommand(*m_scene, {{cube, doc::Channel::Tw, 10, 1}})));
+        setKey->trigger();
+        const anim::Curve *tw = m_scene->node(cube)->curve(doc::Channel::Tw);
+        QVERIFY(tw);
+        QCOMPARE(tw->size(), std::size_t(2));
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 1), 0.0);
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 10), 1.0);
+        const int steps = m_scene->undoStack()->count();
+        QCOMPARE(steps, 4); // create, key, key tw, key
+        m_scene->undoStack()->undo();
+        m_scene->undoStack()->undo();
+        QCOMPARE(m_scene->node(cube)->curve(doc::Channel::Tw)->size(), std::size_t(1));
+        m_scene->undoStack()->undo();
+        QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tw));
+        QCOMPARE(m_scene->currentFrame(), 10.0); // the frame is no undo step
+    }
+
+    void saveThenReopenGivesTheSameScene() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        const QString path = m_dir->filePath("shot.fourveo");
+        QString error;
+        QVERIFY(m_session->saveAs(path, &error));
+        QVERIFY(m_window->windowTitle().startsWith("shot.fourveo"));
+        const doc::NodeId cube = m_scene->nodes().front()->id();
+        QVERIFY(m_scene->push(new doc::SetAttributeCommand(*m_scene, cube, doc::Channel::Tw, 0.5)));
+        QVERIFY(m_window->isWindowModified());
+        menuAction(*m_window, "File", "Save")->trigger(); // the file has a name: no dialog
+        QVERIFY(!m_window->isWindowModified());
+        const std::string saved = doc::serializeScene(*m_scene);
+        menuAction(*m_window, "File", "New")->trigger();
+        QCOMPARE(m_scene->nodeCount(), std::size_t(0));
+        QVERIFY(m_window->openFile(path));
+        QCOMPARE(doc::serializeScene(*m_scene), saved);
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 1), 0.5);
+    }
+
+    void importingAMalformedFileShowsTheErrorAndChangesNothing() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        const std::string before = doc::serializeScene(*m_scene);
+        const int steps = m_scene->undoStack()->count();
+        const QString bad = m_dir->filePath("broken.4do");
+        {
+            QFile f(bad);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("this is not a 4DO file\n1 2 3\n");
+        }
+        QString shown;
+        whenModal([&shown](QWidget *modal) {
+            auto *box = qobject_cast<QMessageBox *>(modal);
+            shown = box ? box->text() : QString();
+            modal->close();
+        });
+        const sdk::MeshImporter *importer = m_registry->importer("4do");
+        QVERIFY(importer);
+        QVERIFY(!m_window->importFile(*importer, bad));
+        QVERIFY2(shown.startsWith(bad + ":"), qPrintable(shown));
+        QCOMPARE(doc::serializeScene(*m_scene), before);
+        QCOMPARE(m_scene->undoStack()->count(), steps);
+    }
+
+    void exportingThroughTheDialogWritesTheFrames() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        const QString folder = m_dir->filePath("out");
+        bool finished = false;
+        whenModal([&](QWidget *modal) {
+            auto *dialog = qobject_cast<ui::ExportDialog *>(modal);
+            QVERIFY(dialog);
+            dialog->patternEdit()->setText(folder + "/cube.####.obj");
+            dialog->startBox()->setValue(1);
+            dialog->endBox()->setValue(3);
+            QObject::connect(dialog, &ui::ExportDialog::exportFinished, dialog, [&, dialog] {
+                finished = true;
+                dialog->close();
+            });
+            QTest::mouseClick(dialog->exportButton(), Qt::LeftButton);
+        });
+        menuAction(*m_window, "File", "Export OBJ Sequence")->trigger(); // returns when closed
+        QVERIFY(finished);
+        QCOMPARE(QDir(folder).entryList({"*.obj"}, QDir::Files, QDir::Name),
+                 QStringList({"cube.0001.obj", "cube.0002.obj", "cube.0003.obj"}));
+    }
+
+    void theAutosaveOfACrashedSessionIsOfferedAndRecovered() {
+        // What a crashed session leaves: its autosave, from a process that is gone.
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        QVERIFY(m_session->autosaveNow());
+        const std::string edited = doc::serializeScene(*m_scene);
+        const QString crashed = m_dir->filePath("crashed");
+        QVERIFY(QDir().mkpath(crashed));
+        QVERIFY(QFile::copy(m_session->autosavePath(), crashed + "/autosave-999999.fourveo"));
+        QFile sidecar(crashed + "/autosave-999999.json");
+        QVERIFY(sidecar.open(QIODevice::WriteOnly));
+        sidecar.write(R"({"original":"","savedAt":"2026-12-12T10:00:00"})");
+        sidecar.close();
+        m_session->newScene(); // the next start: an empty studio
+        whenModal([](QWidget *modal) { // the next start offers it
+            QVERIFY(modal->isVisible());
+            auto *box = qobject_cast<QMessageBox *>(modal);
+            QVERIFY(box && box->text().contains("autosaved"));
+            box->button(QMessageBox::Yes)->click();
+        });
+        QVERIFY(m_window->offerRecovery(crashed));
+        QCOMPARE(doc::serializeScene(*m_scene), edited);
+        QVERIFY(m_window->isWindowModified());
+        QVERIFY(QDir(crashed).entryList(QDir::Files).isEmpty());
+    }
+
+private:
+    std::unique_ptr<QTemporaryDir> m_dir;
+    std::unique_ptr<QSettings> m_settings;
+    std::unique_ptr<sdk::PluginRegistry> m_registry;
+    std::unique_ptr<sdk::RegistryShapeSource> m_source;
+    std::unique_ptr<doc::Scene> m_scene;
+    std::unique_ptr<doc::SelectionModel> m_selection;
+    std::unique_ptr<ui::DocumentSession> m_session;
+    std::unique_ptr<studio::MainWindow> m_window;
+};
+
+QTEST_MAIN(StudioWindowTest)
+#include "test_studio_window.moc"

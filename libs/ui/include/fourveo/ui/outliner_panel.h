@@ -1,0 +1,83 @@
+#pragma once
+// The outliner dock's widget: the scene tree in a QTreeView (OutlinerModel), its selection kept
+// in step with the studio's doc::SelectionModel both ways, Maya's outliner keys (double-click or
+// F2 rename, Delete, H hide/show) and a context menu. Every edit is one undo step.
+#include <fourveo/document/types.h>
+
+#include <QWidget>
+
+#include <unordered_set>
+#include <vector>
+
+class QAction;
+class QItemSelection;
+class QMenu;
+class QModelIndex;
+class QTreeView;
+
+namespace fourveo::doc {
+class Scene;
+class SelectionModel;
+} // namespace fourveo::doc
+
+namespace fourveo::ui {
+
+class OutlinerModel;
+
+class OutlinerPanel : public QWidget {
+    Q_OBJECT
+public:
+    /// The context menu's entries, in menu order.
+    enum class Action { Rename, Delete, Duplicate, Group, Ungroup, Hide, Show };
+
+    OutlinerPanel(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent = nullptr);
+    ~OutlinerPanel() override;
+
+    QTreeView *view() const { return m_view; }
+    OutlinerModel *model() const { return m_model; }
+    /// The action behind a context-menu entry (for the main window's menus too).
+    QAction *action(Action which) const;
+    /// The context menu with its entries enabled for the current selection (not shown).
+    QMenu *contextMenu();
+
+public slots:
+    /// Opens the name editor on the current node.
+    void renameCurrent();
+    void deleteSelected();
+    /// Copies the selected nodes and selects the copies.
+    void duplicateSelected();
+    /// Puts the selected nodes under a new group and selects it.
+    void groupSelected();
+    /// Dissolves the selected groups and selects their former children.
+    void ungroupSelected();
+    /// H: hides the selection when any of it is shown, else shows it.
+    void toggleSelectedVisibility();
+    void setSelectedVisible(bool visible);
+
+signals:
+    /// Why an edit was refused, for the status bar.
+    void statusMessage(const QString &message);
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+private:
+    void onViewSelectionChanged();
+    void onDocumentSelectionChanged();
+    void onRowsInserted(const QModelIndex &parent, int first, int last);
+    void restoreExpanded(const QModelIndex &index);
+    void updateActions();
+    std::vector<doc::NodeId> selectedIds() const;
+
+    doc::Scene &m_scene;
+    doc::SelectionModel &m_selection;
+    OutlinerModel *m_model = nullptr;
+    QTreeView *m_view = nullptr;
+    QMenu *m_menu = nullptr;
+    std::vector<QAction *> m_actions;
+    /// Expanded nodes by id, so a subtree that comes back (undo of a delete) opens as it was.
+    std::unordered_set<doc::NodeId> m_expanded;
+    bool m_syncing = false; ///< copying one selection into the other: no echo back
+};
+
+} // namespace fourveo::ui

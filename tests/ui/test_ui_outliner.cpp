@@ -83,6 +83,44 @@ void compareRows(const OutlinerModel &model, const doc::Node &node, const QModel
             return;                                                                                \
     } while (false)
 
+/// Persistent indexes taken before edits must keep naming their nodes' rows: a view's selection,
+/// current row and expand state live in them, and a wrong move or insert row breaks them.
+class PersistentRows {
+public:
+    explicit PersistentRows(const OutlinerModel &model)
+        : m_model(model) {
+        take(QModelIndex());
+    }
+    void check() const {
+        for (const auto &[id, index] : m_rows) {
+            const QModelIndex now = m_model.indexOf(id);
+            if (!now.isValid())
+                QVERIFY2(!index.isValid(), "a deleted node's row lives on");
+            else if (index.isValid()) // rows that came back by undo are new rows
+                QCOMPARE(QModelIndex(index), now);
+        }
+    }
+
+private:
+    void take(const QModelIndex &parent) {
+        for (int row = 0; row < m_model.rowCount(parent); ++row) {
+            const QModelIndex index = m_model.index(row, 0, parent);
+            m_rows.emplace_back(OutlinerModel::nodeId(index), index);
+            take(index);
+        }
+    }
+    const OutlinerModel &m_model;
+    std::vector<std::pair<NodeId, QPersistentModelIndex>> m_rows;
+};
+
+#define CHECK_ROWS(model, scene, persistent)                                                       \
+    do {                                                                                           \
+        COMPARE_ROWS(model, scene);                                                                \
+        (persistent).check();                                                                      \
+        if (QTest::currentTestFailed())                                                            \
+            return;                                                                                \
+    } while (false)
+
 /// Names in tree order with their parents' names: what "the document is unchanged" compares.
 using TreeShape = std::vector<std::tuple<std::string, std::string, int>>;
 TreeShape treeShape(const doc::Scene &scene) {
@@ -170,17 +208,18 @@ private slots:
         COMPARE_ROWS(model, scene);
         QCOMPARE(model.rowCount(), 3);
         QCOMPARE(model.rowCount(model.indexOf(group)), 1);
+        const PersistentRows persistent(model);
 
         // Delete a group with its child, then undo: the very same rows come back.
         QVERIFY(scene.push(new doc::DeleteNodesCommand(scene, {group})));
         QVERIFY(!scene.node(group) && !scene.node(cube));
         QCOMPARE(model.rowCount(), 2);
         QVERIFY(!model.indexOf(cube).isValid());
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
         stack->undo();
         QVERIFY(scene.node(cube));
         QCOMPARE(model.rowCount(model.indexOf(group)), 1);
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
 
         QVERIFY(scene.push(new doc::RenameNodeCommand(scene, sphere, "moon")));
         QCOMPARE(model.indexOf(sphere).data().toString(), QStringLiteral("moon"));
@@ -190,14 +229,14 @@ private slots:
         // Reparent under the group at the front, then to the top level in front of everything.
         QVERIFY(scene.push(new doc::ReparentNodesCommand(scene, {sphere, camera}, group, true, 0)));
         QCOMPARE(scene.node(group)->child(0)->id(), sphere);
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
         QVERIFY(scene.push(new doc::ReparentNodesCommand(scene, {cube}, kNoNode, true, 0)));
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
         stack->undo();
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
         stack->undo();
         QCOMPARE(model.rowCount(), 3);
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
 
         // All the way back to the empty scene and forward again.
         while (stack->canUndo())
@@ -207,7 +246,7 @@ private slots:
         while (stack->canRedo())
             stack->redo();
         QCOMPARE(scene.nodeCount(), std::size_t(4));
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
     }
 
     void loadingAFileResetsTheRows() {
@@ -351,6 +390,7 @@ private slots:
         for (const char *name : {"a", "b", "c", "d", "e"})
             ids.push_back(addNode(scene, NodeType::Group, name));
         const int steps = scene.undoStack()->count();
+        const PersistentRows persistent(model);
         using Names = std::vector<std::string>;
 
         // a and c dropped before e (row 4): both sit before the row, one step all the same.
@@ -359,16 +399,16 @@ private slots:
         QVERIFY(model.dropMimeData(mime.get(), Qt::MoveAction, 4, 0, {}));
         QCOMPARE(childNames(scene, kNoNode), (Names{"b", "d", "a", "c", "e"}));
         QCOMPARE(scene.undoStack()->count(), steps + 1);
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
         scene.undoStack()->undo();
         QCOMPARE(childNames(scene, kNoNode), (Names{"a", "b", "c", "d", "e"}));
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
 
         // e to the front.
         mime = dragged(model, {ids[4]});
         QVERIFY(model.dropMimeData(mime.get(), Qt::MoveAction, 0, 0, {}));
         QCOMPARE(childNames(scene, kNoNode), (Names{"e", "a", "b", "c", "d"}));
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
         scene.undoStack()->undo();
 
         // b and d between rows under another node: into c at its row 0.
@@ -376,7 +416,7 @@ private slots:
         QVERIFY(model.dropMimeData(mime.get(), Qt::MoveAction, 0, 0, model.indexOf(ids[2])));
         QCOMPARE(childNames(scene, ids[2]), (Names{"b", "d"}));
         QCOMPARE(childNames(scene, kNoNode), (Names{"a", "c", "e"}));
-        COMPARE_ROWS(model, scene);
+        CHECK_ROWS(model, scene, persistent);
         scene.undoStack()->undo();
         QCOMPARE(childNames(scene, kNoNode), (Names{"a", "b", "c", "d", "e"}));
         QCOMPARE(scene.undoStack()->index(), steps);

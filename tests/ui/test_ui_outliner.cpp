@@ -15,6 +15,7 @@
 
 #include <QAbstractItemModelTester>
 #include <QAction>
+#include <QContextMenuEvent>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMimeData>
@@ -319,6 +320,68 @@ private slots:
         QCOMPARE(stack->count(), steps + 1); // the undone step was replaced
         stack->undo();
         QCOMPARE(scene.node(cube)->name(), std::string("cube"));
+    }
+
+    void rightClickPicksTheRowAndRenameFromTheMenuOpensTheEditor() {
+        doc::Scene scene;
+        scene.setShapeSource(&doc::test::shapeSource());
+        doc::SelectionModel selection(scene);
+        const NodeId a = addNode(scene, NodeType::Shape4, "a");
+        const NodeId b = addNode(scene, NodeType::Shape4, "b");
+        OutlinerPanel panel(scene, selection);
+        panel.resize(300, 400);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        QTreeView &view = *panel.view();
+        selection.setSelection({a});
+
+        const QPoint at = rowCentre(view, panel.model()->indexOf(b));
+        QContextMenuEvent rightClick(QContextMenuEvent::Mouse, at,
+                                     view.viewport()->mapToGlobal(at));
+        QCoreApplication::sendEvent(view.viewport(), &rightClick);
+        QCOMPARE(selection.selected(), std::vector<NodeId>{b});
+        QMenu *menu = panel.contextMenu();
+        QVERIFY(menu->isVisible());
+        menu->close();
+
+        panel.action(OutlinerPanel::Action::Rename)->trigger();
+        QLineEdit *editor = openEditor(view);
+        QVERIFY(editor);
+        QCOMPARE(editor->text(), QStringLiteral("b"));
+        editor->selectAll();
+        QTest::keyClicks(editor, QStringLiteral("bee"));
+        QTest::keyClick(editor, Qt::Key_Return);
+        QCoreApplication::processEvents();
+        QCOMPARE(scene.node(b)->name(), std::string("bee"));
+        scene.undoStack()->undo();
+        QCOMPARE(scene.node(b)->name(), std::string("b"));
+        QCOMPARE(scene.node(a)->name(), std::string("a"));
+    }
+
+    void ctrlDDuplicatesAndCtrlGGroupsTheSelection() {
+        doc::Scene scene;
+        scene.setShapeSource(&doc::test::shapeSource());
+        doc::SelectionModel selection(scene);
+        const NodeId a = addNode(scene, NodeType::Shape4, "a");
+        OutlinerPanel panel(scene, selection);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        const int steps = scene.undoStack()->count();
+        selection.setSelection({a});
+        QTest::keyClick(panel.view(), Qt::Key_D, Qt::ControlModifier);
+        QCOMPARE(scene.nodeCount(), std::size_t(2));
+        const NodeId copy = selection.selected().front();
+        QVERIFY(copy != a && scene.node(copy));
+        selection.setSelection({a, copy});
+        QTest::keyClick(panel.view(), Qt::Key_G, Qt::ControlModifier);
+        QCOMPARE(scene.undoStack()->count(), steps + 2);
+        const NodeId group = selection.selected().front();
+        QCOMPARE(scene.node(group)->childCount(), std::size_t(2));
+        COMPARE_ROWS(*panel.model(), scene);
+        scene.undoStack()->undo();
+        scene.undoStack()->undo();
+        QCOMPARE(scene.nodeCount(), std::size_t(1));
+        COMPARE_ROWS(*panel.model(), scene);
     }
 
     void blankNamesAreRefusedAndChangeNothing() {

@@ -1,0 +1,207 @@
+#include "channel_box_shape.h"
+
+#include <fourveo/document/node.h>
+#include <fourveo/document/scene.h>
+#include <fourveo/document/value_commands.h>
+#include <fourveo/sdk/plugin_registry.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace fourveo::ui {
+
+namespace {
+
+/// Range of a number the generator does not bound (or that has no declaration).
+constexpr double kUnbounded = 1e6;
+
+const doc::Node *generatedShape(const doc::Scene &scene, doc::NodeId id) {
+    const doc::Node *node = id == doc::kNoNode ? nullptr : scene.node(id);
+    if (!node || node->type() != doc::NodeType::Shape4 || node->shape().isImported())
+        return nullptr;
+    return node;
+}
+
+bool sameIds(const std::vector<sdk::ParameterSpec> &a, const std::vector<sdk::ParameterSpec> &b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                      [](const auto &x, const auto &y) { return x.id == y.id; });
+}
+
+} // namespace
+
+ShapeParameterEditor::ShapeParameterEditor(doc::Scene &scene, QWidget *parent)
+    : QGroupBox(parent)
+    , m_scene(scene) {
+    setObjectName(QStringLiteral("shapeParameters"));
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    hide();
+}
+
+void ShapeParameterEditor::setPluginRegistry(const sdk::PluginRegistry *registry) {
+    m_registry = registry;
+    rebuild();
+}
+
+void ShapeParameterEditor::setNode(doc::NodeId node) {
+    m_node = node;
+    rebuild();
+}
+
+void ShapeParameterEditor::shapeChanged() {
+    const doc::Node *node = generatedShape(m_scene, m_node);
+    if (!node || node->shape().generatorId != m_generator || !sameIds(parameters(), m_specs))
+        rebuild();
+    else
+        showValues();
+}
+
+std::vector<sdk::ParameterSpec> ShapeParameterEditor::parameters() const {
+    std::vector<sdk::ParameterSpec> specs;
+    const doc::Node *node = generatedShape(m_scene, m_node);
+    if (!node)
+        return specs;
+    const doc::ShapeSpec &shape = node->shape();
+    if (const sdk::ShapeGenerator *generator =
+            m_registry ? m_registry->shapeGenerator(shape.generatorId) : nullptr) {
+        for (sdk::ParameterSpec &spec : generator->parameters())
+            if (spec.type != sdk::ParameterType::String) // a scene stores numbers only
+                specs.push_back(std::move(spec));
+        return specs;
+    }
+    for (const auto &[id, value] : shape.parameters) {
+        sdk::ParameterSpec spec;
+        spec.id = id;
+        spec.label = id;
+        spec.type = sdk::ParameterType::Double;
+        spec.defaultValue = value;
+        specs.push_back(std::move(spec));
+    }
+    return specs;
+}
+
+void ShapeParameterEditor::rebuild() {
+    // The old fields may be the sender of the signal that led here: delete them later.
+    if (m_fields) {
+        m_fields->hide();
+        m_fields->deleteLater();
+        m_fields = nullptr;
+    }
+    m_widgets.clear();
+    m_specs.clear();
+    const doc::Node *node = generatedShape(m_scene, m_node);
+    if (!node) {
+        m_generator.clear();
+        hide();
+        return;
+    }
+    m_generator = node->shape().generatorId;
+    m_specs = parameters();
+    const sdk::ShapeGenerator *generator =
+        m_registry ? m_registry->shapeGenerator(m_generator) : nullptr;
+    setTitle(
+        tr("Shape: %1").arg(QString::fromStdString(generator ? generator->label() : m_generator)));
+
+    m_fields = new QWidget(this);
+    auto *form = new QFormLayout(m_fields);
+    form->setContentsMargins(0, 0, 0, 0);
+    for (const sdk::ParameterSpec &spec : m_specs) {
+        const bool bounded = spec.minimum < spec.maximum;
+        const double low = bounded ? spec.minimum : -kUnbounded;
+        const double high = bounded ? spec.maximum : kUnbounded;
+        QWidget *widget = nullptr;
+        switch (spec.type) {
+        case sdk::ParameterType::Double: {
+            auto *box = new QDoubleSpinBox(m_fields);
+            box->setDecimals(4);
+            box->setRange(low, high);
+            box->setSingleStep(0.1);
+            box->setKeyboardTracking(false); // one edit when the typing ends, not per key
+            connect(box, &QDoubleSpinBox::valueChanged, this,
+                    [this, spec](double value) { apply(spec, value); });
+            widget = box;
+            break;
+        }
+        case sdk::ParameterType::Int: {
+            auto *box = new QSpinBox(m_fields);
+            box->setRange(int(low), int(high));
+            box->setKeyboardTracking(false);
+            connect(box, &QSpinBox::valueChanged, this,
+                    [this, spec](int value) { apply(spec, value); });
+            widget = box;
+            break;
+        }
+        case sdk::ParameterType::Bool: {
+            auto *box = new QCheckBox(m_fields);
+            connect(box, &QCheckBox::clicked, this,
+                    [this, spec](bool on) { apply(spec, on ? 1.0 : 0.0); });
+            widget = box;
+            break;
+        }
+        case sdk::ParameterType::Choice: {
+            auto *box = new QComboBox(m_fields);
+            for (const std::string &choice : spec.choices)
+                box->addItem(QString::fromStdString(choice));
+            connect(box, &QComboBox::activated, this,
+                    [this, spec](int index) { apply(spec, index); });
+            widget = box;
+            break;
+        }
+        case sdk::ParameterType::String:
+            break;
+        }
+        widget->setObjectName(QString::fromStdString("param_" + spec.id));
+        widget->setToolTip(QString::fromStdString(spec.description));
+        form->addRow(QString::fromStdString(spec.label), widget);
+        m_widgets.push_back(widget);
+    }
+    layout()->addWidget(m_fields);
+    showValues();
+    setVisible(!m_specs.empty());
+}
+
+void ShapeParameterEditor::showValues() {
+    const doc::Node *node = generatedShape(m_scene, m_node);
+    if (!node)
+        return;
+    const doc::ShapeParameters &values = node->shape().parameters;
+    for (std::size_t i = 0; i < m_specs.size(); ++i) {
+        const auto it = values.find(m_specs[i].id);
+        const double value = it == values.end() ? m_specs[i].defaultValue : it->second;
+        QWidget *widget = m_widgets[i];
+        const QSignalBlocker blocker(widget);
+        if (auto *box = qobject_cast<QDoubleSpinBox *>(widget))
+            box->setValue(value);
+        else if (auto *box = qobject_cast<QSpinBox *>(widget))
+            box->setValue(int(value));
+        else if (auto *box = qobject_cast<QCheckBox *>(widget))
+            box->setChecked(value != 0.0);
+        else if (auto *box = qobject_cast<QComboBox *>(widget))
+            box->setCurrentIndex(int(value));
+    }
+}
+
+void ShapeParameterEditor::apply(const sdk::ParameterSpec &spec, double value) {
+    const doc::Node *node = generatedShape(m_scene, m_node);
+    if (!node)
+        return;
+    doc::ShapeSpec shape = node->shape();
+    shape.parameters[spec.id] = value;
+    std::string error;
+    if (!m_scene.push(new doc::ChangeShapeCommand(m_scene, m_node, shape), &error)) {
+        showValues();
+        emit errorOccurred(
+            tr("%1: %2").arg(QString::fromStdString(spec.label), QString::fromStdString(error)));
+        return;
+    }
+    emit edited();
+}
+
+} // namespace fourveo::ui

@@ -518,7 +518,9 @@ void ChannelBox::Private::openColorDialog() {
 }
 
 void ChannelBox::Private::colorChosen(const QColor &color) {
-    const double components[4] = {color.redF(), color.greenF(), color.blueF(), color.alphaF()};
+    // The dialog picks 8-bit components: store them as k/255, not as their float rounding.
+    const double components[4] = {color.red() / 255.0, color.green() / 255.0,
+                                  color.blue() / 255.0, color.alpha() / 255.0};
     std::vector<ChannelValue> values;
     for (int i = 0; i < 4; ++i)
         for (const doc::Node *node : editableNodes(kColorChannels[i]))

@@ -8,6 +8,8 @@
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/document/value_commands.h>
+#include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/sdk/registry_shape_source.h>
 #include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/channel_style.h>
 
@@ -16,8 +18,11 @@
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QUndoStack>
@@ -29,6 +34,34 @@ using doc::Channel;
 using doc::NodeId;
 
 namespace {
+
+/// The shapes plugin's hypersphere as a built-in generator: declared, ranged parameters.
+class HypersphereGenerator : public sdk::ShapeGenerator {
+public:
+    std::string id() const override { return "hypersphere"; }
+    std::string label() const override { return "Hypersphere"; }
+    std::string description() const override { return "A tessellated 3-sphere"; }
+    std::vector<sdk::ParameterSpec> parameters() const override {
+        auto number = [](const char *id, const char *label, sdk::ParameterType type, double value,
+                         double minimum, double maximum) {
+            sdk::ParameterSpec spec;
+            spec.id = id;
+            spec.label = label;
+            spec.type = type;
+            spec.defaultValue = value;
+            spec.minimum = minimum;
+            spec.maximum = maximum;
+            return spec;
+        };
+        const auto radius = number("radius", "Radius", sdk::ParameterType::Double, 1.0, 1e-3, 1e3);
+        const auto segments = number("segments", "Segments", sdk::ParameterType::Int, 2, 1, 64);
+        return {radius, segments};
+    }
+    bool generate(const sdk::ResolvedParameters &p, TetMesh4 &out, std::string *) const override {
+        out = shapes::makeHypersphere(p.number("radius"), p.integer("segments"));
+        return true;
+    }
+};
 
 /// A scene with a real shape source, a selection and a shown channel box.
 struct Studio {
@@ -66,7 +99,8 @@ struct Studio {
     QTableWidget *table() const { return box->findChild<QTableWidget *>("channels"); }
     QLineEdit *edit(Channel c) const {
         const auto name = doc::channelInfo(c).name;
-        return box->findChild<QLineEdit *>(QString::fromLatin1(name.data(), qsizetype(name.size())));
+        return box->findChild<QLineEdit *>(
+            QString::fromLatin1(name.data(), qsizetype(name.size())));
     }
     int row(const QString &label) const {
         for (int r = 0; r < table()->rowCount(); ++r)
@@ -78,9 +112,7 @@ struct Studio {
     QPoint nameCell(Channel c) const {
         return table()->visualItemRect(table()->item(row(c), 0)).center();
     }
-    QColor tint(Channel c) const {
-        return table()->item(row(c), 0)->background().color();
-    }
+    QColor tint(Channel c) const { return table()->item(row(c), 0)->background().color(); }
     bool tinted(Channel c) const {
         return table()->item(row(c), 0)->data(Qt::BackgroundRole).isValid();
     }
@@ -529,6 +561,43 @@ private slots:
         QCOMPARE(size->value(), 2.0);
         QVERIFY(s.error()->isVisible());
         QVERIFY(s.error()->text().contains("size"));
+    }
+
+    void declaredParametersGiveLabelsRangesAndIntegerFields() {
+        sdk::PluginRegistry registry;
+        QVERIFY(registry.addShapeGenerator(std::make_unique<HypersphereGenerator>()));
+        const sdk::RegistryShapeSource source(registry);
+        Studio s;
+        s.scene.setShapeSource(&source);
+        const NodeId ball =
+            s.add(doc::NodeType::Shape4, "ball", {"hypersphere", {{"radius", 1.5}}});
+        s.show({ball});
+        s.box->setPluginRegistry(&registry);
+        auto *group = s.box->findChild<QGroupBox *>("shapeParameters");
+        QCOMPARE(group->title(), QString("Shape: Hypersphere"));
+        auto *radius = s.box->findChild<QDoubleSpinBox *>("param_radius");
+        auto *segments = s.box->findChild<QSpinBox *>("param_segments");
+        QVERIFY(radius && segments);
+        QCOMPARE(radius->value(), 1.5);
+        QCOMPARE(radius->minimum(), 1e-3);
+        QCOMPARE(radius->maximum(), 1e3);
+        QCOMPARE(segments->value(), 2); // not stored: the declared default
+        QCOMPARE(segments->minimum(), 1);
+        QCOMPARE(segments->maximum(), 64);
+        auto *form = qobject_cast<QFormLayout *>(segments->parentWidget()->layout());
+        QCOMPARE(qobject_cast<QLabel *>(form->labelForField(segments))->text(),
+                 QString("Segments"));
+
+        segments->selectAll();
+        QTest::keyClicks(segments, "3");
+        QTest::keyClick(segments, Qt::Key_Return);
+        QCOMPARE(s.steps(), 1);
+        QCOMPARE(s.node(ball).shape().parameters.at("segments"), 3.0);
+        QCOMPARE(s.node(ball).mesh4()->mesh().tetCount(), std::size_t(48 * 27));
+        s.undo();
+        QCOMPARE(s.node(ball).shape().parameters.count("segments"), std::size_t(0));
+        QCOMPARE(s.node(ball).mesh4()->mesh().tetCount(), std::size_t(48 * 8));
+        QCOMPARE(segments->value(), 2);
     }
 
     void rowsFollowTheFrameAndEditsFromElsewhere() {

@@ -110,6 +110,7 @@ struct ChannelBox::Private {
         RowKind kind;
         std::vector<Channel> channels; ///< one, or the four colour channels for the swatch
         QWidget *editor = nullptr;
+        Tint tint = Tint::None; ///< what the row shows, so playback does not repaint it
     };
     /// The virtual slider's drag: the channels' values when it began and the pixels moved
     /// (scaled by the modifiers of each move).
@@ -410,6 +411,9 @@ ChannelBox::Private::Tint ChannelBox::Private::tintOf(const doc::Node &node, con
 }
 
 void ChannelBox::Private::applyTint(int r, Tint tint) {
+    if (rows[r].tint == tint)
+        return;
+    rows[r].tint = tint;
     QTableWidgetItem *item = table->item(r, 0);
     QWidget *editor = rows[r].editor;
     if (tint == Tint::None) {
@@ -519,8 +523,8 @@ void ChannelBox::Private::openColorDialog() {
 
 void ChannelBox::Private::colorChosen(const QColor &color) {
     // The dialog picks 8-bit components: store them as k/255, not as their float rounding.
-    const double components[4] = {color.red() / 255.0, color.green() / 255.0,
-                                  color.blue() / 255.0, color.alpha() / 255.0};
+    const double components[4] = {color.red() / 255.0, color.green() / 255.0, color.blue() / 255.0,
+                                  color.alpha() / 255.0};
     std::vector<ChannelValue> values;
     for (int i = 0; i < 4; ++i)
         for (const doc::Node *node : editableNodes(kColorChannels[i]))

@@ -88,9 +88,11 @@ std::vector<sdk::ParameterSpec> ShapeParameterEditor::parameters() const {
 }
 
 void ShapeParameterEditor::rebuild() {
-    // The old fields may be the sender of the signal that led here: delete them later.
+    // The old fields may be the sender of the signal that led here: out of the tree now,
+    // deleted later.
     if (m_fields) {
         m_fields->hide();
+        m_fields->setParent(nullptr);
         m_fields->deleteLater();
         m_fields = nullptr;
     }

@@ -22,6 +22,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QToolButton>
@@ -424,6 +425,66 @@ private slots:
         Studio::type(s.edit(Channel::Tx), "5");
         QCOMPARE(s.node(cube).value(Channel::Tx), 5.0);
         QCOMPARE(s.steps(), 1);
+    }
+
+    void typingIntoASelectedChannelSetsEverySelectedChannelInOneStep() {
+        Studio s;
+        const NodeId cube = s.cube();
+        s.show({cube});
+        s.selectChannels({Channel::Sx, Channel::Sy, Channel::Sz});
+        Studio::type(s.edit(Channel::Sx), "2");
+        QCOMPARE(s.steps(), 1);
+        for (Channel c : {Channel::Sx, Channel::Sy, Channel::Sz})
+            QCOMPARE(s.node(cube).value(c), 2.0);
+        QCOMPARE(s.node(cube).value(Channel::Sw), 1.0);
+        QCOMPARE(s.edit(Channel::Sz)->text(), QString("2"));
+        s.undo();
+        for (Channel c : {Channel::Sx, Channel::Sy, Channel::Sz})
+            QCOMPARE(s.node(cube).value(c), 1.0);
+    }
+
+    void rotationsTurnedByARotorTrackAreReadOnly() {
+        Studio s;
+        const NodeId cube = s.cube();
+        s.show({cube});
+        QVERIFY(s.scene.push(new doc::SetRotorKeyCommand(s.scene, cube, 1, Rotor4())));
+        QVERIFY(
+            s.scene.push(new doc::SetRotationModeCommand(s.scene, cube, doc::RotationMode::Rotor)));
+        const int before = s.steps();
+        QVERIFY(s.edit(Channel::Rxy)->isReadOnly());
+        QCOMPARE(s.tint(Channel::Rxy), ui::ChannelBox::lockedColor());
+        Studio::type(s.edit(Channel::Rxy), "10");
+        s.drag(Channel::Rxy, 100);
+        QCOMPARE(s.steps(), before);
+        QCOMPARE(s.node(cube).value(Channel::Rxy), 0.0);
+        QVERIFY(!s.edit(Channel::Tx)->isReadOnly());
+        s.undo(); // back to Euler: the channels turn the node again
+        QVERIFY(!s.edit(Channel::Rxy)->isReadOnly());
+        QVERIFY(!s.tinted(Channel::Rxy));
+        Studio::type(s.edit(Channel::Rxy), "10");
+        QCOMPARE(s.node(cube).value(Channel::Rxy), 10.0);
+    }
+
+    void rightClickOnTheChannelsOpensTheChannelMenu() {
+        Studio s;
+        const NodeId cube = s.cube();
+        s.show({cube});
+        s.key(cube, Channel::Tx, 1, 0);
+        s.selectChannels({Channel::Tx});
+        QWidget *viewport = s.table()->viewport();
+        const QPoint at = s.nameCell(Channel::Tx);
+        QContextMenuEvent event(QContextMenuEvent::Mouse, at, viewport->mapToGlobal(at));
+        QApplication::sendEvent(viewport, &event);
+        auto *menu = s.box->findChild<QMenu *>();
+        QVERIFY(menu->isVisible());
+        QStringList enabled;
+        for (QAction *action : menu->actions())
+            if (!action->isSeparator() && action->isEnabled())
+                enabled << action->objectName();
+        // Frame 1 has the key; tx is unlocked.
+        QCOMPARE(enabled, QStringList({"setKeyAction", "deleteKeyAction", "breakConnectionAction",
+                                       "lockAction"}));
+        menu->close();
     }
 
     void editingTwoSelectedNodesIsOneStepChangingBoth() {

@@ -146,11 +146,21 @@ struct ChannelBox::Private {
     bool locked(doc::NodeId node, Channel channel) const {
         return locks.count({node, doc::channelIndex(channel)}) != 0;
     }
-    /// Target nodes that have `channel` unlocked.
+    /// A rotation channel of a node whose rotor track turns it: editing it would change a value
+    /// that does not show, so the box treats it as locked.
+    static bool drivenByRotor(const doc::Node &node, Channel channel) {
+        return doc::channelInfo(channel).kind == doc::ValueKind::Angle &&
+               node.rotationMode() == doc::RotationMode::Rotor && node.rotorTrack();
+    }
+    bool editable(const doc::Node &node, Channel channel) const {
+        return node.hasChannel(channel) && !locked(node.id(), channel) &&
+               !drivenByRotor(node, channel);
+    }
+    /// Target nodes on which the box may edit `channel`.
     std::vector<const doc::Node *> editableNodes(Channel channel) const {
         std::vector<const doc::Node *> nodes;
         for (const doc::Node *node : targetNodes())
-            if (node->hasChannel(channel) && !locked(node->id(), channel))
+            if (editable(*node, channel))
                 nodes.push_back(node);
         return nodes;
     }
@@ -398,7 +408,7 @@ void ChannelBox::Private::refreshRow(int r) {
 ChannelBox::Private::Tint ChannelBox::Private::tintOf(const doc::Node &node, const Row &row) const {
     Tint tint = Tint::None;
     for (Channel c : row.channels) {
-        if (locked(node.id(), c))
+        if (locked(node.id(), c) || drivenByRotor(node, c))
             return Tint::Locked;
         if (const anim::Curve *curve = node.curve(c)) {
             if (curve->findKey(scene.currentFrame()))
@@ -493,9 +503,18 @@ void ChannelBox::Private::numberEdited(int r) {
         refreshRow(r);
         return;
     }
+    // Maya: typing into a selected channel sets every selected number channel that takes it.
+    std::vector<Channel> channels{channel};
+    const std::vector<int> selected = selectedRows();
+    if (std::find(selected.begin(), selected.end(), r) != selected.end())
+        for (int other : selected)
+            if (other != r && rows[other].kind == RowKind::Number &&
+                doc::isValidValue(rows[other].channels.front(), *value))
+                channels.push_back(rows[other].channels.front());
     std::vector<ChannelValue> values;
-    for (const doc::Node *node : editableNodes(channel))
-        values.push_back({{node->id(), channel}, *value});
+    for (Channel c : channels)
+        for (const doc::Node *node : editableNodes(c))
+            values.push_back({{node->id(), c}, *value});
     pushValues(values);
     edit->setModified(false);
     refreshRow(r); // also when nothing changed: show the value in its usual form
@@ -597,7 +616,7 @@ std::vector<doc::KeySpec> ChannelBox::Private::keysToSet() const {
     for (const doc::Node *node : targetNodes()) {
         std::vector<Channel> keyable;
         for (Channel c : channels)
-            if (node->hasChannel(c) && doc::channelInfo(c).keyable && !locked(node->id(), c))
+            if (doc::channelInfo(c).keyable && editable(*node, c))
                 keyable.push_back(c);
         const auto nodeKeys =
             doc::keysAtCurrentValues(scene, node->id(), keyable, scene.currentFrame());
@@ -611,7 +630,7 @@ std::vector<doc::KeyRef> ChannelBox::Private::keysAtFrame() const {
     const std::vector<Channel> channels = selectedChannels();
     for (const doc::Node *node : targetNodes())
         for (Channel c : channels)
-            if (const anim::Curve *curve = node->curve(c); curve && !locked(node->id(), c))
+            if (const anim::Curve *curve = node->curve(c); curve && editable(*node, c))
                 if (const auto index = curve->findKey(scene.currentFrame()))
                     keys.push_back({node->id(), c, curve->key(*index).frame});
     return keys;
@@ -622,7 +641,7 @@ std::vector<doc::KeyRef> ChannelBox::Private::allKeys() const {
     const std::vector<Channel> channels = selectedChannels();
     for (const doc::Node *node : targetNodes())
         for (Channel c : channels)
-            if (const anim::Curve *curve = node->curve(c); curve && !locked(node->id(), c))
+            if (const anim::Curve *curve = node->curve(c); curve && editable(*node, c))
                 for (const anim::Key &key : curve->keys())
                     keys.push_back({node->id(), c, key.frame});
     return keys;

@@ -11,7 +11,8 @@
 // Middle-drag on a channel's name is the virtual slider (see virtualSliderStep()). The row tint
 // says keyed (has a curve), key at the current frame, or locked. The context menu on selected
 // rows: Set Key, Delete Key, Break Connection, Lock and Unlock. Locking is state of the channel
-// box, not of the document: a locked channel refuses the box's edits and is not saved.
+// box, not of the document: a locked channel refuses the box's edits and is not saved. The
+// rotation channels of a node turned by its rotor track show as locked too (they do not move it).
 #include <fourveo/document/channels.h>
 
 #include <QColor>

@@ -235,6 +235,9 @@ void ChannelBox::Private::showNode() {
 
 void ChannelBox::Private::buildRows(const doc::Node *node) {
     slide = {};
+    // A field losing focus as it goes must not edit the node shown next.
+    for (const Row &row : rows)
+        QObject::disconnect(row.editor, nullptr, q, nullptr);
     table->setRowCount(0); // deletes the cell widgets
     rows.clear();
     rowsType = node ? std::optional<doc::NodeType>(node->type()) : std::nullopt;

@@ -88,6 +88,9 @@ std::vector<sdk::ParameterSpec> ShapeParameterEditor::parameters() const {
 }
 
 void ShapeParameterEditor::rebuild() {
+    // A field losing focus as it goes must not edit the node shown next (m_node already is).
+    for (QWidget *widget : m_widgets)
+        disconnect(widget, nullptr, this, nullptr);
     // The old fields may be the sender of the signal that led here: out of the tree now,
     // deleted later.
     if (m_fields) {

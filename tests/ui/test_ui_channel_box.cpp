@@ -163,7 +163,7 @@ private slots:
         const NodeId cube = s.cube();
         const NodeId camera = s.add(doc::NodeType::Camera4, "cam");
         s.show({cube});
-        QCOMPARE(s.box->findChild<QLabel *>("nodeName")->text(), QString("cube"));
+        QCOMPARE(s.box->findChild<QLineEdit *>("nodeName")->text(), QString("cube"));
         for (int i = 0; i < doc::kChannelCount; ++i) {
             const Channel c = doc::channelAt(i);
             QCOMPARE(s.row(c) >= 0, doc::nodeHasChannel(doc::NodeType::Shape4, c));
@@ -174,11 +174,28 @@ private slots:
         QVERIFY(s.box->findChild<QToolButton *>("color"));
 
         s.selection.setSelection({camera});
-        QCOMPARE(s.box->findChild<QLabel *>("nodeName")->text(), QString("cam"));
+        QCOMPARE(s.box->findChild<QLineEdit *>("nodeName")->text(), QString("cam"));
         QVERIFY(s.row(Channel::EyeDistance) >= 0);
         QCOMPARE(s.row(Channel::ColorR), -1);
         QCOMPARE(s.edit(Channel::EyeDistance)->text(), QString("2"));
         QVERIFY(!s.box->findChild<QWidget *>("shapeParameters")->isVisible());
+    }
+
+    void typingANameRenamesTheCurrentNodeAndAnEmptyNameIsRefused() {
+        Studio s;
+        const NodeId cube = s.cube();
+        s.show({cube});
+        auto *name = s.box->findChild<QLineEdit *>("nodeName");
+        Studio::type(name, "box");
+        QCOMPARE(s.node(cube).name(), std::string("box"));
+        QCOMPARE(s.steps(), 1);
+        Studio::type(name, " ");
+        QCOMPARE(s.steps(), 1);
+        QCOMPARE(name->text(), QString("box"));
+        QVERIFY(s.error()->isVisible());
+        s.undo();
+        QCOMPARE(s.node(cube).name(), std::string("cube"));
+        QCOMPARE(name->text(), QString("cube"));
     }
 
     void typingTranslateWSetsTheStaticValueAndUndoRestoresIt() {
@@ -492,7 +509,8 @@ private slots:
         const NodeId a = s.cube("a");
         const NodeId b = s.cube("b");
         s.show({a, b}); // b is current
-        QVERIFY(s.box->findChild<QLabel *>("nodeName")->text().startsWith("b"));
+        QCOMPARE(s.box->findChild<QLineEdit *>("nodeName")->text(), QString("b"));
+        QCOMPARE(s.box->findChild<QLabel *>("otherNodes")->text(), QString("and 1 more"));
         Studio::type(s.edit(Channel::Tw), "2");
         QCOMPARE(s.steps(), 1);
         QCOMPARE(s.node(a).value(Channel::Tw), 2.0);
@@ -674,7 +692,7 @@ private slots:
         QVERIFY(s.scene.push(new doc::SetAttributeCommand(s.scene, cube, Channel::Sw, 2.5)));
         QCOMPARE(s.edit(Channel::Sw)->text(), QString("2.5"));
         QVERIFY(s.scene.push(new doc::RenameNodeCommand(s.scene, cube, "box")));
-        QCOMPARE(s.box->findChild<QLabel *>("nodeName")->text(), QString("box"));
+        QCOMPARE(s.box->findChild<QLineEdit *>("nodeName")->text(), QString("box"));
         s.selection.clear();
         QCOMPARE(s.table()->rowCount(), 0);
     }

@@ -5,6 +5,7 @@
 
 #include <fourveo/anim/curve.h>
 #include <fourveo/document/animation_commands.h>
+#include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/ui/channel_style.h>
@@ -13,6 +14,7 @@
 #include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
@@ -169,6 +171,7 @@ struct ChannelBox::Private {
     void buildRows(const doc::Node *node);
     QWidget *makeEditor(int row);
     void updateName();
+    void nameEdited();
     void refreshAll();
     void refreshChannel(Channel channel);
     void refreshRow(int row);
@@ -201,7 +204,8 @@ struct ChannelBox::Private {
     ChannelBox *q;
     doc::Scene &scene;
     doc::SelectionModel &selection;
-    QLabel *name = nullptr;
+    QLineEdit *name = nullptr; ///< the current node's name; typing renames it
+    QLabel *others = nullptr;  ///< "and 2 more": the other selected nodes edits also go to
     QTableWidget *table = nullptr;
     ShapeParameterEditor *shape = nullptr;
     QLabel *error = nullptr;
@@ -334,14 +338,27 @@ QWidget *ChannelBox::Private::makeEditor(int r) {
 
 void ChannelBox::Private::updateName() {
     const doc::Node *node = currentNode();
-    if (!node) {
-        name->setText(ChannelBox::tr("No selection"));
+    name->setEnabled(node);
+    name->setText(node ? QString::fromStdString(node->name()) : QString());
+    name->setModified(false);
+    const int count = int(targetNodes().size()) - 1;
+    others->setText(ChannelBox::tr("and %n more", "", count));
+    others->setVisible(count > 0);
+}
+
+void ChannelBox::Private::nameEdited() {
+    const doc::Node *node = currentNode();
+    if (!node || !name->isModified())
         return;
+    const std::string newName = name->text().trimmed().toStdString();
+    if (newName != node->name()) {
+        std::string message;
+        if (!scene.push(new doc::RenameNodeCommand(scene, node->id(), newName), &message))
+            setError(QString::fromStdString(message));
+        else
+            clearError();
     }
-    const QString nodeName = QString::fromStdString(node->name());
-    const int others = int(targetNodes().size()) - 1;
-    name->setText(others > 0 ? ChannelBox::tr("%1 and %n more", "", others).arg(nodeName)
-                             : nodeName);
+    updateName(); // the refused or trimmed name shows as the document has it
 }
 
 void ChannelBox::Private::refreshAll() {
@@ -711,12 +728,19 @@ ChannelBox::ChannelBox(doc::Scene &scene, doc::SelectionModel &selection, QWidge
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
 
-    d->name = new QLabel(this);
+    auto *header = new QHBoxLayout;
+    d->name = new QLineEdit(this);
     d->name->setObjectName(QStringLiteral("nodeName"));
+    d->name->setPlaceholderText(tr("No selection"));
     QFont bold = d->name->font();
     bold.setBold(true);
     d->name->setFont(bold);
-    layout->addWidget(d->name);
+    connect(d->name, &QLineEdit::editingFinished, this, [this] { d->nameEdited(); });
+    header->addWidget(d->name, 1);
+    d->others = new QLabel(this);
+    d->others->setObjectName(QStringLiteral("otherNodes"));
+    header->addWidget(d->others);
+    layout->addLayout(header);
 
     d->table = new QTableWidget(0, 2, this);
     d->table->setObjectName(QStringLiteral("channels"));
@@ -821,7 +845,11 @@ ChannelBox::ChannelBox(doc::Scene &scene, doc::SelectionModel &selection, QWidge
     d->showNode();
 }
 
-ChannelBox::~ChannelBox() = default;
+ChannelBox::~ChannelBox() {
+    // The fields lose focus as they go: that must not reach the half-destroyed box.
+    for (QObject *child : findChildren<QObject *>())
+        disconnect(child, nullptr, this, nullptr);
+}
 
 void ChannelBox::setPluginRegistry(const sdk::PluginRegistry *registry) {
     d->shape->setPluginRegistry(registry);

@@ -45,6 +45,12 @@ ShapeParameterEditor::ShapeParameterEditor(doc::Scene &scene, QWidget *parent)
     hide();
 }
 
+ShapeParameterEditor::~ShapeParameterEditor() {
+    // The fields lose focus as they go: that must not push an edit.
+    for (QWidget *widget : m_widgets)
+        disconnect(widget, nullptr, this, nullptr);
+}
+
 void ShapeParameterEditor::setPluginRegistry(const sdk::PluginRegistry *registry) {
     m_registry = registry;
     rebuild();

@@ -23,6 +23,7 @@ class ShapeParameterEditor : public QGroupBox {
     Q_OBJECT
 public:
     ShapeParameterEditor(doc::Scene &scene, QWidget *parent = nullptr);
+    ~ShapeParameterEditor() override;
 
     void setPluginRegistry(const sdk::PluginRegistry *registry);
     /// Shows `node`'s parameters; hidden for anything but a generated 4D shape.

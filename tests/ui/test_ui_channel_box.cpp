@@ -198,6 +198,26 @@ private slots:
         QCOMPARE(name->text(), QString("cube"));
     }
 
+    void movingTheFocusCommitsTypingAndClosingTheBoxDropsIt() {
+        Studio s;
+        const NodeId cube = s.cube();
+        s.show({cube});
+        s.box->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(s.box.get()));
+        auto *name = s.box->findChild<QLineEdit *>("nodeName");
+        name->setFocus();
+        name->selectAll();
+        QTest::keyClicks(name, "ball");
+        s.edit(Channel::Tx)->setFocus(); // the name field loses focus: the rename is done
+        QCOMPARE(s.node(cube).name(), std::string("ball"));
+        QCOMPARE(s.steps(), 1);
+        s.edit(Channel::Tx)->selectAll();
+        QTest::keyClicks(s.edit(Channel::Tx), "7");
+        s.box.reset(); // the Tx field loses focus as it goes: nothing is pushed
+        QCOMPARE(s.steps(), 1);
+        QCOMPARE(s.node(cube).value(Channel::Tx), 0.0);
+    }
+
     void typingTranslateWSetsTheStaticValueAndUndoRestoresIt() {
         Studio s;
         const NodeId cube = s.cube();

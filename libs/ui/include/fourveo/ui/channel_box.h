@@ -1,5 +1,6 @@
 #pragma once
-// The attribute editor as Maya's channel box: the current node's name, one row per channel it
+// The attribute editor as Maya's channel box: the current node's name (typing renames it, one
+// undo step), one row per channel it
 // has with its value at the scene's current frame, and the 4D shape's generator parameters.
 // Every edit is one undo step on the scene's stack; with several nodes selected an edit goes to
 // each selected node that has the channel, while the rows show the current node.

@@ -540,6 +540,17 @@ private slots:
         QCOMPARE(s.node(b).value(Channel::Tw), 0.0);
         s.redo();
 
+        // A current node outside the selection is edited alone.
+        const NodeId c = s.cube("c");
+        s.selection.setCurrent(c);
+        QVERIFY(!s.box->findChild<QLabel *>("otherNodes")->isVisible());
+        Studio::type(s.edit(Channel::Tw), "4");
+        QCOMPARE(s.node(c).value(Channel::Tw), 4.0);
+        QCOMPARE(s.node(a).value(Channel::Tw), 2.0);
+        s.undo();
+        QCOMPARE(s.node(c).value(Channel::Tw), 0.0);
+        s.selection.setCurrent(b);
+
         // One node animates the channel, the other does not: still one step.
         s.key(a, Channel::Tz, 1, 0);
         s.scene.setCurrentFrame(5);

@@ -134,11 +134,16 @@ struct ChannelBox::Private {
         const doc::NodeId id = selection.current();
         return id == doc::kNoNode ? nullptr : scene.node(id);
     }
-    /// The nodes an edit goes to: the current one first, then the rest of the selection.
+    /// The nodes an edit goes to: the current one first, then the rest of the selection (when
+    /// the current node is part of it; a current node outside the selection is edited alone).
     std::vector<const doc::Node *> targetNodes() const {
         std::vector<const doc::Node *> nodes;
-        if (const doc::Node *current = currentNode())
-            nodes.push_back(current);
+        const doc::Node *current = currentNode();
+        if (!current)
+            return nodes;
+        nodes.push_back(current);
+        if (!selection.isSelected(current->id()))
+            return nodes;
         for (doc::NodeId id : selection.selected())
             if (id != selection.current())
                 if (const doc::Node *node = scene.node(id))

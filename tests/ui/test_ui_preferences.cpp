@@ -5,6 +5,7 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QLabel>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
@@ -101,6 +102,10 @@ private slots:
         QCOMPARE(dialog.autosaveBox()->text(), QStringLiteral("Off"));
         QCOMPARE(dialog.languageBox()->currentText(), QStringLiteral("Deutsch"));
         QCOMPARE(dialog.languageBox()->count(), 3);
+        bool noted = false;
+        for (const QLabel *label : dialog.findChildren<QLabel *>())
+            noted = noted || label->text().contains(QStringLiteral("next start"));
+        QVERIFY2(noted, "the dialog says the language applies at the next start");
         QCOMPARE(dialog.preferences(),
                  ui::Preferences({ui::KeymapChoice::Blender, 0, QStringLiteral("de")}));
 

@@ -9,6 +9,7 @@
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/sdk/registry_shape_source.h>
 #include <fourveo/ui/document_session.h>
+#include <fourveo/ui/preferences.h>
 #include <fourveo/viewport/viewport.h>
 
 #include <QApplication>
@@ -73,9 +74,8 @@ int main(int argc, char **argv) {
         QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
         QStringLiteral("/recovery");
     ui::DocumentSession session(scene, &settings, recovery);
-    session.setAutosaveMinutes(settings.value(QStringLiteral("autosaveMinutes"), 3).toInt());
-
     studio::MainWindow window(scene, selection, session, registry, settings);
+    window.applyPreferences(ui::loadPreferences(settings));
     const QStringList wh = parser.value(size).split(QLatin1Char('x'));
     window.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1440,
                   wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 900);

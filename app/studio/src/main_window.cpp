@@ -8,9 +8,12 @@
 #include <fourveo/sdk/interfaces.h>
 #include <fourveo/sdk/parameters.h>
 #include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/document_session.h>
 #include <fourveo/ui/export_dialog.h>
 #include <fourveo/ui/keying.h>
+#include <fourveo/ui/outliner_panel.h>
+#include <fourveo/ui/preferences_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
 
@@ -62,9 +65,19 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     splitter->addWidget(makeViewportPane(1));
     setCentralWidget(splitter);
 
+    m_outliner = new ui::OutlinerPanel(m_scene, m_selection);
+    addPanel(tr("Outliner"), QStringLiteral("outliner"), m_outliner, Qt::LeftDockWidgetArea);
+    connect(m_outliner, &ui::OutlinerPanel::statusMessage, this,
+            [this](const QString &message) { statusBar()->showMessage(message); });
+    auto *channels = new ui::ChannelBox(m_scene, m_selection);
+    channels->setPluginRegistry(&m_plugins);
+    addPanel(tr("Attribute Editor"), QStringLiteral("attributeEditor"), channels,
+             Qt::RightDockWidgetArea);
+    connect(channels, &ui::ChannelBox::errorOccurred, this,
+            [this](const QString &message) { statusBar()->showMessage(message); });
     auto *history = new QUndoView(m_scene.undoStack());
     history->setEmptyLabel(tr("<opened>"));
-    addPanel(tr("Undo History"), QStringLiteral("undoHistory"), history, Qt::LeftDockWidgetArea);
+    addPanel(tr("Undo History"), QStringLiteral("undoHistory"), history, Qt::RightDockWidgetArea);
     m_timeline = new ui::TimelinePanel(m_scene, m_selection);
     addPanel(tr("Timeline"), QStringLiteral("timeline"), m_timeline, Qt::BottomDockWidgetArea);
     connect(m_timeline, &ui::TimelinePanel::refused, this,
@@ -310,8 +323,15 @@ void MainWindow::buildEditMenu() {
         m_selection.setSelection(all);
     });
     selectAll->setShortcut(QKeySequence::SelectAll);
-    for (QAction *a : {undo, redo, m_delete, m_duplicate, m_group, m_ungroup, selectAll})
+    QAction *hide = edit->addAction(tr("&Hide / Show Selection"), m_outliner,
+                                    &ui::OutlinerPanel::toggleSelectedVisibility);
+    hide->setShortcut(QKeySequence(Qt::Key_H));
+    for (QAction *a : {undo, redo, m_delete, m_duplicate, m_group, m_ungroup, selectAll, hide})
         a->setShortcutContext(Qt::ApplicationShortcut);
+    edit->addSeparator();
+    QAction *preferences =
+        edit->addAction(tr("&Preferences..."), this, &MainWindow::editPreferences);
+    preferences->setShortcut(QKeySequence::Preferences);
 }
 
 void MainWindow::buildCreateMenu() {
@@ -548,6 +568,27 @@ bool MainWindow::saveAs() {
     }
     statusBar()->showMessage(tr("Saved %1").arg(path));
     return true;
+}
+
+void MainWindow::applyPreferences(const ui::Preferences &preferences) {
+    m_session.setAutosaveMinutes(preferences.autosaveMinutes);
+    const viz::KeymapPreset keymap = preferences.keymap == ui::KeymapChoice::Blender
+                                         ? viz::KeymapPreset::Blender
+                                         : viz::KeymapPreset::Maya;
+    for (auto *v : m_viewports)
+        v->setKeymap(keymap);
+}
+
+void MainWindow::editPreferences() {
+    const ui::Preferences before = ui::loadPreferences(m_settings);
+    ui::PreferencesDialog dialog(before, this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    const ui::Preferences after = dialog.preferences();
+    ui::savePreferences(m_settings, after);
+    applyPreferences(after);
+    if (after.language != before.language)
+        statusBar()->showMessage(tr("The language changes at the next start."));
 }
 
 bool MainWindow::offerRecovery(const QString &folder) {

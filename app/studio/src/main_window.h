@@ -26,7 +26,9 @@ class Viewport;
 
 namespace fourveo::ui {
 class DocumentSession;
+class OutlinerPanel;
 class TimelinePanel;
+struct Preferences;
 } // namespace fourveo::ui
 
 namespace fourveo::studio {
@@ -44,6 +46,8 @@ public:
     /// Reads a mesh through an importer plugin and adds it (one undo step); errors are shown and
     /// change nothing.
     bool importFile(const sdk::MeshImporter &importer, const QString &path);
+    /// Autosave interval and keymap from the preferences (the language applies at start-up).
+    void applyPreferences(const ui::Preferences &preferences);
     /// Offers the autosaves a crash left in `folder`, newest first: recover, discard or keep for
     /// the next start. True when one was opened.
     bool offerRecovery(const QString &folder);
@@ -75,6 +79,7 @@ private:
     void updateEditActions();
     bool save();
     bool saveAs();
+    void editPreferences();
     void showError(const QString &title, const QString &message);
 
     doc::Scene &m_scene;
@@ -86,6 +91,7 @@ private:
     QByteArray m_defaultState;
     QMenu *m_windowsMenu = nullptr;
     QMenu *m_recentMenu = nullptr;
+    ui::OutlinerPanel *m_outliner = nullptr;
     ui::TimelinePanel *m_timeline = nullptr;
     QAction *m_autoKey = nullptr;
     QAction *m_delete = nullptr;

@@ -1,0 +1,119 @@
+#pragma once
+// The graph editor dock, Maya style: a channel list (node.channel, in the channel colours, a
+// check box each) of the selected nodes' animated channels beside the curve view, with a tool
+// bar of tangent types, pre and post infinity, weighted tangents, normalise and framing.
+// In the view: click selects a key (Shift adds), dragging on empty space box-selects, dragging
+// keys moves them (whole frames), dragging a tangent handle sets that tangent, F frames the
+// selected keys, A all shown curves, the wheel zooms about the cursor, the middle button pans,
+// Delete deletes the selected keys. Every edit is one undo step. The actions carry no
+// shortcuts (the keys above work while the view has the focus), so the main window may put
+// them in its menus.
+#include <fourveo/document/channels.h>
+
+#include <fourveo/anim/key.h>
+
+#include <QWidget>
+
+#include <map>
+#include <vector>
+
+class QAction;
+class QListWidget;
+class QListWidgetItem;
+
+namespace fourveo::doc {
+class Scene;
+class SceneCommand;
+class SelectionModel;
+struct ChangeEvent;
+} // namespace fourveo::doc
+
+namespace fourveo::ui {
+
+class GraphCanvas;
+struct GraphView;
+
+class GraphEditor : public QWidget {
+    Q_OBJECT
+public:
+    GraphEditor(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent = nullptr);
+    ~GraphEditor() override;
+
+    /// The list of channels, one checkable item each (unchecked: the curve is hidden).
+    QListWidget *channelList() const { return m_channelList; }
+    /// The curve view widget: mouse and key events go here.
+    QWidget *canvas() const;
+    /// The view transform of the canvas, in canvas pixels.
+    const GraphView &view() const;
+
+    /// The animated channels of the selected nodes, in list order.
+    const std::vector<doc::ChannelRef> &channels() const { return m_channels; }
+    /// The listed channels whose box is checked.
+    std::vector<doc::ChannelRef> shownCurves() const;
+    bool isShown(const doc::ChannelRef &channel) const;
+
+    const std::vector<doc::KeyRef> &selectedKeys() const { return m_selectedKeys; }
+    /// Keys that do not exist or belong to hidden curves are dropped.
+    void setSelectedKeys(std::vector<doc::KeyRef> keys);
+
+    /// Each curve's key value range shown as −1..1.
+    bool isNormalised() const { return m_normalised; }
+    void setNormalised(bool normalised);
+    void frameAll();
+    void frameSelected();
+    void deleteSelectedKeys();
+
+    QAction *tangentAction(anim::TangentType type) const;
+    QAction *preInfinityAction(anim::InfinityType type) const;
+    QAction *postInfinityAction(anim::InfinityType type) const;
+    /// Checkable: checked when every curve of the selected keys is weighted.
+    QAction *weightedAction() const { return m_weighted; }
+    QAction *normaliseAction() const { return m_normalise; }
+    QAction *frameAllAction() const { return m_frameAll; }
+    QAction *frameSelectedAction() const { return m_frameSelected; }
+    QAction *deleteKeysAction() const { return m_deleteKeys; }
+
+signals:
+    /// An edit was refused; `message` says why, for the status bar.
+    void refused(const QString &message);
+    void selectedKeysChanged();
+
+private:
+    friend class GraphCanvas;
+
+    void buildActions();
+    void rebuildChannels();
+    void updateLabels();
+    void onSceneChanged(const doc::ChangeEvent &event);
+    void onItemChanged(QListWidgetItem *item);
+    void pruneSelection();
+    void updateActions();
+    std::vector<doc::ChannelRef> selectedCurves() const;
+    void setTangentType(anim::TangentType type);
+    void setInfinity(bool pre, anim::InfinityType type);
+    void setWeighted(bool weighted);
+    bool push(doc::SceneCommand *command);
+
+    doc::Scene &m_scene;
+    doc::SelectionModel &m_selection;
+    QListWidget *m_channelList = nullptr;
+    GraphCanvas *m_canvas = nullptr;
+    std::vector<doc::ChannelRef> m_channels;
+    /// Unchecked channels, remembered while their node stays selected or comes back.
+    std::vector<doc::ChannelRef> m_hidden;
+    std::vector<doc::KeyRef> m_selectedKeys;
+    bool m_normalised = false;
+    bool m_updatingList = false;
+    bool m_editing = false; ///< inside push(): the editor fixes its key selection itself
+
+    std::map<anim::TangentType, QAction *> m_tangentActions;
+    std::map<anim::InfinityType, QAction *> m_preActions;
+    std::map<anim::InfinityType, QAction *> m_postActions;
+    QAction *m_weighted = nullptr;
+    QAction *m_normalise = nullptr;
+    QAction *m_frameAll = nullptr;
+    QAction *m_frameSelected = nullptr;
+    QAction *m_deleteKeys = nullptr;
+};
+
+} // namespace fourveo::ui

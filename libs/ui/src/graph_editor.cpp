@@ -1,0 +1,417 @@
+#include <fourveo/ui/graph_editor.h>
+
+#include "graph_editor_canvas.h"
+
+#include <fourveo/ui/channel_style.h>
+
+#include <fourveo/document/animation_commands.h>
+#include <fourveo/document/change_event.h>
+#include <fourveo/document/scene.h>
+#include <fourveo/document/selection_model.h>
+
+#include <fourveo/anim/curve.h>
+
+#include <QAction>
+#include <QBoxLayout>
+#include <QListWidget>
+#include <QMenu>
+#include <QSplitter>
+#include <QToolBar>
+#include <QToolButton>
+
+#include <algorithm>
+
+namespace fourveo::ui {
+
+namespace {
+
+constexpr int kNodeRole = Qt::UserRole;
+constexpr int kChannelRole = Qt::UserRole + 1;
+constexpr double kFrameMargin = 30.0; // pixels around framed keys
+
+bool contains(const std::vector<doc::ChannelRef> &refs, const doc::ChannelRef &ref) {
+    return std::find(refs.begin(), refs.end(), ref) != refs.end();
+}
+
+doc::ChannelRef refOf(const QListWidgetItem *item) {
+    return {item->data(kNodeRole).toULongLong(), doc::channelAt(item->data(kChannelRole).toInt())};
+}
+
+} // namespace
+
+GraphEditor::GraphEditor(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent)
+    : QWidget(parent)
+    , m_scene(scene)
+    , m_selection(selection)
+    , m_channelList(new QListWidget(this))
+    , m_canvas(new GraphCanvas(*this)) {
+    setObjectName(QStringLiteral("graphEditor"));
+    m_channelList->setObjectName(QStringLiteral("graphChannels"));
+    m_channelList->setToolTip(tr("Animated channels of the selection: uncheck to hide a curve"));
+    buildActions();
+
+    auto *toolBar = new QToolBar(this);
+    toolBar->setIconSize(QSize(16, 16));
+    toolBar->addAction(m_frameAll);
+    toolBar->addAction(m_frameSelected);
+    toolBar->addAction(m_normalise);
+    toolBar->addSeparator();
+    for (int t = 0; t <= int(anim::TangentType::Fixed); ++t)
+        toolBar->addAction(m_tangentActions.at(anim::TangentType(t)));
+    toolBar->addSeparator();
+    for (const bool pre : {true, false}) {
+        auto *menu = new QMenu(pre ? tr("Pre Infinity") : tr("Post Infinity"), this);
+        for (int t = 0; t <= int(anim::InfinityType::Oscillate); ++t)
+            menu->addAction((pre ? m_preActions : m_postActions).at(anim::InfinityType(t)));
+        auto *button = new QToolButton(toolBar);
+        button->setText(menu->title());
+        button->setToolTip(pre ? tr("What the selected keys' curves do before their first key")
+                               : tr("What the selected keys' curves do after their last key"));
+        button->setMenu(menu);
+        button->setPopupMode(QToolButton::InstantPopup);
+        toolBar->addWidget(button);
+    }
+    toolBar->addAction(m_weighted);
+
+    auto *splitter = new QSplitter(Qt::Horizontal, this);
+    splitter->addWidget(m_channelList);
+    splitter->addWidget(m_canvas);
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+    splitter->setSizes({160, 600});
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(toolBar);
+    layout->addWidget(splitter, 1);
+
+    connect(&m_scene, &doc::Scene::changed, this, &GraphEditor::onSceneChanged);
+    connect(&m_scene, &doc::Scene::currentFrameChanged, m_canvas,
+            static_cast<void (QWidget::*)()>(&QWidget::update));
+    connect(&m_selection, &doc::SelectionModel::selectionChanged, this, [this] {
+        rebuildChannels();
+        frameAll();
+    });
+    connect(m_channelList, &QListWidget::itemChanged, this, &GraphEditor::onItemChanged);
+    rebuildChannels();
+    frameAll();
+}
+
+GraphEditor::~GraphEditor() = default;
+
+QWidget *GraphEditor::canvas() const {
+    return m_canvas;
+}
+
+const GraphView &GraphEditor::view() const {
+    return m_canvas->view();
+}
+
+void GraphEditor::buildActions() {
+    struct Named {
+        anim::TangentType type;
+        const char *text;
+        const char *tip;
+    };
+    const Named tangents[] = {
+        {anim::TangentType::Auto, QT_TR_NOOP("Auto"),
+         QT_TR_NOOP("Clamped auto tangents: smooth, never overshooting the keys")},
+        {anim::TangentType::Spline, QT_TR_NOOP("Spline"),
+         QT_TR_NOOP("Spline tangents: the slope of the neighbouring keys")},
+        {anim::TangentType::Linear, QT_TR_NOOP("Linear"),
+         QT_TR_NOOP("Linear tangents: straight to the neighbouring keys")},
+        {anim::TangentType::Flat, QT_TR_NOOP("Flat"), QT_TR_NOOP("Flat tangents: zero slope")},
+        {anim::TangentType::Stepped, QT_TR_NOOP("Stepped"),
+         QT_TR_NOOP("Stepped: hold the key's value until the next key")},
+        {anim::TangentType::SteppedNext, QT_TR_NOOP("Stepped Next"),
+         QT_TR_NOOP("Stepped next: jump to the next key's value right after the key")},
+        {anim::TangentType::Fixed, QT_TR_NOOP("Fixed"),
+         QT_TR_NOOP("Fixed tangents: keep their vectors when keys change")},
+    };
+    for (const Named &n : tangents) {
+        auto *action = new QAction(tr(n.text), this);
+        action->setToolTip(tr(n.tip));
+        action->setStatusTip(tr(n.tip));
+        const anim::TangentType type = n.type;
+        connect(action, &QAction::triggered, this, [this, type] { setTangentType(type); });
+        m_tangentActions[type] = action;
+    }
+    struct NamedInfinity {
+        anim::InfinityType type;
+        const char *text;
+    };
+    const NamedInfinity infinities[] = {
+        {anim::InfinityType::Constant, QT_TR_NOOP("Constant")},
+        {anim::InfinityType::Linear, QT_TR_NOOP("Linear")},
+        {anim::InfinityType::Cycle, QT_TR_NOOP("Cycle")},
+        {anim::InfinityType::CycleWithOffset, QT_TR_NOOP("Cycle with Offset")},
+        {anim::InfinityType::Oscillate, QT_TR_NOOP("Oscillate")},
+    };
+    for (const NamedInfinity &n : infinities) {
+        const anim::InfinityType type = n.type;
+        auto *pre = new QAction(tr(n.text), this);
+        connect(pre, &QAction::triggered, this, [this, type] { setInfinity(true, type); });
+        m_preActions[type] = pre;
+        auto *post = new QAction(tr(n.text), this);
+        connect(post, &QAction::triggered, this, [this, type] { setInfinity(false, type); });
+        m_postActions[type] = post;
+    }
+    m_weighted = new QAction(tr("Weighted"), this);
+    m_weighted->setCheckable(true);
+    m_weighted->setToolTip(tr("Weighted tangents on the selected keys' curves: handle "
+                              "lengths shape the curve"));
+    connect(m_weighted, &QAction::triggered, this, &GraphEditor::setWeighted);
+    m_normalise = new QAction(tr("Normalise"), this);
+    m_normalise->setCheckable(true);
+    m_normalise->setToolTip(tr("Show every curve's key values as -1 to 1"));
+    connect(m_normalise, &QAction::triggered, this, &GraphEditor::setNormalised);
+    m_frameAll = new QAction(tr("Frame All"), this);
+    m_frameAll->setToolTip(tr("Frame all shown curves (A)"));
+    connect(m_frameAll, &QAction::triggered, this, &GraphEditor::frameAll);
+    m_frameSelected = new QAction(tr("Frame Selected"), this);
+    m_frameSelected->setToolTip(tr("Frame the selected keys (F)"));
+    connect(m_frameSelected, &QAction::triggered, this, &GraphEditor::frameSelected);
+    m_deleteKeys = new QAction(tr("Delete Keys"), this);
+    m_deleteKeys->setToolTip(tr("Delete the selected keys (Delete)"));
+    connect(m_deleteKeys, &QAction::triggered, this, &GraphEditor::deleteSelectedKeys);
+    updateActions();
+}
+
+QAction *GraphEditor::tangentAction(anim::TangentType type) const {
+    return m_tangentActions.at(type);
+}
+
+QAction *GraphEditor::preInfinityAction(anim::InfinityType type) const {
+    return m_preActions.at(type);
+}
+
+QAction *GraphEditor::postInfinityAction(anim::InfinityType type) const {
+    return m_postActions.at(type);
+}
+
+// --- Channels ------------------------------------------------------------------------------
+
+void GraphEditor::rebuildChannels() {
+    std::vector<doc::ChannelRef> channels;
+    for (const doc::NodeId id : m_selection.selected()) {
+        const doc::Node *node = m_scene.node(id);
+        if (!node)
+            continue;
+        for (int c = 0; c < doc::kChannelCount; ++c)
+            if (node->curve(doc::channelAt(c)))
+                channels.push_back({id, doc::channelAt(c)});
+    }
+    if (channels != m_channels) {
+        m_channels = std::move(channels);
+        m_updatingList = true;
+        m_channelList->clear();
+        for (const doc::ChannelRef &ref : m_channels) {
+            auto *item = new QListWidgetItem(m_channelList);
+            item->setData(kNodeRole, QVariant::fromValue<qulonglong>(ref.node));
+            item->setData(kChannelRole, doc::channelIndex(ref.channel));
+            item->setForeground(channelColor(ref.channel));
+            item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable);
+            item->setCheckState(contains(m_hidden, ref) ? Qt::Unchecked : Qt::Checked);
+        }
+        m_updatingList = false;
+    }
+    updateLabels();
+    pruneSelection();
+    m_canvas->update();
+}
+
+void GraphEditor::updateLabels() {
+    for (int row = 0; row < m_channelList->count(); ++row) {
+        QListWidgetItem *item = m_channelList->item(row);
+        const doc::ChannelRef ref = refOf(item);
+        const doc::Node *node = m_scene.node(ref.node);
+        const QString label = (node ? QString::fromStdString(node->name()) : QString()) +
+                              QLatin1Char('.') + channelLabel(ref.channel);
+        if (item->text() != label) {
+            m_updatingList = true;
+            item->setText(label);
+            m_updatingList = false;
+        }
+    }
+}
+
+void GraphEditor::onItemChanged(QListWidgetItem *item) {
+    if (m_updatingList)
+        return;
+    const doc::ChannelRef ref = refOf(item);
+    const bool hide = item->checkState() != Qt::Checked;
+    const auto it = std::find(m_hidden.begin(), m_hidden.end(), ref);
+    if (hide && it == m_hidden.end())
+        m_hidden.push_back(ref);
+    else if (!hide && it != m_hidden.end())
+        m_hidden.erase(it);
+    pruneSelection();
+    m_canvas->update();
+}
+
+std::vector<doc::ChannelRef> GraphEditor::shownCurves() const {
+    std::vector<doc::ChannelRef> shown;
+    for (const doc::ChannelRef &ref : m_channels)
+        if (!contains(m_hidden, ref))
+            shown.push_back(ref);
+    return shown;
+}
+
+bool GraphEditor::isShown(const doc::ChannelRef &channel) const {
+    return contains(m_channels, channel) && !contains(m_hidden, channel);
+}
+
+void GraphEditor::onSceneChanged(const doc::ChangeEvent &event) {
+    using Kind = doc::ChangeEvent::Kind;
+    switch (event.kind) {
+    case Kind::SceneReset:
+    case Kind::NodeAdded:
+    case Kind::NodeRemoved:
+        rebuildChannels();
+        break;
+    case Kind::NodeRenamed:
+        if (m_selection.isSelected(event.node))
+            updateLabels();
+        break;
+    case Kind::CurveChanged: {
+        if (!m_selection.isSelected(event.node) || !event.channel)
+            break;
+        const doc::Node *node = m_scene.node(event.node);
+        const bool animated = node && node->curve(*event.channel);
+        if (animated != contains(m_channels, {event.node, *event.channel})) {
+            rebuildChannels(); // a curve came or went
+        } else {
+            if (!m_editing)
+                pruneSelection();
+            updateActions();
+            m_canvas->update();
+        }
+        break;
+    }
+    default:
+        break;
+    }
+}
+
+// --- Key selection -------------------------------------------------------------------------
+
+void GraphEditor::setSelectedKeys(std::vector<doc::KeyRef> keys) {
+    std::vector<doc::KeyRef> kept;
+    for (const doc::KeyRef &key : keys) {
+        const doc::Node *node = m_scene.node(key.node);
+        const anim::Curve *curve = node ? node->curve(key.channel) : nullptr;
+        if (curve && curve->findKey(key.frame) && isShown({key.node, key.channel}) &&
+            std::find(kept.begin(), kept.end(), key) == kept.end())
+            kept.push_back(key);
+    }
+    if (kept == m_selectedKeys)
+        return;
+    m_selectedKeys = std::move(kept);
+    updateActions();
+    m_canvas->update();
+    emit selectedKeysChanged();
+}
+
+void GraphEditor::pruneSelection() {
+    setSelectedKeys(m_selectedKeys);
+}
+
+std::vector<doc::ChannelRef> GraphEditor::selectedCurves() const {
+    std::vector<doc::ChannelRef> curves;
+    for (const doc::KeyRef &key : m_selectedKeys)
+        if (!contains(curves, {key.node, key.channel}))
+            curves.push_back({key.node, key.channel});
+    return curves;
+}
+
+void GraphEditor::updateActions() {
+    const bool keys = !m_selectedKeys.empty();
+    for (auto &[type, action] : m_tangentActions)
+        action->setEnabled(keys);
+    for (auto *actions : {&m_preActions, &m_postActions})
+        for (auto &[type, action] : *actions)
+            action->setEnabled(keys);
+    m_deleteKeys->setEnabled(keys);
+    m_weighted->setEnabled(keys);
+    bool weighted = keys;
+    for (const doc::ChannelRef &ref : selectedCurves()) {
+        const doc::Node *node = m_scene.node(ref.node);
+        const anim::Curve *curve = node ? node->curve(ref.channel) : nullptr;
+        weighted = weighted && curve && curve->isWeighted();
+    }
+    m_weighted->setChecked(weighted);
+}
+
+// --- View ----------------------------------------------------------------------------------
+
+void GraphEditor::setNormalised(bool normalised) {
+    m_normalise->setChecked(normalised);
+    if (normalised == m_normalised)
+        return;
+    m_normalised = normalised;
+    frameAll();
+}
+
+void GraphEditor::frameAll() {
+    if (const auto bounds = m_canvas->keyBounds(m_canvas->allShownKeys()))
+        m_canvas->view().frameRect(*bounds, kFrameMargin);
+    m_canvas->update();
+}
+
+void GraphEditor::frameSelected() {
+    const auto bounds = m_canvas->keyBounds(m_selectedKeys);
+    if (!bounds) {
+        frameAll(); // as Maya's F without a selection
+        return;
+    }
+    m_canvas->view().frameRect(*bounds, kFrameMargin);
+    m_canvas->update();
+}
+
+// --- Edits ---------------------------------------------------------------------------------
+
+bool GraphEditor::push(doc::SceneCommand *command) {
+    std::string error;
+    m_editing = true;
+    const bool pushed = m_scene.push(command, &error);
+    m_editing = false;
+    if (!pushed)
+        emit refused(tr("The graph editor could not make that change: %1")
+                         .arg(QString::fromStdString(error)));
+    return pushed;
+}
+
+void GraphEditor::deleteSelectedKeys() {
+    if (m_selectedKeys.empty())
+        return;
+    if (push(new doc::DeleteKeysCommand(m_scene, m_selectedKeys)))
+        setSelectedKeys({});
+}
+
+void GraphEditor::setTangentType(anim::TangentType type) {
+    if (m_selectedKeys.empty())
+        return;
+    doc::TangentChange change;
+    // Stepping is a property of a key's out side, as Maya's stepped buttons set it.
+    if (type != anim::TangentType::Stepped && type != anim::TangentType::SteppedNext)
+        change.inType = type;
+    change.outType = type;
+    push(new doc::SetTangentsCommand(m_scene, m_selectedKeys, change));
+}
+
+void GraphEditor::setInfinity(bool pre, anim::InfinityType type) {
+    const std::vector<doc::ChannelRef> curves = selectedCurves();
+    if (curves.empty())
+        return;
+    push(new doc::SetInfinityCommand(m_scene, curves, pre ? std::optional(type) : std::nullopt,
+                                     pre ? std::nullopt : std::optional(type)));
+}
+
+void GraphEditor::setWeighted(bool weighted) {
+    const std::vector<doc::ChannelRef> curves = selectedCurves();
+    if (!curves.empty())
+        push(new doc::SetCurveWeightedCommand(m_scene, curves, weighted));
+    updateActions(); // the check mark shows the curves, also when nothing changed
+}
+
+} // namespace fourveo::ui

@@ -1,0 +1,498 @@
+#include "graph_editor_canvas.h"
+
+#include <fourveo/ui/channel_style.h>
+#include <fourveo/ui/graph_editor.h>
+#include <fourveo/ui/graph_editor_sampling.h>
+
+#include <fourveo/document/animation_commands.h>
+#include <fourveo/document/scene.h>
+
+#include <fourveo/anim/curve.h>
+
+#include <QAction>
+#include <QContextMenuEvent>
+#include <QCoreApplication>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QUndoStack>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fourveo::ui {
+
+namespace {
+
+constexpr double kKeySize = 6.0;       // key squares, pixels
+constexpr double kPickRadius = 6.0;    // how close a click must be to a key or handle
+constexpr double kHandleLength = 40.0; // non-weighted tangent handles, pixels
+constexpr double kMinTangentX = 1e-3;  // frames: a handle dragged past its key turns vertical
+const QColor kBackground(58, 58, 58), kGridLine(72, 72, 72), kAxisLine(40, 40, 40),
+    kGridText(150, 150, 150), kKey(15, 15, 15), kSelectedKey(255, 255, 255),
+    kHandleLine(150, 120, 80), kCurrentFrame(220, 60, 60);
+
+std::pair<doc::NodeId, int> keyOf(const doc::ChannelRef &ref) {
+    return {ref.node, doc::channelIndex(ref.channel)};
+}
+
+doc::ChannelRef channelOf(const doc::KeyRef &key) {
+    return {key.node, key.channel};
+}
+
+bool contains(const std::vector<doc::KeyRef> &keys, const doc::KeyRef &key) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+} // namespace
+
+GraphCanvas::GraphCanvas(GraphEditor &editor)
+    : QWidget(&editor)
+    , m_editor(editor) {
+    setObjectName(QStringLiteral("graphCanvas"));
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(false);
+    setMinimumSize(120, 80);
+    m_view.pixels = QRectF(rect());
+}
+
+// --- What is shown -------------------------------------------------------------------------
+
+ValueMapping GraphCanvas::mappingFor(const doc::ChannelRef &ref, const anim::Curve &curve) const {
+    if (!m_editor.isNormalised())
+        return {};
+    if (m_drag != Drag::None) {
+        const auto it = m_frozen.find(keyOf(ref));
+        if (it != m_frozen.end())
+            return it->second;
+    }
+    return ValueMapping::normalising(curve);
+}
+
+std::vector<GraphCanvas::Shown> GraphCanvas::shownCurves() const {
+    std::vector<Shown> shown;
+    for (const doc::ChannelRef &ref : m_editor.shownCurves()) {
+        const doc::Node *node = m_editor.m_scene.node(ref.node);
+        const anim::Curve *curve = node ? node->curve(ref.channel) : nullptr;
+        if (curve && !curve->empty())
+            shown.push_back({ref, curve, mappingFor(ref, *curve), channelColor(ref.channel)});
+    }
+    return shown;
+}
+
+QPointF GraphCanvas::keyPixel(const Shown &shown, double frame, double value) const {
+    return m_view.toPixel(frame, shown.mapping.toDisplay(value));
+}
+
+std::vector<doc::KeyRef> GraphCanvas::allShownKeys() const {
+    std::vector<doc::KeyRef> keys;
+    for (const Shown &s : shownCurves())
+        for (const anim::Key &key : s.curve->keys())
+            keys.push_back({s.ref.node, s.ref.channel, key.frame});
+    return keys;
+}
+
+std::optional<QRectF> GraphCanvas::keyBounds(const std::vector<doc::KeyRef> &keys) const {
+    std::optional<QRectF> bounds;
+    for (const Shown &s : shownCurves()) {
+        for (const anim::Key &key : s.curve->keys()) {
+            if (!contains(keys, {s.ref.node, s.ref.channel, key.frame}))
+                continue;
+            const QPointF p(key.frame, s.mapping.toDisplay(key.value));
+            if (!bounds)
+                bounds = QRectF(p, p);
+            else
+                bounds = QRectF(
+                    QPointF(std::min(bounds->left(), p.x()), std::min(bounds->top(), p.y())),
+                    QPointF(std::max(bounds->right(), p.x()), std::max(bounds->bottom(), p.y())));
+        }
+    }
+    return bounds;
+}
+
+std::vector<GraphCanvas::Handle> GraphCanvas::handles() const {
+    std::vector<Handle> result;
+    const double fpp = m_view.framesPerPixel();
+    const double vpp = m_view.valuesPerPixel();
+    for (const Shown &s : shownCurves()) {
+        for (const anim::Key &key : s.curve->keys()) {
+            const doc::KeyRef ref{s.ref.node, s.ref.channel, key.frame};
+            if (!contains(m_editor.selectedKeys(), ref))
+                continue;
+            const QPointF at = keyPixel(s, key.frame, key.value);
+            for (const bool out : {false, true}) {
+                const anim::Tangent &t = out ? key.out : key.in;
+                // The tangent vector in pixels (y down); the in handle points back in time.
+                QPointF d(t.x / fpp, -(t.y / s.mapping.scale) / vpp);
+                if (s.curve->isWeighted()) {
+                    d /= 3.0; // the Bezier control point
+                } else {
+                    const double length = std::hypot(d.x(), d.y());
+                    if (length < 1e-9)
+                        continue;
+                    d *= kHandleLength / length;
+                }
+                result.push_back({ref, out, out ? at + d : at - d});
+            }
+        }
+    }
+    return result;
+}
+
+std::optional<doc::KeyRef> GraphCanvas::keyAt(const QPointF &pixel) const {
+    std::optional<doc::KeyRef> best;
+    double bestDistance = kPickRadius;
+    for (const Shown &s : shownCurves()) {
+        for (const anim::Key &key : s.curve->keys()) {
+            const QPointF d = keyPixel(s, key.frame, key.value) - pixel;
+            const double distance = std::max(std::abs(d.x()), std::abs(d.y()));
+            if (distance <= bestDistance) {
+                bestDistance = distance;
+                best = doc::KeyRef{s.ref.node, s.ref.channel, key.frame};
+            }
+        }
+    }
+    return best;
+}
+
+std::optional<GraphCanvas::Handle> GraphCanvas::handleAt(const QPointF &pixel) const {
+    std::optional<Handle> best;
+    double bestDistance = kPickRadius;
+    for (const Handle &h : handles()) {
+        const QPointF d = h.pixel - pixel;
+        const double distance = std::hypot(d.x(), d.y());
+        if (distance <= bestDistance) {
+            bestDistance = distance;
+            best = h;
+        }
+    }
+    return best;
+}
+
+// --- Drawing -------------------------------------------------------------------------------
+
+void GraphCanvas::paintEvent(QPaintEvent *) {
+    QPainter painter(this);
+    painter.fillRect(rect(), kBackground);
+    drawGrid(painter);
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    drawCurves(painter);
+
+    const double x = m_view.frameToPixel(m_editor.m_scene.currentFrame());
+    painter.setPen(QPen(kCurrentFrame, 1.5));
+    painter.drawLine(QPointF(x, 0.0), QPointF(x, height()));
+
+    if (m_drag == Drag::Box) {
+        painter.setPen(QPen(Qt::white, 1.0, Qt::DashLine));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawRect(QRectF(m_pressPos, m_lastPos).normalized());
+    }
+    if (m_editor.shownCurves().empty()) {
+        painter.setPen(kGridText);
+        painter.drawText(
+            rect(), Qt::AlignCenter,
+            QCoreApplication::translate("fourveo::ui::GraphEditor",
+                                        "Select animated nodes to see their curves here"));
+    }
+}
+
+void GraphCanvas::drawGrid(QPainter &painter) const {
+    const double frameStep = gridStep(m_view.framesPerPixel(), 60.0);
+    const double valueStep = gridStep(m_view.valuesPerPixel(), 40.0);
+    const QFontMetrics metrics(font());
+    for (double f = std::ceil(m_view.frameMin / frameStep) * frameStep; f <= m_view.frameMax;
+         f += frameStep) {
+        const double x = m_view.frameToPixel(f);
+        painter.setPen(std::abs(f) < frameStep * 1e-6 ? kAxisLine : kGridLine);
+        painter.drawLine(QPointF(x, 0.0), QPointF(x, height()));
+        painter.setPen(kGridText);
+        painter.drawText(QPointF(x + 3.0, metrics.ascent() + 2.0), QString::number(f, 'g', 6));
+    }
+    for (double v = std::ceil(m_view.valueMin / valueStep) * valueStep; v <= m_view.valueMax;
+         v += valueStep) {
+        const double y = m_view.valueToPixel(v);
+        painter.setPen(std::abs(v) < valueStep * 1e-6 ? kAxisLine : kGridLine);
+        painter.drawLine(QPointF(0.0, y), QPointF(width(), y));
+        painter.setPen(kGridText);
+        const double shown = std::abs(v) < valueStep * 1e-6 ? 0.0 : v;
+        painter.drawText(QPointF(3.0, y - 3.0), QString::number(shown, 'g', 6));
+    }
+}
+
+void GraphCanvas::drawCurves(QPainter &painter) const {
+    const std::vector<Shown> shown = shownCurves();
+    for (const Shown &s : shown) {
+        const auto parts =
+            sampleCurve(*s.curve, m_view.frameMin, m_view.frameMax, 2.0 * m_view.framesPerPixel());
+        for (const CurvePolyline &part : parts) {
+            QPainterPath path;
+            for (std::size_t i = 0; i < part.points.size(); ++i) {
+                const QPointF p = keyPixel(s, part.points[i].x(), part.points[i].y());
+                if (i == 0)
+                    path.moveTo(p);
+                else
+                    path.lineTo(p);
+            }
+            painter.setPen(QPen(s.colour, 1.5, part.infinity ? Qt::DashLine : Qt::SolidLine));
+            painter.setBrush(Qt::NoBrush);
+            painter.drawPath(path);
+        }
+    }
+    for (const Handle &h : handles()) {
+        const Shown *s = nullptr;
+        for (const Shown &c : shown)
+            if (c.ref == channelOf(h.key))
+                s = &c;
+        const auto index = s ? s->curve->findKey(h.key.frame) : std::nullopt;
+        if (!index)
+            continue;
+        const anim::Key &key = s->curve->key(*index);
+        painter.setPen(QPen(kHandleLine, 1.0));
+        painter.drawLine(keyPixel(*s, key.frame, key.value), h.pixel);
+        painter.setBrush(kHandleLine);
+        painter.drawEllipse(h.pixel, 3.0, 3.0);
+    }
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    for (const Shown &s : shown) {
+        for (const anim::Key &key : s.curve->keys()) {
+            const bool selected =
+                contains(m_editor.selectedKeys(), {s.ref.node, s.ref.channel, key.frame});
+            const QPointF p = keyPixel(s, key.frame, key.value);
+            const QRectF square(p.x() - kKeySize / 2, p.y() - kKeySize / 2, kKeySize, kKeySize);
+            painter.setPen(selected ? kKey : s.colour);
+            painter.setBrush(selected ? kSelectedKey : kKey);
+            painter.drawRect(square);
+        }
+    }
+}
+
+void GraphCanvas::resizeEvent(QResizeEvent *) {
+    // Keep the graph window: a bigger widget shows the same frames and values larger.
+    m_view.pixels = QRectF(0.0, 0.0, std::max(width(), 1), std::max(height(), 1));
+}
+
+// --- Input ---------------------------------------------------------------------------------
+
+void GraphCanvas::startDrag(Drag drag, const QPointF &pos) {
+    m_drag = drag;
+    m_pressPos = m_lastPos = pos;
+    m_mergeUndo = false;
+    m_step = -1;
+    m_frozen.clear();
+    for (const Shown &s : shownCurves())
+        m_frozen[keyOf(s.ref)] = s.mapping;
+}
+
+void GraphCanvas::mousePressEvent(QMouseEvent *event) {
+    const QPointF pos = event->position();
+    if (m_drag != Drag::None)
+        return;
+    if (event->button() == Qt::MiddleButton) {
+        startDrag(Drag::Pan, pos);
+        return;
+    }
+    if (event->button() != Qt::LeftButton)
+        return;
+    const bool adds = event->modifiers() & Qt::ShiftModifier;
+    if (const auto handle = handleAt(pos); handle && !adds) {
+        startDrag(Drag::Tangent, pos);
+        m_handle = *handle;
+        m_handleMapping = m_frozen[keyOf(channelOf(handle->key))];
+        return;
+    }
+    if (const auto key = keyAt(pos)) {
+        std::vector<doc::KeyRef> keys = m_editor.selectedKeys();
+        if (!contains(keys, *key)) {
+            if (!adds)
+                keys.clear();
+            keys.push_back(*key);
+            m_editor.setSelectedKeys(keys);
+        }
+        startDrag(Drag::Keys, pos);
+        m_dragKeys = m_editor.selectedKeys();
+        m_appliedFrames = m_appliedValue = 0.0;
+        m_dragValueScale = m_frozen[keyOf(channelOf(*key))].scale;
+        return;
+    }
+    startDrag(Drag::Box, pos);
+    m_boxAdds = adds;
+}
+
+void GraphCanvas::mouseMoveEvent(QMouseEvent *event) {
+    const QPointF pos = event->position();
+    switch (m_drag) {
+    case Drag::None:
+        return;
+    case Drag::Pan:
+        m_view.pan(pos - m_lastPos);
+        break;
+    case Drag::Keys:
+        dragKeys(pos);
+        break;
+    case Drag::Tangent:
+        dragTangent(pos);
+        break;
+    case Drag::Box:
+        break;
+    }
+    m_lastPos = pos;
+    update();
+}
+
+void GraphCanvas::mouseReleaseEvent(QMouseEvent *event) {
+    const QPointF pos = event->position();
+    const bool ends =
+        (m_drag == Drag::Pan && event->button() == Qt::MiddleButton) ||
+        (m_drag != Drag::Pan && m_drag != Drag::None && event->button() == Qt::LeftButton);
+    if (!ends)
+        return;
+    if (m_drag == Drag::Keys)
+        dragKeys(pos);
+    else if (m_drag == Drag::Tangent)
+        dragTangent(pos);
+    else if (m_drag == Drag::Box)
+        finishBox(pos);
+    m_drag = Drag::None;
+    m_mergeUndo = false;
+    m_frozen.clear();
+    update();
+}
+
+bool GraphCanvas::pushDragStep(doc::SceneCommand *command) {
+    QUndoStack *stack = m_editor.m_scene.undoStack();
+    // A drag back to where it started makes its step obsolete and the stack drops it: the
+    // next push must start a new step instead of merging into the one before.
+    const bool merge = m_mergeUndo && stack->index() == m_step;
+    command->setMergeable(merge);
+    const int before = stack->index();
+    if (!m_editor.push(command))
+        return false;
+    if (!merge && stack->index() > before) {
+        m_mergeUndo = true;
+        m_step = stack->index();
+    }
+    return true;
+}
+
+void GraphCanvas::dragKeys(const QPointF &pos) {
+    if (m_dragKeys.empty())
+        return;
+    const QPointF delta = pos - m_pressPos;
+    // Whole frames, as Maya's default snapping; values follow the mouse.
+    const double frames = std::round(delta.x() * m_view.framesPerPixel());
+    const double value = -delta.y() * m_view.valuesPerPixel() * m_dragValueScale;
+    const double df = frames - m_appliedFrames;
+    const double dv = value - m_appliedValue;
+    if (df == 0.0 && dv == 0.0)
+        return;
+    if (!pushDragStep(new doc::MoveKeysCommand(m_editor.m_scene, m_dragKeys, df, dv, true)))
+        return; // e.g. onto a key that stays: the keys wait where they are
+    for (doc::KeyRef &key : m_dragKeys)
+        key.frame = anim::snapToFrame(key.frame + df);
+    m_appliedFrames = frames;
+    m_appliedValue = value;
+    m_editor.setSelectedKeys(m_dragKeys);
+}
+
+void GraphCanvas::dragTangent(const QPointF &pos) {
+    const doc::Node *node = m_editor.m_scene.node(m_handle.key.node);
+    const anim::Curve *curve = node ? node->curve(m_handle.key.channel) : nullptr;
+    const auto index = curve ? curve->findKey(m_handle.key.frame) : std::nullopt;
+    if (!index)
+        return;
+    const anim::Key &key = curve->key(*index);
+    const QPointF graph = m_view.toGraph(pos);
+    // From the key to the mouse in frames and value units; the in vector points back.
+    double x = graph.x() - key.frame;
+    double y = m_handleMapping.fromDisplay(graph.y()) - key.value;
+    if (!m_handle.out) {
+        x = -x;
+        y = -y;
+    }
+    if (x < kMinTangentX)
+        x = kMinTangentX;
+    std::array<double, 2> vector{x, y};
+    if (curve->isWeighted()) {
+        vector = {3.0 * x, 3.0 * y}; // the handle is the control point at a third
+    } else {
+        // Only the slope counts: keep the tangent's length along x.
+        const anim::Tangent &t = m_handle.out ? key.out : key.in;
+        const double length = t.x > 0.0 ? t.x : 1.0;
+        vector = {length, y / x * length};
+    }
+    doc::TangentChange change;
+    if (m_handle.out)
+        change.outVector = vector;
+    else
+        change.inVector = vector;
+    pushDragStep(new doc::SetTangentsCommand(m_editor.m_scene, {m_handle.key}, change));
+}
+
+void GraphCanvas::finishBox(const QPointF &pos) {
+    const QRectF box = QRectF(m_pressPos, pos).normalized();
+    std::vector<doc::KeyRef> keys =
+        m_boxAdds ? m_editor.selectedKeys() : std::vector<doc::KeyRef>{};
+    for (const Shown &s : shownCurves()) {
+        for (const anim::Key &key : s.curve->keys()) {
+            const doc::KeyRef ref{s.ref.node, s.ref.channel, key.frame};
+            if (box.contains(keyPixel(s, key.frame, key.value)) && !contains(keys, ref))
+                keys.push_back(ref);
+        }
+    }
+    m_editor.setSelectedKeys(std::move(keys));
+}
+
+void GraphCanvas::wheelEvent(QWheelEvent *event) {
+    // One notch (120) zooms by 1.2 about the cursor.
+    const double factor = std::pow(1.2, event->angleDelta().y() / 120.0);
+    m_view.zoomAbout(event->position(), factor, factor);
+    update();
+    event->accept();
+}
+
+void GraphCanvas::keyPressEvent(QKeyEvent *event) {
+    switch (event->key()) {
+    case Qt::Key_F:
+        m_editor.frameSelected();
+        break;
+    case Qt::Key_A:
+        m_editor.frameAll();
+        break;
+    case Qt::Key_Delete:
+    case Qt::Key_Backspace:
+        m_editor.deleteSelectedKeys();
+        break;
+    default:
+        QWidget::keyPressEvent(event);
+        return;
+    }
+    event->accept();
+}
+
+void GraphCanvas::contextMenuEvent(QContextMenuEvent *event) {
+    QMenu menu(this);
+    QMenu *tangents =
+        menu.addMenu(QCoreApplication::translate("fourveo::ui::GraphEditor", "Tangents"));
+    for (int t = 0; t <= int(anim::TangentType::Fixed); ++t)
+        tangents->addAction(m_editor.tangentAction(anim::TangentType(t)));
+    QMenu *pre =
+        menu.addMenu(QCoreApplication::translate("fourveo::ui::GraphEditor", "Pre Infinity"));
+    QMenu *post =
+        menu.addMenu(QCoreApplication::translate("fourveo::ui::GraphEditor", "Post Infinity"));
+    for (int t = 0; t <= int(anim::InfinityType::Oscillate); ++t) {
+        pre->addAction(m_editor.preInfinityAction(anim::InfinityType(t)));
+        post->addAction(m_editor.postInfinityAction(anim::InfinityType(t)));
+    }
+    menu.addAction(m_editor.weightedAction());
+    menu.addSeparator();
+    menu.addAction(m_editor.deleteKeysAction());
+    menu.addSeparator();
+    menu.addAction(m_editor.frameSelectedAction());
+    menu.addAction(m_editor.frameAllAction());
+    menu.addAction(m_editor.normaliseAction());
+    menu.exec(event->globalPos());
+}
+
+} // namespace fourveo::ui

@@ -1,0 +1,106 @@
+#pragma once
+// The graph editor's curve view: draws the shown curves, keys and tangent handles through a
+// GraphView, and turns mouse and key input into selections, view changes and commands pushed
+// through its GraphEditor. Private to the library: the editor is the public face.
+#include <fourveo/ui/graph_editor_view.h>
+
+#include <fourveo/document/channels.h>
+
+#include <QColor>
+#include <QWidget>
+
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+class QPainter;
+
+namespace fourveo::anim {
+class Curve;
+}
+namespace fourveo::doc {
+class SceneCommand;
+}
+
+namespace fourveo::ui {
+
+class GraphEditor;
+
+class GraphCanvas : public QWidget {
+public:
+    explicit GraphCanvas(GraphEditor &editor);
+
+    GraphView &view() { return m_view; }
+    const GraphView &view() const { return m_view; }
+
+    struct Shown {
+        doc::ChannelRef ref;
+        const anim::Curve *curve;
+        ValueMapping mapping;
+        QColor colour;
+    };
+    /// The checked curves with their current display mappings.
+    std::vector<Shown> shownCurves() const;
+    /// The rectangle (x frames, y display values) around `keys`, or nothing without keys.
+    std::optional<QRectF> keyBounds(const std::vector<doc::KeyRef> &keys) const;
+    /// Every key of the shown curves.
+    std::vector<doc::KeyRef> allShownKeys() const;
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
+    void contextMenuEvent(QContextMenuEvent *event) override;
+
+private:
+    enum class Drag { None, Keys, Tangent, Box, Pan };
+    struct Handle {
+        doc::KeyRef key;
+        bool out = false;
+        QPointF pixel;
+    };
+
+    ValueMapping mappingFor(const doc::ChannelRef &ref, const anim::Curve &curve) const;
+    QPointF keyPixel(const Shown &shown, double frame, double value) const;
+    std::vector<Handle> handles() const;
+    std::optional<doc::KeyRef> keyAt(const QPointF &pixel) const;
+    std::optional<Handle> handleAt(const QPointF &pixel) const;
+
+    void drawGrid(QPainter &painter) const;
+    void drawCurves(QPainter &painter) const;
+
+    void startDrag(Drag drag, const QPointF &pos);
+    void dragKeys(const QPointF &pos);
+    void dragTangent(const QPointF &pos);
+    void finishBox(const QPointF &pos);
+    /// Pushes one command of a drag: the first push starts an undo step, the others merge.
+    bool pushDragStep(doc::SceneCommand *command);
+
+    GraphEditor &m_editor;
+    GraphView m_view;
+
+    Drag m_drag = Drag::None;
+    QPointF m_pressPos;
+    QPointF m_lastPos;
+    bool m_boxAdds = false;
+    /// Mappings frozen at the start of a drag (normalised view only).
+    std::map<std::pair<doc::NodeId, int>, ValueMapping> m_frozen;
+    /// Key drag: where the keys are now, and the whole-frame and value offsets applied so far.
+    std::vector<doc::KeyRef> m_dragKeys;
+    double m_appliedFrames = 0.0;
+    double m_appliedValue = 0.0;
+    double m_dragValueScale = 1.0;
+    /// Tangent drag.
+    Handle m_handle;
+    ValueMapping m_handleMapping;
+    /// Merging: set after the push that started the drag's undo step, at stack index m_step.
+    bool m_mergeUndo = false;
+    int m_step = -1;
+};
+
+} // namespace fourveo::ui

@@ -1,0 +1,565 @@
+// The graph editor: its view transform and curve sampling checked against analytic values and
+// anim::evaluateCurve, then the widget driven with QTest mouse and key events at pixels the view
+// transform gives. Every edit is checked in the document, as one undo step, and after undo.
+#include "ui_test_util.h"
+
+#include <fourveo/ui/channel_style.h>
+#include <fourveo/ui/graph_editor.h>
+#include <fourveo/ui/graph_editor_sampling.h>
+#include <fourveo/ui/graph_editor_view.h>
+
+#include <fourveo/document/animation_commands.h>
+#include <fourveo/document/node_commands.h>
+#include <fourveo/document/selection_model.h>
+
+#include <fourveo/anim/curve.h>
+
+#include <QAction>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <cmath>
+#include <vector>
+
+using namespace fourveo;
+using anim::InfinityType;
+using anim::TangentType;
+using doc::Channel;
+using doc::KeyRef;
+using doc::NodeId;
+
+namespace {
+
+// Group A keyed on Tx (0 at 1, 5 at 10, 2 at 20) and Ty (1 at 5, 3 at 15); group B keyed on
+// Tz; A selected; the editor shown at a known size and framed on all its curves.
+struct Fixture {
+    doc::Scene scene;
+    doc::SelectionModel selection{scene};
+    NodeId a = doc::kNoNode;
+    NodeId b = doc::kNoNode;
+    std::unique_ptr<ui::GraphEditor> editor;
+
+    Fixture() {
+        scene.setShapeSource(&doc::test::shapeSource());
+        a = addGroup("A");
+        b = addGroup("B");
+        push(new doc::SetKeysCommand(scene, {{a, Channel::Tx, 1.0, 0.0},
+                                             {a, Channel::Tx, 10.0, 5.0},
+                                             {a, Channel::Tx, 20.0, 2.0},
+                                             {a, Channel::Ty, 5.0, 1.0},
+                                             {a, Channel::Ty, 15.0, 3.0},
+                                             {b, Channel::Tz, 8.0, 4.0}}));
+        selection.setSelection({a});
+        editor = std::make_unique<ui::GraphEditor>(scene, selection);
+        editor->resize(900, 500);
+        editor->show();
+        if (!QTest::qWaitForWindowExposed(editor.get()))
+            qFatal("fixture: the graph editor was not exposed");
+        editor->frameAll();
+    }
+    NodeId addGroup(const char *name) {
+        auto *command = new doc::AddNodeCommand(scene, doc::NodeType::Group, name);
+        const NodeId id = command->nodeId();
+        push(command);
+        return id;
+    }
+    void push(doc::SceneCommand *command) {
+        std::string error;
+        if (!scene.push(command, &error))
+            qFatal("fixture: %s", error.c_str());
+    }
+    const anim::Curve &curve(Channel channel, NodeId node = doc::kNoNode) const {
+        const anim::Curve *c = scene.node(node == doc::kNoNode ? a : node)->curve(channel);
+        if (!c)
+            qFatal("fixture: no curve");
+        return *c;
+    }
+    const anim::Key &key(Channel channel, double frame) const {
+        const anim::Curve &c = curve(channel);
+        const auto index = c.findKey(frame);
+        if (!index)
+            qFatal("fixture: no key at %g", frame);
+        return c.key(*index);
+    }
+    bool hasKey(Channel channel, double frame) const {
+        const anim::Curve *c = scene.node(a)->curve(channel);
+        return c && c->findKey(frame).has_value();
+    }
+    QWidget *canvas() const { return editor->canvas(); }
+    /// The pixel of a graph point, as the user would aim at it.
+    QPoint pixel(double frame, double value) const {
+        return editor->view().toPixel(frame, value).toPoint();
+    }
+    int steps() const { return scene.undoStack()->count(); }
+    void undo() { scene.undoStack()->undo(); }
+    void drag(QPoint from, QPoint to, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+        QTest::mousePress(canvas(), Qt::LeftButton, modifiers, from);
+        QTest::mouseMove(canvas(), (from + to) / 2);
+        QTest::mouseMove(canvas(), to);
+        QTest::mouseRelease(canvas(), Qt::LeftButton, modifiers, to);
+    }
+    QListWidgetItem *item(const QString &label) const {
+        const auto items = editor->channelList()->findItems(label, Qt::MatchExactly);
+        return items.size() == 1 ? items.front() : nullptr;
+    }
+};
+
+ui::GraphView testView() {
+    ui::GraphView view;
+    view.pixels = QRectF(10.0, 20.0, 400.0, 200.0);
+    view.frameMin = 0.0;
+    view.frameMax = 100.0;
+    view.valueMin = -5.0;
+    view.valueMax = 5.0;
+    return view;
+}
+
+bool near(double a, double b, double tolerance = 1e-9) {
+    return std::abs(a - b) <= tolerance;
+}
+
+} // namespace
+
+class TestGraphEditor : public QObject {
+    Q_OBJECT
+private slots:
+    void viewMapsFramesAndValuesToPixelsAndBack();
+    void zoomAboutAPointKeepsThatPointUnderIt();
+    void panMovesTheGraphWithTheMouse();
+    void framingFitsTheRectangleInsideTheMargins();
+    void normalisingMapsTheKeyRangeToMinusOneOne();
+    void sampledPointsAreTheCurvesValuesAndInfinityIsFlagged();
+    void channelListShowsTheSelectedNodesAnimatedChannels();
+    void channelListFollowsRenamesAndNewCurves();
+    void framingAllFitsEveryShownKey();
+    void fFramesTheSelectedKeys();
+    void wheelZoomsAboutTheCursorAndMiddleDragPans();
+    void clickSelectsAKeyAndShiftClickAdds();
+    void draggingAKeyMovesItToTheWholeFrameInOneUndoStep();
+    void draggingAKeyInTheNormalisedViewScalesTheValueByTheCurveRange();
+    void boxSelectionSelectsExactlyTheKeysInside();
+    void draggingATangentHandleSetsThatTangentInOneUndoStep();
+    void tangentActionsSetTheSelectedKeysTangentsInOneStep();
+    void postInfinityCycleRepeatsTheCurveAfterTheLastKey();
+    void preInfinityLinearContinuesBeforeTheFirstKey();
+    void weightedActionMakesTheSelectedCurvesWeighted();
+    void deleteRemovesTheSelectedKeysInOneStep();
+    void uncheckingAChannelHidesItsCurve();
+    void actionsNeedSelectedKeys();
+};
+
+void TestGraphEditor::viewMapsFramesAndValuesToPixelsAndBack() {
+    const ui::GraphView view = testView();
+    // Frame 0 at the left edge, value −5 at the bottom, 4 pixels a frame, 20 pixels a value.
+    QCOMPARE(view.toPixel(0.0, -5.0), QPointF(10.0, 220.0));
+    QCOMPARE(view.toPixel(100.0, 5.0), QPointF(410.0, 20.0));
+    QCOMPARE(view.toPixel(25.0, 0.0), QPointF(110.0, 120.0));
+    for (const QPointF graph : {QPointF(-3.25, 7.5), QPointF(42.0, -1.125), QPointF(1e3, 0.0)}) {
+        const QPointF back = view.toGraph(view.toPixel(graph.x(), graph.y()));
+        QVERIFY(near(back.x(), graph.x()));
+        QVERIFY(near(back.y(), graph.y()));
+    }
+}
+
+void TestGraphEditor::zoomAboutAPointKeepsThatPointUnderIt() {
+    ui::GraphView view = testView();
+    const QPointF cursor(137.0, 61.0);
+    const QPointF fixed = view.toGraph(cursor);
+    view.zoomAbout(cursor, 2.0, 4.0);
+    QVERIFY(near(view.frameMax - view.frameMin, 50.0));
+    QVERIFY(near(view.valueMax - view.valueMin, 2.5));
+    const QPointF after = view.toPixel(fixed.x(), fixed.y());
+    QVERIFY(near(after.x(), cursor.x()));
+    QVERIFY(near(after.y(), cursor.y()));
+    // Bad factors leave the view alone.
+    const ui::GraphView before = view;
+    view.zoomAbout(cursor, 0.0, std::nan(""));
+    QCOMPARE(view.frameMin, before.frameMin);
+    QCOMPARE(view.valueMax, before.valueMax);
+}
+
+void TestGraphEditor::panMovesTheGraphWithTheMouse() {
+    ui::GraphView view = testView();
+    const QPointF grabbed = view.toGraph(QPointF(200.0, 100.0));
+    view.pan(QPointF(40.0, -20.0));
+    // The graph point under the mouse moved with it.
+    const QPointF now = view.toPixel(grabbed.x(), grabbed.y());
+    QVERIFY(near(now.x(), 240.0));
+    QVERIFY(near(now.y(), 80.0));
+    QVERIFY(near(view.frameMin, -10.0)); // 40 px at 4 px a frame
+}
+
+void TestGraphEditor::framingFitsTheRectangleInsideTheMargins() {
+    ui::GraphView view = testView();
+    view.frameRect(QRectF(QPointF(10.0, -2.0), QPointF(30.0, 6.0)), 20.0);
+    QVERIFY(near(view.frameToPixel(10.0), 30.0));  // left + margin
+    QVERIFY(near(view.frameToPixel(30.0), 390.0)); // right − margin
+    QVERIFY(near(view.valueToPixel(6.0), 40.0));   // top + margin
+    QVERIFY(near(view.valueToPixel(-2.0), 200.0)); // bottom − margin
+    // A single point is padded by one unit each way and lands in the middle.
+    view.frameRect(QRectF(QPointF(7.0, 3.0), QPointF(7.0, 3.0)), 20.0);
+    QVERIFY(near(view.frameToPixel(7.0), 210.0));
+    QVERIFY(near(view.valueToPixel(3.0), 120.0));
+    QVERIFY(near(view.frameToPixel(8.0), 390.0));
+}
+
+void TestGraphEditor::normalisingMapsTheKeyRangeToMinusOneOne() {
+    anim::Curve curve;
+    curve.setKey(1.0, -4.0);
+    curve.setKey(5.0, 8.0);
+    curve.setKey(9.0, 2.0);
+    const ui::ValueMapping m = ui::ValueMapping::normalising(curve);
+    QVERIFY(near(m.toDisplay(-4.0), -1.0));
+    QVERIFY(near(m.toDisplay(8.0), 1.0));
+    QVERIFY(near(m.toDisplay(2.0), 0.0));
+    QVERIFY(near(m.fromDisplay(0.5), 5.0));
+    anim::Curve flat;
+    flat.setKey(1.0, 3.0);
+    flat.setKey(4.0, 3.0);
+    const ui::ValueMapping f = ui::ValueMapping::normalising(flat);
+    QVERIFY(near(f.toDisplay(3.0), 0.0));
+    QVERIFY(near(f.scale, 1.0));
+}
+
+void TestGraphEditor::sampledPointsAreTheCurvesValuesAndInfinityIsFlagged() {
+    anim::Curve curve;
+    curve.setKey(10.0, 0.0);
+    curve.setKey(20.0, 4.0, TangentType::Stepped, TangentType::Stepped);
+    curve.setKey(30.0, 1.0);
+    curve.setPostInfinity(InfinityType::Cycle);
+    const auto parts = ui::sampleCurve(curve, 0.0, 50.0, 0.5);
+    QCOMPARE(parts.size(), std::size_t(3));
+    QVERIFY(parts[0].infinity);
+    QVERIFY(!parts[1].infinity);
+    QVERIFY(parts[2].infinity);
+    QCOMPARE(parts[0].points.front().x(), 0.0);
+    QCOMPARE(parts[0].points.back().x(), 10.0);
+    QCOMPARE(parts[1].points.front().x(), 10.0);
+    QCOMPARE(parts[1].points.back().x(), 30.0);
+    QCOMPARE(parts[2].points.back().x(), 50.0);
+    bool keyFramesSampled = false;
+    for (const auto &part : parts) {
+        for (std::size_t i = 0; i < part.points.size(); ++i) {
+            const QPointF p = part.points[i];
+            QCOMPARE(p.y(), anim::evaluateCurve(curve, p.x()));
+            if (i > 0)
+                QVERIFY(p.x() > part.points[i - 1].x());
+            keyFramesSampled = keyFramesSampled || p.x() == 20.0;
+        }
+    }
+    QVERIFY(keyFramesSampled);
+    // The stepped span holds 4 up to just before 30, then jumps: both ends are sampled.
+    bool heldBeforeJump = false;
+    for (const QPointF p : parts[1].points)
+        heldBeforeJump = heldBeforeJump || (p.x() > 29.99 && p.x() < 30.0 && p.y() == 4.0);
+    QVERIFY(heldBeforeJump);
+    QVERIFY(ui::sampleCurve(curve, 5.0, 5.0, 1.0).empty());
+    QVERIFY(ui::sampleCurve(anim::Curve(), 0.0, 10.0, 1.0).empty());
+    QVERIFY(ui::sampleCurve(curve, 0.0, std::nan(""), 1.0).empty());
+}
+
+void TestGraphEditor::channelListShowsTheSelectedNodesAnimatedChannels() {
+    Fixture f;
+    QListWidget *list = f.editor->channelList();
+    QCOMPARE(list->count(), 2);
+    QCOMPARE(list->item(0)->text(), QStringLiteral("A.") + ui::channelLabel(Channel::Tx));
+    QCOMPARE(list->item(1)->text(), QStringLiteral("A.") + ui::channelLabel(Channel::Ty));
+    QCOMPARE(list->item(0)->foreground().color(), ui::channelColor(Channel::Tx));
+    QCOMPARE(list->item(1)->checkState(), Qt::Checked);
+    QCOMPARE(f.editor->shownCurves().size(), std::size_t(2));
+
+    f.selection.setSelection({f.b, f.a});
+    QCOMPARE(list->count(), 3);
+    QCOMPARE(list->item(0)->text(), QStringLiteral("B.") + ui::channelLabel(Channel::Tz));
+    f.selection.clear();
+    QCOMPARE(list->count(), 0);
+    QVERIFY(f.editor->shownCurves().empty());
+}
+
+void TestGraphEditor::channelListFollowsRenamesAndNewCurves() {
+    Fixture f;
+    f.push(new doc::RenameNodeCommand(f.scene, f.a, "Arm"));
+    QVERIFY(f.item(QStringLiteral("Arm.") + ui::channelLabel(Channel::Tx)));
+    f.push(new doc::SetKeysCommand(f.scene, {{f.a, Channel::Rxw, 3.0, 45.0}}));
+    QVERIFY(f.item(QStringLiteral("Arm.") + ui::channelLabel(Channel::Rxw)));
+    QCOMPARE(f.editor->channelList()->count(), 3);
+    f.undo();
+    QCOMPARE(f.editor->channelList()->count(), 2);
+}
+
+void TestGraphEditor::framingAllFitsEveryShownKey() {
+    Fixture f;
+    const ui::GraphView &view = f.editor->view();
+    const QRect area = f.canvas()->rect();
+    // Keys span frames 1..20 and values 0..5: the extreme keys sit inside the canvas.
+    for (const QPointF key : {QPointF(1.0, 0.0), QPointF(20.0, 2.0), QPointF(10.0, 5.0)})
+        QVERIFY(area.contains(view.toPixel(key.x(), key.y()).toPoint()));
+    QVERIFY(near(view.frameToPixel(1.0), 30.0));
+    QVERIFY(near(view.frameToPixel(20.0), area.width() - 30.0));
+    QVERIFY(near(view.valueToPixel(5.0), 30.0));
+    QVERIFY(near(view.valueToPixel(0.0), area.height() - 30.0));
+}
+
+void TestGraphEditor::fFramesTheSelectedKeys() {
+    Fixture f;
+    f.editor->setSelectedKeys({{f.a, Channel::Ty, 5.0}, {f.a, Channel::Ty, 15.0}});
+    QTest::keyClick(f.canvas(), Qt::Key_F);
+    const ui::GraphView &view = f.editor->view();
+    QVERIFY(near(view.frameToPixel(5.0), 30.0));
+    QVERIFY(near(view.frameToPixel(15.0), f.canvas()->width() - 30.0));
+    QVERIFY(near(view.valueToPixel(3.0), 30.0));
+    QVERIFY(near(view.valueToPixel(1.0), f.canvas()->height() - 30.0));
+    QTest::keyClick(f.canvas(), Qt::Key_A);
+    QVERIFY(near(view.frameToPixel(1.0), 30.0));
+    QVERIFY(near(view.frameToPixel(20.0), f.canvas()->width() - 30.0));
+}
+
+void TestGraphEditor::wheelZoomsAboutTheCursorAndMiddleDragPans() {
+    Fixture f;
+    const ui::GraphView &view = f.editor->view();
+    const QPoint cursor(200, 150);
+    const QPointF fixed = view.toGraph(cursor);
+    const double span = view.frameMax - view.frameMin;
+    QWheelEvent wheel(cursor, f.canvas()->mapToGlobal(cursor), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(f.canvas(), &wheel);
+    QVERIFY(near(view.frameMax - view.frameMin, span / 1.2));
+    QVERIFY(near(view.toPixel(fixed.x(), fixed.y()).x(), cursor.x(), 1e-6));
+    QVERIFY(near(view.toPixel(fixed.x(), fixed.y()).y(), cursor.y(), 1e-6));
+
+    const QPointF grabbed = view.toGraph(QPointF(300, 200));
+    QTest::mousePress(f.canvas(), Qt::MiddleButton, Qt::AltModifier, QPoint(300, 200));
+    QTest::mouseMove(f.canvas(), QPoint(330, 180));
+    QTest::mouseMove(f.canvas(), QPoint(350, 170));
+    QTest::mouseRelease(f.canvas(), Qt::MiddleButton, Qt::AltModifier, QPoint(350, 170));
+    QVERIFY(near(view.toPixel(grabbed.x(), grabbed.y()).x(), 350.0, 1e-6));
+    QVERIFY(near(view.toPixel(grabbed.x(), grabbed.y()).y(), 170.0, 1e-6));
+    QCOMPARE(f.steps(), 3); // the view is no undo step
+}
+
+void TestGraphEditor::clickSelectsAKeyAndShiftClickAdds() {
+    Fixture f;
+    QSignalSpy changed(f.editor.get(), &ui::GraphEditor::selectedKeysChanged);
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::NoModifier, f.pixel(10.0, 5.0));
+    QCOMPARE(f.editor->selectedKeys(), (std::vector<KeyRef>{{f.a, Channel::Tx, 10.0}}));
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::ShiftModifier, f.pixel(15.0, 3.0));
+    QCOMPARE(f.editor->selectedKeys(),
+             (std::vector<KeyRef>{{f.a, Channel::Tx, 10.0}, {f.a, Channel::Ty, 15.0}}));
+    // A plain click on another key selects only that one; on empty space, none.
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::NoModifier, f.pixel(1.0, 0.0));
+    QCOMPARE(f.editor->selectedKeys(), (std::vector<KeyRef>{{f.a, Channel::Tx, 1.0}}));
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::NoModifier, f.pixel(15.0, 0.5));
+    QVERIFY(f.editor->selectedKeys().empty());
+    QCOMPARE(changed.count(), 4);
+    QCOMPARE(f.steps(), 3); // selecting keys is no undo step
+}
+
+void TestGraphEditor::draggingAKeyMovesItToTheWholeFrameInOneUndoStep() {
+    Fixture f;
+    const ui::GraphView &view = f.editor->view();
+    const int before = f.steps();
+    const int dx = int(std::lround(3.0 / view.framesPerPixel())); // three frames later
+    const int dy = -40;                                           // up
+    const QPoint from = f.pixel(10.0, 5.0);
+    f.drag(from, from + QPoint(dx, dy));
+    const double value = 5.0 + 40.0 * view.valuesPerPixel();
+    QVERIFY(!f.hasKey(Channel::Tx, 10.0));
+    QVERIFY(near(f.key(Channel::Tx, 13.0).value, value));
+    QCOMPARE(f.curve(Channel::Tx).size(), std::size_t(3));
+    QCOMPARE(f.steps(), before + 1);
+    // The moved key stays selected, at its new frame.
+    QCOMPARE(f.editor->selectedKeys(), (std::vector<KeyRef>{{f.a, Channel::Tx, 13.0}}));
+    f.undo();
+    QCOMPARE(f.key(Channel::Tx, 10.0).value, 5.0);
+    QVERIFY(!f.hasKey(Channel::Tx, 13.0));
+    QCOMPARE(f.steps(), before + 1);
+    QCOMPARE(f.scene.undoStack()->index(), before);
+}
+
+void TestGraphEditor::draggingAKeyInTheNormalisedViewScalesTheValueByTheCurveRange() {
+    Fixture f;
+    f.editor->setNormalised(true);
+    // Tx's keys 0..5 show as −1..1: the key at 5 is drawn at display value 1.
+    const ui::GraphView &view = f.editor->view();
+    const QPoint from = f.pixel(10.0, 1.0);
+    f.drag(from, from + QPoint(0, -20));
+    const double value = 5.0 + 20.0 * view.valuesPerPixel() * 2.5; // half range 2.5
+    QVERIFY(near(f.key(Channel::Tx, 10.0).value, value, 1e-9));
+    QCOMPARE(f.steps(), 4);
+}
+
+void TestGraphEditor::boxSelectionSelectsExactlyTheKeysInside() {
+    Fixture f;
+    const int before = f.steps();
+    // Frames 9..21, values 1.5..5.5: Tx at 10 and 20 and Ty at 15, not Tx at 1 nor Ty at 5.
+    f.drag(f.pixel(9.0, 5.5), f.pixel(21.0, 1.5));
+    std::vector<KeyRef> expected{
+        {f.a, Channel::Tx, 10.0}, {f.a, Channel::Tx, 20.0}, {f.a, Channel::Ty, 15.0}};
+    QCOMPARE(f.editor->selectedKeys(), expected);
+    // Shift adds a second box: around Tx at 1 only.
+    f.drag(f.pixel(0.0, 0.5), f.pixel(2.0, -0.5), Qt::ShiftModifier);
+    expected.push_back({f.a, Channel::Tx, 1.0});
+    QCOMPARE(f.editor->selectedKeys(), expected);
+    // A box around nothing clears the selection.
+    f.drag(f.pixel(2.0, 4.5), f.pixel(4.0, 3.5));
+    QVERIFY(f.editor->selectedKeys().empty());
+    QCOMPARE(f.steps(), before);
+}
+
+void TestGraphEditor::draggingATangentHandleSetsThatTangentInOneUndoStep() {
+    Fixture f;
+    const ui::GraphView &view = f.editor->view();
+    // Tx at 10 is a peak: its clamped auto tangents are flat, the out vector (10, 0).
+    const anim::Key original = f.key(Channel::Tx, 10.0);
+    QCOMPARE(original.out.y, 0.0);
+    QCOMPARE(original.out.x, 10.0);
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::NoModifier, f.pixel(10.0, 5.0));
+    const int before = f.steps();
+    // The non-weighted out handle is drawn 40 pixels right of the key; drag it 40 pixels up.
+    const QPoint handle = f.pixel(10.0, 5.0) + QPoint(40, 0);
+    f.drag(handle, handle + QPoint(0, -40));
+    const QPointF key = view.toPixel(10.0, 5.0);
+    const QPointF to = view.toGraph(QPointF(handle + QPoint(0, -40)));
+    const double slope = (to.y() - 5.0) / (to.x() - 10.0);
+    const anim::Key &changed = f.key(Channel::Tx, 10.0);
+    QCOMPARE(changed.out.type, TangentType::Fixed);
+    QVERIFY(near(changed.out.x, 10.0));
+    QVERIFY(near(changed.out.y, slope * 10.0, 1e-9));
+    QVERIFY(slope > 0.0);
+    QCOMPARE(changed.in.type, TangentType::Auto); // only the dragged side
+    QCOMPARE(f.steps(), before + 1);
+    Q_UNUSED(key);
+    f.undo();
+    QCOMPARE(f.key(Channel::Tx, 10.0).out.type, TangentType::Auto);
+    QCOMPARE(f.key(Channel::Tx, 10.0).out.y, 0.0);
+}
+
+void TestGraphEditor::tangentActionsSetTheSelectedKeysTangentsInOneStep() {
+    Fixture f;
+    f.editor->setSelectedKeys({{f.a, Channel::Tx, 1.0}, {f.a, Channel::Tx, 10.0}});
+    const int before = f.steps();
+    f.editor->tangentAction(TangentType::Linear)->trigger();
+    QCOMPARE(f.steps(), before + 1);
+    for (const double frame : {1.0, 10.0}) {
+        QCOMPARE(f.key(Channel::Tx, frame).in.type, TangentType::Linear);
+        QCOMPARE(f.key(Channel::Tx, frame).out.type, TangentType::Linear);
+    }
+    QCOMPARE(f.key(Channel::Tx, 20.0).in.type, TangentType::Auto);
+    // The span from 0 at 1 to 5 at 10 is now a straight line.
+    QVERIFY(near(anim::evaluateCurve(f.curve(Channel::Tx), 5.5), 2.5));
+
+    f.editor->setSelectedKeys({{f.a, Channel::Tx, 10.0}});
+    f.editor->tangentAction(TangentType::Stepped)->trigger();
+    QCOMPARE(f.steps(), before + 2);
+    QCOMPARE(f.key(Channel::Tx, 10.0).out.type, TangentType::Stepped);
+    QCOMPARE(f.key(Channel::Tx, 10.0).in.type, TangentType::Linear); // stepping is the out side
+    QCOMPARE(anim::evaluateCurve(f.curve(Channel::Tx), 15.0), 5.0);  // holds until 20
+
+    f.undo();
+    QCOMPARE(f.key(Channel::Tx, 10.0).out.type, TangentType::Linear);
+    f.undo();
+    QCOMPARE(f.key(Channel::Tx, 1.0).out.type, TangentType::Auto);
+    QCOMPARE(f.key(Channel::Tx, 10.0).in.type, TangentType::Auto);
+}
+
+void TestGraphEditor::postInfinityCycleRepeatsTheCurveAfterTheLastKey() {
+    Fixture f;
+    QCOMPARE(anim::evaluateCurve(f.curve(Channel::Tx), 29.0), 2.0); // constant
+    f.editor->setSelectedKeys({{f.a, Channel::Tx, 20.0}});
+    const int before = f.steps();
+    f.editor->postInfinityAction(InfinityType::Cycle)->trigger();
+    QCOMPARE(f.steps(), before + 1);
+    QCOMPARE(f.curve(Channel::Tx).postInfinity(), InfinityType::Cycle);
+    QCOMPARE(f.curve(Channel::Tx).preInfinity(), InfinityType::Constant);
+    // The keyed range is 19 frames: 29 repeats frame 10.
+    QVERIFY(near(anim::evaluateCurve(f.curve(Channel::Tx), 29.0), 5.0));
+    QCOMPARE(f.curve(Channel::Ty).postInfinity(), InfinityType::Constant); // not selected
+    f.undo();
+    QCOMPARE(f.curve(Channel::Tx).postInfinity(), InfinityType::Constant);
+    QCOMPARE(anim::evaluateCurve(f.curve(Channel::Tx), 29.0), 2.0);
+}
+
+void TestGraphEditor::preInfinityLinearContinuesBeforeTheFirstKey() {
+    Fixture f;
+    f.editor->setSelectedKeys({{f.a, Channel::Ty, 5.0}});
+    f.editor->tangentAction(TangentType::Linear)->trigger();
+    f.editor->preInfinityAction(InfinityType::Linear)->trigger();
+    QCOMPARE(f.steps(), 5);
+    QCOMPARE(f.curve(Channel::Ty).preInfinity(), InfinityType::Linear);
+    // Ty runs 1 at 5 to 3 at 15 with linear tangents: 0.2 a frame, so 0 at frame 0.
+    QVERIFY(near(anim::evaluateCurve(f.curve(Channel::Ty), 0.0), 0.0, 1e-9));
+}
+
+void TestGraphEditor::weightedActionMakesTheSelectedCurvesWeighted() {
+    Fixture f;
+    f.editor->setSelectedKeys({{f.a, Channel::Ty, 5.0}});
+    QVERIFY(!f.editor->weightedAction()->isChecked());
+    f.editor->weightedAction()->trigger();
+    QVERIFY(f.curve(Channel::Ty).isWeighted());
+    QVERIFY(!f.curve(Channel::Tx).isWeighted());
+    QVERIFY(f.editor->weightedAction()->isChecked());
+    QCOMPARE(f.steps(), 4);
+    f.undo();
+    QVERIFY(!f.curve(Channel::Ty).isWeighted());
+    QVERIFY(!f.editor->weightedAction()->isChecked());
+}
+
+void TestGraphEditor::deleteRemovesTheSelectedKeysInOneStep() {
+    Fixture f;
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::NoModifier, f.pixel(10.0, 5.0));
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::ShiftModifier, f.pixel(5.0, 1.0));
+    const int before = f.steps();
+    QTest::keyClick(f.canvas(), Qt::Key_Delete);
+    QCOMPARE(f.steps(), before + 1);
+    QVERIFY(!f.hasKey(Channel::Tx, 10.0));
+    QVERIFY(!f.hasKey(Channel::Ty, 5.0));
+    QCOMPARE(f.curve(Channel::Tx).size(), std::size_t(2));
+    QCOMPARE(f.curve(Channel::Ty).size(), std::size_t(1));
+    QVERIFY(f.editor->selectedKeys().empty());
+    f.undo();
+    QCOMPARE(f.key(Channel::Tx, 10.0).value, 5.0);
+    QCOMPARE(f.key(Channel::Ty, 5.0).value, 1.0);
+}
+
+void TestGraphEditor::uncheckingAChannelHidesItsCurve() {
+    Fixture f;
+    QListWidget *list = f.editor->channelList();
+    const QModelIndex ty = list->model()->index(1, 0);
+    QVERIFY(list->model()->setData(ty, Qt::Unchecked, Qt::CheckStateRole));
+    QVERIFY(!f.editor->isShown({f.a, Channel::Ty}));
+    QVERIFY(f.editor->isShown({f.a, Channel::Tx}));
+    QCOMPARE(f.editor->shownCurves(), (std::vector<doc::ChannelRef>{{f.a, Channel::Tx}}));
+    // Its keys can no longer be picked, nor boxed.
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::NoModifier, f.pixel(15.0, 3.0));
+    QVERIFY(f.editor->selectedKeys().empty());
+    f.drag(f.pixel(0.0, 5.5), f.pixel(21.0, -0.5));
+    QCOMPARE(f.editor->selectedKeys().size(), std::size_t(3));
+    for (const KeyRef &key : f.editor->selectedKeys())
+        QCOMPARE(key.channel, Channel::Tx);
+    // Checking it again brings it back; the choice survives a selection round trip.
+    QVERIFY(list->model()->setData(ty, Qt::Checked, Qt::CheckStateRole));
+    QVERIFY(f.editor->isShown({f.a, Channel::Ty}));
+    QVERIFY(list->model()->setData(ty, Qt::Unchecked, Qt::CheckStateRole));
+    f.selection.clear();
+    f.selection.setSelection({f.a});
+    QCOMPARE(f.editor->channelList()->item(1)->checkState(), Qt::Unchecked);
+    QCOMPARE(f.steps(), 3);
+}
+
+void TestGraphEditor::actionsNeedSelectedKeys() {
+    Fixture f;
+    QVERIFY(!f.editor->tangentAction(TangentType::Flat)->isEnabled());
+    QVERIFY(!f.editor->postInfinityAction(InfinityType::Oscillate)->isEnabled());
+    QVERIFY(!f.editor->deleteKeysAction()->isEnabled());
+    f.editor->setSelectedKeys({{f.a, Channel::Tx, 20.0}});
+    QVERIFY(f.editor->tangentAction(TangentType::Flat)->isEnabled());
+    QVERIFY(f.editor->deleteKeysAction()->isEnabled());
+    // Keys that do not exist are not selected.
+    f.editor->setSelectedKeys({{f.a, Channel::Tx, 21.0}});
+    QVERIFY(f.editor->selectedKeys().empty());
+}
+
+QTEST_MAIN(TestGraphEditor)
+#include "test_ui_graph_editor.moc"

@@ -148,6 +148,11 @@ private slots:
     void deleteRemovesTheSelectedKeysInOneStep();
     void uncheckingAChannelHidesItsCurve();
     void actionsNeedSelectedKeys();
+    void curvesArePaintedInTheirColoursWithDashedInfinity();
+    void aKeyDraggedOntoAnotherStopsAndSaysSoOnce();
+    void canvasKeysWinOverWindowShortcuts();
+    void weightedHandlesAreTheControlPointsAndDragToTheMouse();
+    void flagKeysMoveInWholeValues();
 };
 
 void TestGraphEditor::viewMapsFramesAndValuesToPixelsAndBack() {
@@ -559,6 +564,124 @@ void TestGraphEditor::actionsNeedSelectedKeys() {
     // Keys that do not exist are not selected.
     f.editor->setSelectedKeys({{f.a, Channel::Tx, 21.0}});
     QVERIFY(f.editor->selectedKeys().empty());
+}
+
+namespace {
+/// The channel red of Tx (230, 70, 70) or the current-frame line, even blended half with the
+/// grey background; the grey grid and Ty's green never pass.
+bool isRed(QRgb pixel) {
+    return qRed(pixel) - qGreen(pixel) > 60;
+}
+bool redNear(const QImage &image, int x, double y) {
+    for (int dy = -2; dy <= 2; ++dy) {
+        const int row = int(std::lround(y)) + dy;
+        if (row >= 0 && row < image.height() && isRed(image.pixel(x, row)))
+            return true;
+    }
+    return false;
+}
+} // namespace
+
+void TestGraphEditor::curvesArePaintedInTheirColoursWithDashedInfinity() {
+    Fixture f;
+    const ui::GraphView &view = f.editor->view();
+    const anim::Curve &tx = f.curve(Channel::Tx);
+    QImage image = f.canvas()->grab().toImage();
+    QCOMPARE(image.width(), f.canvas()->width()); // one image pixel per widget pixel
+    // Between its keys, Tx is a solid red line through its values.
+    const int from = int(std::ceil(view.frameToPixel(11.0)));
+    const int to = int(std::floor(view.frameToPixel(19.0)));
+    for (int x = from; x <= to; ++x) {
+        const double frame = view.pixelToFrame(x + 0.5);
+        QVERIFY2(redNear(image, x, view.valueToPixel(anim::evaluateCurve(tx, frame)) - 0.5),
+                 qPrintable(QStringLiteral("no curve at column %1").arg(x)));
+    }
+    // After its last key (constant infinity at 2) it is dashed: drawn and gap columns alternate.
+    int drawn = 0, gaps = 0;
+    const double y = view.valueToPixel(2.0) - 0.5;
+    for (int x = int(view.frameToPixel(20.0)) + 6; x < image.width() - 1; ++x)
+        (redNear(image, x, y) ? drawn : gaps) += 1;
+    QVERIFY(drawn > 0);
+    QVERIFY(gaps > 0);
+    // The current frame is a red vertical line, and follows the scene's frame.
+    const int x12 = int(view.frameToPixel(12.0));
+    const int row = int(view.valueToPixel(0.5));
+    QVERIFY(!isRed(image.pixel(x12, row)));
+    f.scene.setCurrentFrame(12.0);
+    image = f.canvas()->grab().toImage();
+    QVERIFY(isRed(image.pixel(x12, row)) || isRed(image.pixel(x12 + 1, row)));
+}
+
+void TestGraphEditor::aKeyDraggedOntoAnotherStopsAndSaysSoOnce() {
+    Fixture f;
+    QSignalSpy refused(f.editor.get(), &ui::GraphEditor::refused);
+    // Tx at 10 dragged to frame 20 through 15: it stops at 15, next to Tx's key at 20.
+    f.drag(f.pixel(10.0, 5.0), f.pixel(20.0, 5.0));
+    QVERIFY(f.hasKey(Channel::Tx, 15.0));
+    QVERIFY(!f.hasKey(Channel::Tx, 10.0));
+    QCOMPARE(f.key(Channel::Tx, 20.0).value, 2.0);
+    QCOMPARE(refused.count(), 1);
+    QCOMPARE(f.steps(), 4);
+    f.undo();
+    QVERIFY(f.hasKey(Channel::Tx, 10.0));
+}
+
+void TestGraphEditor::canvasKeysWinOverWindowShortcuts() {
+    QWidget window;
+    Fixture f;
+    f.editor->setParent(&window);
+    auto *deleteNodes = new QAction(&window);
+    deleteNodes->setShortcut(QKeySequence::Delete);
+    window.addAction(deleteNodes);
+    QSignalSpy triggered(deleteNodes, &QAction::triggered);
+    window.resize(900, 500);
+    window.show();
+    QApplication::setActiveWindow(&window);
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    f.editor->frameAll();
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::NoModifier, f.pixel(10.0, 5.0));
+    QTest::keyClick(f.canvas(), Qt::Key_Delete);
+    QCOMPARE(triggered.count(), 0);
+    QVERIFY(!f.hasKey(Channel::Tx, 10.0));
+    f.editor->setParent(nullptr); // the fixture owns it
+}
+
+void TestGraphEditor::weightedHandlesAreTheControlPointsAndDragToTheMouse() {
+    Fixture f;
+    const ui::GraphView &view = f.editor->view();
+    f.editor->setSelectedKeys({{f.a, Channel::Ty, 5.0}});
+    f.editor->weightedAction()->trigger();
+    // Ty's first key: flat auto out tangent (10, 0), so the control point is 10/3 frames on.
+    const anim::Key original = f.key(Channel::Ty, 5.0);
+    QCOMPARE(original.out.x, 10.0);
+    const QPoint handle = view.toPixel(5.0 + original.out.x / 3.0, 1.0).toPoint();
+    const QPoint to = handle + QPoint(25, -30);
+    const int before = f.steps();
+    f.drag(handle, to);
+    const QPointF mouse = view.toGraph(QPointF(to));
+    const anim::Key &changed = f.key(Channel::Ty, 5.0);
+    QCOMPARE(changed.out.type, TangentType::Fixed);
+    QVERIFY(near(changed.out.x, 3.0 * (mouse.x() - 5.0)));
+    QVERIFY(near(changed.out.y, 3.0 * (mouse.y() - 1.0)));
+    QCOMPARE(f.steps(), before + 1);
+    f.undo();
+    QCOMPARE(f.key(Channel::Ty, 5.0).out.type, TangentType::Auto);
+}
+
+void TestGraphEditor::flagKeysMoveInWholeValues() {
+    Fixture f;
+    f.push(new doc::SetKeysCommand(
+        f.scene, {{f.a, Channel::Visibility, 4.0, 1.0}, {f.a, Channel::Visibility, 12.0, 1.0}}));
+    QVERIFY(f.item(QStringLiteral("A.") + ui::channelLabel(Channel::Visibility)));
+    f.editor->frameAll();
+    const ui::GraphView &view = f.editor->view();
+    // Dragged down by a little more than one value unit: the flag key goes to 0, not below.
+    const QPoint from = f.pixel(12.0, 1.0);
+    const int dy = int(std::lround(1.2 / view.valuesPerPixel()));
+    f.drag(from, from + QPoint(0, dy));
+    const anim::Curve &visibility = *f.scene.node(f.a)->curve(Channel::Visibility);
+    QCOMPARE(visibility.key(*visibility.findKey(12.0)).value, 0.0);
+    QCOMPARE(f.steps(), 5);
 }
 
 QTEST_MAIN(TestGraphEditor)

@@ -265,6 +265,9 @@ void GraphEditor::onSceneChanged(const doc::ChangeEvent &event) {
     using Kind = doc::ChangeEvent::Kind;
     switch (event.kind) {
     case Kind::SceneReset:
+        m_hidden.clear(); // another document: its ids name other nodes
+        rebuildChannels();
+        break;
     case Kind::NodeAdded:
     case Kind::NodeRemoved:
         rebuildChannels();
@@ -370,12 +373,12 @@ void GraphEditor::frameSelected() {
 
 // --- Edits ---------------------------------------------------------------------------------
 
-bool GraphEditor::push(doc::SceneCommand *command) {
+bool GraphEditor::push(doc::SceneCommand *command, bool report) {
     std::string error;
     m_editing = true;
     const bool pushed = m_scene.push(command, &error);
     m_editing = false;
-    if (!pushed)
+    if (!pushed && report)
         emit refused(tr("The graph editor could not make that change: %1")
                          .arg(QString::fromStdString(error)));
     return pushed;

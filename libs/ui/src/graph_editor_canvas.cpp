@@ -12,6 +12,7 @@
 #include <QAction>
 #include <QContextMenuEvent>
 #include <QCoreApplication>
+#include <QKeyEvent>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
@@ -279,6 +280,7 @@ void GraphCanvas::startDrag(Drag drag, const QPointF &pos) {
     m_drag = drag;
     m_pressPos = m_lastPos = pos;
     m_mergeUndo = false;
+    m_dragRefused = false;
     m_step = -1;
     m_frozen.clear();
     for (const Shown &s : shownCurves())
@@ -367,8 +369,11 @@ bool GraphCanvas::pushDragStep(doc::SceneCommand *command) {
     const bool merge = m_mergeUndo && stack->index() == m_step;
     command->setMergeable(merge);
     const int before = stack->index();
-    if (!m_editor.push(command))
+    // Say once per drag why the keys stopped, not on every mouse move.
+    if (!m_editor.push(command, !m_dragRefused)) {
+        m_dragRefused = true;
         return false;
+    }
     if (!merge && stack->index() > before) {
         m_mergeUndo = true;
         m_step = stack->index();
@@ -382,7 +387,14 @@ void GraphCanvas::dragKeys(const QPointF &pos) {
     const QPointF delta = pos - m_pressPos;
     // Whole frames, as Maya's default snapping; values follow the mouse.
     const double frames = std::round(delta.x() * m_view.framesPerPixel());
-    const double value = -delta.y() * m_view.valuesPerPixel() * m_dragValueScale;
+    double value = -delta.y() * m_view.valuesPerPixel() * m_dragValueScale;
+    // Flags and enums only take whole values: any of them among the keys moves in whole steps.
+    const bool discrete = std::any_of(m_dragKeys.begin(), m_dragKeys.end(), [](const auto &k) {
+        const doc::ValueKind kind = doc::channelInfo(k.channel).kind;
+        return kind == doc::ValueKind::Bool || kind == doc::ValueKind::Enum;
+    });
+    if (discrete)
+        value = std::round(value);
     const double df = frames - m_appliedFrames;
     const double dv = value - m_appliedValue;
     if (df == 0.0 && dv == 0.0)
@@ -452,7 +464,32 @@ void GraphCanvas::wheelEvent(QWheelEvent *event) {
     event->accept();
 }
 
+namespace {
+bool isCanvasKey(const QKeyEvent &event) {
+    if (event.modifiers() & ~Qt::KeypadModifier)
+        return false;
+    const int key = event.key();
+    return key == Qt::Key_F || key == Qt::Key_A || key == Qt::Key_Delete ||
+           key == Qt::Key_Backspace;
+}
+} // namespace
+
+bool GraphCanvas::event(QEvent *event) {
+    // F, A and Delete mean this view while it has the focus, even when the main window binds
+    // them to the viewports (frame) or the outliner (delete nodes).
+    if (event->type() == QEvent::ShortcutOverride &&
+        isCanvasKey(*static_cast<QKeyEvent *>(event))) {
+        event->accept();
+        return true;
+    }
+    return QWidget::event(event);
+}
+
 void GraphCanvas::keyPressEvent(QKeyEvent *event) {
+    if (!isCanvasKey(*event)) {
+        QWidget::keyPressEvent(event);
+        return;
+    }
     switch (event->key()) {
     case Qt::Key_F:
         m_editor.frameSelected();
@@ -465,8 +502,7 @@ void GraphCanvas::keyPressEvent(QKeyEvent *event) {
         m_editor.deleteSelectedKeys();
         break;
     default:
-        QWidget::keyPressEvent(event);
-        return;
+        break;
     }
     event->accept();
 }

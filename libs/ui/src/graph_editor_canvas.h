@@ -48,6 +48,7 @@ public:
     std::vector<doc::KeyRef> allShownKeys() const;
 
 protected:
+    bool event(QEvent *event) override;
     void paintEvent(QPaintEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
@@ -100,6 +101,7 @@ private:
     ValueMapping m_handleMapping;
     /// Merging: set after the push that started the drag's undo step, at stack index m_step.
     bool m_mergeUndo = false;
+    bool m_dragRefused = false;
     int m_step = -1;
 };
 

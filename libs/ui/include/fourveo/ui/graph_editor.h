@@ -92,7 +92,8 @@ private:
     void setTangentType(anim::TangentType type);
     void setInfinity(bool pre, anim::InfinityType type);
     void setWeighted(bool weighted);
-    bool push(doc::SceneCommand *command);
+    /// Pushes one edit; a refused one is reported through refused() when `report` is set.
+    bool push(doc::SceneCommand *command, bool report = true);
 
     doc::Scene &m_scene;
     doc::SelectionModel &m_selection;

@@ -135,7 +135,7 @@ private slots:
     void channelListFollowsRenamesAndNewCurves();
     void framingAllFitsEveryShownKey();
     void fFramesTheSelectedKeys();
-    void wheelZoomsAboutTheCursorAndMiddleDragPans();
+    void wheelAndAltRightDragZoomAboutTheCursorAndMiddleDragPans();
     void clickSelectsAKeyAndShiftClickAdds();
     void draggingAKeyMovesItToTheWholeFrameInOneUndoStep();
     void draggingAKeyInTheNormalisedViewScalesTheValueByTheCurveRange();
@@ -321,7 +321,7 @@ void TestGraphEditor::fFramesTheSelectedKeys() {
     QVERIFY(near(view.frameToPixel(20.0), f.canvas()->width() - 30.0));
 }
 
-void TestGraphEditor::wheelZoomsAboutTheCursorAndMiddleDragPans() {
+void TestGraphEditor::wheelAndAltRightDragZoomAboutTheCursorAndMiddleDragPans() {
     Fixture f;
     const ui::GraphView &view = f.editor->view();
     const QPoint cursor(200, 150);
@@ -341,6 +341,20 @@ void TestGraphEditor::wheelZoomsAboutTheCursorAndMiddleDragPans() {
     QTest::mouseRelease(f.canvas(), Qt::MiddleButton, Qt::AltModifier, QPoint(350, 170));
     QVERIFY(near(view.toPixel(grabbed.x(), grabbed.y()).x(), 350.0, 1e-6));
     QVERIFY(near(view.toPixel(grabbed.x(), grabbed.y()).y(), 170.0, 1e-6));
+
+    // Alt+right drag: right zooms the frames in, up the values, about the press point.
+    const QPoint press(250, 250);
+    const QPointF under = view.toGraph(press);
+    const double frames = view.frameMax - view.frameMin;
+    const double values = view.valueMax - view.valueMin;
+    QTest::mousePress(f.canvas(), Qt::RightButton, Qt::AltModifier, press);
+    QTest::mouseMove(f.canvas(), press + QPoint(50, 0));
+    QTest::mouseMove(f.canvas(), press + QPoint(100, -100));
+    QTest::mouseRelease(f.canvas(), Qt::RightButton, Qt::AltModifier, press + QPoint(100, -100));
+    QVERIFY(near(view.frameMax - view.frameMin, frames / std::exp(1.0), 1e-6));
+    QVERIFY(near(view.valueMax - view.valueMin, values / std::exp(1.0), 1e-6));
+    QVERIFY(near(view.toPixel(under.x(), under.y()).x(), press.x(), 1e-6));
+    QVERIFY(near(view.toPixel(under.x(), under.y()).y(), press.y(), 1e-6));
     QCOMPARE(f.steps(), 3); // the view is no undo step
 }
 

@@ -56,9 +56,16 @@ GraphEditor::GraphEditor(doc::Scene &scene, doc::SelectionModel &selection, QWid
     toolBar->addAction(m_frameSelected);
     toolBar->addAction(m_normalise);
     toolBar->addSeparator();
+    // Drop-down buttons keep the bar narrow enough for a dock.
+    auto *tangents = new QMenu(tr("Tangents"), this);
     for (int t = 0; t <= int(anim::TangentType::Fixed); ++t)
-        toolBar->addAction(m_tangentActions.at(anim::TangentType(t)));
-    toolBar->addSeparator();
+        tangents->addAction(m_tangentActions.at(anim::TangentType(t)));
+    auto *tangentButton = new QToolButton(toolBar);
+    tangentButton->setText(tangents->title());
+    tangentButton->setToolTip(tr("The tangent type of the selected keys"));
+    tangentButton->setMenu(tangents);
+    tangentButton->setPopupMode(QToolButton::InstantPopup);
+    toolBar->addWidget(tangentButton);
     for (const bool pre : {true, false}) {
         auto *menu = new QMenu(pre ? tr("Pre Infinity") : tr("Post Infinity"), this);
         for (int t = 0; t <= int(anim::InfinityType::Oscillate); ++t)

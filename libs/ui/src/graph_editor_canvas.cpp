@@ -276,8 +276,9 @@ void GraphCanvas::resizeEvent(QResizeEvent *) {
 
 // --- Input ---------------------------------------------------------------------------------
 
-void GraphCanvas::startDrag(Drag drag, const QPointF &pos) {
+void GraphCanvas::startDrag(Drag drag, Qt::MouseButton button, const QPointF &pos) {
     m_drag = drag;
+    m_dragButton = button;
     m_pressPos = m_lastPos = pos;
     m_mergeUndo = false;
     m_dragRefused = false;
@@ -292,14 +293,18 @@ void GraphCanvas::mousePressEvent(QMouseEvent *event) {
     if (m_drag != Drag::None)
         return;
     if (event->button() == Qt::MiddleButton) {
-        startDrag(Drag::Pan, pos);
+        startDrag(Drag::Pan, Qt::MiddleButton, pos);
+        return;
+    }
+    if (event->button() == Qt::RightButton && (event->modifiers() & Qt::AltModifier)) {
+        startDrag(Drag::Zoom, Qt::RightButton, pos); // Maya's Alt+RMB dolly
         return;
     }
     if (event->button() != Qt::LeftButton)
         return;
     const bool adds = event->modifiers() & Qt::ShiftModifier;
     if (const auto handle = handleAt(pos); handle && !adds) {
-        startDrag(Drag::Tangent, pos);
+        startDrag(Drag::Tangent, Qt::LeftButton, pos);
         m_handle = *handle;
         m_handleMapping = m_frozen[keyOf(channelOf(handle->key))];
         return;
@@ -312,13 +317,13 @@ void GraphCanvas::mousePressEvent(QMouseEvent *event) {
             keys.push_back(*key);
             m_editor.setSelectedKeys(keys);
         }
-        startDrag(Drag::Keys, pos);
+        startDrag(Drag::Keys, Qt::LeftButton, pos);
         m_dragKeys = m_editor.selectedKeys();
         m_appliedFrames = m_appliedValue = 0.0;
         m_dragValueScale = m_frozen[keyOf(channelOf(*key))].scale;
         return;
     }
-    startDrag(Drag::Box, pos);
+    startDrag(Drag::Box, Qt::LeftButton, pos);
     m_boxAdds = adds;
 }
 
@@ -330,6 +335,12 @@ void GraphCanvas::mouseMoveEvent(QMouseEvent *event) {
     case Drag::Pan:
         m_view.pan(pos - m_lastPos);
         break;
+    case Drag::Zoom: {
+        // Right and up zoom in, about where the drag started: 100 pixels make a factor e.
+        const QPointF d = pos - m_lastPos;
+        m_view.zoomAbout(m_pressPos, std::exp(d.x() * 0.01), std::exp(-d.y() * 0.01));
+        break;
+    }
     case Drag::Keys:
         dragKeys(pos);
         break;
@@ -345,10 +356,7 @@ void GraphCanvas::mouseMoveEvent(QMouseEvent *event) {
 
 void GraphCanvas::mouseReleaseEvent(QMouseEvent *event) {
     const QPointF pos = event->position();
-    const bool ends =
-        (m_drag == Drag::Pan && event->button() == Qt::MiddleButton) ||
-        (m_drag != Drag::Pan && m_drag != Drag::None && event->button() == Qt::LeftButton);
-    if (!ends)
+    if (m_drag == Drag::None || event->button() != m_dragButton)
         return;
     if (m_drag == Drag::Keys)
         dragKeys(pos);
@@ -508,6 +516,8 @@ void GraphCanvas::keyPressEvent(QKeyEvent *event) {
 }
 
 void GraphCanvas::contextMenuEvent(QContextMenuEvent *event) {
+    if (m_drag != Drag::None || (event->modifiers() & Qt::AltModifier))
+        return; // Alt+RMB zooms
     QMenu menu(this);
     QMenu *tangents =
         menu.addMenu(QCoreApplication::translate("fourveo::ui::GraphEditor", "Tangents"));

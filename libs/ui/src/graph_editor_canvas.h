@@ -59,7 +59,7 @@ protected:
     void contextMenuEvent(QContextMenuEvent *event) override;
 
 private:
-    enum class Drag { None, Keys, Tangent, Box, Pan };
+    enum class Drag { None, Keys, Tangent, Box, Pan, Zoom };
     struct Handle {
         doc::KeyRef key;
         bool out = false;
@@ -75,7 +75,7 @@ private:
     void drawGrid(QPainter &painter) const;
     void drawCurves(QPainter &painter) const;
 
-    void startDrag(Drag drag, const QPointF &pos);
+    void startDrag(Drag drag, Qt::MouseButton button, const QPointF &pos);
     void dragKeys(const QPointF &pos);
     void dragTangent(const QPointF &pos);
     void finishBox(const QPointF &pos);
@@ -86,6 +86,7 @@ private:
     GraphView m_view;
 
     Drag m_drag = Drag::None;
+    Qt::MouseButton m_dragButton = Qt::NoButton;
     QPointF m_pressPos;
     QPointF m_lastPos;
     bool m_boxAdds = false;

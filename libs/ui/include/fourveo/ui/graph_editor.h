@@ -4,7 +4,7 @@
 // bar of tangent types, pre and post infinity, weighted tangents, normalise and framing.
 // In the view: click selects a key (Shift adds), dragging on empty space box-selects, dragging
 // keys moves them (whole frames), dragging a tangent handle sets that tangent, F frames the
-// selected keys, A all shown curves, the wheel zooms about the cursor, the middle button pans,
+// selected keys, A all shown curves, the wheel and Alt+right drag zoom, the middle button pans,
 // Delete deletes the selected keys. Every edit is one undo step. The actions carry no
 // shortcuts (the keys above work while the view has the focus), so the main window may put
 // them in its menus.

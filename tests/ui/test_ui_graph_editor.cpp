@@ -139,7 +139,7 @@ private slots:
     void clickSelectsAKeyAndShiftClickAdds();
     void draggingAKeyMovesItToTheWholeFrameInOneUndoStep();
     void draggingAKeyInTheNormalisedViewScalesTheValueByTheCurveRange();
-    void boxSelectionSelectsExactlyTheKeysInside();
+    void boxSelectionSelectsExactlyTheKeysInsideShiftAddsCtrlRemoves();
     void draggingATangentHandleSetsThatTangentInOneUndoStep();
     void tangentActionsSetTheSelectedKeysTangentsInOneStep();
     void postInfinityCycleRepeatsTheCurveAfterTheLastKey();
@@ -409,7 +409,7 @@ void TestGraphEditor::draggingAKeyInTheNormalisedViewScalesTheValueByTheCurveRan
     QCOMPARE(f.steps(), 4);
 }
 
-void TestGraphEditor::boxSelectionSelectsExactlyTheKeysInside() {
+void TestGraphEditor::boxSelectionSelectsExactlyTheKeysInsideShiftAddsCtrlRemoves() {
     Fixture f;
     const int before = f.steps();
     // Frames 9..21, values 1.5..5.5: Tx at 10 and 20 and Ty at 15, not Tx at 1 nor Ty at 5.
@@ -420,6 +420,11 @@ void TestGraphEditor::boxSelectionSelectsExactlyTheKeysInside() {
     // Shift adds a second box: around Tx at 1 only.
     f.drag(f.pixel(0.0, 0.5), f.pixel(2.0, -0.5), Qt::ShiftModifier);
     expected.push_back({f.a, Channel::Tx, 1.0});
+    QCOMPARE(f.editor->selectedKeys(), expected);
+    // Ctrl takes keys out: a box around Tx at 20, then a click on Tx at 1.
+    f.drag(f.pixel(19.0, 2.5), f.pixel(21.0, 1.5), Qt::ControlModifier);
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::ControlModifier, f.pixel(1.0, 0.0));
+    expected = {{f.a, Channel::Tx, 10.0}, {f.a, Channel::Ty, 15.0}};
     QCOMPARE(f.editor->selectedKeys(), expected);
     // A box around nothing clears the selection.
     f.drag(f.pixel(2.0, 4.5), f.pixel(4.0, 3.5));

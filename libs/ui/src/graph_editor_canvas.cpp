@@ -199,26 +199,43 @@ void GraphCanvas::paintEvent(QPaintEvent *) {
     }
 }
 
+namespace {
+/// The multiples of `step` inside [from, to], at most `limit` of them. Counted by index: far
+/// from 0, adding a tiny step to a large number would not move it.
+std::vector<double> gridLines(double from, double to, double step, int limit) {
+    std::vector<double> lines;
+    const double first = std::ceil(from / step);
+    if (!std::isfinite(first))
+        return lines;
+    for (int i = 0; i < limit; ++i) {
+        const double at = (first + i) * step;
+        if (at > to)
+            break;
+        lines.push_back(std::abs(at) < step * 1e-6 ? 0.0 : at);
+    }
+    return lines;
+}
+} // namespace
+
 void GraphCanvas::drawGrid(QPainter &painter) const {
+    // At least 60 pixels between frame lines, 40 between value lines: about 30 lines at most
+    // on a large screen, so 200 is only a guard.
     const double frameStep = gridStep(m_view.framesPerPixel(), 60.0);
     const double valueStep = gridStep(m_view.valuesPerPixel(), 40.0);
     const QFontMetrics metrics(font());
-    for (double f = std::ceil(m_view.frameMin / frameStep) * frameStep; f <= m_view.frameMax;
-         f += frameStep) {
+    for (const double f : gridLines(m_view.frameMin, m_view.frameMax, frameStep, 200)) {
         const double x = m_view.frameToPixel(f);
-        painter.setPen(std::abs(f) < frameStep * 1e-6 ? kAxisLine : kGridLine);
+        painter.setPen(f == 0.0 ? kAxisLine : kGridLine);
         painter.drawLine(QPointF(x, 0.0), QPointF(x, height()));
         painter.setPen(kGridText);
         painter.drawText(QPointF(x + 3.0, metrics.ascent() + 2.0), QString::number(f, 'g', 6));
     }
-    for (double v = std::ceil(m_view.valueMin / valueStep) * valueStep; v <= m_view.valueMax;
-         v += valueStep) {
+    for (const double v : gridLines(m_view.valueMin, m_view.valueMax, valueStep, 200)) {
         const double y = m_view.valueToPixel(v);
-        painter.setPen(std::abs(v) < valueStep * 1e-6 ? kAxisLine : kGridLine);
+        painter.setPen(v == 0.0 ? kAxisLine : kGridLine);
         painter.drawLine(QPointF(0.0, y), QPointF(width(), y));
         painter.setPen(kGridText);
-        const double shown = std::abs(v) < valueStep * 1e-6 ? 0.0 : v;
-        painter.drawText(QPointF(3.0, y - 3.0), QString::number(shown, 'g', 6));
+        painter.drawText(QPointF(3.0, y - 3.0), QString::number(v, 'g', 6));
     }
 }
 
@@ -302,8 +319,11 @@ void GraphCanvas::mousePressEvent(QMouseEvent *event) {
     }
     if (event->button() != Qt::LeftButton)
         return;
+    // Maya's modifiers: Shift adds to the key selection, Ctrl takes keys out of it.
     const bool adds = event->modifiers() & Qt::ShiftModifier;
-    if (const auto handle = handleAt(pos); handle && !adds) {
+    const bool removes = !adds && (event->modifiers() & Qt::ControlModifier);
+    m_boxMode = adds ? BoxMode::Add : removes ? BoxMode::Remove : BoxMode::Replace;
+    if (const auto handle = handleAt(pos); handle && m_boxMode == BoxMode::Replace) {
         startDrag(Drag::Tangent, Qt::LeftButton, pos);
         m_handle = *handle;
         m_handleMapping = m_frozen[keyOf(channelOf(handle->key))];
@@ -311,6 +331,11 @@ void GraphCanvas::mousePressEvent(QMouseEvent *event) {
     }
     if (const auto key = keyAt(pos)) {
         std::vector<doc::KeyRef> keys = m_editor.selectedKeys();
+        if (removes) {
+            keys.erase(std::remove(keys.begin(), keys.end(), *key), keys.end());
+            m_editor.setSelectedKeys(keys);
+            return;
+        }
         if (!contains(keys, *key)) {
             if (!adds)
                 keys.clear();
@@ -324,7 +349,6 @@ void GraphCanvas::mousePressEvent(QMouseEvent *event) {
         return;
     }
     startDrag(Drag::Box, Qt::LeftButton, pos);
-    m_boxAdds = adds;
 }
 
 void GraphCanvas::mouseMoveEvent(QMouseEvent *event) {
@@ -453,11 +477,15 @@ void GraphCanvas::dragTangent(const QPointF &pos) {
 void GraphCanvas::finishBox(const QPointF &pos) {
     const QRectF box = QRectF(m_pressPos, pos).normalized();
     std::vector<doc::KeyRef> keys =
-        m_boxAdds ? m_editor.selectedKeys() : std::vector<doc::KeyRef>{};
+        m_boxMode == BoxMode::Replace ? std::vector<doc::KeyRef>{} : m_editor.selectedKeys();
     for (const Shown &s : shownCurves()) {
         for (const anim::Key &key : s.curve->keys()) {
             const doc::KeyRef ref{s.ref.node, s.ref.channel, key.frame};
-            if (box.contains(keyPixel(s, key.frame, key.value)) && !contains(keys, ref))
+            if (!box.contains(keyPixel(s, key.frame, key.value)))
+                continue;
+            if (m_boxMode == BoxMode::Remove)
+                keys.erase(std::remove(keys.begin(), keys.end(), ref), keys.end());
+            else if (!contains(keys, ref))
                 keys.push_back(ref);
         }
     }

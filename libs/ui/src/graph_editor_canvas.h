@@ -89,7 +89,8 @@ private:
     Qt::MouseButton m_dragButton = Qt::NoButton;
     QPointF m_pressPos;
     QPointF m_lastPos;
-    bool m_boxAdds = false;
+    enum class BoxMode { Replace, Add, Remove };
+    BoxMode m_boxMode = BoxMode::Replace; ///< what a click or box does to the key selection
     /// Mappings frozen at the start of a drag (normalised view only).
     std::map<std::pair<doc::NodeId, int>, ValueMapping> m_frozen;
     /// Key drag: where the keys are now, and the whole-frame and value offsets applied so far.

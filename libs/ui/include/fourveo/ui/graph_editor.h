@@ -2,12 +2,12 @@
 // The graph editor dock, Maya style: a channel list (node.channel, in the channel colours, a
 // check box each) of the selected nodes' animated channels beside the curve view, with a tool
 // bar of tangent types, pre and post infinity, weighted tangents, normalise and framing.
-// In the view: click selects a key (Shift adds), dragging on empty space box-selects, dragging
-// keys moves them (whole frames), dragging a tangent handle sets that tangent, F frames the
-// selected keys, A all shown curves, the wheel and Alt+right drag zoom, the middle button pans,
-// Delete deletes the selected keys. Every edit is one undo step. The actions carry no
-// shortcuts (the keys above work while the view has the focus), so the main window may put
-// them in its menus.
+// In the view: click selects a key (Shift adds, Ctrl removes), dragging on empty space
+// box-selects (with the same modifiers), dragging keys moves them (whole frames), dragging a
+// tangent handle sets that tangent, F frames the selected keys, A all shown curves, the wheel
+// and Alt+right drag zoom, the middle button pans, Delete deletes the selected keys. Every
+// edit is one undo step. The actions carry no shortcuts (the keys above work while the view
+// has the focus), so the main window may put them in its menus.
 #include <fourveo/document/channels.h>
 
 #include <fourveo/anim/key.h>

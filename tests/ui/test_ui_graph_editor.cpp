@@ -395,6 +395,11 @@ void TestGraphEditor::draggingAKeyMovesItToTheWholeFrameInOneUndoStep() {
     QVERIFY(!f.hasKey(Channel::Tx, 13.0));
     QCOMPARE(f.steps(), before + 1);
     QCOMPARE(f.scene.undoStack()->index(), before);
+    // The selection follows the key back and forth.
+    QCOMPARE(f.editor->selectedKeys(), (std::vector<KeyRef>{{f.a, Channel::Tx, 10.0}}));
+    f.scene.undoStack()->redo();
+    QVERIFY(near(f.key(Channel::Tx, 13.0).value, value));
+    QCOMPARE(f.editor->selectedKeys(), (std::vector<KeyRef>{{f.a, Channel::Tx, 13.0}}));
 }
 
 void TestGraphEditor::draggingAKeyInTheNormalisedViewScalesTheValueByTheCurveRange() {

@@ -292,7 +292,7 @@ void GraphEditor::onSceneChanged(const doc::ChangeEvent &event) {
             rebuildChannels(); // a curve came or went
         } else {
             if (!m_editing)
-                pruneSelection();
+                followKeys({event.node, *event.channel});
             updateActions();
             m_canvas->update();
         }
@@ -307,19 +307,41 @@ void GraphEditor::onSceneChanged(const doc::ChangeEvent &event) {
 
 void GraphEditor::setSelectedKeys(std::vector<doc::KeyRef> keys) {
     std::vector<doc::KeyRef> kept;
+    std::vector<KeySlot> places;
     for (const doc::KeyRef &key : keys) {
         const doc::Node *node = m_scene.node(key.node);
         const anim::Curve *curve = node ? node->curve(key.channel) : nullptr;
-        if (curve && curve->findKey(key.frame) && isShown({key.node, key.channel}) &&
-            std::find(kept.begin(), kept.end(), key) == kept.end())
+        const auto index = curve ? curve->findKey(key.frame) : std::nullopt;
+        if (index && isShown({key.node, key.channel}) &&
+            std::find(kept.begin(), kept.end(), key) == kept.end()) {
             kept.push_back(key);
+            places.push_back({*index, curve->size()});
+        }
     }
+    m_selectedSlots = std::move(places);
     if (kept == m_selectedKeys)
         return;
     m_selectedKeys = std::move(kept);
     updateActions();
     m_canvas->update();
     emit selectedKeysChanged();
+}
+
+void GraphEditor::followKeys(const doc::ChannelRef &changed) {
+    // An undo or redo moved keys under the selection: a curve with as many keys as when they
+    // were picked keeps its order (a move never reorders keys that stay apart), so the key at
+    // the same index is the one that was selected.
+    const doc::Node *node = m_scene.node(changed.node);
+    const anim::Curve *curve = node ? node->curve(changed.channel) : nullptr;
+    std::vector<doc::KeyRef> keys = m_selectedKeys;
+    for (std::size_t i = 0; curve && i < keys.size(); ++i) {
+        doc::KeyRef &key = keys[i];
+        const KeySlot &slot = m_selectedSlots[i];
+        if (key.node == changed.node && key.channel == changed.channel &&
+            !curve->findKey(key.frame) && curve->size() == slot.curveSize)
+            key.frame = curve->key(slot.index).frame;
+    }
+    setSelectedKeys(std::move(keys));
 }
 
 void GraphEditor::pruneSelection() {

@@ -87,6 +87,7 @@ private:
     void onSceneChanged(const doc::ChangeEvent &event);
     void onItemChanged(QListWidgetItem *item);
     void pruneSelection();
+    void followKeys(const doc::ChannelRef &changed);
     void updateActions();
     std::vector<doc::ChannelRef> selectedCurves() const;
     void setTangentType(anim::TangentType type);
@@ -103,6 +104,12 @@ private:
     /// Unchecked channels, remembered while their node stays selected or comes back.
     std::vector<doc::ChannelRef> m_hidden;
     std::vector<doc::KeyRef> m_selectedKeys;
+    /// Where each selected key was in its curve when it was selected (follows undo and redo).
+    struct KeySlot {
+        std::size_t index;
+        std::size_t curveSize;
+    };
+    std::vector<KeySlot> m_selectedSlots;
     bool m_normalised = false;
     bool m_updatingList = false;
     bool m_editing = false; ///< inside push(): the editor fixes its key selection itself

@@ -153,6 +153,7 @@ private slots:
     void canvasKeysWinOverWindowShortcuts();
     void weightedHandlesAreTheControlPointsAndDragToTheMouse();
     void flagKeysMoveInWholeValues();
+    void deletingTheSelectedNodeEmptiesTheEditor();
 };
 
 void TestGraphEditor::viewMapsFramesAndValuesToPixelsAndBack() {
@@ -405,8 +406,11 @@ void TestGraphEditor::draggingAKeyMovesItToTheWholeFrameInOneUndoStep() {
 void TestGraphEditor::draggingAKeyInTheNormalisedViewScalesTheValueByTheCurveRange() {
     Fixture f;
     f.editor->setNormalised(true);
-    // Tx's keys 0..5 show as −1..1: the key at 5 is drawn at display value 1.
+    QVERIFY(f.editor->normaliseAction()->isChecked());
+    // Tx's keys 0..5 and Ty's 1..3 both show as −1..1, and the view frames −1..1.
     const ui::GraphView &view = f.editor->view();
+    QVERIFY(near(view.valueToPixel(1.0), 30.0));
+    QVERIFY(near(view.valueToPixel(-1.0), f.canvas()->height() - 30.0));
     const QPoint from = f.pixel(10.0, 1.0);
     f.drag(from, from + QPoint(0, -20));
     const double value = 5.0 + 20.0 * view.valuesPerPixel() * 2.5; // half range 2.5
@@ -706,6 +710,19 @@ void TestGraphEditor::flagKeysMoveInWholeValues() {
     const anim::Curve &visibility = *f.scene.node(f.a)->curve(Channel::Visibility);
     QCOMPARE(visibility.key(*visibility.findKey(12.0)).value, 0.0);
     QCOMPARE(f.steps(), 5);
+}
+
+void TestGraphEditor::deletingTheSelectedNodeEmptiesTheEditor() {
+    Fixture f;
+    f.editor->setSelectedKeys({{f.a, Channel::Tx, 10.0}});
+    f.push(new doc::DeleteNodesCommand(f.scene, {f.a}));
+    QCOMPARE(f.editor->channelList()->count(), 0);
+    QVERIFY(f.editor->selectedKeys().empty());
+    QVERIFY(!f.editor->tangentAction(TangentType::Flat)->isEnabled());
+    f.canvas()->grab(); // paints the empty view
+    f.undo();
+    f.selection.setSelection({f.a});
+    QCOMPARE(f.editor->channelList()->count(), 2);
 }
 
 QTEST_MAIN(TestGraphEditor)

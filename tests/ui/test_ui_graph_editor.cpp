@@ -15,6 +15,8 @@
 #include <fourveo/anim/curve.h>
 
 #include <QAction>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QUndoStack>
@@ -154,6 +156,7 @@ private slots:
     void weightedHandlesAreTheControlPointsAndDragToTheMouse();
     void flagKeysMoveInWholeValues();
     void deletingTheSelectedNodeEmptiesTheEditor();
+    void keyFieldsShowAndSetTheSharedFrameAndValue();
 };
 
 void TestGraphEditor::viewMapsFramesAndValuesToPixelsAndBack() {
@@ -723,6 +726,57 @@ void TestGraphEditor::deletingTheSelectedNodeEmptiesTheEditor() {
     f.undo();
     f.selection.setSelection({f.a});
     QCOMPARE(f.editor->channelList()->count(), 2);
+}
+
+namespace {
+void typeInto(QDoubleSpinBox *field, const QString &text) {
+    field->setFocus();
+    field->selectAll();
+    QTest::keyClicks(field, text);
+    QTest::keyClick(field, Qt::Key_Return);
+}
+} // namespace
+
+void TestGraphEditor::keyFieldsShowAndSetTheSharedFrameAndValue() {
+    Fixture f;
+    QDoubleSpinBox *frame = f.editor->frameField();
+    QDoubleSpinBox *value = f.editor->valueField();
+    QVERIFY(!frame->isEnabled());
+    QCOMPARE(frame->text().trimmed(), QString());
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::NoModifier, f.pixel(10.0, 5.0));
+    QVERIFY(frame->isEnabled());
+    QCOMPARE(frame->value(), 10.0);
+    QCOMPARE(value->value(), 5.0);
+    typeInto(frame, QStringLiteral("12"));
+    QVERIFY(f.hasKey(Channel::Tx, 12.0));
+    QCOMPARE(f.key(Channel::Tx, 12.0).value, 5.0);
+    QCOMPARE(f.steps(), 4);
+    typeInto(value, QStringLiteral("4.5"));
+    QCOMPARE(f.key(Channel::Tx, 12.0).value, 4.5);
+    QCOMPARE(f.steps(), 5);
+    // Leaving a field unchanged is no edit.
+    typeInto(value, QStringLiteral("4.5"));
+    QCOMPARE(f.steps(), 5);
+    // Undo shows the keys' numbers again.
+    f.undo();
+    QCOMPARE(value->value(), 5.0);
+    f.undo();
+    QCOMPARE(frame->value(), 10.0);
+    // Keys on different frames with different values share neither number.
+    f.editor->setSelectedKeys({{f.a, Channel::Tx, 10.0}, {f.a, Channel::Ty, 15.0}});
+    QVERIFY(!value->isEnabled());
+    QVERIFY(!frame->isEnabled());
+    f.editor->setSelectedKeys({{f.a, Channel::Tx, 1.0}, {f.a, Channel::Ty, 5.0}});
+    QVERIFY(!frame->isEnabled());
+    f.push(new doc::SetKeysCommand(f.scene, {{f.a, Channel::Ty, 10.0, 7.0}}));
+    f.editor->setSelectedKeys({{f.a, Channel::Tx, 10.0}, {f.a, Channel::Ty, 10.0}});
+    QVERIFY(frame->isEnabled());
+    QVERIFY(!value->isEnabled());
+    typeInto(frame, QStringLiteral("11"));
+    QVERIFY(f.hasKey(Channel::Tx, 11.0));
+    QVERIFY(f.hasKey(Channel::Ty, 11.0));
+    QCOMPARE(f.editor->selectedKeys(),
+             (std::vector<KeyRef>{{f.a, Channel::Tx, 11.0}, {f.a, Channel::Ty, 11.0}}));
 }
 
 QTEST_MAIN(TestGraphEditor)

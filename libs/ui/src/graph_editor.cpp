@@ -1,6 +1,7 @@
 #include <fourveo/ui/graph_editor.h>
 
 #include "graph_editor_canvas.h"
+#include "timeline_number_field.h"
 
 #include <fourveo/ui/channel_style.h>
 
@@ -13,6 +14,7 @@
 
 #include <QAction>
 #include <QBoxLayout>
+#include <QFormLayout>
 #include <QListWidget>
 #include <QMenu>
 #include <QSplitter>
@@ -28,6 +30,7 @@ namespace {
 constexpr int kNodeRole = Qt::UserRole;
 constexpr int kChannelRole = Qt::UserRole + 1;
 constexpr double kFrameMargin = 30.0; // pixels around framed keys
+constexpr double kFieldLimit = 1e9;   // the key fields' range; its minimum shows as blank
 
 bool contains(const std::vector<doc::ChannelRef> &refs, const doc::ChannelRef &ref) {
     return std::find(refs.begin(), refs.end(), ref) != refs.end();
@@ -80,8 +83,30 @@ GraphEditor::GraphEditor(doc::Scene &scene, doc::SelectionModel &selection, QWid
     }
     toolBar->addAction(m_weighted);
 
+    // Maya's stats fields: the frame and value the selected keys share, typed in exactly.
+    m_frameField = new TimelineNumberField(-kFieldLimit, kFieldLimit, 3, this);
+    m_frameField->setObjectName(QStringLiteral("graphKeyFrame"));
+    m_frameField->setToolTip(tr("The frame of the selected keys (when they share one)"));
+    m_valueField = new TimelineNumberField(-kFieldLimit, kFieldLimit, 6, this);
+    m_valueField->setObjectName(QStringLiteral("graphKeyValue"));
+    m_valueField->setToolTip(tr("The value of the selected keys (when they share one)"));
+    for (TimelineNumberField *field : {m_frameField, m_valueField})
+        field->setSpecialValueText(QStringLiteral(" ")); // blank at the minimum: no shared number
+    connect(m_frameField, &QAbstractSpinBox::editingFinished, this, [this] { commitField(true); });
+    connect(m_valueField, &QAbstractSpinBox::editingFinished, this, [this] { commitField(false); });
+    auto *left = new QWidget(this);
+    auto *fields = new QFormLayout;
+    fields->setContentsMargins(4, 4, 4, 4);
+    fields->addRow(tr("Frame"), m_frameField);
+    fields->addRow(tr("Value"), m_valueField);
+    auto *leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    leftLayout->setSpacing(0);
+    leftLayout->addLayout(fields);
+    leftLayout->addWidget(m_channelList, 1);
+
     auto *splitter = new QSplitter(Qt::Horizontal, this);
-    splitter->addWidget(m_channelList);
+    splitter->addWidget(left);
     splitter->addWidget(m_canvas);
     splitter->setStretchFactor(0, 0);
     splitter->setStretchFactor(1, 1);
@@ -112,6 +137,14 @@ QWidget *GraphEditor::canvas() const {
 
 const GraphView &GraphEditor::view() const {
     return m_canvas->view();
+}
+
+QDoubleSpinBox *GraphEditor::frameField() const {
+    return m_frameField;
+}
+
+QDoubleSpinBox *GraphEditor::valueField() const {
+    return m_valueField;
 }
 
 void GraphEditor::buildActions() {
@@ -224,6 +257,7 @@ void GraphEditor::rebuildChannels() {
     }
     updateLabels();
     pruneSelection();
+    updateActions();
     m_canvas->update();
 }
 
@@ -372,6 +406,55 @@ void GraphEditor::updateActions() {
         weighted = weighted && curve && curve->isWeighted();
     }
     m_weighted->setChecked(weighted);
+    updateFields();
+}
+
+std::optional<double> GraphEditor::sharedNumber(bool frame) const {
+    // The frame (or value) every selected key has, or nothing.
+    std::optional<double> shared;
+    for (const doc::KeyRef &ref : m_selectedKeys) {
+        const doc::Node *node = m_scene.node(ref.node);
+        const anim::Curve *curve = node ? node->curve(ref.channel) : nullptr;
+        const auto index = curve ? curve->findKey(ref.frame) : std::nullopt;
+        if (!index)
+            return std::nullopt;
+        const double number = frame ? curve->key(*index).frame : curve->key(*index).value;
+        if (shared && *shared != number)
+            return std::nullopt;
+        shared = number;
+    }
+    return shared;
+}
+
+void GraphEditor::updateFields() {
+    if (!m_frameField)
+        return; // still building the actions
+    for (const bool frame : {true, false}) {
+        TimelineNumberField *field = frame ? m_frameField : m_valueField;
+        const auto shared = sharedNumber(frame);
+        field->setEnabled(shared.has_value());
+        field->showValue(shared ? *shared : field->minimum());
+        // What the field shows, rounded to its decimals: leaving it unchanged is no edit.
+        (frame ? m_shownFrame : m_shownValue) = field->value();
+    }
+}
+
+void GraphEditor::commitField(bool frame) {
+    TimelineNumberField *field = frame ? m_frameField : m_valueField;
+    const auto shared = sharedNumber(frame);
+    const double shown = frame ? m_shownFrame : m_shownValue;
+    if (!shared || field->value() == field->minimum() || field->value() == shown)
+        return;
+    const double offset = field->value() - *shared;
+    std::vector<doc::KeyRef> moved = m_selectedKeys;
+    if (push(new doc::MoveKeysCommand(m_scene, m_selectedKeys, frame ? offset : 0.0,
+                                      frame ? 0.0 : offset, true))) {
+        if (frame)
+            for (doc::KeyRef &key : moved)
+                key.frame = anim::snapToFrame(key.frame + offset);
+        setSelectedKeys(std::move(moved));
+    }
+    updateFields(); // a refused or snapped number shows what the keys have
 }
 
 // --- View ----------------------------------------------------------------------------------

@@ -15,9 +15,11 @@
 #include <QWidget>
 
 #include <map>
+#include <optional>
 #include <vector>
 
 class QAction;
+class QDoubleSpinBox;
 class QListWidget;
 class QListWidgetItem;
 
@@ -31,6 +33,7 @@ struct ChangeEvent;
 namespace fourveo::ui {
 
 class GraphCanvas;
+class TimelineNumberField;
 struct GraphView;
 
 class GraphEditor : public QWidget {
@@ -45,6 +48,10 @@ public:
     QWidget *canvas() const;
     /// The view transform of the canvas, in canvas pixels.
     const GraphView &view() const;
+    /// The frame and the value the selected keys share (blank and disabled when they differ);
+    /// typing one moves the keys there, one undo step.
+    QDoubleSpinBox *frameField() const;
+    QDoubleSpinBox *valueField() const;
 
     /// The animated channels of the selected nodes, in list order.
     const std::vector<doc::ChannelRef> &channels() const { return m_channels; }
@@ -89,6 +96,10 @@ private:
     void pruneSelection();
     void followKeys(const doc::ChannelRef &changed);
     void updateActions();
+    void updateFields();
+    /// The frame (or value) every selected key has, or nothing.
+    std::optional<double> sharedNumber(bool frame) const;
+    void commitField(bool frame);
     std::vector<doc::ChannelRef> selectedCurves() const;
     void setTangentType(anim::TangentType type);
     void setInfinity(bool pre, anim::InfinityType type);
@@ -122,6 +133,10 @@ private:
     QAction *m_frameAll = nullptr;
     QAction *m_frameSelected = nullptr;
     QAction *m_deleteKeys = nullptr;
+    TimelineNumberField *m_frameField = nullptr;
+    TimelineNumberField *m_valueField = nullptr;
+    double m_shownFrame = 0.0;
+    double m_shownValue = 0.0;
 };
 
 } // namespace fourveo::ui

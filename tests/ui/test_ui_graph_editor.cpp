@@ -157,6 +157,7 @@ private slots:
     void flagKeysMoveInWholeValues();
     void deletingTheSelectedNodeEmptiesTheEditor();
     void keyFieldsShowAndSetTheSharedFrameAndValue();
+    void aKeyUnderItsOwnShortWeightedHandleIsStillDragged();
 };
 
 void TestGraphEditor::viewMapsFramesAndValuesToPixelsAndBack() {
@@ -777,6 +778,26 @@ void TestGraphEditor::keyFieldsShowAndSetTheSharedFrameAndValue() {
     QVERIFY(f.hasKey(Channel::Ty, 11.0));
     QCOMPARE(f.editor->selectedKeys(),
              (std::vector<KeyRef>{{f.a, Channel::Tx, 11.0}, {f.a, Channel::Ty, 11.0}}));
+}
+
+void TestGraphEditor::aKeyUnderItsOwnShortWeightedHandleIsStillDragged() {
+    Fixture f;
+    f.editor->setSelectedKeys({{f.a, Channel::Ty, 5.0}});
+    f.editor->weightedAction()->trigger();
+    // Zoomed out about 38 times: Ty's control point, 10/3 frames on, is 3 pixels from its key.
+    const QPoint centre = f.canvas()->rect().center();
+    for (int notch = 0; notch < 20; ++notch) {
+        QWheelEvent wheel(centre, f.canvas()->mapToGlobal(centre), QPoint(), QPoint(0, -120),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(f.canvas(), &wheel);
+    }
+    const ui::GraphView &view = f.editor->view();
+    QVERIFY(10.0 / 3.0 / view.framesPerPixel() < 4.0);
+    const int dx = int(std::lround(5.0 / view.framesPerPixel()));
+    const QPoint from = f.pixel(5.0, 1.0);
+    f.drag(from, from + QPoint(dx, 0));
+    QVERIFY(f.hasKey(Channel::Ty, 10.0));
+    QCOMPARE(f.key(Channel::Ty, 10.0).out.type, TangentType::Auto);
 }
 
 QTEST_MAIN(TestGraphEditor)

@@ -135,7 +135,7 @@ std::vector<GraphCanvas::Handle> GraphCanvas::handles() const {
                         continue;
                     d *= kHandleLength / length;
                 }
-                result.push_back({ref, out, out ? at + d : at - d});
+                result.push_back({ref, out, out ? at + d : at - d, at});
             }
         }
     }
@@ -162,6 +162,11 @@ std::optional<GraphCanvas::Handle> GraphCanvas::handleAt(const QPointF &pixel) c
     std::optional<Handle> best;
     double bestDistance = kPickRadius;
     for (const Handle &h : handles()) {
+        // A weighted handle drawn on top of its key (zoomed out, or a short tangent) leaves
+        // the key to be picked and dragged.
+        const QPointF arm = h.pixel - h.keyPixel;
+        if (std::hypot(arm.x(), arm.y()) < 2.0 * kPickRadius)
+            continue;
         const QPointF d = h.pixel - pixel;
         const double distance = std::hypot(d.x(), d.y());
         if (distance <= bestDistance) {

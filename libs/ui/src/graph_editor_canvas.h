@@ -64,6 +64,7 @@ private:
         doc::KeyRef key;
         bool out = false;
         QPointF pixel;
+        QPointF keyPixel;
     };
 
     ValueMapping mappingFor(const doc::ChannelRef &ref, const anim::Curve &curve) const;

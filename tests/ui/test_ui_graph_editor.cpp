@@ -158,6 +158,7 @@ private slots:
     void deletingTheSelectedNodeEmptiesTheEditor();
     void keyFieldsShowAndSetTheSharedFrameAndValue();
     void aKeyUnderItsOwnShortWeightedHandleIsStillDragged();
+    void shiftDragKeepsKeysOnTheirValuesAndSnapOffKeepsFractionalFrames();
 };
 
 void TestGraphEditor::viewMapsFramesAndValuesToPixelsAndBack() {
@@ -798,6 +799,32 @@ void TestGraphEditor::aKeyUnderItsOwnShortWeightedHandleIsStillDragged() {
     f.drag(from, from + QPoint(dx, 0));
     QVERIFY(f.hasKey(Channel::Ty, 10.0));
     QCOMPARE(f.key(Channel::Ty, 10.0).out.type, TangentType::Auto);
+}
+
+void TestGraphEditor::shiftDragKeepsKeysOnTheirValuesAndSnapOffKeepsFractionalFrames() {
+    Fixture f;
+    const ui::GraphView &view = f.editor->view();
+    // Mostly to the right with Shift: only the frame changes.
+    const int dx = int(std::lround(3.0 / view.framesPerPixel()));
+    const QPoint from = f.pixel(10.0, 5.0);
+    QTest::mouseClick(f.canvas(), Qt::LeftButton, Qt::NoModifier, from);
+    f.drag(from, from + QPoint(dx, -dx / 4), Qt::ShiftModifier);
+    QCOMPARE(f.key(Channel::Tx, 13.0).value, 5.0);
+    QCOMPARE(f.steps(), 4);
+    // Without snapping the key lands where the mouse goes, between frames.
+    f.editor->snapAction()->trigger();
+    QVERIFY(!f.editor->snapsToFrames());
+    const QPoint at = f.pixel(13.0, 5.0);
+    f.drag(at, at + QPoint(7, 0));
+    const double frame = 13.0 + 7.0 * view.framesPerPixel();
+    QVERIFY(f.hasKey(Channel::Tx, frame));
+    QVERIFY(frame != std::round(frame));
+    // The selection holds the key's own frame (each move adds its offset to it).
+    QCOMPARE(f.editor->selectedKeys().size(), std::size_t(1));
+    const double selected = f.editor->selectedKeys().front().frame;
+    QVERIFY(near(selected, frame));
+    QCOMPARE(f.curve(Channel::Tx).key(1).frame, selected);
+    QCOMPARE(f.steps(), 5);
 }
 
 QTEST_MAIN(TestGraphEditor)

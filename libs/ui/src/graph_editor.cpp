@@ -82,6 +82,8 @@ GraphEditor::GraphEditor(doc::Scene &scene, doc::SelectionModel &selection, QWid
         toolBar->addWidget(button);
     }
     toolBar->addAction(m_weighted);
+    toolBar->addSeparator();
+    toolBar->addAction(m_snap);
 
     // Maya's stats fields: the frame and value the selected keys share, typed in exactly.
     m_frameField = new TimelineNumberField(-kFieldLimit, kFieldLimit, 3, this);
@@ -137,6 +139,10 @@ QWidget *GraphEditor::canvas() const {
 
 const GraphView &GraphEditor::view() const {
     return m_canvas->view();
+}
+
+bool GraphEditor::snapsToFrames() const {
+    return m_snap->isChecked();
 }
 
 QDoubleSpinBox *GraphEditor::frameField() const {
@@ -211,6 +217,10 @@ void GraphEditor::buildActions() {
     m_frameSelected = new QAction(tr("Frame Selected"), this);
     m_frameSelected->setToolTip(tr("Frame the selected keys (F)"));
     connect(m_frameSelected, &QAction::triggered, this, &GraphEditor::frameSelected);
+    m_snap = new QAction(tr("Snap"), this);
+    m_snap->setCheckable(true);
+    m_snap->setChecked(true);
+    m_snap->setToolTip(tr("Moved keys land on whole frames"));
     m_deleteKeys = new QAction(tr("Delete Keys"), this);
     m_deleteKeys->setToolTip(tr("Delete the selected keys (Delete)"));
     connect(m_deleteKeys, &QAction::triggered, this, &GraphEditor::deleteSelectedKeys);
@@ -448,10 +458,11 @@ void GraphEditor::commitField(bool frame) {
     const double offset = field->value() - *shared;
     std::vector<doc::KeyRef> moved = m_selectedKeys;
     if (push(new doc::MoveKeysCommand(m_scene, m_selectedKeys, frame ? offset : 0.0,
-                                      frame ? 0.0 : offset, true))) {
+                                      frame ? 0.0 : offset, snapsToFrames()))) {
         if (frame)
             for (doc::KeyRef &key : moved)
-                key.frame = anim::snapToFrame(key.frame + offset);
+                key.frame =
+                    snapsToFrames() ? anim::snapToFrame(key.frame + offset) : key.frame + offset;
         setSelectedKeys(std::move(moved));
     }
     updateFields(); // a refused or snapped number shows what the keys have

@@ -371,7 +371,7 @@ void GraphCanvas::mouseMoveEvent(QMouseEvent *event) {
         break;
     }
     case Drag::Keys:
-        dragKeys(pos);
+        dragKeys(pos, event->modifiers());
         break;
     case Drag::Tangent:
         dragTangent(pos);
@@ -388,7 +388,7 @@ void GraphCanvas::mouseReleaseEvent(QMouseEvent *event) {
     if (m_drag == Drag::None || event->button() != m_dragButton)
         return;
     if (m_drag == Drag::Keys)
-        dragKeys(pos);
+        dragKeys(pos, event->modifiers());
     else if (m_drag == Drag::Tangent)
         dragTangent(pos);
     else if (m_drag == Drag::Box)
@@ -418,13 +418,24 @@ bool GraphCanvas::pushDragStep(doc::SceneCommand *command) {
     return true;
 }
 
-void GraphCanvas::dragKeys(const QPointF &pos) {
+void GraphCanvas::dragKeys(const QPointF &pos, Qt::KeyboardModifiers modifiers) {
     if (m_dragKeys.empty())
         return;
     const QPointF delta = pos - m_pressPos;
-    // Whole frames, as Maya's default snapping; values follow the mouse.
-    const double frames = std::round(delta.x() * m_view.framesPerPixel());
+    // Whole frames unless snapping is off; values follow the mouse.
+    const bool snap = m_editor.snapsToFrames();
+    double frames = delta.x() * m_view.framesPerPixel();
+    if (snap)
+        frames = std::round(frames);
     double value = -delta.y() * m_view.valuesPerPixel() * m_dragValueScale;
+    // Shift held while dragging keeps the keys on their frames or on their values, whichever
+    // the mouse has moved along less (Maya's constrained drag).
+    if (modifiers & Qt::ShiftModifier) {
+        if (std::abs(delta.x()) >= std::abs(delta.y()))
+            value = 0.0;
+        else
+            frames = 0.0;
+    }
     // Flags and enums only take whole values: any of them among the keys moves in whole steps.
     const bool discrete = std::any_of(m_dragKeys.begin(), m_dragKeys.end(), [](const auto &k) {
         const doc::ValueKind kind = doc::channelInfo(k.channel).kind;
@@ -436,10 +447,10 @@ void GraphCanvas::dragKeys(const QPointF &pos) {
     const double dv = value - m_appliedValue;
     if (df == 0.0 && dv == 0.0)
         return;
-    if (!pushDragStep(new doc::MoveKeysCommand(m_editor.m_scene, m_dragKeys, df, dv, true)))
+    if (!pushDragStep(new doc::MoveKeysCommand(m_editor.m_scene, m_dragKeys, df, dv, snap)))
         return; // e.g. onto a key that stays: the keys wait where they are
     for (doc::KeyRef &key : m_dragKeys)
-        key.frame = anim::snapToFrame(key.frame + df);
+        key.frame = snap ? anim::snapToFrame(key.frame + df) : key.frame + df;
     m_appliedFrames = frames;
     m_appliedValue = value;
     m_editor.setSelectedKeys(m_dragKeys);

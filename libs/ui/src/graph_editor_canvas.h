@@ -77,7 +77,7 @@ private:
     void drawCurves(QPainter &painter) const;
 
     void startDrag(Drag drag, Qt::MouseButton button, const QPointF &pos);
-    void dragKeys(const QPointF &pos);
+    void dragKeys(const QPointF &pos, Qt::KeyboardModifiers modifiers);
     void dragTangent(const QPointF &pos);
     void finishBox(const QPointF &pos);
     /// Pushes one command of a drag: the first push starts an undo step, the others merge.

@@ -1,13 +1,15 @@
 #pragma once
 // The graph editor dock, Maya style: a channel list (node.channel, in the channel colours, a
-// check box each) of the selected nodes' animated channels beside the curve view, with a tool
-// bar of tangent types, pre and post infinity, weighted tangents, normalise and framing.
+// check box each) of the selected nodes' animated channels beside the curve view, the frame and
+// value fields of the selected keys, and a tool bar of framing, normalise, tangent types, pre
+// and post infinity, weighted tangents and frame snapping.
 // In the view: click selects a key (Shift adds, Ctrl removes), dragging on empty space
-// box-selects (with the same modifiers), dragging keys moves them (whole frames), dragging a
-// tangent handle sets that tangent, F frames the selected keys, A all shown curves, the wheel
-// and Alt+right drag zoom, the middle button pans, Delete deletes the selected keys. Every
-// edit is one undo step. The actions carry no shortcuts (the keys above work while the view
-// has the focus), so the main window may put them in its menus.
+// box-selects (with the same modifiers), dragging keys moves them (whole frames; Shift held
+// keeps them on their frames or on their values), dragging a tangent handle sets that
+// tangent, F frames the selected keys, A all shown curves, the wheel and Alt+right drag zoom,
+// the middle button pans, Delete deletes the selected keys. Every edit is one undo step. The
+// actions carry no shortcuts (the keys above work while the view has the focus), so the main
+// window may put them in its menus.
 #include <fourveo/document/channels.h>
 
 #include <fourveo/anim/key.h>
@@ -79,6 +81,9 @@ public:
     QAction *frameAllAction() const { return m_frameAll; }
     QAction *frameSelectedAction() const { return m_frameSelected; }
     QAction *deleteKeysAction() const { return m_deleteKeys; }
+    /// Checkable, checked at first: dragged and typed key frames snap to whole frames.
+    QAction *snapAction() const { return m_snap; }
+    bool snapsToFrames() const;
 
 signals:
     /// An edit was refused; `message` says why, for the status bar.
@@ -133,6 +138,7 @@ private:
     QAction *m_frameAll = nullptr;
     QAction *m_frameSelected = nullptr;
     QAction *m_deleteKeys = nullptr;
+    QAction *m_snap = nullptr;
     TimelineNumberField *m_frameField = nullptr;
     TimelineNumberField *m_valueField = nullptr;
     double m_shownFrame = 0.0;

@@ -11,6 +11,7 @@
 #include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/document_session.h>
 #include <fourveo/ui/export_dialog.h>
+#include <fourveo/ui/graph_editor.h>
 #include <fourveo/ui/keying.h>
 #include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/preferences_dialog.h>
@@ -78,8 +79,19 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     auto *history = new QUndoView(m_scene.undoStack());
     history->setEmptyLabel(tr("<opened>"));
     addPanel(tr("Undo History"), QStringLiteral("undoHistory"), history, Qt::RightDockWidgetArea);
+    auto *graph = new ui::GraphEditor(m_scene, m_selection);
+    QDockWidget *graphDock = addPanel(tr("Graph Editor"), QStringLiteral("graphEditor"), graph,
+                                      Qt::BottomDockWidgetArea);
+    connect(graph, &ui::GraphEditor::refused, this,
+            [this](const QString &message) { statusBar()->showMessage(message); });
     m_timeline = new ui::TimelinePanel(m_scene, m_selection);
-    addPanel(tr("Timeline"), QStringLiteral("timeline"), m_timeline, Qt::BottomDockWidgetArea);
+    QDockWidget *timelineDock =
+        addPanel(tr("Timeline"), QStringLiteral("timeline"), m_timeline, Qt::BottomDockWidgetArea);
+    // As in Maya: the time slider runs along the whole bottom, the graph editor above it.
+    setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+    splitDockWidget(graphDock, timelineDock, Qt::Vertical);
+    resizeDocks({graphDock, timelineDock}, {260, 90}, Qt::Vertical);
     connect(m_timeline, &ui::TimelinePanel::refused, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
 

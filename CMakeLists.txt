@@ -35,6 +35,8 @@ find_package(Threads REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Test)
 # The viewport, the viewer and their GL tests only; libs below viz and fourveo-cli never link them.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets 3DCore 3DRender 3DExtras 3DInput)
+# The studio: its SVG icons and its translations (translations/*.ts).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Svg LinguistTools)
 find_package(tinyobjloader REQUIRED)
 
 include(cmake/FourveoTargets.cmake)

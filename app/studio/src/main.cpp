@@ -2,6 +2,7 @@
 // (passing-through.fourveo) as an untitled scene, so a newcomer sees an animation at once and
 // Save asks where to put it. After a crash it offers the autosave first.
 #include "main_window.h"
+#include "translations.h"
 
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
@@ -61,6 +62,10 @@ int main(int argc, char **argv) {
     parser.addOptions({screenshot, size});
     parser.process(app);
 
+    QSettings settings;
+    const ui::Preferences preferences = ui::loadPreferences(settings);
+    studio::installTranslations(app, studio::languageFor(preferences.language));
+
     sdk::PluginRegistry registry;
     registry.loadDefault();
     for (const auto &error : registry.errors())
@@ -69,13 +74,12 @@ int main(int argc, char **argv) {
     doc::Scene scene;
     scene.setShapeSource(&source);
     doc::SelectionModel selection(scene);
-    QSettings settings;
     const QString recovery =
         QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
         QStringLiteral("/recovery");
     ui::DocumentSession session(scene, &settings, recovery);
     studio::MainWindow window(scene, selection, session, registry, settings);
-    window.applyPreferences(ui::loadPreferences(settings));
+    window.applyPreferences(preferences);
     const QStringList wh = parser.value(size).split(QLatin1Char('x'));
     window.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1440,
                   wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 900);

@@ -24,9 +24,11 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QIcon>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -39,6 +41,12 @@
 #include <QUndoView>
 #include <QVBoxLayout>
 
+// The icons are compiled into this static library: the program that links it registers them
+// (Q_INIT_RESOURCE must be called outside any namespace).
+static void initStudioResources() {
+    Q_INIT_RESOURCE(studio);
+}
+
 namespace fourveo::studio {
 
 namespace {
@@ -48,6 +56,12 @@ const char *const kStateKey = "studio/windowState";
 
 QString fromStd(const std::string &s) {
     return QString::fromStdString(s);
+}
+
+/// One of the studio's icons (resources/icons), or a null icon when there is none by that name.
+QIcon studioIcon(const QString &name) {
+    const QString path = QStringLiteral(":/icons/") + name + QStringLiteral(".svg");
+    return QFile::exists(path) ? QIcon(path) : QIcon();
 }
 
 } // namespace
@@ -61,6 +75,8 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     , m_session(session)
     , m_plugins(plugins)
     , m_settings(settings) {
+    initStudioResources();
+    setWindowIcon(studioIcon(QStringLiteral("fourveo")));
     auto *splitter = new QSplitter(Qt::Horizontal);
     splitter->addWidget(makeViewportPane(0));
     splitter->addWidget(makeViewportPane(1));
@@ -186,15 +202,16 @@ void MainWindow::buildToolBar() {
     auto *tools = new QActionGroup(this);
     struct Entry {
         QString label;
+        QString icon;
         viz::Tool tool;
     };
-    const Entry entries[] = {{tr("Select (Q)"), viz::Tool::Select},
-                             {tr("Move (W)"), viz::Tool::Translate},
-                             {tr("Rotate (E)"), viz::Tool::Rotate},
-                             {tr("Scale (R)"), viz::Tool::Scale}};
+    const Entry entries[] = {{tr("Select (Q)"), QStringLiteral("select"), viz::Tool::Select},
+                             {tr("Move (W)"), QStringLiteral("move"), viz::Tool::Translate},
+                             {tr("Rotate (E)"), QStringLiteral("rotate"), viz::Tool::Rotate},
+                             {tr("Scale (R)"), QStringLiteral("scale"), viz::Tool::Scale}};
     std::vector<std::pair<QAction *, viz::Tool>> actions;
     for (const Entry &e : entries) {
-        QAction *a = bar->addAction(e.label);
+        QAction *a = bar->addAction(studioIcon(e.icon), e.label);
         a->setCheckable(true);
         a->setChecked(e.tool == viz::Tool::Select);
         tools->addAction(a);
@@ -226,6 +243,7 @@ void MainWindow::buildFileMenu() {
             m_session.newScene();
     });
     newScene->setShortcut(QKeySequence::New);
+    newScene->setIcon(studioIcon(QStringLiteral("new")));
     QAction *open = file->addAction(tr("&Open..."), this, [this] {
         if (!maybeSave())
             return;
@@ -237,15 +255,17 @@ void MainWindow::buildFileMenu() {
             openFile(path);
     });
     open->setShortcut(QKeySequence::Open);
+    open->setIcon(studioIcon(QStringLiteral("open")));
     m_recentMenu = file->addMenu(tr("Open &Recent"));
     file->addSeparator();
     QAction *saveAction = file->addAction(tr("&Save"), this, [this] { save(); });
     saveAction->setShortcut(QKeySequence::Save);
+    saveAction->setIcon(studioIcon(QStringLiteral("save")));
     QAction *saveAsAction = file->addAction(tr("Save &As..."), this, [this] { saveAs(); });
     saveAsAction->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S")));
     file->addSeparator();
     // One Import entry per importer plugin, named after its format.
-    QMenu *import = file->addMenu(tr("&Import"));
+    QMenu *import = file->addMenu(studioIcon(QStringLiteral("import")), tr("&Import"));
     for (const sdk::MeshImporter *importer : m_plugins.importers()) {
         const sdk::FileFormat format = importer->format();
         QStringList patterns;
@@ -267,6 +287,7 @@ QAction *exportSequence = file->addAction(tr("&Export OBJ Sequence..."), this, [
     dialog.exec();
 });
 exportSequence->setShortcut(QKeySequence(QStringLiteral("Ctrl+E")));
+exportSequence->setIcon(studioIcon(QStringLiteral("export")));
 exportSequence->setShortcutContext(Qt::ApplicationShortcut);
 file->addSeparator();
 QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -280,9 +301,11 @@ void MainWindow::buildEditMenu() {
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
     QAction *undo = m_scene.undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
+    undo->setIcon(studioIcon(QStringLiteral("undo")));
     QAction *redo = m_scene.undoStack()->createRedoAction(this, tr("&Redo"));
     redo->setShortcuts(
         {QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence(QStringLiteral("Ctrl+Y"))});
+    redo->setIcon(studioIcon(QStringLiteral("redo")));
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
@@ -295,6 +318,7 @@ void MainWindow::buildEditMenu() {
         push(new doc::DeleteNodesCommand(m_scene, m_selection.selected()));
     });
     m_delete->setShortcut(QKeySequence::Delete);
+    m_delete->setIcon(studioIcon(QStringLiteral("delete")));
     m_duplicate = edit->addAction(tr("D&uplicate"), this, [this] {
         auto *duplicate = new doc::DuplicateNodesCommand(m_scene, m_selection.selected());
         std::string error;
@@ -305,6 +329,7 @@ void MainWindow::buildEditMenu() {
         m_selection.setSelection(duplicate->duplicates());
     });
     m_duplicate->setShortcut(QKeySequence(QStringLiteral("Ctrl+D")));
+    m_duplicate->setIcon(studioIcon(QStringLiteral("duplicate")));
     m_group = edit->addAction(tr("&Group"), this, [this] {
         std::string error;
         const doc::NodeId group = doc::groupNodes(m_scene, m_selection.selected(), "group", &error);
@@ -314,6 +339,7 @@ void MainWindow::buildEditMenu() {
             m_selection.setSelection({group});
     });
     m_group->setShortcut(QKeySequence(QStringLiteral("Ctrl+G")));
+    m_group->setIcon(studioIcon(QStringLiteral("group")));
     m_ungroup = edit->addAction(tr("U&ngroup"), this, [this] {
         // Enabled only when every selected node is a group; several are one undo step.
         std::string error;
@@ -360,16 +386,18 @@ void MainWindow::buildCreateMenu() {
     // One entry per shape generator a plugin offers, in the registry's order.
     for (const sdk::ShapeGenerator *generator : m_plugins.shapeGenerators()) {
         const std::string id = generator->id();
-        QAction *a = create->addAction(fromStd(generator->label()), this, [add, id] {
-            add(doc::NodeType::Shape4, id, doc::ShapeSpec{id, {}});
-        });
+        QAction *a = create->addAction(studioIcon(fromStd(id)), fromStd(generator->label()), this,
+                                       [add, id] {
+                                           add(doc::NodeType::Shape4, id, doc::ShapeSpec{id, {}});
+                                       });
         a->setStatusTip(fromStd(generator->description()));
     }
     if (!create->isEmpty())
         create->addSeparator();
-    create->addAction(tr("4D &Camera"), this,
+    create->addAction(studioIcon(QStringLiteral("camera4d")), tr("4D &Camera"), this,
                       [add] { add(doc::NodeType::Camera4, "camera4d", {}); });
-    create->addAction(tr("&Group"), this, [add] { add(doc::NodeType::Group, "group", {}); });
+    create->addAction(studioIcon(QStringLiteral("group-node")), tr("&Group"), this,
+                      [add] { add(doc::NodeType::Group, "group", {}); });
 }
 
 void MainWindow::buildAnimateMenu() {
@@ -380,6 +408,7 @@ void MainWindow::buildAnimateMenu() {
             statusBar()->showMessage(fromStd(error));
     });
     setKey->setShortcut(QKeySequence(Qt::Key_S));
+    setKey->setIcon(studioIcon(QStringLiteral("set-key")));
     setKey->setStatusTip(tr("Keys the selected nodes' transform at the current frame"));
     QAction *deleteKeys = animate->addAction(tr("&Delete Keys"), this, [this] {
         std::string error;

@@ -21,11 +21,35 @@
 #include <QStandardPaths>
 #include <QTimer>
 
+#include <cstdio>
+#include <ctime>
+#include <fstream>
 #include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <unistd.h>
 
 using namespace fourveo;
 
 namespace {
+
+/// Seconds since the kernel started this process (/proc/self/stat, field 22, in clock ticks).
+double secondsSinceLaunch() {
+    std::ifstream stat("/proc/self/stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    // Fields after the command name, which is in parentheses and may hold spaces.
+    std::istringstream fields(text.substr(text.rfind(')') + 2));
+    std::string field;
+    for (int i = 3; i < 22; ++i)
+        fields >> field;
+    unsigned long long startTicks = 0;
+    fields >> startTicks;
+    timespec now{};
+    clock_gettime(CLOCK_BOOTTIME, &now);
+    return double(now.tv_sec) + now.tv_nsec / 1e9 -
+           double(startTicks) / double(sysconf(_SC_CLK_TCK));
+}
 
 /// The bundled demo: installed next to the program (<prefix>/share/fourveo/scenes), else the
 /// source tree's copy (a build that was not installed).
@@ -59,7 +83,10 @@ int main(int argc, char **argv) {
                                   QStringLiteral("PATH"));
     QCommandLineOption size(QStringLiteral("size"), QStringLiteral("window size WxH"),
                             QStringLiteral("WxH"), QStringLiteral("1440x900"));
-    parser.addOptions({screenshot, size});
+    QCommandLineOption measureStartup(
+        QStringLiteral("measure-startup"),
+        QStringLiteral("print the time from launch to the first frame drawn, and quit"));
+    parser.addOptions({screenshot, size, measureStartup});
     parser.process(app);
 
     QSettings settings;
@@ -98,6 +125,23 @@ int main(int argc, char **argv) {
     }
     for (int i = 0; i < 2; ++i)
         window.viewport(i)->frameAll();
+    if (parser.isSet(measureStartup)) {
+        // Both viewports report their first frame read back from GL; the clock started when
+        // the kernel started the process, so loading the libraries counts too.
+        auto drawn = std::make_shared<int>(0);
+        for (int i = 0; i < 2; ++i) {
+            QObject::connect(window.viewport(i), &viewport::Viewport::rendered, &app, [drawn] {
+                if (++*drawn == 2) {
+                    std::printf("start-up: %.3f s from launch to the first frame of both "
+                                "viewports drawn\n",
+                                secondsSinceLaunch());
+                    QCoreApplication::exit(0);
+                }
+            });
+            window.viewport(i)->syncNow(); // the demo's geometry is in the frame waited for
+            window.viewport(i)->requestRenderedSignal();
+        }
+    }
     if (parser.isSet(screenshot)) {
         int code = 0;
         QTimer::singleShot(500, &window, [&] {

@@ -6,414 +6,414 @@
     <message>
         <location filename="../app/studio/src/main_window.cpp" line="+70"/>
         <source>Outliner</source>
-        <translation type="unfinished"></translation>
+        <translation>Outliner</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Attribute Editor</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribut-Editor</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>&lt;opened&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;geöffnet&gt;</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Undo History</source>
-        <translation type="unfinished"></translation>
+        <translation>Rückgängig-Verlauf</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Graph Editor</source>
-        <translation type="unfinished"></translation>
+        <translation>Kurveneditor</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Timeline</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitleiste</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>&amp;Auto Key</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Automatisch schlüsseln</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Drags key the channels they change at the current frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Beim Ziehen werden die geänderten Kanäle am aktuellen Bild geschlüsselt</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Ready</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereit</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Autosave failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
         <location line="+30"/>
         <source>Slice</source>
-        <translation type="unfinished"></translation>
+        <translation>Schnitt</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Projection</source>
-        <translation type="unfinished"></translation>
+        <translation>Projektion</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Both</source>
-        <translation type="unfinished"></translation>
+        <translation>Beides</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>As set per shape</source>
-        <translation type="unfinished"></translation>
+        <translation>Wie je Form eingestellt</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Perspective</source>
-        <translation type="unfinished"></translation>
+        <translation>Perspektivisch</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Parallel</source>
-        <translation type="unfinished"></translation>
+        <translation>Parallel</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Viewport %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
         <location line="+32"/>
         <source>Tools</source>
-        <translation type="unfinished"></translation>
+        <translation>Werkzeuge</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Select (Q)</source>
-        <translation type="unfinished"></translation>
+        <translation>Auswählen (Q)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Move (W)</source>
-        <translation type="unfinished"></translation>
+        <translation>Verschieben (W)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rotate (E)</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehen (E)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Scale (R)</source>
-        <translation type="unfinished"></translation>
+        <translation>Skalieren (R)</translation>
     </message>
     <message>
         <location line="+29"/>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Datei</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;New</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Neu</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>&amp;Open...</source>
-        <translation type="unfinished"></translation>
+        <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
         <location line="+5"/>
         <location line="+313"/>
         <source>Open Scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Szene öffnen</translation>
     </message>
     <message>
         <location line="-312"/>
         <location line="+336"/>
         <source>Fourveo scenes (*.fourveo)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
         <location line="-331"/>
         <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuletzt &amp;geöffnet</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Speichern</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Save &amp;As...</source>
-        <translation type="unfinished"></translation>
+        <translation>Speichern &amp;unter...</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>&amp;Import</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Importieren</translation>
     </message>
     <message>
         <location line="+11"/>
         <location line="+267"/>
         <location line="+9"/>
         <source>Import</source>
-        <translation type="unfinished"></translation>
+        <translation>Importieren</translation>
     </message>
     <message>
         <location line="-270"/>
         <source>&amp;Export OBJ Sequence...</source>
-        <translation type="unfinished"></translation>
+        <translation>OBJ-Sequenz &amp;exportieren...</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rückgängig</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>&amp;Delete</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Löschen</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>D&amp;uplicate</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Duplizieren</translation>
     </message>
     <message>
         <location line="+10"/>
         <location line="+64"/>
         <source>&amp;Group</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Gruppieren</translation>
     </message>
     <message>
         <location line="-55"/>
         <source>U&amp;ngroup</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppierung auf&amp;heben</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Ungroup</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppierung aufheben</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Select &amp;All</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Alles auswählen</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;Hide / Show Selection</source>
-        <translation type="unfinished"></translation>
+        <translation>Auswahl aus-/ein&amp;blenden</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;Preferences...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>&amp;Create</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Erstellen</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Create</source>
-        <translation type="unfinished"></translation>
+        <translation>Erstellen</translation>
     </message>
     <message>
         <location line="+15"/>
         <source>4D &amp;Camera</source>
-        <translation type="unfinished"></translation>
+        <translation>4D-&amp;Kamera</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>&amp;Animate</source>
-        <translation type="unfinished"></translation>
+        <translation>A&amp;nimieren</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;Set Key</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel &amp;setzen</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Keys the selected nodes&apos; transform at the current frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Setzt am aktuellen Bild Schlüssel auf die Transformation der ausgewählten Knoten</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;Delete Keys</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel &amp;löschen</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Deletes the selected nodes&apos; keys at the current frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Löscht am aktuellen Bild die Schlüssel der ausgewählten Knoten</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Euler Filter</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Euler-Filter</translation>
     </message>
     <message>
         <location line="+23"/>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ansicht</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Projected &amp;Markers</source>
-        <translation type="unfinished"></translation>
+        <translation>Projizierte &amp;Markierungen</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;Grid</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Raster</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Frame &amp;Selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Au&amp;swahl einpassen</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Frame &amp;All</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Alles einpassen</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;Windows</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fenster</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Reset Layout</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Layout zurücksetzen</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Hilfe</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;Keyboard Shortcuts</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Tastenkürzel</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Keyboard Shortcuts</source>
-        <translation type="unfinished"></translation>
+        <translation>Tastenkürzel</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;About Fourveo</source>
-        <translation type="unfinished"></translation>
+        <translation>Ü&amp;ber Fourveo</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>About Fourveo</source>
-        <translation type="unfinished"></translation>
+        <translation>Über Fourveo</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&lt;b&gt;Fourveo %1&lt;/b&gt;&lt;p&gt;A studio for animating objects in four spatial dimensions.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Fourveo %1&lt;/b&gt;&lt;p&gt;Ein Studio zum Animieren von Objekten in vier räumlichen Dimensionen.&lt;/p&gt;</translation>
     </message>
     <message>
         <location line="+42"/>
         <source>&amp;Clear Recent Files</source>
-        <translation type="unfinished"></translation>
+        <translation>Liste &amp;leeren</translation>
     </message>
     <message>
         <location line="+38"/>
         <source>Imported %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 importiert</translation>
     </message>
     <message>
         <location line="+13"/>
         <source>Opened %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geöffnet</translation>
     </message>
     <message>
         <location line="+10"/>
         <location line="+16"/>
         <source>Save Scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Szene speichern</translation>
     </message>
     <message>
         <location line="-13"/>
         <location line="+16"/>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 gespeichert</translation>
     </message>
     <message>
         <location line="-11"/>
         <source>Save Scene As</source>
-        <translation type="unfinished"></translation>
+        <translation>Szene speichern unter</translation>
     </message>
     <message>
         <location line="+33"/>
         <source>The language changes at the next start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sprache ändert sich beim nächsten Start.</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>an untitled scene</source>
-        <translation type="unfinished"></translation>
+        <translation>einer unbenannten Szene</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Recover Unsaved Changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Fourveo did not exit cleanly. Unsaved changes to %1 were autosaved at %2. Recover them?</source>
-        <translation type="unfinished"></translation>
+        <translation>Fourveo wurde nicht ordnungsgemäß beendet. Ungespeicherte Änderungen an %1 wurden am %2 automatisch gespeichert. Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
         <location line="+12"/>
         <source>Recovered the changes autosaved at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die am %1 automatisch gespeicherten Änderungen wurden wiederhergestellt</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Recovery Failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiederherstellung fehlgeschlagen</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Unsaved Changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>%1 has unsaved changes. Save them?</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 enthält ungespeicherte Änderungen. Sollen sie gespeichert werden?</translation>
     </message>
 </context>
 <context>
@@ -421,82 +421,82 @@
     <message>
         <location filename="../libs/ui/src/channel_box.cpp" line="+271"/>
         <source>Color</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbe</translation>
     </message>
     <message>
         <location line="+45"/>
         <source>Slice</source>
-        <translation type="unfinished"></translation>
+        <translation>Schnitt</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Projection</source>
-        <translation type="unfinished"></translation>
+        <translation>Projektion</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Both</source>
-        <translation type="unfinished"></translation>
+        <translation>Beides</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Hidden</source>
-        <translation type="unfinished"></translation>
+        <translation>Verborgen</translation>
     </message>
     <message>
         <location line="+16"/>
         <source>Pick the display colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzeigefarbe auswählen</translation>
     </message>
     <message numerus="yes">
         <location line="+17"/>
         <source>and %n more</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>und %n weiterer</numerusform>
+            <numerusform>und %n weitere</numerusform>
         </translation>
     </message>
     <message>
         <location line="+176"/>
         <source>%1: &quot;%2&quot; is not a valid value</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: „%2“ ist kein gültiger Wert</translation>
     </message>
     <message>
         <location line="+213"/>
         <source>No selection</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Auswahl</translation>
     </message>
     <message>
         <location line="+41"/>
         <source>Set Key</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel setzen</translation>
     </message>
     <message>
         <location line="+1"/>
         <location line="+7"/>
         <source>Delete Key</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel löschen</translation>
     </message>
     <message>
         <location line="-6"/>
         <location line="+8"/>
         <source>Break Connection</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung trennen</translation>
     </message>
     <message>
         <location line="-6"/>
         <source>Lock Selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewählte sperren</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Unlock Selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewählte entsperren</translation>
     </message>
     <message>
         <location filename="../libs/ui/src/channel_box_edit.cpp" line="+27"/>
         <source>Set Channels</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanäle setzen</translation>
     </message>
 </context>
 <context>
@@ -504,142 +504,142 @@
     <message>
         <location filename="../libs/ui/src/channel_style.cpp" line="+13"/>
         <source>Translate X</source>
-        <translation type="unfinished"></translation>
+        <translation>Verschieben X</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Translate Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Verschieben Y</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Translate Z</source>
-        <translation type="unfinished"></translation>
+        <translation>Verschieben Z</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Translate W</source>
-        <translation type="unfinished"></translation>
+        <translation>Verschieben W</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rotate XY</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehen XY</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rotate XZ</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehen XZ</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rotate XW</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehen XW</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rotate YZ</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehen YZ</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rotate YW</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehen YW</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rotate ZW</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehen ZW</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Scale X</source>
-        <translation type="unfinished"></translation>
+        <translation>Skalieren X</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Scale Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Skalieren Y</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Scale Z</source>
-        <translation type="unfinished"></translation>
+        <translation>Skalieren Z</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Scale W</source>
-        <translation type="unfinished"></translation>
+        <translation>Skalieren W</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Shear XY</source>
-        <translation type="unfinished"></translation>
+        <translation>Scheren XY</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Shear XZ</source>
-        <translation type="unfinished"></translation>
+        <translation>Scheren XZ</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Shear XW</source>
-        <translation type="unfinished"></translation>
+        <translation>Scheren XW</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Shear YZ</source>
-        <translation type="unfinished"></translation>
+        <translation>Scheren YZ</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Shear YW</source>
-        <translation type="unfinished"></translation>
+        <translation>Scheren YW</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Shear ZW</source>
-        <translation type="unfinished"></translation>
+        <translation>Scheren ZW</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Visibility</source>
-        <translation type="unfinished"></translation>
+        <translation>Sichtbarkeit</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Color R</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbe R</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Color G</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbe G</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Color B</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbe B</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Color A</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbe A</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Display Mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzeigemodus</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Projected Marker</source>
-        <translation type="unfinished"></translation>
+        <translation>Projizierte Markierung</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eye Distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Augenabstand</translation>
     </message>
 </context>
 <context>
@@ -647,17 +647,17 @@
     <message>
         <location filename="../libs/ui/src/document_session.cpp" line="+54"/>
         <source>Untitled</source>
-        <translation type="unfinished"></translation>
+        <translation>Unbenannt</translation>
     </message>
     <message>
         <location line="+44"/>
         <source>The scene has no file yet: choose one with Save As.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Szene hat noch keine Datei: Wählen Sie eine mit „Speichern unter“.</translation>
     </message>
     <message>
         <location line="+67"/>
         <source>%1: cannot create the recovery folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Der Wiederherstellungsordner kann nicht erstellt werden</translation>
     </message>
 </context>
 <context>
@@ -665,125 +665,125 @@
     <message>
         <location filename="../libs/ui/src/export_dialog.cpp" line="+41"/>
         <source>Export OBJ Sequence</source>
-        <translation type="unfinished"></translation>
+        <translation>OBJ-Sequenz exportieren</translation>
     </message>
     <message>
         <location line="+17"/>
         <source>Browse...</source>
-        <translation type="unfinished"></translation>
+        <translation>Durchsuchen...</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Export To</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportieren nach</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>OBJ files (*.obj)</source>
-        <translation type="unfinished"></translation>
+        <translation>OBJ-Dateien (*.obj)</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>As set per shape</source>
-        <translation type="unfinished"></translation>
+        <translation>Wie je Form eingestellt</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Slice</source>
-        <translation type="unfinished"></translation>
+        <translation>Schnitt</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Projection</source>
-        <translation type="unfinished"></translation>
+        <translation>Projektion</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Projection with slice</source>
-        <translation type="unfinished"></translation>
+        <translation>Projektion mit Schnitt</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Start frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Startbild</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>End frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Endbild</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Every</source>
-        <translation type="unfinished"></translation>
+        <translation>Schrittweite</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Files (#### is the frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dateien (#### ist die Bildnummer)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Geometry</source>
-        <translation type="unfinished"></translation>
+        <translation>Geometrie</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Frames at once</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilder gleichzeitig</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportieren</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cancel Export</source>
-        <translation type="unfinished"></translation>
+        <translation>Export abbrechen</translation>
     </message>
     <message>
         <location line="+17"/>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 gespeichert</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Frame %1 of %2 not saved</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild %1 von %2 nicht gespeichert</translation>
     </message>
     <message>
         <location line="+23"/>
         <source>The file name must end in .obj.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Dateiname muss auf .obj enden.</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>The end frame comes before the start frame.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Endbild liegt vor dem Startbild.</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Several frames need #### in the file name for the frame number.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bei mehreren Bildern muss der Dateiname #### für die Bildnummer enthalten.</translation>
     </message>
     <message numerus="yes">
         <location line="+15"/>
         <source>Exporting %n frame(s)...</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Bild wird exportiert...</numerusform>
+            <numerusform>%n Bilder werden exportiert...</numerusform>
         </translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Cancelled: %1 of %2 frames written, no partial file left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Abgebrochen: %1 von %2 Bildern geschrieben, keine unvollständige Datei zurückgelassen.</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Exported %1 of %2 frames to %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 von %2 Bildern nach %3 exportiert.</translation>
     </message>
 </context>
 <context>
@@ -791,221 +791,221 @@
     <message>
         <location filename="../libs/ui/src/graph_editor.cpp" line="+53"/>
         <source>Animated channels of the selection: uncheck to hide a curve</source>
-        <translation type="unfinished"></translation>
+        <translation>Animierte Kanäle der Auswahl: Häkchen entfernen, um eine Kurve auszublenden</translation>
     </message>
     <message>
         <location line="+10"/>
         <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+567"/>
         <source>Tangents</source>
-        <translation type="unfinished"></translation>
+        <translation>Tangenten</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>The tangent type of the selected keys</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Tangententyp der ausgewählten Schlüssel</translation>
     </message>
     <message>
         <location line="+5"/>
         <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+4"/>
         <source>Pre Infinity</source>
-        <translation type="unfinished"></translation>
+        <translation>Vor-Unendlich</translation>
     </message>
     <message>
         <location line="+0"/>
         <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+2"/>
         <source>Post Infinity</source>
-        <translation type="unfinished"></translation>
+        <translation>Nach-Unendlich</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>What the selected keys&apos; curves do before their first key</source>
-        <translation type="unfinished"></translation>
+        <translation>Verhalten der Kurven der ausgewählten Schlüssel vor ihrem ersten Schlüssel</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>What the selected keys&apos; curves do after their last key</source>
-        <translation type="unfinished"></translation>
+        <translation>Verhalten der Kurven der ausgewählten Schlüssel nach ihrem letzten Schlüssel</translation>
     </message>
     <message>
         <location line="+12"/>
         <source>The frame of the selected keys (when they share one)</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Bild der ausgewählten Schlüssel (wenn sie auf demselben liegen)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>The value of the selected keys (when they share one)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Wert der ausgewählten Schlüssel (wenn sie denselben haben)</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Value</source>
-        <translation type="unfinished"></translation>
+        <translation>Wert</translation>
     </message>
     <message>
         <location line="+60"/>
         <source>Auto</source>
-        <translation type="unfinished"></translation>
+        <translation>Automatisch</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Clamped auto tangents: smooth, never overshooting the keys</source>
-        <translation type="unfinished"></translation>
+        <translation>Begrenzte automatische Tangenten: glatt, ohne über die Schlüssel hinauszuschießen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Spline</source>
-        <translation type="unfinished"></translation>
+        <translation>Spline</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Spline tangents: the slope of the neighbouring keys</source>
-        <translation type="unfinished"></translation>
+        <translation>Spline-Tangenten: die Steigung der benachbarten Schlüssel</translation>
     </message>
     <message>
         <location line="+1"/>
         <location line="+24"/>
         <source>Linear</source>
-        <translation type="unfinished"></translation>
+        <translation>Linear</translation>
     </message>
     <message>
         <location line="-23"/>
         <source>Linear tangents: straight to the neighbouring keys</source>
-        <translation type="unfinished"></translation>
+        <translation>Lineare Tangenten: gerade zu den benachbarten Schlüsseln</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Flat</source>
-        <translation type="unfinished"></translation>
+        <translation>Flach</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Flat tangents: zero slope</source>
-        <translation type="unfinished"></translation>
+        <translation>Flache Tangenten: Steigung null</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Stepped</source>
-        <translation type="unfinished"></translation>
+        <translation>Gestuft</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Stepped: hold the key&apos;s value until the next key</source>
-        <translation type="unfinished"></translation>
+        <translation>Gestuft: den Wert des Schlüssels bis zum nächsten Schlüssel halten</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Stepped Next</source>
-        <translation type="unfinished"></translation>
+        <translation>Gestuft (nächster)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Stepped next: jump to the next key&apos;s value right after the key</source>
-        <translation type="unfinished"></translation>
+        <translation>Gestuft (nächster): direkt nach dem Schlüssel auf den Wert des nächsten Schlüssels springen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Fixed</source>
-        <translation type="unfinished"></translation>
+        <translation>Fest</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Fixed tangents: keep their vectors when keys change</source>
-        <translation type="unfinished"></translation>
+        <translation>Feste Tangenten: behalten ihre Vektoren, wenn sich Schlüssel ändern</translation>
     </message>
     <message>
         <location line="+15"/>
         <source>Constant</source>
-        <translation type="unfinished"></translation>
+        <translation>Konstant</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Cycle</source>
-        <translation type="unfinished"></translation>
+        <translation>Zyklus</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cycle with Offset</source>
-        <translation type="unfinished"></translation>
+        <translation>Zyklus mit Versatz</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Oscillate</source>
-        <translation type="unfinished"></translation>
+        <translation>Oszillieren</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>Weighted</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewichtet</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Weighted tangents on the selected keys&apos; curves: handle lengths shape the curve</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewichtete Tangenten auf den Kurven der ausgewählten Schlüssel: Die Länge der Anfasser formt die Kurve</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Normalise</source>
-        <translation type="unfinished"></translation>
+        <translation>Normalisieren</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Show every curve&apos;s key values as -1 to 1</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüsselwerte jeder Kurve im Bereich -1 bis 1 anzeigen</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Frame All</source>
-        <translation type="unfinished"></translation>
+        <translation>Alles einpassen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Frame all shown curves (A)</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle angezeigten Kurven einpassen (A)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Frame Selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Auswahl einpassen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Frame the selected keys (F)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewählte Schlüssel einpassen (F)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Snap</source>
-        <translation type="unfinished"></translation>
+        <translation>Einrasten</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Moved keys land on whole frames</source>
-        <translation type="unfinished"></translation>
+        <translation>Verschobene Schlüssel rasten auf ganzen Bildern ein</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Delete Keys</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel löschen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Delete the selected keys (Delete)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewählte Schlüssel löschen (Delete)</translation>
     </message>
     <message>
         <location line="+280"/>
         <source>The graph editor could not make that change: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Kurveneditor konnte diese Änderung nicht vornehmen: %1</translation>
     </message>
     <message>
         <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-371"/>
         <source>Select animated nodes to see their curves here</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie animierte Knoten aus, um hier ihre Kurven zu sehen</translation>
     </message>
 </context>
 <context>
@@ -1013,12 +1013,12 @@
     <message>
         <location filename="../libs/ui/src/keying.cpp" line="+90"/>
         <source>Set Key</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel setzen</translation>
     </message>
     <message>
         <location line="+35"/>
         <source>Delete Keys</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel löschen</translation>
     </message>
 </context>
 <context>
@@ -1026,63 +1026,63 @@
     <message>
         <location filename="../libs/ui/src/outliner_model.cpp" line="+38"/>
         <source>Group</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppe</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>4D Shape</source>
-        <translation type="unfinished"></translation>
+        <translation>4D-Form</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>3D Object</source>
-        <translation type="unfinished"></translation>
+        <translation>3D-Objekt</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>4D Camera</source>
-        <translation type="unfinished"></translation>
+        <translation>4D-Kamera</translation>
     </message>
     <message>
         <location line="+254"/>
         <source>Show</source>
-        <translation type="unfinished"></translation>
+        <translation>Einblenden</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Hide</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausblenden</translation>
     </message>
     <message>
         <location line="+14"/>
         <source>Cannot change the visibility: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sichtbarkeit kann nicht geändert werden: %1</translation>
     </message>
     <message>
         <location line="+75"/>
         <source>A node needs a name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Knoten braucht einen Namen.</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Cannot rename: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbenennen nicht möglich: %1</translation>
     </message>
     <message>
         <location line="+26"/>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Name</translation>
     </message>
     <message>
         <location line="+123"/>
         <location line="+20"/>
         <source>Cannot move: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Verschieben nicht möglich: %1</translation>
     </message>
     <message>
         <location line="-13"/>
         <source>Parent</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterordnen</translation>
     </message>
 </context>
 <context>
@@ -1090,59 +1090,59 @@
     <message>
         <location filename="../libs/ui/src/outliner_panel.cpp" line="+88"/>
         <source>Rename</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbenennen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Delete</source>
-        <translation type="unfinished"></translation>
+        <translation>Löschen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Duplicate</source>
-        <translation type="unfinished"></translation>
+        <translation>Duplizieren</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Group</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppieren</translation>
     </message>
     <message>
         <location line="+1"/>
         <location line="+235"/>
         <source>Ungroup</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppierung aufheben</translation>
     </message>
     <message>
         <location line="-234"/>
         <source>Hide</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausblenden</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Show</source>
-        <translation type="unfinished"></translation>
+        <translation>Einblenden</translation>
     </message>
     <message>
         <location line="+178"/>
         <source>Cannot delete: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Löschen nicht möglich: %1</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>Cannot duplicate: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Duplizieren nicht möglich: %1</translation>
     </message>
     <message>
         <location line="+13"/>
         <source>Cannot group: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppieren nicht möglich: %1</translation>
     </message>
     <message>
         <location line="+21"/>
         <location line="+14"/>
         <source>Cannot ungroup: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppierung aufheben nicht möglich: %1</translation>
     </message>
 </context>
 <context>
@@ -1150,64 +1150,64 @@
     <message>
         <location filename="../libs/ui/src/preferences_dialog.cpp" line="+20"/>
         <source>Preferences</source>
-        <translation type="unfinished"></translation>
+        <translation>Einstellungen</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Maya</source>
-        <translation type="unfinished"></translation>
+        <translation>Maya</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Blender</source>
-        <translation type="unfinished"></translation>
+        <translation>Blender</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Off</source>
-        <translation type="unfinished"></translation>
+        <translation>Aus</translation>
     </message>
     <message>
         <location line="+1"/>
         <source> min</source>
-        <translation type="unfinished"></translation>
+        <translation> min</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>System</source>
-        <translation type="unfinished"></translation>
+        <translation>System</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>English</source>
         <extracomment>The language&apos;s own name: keep it untranslated.</extracomment>
-        <translation type="unfinished"></translation>
+        <translation>English</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Deutsch</source>
         <extracomment>The language&apos;s own name: keep it untranslated.</extracomment>
-        <translation type="unfinished"></translation>
+        <translation>Deutsch</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>The language applies at the next start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sprache wird beim nächsten Start übernommen.</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Keymap</source>
-        <translation type="unfinished"></translation>
+        <translation>Tastenbelegung</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Autosave every</source>
-        <translation type="unfinished"></translation>
+        <translation>Automatisch speichern alle</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Language</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprache</translation>
     </message>
 </context>
 <context>
@@ -1215,17 +1215,17 @@
     <message>
         <location filename="../libs/ui/src/timeline_range_slider.cpp" line="+24"/>
         <source>Playback start frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Startbild der Wiedergabe</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Playback end frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Endbild der Wiedergabe</translation>
     </message>
     <message>
         <location line="+37"/>
         <source>The playback range cannot end before it starts.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Wiedergabebereich kann nicht vor seinem Anfang enden.</translation>
     </message>
 </context>
 <context>
@@ -1233,12 +1233,12 @@
     <message>
         <location filename="../libs/ui/src/sequence_export_job.cpp" line="+38"/>
         <source>frame %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild %1: %2</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>material library: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Materialbibliothek: %1</translation>
     </message>
 </context>
 <context>
@@ -1246,12 +1246,12 @@
     <message>
         <location filename="../libs/ui/src/channel_box_shape.cpp" line="+121"/>
         <source>Shape: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Form: %1</translation>
     </message>
     <message>
         <location line="+91"/>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -1259,7 +1259,7 @@
     <message>
         <location filename="../libs/ui/src/timeline_time_slider.cpp" line="+40"/>
         <source>Time slider: click or drag to change the current frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitregler: Klicken oder ziehen, um das aktuelle Bild zu ändern</translation>
     </message>
 </context>
 <context>
@@ -1267,109 +1267,109 @@
     <message>
         <location filename="../libs/ui/src/timeline_panel.cpp" line="+38"/>
         <source>Current frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktuelles Bild</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Playback rate in frames per second</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiedergaberate in Bildern pro Sekunde</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Go to Start</source>
-        <translation type="unfinished"></translation>
+        <translation>Zum Anfang</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Go to the start of the playback range</source>
-        <translation type="unfinished"></translation>
+        <translation>Zum Anfang des Wiedergabebereichs springen</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Previous Key</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorheriger Schlüssel</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Go to the previous key of the selection</source>
-        <translation type="unfinished"></translation>
+        <translation>Zum vorherigen Schlüssel der Auswahl springen</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Step Back</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Bild zurück</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Step back one frame (Alt+,)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Bild zurückgehen (Alt+,)</translation>
     </message>
     <message>
         <location line="+2"/>
         <location line="+86"/>
         <source>Play</source>
-        <translation type="unfinished"></translation>
+        <translation>Abspielen</translation>
     </message>
     <message>
         <location line="-86"/>
         <location line="+89"/>
         <source>Play / pause (Alt+V or Space)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abspielen / Pause (Alt+V oder Space)</translation>
     </message>
     <message>
         <location line="-87"/>
         <source>Step Forward</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Bild vor</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Step forward one frame (Alt+.)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Bild vorgehen (Alt+.)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Next Key</source>
-        <translation type="unfinished"></translation>
+        <translation>Nächster Schlüssel</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Go to the next key of the selection</source>
-        <translation type="unfinished"></translation>
+        <translation>Zum nächsten Schlüssel der Auswahl springen</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Go to End</source>
-        <translation type="unfinished"></translation>
+        <translation>Zum Ende</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Go to the end of the playback range</source>
-        <translation type="unfinished"></translation>
+        <translation>Zum Ende des Wiedergabebereichs springen</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Loop</source>
-        <translation type="unfinished"></translation>
+        <translation>Schleife</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Loop playback (off: playback stops at the range end)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiedergabe in Schleife (aus: Die Wiedergabe stoppt am Bereichsende)</translation>
     </message>
     <message>
         <location line="+50"/>
         <source>FPS</source>
-        <translation type="unfinished"></translation>
+        <translation>fps</translation>
     </message>
     <message>
         <location line="+28"/>
         <source>Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Pause</translation>
     </message>
     <message>
         <location line="+14"/>
         <source>The frame rate must be above 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Bildrate muss größer als 0 sein.</translation>
     </message>
 </context>
 </TS>

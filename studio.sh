@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fourveo's two commands:
-#   ./studio.sh        install what is missing, build, and open the demo
+#   ./studio.sh        install what is missing, build, and open the studio on the demo scene
 #   ./studio.sh test   install what is missing, build, and run every test
 # Works as root or, through sudo, as a normal user on Debian 12. Fast when nothing needs doing.
 set -euo pipefail
@@ -49,10 +49,10 @@ if [ "$mode" = test ]; then
     # Tests that need a GL context run under a virtual X server.
     exec xvfb-run -a -s "-screen 0 1280x720x24" ctest --preset default -j2
 fi
-# With a display, open the demo scene in the viewer; without one (ssh, a container), write the
-# demo's OBJ files instead.
+# With a display, open the studio (on the demo scene); without one (ssh, a container), write
+# the demo's OBJ files instead.
 if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
-    exec build/default/bin/fourveo-viewer resources/scenes/passing-through.fourveo
+    exec build/default/bin/fourveo
 fi
-echo "studio.sh: no display (DISPLAY is not set), so the demo writes OBJ files instead of opening the viewer"
+echo "studio.sh: no display (DISPLAY is not set), so the demo writes OBJ files instead of opening the studio"
 exec resources/demo/hypercube-demo.sh build/default/bin/fourveo-cli build/demo

@@ -4,7 +4,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+70"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+86"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -94,7 +94,7 @@
         <translation>Werkzeuge</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Select (Q)</source>
         <translation>Auswählen (Q)</translation>
     </message>
@@ -124,24 +124,24 @@
         <translation>&amp;Neu</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+313"/>
+        <location line="+325"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-312"/>
-        <location line="+336"/>
+        <location line="-324"/>
+        <location line="+348"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-331"/>
+        <location line="-342"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -151,7 +151,7 @@
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Save &amp;As...</source>
         <translation>Speichern &amp;unter...</translation>
     </message>
@@ -162,18 +162,18 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+267"/>
+        <location line="+277"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-270"/>
+        <location line="-280"/>
         <source>&amp;Export OBJ Sequence...</source>
         <translation>OBJ-Sequenz &amp;exportieren...</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -188,28 +188,27 @@
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>&amp;Delete</source>
         <translation>&amp;Löschen</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>D&amp;uplicate</source>
         <translation>&amp;Duplizieren</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <location line="+64"/>
+        <location line="+11"/>
         <source>&amp;Group</source>
         <translation>&amp;Gruppieren</translation>
     </message>
     <message>
-        <location line="-55"/>
+        <location line="+10"/>
         <source>U&amp;ngroup</source>
         <translation>Gruppierung auf&amp;heben</translation>
     </message>
@@ -244,12 +243,18 @@
         <translation>Erstellen</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>4D &amp;Camera</source>
         <translation>4D-&amp;Kamera</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+3"/>
+        <source>&amp;Group</source>
+        <comment>Create menu: a new, empty group node</comment>
+        <translation>&amp;Gruppe</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&amp;Animate</source>
         <translation>A&amp;nimieren</translation>
     </message>
@@ -259,7 +264,7 @@
         <translation>Schlüssel &amp;setzen</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Keys the selected nodes&apos; transform at the current frame</source>
         <translation>Setzt am aktuellen Bild Schlüssel auf die Transformation der ausgewählten Knoten</translation>
     </message>

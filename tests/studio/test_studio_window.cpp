@@ -2,6 +2,7 @@
 // step, save and reopen, import a malformed file, export through the dialog, recover after a
 // crash. Dialogs are answered by a watcher, as a user would click them.
 #include "main_window.h"
+#include "translations.h"
 
 #include <fourveo/anim/curve.h>
 #include <fourveo/document/animation_commands.h>
@@ -232,7 +233,7 @@ private slots:
         QVERIFY(sidecar.open(QIODevice::WriteOnly));
         sidecar.write(R"({"original":"","savedAt":"2026-12-12T10:00:00"})");
         sidecar.close();
-        m_session->newScene(); // the next start: an empty studio
+        m_session->newScene();         // the next start: an empty studio
         whenModal([](QWidget *modal) { // the next start offers it
             QVERIFY(modal->isVisible());
             auto *box = qobject_cast<QMessageBox *>(modal);
@@ -243,6 +244,22 @@ private slots:
         QCOMPARE(doc::serializeScene(*m_scene), edited);
         QVERIFY(m_window->isWindowModified());
         QVERIFY(QDir(crashed).entryList(QDir::Files).isEmpty());
+    }
+
+    void theGermanTranslationLoadsAndRenamesTheMenus() {
+        QVERIFY(QFile::exists(":/i18n/fourveo_de.qm"));
+        QCOMPARE(studio::languageFor("de"), QStringLiteral("de"));
+        QVERIFY(!studio::installTranslations(*qApp, "xx")); // no such translation: English
+        QVERIFY(studio::installTranslations(*qApp, "de"));
+        studio::MainWindow german(*m_scene, *m_selection, *m_session, *m_registry, *m_settings);
+        QStringList titles;
+        for (QAction *top : german.menuBar()->actions())
+            titles << plain(top->text());
+        QCOMPARE(titles, QStringList({"Datei", "Bearbeiten", "Erstellen", "Animieren", "Ansicht",
+                                      "Fenster", "Hilfe"}));
+        QVERIFY(menuAction(german, "Datei", "Speichern"));
+        // The English window made before the translator keeps its English texts.
+        QVERIFY(menuAction(*m_window, "File", "Save"));
     }
 
 private:

@@ -4,6 +4,7 @@
 #include "main_window.h"
 #include "translations.h"
 
+#include <fourveo/document/node.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
 #include <fourveo/document/selection_model.h>
@@ -86,7 +87,11 @@ int main(int argc, char **argv) {
     QCommandLineOption measureStartup(
         QStringLiteral("measure-startup"),
         QStringLiteral("print the time from launch to the first frame drawn, and quit"));
-    parser.addOptions({screenshot, size, measureStartup});
+    QCommandLineOption frame(QStringLiteral("frame"), QStringLiteral("go to frame F"),
+                             QStringLiteral("F"));
+    QCommandLineOption select(QStringLiteral("select"), QStringLiteral("select the node NAME"),
+                              QStringLiteral("NAME"));
+    parser.addOptions({screenshot, size, measureStartup, frame, select});
     parser.process(app);
 
     QSettings settings;
@@ -122,6 +127,16 @@ int main(int argc, char **argv) {
             if (!doc::loadScene(scene, demoScene().toStdString(), &error))
                 std::cerr << "fourveo: " << error << "\n";
         }
+    }
+    if (parser.isSet(frame))
+        scene.setCurrentFrame(parser.value(frame).toDouble());
+    if (parser.isSet(select)) {
+        for (const doc::Node *node : scene.nodes())
+            if (QString::fromStdString(node->name()) == parser.value(select))
+                selection.setSelection({node->id()});
+        if (selection.selected().empty())
+            std::cerr << "fourveo: --select: no node '" << parser.value(select).toStdString()
+                      << "'\n";
     }
     for (int i = 0; i < 2; ++i)
         window.viewport(i)->frameAll();

@@ -396,7 +396,8 @@ void MainWindow::buildCreateMenu() {
         create->addSeparator();
     create->addAction(studioIcon(QStringLiteral("camera4d")), tr("4D &Camera"), this,
                       [add] { add(doc::NodeType::Camera4, "camera4d", {}); });
-    create->addAction(studioIcon(QStringLiteral("group-node")), tr("&Group"), this,
+    create->addAction(studioIcon(QStringLiteral("group-node")),
+                      tr("&Group", "Create menu: a new, empty group node"), this,
                       [add] { add(doc::NodeType::Group, "group", {}); });
 }
 

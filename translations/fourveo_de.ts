@@ -4,7 +4,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+86"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+83"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -54,42 +54,7 @@
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+30"/>
-        <source>Slice</source>
-        <translation>Schnitt</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Projection</source>
-        <translation>Projektion</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Both</source>
-        <translation>Beides</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>As set per shape</source>
-        <translation>Wie je Form eingestellt</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Perspective</source>
-        <translation>Perspektivisch</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Parallel</source>
-        <translation>Parallel</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Viewport %1</source>
-        <translation>Ansichtsfenster %1</translation>
-    </message>
-    <message>
-        <location line="+32"/>
+        <location line="+48"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -1375,6 +1340,44 @@
         <location line="+14"/>
         <source>The frame rate must be above 0.</source>
         <translation>Die Bildrate muss größer als 0 sein.</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::viewport::ViewportPane</name>
+    <message>
+        <location filename="../libs/viewport/src/viewport_pane.cpp" line="+33"/>
+        <source>Slice</source>
+        <translation>Schnitt</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Projection</source>
+        <translation>Projektion</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Both</source>
+        <translation>Beides</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>As set per shape</source>
+        <translation>Wie je Form eingestellt</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Perspective</source>
+        <translation>Perspektivisch</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Parallel</source>
+        <translation>Parallel</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Viewport %1</source>
+        <translation>Ansichtsfenster %1</translation>
     </message>
 </context>
 </TS>

@@ -17,19 +17,17 @@
 #include <fourveo/ui/preferences_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
+#include <fourveo/viewport/viewport_pane.h>
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QHBoxLayout>
 #include <QIcon>
-#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
@@ -39,7 +37,6 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUndoView>
-#include <QVBoxLayout>
 
 // The icons are compiled into this static library: the program that links it registers them
 // (Q_INIT_RESOURCE must be called outside any namespace).
@@ -143,34 +140,10 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
 MainWindow::~MainWindow() = default;
 
 QWidget *MainWindow::makeViewportPane(int index) {
-    auto *pane = new QWidget;
-    auto *layout = new QVBoxLayout(pane);
-    layout->setContentsMargins(1, 1, 1, 1);
-    layout->setSpacing(0);
-    auto *v = new viewport::Viewport(m_scene, m_selection);
-    m_viewports[std::size_t(index)] = v;
-    v->setMode(index == 0 ? viz::GeometryMode::Slice : viz::GeometryMode::Both);
-
-    auto *controls = new QWidget;
-    auto *row = new QHBoxLayout(controls);
-    row->setContentsMargins(4, 2, 4, 2);
-    auto *mode = new QComboBox;
-    mode->addItems({tr("Slice"), tr("Projection"), tr("Both"), tr("As set per shape")});
-    mode->setCurrentIndex(index == 0 ? 0 : 2);
-    connect(mode, &QComboBox::currentIndexChanged, v, [v](int i) {
-        v->setMode(i == 3 ? std::nullopt : std::optional(viz::GeometryMode(i)));
-    });
-    auto *projection = new QComboBox;
-    projection->addItems({tr("Perspective"), tr("Parallel")});
-    connect(projection, &QComboBox::currentIndexChanged, v, [v](int i) {
-        v->setProjection(i == 0 ? ProjectionKind::Perspective : ProjectionKind::Parallel);
-    });
-    row->addWidget(new QLabel(tr("Viewport %1").arg(index + 1)));
-    row->addWidget(mode);
-    row->addWidget(projection);
-    row->addStretch(1);
-    layout->addWidget(controls);
-    layout->addWidget(v, 1);
+    auto *pane =
+        new viewport::ViewportPane(m_scene, m_selection, index + 1,
+                                   index == 0 ? viz::GeometryMode::Slice : viz::GeometryMode::Both);
+    m_viewports[std::size_t(index)] = pane->viewport();
     return pane;
 }
 

@@ -3,6 +3,7 @@
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/viewport/viewport.h>
+#include <fourveo/viewport/viewport_pane.h>
 
 #include <QAction>
 #include <QActionGroup>
@@ -37,8 +38,6 @@ ViewerWindow::ViewerWindow(doc::Scene &scene, doc::SelectionModel &selection, QW
     auto *splitter = new QSplitter(Qt::Horizontal);
     splitter->addWidget(makeViewportPane(0));
     splitter->addWidget(makeViewportPane(1));
-    m_viewports[0]->setMode(viz::GeometryMode::Slice);
-    m_viewports[1]->setMode(viz::GeometryMode::Both);
 
     // Frame slider and playback.
     auto *timeline = new QWidget;
@@ -153,34 +152,10 @@ ViewerWindow::ViewerWindow(doc::Scene &scene, doc::SelectionModel &selection, QW
 }
 
 QWidget *ViewerWindow::makeViewportPane(int index) {
-    auto *pane = new QWidget;
-    auto *layout = new QVBoxLayout(pane);
-    layout->setContentsMargins(1, 1, 1, 1);
-    layout->setSpacing(0);
-    auto *v = new viewport::Viewport(m_scene, m_selection);
-    m_viewports[std::size_t(index)] = v;
-
-    auto *controls = new QWidget;
-    auto *row = new QHBoxLayout(controls);
-    row->setContentsMargins(4, 2, 4, 2);
-    auto *mode = new QComboBox;
-    mode->addItems({QStringLiteral("Slice"), QStringLiteral("Projection"), QStringLiteral("Both"),
-                    QStringLiteral("As set per shape")});
-    mode->setCurrentIndex(index == 0 ? 0 : 2);
-    connect(mode, &QComboBox::currentIndexChanged, v, [v](int i) {
-        v->setMode(i == 3 ? std::nullopt : std::optional(viz::GeometryMode(i)));
-    });
-    auto *projection = new QComboBox;
-    projection->addItems({QStringLiteral("Perspective"), QStringLiteral("Parallel")});
-    connect(projection, &QComboBox::currentIndexChanged, v, [v](int i) {
-        v->setProjection(i == 0 ? ProjectionKind::Perspective : ProjectionKind::Parallel);
-    });
-    row->addWidget(new QLabel(QStringLiteral("Viewport %1").arg(index + 1)));
-    row->addWidget(mode);
-    row->addWidget(projection);
-    row->addStretch(1);
-    layout->addWidget(controls);
-    layout->addWidget(v, 1);
+    auto *pane =
+        new viewport::ViewportPane(m_scene, m_selection, index + 1,
+                                   index == 0 ? viz::GeometryMode::Slice : viz::GeometryMode::Both);
+    m_viewports[std::size_t(index)] = pane->viewport();
     return pane;
 }
 

@@ -4,7 +4,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+83"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+86"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -95,18 +95,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+325"/>
+        <location line="+366"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-324"/>
-        <location line="+348"/>
+        <location line="-365"/>
+        <location line="+389"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-342"/>
+        <location line="-383"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -127,13 +127,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+277"/>
+        <location line="+318"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-280"/>
+        <location line="-321"/>
         <source>&amp;Export OBJ Sequence...</source>
         <translation>OBJ-Sequenz &amp;exportieren...</translation>
     </message>
@@ -219,6 +219,32 @@
         <translation>&amp;Gruppe</translation>
     </message>
     <message>
+        <location line="+11"/>
+        <source>3D &amp;Object from File...</source>
+        <translation>3D-&amp;Objekt aus Datei...</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+11"/>
+        <source>Import 3D Object</source>
+        <translation>3D-Objekt importieren</translation>
+    </message>
+    <message>
+        <location line="-10"/>
+        <source>3D meshes (%1)</source>
+        <translation>3D-Netze (%1)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: no importer reads this file type</source>
+        <translation>%1: Kein Importer liest diesen Dateityp</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Adds a 3D prop (a triangle mesh) to the 3D world</source>
+        <translation>Fügt der 3D-Welt ein 3D-Requisit (ein Dreiecksnetz) hinzu</translation>
+    </message>
+    <message>
         <location line="+5"/>
         <source>&amp;Animate</source>
         <translation>A&amp;nimieren</translation>
@@ -300,6 +326,21 @@
     </message>
     <message>
         <location line="+3"/>
+        <source>&amp;User Guide</source>
+        <translation>Benutzer&amp;handbuch</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>User Guide</source>
+        <translation>Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>No program could open %1</source>
+        <translation>Kein Programm konnte %1 öffnen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;About Fourveo</source>
         <translation>Ü&amp;ber Fourveo</translation>
     </message>

@@ -12,6 +12,8 @@ target_link_libraries(fourveo_studio_window PUBLIC Qt6::Svg) # renders the :/ico
 set_target_properties(fourveo_studio_window PROPERTIES
     AUTOMOC ON AUTORCC ON POSITION_INDEPENDENT_CODE ON)
 fourveo_warnings(fourveo_studio_window)
+target_compile_definitions(fourveo_studio_window PRIVATE
+    FOURVEO_SOURCE_DOCS="${PROJECT_SOURCE_DIR}/docs")
 
 # German (and later languages): translations/fourveo_<lang>.ts, compiled into :/i18n. The
 # strings live in the panels, the viewport and the window: `cmake --build build/default
@@ -36,6 +38,8 @@ target_compile_definitions(fourveo PRIVATE
 install(TARGETS fourveo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/resources/fourveo.desktop
         DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${PROJECT_SOURCE_DIR}/docs/user-guide.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/fourveo)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/fourveo)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/fourveo.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 # The studio finds the shape generators in the build tree's plugin folder: build them with it.

@@ -23,6 +23,8 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDesktopServices>
+#include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
@@ -37,6 +39,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUndoView>
+#include <QUrl>
 
 // The icons are compiled into this static library: the program that links it registers them
 // (Q_INIT_RESOURCE must be called outside any namespace).
@@ -372,6 +375,38 @@ void MainWindow::buildCreateMenu() {
     create->addAction(studioIcon(QStringLiteral("group-node")),
                       tr("&Group", "Create menu: a new, empty group node"), this,
                       [add] { add(doc::NodeType::Group, "group", {}); });
+    // A 3D prop: a triangle mesh through the importers of 3D formats (it lives in the view's
+    // hyperplane and takes only 3D channels).
+    std::vector<const sdk::MeshImporter *> props;
+    for (const sdk::MeshImporter *importer : m_plugins.importers())
+        if (importer->format().kind == sdk::MeshKind::Tri3)
+            props.push_back(importer);
+    if (!props.empty()) {
+        create->addSeparator();
+        QAction *prop =
+            create->addAction(studioIcon(QStringLiteral("object3d")), tr("3D &Object from File..."),
+                              this, [this, props] {
+                                  QStringList patterns;
+                                  for (const sdk::MeshImporter *importer : props)
+                                      for (const std::string &ext : importer->format().extensions)
+                                          patterns << QStringLiteral("*.") + fromStd(ext);
+                                  const QString path = QFileDialog::getOpenFileName(
+                                      this, tr("Import 3D Object"), QString(),
+                                      tr("3D meshes (%1)").arg(patterns.join(QLatin1Char(' '))));
+                                  if (path.isEmpty())
+                                      return;
+                                  for (const sdk::MeshImporter *importer : props)
+                                      for (const std::string &ext : importer->format().extensions)
+                                          if (path.endsWith(QStringLiteral(".") + fromStd(ext),
+                                                            Qt::CaseInsensitive)) {
+                                              importFile(*importer, path);
+                                              return;
+                                          }
+                                  showError(tr("Import 3D Object"),
+                                            tr("%1: no importer reads this file type").arg(path));
+                              });
+        prop->setStatusTip(tr("Adds a 3D prop (a triangle mesh) to the 3D world"));
+    }
 }
 
 void MainWindow::buildAnimateMenu() {
@@ -457,6 +492,15 @@ void MainWindow::buildHelpMenu() {
         QMessageBox::information(this, tr("Keyboard Shortcuts"), m_viewports[0]->helpText());
     });
     keys->setShortcut(QKeySequence::HelpContents);
+    help->addAction(tr("&User Guide"), this, [this] {
+        // Installed beside the program (share/doc/fourveo), else the source tree's copy.
+        QString guide = QDir(QCoreApplication::applicationDirPath())
+                            .filePath(QStringLiteral("../share/doc/fourveo/user-guide.md"));
+        if (!QFileInfo::exists(guide))
+            guide = QStringLiteral(FOURVEO_SOURCE_DOCS "/user-guide.md");
+        if (!QDesktopServices::openUrl(QUrl::fromLocalFile(guide)))
+            showError(tr("User Guide"), tr("No program could open %1").arg(guide));
+    });
     help->addAction(tr("&About Fourveo"), this, [this] {
         QMessageBox::about(this, tr("About Fourveo"),
                            tr("<b>Fourveo %1</b><p>A studio for animating objects in four "

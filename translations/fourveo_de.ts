@@ -54,7 +54,13 @@
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+77"/>
+        <location line="+288"/>
+        <source>Viewport %1</source>
+        <translation>Ansichtsfenster %1</translation>
+    </message>
+    <message>
+        <location line="-280"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -79,7 +85,7 @@
         <translation>Skalieren (R)</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+19"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -95,18 +101,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+366"/>
+        <location line="+390"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-365"/>
-        <location line="+389"/>
+        <location line="-389"/>
+        <location line="+413"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-383"/>
+        <location line="-407"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -127,13 +133,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+318"/>
+        <location line="+342"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-321"/>
+        <location line="-345"/>
         <source>&amp;Export OBJ Sequence...</source>
         <translation>OBJ-Sequenz &amp;exportieren...</translation>
     </message>
@@ -280,7 +286,37 @@
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
+        <location line="+3"/>
+        <source>Display &amp;Mode</source>
+        <translation>An&amp;zeigemodus</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Slice</source>
+        <translation>Schnitt</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>Projection</source>
+        <translation>Projektion</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Both</source>
+        <translation>Beides</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>As set per shape</source>
+        <translation>Wie je Form eingestellt</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&amp;New Viewport</source>
+        <translation>&amp;Neues Ansichtsfenster</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Projected &amp;Markers</source>
         <translation>Projizierte &amp;Markierungen</translation>
     </message>
@@ -1406,7 +1442,7 @@
         <translation>Wie je Form eingestellt</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+7"/>
         <source>Perspective</source>
         <translation>Perspektivisch</translation>
     </message>

@@ -16,6 +16,7 @@
 #include <fourveo/ui/document_session.h>
 #include <fourveo/ui/export_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
+#include <fourveo/viewport/viewport.h>
 
 #include <QAbstractButton>
 #include <QApplication>
@@ -244,6 +245,30 @@ private slots:
         QCOMPARE(doc::serializeScene(*m_scene), edited);
         QVERIFY(m_window->isWindowModified());
         QVERIFY(QDir(crashed).entryList(QDir::Files).isEmpty());
+    }
+
+    void aNewViewportShowsTheSceneAndFollowsTheToolAndItsMode() {
+        QCOMPARE(m_window->viewportCount(), 2);
+        menuAction(*m_window, "View", "New Viewport")->trigger();
+        QCOMPARE(m_window->viewportCount(), 3);
+        viewport::Viewport *third = m_window->viewport(2);
+        QCOMPARE(third->mode(), std::optional(viz::GeometryMode::Projection));
+        // W in the first viewport: the tool is the studio's, every viewport follows.
+        m_window->viewport(0)->setTool(viz::Tool::Translate);
+        QCOMPARE(third->tool(), viz::Tool::Translate);
+        // View > Display Mode > Viewport 3 > Slice (the submenus are made when it opens).
+        QAction *modes = menuAction(*m_window, "View", "Display Mode");
+        QVERIFY(modes && modes->menu());
+        emit modes->menu()->aboutToShow();
+        QMenu *sub = nullptr;
+        for (QAction *a : modes->menu()->actions())
+            if (plain(a->text()) == "Viewport 3")
+                sub = a->menu();
+        QVERIFY(sub);
+        for (QAction *a : sub->actions())
+            if (plain(a->text()) == "Slice")
+                a->trigger();
+        QCOMPARE(third->mode(), std::optional(viz::GeometryMode::Slice));
     }
 
     void theGermanTranslationLoadsAndRenamesTheMenus() {

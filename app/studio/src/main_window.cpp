@@ -146,7 +146,8 @@ QWidget *MainWindow::makeViewportPane(int index) {
     auto *pane =
         new viewport::ViewportPane(m_scene, m_selection, index + 1,
                                    index == 0 ? viz::GeometryMode::Slice : viz::GeometryMode::Both);
-    m_viewports[std::size_t(index)] = pane->viewport();
+    m_panes.push_back(pane);
+    m_viewports.push_back(pane->viewport());
     return pane;
 }
 
@@ -172,6 +173,42 @@ void MainWindow::buildMenus() {
     buildToolBar();
 }
 
+void MainWindow::followTool(viewport::Viewport *source) {
+    // The tool is global, as in Maya: Q W E R in one viewport set it in all of them.
+    connect(source, &viewport::Viewport::headsUpChanged, this, [this, source] {
+        const viz::Tool t = source->tool();
+        for (auto *v : m_viewports)
+            if (v->tool() != t)
+                v->setTool(t);
+        for (const auto &[action, tool] : m_toolActions)
+            if (tool == t)
+                action->setChecked(true);
+    });
+}
+
+void MainWindow::newViewport() {
+    const int number = int(m_panes.size()) + 1;
+    auto *pane =
+        new viewport::ViewportPane(m_scene, m_selection, number, viz::GeometryMode::Projection);
+    viewport::Viewport *v = pane->viewport();
+    // The new one starts like the others: same tool, markers, grid, auto-key and keymap.
+    const viewport::Viewport *first = m_viewports.front();
+    v->setTool(first->tool());
+    v->setMarkersVisible(first->markersVisible());
+    v->setGridVisible(first->gridVisible());
+    v->setAutoKey(first->autoKey());
+    v->setKeymap(first->keymap());
+    m_panes.push_back(pane);
+    m_viewports.push_back(v);
+    followTool(v);
+    QDockWidget *dock =
+        addPanel(tr("Viewport %1").arg(number), QStringLiteral("viewport%1").arg(number), pane,
+                 Qt::RightDockWidgetArea);
+    dock->setFloating(true);
+    dock->resize(640, 480);
+    v->frameAll();
+}
+
 void MainWindow::buildToolBar() {
     QToolBar *bar = addToolBar(tr("Tools"));
     bar->setObjectName(QStringLiteral("toolsToolBar"));
@@ -185,29 +222,19 @@ void MainWindow::buildToolBar() {
                              {tr("Move (W)"), QStringLiteral("move"), viz::Tool::Translate},
                              {tr("Rotate (E)"), QStringLiteral("rotate"), viz::Tool::Rotate},
                              {tr("Scale (R)"), QStringLiteral("scale"), viz::Tool::Scale}};
-    std::vector<std::pair<QAction *, viz::Tool>> actions;
     for (const Entry &e : entries) {
         QAction *a = bar->addAction(studioIcon(e.icon), e.label);
         a->setCheckable(true);
         a->setChecked(e.tool == viz::Tool::Select);
         tools->addAction(a);
-        actions.emplace_back(a, e.tool);
+        m_toolActions.emplace_back(a, e.tool);
         connect(a, &QAction::triggered, this, [this, t = e.tool] {
             for (auto *v : m_viewports)
                 v->setTool(t);
         });
     }
-    // The tool is global, as in Maya: Q W E R in one viewport set it in all of them.
-    for (auto *source : m_viewports)
-        connect(source, &viewport::Viewport::headsUpChanged, this, [this, source, actions] {
-            const viz::Tool t = source->tool();
-            for (auto *v : m_viewports)
-                if (v->tool() != t)
-                    v->setTool(t);
-            for (const auto &[action, tool] : actions)
-                if (tool == t)
-                    action->setChecked(true);
-        });
+    for (auto *v : m_viewports)
+        followTool(v);
     bar->addSeparator();
     bar->addAction(m_autoKey);
 }
@@ -451,6 +478,30 @@ void MainWindow::buildAnimateMenu() {
 
 void MainWindow::buildViewMenu() {
     QMenu *view = menuBar()->addMenu(tr("&View"));
+    // Each viewport's display mode, as its chooser has it (rebuilt when the menu opens: a
+    // viewport may have been added).
+    QMenu *modes = view->addMenu(tr("Display &Mode"));
+    connect(modes, &QMenu::aboutToShow, this, [this, modes] {
+        modes->clear();
+        const std::pair<QString, std::optional<viz::GeometryMode>> entries[] = {
+            {tr("Slice"), viz::GeometryMode::Slice},
+            {tr("Projection"), viz::GeometryMode::Projection},
+            {tr("Both"), viz::GeometryMode::Both},
+            {tr("As set per shape"), std::nullopt}};
+        for (std::size_t i = 0; i < m_panes.size(); ++i) {
+            viewport::ViewportPane *pane = m_panes[i];
+            QMenu *sub = modes->addMenu(tr("Viewport %1").arg(i + 1));
+            auto *group = new QActionGroup(sub);
+            for (const auto &[label, mode] : entries) {
+                QAction *a = sub->addAction(label, pane, [pane, m = mode] { pane->setMode(m); });
+                a->setCheckable(true);
+                a->setChecked(pane->mode() == mode);
+                group->addAction(a);
+            }
+        }
+    });
+    view->addAction(tr("&New Viewport"), this, &MainWindow::newViewport);
+    view->addSeparator();
     QAction *markers = view->addAction(tr("Projected &Markers"));
     markers->setCheckable(true);
     markers->setChecked(true);

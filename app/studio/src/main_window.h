@@ -4,7 +4,10 @@
 // session (file, autosave) are given to it.
 #include <QMainWindow>
 
-#include <array>
+#include <fourveo/viz/handles.h>
+
+#include <utility>
+#include <vector>
 
 class QAction;
 class QDockWidget;
@@ -22,7 +25,8 @@ class PluginRegistry;
 } // namespace fourveo::sdk
 namespace fourveo::viewport {
 class Viewport;
-}
+class ViewportPane;
+} // namespace fourveo::viewport
 
 namespace fourveo::ui {
 class DocumentSession;
@@ -41,6 +45,9 @@ public:
     ~MainWindow() override;
 
     viewport::Viewport *viewport(int index) const { return m_viewports[std::size_t(index)]; }
+    int viewportCount() const { return int(m_viewports.size()); }
+    /// View > New Viewport: one more viewport (projection mode) in a floating dock.
+    void newViewport();
     /// Opens `path` (the error is shown when it cannot be read; the document stays as it was).
     bool openFile(const QString &path);
     /// Reads a mesh through an importer plugin and adds it (one undo step); errors are shown and
@@ -87,7 +94,11 @@ private:
     ui::DocumentSession &m_session;
     const sdk::PluginRegistry &m_plugins;
     QSettings &m_settings;
-    std::array<viewport::Viewport *, 2> m_viewports{};
+    void followTool(viewport::Viewport *viewport);
+
+    std::vector<viewport::ViewportPane *> m_panes;
+    std::vector<viewport::Viewport *> m_viewports;
+    std::vector<std::pair<QAction *, viz::Tool>> m_toolActions;
     QByteArray m_defaultState;
     QMenu *m_windowsMenu = nullptr;
     QMenu *m_recentMenu = nullptr;

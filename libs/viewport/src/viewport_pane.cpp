@@ -29,14 +29,12 @@ ViewportPane::ViewportPane(doc::Scene &scene, doc::SelectionModel &selection, in
     auto *controls = new QWidget;
     auto *row = new QHBoxLayout(controls);
     row->setContentsMargins(4, 2, 4, 2);
-    auto *modes = new QComboBox;
-    modes->addItems({tr("Slice"), tr("Projection"), tr("Both"), tr("As set per shape")});
-    modes->setCurrentIndex(3);
-    for (int i = 0; i < 3; ++i)
-        if (mode == kModes[i])
-            modes->setCurrentIndex(i);
-    connect(modes, &QComboBox::currentIndexChanged, m_viewport, [v = m_viewport](int i) {
-        v->setMode(i < 3 ? std::optional(kModes[i]) : std::nullopt);
+    m_modes = new QComboBox;
+    m_modes->addItems({tr("Slice"), tr("Projection"), tr("Both"), tr("As set per shape")});
+    setMode(mode);
+    connect(m_modes, &QComboBox::currentIndexChanged, this, [this](int i) {
+        m_viewport->setMode(i < 3 ? std::optional(kModes[i]) : std::nullopt);
+        emit modeChanged();
     });
     auto *projection = new QComboBox;
     projection->addItems({tr("Perspective"), tr("Parallel")});
@@ -44,11 +42,27 @@ ViewportPane::ViewportPane(doc::Scene &scene, doc::SelectionModel &selection, in
         v->setProjection(i == 0 ? ProjectionKind::Perspective : ProjectionKind::Parallel);
     });
     row->addWidget(new QLabel(tr("Viewport %1").arg(number)));
-    row->addWidget(modes);
+    row->addWidget(m_modes);
     row->addWidget(projection);
     row->addStretch(1);
     layout->addWidget(controls);
     layout->addWidget(m_viewport, 1);
+}
+
+std::optional<viz::GeometryMode> ViewportPane::mode() const {
+    return m_viewport->mode();
+}
+
+void ViewportPane::setMode(std::optional<viz::GeometryMode> mode) {
+    int index = 3;
+    for (int i = 0; i < 3; ++i)
+        if (mode == kModes[i])
+            index = i;
+    if (m_modes->currentIndex() == index) {
+        m_viewport->setMode(mode);
+        return;
+    }
+    m_modes->setCurrentIndex(index); // sets the viewport's mode through the chooser
 }
 
 } // namespace fourveo::viewport

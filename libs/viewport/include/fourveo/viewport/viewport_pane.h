@@ -8,6 +8,8 @@
 
 #include <optional>
 
+class QComboBox;
+
 namespace fourveo::doc {
 class Scene;
 class SelectionModel;
@@ -26,9 +28,16 @@ public:
                  std::optional<viz::GeometryMode> mode, QWidget *parent = nullptr);
 
     Viewport *viewport() const { return m_viewport; }
+    /// The display mode, as the pane's chooser shows it (nullopt: each shape's own).
+    std::optional<viz::GeometryMode> mode() const;
+    void setMode(std::optional<viz::GeometryMode> mode);
+
+signals:
+    void modeChanged();
 
 private:
     Viewport *m_viewport;
+    QComboBox *m_modes;
 };
 
 } // namespace fourveo::viewport

@@ -1420,6 +1420,122 @@
     </message>
 </context>
 <context>
+    <name>fourveo::viewport::Viewport</name>
+    <message>
+        <location filename="../libs/viewport/src/viewport.cpp" line="+29"/>
+        <source>select</source>
+        <translation>auswählen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>translate</source>
+        <translation>verschieben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rotate</source>
+        <translation>drehen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>scale</source>
+        <translation>skalieren</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>as set</source>
+        <translation>wie eingestellt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>slice</source>
+        <translation>Schnitt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>projection</source>
+        <translation>Projektion</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>both</source>
+        <translation>beides</translation>
+    </message>
+    <message>
+        <location line="+170"/>
+        <source>persp</source>
+        <translation>persp.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>parallel</source>
+        <translation>parallel</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>frame %1 · %2 (%3) · hyperplane w %4 · %5</source>
+        <translation>Bild %1 · %2 (%3) · Hyperebene w %4 · %5</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> · auto-key</source>
+        <translation> · automatisch schlüsseln</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> · markers off</source>
+        <translation> · Markierungen aus</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Keymap: %1</source>
+        <translation>Tastenbelegung: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>  Alt+LMB tumble, Alt+MMB track, Alt+RMB or wheel dolly
+  F frame selected, A frame all
+</source>
+        <translation>  Alt+LMT kreisen, Alt+MMT schwenken, Alt+RMT oder Mausrad zoomen
+  F Auswahl einpassen, A alles einpassen
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>  MMB orbit, Shift+MMB pan, Ctrl+MMB or wheel zoom
+  Keypad . frame selected, Home frame all
+</source>
+        <translation>  MMT kreisen, Umschalt+MMT schwenken, Strg+MMT oder Mausrad zoomen
+  Ziffernblock . Auswahl einpassen, Pos1 alles einpassen
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tools: Q select, W translate, E rotate, R scale; + / - handle size; Ctrl snaps a drag
+Select: click an object (its slice, projection or marker), Shift+click toggles,
+  click on empty space clears
+4D navigation (moves the scene&apos;s 4D camera; undoable, keyed with auto-key):
+  Shift+Alt+LMB drag: turn in xw (left/right) and yw (up/down)
+  Shift+Alt+RMB drag: turn in zw (left/right)
+  Shift+Alt+MMB drag: move the hyperplane along view w (up/down)
+  [ and ]: move the hyperplane by -0.1 / +0.1 along view w
+  J / L: turn xw -5 / +5 degrees;  I / K: yw;  U / O: zw
+Display: 1 slice, 2 projection, 3 both, 4 each shape&apos;s own mode;
+  P parallel / perspective projection; M markers on / off; G grid on / off</source>
+        <translation>Werkzeuge: Q auswählen, W verschieben, E drehen, R skalieren; + / - Griffgröße; Strg rastet beim Ziehen ein
+Auswahl: ein Objekt anklicken (seinen Schnitt, seine Projektion oder Markierung), Umschalt+Klick schaltet um,
+  ein Klick ins Leere hebt die Auswahl auf
+4D-Navigation (bewegt die 4D-Kamera der Szene; rückgängig zu machen, mit automatischem Schlüsseln geschlüsselt):
+  Umschalt+Alt+LMT ziehen: in xw (links/rechts) und yw (auf/ab) drehen
+  Umschalt+Alt+RMT ziehen: in zw (links/rechts) drehen
+  Umschalt+Alt+MMT ziehen: die Hyperebene entlang Ansicht-w bewegen (auf/ab)
+  [ und ]: die Hyperebene um -0,1 / +0,1 entlang Ansicht-w bewegen
+  J / L: xw um -5 / +5 Grad drehen;  I / K: yw;  U / O: zw
+Anzeige: 1 Schnitt, 2 Projektion, 3 beides, 4 eigener Modus jeder Form;
+  P Parallel- / Perspektivprojektion; M Markierungen ein / aus; G Raster ein / aus</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::viewport::ViewportPane</name>
     <message>
         <location filename="../libs/viewport/src/viewport_pane.cpp" line="+33"/>

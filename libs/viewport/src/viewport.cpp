@@ -8,27 +8,51 @@
 #include <Qt3DCore/QEntity>
 #include <Qt3DRender/QRenderCapture>
 
+#include <QCoreApplication>
 #include <QEventLoop>
 #include <QLabel>
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace fourveo::viewport {
 
 namespace {
 
+// The heads-up line's words, translated in the context "fourveo::viewport::Viewport".
+const char *const kHudContext = "fourveo::viewport::Viewport";
+
 const char *toolName(viz::Tool tool) {
     switch (tool) {
     case viz::Tool::Select:
-        return "select";
+        return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "select");
     case viz::Tool::Translate:
-        return "translate";
+        return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "translate");
     case viz::Tool::Rotate:
-        return "rotate";
+        return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "rotate");
     case viz::Tool::Scale:
-        return "scale";
+        return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "scale");
     }
     return "select";
+}
+
+const char *modeName(std::optional<viz::GeometryMode> mode) {
+    if (!mode)
+        return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "as set");
+    switch (*mode) {
+    case viz::GeometryMode::Slice:
+        return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "slice");
+    case viz::GeometryMode::Projection:
+        return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "projection");
+    case viz::GeometryMode::Both:
+        return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "both");
+    }
+    return "slice";
+}
+
+QString hudWord(const char *word) {
+    return QCoreApplication::translate(kHudContext, word);
 }
 
 } // namespace
@@ -191,21 +215,19 @@ bool Viewport::turn4D(int axis, double degrees, bool merge) {
 }
 
 QString Viewport::headsUpText() const {
-    const QString mode =
-        d->mode ? QString::fromLatin1(viz::geometryModeName(*d->mode)) : QStringLiteral("as set");
-    const QString proj = d->projection == ProjectionKind::Perspective ? QStringLiteral("persp")
-                                                                      : QStringLiteral("parallel");
-    QString text = QStringLiteral("frame %1 · %2 (%3) · hyperplane w %4 · %5")
+    const QString proj =
+        d->projection == ProjectionKind::Perspective ? tr("persp") : tr("parallel");
+    // An offset that rounds to zero shows as 0.00, never -0.00.
+    const double offset = std::abs(d->hyperplaneOffset()) < 0.005 ? 0.0 : d->hyperplaneOffset();
+    QString text = tr("frame %1 · %2 (%3) · hyperplane w %4 · %5")
                        .arg(d->scene.currentFrame(), 0, 'f', 0)
-                       .arg(mode, proj)
-                       .arg(d->hyperplaneOffset(), 0, 'f', 2)
-                       .arg(QString::fromLatin1(toolName(d->tool)));
-    if (d->hyperplaneOffset() >= 0)
-        text.replace(QStringLiteral("w -0.00"), QStringLiteral("w 0.00"));
+                       .arg(hudWord(modeName(d->mode)), proj)
+                       .arg(offset, 0, 'f', 2)
+                       .arg(hudWord(toolName(d->tool)));
     if (d->autoKey)
-        text += QStringLiteral(" · auto-key");
+        text += tr(" · auto-key");
     if (!d->markersVisible)
-        text += QStringLiteral(" · markers off");
+        text += tr(" · markers off");
     if (!d->message.isEmpty())
         text += QStringLiteral(" · ") + d->message;
     return text;
@@ -213,25 +235,25 @@ QString Viewport::headsUpText() const {
 
 QString Viewport::helpText() const {
     const viz::Keymap &k = viz::keymap(d->keymapPreset);
-    QString text = QStringLiteral("Keymap: %1\n").arg(QString::fromStdString(k.name));
+    QString text = tr("Keymap: %1").arg(QString::fromStdString(k.name)) + QLatin1Char('\n');
     if (d->keymapPreset == viz::KeymapPreset::Maya)
-        text += QStringLiteral("  Alt+LMB tumble, Alt+MMB track, Alt+RMB or wheel dolly\n"
-                               "  F frame selected, A frame all\n");
+        text += tr("  Alt+LMB tumble, Alt+MMB track, Alt+RMB or wheel dolly\n"
+                   "  F frame selected, A frame all\n");
     else
-        text += QStringLiteral("  MMB orbit, Shift+MMB pan, Ctrl+MMB or wheel zoom\n"
-                               "  Keypad . frame selected, Home frame all\n");
-    text += QStringLiteral(
-        "Tools: Q select, W translate, E rotate, R scale; + / - handle size; Ctrl snaps a drag\n"
-        "Select: click an object (its slice, projection or marker), Shift+click toggles,\n"
-        "  click on empty space clears\n"
-        "4D navigation (moves the scene's 4D camera; undoable, keyed with auto-key):\n"
-        "  Shift+Alt+LMB drag: turn in xw (left/right) and yw (up/down)\n"
-        "  Shift+Alt+RMB drag: turn in zw (left/right)\n"
-        "  Shift+Alt+MMB drag: move the hyperplane along view w (up/down)\n"
-        "  [ and ]: move the hyperplane by -0.1 / +0.1 along view w\n"
-        "  J / L: turn xw -5 / +5 degrees;  I / K: yw;  U / O: zw\n"
-        "Display: 1 slice, 2 projection, 3 both, 4 each shape's own mode;\n"
-        "  P parallel / perspective projection; M markers on / off; G grid on / off");
+        text += tr("  MMB orbit, Shift+MMB pan, Ctrl+MMB or wheel zoom\n"
+                   "  Keypad . frame selected, Home frame all\n");
+    text += tr("Tools: Q select, W translate, E rotate, R scale; + / - handle size; Ctrl snaps a "
+               "drag\n"
+               "Select: click an object (its slice, projection or marker), Shift+click toggles,\n"
+               "  click on empty space clears\n"
+               "4D navigation (moves the scene's 4D camera; undoable, keyed with auto-key):\n"
+               "  Shift+Alt+LMB drag: turn in xw (left/right) and yw (up/down)\n"
+               "  Shift+Alt+RMB drag: turn in zw (left/right)\n"
+               "  Shift+Alt+MMB drag: move the hyperplane along view w (up/down)\n"
+               "  [ and ]: move the hyperplane by -0.1 / +0.1 along view w\n"
+               "  J / L: turn xw -5 / +5 degrees;  I / K: yw;  U / O: zw\n"
+               "Display: 1 slice, 2 projection, 3 both, 4 each shape's own mode;\n"
+               "  P parallel / perspective projection; M markers on / off; G grid on / off");
     return text;
 }
 

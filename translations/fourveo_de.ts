@@ -4,7 +4,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+86"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+88"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -55,12 +55,12 @@
     </message>
     <message>
         <location line="+77"/>
-        <location line="+288"/>
+        <location line="+297"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-280"/>
+        <location line="-289"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -101,18 +101,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+390"/>
+        <location line="+399"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-389"/>
-        <location line="+413"/>
+        <location line="-398"/>
+        <location line="+422"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-407"/>
+        <location line="-416"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -133,13 +133,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+342"/>
+        <location line="+351"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-345"/>
+        <location line="-354"/>
         <source>&amp;Export OBJ Sequence...</source>
         <translation>OBJ-Sequenz &amp;exportieren...</translation>
     </message>
@@ -266,7 +266,17 @@
         <translation>Setzt am aktuellen Bild Schlüssel auf die Transformation der ausgewählten Knoten</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Set Key on Selected &amp;Channels</source>
+        <translation>Schlüssel auf ausgewählte &amp;Kanäle setzen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Keys the channels selected in the attribute editor</source>
+        <translation>Setzt Schlüssel auf die im Attribut-Editor ausgewählten Kanäle</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&amp;Delete Keys</source>
         <translation>Schlüssel &amp;löschen</translation>
     </message>
@@ -433,7 +443,7 @@
         <translation>einer unbenannten Szene</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>

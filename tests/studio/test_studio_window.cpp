@@ -13,6 +13,7 @@
 #include <fourveo/document/value_commands.h>
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/document_session.h>
 #include <fourveo/ui/export_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
@@ -28,6 +29,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
@@ -155,6 +157,32 @@ private slots:
         m_scene->undoStack()->undo();
         QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tw));
         QCOMPARE(m_scene->currentFrame(), 10.0); // the frame is no undo step
+    }
+
+    void setKeyOnSelectedChannelsKeysOnlyThoseChannels() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        const doc::NodeId cube = m_scene->nodes().front()->id();
+        QAction *keySelected = menuAction(*m_window, "Animate", "Set Key on Selected Channels");
+        QVERIFY(keySelected);
+        QVERIFY(!keySelected->isEnabled()); // no channel picked in the attribute editor yet
+        auto *box = m_window->findChild<ui::ChannelBox *>();
+        QVERIFY(box);
+        auto *table = box->findChild<QTableView *>();
+        QVERIFY(table);
+        const QAbstractItemModel *model = table->model();
+        int row = -1;
+        for (int r = 0; r < model->rowCount(); ++r)
+            if (model->index(r, 0).data().toString() == "Translate W")
+                row = r;
+        QVERIFY(row >= 0);
+        table->selectionModel()->select(model->index(row, 0), QItemSelectionModel::ClearAndSelect |
+                                                                  QItemSelectionModel::Rows);
+        QVERIFY(keySelected->isEnabled());
+        const int steps = m_scene->undoStack()->count();
+        keySelected->trigger();
+        QCOMPARE(m_scene->undoStack()->count(), steps + 1);
+        QVERIFY(m_scene->node(cube)->curve(doc::Channel::Tw));
+        QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tx));
     }
 
     void saveThenReopenGivesTheSameScene() {

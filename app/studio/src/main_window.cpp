@@ -23,6 +23,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDateTime>
 #include <QDesktopServices>
 #include <QDir>
 #include <QDockWidget>
@@ -30,6 +31,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QIcon>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
@@ -86,11 +88,11 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     addPanel(tr("Outliner"), QStringLiteral("outliner"), m_outliner, Qt::LeftDockWidgetArea);
     connect(m_outliner, &ui::OutlinerPanel::statusMessage, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
-    auto *channels = new ui::ChannelBox(m_scene, m_selection);
-    channels->setPluginRegistry(&m_plugins);
-    addPanel(tr("Attribute Editor"), QStringLiteral("attributeEditor"), channels,
+    m_channels = new ui::ChannelBox(m_scene, m_selection);
+    m_channels->setPluginRegistry(&m_plugins);
+    addPanel(tr("Attribute Editor"), QStringLiteral("attributeEditor"), m_channels,
              Qt::RightDockWidgetArea);
-    connect(channels, &ui::ChannelBox::errorOccurred, this,
+    connect(m_channels, &ui::ChannelBox::errorOccurred, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
     auto *history = new QUndoView(m_scene.undoStack());
     history->setEmptyLabel(tr("<opened>"));
@@ -446,6 +448,15 @@ void MainWindow::buildAnimateMenu() {
     setKey->setShortcut(QKeySequence(Qt::Key_S));
     setKey->setIcon(studioIcon(QStringLiteral("set-key")));
     setKey->setStatusTip(tr("Keys the selected nodes' transform at the current frame"));
+    // Maya's "Key Selected": the channels selected in the attribute editor.
+    QAction *keySelected = animate->addAction(tr("Set Key on Selected &Channels"), this, [this] {
+        m_channels->setKeyOnSelectedChannelsAction()->trigger();
+    });
+    keySelected->setStatusTip(tr("Keys the channels selected in the attribute editor"));
+    QAction *boxSetKey = m_channels->setKeyOnSelectedChannelsAction();
+    keySelected->setEnabled(boxSetKey->isEnabled());
+    connect(boxSetKey, &QAction::changed, keySelected,
+            [keySelected, boxSetKey] { keySelected->setEnabled(boxSetKey->isEnabled()); });
     QAction *deleteKeys = animate->addAction(tr("&Delete Keys"), this, [this] {
         std::string error;
         if (!ui::deleteKeysAt(m_scene, m_selection.selected(), m_scene.currentFrame(), &error))
@@ -704,11 +715,14 @@ void MainWindow::editPreferences() {
 bool MainWindow::offerRecovery(const QString &folder) {
     for (const ui::Recovery &r : ui::DocumentSession::findRecoveries(folder)) {
         const QString what = r.originalPath.isEmpty() ? tr("an untitled scene") : r.originalPath;
+        const QDateTime saved = QDateTime::fromString(r.savedAt, Qt::ISODate);
+        const QString when =
+            saved.isValid() ? QLocale().toString(saved, QLocale::ShortFormat) : r.savedAt;
         const auto answer = QMessageBox::question(
             this, tr("Recover Unsaved Changes"),
             tr("Fourveo did not exit cleanly. Unsaved changes to %1 were autosaved at %2. "
                "Recover them?")
-                .arg(what, r.savedAt),
+                .arg(what, when),
             QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Ignore, QMessageBox::Yes);
         if (answer == QMessageBox::Discard) {
             ui::DocumentSession::discardRecovery(r);
@@ -718,7 +732,7 @@ bool MainWindow::offerRecovery(const QString &folder) {
             continue; // kept for the next start
         QString error;
         if (m_session.recover(r, &error)) {
-            statusBar()->showMessage(tr("Recovered the changes autosaved at %1").arg(r.savedAt));
+            statusBar()->showMessage(tr("Recovered the changes autosaved at %1").arg(when));
             return true;
         }
         showError(tr("Recovery Failed"), error);

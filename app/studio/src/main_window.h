@@ -29,6 +29,7 @@ class ViewportPane;
 } // namespace fourveo::viewport
 
 namespace fourveo::ui {
+class ChannelBox;
 class DocumentSession;
 class OutlinerPanel;
 class TimelinePanel;
@@ -103,6 +104,7 @@ private:
     QMenu *m_windowsMenu = nullptr;
     QMenu *m_recentMenu = nullptr;
     ui::OutlinerPanel *m_outliner = nullptr;
+    ui::ChannelBox *m_channels = nullptr;
     ui::TimelinePanel *m_timeline = nullptr;
     QAction *m_autoKey = nullptr;
     QAction *m_delete = nullptr;

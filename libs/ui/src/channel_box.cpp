@@ -860,6 +860,10 @@ void ChannelBox::setPluginRegistry(const sdk::PluginRegistry *registry) {
     d->shape->setPluginRegistry(registry);
 }
 
+QAction *ChannelBox::setKeyOnSelectedChannelsAction() const {
+    return d->setKeyAction;
+}
+
 bool ChannelBox::isLocked(doc::NodeId node, Channel channel) const {
     return d->locked(node, channel);
 }

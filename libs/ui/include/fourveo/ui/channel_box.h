@@ -30,6 +30,8 @@ namespace fourveo::sdk {
 class PluginRegistry;
 }
 
+class QAction;
+
 namespace fourveo::ui {
 
 /// The virtual slider's change per pixel of horizontal drag: distances and factors 0.01, angles
@@ -47,6 +49,10 @@ public:
     /// Where the shape parameters' labels and ranges come from (the generators' declarations);
     /// without one the box shows the parameters the shape stores, by id, unbounded. Not owned.
     void setPluginRegistry(const sdk::PluginRegistry *registry);
+
+    /// Set Key on the channels selected in the box (Maya's "Key Selected"), for menus: keys the
+    /// current node's selected channels at the current frame, one undo step.
+    QAction *setKeyOnSelectedChannelsAction() const;
 
     bool isLocked(doc::NodeId node, doc::Channel channel) const;
     /// Lock or unlock (no undo step: locking is the channel box's state).

@@ -4,7 +4,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+88"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+89"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -54,13 +54,13 @@
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+77"/>
-        <location line="+297"/>
+        <location line="+84"/>
+        <location line="+302"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-289"/>
+        <location line="-294"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -101,18 +101,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+399"/>
+        <location line="+404"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-398"/>
-        <location line="+422"/>
+        <location line="-403"/>
+        <location line="+427"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-416"/>
+        <location line="-421"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -133,13 +133,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+351"/>
+        <location line="+356"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-354"/>
+        <location line="-359"/>
         <source>&amp;Export OBJ Sequence...</source>
         <translation>OBJ-Sequenz &amp;exportieren...</translation>
     </message>
@@ -286,12 +286,12 @@
         <translation>Löscht am aktuellen Bild die Schlüssel der ausgewählten Knoten</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>&amp;Euler Filter</source>
         <translation>&amp;Euler-Filter</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+26"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -433,7 +433,7 @@
         <translation>Szene speichern unter</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+34"/>
         <source>The language changes at the next start.</source>
         <translation>Die Sprache ändert sich beim nächsten Start.</translation>
     </message>

@@ -16,6 +16,7 @@
 #include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/document_session.h>
 #include <fourveo/ui/export_dialog.h>
+#include <fourveo/ui/preferences.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
 
@@ -297,6 +298,19 @@ private slots:
             if (plain(a->text()) == "Slice")
                 a->trigger();
         QCOMPARE(third->mode(), std::optional(viz::GeometryMode::Slice));
+    }
+
+    void theKeymapPresetChangesTheMenuShortcutsAndTheViewports() {
+        QCOMPARE(menuAction(*m_window, "Edit", "Duplicate")->shortcut(), QKeySequence("Ctrl+D"));
+        ui::Preferences blender;
+        blender.keymap = ui::KeymapChoice::Blender;
+        m_window->applyPreferences(blender);
+        QCOMPARE(menuAction(*m_window, "Edit", "Duplicate")->shortcut(), QKeySequence("Shift+D"));
+        QCOMPARE(menuAction(*m_window, "Edit", "Select All")->shortcut(), QKeySequence("A"));
+        QCOMPARE(m_window->viewport(0)->keymap(), viz::KeymapPreset::Blender);
+        m_window->applyPreferences(ui::Preferences{});
+        QCOMPARE(menuAction(*m_window, "Edit", "Select All")->shortcut(), QKeySequence("Ctrl+A"));
+        QCOMPARE(m_window->viewport(1)->keymap(), viz::KeymapPreset::Maya);
     }
 
     void theGermanTranslationLoadsAndRenamesTheMenus() {

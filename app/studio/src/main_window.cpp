@@ -13,6 +13,7 @@
 #include <fourveo/ui/export_dialog.h>
 #include <fourveo/ui/graph_editor.h>
 #include <fourveo/ui/keying.h>
+#include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/preferences_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
@@ -173,6 +174,13 @@ void MainWindow::buildMenus() {
     buildWindowsMenu();
     buildHelpMenu();
     buildToolBar();
+    applyShortcuts(ui::KeymapChoice::Maya);
+}
+
+void MainWindow::applyShortcuts(ui::KeymapChoice keymap) {
+    for (int i = 0; i < ui::kStudioActionCount; ++i)
+        if (QAction *a = m_keyed[std::size_t(i)])
+            a->setShortcuts(ui::shortcutsFor(keymap, ui::StudioAction(i)));
 }
 
 void MainWindow::followTool(viewport::Viewport *source) {
@@ -322,7 +330,7 @@ void MainWindow::buildEditMenu() {
     m_delete = edit->addAction(tr("&Delete"), this, [this, push] {
         push(new doc::DeleteNodesCommand(m_scene, m_selection.selected()));
     });
-    m_delete->setShortcut(QKeySequence::Delete);
+    m_keyed[int(ui::StudioAction::Delete)] = m_delete;
     m_delete->setIcon(studioIcon(QStringLiteral("delete")));
     m_duplicate = edit->addAction(tr("D&uplicate"), this, [this] {
         auto *duplicate = new doc::DuplicateNodesCommand(m_scene, m_selection.selected());
@@ -333,7 +341,7 @@ void MainWindow::buildEditMenu() {
         }
         m_selection.setSelection(duplicate->duplicates());
     });
-    m_duplicate->setShortcut(QKeySequence(QStringLiteral("Ctrl+D")));
+    m_keyed[int(ui::StudioAction::Duplicate)] = m_duplicate;
     m_duplicate->setIcon(studioIcon(QStringLiteral("duplicate")));
     m_group = edit->addAction(tr("&Group"), this, [this] {
         std::string error;
@@ -365,10 +373,10 @@ void MainWindow::buildEditMenu() {
             all.push_back(node->id());
         m_selection.setSelection(all);
     });
-    selectAll->setShortcut(QKeySequence::SelectAll);
+    m_keyed[int(ui::StudioAction::SelectAll)] = selectAll;
     QAction *hide = edit->addAction(tr("&Hide / Show Selection"), m_outliner,
                                     &ui::OutlinerPanel::toggleSelectedVisibility);
-    hide->setShortcut(QKeySequence(Qt::Key_H));
+    m_keyed[int(ui::StudioAction::Hide)] = hide;
     for (QAction *a : {undo, redo, m_delete, m_duplicate, m_group, m_ungroup, selectAll, hide})
         a->setShortcutContext(Qt::ApplicationShortcut);
     edit->addSeparator();
@@ -445,7 +453,7 @@ void MainWindow::buildAnimateMenu() {
         if (!ui::setTransformKeys(m_scene, m_selection.selected(), m_scene.currentFrame(), &error))
             statusBar()->showMessage(fromStd(error));
     });
-    setKey->setShortcut(QKeySequence(Qt::Key_S));
+    m_keyed[int(ui::StudioAction::SetKey)] = setKey;
     setKey->setIcon(studioIcon(QStringLiteral("set-key")));
     setKey->setStatusTip(tr("Keys the selected nodes' transform at the current frame"));
     // Maya's "Key Selected": the channels selected in the attribute editor.
@@ -463,6 +471,8 @@ void MainWindow::buildAnimateMenu() {
             statusBar()->showMessage(fromStd(error));
     });
     deleteKeys->setStatusTip(tr("Deletes the selected nodes' keys at the current frame"));
+    deleteKeys->setShortcutContext(Qt::ApplicationShortcut);
+    m_keyed[int(ui::StudioAction::DeleteKeys)] = deleteKeys;
     animate->addAction(m_autoKey);
     animate->addSeparator();
     animate->addAction(tr("&Euler Filter"), this, [this] {
@@ -473,10 +483,13 @@ void MainWindow::buildAnimateMenu() {
     animate->addSeparator();
     // Playback, with the DESIGN.md keys (they work while a viewport has the focus too).
     QAction *play = m_timeline->playAction();
-    play->setShortcuts({QKeySequence(QStringLiteral("Alt+V")), QKeySequence(Qt::Key_Space)});
-    m_timeline->stepBackAction()->setShortcut(QKeySequence(QStringLiteral("Alt+,")));
-    m_timeline->stepForwardAction()->setShortcut(QKeySequence(QStringLiteral("Alt+.")));
-    // No plain "." / "," for the key jumps: the Blender keymap frames the selection with ".".
+    m_keyed[int(ui::StudioAction::Play)] = play;
+    m_keyed[int(ui::StudioAction::StepBack)] = m_timeline->stepBackAction();
+    m_keyed[int(ui::StudioAction::StepForward)] = m_timeline->stepForwardAction();
+    m_keyed[int(ui::StudioAction::PreviousKey)] = m_timeline->previousKeyAction();
+    m_keyed[int(ui::StudioAction::NextKey)] = m_timeline->nextKeyAction();
+    m_keyed[int(ui::StudioAction::GoToStart)] = m_timeline->goToStartAction();
+    m_keyed[int(ui::StudioAction::GoToEnd)] = m_timeline->goToEndAction();
     for (QAction *a :
          {play, m_timeline->goToStartAction(), m_timeline->stepBackAction(),
           m_timeline->previousKeyAction(), m_timeline->nextKeyAction(),
@@ -698,6 +711,7 @@ void MainWindow::applyPreferences(const ui::Preferences &preferences) {
                                          : viz::KeymapPreset::Maya;
     for (auto *v : m_viewports)
         v->setKeymap(keymap);
+    applyShortcuts(preferences.keymap);
 }
 
 void MainWindow::editPreferences() {

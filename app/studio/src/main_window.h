@@ -4,7 +4,10 @@
 // session (file, autosave) are given to it.
 #include <QMainWindow>
 
+#include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/viz/handles.h>
+
+#include <array>
 
 #include <utility>
 #include <vector>
@@ -96,10 +99,13 @@ private:
     const sdk::PluginRegistry &m_plugins;
     QSettings &m_settings;
     void followTool(viewport::Viewport *viewport);
+    /// The preset's keys on the actions that have preset-dependent keys (shown in the menus).
+    void applyShortcuts(ui::KeymapChoice keymap);
 
     std::vector<viewport::ViewportPane *> m_panes;
     std::vector<viewport::Viewport *> m_viewports;
     std::vector<std::pair<QAction *, viz::Tool>> m_toolActions;
+    std::array<QAction *, ui::kStudioActionCount> m_keyed{};
     QByteArray m_defaultState;
     QMenu *m_windowsMenu = nullptr;
     QMenu *m_recentMenu = nullptr;

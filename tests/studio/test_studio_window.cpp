@@ -16,6 +16,10 @@
 #include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/document_session.h>
 #include <fourveo/ui/export_dialog.h>
+#include <fourveo/ui/graph_editor.h>
+#include <fourveo/ui/graph_editor_view.h>
+#include <fourveo/ui/outliner_model.h>
+#include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/preferences.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
@@ -25,6 +29,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -184,6 +189,75 @@ private slots:
         QCOMPARE(m_scene->undoStack()->count(), steps + 1);
         QVERIFY(m_scene->node(cube)->curve(doc::Channel::Tw));
         QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tx));
+    }
+
+    void anArtistsShotThroughThePanelsAndEachStepUndoes() {
+        // Create a hypercube from the Create menu.
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        const doc::NodeId cube = m_scene->nodes().front()->id();
+        // Rename it in the outliner (the editor a double-click or F2 opens).
+        auto *outliner = m_window->findChild<ui::OutlinerPanel *>();
+        QVERIFY(outliner);
+        const QModelIndex row = outliner->model()->indexOf(cube);
+        QVERIFY(outliner->model()->setData(row, "spinner", Qt::EditRole));
+        QCOMPARE(m_scene->node(cube)->name(), std::string("spinner"));
+        // Type translate w in the attribute editor.
+        auto *box = m_window->findChild<ui::ChannelBox *>();
+        auto *tw = box->findChild<QLineEdit *>("tw");
+        QVERIFY(tw);
+        tw->selectAll();
+        QTest::keyClicks(tw, "0.5");
+        QTest::keyClick(tw, Qt::Key_Return);
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 1), 0.5);
+        // Keys at frames 1 and 10 (S), tw 1.5 at frame 10 typed in the attribute editor.
+        QAction *setKey = menuAction(*m_window, "Animate", "Set Key");
+        setKey->trigger();
+        m_scene->setCurrentFrame(10);
+        setKey->trigger();
+        tw->selectAll();
+        QTest::keyClicks(tw, "1.5");
+        QTest::keyClick(tw, Qt::Key_Return); // keyed channel: a key at frame 10
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 10), 1.5);
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 1), 0.5);
+        // Move the frame-10 key to frame 20 in the graph editor: shown alone, framed, dragged.
+        auto *graph = m_window->findChild<ui::GraphEditor *>();
+        QVERIFY(graph);
+        for (int i = 0; i < graph->channelList()->count(); ++i) {
+            QListWidgetItem *item = graph->channelList()->item(i);
+            item->setCheckState(item->text().endsWith("Translate W") ? Qt::Checked : Qt::Unchecked);
+        }
+        graph->frameAll();
+        const ui::GraphView &view = graph->view();
+        const QPoint from = view.toPixel(10, 1.5).toPoint();
+        const QPoint to = view.toPixel(20, 1.5).toPoint();
+        QWidget *canvas = graph->canvas();
+        QTest::mousePress(canvas, Qt::LeftButton, {}, from);
+        QTest::mouseMove(canvas, (from + to) / 2);
+        QTest::mouseMove(canvas, to);
+        QTest::mouseRelease(canvas, Qt::LeftButton, {}, to);
+        const anim::Curve *curve = m_scene->node(cube)->curve(doc::Channel::Tw);
+        QVERIFY(curve->findKey(20));
+        QVERIFY(!curve->findKey(10));
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 20), 1.5);
+
+        // Undo each step, checking the document after each.
+        const auto undo = [this] { m_scene->undoStack()->undo(); };
+        undo(); // the key move
+        QVERIFY(m_scene->node(cube)->curve(doc::Channel::Tw)->findKey(10));
+        undo(); // the typed key at frame 10
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 10), 0.5);
+        undo(); // S at frame 10
+        QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tw)->findKey(10));
+        undo(); // S at frame 1
+        QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tw));
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 1), 0.5);
+        undo(); // the typed translate w
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 1), 0.0);
+        undo(); // the rename
+        QCOMPARE(m_scene->node(cube)->name(), std::string("hypercube"));
+        undo(); // the create
+        QCOMPARE(m_scene->nodeCount(), std::size_t(0));
+        QCOMPARE(m_scene->undoStack()->index(), 0);
     }
 
     void saveThenReopenGivesTheSameScene() {

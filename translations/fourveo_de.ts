@@ -4,12 +4,12 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+89"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+90"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+10"/>
         <source>Attribute Editor</source>
         <translation>Attribut-Editor</translation>
     </message>
@@ -1068,12 +1068,22 @@
 <context>
     <name>fourveo::ui::Keying</name>
     <message>
-        <location filename="../libs/ui/src/keying.cpp" line="+90"/>
+        <location filename="../libs/ui/src/keying.cpp" line="+87"/>
+        <source>Nothing selected to key.</source>
+        <translation>Nichts ausgewählt, das geschlüsselt werden könnte.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Set Key</source>
         <translation>Schlüssel setzen</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+31"/>
+        <source>The selection has no key at this frame.</source>
+        <translation>Die Auswahl hat an diesem Bild keinen Schlüssel.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Delete Keys</source>
         <translation>Schlüssel löschen</translation>
     </message>

@@ -40,6 +40,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QTreeView>
 #include <QUndoStack>
 #include <QUndoView>
 #include <QUrl>
@@ -87,6 +88,11 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
 
     m_outliner = new ui::OutlinerPanel(m_scene, m_selection);
     addPanel(tr("Outliner"), QStringLiteral("outliner"), m_outliner, Qt::LeftDockWidgetArea);
+    // The visibility check box drawn as Maya's eye.
+    m_outliner->view()->setStyleSheet(
+        QStringLiteral("QTreeView::indicator { width: 18px; height: 18px; }"
+                       "QTreeView::indicator:checked { image: url(:/icons/eye.svg); }"
+                       "QTreeView::indicator:unchecked { image: url(:/icons/eye-closed.svg); }"));
     connect(m_outliner, &ui::OutlinerPanel::statusMessage, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
     m_channels = new ui::ChannelBox(m_scene, m_selection);

@@ -84,7 +84,8 @@ bool setTransformKeys(doc::Scene &scene, const std::vector<doc::NodeId> &nodes, 
     commands.insert(commands.end(), rotorKeys.begin(), rotorKeys.end());
     if (commands.empty()) {
         if (error)
-            *error = "set key: nothing selected to key";
+            *error = QCoreApplication::translate("fourveo::ui::Keying", "Nothing selected to key.")
+                         .toStdString();
         return false;
     }
     return pushAll(scene, commands, QCoreApplication::translate("fourveo::ui::Keying", "Set Key"),
@@ -118,7 +119,9 @@ bool deleteKeysAt(doc::Scene &scene, const std::vector<doc::NodeId> &nodes, doub
     commands.insert(commands.end(), rotorDeletes.begin(), rotorDeletes.end());
     if (commands.empty()) {
         if (error)
-            *error = "delete keys: no key at this frame";
+            *error = QCoreApplication::translate("fourveo::ui::Keying",
+                                                 "The selection has no key at this frame.")
+                         .toStdString();
         return false;
     }
     return pushAll(scene, commands,

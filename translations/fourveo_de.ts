@@ -2,6 +2,499 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>fourveo::doc</name>
+    <message>
+        <location filename="../libs/document/src/animation_commands.cpp" line="+147"/>
+        <source>set key: no keys given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>set key: no node %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>set key: %1 is not keyable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>set key: the frame is not finite</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>set key: %1 is not a valid %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>delete keys: no keys given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>move keys: no keys given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>move keys: the offsets are not finite</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>move keys: %1 is not a valid %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>move keys: %1 already has a key at %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>move keys: cannot place the key at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>tangents: no keys given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>tangents: the in vector needs finite numbers and x &gt;= 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>tangents: the out vector needs finite numbers and x &gt;= 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>euler filter: no node %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>infinity: no channels given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>infinity: no curve on node %1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>weighted: no channels given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>weighted: no curve on node %1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>rotor key: no node with a 4D rotation %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>rotor key: the frame is not finite</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>rotor key: the rotor is not finite</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>convert rotation: no node with a 4D rotation %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>rotor keys: node %1 has no rotor keys</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>rotor keys: no frames given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>rotor keys: %1 has no rotor key at %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>look at: no camera %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>look at: From, To, Up and Over are degenerate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>look at: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../libs/document/src/node_commands.cpp" line="+48"/>
+        <source>add node: 3D objects are imported (ImportMeshCommand)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>add node: only 4D shapes have a generator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>add node: a 4D shape needs a generator (or ImportMeshCommand)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>add node: no shape source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>add node: %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>add node: no parent node %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>add node: a %1 cannot go under %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>delete: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>duplicate: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>rename: no node %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>rename: the name is empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <location line="+34"/>
+        <source>parent: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-29"/>
+        <source>parent: no node %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>parent: %1 cannot go under itself</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>parent: a %1 cannot go under %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../libs/document/src/value_commands.cpp" line="+45"/>
+        <source>set attribute: need one value per target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>set attribute: no %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>set attribute: %1 has no channel %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>set attribute: %1 is not a valid %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>set attribute: %1.%2 given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>rotation mode: no %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>rotation mode: %1 is a 3D object (Euler channels only)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>change shape: no 4D shape %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>change shape: a generator id is needed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>change shape: no shape source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>change shape: %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>time settings: need finite start &lt;= end and fps &gt; 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>active camera: no camera %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::AddNodeCommand</name>
+    <message>
+        <location filename="../libs/document/src/node_commands.cpp" line="-206"/>
+        <source>Add %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::CameraLookAtCommand</name>
+    <message>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-19"/>
+        <source>Look At</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::ChangeShapeCommand</name>
+    <message>
+        <location filename="../libs/document/src/value_commands.cpp" line="-66"/>
+        <source>Change Shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::Commands</name>
+    <message>
+        <location filename="../libs/document/src/actions.cpp" line="+61"/>
+        <source>Group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>Ungroup</source>
+        <translation type="unfinished">Gruppierung aufheben</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::ConvertRotationCommand</name>
+    <message>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-96"/>
+        <source>Convert Rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::DeleteKeysCommand</name>
+    <message>
+        <location line="-233"/>
+        <source>Delete Keys</source>
+        <translation type="unfinished">Schlüssel löschen</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::DeleteNodesCommand</name>
+    <message>
+        <location filename="../libs/document/src/node_commands.cpp" line="+92"/>
+        <source>Delete</source>
+        <translation type="unfinished">Löschen</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::DeleteRotorKeysCommand</name>
+    <message>
+        <location filename="../libs/document/src/animation_commands.cpp" line="+297"/>
+        <source>Delete Rotation Keys</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::DuplicateNodesCommand</name>
+    <message>
+        <location filename="../libs/document/src/node_commands.cpp" line="+31"/>
+        <source>Duplicate</source>
+        <translation type="unfinished">Duplizieren</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::EulerFilterCommand</name>
+    <message>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-169"/>
+        <source>Euler Filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::ImportMeshCommand</name>
+    <message>
+        <location filename="../libs/document/src/node_commands.cpp" line="-50"/>
+        <source>Import 4D Mesh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Import 3D Mesh</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::MoveKeysCommand</name>
+    <message>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-104"/>
+        <source>Move Keys</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::RenameNodeCommand</name>
+    <message>
+        <location filename="../libs/document/src/node_commands.cpp" line="+76"/>
+        <source>Rename</source>
+        <translation type="unfinished">Umbenennen</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::ReparentNodesCommand</name>
+    <message>
+        <location line="+25"/>
+        <source>Parent</source>
+        <translation type="unfinished">Unterordnen</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::SetActiveCameraCommand</name>
+    <message>
+        <location filename="../libs/document/src/value_commands.cpp" line="+62"/>
+        <source>Set Active Camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::SetAttributeCommand</name>
+    <message>
+        <location line="-149"/>
+        <source>Set %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Set Attributes</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::SetCurveWeightedCommand</name>
+    <message>
+        <location filename="../libs/document/src/animation_commands.cpp" line="+154"/>
+        <source>Weighted Tangents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Non-weighted Tangents</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::SetInfinityCommand</name>
+    <message>
+        <location line="-27"/>
+        <source>Change Infinity</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::SetKeysCommand</name>
+    <message>
+        <location line="-204"/>
+        <source>Set Key</source>
+        <translation type="unfinished">Schlüssel setzen</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::SetRotationModeCommand</name>
+    <message>
+        <location filename="../libs/document/src/value_commands.cpp" line="+51"/>
+        <source>Set Rotation Mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::SetRotorKeyCommand</name>
+    <message>
+        <location filename="../libs/document/src/animation_commands.cpp" line="+256"/>
+        <source>Set Rotation Key</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::SetTangentsCommand</name>
+    <message>
+        <location line="-116"/>
+        <source>Change Tangents</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::doc::SetTimeSettingsCommand</name>
+    <message>
+        <location filename="../libs/document/src/value_commands.cpp" line="+69"/>
+        <source>Set Frame Range</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>fourveo::studio::MainWindow</name>
     <message>
         <location filename="../app/studio/src/main_window.cpp" line="+90"/>

@@ -3,6 +3,7 @@
 #include <fourveo/document/scene.h>
 
 #include "edit_rules.h"
+#include "message.h"
 
 #include <fourveo/anim/curve.h>
 #include <fourveo/anim/euler_filter.h>
@@ -143,27 +144,30 @@ void AnimationCommand::finish() {
 SetKeysCommand::SetKeysCommand(Scene &scene, const std::vector<KeySpec> &keys, bool snapToFrames)
     : AnimationCommand(scene, tr("Set Key")) {
     if (keys.empty()) {
-        fail("set key: no keys given");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set key: no keys given")));
         return;
     }
     CurveEdits edits;
     for (const KeySpec &k : keys) {
         const Node *node = existingNode(scene, k.node);
         if (!node) {
-            fail("set key: no node " + std::to_string(k.node));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set key: no node %1"),
+                         {std::to_string(k.node)}));
             return;
         }
         const ChannelInfo &info = channelInfo(k.channel);
         if (!node->hasChannel(k.channel) || !info.keyable) {
-            fail("set key: " + channelLabel(*node, k.channel) + " is not keyable");
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set key: %1 is not keyable"),
+                         {channelLabel(*node, k.channel)}));
             return;
         }
         if (!std::isfinite(k.frame)) {
-            fail("set key: the frame is not finite");
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set key: the frame is not finite")));
             return;
         }
         if (!isValidValue(k.channel, k.value)) {
-            fail("set key: " + frameText(k.value) + " is not a valid " + std::string(info.name));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set key: %1 is not a valid %2"),
+                         {frameText(k.value), std::string(info.name)}));
             return;
         }
         const bool discrete = info.kind == ValueKind::Bool || info.kind == ValueKind::Enum;
@@ -193,7 +197,7 @@ std::vector<KeySpec> keysAtCurrentValues(const Scene &scene, NodeId node,
 DeleteKeysCommand::DeleteKeysCommand(Scene &scene, const std::vector<KeyRef> &keys)
     : AnimationCommand(scene, tr("Delete Keys")) {
     if (keys.empty()) {
-        fail("delete keys: no keys given");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "delete keys: no keys given")));
         return;
     }
     CurveEdits edits;
@@ -217,11 +221,11 @@ MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, 
                                  double valueOffset, bool snapToFrames)
     : AnimationCommand(scene, tr("Move Keys")) {
     if (keys.empty()) {
-        fail("move keys: no keys given");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "move keys: no keys given")));
         return;
     }
     if (!std::isfinite(frameOffset) || !std::isfinite(valueOffset)) {
-        fail("move keys: the offsets are not finite");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "move keys: the offsets are not finite")));
         return;
     }
     // Take every moving key out of its curve first, then put them back at their new places, so
@@ -253,18 +257,19 @@ MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, 
             key.frame = anim::snapToFrame(key.frame);
         key.value += valueOffset;
         if (!isValidValue(m.channel, key.value)) {
-            fail("move keys: " + frameText(key.value) + " is not a valid " +
-                 std::string(channelInfo(m.channel).name));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "move keys: %1 is not a valid %2"),
+                         {frameText(key.value), std::string(channelInfo(m.channel).name)}));
             return;
         }
         anim::Curve *curve = edits.curve(*m.node, m.channel);
         if (curve->findKey(key.frame)) {
-            fail("move keys: " + channelLabel(*m.node, m.channel) + " already has a key at " +
-                 frameText(key.frame));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "move keys: %1 already has a key at %2"),
+                         {channelLabel(*m.node, m.channel), frameText(key.frame)}));
             return;
         }
         if (!curve->insertKey(key)) {
-            fail("move keys: cannot place the key at " + frameText(key.frame));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "move keys: cannot place the key at %1"),
+                         {frameText(key.frame)}));
             return;
         }
     }
@@ -279,7 +284,7 @@ SetTangentsCommand::SetTangentsCommand(Scene &scene, const std::vector<KeyRef> &
                                        const TangentChange &change)
     : AnimationCommand(scene, tr("Change Tangents")) {
     if (keys.empty()) {
-        fail("tangents: no keys given");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "tangents: no keys given")));
         return;
     }
     CurveEdits edits;
@@ -299,12 +304,14 @@ SetTangentsCommand::SetTangentsCommand(Scene &scene, const std::vector<KeyRef> &
         }
         if (change.inVector &&
             !curve->setInTangent(index, (*change.inVector)[0], (*change.inVector)[1])) {
-            fail("tangents: the in vector needs finite numbers and x >= 0");
+            fail(message(QT_TRANSLATE_NOOP(
+                "fourveo::doc", "tangents: the in vector needs finite numbers and x >= 0")));
             return;
         }
         if (change.outVector &&
             !curve->setOutTangent(index, (*change.outVector)[0], (*change.outVector)[1])) {
-            fail("tangents: the out vector needs finite numbers and x >= 0");
+            fail(message(QT_TRANSLATE_NOOP(
+                "fourveo::doc", "tangents: the out vector needs finite numbers and x >= 0")));
             return;
         }
     }
@@ -323,7 +330,8 @@ EulerFilterCommand::EulerFilterCommand(Scene &scene, const std::vector<NodeId> &
     for (const NodeId id : nodes) {
         const Node *node = existingNode(scene, id);
         if (!node) {
-            fail("euler filter: no node " + std::to_string(id));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "euler filter: no node %1"),
+                         {std::to_string(id)}));
             return;
         }
         for (const Channel c : kRotations)
@@ -340,7 +348,7 @@ SetInfinityCommand::SetInfinityCommand(Scene &scene, const std::vector<ChannelRe
                                        std::optional<anim::InfinityType> post)
     : AnimationCommand(scene, tr("Change Infinity")) {
     if (channels.empty()) {
-        fail("infinity: no channels given");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "infinity: no channels given")));
         return;
     }
     CurveEdits edits;
@@ -348,8 +356,8 @@ SetInfinityCommand::SetInfinityCommand(Scene &scene, const std::vector<ChannelRe
         const Node *node = existingNode(scene, c.node);
         anim::Curve *curve = node ? edits.curve(*node, c.channel) : nullptr;
         if (!curve) {
-            fail("infinity: no curve on node " + std::to_string(c.node) + " " +
-                 std::string(channelInfo(c.channel).name));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "infinity: no curve on node %1 %2"),
+                         {std::to_string(c.node), std::string(channelInfo(c.channel).name)}));
             return;
         }
         if (pre)
@@ -367,7 +375,7 @@ SetCurveWeightedCommand::SetCurveWeightedCommand(Scene &scene,
                                                  bool weighted)
     : AnimationCommand(scene, weighted ? tr("Weighted Tangents") : tr("Non-weighted Tangents")) {
     if (channels.empty()) {
-        fail("weighted: no channels given");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "weighted: no channels given")));
         return;
     }
     CurveEdits edits;
@@ -375,8 +383,8 @@ SetCurveWeightedCommand::SetCurveWeightedCommand(Scene &scene,
         const Node *node = existingNode(scene, c.node);
         anim::Curve *curve = node ? edits.curve(*node, c.channel) : nullptr;
         if (!curve) {
-            fail("weighted: no curve on node " + std::to_string(c.node) + " " +
-                 std::string(channelInfo(c.channel).name));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "weighted: no curve on node %1 %2"),
+                         {std::to_string(c.node), std::string(channelInfo(c.channel).name)}));
             return;
         }
         curve->setWeighted(weighted);
@@ -393,18 +401,19 @@ SetRotorKeyCommand::SetRotorKeyCommand(Scene &scene, NodeId node, double frame, 
     : AnimationCommand(scene, tr("Set Rotation Key")) {
     const Node *n = existingNode(scene, node);
     if (!n || !n->hasChannel(Channel::Rxw)) {
-        fail("rotor key: no node with a 4D rotation " + std::to_string(node));
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotor key: no node with a 4D rotation %1"),
+                     {std::to_string(node)}));
         return;
     }
     if (!std::isfinite(frame)) {
-        fail("rotor key: the frame is not finite");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotor key: the frame is not finite")));
         return;
     }
     Animation &animation = edit(node);
     auto track = animation.rotorTrack ? std::make_shared<anim::RotorTrack>(*animation.rotorTrack)
                                       : std::make_shared<anim::RotorTrack>();
     if (!track->setKey(snapToFrames ? anim::snapToFrame(frame) : frame, stableRotor(rotor))) {
-        fail("rotor key: the rotor is not finite");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotor key: the rotor is not finite")));
         return;
     }
     animation.rotorTrack = std::move(track);
@@ -422,7 +431,9 @@ ConvertRotationCommand::ConvertRotationCommand(Scene &scene, NodeId node, Rotati
     : AnimationCommand(scene, tr("Convert Rotation")) {
     const Node *n = existingNode(scene, node);
     if (!n || !n->hasChannel(Channel::Rxw)) {
-        fail("convert rotation: no node with a 4D rotation " + std::to_string(node));
+        fail(message(
+            QT_TRANSLATE_NOOP("fourveo::doc", "convert rotation: no node with a 4D rotation %1"),
+            {std::to_string(node)}));
         return;
     }
     Animation &animation = edit(node);
@@ -484,11 +495,12 @@ DeleteRotorKeysCommand::DeleteRotorKeysCommand(Scene &scene, NodeId node,
     : AnimationCommand(scene, tr("Delete Rotation Keys")) {
     const Node *n = existingNode(scene, node);
     if (!n || !n->rotorTrack()) {
-        fail("rotor keys: node " + std::to_string(node) + " has no rotor keys");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotor keys: node %1 has no rotor keys"),
+                     {std::to_string(node)}));
         return;
     }
     if (frames.empty()) {
-        fail("rotor keys: no frames given");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotor keys: no frames given")));
         return;
     }
     auto track = std::make_shared<anim::RotorTrack>(*n->rotorTrack());
@@ -498,7 +510,8 @@ DeleteRotorKeysCommand::DeleteRotorKeysCommand(Scene &scene, NodeId node,
             return std::abs(k.frame - frame) <= 1e-10;
         });
         if (it == keys.end()) {
-            fail("rotor keys: " + n->name() + " has no rotor key at " + frameText(frame));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotor keys: %1 has no rotor key at %2"),
+                         {n->name(), frameText(frame)}));
             return;
         }
         track->removeKey(std::size_t(it - keys.begin()));
@@ -514,12 +527,14 @@ CameraLookAtCommand::CameraLookAtCommand(Scene &scene, NodeId camera, const Came
     : AnimationCommand(scene, tr("Look At")) {
     const Node *node = existingNode(scene, camera);
     if (!node || node->type() != NodeType::Camera4) {
-        fail("look at: no camera " + std::to_string(camera));
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "look at: no camera %1"),
+                     {std::to_string(camera)}));
         return;
     }
     const std::optional<Mat5> view = lookAt(lookAtArgs);
     if (!view) {
-        fail("look at: From, To, Up and Over are degenerate");
+        fail(message(
+            QT_TRANSLATE_NOOP("fourveo::doc", "look at: From, To, Up and Over are degenerate")));
         return;
     }
     const double frame = scene.currentFrame();
@@ -528,7 +543,7 @@ CameraLookAtCommand::CameraLookAtCommand(Scene &scene, NodeId camera, const Came
     Animation after = node->animation();
     std::string error;
     if (!writeLocalTransform(*node, local, frame, after, error)) {
-        fail("look at: " + error);
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "look at: %1"), {error}));
         return;
     }
     writeChannel(after, Channel::EyeDistance, frame, (lookAtArgs.from - lookAtArgs.to).norm());

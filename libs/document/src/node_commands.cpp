@@ -3,6 +3,7 @@
 #include <fourveo/document/scene.h>
 
 #include "edit_rules.h"
+#include "message.h"
 #include "scene_editor.h"
 
 #include <fourveo/math/transform.h>
@@ -44,27 +45,31 @@ AddNodeCommand::AddNodeCommand(Scene &scene, NodeType type, const std::string &n
                                const ShapeSpec &shape, int index)
     : SceneCommand(scene, tr("Add %1").arg(QString::fromStdString(defaultName(type)))) {
     if (type == NodeType::Object3) {
-        fail("add node: 3D objects are imported (ImportMeshCommand)");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc",
+                                       "add node: 3D objects are imported (ImportMeshCommand)")));
         return;
     }
     if (type != NodeType::Shape4 && !shape.isImported()) {
-        fail("add node: only 4D shapes have a generator");
+        fail(message(
+            QT_TRANSLATE_NOOP("fourveo::doc", "add node: only 4D shapes have a generator")));
         return;
     }
     auto node = SceneEditor::createNode(SceneEditor::allocateId(scene), type, std::string());
     if (type == NodeType::Shape4) {
         if (shape.isImported()) {
-            fail("add node: a 4D shape needs a generator (or ImportMeshCommand)");
+            fail(message(QT_TRANSLATE_NOOP(
+                "fourveo::doc", "add node: a 4D shape needs a generator (or ImportMeshCommand)")));
             return;
         }
         if (!scene.shapeSource()) {
-            fail("add node: no shape source");
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "add node: no shape source")));
             return;
         }
         TetMesh4 mesh;
         std::string error;
         if (!scene.shapeSource()->generate(shape.generatorId, shape.parameters, mesh, &error)) {
-            fail("add node: " + shape.generatorId + ": " + error);
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "add node: %1: %2"),
+                         {shape.generatorId, error}));
             return;
         }
         SceneEditor::setShapeOf(*node, shape, makeMesh4(std::move(mesh)));
@@ -78,12 +83,13 @@ AddNodeCommand::~AddNodeCommand() = default;
 void AddNodeCommand::setNode(std::unique_ptr<Node> node, NodeId parent, int index) {
     const Node *p = scene().node(parent);
     if (!p) {
-        fail("add node: no parent node " + std::to_string(parent));
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "add node: no parent node %1"),
+                     {std::to_string(parent)}));
         return;
     }
     if (!canParent(*p, node->type())) {
-        fail("add node: a " + std::string(nodeTypeName(node->type())) + " cannot go under " +
-             p->name());
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "add node: a %1 cannot go under %2"),
+                     {std::string(nodeTypeName(node->type())), p->name()}));
         return;
     }
     SceneEditor::setNameOf(*node, SceneEditor::uniqueName(scene(), node->name()));
@@ -132,7 +138,7 @@ DeleteNodesCommand::DeleteNodesCommand(Scene &scene, std::vector<NodeId> ids)
     : SceneCommand(scene, tr("Delete")) {
     std::string error;
     if (!topMostNodes(scene, ids, m_ids, error))
-        fail("delete: " + error);
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "delete: %1"), {error}));
 }
 
 DeleteNodesCommand::~DeleteNodesCommand() = default;
@@ -164,7 +170,7 @@ DuplicateNodesCommand::DuplicateNodesCommand(Scene &scene, std::vector<NodeId> i
     std::vector<NodeId> top;
     std::string error;
     if (!topMostNodes(scene, ids, top, error)) {
-        fail("duplicate: " + error);
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "duplicate: %1"), {error}));
         return;
     }
     std::vector<std::string> names;
@@ -197,11 +203,12 @@ void DuplicateNodesCommand::undo() {
 RenameNodeCommand::RenameNodeCommand(Scene &scene, NodeId node, const std::string &name)
     : ChangeValue(scene, tr("Rename")) {
     if (node == kNoNode || !scene.node(node)) {
-        fail("rename: no node " + std::to_string(node));
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rename: no node %1"),
+                     {std::to_string(node)}));
         return;
     }
     if (name.empty()) {
-        fail("rename: the name is empty");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rename: the name is empty")));
         return;
     }
     setChange({node}, {name});
@@ -225,23 +232,25 @@ ReparentNodesCommand::ReparentNodesCommand(Scene &scene, std::vector<NodeId> ids
     std::vector<NodeId> top;
     std::string error;
     if (!topMostNodes(scene, ids, top, error)) {
-        fail("parent: " + error);
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "parent: %1"), {error}));
         return;
     }
     const Node *parent = scene.node(newParent);
     if (!parent) {
-        fail("parent: no node " + std::to_string(newParent));
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "parent: no node %1"),
+                     {std::to_string(newParent)}));
         return;
     }
     for (NodeId id : top) {
         const Node *node = scene.node(id);
         if (node->isAncestorOf(*parent)) {
-            fail("parent: " + node->name() + " cannot go under itself");
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "parent: %1 cannot go under itself"),
+                         {node->name()}));
             return;
         }
         if (!canParent(*parent, node->type())) {
-            fail("parent: a " + std::string(nodeTypeName(node->type())) + " cannot go under " +
-                 parent->name());
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "parent: a %1 cannot go under %2"),
+                         {std::string(nodeTypeName(node->type())), parent->name()}));
             return;
         }
     }
@@ -257,7 +266,7 @@ ReparentNodesCommand::ReparentNodesCommand(Scene &scene, std::vector<NodeId> ids
                 continue;
             const Mat5 local = parentInverse * scene.worldMatrix(id, frame);
             if (!writeLocalTransform(*node, local, frame, m_animation.edit(scene, id), error)) {
-                fail("parent: " + error);
+                fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "parent: %1"), {error}));
                 return;
             }
         }

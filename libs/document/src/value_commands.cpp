@@ -2,6 +2,7 @@
 
 #include <fourveo/document/scene.h>
 
+#include "message.h"
 #include "scene_editor.h"
 
 #include <QCoreApplication>
@@ -40,7 +41,8 @@ SetAttributeCommand::SetAttributeCommand(Scene &scene, std::vector<ChannelRef> t
 
 void SetAttributeCommand::init(std::vector<ChannelRef> targets, std::vector<double> values) {
     if (targets.empty() || targets.size() != values.size()) {
-        fail("set attribute: need one value per target");
+        fail(
+            message(QT_TRANSLATE_NOOP("fourveo::doc", "set attribute: need one value per target")));
         return;
     }
     for (std::size_t i = 0; i < targets.size(); ++i) {
@@ -48,20 +50,23 @@ void SetAttributeCommand::init(std::vector<ChannelRef> targets, std::vector<doub
         const Node *node = t.node == kNoNode ? nullptr : scene().node(t.node);
         const ChannelInfo &info = channelInfo(t.channel);
         if (!node) {
-            fail("set attribute: no " + nodeLabel(t.node));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set attribute: no %1"),
+                         {nodeLabel(t.node)}));
             return;
         }
         if (!node->hasChannel(t.channel)) {
-            fail("set attribute: " + node->name() + " has no channel " + std::string(info.name));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set attribute: %1 has no channel %2"),
+                         {node->name(), std::string(info.name)}));
             return;
         }
         if (!isValidValue(t.channel, values[i])) {
-            fail("set attribute: " + std::to_string(values[i]) + " is not a valid " +
-                 std::string(info.name));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set attribute: %1 is not a valid %2"),
+                         {std::to_string(values[i]), std::string(info.name)}));
             return;
         }
         if (std::count(targets.begin(), targets.end(), t) > 1) {
-            fail("set attribute: " + node->name() + "." + std::string(info.name) + " given twice");
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set attribute: %1.%2 given twice"),
+                         {node->name(), std::string(info.name)}));
             return;
         }
     }
@@ -84,11 +89,13 @@ SetRotationModeCommand::SetRotationModeCommand(Scene &scene, NodeId node, Rotati
     : ChangeValue(scene, tr("Set Rotation Mode")) {
     const Node *n = node == kNoNode ? nullptr : scene.node(node);
     if (!n) {
-        fail("rotation mode: no " + nodeLabel(node));
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotation mode: no %1"), {nodeLabel(node)}));
         return;
     }
     if (n->type() == NodeType::Object3 && mode != RotationMode::Euler) {
-        fail("rotation mode: " + n->name() + " is a 3D object (Euler channels only)");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc",
+                                       "rotation mode: %1 is a 3D object (Euler channels only)"),
+                     {n->name()}));
         return;
     }
     setChange({node}, {mode});
@@ -110,11 +117,12 @@ ChangeShapeCommand::ChangeShapeCommand(Scene &scene, NodeId node, const ShapeSpe
     : ChangeValue(scene, tr("Change Shape")) {
     const Node *n = node == kNoNode ? nullptr : scene.node(node);
     if (!n || n->type() != NodeType::Shape4) {
-        fail("change shape: no 4D shape " + nodeLabel(node));
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "change shape: no 4D shape %1"),
+                     {nodeLabel(node)}));
         return;
     }
     if (spec.isImported()) {
-        fail("change shape: a generator id is needed");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "change shape: a generator id is needed")));
         return;
     }
     if (spec == n->shape()) {
@@ -122,13 +130,14 @@ ChangeShapeCommand::ChangeShapeCommand(Scene &scene, NodeId node, const ShapeSpe
         return;
     }
     if (!scene.shapeSource()) {
-        fail("change shape: no shape source");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "change shape: no shape source")));
         return;
     }
     TetMesh4 mesh;
     std::string error;
     if (!scene.shapeSource()->generate(spec.generatorId, spec.parameters, mesh, &error)) {
-        fail("change shape: " + spec.generatorId + ": " + error);
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "change shape: %1: %2"),
+                     {spec.generatorId, error}));
         return;
     }
     setChange({node}, {ShapeState{spec, makeMesh4(std::move(mesh))}});
@@ -149,7 +158,8 @@ SetTimeSettingsCommand::SetTimeSettingsCommand(Scene &scene, const TimeSettings 
     : ChangeValue(scene, tr("Set Frame Range")) {
     if (!std::isfinite(settings.start) || !std::isfinite(settings.end) ||
         !std::isfinite(settings.fps) || settings.start > settings.end || settings.fps <= 0.0) {
-        fail("time settings: need finite start <= end and fps > 0");
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc",
+                                       "time settings: need finite start <= end and fps > 0")));
         return;
     }
     setChange({0}, {settings});
@@ -170,7 +180,8 @@ SetActiveCameraCommand::SetActiveCameraCommand(Scene &scene, NodeId camera)
     if (camera != kNoNode) {
         const Node *n = scene.node(camera);
         if (!n || n->type() != NodeType::Camera4) {
-            fail("active camera: no camera " + nodeLabel(camera));
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "active camera: no camera %1"),
+                         {nodeLabel(camera)}));
             return;
         }
     }

@@ -6,288 +6,288 @@
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="+147"/>
         <source>set key: no keys given</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel setzen: Keine Schlüssel angegeben</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>set key: no node %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel setzen: Kein Knoten %1</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>set key: %1 is not keyable</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel setzen: %1 kann nicht geschlüsselt werden</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>set key: the frame is not finite</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel setzen: Das Bild ist keine endliche Zahl</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>set key: %1 is not a valid %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel setzen: %1 ist kein gültiger Wert für %2</translation>
     </message>
     <message>
         <location line="+31"/>
         <source>delete keys: no keys given</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel löschen: Keine Schlüssel angegeben</translation>
     </message>
     <message>
         <location line="+24"/>
         <source>move keys: no keys given</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel verschieben: Keine Schlüssel angegeben</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>move keys: the offsets are not finite</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel verschieben: Die Versätze sind keine endlichen Zahlen</translation>
     </message>
     <message>
         <location line="+32"/>
         <source>move keys: %1 is not a valid %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel verschieben: %1 ist kein gültiger Wert für %2</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>move keys: %1 already has a key at %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel verschieben: %1 hat bereits einen Schlüssel an Bild %2</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>move keys: cannot place the key at %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel verschieben: Der Schlüssel kann nicht an Bild %1 platziert werden</translation>
     </message>
     <message>
         <location line="+16"/>
         <source>tangents: no keys given</source>
-        <translation type="unfinished"></translation>
+        <translation>Tangenten: Keine Schlüssel angegeben</translation>
     </message>
     <message>
         <location line="+20"/>
         <source>tangents: the in vector needs finite numbers and x &gt;= 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Tangenten: Der Eingangsvektor benötigt endliche Zahlen und x &gt;= 0</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>tangents: the out vector needs finite numbers and x &gt;= 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Tangenten: Der Ausgangsvektor benötigt endliche Zahlen und x &gt;= 0</translation>
     </message>
     <message>
         <location line="+20"/>
         <source>euler filter: no node %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Euler-Filter: Kein Knoten %1</translation>
     </message>
     <message>
         <location line="+18"/>
         <source>infinity: no channels given</source>
-        <translation type="unfinished"></translation>
+        <translation>Unendlich: Keine Kanäle angegeben</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>infinity: no curve on node %1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Unendlich: Keine Kurve an Knoten %1 %2</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>weighted: no channels given</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewichtet: Keine Kanäle angegeben</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>weighted: no curve on node %1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewichtet: Keine Kurve an Knoten %1 %2</translation>
     </message>
     <message>
         <location line="+18"/>
         <source>rotor key: no node with a 4D rotation %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotorschlüssel: Kein Knoten %1 mit einer 4D-Drehung</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>rotor key: the frame is not finite</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotorschlüssel: Das Bild ist keine endliche Zahl</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>rotor key: the rotor is not finite</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotorschlüssel: Der Rotor enthält nicht endliche Werte</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>convert rotation: no node with a 4D rotation %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehung umwandeln: Kein Knoten %1 mit einer 4D-Drehung</translation>
     </message>
     <message>
         <location line="+63"/>
         <source>rotor keys: node %1 has no rotor keys</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotorschlüssel: Knoten %1 hat keine Rotorschlüssel</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>rotor keys: no frames given</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotorschlüssel: Keine Bilder angegeben</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>rotor keys: %1 has no rotor key at %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotorschlüssel: %1 hat keinen Rotorschlüssel an Bild %2</translation>
     </message>
     <message>
         <location line="+17"/>
         <source>look at: no camera %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausrichten: Keine Kamera %1</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>look at: From, To, Up and Over are degenerate</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausrichten: From, To, Up und Over sind entartet</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>look at: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausrichten: %1</translation>
     </message>
     <message>
         <location filename="../libs/document/src/node_commands.cpp" line="+48"/>
         <source>add node: 3D objects are imported (ImportMeshCommand)</source>
-        <translation type="unfinished"></translation>
+        <translation>Knoten hinzufügen: 3D-Objekte werden importiert (ImportMeshCommand)</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>add node: only 4D shapes have a generator</source>
-        <translation type="unfinished"></translation>
+        <translation>Knoten hinzufügen: Nur 4D-Formen haben einen Generator</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>add node: a 4D shape needs a generator (or ImportMeshCommand)</source>
-        <translation type="unfinished"></translation>
+        <translation>Knoten hinzufügen: Eine 4D-Form braucht einen Generator (oder ImportMeshCommand)</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>add node: no shape source</source>
-        <translation type="unfinished"></translation>
+        <translation>Knoten hinzufügen: Keine Formquelle</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>add node: %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Knoten hinzufügen: %1: %2</translation>
     </message>
     <message>
         <location line="+15"/>
         <source>add node: no parent node %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Knoten hinzufügen: Kein übergeordneter Knoten %1</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>add node: a %1 cannot go under %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Knoten hinzufügen: Ein Knoten vom Typ %1 kann %2 nicht untergeordnet werden</translation>
     </message>
     <message>
         <location line="+50"/>
         <source>delete: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Löschen: %1</translation>
     </message>
     <message>
         <location line="+32"/>
         <source>duplicate: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Duplizieren: %1</translation>
     </message>
     <message>
         <location line="+33"/>
         <source>rename: no node %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbenennen: Kein Knoten %1</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>rename: the name is empty</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbenennen: Der Name ist leer</translation>
     </message>
     <message>
         <location line="+24"/>
         <location line="+34"/>
         <source>parent: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterordnen: %1</translation>
     </message>
     <message>
         <location line="-29"/>
         <source>parent: no node %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterordnen: Kein Knoten %1</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>parent: %1 cannot go under itself</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterordnen: %1 kann nicht sich selbst untergeordnet werden</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>parent: a %1 cannot go under %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterordnen: Ein Knoten vom Typ %1 kann %2 nicht untergeordnet werden</translation>
     </message>
     <message>
         <location filename="../libs/document/src/value_commands.cpp" line="+45"/>
         <source>set attribute: need one value per target</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribut setzen: Es wird ein Wert pro Ziel benötigt</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>set attribute: no %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribut setzen: %1 existiert nicht</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>set attribute: %1 has no channel %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribut setzen: %1 hat keinen Kanal %2</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>set attribute: %1 is not a valid %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribut setzen: %1 ist kein gültiger Wert für %2</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>set attribute: %1.%2 given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribut setzen: %1.%2 ist doppelt angegeben</translation>
     </message>
     <message>
         <location line="+24"/>
         <source>rotation mode: no %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehmodus: %1 existiert nicht</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>rotation mode: %1 is a 3D object (Euler channels only)</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehmodus: %1 ist ein 3D-Objekt (nur Euler-Kanäle)</translation>
     </message>
     <message>
         <location line="+24"/>
         <source>change shape: no 4D shape %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Form ändern: %1 ist keine 4D-Form</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>change shape: a generator id is needed</source>
-        <translation type="unfinished"></translation>
+        <translation>Form ändern: Eine Generator-ID wird benötigt</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>change shape: no shape source</source>
-        <translation type="unfinished"></translation>
+        <translation>Form ändern: Keine Formquelle</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>change shape: %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Form ändern: %1: %2</translation>
     </message>
     <message>
         <location line="+22"/>
         <source>time settings: need finite start &lt;= end and fps &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeiteinstellungen: Benötigt werden endliche Werte mit Start &lt;= Ende und fps &gt; 0</translation>
     </message>
     <message>
         <location line="+22"/>
         <source>active camera: no camera %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktive Kamera: %1 ist keine Kamera</translation>
     </message>
 </context>
 <context>
@@ -295,7 +295,7 @@
     <message>
         <location filename="../libs/document/src/node_commands.cpp" line="-206"/>
         <source>Add %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 hinzufügen</translation>
     </message>
 </context>
 <context>
@@ -303,7 +303,7 @@
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="-19"/>
         <source>Look At</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausrichten</translation>
     </message>
 </context>
 <context>
@@ -311,7 +311,7 @@
     <message>
         <location filename="../libs/document/src/value_commands.cpp" line="-66"/>
         <source>Change Shape</source>
-        <translation type="unfinished"></translation>
+        <translation>Form ändern</translation>
     </message>
 </context>
 <context>
@@ -319,12 +319,12 @@
     <message>
         <location filename="../libs/document/src/actions.cpp" line="+61"/>
         <source>Group</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppieren</translation>
     </message>
     <message>
         <location line="+32"/>
         <source>Ungroup</source>
-        <translation type="unfinished">Gruppierung aufheben</translation>
+        <translation>Gruppierung aufheben</translation>
     </message>
 </context>
 <context>
@@ -332,7 +332,7 @@
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="-96"/>
         <source>Convert Rotation</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehung umwandeln</translation>
     </message>
 </context>
 <context>
@@ -340,7 +340,7 @@
     <message>
         <location line="-233"/>
         <source>Delete Keys</source>
-        <translation type="unfinished">Schlüssel löschen</translation>
+        <translation>Schlüssel löschen</translation>
     </message>
 </context>
 <context>
@@ -348,7 +348,7 @@
     <message>
         <location filename="../libs/document/src/node_commands.cpp" line="+92"/>
         <source>Delete</source>
-        <translation type="unfinished">Löschen</translation>
+        <translation>Löschen</translation>
     </message>
 </context>
 <context>
@@ -356,7 +356,7 @@
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="+297"/>
         <source>Delete Rotation Keys</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotorschlüssel löschen</translation>
     </message>
 </context>
 <context>
@@ -364,7 +364,7 @@
     <message>
         <location filename="../libs/document/src/node_commands.cpp" line="+31"/>
         <source>Duplicate</source>
-        <translation type="unfinished">Duplizieren</translation>
+        <translation>Duplizieren</translation>
     </message>
 </context>
 <context>
@@ -372,7 +372,7 @@
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="-169"/>
         <source>Euler Filter</source>
-        <translation type="unfinished"></translation>
+        <translation>Euler-Filter</translation>
     </message>
 </context>
 <context>
@@ -380,12 +380,12 @@
     <message>
         <location filename="../libs/document/src/node_commands.cpp" line="-50"/>
         <source>Import 4D Mesh</source>
-        <translation type="unfinished"></translation>
+        <translation>4D-Netz importieren</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Import 3D Mesh</source>
-        <translation type="unfinished"></translation>
+        <translation>3D-Netz importieren</translation>
     </message>
 </context>
 <context>
@@ -393,7 +393,7 @@
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="-104"/>
         <source>Move Keys</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel verschieben</translation>
     </message>
 </context>
 <context>
@@ -401,7 +401,7 @@
     <message>
         <location filename="../libs/document/src/node_commands.cpp" line="+76"/>
         <source>Rename</source>
-        <translation type="unfinished">Umbenennen</translation>
+        <translation>Umbenennen</translation>
     </message>
 </context>
 <context>
@@ -409,7 +409,7 @@
     <message>
         <location line="+25"/>
         <source>Parent</source>
-        <translation type="unfinished">Unterordnen</translation>
+        <translation>Unterordnen</translation>
     </message>
 </context>
 <context>
@@ -417,7 +417,7 @@
     <message>
         <location filename="../libs/document/src/value_commands.cpp" line="+62"/>
         <source>Set Active Camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktive Kamera festlegen</translation>
     </message>
 </context>
 <context>
@@ -425,12 +425,12 @@
     <message>
         <location line="-149"/>
         <source>Set %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 setzen</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Set Attributes</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribute setzen</translation>
     </message>
 </context>
 <context>
@@ -438,12 +438,12 @@
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="+154"/>
         <source>Weighted Tangents</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewichtete Tangenten</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Non-weighted Tangents</source>
-        <translation type="unfinished"></translation>
+        <translation>Ungewichtete Tangenten</translation>
     </message>
 </context>
 <context>
@@ -451,7 +451,7 @@
     <message>
         <location line="-27"/>
         <source>Change Infinity</source>
-        <translation type="unfinished"></translation>
+        <translation>Unendlich ändern</translation>
     </message>
 </context>
 <context>
@@ -459,7 +459,7 @@
     <message>
         <location line="-204"/>
         <source>Set Key</source>
-        <translation type="unfinished">Schlüssel setzen</translation>
+        <translation>Schlüssel setzen</translation>
     </message>
 </context>
 <context>
@@ -467,7 +467,7 @@
     <message>
         <location filename="../libs/document/src/value_commands.cpp" line="+51"/>
         <source>Set Rotation Mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehmodus festlegen</translation>
     </message>
 </context>
 <context>
@@ -475,7 +475,7 @@
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="+256"/>
         <source>Set Rotation Key</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotorschlüssel setzen</translation>
     </message>
 </context>
 <context>
@@ -483,7 +483,7 @@
     <message>
         <location line="-116"/>
         <source>Change Tangents</source>
-        <translation type="unfinished"></translation>
+        <translation>Tangenten ändern</translation>
     </message>
 </context>
 <context>
@@ -491,7 +491,7 @@
     <message>
         <location filename="../libs/document/src/value_commands.cpp" line="+69"/>
         <source>Set Frame Range</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildbereich festlegen</translation>
     </message>
 </context>
 <context>

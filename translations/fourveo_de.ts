@@ -29,12 +29,12 @@
         <translation>Schlüssel setzen: %1 ist kein gültiger Wert für %2</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
         <source>delete keys: no keys given</source>
         <translation>Schlüssel löschen: Keine Schlüssel angegeben</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>move keys: no keys given</source>
         <translation>Schlüssel verschieben: Keine Schlüssel angegeben</translation>
     </message>
@@ -59,7 +59,7 @@
         <translation>Schlüssel verschieben: Der Schlüssel kann nicht an Bild %1 platziert werden</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>tangents: no keys given</source>
         <translation>Tangenten: Keine Schlüssel angegeben</translation>
     </message>
@@ -74,12 +74,12 @@
         <translation>Tangenten: Der Ausgangsvektor benötigt endliche Zahlen und x &gt;= 0</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>euler filter: no node %1</source>
         <translation>Euler-Filter: Kein Knoten %1</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>infinity: no channels given</source>
         <translation>Unendlich: Keine Kanäle angegeben</translation>
     </message>
@@ -89,7 +89,7 @@
         <translation>Unendlich: Keine Kurve an Knoten %1 %2</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+23"/>
         <source>weighted: no channels given</source>
         <translation>Gewichtet: Keine Kanäle angegeben</translation>
     </message>
@@ -99,7 +99,7 @@
         <translation>Gewichtet: Keine Kurve an Knoten %1 %2</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>rotor key: no node with a 4D rotation %1</source>
         <translation>Rotorschlüssel: Kein Knoten %1 mit einer 4D-Drehung</translation>
     </message>
@@ -114,12 +114,12 @@
         <translation>Rotorschlüssel: Der Rotor enthält nicht endliche Werte</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>convert rotation: no node with a 4D rotation %1</source>
         <translation>Drehung umwandeln: Kein Knoten %1 mit einer 4D-Drehung</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+64"/>
         <source>rotor keys: node %1 has no rotor keys</source>
         <translation>Rotorschlüssel: Knoten %1 hat keine Rotorschlüssel</translation>
     </message>
@@ -149,7 +149,7 @@
         <translation>Ausrichten: %1</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/node_commands.cpp" line="+48"/>
+        <location filename="../libs/document/src/node_commands.cpp" line="+49"/>
         <source>add node: 3D objects are imported (ImportMeshCommand)</source>
         <translation>Knoten hinzufügen: 3D-Objekte werden importiert (ImportMeshCommand)</translation>
     </message>
@@ -184,7 +184,7 @@
         <translation>Knoten hinzufügen: Ein Knoten vom Typ %1 kann %2 nicht untergeordnet werden</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+52"/>
         <source>delete: %1</source>
         <translation>Löschen: %1</translation>
     </message>
@@ -225,7 +225,7 @@
         <translation>Unterordnen: Ein Knoten vom Typ %1 kann %2 nicht untergeordnet werden</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/value_commands.cpp" line="+45"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="+47"/>
         <source>set attribute: need one value per target</source>
         <translation>Attribut setzen: Es wird ein Wert pro Ziel benötigt</translation>
     </message>
@@ -250,7 +250,7 @@
         <translation>Attribut setzen: %1.%2 ist doppelt angegeben</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>rotation mode: no %1</source>
         <translation>Drehmodus: %1 existiert nicht</translation>
     </message>
@@ -280,38 +280,14 @@
         <translation>Form ändern: %1: %2</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>time settings: need finite start &lt;= end and fps &gt; 0</source>
         <translation>Zeiteinstellungen: Benötigt werden endliche Werte mit Start &lt;= Ende und fps &gt; 0</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>active camera: no camera %1</source>
         <translation>Aktive Kamera: %1 ist keine Kamera</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::doc::AddNodeCommand</name>
-    <message>
-        <location filename="../libs/document/src/node_commands.cpp" line="-206"/>
-        <source>Add %1</source>
-        <translation>%1 hinzufügen</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::doc::CameraLookAtCommand</name>
-    <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-19"/>
-        <source>Look At</source>
-        <translation>Ausrichten</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::doc::ChangeShapeCommand</name>
-    <message>
-        <location filename="../libs/document/src/value_commands.cpp" line="-66"/>
-        <source>Change Shape</source>
-        <translation>Form ändern</translation>
     </message>
 </context>
 <context>
@@ -326,172 +302,130 @@
         <source>Ungroup</source>
         <translation>Gruppierung aufheben</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::ConvertRotationCommand</name>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-96"/>
-        <source>Convert Rotation</source>
-        <translation>Drehung umwandeln</translation>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-413"/>
+        <source>Set Key</source>
+        <translation>Schlüssel setzen</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::DeleteKeysCommand</name>
     <message>
-        <location line="-233"/>
+        <location line="+54"/>
         <source>Delete Keys</source>
         <translation>Schlüssel löschen</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::DeleteNodesCommand</name>
     <message>
-        <location filename="../libs/document/src/node_commands.cpp" line="+92"/>
-        <source>Delete</source>
-        <translation>Löschen</translation>
+        <location line="+25"/>
+        <source>Move Keys</source>
+        <translation>Schlüssel verschieben</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::DeleteRotorKeysCommand</name>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="+297"/>
-        <source>Delete Rotation Keys</source>
-        <translation>Rotorschlüssel löschen</translation>
+        <location line="+64"/>
+        <source>Change Tangents</source>
+        <translation>Tangenten ändern</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::DuplicateNodesCommand</name>
     <message>
-        <location filename="../libs/document/src/node_commands.cpp" line="+31"/>
-        <source>Duplicate</source>
-        <translation>Duplizieren</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::doc::EulerFilterCommand</name>
-    <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-169"/>
+        <location line="+42"/>
         <source>Euler Filter</source>
         <translation>Euler-Filter</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::ImportMeshCommand</name>
     <message>
-        <location filename="../libs/document/src/node_commands.cpp" line="-50"/>
+        <location line="+24"/>
+        <source>Change Infinity</source>
+        <translation>Unendlich ändern</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Weighted Tangents</source>
+        <translation>Gewichtete Tangenten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Non-weighted Tangents</source>
+        <translation>Ungewichtete Tangenten</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Set Rotation Key</source>
+        <translation>Rotorschlüssel setzen</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Convert Rotation</source>
+        <translation>Drehung umwandeln</translation>
+    </message>
+    <message>
+        <location line="+65"/>
+        <source>Delete Rotation Keys</source>
+        <translation>Rotorschlüssel löschen</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>Look At</source>
+        <translation>Ausrichten</translation>
+    </message>
+    <message>
+        <location filename="../libs/document/src/node_commands.cpp" line="-209"/>
+        <source>Add %1</source>
+        <translation>%1 hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+75"/>
         <source>Import 4D Mesh</source>
         <translation>4D-Netz importieren</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Import 3D Mesh</source>
         <translation>3D-Netz importieren</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::MoveKeysCommand</name>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-104"/>
-        <source>Move Keys</source>
-        <translation>Schlüssel verschieben</translation>
+        <location line="+10"/>
+        <source>Delete</source>
+        <translation>Löschen</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::RenameNodeCommand</name>
     <message>
-        <location filename="../libs/document/src/node_commands.cpp" line="+76"/>
+        <location line="+31"/>
+        <source>Duplicate</source>
+        <translation>Duplizieren</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>Rename</source>
         <translation>Umbenennen</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::ReparentNodesCommand</name>
     <message>
         <location line="+25"/>
         <source>Parent</source>
         <translation>Unterordnen</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::SetActiveCameraCommand</name>
     <message>
-        <location filename="../libs/document/src/value_commands.cpp" line="+62"/>
-        <source>Set Active Camera</source>
-        <translation>Aktive Kamera festlegen</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::doc::SetAttributeCommand</name>
-    <message>
-        <location line="-149"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="-157"/>
         <source>Set %1</source>
         <translation>%1 setzen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Set Attributes</source>
         <translation>Attribute setzen</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::SetCurveWeightedCommand</name>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="+154"/>
-        <source>Weighted Tangents</source>
-        <translation>Gewichtete Tangenten</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Non-weighted Tangents</source>
-        <translation>Ungewichtete Tangenten</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::doc::SetInfinityCommand</name>
-    <message>
-        <location line="-27"/>
-        <source>Change Infinity</source>
-        <translation>Unendlich ändern</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::doc::SetKeysCommand</name>
-    <message>
-        <location line="-204"/>
-        <source>Set Key</source>
-        <translation>Schlüssel setzen</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::doc::SetRotationModeCommand</name>
-    <message>
-        <location filename="../libs/document/src/value_commands.cpp" line="+51"/>
+        <location line="+52"/>
         <source>Set Rotation Mode</source>
         <translation>Drehmodus festlegen</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::SetRotorKeyCommand</name>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="+256"/>
-        <source>Set Rotation Key</source>
-        <translation>Rotorschlüssel setzen</translation>
+        <location line="+28"/>
+        <source>Change Shape</source>
+        <translation>Form ändern</translation>
     </message>
-</context>
-<context>
-    <name>fourveo::doc::SetTangentsCommand</name>
     <message>
-        <location line="-116"/>
-        <source>Change Tangents</source>
-        <translation>Tangenten ändern</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::doc::SetTimeSettingsCommand</name>
-    <message>
-        <location filename="../libs/document/src/value_commands.cpp" line="+69"/>
+        <location line="+42"/>
         <source>Set Frame Range</source>
         <translation>Bildbereich festlegen</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Set Active Camera</source>
+        <translation>Aktive Kamera festlegen</translation>
     </message>
 </context>
 <context>

@@ -7,6 +7,7 @@
 #include <fourveo/anim/curve.h>
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/node.h>
+#include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
 #include <fourveo/document/selection_model.h>
@@ -399,6 +400,14 @@ private slots:
         QCOMPARE(titles, QStringList({"Datei", "Bearbeiten", "Erstellen", "Animieren", "Ansicht",
                                       "Fenster", "Hilfe"}));
         QVERIFY(menuAction(german, "Datei", "Speichern"));
+        // The document's undo-step names and refusals are German too.
+        menuAction(german, "Erstellen", "Hypercube")->trigger();
+        QVERIFY2(m_scene->undoStack()->text(0).endsWith("hinzufügen"),
+                 qPrintable(m_scene->undoStack()->text(0)));
+        std::string error;
+        QVERIFY(!m_scene->push(
+            new doc::RenameNodeCommand(*m_scene, m_scene->nodes().front()->id(), ""), &error));
+        QVERIFY2(error.rfind("Umbenennen:", 0) == 0, error.c_str());
         // The English window made before the translator keeps its English texts.
         QVERIFY(menuAction(*m_window, "File", "Save"));
     }

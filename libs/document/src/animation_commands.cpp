@@ -21,7 +21,7 @@ namespace fourveo::doc {
 
 namespace {
 
-QString tr(const char *text) {
+QString commandText(const char *text) {
     return QCoreApplication::translate("fourveo::doc::Commands", text);
 }
 
@@ -142,7 +142,7 @@ void AnimationCommand::finish() {
 // --- SetKeysCommand ------------------------------------------------------------------------
 
 SetKeysCommand::SetKeysCommand(Scene &scene, const std::vector<KeySpec> &keys, bool snapToFrames)
-    : AnimationCommand(scene, tr("Set Key")) {
+    : AnimationCommand(scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Key"))) {
     if (keys.empty()) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set key: no keys given")));
         return;
@@ -195,7 +195,8 @@ std::vector<KeySpec> keysAtCurrentValues(const Scene &scene, NodeId node,
 // --- DeleteKeysCommand ---------------------------------------------------------------------
 
 DeleteKeysCommand::DeleteKeysCommand(Scene &scene, const std::vector<KeyRef> &keys)
-    : AnimationCommand(scene, tr("Delete Keys")) {
+    : AnimationCommand(scene,
+                       commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Delete Keys"))) {
     if (keys.empty()) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "delete keys: no keys given")));
         return;
@@ -219,7 +220,8 @@ DeleteKeysCommand::DeleteKeysCommand(Scene &scene, const std::vector<KeyRef> &ke
 
 MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, double frameOffset,
                                  double valueOffset, bool snapToFrames)
-    : AnimationCommand(scene, tr("Move Keys")) {
+    : AnimationCommand(scene,
+                       commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Move Keys"))) {
     if (keys.empty()) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "move keys: no keys given")));
         return;
@@ -282,7 +284,8 @@ MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, 
 
 SetTangentsCommand::SetTangentsCommand(Scene &scene, const std::vector<KeyRef> &keys,
                                        const TangentChange &change)
-    : AnimationCommand(scene, tr("Change Tangents")) {
+    : AnimationCommand(
+          scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Change Tangents"))) {
     if (keys.empty()) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "tangents: no keys given")));
         return;
@@ -323,7 +326,8 @@ SetTangentsCommand::SetTangentsCommand(Scene &scene, const std::vector<KeyRef> &
 // --- SetInfinityCommand, SetCurveWeightedCommand -------------------------------------------
 
 EulerFilterCommand::EulerFilterCommand(Scene &scene, const std::vector<NodeId> &nodes)
-    : AnimationCommand(scene, tr("Euler Filter")) {
+    : AnimationCommand(scene,
+                       commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Euler Filter"))) {
     constexpr Channel kRotations[] = {Channel::Rxy, Channel::Rxz, Channel::Rxw,
                                       Channel::Ryz, Channel::Ryw, Channel::Rzw};
     CurveEdits edits;
@@ -346,7 +350,8 @@ EulerFilterCommand::EulerFilterCommand(Scene &scene, const std::vector<NodeId> &
 SetInfinityCommand::SetInfinityCommand(Scene &scene, const std::vector<ChannelRef> &channels,
                                        std::optional<anim::InfinityType> pre,
                                        std::optional<anim::InfinityType> post)
-    : AnimationCommand(scene, tr("Change Infinity")) {
+    : AnimationCommand(
+          scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Change Infinity"))) {
     if (channels.empty()) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "infinity: no channels given")));
         return;
@@ -373,7 +378,11 @@ SetInfinityCommand::SetInfinityCommand(Scene &scene, const std::vector<ChannelRe
 SetCurveWeightedCommand::SetCurveWeightedCommand(Scene &scene,
                                                  const std::vector<ChannelRef> &channels,
                                                  bool weighted)
-    : AnimationCommand(scene, weighted ? tr("Weighted Tangents") : tr("Non-weighted Tangents")) {
+    : AnimationCommand(
+          scene,
+          weighted
+              ? commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Weighted Tangents"))
+              : commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Non-weighted Tangents"))) {
     if (channels.empty()) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "weighted: no channels given")));
         return;
@@ -398,7 +407,8 @@ SetCurveWeightedCommand::SetCurveWeightedCommand(Scene &scene,
 
 SetRotorKeyCommand::SetRotorKeyCommand(Scene &scene, NodeId node, double frame, const Rotor4 &rotor,
                                        bool snapToFrames)
-    : AnimationCommand(scene, tr("Set Rotation Key")) {
+    : AnimationCommand(
+          scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Rotation Key"))) {
     const Node *n = existingNode(scene, node);
     if (!n || !n->hasChannel(Channel::Rxw)) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotor key: no node with a 4D rotation %1"),
@@ -428,7 +438,8 @@ constexpr Channel kRotateChannels[kPlaneCount] = {Channel::Rxy, Channel::Rxz, Ch
 } // namespace
 
 ConvertRotationCommand::ConvertRotationCommand(Scene &scene, NodeId node, RotationMode mode)
-    : AnimationCommand(scene, tr("Convert Rotation")) {
+    : AnimationCommand(
+          scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Convert Rotation"))) {
     const Node *n = existingNode(scene, node);
     if (!n || !n->hasChannel(Channel::Rxw)) {
         fail(message(
@@ -492,7 +503,8 @@ ConvertRotationCommand::ConvertRotationCommand(Scene &scene, NodeId node, Rotati
 
 DeleteRotorKeysCommand::DeleteRotorKeysCommand(Scene &scene, NodeId node,
                                                const std::vector<double> &frames)
-    : AnimationCommand(scene, tr("Delete Rotation Keys")) {
+    : AnimationCommand(
+          scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Delete Rotation Keys"))) {
     const Node *n = existingNode(scene, node);
     if (!n || !n->rotorTrack()) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotor keys: node %1 has no rotor keys"),
@@ -524,7 +536,7 @@ DeleteRotorKeysCommand::DeleteRotorKeysCommand(Scene &scene, NodeId node,
 // --- CameraLookAtCommand -------------------------------------------------------------------
 
 CameraLookAtCommand::CameraLookAtCommand(Scene &scene, NodeId camera, const Camera4 &lookAtArgs)
-    : AnimationCommand(scene, tr("Look At")) {
+    : AnimationCommand(scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Look At"))) {
     const Node *node = existingNode(scene, camera);
     if (!node || node->type() != NodeType::Camera4) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "look at: no camera %1"),

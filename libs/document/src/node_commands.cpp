@@ -16,7 +16,7 @@ namespace fourveo::doc {
 
 namespace {
 
-QString tr(const char *text) {
+QString commandText(const char *text) {
     return QCoreApplication::translate("fourveo::doc::Commands", text);
 }
 
@@ -43,7 +43,8 @@ AddNodeCommand::AddNodeCommand(Scene &scene, const QString &text)
 
 AddNodeCommand::AddNodeCommand(Scene &scene, NodeType type, const std::string &name, NodeId parent,
                                const ShapeSpec &shape, int index)
-    : SceneCommand(scene, tr("Add %1").arg(QString::fromStdString(defaultName(type)))) {
+    : SceneCommand(scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Add %1"))
+                              .arg(QString::fromStdString(defaultName(type)))) {
     if (type == NodeType::Object3) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc",
                                        "add node: 3D objects are imported (ImportMeshCommand)")));
@@ -116,7 +117,8 @@ void AddNodeCommand::undo() {
 
 ImportMeshCommand::ImportMeshCommand(Scene &scene, TetMesh4 mesh, const std::string &name,
                                      NodeId parent)
-    : AddNodeCommand(scene, tr("Import 4D Mesh")) {
+    : AddNodeCommand(scene,
+                     commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Import 4D Mesh"))) {
     auto node = SceneEditor::createNode(SceneEditor::allocateId(scene), NodeType::Shape4,
                                         name.empty() ? "mesh" : name);
     SceneEditor::setShapeOf(*node, ShapeSpec{}, makeMesh4(std::move(mesh)));
@@ -125,7 +127,8 @@ ImportMeshCommand::ImportMeshCommand(Scene &scene, TetMesh4 mesh, const std::str
 
 ImportMeshCommand::ImportMeshCommand(Scene &scene, TriMesh3 mesh, const std::string &name,
                                      NodeId parent)
-    : AddNodeCommand(scene, tr("Import 3D Mesh")) {
+    : AddNodeCommand(scene,
+                     commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Import 3D Mesh"))) {
     auto node = SceneEditor::createNode(SceneEditor::allocateId(scene), NodeType::Object3,
                                         name.empty() ? "mesh" : name);
     SceneEditor::setMesh3Of(*node, makeMesh3(std::move(mesh)));
@@ -135,7 +138,7 @@ ImportMeshCommand::ImportMeshCommand(Scene &scene, TriMesh3 mesh, const std::str
 // --- DeleteNodesCommand --------------------------------------------------------------------
 
 DeleteNodesCommand::DeleteNodesCommand(Scene &scene, std::vector<NodeId> ids)
-    : SceneCommand(scene, tr("Delete")) {
+    : SceneCommand(scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Delete"))) {
     std::string error;
     if (!topMostNodes(scene, ids, m_ids, error))
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "delete: %1"), {error}));
@@ -166,7 +169,7 @@ void DeleteNodesCommand::undo() {
 // --- DuplicateNodesCommand -----------------------------------------------------------------
 
 DuplicateNodesCommand::DuplicateNodesCommand(Scene &scene, std::vector<NodeId> ids)
-    : SceneCommand(scene, tr("Duplicate")) {
+    : SceneCommand(scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Duplicate"))) {
     std::vector<NodeId> top;
     std::string error;
     if (!topMostNodes(scene, ids, top, error)) {
@@ -201,7 +204,7 @@ void DuplicateNodesCommand::undo() {
 // --- RenameNodeCommand ---------------------------------------------------------------------
 
 RenameNodeCommand::RenameNodeCommand(Scene &scene, NodeId node, const std::string &name)
-    : ChangeValue(scene, tr("Rename")) {
+    : ChangeValue(scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Rename"))) {
     if (node == kNoNode || !scene.node(node)) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rename: no node %1"),
                      {std::to_string(node)}));
@@ -226,7 +229,7 @@ void RenameNodeCommand::setValue(const NodeId &node, const std::string &name) {
 
 ReparentNodesCommand::ReparentNodesCommand(Scene &scene, std::vector<NodeId> ids, NodeId newParent,
                                            bool keepWorld, int index)
-    : SceneCommand(scene, tr("Parent"))
+    : SceneCommand(scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Parent")))
     , m_newParent(newParent)
     , m_index(index) {
     std::vector<NodeId> top;

@@ -14,7 +14,7 @@ namespace fourveo::doc {
 
 namespace {
 
-QString tr(const char *text) {
+QString commandText(const char *text) {
     return QCoreApplication::translate("fourveo::doc::Commands", text);
 }
 
@@ -27,15 +27,17 @@ std::string nodeLabel(NodeId id) {
 // --- SetAttributeCommand -------------------------------------------------------------------
 
 SetAttributeCommand::SetAttributeCommand(Scene &scene, NodeId node, Channel channel, double value)
-    : ChangeValue(scene, tr("Set %1").arg(
-                             QString::fromUtf8(channelInfo(channel).label.data(),
-                                               qsizetype(channelInfo(channel).label.size())))) {
+    : ChangeValue(scene,
+                  commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set %1"))
+                      .arg(QString::fromUtf8(channelInfo(channel).label.data(),
+                                             qsizetype(channelInfo(channel).label.size())))) {
     init({{node, channel}}, {value});
 }
 
 SetAttributeCommand::SetAttributeCommand(Scene &scene, std::vector<ChannelRef> targets,
                                          std::vector<double> values)
-    : ChangeValue(scene, tr("Set Attributes")) {
+    : ChangeValue(scene,
+                  commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Attributes"))) {
     init(std::move(targets), std::move(values));
 }
 
@@ -86,7 +88,8 @@ void SetAttributeCommand::setValue(const ChannelRef &target, const double &value
 // --- SetRotationModeCommand ----------------------------------------------------------------
 
 SetRotationModeCommand::SetRotationModeCommand(Scene &scene, NodeId node, RotationMode mode)
-    : ChangeValue(scene, tr("Set Rotation Mode")) {
+    : ChangeValue(scene,
+                  commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Rotation Mode"))) {
     const Node *n = node == kNoNode ? nullptr : scene.node(node);
     if (!n) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotation mode: no %1"), {nodeLabel(node)}));
@@ -114,7 +117,7 @@ void SetRotationModeCommand::setValue(const NodeId &node, const RotationMode &mo
 // --- ChangeShapeCommand --------------------------------------------------------------------
 
 ChangeShapeCommand::ChangeShapeCommand(Scene &scene, NodeId node, const ShapeSpec &spec)
-    : ChangeValue(scene, tr("Change Shape")) {
+    : ChangeValue(scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Change Shape"))) {
     const Node *n = node == kNoNode ? nullptr : scene.node(node);
     if (!n || n->type() != NodeType::Shape4) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "change shape: no 4D shape %1"),
@@ -155,7 +158,8 @@ void ChangeShapeCommand::setValue(const NodeId &node, const ShapeState &state) {
 // --- SetTimeSettingsCommand ----------------------------------------------------------------
 
 SetTimeSettingsCommand::SetTimeSettingsCommand(Scene &scene, const TimeSettings &settings)
-    : ChangeValue(scene, tr("Set Frame Range")) {
+    : ChangeValue(scene,
+                  commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Frame Range"))) {
     if (!std::isfinite(settings.start) || !std::isfinite(settings.end) ||
         !std::isfinite(settings.fps) || settings.start > settings.end || settings.fps <= 0.0) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc",
@@ -176,7 +180,8 @@ void SetTimeSettingsCommand::setValue(const int &, const TimeSettings &settings)
 // --- SetActiveCameraCommand ----------------------------------------------------------------
 
 SetActiveCameraCommand::SetActiveCameraCommand(Scene &scene, NodeId camera)
-    : ChangeValue(scene, tr("Set Active Camera")) {
+    : ChangeValue(scene,
+                  commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Active Camera"))) {
     if (camera != kNoNode) {
         const Node *n = scene.node(camera);
         if (!n || n->type() != NodeType::Camera4) {

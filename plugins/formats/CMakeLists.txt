@@ -1,5 +1,5 @@
 # The "formats" plugin: 4DO import/export (libs/mesh fourdo.h) and OBJ import (tinyobjloader)
-# and export (libs/mesh obj.h).
+# and export (libs/mesh obj.h), tesserxel 4D OBJ import.
 fourveo_add_plugin(formats
     SOURCES
         src/formats_plugin.cpp
@@ -9,6 +9,7 @@ fourveo_add_plugin(formats
         src/obj_scan.cpp
         src/polygon_triangulation.cpp
         src/progress.cpp
+        src/tesserxel_format.cpp
     METADATA formats.json.in
     ID formats
     NAME "4DO and OBJ formats"

@@ -1,6 +1,8 @@
-// The "formats" plugin: 4DO (TetMesh4) and OBJ (TriMesh3) importers and exporters.
+// The "formats" plugin: 4DO (TetMesh4) and OBJ (TriMesh3) importers and exporters, and the
+// tesserxel 4D OBJ (TetMesh4) importer.
 #include "fourdo_format.h"
 #include "obj_format.h"
+#include "tesserxel_format.h"
 
 #include <fourveo/sdk/plugin.h>
 
@@ -17,6 +19,7 @@ public:
         std::vector<std::unique_ptr<sdk::MeshImporter>> out;
         out.push_back(std::make_unique<FourdoImporter>());
         out.push_back(std::make_unique<ObjImporter>());
+        out.push_back(std::make_unique<TesserxelImporter>());
         return out;
     }
     std::vector<std::unique_ptr<sdk::MeshExporter>> exporters() override {

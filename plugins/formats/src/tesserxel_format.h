@@ -1,0 +1,23 @@
+#pragma once
+// Import of tesserxel's 4D OBJ (tetrahedral meshes): `v x y z w`, `t a b c d` (1-based, negative
+// indices count back from the last vertex so far), `#` comments. Its files end in ".obj", which the
+// 3D OBJ importer takes, so this importer answers to ".obj4".
+#include <fourveo/sdk/interfaces.h>
+
+#include <string>
+
+namespace fourveo::formats {
+
+sdk::FileFormat tesserxelFormat();
+
+class TesserxelImporter : public sdk::MeshImporter {
+public:
+    sdk::FileFormat format() const override { return tesserxelFormat(); }
+    /// Parses the file, then welds, orients and validates the mesh (fourveo/mesh/validate.h), so
+    /// what it returns is closed and outward. Errors: "file:line: ..." for a bad line, "file: ..."
+    /// for a problem of the whole mesh.
+    bool read(const std::string &path, const sdk::ResolvedParameters &options, sdk::MeshData &out,
+              const sdk::ProgressCallback &progress, std::string *error) const override;
+};
+
+} // namespace fourveo::formats

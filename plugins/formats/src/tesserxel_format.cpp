@@ -113,11 +113,14 @@ void parseLines(std::string_view text, TetMesh4 &mesh, std::size_t &line) {
             continue;
         const std::string_view keyword = fields[0];
         if (keyword == "v") {
-            if (fields.size() != 5)
-                throw LineError{"v takes 4 coordinates (x y z w), found " +
+            // tesserxel's writer (ObjFile.stringify) drops a trailing " 0.000000" and its reader
+            // pads it back, so "v x y z" is a vertex at w = 0.
+            if (fields.size() != 4 && fields.size() != 5)
+                throw LineError{"v takes 4 coordinates (x y z w; w = 0 may be left out), found " +
                                 std::to_string(fields.size() - 1)};
             mesh.positions.emplace_back(parseCoordinate(fields[1]), parseCoordinate(fields[2]),
-                                        parseCoordinate(fields[3]), parseCoordinate(fields[4]));
+                                        parseCoordinate(fields[3]),
+                                        fields.size() == 5 ? parseCoordinate(fields[4]) : 0.0);
         } else if (keyword == "t") {
             if (fields.size() != 5)
                 throw LineError{"t takes 4 vertex indices (a b c d), found " +
@@ -126,6 +129,9 @@ void parseLines(std::string_view text, TetMesh4 &mesh, std::size_t &line) {
             for (std::size_t i = 0; i < 4; ++i)
                 tet[i] = parseIndex(fields[i + 1], mesh.positions.size());
             mesh.tets.push_back(tet);
+        } else if (keyword == "f") {
+            throw LineError{"f is a face: this is a tesserxel face mesh, and only tetrahedral "
+                            "meshes (t lines) are read"};
         } else if (!isIgnoredKeyword(keyword)) {
             throw LineError{"unknown keyword '" + std::string(keyword) +
                             "' (tesserxel 4D OBJ has v, t and #; vn, vt, o, g, s, usemtl and "

@@ -7,3 +7,12 @@ fourveo_add_test(formats_plugin
 add_dependencies(test_formats_plugin fourveo_formats_plugin)
 target_compile_definitions(test_formats_plugin PRIVATE
     FOURVEO_FORMATS_PLUGIN_DIR="$<TARGET_FILE_DIR:fourveo_formats_plugin>")
+
+# The tesserxel 4D OBJ importer, through the loaded plugin; the tesseract comes from shapes core.
+fourveo_add_test(tesserxel_import
+    SOURCES test_tesserxel_import.cpp
+    LIBS fourveo_sdk fourveo_shapes_core
+    LABELS formats)
+add_dependencies(test_tesserxel_import fourveo_formats_plugin)
+target_compile_definitions(test_tesserxel_import PRIVATE
+    FOURVEO_FORMATS_PLUGIN_DIR="$<TARGET_FILE_DIR:fourveo_formats_plugin>")

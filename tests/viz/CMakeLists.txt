@@ -23,3 +23,5 @@ fourveo_add_test(viz_sequence_export
     SOURCES test_viz_sequence_export.cpp
     LIBS ${FOURVEO_VIZ_TEST_LIBS}
     LABELS viz)
+# The single-file USD ASCII export of `fourveo-cli export -o shot.usda`.
+fourveo_add_test(viz_usd_export SOURCES test_viz_usd_export.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)

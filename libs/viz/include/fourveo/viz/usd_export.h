@@ -1,0 +1,40 @@
+#pragma once
+// A scene's frames as one USD ASCII layer (.usda): the root Xform "World" holds one Mesh per
+// visible object that has geometry at some frame, with points, faceVertexCounts and
+// faceVertexIndices sampled at every frame (a slice's topology changes from frame to frame; an
+// object with nothing at a frame gets empty arrays there). Geometry is in view space, Y up, as
+// the OBJ export writes it. Projected feature edges (segments) are not written: a USD Mesh holds
+// faces only.
+#include <fourveo/viz/frame_geometry.h>
+
+#include <string>
+#include <vector>
+
+namespace fourveo::doc {
+class Scene;
+}
+
+namespace fourveo::viz {
+
+struct UsdExportSettings {
+    /// The frames to sample, in any order; written ascending, each once. Must not be empty.
+    std::vector<int> frames;
+    FrameGeometryOptions geometry;
+    std::string program; ///< for the layer's doc string, e.g. "Fourveo 0.1.0 (fourveo-cli export)"
+    std::string source;  ///< the scene file's name, for the doc string
+};
+
+/// The names meshes get: the node's name with every character that may not appear in a USD
+/// identifier turned into '_' (and a leading '_' before a digit or for an empty name), made
+/// unique over the scene like ObjNames: a later node with a name already taken gets "_<id>".
+std::string usdIdentifier(const std::string &name);
+
+/// The whole .usda text. Empty `frames` gives an empty string.
+std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &settings);
+
+/// Writes formatUsda() to `path` atomically (path.tmp, then renamed). False with a message in
+/// `error` when there are no frames or the file cannot be written.
+bool writeUsda(const doc::Scene &scene, const UsdExportSettings &settings, const std::string &path,
+               std::string *error);
+
+} // namespace fourveo::viz

@@ -13,6 +13,11 @@ fourveo_add_test(cli_export SOURCES export_test.cpp cli_test_util.cpp LIBS Qt6::
 target_compile_definitions(test_cli_export PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
 add_dependencies(test_cli_export fourveo-cli)
 
+# export -o FILE.usda: the frame range as one USD ASCII file.
+fourveo_add_test(cli_usd_export SOURCES usd_export_test.cpp cli_test_util.cpp LIBS Qt6::Core LABELS cli)
+target_compile_definitions(test_cli_usd_export PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
+add_dependencies(test_cli_usd_export fourveo-cli)
+
 fourveo_add_test(cli_scenes SOURCES scenes_test.cpp LIBS fourveo_sdk fourveo_document LABELS cli)
 target_compile_definitions(test_cli_scenes PRIVATE
     FOURVEO_MAKE_SCENES_PATH="$<TARGET_FILE:fourveo-make-demo-scenes>")

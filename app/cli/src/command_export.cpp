@@ -1,10 +1,12 @@
-// fourveo-cli export SCENE -o DIR/name.####.obj: one OBJ file per frame, as a render farm runs it.
+// fourveo-cli export SCENE -o DIR/name.####.obj: one OBJ file per frame, as a render farm runs it;
+// or -o shot.usda: the whole frame range as one USD ASCII file.
 #include "command.h"
 #include "exit_codes.h"
 #include "scene_files.h"
 
 #include <fourveo/document/scene.h>
 #include <fourveo/viz/sequence_export.h>
+#include <fourveo/viz/usd_export.h>
 
 #include <algorithm>
 #include <atomic>
@@ -72,13 +74,19 @@ void printFrame(const viz::FrameReport &report, std::size_t total) {
     std::cout << out << std::flush;
 }
 
-bool endsWithObj(const std::string &path) {
-    if (path.size() < 4)
+bool endsWith(const std::string &path, const std::string &suffix) {
+    if (path.size() < suffix.size())
         return false;
-    std::string ext = path.substr(path.size() - 4);
+    std::string ext = path.substr(path.size() - suffix.size());
     for (char &c : ext)
         c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".obj";
+    return ext == suffix;
+}
+
+/// -o shot.usda: one file for the whole range instead of an OBJ sequence.
+bool isUsda(const Arguments &args) {
+    const auto output = args.value("output");
+    return output && endsWith(*output, ".usda");
 }
 
 int usage(const std::string &message) {
@@ -89,12 +97,15 @@ int readSettings(const Arguments &args, viz::SequenceExportSettings &s) {
     const auto output = args.value("output");
     if (!output)
         return usage("missing -o DIR/name.####.obj");
-    if (!endsWithObj(*output))
-        return usage("the output must end in .obj, got '" + *output + "'");
+    const bool usda = isUsda(args);
+    if (!usda && !endsWith(*output, ".obj"))
+        return usage("the output must end in .obj or .usda, got '" + *output + "'");
     std::string error;
     const std::string absolute = fs::absolute(fs::path(*output)).lexically_normal().string();
-    if (!viz::SequencePattern::parse(absolute, s.pattern, &error))
+    if (!usda && !viz::SequencePattern::parse(absolute, s.pattern, &error))
         return usage(error);
+    if (usda && args.has("skip-existing"))
+        return usage("--skip-existing is for OBJ sequences; a .usda is one file");
     if (const auto mode = args.value("mode")) {
         s.geometry.mode = viz::geometryModeFromName(*mode);
         if (!s.geometry.mode)
@@ -127,6 +138,34 @@ int readSettings(const Arguments &args, viz::SequenceExportSettings &s) {
     return ExitOk;
 }
 
+/// The whole range as one .usda, written atomically: it is there complete or not at all.
+int runUsda(const doc::Scene &scene, const viz::SequenceExportSettings &s,
+            const std::string &scenePath, const std::string &output) {
+    viz::UsdExportSettings usd;
+    usd.frames = s.frames;
+    usd.geometry = s.geometry;
+    usd.geometry.threads = s.jobs; // one file, frame after frame: the threads share each slice
+    usd.program = "Fourveo " FOURVEO_VERSION " (fourveo-cli export)";
+    usd.source = fs::path(scenePath).filename().string();
+    const std::string path = fs::absolute(fs::path(output)).lexically_normal().string();
+    std::string error;
+    const fs::path folder = fs::path(path).parent_path();
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) {
+        std::cerr << "ERROR: cannot create the folder '" << folder.string() << "': " << ec.message()
+                  << std::endl;
+        return ExitFailure;
+    }
+    if (!viz::writeUsda(scene, usd, path, &error)) {
+        std::cerr << "ERROR: " << error << std::endl;
+        return ExitFailure;
+    }
+    std::cout << "Saved: '" << path << "'\nDone: " << s.frames.size()
+              << " frames written to one file" << std::endl;
+    return ExitOk;
+}
+
 int run(Context &context, const Arguments &args) {
     viz::SequenceExportSettings s;
     if (const int code = readSettings(args, s); code != ExitOk)
@@ -139,6 +178,11 @@ int run(Context &context, const Arguments &args) {
     std::string error;
     if (!resolveFrames(args, scene, s.frames, &error))
         return usage(error);
+    if (isUsda(args)) {
+        if (s.frames.empty())
+            return usage("no frames to export");
+        return runUsda(scene, s, scenePath, *args.value("output"));
+    }
     if (!s.pattern.hasFrameNumber() && s.frames.size() != 1)
         return usage("the output has no #### for the frame number, but " +
                      std::to_string(s.frames.size()) +
@@ -181,19 +225,23 @@ int run(Context &context, const Arguments &args) {
 
 Command exportCommand() {
     auto options = frameOptionSpecs();
-    options.insert(options.begin(), {"output", 'o', "DIR/name.####.obj",
-                                     "where to write: #### is the frame number"});
+    options.insert(options.begin(),
+                   {"output", 'o', "DIR/name.####.obj|FILE.usda",
+                    "where to write: #### is the frame number; a .usda holds every frame"});
     options.push_back({"mode", 0, "MODE",
                        "slice, projection or both for every shape (default: each shape's "
                        "display mode)"});
     options.push_back(
         {"projection", 0, "KIND", "perspective (default; the camera's eye distance) or parallel"});
-    options.push_back({"jobs", 0, "N", "frames written at once (default: the number of cores)"});
+    options.push_back({"jobs", 0, "N",
+                       "frames written at once (default: the number of cores); for a .usda, "
+                       "threads per slice"});
     options.push_back({"skip-existing", 0, "", "leave frames whose file exists alone"});
-    options.push_back({"no-normals", 0, "", "write no vertex normals"});
+    options.push_back({"no-normals", 0, "", "write no vertex normals (OBJ)"});
     return {"export",
-            "write a scene's frames as an OBJ sequence, one file per frame",
-            "export SCENE.fourveo -o DIR/name.####.obj [--frames SPEC | -s START -e END -j STEP]\n"
+            "write a scene's frames as an OBJ sequence, one file per frame, or as one .usda",
+            "export SCENE.fourveo -o DIR/name.####.obj|FILE.usda\n"
+            "       [--frames SPEC | -s START -e END -j STEP]\n"
             "       [--mode slice|projection|both] [--jobs N] [--skip-existing]",
             "Evaluates the scene at every frame asked for (default: the scene's range) and writes\n"
             "DIR/name.0001.obj, ...: one 'o' group per visible object with geometry, 3D objects\n"
@@ -203,7 +251,10 @@ Command exportCommand() {
             "'PROGRESS: 6.0%'); errors to stderr ('ERROR: frame 12: ...').\n"
             "Exit codes: 0 every frame written, 1 some frame failed (the others are written),\n"
             "2 usage error, 3 unreadable scene, 130 interrupted by Ctrl+C (143 by SIGTERM):\n"
-            "the frames in progress are finished and no partial file is left.",
+            "the frames in progress are finished and no partial file is left.\n"
+            "With -o FILE.usda the frames go into one USD ASCII file instead: a Mesh per visible\n"
+            "object with points and faces sampled at every frame, written to FILE.usda.tmp and\n"
+            "renamed (exit code 1 when it cannot be written).",
             options,
             &run,
             1,

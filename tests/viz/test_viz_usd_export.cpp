@@ -232,7 +232,18 @@ private:
                 ++m_i;
             }
             std::string name;
-            if (!next(a.type) || !next(name) || !expect("="))
+            if (!next(a.type) || !next(name))
+                return false;
+            if (peekIs("(")) { // a declaration with metadata only, its samples follow apart
+                if (!metadata(a.metadata))
+                    return false;
+                Attribute &slot = prim.attributes[name];
+                slot.type = a.type;
+                slot.uniform = a.uniform;
+                slot.metadata = std::move(a.metadata);
+                continue;
+            }
+            if (!expect("="))
                 return false;
             const std::string suffix = ".timeSamples";
             const bool sampled =
@@ -243,7 +254,8 @@ private:
             Value v;
             if (!value(v))
                 return false;
-            if (peekIs("(") && !metadata(a.metadata))
+            if (peekIs("(") &&
+                (sampled ? !fail("metadata on .timeSamples") : !metadata(a.metadata)))
                 return false;
             Attribute &slot = prim.attributes[name];
             if (slot.type.empty()) {
@@ -388,6 +400,9 @@ private slots:
             !parseUsda("#usda 1.0\ndef Xform \"World\" { int[] a.timeSamples = {1: [1], 1: [2]} }")
                  .ok);
         QVERIFY(!parseUsda("usda 1.0\n").ok);
+        QVERIFY(!parseUsda("#usda 1.0\ndef Mesh \"M\" { color3f[] c.timeSamples = {1: [(1, 0, 0)]} "
+                           "( interpolation = \"constant\" ) }")
+                     .ok);
         QVERIFY(parseUsda("#usda 1.0\n(\n upAxis = \"Y\"\n)\ndef Xform \"W\" { }\n").ok);
     }
 
@@ -558,6 +573,9 @@ private slots:
         QCOMPARE(c.metadata.at("interpolation").scalar, std::string("constant"));
         // An animated colour is sampled where the object shows.
         const Attribute &f = mesh(file, "fading")->attributes.at("primvars:displayColor");
+        QCOMPARE(f.type, std::string("color3f[]"));
+        QCOMPARE(f.metadata.at("interpolation").scalar, std::string("constant"));
+        QVERIFY(f.value.elements.empty());
         QCOMPARE(f.samples.size(), std::size_t(2));
         QCOMPARE(f.samples.at(1).elements, (std::vector<std::vector<double>>{{0.8, 0, 0.8}}));
         QCOMPARE(f.samples.at(2).elements, (std::vector<std::vector<double>>{{0.8, 1, 0.8}}));

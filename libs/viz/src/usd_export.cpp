@@ -130,25 +130,31 @@ void appendSampled(std::string &out, const char *declaration, const std::string 
     out += "        }\n";
 }
 
+/// Constant interpolation: one colour for the whole mesh. An animated colour gets its samples
+/// after a plain declaration that carries the metadata (USDA allows no metadata on a
+/// .timeSamples statement).
 void appendDisplayColor(std::string &out, const MeshTrack &track) {
     const bool constant = std::all_of(track.colors.begin(), track.colors.end(), [&](const auto &c) {
         return c.second == track.colors.front().second;
     });
+    out += "        color3f[] primvars:displayColor ";
     if (constant) {
-        out += "        color3f[] primvars:displayColor = ";
+        out += "= ";
         appendColor(out, track.colors.front().second);
-    } else {
-        out += "        color3f[] primvars:displayColor.timeSamples = {\n";
-        for (const auto &[frame, color] : track.colors) {
-            out += kSampleIndent;
-            appendInt(out, frame);
-            out += ": ";
-            appendColor(out, color);
-            out += ",\n";
-        }
-        out += "        }";
+        out += ' ';
     }
-    out += " (\n            interpolation = \"constant\"\n        )\n";
+    out += "(\n            interpolation = \"constant\"\n        )\n";
+    if (constant)
+        return;
+    out += "        color3f[] primvars:displayColor.timeSamples = {\n";
+    for (const auto &[frame, color] : track.colors) {
+        out += kSampleIndent;
+        appendInt(out, frame);
+        out += ": ";
+        appendColor(out, color);
+        out += ",\n";
+    }
+    out += "        }\n";
 }
 
 } // namespace
@@ -206,9 +212,12 @@ std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &setting
         appendFloat(s, scene.timeSettings().fps);
         return s;
     }();
-    std::string out = "#usda 1.0\n(\n    defaultPrim = \"World\"\n    doc = ";
-    out += quoted(settings.program + ": " + settings.source);
-    out += "\n    endTimeCode = ";
+    std::string out = "#usda 1.0\n(\n    defaultPrim = \"World\"\n";
+    if (!settings.program.empty() || !settings.source.empty()) {
+        const char *separator = settings.program.empty() || settings.source.empty() ? "" : ": ";
+        out += "    doc = " + quoted(settings.program + separator + settings.source) + '\n';
+    }
+    out += "    endTimeCode = ";
     appendInt(out, frames.back());
     out += "\n    framesPerSecond = " + fps;
     out += "\n    metersPerUnit = 1\n    startTimeCode = ";

@@ -40,8 +40,10 @@ private slots:
             QVERIFY2(text.contains(QByteArray("def Mesh \"") + name + "\""), name);
         QCOMPARE(text.count("def Mesh"), 3);
         QVERIFY(text.contains("color3f[] primvars:displayColor = [(1, 0.45, 0.1)]"));
-        // Five frames sampled for each of the three arrays of each mesh.
-        QCOMPARE(text.count("\n            60: ["), 9);
+        // Frame 60 sampled once for each of the three arrays and the extent of each mesh (all
+        // three pass through the 3D world then).
+        QCOMPARE(text.count("\n            60: ["), 12);
+        QCOMPARE(text.count("\n            62: ["), 12);
         QVERIFY(r.out.contains("Done: 5 frames written to one file"));
     }
 

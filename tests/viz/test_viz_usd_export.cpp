@@ -466,6 +466,19 @@ private slots:
                     QCOMPARE(pt.size(), std::size_t(3));
             }
         }
+        // extent: the points' bounds, at the frames that have points.
+        for (const Prim &p : meshes)
+            for (const int f : frames) {
+                const Value &points = sample(p, "points", f);
+                const auto &extent = p.attributes.at("extent").samples;
+                QCOMPARE(extent.count(f), std::size_t(points.elements.empty() ? 0 : 1));
+                if (points.elements.empty())
+                    continue;
+                const Box b = bounds(points);
+                QCOMPARE(extent.at(f).elements,
+                         (std::vector<std::vector<double>>{{b.lo[0], b.lo[1], b.lo[2]},
+                                                           {b.hi[0], b.hi[1], b.hi[2]}}));
+            }
         // Frames 2..4 hold the slice 2 units and more away from the hyperplane: empty arrays.
         const Prim *slice = mesh(file, "slice");
         QVERIFY(slice);

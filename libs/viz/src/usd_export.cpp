@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -61,6 +62,7 @@ constexpr const char *kSampleIndent = "            ";
 /// object first seen at a later frame gets empty samples for the frames before it.
 struct MeshTrack {
     std::string points, counts, indices;
+    std::string extent;      ///< at the frames with points only (an empty mesh has no bounds)
     std::size_t sampled = 0; ///< frames written so far (index into the sorted frames)
     bool hasGeometry = false;
     std::vector<std::pair<int, doc::Color4>> colors; ///< at the frames where it has geometry
@@ -98,6 +100,26 @@ struct MeshTrack {
                 appendFloat(points, p.z());
                 points += ')';
             }
+        Eigen::Vector3f lo = Eigen::Vector3f::Constant(HUGE_VALF), hi = -lo;
+        for (const TriMesh3 *mesh : {&g.mesh, &g.section})
+            for (const Vec3 &p : mesh->positions) {
+                lo = lo.cwiseMin(p.cast<float>());
+                hi = hi.cwiseMax(p.cast<float>());
+            }
+        if (!first) { // some point was written
+            extent += kSampleIndent;
+            appendInt(extent, frame);
+            extent += ": [";
+            for (const Eigen::Vector3f *corner : {&lo, &hi}) {
+                extent += corner == &lo ? "(" : "), (";
+                for (int k = 0; k < 3; ++k) {
+                    if (k)
+                        extent += ", ";
+                    appendFloat(extent, (*corner)[k]);
+                }
+            }
+            extent += ")],\n";
+        }
         first = true;
         long long offset = 0;
         for (const TriMesh3 *mesh : {&g.mesh, &g.section}) {
@@ -246,6 +268,8 @@ std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &setting
             out += '\n';
         firstMesh = false;
         out += "    def Mesh \"" + names[node->id()] + "\"\n    {\n";
+        if (!track.extent.empty())
+            appendSampled(out, "float3[] extent", track.extent);
         appendSampled(out, "int[] faceVertexCounts", track.counts);
         appendSampled(out, "int[] faceVertexIndices", track.indices);
         out += "        uniform token orientation = \"rightHanded\"\n";

@@ -1,10 +1,10 @@
 #pragma once
 // A scene's frames as one USD ASCII layer (.usda): the root Xform "World" holds one Mesh per
 // visible object that has geometry at some frame, with points, faceVertexCounts and
-// faceVertexIndices sampled at every frame (a slice's topology changes from frame to frame; an
-// object with nothing at a frame gets empty arrays there). Geometry is in view space, Y up, as
-// the OBJ export writes it. Projected feature edges (segments) are not written: a USD Mesh holds
-// faces only.
+// faceVertexIndices sampled at every frame, since a slice's topology changes from frame to frame
+// (an object with nothing at a frame gets empty arrays there), and extent at the frames with
+// points. Geometry is in view space, Y up, as the OBJ export writes it. Projected feature edges
+// (segments) are not written: a USD Mesh holds faces only.
 #include <fourveo/viz/frame_geometry.h>
 
 #include <string>

@@ -47,6 +47,20 @@ private slots:
         QVERIFY(r.out.contains("Done: 5 frames written to one file"));
     }
 
+    void jobsOneAndTwoWriteTheSameBytes() {
+        // --jobs is the threads that share each slice here; the geometry never depends on it.
+        const QString s = demo("passing-through.fourveo");
+        QCOMPARE(cli({"export", s, "-o", path("j1.usda"), "-s", "55", "-e", "65", "--jobs", "1"})
+                     .exitCode,
+                 0);
+        QCOMPARE(cli({"export", s, "-o", path("j2.usda"), "-s", "55", "-e", "65", "--jobs", "2"})
+                     .exitCode,
+                 0);
+        const QByteArray one = readAll(path("j1.usda"));
+        QVERIFY(one.startsWith("#usda 1.0\n"));
+        QCOMPARE(readAll(path("j2.usda")), one);
+    }
+
     void usageErrorsExitTwo() {
         const QString s = demo("passing-through.fourveo");
         for (const QStringList &extra :

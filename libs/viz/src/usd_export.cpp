@@ -58,7 +58,7 @@ bool exported(doc::NodeType type) {
 
 constexpr const char *kSampleIndent = "            ";
 
-/// One Mesh prim's three time-sampled arrays, built frame by frame in ascending order. An
+/// One Mesh prim's time-sampled attributes, built frame by frame in ascending order. An
 /// object first seen at a later frame gets empty samples for the frames before it.
 struct MeshTrack {
     std::string points, counts, indices;

@@ -2,6 +2,7 @@
 
 #include <fourveo/anim/curve.h>
 #include <fourveo/anim/rotor_track.h>
+#include <fourveo/math/rotor4.h>
 #include <fourveo/math/transform.h>
 
 #include <algorithm>
@@ -105,6 +106,15 @@ double Node::valueAt(Channel channel, double frame) const {
     if (!c)
         return m_animation.values[i];
     return sanitizeCurveValue(channel, anim::evaluateCurve(*c, frame));
+}
+
+Rotor4 Node::orientationAt(double frame) const {
+    if (m_animation.rotationMode == RotationMode::Rotor && m_animation.rotorTrack)
+        return m_animation.rotorTrack->evaluate(frame);
+    PlaneAngles angles;
+    for (int k = 0; k < kPlaneCount; ++k)
+        angles[k] = degToRad(valueAt(channelAt(channelIndex(Channel::Rxy) + k), frame));
+    return Rotor4::fromPlaneAngles(angles);
 }
 
 Mat5 Node::localMatrix(double frame) const {

@@ -28,16 +28,6 @@ bool isRotation(Channel c) {
     return false;
 }
 
-/// The node's orientation at `frame`, wherever it comes from.
-Rotor4 orientationAt(const doc::Node &node, double frame) {
-    if (node.rotationMode() == doc::RotationMode::Rotor && node.rotorTrack())
-        return node.rotorTrack()->evaluate(frame);
-    PlaneAngles angles;
-    for (int i = 0; i < 6; ++i)
-        angles[std::size_t(i)] = node.valueAt(kRotations[i], frame) * M_PI / 180.0;
-    return Rotor4::fromPlaneAngles(angles);
-}
-
 /// Makes and pushes the commands as one undo step (a macro only when there are several). Each
 /// is made only after the one before it is pushed: an animation command snapshots the nodes it
 /// changes when it is made.
@@ -74,7 +64,7 @@ bool setTransformKeys(doc::Scene &scene, const std::vector<doc::NodeId> &nodes, 
         const auto nodeKeys = doc::keysAtCurrentValues(scene, id, channels, frame);
         keys.insert(keys.end(), nodeKeys.begin(), nodeKeys.end());
         if (rotor)
-            rotorKeys.push_back([&scene, id, frame, orientation = orientationAt(*node, frame)] {
+            rotorKeys.push_back([&scene, id, frame, orientation = node->orientationAt(frame)] {
                 return new doc::SetRotorKeyCommand(scene, id, frame, orientation);
             });
     }

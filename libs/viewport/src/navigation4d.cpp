@@ -63,9 +63,7 @@ bool ViewportPrivate::editCamera(int kind, double amount, DragSession &session) 
     // auto-key; otherwise its rotation is still the channels' (node.h).
     const anim::RotorTrack *track = camera->rotorTrack();
     const bool rotor = camera->rotationMode() == doc::RotationMode::Rotor && (track || autoKey);
-    const Rotor4 orientation = track && camera->rotationMode() == doc::RotationMode::Rotor
-                                   ? track->evaluate(frame)
-                                   : Rotor4::fromPlaneAngles(angles);
+    const Rotor4 orientation = camera->orientationAt(frame);
     std::string error;
     if (rotor && kind != ShiftW) {
         const Plane plane = kind == TurnXW ? Plane::XW : kind == TurnYW ? Plane::YW : Plane::ZW;

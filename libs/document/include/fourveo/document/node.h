@@ -18,6 +18,10 @@ class Curve;
 class RotorTrack;
 } // namespace fourveo::anim
 
+namespace fourveo {
+class Rotor4;
+}
+
 namespace fourveo::doc {
 
 /// Everything about a node that animates: static values, curves and the rotation source.
@@ -83,6 +87,9 @@ public:
     /// The local matrix T·R·H·S at `frame` (for a 3D object, its 3D transform embedded in 5x5
     /// with w untouched; for a camera T·R).
     Mat5 localMatrix(double frame) const;
+    /// The rotation at `frame` as a rotor: the rotor track's in rotor mode while it has keys,
+    /// else the six angle channels'.
+    Rotor4 orientationAt(double frame) const;
 
     /// 4D shapes only.
     const ShapeSpec &shape() const { return m_shape; }

@@ -8,9 +8,11 @@ target_include_directories(fourveo_shapes_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(fourveo_shapes_core PUBLIC fourveo_mesh)
 fourveo_warnings(fourveo_shapes_core)
 
-# The plugin module the registry loads.
+# The plugin module the registry loads: shapes_plugin.cpp, the shared generator wrapper and one
+# *_generators.cpp per family of shapes.
+file(GLOB FOURVEO_SHAPES_PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 fourveo_add_plugin(shapes
-    SOURCES shapes_plugin.cpp
+    SOURCES ${FOURVEO_SHAPES_PLUGIN_SOURCES}
     METADATA shapes.json.in
     NAME "Shapes"
     LIBS fourveo_shapes_core)

@@ -2,7 +2,6 @@
 // drags measured from the press (handle_drag.h) and pushed as one merged undo step.
 #include "viewport_private.h"
 
-#include <fourveo/anim/rotor_track.h>
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
@@ -179,11 +178,10 @@ void ViewportPrivate::startHandleDrag(const HandlePick &pick, const QPointF &pos
     for (int i = 0; i < 6; ++i)
         startRotate[std::size_t(i)] =
             node->hasChannel(kRotate[i]) ? degToRad(node->valueAt(kRotate[i], f)) : 0;
-    // In rotor mode the rotation is the track's while it has keys (else the channels', node.h).
-    const anim::RotorTrack *track = node->rotorTrack();
+    // A rotor node's turn keys its track: one that has keys, or gets its first with auto key.
     rotorDrag = pick.kind == HandlePick::Kind::Circle &&
-                node->rotationMode() == doc::RotationMode::Rotor && (track || autoKey);
-    startRotor = track ? track->evaluate(f) : Rotor4::fromPlaneAngles(startRotate);
+                node->rotationMode() == doc::RotationMode::Rotor && (node->rotorTrack() || autoKey);
+    startRotor = node->orientationAt(f);
     std::vector<doc::Channel> channels;
     const doc::Channel *set = tool == viz::Tool::Translate ? kTranslate
                               : tool == viz::Tool::Scale   ? kScale

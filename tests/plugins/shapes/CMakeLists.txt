@@ -19,3 +19,14 @@ fourveo_add_test(shapes_slices
     LIBS fourveo_shapes_core fourveo_mesh
     LABELS shapes slicing)
 target_include_directories(test_shapes_slices PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesh)
+
+# The flat-celled polytopes (duoprism, 600-cell, 120-cell, hypercube grid): solids, slices, and
+# the plugin's declarations through the registry.
+fourveo_add_test(shapes_polytopes
+    SOURCES test_shapes_polytopes.cpp ${PROJECT_SOURCE_DIR}/tests/mesh/trimesh_measure.cpp
+    LIBS fourveo_sdk fourveo_shapes_core fourveo_mesh
+    LABELS shapes slicing)
+target_include_directories(test_shapes_polytopes PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesh)
+add_dependencies(test_shapes_polytopes fourveo_shapes_plugin)
+target_compile_definitions(test_shapes_polytopes PRIVATE
+    FOURVEO_SHAPES_PLUGIN_DIR="$<TARGET_FILE_DIR:fourveo_shapes_plugin>")

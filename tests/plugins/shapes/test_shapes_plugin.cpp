@@ -1,4 +1,4 @@
-// The shapes plugin as the host sees it: loaded by the registry, six generators with declared
+// The shapes plugin as the host sees it: loaded by the registry, its generators with declared
 // parameters whose defaults resolve, and output identical to the core functions.
 #include <fourveo/mesh/validate.h>
 #include <fourveo/sdk/plugin_registry.h>
@@ -12,8 +12,9 @@ using namespace fourveo;
 
 namespace {
 
-const std::vector<std::string> kIds{"hypercube", "hypersphere", "hypercrystal",
-                                    "5-cell",    "16-cell",     "24-cell"};
+const std::vector<std::string> kIds{"hypercube", "hypersphere",   "hypercrystal", "5-cell",
+                                    "16-cell",   "24-cell",       "duoprism",     "120-cell",
+                                    "600-cell",  "hypercube-grid"};
 
 sdk::ResolvedParameters resolve(const sdk::ShapeGenerator &generator,
                                 const sdk::ParameterValues &values = {}) {
@@ -33,7 +34,7 @@ class TestShapesPlugin : public QObject {
 private slots:
     void initTestCase() { m_registry.loadFrom({FOURVEO_SHAPES_PLUGIN_DIR}); }
 
-    void registryLoadsThePluginWithSixGenerators() {
+    void registryLoadsThePluginWithItsGenerators() {
         const auto &plugins = m_registry.plugins();
         const auto it = std::find_if(plugins.begin(), plugins.end(),
                                      [](const sdk::PluginInfo &p) { return p.id == "shapes"; });

@@ -40,7 +40,9 @@ double relativeError(double value, double expected) {
     return std::abs(value - expected) / std::abs(expected);
 }
 
-// A valid solid (closed, oriented, outward, nothing degenerate) of 4-volume `volume`.
+// A valid solid (closed, oriented, outward, nothing degenerate) of 4-volume `volume`. Closed
+// also means conforming: a 2-face that its two cells split differently would leave triangles
+// used by one tetrahedron only.
 void verifySolid(const TetMesh4 &mesh, double volume, double tolerance = 1e-12) {
     const MeshReport r = validateMesh(mesh);
     QCOMPARE(r.boundaryFaces, std::size_t(0));
@@ -91,6 +93,18 @@ void verifyFlatCells(const TetMesh4 &mesh, std::size_t cells) {
     }
     for (int u : uses)
         QCOMPARE(u, 1);
+}
+
+// How many vertices each cell's tetrahedra use, in cell order.
+std::vector<std::size_t> cellVertexCounts(const TetMesh4 &mesh) {
+    std::vector<std::size_t> counts;
+    for (std::size_t c = 0; c < mesh.cellCount(); ++c) {
+        std::set<Index> vertices;
+        for (Index k = mesh.cellOffsets[c]; k < mesh.cellOffsets[c + 1]; ++k)
+            vertices.insert(mesh.tets[mesh.cellTets[k]].begin(), mesh.tets[mesh.cellTets[k]].end());
+        counts.push_back(vertices.size());
+    }
+    return counts;
 }
 
 // The number of 2-faces, counted as the pairs of cells that meet across a triangle (two cells of
@@ -262,6 +276,7 @@ private slots:
         verifySolid(mesh, k600CellVolume * std::pow(edge, 4));
         verifyEdges(mesh, 720, {edge});
         verifyFlatCells(mesh, 600);
+        QCOMPARE(cellVertexCounts(mesh), std::vector<std::size_t>(600, 4));
         QCOMPARE(adjacentCellPairs(mesh), std::size_t(1200));
         for (const Vec4 &p : mesh.positions)
             QVERIFY(std::abs(p.norm() - radius) < 1e-12 * radius);
@@ -319,6 +334,7 @@ private slots:
         verifySolid(mesh, k120CellVolume * std::pow(edge, 4));
         verifyEdges(mesh, 1200, {edge});
         verifyFlatCells(mesh, 120);
+        QCOMPARE(cellVertexCounts(mesh), std::vector<std::size_t>(120, 20));
         QCOMPARE(adjacentCellPairs(mesh), std::size_t(720));
         for (const Vec4 &p : mesh.positions)
             QVERIFY(std::abs(p.norm() - radius) < 1e-12 * radius);
@@ -374,6 +390,18 @@ private slots:
         verifyEdges(mesh, 2 * P * Q, {2.0 * rp * std::sin(kPi / p), 2.0 * rq * std::sin(kPi / q)});
         verifyFlatCells(mesh, P + Q);
         QCOMPARE(adjacentCellPairs(mesh), P * Q + P + Q);
+        // First the p q-gonal prisms (2q vertices), then the q p-gonal prisms (2p).
+        std::vector<std::size_t> prisms(P, 2 * Q);
+        prisms.insert(prisms.end(), Q, 2 * P);
+        QCOMPARE(cellVertexCounts(mesh), prisms);
+        for (int i = 0; i < p; ++i) {
+            for (int j = 0; j < q; ++j) {
+                const Vec4 expected(
+                    rp * std::cos(2.0 * kPi * i / p), rp * std::sin(2.0 * kPi * i / p),
+                    rq * std::cos(2.0 * kPi * j / q), rq * std::sin(2.0 * kPi * j / q));
+                QVERIFY((mesh.positions[std::size_t(i * q + j)] - expected).norm() < 1e-12);
+            }
+        }
     }
     void duoprismFourFourIsATesseract() {
         // Squares of circumradius √2 have edge 2: the tesseract [−1, 1]⁴ rotated by 45° in xy

@@ -210,6 +210,63 @@ private slots:
         QCOMPARE(registry.shapeGenerators().size(), std::size_t(1));
     }
 
+    void disabledPluginIsListedWithItsMetadataButNotLoaded() {
+        PluginRegistry registry;
+        registry.setDisabledPlugins({"fixture.good"});
+        registry.loadFrom({fixtureDir("good")});
+        QCOMPARE(registry.plugins().size(), std::size_t(1));
+        const PluginInfo &info = registry.plugins().front();
+        QVERIFY(!info.enabled);
+        QVERIFY(!info.loaded);
+        QVERIFY2(info.error.empty(), info.error.c_str());
+        QCOMPARE(info.id, std::string("fixture.good"));
+        QCOMPARE(info.name, std::string("Fixture good"));
+        QCOMPARE(info.version, std::string("1.0.0"));
+        QCOMPARE(info.apiVersion, kApiVersion);
+        QVERIFY(info.shapeGenerators.empty()); // only a loaded plugin says what it provides
+        QVERIFY(!registry.shapeGenerator("fixture-simplex"));
+        QVERIFY(registry.errors().empty());
+    }
+
+    void disabledPluginsLibraryIsNeverLoaded() {
+        // Loading this one fails on an undefined symbol; disabled, nothing tries to.
+        PluginRegistry registry;
+        registry.setDisabledPlugins({"fixture.load_fails"});
+        registry.loadFrom({fixtureDir("load_fails")});
+        QCOMPARE(registry.plugins().size(), std::size_t(1));
+        QVERIFY(!registry.plugins().front().enabled);
+        QVERIFY(registry.plugins().front().error.empty());
+        QVERIFY(registry.errors().empty());
+    }
+
+    void disablingAPluginFreesItsGeneratorIdForAnother() {
+        // duplicate_generator is refused next to good (duplicateGeneratorIdIsRefused); with good
+        // disabled, nothing of good was registered and it loads.
+        PluginRegistry registry;
+        registry.setDisabledPlugins({"fixture.good"});
+        registry.loadFrom({fixtureDir("good"), fixtureDir("duplicate_generator")});
+        QCOMPARE(registry.plugins().size(), std::size_t(2));
+        QVERIFY(!registry.plugins()[0].enabled);
+        const PluginInfo &second = registry.plugins()[1];
+        QVERIFY2(second.loaded, second.error.c_str());
+        QVERIFY(second.enabled);
+        QCOMPARE(second.shapeGenerators, std::vector<std::string>{"fixture-simplex"});
+        QVERIFY(registry.shapeGenerator("fixture-simplex"));
+        QVERIFY(registry.errors().empty());
+    }
+
+    void disabledButIncompatiblePluginIsStillRefusedWithItsReason() {
+        PluginRegistry registry;
+        registry.setDisabledPlugins({"fixture.too_old", "fixture.not_in_any_folder"});
+        registry.loadFrom({fixtureDir("too_old")});
+        QCOMPARE(registry.plugins().size(), std::size_t(1));
+        const PluginInfo &info = registry.plugins().front();
+        QVERIFY(!info.loaded);
+        QVERIFY2(QString::fromStdString(info.error).contains("is too old"), info.error.c_str());
+        QCOMPARE(registry.errors().size(), std::size_t(1));
+        QCOMPARE(registry.disabledPlugins().size(), std::size_t(2));
+    }
+
     void aFolderListedTwiceIsScannedOnce() {
         PluginRegistry registry;
         registry.loadFrom({fixtureDir("good"), fixtureDir("good") + "/../good"});

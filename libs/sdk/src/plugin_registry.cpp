@@ -27,6 +27,7 @@ struct PluginRegistry::Private {
     std::vector<std::unique_ptr<MeshExporter>> exporters;
     std::vector<PluginInfo> plugins;
     std::set<std::string> seenFiles;
+    std::set<std::string> disabled;
     std::map<std::string, std::string> pluginPaths; // id of each loaded plugin -> its file
     // "shape:<id>", "import:<format>", "export:<format>" -> who provides it, for messages.
     std::map<std::string, std::string> owners;
@@ -244,6 +245,12 @@ void PluginRegistry::Private::loadFile(const QString &path) {
     std::string error;
     if (!detail::readPluginMetadata(qtMetaData, kApiVersion, info, &error))
         return refuse(error);
+    if (disabled.count(info.id)) {
+        // Listed with what its metadata says, so it can be enabled again; its code never runs.
+        info.enabled = false;
+        plugins.push_back(info);
+        return;
+    }
     if (auto first = pluginPaths.find(info.id); first != pluginPaths.end())
         return refuse("a plugin with id '" + info.id + "' is already loaded from " + first->second);
 
@@ -317,6 +324,14 @@ bool PluginRegistry::addExporter(std::unique_ptr<MeshExporter> exporter, std::st
     return addBuiltIn(d->exporters, d->owners, std::move(exporter), error);
 }
 
+void PluginRegistry::setDisabledPlugins(std::set<std::string> ids) {
+    d->disabled = std::move(ids);
+}
+
+const std::set<std::string> &PluginRegistry::disabledPlugins() const {
+    return d->disabled;
+}
+
 const std::vector<PluginInfo> &PluginRegistry::plugins() const {
     return d->plugins;
 }
@@ -324,7 +339,7 @@ const std::vector<PluginInfo> &PluginRegistry::plugins() const {
 std::vector<std::string> PluginRegistry::errors() const {
     std::vector<std::string> out;
     for (const auto &info : d->plugins)
-        if (!info.loaded)
+        if (!info.loaded && info.enabled)
             out.push_back(info.path + ": " + info.error);
     return out;
 }

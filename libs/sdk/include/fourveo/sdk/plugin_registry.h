@@ -3,6 +3,7 @@
 #include <fourveo/sdk/interfaces.h>
 
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,10 @@ struct PluginInfo {
     int apiVersion = 0;
     int compatApiVersion = 0;
     bool loaded = false;
-    std::string error; ///< why it was refused or failed to load; empty when loaded
+    /// False for a plugin the user turned off (setDisabledPlugins): its metadata was read and
+    /// checked, its library was not loaded, and that is no error.
+    bool enabled = true;
+    std::string error; ///< why it was refused or failed to load; empty when loaded or disabled
     /// Ids of what a loaded plugin provides: generator ids, importer and exporter format ids.
     std::vector<std::string> shapeGenerators;
     std::vector<std::string> importers;
@@ -46,6 +50,12 @@ public:
     void loadFrom(const std::vector<std::string> &folders);
     void loadDefault() { loadFrom(defaultSearchPaths()); }
 
+    /// Plugin ids that later loadFrom() calls list but do not load (the studio's Plug-in Manager
+    /// choice). A disabled plugin whose metadata is broken or incompatible is still refused with
+    /// its reason. Plugins already loaded stay loaded: their providers may be in use.
+    void setDisabledPlugins(std::set<std::string> ids);
+    const std::set<std::string> &disabledPlugins() const;
+
     /// Registers providers that live in the program itself (tests, built-ins). Refuses (false,
     /// with a message) an id that is already registered.
     bool addShapeGenerator(std::unique_ptr<ShapeGenerator> generator, std::string *error = nullptr);
@@ -54,7 +64,7 @@ public:
 
     /// Every plugin file seen, in scan order, loaded or refused.
     const std::vector<PluginInfo> &plugins() const;
-    /// Every load error, as "path: reason".
+    /// Every load error, as "path: reason" (disabled plugins are not errors).
     std::vector<std::string> errors() const;
 
     std::vector<const ShapeGenerator *> shapeGenerators() const;

@@ -6,3 +6,9 @@ foreach(source ${FOURVEO_UI_TESTS})
     string(REGEX REPLACE "^test_" "" name ${stem})
     fourveo_add_test(${name} SOURCES ${source} LIBS fourveo_ui fourveo_shapes_core LABELS ui)
 endforeach()
+# The Plug-in Manager test lists the SDK's fixture plugins (tests/sdk/fixtures).
+if(TARGET test_ui_plugin_manager)
+    target_compile_definitions(test_ui_plugin_manager PRIVATE
+        FIXTURE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/sdk/fixture-plugins")
+    add_dependencies(test_ui_plugin_manager fourveo_sdk_fixtures)
+endif()

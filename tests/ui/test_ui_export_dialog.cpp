@@ -1,5 +1,6 @@
-// File > Export OBJ Sequence: the dialog writes the frames a user asks for in the background,
-// reports progress, can be cancelled without leaving partial files, and refuses bad fields.
+// File > Export: the dialog writes the frames a user asks for in the background, as an OBJ
+// sequence or one .usda, reports progress, can be cancelled without leaving partial files, and
+// refuses bad fields.
 #include "ui_test_util.h"
 
 #include <fourveo/document/animation_commands.h>
@@ -10,6 +11,7 @@
 #include <QDir>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -20,6 +22,26 @@ namespace {
 
 QStringList filesIn(const QString &folder, const QString &filter) {
     return QDir(folder).entryList({filter}, QDir::Files, QDir::Name);
+}
+
+QString readAll(const QString &path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
+}
+
+/// The time codes of `attribute`'s samples in a .usda ("point3f[] points"), in file order.
+QList<int> sampleTimes(const QString &usda, const QString &attribute) {
+    QList<int> times;
+    const qsizetype start = usda.indexOf(attribute + ".timeSamples = {");
+    if (start < 0)
+        return times;
+    const qsizetype end = usda.indexOf(QLatin1Char('}'), start);
+    const QStringList lines = usda.mid(start, end - start).split(QLatin1Char('\n'));
+    static const QRegularExpression sample(QStringLiteral("^\\s*(-?\\d+): \\["));
+    for (const QString &line : lines)
+        if (const auto match = sample.match(line); match.hasMatch())
+            times << match.captured(1).toInt();
+    return times;
 }
 
 } // namespace
@@ -103,6 +125,87 @@ private slots:
         dialog.patternEdit()->setText(folder + "/cube.####.png");
         QVERIFY(!dialog.startExport());
         QVERIFY(!QDir(folder).exists());
+    }
+
+    void usdExportWritesOneFileSampledAtEveryFrameOfTheRange() {
+        QTemporaryDir dir;
+        ui::ExportDialog dialog(*m_scene, dir.filePath("shot.fourveo"));
+        dialog.typeBox()->setCurrentIndex(ui::ExportDialog::UsdFile);
+        QCOMPARE(dialog.fileType(), ui::ExportDialog::UsdFile);
+        const QString path = dir.filePath("out/cube.usda");
+        dialog.patternEdit()->setText(path);
+        dialog.startBox()->setValue(2);
+        dialog.endBox()->setValue(8);
+        dialog.stepBox()->setValue(2);
+        dialog.modeBox()->setCurrentIndex(1); // slice
+        QSignalSpy finished(&dialog, &ui::ExportDialog::exportFinished);
+        QTest::mouseClick(dialog.exportButton(), Qt::LeftButton);
+        QVERIFY(finished.count() == 1 || finished.wait(10000));
+        QCOMPARE(finished.front().front().toBool(), true);
+        QCOMPARE(filesIn(dir.filePath("out"), "*"), QStringList{"cube.usda"}); // no .tmp left
+        const QString usda = readAll(path);
+        QVERIFY(usda.startsWith("#usda 1.0\n"));
+        QVERIFY(usda.contains("startTimeCode = 2\n"));
+        QVERIFY(usda.contains("endTimeCode = 8\n"));
+        QVERIFY(usda.contains("def Mesh \"cube\""));
+        QVERIFY(usda.contains("doc = \"Fourveo (studio export): shot.fourveo\""));
+        const QList<int> frames{2, 4, 6, 8};
+        QCOMPARE(sampleTimes(usda, "point3f[] points"), frames);
+        QCOMPARE(sampleTimes(usda, "int[] faceVertexCounts"), frames);
+        QCOMPARE(sampleTimes(usda, "int[] faceVertexIndices"), frames);
+        QVERIFY2(dialog.statusText().contains("Exported 4 frames to " + path),
+                 qPrintable(dialog.statusText()));
+    }
+
+    void fileTypeAndPathEndingFollowEachOther() {
+        ui::ExportDialog dialog(*m_scene, "/tmp/shots/shot.fourveo");
+        QCOMPARE(dialog.fileType(), ui::ExportDialog::ObjSequence);
+        QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/shots/shot/shot.####.obj"));
+        dialog.typeBox()->setCurrentIndex(ui::ExportDialog::UsdFile);
+        QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/shots/shot/shot.usda"));
+        dialog.typeBox()->setCurrentIndex(ui::ExportDialog::ObjSequence);
+        QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/shots/shot/shot.####.obj"));
+        // Typing a file name picks the type and keeps the name as typed.
+        dialog.patternEdit()->clear();
+        QTest::keyClicks(dialog.patternEdit(), "/tmp/a.usda");
+        QCOMPARE(dialog.fileType(), ui::ExportDialog::UsdFile);
+        QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/a.usda"));
+        dialog.patternEdit()->clear();
+        QTest::keyClicks(dialog.patternEdit(), "/tmp/b.####.obj");
+        QCOMPARE(dialog.fileType(), ui::ExportDialog::ObjSequence);
+        QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/b.####.obj"));
+    }
+
+    void cancellingAUsdExportLeavesNoFile() {
+        QTemporaryDir dir;
+        ui::ExportDialog dialog(*m_scene, QString());
+        dialog.typeBox()->setCurrentIndex(ui::ExportDialog::UsdFile);
+        dialog.patternEdit()->setText(dir.filePath("long.usda"));
+        dialog.startBox()->setValue(1);
+        dialog.endBox()->setValue(200000);
+        QSignalSpy finished(&dialog, &ui::ExportDialog::exportFinished);
+        QVERIFY(dialog.startExport());
+        QVERIFY(dialog.cancelButton()->isEnabled());
+        QTest::mouseClick(dialog.cancelButton(), Qt::LeftButton);
+        QVERIFY(finished.wait(20000));
+        QCOMPARE(finished.front().front().toBool(), false);
+        QVERIFY(filesIn(dir.path(), "*").isEmpty());
+        QVERIFY2(dialog.statusText().contains("no file written"), qPrintable(dialog.statusText()));
+    }
+
+    void usdExportRefusesAPathThatIsNotUsda() {
+        QTemporaryDir dir;
+        ui::ExportDialog dialog(*m_scene, QString());
+        dialog.typeBox()->setCurrentIndex(ui::ExportDialog::UsdFile);
+        dialog.patternEdit()->setText(dir.filePath("out/cube.####.obj"));
+        QVERIFY(!dialog.startExport());
+        QVERIFY2(dialog.statusText().contains(".usda"), qPrintable(dialog.statusText()));
+        dialog.patternEdit()->setText(dir.filePath("out/cube.usda"));
+        dialog.startBox()->setValue(5);
+        dialog.endBox()->setValue(2);
+        QVERIFY(!dialog.startExport());
+        QVERIFY(dialog.statusText().contains("before the start"));
+        QVERIFY(!QDir(dir.filePath("out")).exists());
     }
 
 private:

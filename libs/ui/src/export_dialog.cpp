@@ -4,6 +4,7 @@
 
 #include <fourveo/document/scene.h>
 #include <fourveo/viz/sequence_export.h>
+#include <fourveo/viz/usd_export.h>
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -31,6 +32,24 @@ namespace {
 const std::optional<viz::GeometryMode> kModes[] = {
     std::nullopt, viz::GeometryMode::Slice, viz::GeometryMode::Projection, viz::GeometryMode::Both};
 
+const QString kObjEnding = QStringLiteral(".####.obj");
+const QString kUsdEnding = QStringLiteral(".usda");
+
+/// `path` with its ending for the other type swapped for `ending`: "shot/a.####.obj" <->
+/// "shot/a.usda" (a frame number field before .obj goes too).
+QString withEnding(QString path, const QString &ending) {
+    for (const QString &known : {kObjEnding, QStringLiteral(".obj"), kUsdEnding})
+        if (path.endsWith(known, Qt::CaseInsensitive)) {
+            path.chop(known.size());
+            break;
+        }
+    while (path.endsWith(QLatin1Char('#')))
+        path.chop(1);
+    if (path.endsWith(QLatin1Char('.')))
+        path.chop(1);
+    return path + ending;
+}
+
 } // namespace
 
 ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QWidget *parent)
@@ -38,7 +57,7 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
     , m_scene(scene)
     , m_sceneFile(sceneFile)
     , m_job(new SequenceExportJob(this)) {
-    setWindowTitle(tr("Export OBJ Sequence"));
+    setWindowTitle(tr("Export"));
     const doc::TimeSettings &t = scene.timeSettings();
     auto spin = [](int value) {
         auto *box = new QSpinBox;
@@ -55,12 +74,28 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
     const QString folder = sceneFile.isEmpty() ? QDir::homePath() : file.absolutePath();
     m_pattern = new QLineEdit(
         QDir(folder).filePath(base + QStringLiteral("/") + base + QStringLiteral(".####.obj")));
+    m_type = new QComboBox;
+    m_type->addItem(tr("OBJ sequence (one .obj per frame)"));
+    m_type->addItem(tr("USD (single .usda file)"));
+    m_type->setToolTip(tr("An OBJ sequence writes one file per frame with a shared .mtl; USD "
+                          "writes one .usda whose meshes are sampled at every frame."));
+    connect(m_type, &QComboBox::currentIndexChanged, this, &ExportDialog::onTypeChanged);
+    connect(m_pattern, &QLineEdit::textEdited, this, &ExportDialog::pickTypeFromPath);
     auto *browse = new QPushButton(tr("Browse..."));
     connect(browse, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Export To"), m_pattern->text(),
-                                                          tr("OBJ files (*.obj)"));
-        if (!path.isEmpty())
-            m_pattern->setText(path);
+        const QString obj = tr("OBJ sequence (*.obj)");
+        const QString usd = tr("USD ASCII (*.usda)");
+        QString filter = fileType() == UsdFile ? usd : obj;
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export To"), m_pattern->text(), obj + QStringLiteral(";;") + usd, &filter);
+        if (path.isEmpty())
+            return;
+        m_pattern->setText(path);
+        if (path.endsWith(QStringLiteral(".obj"), Qt::CaseInsensitive) ||
+            path.endsWith(kUsdEnding, Qt::CaseInsensitive))
+            pickTypeFromPath(path);
+        else // the filter the user picked says what to add
+            m_type->setCurrentIndex(filter == usd ? UsdFile : ObjSequence);
     });
     auto *patternRow = new QHBoxLayout;
     patternRow->addWidget(m_pattern, 1);
@@ -72,13 +107,16 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
     m_jobs->setRange(1, 64);
     m_jobs->setValue(std::max(1, QThread::idealThreadCount()));
 
+    m_patternLabel = new QLabel(tr("Files (#### is the frame)"));
+    m_jobsLabel = new QLabel(tr("Frames at once"));
     auto *form = new QFormLayout;
+    form->addRow(tr("File type"), m_type);
     form->addRow(tr("Start frame"), m_start);
     form->addRow(tr("End frame"), m_end);
     form->addRow(tr("Every"), m_step);
-    form->addRow(tr("Files (#### is the frame)"), patternRow);
+    form->addRow(m_patternLabel, patternRow);
     form->addRow(tr("Geometry"), m_mode);
-    form->addRow(tr("Frames at once"), m_jobs);
+    form->addRow(m_jobsLabel, m_jobs);
 
     m_progress = new QProgressBar;
     m_progress->setRange(0, 1);
@@ -109,11 +147,43 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
                 m_status->setText(saved ? tr("Saved %1").arg(path)
                                         : tr("Frame %1 of %2 not saved").arg(done).arg(total));
             });
+    connect(m_job, &SequenceExportJob::frameSampled, this, [this](int done, int total) {
+        m_progress->setMaximum(total);
+        m_progress->setValue(done);
+        m_status->setText(tr("Sampled frame %1 of %2").arg(done).arg(total));
+    });
     connect(m_job, &SequenceExportJob::finished, this, &ExportDialog::onFinished);
     setExporting(false);
 }
 
 ExportDialog::~ExportDialog() = default;
+
+ExportDialog::FileType ExportDialog::fileType() const {
+    return m_type->currentIndex() == UsdFile ? UsdFile : ObjSequence;
+}
+
+void ExportDialog::onTypeChanged() {
+    const bool usd = fileType() == UsdFile;
+    const QString path = m_pattern->text().trimmed();
+    const bool hasEnding =
+        path.endsWith(usd ? kUsdEnding : QStringLiteral(".obj"), Qt::CaseInsensitive);
+    if (!hasEnding && !path.isEmpty())
+        m_pattern->setText(withEnding(path, usd ? kUsdEnding : kObjEnding));
+    // The labels say what the fields mean for this type.
+    m_patternLabel->setText(usd ? tr("File") : tr("Files (#### is the frame)"));
+    m_jobsLabel->setText(usd ? tr("Threads per frame") : tr("Frames at once"));
+}
+
+void ExportDialog::pickTypeFromPath(const QString &path) {
+    const QString trimmed = path.trimmed();
+    FileType type = fileType();
+    if (trimmed.endsWith(kUsdEnding, Qt::CaseInsensitive))
+        type = UsdFile;
+    else if (trimmed.endsWith(QStringLiteral(".obj"), Qt::CaseInsensitive))
+        type = ObjSequence;
+    if (type != fileType())
+        m_type->setCurrentIndex(type); // the path already has the type's ending: kept as typed
+}
 
 bool ExportDialog::isExporting() const {
     return m_job->isRunning();
@@ -129,6 +199,8 @@ bool ExportDialog::startExport() {
     viz::SequenceExportSettings s;
     std::string error;
     const QString pattern = QFileInfo(m_pattern->text().trimmed()).absoluteFilePath();
+    if (fileType() == UsdFile)
+        return startUsdExport(pattern);
     if (!pattern.endsWith(QStringLiteral(".obj"), Qt::CaseInsensitive)) {
         m_status->setText(tr("The file name must end in .obj."));
         return false;
@@ -160,14 +232,64 @@ bool ExportDialog::startExport() {
     m_progress->setRange(0, m_total);
     m_progress->setValue(0);
     m_status->setText(tr("Exporting %n frame(s)...", nullptr, m_total));
+    m_runningType = ObjSequence;
     setExporting(true);
     m_job->start(m_scene, s);
+    return true;
+}
+
+bool ExportDialog::startUsdExport(const QString &path) {
+    if (!path.endsWith(kUsdEnding, Qt::CaseInsensitive)) {
+        m_status->setText(tr("The file name must end in .usda."));
+        return false;
+    }
+    if (QFileInfo(path).isDir()) {
+        m_status->setText(tr("%1 is a folder; give the name of the .usda file.").arg(path));
+        return false;
+    }
+    if (m_end->value() < m_start->value()) {
+        m_status->setText(tr("The end frame comes before the start frame."));
+        return false;
+    }
+    const QDir folder = QFileInfo(path).absoluteDir();
+    if (!folder.exists() && !QDir().mkpath(folder.absolutePath())) {
+        m_status->setText(tr("%1: cannot create the folder.").arg(folder.absolutePath()));
+        return false;
+    }
+    viz::UsdExportSettings s;
+    for (int f = m_start->value(); f <= m_end->value(); f += m_step->value())
+        s.frames.push_back(f);
+    s.geometry.mode = kModes[std::clamp(m_mode->currentIndex(), 0, 3)];
+    // One file built frame after frame: the threads share each frame's slice.
+    s.geometry.threads = m_jobs->value();
+    s.program = "Fourveo (studio export)";
+    s.source = m_sceneFile.isEmpty() ? std::string("untitled")
+                                     : QFileInfo(m_sceneFile).fileName().toStdString();
+    m_total = int(s.frames.size());
+    m_progress->setRange(0, m_total);
+    m_progress->setValue(0);
+    m_status->setText(tr("Exporting %n frame(s)...", nullptr, m_total));
+    m_runningType = UsdFile;
+    setExporting(true);
+    m_job->startUsd(m_scene, s, path);
     return true;
 }
 
 void ExportDialog::onFinished(const SequenceExportSummary &summary) {
     setExporting(false);
     QString text;
+    if (m_runningType == UsdFile) {
+        const QString path = QFileInfo(m_pattern->text().trimmed()).absoluteFilePath();
+        if (summary.cancelled)
+            text = tr("Cancelled: no file written.");
+        else if (summary.errors.isEmpty())
+            text = tr("Exported %1 frames to %2.").arg(summary.written).arg(path);
+        else
+            text = summary.errors.join(QLatin1Char('\n'));
+        m_status->setText(text);
+        emit exportFinished(summary.complete(m_total));
+        return;
+    }
     if (summary.cancelled)
         text = tr("Cancelled: %1 of %2 frames written, no partial file left.")
                    .arg(summary.written)
@@ -187,8 +309,8 @@ void ExportDialog::setExporting(bool exporting) {
     m_export->setEnabled(!exporting);
     m_cancel->setEnabled(exporting);
     m_close->setEnabled(!exporting);
-    for (QWidget *w :
-         std::initializer_list<QWidget *>{m_pattern, m_start, m_end, m_step, m_mode, m_jobs})
+    for (QWidget *w : std::initializer_list<QWidget *>{m_type, m_pattern, m_start, m_end, m_step,
+                                                       m_mode, m_jobs})
         w->setEnabled(!exporting);
 }
 

@@ -1,6 +1,7 @@
 #include <fourveo/ui/sequence_export_job.h>
 
 #include <fourveo/viz/sequence_export.h>
+#include <fourveo/viz/usd_export.h>
 
 #include <QMetaObject>
 
@@ -55,15 +56,49 @@ bool SequenceExportJob::start(const doc::Scene &scene,
         if (!result.libraryError.empty())
             summary->errors
                 << tr("material library: %1").arg(QString::fromStdString(result.libraryError));
-        QMetaObject::invokeMethod(
-            this,
-            [this, summary] {
-                m_running = false;
-                emit finished(*summary);
-            },
-            Qt::QueuedConnection);
+        finish(summary);
     });
     return true;
+}
+
+bool SequenceExportJob::startUsd(const doc::Scene &scene, const viz::UsdExportSettings &settings,
+                                 const QString &path) {
+    if (m_running)
+        return false;
+    if (m_thread.joinable())
+        m_thread.join();
+    m_usdSettings = std::make_unique<viz::UsdExportSettings>(settings);
+    m_cancel = false;
+    m_running = true;
+    m_thread = std::thread([this, &scene, path] {
+        viz::UsdExportCallbacks callbacks;
+        callbacks.frameDone = [this](std::size_t done, std::size_t total) {
+            QMetaObject::invokeMethod(
+                this, [this, d = int(done), t = int(total)] { emit frameSampled(d, t); },
+                Qt::QueuedConnection);
+        };
+        callbacks.stopRequested = [this] { return m_cancel.load(); };
+        auto summary = std::make_shared<SequenceExportSummary>();
+        std::string error;
+        if (viz::writeUsda(scene, *m_usdSettings, path.toStdString(), &error, &callbacks))
+            summary->written = int(m_usdSettings->frames.size());
+        else if (m_cancel)
+            summary->cancelled = true;
+        else
+            summary->errors << QString::fromStdString(error);
+        finish(summary);
+    });
+    return true;
+}
+
+void SequenceExportJob::finish(std::shared_ptr<SequenceExportSummary> summary) {
+    QMetaObject::invokeMethod(
+        this,
+        [this, summary] {
+            m_running = false;
+            emit finished(*summary);
+        },
+        Qt::QueuedConnection);
 }
 
 } // namespace fourveo::ui

@@ -194,7 +194,8 @@ std::string usdIdentifier(const std::string &name) {
     return out;
 }
 
-std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &settings) {
+std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &settings,
+                       const UsdExportCallbacks *callbacks) {
     std::vector<int> frames = settings.frames;
     std::sort(frames.begin(), frames.end());
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
@@ -205,6 +206,8 @@ std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &setting
     doc::EvaluatedScene evaluated;
     FrameGeometry geometry;
     for (std::size_t i = 0; i < frames.size(); ++i) {
+        if (callbacks && callbacks->stopRequested && callbacks->stopRequested())
+            return {};
         doc::evaluate(scene, frames[i], evaluated);
         computeFrameGeometry(evaluated, settings.geometry, geometry);
         for (const ObjectGeometry &g : geometry.objects) {
@@ -212,6 +215,8 @@ std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &setting
             track.fillTo(frames, i);
             track.append(frames[i], g);
         }
+        if (callbacks && callbacks->frameDone)
+            callbacks->frameDone(i + 1, frames.size());
     }
 
     // Names in id order, so the first node with a name keeps it whatever the tree looks like.
@@ -282,13 +287,19 @@ std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &setting
 }
 
 bool writeUsda(const doc::Scene &scene, const UsdExportSettings &settings, const std::string &path,
-               std::string *error) {
+               std::string *error, const UsdExportCallbacks *callbacks) {
     if (settings.frames.empty()) {
         if (error)
             *error = path + ": no frames to export";
         return false;
     }
-    return writeFileAtomically(path, formatUsda(scene, settings), error);
+    const std::string text = formatUsda(scene, settings, callbacks);
+    if (text.empty()) { // frames were given, so only a stop leaves nothing
+        if (error)
+            *error = path + ": export cancelled, nothing written";
+        return false;
+    }
+    return writeFileAtomically(path, text, error);
 }
 
 } // namespace fourveo::viz

@@ -1,5 +1,6 @@
 #pragma once
-// File > Export OBJ Sequence: the frame range, the path pattern (DIR/name.####.obj), the
+// File > Export: the file type (an OBJ sequence, one file per frame, or one USD ASCII file with
+// every frame time-sampled), the frame range, the path (DIR/name.####.obj or FILE.usda), the
 // geometry mode and the number of jobs; the export runs in the background with a progress bar
 // and Cancel, as `fourveo-cli export` would write it.
 #include <QDialog>
@@ -28,6 +29,13 @@ public:
     ExportDialog(const doc::Scene &scene, const QString &sceneFile, QWidget *parent = nullptr);
     ~ExportDialog() override;
 
+    /// The choices of typeBox(), in its order.
+    enum FileType { ObjSequence, UsdFile };
+
+    /// Picking a type rewrites the path's ending; typing or browsing to a path that ends in
+    /// .obj or .usda picks the type.
+    QComboBox *typeBox() const { return m_type; }
+    FileType fileType() const;
     QLineEdit *patternEdit() const { return m_pattern; }
     QSpinBox *startBox() const { return m_start; }
     QSpinBox *endBox() const { return m_end; }
@@ -51,11 +59,17 @@ protected:
     void reject() override;
 
 private:
+    bool startUsdExport(const QString &path);
     void onFinished(const SequenceExportSummary &summary);
+    void onTypeChanged();
+    void pickTypeFromPath(const QString &path);
     void setExporting(bool exporting);
 
     const doc::Scene &m_scene;
     QString m_sceneFile;
+    QComboBox *m_type;
+    QLabel *m_patternLabel;
+    QLabel *m_jobsLabel;
     QLineEdit *m_pattern;
     QSpinBox *m_start;
     QSpinBox *m_end;
@@ -69,6 +83,7 @@ private:
     QPushButton *m_close;
     SequenceExportJob *m_job;
     int m_total = 0;
+    FileType m_runningType = ObjSequence;
 };
 
 } // namespace fourveo::ui

@@ -7,6 +7,8 @@
 // (segments) are not written: a USD Mesh holds faces only.
 #include <fourveo/viz/frame_geometry.h>
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,17 +26,28 @@ struct UsdExportSettings {
     std::string source;  ///< the scene file's name, for the doc string
 };
 
+/// Progress and cancel for a long export (the studio's export dialog runs it on a thread).
+struct UsdExportCallbacks {
+    /// After each frame is sampled, on the calling thread: frames done, frames in all.
+    std::function<void(std::size_t done, std::size_t total)> frameDone;
+    /// Polled before each frame: true stops the export and nothing is written.
+    std::function<bool()> stopRequested;
+};
+
 /// The names meshes get: the node's name with every character that may not appear in a USD
 /// identifier turned into '_' (and a leading '_' before a digit or for an empty name), made
 /// unique over the scene like ObjNames: a later node with a name already taken gets "_<id>".
 std::string usdIdentifier(const std::string &name);
 
-/// The whole .usda text. Empty `frames` gives an empty string.
-std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &settings);
+/// The whole .usda text. Empty `frames`, or a stop requested through `callbacks`, gives an
+/// empty string.
+std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &settings,
+                       const UsdExportCallbacks *callbacks = nullptr);
 
 /// Writes formatUsda() to `path` atomically (path.tmp, then renamed). False with a message in
-/// `error` when there are no frames or the file cannot be written.
+/// `error` when there are no frames, the export was stopped through `callbacks` (no file then,
+/// not even the .tmp) or the file cannot be written.
 bool writeUsda(const doc::Scene &scene, const UsdExportSettings &settings, const std::string &path,
-               std::string *error);
+               std::string *error, const UsdExportCallbacks *callbacks = nullptr);
 
 } // namespace fourveo::viz

@@ -21,6 +21,7 @@
 #include <fourveo/ui/graph_editor_view.h>
 #include <fourveo/ui/outliner_model.h>
 #include <fourveo/ui/outliner_panel.h>
+#include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
@@ -39,6 +40,7 @@
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QTreeWidget>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -320,10 +322,35 @@ private slots:
             });
             QTest::mouseClick(dialog->exportButton(), Qt::LeftButton);
         });
-        menuAction(*m_window, "File", "Export OBJ Sequence")->trigger(); // returns when closed
+        menuAction(*m_window, "File", "Export")->trigger(); // returns when closed
         QVERIFY(finished);
         QCOMPARE(QDir(folder).entryList({"*.obj"}, QDir::Files, QDir::Name),
                  QStringList({"cube.0001.obj", "cube.0002.obj", "cube.0003.obj"}));
+    }
+
+    void pluginManagerOpensFromTheWindowsMenuAndListsThePlugins() {
+        int rows = -1;
+        QString title;
+        QString formatsStatus;
+        whenModal([&](QWidget *modal) {
+            auto *dialog = qobject_cast<ui::PluginManagerDialog *>(modal);
+            QVERIFY(dialog);
+            title = dialog->windowTitle();
+            rows = dialog->pluginList()->topLevelItemCount();
+            for (int row = 0; row < rows; ++row) {
+                const QTreeWidgetItem *item = dialog->pluginList()->topLevelItem(row);
+                if (item->text(ui::PluginManagerDialog::IdColumn) == "formats")
+                    formatsStatus = item->text(ui::PluginManagerDialog::StatusColumn);
+            }
+            dialog->close();
+        });
+        QAction *open = menuAction(*m_window, "Windows", "Plug-in Manager");
+        QVERIFY(open);
+        open->trigger(); // returns when closed
+        QCOMPARE(title, QString("Plug-in Manager"));
+        QCOMPARE(rows, int(m_registry->plugins().size()));
+        QVERIFY(rows >= 2); // the shapes and formats plugins of this build
+        QCOMPARE(formatsStatus, QString("Loaded"));
     }
 
     void theAutosaveOfACrashedSessionIsOfferedAndRecovered() {

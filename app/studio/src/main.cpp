@@ -11,6 +11,7 @@
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/sdk/registry_shape_source.h>
 #include <fourveo/ui/document_session.h>
+#include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences.h>
 #include <fourveo/viewport/viewport.h>
 
@@ -99,6 +100,8 @@ int main(int argc, char **argv) {
     studio::installTranslations(app, studio::languageFor(preferences.language));
 
     sdk::PluginRegistry registry;
+    // Windows > Plug-in Manager's choice: listed, not loaded.
+    registry.setDisabledPlugins(ui::disabledPluginIds(settings));
     registry.loadDefault();
     for (const auto &error : registry.errors())
         std::cerr << "WARNING: " << error << "\n";

@@ -15,6 +15,7 @@
 #include <fourveo/ui/keying.h>
 #include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/ui/outliner_panel.h>
+#include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
@@ -301,7 +302,8 @@ void MainWindow::buildFileMenu() {
     });
 }
 import->setEnabled(!import->isEmpty());
-QAction *exportSequence = file->addAction(tr("&Export OBJ Sequence..."), this, [this] {
+// Maya's File > Export: the dialog picks the file type (OBJ sequence or one .usda).
+QAction *exportSequence = file->addAction(tr("&Export..."), this, [this] {
     ui::ExportDialog dialog(m_scene, m_session.filePath(), this);
     dialog.exec();
 });
@@ -561,6 +563,11 @@ void MainWindow::buildWindowsMenu() {
     m_windowsMenu = menuBar()->addMenu(tr("&Windows"));
     m_windowsMenu->addSeparator();
     m_windowsMenu->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
+    // Maya has it under Windows > Settings/Preferences; the studio's Windows menu is flat.
+    m_windowsMenu->addAction(tr("&Plug-in Manager..."), this, [this] {
+        ui::PluginManagerDialog dialog(m_plugins, m_settings, this);
+        dialog.exec();
+    });
     // Docks made before the menu existed.
     const auto docks = findChildren<QDockWidget *>();
     for (QDockWidget *dock : docks)

@@ -161,10 +161,17 @@ private slots:
         ui::ExportDialog dialog(*m_scene, "/tmp/shots/shot.fourveo");
         QCOMPARE(dialog.fileType(), ui::ExportDialog::ObjSequence);
         QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/shots/shot/shot.####.obj"));
+        // The default sequence has a folder of its own; the default .usda sits by the scene.
         dialog.typeBox()->setCurrentIndex(ui::ExportDialog::UsdFile);
-        QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/shots/shot/shot.usda"));
+        QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/shots/shot.usda"));
         dialog.typeBox()->setCurrentIndex(ui::ExportDialog::ObjSequence);
         QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/shots/shot/shot.####.obj"));
+        // A path of the user's own keeps its folder and name; only the ending changes.
+        dialog.patternEdit()->setText("/tmp/renders/take2.####.obj");
+        dialog.typeBox()->setCurrentIndex(ui::ExportDialog::UsdFile);
+        QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/renders/take2.usda"));
+        dialog.typeBox()->setCurrentIndex(ui::ExportDialog::ObjSequence);
+        QCOMPARE(dialog.patternEdit()->text(), QString("/tmp/renders/take2.####.obj"));
         // Typing a file name picks the type and keeps the name as typed.
         dialog.patternEdit()->clear();
         QTest::keyClicks(dialog.patternEdit(), "/tmp/a.usda");

@@ -107,6 +107,10 @@ private slots:
         const QString details = dialog.details()->text();
         QVERIFY2(details.contains(QString::fromStdString(reason).toHtmlEscaped()),
                  qPrintable(details));
+        // Its metadata was read: the range it was built for shows why it was refused.
+        const int api = sdk::kApiVersion - 1;
+        QVERIFY2(details.contains(QString("%1 to %1 (this Fourveo: %2)").arg(api).arg(api + 1)),
+                 qPrintable(details));
         QVERIFY(details.contains("color:#c0392b"));
     }
 

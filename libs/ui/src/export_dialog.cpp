@@ -72,8 +72,10 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
     const QFileInfo file(sceneFile);
     const QString base = sceneFile.isEmpty() ? QStringLiteral("untitled") : file.completeBaseName();
     const QString folder = sceneFile.isEmpty() ? QDir::homePath() : file.absolutePath();
-    m_pattern = new QLineEdit(
-        QDir(folder).filePath(base + QStringLiteral("/") + base + QStringLiteral(".####.obj")));
+    // A sequence gets a folder of its own; a .usda is one file next to the scene.
+    m_defaultObjPath = QDir(folder).filePath(base + QStringLiteral("/") + base + kObjEnding);
+    m_defaultUsdPath = QDir(folder).filePath(base + kUsdEnding);
+    m_pattern = new QLineEdit(m_defaultObjPath);
     m_type = new QComboBox;
     m_type->addItem(tr("OBJ sequence (one .obj per frame)"));
     m_type->addItem(tr("USD (single .usda file)"));
@@ -167,7 +169,9 @@ void ExportDialog::onTypeChanged() {
     const QString path = m_pattern->text().trimmed();
     const bool hasEnding =
         path.endsWith(usd ? kUsdEnding : QStringLiteral(".obj"), Qt::CaseInsensitive);
-    if (!hasEnding && !path.isEmpty())
+    if (path == (usd ? m_defaultObjPath : m_defaultUsdPath))
+        m_pattern->setText(usd ? m_defaultUsdPath : m_defaultObjPath);
+    else if (!hasEnding && !path.isEmpty())
         m_pattern->setText(withEnding(path, usd ? kUsdEnding : kObjEnding));
     // The labels say what the fields mean for this type.
     m_patternLabel->setText(usd ? tr("File") : tr("Files (#### is the frame)"));

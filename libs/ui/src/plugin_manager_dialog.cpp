@@ -200,8 +200,8 @@ void PluginManagerDialog::showDetails(int row) {
     if (!info.version.empty())
         html += line(tr("Version:"), tr("%1 (compatible with %2 and later)")
                                          .arg(esc(info.version), esc(info.compatVersion)));
-    // apiVersion 0: the metadata could not be read, so the range is unknown.
-    if (info.apiVersion > 0)
+    // No version: the metadata could not be read, so the range is unknown.
+    if (!info.version.empty())
         html += line(tr("Plug-in API:"), tr("%1 to %2 (this Fourveo: %3)")
                                              .arg(info.compatApiVersion)
                                              .arg(info.apiVersion)

@@ -67,6 +67,8 @@ private:
 
     const doc::Scene &m_scene;
     QString m_sceneFile;
+    QString m_defaultObjPath;
+    QString m_defaultUsdPath;
     QComboBox *m_type;
     QLabel *m_patternLabel;
     QLabel *m_jobsLabel;

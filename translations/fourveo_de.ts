@@ -431,7 +431,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+90"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+91"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -482,12 +482,12 @@
     </message>
     <message>
         <location line="+84"/>
-        <location line="+302"/>
+        <location line="+303"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-294"/>
+        <location line="-295"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -528,18 +528,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+404"/>
+        <location line="+410"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-403"/>
-        <location line="+427"/>
+        <location line="-409"/>
+        <location line="+433"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-421"/>
+        <location line="-427"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -560,15 +560,15 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+356"/>
+        <location line="+362"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-359"/>
-        <source>&amp;Export OBJ Sequence...</source>
-        <translation>OBJ-Sequenz &amp;exportieren...</translation>
+        <location line="-364"/>
+        <source>&amp;Export...</source>
+        <translation>&amp;Exportieren...</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -783,7 +783,12 @@
         <translation>&amp;Layout zurücksetzen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+2"/>
+        <source>&amp;Plug-in Manager...</source>
+        <translation>&amp;Plug-in-Manager...</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -1147,27 +1152,17 @@
 <context>
     <name>fourveo::ui::ExportDialog</name>
     <message>
-        <location filename="../libs/ui/src/export_dialog.cpp" line="+41"/>
-        <source>Export OBJ Sequence</source>
-        <translation>OBJ-Sequenz exportieren</translation>
-    </message>
-    <message>
-        <location line="+17"/>
+        <location filename="../libs/ui/src/export_dialog.cpp" line="+86"/>
         <source>Browse...</source>
         <translation>Durchsuchen...</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>Export To</source>
         <translation>Exportieren nach</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>OBJ files (*.obj)</source>
-        <translation>OBJ-Dateien (*.obj)</translation>
-    </message>
-    <message>
-        <location line="+9"/>
+        <location line="+15"/>
         <source>As set per shape</source>
         <translation>Wie je Form eingestellt</translation>
     </message>
@@ -1187,7 +1182,7 @@
         <translation>Projektion mit Schnitt</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Start frame</source>
         <translation>Startbild</translation>
     </message>
@@ -1202,27 +1197,60 @@
         <translation>Schrittweite</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-6"/>
+        <location line="+65"/>
         <source>Files (#### is the frame)</source>
         <translation>Dateien (#### ist die Bildnummer)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-57"/>
         <source>Geometry</source>
         <translation>Geometrie</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-7"/>
+        <location line="+65"/>
         <source>Frames at once</source>
         <translation>Bilder gleichzeitig</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-118"/>
+        <location line="+71"/>
         <source>Export</source>
         <translation>Exportieren</translation>
     </message>
     <message>
+        <location line="-51"/>
+        <source>OBJ sequence (one .obj per frame)</source>
+        <translation>OBJ-Sequenz (eine .obj je Bild)</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>USD (single .usda file)</source>
+        <translation>USD (eine einzige .usda-Datei)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>An OBJ sequence writes one file per frame with a shared .mtl; USD writes one .usda whose meshes are sampled at every frame.</source>
+        <translation>Eine OBJ-Sequenz schreibt eine Datei je Bild mit einer gemeinsamen .mtl; USD schreibt eine einzige .usda, deren Meshes in jedem Bild abgetastet sind.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>OBJ sequence (*.obj)</source>
+        <translation>OBJ-Sequenz (*.obj)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>USD ASCII (*.usda)</source>
+        <translation>USD ASCII (*.usda)</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>File type</source>
+        <translation>Dateityp</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Cancel Export</source>
         <translation>Export abbrechen</translation>
     </message>
@@ -1237,22 +1265,39 @@
         <translation>Bild %1 von %2 nicht gespeichert</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+5"/>
+        <source>Sampled frame %1 of %2</source>
+        <translation>Bild %1 von %2 abgetastet</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Threads per frame</source>
+        <translation>Threads je Bild</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>The file name must end in .obj.</source>
         <translation>Der Dateiname muss auf .obj enden.</translation>
     </message>
     <message>
         <location line="+8"/>
+        <location line="+38"/>
         <source>The end frame comes before the start frame.</source>
         <translation>Das Endbild liegt vor dem Startbild.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-32"/>
         <source>Several frames need #### in the file name for the frame number.</source>
         <translation>Bei mehreren Bildern muss der Dateiname #### für die Bildnummer enthalten.</translation>
     </message>
     <message numerus="yes">
         <location line="+15"/>
+        <location line="+37"/>
         <source>Exporting %n frame(s)...</source>
         <translation>
             <numerusform>%n Bild wird exportiert...</numerusform>
@@ -1260,7 +1305,32 @@
         </translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-28"/>
+        <source>The file name must end in .usda.</source>
+        <translation>Der Dateiname muss auf .usda enden.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 is a folder; give the name of the .usda file.</source>
+        <translation>%1 ist ein Ordner; geben Sie den Namen der .usda-Datei an.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: cannot create the folder.</source>
+        <translation>%1: Der Ordner kann nicht angelegt werden.</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Cancelled: no file written.</source>
+        <translation>Abgebrochen: keine Datei geschrieben.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Exported %1 frames to %2.</source>
+        <translation>%1 Bilder nach %2 exportiert.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Cancelled: %1 of %2 frames written, no partial file left.</source>
         <translation>Abgebrochen: %1 von %2 Bildern geschrieben, keine unvollständige Datei zurückgelassen.</translation>
     </message>
@@ -1495,7 +1565,7 @@
 <context>
     <name>fourveo::ui::Keying</name>
     <message>
-        <location filename="../libs/ui/src/keying.cpp" line="+87"/>
+        <location filename="../libs/ui/src/keying.cpp" line="+77"/>
         <source>Nothing selected to key.</source>
         <translation>Nichts ausgewählt, das geschlüsselt werden könnte.</translation>
     </message>
@@ -1640,6 +1710,157 @@
     </message>
 </context>
 <context>
+    <name>fourveo::ui::PluginManagerDialog</name>
+    <message>
+        <location filename="../libs/ui/src/plugin_manager_dialog.cpp" line="+59"/>
+        <source>Plug-in Manager</source>
+        <translation>Plug-in-Manager</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Load</source>
+        <translation>Laden</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Id</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+120"/>
+        <source>(unnamed)</source>
+        <translation>(ohne Namen)</translation>
+    </message>
+    <message>
+        <location line="-110"/>
+        <source>This plug-in cannot load: %1</source>
+        <translation>Dieses Plug-in kann nicht geladen werden: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Load this plug-in when Fourveo starts</source>
+        <translation>Dieses Plug-in beim Start von Fourveo laden</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Changes take effect the next time Fourveo starts: a loaded plug-in cannot be unloaded while a scene may use its shapes.</source>
+        <translation>Änderungen wirken beim nächsten Start von Fourveo: Ein geladenes Plug-in kann nicht entladen werden, solange eine Szene seine Formen verwenden könnte.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No plug-in files were found. Fourveo looks in the folders of FOURVEO_PLUGIN_PATH and in its own plug-in folder.</source>
+        <translation>Es wurden keine Plug-in-Dateien gefunden. Fourveo sucht in den Ordnern von FOURVEO_PLUGIN_PATH und in seinem eigenen Plug-in-Ordner.</translation>
+    </message>
+    <message>
+        <location line="+57"/>
+        <source>Loaded</source>
+        <translation>Geladen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Loaded; disabled from the next start</source>
+        <translation>Geladen; ab dem nächsten Start deaktiviert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Disabled; loads at the next start</source>
+        <translation>Deaktiviert; wird beim nächsten Start geladen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Disabled</source>
+        <translation>Deaktiviert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Refused: %1</source>
+        <translation>Abgelehnt: %1</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Version:</source>
+        <translation>Version:</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 (compatible with %2 and later)</source>
+        <translation>%1 (kompatibel mit %2 und neuer)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Plug-in API:</source>
+        <translation>Plug-in-API:</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 to %2 (this Fourveo: %3)</source>
+        <translation>%1 bis %2 (dieses Fourveo: %3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>File:</source>
+        <translation>Datei:</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>shape generators: %1</source>
+        <translation>Formgeneratoren: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>importers: %1</source>
+        <translation>Importer: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>exporters: %1</source>
+        <translation>Exporter: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+3"/>
+        <source>Provides:</source>
+        <translation>Bietet:</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>known once it is loaded</source>
+        <translation>bekannt, sobald es geladen ist</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+3"/>
+        <source>Status:</source>
+        <translation>Status:</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::ui::PreferencesDialog</name>
     <message>
         <location filename="../libs/ui/src/preferences_dialog.cpp" line="+20"/>
@@ -1725,7 +1946,7 @@
 <context>
     <name>fourveo::ui::SequenceExportJob</name>
     <message>
-        <location filename="../libs/ui/src/sequence_export_job.cpp" line="+38"/>
+        <location filename="../libs/ui/src/sequence_export_job.cpp" line="+39"/>
         <source>frame %1: %2</source>
         <translation>Bild %1: %2</translation>
     </message>

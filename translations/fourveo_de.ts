@@ -1325,17 +1325,13 @@
         <translation>Abgebrochen: keine Datei geschrieben.</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Exported %1 frames to %2.</source>
-        <translation>%1 Bilder nach %2 exportiert.</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>Cancelled: %1 of %2 frames written, no partial file left.</source>
         <translation>Abgebrochen: %1 von %2 Bildern geschrieben, keine unvollständige Datei zurückgelassen.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-8"/>
+        <location line="+12"/>
         <source>Exported %1 of %2 frames to %3.</source>
         <translation>%1 von %2 Bildern nach %3 exportiert.</translation>
     </message>

@@ -153,7 +153,7 @@ private slots:
         QCOMPARE(sampleTimes(usda, "point3f[] points"), frames);
         QCOMPARE(sampleTimes(usda, "int[] faceVertexCounts"), frames);
         QCOMPARE(sampleTimes(usda, "int[] faceVertexIndices"), frames);
-        QVERIFY2(dialog.statusText().contains("Exported 4 frames to " + path),
+        QVERIFY2(dialog.statusText().contains("Exported 4 of 4 frames to " + path),
                  qPrintable(dialog.statusText()));
     }
 

@@ -287,7 +287,8 @@ void ExportDialog::onFinished(const SequenceExportSummary &summary) {
         if (summary.cancelled)
             text = tr("Cancelled: no file written.");
         else if (summary.errors.isEmpty())
-            text = tr("Exported %1 frames to %2.").arg(summary.written).arg(path);
+            text =
+                tr("Exported %1 of %2 frames to %3.").arg(summary.written).arg(m_total).arg(path);
         else
             text = summary.errors.join(QLatin1Char('\n'));
         m_status->setText(text);

@@ -1,0 +1,356 @@
+// The operator table and the four constructions.
+#include "star_kernel.h"
+#include "surface_features.h"
+#include "sweep.h"
+#include "text.h"
+
+#include <fourveo/modelling/operators.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fourveo::modelling {
+
+using detail::fail;
+using detail::Layer;
+using detail::number;
+using detail::point;
+using detail::SolidBuilder;
+
+namespace {
+
+double extentOf(const ClosedSurface &s) {
+    Vec3 lo = s.positions[0], hi = lo;
+    for (const Vec3 &p : s.positions) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    return (hi - lo).norm();
+}
+
+Vec4 lift(const Vec3 &p, double w) {
+    return Vec4(p.x(), p.y(), p.z(), w);
+}
+
+Layer addLayer(SolidBuilder &b, const ClosedSurface &s, double w) {
+    Layer layer(s.positions.size());
+    for (std::size_t v = 0; v < layer.size(); ++v)
+        layer[v] = b.addVertex(lift(s.positions[v], w));
+    return layer;
+}
+
+void addSharpEdges(SolidBuilder &b, const detail::SurfaceFeatures &f, const Layer &layer) {
+    for (const auto &e : f.sharpEdges)
+        b.addEdge(layer[e[0]], layer[e[1]]);
+}
+
+// The caps of prism and pyramid are the solid coned from a point of its kernel.
+bool capCentre(const char *what, const ClosedSurface &s, const detail::SurfaceFeatures &f,
+               Vec3 &centre, std::string *error) {
+    const detail::KernelPoint k = detail::starCentre(s, f.faceNormals);
+    if (!(k.margin > 1e-7 * extentOf(s)))
+        return fail(error,
+                    std::string(what) +
+                        " needs a star-shaped solid for its cap (a point inside that sees "
+                        "every face from inside), and this one has none: the best point, " +
+                        point(k.point) + ", sees a face " + number(-k.margin) +
+                        " from its back; spin and product with a circle take any closed mesh");
+    centre = k.point;
+    return true;
+}
+
+sdk::ParameterSpec numberSpec(const char *id, const char *label, const char *description,
+                              double value, double minimum, double maximum) {
+    sdk::ParameterSpec p;
+    p.id = id;
+    p.label = label;
+    p.description = description;
+    p.type = sdk::ParameterType::Double;
+    p.defaultValue = value;
+    p.minimum = minimum;
+    p.maximum = maximum;
+    return p;
+}
+
+sdk::ParameterSpec segmentsSpec() {
+    sdk::ParameterSpec p = numberSpec(
+        "segments", "Segments", "steps around the full turn (more: rounder, heavier)", 32, 3, 4096);
+    p.type = sdk::ParameterType::Int;
+    return p;
+}
+
+// The plane that stays fixed; the remaining axis turns into w.
+sdk::ParameterSpec planeSpec(const char *description) {
+    sdk::ParameterSpec p;
+    p.id = "plane";
+    p.label = "Axis plane";
+    p.description = description;
+    p.type = sdk::ParameterType::Choice;
+    p.choices = {"xy", "yz", "zx"};
+    p.defaultText = "xy";
+    return p;
+}
+
+struct Turning {
+    int axis; // the coordinate that turns into w: z for xy, x for yz, y for zx
+    const char *plane;
+};
+
+Turning turningOf(const sdk::ResolvedParameters &params) {
+    const std::string &plane = params.text("plane");
+    if (plane == "yz")
+        return {0, "yz"};
+    if (plane == "zx")
+        return {1, "zx"};
+    return {2, "xy"};
+}
+
+const char *axisName(int axis) {
+    return axis == 0 ? "x" : axis == 1 ? "y" : "z";
+}
+
+// The solid turned a full circle around the plane where coordinate `axis` equals `centre`:
+// a vertex at signed distance rho from that plane traces (..., centre + rho cos θ, ...,
+// rho sin θ). Vertices with rho = 0 stay put (one vertex for every step).
+void revolve(SolidBuilder &b, const ClosedSurface &s, const detail::SurfaceFeatures &f, int axis,
+             double centre, const std::vector<double> &rho, int segments, bool positiveSide) {
+    const std::size_t n = s.positions.size();
+    std::vector<Layer> layers(segments, Layer(n));
+    for (std::size_t v = 0; v < n; ++v) {
+        if (rho[v] == 0.0) {
+            const Index fixed = b.addVertex(lift(s.positions[v], 0.0));
+            for (auto &layer : layers)
+                layer[v] = fixed;
+        }
+    }
+    for (int k = 0; k < segments; ++k) {
+        const double angle = 2.0 * M_PI * k / segments;
+        const double c = std::cos(angle), sn = std::sin(angle);
+        for (std::size_t v = 0; v < n; ++v) {
+            if (rho[v] == 0.0)
+                continue;
+            Vec3 p = s.positions[v];
+            p[axis] = centre + rho[v] * c;
+            layers[k][v] = b.addVertex(lift(p, rho[v] * sn));
+        }
+    }
+    std::vector<int> cells(f.regionCount);
+    for (int r = 0; r < f.regionCount; ++r)
+        cells[r] = b.addCell();
+    // Near θ = 0 a step from layer k to k + 1 moves a point on the positive side toward +w,
+    // like the prism's sweep, so the same winding is outward there (mirrored on the other side).
+    for (int k = 0; k < segments; ++k)
+        for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+            b.setCell(cells[f.region[t]]);
+            b.sweep(t, layers[k], layers[(k + 1) % segments], positiveSide);
+        }
+    // Each corner off the axis traces a circle.
+    for (std::size_t v = 0; v < n; ++v) {
+        if (!f.corner[v] || rho[v] == 0.0)
+            continue;
+        std::vector<Index> loop;
+        for (int k = 0; k < segments; ++k)
+            loop.push_back(layers[k][v]);
+        loop.push_back(layers[0][v]);
+        b.addPolyline(loop);
+    }
+}
+
+bool prism(const TriMesh3 &surface, const sdk::ResolvedParameters &params, TetMesh4 &out,
+           std::string *error) {
+    ClosedSurface s;
+    if (!closedSurface(surface, s, error))
+        return false;
+    const auto f = detail::analyseSurface(s);
+    Vec3 centre;
+    if (!capCentre("prism", s, f, centre, error))
+        return false;
+    const double height = params.number("height");
+    const double w0 = params.flag("centred") ? -0.5 * height : 0.0, w1 = w0 + height;
+
+    SolidBuilder b(s);
+    const Layer bottom = addLayer(b, s, w0), top = addLayer(b, s, w1);
+    const Index bottomCentre = b.addVertex(lift(centre, w0));
+    const Index topCentre = b.addVertex(lift(centre, w1));
+    b.addCell();
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+        b.cone(bottomCentre, t, bottom, true); // outward normal −w
+    b.addCell();
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+        b.cone(topCentre, t, top, false); // outward normal +w
+    std::vector<int> cells(f.regionCount);
+    for (int r = 0; r < f.regionCount; ++r)
+        cells[r] = b.addCell();
+    for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+        b.setCell(cells[f.region[t]]);
+        b.sweep(t, bottom, top, true);
+    }
+    addSharpEdges(b, f, bottom);
+    addSharpEdges(b, f, top);
+    for (std::size_t v = 0; v < s.positions.size(); ++v)
+        if (f.corner[v])
+            b.addEdge(bottom[v], top[v]);
+    return b.finish("the prism", out, error);
+}
+
+bool pyramid(const TriMesh3 &surface, const sdk::ResolvedParameters &params, TetMesh4 &out,
+             std::string *error) {
+    ClosedSurface s;
+    if (!closedSurface(surface, s, error))
+        return false;
+    const auto f = detail::analyseSurface(s);
+    Vec3 centre;
+    if (!capCentre("pyramid", s, f, centre, error))
+        return false;
+    const Vec3 offset(params.number("apex_x"), params.number("apex_y"), params.number("apex_z"));
+
+    SolidBuilder b(s);
+    const Layer base = addLayer(b, s, 0.0);
+    const Index baseCentre = b.addVertex(lift(centre, 0.0));
+    const Index apex = b.addVertex(lift(s.centroid + offset, params.number("height")));
+    b.addCell();
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+        b.cone(baseCentre, t, base, true); // outward normal −w
+    std::vector<int> cells(f.regionCount);
+    for (int r = 0; r < f.regionCount; ++r)
+        cells[r] = b.addCell();
+    for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+        b.setCell(cells[f.region[t]]);
+        b.cone(apex, t, base, false);
+    }
+    addSharpEdges(b, f, base);
+    for (std::size_t v = 0; v < s.positions.size(); ++v)
+        if (f.corner[v])
+            b.addEdge(base[v], apex);
+    return b.finish("the pyramid", out, error);
+}
+
+bool spin(const TriMesh3 &surface, const sdk::ResolvedParameters &params, TetMesh4 &out,
+          std::string *error) {
+    ClosedSurface s;
+    if (!closedSurface(surface, s, error))
+        return false;
+    const Turning turning = turningOf(params);
+    const int axis = turning.axis;
+    const double tolerance = 1e-9 * extentOf(s);
+    double lo = s.positions[0][axis], hi = lo;
+    for (const Vec3 &p : s.positions) {
+        lo = std::min(lo, p[axis]);
+        hi = std::max(hi, p[axis]);
+    }
+    if (lo < -tolerance && hi > tolerance)
+        return fail(error, std::string("spin: the solid crosses the ") + turning.plane +
+                               " plane, the axis of the spin: its " + axisName(axis) +
+                               " runs from " + number(lo) + " to " + number(hi) +
+                               "; move it to one side (touching the plane is fine)");
+    // Points within the tolerance lie on the plane: they stay fixed as the solid turns.
+    std::vector<double> rho(s.positions.size());
+    for (std::size_t v = 0; v < rho.size(); ++v)
+        rho[v] = std::abs(s.positions[v][axis]) <= tolerance ? 0.0 : s.positions[v][axis];
+    const auto f = detail::analyseSurface(s);
+    SolidBuilder b(s);
+    revolve(b, s, f, axis, 0.0, rho, params.integer("segments"), hi > tolerance);
+    return b.finish("the spin", out, error);
+}
+
+bool circleProduct(const TriMesh3 &surface, const sdk::ResolvedParameters &params, TetMesh4 &out,
+                   std::string *error) {
+    ClosedSurface s;
+    if (!closedSurface(surface, s, error))
+        return false;
+    const Turning turning = turningOf(params);
+    const int axis = turning.axis;
+    const double radius = params.number("radius");
+    const double centre = s.centroid[axis];
+    double reach = 0.0; // how far the solid reaches from its centre toward the axis
+    for (const Vec3 &p : s.positions)
+        reach = std::max(reach, centre - p[axis]);
+    if (!(radius > reach))
+        return fail(error, "radius: " + number(radius) +
+                               " is too small: it must exceed the solid's reach from its centre "
+                               "toward the axis (" +
+                               std::string(axisName(axis)) + " from " + number(centre) +
+                               " down to " + number(centre - reach) + ", " + number(reach) +
+                               "), or the solid would cross the axis of the circle");
+    std::vector<double> rho(s.positions.size());
+    for (std::size_t v = 0; v < rho.size(); ++v)
+        rho[v] = radius + (s.positions[v][axis] - centre);
+    const auto f = detail::analyseSurface(s);
+    SolidBuilder b(s);
+    revolve(b, s, f, axis, centre, rho, params.integer("segments"), true);
+    return b.finish("the product with a circle", out, error);
+}
+
+std::vector<Operator> makeOperators() {
+    std::vector<Operator> list;
+
+    sdk::ParameterSpec centred;
+    centred.id = "centred";
+    centred.label = "Centred";
+    centred.description = "from w = -height/2 to height/2 (off: from w = 0 to height)";
+    centred.type = sdk::ParameterType::Bool;
+    centred.defaultValue = 1.0;
+    // An oblique prism (product with a slanted segment) is this prism sheared along w, which the
+    // object's transform already offers (shear hxw, hyw, hzw): no second entry for it.
+    list.push_back({"prism",
+                    "Prism (product with a segment)",
+                    "Extrudes the solid along w: the solid × a segment. Needs a star-shaped solid "
+                    "for the two caps.",
+                    {numberSpec("height", "Height", "length along w", 1.0, 1e-6, 1e6), centred},
+                    &prism});
+    list.push_back(
+        {"pyramid",
+         "Pyramid",
+         "Cones the solid (at w = 0) to an apex at w = height above its centroid. Needs a "
+         "star-shaped solid for the base.",
+         {numberSpec("height", "Height", "the apex's w", 1.0, 1e-6, 1e6),
+          numberSpec("apex_x", "Apex offset x", "the apex's x minus the solid's centroid's", 0.0,
+                     -1e6, 1e6),
+          numberSpec("apex_y", "Apex offset y", "the apex's y minus the solid's centroid's", 0.0,
+                     -1e6, 1e6),
+          numberSpec("apex_z", "Apex offset z", "the apex's z minus the solid's centroid's", 0.0,
+                     -1e6, 1e6)},
+         &pyramid});
+    list.push_back(
+        {"spin",
+         "Spin",
+         "Revolves the solid a full turn around a plane through the origin; the third "
+         "axis turns into w. The solid must lie on one side of the plane (it may touch "
+         "it).",
+         {planeSpec("the fixed plane: xy turns z into w, yz turns x, zx turns y"), segmentsSpec()},
+         &spin});
+    list.push_back({"circle_product",
+                    "Product with a circle",
+                    "The solid × a circle: the solid revolved around a plane at distance radius "
+                    "from its centroid (a ball gives a spheritorus), centred on the solid.",
+                    {numberSpec("radius", "Radius", "from the solid's centroid to the axis plane",
+                                2.0, 1e-6, 1e6),
+                     planeSpec("the plane of the axis: xy turns z into w, yz turns x, zx turns y"),
+                     segmentsSpec()},
+                    &circleProduct});
+    return list;
+}
+
+} // namespace
+
+const std::vector<Operator> &operators() {
+    static const std::vector<Operator> list = makeOperators();
+    return list;
+}
+
+const Operator *findOperator(std::string_view id) {
+    for (const auto &op : operators())
+        if (op.id == id)
+            return &op;
+    return nullptr;
+}
+
+bool applyOperator(const Operator &op, const TriMesh3 &surface, const sdk::ParameterValues &values,
+                   TetMesh4 &out, std::string *error) {
+    sdk::ResolvedParameters resolved;
+    if (!sdk::resolveParameters(op.parameters, values, resolved, error))
+        return false;
+    return op.apply(surface, resolved, out, error);
+}
+
+} // namespace fourveo::modelling

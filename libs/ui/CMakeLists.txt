@@ -8,5 +8,5 @@ file(GLOB FOURVEO_UI_SOURCES CONFIGURE_DEPENDS
 fourveo_add_library(ui
     SOURCES ${FOURVEO_UI_SOURCES}
     PUBLIC_LIBS fourveo_document fourveo_sdk Qt6::Widgets
-    PRIVATE_LIBS fourveo_viz)
+    PRIVATE_LIBS fourveo_viz fourveo_modelling)
 set_target_properties(fourveo_ui PROPERTIES AUTOMOC ON)

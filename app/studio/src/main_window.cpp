@@ -14,6 +14,7 @@
 #include <fourveo/ui/graph_editor.h>
 #include <fourveo/ui/keying.h>
 #include <fourveo/ui/keymap_shortcuts.h>
+#include <fourveo/ui/make_4d_dialog.h>
 #include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/preferences_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
@@ -450,6 +451,16 @@ void MainWindow::buildCreateMenu() {
                               });
         prop->setStatusTip(tr("Adds a 3D prop (a triangle mesh) to the 3D world"));
     }
+    // Prism, pyramid, spin and product with a circle of a 3D object or a 3D mesh file.
+    QAction *make4d = create->addAction(tr("4D Shape from &3D..."), this, [this] {
+        ui::Make4dDialog dialog(m_scene, m_selection, m_plugins, m_selection.current(), this);
+        if (dialog.exec() == QDialog::Accepted)
+            statusBar()->showMessage(
+                tr("Created %1").arg(fromStd(m_scene.node(dialog.createdNode())->name())));
+    });
+    make4d->setObjectName(QStringLiteral("make4dAction"));
+    make4d->setStatusTip(tr("Makes a 4D solid from a closed 3D mesh: prism, pyramid, spin or "
+                            "product with a circle"));
 }
 
 void MainWindow::buildAnimateMenu() {

@@ -1,16 +1,12 @@
 #include "channel_box_shape.h"
+#include "parameter_field.h"
 
 #include <fourveo/document/node.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/value_commands.h>
 #include <fourveo/sdk/plugin_registry.h>
 
-#include <QCheckBox>
-#include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QFormLayout>
-#include <QSignalBlocker>
-#include <QSpinBox>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -18,9 +14,6 @@
 namespace fourveo::ui {
 
 namespace {
-
-/// Range of a number the generator does not bound (or that has no declaration).
-constexpr double kUnbounded = 1e6;
 
 const doc::Node *generatedShape(const doc::Scene &scene, doc::NodeId id) {
     const doc::Node *node = id == doc::kNoNode ? nullptr : scene.node(id);
@@ -124,52 +117,8 @@ void ShapeParameterEditor::rebuild() {
     auto *form = new QFormLayout(m_fields);
     form->setContentsMargins(0, 0, 0, 0);
     for (const sdk::ParameterSpec &spec : m_specs) {
-        const bool bounded = spec.minimum < spec.maximum;
-        const double low = bounded ? spec.minimum : -kUnbounded;
-        const double high = bounded ? spec.maximum : kUnbounded;
-        QWidget *widget = nullptr;
-        switch (spec.type) {
-        case sdk::ParameterType::Double: {
-            auto *box = new QDoubleSpinBox(m_fields);
-            box->setDecimals(4);
-            box->setRange(low, high);
-            box->setSingleStep(0.1);
-            box->setKeyboardTracking(false); // one edit when the typing ends, not per key
-            connect(box, &QDoubleSpinBox::valueChanged, this,
-                    [this, spec](double value) { apply(spec, value); });
-            widget = box;
-            break;
-        }
-        case sdk::ParameterType::Int: {
-            auto *box = new QSpinBox(m_fields);
-            box->setRange(int(low), int(high));
-            box->setKeyboardTracking(false);
-            connect(box, &QSpinBox::valueChanged, this,
-                    [this, spec](int value) { apply(spec, value); });
-            widget = box;
-            break;
-        }
-        case sdk::ParameterType::Bool: {
-            auto *box = new QCheckBox(m_fields);
-            connect(box, &QCheckBox::clicked, this,
-                    [this, spec](bool on) { apply(spec, on ? 1.0 : 0.0); });
-            widget = box;
-            break;
-        }
-        case sdk::ParameterType::Choice: {
-            auto *box = new QComboBox(m_fields);
-            for (const std::string &choice : spec.choices)
-                box->addItem(QString::fromStdString(choice));
-            connect(box, &QComboBox::activated, this,
-                    [this, spec](int index) { apply(spec, index); });
-            widget = box;
-            break;
-        }
-        case sdk::ParameterType::String:
-            break;
-        }
-        widget->setObjectName(QString::fromStdString("param_" + spec.id));
-        widget->setToolTip(QString::fromStdString(spec.description));
+        QWidget *widget = createParameterField(spec, m_fields, this,
+                                               [this, spec](double value) { apply(spec, value); });
         form->addRow(QString::fromStdString(spec.label), widget);
         m_widgets.push_back(widget);
     }
@@ -186,16 +135,7 @@ void ShapeParameterEditor::showValues() {
     for (std::size_t i = 0; i < m_specs.size(); ++i) {
         const auto it = values.find(m_specs[i].id);
         const double value = it == values.end() ? m_specs[i].defaultValue : it->second;
-        QWidget *widget = m_widgets[i];
-        const QSignalBlocker blocker(widget);
-        if (auto *box = qobject_cast<QDoubleSpinBox *>(widget))
-            box->setValue(value);
-        else if (auto *box = qobject_cast<QSpinBox *>(widget))
-            box->setValue(int(value));
-        else if (auto *box = qobject_cast<QCheckBox *>(widget))
-            box->setChecked(value != 0.0);
-        else if (auto *box = qobject_cast<QComboBox *>(widget))
-            box->setCurrentIndex(int(value));
+        showParameterValue(m_widgets[i], value);
     }
 }
 

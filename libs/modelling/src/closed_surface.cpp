@@ -4,6 +4,8 @@
 
 #include <fourveo/modelling/operators.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <map>

@@ -124,8 +124,17 @@ void revolve(SolidBuilder &b, const ClosedSurface &s, const detail::SurfaceFeatu
         }
     }
     for (int k = 0; k < segments; ++k) {
-        const double angle = 2.0 * M_PI * k / segments;
-        const double c = std::cos(angle), sn = std::sin(angle);
+        // Quarter turns exactly, so a layer at a half turn lies in w = 0 like layer 0.
+        double c, sn;
+        if ((4 * k) % segments == 0) {
+            const int quarter = 4 * k / segments;
+            c = quarter == 0 ? 1.0 : quarter == 2 ? -1.0 : 0.0;
+            sn = quarter == 1 ? 1.0 : quarter == 3 ? -1.0 : 0.0;
+        } else {
+            const double angle = 2.0 * kPi * k / segments;
+            c = std::cos(angle);
+            sn = std::sin(angle);
+        }
         for (std::size_t v = 0; v < n; ++v) {
             if (rho[v] == 0.0)
                 continue;

@@ -1,5 +1,7 @@
 #include "surface_features.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -38,7 +40,7 @@ SurfaceFeatures analyseSurface(const ClosedSurface &surface, double sharpDegrees
         }
     std::sort(uses.begin(), uses.end(),
               [](const Use &x, const Use &y) { return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi; });
-    const double cosSharp = std::cos(sharpDegrees * M_PI / 180.0);
+    const double cosSharp = std::cos(sharpDegrees * kPi / 180.0);
     std::vector<int> parent(T.size());
     std::iota(parent.begin(), parent.end(), 0);
     std::vector<int> sharpDegree(P.size(), 0);

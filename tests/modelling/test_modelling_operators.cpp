@@ -1,0 +1,491 @@
+// The 3D-to-4D operators: every result is a closed, outward, conforming solid with the 4-volume of
+// its closed form, its slices between the caps are the input solid, and inputs that bound no solid
+// (open, non-manifold, inconsistently wound) or do not suit an operator are refused with a message
+// saying why.
+#include "trimesh_measure.h"
+
+#include <fourveo/mesh/slice.h>
+#include <fourveo/mesh/validate.h>
+#include <fourveo/modelling/operators.h>
+
+#include <QtTest>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+using namespace fourveo;
+using modelling::applyOperator;
+using modelling::findOperator;
+
+namespace {
+
+using Voxel = std::array<int, 3>;
+
+// The surface of a union of cubes of side `size` on a grid (lower corner at offset + size·cell):
+// one quad per face between a filled and an empty cell, counter-clockwise seen from outside.
+// Shared grid corners are one vertex, so the surface is conforming (no T-junctions).
+TriMesh3 voxels(const std::vector<Voxel> &cells, double size = 1.0,
+                const Vec3 &offset = Vec3::Zero()) {
+    const std::set<Voxel> filled(cells.begin(), cells.end());
+    TriMesh3 mesh;
+    std::map<Voxel, Index> corners;
+    auto corner = [&](const Voxel &c) {
+        auto [it, inserted] = corners.emplace(c, Index(mesh.positions.size()));
+        if (inserted)
+            mesh.positions.push_back(offset + size * Vec3(c[0], c[1], c[2]));
+        return it->second;
+    };
+    for (const Voxel &cell : cells)
+        for (int axis = 0; axis < 3; ++axis)
+            for (int side : {-1, 1}) {
+                Voxel next = cell;
+                next[axis] += side;
+                if (filled.count(next))
+                    continue;
+                const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+                std::array<Index, 4> quad;
+                const int du[4] = {0, 1, 1, 0}, dv[4] = {0, 0, 1, 1};
+                for (int i = 0; i < 4; ++i) {
+                    Voxel c = cell;
+                    c[axis] += side > 0 ? 1 : 0;
+                    c[u] += du[i];
+                    c[v] += dv[i];
+                    quad[i] = corner(c);
+                }
+                if (side < 0) // e_u × e_v = e_axis: reverse for the face looking down the axis
+                    std::swap(quad[1], quad[3]);
+                mesh.triangles.push_back({quad[0], quad[1], quad[2]});
+                mesh.triangles.push_back({quad[0], quad[2], quad[3]});
+            }
+    return mesh;
+}
+
+// The cube [−1, 1]³ moved by `offset`: 8 vertices, 12 triangles, volume 8.
+TriMesh3 cube(const Vec3 &offset = Vec3::Zero()) {
+    return voxels({{0, 0, 0}}, 2.0, offset - Vec3(1, 1, 1));
+}
+
+// An icosahedron subdivided twice (320 triangles) on the sphere of `radius` around `centre`.
+TriMesh3 icosphere(double radius = 1.0, const Vec3 &centre = Vec3::Zero()) {
+    const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+    std::vector<Vec3> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                           {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                           {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<std::array<Index, 3>> f = {
+        {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+        {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+        {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+    for (int level = 0; level < 2; ++level) {
+        std::map<std::pair<Index, Index>, Index> mid;
+        auto middle = [&](Index a, Index b) {
+            auto key = std::minmax(a, b);
+            auto [it, inserted] = mid.emplace(key, Index(p.size()));
+            if (inserted)
+                p.push_back(0.5 * (p[a] + p[b]));
+            return it->second;
+        };
+        std::vector<std::array<Index, 3>> next;
+        for (const auto &tri : f) {
+            const Index ab = middle(tri[0], tri[1]), bc = middle(tri[1], tri[2]),
+                        ca = middle(tri[2], tri[0]);
+            next.push_back({tri[0], ab, ca});
+            next.push_back({tri[1], bc, ab});
+            next.push_back({tri[2], ca, bc});
+            next.push_back({ab, bc, ca});
+        }
+        f = next;
+    }
+    TriMesh3 mesh;
+    for (const Vec3 &q : p)
+        mesh.positions.push_back(centre + radius * q.normalized());
+    mesh.triangles = f;
+    return mesh;
+}
+
+// A torus around the z axis (not star-shaped): major radius R, minor r, on a grid.
+TriMesh3 torus(double R, double r, int major = 24, int minor = 12) {
+    TriMesh3 mesh;
+    for (int i = 0; i < major; ++i)
+        for (int j = 0; j < minor; ++j) {
+            const double a = 2 * kPi * i / major, b = 2 * kPi * j / minor;
+            mesh.positions.push_back(Vec3((R + r * std::cos(b)) * std::cos(a),
+                                          (R + r * std::cos(b)) * std::sin(a), r * std::sin(b)));
+        }
+    auto at = [&](int i, int j) { return Index((i % major) * minor + (j % minor)); };
+    for (int i = 0; i < major; ++i)
+        for (int j = 0; j < minor; ++j) {
+            mesh.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+            mesh.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+    return mesh;
+}
+
+TriMesh3 flipped(TriMesh3 mesh) {
+    for (auto &t : mesh.triangles)
+        std::swap(t[1], t[2]);
+    return mesh;
+}
+
+// Every triangle with its own three corners, as an OBJ importer that splits at seams may give.
+TriMesh3 unwelded(const TriMesh3 &mesh) {
+    TriMesh3 out;
+    for (const auto &t : mesh.triangles) {
+        const Index base = Index(out.positions.size());
+        for (Index v : t)
+            out.positions.push_back(mesh.positions[v]);
+        out.triangles.push_back({base, base + 1, base + 2});
+    }
+    return out;
+}
+
+double volume3(const TriMesh3 &mesh) {
+    return test::measureTriMesh(mesh).volume;
+}
+
+TetMesh4 apply(const char *op, const TriMesh3 &surface, const sdk::ParameterValues &values = {}) {
+    TetMesh4 out;
+    std::string error;
+    const auto *o = findOperator(op);
+    if (!o)
+        qFatal("no operator %s", op);
+    if (!applyOperator(*o, surface, values, out, &error))
+        qWarning("%s failed: %s", op, error.c_str());
+    return out;
+}
+
+std::string refusal(const char *op, const TriMesh3 &surface,
+                    const sdk::ParameterValues &values = {}) {
+    TetMesh4 out;
+    std::string error;
+    if (applyOperator(*findOperator(op), surface, values, out, &error))
+        return "(accepted)";
+    return error;
+}
+
+// Closed, oriented, outward, no flat tetrahedra, and the 4-volume within `tolerance` (relative).
+void verifySolid(const TetMesh4 &mesh, double volume, double tolerance = 1e-12) {
+    const MeshReport r = validateMesh(mesh);
+    QVERIFY2(r.valid(),
+             qPrintable(QStringLiteral("closed %1 (%2 boundary, %3 non-manifold), oriented %4, "
+                                       "degenerate %5, volume %6")
+                            .arg(r.closed)
+                            .arg(r.boundaryFaces)
+                            .arg(r.nonManifoldFaces)
+                            .arg(r.oriented)
+                            .arg(r.degenerateTets)
+                            .arg(r.volume)));
+    if (std::abs(r.volume - volume) > tolerance * volume)
+        QFAIL(qPrintable(QStringLiteral("4-volume %1, expected %2")
+                             .arg(r.volume, 0, 'g', 17)
+                             .arg(volume, 0, 'g', 17)));
+}
+
+void verifySlice(const TetMesh4 &mesh, double w, double volume, double tolerance = 1e-12) {
+    SliceOptions options;
+    options.w = w;
+    const test::TriMeshMeasure m = test::measureTriMesh(slice(mesh, Mat5::Identity(), options));
+    QVERIFY2(m.watertight, m.summary().c_str());
+    QVERIFY2(m.outward(), m.summary().c_str());
+    if (std::abs(m.volume - volume) > tolerance * volume)
+        QFAIL(qPrintable(QStringLiteral("slice at w = %1: volume %2, expected %3")
+                             .arg(w)
+                             .arg(m.volume, 0, 'g', 17)
+                             .arg(volume, 0, 'g', 17)));
+}
+
+bool contains(const std::string &text, const char *part) {
+    return text.find(part) != std::string::npos;
+}
+
+// The 4-volume of a polyhedral revolution with n steps, for inputs whose faces sweep flat pieces
+// (axis-aligned boxes): each circle of radius ρ becomes a regular n-gon, so Pappus' 2π becomes
+// n·sin(2π/n).
+double polygonFactor(int n) {
+    return n * std::sin(2 * kPi / n) / (2 * kPi);
+}
+
+// The L: two long arms meeting at the cell (0, 0, 0). Its centroid lies outside the kernel (the
+// corner cube), so the cap needs the linear programme.
+TriMesh3 longL() {
+    std::vector<Voxel> cells;
+    for (int i = 0; i < 5; ++i)
+        cells.push_back({i, 0, 0});
+    for (int j = 1; j < 5; ++j)
+        cells.push_back({0, j, 0});
+    return voxels(cells);
+}
+
+// A ring of eight cubes around an empty one: a torus, not star-shaped, of volume 8.
+TriMesh3 voxelRing(const Vec3 &offset = Vec3::Zero()) {
+    std::vector<Voxel> cells;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (i != 1 || j != 1)
+                cells.push_back({i, j, 0});
+    return voxels(cells, 1.0, offset);
+}
+
+} // namespace
+
+class TestModellingOperators : public QObject {
+    Q_OBJECT
+private slots:
+    void tableListsEachOperatorOnceWithDeclaredParameters() {
+        std::set<std::string> ids;
+        for (const auto &op : modelling::operators()) {
+            QVERIFY(ids.insert(op.id).second);
+            QVERIFY(!op.label.empty() && !op.description.empty() && op.apply);
+            QCOMPARE(findOperator(op.id), &op);
+        }
+        QCOMPARE(ids, (std::set<std::string>{"prism", "pyramid", "spin", "circle_product"}));
+        QVERIFY(findOperator("nothing") == nullptr);
+        // The product with a segment is the prism (an oblique one is the prism sheared along w).
+        QVERIFY(contains(findOperator("prism")->label, "product with a segment"));
+        const auto &spin = findOperator("spin")->parameters;
+        QCOMPARE(spin.size(), std::size_t(2));
+        QCOMPARE(spin[0].id, std::string("plane"));
+        QCOMPARE(spin[0].choices, (std::vector<std::string>{"xy", "yz", "zx"}));
+        QCOMPARE(spin[1].id, std::string("segments"));
+        QCOMPARE(spin[1].minimum, 3.0);
+    }
+
+    void badParameterIsRefusedByName() {
+        const std::string error = refusal("prism", cube(), {{"height", "-1"}});
+        QVERIFY2(contains(error, "height"), error.c_str());
+        const std::string plane = refusal("spin", cube(Vec3(0, 0, 2)), {{"plane", "xw"}});
+        QVERIFY2(contains(plane, "plane"), plane.c_str());
+    }
+
+    void prismOfTheCubeIsTheTesseract() {
+        const TetMesh4 mesh = apply("prism", cube(), {{"height", "2"}});
+        verifySolid(mesh, 16.0);
+        const MeshReport r = validateMesh(mesh);
+        QCOMPARE(r.boundsMin, Vec4(-1, -1, -1, -1));
+        QCOMPARE(r.boundsMax, Vec4(1, 1, 1, 1));
+        QCOMPARE(mesh.cellCount(), std::size_t(8)); // two caps and the six faces × the segment
+        // The tesseract's 32 edges: the cube's 12 at each cap and 8 along w, each of length 2.
+        QCOMPARE(mesh.polylineCount(), std::size_t(32));
+        for (std::size_t i = 0; i < mesh.polylineCount(); ++i) {
+            QCOMPARE(mesh.polylineOffsets[i + 1] - mesh.polylineOffsets[i], Index(2));
+            const Vec4 a = mesh.positions[mesh.polylineVertices[mesh.polylineOffsets[i]]];
+            const Vec4 b = mesh.positions[mesh.polylineVertices[mesh.polylineOffsets[i] + 1]];
+            QCOMPARE((a - b).norm(), 2.0);
+        }
+        verifySlice(mesh, 0.3, 8.0);
+        verifySlice(mesh, -0.99, 8.0);
+    }
+
+    void prismOfTheSphereHasVolumeTimesHeight() {
+        const TriMesh3 sphere = icosphere(1.0, Vec3(0.5, 0, 0));
+        const double v3 = volume3(sphere);
+        const TetMesh4 mesh = apply("prism", sphere, {{"height", "1.5"}, {"centred", "off"}});
+        verifySolid(mesh, v3 * 1.5);
+        const MeshReport r = validateMesh(mesh);
+        QCOMPARE(r.boundsMin.w(), 0.0);
+        QCOMPARE(r.boundsMax.w(), 1.5);
+        QCOMPARE(mesh.cellCount(), std::size_t(3)); // the caps and one smooth side
+        QCOMPARE(mesh.polylineCount(), std::size_t(0));
+        verifySlice(mesh, 0.2, v3);
+        verifySlice(mesh, 1.0, v3);
+    }
+
+    void prismOfAStarShapedSolidConesFromItsKernel() {
+        // The centroid of the L sees the inner faces of the arms from behind; the cap is coned
+        // from a point of the corner cube instead.
+        const TriMesh3 l = longL();
+        QCOMPARE(volume3(l), 9.0);
+        const TetMesh4 mesh = apply("prism", l, {{"height", "2"}});
+        verifySolid(mesh, 18.0);
+        verifySlice(mesh, 0.5, 9.0);
+        const TetMesh4 cone = apply("pyramid", l, {{"height", "2"}});
+        verifySolid(cone, 9.0 * 2.0 / 4.0);
+    }
+
+    void prismAndPyramidRefuseASolidThatIsNotStarShaped() {
+        for (const TriMesh3 &ring : {voxelRing(), torus(2.0, 0.5)}) {
+            for (const char *op : {"prism", "pyramid"}) {
+                const std::string error = refusal(op, ring);
+                QVERIFY2(contains(error, "star-shaped"), error.c_str());
+                QVERIFY2(contains(error, "spin and product with a circle take any closed mesh"),
+                         error.c_str());
+            }
+        }
+    }
+
+    void pyramidHasAQuarterOfVolumeTimesHeight() {
+        const TetMesh4 mesh = apply("pyramid", cube(), {{"height", "2"}});
+        verifySolid(mesh, 8.0 * 2.0 / 4.0);
+        QCOMPARE(mesh.cellCount(), std::size_t(7));      // the base and the six faces' cones
+        QCOMPARE(mesh.polylineCount(), std::size_t(20)); // 12 at the base, 8 to the apex
+        // At w = t·h the slice is the cube shrunk toward the apex by 1 − t.
+        for (double t : {0.001, 0.25, 0.5, 0.9})
+            verifySlice(mesh, 2.0 * t, 8.0 * std::pow(1.0 - t, 3), 1e-11);
+
+        const TriMesh3 sphere = icosphere(1.0);
+        const double v3 = volume3(sphere);
+        const TetMesh4 leaning =
+            apply("pyramid", sphere,
+                  {{"height", "3"}, {"apex_x", "2"}, {"apex_y", "-0.5"}, {"apex_z", "0.25"}});
+        verifySolid(leaning, v3 * 3.0 / 4.0);
+        QCOMPARE(validateMesh(leaning).boundsMax.x(), 2.0); // the apex, beside the ball
+        verifySlice(leaning, 1.5, v3 / 8.0, 1e-11);
+    }
+
+    void spinFollowsPappus() {
+        // The cube [−1, 1]² × [1, 3] around the xy plane: distance of the centroid 2, so
+        // 2π·2·8 = 32π, with the circles as regular n-gons.
+        const int n = 64;
+        const TetMesh4 mesh = apply("spin", cube(Vec3(0, 0, 2)), {{"segments", std::to_string(n)}});
+        verifySolid(mesh, 32.0 * kPi * polygonFactor(n));
+        QVERIFY(std::abs(validateMesh(mesh).volume - 32 * kPi) < 32 * kPi * 2e-3);
+        QCOMPARE(mesh.polylineCount(), std::size_t(8)); // the corners' circles
+        // At w = 0 the spun cube meets the hyperplane twice: at the start and at half a turn.
+        verifySlice(mesh, 0.0, 16.0, 1e-12);
+
+        // The same around the other planes (a cube at distance along x, then along y).
+        verifySolid(apply("spin", cube(Vec3(-2, 0, 0)), {{"plane", "yz"}, {"segments", "12"}}),
+                    32.0 * kPi * polygonFactor(12));
+        verifySolid(apply("spin", cube(Vec3(0, 3, 0)), {{"plane", "zx"}, {"segments", "12"}}),
+                    48.0 * kPi * polygonFactor(12));
+    }
+
+    void spinTakesATorusAndAFlippedInput() {
+        // The ring at z ∈ [1, 2]: centroid distance 1.5, volume 8.
+        const int n = 48;
+        verifySolid(apply("spin", flipped(voxelRing(Vec3(-1.5, -1.5, 1))),
+                          {{"segments", std::to_string(n)}}),
+                    2 * kPi * 1.5 * 8 * polygonFactor(n));
+        // A round torus lifted to z ∈ [0.5, 1.5]: 2π·1·V3, approximately.
+        TriMesh3 t = torus(2.0, 0.5);
+        for (Vec3 &p : t.positions)
+            p.z() += 1.0;
+        verifySolid(apply("spin", t, {{"segments", "32"}}),
+                    2 * kPi * 1.0 * volume3(t) * polygonFactor(32), 5e-3);
+        const std::string error = refusal("spin", t, {{"plane", "yz"}});
+        QVERIFY2(contains(error, "crosses the yz plane"), error.c_str());
+    }
+
+    void spinKeepsFacesOnThePlaneFixed() {
+        // The cube [−1, 1]² × [0, 2] touches the xy plane with a face: that face stays put and
+        // the result is the square × a disc of radius 2 (a cubinder), 4·π·4 = 16π.
+        const int n = 32;
+        const TetMesh4 mesh = apply("spin", cube(Vec3(0, 0, 1)), {{"segments", std::to_string(n)}});
+        verifySolid(mesh, 16.0 * kPi * polygonFactor(n));
+        QCOMPARE(mesh.polylineCount(), std::size_t(4)); // only the corners off the plane
+        verifySlice(mesh, 0.0, 16.0, 1e-12);
+        // A sphere touching the plane at one vertex works too (Pappus: 2π·1·V3, approximately).
+        const TriMesh3 ball = icosphere(1.0, Vec3(0, 0, 1));
+        const double v3 = volume3(ball);
+        verifySolid(apply("spin", ball, {{"segments", "64"}}), 2 * kPi * v3 * polygonFactor(64),
+                    2e-3);
+    }
+
+    void spinRefusesASolidCrossingThePlane() {
+        const std::string error = refusal("spin", cube(Vec3(0, 0, 0.5)));
+        QVERIFY2(contains(error, "crosses the xy plane"), error.c_str());
+        QVERIFY2(contains(error, "z runs from -0.5 to 1.5"), error.c_str());
+    }
+
+    void circleProductIsTheSolidTimesACircle() {
+        // The cube at the origin, radius 3 along z: ρ from 2 to 4, 2π·3·8 = 48π.
+        const int n = 40;
+        const TetMesh4 mesh =
+            apply("circle_product", cube(), {{"radius", "3"}, {"segments", std::to_string(n)}});
+        verifySolid(mesh, 48.0 * kPi * polygonFactor(n));
+        const MeshReport r = validateMesh(mesh);
+        QCOMPARE(r.boundsMin.z(), -4.0); // centred on the cube
+        QCOMPARE(r.boundsMax.z(), 4.0);
+        verifySlice(mesh, 0.0, 16.0);
+        // A ball gives a spheritorus: 2π·R·V3.
+        const TriMesh3 ball = icosphere(1.0, Vec3(1, 2, 3));
+        const double v3 = volume3(ball);
+        const TetMesh4 spheritorus =
+            apply("circle_product", ball, {{"radius", "2.5"}, {"plane", "zx"}, {"segments", "64"}});
+        verifySolid(spheritorus, 2 * kPi * 2.5 * v3 * polygonFactor(64), 2e-3);
+        verifySlice(spheritorus, 0.0, 2 * v3, 1e-9);
+        // The torus (not star-shaped) × a circle.
+        const TriMesh3 t = torus(2.0, 0.5);
+        verifySolid(apply("circle_product", t, {{"radius", "1"}, {"segments", "24"}}),
+                    2 * kPi * 1.0 * volume3(t) * polygonFactor(24), 5e-3);
+    }
+
+    void circleProductRefusesARadiusInsideTheSolid() {
+        const std::string error = refusal("circle_product", cube(), {{"radius", "1"}});
+        QVERIFY2(contains(error, "radius"), error.c_str());
+        QVERIFY2(contains(error, "must exceed"), error.c_str());
+    }
+
+    void openMeshIsRefusedWithWhere() {
+        TriMesh3 box = cube();
+        box.triangles.resize(10); // the last face (two triangles) missing
+        const std::string error = refusal("prism", box);
+        QVERIFY2(
+            contains(error, "the mesh is not closed: 4 edges have only one triangle, first from ("),
+            error.c_str());
+        for (const char *op : {"pyramid", "spin", "circle_product"})
+            QVERIFY(contains(refusal(op, box), "the mesh is not closed"));
+    }
+
+    void nonManifoldMeshIsRefused() {
+        // Two cubes sharing only an edge: four triangles meet there.
+        const std::string error =
+            refusal("spin", voxels({{0, 0, 0}, {1, 1, 0}}, 1.0, Vec3(0, 0, 1)));
+        QVERIFY2(
+            contains(error,
+                     "the mesh is not a manifold: 1 edge is shared by more than two triangles, "
+                     "first from (1, 1, 1) to (1, 1, 2)"),
+            error.c_str());
+    }
+
+    void inconsistentWindingIsRefused() {
+        TriMesh3 box = cube();
+        std::swap(box.triangles[0][1], box.triangles[0][2]);
+        const std::string error = refusal("prism", box);
+        QVERIFY2(contains(error, "the mesh is not consistently oriented: 3 edges"), error.c_str());
+    }
+
+    void flippedMeshIsAcceptedAndOriented() {
+        modelling::ClosedSurface s;
+        std::string error;
+        QVERIFY(modelling::closedSurface(flipped(cube()), s, &error));
+        QCOMPARE(s.volume, 8.0);
+        QCOMPARE(s.centroid, Vec3(0, 0, 0));
+        TriMesh3 back;
+        back.positions = s.positions;
+        back.triangles = s.triangles;
+        QCOMPARE(volume3(back), 8.0);
+        verifySolid(apply("prism", flipped(cube()), {{"height", "2"}}), 16.0);
+        verifySolid(apply("pyramid", flipped(icosphere()), {{"height", "1"}}),
+                    volume3(icosphere()) / 4.0);
+    }
+
+    void duplicatedPositionsAreWelded() {
+        const TetMesh4 welded = apply("prism", cube(), {{"height", "2"}});
+        const TetMesh4 split = apply("prism", unwelded(cube()), {{"height", "2"}});
+        verifySolid(split, 16.0);
+        QCOMPARE(split.vertexCount(), welded.vertexCount());
+        QCOMPARE(split.tetCount(), welded.tetCount());
+    }
+
+    void failureLeavesTheOutputUnchanged() {
+        TetMesh4 out = apply("prism", cube());
+        const std::size_t tets = out.tetCount();
+        std::string error;
+        QVERIFY(!applyOperator(*findOperator("prism"), voxelRing(), {}, out, &error));
+        QVERIFY(!applyOperator(*findOperator("spin"), cube(), {}, out, &error));
+        QCOMPARE(out.tetCount(), tets);
+        TriMesh3 empty;
+        QVERIFY(!applyOperator(*findOperator("spin"), empty, {}, out, &error));
+        QVERIFY2(contains(error, "no triangles"), error.c_str());
+        TriMesh3 bad = cube();
+        bad.triangles[3][1] = 99;
+        QVERIFY(!applyOperator(*findOperator("spin"), bad, {}, out, &error));
+        QVERIFY2(contains(error, "triangle 4 refers to position 100, but there are only 8"),
+                 error.c_str());
+        QCOMPARE(out.tetCount(), tets);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestModellingOperators)
+#include "test_modelling_operators.moc"

@@ -34,5 +34,6 @@ void addGenerator(GeneratorList &out, std::string id, std::string label, std::st
 
 /// The families, in the order the plugin lists them.
 void addBasicGenerators(GeneratorList &out);
+void addCurvedGenerators(GeneratorList &out);
 
 } // namespace fourveo::shapes

@@ -17,6 +17,7 @@ public:
     std::vector<std::unique_ptr<sdk::ShapeGenerator>> shapeGenerators() override {
         GeneratorList out;
         addBasicGenerators(out);
+        addCurvedGenerators(out);
         return out;
     }
 };

@@ -265,6 +265,8 @@ void prepareWorkspace(SliceWorkspace &ws, const PreparedMeshData &d) {
         ws.onPlane.resize(nv);
         ws.vertexStamp.assign(nv, 0);
         ws.vertexSlot.resize(nv);
+        // The stamps restart, so the edge stamps of earlier slices must not look current.
+        std::fill(ws.edgeStamp.begin(), ws.edgeStamp.end(), 0);
         ws.stamp = 0;
     }
     if (ws.edgeStamp.size() < ne) {

@@ -19,3 +19,14 @@ fourveo_add_test(shapes_slices
     LIBS fourveo_shapes_core fourveo_mesh
     LABELS shapes slicing)
 target_include_directories(test_shapes_slices PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesh)
+
+# The curved solids (duocylinder ... torisphere): validity, inscribed vertices, 4-volumes and their
+# convergence, slices, and the plugin's declarations of them.
+fourveo_add_test(shapes_curved
+    SOURCES test_shapes_curved.cpp ${PROJECT_SOURCE_DIR}/tests/mesh/trimesh_measure.cpp
+    LIBS fourveo_sdk fourveo_shapes_core fourveo_mesh
+    LABELS shapes slicing)
+target_include_directories(test_shapes_curved PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesh)
+add_dependencies(test_shapes_curved fourveo_shapes_plugin)
+target_compile_definitions(test_shapes_curved PRIVATE
+    FOURVEO_SHAPES_PLUGIN_DIR="$<TARGET_FILE_DIR:fourveo_shapes_plugin>")

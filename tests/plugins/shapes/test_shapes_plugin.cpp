@@ -33,7 +33,7 @@ class TestShapesPlugin : public QObject {
 private slots:
     void initTestCase() { m_registry.loadFrom({FOURVEO_SHAPES_PLUGIN_DIR}); }
 
-    void registryLoadsThePluginWithSixGenerators() {
+    void registryLoadsThePluginWithTheBasicGenerators() {
         const auto &plugins = m_registry.plugins();
         const auto it = std::find_if(plugins.begin(), plugins.end(),
                                      [](const sdk::PluginInfo &p) { return p.id == "shapes"; });
@@ -44,7 +44,8 @@ private slots:
         std::vector<std::string> expected = kIds;
         std::sort(ids.begin(), ids.end());
         std::sort(expected.begin(), expected.end());
-        QCOMPARE(ids, expected);
+        // Other families (test_shapes_curved, ...) add theirs.
+        QVERIFY(std::includes(ids.begin(), ids.end(), expected.begin(), expected.end()));
     }
     void everyGeneratorDeclaresLabelledRangedParameters() {
         for (const std::string &id : kIds) {

@@ -26,6 +26,12 @@ std::string shortest(double value) {
 
 } // namespace
 
+void GridMeshBuilder::reserveVertices(std::size_t count) {
+    m_mesh.positions.reserve(count);
+    m_normalSum.reserve(count);
+    m_lastPiece.reserve(count);
+}
+
 Index GridMeshBuilder::addVertex(const Vec4 &position) {
     m_mesh.positions.push_back(position);
     m_normalSum.push_back(Vec4::Zero());
@@ -51,6 +57,9 @@ void GridMeshBuilder::addPiece(const GridPiece &piece) {
     }
 
     const std::size_t firstTet = m_mesh.tets.size();
+    m_mesh.tets.reserve(firstTet + 6 * static_cast<std::size_t>(axes[0].segments) *
+                                       static_cast<std::size_t>(axes[1].segments) *
+                                       static_cast<std::size_t>(axes[2].segments));
     double outwardness = 0.0; // Σ det[v1 − v0, v2 − v0, v3 − v0, n(v0)] over the piece
     GridPoint c{};
     for (c[0] = 0; c[0] < axes[0].segments; ++c[0]) {

@@ -37,6 +37,8 @@ struct GridPiece {
 
 class GridMeshBuilder {
 public:
+    /// Room for `count` vertices in all (saves the regrowth of big meshes).
+    void reserveVertices(std::size_t count);
     Index addVertex(const Vec4 &position);
     /// Adds the piece's tetrahedra, wound outward: within the piece the winding follows the grid's
     /// orientation, and the piece is flipped as a whole when that disagrees with its normals.

@@ -40,6 +40,7 @@ TetMesh4 makeDuocylinder(double radius1, double radius2, int segments1, int segm
     // Vertices: the flat torus T(i, j), then each disk's centre and inner rings times the other
     // circle.
     detail::GridMeshBuilder builder;
+    builder.reserveVertices(static_cast<std::size_t>(n1 + n2 + (m1 + m2 - 1) * n1 * n2));
     auto point = [](double r1, const std::array<double, 2> &a, double r2,
                     const std::array<double, 2> &b) {
         return Vec4(r1 * a[0], r1 * a[1], r2 * b[0], r2 * b[1]);
@@ -114,6 +115,7 @@ TetMesh4 makeSpherinder(double radius, double height, int segments) {
 
     // Vertices: the two rim spheres, then for each cap its centre and inner spheres.
     detail::GridMeshBuilder builder;
+    builder.reserveVertices(static_cast<std::size_t>(2 * (1 + m) * count + 2));
     auto addSphere = [&](double r, double atW) {
         builder.addVertex(Vec4(0, 0, r, atW));
         builder.addVertex(Vec4(0, 0, -r, atW));
@@ -184,6 +186,7 @@ TetMesh4 makeCubinder(double radius, double side, int segments) {
     // Vertices: the circle over each square corner R(i, a, c) (z = edge[a], w = edge[c]), then
     // the disks' centres and inner rings over each corner, D(k, i, a, c).
     detail::GridMeshBuilder builder;
+    builder.reserveVertices(static_cast<std::size_t>(4 * m * n + 4));
     for (int i = 0; i < n; ++i)
         for (int a = 0; a < 2; ++a)
             for (int e = 0; e < 2; ++e)

@@ -52,6 +52,7 @@ TetMesh4 makeTiger(double radius1, double radius2, double tubeRadius, int segmen
         return Vec4(rho1 * ct, rho1 * st, rho2 * cp, rho2 * sp);
     };
     detail::GridMeshBuilder builder;
+    builder.reserveVertices(static_cast<std::size_t>(n1) * n2 * n3);
     for (int i = 0; i < n1; ++i)
         for (int j = 0; j < n2; ++j)
             for (int k = 0; k < n3; ++k)
@@ -84,6 +85,7 @@ TetMesh4 makeSpheritorus(double radius, double tubeRadius, int segments, int tub
         return Vec4(rho * u.x(), rho * u.y(), rho * u.z(), normal ? sq : tubeRadius * sq);
     };
     detail::GridMeshBuilder builder;
+    builder.reserveVertices(static_cast<std::size_t>(slots.count()) * n);
     for (int a : {0, b})
         for (int k = 0; k < n; ++k)
             builder.addVertex(at(a, 0, k, false));
@@ -120,6 +122,7 @@ TetMesh4 makeTorisphere(double radius, double tubeRadius, int segments, int tube
         return Vec4(rho * ct, rho * st, scale * u.y(), scale * u.z());
     };
     detail::GridMeshBuilder builder;
+    builder.reserveVertices(static_cast<std::size_t>(slots.count()) * n);
     for (int i = 0; i < n; ++i) {
         for (int a : {0, b})
             builder.addVertex(at(i, a, 0, false));

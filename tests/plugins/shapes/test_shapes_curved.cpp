@@ -13,6 +13,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -243,12 +244,17 @@ private slots:
         QVERIFY2(r.volume > 0 && r.volume < c.volume, qPrintable(QString::number(r.volume)));
     }
 
-    void everyVertexLiesOnTheSurfaceWithAUnitNormal_data() { addCaseRows(); }
-    void everyVertexLiesOnTheSurfaceWithAUnitNormal() {
+    void everyVertexIsDistinctOnTheSurfaceWithAUnitNormal_data() { addCaseRows(); }
+    void everyVertexIsDistinctOnTheSurfaceWithAUnitNormal() {
         QFETCH(int, index);
         const Case c = cases()[static_cast<std::size_t>(index)].second;
         const TetMesh4 mesh = c.build();
         QCOMPARE(mesh.normals.size(), mesh.positions.size());
+        // Points that coincide on the solid (centres, poles, seams) are one vertex.
+        std::set<std::array<double, 4>> distinct;
+        for (const Vec4 &p : mesh.positions)
+            distinct.insert({p.x(), p.y(), p.z(), p.w()});
+        QCOMPARE(distinct.size(), mesh.vertexCount());
         for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
             const Vec4 &p = mesh.positions[v];
             QVERIFY2(std::abs(c.distance(p)) < 1e-12 * c.scale, qPrintable(QString::number(v)));

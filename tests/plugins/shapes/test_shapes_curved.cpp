@@ -399,7 +399,7 @@ private slots:
                           2 * kPi * kPi * 0.16);
     }
 
-    void obliqueSlicesAreWatertightAndConvergeToo() {
+    void offCentreSliceIsWatertightAndConverges() {
         // A slice at w = c that meets no vertex is no inscribed polyhedron, but it is still
         // watertight and approaches the analytic cross-section: for the spheritorus the shell
         // | |xyz| − R | ≤ √(r² − c²).

@@ -4,6 +4,7 @@
 // shapes plugin with their parameters.
 #include "trimesh_measure.h"
 
+#include <fourveo/math/transform.h>
 #include <fourveo/math/vector4.h>
 #include <fourveo/mesh/slice.h>
 #include <fourveo/mesh/validate.h>
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 #include <set>
 #include <stdexcept>
 
@@ -414,6 +416,27 @@ private slots:
         // Measured: 14.1%, 4.05%, 1.00% below.
         verifySecondOrder(volumes[0], volumes[1], exact);
         verifySecondOrder(volumes[1], volumes[2], exact);
+    }
+    void rotatedSlicesAreWatertightAndOutward_data() { addCaseRows(); }
+    void rotatedSlicesAreWatertightAndOutward() {
+        // A hyperplane in general position cuts every piece and seam of the mesh; the slice is
+        // watertight only when the tetrahedra meet face to face everywhere.
+        QFETCH(int, index);
+        const Case c = cases()[static_cast<std::size_t>(index)].second;
+        const PreparedMesh mesh(c.build());
+        std::mt19937 rng(static_cast<unsigned>(index));
+        std::uniform_real_distribution<double> angle(-kPi, kPi);
+        for (int trial = 0; trial < 3; ++trial) {
+            PlaneAngles a{};
+            for (double &x : a)
+                x = angle(rng);
+            SliceOptions options;
+            options.w = 0.05 * c.scale * trial;
+            const test::TriMeshMeasure m =
+                test::measureTriMesh(slice(mesh, affineFromLinear(rotationMatrix(a)), options));
+            QVERIFY2(m.outward(), m.summary().c_str());
+            QCOMPARE(m.repeatedIndexTriangles, std::size_t(0));
+        }
     }
     void sliceAfterASmallerMeshIsStillWatertight() {
         // Regression: the slicer keeps per-thread buffers between slices; growing the vertex

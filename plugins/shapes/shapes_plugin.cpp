@@ -18,6 +18,7 @@ public:
         GeneratorList out;
         addBasicGenerators(out);
         addPolytopeGenerators(out);
+        addCurvedGenerators(out);
         return out;
     }
 };

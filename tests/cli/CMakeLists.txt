@@ -27,3 +27,10 @@ add_dependencies(test_cli_scenes fourveo-make-demo-scenes)
 fourveo_add_test(cli_blender SOURCES blender_test.cpp cli_test_util.cpp LIBS Qt6::Core LABELS blender)
 target_compile_definitions(test_cli_blender PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
 add_dependencies(test_cli_blender fourveo-cli)
+
+# The Blender add-on resources/blender/fourveo_import.py in Blender (skipped without `blender`).
+fourveo_add_test(cli_blender_addon SOURCES blender_addon_test.cpp cli_test_util.cpp LIBS Qt6::Core
+    LABELS blender)
+target_compile_definitions(test_cli_blender_addon PRIVATE
+    FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
+add_dependencies(test_cli_blender_addon fourveo-cli)

@@ -20,7 +20,6 @@ bl_info = {
     "location": "File > Import > Fourveo OBJ Sequence (.obj)",
     "description": "Import a fourveo-cli OBJ export (name.####.obj) as one object whose mesh "
     "follows the current frame",
-    "doc_url": "https://github.com/fourveo/fourveo/blob/main/docs/blender.md",
     "category": "Import-Export",
 }
 
@@ -451,10 +450,8 @@ def build_mesh(name, frame, materials, perm):
     mesh.loops.foreach_set("vertex_index", frame.loop_vertex)
     mesh.polygons.add(nf)
     mesh.polygons.foreach_set("loop_start", frame.face_start)
-    try:
-        mesh.polygons.foreach_set("loop_total", frame.face_size)
-    except (AttributeError, TypeError):
-        pass  # Blender 4: the sizes follow from loop_start
+    if not bpy.types.MeshPolygon.bl_rna.properties["loop_total"].is_readonly:
+        mesh.polygons.foreach_set("loop_total", frame.face_size)  # later: from loop_start
     for material in materials:
         mesh.materials.append(material)
     if materials and nf:
@@ -565,6 +562,9 @@ def fourveo_frame_change_post(scene, depsgraph=None):
     for obj in scene.objects:
         if obj.type != "MESH" or not obj.fourveo_sequence.is_sequence:
             continue
+        if obj.mode == "EDIT":
+            continue  # the mesh being edited stays; the frame's mesh comes back on leaving
+
         try:
             show_frame(obj, scene.frame_current)
         except FourveoError as e:
@@ -586,7 +586,7 @@ def import_sequence(context, filepath, keep_in_memory, axis_forward, axis_up):
     picked = os.path.join(folder, os.path.basename(filepath))
     library = None
     with open(picked, "rb") as f:
-        for lineno, raw in enumerate(f, 1):
+        for raw in f:
             line = raw.decode("utf-8", "replace").strip()
             if line.startswith("mtllib"):
                 library = line[len("mtllib"):].strip()
@@ -613,7 +613,7 @@ def import_sequence(context, filepath, keep_in_memory, axis_forward, axis_up):
                 for name in data.mtllibs:
                     if name != library:
                         raise FourveoError("%s: mtllib %s, but the sequence's library is %s" %
-                                           (path, name, library))
+                                           (path, name, library or "none"))
                 mesh = build_mesh("%s.%04d" % (base, frame), data, created_materials, perm)
                 created_meshes.append(mesh)
                 meshes[frame] = mesh
@@ -682,13 +682,41 @@ class IMPORT_SCENE_OT_fourveo_sequence(bpy.types.Operator, ImportHelper):
         return {"FINISHED"}
 
 
+class OBJECT_PT_fourveo_sequence(bpy.types.Panel):
+    """Where the object's frames come from (Object Properties)."""
+
+    bl_label = "Fourveo Sequence"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "object"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.object
+        return obj is not None and obj.type == "MESH" and obj.fourveo_sequence.is_sequence
+
+    def draw(self, context):
+        seq = context.object.fourveo_sequence
+        layout = self.layout
+        layout.label(text="Folder: " + seq.directory)
+        if seq.frames:
+            layout.label(text="Frames %d-%d (%d files)" %
+                         (seq.frames[0].frame, seq.frames[-1].frame, len(seq.frames)))
+            shown = next((it.filename for it in seq.frames if it.frame == seq.shown_frame), "")
+            layout.label(text="Shown: " + shown)
+        layout.label(text="Kept in memory" if seq.keep_in_memory else
+                     "Read from disk on every frame change")
+        layout.label(text="Axes: forward %s, up %s" % (seq.axis_forward, seq.axis_up))
+
+
 def menu_import(self, context):
     self.layout.operator(IMPORT_SCENE_OT_fourveo_sequence.bl_idname,
                          text="Fourveo OBJ Sequence (.obj)")
 
 
 _classes = (FourveoSequenceFrame, FourveoSequenceMaterial, FourveoSequence,
-            IMPORT_SCENE_OT_fourveo_sequence)
+            IMPORT_SCENE_OT_fourveo_sequence, OBJECT_PT_fourveo_sequence)
 
 
 def _remove_handlers():

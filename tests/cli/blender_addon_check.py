@@ -9,8 +9,9 @@
 # after the forward -Z / up Y conversion, every face's corners, faces per material, smooth faces,
 # custom normals), that the mesh changes with the frame, that frames outside the sequence hold the nearest one, the
 # materials' base colours and alpha from Kd and d, that the handler is registered once and
-# survives saving and reopening the file, the streaming mode (sequence not kept in memory), and
-# that broken files are refused with file:line messages and leave nothing behind.
+# survives saving and reopening the file, the streaming mode (sequence not kept in memory), a gap
+# in the numbers and an empty frame, and that broken files are refused with file:line messages
+# and leave nothing behind.
 # Any mismatch raises, so Blender exits with code 1.
 import glob
 import os
@@ -242,21 +243,56 @@ for frame, label in ((first, "first, streamed"), (middle, "middle, streamed"),
 check(len(bpy.data.meshes) == meshes_before + 1,
       "streaming left %d meshes, expected one" % (len(bpy.data.meshes) - meshes_before))
 
+# --- A gap holds the frame before it; a frame where nothing is there is an empty mesh --------
+
+
+def copied_frame(frame, folder, name, insert_at=None, line_text=None, empty=False):
+    """Frame `frame` of the sequence as folder/name.####.obj with the library folder/name.mtl."""
+    shutil.copy(os.path.join(sequence_dir, prefix.rstrip(".") + ".mtl"),
+                os.path.join(folder, name + ".mtl"))
+    lines = open(frame_of[frame]).read().replace("mtllib " + prefix.rstrip(".") + ".mtl",
+                                                 "mtllib " + name + ".mtl").split("\n")
+    if empty:  # what fourveo-cli writes for a frame with no object: header and mtllib
+        lines = [l for l in lines if l.startswith(("#", "mtllib"))] + [""]
+    if insert_at is not None:
+        lines.insert(insert_at, line_text)
+    path = os.path.join(folder, "%s.%04d.obj" % (name, frame))
+    open(path, "w").write("\n".join(lines))
+    return path
+
+
+sparse = os.path.join(work_dir, "sparse")
+os.makedirs(sparse)
+copied_frame(frames[0], sparse, "sparse")
+copied_frame(frames[2], sparse, "sparse")
+copied_frame(frames[3], sparse, "sparse", empty=True)
+before = set(bpy.data.objects)
+bpy.ops.import_scene.fourveo_sequence(filepath=os.path.join(sparse, "sparse.%04d.obj" % frames[2]))
+gaps = list(set(bpy.data.objects) - before)[0]
+scene.frame_set(frames[0])
+at_first = gaps.data
+scene.frame_set(frames[1])
+check(gaps.data == at_first, "frame %d (a gap) shows %s, not frame %d's mesh" %
+      (frames[1], gaps.data.name, frames[0]))
+scene.frame_set(frames[3])
+check(len(gaps.data.vertices) == 0 and len(gaps.data.polygons) == 0 and
+      len(gaps.data.materials) == len(mtl), "the empty frame %d has %d vertices, %d materials" %
+      (frames[3], len(gaps.data.vertices), len(gaps.data.materials)))
+scene.frame_set(frames[2])
+check(len(gaps.data.vertices) == len(read_obj(frame_of[frames[2]])["v"]),
+      "frame %d has %d vertices" % (frames[2], len(gaps.data.vertices)))
+
 # --- Broken files: refused with file:line, nothing left behind ------------------------------
 
 
 def refused(insert_at, line_text, expect):
     folder = os.path.join(work_dir, "bad-%d" % insert_at)
-    os.makedirs(folder, exist_ok=True)
-    shutil.copy(os.path.join(sequence_dir, prefix.rstrip(".") + ".mtl"),
-                os.path.join(folder, "bad.mtl"))
+    os.makedirs(folder)
     for k, f in enumerate(frames[:3]):
-        text = open(frame_of[f]).read().replace("mtllib " + prefix.rstrip(".") + ".mtl",
-                                                "mtllib bad.mtl")
-        lines = text.split("\n")
         if k == 1:
-            lines.insert(insert_at, line_text)
-        open(os.path.join(folder, "bad.%04d.obj" % f), "w").write("\n".join(lines))
+            copied_frame(f, folder, "bad", insert_at, line_text)
+        else:
+            copied_frame(f, folder, "bad")
     counts = (len(bpy.data.objects), len(bpy.data.meshes), len(bpy.data.materials))
     try:
         bpy.ops.import_scene.fourveo_sequence(filepath=os.path.join(folder,
@@ -272,7 +308,7 @@ def refused(insert_at, line_text, expect):
           "a refused import left data behind")
 
 
-text = open(frame_of[first]).read().split("\n")
+text = open(frame_of[frames[1]]).read().split("\n")  # the frame that gets the bad line
 after_mtllib = next(k for k, l in enumerate(text) if l.startswith("mtllib")) + 1
 refused(after_mtllib, "g group", "'g' is not written by Fourveo")
 refused(len(text) - 1, "f 1 2 999999", "out of range")

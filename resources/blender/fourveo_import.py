@@ -435,8 +435,8 @@ def _flat_faces(frame, corner_normals):
 
 
 def build_mesh(name, frame, materials, perm):
-    """A mesh for one frame: vertices axis-converted, faces with their material slots, loose
-    edges from `l` lines, smooth/flat shading and custom normals from the file's normals."""
+    """A mesh for one frame: vertices axis-converted, faces with their material slots, edges
+    from `l` lines (Freestyle-marked), smooth/flat shading and custom normals from the file."""
     mesh = bpy.data.meshes.new(name)
     nv = len(frame.positions) // 3
     mesh.vertices.add(nv)
@@ -463,6 +463,15 @@ def build_mesh(name, frame, materials, perm):
         mesh.update(calc_edges=True, calc_edges_loose=ne > 0)
     except TypeError:
         mesh.update(calc_edges=True)
+    if ne and "use_freestyle_mark" in bpy.types.MeshEdge.bl_rna.properties:
+        # The `l` lines are a projection's feature edges; most lie on faces, so they are not
+        # loose: they are marked for Freestyle, which can draw them as lines. (Computing the
+        # face edges reorders the edges, so they are found by their vertices.)
+        lines = set(map(frozenset, zip(frame.edges[0::2], frame.edges[1::2])))
+        ends = array("i", bytes(8 * len(mesh.edges)))
+        mesh.edges.foreach_get("vertices", ends)
+        marks = [frozenset(e) in lines for e in zip(ends[0::2], ends[1::2])]
+        mesh.edges.foreach_set("use_freestyle_mark", marks)
     if nl and not all(flat):
         # The file's normals per corner, kept exactly as custom normals; corners without a
         # normal get (0, 0, 0), which Blender reads as "the computed normal".

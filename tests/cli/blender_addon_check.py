@@ -1,13 +1,14 @@
 # Run by blender_addon_test.cpp inside Blender, with BLENDER_USER_CONFIG/SCRIPTS/DATAFILES set to
 # a temporary folder (the user's own Blender setup is never read or written):
 #   blender -b --factory-startup --python-exit-code 1 --python blender_addon_check.py -- \
-#       ADDON.py SEQUENCE_DIR PREFIX WORK_DIR
+#       ADDON.py SEQUENCE_DIR PREFIX WORK_DIR PROJECTION_DIR
 # Installs and enables resources/blender/fourveo_import.py as a user would (Preferences > Add-ons
 # > Install), imports the sequence PREFIX####.obj of SEQUENCE_DIR through File > Import's
 # operator and checks, against the OBJ and MTL files read here independently of the add-on:
-# the mesh at the first, middle and last frame (vertex, face and loose-edge counts, every vertex
-# after the forward -Z / up Y conversion, every face's corners, faces per material, smooth faces,
-# custom normals), that the mesh changes with the frame, that frames outside the sequence hold the nearest one, the
+# the mesh at the first, middle and last frame (vertex and face counts, every vertex after the
+# forward -Z / up Y conversion, every face's corners, faces per material, smooth faces, custom
+# normals, `l` lines as Freestyle-marked edges), the same on a projection's frames (PROJECTION_DIR,
+# same file names), that the mesh changes with the frame, that frames outside the sequence hold the nearest one, the
 # materials' base colours and alpha from Kd and d, that the handler is registered once and
 # survives saving and reopening the file, the streaming mode (sequence not kept in memory), a gap
 # in the numbers and an empty frame, and that broken files are refused with file:line messages
@@ -22,7 +23,7 @@ import sys
 import addon_utils
 import bpy
 
-addon_path, sequence_dir, prefix, work_dir = sys.argv[sys.argv.index("--") + 1:][:4]
+addon_path, sequence_dir, prefix, work_dir, projection_dir = sys.argv[sys.argv.index("--") + 1:][:5]
 MODULE = "fourveo_import"
 
 
@@ -53,7 +54,7 @@ def read_mtl(path):
 
 
 def read_obj(path):
-    v, vn, faces, lines, material = [], [], [], 0, None
+    v, vn, faces, lines, material = [], [], [], set(), None
     for line in open(path):
         words = line.split()
         if not words:
@@ -67,7 +68,8 @@ def read_obj(path):
             normals = [vn[int(c[2]) - 1] if len(c) == 3 else None for c in corners]
             faces.append((material, normals, [int(c[0]) - 1 for c in corners]))
         elif words[0] == "l":
-            lines += len(words) - 2
+            ends = [int(w) - 1 for w in words[1:]]
+            lines.update(frozenset(e) for e in zip(ends, ends[1:]))
         elif words[0] == "usemtl":
             material = words[1]
     per_material = {}
@@ -75,8 +77,11 @@ def read_obj(path):
         per_material[m] = per_material.get(m, 0) + 1
     # Smooth where the corners' normals differ, as Fourveo writes creases with one normal.
     smooth = sum(1 for _, n, _ in faces if n[0] is not None and any(x != n[0] for x in n))
-    return {"v": v, "faces": faces, "edges": lines, "per_material": per_material,
-            "smooth": smooth}
+    on_faces = set()
+    for _, _, corners in faces:
+        on_faces.update(frozenset(e) for e in zip(corners, corners[1:] + corners[:1]))
+    return {"v": v, "faces": faces, "lines": lines, "loose": len(lines - on_faces),
+            "per_material": per_material, "smooth": smooth}
 
 
 files = sorted(glob.glob(os.path.join(sequence_dir, glob.escape(prefix) + "*.obj")))
@@ -84,7 +89,7 @@ frame_of = {int(re.search(r"(-?\d+)\.obj$", f).group(1)): f for f in files}
 frames = sorted(frame_of)
 check(len(frames) >= 3, "fewer than 3 frame files in %s" % sequence_dir)
 first, middle, last = frames[0], frames[len(frames) // 2], frames[-1]
-obj_files = {f: read_obj(frame_of[f]) for f in (first, middle, last)}
+obj_files = {frame_of[f]: read_obj(frame_of[f]) for f in (first, middle, last)}
 mtl = read_mtl(os.path.join(sequence_dir, prefix.rstrip(".") + ".mtl"))
 check(mtl, "no materials in the .mtl")
 
@@ -124,17 +129,24 @@ obj = new[0]
 check(obj.type == "MESH", "the imported object is a %s" % obj.type)
 
 
-def check_frame(obj, frame, label):
+def check_frame(obj, frame, label, frame_files=frame_of):
     """The object's mesh equals the OBJ file of `frame`."""
-    want = obj_files[frame]
+    path = frame_files[frame]
+    if path not in obj_files:
+        obj_files[path] = read_obj(path)
+    want = obj_files[path]
     mesh = obj.data
     where = "%s at frame %d (%s)" % (obj.name, frame, label)
     check(len(mesh.vertices) == len(want["v"]) and len(mesh.polygons) == len(want["faces"]),
           "%s: %d vertices, %d faces; %s has %d and %d" %
-          (where, len(mesh.vertices), len(mesh.polygons), frame_of[frame], len(want["v"]),
+          (where, len(mesh.vertices), len(mesh.polygons), path, len(want["v"]),
            len(want["faces"])))
+    # `l` lines: their edges marked for Freestyle, loose where no face has them.
     loose = sum(1 for e in mesh.edges if e.is_loose)
-    check(loose == want["edges"], "%s: %d loose edges, expected %d" % (where, loose, want["edges"]))
+    check(loose == want["loose"], "%s: %d loose edges, expected %d" % (where, loose, want["loose"]))
+    marked = {frozenset(e.vertices) for e in mesh.edges if e.use_freestyle_mark}
+    check(marked == want["lines"], "%s: %d Freestyle-marked edges, the file has %d lines" %
+          (where, len(marked), len(want["lines"])))
     # Every vertex where the file has it, in the file's order, turned to Blender's Z up.
     worst = 0.0
     for v, (x, y, z) in zip(mesh.vertices, want["v"]):
@@ -242,6 +254,19 @@ for frame, label in ((first, "first, streamed"), (middle, "middle, streamed"),
     check_frame(obj, frame, label + ", kept object")
 check(len(bpy.data.meshes) == meshes_before + 1,
       "streaming left %d meshes, expected one" % (len(bpy.data.meshes) - meshes_before))
+
+# --- A projection: faces and feature edges (`l` lines) -------------------------------------
+
+projection_files = sorted(glob.glob(os.path.join(projection_dir, glob.escape(prefix) + "*.obj")))
+projection_of = {int(re.search(r"(-?\d+)\.obj$", f).group(1)): f for f in projection_files}
+check(projection_of, "no frame files in %s" % projection_dir)
+before = set(bpy.data.objects)
+bpy.ops.import_scene.fourveo_sequence(filepath=projection_files[0])
+projected = list(set(bpy.data.objects) - before)[0]
+for frame in sorted(projection_of):
+    scene.frame_set(frame)
+    check_frame(projected, frame, "projection", projection_of)
+check(any(obj_files[f]["lines"] for f in projection_files), "the projection has no `l` lines")
 
 # --- A gap holds the frame before it; a frame where nothing is there is an empty mesh --------
 

@@ -1,9 +1,9 @@
 // The Blender add-on resources/blender/fourveo_import.py in a real Blender: ten exported frames
 // of passing-through (frames 30-39, where the hypercube enters the 3D world at frame 34, so the
-// topology changes) imported as one object whose mesh follows the frame; blender_addon_check.py
-// checks it against the files. Blender runs with its user folders in a temporary directory, so
-// the add-on's installation never touches the user's own Blender setup. Skipped when `blender`
-// is not on PATH (ctest -L blender).
+// topology changes) imported as one object whose mesh follows the frame, and three frames of
+// projections (with `l` lines); blender_addon_check.py checks them against the files. Blender runs
+// with its user folders in a temporary directory, so the add-on's installation never touches the
+// user's own Blender setup. Skipped when `blender` is not on PATH (ctest -L blender).
 #include "cli_test_util.h"
 
 #include <QProcessEnvironment>
@@ -33,6 +33,13 @@ private slots:
                  QStringLiteral(FOURVEO_SOURCE_DIR "/resources/scenes/passing-through.fourveo"),
                  "-o", path("seq/pt.####.obj"), "--frames", "30-39"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        // Three frames as projections, whose feature edges are `l` lines.
+        const Run p =
+            cli({"export",
+                 QStringLiteral(FOURVEO_SOURCE_DIR "/resources/scenes/passing-through.fourveo"),
+                 "-o", path("proj/pt.####.obj"), "--frames", "34-36", "--mode", "projection"});
+        QVERIFY2(p.exitCode == 0, qPrintable(p.err));
+        QVERIFY(readAll(path("proj/pt.0035.obj")).contains("\nl "));
         // The files the check relies on: ten frames, the hypercube only from frame 34 on.
         QCOMPARE(filesIn(path("seq")).size(), 11);
         QCOMPARE(readObjFile(path("seq/pt.0030.obj")).groups.size(), std::size_t(2));
@@ -52,7 +59,7 @@ private slots:
                 {"-b", "--factory-startup", "--python-exit-code", "1", "--python",
                  QStringLiteral(FOURVEO_SOURCE_DIR "/tests/cli/blender_addon_check.py"), "--",
                  QStringLiteral(FOURVEO_SOURCE_DIR "/resources/blender/fourveo_import.py"),
-                 path("seq"), "pt.", path("work")});
+                 path("seq"), "pt.", path("work"), path("proj")});
         QVERIFY(p.waitForFinished(300000));
         const QString out = QString::fromUtf8(p.readAllStandardOutput());
         const QString err = QString::fromUtf8(p.readAllStandardError());

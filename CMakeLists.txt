@@ -57,3 +57,4 @@ endif()
 
 install(DIRECTORY resources/demo DESTINATION ${CMAKE_INSTALL_DATADIR}/fourveo)
 install(DIRECTORY resources/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/fourveo)
+install(DIRECTORY resources/blender DESTINATION ${CMAKE_INSTALL_DATADIR}/fourveo)

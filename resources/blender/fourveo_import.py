@@ -221,9 +221,8 @@ class _ObjReader:
         i = 0
         while i < n:
             line = lines[i]
-            head = line[:3]
-            if head in ("vn ", "f ") or line[:2] in ("v ", "f "):
-                prefix = "vn " if head == "vn " else line[:2]
+            if line[:2] in ("v ", "f ") or line[:3] == "vn ":
+                prefix = "vn " if line[:3] == "vn " else line[:2]
                 j = i + 1
                 while j < n and lines[j].startswith(prefix):
                     j += 1
@@ -516,7 +515,9 @@ class FourveoSequenceMaterial(bpy.types.PropertyGroup):
 
 class FourveoSequence(bpy.types.PropertyGroup):
     is_sequence: BoolProperty(name="Fourveo Sequence", default=False)
-    directory: StringProperty(name="Folder", subtype="DIR_PATH")
+    directory: StringProperty(name="Folder", subtype="DIR_PATH",
+                              description="Where the frame files are (read when the sequence "
+                              "is not kept in memory)")
     frames: CollectionProperty(type=FourveoSequenceFrame)  # ascending
     materials: CollectionProperty(type=FourveoSequenceMaterial)  # slot order
     keep_in_memory: BoolProperty(name="Keep Sequence in Memory", default=True)
@@ -572,8 +573,7 @@ def fourveo_frame_change_post(scene, depsgraph=None):
         if obj.type != "MESH" or not obj.fourveo_sequence.is_sequence:
             continue
         if obj.mode == "EDIT":
-            continue  # the mesh being edited stays; the frame's mesh comes back on leaving
-
+            continue  # the mesh being edited stays until a frame change after Edit Mode
         try:
             show_frame(obj, scene.frame_current)
         except FourveoError as e:
@@ -594,14 +594,17 @@ def import_sequence(context, filepath, keep_in_memory, axis_forward, axis_up):
     # The material library: the first mtllib of the picked file (every frame names the same).
     picked = os.path.join(folder, os.path.basename(filepath))
     library = None
-    with open(picked, "rb") as f:
-        for raw in f:
-            line = raw.decode("utf-8", "replace").strip()
-            if line.startswith("mtllib"):
-                library = line[len("mtllib"):].strip()
-                break
-            if line.startswith(("v ", "f ", "o ")):
-                break
+    try:
+        with open(picked, "rb") as f:
+            for raw in f:
+                line = raw.decode("utf-8", "replace").strip()
+                if line.startswith("mtllib"):
+                    library = line[len("mtllib"):].strip()
+                    break
+                if line.startswith(("v ", "f ", "o ")):
+                    break
+    except OSError as e:
+        raise FourveoError("%s: cannot read: %s" % (picked, e.strerror))
     mtl = read_mtl(os.path.join(folder, library)) if library else []
     created_meshes, created_materials = [], []
     try:
@@ -653,7 +656,7 @@ def import_sequence(context, filepath, keep_in_memory, axis_forward, axis_up):
         m.material = material
     seq.shown_frame = shown
     seq.is_sequence = True
-    context.collection.objects.link(obj)
+    (context.collection or context.scene.collection).objects.link(obj)
     for other in context.view_layer.objects:
         other.select_set(False)
     obj.select_set(True)
@@ -708,7 +711,7 @@ class OBJECT_PT_fourveo_sequence(bpy.types.Panel):
     def draw(self, context):
         seq = context.object.fourveo_sequence
         layout = self.layout
-        layout.label(text="Folder: " + seq.directory)
+        layout.prop(seq, "directory")  # editable: the OBJ files may move
         if seq.frames:
             layout.label(text="Frames %d-%d (%d files)" %
                          (seq.frames[0].frame, seq.frames[-1].frame, len(seq.frames)))

@@ -7,12 +7,13 @@
 # operator and checks, against the OBJ and MTL files read here independently of the add-on:
 # the mesh at the first, middle and last frame (vertex and face counts, every vertex after the
 # forward -Z / up Y conversion, every face's corners, faces per material, smooth faces, custom
-# normals, `l` lines as Freestyle-marked edges), the same on a projection's frames (PROJECTION_DIR,
-# same file names), that the mesh changes with the frame, that frames outside the sequence hold the nearest one, the
-# materials' base colours and alpha from Kd and d, that the handler is registered once and
-# survives saving and reopening the file, the streaming mode (sequence not kept in memory), a gap
-# in the numbers and an empty frame, and that broken files are refused with file:line messages
-# and leave nothing behind.
+# normals, `l` lines as Freestyle-marked edges), the same on a projection's frames
+# (PROJECTION_DIR, same file names), that the mesh changes with the frame, that frames outside the
+# sequence hold the nearest one, the materials' base colours and alpha from Kd and d, that the
+# handler is registered once and survives saving and reopening the file and disabling and
+# enabling the add-on, the streaming mode (sequence not kept in memory), a gap in the numbers and
+# an empty frame, and that broken files are refused with file:line messages and leave nothing
+# behind.
 # Any mismatch raises, so Blender exits with code 1.
 import glob
 import os

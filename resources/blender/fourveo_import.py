@@ -567,10 +567,17 @@ def show_frame(obj, scene_frame):
         bpy.data.meshes.remove(old)
 
 
+def _is_sequence(obj):
+    # is_property_set first: reading a PropertyGroup pointer that was never set creates it, and
+    # the handler looks at every object of the scene.
+    return (obj is not None and obj.type == "MESH" and obj.is_property_set("fourveo_sequence")
+            and obj.fourveo_sequence.is_sequence)
+
+
 @persistent
 def fourveo_frame_change_post(scene, depsgraph=None):
     for obj in scene.objects:
-        if obj.type != "MESH" or not obj.fourveo_sequence.is_sequence:
+        if not _is_sequence(obj):
             continue
         if obj.mode == "EDIT":
             continue  # the mesh being edited stays until a frame change after Edit Mode
@@ -705,8 +712,7 @@ class OBJECT_PT_fourveo_sequence(bpy.types.Panel):
 
     @classmethod
     def poll(cls, context):
-        obj = context.object
-        return obj is not None and obj.type == "MESH" and obj.fourveo_sequence.is_sequence
+        return _is_sequence(context.object)
 
     def draw(self, context):
         seq = context.object.fourveo_sequence

@@ -128,6 +128,9 @@ new = list(set(bpy.data.objects) - before)
 check(len(new) == 1, "the import made %d objects, expected one" % len(new))
 obj = new[0]
 check(obj.type == "MESH", "the imported object is a %s" % obj.type)
+# Another mesh object in the scene: the handler passes it by and adds nothing to it.
+plain = bpy.data.objects.new("plain", bpy.data.meshes.new("plain"))
+scene.collection.objects.link(plain)
 
 
 def check_frame(obj, frame, label, frame_files=frame_of):
@@ -193,6 +196,9 @@ coords = {f: [tuple(v.co) for v in m.vertices] for f, m in shown.items()}
 check(coords[first] != coords[middle] and coords[middle] != coords[last],
       "the mesh does not change between frames")
 
+check(not plain.is_property_set("fourveo_sequence") and plain.data.name == "plain",
+      "the handler changed an object that is no sequence")
+
 # Frames outside the sequence hold the nearest frame, as Stop-motion-OBJ does.
 scene.frame_set(first - 7)
 check(obj.data == shown[first], "frame %d shows %s, not the first frame's mesh" %
@@ -221,12 +227,13 @@ for material, (name, kd, d) in zip(shown[first].materials, mtl):
 
 # --- Saved and reopened: the handler is still there, once, and the meshes were saved --------
 
+sequence_object = obj.name
 blend = os.path.join(work_dir, "sequence.blend")
 bpy.ops.wm.save_as_mainfile(filepath=blend)
 bpy.ops.wm.open_mainfile(filepath=blend, load_ui=False)
 check(len(handlers()) == 1, "%d handlers after reopening the file" % len(handlers()))
 scene = bpy.context.scene
-obj = [o for o in scene.objects if o.type == "MESH"][0]
+obj = scene.objects[sequence_object]
 for frame, label in ((middle, "middle, reopened"), (first, "first, reopened"),
                      (last, "last, reopened")):
     scene.frame_set(frame)

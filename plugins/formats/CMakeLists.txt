@@ -1,5 +1,17 @@
 # The "formats" plugin: 4DO import/export (libs/mesh fourdo.h) and OBJ import (tinyobjloader)
-# and export (libs/mesh obj.h), tesserxel 4D OBJ import.
+# and export (libs/mesh obj.h), tesserxel 4D OBJ import, 4OFF import.
+
+# fourveo_formats_core: the format code without Qt (polygon triangulation, the 4OFF reader and
+# polytope tetrahedraliser), so tests and benchmarks can link it directly.
+add_library(fourveo_formats_core STATIC
+    src/off4_reader.cpp
+    src/polygon_triangulation.cpp
+    src/polytope_tetrahedralise.cpp)
+set_target_properties(fourveo_formats_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(fourveo_formats_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fourveo_formats_core PUBLIC fourveo_mesh)
+fourveo_warnings(fourveo_formats_core)
+
 fourveo_add_plugin(formats
     SOURCES
         src/formats_plugin.cpp
@@ -7,12 +19,12 @@ fourveo_add_plugin(formats
         src/obj_format.cpp
         src/obj_import.cpp
         src/obj_scan.cpp
-        src/polygon_triangulation.cpp
+        src/off4_format.cpp
         src/progress.cpp
         src/tesserxel_format.cpp
     METADATA formats.json.in
     ID formats
     NAME "4DO and OBJ formats"
     # The double-precision build keeps every digit our OBJ writer prints.
-    LIBS tinyobjloader::tinyobjloader_double)
+    LIBS tinyobjloader::tinyobjloader_double fourveo_formats_core)
 target_compile_definitions(fourveo_formats_plugin PRIVATE FOURVEO_VERSION="${PROJECT_VERSION}")

@@ -1,7 +1,8 @@
 // The "formats" plugin: 4DO (TetMesh4) and OBJ (TriMesh3) importers and exporters, and the
-// tesserxel 4D OBJ (TetMesh4) importer.
+// tesserxel 4D OBJ and 4OFF (TetMesh4) importers.
 #include "fourdo_format.h"
 #include "obj_format.h"
+#include "off4_format.h"
 #include "tesserxel_format.h"
 
 #include <fourveo/sdk/plugin.h>
@@ -20,6 +21,7 @@ public:
         out.push_back(std::make_unique<FourdoImporter>());
         out.push_back(std::make_unique<ObjImporter>());
         out.push_back(std::make_unique<TesserxelImporter>());
+        out.push_back(std::make_unique<Off4Importer>());
         return out;
     }
     std::vector<std::unique_ptr<sdk::MeshExporter>> exporters() override {

@@ -16,3 +16,13 @@ fourveo_add_test(tesserxel_import
 add_dependencies(test_tesserxel_import fourveo_formats_plugin)
 target_compile_definitions(test_tesserxel_import PRIVATE
     FOURVEO_FORMATS_PLUGIN_DIR="$<TARGET_FILE_DIR:fourveo_formats_plugin>")
+
+# The 4OFF importer, through the loaded plugin; the polychora of ../shared/data are read when
+# that folder exists (FOURVEO_SHARED_DATA_DIR, set for every test; skipped otherwise).
+fourveo_add_test(off4_import
+    SOURCES test_off4_import.cpp
+    LIBS fourveo_sdk
+    LABELS formats)
+add_dependencies(test_off4_import fourveo_formats_plugin)
+target_compile_definitions(test_off4_import PRIVATE
+    FOURVEO_FORMATS_PLUGIN_DIR="$<TARGET_FILE_DIR:fourveo_formats_plugin>")

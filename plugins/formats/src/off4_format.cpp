@@ -1,0 +1,29 @@
+#include "off4_format.h"
+
+#include "off4_reader.h"
+#include "progress.h"
+
+namespace fourveo::formats {
+
+sdk::FileFormat off4Format() {
+    return {"4off", "4OFF polytope (Stella4D, miratope)", {"off", "4off"}, sdk::MeshKind::Tet4};
+}
+
+bool Off4Importer::read(const std::string &path, const sdk::ResolvedParameters &,
+                        sdk::MeshData &out, const sdk::ProgressCallback &progress,
+                        std::string *error) const {
+    std::string text;
+    if (!readTextWithProgress(progress, path, 0.2, text, error))
+        return false;
+    const std::function<bool(double)> scaled = [&progress](double fraction) {
+        return !progress || progress(0.2 + 0.8 * fraction);
+    };
+    TetMesh4 mesh;
+    if (!importOff4(text, path, mesh, error, scaled))
+        return false;
+    out = std::move(mesh);
+    finishProgress(progress);
+    return true;
+}
+
+} // namespace fourveo::formats

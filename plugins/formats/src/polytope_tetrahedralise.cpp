@@ -1,0 +1,555 @@
+#include "polytope_tetrahedralise.h"
+
+#include "polygon_triangulation.h"
+
+#include <fourveo/math/vector4.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <numbers>
+#include <optional>
+#include <tuple>
+#include <utility>
+
+namespace fourveo::formats {
+
+namespace {
+
+using Triangle = std::array<Index, 3>;
+
+// A failure inside the build, already formatted as the whole message.
+struct Failure {
+    std::string message;
+};
+
+// Relative tolerances. The files print 15 significant digits; these leave room for files written
+// with fewer (Stella4D prints 6 to 10) without accepting visibly bent faces or cells.
+constexpr double kFlatTolerance = 1e-6;  // distance off a face's plane or a cell's hyperplane
+constexpr double kAreaTolerance = 1e-10; // triangle area / (face diameter)²
+constexpr double kConeTolerance = 1e-9;  // cone 3-volume / (longest edge)³
+
+class Builder {
+public:
+    Builder(const Polytope4 &polytope, const std::string &name)
+        : m_p(polytope)
+        , m_name(name) {}
+
+    TetMesh4 build() {
+        checkIndices();
+        checkIncidence();
+        m_mesh.positions = m_p.vertices;
+        m_faceTriangles.resize(m_p.faces.size());
+        m_fanned.assign(m_p.faces.size(), false);
+        for (std::size_t f = 0; f < m_p.faces.size(); ++f)
+            triangulateFace(f);
+        for (std::size_t c = 0; c < m_p.cells.size(); ++c)
+            tetrahedraliseCell(c);
+        orientByPropagation();
+        addFeatureEdges();
+        return std::move(m_mesh);
+    }
+
+private:
+    const Polytope4 &m_p;
+    const std::string &m_name;
+    TetMesh4 m_mesh;
+    std::vector<std::vector<Triangle>> m_faceTriangles;
+    std::vector<bool> m_fanned; // triangulated as a fan from its lowest-index vertex
+    std::vector<std::uint32_t> m_tetCell;
+
+    std::string at(const std::vector<std::size_t> &lines, std::size_t i) const {
+        if (i < lines.size())
+            return m_name + ":" + std::to_string(lines[i]) + ": ";
+        return m_name + ": ";
+    }
+    [[noreturn]] void faceFailure(std::size_t f, const std::string &what) const {
+        throw Failure{at(m_p.faceLines, f) + "face " + std::to_string(f) + " " + what};
+    }
+    [[noreturn]] void cellFailure(std::size_t c, const std::string &what) const {
+        throw Failure{at(m_p.cellLines, c) + "cell " + std::to_string(c) + " " + what};
+    }
+
+    // Parsers check these already; a caller building a Polytope4 by hand gets a message too.
+    void checkIndices() const {
+        if (m_p.cells.empty())
+            throw Failure{m_name + ": the polytope has no cells"};
+        for (std::size_t f = 0; f < m_p.faces.size(); ++f) {
+            const std::vector<Index> &loop = m_p.faces[f];
+            if (loop.size() < 3)
+                faceFailure(f, "has " + std::to_string(loop.size()) +
+                                   " vertices, a face needs at least 3");
+            std::vector<Index> sorted = loop;
+            std::sort(sorted.begin(), sorted.end());
+            if (sorted.back() >= m_p.vertices.size())
+                faceFailure(f, "refers to vertex " + std::to_string(sorted.back()) +
+                                   ", which does not exist");
+            if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+                faceFailure(f, "repeats a vertex");
+        }
+        for (std::size_t c = 0; c < m_p.cells.size(); ++c) {
+            std::vector<Index> sorted = m_p.cells[c];
+            std::sort(sorted.begin(), sorted.end());
+            if (sorted.size() < 4)
+                cellFailure(c, "has " + std::to_string(sorted.size()) +
+                                   " faces, a polyhedral cell needs at least 4");
+            if (sorted.back() >= m_p.faces.size())
+                cellFailure(c, "refers to face " + std::to_string(sorted.back()) +
+                                   ", which does not exist");
+            if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+                cellFailure(c, "repeats a face");
+        }
+    }
+
+    // Every face in exactly two cells, and no two faces with the same vertices.
+    void checkIncidence() const {
+        std::vector<std::vector<std::size_t>> cellsOfFace(m_p.faces.size());
+        for (std::size_t c = 0; c < m_p.cells.size(); ++c) {
+            for (Index f : m_p.cells[c])
+                cellsOfFace[f].push_back(c);
+        }
+        for (std::size_t f = 0; f < m_p.faces.size(); ++f) {
+            const std::vector<std::size_t> &cells = cellsOfFace[f];
+            if (cells.size() == 2)
+                continue;
+            std::string list;
+            for (std::size_t c : cells)
+                list += (list.empty() ? "" : ", ") + std::to_string(c);
+            const std::string belongs =
+                cells.empty() ? "belongs to no cell"
+                : cells.size() == 1
+                    ? "belongs to one cell only (cell " + list + ")"
+                    : "belongs to " + std::to_string(cells.size()) + " cells (cells " + list + ")";
+            faceFailure(f, belongs + "; in a closed polytope every face is shared by exactly two "
+                                     "cells");
+        }
+        std::vector<std::pair<std::vector<Index>, std::size_t>> keys;
+        keys.reserve(m_p.faces.size());
+        for (std::size_t f = 0; f < m_p.faces.size(); ++f) {
+            std::vector<Index> key = m_p.faces[f];
+            std::sort(key.begin(), key.end());
+            keys.emplace_back(std::move(key), f);
+        }
+        std::sort(keys.begin(), keys.end());
+        for (std::size_t k = 1; k < keys.size(); ++k) {
+            if (keys[k].first == keys[k - 1].first)
+                faceFailure(keys[k].second,
+                            "has the same vertices as face " + std::to_string(keys[k - 1].second));
+        }
+    }
+
+    static double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
+        return a.x() * b.y() - a.y() * b.x();
+    }
+
+    void triangulateFace(std::size_t f) {
+        const std::vector<Index> &loop = m_p.faces[f];
+        const std::size_t n = loop.size();
+        Vec4 centre = Vec4::Zero();
+        for (Index v : loop)
+            centre += m_p.vertices[v];
+        centre /= static_cast<double>(n);
+        // An orthonormal frame (u, v) of the face's plane from its two most spread directions.
+        Vec4 u = Vec4::Zero();
+        for (Index i : loop) {
+            const Vec4 d = m_p.vertices[i] - centre;
+            if (d.squaredNorm() > u.squaredNorm())
+                u = d;
+        }
+        const double radius = u.norm();
+        if (radius == 0.0)
+            faceFailure(f, "is degenerate: all its vertices are at the same point");
+        u /= radius;
+        Vec4 v = Vec4::Zero();
+        for (Index i : loop) {
+            const Vec4 d = m_p.vertices[i] - centre;
+            const Vec4 off = d - d.dot(u) * u;
+            if (off.squaredNorm() > v.squaredNorm())
+                v = off;
+        }
+        if (v.norm() <= kFlatTolerance * radius)
+            faceFailure(f, "is degenerate: its vertices lie on one line");
+        v.normalize();
+        std::vector<Eigen::Vector2d> flat(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            const Vec4 d = m_p.vertices[loop[k]] - centre;
+            flat[k] = Eigen::Vector2d(d.dot(u), d.dot(v));
+            const double off = (d - flat[k].x() * u - flat[k].y() * v).norm();
+            if (off > kFlatTolerance * radius)
+                faceFailure(f, "is not planar: vertex " + std::to_string(loop[k]) + " lies " +
+                                   std::to_string(off) + " off the plane of the others");
+        }
+
+        double area = 0.0; // twice the signed area (shoelace)
+        double turning = 0.0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const Eigen::Vector2d &a = flat[k], &b = flat[(k + 1) % n], &c = flat[(k + 2) % n];
+            area += cross2(a, b);
+            turning += std::atan2(cross2(b - a, c - b), (b - a).dot(c - b));
+        }
+        const double sign = area >= 0.0 ? 1.0 : -1.0;
+        const double minimumTwice = kAreaTolerance * 4.0 * radius * radius;
+        // A simple polygon turns once (2π); a star polygon such as {5/2} turns twice.
+        const bool simple = std::abs(std::abs(turning) - 2.0 * std::numbers::pi) < 1e-6;
+        // The fan from the lowest-index vertex when that vertex sees the whole face (every fan
+        // triangle wound like the face: always so for a convex face), else ear clipping.
+        const int first =
+            static_cast<int>(std::min_element(loop.begin(), loop.end()) - loop.begin());
+        std::vector<std::array<int, 3>> corners;
+        for (std::size_t k = 1; k + 1 < n; ++k)
+            corners.push_back(
+                {first, static_cast<int>((first + k) % n), static_cast<int>((first + k + 1) % n)});
+        m_fanned[f] = simple && std::all_of(corners.begin(), corners.end(), [&](const auto &t) {
+                          return cross2(flat[t[1]] - flat[t[0]], flat[t[2]] - flat[t[0]]) * sign >
+                                 minimumTwice;
+                      });
+        if (!m_fanned[f]) {
+            std::vector<Vec3> points(n);
+            for (std::size_t k = 0; k < n; ++k)
+                points[k] = Vec3(flat[k].x(), flat[k].y(), 0.0);
+            corners = triangulatePolygon(points);
+        }
+        std::vector<Triangle> &triangles = m_faceTriangles[f];
+        // Ear clipping falls back to a fan where it stalls: accept only triangles that are all
+        // wound like the face, none flat, and that add up to its area (no overlap).
+        double total = 0.0;
+        bool proper = simple && corners.size() == n - 2;
+        for (const std::array<int, 3> &t : corners) {
+            const double twice = cross2(flat[t[1]] - flat[t[0]], flat[t[2]] - flat[t[0]]) * sign;
+            if (twice <= minimumTwice)
+                proper = false;
+            total += std::abs(twice);
+            triangles.push_back({loop[t[0]], loop[t[1]], loop[t[2]]});
+        }
+        if (!proper || std::abs(total - std::abs(area)) > 1e-9 * std::abs(area))
+            faceFailure(f, "cannot be split into triangles: it is self-intersecting or has "
+                           "corners in a straight line");
+    }
+
+    struct CellEdge {
+        Index a, b;      // a < b
+        std::size_t pos; // the face's position in the cell
+        bool forward;    // the face's loop runs a → b
+        bool operator<(const CellEdge &o) const {
+            return std::tie(a, b, pos) < std::tie(o.a, o.b, o.pos);
+        }
+    };
+
+    // Orients the cell's faces consistently (shared edges run opposite ways); returns one flip
+    // flag per face of the cell, relative to the first face.
+    std::vector<bool> orientCellFaces(std::size_t c) const {
+        const std::vector<Index> &cell = m_p.cells[c];
+        std::vector<CellEdge> edges;
+        for (std::size_t pos = 0; pos < cell.size(); ++pos) {
+            const std::vector<Index> &loop = m_p.faces[cell[pos]];
+            for (std::size_t k = 0; k < loop.size(); ++k) {
+                const Index a = loop[k], b = loop[(k + 1) % loop.size()];
+                edges.push_back({std::min(a, b), std::max(a, b), pos, a < b});
+            }
+        }
+        std::sort(edges.begin(), edges.end());
+        // neighbours[pos]: (other face position, whether the two must differ in flip)
+        std::vector<std::vector<std::pair<std::size_t, bool>>> neighbours(cell.size());
+        for (std::size_t k = 0; k < edges.size();) {
+            std::size_t end = k;
+            while (end < edges.size() && edges[end].a == edges[k].a && edges[end].b == edges[k].b)
+                ++end;
+            if (end - k != 2)
+                cellFailure(c, "is not closed: its edge " + std::to_string(edges[k].a) + "-" +
+                                   std::to_string(edges[k].b) + " belongs to " +
+                                   std::to_string(end - k) +
+                                   " of its faces (a closed cell has each edge in exactly two)");
+            const CellEdge &e0 = edges[k], &e1 = edges[k + 1];
+            // Same direction in both loops: one of the two faces must be reversed.
+            neighbours[e0.pos].push_back({e1.pos, e0.forward == e1.forward});
+            neighbours[e1.pos].push_back({e0.pos, e0.forward == e1.forward});
+            k = end;
+        }
+        std::vector<int> flip(cell.size(), -1);
+        flip[0] = 0;
+        std::deque<std::size_t> queue{0};
+        std::size_t reached = 1;
+        while (!queue.empty()) {
+            const std::size_t pos = queue.front();
+            queue.pop_front();
+            for (const auto &[other, differ] : neighbours[pos]) {
+                const int wanted = flip[pos] ^ (differ ? 1 : 0);
+                if (flip[other] < 0) {
+                    flip[other] = wanted;
+                    ++reached;
+                    queue.push_back(other);
+                } else if (flip[other] != wanted) {
+                    cellFailure(c, "is not orientable (its faces cannot be wound consistently)");
+                }
+            }
+        }
+        if (reached != cell.size())
+            cellFailure(c, "is not one connected surface: its faces fall apart in pieces");
+        return std::vector<bool>(flip.begin(), flip.end());
+    }
+
+    // det[a − p, b − p, c − p, n]: six times the signed 3-volume of the cone from p in the cell's
+    // 3-space, positive when the triangle faces away from p.
+    static double cone(const Vec4 &p, const Vec4 &a, const Vec4 &b, const Vec4 &c,
+                       const Vec4 &normal) {
+        return cross4(a - p, b - p, c - p).dot(normal);
+    }
+
+    static double longestEdge(const Vec4 &p, const Vec4 &a, const Vec4 &b, const Vec4 &c) {
+        return std::max({(a - p).norm(), (b - p).norm(), (c - p).norm(), (b - a).norm(),
+                         (c - b).norm(), (a - c).norm()});
+    }
+
+    // True when every cone from p to a triangle not containing `skip` has positive 3-volume.
+    bool starShapedFrom(const Vec4 &p, std::optional<Index> skip,
+                        const std::vector<Triangle> &triangles, const Vec4 &normal) const {
+        for (const Triangle &t : triangles) {
+            if (skip && (t[0] == *skip || t[1] == *skip || t[2] == *skip))
+                continue;
+            const Vec4 &a = m_p.vertices[t[0]], &b = m_p.vertices[t[1]], &c = m_p.vertices[t[2]];
+            const double edge = longestEdge(p, a, b, c);
+            if (cone(p, a, b, c, normal) <= 6.0 * kConeTolerance * edge * edge * edge)
+                return false;
+        }
+        return true;
+    }
+
+    void tetrahedraliseCell(std::size_t c) {
+        const std::vector<Index> &cell = m_p.cells[c];
+        const std::vector<bool> flip = orientCellFaces(c);
+
+        std::vector<Index> vertices;
+        for (Index f : cell)
+            vertices.insert(vertices.end(), m_p.faces[f].begin(), m_p.faces[f].end());
+        std::sort(vertices.begin(), vertices.end());
+        vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+        Vec4 centre = Vec4::Zero();
+        for (Index v : vertices)
+            centre += m_p.vertices[v];
+        centre /= static_cast<double>(vertices.size());
+
+        // The cell's hyperplane: Gram–Schmidt on the most spread directions, then its normal.
+        std::array<Vec4, 3> frame;
+        double radius = 0.0;
+        for (std::size_t k = 0; k < 3; ++k) {
+            Vec4 best = Vec4::Zero();
+            for (Index v : vertices) {
+                Vec4 d = m_p.vertices[v] - centre;
+                for (std::size_t j = 0; j < k; ++j)
+                    d -= d.dot(frame[j]) * frame[j];
+                if (d.squaredNorm() > best.squaredNorm())
+                    best = d;
+            }
+            if (k == 0)
+                radius = best.norm();
+            if (best.norm() <= kFlatTolerance * radius || radius == 0.0)
+                cellFailure(c, "is degenerate: its vertices lie in one plane");
+            frame[k] = best.normalized();
+        }
+        const Vec4 normal = cross4(frame[0], frame[1], frame[2]).normalized();
+        for (Index v : vertices) {
+            const double off = std::abs((m_p.vertices[v] - centre).dot(normal));
+            if (off > kFlatTolerance * radius)
+                cellFailure(c, "is not flat: vertex " + std::to_string(v) + " lies " +
+                                   std::to_string(off) + " off the hyperplane of the others");
+        }
+
+        // The cell's triangles wound consistently, then outward in its 3-space (positive volume).
+        std::vector<Triangle> triangles;
+        for (std::size_t pos = 0; pos < cell.size(); ++pos) {
+            for (Triangle t : m_faceTriangles[cell[pos]]) {
+                if (flip[pos])
+                    std::swap(t[1], t[2]);
+                triangles.push_back(t);
+            }
+        }
+        double volume = 0.0; // six times the 3-volume
+        Vec4 moment = Vec4::Zero();
+        for (const Triangle &t : triangles) {
+            const Vec4 &a = m_p.vertices[t[0]], &b = m_p.vertices[t[1]], &d = m_p.vertices[t[2]];
+            const double cone6 = cone(centre, a, b, d, normal);
+            volume += cone6;
+            moment += cone6 * (centre + a + b + d) / 4.0;
+        }
+        if (std::abs(volume) <= 6.0 * kConeTolerance * radius * radius * radius)
+            cellFailure(c, "encloses no 3-volume");
+        if (volume < 0.0) {
+            for (Triangle &t : triangles)
+                std::swap(t[1], t[2]);
+            volume = -volume;
+            moment = -moment;
+        }
+        const Vec4 centroid = moment / volume;
+
+        // Pulling from the lowest vertex needs the faces through it fanned from it, so that the
+        // cones' sides in those faces are those faces' own triangles.
+        const Index lowest = vertices.front();
+        bool pull = true;
+        for (Index f : cell) {
+            const std::vector<Index> &loop = m_p.faces[f];
+            if (!m_fanned[f] && std::find(loop.begin(), loop.end(), lowest) != loop.end())
+                pull = false;
+        }
+        std::optional<Index> apex;
+        if (pull && starShapedFrom(m_p.vertices[lowest], lowest, triangles, normal)) {
+            apex = lowest;
+        } else {
+            for (const Vec4 &candidate : {centroid, centre}) {
+                if (starShapedFrom(candidate, std::nullopt, triangles, normal)) {
+                    apex = static_cast<Index>(m_mesh.positions.size());
+                    m_mesh.positions.push_back(candidate);
+                    break;
+                }
+            }
+        }
+        if (!apex)
+            cellFailure(c, "is not star-shaped from its lowest vertex, its centroid or the mean "
+                           "of its vertices, so it cannot be coned into tetrahedra without "
+                           "inverting some; split it into star-shaped cells");
+
+        std::vector<Index> cellTets;
+        for (const Triangle &t : triangles) {
+            if (t[0] == *apex || t[1] == *apex || t[2] == *apex)
+                continue;
+            cellTets.push_back(static_cast<Index>(m_mesh.tets.size()));
+            m_mesh.tets.push_back({*apex, t[0], t[1], t[2]});
+            m_tetCell.push_back(static_cast<std::uint32_t>(c));
+        }
+        m_mesh.addCell(cellTets);
+    }
+
+    struct Side {
+        Index a, b, c;      // sorted
+        std::uint32_t tet;  // tetrahedron
+        std::int8_t parity; // +1 or −1: the orientation the tetrahedron induces on it
+        bool operator<(const Side &o) const {
+            return std::tie(a, b, c, tet) < std::tie(o.a, o.b, o.c, o.tet);
+        }
+    };
+
+    // The oriented boundary of (v0 v1 v2 v3) is +(v1 v2 v3) − (v0 v2 v3) + (v0 v1 v3) − (v0 v1 v2);
+    // each side is stored sorted, with the sign of the sorting permutation folded in.
+    static Side side(const Tet &tet, std::size_t omit, std::uint32_t t) {
+        std::array<Index, 3> v{};
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < 4; ++i) {
+            if (i != omit)
+                v[k++] = tet[i];
+        }
+        int parity = omit % 2 == 0 ? 1 : -1;
+        for (int pass = 0; pass < 2; ++pass) { // bubble sort of three, counting swaps
+            for (std::size_t i = 0; i + 1 < 3; ++i) {
+                if (v[i] > v[i + 1]) {
+                    std::swap(v[i], v[i + 1]);
+                    parity = -parity;
+                }
+            }
+        }
+        return {v[0], v[1], v[2], t, static_cast<std::int8_t>(parity)};
+    }
+
+    void orientByPropagation() {
+        const std::size_t count = m_mesh.tets.size();
+        std::vector<Side> sides;
+        sides.reserve(4 * count);
+        for (std::size_t t = 0; t < count; ++t) {
+            for (std::size_t omit = 0; omit < 4; ++omit)
+                sides.push_back(side(m_mesh.tets[t], omit, static_cast<std::uint32_t>(t)));
+        }
+        std::sort(sides.begin(), sides.end());
+        // Each tetrahedron's four neighbours, and whether the neighbour must be flipped relative
+        // to it (both induce the same orientation on the shared triangle).
+        std::vector<std::array<std::pair<std::uint32_t, bool>, 4>> neighbours(count);
+        std::vector<std::uint8_t> filled(count, 0);
+        for (std::size_t k = 0; k < sides.size(); k += 2) {
+            const Side &s = sides[k];
+            if (k + 1 >= sides.size() || sides[k + 1].a != s.a || sides[k + 1].b != s.b ||
+                sides[k + 1].c != s.c ||
+                (k + 2 < sides.size() && sides[k + 2].a == s.a && sides[k + 2].b == s.b &&
+                 sides[k + 2].c == s.c))
+                throw Failure{
+                    m_name + ": the boundary is not closed: the triangle " + std::to_string(s.a) +
+                    " " + std::to_string(s.b) + " " + std::to_string(s.c) + " (in cell " +
+                    std::to_string(m_tetCell[s.tet]) + ") is not shared by exactly two tetrahedra"};
+            const Side &o = sides[k + 1];
+            const bool differ = s.parity == o.parity;
+            neighbours[s.tet][filled[s.tet]++] = {o.tet, differ};
+            neighbours[o.tet][filled[o.tet]++] = {s.tet, differ};
+        }
+        std::vector<int> flip(count, -1);
+        std::vector<std::uint32_t> component(count, 0);
+        std::vector<double> componentVolume;
+        for (std::size_t seed = 0; seed < count; ++seed) {
+            if (flip[seed] >= 0)
+                continue;
+            const auto id = static_cast<std::uint32_t>(componentVolume.size());
+            componentVolume.push_back(0.0);
+            flip[seed] = 0;
+            component[seed] = id;
+            std::deque<std::uint32_t> queue{static_cast<std::uint32_t>(seed)};
+            while (!queue.empty()) {
+                const std::uint32_t t = queue.front();
+                queue.pop_front();
+                for (const auto &[other, differ] : neighbours[t]) {
+                    const int wanted = flip[t] ^ (differ ? 1 : 0);
+                    if (flip[other] < 0) {
+                        flip[other] = wanted;
+                        component[other] = id;
+                        queue.push_back(other);
+                    } else if (flip[other] != wanted) {
+                        throw Failure{m_name +
+                                      ": the boundary cannot be oriented consistently (it is not "
+                                      "orientable): cells " +
+                                      std::to_string(m_tetCell[t]) + " and " +
+                                      std::to_string(m_tetCell[other]) +
+                                      " disagree across a shared triangle"};
+                    }
+                }
+            }
+        }
+        for (std::size_t t = 0; t < count; ++t) {
+            if (flip[t])
+                std::swap(m_mesh.tets[t][2], m_mesh.tets[t][3]);
+            componentVolume[component[t]] += m_mesh.signedVolumeTerm(t);
+        }
+        for (std::size_t t = 0; t < count; ++t) {
+            if (componentVolume[component[t]] < 0.0)
+                std::swap(m_mesh.tets[t][2], m_mesh.tets[t][3]);
+        }
+    }
+
+    void addFeatureEdges() {
+        std::vector<std::pair<Index, Index>> edges;
+        for (const std::vector<Index> &loop : m_p.faces) {
+            for (std::size_t k = 0; k < loop.size(); ++k) {
+                const Index a = loop[k], b = loop[(k + 1) % loop.size()];
+                edges.emplace_back(std::min(a, b), std::max(a, b));
+            }
+        }
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        m_mesh.polylineOffsets.reserve(edges.size() + 1);
+        m_mesh.polylineVertices.reserve(2 * edges.size());
+        for (const auto &[a, b] : edges)
+            m_mesh.addEdge(a, b);
+    }
+};
+
+} // namespace
+
+bool tetrahedralisePolytope(const Polytope4 &polytope, const std::string &name, TetMesh4 &out,
+                            std::string *error) {
+    try {
+        TetMesh4 mesh = Builder(polytope, name).build();
+        out = std::move(mesh);
+        return true;
+    } catch (const Failure &failure) {
+        if (error)
+            *error = failure.message;
+        return false;
+    }
+}
+
+} // namespace fourveo::formats

@@ -97,8 +97,8 @@ std::string plural(std::size_t count, const char *one, const char *many) {
     return std::to_string(count) + " " + (count == 1 ? one : many);
 }
 
-// "n i0 .. i(n-1)" as a face (items = vertices) or a cell (items = faces); a colour of 3 or 4
-// numbers may follow, as OFF allows, and is ignored.
+// "n i0 .. i(n-1)" as a face (items = vertices) or a cell (items = faces); a colour may follow
+// as OFF allows it (a colour-map index, RGB or RGBA) and is ignored, as miratope ignores it.
 std::vector<Index> parseList(const std::vector<std::string_view> &fields, const char *what,
                              std::size_t number, const char *item, const char *items,
                              std::size_t minimum, std::size_t available) {
@@ -111,10 +111,10 @@ std::vector<Index> parseList(const std::vector<std::string_view> &fields, const 
         throw LineError{self + " has " + plural(n, item, items) + ", a " + what +
                         " needs at least " + std::to_string(minimum)};
     const std::size_t given = fields.size() - 1;
-    if (given < n || (given > n && given != n + 3 && given != n + 4))
+    if (given < n || (given > n && given != n + 1 && given != n + 3 && given != n + 4))
         throw LineError{self + " says " + plural(n, item, items) + " but the line has " +
-                        std::to_string(given) + " numbers after the count (only a colour of 3 or " +
-                        "4 numbers may follow the indices)"};
+                        std::to_string(given) + " numbers after the count (only a colour of 1, " +
+                        "3 or 4 numbers may follow the indices)"};
     std::vector<Index> list(n);
     for (std::size_t k = 0; k < n; ++k) {
         const std::string_view token = fields[k + 1];

@@ -483,6 +483,7 @@ private slots:
         lines[0] = "4OFF 5 10 10 5";
         lines[2] = "# counts on the header line";
         lines[11] = "3 0 1 2 255 0 0";
+        lines[12] = "3 0 1 3 7"; // a colour-map index
         lines[22] = "4 0 1 3 6 0.5 0.5 0.5 1";
         MeshData data;
         std::string error;
@@ -568,10 +569,10 @@ private slots:
             ":12: face 0 has 2 vertices, a face needs at least 3");
         row("face shorter than its count", 13, "3 0 1", 0, "",
             ":13: face 1 says 3 vertices but the line has 2 numbers after the count (only a "
-            "colour of 3 or 4 numbers may follow the indices)");
-        row("face longer than its count", 13, "3 0 1 3 4", 0, "",
-            ":13: face 1 says 3 vertices but the line has 4 numbers after the count (only a "
-            "colour of 3 or 4 numbers may follow the indices)");
+            "colour of 1, 3 or 4 numbers may follow the indices)");
+        row("face longer than its count", 13, "3 0 1 3 4 2", 0, "",
+            ":13: face 1 says 3 vertices but the line has 5 numbers after the count (only a "
+            "colour of 1, 3 or 4 numbers may follow the indices)");
         row("face count not a number", 14, "three 0 1 4", 0, "",
             ":14: face 2: the vertex count 'three' is not a non-negative integer");
         row("face index out of range", 15, "3 0 2 5", 0, "",
@@ -633,6 +634,42 @@ private slots:
             return;
         }
         QCOMPARE(failure(text), expected);
+    }
+
+    void everyTruncationAndByteChangeFailsWithAMessageOrGivesAValidMesh() {
+        // The L prism prism: nonconvex faces and cells, so every stage of the importer is hit.
+        std::vector<Vec3> points;
+        std::vector<std::vector<int>> faces;
+        polygonPrism(kLShape, points, faces);
+        const std::string text = prismText(points, faces, 1.0).text;
+        const std::string file = path("fuzz.off");
+        std::size_t failures = 0;
+        const auto check = [&](const std::string &variant) {
+            writeText(file, variant);
+            MeshData data = sentinel();
+            std::string error;
+            if (m_importer->read(file, {}, data, {}, &error)) {
+                QVERIFY(validateMesh(std::get<TetMesh4>(data)).valid());
+            } else {
+                ++failures;
+                QVERIFY2(error.rfind(file + ":", 0) == 0, error.c_str());
+                QCOMPARE(std::get<TetMesh4>(data).positions, sentinel().positions);
+            }
+        };
+        for (std::size_t size = 0; size < text.size(); size += 3)
+            check(text.substr(0, size));
+        std::uint32_t state = 12345; // a fixed linear congruential sequence: reproducible
+        const auto next = [&state] {
+            state = state * 1664525u + 1013904223u;
+            return state >> 8;
+        };
+        const std::string replacements = " 0123456789.-+#\nxe";
+        for (int k = 0; k < 400; ++k) {
+            std::string variant = text;
+            variant[next() % variant.size()] = replacements[next() % replacements.size()];
+            check(variant);
+        }
+        QVERIFY(failures > 400); // nearly every variant is malformed
     }
 
     void cancelLeavesTheOutputUnchanged() {

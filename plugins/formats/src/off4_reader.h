@@ -1,7 +1,8 @@
 #pragma once
 // Reading 4OFF as Stella4D and miratope write it: "4OFF", the counts "V F E C" (faces before
 // edges), V vertices "x y z w", F faces "n i0 .. i(n-1)" (vertex loops, 0-based), C cells
-// "m f0 .. f(m-1)" (face indices); '#' starts a comment anywhere, blank lines are ignored.
+// "m f0 .. f(m-1)" (face indices); '#' starts a comment anywhere, blank lines are ignored, and a
+// colour after a face or cell (1, 3 or 4 numbers, as OFF allows) is ignored.
 // No Qt: the plugin, its tests and the benchmark all call these.
 #include "polytope_tetrahedralise.h"
 

@@ -14,6 +14,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -272,6 +273,95 @@ std::vector<Eigen::Vector2d> starShape() {
     return star;
 }
 
+// The union of unit tesseracts at the integer cells `blocks` of the xy plane (z, w in [0, 1]) as
+// 4OFF: its boundary cubes are the cells (coplanar neighbours stay separate cells), their squares
+// the faces.
+std::string tesseractUnionText(const std::vector<std::array<int, 2>> &blocks) {
+    const auto occupied = [&](std::array<int, 4> at) {
+        return at[2] == 0 && at[3] == 0 &&
+               std::find(blocks.begin(), blocks.end(), std::array<int, 2>{at[0], at[1]}) !=
+                   blocks.end();
+    };
+    std::map<std::array<int, 4>, int> vertexIndex;
+    std::vector<std::array<int, 4>> vertices;
+    const auto vertex = [&](const std::array<int, 4> &p) {
+        const auto [it, added] = vertexIndex.emplace(p, static_cast<int>(vertices.size()));
+        if (added)
+            vertices.push_back(p);
+        return it->second;
+    };
+    std::map<std::vector<int>, int> faceIndex;
+    std::vector<std::vector<int>> faces;
+    std::vector<std::vector<int>> cells;
+    for (const auto &block : blocks) {
+        const std::array<int, 4> origin{block[0], block[1], 0, 0};
+        for (int axis = 0; axis < 4; ++axis) {
+            for (int side = 0; side < 2; ++side) {
+                std::array<int, 4> neighbour = origin;
+                neighbour[axis] += side == 0 ? -1 : 1;
+                if (occupied(neighbour))
+                    continue;
+                // The boundary cube at origin[axis] + side; its six squares.
+                std::vector<int> others;
+                for (int a = 0; a < 4; ++a) {
+                    if (a != axis)
+                        others.push_back(a);
+                }
+                std::vector<int> cell;
+                for (int fixed = 0; fixed < 3; ++fixed) {
+                    for (int offset = 0; offset < 2; ++offset) {
+                        const int p = others[(fixed + 1) % 3], q = others[(fixed + 2) % 3];
+                        std::vector<int> loop;
+                        for (const auto &[dp, dq] :
+                             {std::pair{0, 0}, std::pair{1, 0}, std::pair{1, 1}, std::pair{0, 1}}) {
+                            std::array<int, 4> at = origin;
+                            at[axis] += side;
+                            at[others[fixed]] += offset;
+                            at[p] += dp;
+                            at[q] += dq;
+                            loop.push_back(vertex(at));
+                        }
+                        std::vector<int> key = loop;
+                        std::sort(key.begin(), key.end());
+                        const auto [it, added] =
+                            faceIndex.emplace(key, static_cast<int>(faces.size()));
+                        if (added)
+                            faces.push_back(loop);
+                        cell.push_back(it->second);
+                    }
+                }
+                cells.push_back(cell);
+            }
+        }
+    }
+    std::set<std::pair<int, int>> edges;
+    for (const auto &loop : faces) {
+        for (std::size_t k = 0; k < 4; ++k)
+            edges.insert(std::minmax(loop[k], loop[(k + 1) % 4]));
+    }
+    std::string text = "4OFF\n" + std::to_string(vertices.size()) + " " +
+                       std::to_string(faces.size()) + " " + std::to_string(edges.size()) + " " +
+                       std::to_string(cells.size()) + "\n# Vertices\n";
+    for (const auto &v : vertices)
+        text += std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) +
+                " " + std::to_string(v[3]) + "\n";
+    text += "# Faces\n";
+    for (const auto &loop : faces) {
+        text += "4";
+        for (int v : loop)
+            text += " " + std::to_string(v);
+        text += "\n";
+    }
+    text += "# Cells\n";
+    for (const auto &cell : cells) {
+        text += "6";
+        for (int f : cell)
+            text += " " + std::to_string(f);
+        text += "\n";
+    }
+    return text;
+}
+
 // The simplex 0, e1, e2, e3, e4 in 4OFF, with the lines the malformed cases change:
 // line 1 header, 3 counts, 6-10 vertices, 12-21 faces, 23-27 cells.
 std::vector<std::string> simplexLines() {
@@ -509,6 +599,39 @@ private slots:
         // The star's lowest vertex is a tip, which does not see the whole star prism: the star
         // cells are coned from their centroids instead.
         checkPolygonPrismPrism(starShape(), true);
+    }
+
+    void uShapeOfFiveTesseractsIsOutwardWhereTheCentroidWouldTurnCellsInward() {
+        // Five unit tesseracts in a U (the xy squares (0,0) (1,0) (2,0) (0,1) (2,1)): 40 facets
+        // less 2 per glued pair (4 pairs) are the 32 cubic cells; the 4-volume is 5.
+        const std::string text = tesseractUnionText({{0, 0}, {1, 0}, {2, 0}, {0, 1}, {2, 1}});
+        MeshData data;
+        std::string error;
+        QVERIFY2(import("u.off", text, data, error), error.c_str());
+        const TetMesh4 &mesh = std::get<TetMesh4>(data);
+        const MeshReport report = validateMesh(mesh);
+        QVERIFY(report.valid());
+        QVERIFY(std::abs(report.volume - 5.0) < 1e-12);
+        QVERIFY(std::abs(sliceIntegral(mesh) - 5.0) < 1e-9);
+        QCOMPARE(mesh.cellCount(), std::size_t(32));
+        QCOMPARE(long(mesh.polylineCount()), headerCounts(text)[2]);
+        // The polytope is not star-shaped from its centroid: the inner walls of the U face
+        // towards it, so orienting "away from the centroid" would turn them inward.
+        Vec4 centroid = Vec4::Zero();
+        for (std::size_t t = 0; t < mesh.tetCount(); ++t) {
+            Vec4 centre = Vec4::Zero();
+            for (Index v : mesh.tets[t])
+                centre += mesh.positions[v] / 4.0;
+            // Simplex (0, v0, v1, v2, v3): its signed volume times its centroid.
+            centroid += mesh.signedVolumeTerm(t) * centre * 4.0 / 5.0;
+        }
+        centroid /= report.volume;
+        std::size_t facingTheCentroid = 0;
+        for (std::size_t t = 0; t < mesh.tetCount(); ++t) {
+            if (mesh.tetNormal(t).dot(mesh.positions[mesh.tets[t][0]] - centroid) < -1e-9)
+                ++facingTheCentroid;
+        }
+        QVERIFY(facingTheCentroid > 0);
     }
 
     void cellStarShapedFromNoPointTriedIsAnErrorNamingIt() {

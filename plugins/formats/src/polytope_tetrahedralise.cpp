@@ -193,39 +193,50 @@ private:
         const double minimumTwice = kAreaTolerance * 4.0 * radius * radius;
         // A simple polygon turns once (2π); a star polygon such as {5/2} turns twice.
         const bool simple = std::abs(std::abs(turning) - 2.0 * std::numbers::pi) < 1e-6;
-        // The fan from the lowest-index vertex when that vertex sees the whole face (every fan
-        // triangle wound like the face: always so for a convex face), else ear clipping.
-        const int first =
-            static_cast<int>(std::min_element(loop.begin(), loop.end()) - loop.begin());
-        std::vector<std::array<int, 3>> corners;
-        for (std::size_t k = 1; k + 1 < n; ++k)
-            corners.push_back(
-                {first, static_cast<int>((first + k) % n), static_cast<int>((first + k + 1) % n)});
-        m_fanned[f] = simple && std::all_of(corners.begin(), corners.end(), [&](const auto &t) {
-                          return cross2(flat[t[1]] - flat[t[0]], flat[t[2]] - flat[t[0]]) * sign >
-                                 minimumTwice;
-                      });
+        // Triangles are accepted when all are wound like the face, none is flat and they add up
+        // to its area (no overlap); a fan from a corner is proper exactly when that corner sees
+        // the whole face.
+        using Corners = std::vector<std::array<int, 3>>;
+        const auto proper = [&](const Corners &corners) {
+            if (!simple || corners.size() != n - 2)
+                return false;
+            double total = 0.0;
+            for (const std::array<int, 3> &t : corners) {
+                const double twice =
+                    cross2(flat[t[1]] - flat[t[0]], flat[t[2]] - flat[t[0]]) * sign;
+                if (twice <= minimumTwice)
+                    return false;
+                total += twice;
+            }
+            return std::abs(total - std::abs(area)) <= 1e-9 * std::abs(area);
+        };
+        const auto fan = [n](std::size_t from) {
+            Corners corners;
+            for (std::size_t k = 1; k + 1 < n; ++k)
+                corners.push_back({static_cast<int>(from), static_cast<int>((from + k) % n),
+                                   static_cast<int>((from + k + 1) % n)});
+            return corners;
+        };
+        // First the fan from the lowest-index vertex (every convex face), which lets a cell be
+        // pulled from that vertex; then ear clipping; then a fan from another corner, which
+        // handles corners in a straight line that ear clipping may leave in a flat triangle.
+        const std::size_t lowest =
+            static_cast<std::size_t>(std::min_element(loop.begin(), loop.end()) - loop.begin());
+        Corners corners = fan(lowest);
+        m_fanned[f] = proper(corners);
         if (!m_fanned[f]) {
             std::vector<Vec3> points(n);
             for (std::size_t k = 0; k < n; ++k)
                 points[k] = Vec3(flat[k].x(), flat[k].y(), 0.0);
             corners = triangulatePolygon(points);
+            for (std::size_t k = 0; k < n && !proper(corners); ++k)
+                corners = fan(k);
+            if (!proper(corners))
+                faceFailure(f, "cannot be split into triangles: it is self-intersecting, or has "
+                               "corners in a straight line where no corner sees the whole face");
         }
-        std::vector<Triangle> &triangles = m_faceTriangles[f];
-        // Ear clipping falls back to a fan where it stalls: accept only triangles that are all
-        // wound like the face, none flat, and that add up to its area (no overlap).
-        double total = 0.0;
-        bool proper = simple && corners.size() == n - 2;
-        for (const std::array<int, 3> &t : corners) {
-            const double twice = cross2(flat[t[1]] - flat[t[0]], flat[t[2]] - flat[t[0]]) * sign;
-            if (twice <= minimumTwice)
-                proper = false;
-            total += std::abs(twice);
-            triangles.push_back({loop[t[0]], loop[t[1]], loop[t[2]]});
-        }
-        if (!proper || std::abs(total - std::abs(area)) > 1e-9 * std::abs(area))
-            faceFailure(f, "cannot be split into triangles: it is self-intersecting or has "
-                           "corners in a straight line");
+        for (const std::array<int, 3> &t : corners)
+            m_faceTriangles[f].push_back({loop[t[0]], loop[t[1]], loop[t[2]]});
     }
 
     struct CellEdge {

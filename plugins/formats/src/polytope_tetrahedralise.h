@@ -22,8 +22,9 @@ struct Polytope4 {
 
 /// Builds the boundary of `polytope`:
 /// - each face is triangulated once (fanned from its lowest-index vertex when that vertex sees
-///   the whole face, as in every convex face, else ear-clipped in its plane), and both cells on a
-///   face use those triangles, so the mesh is conforming;
+///   the whole face, as in every convex face, else ear-clipped in its plane, else fanned from
+///   the first corner that sees the whole face), and both cells on a face use those triangles,
+///   so the mesh is conforming;
 /// - each cell is coned to its face triangles from its lowest-index vertex (a pulling
 ///   triangulation, no added vertex) when every cone has positive 3-volume, else from its volume
 ///   centroid or its vertex centroid (an added vertex) when the cell is star-shaped from it;

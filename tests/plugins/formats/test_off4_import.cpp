@@ -595,6 +595,11 @@ private slots:
         checkPolygonPrismPrism(kLShape, false);
     }
 
+    void cornersInAStraightLineAreTriangulatedWithoutFlatTriangles() {
+        // The L with an extra corner (0, 1) halfway along its x = 0 side.
+        checkPolygonPrismPrism({{1, 1}, {1, 2}, {0, 2}, {0, 1}, {0, 0}, {2, 0}, {2, 1}}, false);
+    }
+
     void starPrismPrismIsConedFromItsCentresWithTheStarsArea() {
         // The star's lowest vertex is a tip, which does not see the whole star prism: the star
         // cells are coned from their centroids instead.
@@ -632,6 +637,26 @@ private slots:
                 ++facingTheCentroid;
         }
         QVERIFY(facingTheCentroid > 0);
+    }
+
+    void selfIntersectingFaceIsAnErrorNamingIt() {
+        // The first square of the U's faces listed as a bow tie: a b d c.
+        std::vector<std::string> lines;
+        std::istringstream in(tesseractUnionText({{0, 0}, {1, 0}, {2, 0}, {0, 1}, {2, 1}}));
+        for (std::string line; std::getline(in, line);)
+            lines.push_back(line);
+        const auto faces = std::find(lines.begin(), lines.end(), "# Faces");
+        QVERIFY(faces != lines.end());
+        std::istringstream square(*(faces + 1));
+        int n = 0, a = 0, b = 0, c = 0, d = 0;
+        square >> n >> a >> b >> c >> d;
+        *(faces + 1) = "4 " + std::to_string(a) + " " + std::to_string(b) + " " +
+                       std::to_string(d) + " " + std::to_string(c);
+        const long line = (faces - lines.begin()) + 2;
+        QCOMPARE(failure(joined(lines)),
+                 ":" + QString::number(line) +
+                     ": face 0 cannot be split into triangles: it is self-intersecting, or has "
+                     "corners in a straight line where no corner sees the whole face");
     }
 
     void cellStarShapedFromNoPointTriedIsAnErrorNamingIt() {

@@ -525,6 +525,19 @@ private:
                 std::swap(m_mesh.tets[t][2], m_mesh.tets[t][3]);
             componentVolume[component[t]] += m_mesh.signedVolumeTerm(t);
         }
+        // The size of the whole polytope, for "no volume" (cells folded onto each other).
+        Vec4 low = m_p.vertices.front(), high = low;
+        for (const Vec4 &p : m_p.vertices) {
+            low = low.cwiseMin(p);
+            high = high.cwiseMax(p);
+        }
+        const double size = (high - low).norm();
+        for (std::size_t c = 0; c < componentVolume.size(); ++c) {
+            if (std::abs(componentVolume[c]) <= 1e-12 * size * size * size * size)
+                throw Failure{m_name +
+                              ": the boundary encloses no 4-volume: its cells fold onto each "
+                              "other (a flat or doubled-up polytope)"};
+        }
         for (std::size_t t = 0; t < count; ++t) {
             if (componentVolume[component[t]] < 0.0)
                 std::swap(m_mesh.tets[t][2], m_mesh.tets[t][3]);

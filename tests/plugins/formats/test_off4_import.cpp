@@ -639,6 +639,14 @@ private slots:
         QVERIFY(facingTheCentroid > 0);
     }
 
+    void doubledUpCellsWithoutVolumeAreAnError() {
+        // One tetrahedron listed as both cells: closed and orientable, but flat in 4D.
+        QCOMPARE(failure("4OFF\n4 4 6 2\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n3 0 1 2\n"
+                         "3 0 1 3\n3 0 2 3\n3 1 2 3\n4 0 1 2 3\n4 0 1 2 3\n"),
+                 QString(": the boundary encloses no 4-volume: its cells fold onto each other (a "
+                         "flat or doubled-up polytope)"));
+    }
+
     void selfIntersectingFaceIsAnErrorNamingIt() {
         // The first square of the U's faces listed as a bow tie: a b d c.
         std::vector<std::string> lines;

@@ -362,6 +362,71 @@ std::string tesseractUnionText(const std::vector<std::array<int, 2>> &blocks) {
     return text;
 }
 
+// A non-orientable closed 3-manifold as 4OFF with tetrahedral cells: the ring of prisms over the
+// boundary of a tetrahedron (S² × [0, 1]) in three stages, closed with vertices 0 and 1 swapped
+// (the non-orientable S² bundle over the circle). Each prism is cut into three tetrahedra by the
+// order of its labels, so neighbouring prisms cut their shared quad the same way. Orientability
+// is combinatorial, so the vertices may go anywhere that keeps the tetrahedra from being flat:
+// fixed pseudo-random points. Untwisted, the same ring is orientable (S² × S¹).
+std::string ringText(bool twisted) {
+    const int stages = 3;
+    const auto vertex = [&](int stage, int label) {
+        if (stage == stages) // the closing stage is stage 0, twisted: labels 0 and 1 swapped
+            return twisted && label < 2 ? 1 - label : label;
+        return stage * 4 + label;
+    };
+    std::vector<std::array<int, 4>> tets;
+    for (int stage = 0; stage < stages; ++stage) {
+        for (const std::array<int, 3> &t :
+             {std::array{0, 1, 2}, std::array{0, 1, 3}, std::array{0, 2, 3}, std::array{1, 2, 3}}) {
+            const int a = t[0], b = t[1], c = t[2];
+            const int a0 = vertex(stage, a), b0 = vertex(stage, b), c0 = vertex(stage, c);
+            const int a1 = vertex(stage + 1, a), b1 = vertex(stage + 1, b),
+                      c1 = vertex(stage + 1, c);
+            tets.push_back({a0, b0, c0, a1});
+            tets.push_back({b0, c0, a1, b1});
+            tets.push_back({c0, a1, b1, c1});
+        }
+    }
+    std::map<std::array<int, 3>, int> faceIndex;
+    std::vector<std::array<int, 3>> faces;
+    std::vector<std::array<int, 4>> cells;
+    for (const auto &tet : tets) {
+        std::array<int, 4> cell{};
+        for (int omit = 0; omit < 4; ++omit) {
+            std::array<int, 3> face{};
+            for (int i = 0, k = 0; i < 4; ++i) {
+                if (i != omit)
+                    face[k++] = tet[i];
+            }
+            std::sort(face.begin(), face.end());
+            const auto [it, added] = faceIndex.emplace(face, static_cast<int>(faces.size()));
+            if (added)
+                faces.push_back(face);
+            cell[omit] = it->second;
+        }
+        cells.push_back(cell);
+    }
+    std::uint32_t state = 2024;
+    const auto coordinate = [&state] {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<double>(state >> 8) / double(1u << 24);
+    };
+    std::string text = "4OFF\n" + std::to_string(4 * stages) + " " + std::to_string(faces.size()) +
+                       " 0 " + std::to_string(cells.size()) + "\n";
+    for (int v = 0; v < 4 * stages; ++v) {
+        for (int k = 0; k < 4; ++k)
+            text += std::to_string(coordinate()) + (k < 3 ? " " : "\n");
+    }
+    for (const auto &f : faces)
+        text += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " +
+                std::to_string(f[2]) + "\n";
+    for (const auto &c : cells)
+        text += "4 " + std::to_string(c[0]) + " " + std::to_string(c[1]) + " " +
+                std::to_string(c[2]) + " " + std::to_string(c[3]) + "\n";
+    return text;
+}
+
 // The simplex 0, e1, e2, e3, e4 in 4OFF, with the lines the malformed cases change:
 // line 1 header, 3 counts, 6-10 vertices, 12-21 faces, 23-27 cells.
 std::vector<std::string> simplexLines() {
@@ -637,6 +702,18 @@ private slots:
                 ++facingTheCentroid;
         }
         QVERIFY(facingTheCentroid > 0);
+    }
+
+    void twistedRingIsNotOrientableWhereTheUntwistedOneImports() {
+        MeshData data;
+        std::string error;
+        QVERIFY2(import("ring.off", ringText(false), data, error), error.c_str());
+        QVERIFY(validateMesh(std::get<TetMesh4>(data)).valid());
+        const QString message = failure(ringText(true));
+        QVERIFY2(message.startsWith(": the boundary cannot be oriented consistently (it is not "
+                                    "orientable): cells "),
+                 qPrintable(message));
+        QVERIFY(message.endsWith(" disagree across a shared triangle"));
     }
 
     void doubledUpCellsWithoutVolumeAreAnError() {

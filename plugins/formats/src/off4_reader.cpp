@@ -24,7 +24,10 @@ constexpr unsigned long long kMaxCount = 1ull << 31;
 class Lines {
 public:
     explicit Lines(std::string_view text)
-        : m_text(text) {}
+        : m_text(text) {
+        if (m_text.substr(0, 3) == "\xEF\xBB\xBF")
+            m_text.remove_prefix(3); // a UTF-8 byte order mark, as some Windows editors write
+    }
 
     /// Moves to the next line with content; false at the end of the file.
     bool next() {

@@ -25,8 +25,8 @@ struct Failure {
     std::string message;
 };
 
-// Relative tolerances. The files print 15 significant digits; these leave room for files written
-// with fewer (Stella4D prints 6 to 10) without accepting visibly bent faces or cells.
+// Relative tolerances. miratope's files print 15 significant digits; these leave room for files
+// written with fewer without accepting visibly bent faces or cells.
 constexpr double kFlatTolerance = 1e-6;  // distance off a face's plane or a cell's hyperplane
 constexpr double kAreaTolerance = 1e-10; // triangle area / (face diameter)²
 constexpr double kConeTolerance = 1e-9;  // cone 3-volume / (longest edge)³
@@ -356,7 +356,8 @@ private:
             if (k == 0)
                 radius = best.norm();
             if (best.norm() <= kFlatTolerance * radius || radius == 0.0)
-                cellFailure(c, "is degenerate: its vertices lie in one plane");
+                cellFailure(c, k < 2 ? "is degenerate: its vertices lie on one line"
+                                     : "is degenerate: its vertices lie in one plane");
             frame[k] = best.normalized();
         }
         const Vec4 normal = cross4(frame[0], frame[1], frame[2]).normalized();

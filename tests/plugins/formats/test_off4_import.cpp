@@ -1,9 +1,10 @@
 // The 4OFF importer through the formats plugin: every polychoron of the shared data folder comes
 // back closed, consistently outward, with its cells and edges and the right 4-volume (closed forms
 // for the regular ones; for every file the cone volume from the centre and the integral of the
-// slices' 3-volumes); nonconvex polytopes (prisms over an L-shaped and a star-shaped prism) are
-// oriented by propagation and have their volumes; other 4OFF flavours and malformed files give
-// their file:line messages and leave the output as it was.
+// slices' 3-volumes); nonconvex polytopes (prisms over an L-shaped and a star-shaped prism, a U
+// of five tesseracts that is not star-shaped from its centroid) are oriented by propagation and
+// have their volumes; a non-orientable ring, other 4OFF flavours and malformed files give their
+// messages (file:line where a line is at fault) and leave the output as it was.
 #include <fourveo/mesh/slice.h>
 #include <fourveo/mesh/validate.h>
 #include <fourveo/sdk/plugin_registry.h>
@@ -615,11 +616,12 @@ private slots:
         QVERIFY(surfaceVolume(middle) > 0.0);
     }
 
-    void simplexWithCommentsAndCrlfIsTheCornerSimplex() {
+    void simplexWithCommentsCrlfAndByteOrderMarkIsTheCornerSimplex() {
         for (const char *end : {"\n", "\r\n"}) {
             MeshData data;
             std::string error;
-            QVERIFY2(import("simplex.off", joined(simplexLines(), end), data, error),
+            const std::string bom = end[0] == '\r' ? "\xEF\xBB\xBF" : "";
+            QVERIFY2(import("simplex.off", bom + joined(simplexLines(), end), data, error),
                      error.c_str());
             const TetMesh4 &mesh = std::get<TetMesh4>(data);
             QCOMPARE(mesh.vertexCount(), std::size_t(5));

@@ -23,6 +23,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(FOURVEO_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/fourveo/plugins")
 set(FOURVEO_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${FOURVEO_PLUGIN_SUBDIR}")
+# Where fourveo_add_plugin() builds and installs the plugins of this tree.
+set(FOURVEO_PLUGIN_OUTPUT_DIRECTORY "${FOURVEO_BUILD_PLUGIN_DIR}")
+set(FOURVEO_PLUGIN_INSTALL_DIRECTORY "${FOURVEO_PLUGIN_SUBDIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 # The build tree has the install layout (bin/, lib/, lib/fourveo/plugins/), so it links with the
@@ -45,6 +48,8 @@ include(cmake/FourveoPlugin.cmake)
 add_subdirectory(libs)
 add_subdirectory(plugins)
 add_subdirectory(app)
+# The CMake package for plugins built against the installed SDK (examples/, docs/plugin-sdk.md).
+include(cmake/FourveoPackage.cmake)
 
 if(FOURVEO_BUILD_TESTS)
     enable_testing()

@@ -1,10 +1,11 @@
 # fourveo_add_plugin(<name>
 #     SOURCES <file>...
 #     METADATA <file.json.in>
-#     [LIBS <target>...]                 # linked privately, besides fourveo_sdk
+#     [LIBS <target>...]                 # linked privately, besides Fourveo::sdk
 #     [ID <id>] [NAME <display name>]    # default: <name>
 #     [VERSION <x.y.z>] [COMPAT_VERSION <x.y.z>]   # default: PROJECT_VERSION
-#     [OUTPUT_DIRECTORY <dir>]           # default: ${FOURVEO_BUILD_PLUGIN_DIR}
+#     [OUTPUT_DIRECTORY <dir>]           # default: see below
+#     [INSTALL_DIRECTORY <dir>]          # default: see below
 #     [NO_INSTALL])                      # for plugins that exist only for tests
 #
 # Builds the Qt plugin module `fourveo_<name>_plugin` (file fourveo_<name>_plugin.so) that the
@@ -13,6 +14,17 @@
 #     Q_PLUGIN_METADATA(IID FOURVEO_PLUGIN_IID FILE "<file.json>")
 # and moc finds it because its folder is on the target's include path. The registry reads this
 # metadata before it loads the library, so a plugin for another API version is refused unrun.
+#
+# This one file serves Fourveo's own tree (included by its CMakeLists.txt) and plugin projects
+# built against an installed Fourveo (installed next to FourveoConfig.cmake, which includes it:
+# `find_package(Fourveo)` is all a plugin project needs).
+#
+# Where the module goes, unless OUTPUT_DIRECTORY / INSTALL_DIRECTORY say otherwise:
+#   built into   ${FOURVEO_PLUGIN_OUTPUT_DIRECTORY} if set, else ${CMAKE_BINARY_DIR}/plugins
+#                (one folder with nothing but plugins, ready for FOURVEO_PLUGIN_PATH);
+#   installed to ${FOURVEO_PLUGIN_INSTALL_DIRECTORY} if set, else
+#                ${CMAKE_INSTALL_LIBDIR}/fourveo/plugins under the project's install prefix, which
+#                is where an installed Fourveo looks when that prefix is Fourveo's own.
 #
 # Variables the .json.in can use:
 #     @FOURVEO_PLUGIN_ID@ @FOURVEO_PLUGIN_NAME@ @FOURVEO_PLUGIN_VERSION@
@@ -29,10 +41,23 @@
 #         "description": "What it provides"
 #     }
 # The host accepts the plugin iff compatApiVersion <= host API <= apiVersion.
+include(GNUInstallDirs)
 
-# The API numbers come from the header the plugins compile against, so they cannot disagree.
-file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/../libs/sdk/include/fourveo/sdk/plugin.h"
+# The API numbers come from the plugin.h the plugins compile against, so they cannot disagree:
+# the installed header (FourveoConfig.cmake sets Fourveo_INCLUDE_DIR before including this
+# file) or, in Fourveo's own tree, the source header.
+if(DEFINED Fourveo_INCLUDE_DIR)
+    set(_fourveo_plugin_header "${Fourveo_INCLUDE_DIR}/fourveo/sdk/plugin.h")
+else()
+    set(_fourveo_plugin_header "${CMAKE_CURRENT_LIST_DIR}/../libs/sdk/include/fourveo/sdk/plugin.h")
+endif()
+if(NOT EXISTS "${_fourveo_plugin_header}")
+    message(FATAL_ERROR "FourveoPlugin.cmake: ${_fourveo_plugin_header} does not exist")
+endif()
+file(STRINGS "${_fourveo_plugin_header}"
     _fourveo_api_lines REGEX "constexpr int k(Compat)?ApiVersion = [0-9]+;")
+unset(FOURVEO_API_VERSION)
+unset(FOURVEO_COMPAT_API_VERSION)
 foreach(_line IN LISTS _fourveo_api_lines)
     if(_line MATCHES "kApiVersion = ([0-9]+);")
         set(FOURVEO_API_VERSION "${CMAKE_MATCH_1}")
@@ -41,18 +66,29 @@ foreach(_line IN LISTS _fourveo_api_lines)
     endif()
 endforeach()
 if(NOT DEFINED FOURVEO_API_VERSION OR NOT DEFINED FOURVEO_COMPAT_API_VERSION)
-    message(FATAL_ERROR "FourveoPlugin.cmake: cannot read kApiVersion/kCompatApiVersion from plugin.h")
+    message(FATAL_ERROR
+        "FourveoPlugin.cmake: cannot read kApiVersion/kCompatApiVersion from ${_fourveo_plugin_header}")
 endif()
+# The variables above serve the including folder and its subfolders; the function reads these,
+# wherever it is called from.
+set_property(GLOBAL PROPERTY FOURVEO_API_VERSION "${FOURVEO_API_VERSION}")
+set_property(GLOBAL PROPERTY FOURVEO_COMPAT_API_VERSION "${FOURVEO_COMPAT_API_VERSION}")
 
 function(fourveo_add_plugin name)
     cmake_parse_arguments(ARG "NO_INSTALL"
-        "METADATA;ID;NAME;VERSION;COMPAT_VERSION;OUTPUT_DIRECTORY" "SOURCES;LIBS" ${ARGN})
+        "METADATA;ID;NAME;VERSION;COMPAT_VERSION;OUTPUT_DIRECTORY;INSTALL_DIRECTORY"
+        "SOURCES;LIBS" ${ARGN})
     if(NOT ARG_SOURCES OR NOT ARG_METADATA)
         message(FATAL_ERROR "fourveo_add_plugin(${name}): SOURCES and METADATA are required")
+    endif()
+    if(ARG_UNPARSED_ARGUMENTS)
+        message(FATAL_ERROR "fourveo_add_plugin(${name}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
     endif()
     set(target fourveo_${name}_plugin)
 
     # Variables for configure_file.
+    get_property(FOURVEO_API_VERSION GLOBAL PROPERTY FOURVEO_API_VERSION)
+    get_property(FOURVEO_COMPAT_API_VERSION GLOBAL PROPERTY FOURVEO_COMPAT_API_VERSION)
     set(FOURVEO_PLUGIN_ID "${name}")
     set(FOURVEO_PLUGIN_NAME "${name}")
     set(FOURVEO_PLUGIN_VERSION "${PROJECT_VERSION}")
@@ -62,38 +98,76 @@ function(fourveo_add_plugin name)
             set(FOURVEO_PLUGIN_${field} "${ARG_${field}}")
         endif()
     endforeach()
+    if(FOURVEO_PLUGIN_VERSION STREQUAL "" OR FOURVEO_PLUGIN_COMPAT_VERSION STREQUAL "")
+        message(FATAL_ERROR "fourveo_add_plugin(${name}): no version: give VERSION and "
+            "COMPAT_VERSION, or a VERSION to project()")
+    endif()
 
     get_filename_component(metadata_in "${ARG_METADATA}" ABSOLUTE)
+    if(NOT EXISTS "${metadata_in}")
+        message(FATAL_ERROR "fourveo_add_plugin(${name}): METADATA ${metadata_in} does not exist")
+    endif()
     get_filename_component(metadata_name "${ARG_METADATA}" NAME)
     string(REGEX REPLACE "\\.in$" "" metadata_name "${metadata_name}")
     set(metadata_dir "${CMAKE_CURRENT_BINARY_DIR}/${target}_metadata")
     configure_file("${metadata_in}" "${metadata_dir}/${metadata_name}" @ONLY)
 
     add_library(${target} MODULE ${ARG_SOURCES})
-    target_link_libraries(${target} PRIVATE fourveo_sdk ${ARG_LIBS})
+    target_link_libraries(${target} PRIVATE Fourveo::sdk ${ARG_LIBS})
     # A symbol the plugin uses but nothing provides fails the build, not the user's next start.
     target_link_options(${target} PRIVATE "LINKER:--no-undefined")
     # moc resolves Q_PLUGIN_METADATA(FILE ...) through the include path; AUTOMOC then also
     # re-runs moc when the generated JSON changes.
     target_include_directories(${target} PRIVATE "${metadata_dir}")
-    if(NOT ARG_OUTPUT_DIRECTORY)
-        set(ARG_OUTPUT_DIRECTORY "${FOURVEO_BUILD_PLUGIN_DIR}")
+
+    if(ARG_OUTPUT_DIRECTORY)
+        set(output_dir "${ARG_OUTPUT_DIRECTORY}")
+        # A project that links its build tree with the install RPATH (Fourveo's own does) builds
+        # modules outside the plugin folder (test fixtures) where "two up" is not the library
+        # folder: they keep a build RPATH.
+        if(CMAKE_BUILD_WITH_INSTALL_RPATH AND CMAKE_LIBRARY_OUTPUT_DIRECTORY)
+            set_target_properties(${target} PROPERTIES
+                BUILD_WITH_INSTALL_RPATH OFF
+                BUILD_RPATH "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+        endif()
+    elseif(FOURVEO_PLUGIN_OUTPUT_DIRECTORY)
+        set(output_dir "${FOURVEO_PLUGIN_OUTPUT_DIRECTORY}")
     else()
-        # Outside <libdir>/fourveo/plugins (test fixtures) "two up" is not the library folder.
-        set_target_properties(${target} PROPERTIES
-            BUILD_WITH_INSTALL_RPATH OFF
-            BUILD_RPATH "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+        set(output_dir "${CMAKE_BINARY_DIR}/plugins")
     endif()
+
+    if(ARG_INSTALL_DIRECTORY)
+        set(install_dir "${ARG_INSTALL_DIRECTORY}")
+    elseif(FOURVEO_PLUGIN_INSTALL_DIRECTORY)
+        set(install_dir "${FOURVEO_PLUGIN_INSTALL_DIRECTORY}")
+    else()
+        set(install_dir "${CMAKE_INSTALL_LIBDIR}/fourveo/plugins")
+    endif()
+    # The installed module finds the libraries of its prefix (<prefix>/lib from lib/fourveo/
+    # plugins: "$ORIGIN/../.."). Fourveo's own libraries are loaded by the host program before
+    # any plugin, so this matters for those and for the plugin's own shared libraries.
+    if(IS_ABSOLUTE "${install_dir}")
+        set(install_rpath "${CMAKE_INSTALL_FULL_LIBDIR}")
+    else()
+        file(RELATIVE_PATH to_libdir "/root/${install_dir}" "/root/${CMAKE_INSTALL_LIBDIR}")
+        set(install_rpath "$ORIGIN")
+        if(to_libdir)
+            string(APPEND install_rpath "/${to_libdir}")
+        endif()
+    endif()
+
     set_target_properties(${target} PROPERTIES
         AUTOMOC ON
         PREFIX ""
         CXX_VISIBILITY_PRESET hidden
         VISIBILITY_INLINES_HIDDEN ON
-        LIBRARY_OUTPUT_DIRECTORY "${ARG_OUTPUT_DIRECTORY}"
-        # Installed plugins live in <libdir>/fourveo/plugins and find libfourveo_sdk two up.
-        INSTALL_RPATH "$ORIGIN/../..")
-    fourveo_warnings(${target})
+        LIBRARY_OUTPUT_DIRECTORY "${output_dir}"
+        INSTALL_RPATH "${install_rpath}")
+    # Fourveo's warning flags, in its own tree only.
+    if(COMMAND fourveo_warnings)
+        fourveo_warnings(${target})
+    endif()
     if(NOT ARG_NO_INSTALL)
-        install(TARGETS ${target} LIBRARY DESTINATION ${FOURVEO_PLUGIN_SUBDIR})
+        install(TARGETS ${target} LIBRARY DESTINATION "${install_dir}")
     endif()
 endfunction()

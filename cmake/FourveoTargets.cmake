@@ -7,21 +7,38 @@ function(fourveo_warnings target)
     endif()
 endfunction()
 
+# The libraries a plugin compiles against: plugin.h, interfaces.h and parameters.h include
+# headers of sdk, mesh, math and document, and document's headers include anim's. Their headers
+# are installed and their targets exported as Fourveo::<name> in the Fourveo CMake package
+# (cmake/FourveoPackage.cmake). The other libraries are installed only as the programs' runtime
+# libraries (no headers, no development symlink): they are not part of the SDK.
+set(FOURVEO_SDK_LIBRARIES math anim mesh document sdk)
+
 # fourveo_add_library(<name> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
-# Creates the shared library fourveo_<name> with public headers in include/fourveo/<name>/.
+# Creates the shared library fourveo_<name> (alias Fourveo::<name>, the name the installed
+# package exports too) with public headers in include/fourveo/<name>/.
 function(fourveo_add_library name)
     cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
     set(target fourveo_${name})
     add_library(${target} SHARED ${ARG_SOURCES})
     add_library(Fourveo::${name} ALIAS ${target})
+    # The source folder while building, <prefix>/include once installed.
     target_include_directories(${target} PUBLIC
         $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
-    set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+    # The headers use C++20 (defaulted comparisons): code that includes them needs it too.
+    target_compile_features(${target} PUBLIC cxx_std_20)
+    set_target_properties(${target} PROPERTIES
+        VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME ${name})
     fourveo_warnings(${target})
-    install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    if(name IN_LIST FOURVEO_SDK_LIBRARIES)
+        install(TARGETS ${target} EXPORT FourveoSdkTargets
+            LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    else()
+        install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_SKIP)
+    endif()
 endfunction()
 
 # fourveo_add_test(<name> SOURCES ... LIBS ... [LABELS ...])

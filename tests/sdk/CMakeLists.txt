@@ -27,3 +27,22 @@ target_compile_definitions(test_sdk_registry_without_app PRIVATE
     FIXTURE_PLUGIN_DIR="${FOURVEO_FIXTURE_PLUGIN_DIR}"
     FOURVEO_PLUGIN_SUBDIR="${FOURVEO_PLUGIN_SUBDIR}")
 add_dependencies(test_sdk_registry_without_app fourveo_sdk_fixtures)
+
+# Installs this build tree into a fresh prefix, builds examples/plugin-shape and
+# examples/plugin-exporter out of tree against it and runs the installed fourveo-cli with them.
+# It installs everything, so it needs the whole tree built (a plain `cmake --build`).
+add_test(NAME sdk_install_and_build_examples
+    COMMAND ${CMAKE_COMMAND}
+        -DBUILD_DIR=${CMAKE_BINARY_DIR}
+        -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+        -DGENERATOR=${CMAKE_GENERATOR}
+        -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+        -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+        -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+        -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_build_examples.cmake)
+set_tests_properties(sdk_install_and_build_examples PROPERTIES
+    LABELS sdk
+    TIMEOUT 600
+    # The plugins come from the prefix and FOURVEO_PLUGIN_PATH, which the script sets.
+    ENVIRONMENT "FOURVEO_PLUGIN_PATH=;LC_ALL=C")

@@ -186,7 +186,8 @@ foreach(pair vertices=9 tetrahedra=18 cells=7 polylines=20 closed=ON oriented=ON
     list(GET pair 0 key)
     list(GET pair 1 expected)
     string(JSON value ERROR_VARIABLE json_error GET "${info}" ${key})
-    check("info --json: ${key} is '${value}' (${json_error}), expected ${expected}:\n${info}"
+    check("info --json has no ${key} (${json_error}):\n${info}" CONDITION NOT json_error)
+    check("info --json: ${key} is ${value}, expected ${expected}:\n${info}"
         CONDITION value STREQUAL expected)
 endforeach()
 string(JSON volume GET "${info}" volume4)

@@ -431,7 +431,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+91"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+92"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -482,12 +482,12 @@
     </message>
     <message>
         <location line="+84"/>
-        <location line="+303"/>
+        <location line="+313"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-295"/>
+        <location line="-305"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -528,18 +528,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+410"/>
+        <location line="+420"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-409"/>
-        <location line="+433"/>
+        <location line="-419"/>
+        <location line="+443"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-427"/>
+        <location line="-437"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -560,13 +560,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+362"/>
+        <location line="+372"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-364"/>
+        <location line="-374"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -676,6 +676,21 @@
         <location line="+2"/>
         <source>Adds a 3D prop (a triangle mesh) to the 3D world</source>
         <translation>Fügt der 3D-Welt ein 3D-Requisit (ein Dreiecksnetz) hinzu</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>4D Shape from &amp;3D...</source>
+        <translation>4D-Form aus &amp;3D...</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Created %1</source>
+        <translation>%1 erstellt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Makes a 4D solid from a closed 3D mesh: prism, pyramid, spin or product with a circle</source>
+        <translation>Erzeugt einen 4D-Körper aus einem geschlossenen 3D-Netz: Prisma, Pyramide, Rotation oder Produkt mit einem Kreis</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -1582,6 +1597,74 @@
     </message>
 </context>
 <context>
+    <name>fourveo::ui::Make4dDialog</name>
+    <message>
+        <location filename="../libs/ui/src/make_4d_dialog.cpp" line="+57"/>
+        <source>3D meshes (%1)</source>
+        <translation>3D-Netze (%1)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>4D Shape from 3D</source>
+        <translation>4D-Form aus 3D</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>3D &amp;object</source>
+        <translation>3D-&amp;Objekt</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>3D mesh &amp;file</source>
+        <translation>3D-Netz-&amp;Datei</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Operator</source>
+        <translation>Operator</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Create</source>
+        <translation>Erstellen</translation>
+    </message>
+    <message>
+        <location line="+87"/>
+        <source>3D Mesh</source>
+        <translation>3D-Netz</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Choose an operator.</source>
+        <translation>Wählen Sie einen Operator.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The 3D object is no longer in the scene.</source>
+        <translation>Das 3D-Objekt ist nicht mehr in der Szene.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Choose a 3D mesh file.</source>
+        <translation>Wählen Sie eine 3D-Netz-Datei.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: no importer reads this file as a 3D mesh</source>
+        <translation>%1: kein Importer liest diese Datei als 3D-Netz</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::ui::OutlinerModel</name>
     <message>
         <location filename="../libs/ui/src/outliner_model.cpp" line="+38"/>
@@ -1955,12 +2038,12 @@
 <context>
     <name>fourveo::ui::ShapeParameterEditor</name>
     <message>
-        <location filename="../libs/ui/src/channel_box_shape.cpp" line="+121"/>
+        <location filename="../libs/ui/src/channel_box_shape.cpp" line="+114"/>
         <source>Shape: %1</source>
         <translation>Form: %1</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+38"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>

@@ -286,7 +286,7 @@ void MainWindow::buildFileMenu() {
     saveAsAction->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S")));
     file->addSeparator();
     // One Import entry per importer plugin, named after its format.
-    QMenu *import = file->addMenu(studioIcon(QStringLiteral("import")), tr("&Import"));
+    QMenu *importMenu = file->addMenu(studioIcon(QStringLiteral("import")), tr("&Import"));
     for (const sdk::MeshImporter *importer : m_plugins.importers()) {
         const sdk::FileFormat format = importer->format();
         QStringList patterns;
@@ -294,30 +294,30 @@ void MainWindow::buildFileMenu() {
             patterns << QStringLiteral("*.") + fromStd(ext);
         const QString filter = fromStd(format.name) + QStringLiteral(" (") +
                                patterns.join(QLatin1Char(' ')) + QLatin1Char(')');
-        import->addAction(fromStd(format.name) + QStringLiteral("..."), this,
-                          [this, importer, filter] {
-                              const QString path = QFileDialog::getOpenFileName(
-                                  this, tr("Import"), QString(), filter);
-        if (!path.isEmpty())
-            importFile(*importer, path);
+        importMenu->addAction(
+            fromStd(format.name) + QStringLiteral("..."), this, [this, importer, filter] {
+                const QString path =
+                    QFileDialog::getOpenFileName(this, tr("Import"), QString(), filter);
+                if (!path.isEmpty())
+                    importFile(*importer, path);
+            });
+    }
+    importMenu->setEnabled(!importMenu->isEmpty());
+    // Maya's File > Export: the dialog picks the file type (OBJ sequence or one .usda).
+    QAction *exportSequence = file->addAction(tr("&Export..."), this, [this] {
+        ui::ExportDialog dialog(m_scene, m_session.filePath(), this);
+        dialog.exec();
     });
+    exportSequence->setShortcut(QKeySequence(QStringLiteral("Ctrl+E")));
+    exportSequence->setIcon(studioIcon(QStringLiteral("export")));
+    exportSequence->setShortcutContext(Qt::ApplicationShortcut);
+    file->addSeparator();
+    QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+    // Viewports are windows of their own: the shortcuts must work while one has the focus.
+    for (QAction *a : {newScene, open, saveAction, saveAsAction, quit})
+        a->setShortcutContext(Qt::ApplicationShortcut);
 }
-import->setEnabled(!import->isEmpty());
-// Maya's File > Export: the dialog picks the file type (OBJ sequence or one .usda).
-QAction *exportSequence = file->addAction(tr("&Export..."), this, [this] {
-    ui::ExportDialog dialog(m_scene, m_session.filePath(), this);
-    dialog.exec();
-});
-exportSequence->setShortcut(QKeySequence(QStringLiteral("Ctrl+E")));
-exportSequence->setIcon(studioIcon(QStringLiteral("export")));
-exportSequence->setShortcutContext(Qt::ApplicationShortcut);
-file->addSeparator();
-QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-quit->setShortcut(QKeySequence::Quit);
-// Viewports are windows of their own: the shortcuts must work while one has the focus.
-for (QAction *a : {newScene, open, saveAction, saveAsAction, quit})
-    a->setShortcutContext(Qt::ApplicationShortcut);
-} // namespace fourveo::studio
 
 void MainWindow::buildEditMenu() {
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));

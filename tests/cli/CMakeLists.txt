@@ -27,3 +27,8 @@ add_dependencies(test_cli_scenes fourveo-make-demo-scenes)
 fourveo_add_test(cli_blender SOURCES blender_test.cpp cli_test_util.cpp LIBS Qt6::Core LABELS blender)
 target_compile_definitions(test_cli_blender PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
 add_dependencies(test_cli_blender fourveo-cli)
+
+# from3d: 4D solids from a 3D mesh (the operators of libs/modelling) through the real plugins.
+fourveo_add_test(cli_from3d SOURCES from3d_test.cpp cli_test_util.cpp LIBS Qt6::Core LABELS cli)
+target_compile_definitions(test_cli_from3d PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
+add_dependencies(test_cli_from3d fourveo-cli fourveo_formats_plugin)

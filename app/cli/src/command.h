@@ -7,6 +7,7 @@
 
 namespace fourveo::sdk {
 class PluginRegistry;
+struct ParameterSpec;
 }
 
 namespace fourveo::cli {
@@ -39,6 +40,9 @@ const std::vector<Command> &commands();
 /// Writes "fourveo-cli: <message>" to stderr and returns `code`.
 int fail(int code, const std::string &message);
 
+/// A declared parameter's type, default and range, for the help texts ("number, default 1, 0..2").
+std::string describeParameter(const sdk::ParameterSpec &p);
+
 // The commands, one file each.
 Command shapesCommand();
 Command generateCommand();
@@ -49,5 +53,6 @@ Command convertCommand();
 Command pluginsCommand();
 Command exportCommand();
 Command evalCommand();
+Command from3dCommand();
 
 } // namespace fourveo::cli

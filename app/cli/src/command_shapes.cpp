@@ -9,9 +9,7 @@
 
 namespace fourveo::cli {
 
-namespace {
-
-std::string describe(const sdk::ParameterSpec &p)
+std::string describeParameter(const sdk::ParameterSpec &p)
 {
     switch (p.type) {
     case sdk::ParameterType::Int:
@@ -34,6 +32,8 @@ std::string describe(const sdk::ParameterSpec &p)
     return {};
 }
 
+namespace {
+
 int run(Context &context, const Arguments &)
 {
     const auto generators = context.registry().shapeGenerators();
@@ -42,7 +42,7 @@ int run(Context &context, const Arguments &)
     for (const auto *g : generators) {
         std::cout << g->id() << "  " << g->label() << ": " << g->description() << "\n";
         for (const auto &p : g->parameters())
-            std::cout << "    " << p.id << "=  " << p.label << " (" << describe(p) << ")\n";
+            std::cout << "    " << p.id << "=  " << p.label << " (" << describeParameter(p) << ")\n";
     }
     return ExitOk;
 }

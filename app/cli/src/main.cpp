@@ -29,7 +29,8 @@ const std::vector<Command> &commands()
 {
     static const std::vector<Command> list{shapesCommand(),  generateCommand(), infoCommand(),
                                            sliceCommand(),   projectCommand(),  convertCommand(),
-                                           pluginsCommand(), exportCommand(), evalCommand()};
+                                           pluginsCommand(), exportCommand(), evalCommand(),
+                                           from3dCommand()};
     return list;
 }
 

@@ -248,7 +248,7 @@ bool spin(const TriMesh3 &surface, const sdk::ResolvedParameters &params, TetMes
         hi = std::max(hi, p[axis]);
     }
     if (lo < -tolerance && hi > tolerance)
-        return fail(error, std::string("spin: the solid crosses the ") + turning.plane +
+        return fail(error, std::string("the solid crosses the ") + turning.plane +
                                " plane, the axis of the spin: its " + axisName(axis) +
                                " runs from " + number(lo) + " to " + number(hi) +
                                "; move it to one side (touching the plane is fine)");

@@ -290,6 +290,27 @@ private slots:
         verifySlice(mesh, 1.0, v3);
     }
 
+    void sliceOfASmoothPrismShadesSmoothly() {
+        // Vertex normals follow the sphere, so the slice's corner normals point (almost) radially,
+        // closer than the flat faces of the 320-triangle sphere would (about 0.99).
+        const Vec3 centre(0.5, 0, 0);
+        const TetMesh4 mesh = apply("prism", icosphere(1.0, centre));
+        QCOMPARE(mesh.normals.size(), mesh.vertexCount());
+        for (const Vec4 &n : mesh.normals)
+            QVERIFY(std::abs(n.norm() - 1.0) < 1e-12);
+        SliceOptions options;
+        options.w = 0.2;
+        const TriMesh3 cut = slice(mesh, Mat5::Identity(), options);
+        QVERIFY(!cut.triangles.empty());
+        double worst = 1.0;
+        for (std::size_t t = 0; t < cut.triangles.size(); ++t)
+            for (int i = 0; i < 3; ++i) {
+                const Vec3 radial = (cut.positions[cut.triangles[t][i]] - centre).normalized();
+                worst = std::min(worst, cut.normals[cut.triangleNormals[t][i]].dot(radial));
+            }
+        QVERIFY2(worst > 0.999, qPrintable(QString::number(worst, 'g', 17)));
+    }
+
     void prismOfAStarShapedSolidConesFromItsKernel() {
         // The centroid of the L sees the inner faces of the arms from behind; the cap is coned
         // from a point of the corner cube instead.

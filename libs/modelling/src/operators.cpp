@@ -53,8 +53,9 @@ bool capCentre(const char *what, const ClosedSurface &s, const detail::SurfaceFe
                     std::string(what) +
                         " needs a star-shaped solid for its cap (a point inside that sees "
                         "every face from inside), and this one has none: the best point, " +
-                        point(k.point) + ", sees a face " + number(-k.margin) +
-                        " from its back; spin and product with a circle take any closed mesh");
+                        detail::roughPoint(k.point, extentOf(s)) + ", lies " +
+                        detail::roughNumber(-k.margin, extentOf(s)) +
+                        " behind a face; spin and product with a circle take any closed mesh");
     centre = k.point;
     return true;
 }
@@ -118,7 +119,9 @@ void revolve(SolidBuilder &b, const ClosedSurface &s, const detail::SurfaceFeatu
     std::vector<Layer> layers(segments, Layer(n));
     for (std::size_t v = 0; v < n; ++v) {
         if (rho[v] == 0.0) {
-            const Index fixed = b.addVertex(lift(s.positions[v], 0.0));
+            Vec3 p = s.positions[v];
+            p[axis] = centre; // within the tolerance of the plane: exactly on it
+            const Index fixed = b.addVertex(lift(p, 0.0));
             for (auto &layer : layers)
                 layer[v] = fixed;
         }
@@ -181,10 +184,10 @@ bool prism(const TriMesh3 &surface, const sdk::ResolvedParameters &params, TetMe
     const Layer bottom = addLayer(b, s, w0), top = addLayer(b, s, w1);
     const Index bottomCentre = b.addVertex(lift(centre, w0));
     const Index topCentre = b.addVertex(lift(centre, w1));
-    b.addCell();
+    b.addCell(true);
     for (std::size_t t = 0; t < s.triangles.size(); ++t)
         b.cone(bottomCentre, t, bottom, true); // outward normal −w
-    b.addCell();
+    b.addCell(true);
     for (std::size_t t = 0; t < s.triangles.size(); ++t)
         b.cone(topCentre, t, top, false); // outward normal +w
     std::vector<int> cells(f.regionCount);
@@ -217,7 +220,7 @@ bool pyramid(const TriMesh3 &surface, const sdk::ResolvedParameters &params, Tet
     const Layer base = addLayer(b, s, 0.0);
     const Index baseCentre = b.addVertex(lift(centre, 0.0));
     const Index apex = b.addVertex(lift(s.centroid + offset, params.number("height")));
-    b.addCell();
+    b.addCell(true);
     for (std::size_t t = 0; t < s.triangles.size(); ++t)
         b.cone(baseCentre, t, base, true); // outward normal −w
     std::vector<int> cells(f.regionCount);

@@ -14,8 +14,9 @@ Index SolidBuilder::addVertex(const Vec4 &p) {
     return Index(m_mesh.positions.size() - 1);
 }
 
-int SolidBuilder::addCell() {
+int SolidBuilder::addCell(bool cap) {
     m_cells.emplace_back();
+    m_capCell.push_back(cap);
     m_cell = int(m_cells.size()) - 1;
     return m_cell;
 }
@@ -67,6 +68,20 @@ bool SolidBuilder::finish(const std::string &what, TetMesh4 &out, std::string *e
     for (const auto &cell : m_cells)
         if (!cell.empty())
             m_mesh.addCell(cell);
+    // Vertex normals, so slices of a smooth input shade smoothly (the slicer keeps creases flat).
+    const std::size_t n = m_mesh.positions.size();
+    std::vector<Vec4> side(n, Vec4::Zero()), cap(n, Vec4::Zero());
+    for (std::size_t c = 0; c < m_cells.size(); ++c)
+        for (Index t : m_cells[c]) {
+            const Vec4 normal = m_mesh.tetNormal(t);
+            for (Index v : m_mesh.tets[t])
+                (m_capCell[c] ? cap : side)[v] += normal;
+        }
+    m_mesh.normals.resize(n);
+    for (std::size_t v = 0; v < n; ++v) {
+        const Vec4 &sum = side[v].squaredNorm() > 0.0 ? side[v] : cap[v];
+        m_mesh.normals[v] = sum.squaredNorm() > 0.0 ? sum.normalized() : Vec4(0, 0, 0, 1);
+    }
     // Guard: never hand out a mesh that is not a valid solid.
     const MeshReport report = validateMesh(m_mesh);
     if (!report.valid()) {

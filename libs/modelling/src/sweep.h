@@ -18,8 +18,9 @@ public:
         : m_surface(surface) {}
 
     Index addVertex(const Vec4 &p);
-    /// Adds a new cell; the tetrahedra added after it belong to it until the next one.
-    int addCell();
+    /// Adds a new cell; the tetrahedra added after it belong to it until the next one. A cap
+    /// (a flat cell at one w) does not bend the vertex normals of the sides it meets.
+    int addCell(bool cap = false);
     void setCell(int cell) { m_cell = cell; }
 
     /// Triangle t × the segment from layer `from` to layer `to`. `flip` reverses the winding of
@@ -32,8 +33,10 @@ public:
     void addEdge(Index a, Index b) { m_mesh.addEdge(a, b); }
     void addPolyline(const std::vector<Index> &vertices) { m_mesh.addPolyline(vertices); }
 
-    /// Checks the result (closed, oriented, outward, no degenerate tetrahedra) and moves it to
-    /// `out`; otherwise returns false with a message naming `what`.
+    /// Adds the cells and the vertex normals (the sides' tetrahedron normals averaged, weighted
+    /// by 3-volume; the caps' only where no side meets a vertex), checks the result (closed,
+    /// oriented, outward, no degenerate tetrahedra) and moves it to `out`; otherwise returns
+    /// false with a message naming `what`.
     bool finish(const std::string &what, TetMesh4 &out, std::string *error);
 
 private:
@@ -42,6 +45,7 @@ private:
     const ClosedSurface &m_surface;
     TetMesh4 m_mesh;
     std::vector<std::vector<Index>> m_cells;
+    std::vector<bool> m_capCell;
     int m_cell = -1;
 };
 

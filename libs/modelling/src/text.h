@@ -4,6 +4,8 @@
 
 #include <array>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace fourveo::modelling::detail {
@@ -16,6 +18,20 @@ inline std::string number(double value) {
 
 inline std::string point(const Vec3 &p) {
     return "(" + number(p.x()) + ", " + number(p.y()) + ", " + number(p.z()) + ")";
+}
+
+// A computed value, to 6 digits, and 0 when it is below 1e-12 of `scale` (rounding noise).
+inline std::string roughNumber(double value, double scale) {
+    if (std::abs(value) <= 1e-12 * scale)
+        return "0";
+    std::array<char, 32> buffer{};
+    std::snprintf(buffer.data(), buffer.size(), "%.6g", value);
+    return buffer.data();
+}
+
+inline std::string roughPoint(const Vec3 &p, double scale) {
+    return "(" + roughNumber(p.x(), scale) + ", " + roughNumber(p.y(), scale) + ", " +
+           roughNumber(p.z(), scale) + ")";
 }
 
 inline bool fail(std::string *error, const std::string &message) {

@@ -321,6 +321,16 @@ private slots:
         verifySlice(mesh, 0.5, 9.0);
         const TetMesh4 cone = apply("pyramid", l, {{"height", "2"}});
         verifySolid(cone, 9.0 * 2.0 / 4.0);
+        // Three arms along x, y and z: the centroid (1.27, 1.27, 1.27) is outside the kernel.
+        std::vector<Voxel> cells{{0, 0, 0}};
+        for (int i = 1; i < 5; ++i) {
+            cells.push_back({i, 0, 0});
+            cells.push_back({0, i, 0});
+            cells.push_back({0, 0, i});
+        }
+        const TriMesh3 tripod = voxels(cells, 0.5, Vec3(-3, 1, 2));
+        QCOMPARE(volume3(tripod), 13.0 / 8.0);
+        verifySolid(apply("prism", flipped(tripod), {{"height", "0.5"}}), 13.0 / 16.0);
     }
 
     void prismAndPyramidRefuseASolidThatIsNotStarShaped() {
@@ -429,6 +439,36 @@ private slots:
         const TriMesh3 t = torus(2.0, 0.5);
         verifySolid(apply("circle_product", t, {{"radius", "1"}, {"segments", "24"}}),
                     2 * kPi * 1.0 * volume3(t) * polygonFactor(24), 5e-3);
+    }
+
+    void revolutionTooLargeToHoldIsRefused() {
+        // 320 triangles × 4096 steps × 3 would be almost four million tetrahedra: fine; a
+        // 20480-triangle sphere at 4096 steps is not.
+        TriMesh3 big = icosphere(1.0, Vec3(0, 0, 2));
+        for (int level = 0; level < 3; ++level) { // split each triangle in four, 3 times more
+            TriMesh3 next;
+            next.positions = big.positions;
+            std::map<std::pair<Index, Index>, Index> mid;
+            auto middle = [&](Index a, Index b) {
+                auto [it, inserted] = mid.emplace(std::minmax(a, b), Index(next.positions.size()));
+                if (inserted)
+                    next.positions.push_back(0.5 * (big.positions[a] + big.positions[b]));
+                return it->second;
+            };
+            for (const auto &t : big.triangles) {
+                const Index ab = middle(t[0], t[1]), bc = middle(t[1], t[2]),
+                            ca = middle(t[2], t[0]);
+                next.triangles.push_back({t[0], ab, ca});
+                next.triangles.push_back({t[1], bc, ab});
+                next.triangles.push_back({t[2], ca, bc});
+                next.triangles.push_back({ab, bc, ca});
+            }
+            big = next;
+        }
+        QCOMPARE(big.triangles.size(), std::size_t(20480));
+        const std::string error = refusal("spin", big, {{"segments", "4096"}});
+        QVERIFY2(contains(error, "segments: 4096 steps of 20480 triangles would make"),
+                 error.c_str());
     }
 
     void circleProductRefusesARadiusInsideTheSolid() {

@@ -106,6 +106,20 @@ Turning turningOf(const sdk::ResolvedParameters &params) {
     return {2, "xy"};
 }
 
+// A revolution makes three tetrahedra per triangle and step: refuse sizes no machine can hold
+// rather than fail to allocate (or crash) halfway.
+constexpr double kMaxTets = 2e7;
+
+bool checkSize(const ClosedSurface &s, int segments, std::string *error) {
+    const double tets = 3.0 * double(s.triangles.size()) * segments;
+    if (tets <= kMaxTets)
+        return true;
+    return fail(error, "segments: " + std::to_string(segments) + " steps of " +
+                           std::to_string(s.triangles.size()) + " triangles would make " +
+                           number(tets) + " tetrahedra, more than " + number(kMaxTets) +
+                           "; use fewer segments or a lighter mesh");
+}
+
 const char *axisName(int axis) {
     return axis == 0 ? "x" : axis == 1 ? "y" : "z";
 }
@@ -259,6 +273,8 @@ bool spin(const TriMesh3 &surface, const sdk::ResolvedParameters &params, TetMes
     std::vector<double> rho(s.positions.size());
     for (std::size_t v = 0; v < rho.size(); ++v)
         rho[v] = std::abs(s.positions[v][axis]) <= tolerance ? 0.0 : s.positions[v][axis];
+    if (!checkSize(s, params.integer("segments"), error))
+        return false;
     const auto f = detail::analyseSurface(s);
     SolidBuilder b(s);
     revolve(b, s, f, axis, 0.0, rho, params.integer("segments"), hi > tolerance);
@@ -287,6 +303,8 @@ bool circleProduct(const TriMesh3 &surface, const sdk::ResolvedParameters &param
     std::vector<double> rho(s.positions.size());
     for (std::size_t v = 0; v < rho.size(); ++v)
         rho[v] = radius + (s.positions[v][axis] - centre);
+    if (!checkSize(s, params.integer("segments"), error))
+        return false;
     const auto f = detail::analyseSurface(s);
     SolidBuilder b(s);
     revolve(b, s, f, axis, centre, rho, params.integer("segments"), true);

@@ -95,6 +95,10 @@ private slots:
             cli({"from3d", "spin", path("cube.obj"), "segments=2", "-o", path("x.4do")});
         QCOMPARE(range.exitCode, 2);
         QVERIFY2(range.err.contains("segments"), qPrintable(range.err));
+        const Run radius =
+            cli({"from3d", "circle_product", path("cube.obj"), "radius=0.5", "-o", path("x.4do")});
+        QCOMPARE(radius.exitCode, 2);
+        QVERIFY2(radius.err.contains("radius: 0.5 is too small"), qPrintable(radius.err));
         QCOMPARE(cli({"from3d", "prism", path("cube.obj")}).exitCode, 2); // no -o
         QCOMPARE(cli({"from3d", "prism", path("nowhere.obj"), "-o", path("x.4do")}).exitCode, 3);
         QVERIFY(!QFile::exists(path("x.4do")));

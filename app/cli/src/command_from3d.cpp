@@ -80,8 +80,13 @@ int run(Context &context, const Arguments &args) {
     if (!modelling::closedSurface(*surface, closed, &error))
         return fail(ExitBadInput, "from3d " + opId + ": " + input + ": " + error);
     TetMesh4 mesh;
-    if (!op->apply(*surface, resolved, mesh, &error))
+    if (!op->apply(*surface, resolved, mesh, &error)) {
+        // A message that starts with a parameter's name ("radius: ...") is about its value.
+        for (const auto &p : op->parameters)
+            if (error.rfind(p.id + ": ", 0) == 0)
+                return fail(ExitUsage, "from3d " + opId + ": " + input + ": " + error);
         return fail(ExitFailure, "from3d " + opId + ": " + input + ": " + error);
+    }
 
     std::string comment = "Made by fourveo-cli from3d " + opId + " from " + input;
     for (const auto &[name, value] : resolved.texts)
@@ -107,9 +112,10 @@ Command from3dCommand() {
         "that it bounds a solid (closed, every edge shared by two triangles wound opposite\n"
         "ways; duplicated positions are welded, either winding is fine) and builds the 4D\n"
         "solid. The 3D world is the hyperplane w = 0. Parameters not given take their\n"
-        "defaults. Exit code 3 when INPUT cannot be read or bounds no solid, 1 when the\n"
-        "operator cannot use it (prism and pyramid need a star-shaped solid; spin needs it on\n"
-        "one side of the plane).\n\n" +
+        "defaults. Exit code 3 when INPUT cannot be read or bounds no solid, 2 for a bad\n"
+        "parameter (also a radius inside the solid, or too many segments), 1 when the operator\n"
+        "cannot use the solid (prism and pyramid need a star-shaped one; spin needs it on one\n"
+        "side of the plane).\n\n" +
             operatorList(),
         {{"output", 'o', "FILE", "where to write the solid (.4do)"}},
         &run,

@@ -14,7 +14,6 @@ namespace fourveo::modelling {
 using detail::fail;
 using detail::Layer;
 using detail::number;
-using detail::point;
 using detail::SolidBuilder;
 
 namespace {
@@ -49,13 +48,16 @@ bool capCentre(const char *what, const ClosedSurface &s, const detail::SurfaceFe
                Vec3 &centre, std::string *error) {
     const detail::KernelPoint k = detail::starCentre(s, f.faceNormals);
     if (!(k.margin > 1e-7 * extentOf(s)))
-        return fail(error,
-                    std::string(what) +
-                        " needs a star-shaped solid for its cap (a point inside that sees "
-                        "every face from inside), and this one has none: the best point, " +
-                        detail::roughPoint(k.point, extentOf(s)) + ", lies " +
-                        detail::roughNumber(-k.margin, extentOf(s)) +
-                        " behind a face; spin and product with a circle take any closed mesh");
+        return fail(error, std::string(what) +
+                               " needs a star-shaped solid for its cap (a point inside that sees "
+                               "every face from inside), and this one has none: the best point, " +
+                               detail::roughPoint(k.point, extentOf(s)) +
+                               (k.margin > 0.0
+                                    ? ", is only " + detail::roughNumber(k.margin, extentOf(s)) +
+                                          " from a face's plane"
+                                    : ", lies " + detail::roughNumber(-k.margin, extentOf(s)) +
+                                          " behind a face") +
+                               "; spin and product with a circle take any closed mesh");
     centre = k.point;
     return true;
 }
@@ -297,8 +299,10 @@ bool circleProduct(const TriMesh3 &surface, const sdk::ResolvedParameters &param
         return fail(error, "radius: " + number(radius) +
                                " is too small: it must exceed the solid's reach from its centre "
                                "toward the axis (" +
-                               std::string(axisName(axis)) + " from " + number(centre) +
-                               " down to " + number(centre - reach) + ", " + number(reach) +
+                               std::string(axisName(axis)) + " from " +
+                               detail::roughNumber(centre, extentOf(s)) + " down to " +
+                               detail::roughNumber(centre - reach, extentOf(s)) + ", " +
+                               detail::roughNumber(reach, extentOf(s)) +
                                "), or the solid would cross the axis of the circle");
     std::vector<double> rho(s.positions.size());
     for (std::size_t v = 0; v < rho.size(); ++v)

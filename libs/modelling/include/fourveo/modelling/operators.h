@@ -15,6 +15,7 @@
 #include <fourveo/mesh/tetmesh4.h>
 #include <fourveo/sdk/parameters.h>
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>

@@ -333,6 +333,35 @@ private slots:
         verifySolid(apply("prism", flipped(tripod), {{"height", "0.5"}}), 13.0 / 16.0);
     }
 
+    void separatePiecesAreEachConedFromTheirOwnKernel() {
+        // Two cubes apart: the whole is not star-shaped, each piece is.
+        TriMesh3 two = cube(Vec3(-2, 0, 0));
+        const TriMesh3 right = cube(Vec3(2, 0.5, 0));
+        for (const auto &t : right.triangles)
+            two.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+        two.positions.insert(two.positions.end(), right.positions.begin(), right.positions.end());
+        const TetMesh4 mesh = apply("prism", two, {{"height", "2"}});
+        verifySolid(mesh, 32.0);
+        verifySlice(mesh, 0.5, 16.0);
+        verifySolid(apply("pyramid", two, {{"height", "2"}}), 8.0);
+    }
+
+    void hollowSolidIsRefusedByTheCapsAndSpunWhole() {
+        // The cube [−1, 1]³ with a cavity [−0.5, 0.5]³ (wound inward): volume 7.
+        TriMesh3 hollow = cube(Vec3(0, 0, 3));
+        const TriMesh3 cavity = flipped(voxels({{0, 0, 0}}, 1.0, Vec3(-0.5, -0.5, 2.5)));
+        for (const auto &t : cavity.triangles)
+            hollow.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+        hollow.positions.insert(hollow.positions.end(), cavity.positions.begin(),
+                                cavity.positions.end());
+        QCOMPARE(volume3(hollow), 7.0);
+        const std::string error = refusal("prism", hollow);
+        QVERIFY2(contains(error, "piece 2 of 2 (at (-0.5, -0.5, 2.5)) faces inward"),
+                 error.c_str());
+        // Spin needs no cap: 2π·3·7 with 16-gons.
+        verifySolid(apply("spin", hollow, {{"segments", "16"}}), 42.0 * kPi * polygonFactor(16));
+    }
+
     void prismAndPyramidRefuseASolidThatIsNotStarShaped() {
         for (const TriMesh3 &ring : {voxelRing(), torus(2.0, 0.5)}) {
             for (const char *op : {"prism", "pyramid"}) {

@@ -114,7 +114,7 @@ Command from3dCommand() {
         "solid. The 3D world is the hyperplane w = 0. Parameters not given take their\n"
         "defaults. Exit code 3 when INPUT cannot be read or bounds no solid, 2 for a bad\n"
         "parameter (also a radius inside the solid, or too many segments), 1 when the operator\n"
-        "cannot use the solid (prism and pyramid need a star-shaped one; spin needs it on one\n"
+        "cannot use the solid (prism and pyramid need star-shaped pieces; spin needs it on one\n"
         "side of the plane).\n\n" +
             operatorList(),
         {{"output", 'o', "FILE", "where to write the solid (.4do)"}},

@@ -6,6 +6,8 @@
 
 #include <fourveo/modelling/operators.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -43,22 +45,103 @@ void addSharpEdges(SolidBuilder &b, const detail::SurfaceFeatures &f, const Laye
         b.addEdge(layer[e[0]], layer[e[1]]);
 }
 
-// The caps of prism and pyramid are the solid coned from a point of its kernel.
-bool capCentre(const char *what, const ClosedSurface &s, const detail::SurfaceFeatures &f,
-               Vec3 &centre, std::string *error) {
-    const detail::KernelPoint k = detail::starCentre(s, f.faceNormals);
-    if (!(k.margin > 1e-7 * extentOf(s)))
-        return fail(error, std::string(what) +
-                               " needs a star-shaped solid for its cap (a point inside that sees "
-                               "every face from inside), and this one has none: the best point, " +
-                               detail::roughPoint(k.point, extentOf(s)) +
-                               (k.margin > 0.0
-                                    ? ", is only " + detail::roughNumber(k.margin, extentOf(s)) +
-                                          " from a face's plane"
-                                    : ", lies " + detail::roughNumber(-k.margin, extentOf(s)) +
-                                          " behind a face") +
-                               "; spin and product with a circle take any closed mesh");
-    centre = k.point;
+// The caps of prism and pyramid are the solid coned from a point of its kernel, piece by piece:
+// an input of several separate solids (a chair of boxes) needs each of them star-shaped, not the
+// whole.
+struct CapCentres {
+    std::vector<Vec3> centres; ///< per piece
+    std::vector<int> pieceOf;  ///< per triangle
+};
+
+Index findRoot(std::vector<Index> &parent, Index i) {
+    while (parent[i] != i)
+        i = parent[i] = parent[parent[i]];
+    return i;
+}
+
+std::string kernelFailure(const char *what, const std::string &piece, const ClosedSurface &s,
+                          const detail::KernelPoint &k) {
+    const double scale = extentOf(s);
+    return std::string(what) +
+           " needs a star-shaped solid for its cap (a point inside that sees every face from "
+           "inside), and " +
+           piece + " has none: the best point, " + detail::roughPoint(k.point, scale) +
+           (k.margin > 0.0
+                ? ", is only " + detail::roughNumber(k.margin, scale) + " from a face's plane"
+                : ", lies " + detail::roughNumber(-k.margin, scale) + " behind a face") +
+           "; spin and product with a circle take any closed mesh";
+}
+
+bool capCentres(const char *what, const ClosedSurface &s, const detail::SurfaceFeatures &f,
+                CapCentres &out, std::string *error) {
+    // Pieces: the triangles connected through shared vertices, so each vertex is in one piece.
+    std::vector<Index> parent(s.positions.size());
+    for (Index v = 0; v < parent.size(); ++v)
+        parent[v] = v;
+    for (const auto &t : s.triangles)
+        for (int i = 1; i < 3; ++i)
+            parent[findRoot(parent, t[i])] = findRoot(parent, t[0]);
+    std::vector<int> pieceOfRoot(s.positions.size(), -1);
+    int pieceCount = 0;
+    out.pieceOf.resize(s.triangles.size());
+    for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+        int &piece = pieceOfRoot[findRoot(parent, s.triangles[t][0])];
+        if (piece < 0)
+            piece = pieceCount++;
+        out.pieceOf[t] = piece;
+    }
+    if (pieceCount == 1) {
+        const detail::KernelPoint k = detail::starCentre(s, f.faceNormals);
+        if (!(k.margin > 1e-7 * extentOf(s)))
+            return fail(error, kernelFailure(what, "this one", s, k));
+        out.centres = {k.point};
+        return true;
+    }
+    std::vector<ClosedSurface> pieces(pieceCount);
+    std::vector<std::vector<Vec3>> normals(pieceCount);
+    std::vector<Index> local(s.positions.size(), Index(-1)); // index within its own piece
+    for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+        ClosedSurface &p = pieces[out.pieceOf[t]];
+        std::array<Index, 3> tri;
+        for (int i = 0; i < 3; ++i) {
+            const Index v = s.triangles[t][i];
+            if (local[v] == Index(-1)) {
+                local[v] = Index(p.positions.size());
+                p.positions.push_back(s.positions[v]);
+            }
+            tri[i] = local[v];
+        }
+        p.triangles.push_back(tri);
+        normals[out.pieceOf[t]].push_back(f.faceNormals[t]);
+    }
+    for (int i = 0; i < pieceCount; ++i) {
+        ClosedSurface &p = pieces[i];
+        const std::string name =
+            "piece " + std::to_string(i + 1) + " of " + std::to_string(pieceCount);
+        // Each piece's own volume and centroid (the surface's are for all of them together).
+        double volume = 0.0;
+        Vec3 moment = Vec3::Zero();
+        const Vec3 origin = p.positions[0];
+        for (const auto &t : p.triangles) {
+            const Vec3 a = p.positions[t[0]] - origin, b = p.positions[t[1]] - origin,
+                       c = p.positions[t[2]] - origin;
+            const double v = a.dot(b.cross(c)) / 6.0;
+            volume += v;
+            moment += v * (a + b + c) / 4.0;
+        }
+        if (!(volume > 0.0))
+            return fail(error, std::string(what) +
+                                   " needs solids without hollows for its cap, and " + name +
+                                   " (at " + detail::point(origin) +
+                                   ") faces inward: a cavity inside another piece; spin and "
+                                   "product with a circle take any closed mesh");
+        p.volume = volume;
+        p.centroid = origin + moment / volume;
+        const detail::KernelPoint k = detail::starCentre(p, normals[i]);
+        if (!(k.margin > 1e-7 * extentOf(p)))
+            return fail(error, kernelFailure(what, name, p, k));
+        out.centres.push_back(k.point);
+    }
     return true;
 }
 
@@ -190,22 +273,25 @@ bool prism(const TriMesh3 &surface, const sdk::ResolvedParameters &params, TetMe
     if (!closedSurface(surface, s, error))
         return false;
     const auto f = detail::analyseSurface(s);
-    Vec3 centre;
-    if (!capCentre("prism", s, f, centre, error))
+    CapCentres caps;
+    if (!capCentres("prism", s, f, caps, error))
         return false;
     const double height = params.number("height");
     const double w0 = params.flag("centred") ? -0.5 * height : 0.0, w1 = w0 + height;
 
     SolidBuilder b(s);
     const Layer bottom = addLayer(b, s, w0), top = addLayer(b, s, w1);
-    const Index bottomCentre = b.addVertex(lift(centre, w0));
-    const Index topCentre = b.addVertex(lift(centre, w1));
+    std::vector<Index> bottomCentre, topCentre;
+    for (const Vec3 &c : caps.centres) {
+        bottomCentre.push_back(b.addVertex(lift(c, w0)));
+        topCentre.push_back(b.addVertex(lift(c, w1)));
+    }
     b.addCell(true);
     for (std::size_t t = 0; t < s.triangles.size(); ++t)
-        b.cone(bottomCentre, t, bottom, true); // outward normal −w
+        b.cone(bottomCentre[caps.pieceOf[t]], t, bottom, true); // outward normal −w
     b.addCell(true);
     for (std::size_t t = 0; t < s.triangles.size(); ++t)
-        b.cone(topCentre, t, top, false); // outward normal +w
+        b.cone(topCentre[caps.pieceOf[t]], t, top, false); // outward normal +w
     std::vector<int> cells(f.regionCount);
     for (int r = 0; r < f.regionCount; ++r)
         cells[r] = b.addCell();
@@ -227,18 +313,20 @@ bool pyramid(const TriMesh3 &surface, const sdk::ResolvedParameters &params, Tet
     if (!closedSurface(surface, s, error))
         return false;
     const auto f = detail::analyseSurface(s);
-    Vec3 centre;
-    if (!capCentre("pyramid", s, f, centre, error))
+    CapCentres caps;
+    if (!capCentres("pyramid", s, f, caps, error))
         return false;
     const Vec3 offset(params.number("apex_x"), params.number("apex_y"), params.number("apex_z"));
 
     SolidBuilder b(s);
     const Layer base = addLayer(b, s, 0.0);
-    const Index baseCentre = b.addVertex(lift(centre, 0.0));
+    std::vector<Index> baseCentre;
+    for (const Vec3 &c : caps.centres)
+        baseCentre.push_back(b.addVertex(lift(c, 0.0)));
     const Index apex = b.addVertex(lift(s.centroid + offset, params.number("height")));
     b.addCell(true);
     for (std::size_t t = 0; t < s.triangles.size(); ++t)
-        b.cone(baseCentre, t, base, true); // outward normal −w
+        b.cone(baseCentre[caps.pieceOf[t]], t, base, true); // outward normal −w
     std::vector<int> cells(f.regionCount);
     for (int r = 0; r < f.regionCount; ++r)
         cells[r] = b.addCell();
@@ -326,17 +414,18 @@ std::vector<Operator> makeOperators() {
     centred.defaultValue = 1.0;
     // An oblique prism (product with a slanted segment) is this prism sheared along w, which the
     // object's transform already offers (shear hxw, hyw, hzw): no second entry for it.
-    list.push_back({"prism",
-                    "Prism (product with a segment)",
-                    "Extrudes the solid along w: the solid × a segment. Needs a star-shaped solid "
-                    "for the two caps.",
-                    {numberSpec("height", "Height", "length along w", 1.0, 1e-6, 1e6), centred},
-                    &prism});
+    list.push_back(
+        {"prism",
+         "Prism (product with a segment)",
+         "Extrudes the solid along w: the solid × a segment. The caps need each separate "
+         "piece of the solid star-shaped, without hollows.",
+         {numberSpec("height", "Height", "length along w", 1.0, 1e-6, 1e6), centred},
+         &prism});
     list.push_back(
         {"pyramid",
          "Pyramid",
-         "Cones the solid (at w = 0) to an apex at w = height above its centroid. Needs a "
-         "star-shaped solid for the base.",
+         "Cones the solid (at w = 0) to an apex at w = height above its centroid. The base "
+         "needs each separate piece of the solid star-shaped, without hollows.",
          {numberSpec("height", "Height", "the apex's w", 1.0, 1e-6, 1e6),
           numberSpec("apex_x", "Apex offset x", "the apex's x minus the solid's centroid's", 0.0,
                      -1e6, 1e6),

@@ -8,10 +8,12 @@
 #include <fourveo/mesh/validate.h>
 #include <fourveo/modelling/operators.h>
 
+#include <Eigen/Geometry>
 #include <QtTest>
 
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
 
 using namespace fourveo;
@@ -331,6 +333,35 @@ private slots:
         const TriMesh3 tripod = voxels(cells, 0.5, Vec3(-3, 1, 2));
         QCOMPARE(volume3(tripod), 13.0 / 8.0);
         verifySolid(apply("prism", flipped(tripod), {{"height", "0.5"}}), 13.0 / 16.0);
+    }
+
+    void prismOfSpikyStarShapedSolids() {
+        // The sphere's vertices pushed out to random radii (0.2 to 3), around a point off the
+        // origin: every face is still seen from inside by that point, but the centroid often does
+        // not see them all, so the kernel comes from the linear programme.
+        std::mt19937 random(6);
+        std::uniform_real_distribution<double> radius(0.2, 3.0);
+        int centroidOutside = 0;
+        for (int trial = 0; trial < 20; ++trial) {
+            const Vec3 centre(0.3 * trial, -1.0, 0.5);
+            TriMesh3 spiky = icosphere(1.0);
+            for (Vec3 &p : spiky.positions)
+                p = centre + radius(random) * p;
+            const double v3 = volume3(spiky);
+            modelling::ClosedSurface s;
+            std::string error;
+            QVERIFY(modelling::closedSurface(spiky, s, &error));
+            for (const auto &t : s.triangles) {
+                const Vec3 a = s.positions[t[0]], b = s.positions[t[1]], c = s.positions[t[2]];
+                if ((b - a).cross(c - a).dot(a - s.centroid) <= 0.0) {
+                    ++centroidOutside;
+                    break;
+                }
+            }
+            verifySolid(apply("prism", spiky, {{"height", "0.7"}}), 0.7 * v3, 1e-11);
+            verifySolid(apply("pyramid", spiky, {{"height", "0.7"}}), 0.7 * v3 / 4.0, 1e-11);
+        }
+        QVERIFY2(centroidOutside >= 10, qPrintable(QString::number(centroidOutside)));
     }
 
     void separatePiecesAreEachConedFromTheirOwnKernel() {

@@ -373,6 +373,7 @@ private slots:
         two.positions.insert(two.positions.end(), right.positions.begin(), right.positions.end());
         const TetMesh4 mesh = apply("prism", two, {{"height", "2"}});
         verifySolid(mesh, 32.0);
+        QCOMPARE(mesh.cellCount(), std::size_t(16)); // two tesseracts' cells
         verifySlice(mesh, 0.5, 16.0);
         verifySolid(apply("pyramid", two, {{"height", "2"}}), 8.0);
     }

@@ -286,12 +286,19 @@ bool prism(const TriMesh3 &surface, const sdk::ResolvedParameters &params, TetMe
         bottomCentre.push_back(b.addVertex(lift(c, w0)));
         topCentre.push_back(b.addVertex(lift(c, w1)));
     }
-    b.addCell(true);
-    for (std::size_t t = 0; t < s.triangles.size(); ++t)
-        b.cone(bottomCentre[caps.pieceOf[t]], t, bottom, true); // outward normal −w
-    b.addCell(true);
-    for (std::size_t t = 0; t < s.triangles.size(); ++t)
-        b.cone(topCentre[caps.pieceOf[t]], t, top, false); // outward normal +w
+    // One cap cell per piece at each end.
+    std::vector<int> bottomCells, topCells;
+    for (std::size_t p = 0; p < caps.centres.size(); ++p) {
+        bottomCells.push_back(b.addCell(true));
+        topCells.push_back(b.addCell(true));
+    }
+    for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+        const int piece = caps.pieceOf[t];
+        b.setCell(bottomCells[piece]);
+        b.cone(bottomCentre[piece], t, bottom, true); // outward normal −w
+        b.setCell(topCells[piece]);
+        b.cone(topCentre[piece], t, top, false); // outward normal +w
+    }
     std::vector<int> cells(f.regionCount);
     for (int r = 0; r < f.regionCount; ++r)
         cells[r] = b.addCell();
@@ -324,9 +331,13 @@ bool pyramid(const TriMesh3 &surface, const sdk::ResolvedParameters &params, Tet
     for (const Vec3 &c : caps.centres)
         baseCentre.push_back(b.addVertex(lift(c, 0.0)));
     const Index apex = b.addVertex(lift(s.centroid + offset, params.number("height")));
-    b.addCell(true);
-    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+    std::vector<int> baseCells;
+    for (std::size_t p = 0; p < caps.centres.size(); ++p)
+        baseCells.push_back(b.addCell(true));
+    for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+        b.setCell(baseCells[caps.pieceOf[t]]);
         b.cone(baseCentre[caps.pieceOf[t]], t, base, true); // outward normal −w
+    }
     std::vector<int> cells(f.regionCount);
     for (int r = 0; r < f.regionCount; ++r)
         cells[r] = b.addCell();

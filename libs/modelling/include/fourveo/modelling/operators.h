@@ -11,7 +11,7 @@
 // Every output is a closed, outward, conforming TetMesh4 (winding in tetmesh4.h) with feature
 // edges (the input's sharp edges, dihedral angle above 30°, where the shape keeps them, and the
 // edges that sweep out from its corners) and cells (caps, and the sides of each smooth region of
-// the input).
+// the input), and vertex normals (so slices of a smooth input shade smoothly).
 #include <fourveo/mesh/tetmesh4.h>
 #include <fourveo/sdk/parameters.h>
 

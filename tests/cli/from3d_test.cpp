@@ -62,6 +62,41 @@ private slots:
         QVERIFY(readAll(path("t.4do")).contains("from3d prism"));
     }
 
+    void objWithSeamsIsWelded() {
+        // Every face with its own four vertices, as exporters write at UV seams.
+        const char *faces[6][4] = {{"-1 -1 -1", "-1 1 -1", "1 1 -1", "1 -1 -1"},
+                                   {"-1 -1 1", "1 -1 1", "1 1 1", "-1 1 1"},
+                                   {"-1 -1 -1", "1 -1 -1", "1 -1 1", "-1 -1 1"},
+                                   {"1 -1 -1", "1 1 -1", "1 1 1", "1 -1 1"},
+                                   {"1 1 -1", "-1 1 -1", "-1 1 1", "1 1 1"},
+                                   {"-1 1 -1", "-1 -1 -1", "-1 -1 1", "-1 1 1"}};
+        QByteArray text;
+        for (int f = 0; f < 6; ++f) {
+            for (const char *v : faces[f])
+                text += QByteArray("v ") + v + "\n";
+            text += "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
+            text += "f " + QByteArray::number(4 * f + 1) + "/" + QByteArray::number(4 * f + 1) +
+                    " " + QByteArray::number(4 * f + 2) + "/" + QByteArray::number(4 * f + 2) +
+                    " " + QByteArray::number(4 * f + 3) + "/" + QByteArray::number(4 * f + 3) +
+                    " " + QByteArray::number(4 * f + 4) + "/" + QByteArray::number(4 * f + 4) +
+                    "\n";
+        }
+        writeText(path("seams.obj"), text);
+        const Run r =
+            cli({"from3d", "pyramid", path("seams.obj"), "height=4", "-o", path("p.4do")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = info(path("p.4do"));
+        QCOMPARE(o["valid"].toBool(), true);
+        QVERIFY(std::abs(o["volume4"].toDouble() - 8.0) < 1e-12); // 8 · 4 / 4
+    }
+
+    void fourDimensionalInputIsAUsageError() {
+        QCOMPARE(cli({"from3d", "prism", path("cube.obj"), "-o", path("in.4do")}).exitCode, 0);
+        const Run r = cli({"from3d", "prism", path("in.4do"), "-o", path("x.4do")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("is a 4D mesh"), qPrintable(r.err));
+    }
+
     void spinAndCircleProductWriteValidSolids() {
         const Run spin = cli({"from3d", "circle_product", path("cube.obj"), "radius=3",
                               "segments=16", "-o", path("c.4do")});

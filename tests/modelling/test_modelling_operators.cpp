@@ -431,7 +431,12 @@ private slots:
         const TetMesh4 mesh = apply("spin", cube(Vec3(0, 0, 2)), {{"segments", std::to_string(n)}});
         verifySolid(mesh, 32.0 * kPi * polygonFactor(n));
         QVERIFY(std::abs(validateMesh(mesh).volume - 32 * kPi) < 32 * kPi * 2e-3);
-        QCOMPARE(mesh.polylineCount(), std::size_t(8)); // the corners' circles
+        QCOMPARE(mesh.polylineCount(), std::size_t(8)); // the corners' circles, closed
+        for (std::size_t i = 0; i < mesh.polylineCount(); ++i) {
+            const Index first = mesh.polylineOffsets[i], last = mesh.polylineOffsets[i + 1] - 1;
+            QCOMPARE(last - first, Index(n));
+            QCOMPARE(mesh.polylineVertices[first], mesh.polylineVertices[last]);
+        }
         // At w = 0 the spun cube meets the hyperplane twice: at the start and at half a turn.
         verifySlice(mesh, 0.0, 16.0, 1e-12);
 

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -200,9 +201,10 @@ bool contains(const std::string &text, const char *part) {
     return text.find(part) != std::string::npos;
 }
 
-// The 4-volume of a polyhedral revolution with n steps, for inputs whose faces sweep flat pieces
-// (axis-aligned boxes): each circle of radius ρ becomes a regular n-gon, so Pappus' 2π becomes
-// n·sin(2π/n).
+// The 4-volume of a polyhedral revolution with n steps, exactly: each step from angle θ to θ + δ
+// sweeps every tetrahedron T of the solid into a 4-prism of volume sin δ·∫_T ρ dV (ρ the distance
+// from the axis plane: the step's second copy stands sin δ·ρ off the first copy's 3-space), so
+// Pappus' 2π·∫ρ dV becomes n·sin(2π/n)·∫ρ dV, for any input.
 double polygonFactor(int n) {
     return n * std::sin(2 * kPi / n) / (2 * kPi);
 }
@@ -458,7 +460,7 @@ private slots:
         for (Vec3 &p : t.positions)
             p.z() += 1.0;
         verifySolid(apply("spin", t, {{"segments", "32"}}),
-                    2 * kPi * 1.0 * volume3(t) * polygonFactor(32), 5e-3);
+                    2 * kPi * 1.0 * volume3(t) * polygonFactor(32), 1e-11);
         const std::string error = refusal("spin", t, {{"plane", "yz"}});
         QVERIFY2(contains(error, "crosses the yz plane"), error.c_str());
     }
@@ -471,11 +473,13 @@ private slots:
         verifySolid(mesh, 16.0 * kPi * polygonFactor(n));
         QCOMPARE(mesh.polylineCount(), std::size_t(4)); // only the corners off the plane
         verifySlice(mesh, 0.0, 16.0, 1e-12);
-        // A sphere touching the plane at one vertex works too (Pappus: 2π·1·V3, approximately).
+        // A sphere touching the plane at one vertex (its (0, 0, −1)) works too: 2π·1·V3.
         const TriMesh3 ball = icosphere(1.0, Vec3(0, 0, 1));
+        QVERIFY(std::any_of(ball.positions.begin(), ball.positions.end(),
+                            [](const Vec3 &p) { return p.z() == 0.0; }));
         const double v3 = volume3(ball);
         verifySolid(apply("spin", ball, {{"segments", "64"}}), 2 * kPi * v3 * polygonFactor(64),
-                    2e-3);
+                    1e-11);
     }
 
     void spinRefusesASolidCrossingThePlane() {
@@ -499,12 +503,12 @@ private slots:
         const double v3 = volume3(ball);
         const TetMesh4 spheritorus =
             apply("circle_product", ball, {{"radius", "2.5"}, {"plane", "zx"}, {"segments", "64"}});
-        verifySolid(spheritorus, 2 * kPi * 2.5 * v3 * polygonFactor(64), 2e-3);
+        verifySolid(spheritorus, 2 * kPi * 2.5 * v3 * polygonFactor(64), 1e-11);
         verifySlice(spheritorus, 0.0, 2 * v3, 1e-9);
         // The torus (not star-shaped) × a circle.
         const TriMesh3 t = torus(2.0, 0.5);
         verifySolid(apply("circle_product", t, {{"radius", "1"}, {"segments", "24"}}),
-                    2 * kPi * 1.0 * volume3(t) * polygonFactor(24), 5e-3);
+                    2 * kPi * 1.0 * volume3(t) * polygonFactor(24), 1e-11);
     }
 
     void revolutionTooLargeToHoldIsRefused() {

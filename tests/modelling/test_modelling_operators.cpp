@@ -289,7 +289,8 @@ private slots:
         QCOMPARE(r.boundsMin.w(), 0.0);
         QCOMPARE(r.boundsMax.w(), 1.5);
         QCOMPARE(mesh.cellCount(), std::size_t(3)); // the caps and one smooth side
-        QCOMPARE(mesh.polylineCount(), std::size_t(0));
+        // The caps' rims: the sphere's 480 edges at each end, no corners to join them.
+        QCOMPARE(mesh.polylineCount(), std::size_t(2 * 480));
         verifySlice(mesh, 0.2, v3);
         verifySlice(mesh, 1.0, v3);
     }

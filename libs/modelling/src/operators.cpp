@@ -40,8 +40,9 @@ Layer addLayer(SolidBuilder &b, const ClosedSurface &s, double w) {
     return layer;
 }
 
-void addSharpEdges(SolidBuilder &b, const detail::SurfaceFeatures &f, const Layer &layer) {
-    for (const auto &e : f.sharpEdges)
+// A cap's rim is the surface itself, a ridge of the 4D solid: its edges that are not flat.
+void addRimEdges(SolidBuilder &b, const detail::SurfaceFeatures &f, const Layer &layer) {
+    for (const auto &e : f.rimEdges)
         b.addEdge(layer[e[0]], layer[e[1]]);
 }
 
@@ -306,8 +307,8 @@ bool prism(const TriMesh3 &surface, const sdk::ResolvedParameters &params, TetMe
         b.setCell(cells[f.region[t]]);
         b.sweep(t, bottom, top, true);
     }
-    addSharpEdges(b, f, bottom);
-    addSharpEdges(b, f, top);
+    addRimEdges(b, f, bottom);
+    addRimEdges(b, f, top);
     for (std::size_t v = 0; v < s.positions.size(); ++v)
         if (f.corner[v])
             b.addEdge(bottom[v], top[v]);
@@ -345,7 +346,7 @@ bool pyramid(const TriMesh3 &surface, const sdk::ResolvedParameters &params, Tet
         b.setCell(cells[f.region[t]]);
         b.cone(apex, t, base, false);
     }
-    addSharpEdges(b, f, base);
+    addRimEdges(b, f, base);
     for (std::size_t v = 0; v < s.positions.size(); ++v)
         if (f.corner[v])
             b.addEdge(base[v], apex);

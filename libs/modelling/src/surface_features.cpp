@@ -41,12 +41,16 @@ SurfaceFeatures analyseSurface(const ClosedSurface &surface, double sharpDegrees
     std::sort(uses.begin(), uses.end(),
               [](const Use &x, const Use &y) { return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi; });
     const double cosSharp = std::cos(sharpDegrees * kPi / 180.0);
+    const double cosFlat = std::cos(1.0 * kPi / 180.0);
     std::vector<int> parent(T.size());
     std::iota(parent.begin(), parent.end(), 0);
     std::vector<int> sharpDegree(P.size(), 0);
     for (std::size_t i = 0; i + 1 < uses.size(); i += 2) {
         const Use &u = uses[i], &v = uses[i + 1];
-        if (f.faceNormals[u.triangle].dot(f.faceNormals[v.triangle]) < cosSharp) {
+        const double cosAngle = f.faceNormals[u.triangle].dot(f.faceNormals[v.triangle]);
+        if (cosAngle < cosFlat)
+            f.rimEdges.push_back({u.lo, u.hi});
+        if (cosAngle < cosSharp) {
             f.sharpEdges.push_back({u.lo, u.hi});
             ++sharpDegree[u.lo];
             ++sharpDegree[u.hi];

@@ -9,9 +9,10 @@
 // refused with a message that says what is wrong and where.
 //
 // Every output is a closed, outward, conforming TetMesh4 (winding in tetmesh4.h) with feature
-// edges (the input's sharp edges, dihedral angle above 30°, where the shape keeps them, and the
-// edges that sweep out from its corners) and cells (caps, and the sides of each smooth region of
-// the input), and vertex normals (so slices of a smooth input shade smoothly).
+// edges (the rims of the caps: the input's edges that are not flat, so a cube gives its 12 edges
+// and a sphere its net; the edges or circles that the corners, where three sharp edges meet,
+// sweep), cells (caps, and the sides of each smooth region of the input, split at edges sharper
+// than 30°), and vertex normals (so slices of a smooth input shade smoothly).
 #include <fourveo/mesh/tetmesh4.h>
 #include <fourveo/sdk/parameters.h>
 

@@ -8,10 +8,13 @@
 #include <fourveo/mesh/validate.h>
 #include <fourveo/modelling/operators.h>
 
+#include <Eigen/Geometry>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
 
 using namespace fourveo;
@@ -198,9 +201,10 @@ bool contains(const std::string &text, const char *part) {
     return text.find(part) != std::string::npos;
 }
 
-// The 4-volume of a polyhedral revolution with n steps, for inputs whose faces sweep flat pieces
-// (axis-aligned boxes): each circle of radius ρ becomes a regular n-gon, so Pappus' 2π becomes
-// n·sin(2π/n).
+// The 4-volume of a polyhedral revolution with n steps, exactly: each step from angle θ to θ + δ
+// sweeps every tetrahedron T of the solid into a 4-prism of volume sin δ·∫_T ρ dV (ρ the distance
+// from the axis plane: the step's second copy stands sin δ·ρ off the first copy's 3-space), so
+// Pappus' 2π·∫ρ dV becomes n·sin(2π/n)·∫ρ dV, for any input.
 double polygonFactor(int n) {
     return n * std::sin(2 * kPi / n) / (2 * kPi);
 }
@@ -285,9 +289,31 @@ private slots:
         QCOMPARE(r.boundsMin.w(), 0.0);
         QCOMPARE(r.boundsMax.w(), 1.5);
         QCOMPARE(mesh.cellCount(), std::size_t(3)); // the caps and one smooth side
-        QCOMPARE(mesh.polylineCount(), std::size_t(0));
+        // The caps' rims: the sphere's 480 edges at each end, no corners to join them.
+        QCOMPARE(mesh.polylineCount(), std::size_t(2 * 480));
         verifySlice(mesh, 0.2, v3);
         verifySlice(mesh, 1.0, v3);
+    }
+
+    void sliceOfASmoothPrismShadesSmoothly() {
+        // Vertex normals follow the sphere, so the slice's corner normals point (almost) radially,
+        // closer than the flat faces of the 320-triangle sphere would (about 0.99).
+        const Vec3 centre(0.5, 0, 0);
+        const TetMesh4 mesh = apply("prism", icosphere(1.0, centre));
+        QCOMPARE(mesh.normals.size(), mesh.vertexCount());
+        for (const Vec4 &n : mesh.normals)
+            QVERIFY(std::abs(n.norm() - 1.0) < 1e-12);
+        SliceOptions options;
+        options.w = 0.2;
+        const TriMesh3 cut = slice(mesh, Mat5::Identity(), options);
+        QVERIFY(!cut.triangles.empty());
+        double worst = 1.0;
+        for (std::size_t t = 0; t < cut.triangles.size(); ++t)
+            for (int i = 0; i < 3; ++i) {
+                const Vec3 radial = (cut.positions[cut.triangles[t][i]] - centre).normalized();
+                worst = std::min(worst, cut.normals[cut.triangleNormals[t][i]].dot(radial));
+            }
+        QVERIFY2(worst > 0.999, qPrintable(QString::number(worst, 'g', 17)));
     }
 
     void prismOfAStarShapedSolidConesFromItsKernel() {
@@ -300,6 +326,75 @@ private slots:
         verifySlice(mesh, 0.5, 9.0);
         const TetMesh4 cone = apply("pyramid", l, {{"height", "2"}});
         verifySolid(cone, 9.0 * 2.0 / 4.0);
+        // Three arms along x, y and z: the centroid (1.27, 1.27, 1.27) is outside the kernel.
+        std::vector<Voxel> cells{{0, 0, 0}};
+        for (int i = 1; i < 5; ++i) {
+            cells.push_back({i, 0, 0});
+            cells.push_back({0, i, 0});
+            cells.push_back({0, 0, i});
+        }
+        const TriMesh3 tripod = voxels(cells, 0.5, Vec3(-3, 1, 2));
+        QCOMPARE(volume3(tripod), 13.0 / 8.0);
+        verifySolid(apply("prism", flipped(tripod), {{"height", "0.5"}}), 13.0 / 16.0);
+    }
+
+    void prismOfSpikyStarShapedSolids() {
+        // The sphere's vertices pushed out to random radii (0.2 to 3), around a point off the
+        // origin: every face is still seen from inside by that point, but the centroid often does
+        // not see them all, so the kernel comes from the linear programme.
+        std::mt19937 random(6);
+        std::uniform_real_distribution<double> radius(0.2, 3.0);
+        int centroidOutside = 0;
+        for (int trial = 0; trial < 20; ++trial) {
+            const Vec3 centre(0.3 * trial, -1.0, 0.5);
+            TriMesh3 spiky = icosphere(1.0);
+            for (Vec3 &p : spiky.positions)
+                p = centre + radius(random) * p;
+            const double v3 = volume3(spiky);
+            modelling::ClosedSurface s;
+            std::string error;
+            QVERIFY(modelling::closedSurface(spiky, s, &error));
+            for (const auto &t : s.triangles) {
+                const Vec3 a = s.positions[t[0]], b = s.positions[t[1]], c = s.positions[t[2]];
+                if ((b - a).cross(c - a).dot(a - s.centroid) <= 0.0) {
+                    ++centroidOutside;
+                    break;
+                }
+            }
+            verifySolid(apply("prism", spiky, {{"height", "0.7"}}), 0.7 * v3, 1e-11);
+            verifySolid(apply("pyramid", spiky, {{"height", "0.7"}}), 0.7 * v3 / 4.0, 1e-11);
+        }
+        QVERIFY2(centroidOutside >= 10, qPrintable(QString::number(centroidOutside)));
+    }
+
+    void separatePiecesAreEachConedFromTheirOwnKernel() {
+        // Two cubes apart: the whole is not star-shaped, each piece is.
+        TriMesh3 two = cube(Vec3(-2, 0, 0));
+        const TriMesh3 right = cube(Vec3(2, 0.5, 0));
+        for (const auto &t : right.triangles)
+            two.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+        two.positions.insert(two.positions.end(), right.positions.begin(), right.positions.end());
+        const TetMesh4 mesh = apply("prism", two, {{"height", "2"}});
+        verifySolid(mesh, 32.0);
+        QCOMPARE(mesh.cellCount(), std::size_t(16)); // two tesseracts' cells
+        verifySlice(mesh, 0.5, 16.0);
+        verifySolid(apply("pyramid", two, {{"height", "2"}}), 8.0);
+    }
+
+    void hollowSolidIsRefusedByTheCapsAndSpunWhole() {
+        // The cube [−1, 1]³ with a cavity [−0.5, 0.5]³ (wound inward): volume 7.
+        TriMesh3 hollow = cube(Vec3(0, 0, 3));
+        const TriMesh3 cavity = flipped(voxels({{0, 0, 0}}, 1.0, Vec3(-0.5, -0.5, 2.5)));
+        for (const auto &t : cavity.triangles)
+            hollow.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+        hollow.positions.insert(hollow.positions.end(), cavity.positions.begin(),
+                                cavity.positions.end());
+        QCOMPARE(volume3(hollow), 7.0);
+        const std::string error = refusal("prism", hollow);
+        QVERIFY2(contains(error, "piece 2 of 2 (at (-0.5, -0.5, 2.5)) faces inward"),
+                 error.c_str());
+        // Spin needs no cap: 2π·3·7 with 16-gons.
+        verifySolid(apply("spin", hollow, {{"segments", "16"}}), 42.0 * kPi * polygonFactor(16));
     }
 
     void prismAndPyramidRefuseASolidThatIsNotStarShaped() {
@@ -339,7 +434,12 @@ private slots:
         const TetMesh4 mesh = apply("spin", cube(Vec3(0, 0, 2)), {{"segments", std::to_string(n)}});
         verifySolid(mesh, 32.0 * kPi * polygonFactor(n));
         QVERIFY(std::abs(validateMesh(mesh).volume - 32 * kPi) < 32 * kPi * 2e-3);
-        QCOMPARE(mesh.polylineCount(), std::size_t(8)); // the corners' circles
+        QCOMPARE(mesh.polylineCount(), std::size_t(8)); // the corners' circles, closed
+        for (std::size_t i = 0; i < mesh.polylineCount(); ++i) {
+            const Index first = mesh.polylineOffsets[i], last = mesh.polylineOffsets[i + 1] - 1;
+            QCOMPARE(last - first, Index(n));
+            QCOMPARE(mesh.polylineVertices[first], mesh.polylineVertices[last]);
+        }
         // At w = 0 the spun cube meets the hyperplane twice: at the start and at half a turn.
         verifySlice(mesh, 0.0, 16.0, 1e-12);
 
@@ -361,7 +461,7 @@ private slots:
         for (Vec3 &p : t.positions)
             p.z() += 1.0;
         verifySolid(apply("spin", t, {{"segments", "32"}}),
-                    2 * kPi * 1.0 * volume3(t) * polygonFactor(32), 5e-3);
+                    2 * kPi * 1.0 * volume3(t) * polygonFactor(32), 1e-11);
         const std::string error = refusal("spin", t, {{"plane", "yz"}});
         QVERIFY2(contains(error, "crosses the yz plane"), error.c_str());
     }
@@ -374,11 +474,13 @@ private slots:
         verifySolid(mesh, 16.0 * kPi * polygonFactor(n));
         QCOMPARE(mesh.polylineCount(), std::size_t(4)); // only the corners off the plane
         verifySlice(mesh, 0.0, 16.0, 1e-12);
-        // A sphere touching the plane at one vertex works too (Pappus: 2π·1·V3, approximately).
+        // A sphere touching the plane at one vertex (its (0, 0, −1)) works too: 2π·1·V3.
         const TriMesh3 ball = icosphere(1.0, Vec3(0, 0, 1));
+        QVERIFY(std::any_of(ball.positions.begin(), ball.positions.end(),
+                            [](const Vec3 &p) { return p.z() == 0.0; }));
         const double v3 = volume3(ball);
         verifySolid(apply("spin", ball, {{"segments", "64"}}), 2 * kPi * v3 * polygonFactor(64),
-                    2e-3);
+                    1e-11);
     }
 
     void spinRefusesASolidCrossingThePlane() {
@@ -402,12 +504,42 @@ private slots:
         const double v3 = volume3(ball);
         const TetMesh4 spheritorus =
             apply("circle_product", ball, {{"radius", "2.5"}, {"plane", "zx"}, {"segments", "64"}});
-        verifySolid(spheritorus, 2 * kPi * 2.5 * v3 * polygonFactor(64), 2e-3);
+        verifySolid(spheritorus, 2 * kPi * 2.5 * v3 * polygonFactor(64), 1e-11);
         verifySlice(spheritorus, 0.0, 2 * v3, 1e-9);
         // The torus (not star-shaped) × a circle.
         const TriMesh3 t = torus(2.0, 0.5);
         verifySolid(apply("circle_product", t, {{"radius", "1"}, {"segments", "24"}}),
-                    2 * kPi * 1.0 * volume3(t) * polygonFactor(24), 5e-3);
+                    2 * kPi * 1.0 * volume3(t) * polygonFactor(24), 1e-11);
+    }
+
+    void revolutionTooLargeToHoldIsRefused() {
+        // 320 triangles × 4096 steps × 3 would be almost four million tetrahedra: fine; a
+        // 20480-triangle sphere at 4096 steps is not.
+        TriMesh3 big = icosphere(1.0, Vec3(0, 0, 2));
+        for (int level = 0; level < 3; ++level) { // split each triangle in four, 3 times more
+            TriMesh3 next;
+            next.positions = big.positions;
+            std::map<std::pair<Index, Index>, Index> mid;
+            auto middle = [&](Index a, Index b) {
+                auto [it, inserted] = mid.emplace(std::minmax(a, b), Index(next.positions.size()));
+                if (inserted)
+                    next.positions.push_back(0.5 * (big.positions[a] + big.positions[b]));
+                return it->second;
+            };
+            for (const auto &t : big.triangles) {
+                const Index ab = middle(t[0], t[1]), bc = middle(t[1], t[2]),
+                            ca = middle(t[2], t[0]);
+                next.triangles.push_back({t[0], ab, ca});
+                next.triangles.push_back({t[1], bc, ab});
+                next.triangles.push_back({t[2], ca, bc});
+                next.triangles.push_back({ab, bc, ca});
+            }
+            big = next;
+        }
+        QCOMPARE(big.triangles.size(), std::size_t(20480));
+        const std::string error = refusal("spin", big, {{"segments", "4096"}});
+        QVERIFY2(contains(error, "segments: 4096 steps of 20480 triangles would make"),
+                 error.c_str());
     }
 
     void circleProductRefusesARadiusInsideTheSolid() {

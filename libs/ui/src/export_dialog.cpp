@@ -32,6 +32,9 @@ namespace {
 const std::optional<viz::GeometryMode> kModes[] = {
     std::nullopt, viz::GeometryMode::Slice, viz::GeometryMode::Projection, viz::GeometryMode::Both};
 
+/// The files' header names the program that wrote them.
+constexpr const char *kProgram = "Fourveo (studio export)";
+
 const QString kObjEnding = QStringLiteral(".####.obj");
 const QString kUsdEnding = QStringLiteral(".usda");
 
@@ -229,17 +232,25 @@ bool ExportDialog::startExport() {
     s.geometry.mode = kModes[std::clamp(m_mode->currentIndex(), 0, 3)];
     s.geometry.threads = 1; // frames run side by side, one thread each
     s.jobs = m_jobs->value();
-    s.program = "Fourveo (studio export)";
-    s.source = m_sceneFile.isEmpty() ? std::string("untitled")
-                                     : QFileInfo(m_sceneFile).fileName().toStdString();
-    m_total = int(s.frames.size());
+    s.program = kProgram;
+    s.source = sourceName();
+    beginExport(ObjSequence, int(s.frames.size()));
+    m_job->start(m_scene, s);
+    return true;
+}
+
+std::string ExportDialog::sourceName() const {
+    return m_sceneFile.isEmpty() ? std::string("untitled")
+                                 : QFileInfo(m_sceneFile).fileName().toStdString();
+}
+
+void ExportDialog::beginExport(FileType type, int frames) {
+    m_total = frames;
     m_progress->setRange(0, m_total);
     m_progress->setValue(0);
     m_status->setText(tr("Exporting %n frame(s)...", nullptr, m_total));
-    m_runningType = ObjSequence;
+    m_runningType = type;
     setExporting(true);
-    m_job->start(m_scene, s);
-    return true;
 }
 
 bool ExportDialog::startUsdExport(const QString &path) {
@@ -266,15 +277,9 @@ bool ExportDialog::startUsdExport(const QString &path) {
     s.geometry.mode = kModes[std::clamp(m_mode->currentIndex(), 0, 3)];
     // One file built frame after frame: the threads share each frame's slice.
     s.geometry.threads = m_jobs->value();
-    s.program = "Fourveo (studio export)";
-    s.source = m_sceneFile.isEmpty() ? std::string("untitled")
-                                     : QFileInfo(m_sceneFile).fileName().toStdString();
-    m_total = int(s.frames.size());
-    m_progress->setRange(0, m_total);
-    m_progress->setValue(0);
-    m_status->setText(tr("Exporting %n frame(s)...", nullptr, m_total));
-    m_runningType = UsdFile;
-    setExporting(true);
+    s.program = kProgram;
+    s.source = sourceName();
+    beginExport(UsdFile, int(s.frames.size()));
     m_job->startUsd(m_scene, s, path);
     return true;
 }

@@ -5,6 +5,8 @@
 // and Cancel, as `fourveo-cli export` would write it.
 #include <QDialog>
 
+#include <string>
+
 class QComboBox;
 class QDialogButtonBox;
 class QLabel;
@@ -60,6 +62,10 @@ protected:
 
 private:
     bool startUsdExport(const QString &path);
+    /// The scene file's name for the files' header ("untitled" before the first save).
+    std::string sourceName() const;
+    /// Shows the progress of an export of `frames` frames and locks the fields.
+    void beginExport(FileType type, int frames);
     void onFinished(const SequenceExportSummary &summary);
     void onTypeChanged();
     void pickTypeFromPath(const QString &path);

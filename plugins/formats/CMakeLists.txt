@@ -24,7 +24,7 @@ fourveo_add_plugin(formats
         src/tesserxel_format.cpp
     METADATA formats.json.in
     ID formats
-    NAME "4DO and OBJ formats"
+    NAME "Mesh formats"
     # The double-precision build keeps every digit our OBJ writer prints.
     LIBS tinyobjloader::tinyobjloader_double fourveo_formats_core)
 target_compile_definitions(fourveo_formats_plugin PRIVATE FOURVEO_VERSION="${PROJECT_VERSION}")

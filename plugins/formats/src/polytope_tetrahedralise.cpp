@@ -45,8 +45,12 @@ public:
         m_fanned.assign(m_p.faces.size(), false);
         for (std::size_t f = 0; f < m_p.faces.size(); ++f)
             triangulateFace(f);
+        m_plans.resize(m_p.cells.size());
         for (std::size_t c = 0; c < m_p.cells.size(); ++c)
-            tetrahedraliseCell(c);
+            planCell(c);
+        keepPulledSidesApart();
+        for (std::size_t c = 0; c < m_p.cells.size(); ++c)
+            coneCell(c);
         orientByPropagation();
         addFeatureEdges();
         return std::move(m_mesh);
@@ -59,6 +63,18 @@ private:
     std::vector<std::vector<Triangle>> m_faceTriangles;
     std::vector<bool> m_fanned; // triangulated as a fan from its lowest-index vertex
     std::vector<std::uint32_t> m_tetCell;
+
+    // How a cell will be coned: its triangles wound outward in its 3-space, and the points it
+    // may be coned from.
+    struct CellPlan {
+        std::vector<Triangle> triangles;
+        Vec4 normal = Vec4::Zero(); // of the cell's hyperplane
+        Vec4 centroid = Vec4::Zero();
+        Vec4 centre = Vec4::Zero(); // mean of the vertices
+        Index lowest = 0;
+        bool pull = false; // coned from `lowest`, adding no vertex
+    };
+    std::vector<CellPlan> m_plans;
 
     std::string at(const std::vector<std::size_t> &lines, std::size_t i) const {
         if (i < lines.size())
@@ -191,8 +207,27 @@ private:
         }
         const double sign = area >= 0.0 ? 1.0 : -1.0;
         const double minimumTwice = kAreaTolerance * 4.0 * radius * radius;
-        // A simple polygon turns once (2π); a star polygon such as {5/2} turns twice.
-        const bool simple = std::abs(std::abs(turning) - 2.0 * std::numbers::pi) < 1e-6;
+        // A simple polygon turns once (2π); a star polygon such as {5/2} turns twice and a
+        // bow tie not at all.
+        const double turns = std::abs(turning) / (2.0 * std::numbers::pi);
+        const bool simple = std::abs(turns - 1.0) < 1e-6;
+        const bool star = turns > 1.5 && std::abs(turns - std::round(turns)) < 1e-6;
+        if (star) {
+            // A star polygon (the faces of the Schläfli–Hess star polychora) is fanned from its
+            // centre, a vertex of its own that both cells on the face use: the triangles overlap,
+            // all wound alike, and cover each point as often as the loop winds around it, which
+            // is what the star polytope's boundary is. (A fan from a corner would wind some
+            // triangles the other way.)
+            for (std::size_t k = 0; k < n; ++k)
+                if (cross2(flat[k], flat[(k + 1) % n]) * sign <= kAreaTolerance * radius * radius)
+                    faceFailure(f, "winds around its centre more than once but not as a star "
+                                   "polygon: its centre does not see every edge the same way");
+            const Index middle = static_cast<Index>(m_mesh.positions.size());
+            m_mesh.positions.push_back(centre);
+            for (std::size_t k = 0; k < n; ++k)
+                m_faceTriangles[f].push_back({middle, loop[k], loop[(k + 1) % n]});
+            return;
+        }
         // Triangles are accepted when all are wound like the face, none is flat and they add up
         // to its area (no overlap); a fan from a corner is proper exactly when that corner sees
         // the whole face.
@@ -319,7 +354,8 @@ private:
         for (const Triangle &t : triangles) {
             if (skip && (t[0] == *skip || t[1] == *skip || t[2] == *skip))
                 continue;
-            const Vec4 &a = m_p.vertices[t[0]], &b = m_p.vertices[t[1]], &c = m_p.vertices[t[2]];
+            const Vec4 &a = m_mesh.positions[t[0]], &b = m_mesh.positions[t[1]],
+                       &c = m_mesh.positions[t[2]];
             const double edge = longestEdge(p, a, b, c);
             if (cone(p, a, b, c, normal) <= 6.0 * kConeTolerance * edge * edge * edge)
                 return false;
@@ -327,7 +363,7 @@ private:
         return true;
     }
 
-    void tetrahedraliseCell(std::size_t c) {
+    void planCell(std::size_t c) {
         const std::vector<Index> &cell = m_p.cells[c];
         const std::vector<bool> flip = orientCellFaces(c);
 
@@ -380,7 +416,8 @@ private:
         double volume = 0.0; // six times the 3-volume
         Vec4 moment = Vec4::Zero();
         for (const Triangle &t : triangles) {
-            const Vec4 &a = m_p.vertices[t[0]], &b = m_p.vertices[t[1]], &d = m_p.vertices[t[2]];
+            const Vec4 &a = m_mesh.positions[t[0]], &b = m_mesh.positions[t[1]],
+                       &d = m_mesh.positions[t[2]];
             const double cone6 = cone(centre, a, b, d, normal);
             volume += cone6;
             moment += cone6 * (centre + a + b + d) / 4.0;
@@ -404,12 +441,79 @@ private:
             if (!m_fanned[f] && std::find(loop.begin(), loop.end(), lowest) != loop.end())
                 pull = false;
         }
+        CellPlan &plan = m_plans[c];
+        plan.pull = pull && starShapedFrom(m_p.vertices[lowest], lowest, triangles, normal);
+        plan.triangles = std::move(triangles);
+        plan.normal = normal;
+        plan.centroid = centroid;
+        plan.centre = centre;
+        plan.lowest = lowest;
+    }
+
+    static Triangle sorted(Triangle t) {
+        std::sort(t.begin(), t.end());
+        return t;
+    }
+
+    // A cell pulled from a vertex has inner triangles through that vertex. In a star polytope
+    // (the icosahedral 120-cell, say) cells pass through each other, and two cells pulled from
+    // one vertex can make the very same inner triangle, or one that is another cell's face:
+    // the boundary would then have a triangle shared by four tetrahedra. Such cells are coned
+    // from a point of their own instead, whose inner triangles no other cell can have.
+    void keepPulledSidesApart() {
+        std::vector<Triangle> faceTriangles;
+        for (const std::vector<Triangle> &triangles : m_faceTriangles)
+            for (const Triangle &t : triangles)
+                faceTriangles.push_back(sorted(t));
+        std::sort(faceTriangles.begin(), faceTriangles.end());
+        auto isFaceTriangle = [&](const Triangle &t) {
+            return std::binary_search(faceTriangles.begin(), faceTriangles.end(), t);
+        };
+        // (inner triangle, cell) for every pulled cell; each cell lists each of its once.
+        std::vector<std::pair<Triangle, std::size_t>> inner;
+        for (std::size_t c = 0; c < m_plans.size(); ++c) {
+            const CellPlan &plan = m_plans[c];
+            if (!plan.pull)
+                continue;
+            std::vector<Triangle> ownFaces; // the cell's own face triangles
+            for (Index f : m_p.cells[c])
+                for (const Triangle &t : m_faceTriangles[f])
+                    ownFaces.push_back(sorted(t));
+            std::sort(ownFaces.begin(), ownFaces.end());
+            std::vector<Triangle> own;
+            for (const Triangle &t : plan.triangles) {
+                if (t[0] == plan.lowest || t[1] == plan.lowest || t[2] == plan.lowest)
+                    continue;
+                for (std::size_t k = 0; k < 3; ++k) {
+                    const Triangle side = sorted({plan.lowest, t[k], t[(k + 1) % 3]});
+                    if (!isFaceTriangle(side))
+                        own.push_back(side);
+                    else if (!std::binary_search(ownFaces.begin(), ownFaces.end(), side))
+                        m_plans[c].pull = false; // another cell's face runs through it
+                }
+            }
+            std::sort(own.begin(), own.end());
+            own.erase(std::unique(own.begin(), own.end()), own.end());
+            for (const Triangle &t : own)
+                inner.emplace_back(t, c);
+        }
+        std::sort(inner.begin(), inner.end());
+        for (std::size_t i = 1; i < inner.size(); ++i) {
+            if (inner[i].first == inner[i - 1].first) {
+                m_plans[inner[i].second].pull = false;
+                m_plans[inner[i - 1].second].pull = false;
+            }
+        }
+    }
+
+    void coneCell(std::size_t c) {
+        const CellPlan &plan = m_plans[c];
         std::optional<Index> apex;
-        if (pull && starShapedFrom(m_p.vertices[lowest], lowest, triangles, normal)) {
-            apex = lowest;
+        if (plan.pull) {
+            apex = plan.lowest;
         } else {
-            for (const Vec4 &candidate : {centroid, centre}) {
-                if (starShapedFrom(candidate, std::nullopt, triangles, normal)) {
+            for (const Vec4 &candidate : {plan.centroid, plan.centre}) {
+                if (starShapedFrom(candidate, std::nullopt, plan.triangles, plan.normal)) {
                     apex = static_cast<Index>(m_mesh.positions.size());
                     m_mesh.positions.push_back(candidate);
                     break;
@@ -422,7 +526,7 @@ private:
                            "inverting some; split it into star-shaped cells");
 
         std::vector<Index> cellTets;
-        for (const Triangle &t : triangles) {
+        for (const Triangle &t : plan.triangles) {
             if (t[0] == *apex || t[1] == *apex || t[2] == *apex)
                 continue;
             cellTets.push_back(static_cast<Index>(m_mesh.tets.size()));

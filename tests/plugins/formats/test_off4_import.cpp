@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 #include <QDir>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -671,6 +672,96 @@ private slots:
         // The star's lowest vertex is a tip, which does not see the whole star prism: the star
         // cells are coned from their centroids instead.
         checkPolygonPrismPrism(starShape(), true);
+    }
+
+    void icosahedral120CellStarPolytopeIsClosedWithItsDensityWeightedVolume() {
+        // The regular star polytope {3,5,5/2}: the 600-cell's vertices, triangles and edges, and
+        // for each vertex the icosahedron of its 12 neighbours as a cell. The cells pass through
+        // each other, so two cells pulled from one vertex would share inner triangles: cells
+        // whose pulled triangles collide are coned from their centroids instead. Each cone from
+        // the centre over a cell counts once, so the 4-volume (the integral of the winding
+        // number) is 120 · d · V_ico / 4 with d = φ²a/2 the cells' distance from the centre and
+        // V_ico = 5(3 + √5)/12 · a³: (25/4)·φ²·(3 + √5)·a⁴ for edge a.
+        const std::string file = FOURVEO_POLYCHORA_DIR "/Hexacosichoron.off";
+        if (!QFileInfo::exists(QString::fromStdString(file)))
+            QSKIP("the shared polychora folder is missing (" FOURVEO_POLYCHORA_DIR ")");
+        MeshData data;
+        std::string error;
+        QVERIFY2(m_importer->read(file, {}, data, {}, &error), error.c_str());
+        const TetMesh4 &cell600 = std::get<TetMesh4>(data);
+        QCOMPARE(cell600.positions.size(), std::size_t(120)); // tetrahedral cells: no vertex added
+        std::set<std::array<Index, 3>> triangles;
+        std::set<std::pair<Index, Index>> edges;
+        for (const Tet &t : cell600.tets)
+            for (int omit = 0; omit < 4; ++omit) {
+                std::array<Index, 3> tri{};
+                int k = 0;
+                for (int i = 0; i < 4; ++i)
+                    if (i != omit)
+                        tri[k++] = t[i];
+                std::sort(tri.begin(), tri.end());
+                triangles.insert(tri);
+                edges.insert({tri[0], tri[1]});
+                edges.insert({tri[1], tri[2]});
+                edges.insert({tri[0], tri[2]});
+            }
+        QCOMPARE(triangles.size(), std::size_t(1200));
+        QCOMPARE(edges.size(), std::size_t(720));
+        auto adjacent = [&](Index a, Index b) {
+            return edges.count({std::min(a, b), std::max(a, b)}) != 0;
+        };
+        const std::vector<std::array<Index, 3>> faces(triangles.begin(), triangles.end());
+        std::ostringstream text;
+        text.precision(17);
+        text << "4OFF\n120 1200 720 120\n# Vertices\n";
+        for (const Vec4 &p : cell600.positions)
+            text << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << p.w() << '\n';
+        text << "# Faces\n";
+        for (const auto &f : faces)
+            text << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
+        text << "# Cells\n";
+        for (Index v = 0; v < 120; ++v) {
+            std::vector<std::size_t> cell;
+            for (std::size_t f = 0; f < faces.size(); ++f) {
+                const auto &t = faces[f];
+                if (t[0] != v && t[1] != v && t[2] != v && adjacent(v, t[0]) && adjacent(v, t[1]) &&
+                    adjacent(v, t[2]))
+                    cell.push_back(f);
+            }
+            QCOMPARE(cell.size(), std::size_t(20));
+            text << 20;
+            for (std::size_t f : cell)
+                text << ' ' << f;
+            text << '\n';
+        }
+
+        MeshData starData;
+        QVERIFY2(import("icosahedral-120-cell.off", text.str(), starData, error), error.c_str());
+        const TetMesh4 &star = std::get<TetMesh4>(starData);
+        const MeshReport report = validateMesh(star);
+        QVERIFY(report.closed);
+        QVERIFY(report.oriented);
+        QVERIFY(report.valid());
+        QCOMPARE(star.cellCount(), std::size_t(120));
+        QCOMPARE(star.polylineCount(), std::size_t(720));
+        const Tet &t0 = cell600.tets.front();
+        const double a = (cell600.positions[t0[0]] - cell600.positions[t0[1]]).norm();
+        const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
+        const double expected = 25.0 / 4.0 * phi * phi * (3.0 + std::sqrt(5.0)) * std::pow(a, 4);
+        QVERIFY2(std::abs(report.volume - expected) < 1e-9 * expected,
+                 (std::to_string(report.volume) + " vs " + std::to_string(expected)).c_str());
+    }
+
+    void pentagrammicPrismPrismIsAStarPolytopeWithItsWindingWeightedVolume() {
+        // {5/2} x segment x segment: pentagram faces (a loop that winds twice around the
+        // centre) are fanned into overlapping triangles wound alike, so the boundary counts the
+        // inner pentagon twice, as the shoelace area of the star loop does.
+        std::vector<Eigen::Vector2d> pentagram;
+        for (int i = 0; i < 5; ++i) {
+            const double a = std::numbers::pi / 2 + 4.0 * std::numbers::pi * i / 5.0;
+            pentagram.emplace_back(std::cos(a), std::sin(a));
+        }
+        checkPolygonPrismPrism(pentagram, true);
     }
 
     void uShapeOfFiveTesseractsIsOutwardWhereTheCentroidWouldTurnCellsInward() {

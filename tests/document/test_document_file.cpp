@@ -126,6 +126,10 @@ void buildRichScene(Scene &scene) {
     eye.to = Vec4(0.1, 0.0, 0.2, -0.3);
     push(scene, new CameraLookAtCommand(scene, camera, eye));
     push(scene, new SetTimeSettingsCommand(scene, {-12.5, 250, 29.97}));
+    // Locks last: every edit above changes a channel locked here.
+    push(scene,
+         new SetChannelLocksCommand(
+             scene, {{cube, Channel::Tx}, {cube, Channel::Rxw}, {floor, Channel::Sz}}, true));
     scene.setCurrentFrame(17.25);
 }
 

@@ -39,11 +39,11 @@ public:
 
     int pushes = 0;       ///< edits that went on the stack (valid commands, no-ops included)
     int refused = 0;      ///< invalid ones (unknown keys, cycles, ...), which must change nothing
-    int kinds[24] = {};   ///< tries per kind of edit
-    int applied[24] = {}; ///< valid pushes per kind of edit
+    int kinds[25] = {};   ///< tries per kind of edit
+    int applied[25] = {}; ///< valid pushes per kind of edit
 
     void step() {
-        const int kind = uniform(0, 23);
+        const int kind = uniform(0, 24);
         m_kind = kind;
         ++kinds[kind];
         switch (kind) {
@@ -206,6 +206,13 @@ public:
         case 22:
             push(new SetActiveCameraCommand(m_scene, uniform(0, 3) ? anyNode() : kNoNode));
             break;
+        case 24: {
+            // Unlocking twice as often as locking keeps most channels editable; a locked one
+            // makes the edits above on it refused, which must change nothing either.
+            const Channel channel = channelAt(uniform(0, kChannelCount - 1));
+            push(new SetChannelLocksCommand(m_scene, {{anyNode(), channel}}, uniform(0, 2) == 0));
+            break;
+        }
         case 23: {
             // A compound edit of the user's: a macro of several commands.
             QUndoStack *stack = m_scene.undoStack();

@@ -48,6 +48,8 @@ NodeId groupNodes(Scene &scene, const std::vector<NodeId> &ids, const std::strin
             !writeLocalTransform(*node, parentInverse * scene.worldMatrix(id, frame), frame,
                                  scratch, why))
             return refuse(error, "group: " + why), kNoNode;
+        if (const auto locked = changedLockedChannel(node->animation(), scratch))
+            return refuse(error, "group: " + lockedMessage(*node, *locked)), kNoNode;
     }
 
     auto *add = new AddNodeCommand(scene, NodeType::Group, name, parent, {}, index);

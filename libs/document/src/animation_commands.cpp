@@ -135,8 +135,45 @@ Animation &AnimationCommand::edit(NodeId node) {
 }
 
 void AnimationCommand::finish() {
-    if (isValid() && m_changes.isNoOp())
+    if (!isValid())
+        return;
+    // Every animation edit comes through here, so this one check keeps locked channels locked.
+    for (std::size_t i = 0; i < m_changes.nodes.size(); ++i)
+        if (const auto channel = changedLockedChannel(m_changes.before[i], m_changes.after[i])) {
+            fail(lockedMessage(*scene().node(m_changes.nodes[i]), *channel));
+            return;
+        }
+    if (m_changes.isNoOp())
         setObsolete(true);
+}
+
+// --- SetChannelLocksCommand ---------------------------------------------------------------
+
+SetChannelLocksCommand::SetChannelLocksCommand(Scene &scene,
+                                               const std::vector<ChannelRef> &channels, bool locked)
+    : AnimationCommand(
+          scene,
+          locked ? commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Lock Channels"))
+                 : commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Unlock Channels"))) {
+    if (channels.empty()) {
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "lock: no channels given")));
+        return;
+    }
+    for (const ChannelRef &ref : channels) {
+        const Node *node = existingNode(scene, ref.node);
+        if (!node) {
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "lock: no node %1"),
+                         {std::to_string(ref.node)}));
+            return;
+        }
+        if (!node->hasChannel(ref.channel)) {
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "lock: %1 has no channel %2"),
+                         {node->name(), std::string(channelInfo(ref.channel).name)}));
+            return;
+        }
+        edit(ref.node).locked[channelIndex(ref.channel)] = locked;
+    }
+    finish();
 }
 
 // --- SetKeysCommand ------------------------------------------------------------------------

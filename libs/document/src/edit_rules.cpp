@@ -1,4 +1,5 @@
 #include "edit_rules.h"
+#include "message.h"
 
 #include <fourveo/document/scene.h>
 
@@ -6,8 +7,11 @@
 #include <fourveo/anim/rotor_track.h>
 #include <fourveo/math/transform.h>
 
+#include <QCoreApplication>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace fourveo::doc {
 
@@ -164,6 +168,32 @@ bool writeLocalTransform(const Node &node, const Mat5 &local, double frame, Anim
         animation.rotorTrack = std::move(track);
     }
     return true;
+}
+
+} // namespace fourveo::doc
+
+namespace fourveo::doc {
+
+std::optional<Channel> changedLockedChannel(const Animation &before, const Animation &after) {
+    const bool rotationChanged = before.rotationMode != after.rotationMode ||
+                                 !sameRotorTrack(before.rotorTrack.get(), after.rotorTrack.get());
+    for (int i = 0; i < kChannelCount; ++i) {
+        if (!before.locked[i])
+            continue;
+        const Channel channel = channelAt(i);
+        // Bit for bit: a locked value is not "changed" to itself, but −0 or a NaN are changes.
+        const bool valueChanged =
+            std::memcmp(&before.values[i], &after.values[i], sizeof(double)) != 0;
+        if (valueChanged || !sameCurve(before.curves[i].get(), after.curves[i].get()) ||
+            (rotationChanged && channelInfo(channel).kind == ValueKind::Angle))
+            return channel;
+    }
+    return std::nullopt;
+}
+
+std::string lockedMessage(const Node &node, Channel channel) {
+    return message(QT_TRANSLATE_NOOP("fourveo::doc", "%1 is locked"),
+                   {node.name() + "." + std::string(channelInfo(channel).name)});
 }
 
 } // namespace fourveo::doc

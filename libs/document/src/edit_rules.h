@@ -5,6 +5,7 @@
 #include <fourveo/math/rotor4.h>
 #include <fourveo/math/types.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,14 @@ bool writeLocalTransform(const Node &node, const Mat5 &local, double frame, Anim
 /// Sets the channel at `frame`: a key when animated (keeping the tangent types of a key already
 /// there), the static value otherwise.
 void writeChannel(Animation &animation, Channel channel, double frame, double value);
+
+/// A channel that is locked in `before` and whose value or curve differs in `after` (a rotation
+/// channel also counts as changed when the rotation mode or the rotor track changes); nullopt
+/// when the edit leaves every locked channel as it was.
+std::optional<Channel> changedLockedChannel(const Animation &before, const Animation &after);
+
+/// "tx of cube is locked": the refusal of an edit to a locked channel.
+std::string lockedMessage(const Node &node, Channel channel);
 
 /// The rotor with normalisation as a fixed point, so reading the saved numbers back gives the
 /// very same rotor (byte-identical round trips).

@@ -58,7 +58,7 @@ bool sameRotorTrack(const anim::RotorTrack *a, const anim::RotorTrack *b) {
 }
 
 bool sameAnimation(const Animation &a, const Animation &b) {
-    if (a.values != b.values || a.rotationMode != b.rotationMode ||
+    if (a.values != b.values || a.locked != b.locked || a.rotationMode != b.rotationMode ||
         !sameRotorTrack(a.rotorTrack.get(), b.rotorTrack.get()))
         return false;
     for (int i = 0; i < kChannelCount; ++i)

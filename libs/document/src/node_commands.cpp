@@ -268,8 +268,14 @@ ReparentNodesCommand::ReparentNodesCommand(Scene &scene, std::vector<NodeId> ids
                 scene.worldMatrix(node->parentId(), frame) == scene.worldMatrix(newParent, frame))
                 continue;
             const Mat5 local = parentInverse * scene.worldMatrix(id, frame);
-            if (!writeLocalTransform(*node, local, frame, m_animation.edit(scene, id), error)) {
+            Animation &after = m_animation.edit(scene, id);
+            if (!writeLocalTransform(*node, local, frame, after, error)) {
                 fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "parent: %1"), {error}));
+                return;
+            }
+            if (const auto locked = changedLockedChannel(node->animation(), after)) {
+                fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "parent: %1"),
+                             {lockedMessage(*node, *locked)}));
                 return;
             }
         }

@@ -244,7 +244,7 @@ void SceneEditor::setAnimation(Scene &scene, NodeId id, const Animation &animati
     node.m_animation = animation;
     for (int i = 0; i < kChannelCount; ++i) {
         const Channel c = channelAt(i);
-        if (old.values[i] != animation.values[i])
+        if (old.values[i] != animation.values[i] || old.locked[i] != animation.locked[i])
             emit scene.changed({ChangeEvent::Kind::AttributeChanged, id, c});
         if (!sameCurve(old.curves[i].get(), animation.curves[i].get()))
             emit scene.changed({ChangeEvent::Kind::CurveChanged, id, c});

@@ -91,6 +91,7 @@ private:
     bool readTime(const QJsonObject &root);
     bool readNode(const QJsonValue &value, const std::string &pointer, NodeRecord &record);
     bool readAttributes(const QJsonValue &value, const std::string &pointer, Node &node);
+    bool readLocks(const QJsonValue &value, const std::string &pointer, Node &node);
     bool readStatic(const QJsonValue &value, const std::string &pointer, Channel channel,
                     double &out);
     bool readCurve(const QJsonValue &value, const std::string &pointer, Channel channel,
@@ -242,9 +243,9 @@ bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord 
     if (!value.isObject())
         return expected(p, "an object", value);
     const QJsonObject object = value.toObject();
-    if (!onlyKeys(
-            object, p,
-            {"id", "name", "type", "parent", "attributes", "rotation", "shape", "mesh4", "mesh3"}))
+    if (!onlyKeys(object, p,
+                  {"id", "name", "type", "parent", "attributes", "locked", "rotation", "shape",
+                   "mesh4", "mesh3"}))
         return false;
     if (!nodeId(object.value(QLatin1String("id")), p + "/id", record.id, false) ||
         !nodeId(object.value(QLatin1String("parent")), p + "/parent", record.parent, true))
@@ -262,6 +263,9 @@ bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord 
 
     const QJsonValue attributes = object.value(QLatin1String("attributes"));
     if (!attributes.isUndefined() && !readAttributes(attributes, p + "/attributes", node))
+        return false;
+    const QJsonValue locked = object.value(QLatin1String("locked"));
+    if (!locked.isUndefined() && !readLocks(locked, p + "/locked", node))
         return false;
     const QJsonValue rotation = object.value(QLatin1String("rotation"));
     if (!rotation.isUndefined()) {
@@ -290,6 +294,29 @@ bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord 
             return false;
     } else if (hasMesh3) {
         return fail(p + "/mesh3", "only 3D objects have one");
+    }
+    return true;
+}
+
+bool Reader::readLocks(const QJsonValue &value, const std::string &p, Node &node) {
+    if (!value.isArray())
+        return expected(p, "an array of channel names", value);
+    const QJsonArray names = value.toArray();
+    std::bitset<kChannelCount> &locked = SceneEditor::animationOf(node).locked;
+    for (qsizetype i = 0; i < names.size(); ++i) {
+        const std::string q = p + "/" + std::to_string(i);
+        if (!names[i].isString())
+            return expected(q, "a channel name", names[i]);
+        const std::string name = str(names[i].toString());
+        const std::optional<Channel> channel = channelFromName(name);
+        if (!channel)
+            return fail(q, "unknown attribute \"" + name + "\"");
+        if (!node.hasChannel(*channel))
+            return fail(q, "a " + std::string(nodeTypeName(node.type())) + " has no attribute " +
+                               name);
+        if (locked[channelIndex(*channel)])
+            return fail(q, name + " is listed twice");
+        locked[channelIndex(*channel)] = true;
     }
     return true;
 }

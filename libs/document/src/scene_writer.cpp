@@ -96,6 +96,18 @@ void writeAttributes(JsonWriter &w, const Node &node) {
         w.endObject();
 }
 
+/// "locked": the names of the locked channels, in channel order; absent when none is.
+void writeLocks(JsonWriter &w, const Node &node) {
+    if (node.animation().locked.none())
+        return;
+    w.key("locked");
+    w.beginArray(true);
+    for (int i = 0; i < kChannelCount; ++i)
+        if (node.animation().locked[i])
+            w.value(std::string(channelInfo(channelAt(i)).name));
+    w.endArray();
+}
+
 void writeQuaternion(JsonWriter &w, const Eigen::Quaterniond &q) {
     w.beginArray(true);
     w.value(q.w());
@@ -198,6 +210,7 @@ void writeNode(JsonWriter &w, const Node &node) {
     else
         w.value(std::uint64_t(node.parentId()));
     writeAttributes(w, node);
+    writeLocks(w, node);
     writeRotation(w, node);
     if (node.type() == NodeType::Shape4) {
         if (node.shape().isImported()) {

@@ -2,6 +2,7 @@
 
 #include <fourveo/document/scene.h>
 
+#include "edit_rules.h"
 #include "message.h"
 #include "scene_editor.h"
 
@@ -66,6 +67,10 @@ void SetAttributeCommand::init(std::vector<ChannelRef> targets, std::vector<doub
                          {std::to_string(values[i]), std::string(info.name)}));
             return;
         }
+        if (node->isLocked(t.channel) && node->value(t.channel) != values[i]) {
+            fail(lockedMessage(*node, t.channel));
+            return;
+        }
         if (std::count(targets.begin(), targets.end(), t) > 1) {
             fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set attribute: %1.%2 given twice"),
                          {node->name(), std::string(info.name)}));
@@ -101,6 +106,14 @@ SetRotationModeCommand::SetRotationModeCommand(Scene &scene, NodeId node, Rotati
                      {n->name()}));
         return;
     }
+    if (mode != n->rotationMode())
+        for (int k = 0; k < kPlaneCount; ++k) {
+            const Channel rotation = channelAt(channelIndex(Channel::Rxy) + k);
+            if (n->isLocked(rotation)) {
+                fail(lockedMessage(*n, rotation));
+                return;
+            }
+        }
     setChange({node}, {mode});
 }
 

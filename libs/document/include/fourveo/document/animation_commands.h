@@ -100,6 +100,14 @@ public:
     int id() const override { return int(CommandId::SetCurveWeighted); }
 };
 
+/// Locks or unlocks channels (Maya's Lock / Unlock Selected): while locked, no command changes
+/// a channel's value or curve, nor a locked rotation channel's rotor track. Refused for a
+/// channel the node does not have; no step when every channel already is so.
+class SetChannelLocksCommand : public AnimationCommand {
+public:
+    SetChannelLocksCommand(Scene &scene, const std::vector<ChannelRef> &channels, bool locked);
+};
+
 /// Sets an orientation key on a node's rotor track (the node's rotation mode is not changed).
 class SetRotorKeyCommand : public AnimationCommand {
 public:

@@ -9,6 +9,7 @@
 #include <fourveo/math/types.h>
 
 #include <array>
+#include <bitset>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +33,9 @@ struct Animation {
     std::array<std::shared_ptr<const anim::Curve>, kChannelCount> curves; ///< null: not animated
     RotationMode rotationMode = RotationMode::Euler;
     std::shared_ptr<const anim::RotorTrack> rotorTrack; ///< null or with at least one key
+    /// Maya's locked channels: no command changes their value, curve or (for a rotation
+    /// channel) the node's rotor track until they are unlocked. Saved with the scene.
+    std::bitset<kChannelCount> locked;
 
     /// Every channel at its default value, no curves, Euler rotation.
     static Animation defaults();
@@ -80,6 +84,7 @@ public:
     const anim::Curve *curve(Channel channel) const;
     /// The curve's (sanitised) value at `frame`, or the static value.
     double valueAt(Channel channel, double frame) const;
+    bool isLocked(Channel channel) const { return m_animation.locked[channelIndex(channel)]; }
     RotationMode rotationMode() const { return m_animation.rotationMode; }
     /// Null when the node has no rotor keys.
     const anim::RotorTrack *rotorTrack() const { return m_animation.rotorTrack.get(); }

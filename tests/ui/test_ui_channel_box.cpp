@@ -446,22 +446,29 @@ private slots:
         s.show({cube});
         s.selectChannels({Channel::Tx});
         s.action("lockAction")->trigger();
-        QCOMPARE(s.steps(), 0); // locking is the box's state, not an edit
+        QCOMPARE(s.steps(), 1); // locking is a document edit, saved with the scene
+        QVERIFY(s.node(cube).isLocked(Channel::Tx));
         QVERIFY(s.box->isLocked(cube, Channel::Tx));
         QCOMPARE(s.tint(Channel::Tx), ui::ChannelBox::lockedColor());
         QVERIFY(s.edit(Channel::Tx)->isReadOnly());
         Studio::type(s.edit(Channel::Tx), "5");
         s.drag(Channel::Tx, 100);
         s.action("setKeyAction")->trigger();
-        QCOMPARE(s.steps(), 0);
+        QCOMPARE(s.steps(), 1);
         QCOMPARE(s.node(cube).value(Channel::Tx), 0.0);
         QVERIFY(!s.node(cube).curve(Channel::Tx));
         s.action("unlockAction")->trigger();
+        QCOMPARE(s.steps(), 2);
         QVERIFY(!s.box->isLocked(cube, Channel::Tx));
         QVERIFY(!s.tinted(Channel::Tx));
         Studio::type(s.edit(Channel::Tx), "5");
         QCOMPARE(s.node(cube).value(Channel::Tx), 5.0);
-        QCOMPARE(s.steps(), 1);
+        QCOMPARE(s.steps(), 3);
+        // Undoing the edit and the unlock locks the channel again and shows it.
+        s.undo();
+        s.undo();
+        QVERIFY(s.node(cube).isLocked(Channel::Tx));
+        QCOMPARE(s.tint(Channel::Tx), ui::ChannelBox::lockedColor());
     }
 
     void typingIntoASelectedChannelSetsEverySelectedChannelInOneStep() {

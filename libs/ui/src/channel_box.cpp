@@ -31,7 +31,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <set>
 
 namespace fourveo::ui {
 
@@ -151,7 +150,8 @@ struct ChannelBox::Private {
         return nodes;
     }
     bool locked(doc::NodeId node, Channel channel) const {
-        return locks.count({node, doc::channelIndex(channel)}) != 0;
+        const doc::Node *n = scene.node(node);
+        return n && n->isLocked(channel);
     }
     /// A rotation channel of a node whose rotor track turns it: editing it would change a value
     /// that does not show, so the box treats it as locked.
@@ -224,7 +224,6 @@ struct ChannelBox::Private {
 
     std::vector<Row> rows;
     std::optional<doc::NodeType> rowsType; ///< the node type the rows were built for
-    std::set<std::pair<doc::NodeId, int>> locks;
     Slide slide;
 };
 
@@ -714,14 +713,15 @@ void ChannelBox::Private::deleteKeys(const std::vector<doc::KeyRef> &keys, const
 }
 
 void ChannelBox::Private::setLocks(bool locking) {
-    for (const doc::ChannelRef &target : lockTargets(locking)) {
-        const std::pair<doc::NodeId, int> key{target.node, doc::channelIndex(target.channel)};
-        if (locking)
-            locks.insert(key);
-        else
-            locks.erase(key);
-    }
-    refreshAll();
+    const std::vector<doc::ChannelRef> targets = lockTargets(locking);
+    if (targets.empty())
+        return;
+    // The rows repaint from the document's change events.
+    std::string message;
+    if (!scene.push(new doc::SetChannelLocksCommand(scene, targets, locking), &message))
+        setError(QString::fromStdString(message));
+    else
+        clearError();
 }
 
 // --- ChannelBox ----------------------------------------------------------------------------
@@ -866,15 +866,6 @@ QAction *ChannelBox::setKeyOnSelectedChannelsAction() const {
 
 bool ChannelBox::isLocked(doc::NodeId node, Channel channel) const {
     return d->locked(node, channel);
-}
-
-void ChannelBox::setLocked(doc::NodeId node, Channel channel, bool locked) {
-    const std::pair<doc::NodeId, int> key{node, doc::channelIndex(channel)};
-    if (locked)
-        d->locks.insert(key);
-    else
-        d->locks.erase(key);
-    d->refreshChannel(channel);
 }
 
 bool ChannelBox::eventFilter(QObject *watched, QEvent *event) {

@@ -11,9 +11,10 @@
 // colour dialog (the four colour channels in one step), followed by the four colour numbers.
 // Middle-drag on a channel's name is the virtual slider (see virtualSliderStep()). The row tint
 // says keyed (has a curve), key at the current frame, or locked. The context menu on selected
-// rows: Set Key, Delete Key, Break Connection, Lock and Unlock. Locking is state of the channel
-// box, not of the document: a locked channel refuses the box's edits and is not saved. The
-// rotation channels of a node turned by its rotor track show as locked too (they do not move it).
+// rows: Set Key, Delete Key, Break Connection, Lock and Unlock. Lock and Unlock are document
+// edits (SetChannelLocksCommand, one undo step, saved with the scene); a locked channel is
+// read-only here and every command refuses to change it. The rotation channels of a node turned
+// by its rotor track show as locked too (they do not move it).
 #include <fourveo/document/channels.h>
 
 #include <QColor>
@@ -54,9 +55,8 @@ public:
     /// current node's selected channels at the current frame, one undo step.
     QAction *setKeyOnSelectedChannelsAction() const;
 
+    /// The channel shows as locked: locked in the document, or turned by the rotor track.
     bool isLocked(doc::NodeId node, doc::Channel channel) const;
-    /// Lock or unlock (no undo step: locking is the channel box's state).
-    void setLocked(doc::NodeId node, doc::Channel channel, bool locked);
 
     /// The row tints (name cell and editor background).
     static QColor keyedColor();

@@ -160,6 +160,7 @@ private slots:
     void projectionIsLargerThanTheSliceAndBothPutsTheSliceInside();
     void clickAtProjectedCentreSelectsShiftTogglesEmptyClears();
     void dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoStep();
+    void dragOnTheXHandleOfALockedTranslateXLeavesItAndMakesNoStep();
     void dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep();
     void ctrlDragOnXHandleSnapsTranslateXToQuarterUnits();
     void scaleDragWithAutoKeyKeysScaleXAtTheCurrentFrameInOneUndoStep();
@@ -272,6 +273,28 @@ void TestViewportRender::dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoSte
     QCOMPARE(f.scene->undoStack()->count(), 1);
     f.scene->undoStack()->undo();
     QCOMPARE(cube->value(doc::Channel::Tx), 0.0);
+}
+
+void TestViewportRender::dragOnTheXHandleOfALockedTranslateXLeavesItAndMakesNoStep() {
+    Fixture f(kTealCube);
+    QVERIFY(
+        f.scene->push(new doc::SetChannelLocksCommand(*f.scene, {{1, doc::Channel::Tx}}, true)));
+    const viz::HandleSet &handles = handlesOfNode1(f, viz::Tool::Translate);
+    QVERIFY(handles.valid);
+    const viz::AxisHandle &x = handles.axes[0];
+    const double grab = 0.7 * handles.size;
+    const auto from = f.view->toWindow(handles.origin + grab * x.direction);
+    const auto to = f.view->toWindow(handles.origin + (grab + 1.0) * x.direction);
+    QVERIFY(from && to);
+    dragHandle(f, *from, *to, Qt::NoModifier);
+    QCOMPARE(f.scene->node(1)->value(doc::Channel::Tx), 0.0);
+    QCOMPARE(f.scene->undoStack()->count(), 1); // the lock only
+    // Unlocked, the same drag moves it.
+    QVERIFY(
+        f.scene->push(new doc::SetChannelLocksCommand(*f.scene, {{1, doc::Channel::Tx}}, false)));
+    dragHandle(f, *from, *to, Qt::NoModifier);
+    QVERIFY2(std::abs(f.scene->node(1)->value(doc::Channel::Tx) - 1.0) < 0.05,
+             qPrintable(QString::number(f.scene->node(1)->value(doc::Channel::Tx))));
 }
 
 void TestViewportRender::ctrlDragOnXHandleSnapsTranslateXToQuarterUnits() {

@@ -187,7 +187,7 @@ void ViewportPrivate::startHandleDrag(const HandlePick &pick, const QPointF &pos
                               : tool == viz::Tool::Scale   ? kScale
                                                            : kRotate;
     for (int i = 0; i < (tool == viz::Tool::Rotate ? 6 : 4); ++i)
-        if (node->hasChannel(set[i]))
+        if (node->hasChannel(set[i]) && !node->isLocked(set[i]))
             channels.push_back(set[i]);
     dragKeys = editNeedsKeys(scene, dragNode, channels, autoKey);
     syncHandles();
@@ -204,6 +204,7 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
     const double size = dragHandles.size;
     const double unitsPerPixel =
         camera.worldPerPixel(std::max(camera.depthOf(dragHandles.origin), camera.nearPlane), h);
+    // Locked channels keep their value, as under Maya's manipulators: the drag moves the rest.
     std::vector<doc::Channel> channels;
     std::vector<double> values;
 
@@ -228,7 +229,7 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
             // whole drag: only they are written, so auto-key keys only what the drag changes.
             const Vec4 unit = viz::translateAfterDrag(dragAxes, startTranslate, a, 1.0);
             for (int i = 0; i < 4; ++i)
-                if (node->hasChannel(kTranslate[i]) &&
+                if (node->hasChannel(kTranslate[i]) && !node->isLocked(kTranslate[i]) &&
                     std::abs(unit[i] - startTranslate[i]) > kUnchanged) {
                     channels.push_back(kTranslate[i]);
                     values.push_back(t[i]);
@@ -240,7 +241,7 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
             const Vec4 s = viz::scaleAfterDrag(startScale, a, factor);
             const Vec4 doubled = viz::scaleAfterDrag(startScale, a, 2.0);
             for (int i = 0; i < 4; ++i)
-                if (node->hasChannel(kScale[i]) &&
+                if (node->hasChannel(kScale[i]) && !node->isLocked(kScale[i]) &&
                     std::abs(doubled[i] - startScale[i]) > kUnchanged) {
                     channels.push_back(kScale[i]);
                     values.push_back(s[i]);
@@ -274,7 +275,7 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
         const PlaneAngles r = viz::rotateAfterDrag(startRotate, Plane(active.index), angle);
         const PlaneAngles turned = viz::rotateAfterDrag(startRotate, Plane(active.index), 0.5);
         for (int i = 0; i < 6; ++i)
-            if (node->hasChannel(kRotate[i]) &&
+            if (node->hasChannel(kRotate[i]) && !node->isLocked(kRotate[i]) &&
                 std::abs(turned[std::size_t(i)] - startRotate[std::size_t(i)]) > kUnchanged) {
                 channels.push_back(kRotate[i]);
                 values.push_back(radToDeg(r[std::size_t(i)]));

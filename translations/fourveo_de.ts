@@ -4,7 +4,22 @@
 <context>
     <name>fourveo::doc</name>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="+147"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="+159"/>
+        <source>lock: no channels given</source>
+        <translation>Sperren: Keine Kanäle angegeben</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>lock: no node %1</source>
+        <translation>Sperren: Kein Knoten %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>lock: %1 has no channel %2</source>
+        <translation>Sperren: %1 hat keinen Kanal %2</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>set key: no keys given</source>
         <translation>Schlüssel setzen: Keine Schlüssel angegeben</translation>
     </message>
@@ -205,12 +220,13 @@
     </message>
     <message>
         <location line="+24"/>
-        <location line="+34"/>
+        <location line="+35"/>
+        <location line="+4"/>
         <source>parent: %1</source>
         <translation>Unterordnen: %1</translation>
     </message>
     <message>
-        <location line="-29"/>
+        <location line="-34"/>
         <source>parent: no node %1</source>
         <translation>Unterordnen: Kein Knoten %1</translation>
     </message>
@@ -225,7 +241,7 @@
         <translation>Unterordnen: Ein Knoten vom Typ %1 kann %2 nicht untergeordnet werden</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/value_commands.cpp" line="+47"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="+48"/>
         <source>set attribute: need one value per target</source>
         <translation>Attribut setzen: Es wird ein Wert pro Ziel benötigt</translation>
     </message>
@@ -245,7 +261,7 @@
         <translation>Attribut setzen: %1 ist kein gültiger Wert für %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+9"/>
         <source>set attribute: %1.%2 given twice</source>
         <translation>Attribut setzen: %1.%2 ist doppelt angegeben</translation>
     </message>
@@ -260,7 +276,7 @@
         <translation>Drehmodus: %1 ist ein 3D-Objekt (nur Euler-Kanäle)</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+32"/>
         <source>change shape: no 4D shape %1</source>
         <translation>Form ändern: %1 ist keine 4D-Form</translation>
     </message>
@@ -289,11 +305,16 @@
         <source>active camera: no camera %1</source>
         <translation>Aktive Kamera: %1 ist keine Kamera</translation>
     </message>
+    <message>
+        <location filename="../libs/document/src/edit_rules.cpp" line="+195"/>
+        <source>%1 is locked</source>
+        <translation>%1 ist gesperrt</translation>
+    </message>
 </context>
 <context>
     <name>fourveo::doc::Commands</name>
     <message>
-        <location filename="../libs/document/src/actions.cpp" line="+61"/>
+        <location filename="../libs/document/src/actions.cpp" line="+63"/>
         <source>Group</source>
         <translation>Gruppieren</translation>
     </message>
@@ -303,7 +324,17 @@
         <translation>Gruppierung aufheben</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-413"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-439"/>
+        <source>Lock Channels</source>
+        <translation>Kanäle sperren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Unlock Channels</source>
+        <translation>Kanäle entsperren</translation>
+    </message>
+    <message>
+        <location line="+25"/>
         <source>Set Key</source>
         <translation>Schlüssel setzen</translation>
     </message>
@@ -398,7 +429,7 @@
         <translation>Unterordnen</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/value_commands.cpp" line="-157"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="-169"/>
         <source>Set %1</source>
         <translation>%1 setzen</translation>
     </message>
@@ -408,12 +439,12 @@
         <translation>Attribute setzen</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+56"/>
         <source>Set Rotation Mode</source>
         <translation>Drehmodus festlegen</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+36"/>
         <source>Change Shape</source>
         <translation>Form ändern</translation>
     </message>
@@ -923,7 +954,7 @@
 <context>
     <name>fourveo::ui::ChannelBox</name>
     <message>
-        <location filename="../libs/ui/src/channel_box.cpp" line="+271"/>
+        <location filename="../libs/ui/src/channel_box.cpp" line="+270"/>
         <source>Color</source>
         <translation>Farbe</translation>
     </message>
@@ -966,7 +997,7 @@
         <translation>%1: „%2“ ist kein gültiger Wert</translation>
     </message>
     <message>
-        <location line="+213"/>
+        <location line="+214"/>
         <source>No selection</source>
         <translation>Keine Auswahl</translation>
     </message>
@@ -1167,7 +1198,7 @@
 <context>
     <name>fourveo::ui::ExportDialog</name>
     <message>
-        <location filename="../libs/ui/src/export_dialog.cpp" line="+86"/>
+        <location filename="../libs/ui/src/export_dialog.cpp" line="+89"/>
         <source>Browse...</source>
         <translation>Durchsuchen...</translation>
     </message>
@@ -1301,18 +1332,17 @@
     </message>
     <message>
         <location line="+8"/>
-        <location line="+38"/>
+        <location line="+46"/>
         <source>The end frame comes before the start frame.</source>
         <translation>Das Endbild liegt vor dem Startbild.</translation>
     </message>
     <message>
-        <location line="-32"/>
+        <location line="-40"/>
         <source>Several frames need #### in the file name for the frame number.</source>
         <translation>Bei mehreren Bildern muss der Dateiname #### für die Bildnummer enthalten.</translation>
     </message>
     <message numerus="yes">
-        <location line="+15"/>
-        <location line="+37"/>
+        <location line="+25"/>
         <source>Exporting %n frame(s)...</source>
         <translation>
             <numerusform>%n Bild wird exportiert...</numerusform>
@@ -1320,7 +1350,7 @@
         </translation>
     </message>
     <message>
-        <location line="-28"/>
+        <location line="+7"/>
         <source>The file name must end in .usda.</source>
         <translation>Der Dateiname muss auf .usda enden.</translation>
     </message>
@@ -1335,7 +1365,7 @@
         <translation>%1: Der Ordner kann nicht angelegt werden.</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+22"/>
         <source>Cancelled: no file written.</source>
         <translation>Abgebrochen: keine Datei geschrieben.</translation>
     </message>

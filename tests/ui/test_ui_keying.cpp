@@ -4,6 +4,7 @@
 
 #include <fourveo/anim/curve.h>
 #include <fourveo/anim/rotor_track.h>
+#include <fourveo/document/animation_commands.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/value_commands.h>
 #include <fourveo/ui/keying.h>
@@ -46,6 +47,28 @@ private slots:
         scene.undoStack()->undo();
         QVERIFY(!scene.node(cube)->curve(Channel::Tw));
         QCOMPARE(scene.node(cube)->valueAt(Channel::Tw, 5), 0.75);
+    }
+
+    void setKeyLeavesLockedChannelsOutInsteadOfRefusing() {
+        doc::Scene scene;
+        scene.setShapeSource(&doc::test::shapeSource());
+        const doc::NodeId cube = addCube(scene);
+        QVERIFY(scene.push(new doc::SetChannelLocksCommand(
+            scene, {{cube, Channel::Tx}, {cube, Channel::Rxw}}, true)));
+        const int steps = scene.undoStack()->count();
+        std::string error;
+        QVERIFY2(ui::setTransformKeys(scene, {cube}, 5, &error), error.c_str());
+        QCOMPARE(scene.undoStack()->count(), steps + 1);
+        const doc::Node *node = scene.node(cube);
+        QVERIFY(!node->curve(Channel::Tx));
+        QVERIFY(!node->curve(Channel::Rxw));
+        QVERIFY(node->curve(Channel::Ty));
+        QVERIFY(node->curve(Channel::Rxy));
+        // Delete Keys at the frame likewise leaves a locked channel's key alone.
+        QVERIFY(scene.push(new doc::SetChannelLocksCommand(scene, {{cube, Channel::Ty}}, true)));
+        QVERIFY2(ui::deleteKeysAt(scene, {cube}, 5, &error), error.c_str());
+        QVERIFY(node->curve(Channel::Ty));
+        QVERIFY(!node->curve(Channel::Tz));
     }
 
     void aRotorNodeIsKeyedOnItsTrackNotItsAngles() {

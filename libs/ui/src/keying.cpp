@@ -28,6 +28,14 @@ bool isRotation(Channel c) {
     return false;
 }
 
+/// A locked rotation channel keeps the rotor track too (doc::SetChannelLocksCommand).
+bool rotationLocked(const doc::Node &node) {
+    for (const Channel r : kRotations)
+        if (node.isLocked(r))
+            return true;
+    return false;
+}
+
 /// Makes and pushes the commands as one undo step (a macro only when there are several). Each
 /// is made only after the one before it is pushed: an animation command snapshots the nodes it
 /// changes when it is made.
@@ -58,12 +66,13 @@ bool setTransformKeys(doc::Scene &scene, const std::vector<doc::NodeId> &nodes, 
         std::vector<Channel> channels;
         for (int i = doc::channelIndex(Channel::Tx); i <= doc::channelIndex(Channel::Hzw); ++i) {
             const Channel c = doc::channelAt(i);
-            if (node->hasChannel(c) && !(rotor && isRotation(c)))
+            // Maya's Set Key keys what it may: locked channels are left out, not refused.
+            if (node->hasChannel(c) && !node->isLocked(c) && !(rotor && isRotation(c)))
                 channels.push_back(c);
         }
         const auto nodeKeys = doc::keysAtCurrentValues(scene, id, channels, frame);
         keys.insert(keys.end(), nodeKeys.begin(), nodeKeys.end());
-        if (rotor)
+        if (rotor && !rotationLocked(*node))
             rotorKeys.push_back([&scene, id, frame, orientation = node->orientationAt(frame)] {
                 return new doc::SetRotorKeyCommand(scene, id, frame, orientation);
             });
@@ -92,11 +101,11 @@ bool deleteKeysAt(doc::Scene &scene, const std::vector<doc::NodeId> &nodes, doub
             continue;
         for (int i = 0; i < doc::kChannelCount; ++i) {
             const Channel c = doc::channelAt(i);
-            const anim::Curve *curve = node->curve(c);
+            const anim::Curve *curve = node->isLocked(c) ? nullptr : node->curve(c);
             if (const auto k = curve ? curve->findKey(frame) : std::nullopt)
                 keys.push_back({id, c, curve->key(*k).frame});
         }
-        if (const anim::RotorTrack *track = node->rotorTrack())
+        if (const anim::RotorTrack *track = rotationLocked(*node) ? nullptr : node->rotorTrack())
             for (const auto &key : track->keys())
                 if (std::abs(key.frame - frame) < 1e-9)
                     rotorDeletes.push_back([&scene, id, f = key.frame] {

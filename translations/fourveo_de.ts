@@ -4,7 +4,7 @@
 <context>
     <name>fourveo::doc</name>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="+159"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="+160"/>
         <source>lock: no channels given</source>
         <translation>Sperren: Keine Kanäle angegeben</translation>
     </message>
@@ -89,7 +89,7 @@
         <translation>Tangenten: Der Ausgangsvektor benötigt endliche Zahlen und x &gt;= 0</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+31"/>
         <source>euler filter: no node %1</source>
         <translation>Euler-Filter: Kein Knoten %1</translation>
     </message>
@@ -324,7 +324,7 @@
         <translation>Gruppierung aufheben</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-439"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-449"/>
         <source>Lock Channels</source>
         <translation>Kanäle sperren</translation>
     </message>
@@ -354,7 +354,7 @@
         <translation>Tangenten ändern</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+52"/>
         <source>Euler Filter</source>
         <translation>Euler-Filter</translation>
     </message>
@@ -1390,18 +1390,18 @@
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+567"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+575"/>
         <source>Tangents</source>
         <translation>Tangenten</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>The tangent type of the selected keys</source>
         <translation>Der Tangententyp der ausgewählten Schlüssel</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+4"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+7"/>
         <source>Pre Infinity</source>
         <translation>Vor-Unendlich</translation>
     </message>
@@ -1534,6 +1534,28 @@
     </message>
     <message>
         <location line="+11"/>
+        <location line="+338"/>
+        <source>Break Tangents</source>
+        <translation>Tangenten brechen</translation>
+    </message>
+    <message>
+        <location line="-337"/>
+        <source>The selected keys&apos; in and out handles move on their own</source>
+        <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel bewegen sich einzeln</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+335"/>
+        <source>Unify Tangents</source>
+        <translation>Tangenten vereinen</translation>
+    </message>
+    <message>
+        <location line="-333"/>
+        <source>The selected keys&apos; in and out handles point one way and turn together</source>
+        <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel zeigen in eine Richtung und drehen sich gemeinsam</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Weighted</source>
         <translation>Gewichtet</translation>
     </message>
@@ -1593,12 +1615,12 @@
         <translation>Ausgewählte Schlüssel löschen (Delete)</translation>
     </message>
     <message>
-        <location line="+280"/>
+        <location line="+282"/>
         <source>The graph editor could not make that change: %1</source>
         <translation>Der Kurveneditor konnte diese Änderung nicht vornehmen: %1</translation>
     </message>
     <message>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-371"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-381"/>
         <source>Select animated nodes to see their curves here</source>
         <translation>Wählen Sie animierte Knoten aus, um hier ihre Kurven zu sehen</translation>
     </message>
@@ -1606,7 +1628,7 @@
 <context>
     <name>fourveo::ui::Keying</name>
     <message>
-        <location filename="../libs/ui/src/keying.cpp" line="+77"/>
+        <location filename="../libs/ui/src/keying.cpp" line="+86"/>
         <source>Nothing selected to key.</source>
         <translation>Nichts ausgewählt, das geschlüsselt werden könnte.</translation>
     </message>

@@ -9,6 +9,8 @@
 #include <QTest>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 using namespace fourveo::anim;
 using fourveo::anim::test::curveThrough;
@@ -26,6 +28,34 @@ double slope(const Tangent &t) {
 class AnimTangentsTest : public QObject {
     Q_OBJECT
 private slots:
+    void unifiedTangentsTakeTheMeanAngleAndKeepTheirLengths() {
+        Key key;
+        key.in = {TangentType::Fixed, 3.0, 3.0};  // 45°, length 3√2
+        key.out = {TangentType::Fixed, 4.0, 0.0}; // 0°, length 4
+        Tangent in, out;
+        QVERIFY(unifiedTangents(key, in, out));
+        const double angle = std::numbers::pi / 8; // 22.5°
+        QVERIFY(near(std::atan2(in.y, in.x), angle, 1e-12));
+        QVERIFY(near(std::atan2(out.y, out.x), angle, 1e-12));
+        QVERIFY(near(std::hypot(in.x, in.y), 3.0 * std::sqrt(2.0), 1e-12));
+        QVERIFY(near(std::hypot(out.x, out.y), 4.0, 1e-12));
+        QCOMPARE(in.type, TangentType::Fixed);
+        // Already one direction, or a vertical tangent: nothing to do.
+        key.in = {TangentType::Auto, 2.0, 1.0};
+        key.out = {TangentType::Auto, 6.0, 3.0};
+        QVERIFY(!unifiedTangents(key, in, out));
+        key.in = {TangentType::Fixed, 0.0, 1.0};
+        QVERIFY(!unifiedTangents(key, in, out));
+    }
+
+    void aFollowingTangentTakesTheDraggedDirectionWithItsOwnLength() {
+        const Tangent other =
+            followingTangent({TangentType::Fixed, 1.0, 1.0}, {TangentType::Auto, 5.0, 0.0});
+        QVERIFY(near(other.y / other.x, 1.0, 1e-12));
+        QVERIFY(near(std::hypot(other.x, other.y), 5.0, 1e-12));
+        QCOMPARE(other.type, TangentType::Fixed);
+    }
+
     void autoNeverOvershootsOnRandomKeys() {
         std::mt19937 rng(12345);
         for (int weighted = 0; weighted < 2; ++weighted) {

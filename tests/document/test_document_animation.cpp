@@ -122,16 +122,18 @@ private slots:
         const NodeId c = cube(scene);
         QVERIFY(scene.push(
             new SetKeysCommand(scene, {{c, Channel::Tz, 0, 0}, {c, Channel::Tz, 10, 10}})));
-        QVERIFY(scene.push(new SetTangentsCommand(
-            scene, {{c, Channel::Tz, 0}, {c, Channel::Tz, 10}},
-            {anim::TangentType::Linear, anim::TangentType::Linear, std::nullopt, std::nullopt})));
+        QVERIFY(
+            scene.push(new SetTangentsCommand(scene, {{c, Channel::Tz, 0}, {c, Channel::Tz, 10}},
+                                              {anim::TangentType::Linear, anim::TangentType::Linear,
+                                               std::nullopt, std::nullopt, std::nullopt})));
         QCOMPARE(scene.node(c)->valueAt(Channel::Tz, 2.5), 2.5);
         QVERIFY(scene.push(new SetInfinityCommand(scene, {{c, Channel::Tz}}, std::nullopt,
                                                   anim::InfinityType::Cycle)));
         QCOMPARE(scene.node(c)->valueAt(Channel::Tz, 12.5), 2.5);
-        QVERIFY(scene.push(new SetTangentsCommand(
-            scene, {{c, Channel::Tz, 0}},
-            {std::nullopt, std::nullopt, std::nullopt, std::array<double, 2>{3.0, 0.0}})));
+        QVERIFY(
+            scene.push(new SetTangentsCommand(scene, {{c, Channel::Tz, 0}},
+                                              {std::nullopt, std::nullopt, std::nullopt,
+                                               std::array<double, 2>{3.0, 0.0}, std::nullopt})));
         QCOMPARE(scene.node(c)->curve(Channel::Tz)->key(0).out.type, anim::TangentType::Fixed);
         QVERIFY(scene.push(new SetCurveWeightedCommand(scene, {{c, Channel::Tz}}, true)));
         QVERIFY(scene.node(c)->curve(Channel::Tz)->isWeighted());

@@ -45,7 +45,7 @@ private slots:
              new SetKeysCommand(scene, {{cube, Channel::Tw, 1, -2}, {cube, Channel::Tw, 25, 2}}));
         push(scene, new SetTangentsCommand(scene, {{cube, Channel::Tw, 1}, {cube, Channel::Tw, 25}},
                                            {anim::TangentType::Linear, anim::TangentType::Linear,
-                                            std::nullopt, std::nullopt}));
+                                            std::nullopt, std::nullopt, std::nullopt}));
         for (double frame : {1.0, 7.0, 13.0, 19.0, 25.0, 40.0}) {
             const EvaluatedScene e = evaluate(scene, frame);
             QCOMPARE(e.frame, frame);

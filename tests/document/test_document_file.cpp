@@ -105,8 +105,14 @@ void buildRichScene(Scene &scene) {
          new SetTangentsCommand(
              scene, {{cube, Channel::Ryz, scene.node(cube)->curve(Channel::Ryz)->key(2).frame}},
              {std::nullopt, std::nullopt, std::array<double, 2>{2.5, u(rng)},
-              std::array<double, 2>{0.3, u(rng)}}));
+              std::array<double, 2>{0.3, u(rng)}, std::nullopt}));
     push(scene, new SetCurveWeightedCommand(scene, {{cube, Channel::Ryz}}, true));
+    TangentChange broken;
+    broken.broken = true;
+    push(scene,
+         new SetTangentsCommand(
+             scene, {{cube, Channel::Ryz, scene.node(cube)->curve(Channel::Ryz)->key(2).frame}},
+             broken));
     push(scene,
          new SetInfinityCommand(scene, {{ball, Channel::Sx}}, anim::InfinityType::CycleWithOffset,
                                 anim::InfinityType::Oscillate));

@@ -147,7 +147,7 @@ private slots:
             scene, {{c, Channel::Rxw, 1, 0}, {c, Channel::Rxw, 24, 90}, {b, Channel::Tx, 3, 2}})));
         QVERIFY(scene.push(new SetTangentsCommand(
             scene, {{c, Channel::Rxw, 24}},
-            {anim::TangentType::Linear, std::nullopt, std::nullopt, std::nullopt})));
+            {anim::TangentType::Linear, std::nullopt, std::nullopt, std::nullopt, std::nullopt})));
         const std::string before = serializeScene(scene);
         selection.setSelection({c, other, b});
         QCOMPARE(selection.current(), b);

@@ -466,12 +466,41 @@ void TestGraphEditor::draggingATangentHandleSetsThatTangentInOneUndoStep() {
     QVERIFY(near(changed.out.x, 10.0));
     QVERIFY(near(changed.out.y, slope * 10.0, 1e-9));
     QVERIFY(slope > 0.0);
-    QCOMPARE(changed.in.type, TangentType::Auto); // only the dragged side
+    // Unified (Maya's default): the in handle turns with it, keeping the curve smooth.
+    QCOMPARE(changed.in.type, TangentType::Fixed);
+    QVERIFY(near(changed.in.y / changed.in.x, slope, 1e-9));
+    QVERIFY(near(std::hypot(changed.in.x, changed.in.y), std::hypot(original.in.x, 0.0), 1e-9));
     QCOMPARE(f.steps(), before + 1);
     Q_UNUSED(key);
     f.undo();
     QCOMPARE(f.key(Channel::Tx, 10.0).out.type, TangentType::Auto);
     QCOMPARE(f.key(Channel::Tx, 10.0).out.y, 0.0);
+    QCOMPARE(f.key(Channel::Tx, 10.0).in.type, TangentType::Auto);
+
+    // Broken, the same drag sets the dragged side only.
+    f.editor->breakTangentsAction()->trigger();
+    QVERIFY(f.key(Channel::Tx, 10.0).broken);
+    f.drag(handle, handle + QPoint(0, -40));
+    QCOMPARE(f.key(Channel::Tx, 10.0).out.type, TangentType::Fixed);
+    QVERIFY(near(f.key(Channel::Tx, 10.0).out.y, slope * 10.0, 1e-9));
+    QCOMPARE(f.key(Channel::Tx, 10.0).in.type, TangentType::Auto);
+    QCOMPARE(f.key(Channel::Tx, 10.0).in.y, 0.0);
+
+    // Unify turns both to the mean direction: equal slopes, each handle keeps its length.
+    const int beforeUnify = f.steps();
+    const anim::Key kinked = f.key(Channel::Tx, 10.0);
+    f.editor->unifyTangentsAction()->trigger();
+    QCOMPARE(f.steps(), beforeUnify + 1);
+    const anim::Key &unified = f.key(Channel::Tx, 10.0);
+    QVERIFY(!unified.broken);
+    const double mean =
+        0.5 * (std::atan2(kinked.in.y, kinked.in.x) + std::atan2(kinked.out.y, kinked.out.x));
+    QVERIFY(near(unified.in.y / unified.in.x, std::tan(mean), 1e-9));
+    QVERIFY(near(unified.out.y / unified.out.x, std::tan(mean), 1e-9));
+    QVERIFY(near(std::hypot(unified.out.x, unified.out.y), std::hypot(kinked.out.x, kinked.out.y),
+                 1e-9));
+    f.undo();
+    QVERIFY(f.key(Channel::Tx, 10.0).broken);
 }
 
 void TestGraphEditor::tangentActionsSetTheSelectedKeysTangentsInOneStep() {

@@ -106,6 +106,13 @@ bool Curve::setTangentTypes(std::size_t index, TangentType in, TangentType out) 
     return true;
 }
 
+bool Curve::setBroken(std::size_t index, bool broken) {
+    if (index >= m_keys.size())
+        return false;
+    m_keys[index].broken = broken;
+    return true;
+}
+
 bool Curve::setInTangent(std::size_t index, double x, double y) {
     const Tangent t{TangentType::Fixed, x, y};
     if (index >= m_keys.size() || !validTangent(t))

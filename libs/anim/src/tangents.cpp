@@ -3,6 +3,7 @@
 #include <fourveo/anim/tangents.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace fourveo::anim {
 
@@ -101,6 +102,31 @@ void updateTangents(std::span<Key> keys) {
         updateTangent(key.in, prev, key, next, Side::In);
         updateTangent(key.out, prev, key, next, Side::Out);
     }
+}
+
+bool unifiedTangents(const Key &key, Tangent &in, Tangent &out) {
+    if (!(key.in.x > 0.0) || !(key.out.x > 0.0))
+        return false;
+    const double inAngle = std::atan2(key.in.y, key.in.x);
+    const double outAngle = std::atan2(key.out.y, key.out.x);
+    if (inAngle == outAngle)
+        return false;
+    // Both angles lie in (−π/2, π/2) (x > 0), so their mean is the direction between them.
+    const double angle = 0.5 * (inAngle + outAngle);
+    const double inLength = std::hypot(key.in.x, key.in.y);
+    const double outLength = std::hypot(key.out.x, key.out.y);
+    in = {TangentType::Fixed, inLength * std::cos(angle), inLength * std::sin(angle)};
+    out = {TangentType::Fixed, outLength * std::cos(angle), outLength * std::sin(angle)};
+    return true;
+}
+
+Tangent followingTangent(const Tangent &dragged, const Tangent &other) {
+    const double length = std::hypot(dragged.x, dragged.y);
+    const double otherLength = std::hypot(other.x, other.y);
+    if (!(length > 0.0))
+        return other;
+    const double scale = (otherLength > 0.0 ? otherLength : length) / length;
+    return {TangentType::Fixed, dragged.x * scale, dragged.y * scale};
 }
 
 } // namespace fourveo::anim

@@ -8,6 +8,7 @@
 #include <fourveo/anim/curve.h>
 #include <fourveo/anim/euler_filter.h>
 #include <fourveo/anim/rotor_track.h>
+#include <fourveo/anim/tangents.h>
 #include <fourveo/math/angle_continuity.h>
 #include <fourveo/math/transform.h>
 
@@ -353,6 +354,16 @@ SetTangentsCommand::SetTangentsCommand(Scene &scene, const std::vector<KeyRef> &
             fail(message(QT_TRANSLATE_NOOP(
                 "fourveo::doc", "tangents: the out vector needs finite numbers and x >= 0")));
             return;
+        }
+        if (change.broken) {
+            curve->setBroken(index, *change.broken);
+            // Unify without vectors given: Maya turns both handles to one direction.
+            anim::Tangent in, out;
+            if (!*change.broken && !change.inVector && !change.outVector &&
+                anim::unifiedTangents(curve->key(index), in, out)) {
+                curve->setInTangent(index, in.x, in.y);
+                curve->setOutTangent(index, out.x, out.y);
+            }
         }
     }
     edits.commit(scene, scene.currentFrame(),

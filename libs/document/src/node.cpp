@@ -35,8 +35,8 @@ bool sameCurve(const anim::Curve *a, const anim::Curve *b) {
     for (std::size_t i = 0; i < a->size(); ++i) {
         const anim::Key &ka = a->key(i);
         const anim::Key &kb = b->key(i);
-        if (ka.frame != kb.frame || ka.value != kb.value || !sameTangent(ka.in, kb.in) ||
-            !sameTangent(ka.out, kb.out))
+        if (ka.frame != kb.frame || ka.value != kb.value || ka.broken != kb.broken ||
+            !sameTangent(ka.in, kb.in) || !sameTangent(ka.out, kb.out))
             return false;
     }
     return true;

@@ -443,14 +443,18 @@ bool Reader::readCurve(const QJsonValue &value, const std::string &p, Channel ch
             return expected(q, "an object", list.at(i));
         const QJsonObject k = list.at(i).toObject();
         anim::Key &key = keys[std::size_t(i)];
-        if (!onlyKeys(k, q, {"time", "value", "in", "out"}) || !number(k, q, "time", key.frame) ||
-            !number(k, q, "value", key.value))
+        if (!onlyKeys(k, q, {"time", "value", "in", "out", "broken"}) ||
+            !number(k, q, "time", key.frame) || !number(k, q, "value", key.value))
             return false;
         if (!isValidValue(channel, key.value))
             return fail(q + "/value", "the value is out of range");
         if (!readTangent(k.value(QLatin1String("in")), q + "/in", key.in) ||
             !readTangent(k.value(QLatin1String("out")), q + "/out", key.out))
             return false;
+        const QJsonValue broken = k.value(QLatin1String("broken"));
+        if (!broken.isUndefined() && !broken.isBool())
+            return expected(q + "/broken", "true or false", broken);
+        key.broken = broken.toBool(false);
     }
     std::string error;
     if (!out.setKeys(std::move(keys), &error))

@@ -47,6 +47,10 @@ void writeCurve(JsonWriter &w, const anim::Curve &curve) {
         writeTangent(w, key.in);
         w.key("out");
         writeTangent(w, key.out);
+        if (key.broken) { // unified is the default
+            w.key("broken");
+            w.value(true);
+        }
         w.endObject();
     }
     w.endArray();

@@ -63,6 +63,9 @@ GraphEditor::GraphEditor(doc::Scene &scene, doc::SelectionModel &selection, QWid
     auto *tangents = new QMenu(tr("Tangents"), this);
     for (int t = 0; t <= int(anim::TangentType::Fixed); ++t)
         tangents->addAction(m_tangentActions.at(anim::TangentType(t)));
+    tangents->addSeparator();
+    tangents->addAction(m_breakTangents);
+    tangents->addAction(m_unifyTangents);
     auto *tangentButton = new QToolButton(toolBar);
     tangentButton->setText(tangents->title());
     tangentButton->setToolTip(tr("The tangent type of the selected keys"));
@@ -202,6 +205,13 @@ void GraphEditor::buildActions() {
         connect(post, &QAction::triggered, this, [this, type] { setInfinity(false, type); });
         m_postActions[type] = post;
     }
+    m_breakTangents = new QAction(tr("Break Tangents"), this);
+    m_breakTangents->setToolTip(tr("The selected keys' in and out handles move on their own"));
+    connect(m_breakTangents, &QAction::triggered, this, [this] { setTangentsBroken(true); });
+    m_unifyTangents = new QAction(tr("Unify Tangents"), this);
+    m_unifyTangents->setToolTip(
+        tr("The selected keys' in and out handles point one way and turn together"));
+    connect(m_unifyTangents, &QAction::triggered, this, [this] { setTangentsBroken(false); });
     m_weighted = new QAction(tr("Weighted"), this);
     m_weighted->setCheckable(true);
     m_weighted->setToolTip(tr("Weighted tangents on the selected keys' curves: handle "
@@ -404,6 +414,8 @@ void GraphEditor::updateActions() {
     const bool keys = !m_selectedKeys.empty();
     for (auto &[type, action] : m_tangentActions)
         action->setEnabled(keys);
+    m_breakTangents->setEnabled(keys);
+    m_unifyTangents->setEnabled(keys);
     for (auto *actions : {&m_preActions, &m_postActions})
         for (auto &[type, action] : *actions)
             action->setEnabled(keys);
@@ -523,6 +535,16 @@ void GraphEditor::setTangentType(anim::TangentType type) {
         change.inType = type;
     change.outType = type;
     push(new doc::SetTangentsCommand(m_scene, m_selectedKeys, change));
+}
+
+void GraphEditor::setTangentsBroken(bool broken) {
+    if (m_selectedKeys.empty())
+        return;
+    doc::TangentChange change;
+    change.broken = broken;
+    auto *command = new doc::SetTangentsCommand(m_scene, m_selectedKeys, change);
+    command->setText(broken ? tr("Break Tangents") : tr("Unify Tangents"));
+    push(command);
 }
 
 void GraphEditor::setInfinity(bool pre, anim::InfinityType type) {

@@ -8,6 +8,7 @@
 #include <fourveo/document/scene.h>
 
 #include <fourveo/anim/curve.h>
+#include <fourveo/anim/tangents.h>
 
 #include <QAction>
 #include <QContextMenuEvent>
@@ -487,6 +488,13 @@ void GraphCanvas::dragTangent(const QPointF &pos) {
         change.outVector = vector;
     else
         change.inVector = vector;
+    if (!key.broken) {
+        // A unified key turns its other handle with this one, so the curve stays smooth.
+        const anim::Tangent other = anim::followingTangent(
+            {anim::TangentType::Fixed, vector[0], vector[1]}, m_handle.out ? key.in : key.out);
+        (m_handle.out ? change.inVector : change.outVector) =
+            std::array<double, 2>{other.x, other.y};
+    }
     pushDragStep(new doc::SetTangentsCommand(m_editor.m_scene, {m_handle.key}, change));
 }
 
@@ -567,6 +575,9 @@ void GraphCanvas::contextMenuEvent(QContextMenuEvent *event) {
         menu.addMenu(QCoreApplication::translate("fourveo::ui::GraphEditor", "Tangents"));
     for (int t = 0; t <= int(anim::TangentType::Fixed); ++t)
         tangents->addAction(m_editor.tangentAction(anim::TangentType(t)));
+    tangents->addSeparator();
+    tangents->addAction(m_editor.breakTangentsAction());
+    tangents->addAction(m_editor.unifyTangentsAction());
     QMenu *pre =
         menu.addMenu(QCoreApplication::translate("fourveo::ui::GraphEditor", "Pre Infinity"));
     QMenu *post =

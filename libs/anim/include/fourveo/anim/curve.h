@@ -48,6 +48,7 @@ public:
     /// Sets a tangent vector by hand, which makes that tangent Fixed. x must be ≥ 0 and finite.
     bool setInTangent(std::size_t index, double x, double y);
     bool setOutTangent(std::size_t index, double x, double y);
+    bool setBroken(std::size_t index, bool broken);
     /// Replaces every key (e.g. from a file), then sorts them. On bad input (non-finite numbers,
     /// negative tangent x, two keys at one frame) nothing changes and, when `error` is given, it
     /// receives what is wrong, naming the key index.

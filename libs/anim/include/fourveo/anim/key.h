@@ -40,6 +40,10 @@ struct Key {
     double value = 0.0;
     Tangent in;
     Tangent out;
+    /// Maya's Break Tangents: the in and out handles are edited on their own. Unified keys (the
+    /// default) turn the other handle with the one dragged, so the curve stays smooth there.
+    /// Evaluation does not read it.
+    bool broken = false;
 };
 
 /// The nearest whole frame (halves round away from zero). The editing layer snaps new and moved

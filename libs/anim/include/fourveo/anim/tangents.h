@@ -29,4 +29,14 @@ double splineTangentSlope(const Key *prev, const Key &key, const Key *next);
 /// on the other side), flat, stepped and stepped-next (flat: the span holds).
 void updateTangents(std::span<Key> keys);
 
+/// Maya's Unify Tangents: the in and out vectors of `key` turned to one direction, the mean of
+/// their two angles in the (frame, value) plane, each keeping its length, so the curve is
+/// smooth at the key (equal slopes). Nothing changes (false) when they already agree, or when
+/// a tangent is vertical (x = 0). The vectors are to be set as Fixed tangents.
+bool unifiedTangents(const Key &key, Tangent &in, Tangent &out);
+
+/// The out (or in) vector that keeps a unified key smooth when its other handle is dragged to
+/// `dragged`: `other` turned to the dragged vector's direction, keeping its own length.
+Tangent followingTangent(const Tangent &dragged, const Tangent &other);
+
 } // namespace fourveo::anim

@@ -76,6 +76,9 @@ struct TangentChange {
     std::optional<anim::TangentType> outType;
     std::optional<std::array<double, 2>> inVector;
     std::optional<std::array<double, 2>> outVector;
+    /// Break (true) or unify (false) the key's tangents. Unifying without vectors also turns the
+    /// in and out vectors to one direction (anim::unifiedTangents), making them Fixed.
+    std::optional<bool> broken;
 };
 
 class SetTangentsCommand : public AnimationCommand {

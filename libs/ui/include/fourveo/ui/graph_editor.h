@@ -73,6 +73,10 @@ public:
     void deleteSelectedKeys();
 
     QAction *tangentAction(anim::TangentType type) const;
+    /// Maya's Break and Unify Tangents on the selected keys: broken handles are dragged one at a
+    /// time; unify turns both to one direction and makes them turn together again.
+    QAction *breakTangentsAction() const { return m_breakTangents; }
+    QAction *unifyTangentsAction() const { return m_unifyTangents; }
     QAction *preInfinityAction(anim::InfinityType type) const;
     QAction *postInfinityAction(anim::InfinityType type) const;
     /// Checkable: checked when every curve of the selected keys is weighted.
@@ -107,6 +111,7 @@ private:
     void commitField(bool frame);
     std::vector<doc::ChannelRef> selectedCurves() const;
     void setTangentType(anim::TangentType type);
+    void setTangentsBroken(bool broken);
     void setInfinity(bool pre, anim::InfinityType type);
     void setWeighted(bool weighted);
     /// Pushes one edit; a refused one is reported through refused() when `report` is set.
@@ -133,6 +138,8 @@ private:
     std::map<anim::TangentType, QAction *> m_tangentActions;
     std::map<anim::InfinityType, QAction *> m_preActions;
     std::map<anim::InfinityType, QAction *> m_postActions;
+    QAction *m_breakTangents = nullptr;
+    QAction *m_unifyTangents = nullptr;
     QAction *m_weighted = nullptr;
     QAction *m_normalise = nullptr;
     QAction *m_frameAll = nullptr;

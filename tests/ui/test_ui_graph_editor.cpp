@@ -421,6 +421,17 @@ void TestGraphEditor::draggingAKeyInTheNormalisedViewScalesTheValueByTheCurveRan
     const double value = 5.0 + 20.0 * view.valuesPerPixel() * 2.5; // half range 2.5
     QVERIFY(near(f.key(Channel::Tx, 10.0).value, value, 1e-9));
     QCOMPARE(f.steps(), 4);
+
+    // Keys of two curves dragged together each move by their own curve's scale, so both follow
+    // the mouse on screen: Tx (half range 2.5, now a little more) and Ty (half range 1).
+    f.undo();
+    f.editor->setSelectedKeys({{f.a, Channel::Tx, 10.0}, {f.a, Channel::Ty, 15.0}});
+    QCOMPARE(f.editor->selectedKeys().size(), std::size_t(2));
+    f.drag(from, from + QPoint(0, -20));
+    const double display = 20.0 * view.valuesPerPixel();
+    QVERIFY(near(f.key(Channel::Tx, 10.0).value, 5.0 + display * 2.5, 1e-9));
+    QVERIFY(near(f.key(Channel::Ty, 15.0).value, 3.0 + display * 1.0, 1e-9));
+    QCOMPARE(f.steps(), 4);
 }
 
 void TestGraphEditor::boxSelectionSelectsExactlyTheKeysInsideShiftAddsCtrlRemoves() {

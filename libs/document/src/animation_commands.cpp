@@ -258,13 +258,19 @@ DeleteKeysCommand::DeleteKeysCommand(Scene &scene, const std::vector<KeyRef> &ke
 
 MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, double frameOffset,
                                  double valueOffset, bool snapToFrames)
+    : MoveKeysCommand(scene, keys, frameOffset, std::vector<double>(keys.size(), valueOffset),
+                      snapToFrames) {}
+
+MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, double frameOffset,
+                                 const std::vector<double> &valueOffsets, bool snapToFrames)
     : AnimationCommand(scene,
                        commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Move Keys"))) {
-    if (keys.empty()) {
+    if (keys.empty() || valueOffsets.size() != keys.size()) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "move keys: no keys given")));
         return;
     }
-    if (!std::isfinite(frameOffset) || !std::isfinite(valueOffset)) {
+    if (!std::isfinite(frameOffset) || !std::all_of(valueOffsets.begin(), valueOffsets.end(),
+                                                    [](double v) { return std::isfinite(v); })) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "move keys: the offsets are not finite")));
         return;
     }
@@ -274,6 +280,7 @@ MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, 
         const Node *node;
         Channel channel;
         anim::Key key;
+        double valueOffset;
     };
     std::vector<Moving> moving;
     CurveEdits edits;
@@ -287,7 +294,8 @@ MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, 
         const Node *node = found->node;
         anim::Curve *curve = found->curve;
         const std::size_t index = found->index;
-        moving.push_back({node, k.channel, curve->key(index)});
+        moving.push_back(
+            {node, k.channel, curve->key(index), valueOffsets[std::size_t(&k - keys.data())]});
         curve->removeKey(index);
     }
     for (Moving &m : moving) {
@@ -295,7 +303,7 @@ MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, 
         key.frame = key.frame + frameOffset;
         if (snapToFrames)
             key.frame = anim::snapToFrame(key.frame);
-        key.value += valueOffset;
+        key.value += m.valueOffset;
         if (!isValidValue(m.channel, key.value)) {
             fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "move keys: %1 is not a valid %2"),
                          {frameText(key.value), std::string(channelInfo(m.channel).name)}));

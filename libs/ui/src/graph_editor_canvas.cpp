@@ -350,8 +350,11 @@ void GraphCanvas::mousePressEvent(QMouseEvent *event) {
         }
         startDrag(Drag::Keys, Qt::LeftButton, pos);
         m_dragKeys = m_editor.selectedKeys();
-        m_appliedFrames = m_appliedValue = 0.0;
-        m_dragValueScale = m_frozen[keyOf(channelOf(*key))].scale;
+        m_appliedFrames = 0.0;
+        m_dragValueScales.clear();
+        for (const doc::KeyRef &k : m_dragKeys)
+            m_dragValueScales.push_back(m_frozen[keyOf({k.node, k.channel})].scale);
+        m_appliedValues.assign(m_dragKeys.size(), 0.0);
         return;
     }
     startDrag(Drag::Box, Qt::LeftButton, pos);
@@ -428,32 +431,37 @@ void GraphCanvas::dragKeys(const QPointF &pos, Qt::KeyboardModifiers modifiers) 
     double frames = delta.x() * m_view.framesPerPixel();
     if (snap)
         frames = std::round(frames);
-    double value = -delta.y() * m_view.valuesPerPixel() * m_dragValueScale;
+    // In display units: in the normalised view each curve moves by its own scale, so every
+    // dragged key follows the mouse on screen.
+    double display = -delta.y() * m_view.valuesPerPixel();
     // Shift held while dragging keeps the keys on their frames or on their values, whichever
     // the mouse has moved along less (Maya's constrained drag).
     if (modifiers & Qt::ShiftModifier) {
         if (std::abs(delta.x()) >= std::abs(delta.y()))
-            value = 0.0;
+            display = 0.0;
         else
             frames = 0.0;
     }
-    // Flags and enums only take whole values: any of them among the keys moves in whole steps.
-    const bool discrete = std::any_of(m_dragKeys.begin(), m_dragKeys.end(), [](const auto &k) {
-        const doc::ValueKind kind = doc::channelInfo(k.channel).kind;
-        return kind == doc::ValueKind::Bool || kind == doc::ValueKind::Enum;
-    });
-    if (discrete)
-        value = std::round(value);
-    const double df = frames - m_appliedFrames;
-    const double dv = value - m_appliedValue;
-    if (df == 0.0 && dv == 0.0)
+    std::vector<double> values(m_dragKeys.size()), offsets(m_dragKeys.size());
+    bool moves = frames != m_appliedFrames;
+    for (std::size_t i = 0; i < m_dragKeys.size(); ++i) {
+        values[i] = display * m_dragValueScales[i];
+        // Flags and enums only take whole values.
+        const doc::ValueKind kind = doc::channelInfo(m_dragKeys[i].channel).kind;
+        if (kind == doc::ValueKind::Bool || kind == doc::ValueKind::Enum)
+            values[i] = std::round(values[i]);
+        offsets[i] = values[i] - m_appliedValues[i];
+        moves = moves || offsets[i] != 0.0;
+    }
+    if (!moves)
         return;
-    if (!pushDragStep(new doc::MoveKeysCommand(m_editor.m_scene, m_dragKeys, df, dv, snap)))
+    const double df = frames - m_appliedFrames;
+    if (!pushDragStep(new doc::MoveKeysCommand(m_editor.m_scene, m_dragKeys, df, offsets, snap)))
         return; // e.g. onto a key that stays: the keys wait where they are
     for (doc::KeyRef &key : m_dragKeys)
         key.frame = snap ? anim::snapToFrame(key.frame + df) : key.frame + df;
     m_appliedFrames = frames;
-    m_appliedValue = value;
+    m_appliedValues = values;
     m_editor.setSelectedKeys(m_dragKeys);
 }
 

@@ -97,8 +97,10 @@ private:
     /// Key drag: where the keys are now, and the whole-frame and value offsets applied so far.
     std::vector<doc::KeyRef> m_dragKeys;
     double m_appliedFrames = 0.0;
-    double m_appliedValue = 0.0;
-    double m_dragValueScale = 1.0;
+    /// Per dragged key: its curve's value units per display unit (normalised view) and the
+    /// value offset already applied.
+    std::vector<double> m_dragValueScales;
+    std::vector<double> m_appliedValues;
     /// Tangent drag.
     Handle m_handle;
     ValueMapping m_handleMapping;

@@ -66,6 +66,10 @@ class MoveKeysCommand : public AnimationCommand {
 public:
     MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, double frameOffset,
                     double valueOffset, bool snapToFrames = true);
+    /// One value offset per key (a drag in the graph editor's normalised view moves each curve
+    /// by its own scale).
+    MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, double frameOffset,
+                    const std::vector<double> &valueOffsets, bool snapToFrames = true);
     int id() const override { return int(CommandId::MoveKeys); }
 };
 

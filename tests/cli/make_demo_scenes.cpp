@@ -141,6 +141,53 @@ std::string hypergrid() {
     return scene(1, 240, nodes);
 }
 
+/// Every shape the built-in plugin makes, four to a row in the 3D world, each turning once in xw
+/// over 120 frames so its cross-sections change as it plays (Create menu order).
+std::string shapeGallery() {
+    struct Entry {
+        const char *generator;
+        const char *parameters;
+    };
+    const Entry entries[] = {
+        {"hypercube", R"("size": 1.6)"},
+        {"hypersphere", R"("radius": 1, "segments": 6)"},
+        {"hypercrystal", R"("edge": 0.8, "height": 1.2)"},
+        {"5-cell", R"("circumradius": 1.2)"},
+        {"16-cell", R"("circumradius": 1.1)"},
+        {"24-cell", R"("scale": 0.8)"},
+        {"duoprism", R"("p": 5, "q": 7, "radius_p": 1, "radius_q": 0.8)"},
+        {"120-cell", R"("circumradius": 1.1)"},
+        {"600-cell", R"("circumradius": 1.1)"},
+        {"hypercube-grid", R"("nx": 2, "ny": 2, "nz": 2, "nw": 1, "size": 0.6, "spacing": 0.9)"},
+        {"duocylinder", R"("radius1": 0.9, "radius2": 0.7)"},
+        {"spherinder", R"("radius": 0.9, "height": 1.4)"},
+        {"cubinder", R"("radius": 0.8, "side": 1.4)"},
+        {"tiger", R"("radius1": 0.8, "radius2": 0.8, "tubeRadius": 0.3)"},
+        {"spheritorus", R"("radius": 0.8, "tubeRadius": 0.35)"},
+        {"torisphere", R"("radius": 0.8, "tubeRadius": 0.35)"},
+    };
+    std::string nodes;
+    int id = 1;
+    for (const Entry &e : entries) {
+        const int column = (id - 1) % 4, row = (id - 1) / 4;
+        std::string name = e.generator;
+        for (char &c : name)
+            if (c == '-')
+                c = '_';
+        const double hue = double(id - 1) / 16.0;
+        nodes += std::string(nodes.empty() ? "" : ", ") +
+                 node(id, name, "shape4", 0,
+                      R"("tx": )" + num(3.5 * (column - 1.5)) + R"(, "tz": )" +
+                          num(3.5 * (row - 1.5)) + R"(, "rxw": )" + linear(1, 0, 121, 360) +
+                          R"(, "colorR": )" + num(0.35 + 0.6 * hue) + R"(, "colorG": )" +
+                          num(0.85 - 0.5 * hue) + R"(, "colorB": )" + num(0.95 - 0.7 * hue),
+                      R"(, "shape": {"generator": ")" + std::string(e.generator) +
+                          R"(", "parameters": {)" + e.parameters + "}}");
+        ++id;
+    }
+    return scene(1, 120, nodes);
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
@@ -155,7 +202,8 @@ int main(int argc, char **argv) {
     const std::string out = argv[1];
     for (const auto &[name, text] :
          {std::pair<std::string, std::string>{"passing-through.fourveo", passingThrough()},
-          {"hypergrid.fourveo", hypergrid()}}) {
+          {"hypergrid.fourveo", hypergrid()},
+          {"shape-gallery.fourveo", shapeGallery()}}) {
         fourveo::doc::Scene scene;
         scene.setShapeSource(&source);
         std::string error;

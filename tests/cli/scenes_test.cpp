@@ -11,6 +11,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
+
 using namespace fourveo;
 
 namespace {
@@ -152,7 +154,8 @@ private slots:
         p.start(QStringLiteral(FOURVEO_MAKE_SCENES_PATH), {dir.path()});
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 0);
-        for (const char *name : {"passing-through.fourveo", "hypergrid.fourveo"}) {
+        for (const char *name :
+             {"passing-through.fourveo", "hypergrid.fourveo", "shape-gallery.fourveo"}) {
             std::string made, committed, error;
             QVERIFY2(readFile(dir.filePath(name).toStdString(), made, &error), error.c_str());
             QVERIFY2(readFile(sceneDir() + name, committed, &error), error.c_str());
@@ -164,6 +167,7 @@ private slots:
         QTest::addColumn<QString>("name");
         QTest::newRow("passing-through") << "passing-through.fourveo";
         QTest::newRow("hypergrid") << "hypergrid.fourveo";
+        QTest::newRow("shape-gallery") << "shape-gallery.fourveo";
     }
     void eachDemoSceneLoadsAndSavesToTheSameBytes() {
         QFETCH(QString, name);
@@ -194,6 +198,25 @@ private slots:
         const doc::Node *ground = byName(l.scene, "ground");
         QVERIFY(ground && ground->type() == doc::NodeType::Object3 && ground->mesh3());
         QCOMPARE(ground->mesh3()->triangles.size(), std::size_t(320));
+    }
+
+    void theShapeGalleryHoldsEveryGeneratorOfThePlugins() {
+        Loaded l(sceneDir() + "shape-gallery.fourveo");
+        QVERIFY2(l.ok, l.error.c_str());
+        sdk::PluginRegistry registry;
+        registry.loadDefault();
+        std::vector<std::string> inGallery;
+        for (const doc::Node *node : l.scene.nodes()) {
+            QVERIFY2(node->mesh4(), node->name().c_str());
+            QVERIFY(node->curve(doc::Channel::Rxw));
+            inGallery.push_back(node->shape().generatorId);
+        }
+        // A new generator belongs in the gallery too (tests/cli/make_demo_scenes.cpp).
+        for (const sdk::ShapeGenerator *generator : registry.shapeGenerators())
+            QVERIFY2(std::find(inGallery.begin(), inGallery.end(), generator->id()) !=
+                         inGallery.end(),
+                     generator->id().c_str());
+        QCOMPARE(inGallery.size(), registry.shapeGenerators().size());
     }
 
     void hypergridIs27HypercubesInAGroupTurningInXyYwZw() {

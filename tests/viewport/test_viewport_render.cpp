@@ -161,6 +161,7 @@ private slots:
     void clickAtProjectedCentreSelectsShiftTogglesEmptyClears();
     void dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoStep();
     void dragOnTheXHandleOfALockedTranslateXLeavesItAndMakesNoStep();
+    void frameAllRightAfterAnEditFramesTheSceneAsItIsNow();
     void dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep();
     void ctrlDragOnXHandleSnapsTranslateXToQuarterUnits();
     void scaleDragWithAutoKeyKeysScaleXAtTheCurrentFrameInOneUndoStep();
@@ -295,6 +296,17 @@ void TestViewportRender::dragOnTheXHandleOfALockedTranslateXLeavesItAndMakesNoSt
     dragHandle(f, *from, *to, Qt::NoModifier);
     QVERIFY2(std::abs(f.scene->node(1)->value(doc::Channel::Tx) - 1.0) < 0.05,
              qPrintable(QString::number(f.scene->node(1)->value(doc::Channel::Tx))));
+}
+
+void TestViewportRender::frameAllRightAfterAnEditFramesTheSceneAsItIsNow() {
+    Fixture f(kTealCube);
+    // The cube moves far away and Frame All runs before the event loop has synced the view (as
+    // when the studio opens a file): the camera must aim at the cube where it is now.
+    QVERIFY(f.scene->push(new doc::SetAttributeCommand(*f.scene, 1, doc::Channel::Tx, 40.0)));
+    f.view->frameAll();
+    const viz::Camera3 camera = f.view->camera();
+    QVERIFY2(std::abs(camera.target.x() - 40.0) < 1e-6,
+             qPrintable(QString::number(camera.target.x())));
 }
 
 void TestViewportRender::ctrlDragOnXHandleSnapsTranslateXToQuarterUnits() {

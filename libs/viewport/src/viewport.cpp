@@ -189,12 +189,18 @@ void Viewport::setCamera(const viz::Camera3 &camera) {
 }
 
 void Viewport::frameSelected() {
+    if (d->syncPending) // as frameAll()
+        d->sync();
     const viz::Bounds3 bounds = viz::boundsOf(d->frame, d->selection.selected());
     if (viz::frameBounds(d->camera, bounds, d->windowWidth() / d->windowHeight()))
         d->updateCamera();
 }
 
 void Viewport::frameAll() {
+    // Right after a load or a frame change the geometry is not computed yet (the sync waits for
+    // the event loop): frame what the scene shows now, not what was drawn last.
+    if (d->syncPending)
+        d->sync();
     const viz::Bounds3 bounds = viz::boundsOf(d->frame);
     if (viz::frameBounds(d->camera, bounds, d->windowWidth() / d->windowHeight()))
         d->updateCamera();

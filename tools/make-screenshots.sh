@@ -17,3 +17,4 @@ shot() { # shot NAME [studio options...]
 }
 shot studio-demo --frame 60 --select hypercube
 shot studio-hypergrid resources/scenes/hypergrid.fourveo --frame 40 --select hypergrid
+shot studio-gallery resources/scenes/shape-gallery.fourveo --frame 20

@@ -49,17 +49,17 @@
         <translation>Schlüssel löschen: Keine Schlüssel angegeben</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+30"/>
         <source>move keys: no keys given</source>
         <translation>Schlüssel verschieben: Keine Schlüssel angegeben</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>move keys: the offsets are not finite</source>
         <translation>Schlüssel verschieben: Die Versätze sind keine endlichen Zahlen</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+34"/>
         <source>move keys: %1 is not a valid %2</source>
         <translation>Schlüssel verschieben: %1 ist kein gültiger Wert für %2</translation>
     </message>
@@ -324,7 +324,7 @@
         <translation>Gruppierung aufheben</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-449"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-457"/>
         <source>Lock Channels</source>
         <translation>Kanäle sperren</translation>
     </message>
@@ -344,12 +344,12 @@
         <translation>Schlüssel löschen</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+30"/>
         <source>Move Keys</source>
         <translation>Schlüssel verschieben</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+67"/>
         <source>Change Tangents</source>
         <translation>Tangenten ändern</translation>
     </message>
@@ -462,7 +462,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+92"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+95"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -513,12 +513,12 @@
     </message>
     <message>
         <location line="+84"/>
-        <location line="+313"/>
+        <location line="+304"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-305"/>
+        <location line="-296"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -559,18 +559,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+420"/>
+        <location line="+409"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-419"/>
-        <location line="+443"/>
+        <location line="-408"/>
+        <location line="+432"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-437"/>
+        <location line="-426"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -591,13 +591,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+372"/>
+        <location line="+361"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-374"/>
+        <location line="-363"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -683,23 +683,18 @@
         <translation>&amp;Gruppe</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>3D &amp;Object from File...</source>
         <translation>3D-&amp;Objekt aus Datei...</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <location line="+11"/>
+        <location line="+2"/>
+        <location line="+8"/>
         <source>Import 3D Object</source>
         <translation>3D-Objekt importieren</translation>
     </message>
     <message>
-        <location line="-10"/>
-        <source>3D meshes (%1)</source>
-        <translation>3D-Netze (%1)</translation>
-    </message>
-    <message>
-        <location line="+11"/>
+        <location line="+1"/>
         <source>%1: no importer reads this file type</source>
         <translation>%1: Kein Importer liest diesen Dateityp</translation>
     </message>
@@ -884,7 +879,7 @@
         <translation>Liste &amp;leeren</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+36"/>
         <source>Imported %1</source>
         <translation>%1 importiert</translation>
     </message>
@@ -1390,7 +1385,7 @@
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+575"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+583"/>
         <source>Tangents</source>
         <translation>Tangenten</translation>
     </message>
@@ -1620,7 +1615,7 @@
         <translation>Der Kurveneditor konnte diese Änderung nicht vornehmen: %1</translation>
     </message>
     <message>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-381"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-389"/>
         <source>Select animated nodes to see their curves here</source>
         <translation>Wählen Sie animierte Knoten aus, um hier ihre Kurven zu sehen</translation>
     </message>
@@ -1651,12 +1646,7 @@
 <context>
     <name>fourveo::ui::Make4dDialog</name>
     <message>
-        <location filename="../libs/ui/src/make_4d_dialog.cpp" line="+57"/>
-        <source>3D meshes (%1)</source>
-        <translation>3D-Netze (%1)</translation>
-    </message>
-    <message>
-        <location line="+11"/>
+        <location filename="../libs/ui/src/make_4d_dialog.cpp" line="+59"/>
         <source>4D Shape from 3D</source>
         <translation>4D-Form aus 3D</translation>
     </message>
@@ -1714,6 +1704,19 @@
         <location line="+5"/>
         <source>%1: no importer reads this file as a 3D mesh</source>
         <translation>%1: kein Importer liest diese Datei als 3D-Netz</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::ui::MeshFiles</name>
+    <message>
+        <location filename="../libs/ui/src/mesh_files.cpp" line="+17"/>
+        <source>3D meshes (%1)</source>
+        <translation>3D-Netze (%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>4D meshes (%1)</source>
+        <translation>4D-Netze (%1)</translation>
     </message>
 </context>
 <context>
@@ -2261,7 +2264,7 @@
         <translation>beides</translation>
     </message>
     <message>
-        <location line="+170"/>
+        <location line="+176"/>
         <source>persp</source>
         <translation>persp.</translation>
     </message>

@@ -15,6 +15,7 @@
 #include <fourveo/ui/keying.h>
 #include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/ui/make_4d_dialog.h>
+#include <fourveo/ui/mesh_files.h>
 #include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences_dialog.h>
@@ -46,6 +47,8 @@
 #include <QUndoStack>
 #include <QUndoView>
 #include <QUrl>
+
+#include <algorithm>
 
 // The icons are compiled into this static library: the program that links it registers them
 // (Q_INIT_RESOURCE must be called outside any namespace).
@@ -423,34 +426,25 @@ void MainWindow::buildCreateMenu() {
                       [add] { add(doc::NodeType::Group, "group", {}); });
     // A 3D prop: a triangle mesh through the importers of 3D formats (it lives in the view's
     // hyperplane and takes only 3D channels).
-    std::vector<const sdk::MeshImporter *> props;
-    for (const sdk::MeshImporter *importer : m_plugins.importers())
-        if (importer->format().kind == sdk::MeshKind::Tri3)
-            props.push_back(importer);
-    if (!props.empty()) {
+    const auto importers = m_plugins.importers();
+    if (std::any_of(importers.begin(), importers.end(), [](const sdk::MeshImporter *importer) {
+            return importer->format().kind == sdk::MeshKind::Tri3;
+        })) {
         create->addSeparator();
-        QAction *prop =
-            create->addAction(studioIcon(QStringLiteral("object3d")), tr("3D &Object from File..."),
-                              this, [this, props] {
-                                  QStringList patterns;
-                                  for (const sdk::MeshImporter *importer : props)
-                                      for (const std::string &ext : importer->format().extensions)
-                                          patterns << QStringLiteral("*.") + fromStd(ext);
-                                  const QString path = QFileDialog::getOpenFileName(
-                                      this, tr("Import 3D Object"), QString(),
-                                      tr("3D meshes (%1)").arg(patterns.join(QLatin1Char(' '))));
-                                  if (path.isEmpty())
-                                      return;
-                                  for (const sdk::MeshImporter *importer : props)
-                                      for (const std::string &ext : importer->format().extensions)
-                                          if (path.endsWith(QStringLiteral(".") + fromStd(ext),
-                                                            Qt::CaseInsensitive)) {
-                                              importFile(*importer, path);
-                                              return;
-                                          }
-                                  showError(tr("Import 3D Object"),
-                                            tr("%1: no importer reads this file type").arg(path));
-                              });
+        QAction *prop = create->addAction(
+            studioIcon(QStringLiteral("object3d")), tr("3D &Object from File..."), this, [this] {
+                const QString path = QFileDialog::getOpenFileName(
+                    this, tr("Import 3D Object"), QString(),
+                    ui::meshFileFilter(m_plugins, sdk::MeshKind::Tri3));
+                if (path.isEmpty())
+                    return;
+                if (const sdk::MeshImporter *importer =
+                        ui::meshImporterFor(m_plugins, path, sdk::MeshKind::Tri3))
+                    importFile(*importer, path);
+                else
+                    showError(tr("Import 3D Object"),
+                              tr("%1: no importer reads this file type").arg(path));
+            });
         prop->setStatusTip(tr("Adds a 3D prop (a triangle mesh) to the 3D world"));
     }
     // Prism, pyramid, spin and product with a circle of a 3D object or a 3D mesh file.
@@ -664,11 +658,9 @@ void MainWindow::updateEditActions() {
 }
 
 bool MainWindow::importFile(const sdk::MeshImporter &importer, const QString &path) {
-    sdk::ResolvedParameters options;
     std::string error;
     sdk::MeshData data;
-    if (!sdk::resolveParameters(importer.options(), {}, options, &error) ||
-        !importer.read(path.toStdString(), options, data, {}, &error)) {
+    if (!ui::readMeshFile(importer, path, data, &error)) {
         showError(tr("Import"), fromStd(error));
         return false;
     }

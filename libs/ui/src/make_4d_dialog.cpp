@@ -1,4 +1,5 @@
 #include <fourveo/ui/make_4d_dialog.h>
+#include <fourveo/ui/mesh_files.h>
 
 #include "parameter_field.h"
 
@@ -45,16 +46,6 @@ TriMesh3 worldMesh(const doc::Scene &scene, const doc::Node &node, double frame)
         mesh.positions.push_back(transformPoint(world, Vec4(p.x(), p.y(), p.z(), 0.0)).head<3>());
     mesh.triangles = local.triangles;
     return mesh;
-}
-
-/// The 3D importers' file filter, e.g. "3D meshes (*.obj)".
-QString meshFilter(const sdk::PluginRegistry &plugins) {
-    QStringList patterns;
-    for (const sdk::MeshImporter *importer : plugins.importers())
-        if (importer->format().kind == sdk::MeshKind::Tri3)
-            for (const std::string &ext : importer->format().extensions)
-                patterns << QStringLiteral("*.") + fromStd(ext);
-    return Make4dDialog::tr("3D meshes (%1)").arg(patterns.join(QLatin1Char(' ')));
 }
 
 } // namespace
@@ -204,8 +195,8 @@ void Make4dDialog::suggestName() {
 }
 
 void Make4dDialog::browse() {
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("3D Mesh"), m_file->text(), meshFilter(m_plugins));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("3D Mesh"), m_file->text(), meshFileFilter(m_plugins, sdk::MeshKind::Tri3));
     if (!path.isEmpty())
         m_file->setText(path);
 }
@@ -239,15 +230,13 @@ bool Make4dDialog::create() {
             showError(tr("Choose a 3D mesh file."));
             return false;
         }
-        const sdk::MeshImporter *importer = m_plugins.importerForPath(path.toStdString());
-        if (!importer || importer->format().kind != sdk::MeshKind::Tri3) {
+        const sdk::MeshImporter *importer = meshImporterFor(m_plugins, path, sdk::MeshKind::Tri3);
+        if (!importer) {
             showError(tr("%1: no importer reads this file as a 3D mesh").arg(path));
             return false;
         }
-        sdk::ResolvedParameters options;
         sdk::MeshData data;
-        if (!sdk::resolveParameters(importer->options(), {}, options, &error) ||
-            !importer->read(path.toStdString(), options, data, {}, &error)) {
+        if (!readMeshFile(*importer, path, data, &error)) {
             showError(fromStd(error));
             return false;
         }

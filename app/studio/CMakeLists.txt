@@ -30,7 +30,7 @@ qt_add_translations(fourveo_studio_window
     LUPDATE_OPTIONS -no-obsolete -locations relative)
 
 add_executable(fourveo src/main.cpp)
-target_link_libraries(fourveo PRIVATE fourveo_studio_window)
+target_link_libraries(fourveo PRIVATE fourveo_studio_window fourveo_build_info)
 set_target_properties(fourveo PROPERTIES AUTOMOC ON)
 fourveo_warnings(fourveo)
 target_compile_definitions(fourveo PRIVATE

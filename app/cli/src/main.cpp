@@ -2,15 +2,12 @@
 #include "command.h"
 #include "exit_codes.h"
 
+#include <fourveo/build_info.h>
 #include <fourveo/sdk/plugin_registry.h>
 
 #include <QCoreApplication>
 
 #include <iostream>
-
-#ifndef FOURVEO_VERSION
-#define FOURVEO_VERSION "unknown"
-#endif
 
 namespace fourveo::cli {
 
@@ -106,7 +103,7 @@ int main(int argc, char **argv)
         return words.empty() ? ExitUsage : ExitOk;
     }
     if (words[0] == "--version") {
-        std::cout << "fourveo-cli " FOURVEO_VERSION "\n";
+        std::cout << "fourveo-cli " << fourveo::buildVersionLine() << "\n";
         return ExitOk;
     }
     for (const auto &c : commands()) {

@@ -4,6 +4,8 @@
 #include "main_window.h"
 #include "translations.h"
 
+#include <fourveo/build_info.h>
+
 #include <fourveo/document/node.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
@@ -70,10 +72,12 @@ int main(int argc, char **argv) {
     // Qt 6.4's default RHI renderer crashes on Xvfb's software GL (DESIGN.md).
     if (qEnvironmentVariableIsEmpty("QT3D_RENDERER"))
         qputenv("QT3D_RENDERER", "opengl");
+    if (asksOnlyForHelpOrVersion(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Fourveo"));
     QApplication::setApplicationName(QStringLiteral("fourveo"));
-    QApplication::setApplicationVersion(QStringLiteral(FOURVEO_VERSION));
+    QApplication::setApplicationVersion(QString::fromUtf8(buildVersionLine()));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Fourveo 4D animation studio"));

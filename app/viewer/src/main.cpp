@@ -5,6 +5,8 @@
 //   --select NAME       select the node called NAME;  --tool select|translate|rotate|scale
 #include "viewer_window.h"
 
+#include <fourveo/build_info.h>
+
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
@@ -27,12 +29,16 @@ int main(int argc, char **argv) {
     // Qt 6.4's default RHI renderer crashes on Xvfb's software GL (DESIGN.md).
     if (qEnvironmentVariableIsEmpty("QT3D_RENDERER"))
         qputenv("QT3D_RENDERER", "opengl");
+    if (asksOnlyForHelpOrVersion(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("fourveo-viewer"));
+    QApplication::setApplicationVersion(QString::fromUtf8(buildVersionLine()));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Fourveo 4D viewer"));
     parser.addHelpOption();
+    parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("scene"), QStringLiteral("a .fourveo scene"));
     QCommandLineOption screenshot(QStringLiteral("screenshot"),
                                   QStringLiteral("save the window to PATH and quit"),

@@ -4,11 +4,12 @@
 add_library(fourveo_studio_window STATIC
     src/main_window.cpp src/main_window.h
     src/translations.cpp src/translations.h
+    src/svg_icon_engine.cpp src/svg_icon_engine.h
     ${PROJECT_SOURCE_DIR}/resources/studio.qrc)
 target_include_directories(fourveo_studio_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(fourveo_studio_window PUBLIC fourveo_ui fourveo_viewport fourveo_sdk
                                                    Qt6::Widgets)
-target_link_libraries(fourveo_studio_window PUBLIC Qt6::Svg) # renders the :/icons/*.svg
+target_link_libraries(fourveo_studio_window PUBLIC Qt6::Svg) # svg_icon_engine.cpp draws the icons
 set_target_properties(fourveo_studio_window PROPERTIES
     AUTOMOC ON AUTORCC ON POSITION_INDEPENDENT_CODE ON)
 fourveo_warnings(fourveo_studio_window)

@@ -1,4 +1,5 @@
 #include "main_window.h"
+#include "svg_icon_engine.h"
 
 #include <fourveo/document/actions.h>
 #include <fourveo/document/animation_commands.h>
@@ -70,7 +71,7 @@ QString fromStd(const std::string &s) {
 /// One of the studio's icons (resources/icons), or a null icon when there is none by that name.
 QIcon studioIcon(const QString &name) {
     const QString path = QStringLiteral(":/icons/") + name + QStringLiteral(".svg");
-    return QFile::exists(path) ? QIcon(path) : QIcon();
+    return QFile::exists(path) ? svgIcon(path) : QIcon();
 }
 
 } // namespace

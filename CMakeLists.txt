@@ -17,6 +17,10 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(GNUInstallDirs)
+# Two install components, the two Debian packages (cmake/FourveoDebianPackage.cmake): runtime
+# (the programs, libraries, plugins and data: fourveo) and dev (the SDK headers and the CMake
+# package: fourveo-dev). Install rules that name none are runtime.
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 # Everything lands in one tree so the executables find the libraries and plugins without installing.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -60,6 +64,9 @@ if(FOURVEO_BUILD_BENCH)
     add_subdirectory(bench)
 endif()
 
-install(DIRECTORY resources/demo DESTINATION ${CMAKE_INSTALL_DATADIR}/fourveo)
+install(DIRECTORY resources/demo DESTINATION ${CMAKE_INSTALL_DATADIR}/fourveo USE_SOURCE_PERMISSIONS)
 install(DIRECTORY resources/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/fourveo)
 install(DIRECTORY resources/blender DESTINATION ${CMAKE_INSTALL_DATADIR}/fourveo)
+# Man pages from the programs' --help, and the .deb packages (`cpack` in the build folder).
+include(cmake/FourveoManPages.cmake)
+include(cmake/FourveoDebianPackage.cmake)

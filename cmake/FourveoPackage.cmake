@@ -9,7 +9,8 @@ set(FOURVEO_PACKAGE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Fourveo")
 install(EXPORT FourveoSdkTargets
     NAMESPACE Fourveo::
     FILE FourveoSdkTargets.cmake
-    DESTINATION "${FOURVEO_PACKAGE_DIR}")
+    DESTINATION "${FOURVEO_PACKAGE_DIR}"
+    COMPONENT dev)
 
 configure_package_config_file(
     "${CMAKE_CURRENT_LIST_DIR}/FourveoConfig.cmake.in"
@@ -31,4 +32,5 @@ install(FILES
     "${CMAKE_BINARY_DIR}/cmake/FourveoConfig.cmake"
     "${CMAKE_BINARY_DIR}/cmake/FourveoConfigVersion.cmake"
     "${CMAKE_CURRENT_LIST_DIR}/FourveoPlugin.cmake"
-    DESTINATION "${FOURVEO_PACKAGE_DIR}")
+    DESTINATION "${FOURVEO_PACKAGE_DIR}"
+    COMPONENT dev)

@@ -33,9 +33,12 @@ function(fourveo_add_library name)
         VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME ${name})
     fourveo_warnings(${target})
     if(name IN_LIST FOURVEO_SDK_LIBRARIES)
+        # The library itself goes with the programs (component runtime, the fourveo package);
+        # its development symlink and headers with the SDK (component dev, fourveo-dev).
         install(TARGETS ${target} EXPORT FourveoSdkTargets
-            LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-        install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+            LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+                COMPONENT runtime NAMELINK_COMPONENT dev)
+        install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
     else()
         install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_SKIP)
     endif()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tools/bare-debian-check.sh [--fresh] [--seed-ccache DIR] [WORK_DIR]
+# tools/bare-debian-check.sh [--fresh] [--seed-ccache DIR] [--systems LIST] [WORK_DIR]
 #
 # Proof, on really bare Debian 12 systems, that the README's two commands and the .deb work.
 # Not run by CI: it downloads about a gigabyte of packages and builds Fourveo from a cold
@@ -19,7 +19,8 @@
 #            xvfb-run (xvfb is installed for that, not by the package).
 #
 # The systems share an apt archive folder and a ccache folder, only so that the second one
-# neither downloads nor compiles again; each installs its packages itself. --seed-ccache DIR
+# neither downloads nor compiles again; each installs its packages itself. --systems test,install
+# (any of test, user, install; default all three) makes only those systems. --seed-ccache DIR
 # first copies a ccache folder (e.g. ~/.cache/ccache) into the shared one: ccache knows the
 # compiler by its size and time stamp, which dpkg sets from the package, so a cache made by the
 # same compiler package elsewhere is used. A hit still needs every header the compile reads,
@@ -28,11 +29,16 @@ set -euo pipefail
 
 fresh=0
 seed=
+systems=test,user,install
 while [ $# -gt 0 ]; do
     case "$1" in
     --fresh) fresh=1 ;;
     --seed-ccache) seed=${2:?--seed-ccache needs a folder}; shift ;;
-    -*) echo "usage: tools/bare-debian-check.sh [--fresh] [--seed-ccache DIR] [WORK_DIR]" >&2; exit 2 ;;
+    --systems) systems=${2:?--systems needs a list such as test,install}; shift ;;
+    -*)
+        echo "usage: tools/bare-debian-check.sh [--fresh] [--seed-ccache DIR] [--systems LIST] [WORK_DIR]" >&2
+        exit 2
+        ;;
     *) break ;;
     esac
     shift
@@ -119,6 +125,8 @@ clone_into() { # clone_into DIR OWNER
     chown -R "$2" "$1"
 }
 
+wanted() { [[ ",$systems," == *",$1,"* ]]; }
+
 status=0
 step() { # step NAME LOG COMMAND...: runs and reports one step; a failure is remembered
     local name=$1 log=$2 t0 rc
@@ -134,42 +142,48 @@ step() { # step NAME LOG COMMAND...: runs and reports one step; a failure is rem
     [ "$rc" -eq 0 ] || status=1
 }
 
-say "test: ./studio.sh test as root on a bare system"
-new_system test
-clone_into "$work/test/root/fourveo" root:root
-step "./studio.sh test (root)" "$work/logs/test.log" \
-    in_system test "cd /root/fourveo && ./studio.sh test"
+if wanted test; then
+    say "test: ./studio.sh test as root on a bare system"
+    new_system test
+    clone_into "$work/test/root/fourveo" root:root
+    step "./studio.sh test (root)" "$work/logs/test.log" \
+        in_system test "cd /root/fourveo && ./studio.sh test"
+fi
 
-say "user: ./studio.sh as a user with sudo, no display"
-new_system user
-in_system user "apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq sudo" \
-    >"$work/logs/user-setup.log" 2>&1
-in_system user "useradd --create-home --shell /bin/bash artist &&
-    echo 'artist ALL=(ALL) NOPASSWD: ALL' > /etc/sudoers.d/artist && chmod 0440 /etc/sudoers.d/artist"
-clone_into "$work/user/home/artist/fourveo" 1000:1000
-step "./studio.sh (artist, through sudo)" "$work/logs/user.log" \
-    in_system user "runuser -u artist -- /usr/bin/env -i HOME=/home/artist \
-        PATH=/usr/bin:/bin LANG=C.UTF-8 CCACHE_DIR=/var/cache/fourveo-ccache \
-        bash -c 'cd ~/fourveo && ./studio.sh'"
+if wanted user; then
+    say "user: ./studio.sh as a user with sudo, no display"
+    new_system user
+    in_system user "apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq sudo" \
+        >"$work/logs/user-setup.log" 2>&1
+    in_system user "useradd --create-home --shell /bin/bash artist &&
+        echo 'artist ALL=(ALL) NOPASSWD: ALL' > /etc/sudoers.d/artist && chmod 0440 /etc/sudoers.d/artist"
+    clone_into "$work/user/home/artist/fourveo" 1000:1000
+    step "./studio.sh (artist, through sudo)" "$work/logs/user.log" \
+        in_system user "runuser -u artist -- /usr/bin/env -i HOME=/home/artist \
+            PATH=/usr/bin:/bin LANG=C.UTF-8 CCACHE_DIR=/var/cache/fourveo-ccache \
+            bash -c 'cd ~/fourveo && ./studio.sh'"
+fi
 
-say "install: apt-get install ./fourveo_*.deb on a bare system"
-new_system install
-deb=$(ls "$work"/test/root/fourveo/build/default/packages/fourveo_*_amd64.deb 2>/dev/null | head -n 1 || true)
-if [ -z "$deb" ]; then
-    echo "-- install: no fourveo_*_amd64.deb was built by the test system"
-    status=1
-else
-    cp "$deb" "$work/install/root/"
-    step "apt-get install ./$(basename "$deb")" "$work/logs/install.log" \
-        in_system install "apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
-            apt-get install -y ./$(basename "$deb")"
-    step "fourveo-cli generate and slice" "$work/logs/install-cli.log" \
-        in_system install "cd /tmp && fourveo-cli --version &&
-            fourveo-cli generate hypercube -o a.4do && fourveo-cli slice a.4do -o a.obj &&
-            grep -c '^v ' a.obj && man -w fourveo-cli 2>/dev/null || ls /usr/share/man/man1/fourveo*"
-    step "xvfb-run fourveo --measure-startup" "$work/logs/install-studio.log" \
-        in_system install "DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xvfb xauth &&
-            cd /tmp && xvfb-run -a -s '-screen 0 1440x900x24' fourveo --measure-startup"
+if wanted install; then
+    say "install: apt-get install ./fourveo_*.deb on a bare system"
+    new_system install
+    deb=$(ls "$work"/test/root/fourveo/build/default/packages/fourveo_*_amd64.deb 2>/dev/null | head -n 1 || true)
+    if [ -z "$deb" ]; then
+        echo "-- install: no fourveo_*_amd64.deb was built by the test system"
+        status=1
+    else
+        cp "$deb" "$work/install/root/"
+        step "apt-get install ./$(basename "$deb")" "$work/logs/install.log" \
+            in_system install "apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
+                apt-get install -y ./$(basename "$deb")"
+        step "fourveo-cli generate and slice" "$work/logs/install-cli.log" \
+            in_system install "cd /tmp && fourveo-cli --version &&
+                fourveo-cli generate hypercube -o a.4do && fourveo-cli slice a.4do -o a.obj &&
+                grep -c '^v ' a.obj && ls /usr/share/man/man1/fourveo* /usr/share/applications/fourveo.desktop"
+        step "xvfb-run fourveo --measure-startup" "$work/logs/install-studio.log" \
+            in_system install "DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xvfb xauth &&
+                cd /tmp && xvfb-run -a -s '-screen 0 1440x900x24' fourveo --measure-startup"
+    fi
 fi
 
 say "done: $([ "$status" -eq 0 ] && echo 'every step passed' || echo 'a step FAILED')"

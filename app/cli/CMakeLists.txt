@@ -1,4 +1,4 @@
-# fourveo-cli, the batch tool: QtCore only, never Widgets or Qt3D (DESIGN.md).
+# fourveo-cli, the batch tool: QtCore only, never Widgets or Qt3D (docs/architecture.md, layers).
 add_executable(fourveo-cli
     src/main.cpp
     src/arguments.cpp

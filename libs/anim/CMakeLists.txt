@@ -1,5 +1,5 @@
 # Keys, tangents, infinity, curve evaluation and rotation tracks. Plain C++ and Eigen: no Qt here
-# (DESIGN.md, layers).
+# (docs/architecture.md, layers).
 fourveo_add_library(anim
     SOURCES
         src/key.cpp

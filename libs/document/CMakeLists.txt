@@ -1,5 +1,6 @@
 # The document: scene graph, attributes, undo commands, selection, scene files and evaluation.
-# QtCore and QtGui (QUndoStack lives in QtGui in Qt 6); never Widgets (DESIGN.md, layers).
+# QtCore and QtGui (QUndoStack lives in QtGui in Qt 6); never Widgets (docs/architecture.md,
+# layers).
 file(GLOB FOURVEO_DOCUMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 fourveo_add_library(document
     SOURCES

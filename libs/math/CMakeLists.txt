@@ -1,4 +1,4 @@
-# Plain C++ and Eigen: no Qt here (DESIGN.md, layers).
+# Plain C++ and Eigen: no Qt here (docs/architecture.md, layers).
 fourveo_add_library(math
     SOURCES
         src/transform.cpp

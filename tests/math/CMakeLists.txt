@@ -1,4 +1,4 @@
-# Math conventions (DESIGN.md "Conventions that are fixed"): each test pins some of them.
+# Math conventions (docs/conventions.md): each test pins some of them.
 set(FOURVEO_MATH_TEST_LIBS fourveo_math)
 fourveo_add_test(math_vector4 SOURCES test_math_vector4.cpp LIBS ${FOURVEO_MATH_TEST_LIBS} LABELS math)
 fourveo_add_test(math_rotations SOURCES test_math_rotations.cpp LIBS ${FOURVEO_MATH_TEST_LIBS} LABELS math)

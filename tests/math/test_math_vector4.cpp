@@ -1,4 +1,5 @@
-// Pins the sign of cross4 (DESIGN.md): x·n = det[a, b, c, x] for every x, so det[a, b, c, n] > 0.
+// Pins the sign of cross4 (docs/conventions.md): x·n = det[a, b, c, x] for every x, so
+// det[a, b, c, n] > 0.
 #include "math_test_util.h"
 
 #include <fourveo/math/vector4.h>

@@ -1,6 +1,6 @@
 #pragma once
 // Hand-built closed boundaries for the mesh tests. The winding is chosen combinatorially from
-// DESIGN.md (never from a computed normal), so the tests can check normals and volumes against it.
+// docs/conventions.md (never from a computed normal), so tests check normals and volumes by it.
 #include <fourveo/mesh/tetmesh4.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Pins the DESIGN.md winding: outward normals of the tesseract and its 4-volume.
+// Pins the winding of docs/conventions.md: outward normals of the tesseract and its 4-volume.
 #include "mesh_builders.h"
 
 #include <fourveo/mesh/validate.h>

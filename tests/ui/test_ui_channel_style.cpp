@@ -1,5 +1,5 @@
-// Channel labels and colours: the DESIGN.md axis and plane colours, and labels that match the
-// document's English ones until a translation replaces them.
+// Channel labels and colours: the axis and plane colours of docs/architecture.md, and labels that
+// match the document's English ones until a translation replaces them.
 #include <fourveo/ui/channel_style.h>
 
 #include <QtTest>

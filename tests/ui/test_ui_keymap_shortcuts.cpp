@@ -1,5 +1,5 @@
-// The shortcut tables of the two keymap presets: DESIGN.md's Maya keys, Blender's own, no key
-// used twice within a preset, and none of the keys the viewports keep for themselves.
+// The shortcut tables of the two keymap presets: the Maya keys of docs/architecture.md, Blender's
+// own, no key used twice within a preset, and none of the keys the viewports keep for themselves.
 #include <fourveo/ui/keymap_shortcuts.h>
 
 #include <QSet>

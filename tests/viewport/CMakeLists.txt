@@ -1,5 +1,5 @@
-# libs/viewport under a real GL context: run under xvfb-run (./studio.sh test does), with the
-# OpenGL renderer (the RHI one crashes on Xvfb with Qt 6.4, DESIGN.md). Label gl.
+# libs/viewport under a real GL context: run under xvfb-run (./studio.sh test does), with the OpenGL
+# renderer (the RHI one crashes on Xvfb with Qt 6.4, docs/architecture.md). Label gl.
 fourveo_add_test(viewport_render
     SOURCES test_viewport_render.cpp
     LIBS fourveo_viewport fourveo_shapes_core Qt6::Widgets

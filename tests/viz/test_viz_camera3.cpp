@@ -1,6 +1,6 @@
 // The viewport's 3D orbit camera and its navigation: matrices, pixel rays and screen positions
-// agree; tumble, track and dolly do what their names say; framing puts a box inside the view;
-// the Maya and Blender keymaps bind what DESIGN.md lists.
+// agree; tumble, track and dolly do what their names say; framing puts a box inside the view; the
+// Maya and Blender keymaps bind what docs/architecture.md lists.
 #include <fourveo/viz/camera3.h>
 #include <fourveo/viz/navigation.h>
 

@@ -69,7 +69,7 @@ QString demoScene() {
 } // namespace
 
 int main(int argc, char **argv) {
-    // Qt 6.4's default RHI renderer crashes on Xvfb's software GL (DESIGN.md).
+    // Qt 6.4's default RHI renderer crashes on Xvfb's software GL (docs/architecture.md).
     if (qEnvironmentVariableIsEmpty("QT3D_RENDERER"))
         qputenv("QT3D_RENDERER", "opengl");
     if (asksOnlyForHelpOrVersion(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))

@@ -495,7 +495,8 @@ void MainWindow::buildAnimateMenu() {
             statusBar()->showMessage(fromStd(error));
     });
     animate->addSeparator();
-    // Playback, with the DESIGN.md keys (they work while a viewport has the focus too).
+    // Playback, with the studio's keys (docs/architecture.md; they work while a viewport has the
+    // focus too).
     QAction *play = m_timeline->playAction();
     m_keyed[int(ui::StudioAction::Play)] = play;
     m_keyed[int(ui::StudioAction::StepBack)] = m_timeline->stepBackAction();

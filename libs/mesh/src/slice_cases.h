@@ -43,7 +43,7 @@ constexpr long long det3(long long a0, long long a1, long long a2, long long b0,
     return a0 * (b1 * c2 - b2 * c1) - b0 * (a1 * c2 - a2 * c1) + c0 * (a1 * b2 - a2 * b1);
 }
 
-/// cross4 in integers: n with x·n = det[a, b, c, x] (DESIGN.md).
+/// cross4 in integers: n with x·n = det[a, b, c, x] (docs/conventions.md).
 constexpr I4 cross4i(const I4 &a, const I4 &b, const I4 &c) {
     I4 n{};
     for (int i = 0; i < 4; ++i) {

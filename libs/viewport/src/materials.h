@@ -1,6 +1,6 @@
 #pragma once
 // The few shader effects every viewport draws with, and per-entity materials on them. Shaders are
-// GLSL 3.30 core (Qt3D's OpenGL renderer, DESIGN.md: QT3D_RENDERER=opengl).
+// GLSL 3.30 core (Qt3D's OpenGL renderer, docs/architecture.md: QT3D_RENDERER=opengl).
 //
 // Vertex colours come from the viz render buffers (the object colour, depth-cued for projections);
 // a material's `tint` (alpha > 0) replaces them (markers, handle tips), and `highlight` in [0, 1]

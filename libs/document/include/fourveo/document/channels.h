@@ -18,7 +18,7 @@ enum class Channel : std::uint8_t {
     Rxw,
     Ryz,
     Ryw,
-    Rzw, ///< plane rotations, degrees, rotate order as in DESIGN.md
+    Rzw, ///< plane rotations, degrees, rotate order as in docs/conventions.md
     Sx,
     Sy,
     Sz,

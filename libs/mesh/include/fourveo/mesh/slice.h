@@ -2,12 +2,12 @@
 // Cross-sections (paper section 3): the 3D slice of a 4D boundary mesh by the hyperplane
 // view w = W, as a welded, watertight, outward-oriented triangle mesh.
 //
-// Tie rule (DESIGN.md): a vertex with view w ≥ W counts as above. Each tetrahedron falls into one
-// of 16 sign cases; a face shared by two tetrahedra is cut the same way from both sides, so the
-// slice stays watertight even when vertices lie exactly on the hyperplane. A cut exactly at a
-// vertex is that vertex (one output vertex however many edges reach it), so the slice is welded
-// there too. Consequence: slicing the tesseract [−1, 1]⁴ at w = 1 gives its top cell, the cube
-// (8 vertices, 12 triangles); at w = −1 every vertex counts as above and the slice is empty.
+// Tie rule (docs/conventions.md): a vertex with view w ≥ W counts as above. Each tetrahedron falls
+// into one of 16 sign cases; a face shared by two tetrahedra is cut the same way from both sides,
+// so the slice stays watertight even when vertices lie exactly on the hyperplane. A cut exactly at
+// a vertex is that vertex (one output vertex however many edges reach it), so the slice is welded
+// there too. Consequence: slicing the tesseract [−1, 1]⁴ at w = 1 gives its top cell, the cube (8
+// vertices, 12 triangles); at w = −1 every vertex counts as above and the slice is empty.
 //
 // Output order: vertices and triangles come in the prepared mesh's order (chunk by chunk, by first
 // appearance), so the same input gives the same output whatever the thread count.

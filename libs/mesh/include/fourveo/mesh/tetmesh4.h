@@ -1,9 +1,9 @@
 #pragma once
 // TetMesh4: the boundary of a 4D solid as tetrahedra, in flat arrays (paper section 2.2).
 //
-// Winding (DESIGN.md): a tetrahedron lists v0 (apex) then v1, v2, v3; its outward normal is
-// cross4(v1 − v0, v2 − v0, v3 − v0). A closed, outward boundary has 4-volume
-// (1/24)·Σ det[v1 − v0, v2 − v0, v3 − v0, v0] > 0.
+// Winding (docs/conventions.md): a tetrahedron lists v0 (apex) then v1, v2, v3; its outward normal
+// is cross4(v1 − v0, v2 − v0, v3 − v0). A closed, outward boundary has 4-volume (1/24)·Σ det[v1 −
+// v0, v2 − v0, v3 − v0, v0] > 0.
 #include <fourveo/math/types.h>
 
 #include <array>

@@ -12,8 +12,8 @@ namespace fourveo::ui {
 /// translation covers them; the document's own labels stay untranslated for files and the CLI.
 QString channelLabel(doc::Channel channel);
 
-/// The DESIGN.md colours: translate and scale x red, y green, z blue, w yellow; rotation planes
-/// yz red, xz green, xy blue, xw yellow, zw cyan, yw magenta; shear like the rotation plane it
+/// The studio's colours (docs/architecture.md): translate and scale x red, y green, z blue, w
+/// yellow; planes yz red, xz green, xy blue, xw yellow, zw cyan, yw magenta; shear as the plane it
 /// shares axes with; colour channels their own colour; the rest a neutral grey.
 QColor channelColor(doc::Channel channel);
 

@@ -1,8 +1,8 @@
 #pragma once
 // The timeline dock: the time slider with the current-frame field and Maya's playback buttons on
-// one row, the range fields, the frame rate and the loop toggle on the next. The actions carry
-// the DESIGN.md shortcuts in their tooltips but no shortcuts: the main window owns those and
-// puts these actions in its menus.
+// one row, the range fields, the frame rate and the loop toggle on the next. The actions carry the
+// studio's shortcuts (docs/architecture.md) in their tooltips but no shortcuts: the main window
+// owns those and puts these actions in its menus.
 #include <QWidget>
 
 class QAction;

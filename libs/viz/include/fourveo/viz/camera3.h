@@ -1,6 +1,6 @@
 #pragma once
 // The 3D orbit camera of one viewport: it looks at the 3D world (view space of the 4D camera,
-// DESIGN.md) from outside. Independent of the scene's 4D camera; each viewport has its own.
+// docs/conventions.md) from outside. Independent of the scene's 4D camera; one per viewport.
 //
 // Conventions: world Y is up. The camera orbits `target` at `distance`; yaw turns about world +y,
 // pitch lifts the eye above the target. yaw = pitch = 0 puts the eye on +z looking along −z.

@@ -1,7 +1,7 @@
 #pragma once
-// Projected markers (paper section 4.2, DESIGN.md): a small sphere at a 4D shape's centroid,
-// projected parallel to the 3D world (the hyperplane view w = 0), so the artist sees where a
-// shape is even when it does not cross the hyperplane.
+// Projected markers (paper section 4.2, docs/architecture.md): a small sphere at a 4D shape's
+// centroid, projected parallel to the 3D world (the hyperplane view w = 0), so the artist sees
+// where a shape is even when it does not cross the hyperplane.
 #include <fourveo/document/evaluate.h>
 
 #include <fourveo/math/types.h>

@@ -1,8 +1,8 @@
 #pragma once
-// 3D navigation of a viewport's Camera3 (DESIGN.md, "The studio, as a Maya user expects it"):
-// tumble, track and dolly as free functions on the camera, framing a box or a sphere (F frame
-// selected, A frame all), and the keymap presets as data: which mouse button and modifiers do
-// what. Qt's enums come from QtCore's qnamespace.h only (no Widgets).
+// 3D navigation of a viewport's Camera3 (docs/architecture.md, "The studio's conventions"): tumble,
+// track and dolly as free functions on the camera, framing a box or a sphere (F frame selected, A
+// frame all), and the keymap presets as data: which mouse button and modifiers do what. Qt's enums
+// come from QtCore's qnamespace.h only (no Widgets).
 #include <fourveo/viz/camera3.h>
 #include <fourveo/viz/frame_geometry.h>
 

@@ -1,0 +1,26 @@
+# cmake -DSOURCE_DIR=... -DBUILD_DIR=... -P this
+# Runs tools/check-layers.py on a copy of docs/architecture.md whose libs/document row does not
+# list QtGui, and expects it to report the document's Qt Gui include and link.
+file(READ "${SOURCE_DIR}/docs/architecture.md" table)
+string(REPLACE "| `libs/document` | `fourveo_document` | `fourveo_mesh`, `fourveo_anim`, QtCore, QtGui |"
+               "| `libs/document` | `fourveo_document` | `fourveo_mesh`, `fourveo_anim`, QtCore |"
+               changed "${table}")
+if(changed STREQUAL table)
+    message(FATAL_ERROR "docs/architecture.md has no libs/document row listing QtGui to take away")
+endif()
+set(copy "${BUILD_DIR}/tests/architecture/architecture-without-gui-in-document.md")
+file(WRITE "${copy}" "${changed}")
+execute_process(
+    COMMAND "${SOURCE_DIR}/tools/check-layers.py" --source "${SOURCE_DIR}" --build "${BUILD_DIR}"
+            --table "${copy}"
+    RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(result EQUAL 0)
+    message(FATAL_ERROR "the check passed with QtGui taken from the document's row")
+endif()
+if(NOT err MATCHES "libs/document/[^:]+:[0-9]+: includes <QUndoStack> \\(QtGui\\)")
+    message(FATAL_ERROR "the check did not report the document's QUndoStack include")
+endif()
+if(NOT err MATCHES "fourveo_document links QtGui")
+    message(FATAL_ERROR "the check did not report the document's link to Qt Gui")
+endif()

@@ -44,10 +44,15 @@ function(fourveo_add_library name)
     endif()
 endfunction()
 
-# fourveo_add_test(<name> SOURCES ... LIBS ... [LABELS ...])
-# A QtTest executable registered with CTest; tests run from the build tree.
+# fourveo_add_test(<name> SOURCES ... LIBS ... [LABELS ...] [TIMEOUT <seconds>])
+# A QtTest executable registered with CTest; tests run from the build tree. Every test has a
+# time limit (default 300 s, twenty times the slowest test today) so a hung test fails instead
+# of stopping the run.
 function(fourveo_add_test name)
-    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+    cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+    if(NOT ARG_TIMEOUT)
+        set(ARG_TIMEOUT 300)
+    endif()
     set(target test_${name})
     add_executable(${target} ${ARG_SOURCES})
     target_link_libraries(${target} PRIVATE Qt6::Test ${ARG_LIBS})
@@ -59,5 +64,6 @@ function(fourveo_add_test name)
     add_test(NAME ${name} COMMAND ${target})
     set_tests_properties(${name} PROPERTIES
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
-        LABELS "${ARG_LABELS}")
+        LABELS "${ARG_LABELS}"
+        TIMEOUT ${ARG_TIMEOUT})
 endfunction()

@@ -19,13 +19,25 @@ struct Run {
     QString err;
 };
 
+/// Runs fourveo-cli. A run that does not start, crashes or outlives `timeoutMs` (it is then
+/// killed) has exit code -1 and says so in `err`, so no check can take it for a success.
 inline Run cli(const QStringList &args, int timeoutMs = 120000) {
     QProcess p;
     p.start(QStringLiteral(FOURVEO_CLI_PATH), args);
-    p.waitForFinished(timeoutMs);
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+    const bool finished = p.waitForFinished(timeoutMs);
+    if (!finished) {
+        p.kill();
+        p.waitForFinished(5000);
+    }
+    Run run{finished && p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
             QString::fromUtf8(p.readAllStandardOutput()),
             QString::fromUtf8(p.readAllStandardError())};
+    if (!finished)
+        run.err += QStringLiteral("\n[cli_test_util: fourveo-cli %1 did not finish in %2 ms: %3]")
+                       .arg(args.join(QLatin1Char(' ')))
+                       .arg(timeoutMs)
+                       .arg(p.errorString());
+    return run;
 }
 
 inline QByteArray readAll(const QString &path) {

@@ -4,6 +4,8 @@
 // saying why.
 #include "trimesh_measure.h"
 
+#include "solid_check.h"
+
 #include <fourveo/mesh/slice.h>
 #include <fourveo/mesh/validate.h>
 #include <fourveo/modelling/operators.h>
@@ -166,24 +168,6 @@ std::string refusal(const char *op, const TriMesh3 &surface,
     return error;
 }
 
-// Closed, oriented, outward, no flat tetrahedra, and the 4-volume within `tolerance` (relative).
-void verifySolid(const TetMesh4 &mesh, double volume, double tolerance = 1e-12) {
-    const MeshReport r = validateMesh(mesh);
-    QVERIFY2(r.valid(),
-             qPrintable(QStringLiteral("closed %1 (%2 boundary, %3 non-manifold), oriented %4, "
-                                       "degenerate %5, volume %6")
-                            .arg(r.closed)
-                            .arg(r.boundaryFaces)
-                            .arg(r.nonManifoldFaces)
-                            .arg(r.oriented)
-                            .arg(r.degenerateTets)
-                            .arg(r.volume)));
-    if (std::abs(r.volume - volume) > tolerance * volume)
-        QFAIL(qPrintable(QStringLiteral("4-volume %1, expected %2")
-                             .arg(r.volume, 0, 'g', 17)
-                             .arg(volume, 0, 'g', 17)));
-}
-
 void verifySlice(const TetMesh4 &mesh, double w, double volume, double tolerance = 1e-12) {
     SliceOptions options;
     options.w = w;
@@ -263,7 +247,7 @@ private slots:
 
     void prismOfTheCubeIsTheTesseract() {
         const TetMesh4 mesh = apply("prism", cube(), {{"height", "2"}});
-        verifySolid(mesh, 16.0);
+        FOURVEO_VERIFY_SOLID(mesh, 16.0);
         const MeshReport r = validateMesh(mesh);
         QCOMPARE(r.boundsMin, Vec4(-1, -1, -1, -1));
         QCOMPARE(r.boundsMax, Vec4(1, 1, 1, 1));
@@ -284,7 +268,7 @@ private slots:
         const TriMesh3 sphere = icosphere(1.0, Vec3(0.5, 0, 0));
         const double v3 = volume3(sphere);
         const TetMesh4 mesh = apply("prism", sphere, {{"height", "1.5"}, {"centred", "off"}});
-        verifySolid(mesh, v3 * 1.5);
+        FOURVEO_VERIFY_SOLID(mesh, v3 * 1.5);
         const MeshReport r = validateMesh(mesh);
         QCOMPARE(r.boundsMin.w(), 0.0);
         QCOMPARE(r.boundsMax.w(), 1.5);
@@ -322,10 +306,10 @@ private slots:
         const TriMesh3 l = longL();
         QCOMPARE(volume3(l), 9.0);
         const TetMesh4 mesh = apply("prism", l, {{"height", "2"}});
-        verifySolid(mesh, 18.0);
+        FOURVEO_VERIFY_SOLID(mesh, 18.0);
         verifySlice(mesh, 0.5, 9.0);
         const TetMesh4 cone = apply("pyramid", l, {{"height", "2"}});
-        verifySolid(cone, 9.0 * 2.0 / 4.0);
+        FOURVEO_VERIFY_SOLID(cone, 9.0 * 2.0 / 4.0);
         // Three arms along x, y and z: the centroid (1.27, 1.27, 1.27) is outside the kernel.
         std::vector<Voxel> cells{{0, 0, 0}};
         for (int i = 1; i < 5; ++i) {
@@ -335,7 +319,7 @@ private slots:
         }
         const TriMesh3 tripod = voxels(cells, 0.5, Vec3(-3, 1, 2));
         QCOMPARE(volume3(tripod), 13.0 / 8.0);
-        verifySolid(apply("prism", flipped(tripod), {{"height", "0.5"}}), 13.0 / 16.0);
+        FOURVEO_VERIFY_SOLID(apply("prism", flipped(tripod), {{"height", "0.5"}}), 13.0 / 16.0);
     }
 
     void prismOfSpikyStarShapedSolids() {
@@ -361,8 +345,8 @@ private slots:
                     break;
                 }
             }
-            verifySolid(apply("prism", spiky, {{"height", "0.7"}}), 0.7 * v3, 1e-11);
-            verifySolid(apply("pyramid", spiky, {{"height", "0.7"}}), 0.7 * v3 / 4.0, 1e-11);
+            FOURVEO_VERIFY_SOLID(apply("prism", spiky, {{"height", "0.7"}}), 0.7 * v3, 1e-11);
+            FOURVEO_VERIFY_SOLID(apply("pyramid", spiky, {{"height", "0.7"}}), 0.7 * v3 / 4.0, 1e-11);
         }
         QVERIFY2(centroidOutside >= 10, qPrintable(QString::number(centroidOutside)));
     }
@@ -375,10 +359,10 @@ private slots:
             two.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
         two.positions.insert(two.positions.end(), right.positions.begin(), right.positions.end());
         const TetMesh4 mesh = apply("prism", two, {{"height", "2"}});
-        verifySolid(mesh, 32.0);
+        FOURVEO_VERIFY_SOLID(mesh, 32.0);
         QCOMPARE(mesh.cellCount(), std::size_t(16)); // two tesseracts' cells
         verifySlice(mesh, 0.5, 16.0);
-        verifySolid(apply("pyramid", two, {{"height", "2"}}), 8.0);
+        FOURVEO_VERIFY_SOLID(apply("pyramid", two, {{"height", "2"}}), 8.0);
     }
 
     void hollowSolidIsRefusedByTheCapsAndSpunWhole() {
@@ -394,7 +378,7 @@ private slots:
         QVERIFY2(contains(error, "piece 2 of 2 (at (-0.5, -0.5, 2.5)) faces inward"),
                  error.c_str());
         // Spin needs no cap: 2π·3·7 with 16-gons.
-        verifySolid(apply("spin", hollow, {{"segments", "16"}}), 42.0 * kPi * polygonFactor(16));
+        FOURVEO_VERIFY_SOLID(apply("spin", hollow, {{"segments", "16"}}), 42.0 * kPi * polygonFactor(16));
     }
 
     void prismAndPyramidRefuseASolidThatIsNotStarShaped() {
@@ -410,7 +394,7 @@ private slots:
 
     void pyramidHasAQuarterOfVolumeTimesHeight() {
         const TetMesh4 mesh = apply("pyramid", cube(), {{"height", "2"}});
-        verifySolid(mesh, 8.0 * 2.0 / 4.0);
+        FOURVEO_VERIFY_SOLID(mesh, 8.0 * 2.0 / 4.0);
         QCOMPARE(mesh.cellCount(), std::size_t(7));      // the base and the six faces' cones
         QCOMPARE(mesh.polylineCount(), std::size_t(20)); // 12 at the base, 8 to the apex
         // At w = t·h the slice is the cube shrunk toward the apex by 1 − t.
@@ -422,7 +406,7 @@ private slots:
         const TetMesh4 leaning =
             apply("pyramid", sphere,
                   {{"height", "3"}, {"apex_x", "2"}, {"apex_y", "-0.5"}, {"apex_z", "0.25"}});
-        verifySolid(leaning, v3 * 3.0 / 4.0);
+        FOURVEO_VERIFY_SOLID(leaning, v3 * 3.0 / 4.0);
         QCOMPARE(validateMesh(leaning).boundsMax.x(), 2.0); // the apex, beside the ball
         verifySlice(leaning, 1.5, v3 / 8.0, 1e-11);
     }
@@ -432,7 +416,7 @@ private slots:
         // 2π·2·8 = 32π, with the circles as regular n-gons.
         const int n = 64;
         const TetMesh4 mesh = apply("spin", cube(Vec3(0, 0, 2)), {{"segments", std::to_string(n)}});
-        verifySolid(mesh, 32.0 * kPi * polygonFactor(n));
+        FOURVEO_VERIFY_SOLID(mesh, 32.0 * kPi * polygonFactor(n));
         QVERIFY(std::abs(validateMesh(mesh).volume - 32 * kPi) < 32 * kPi * 2e-3);
         QCOMPARE(mesh.polylineCount(), std::size_t(8)); // the corners' circles, closed
         for (std::size_t i = 0; i < mesh.polylineCount(); ++i) {
@@ -444,23 +428,23 @@ private slots:
         verifySlice(mesh, 0.0, 16.0, 1e-12);
 
         // The same around the other planes (a cube at distance along x, then along y).
-        verifySolid(apply("spin", cube(Vec3(-2, 0, 0)), {{"plane", "yz"}, {"segments", "12"}}),
+        FOURVEO_VERIFY_SOLID(apply("spin", cube(Vec3(-2, 0, 0)), {{"plane", "yz"}, {"segments", "12"}}),
                     32.0 * kPi * polygonFactor(12));
-        verifySolid(apply("spin", cube(Vec3(0, 3, 0)), {{"plane", "zx"}, {"segments", "12"}}),
+        FOURVEO_VERIFY_SOLID(apply("spin", cube(Vec3(0, 3, 0)), {{"plane", "zx"}, {"segments", "12"}}),
                     48.0 * kPi * polygonFactor(12));
     }
 
     void spinTakesATorusAndAFlippedInput() {
         // The ring at z ∈ [1, 2]: centroid distance 1.5, volume 8.
         const int n = 48;
-        verifySolid(apply("spin", flipped(voxelRing(Vec3(-1.5, -1.5, 1))),
+        FOURVEO_VERIFY_SOLID(apply("spin", flipped(voxelRing(Vec3(-1.5, -1.5, 1))),
                           {{"segments", std::to_string(n)}}),
                     2 * kPi * 1.5 * 8 * polygonFactor(n));
         // A round torus lifted to z ∈ [0.5, 1.5]: 2π·1·V3, approximately.
         TriMesh3 t = torus(2.0, 0.5);
         for (Vec3 &p : t.positions)
             p.z() += 1.0;
-        verifySolid(apply("spin", t, {{"segments", "32"}}),
+        FOURVEO_VERIFY_SOLID(apply("spin", t, {{"segments", "32"}}),
                     2 * kPi * 1.0 * volume3(t) * polygonFactor(32), 1e-11);
         const std::string error = refusal("spin", t, {{"plane", "yz"}});
         QVERIFY2(contains(error, "crosses the yz plane"), error.c_str());
@@ -471,7 +455,7 @@ private slots:
         // the result is the square × a disc of radius 2 (a cubinder), 4·π·4 = 16π.
         const int n = 32;
         const TetMesh4 mesh = apply("spin", cube(Vec3(0, 0, 1)), {{"segments", std::to_string(n)}});
-        verifySolid(mesh, 16.0 * kPi * polygonFactor(n));
+        FOURVEO_VERIFY_SOLID(mesh, 16.0 * kPi * polygonFactor(n));
         QCOMPARE(mesh.polylineCount(), std::size_t(4)); // only the corners off the plane
         verifySlice(mesh, 0.0, 16.0, 1e-12);
         // A sphere touching the plane at one vertex (its (0, 0, −1)) works too: 2π·1·V3.
@@ -479,7 +463,7 @@ private slots:
         QVERIFY(std::any_of(ball.positions.begin(), ball.positions.end(),
                             [](const Vec3 &p) { return p.z() == 0.0; }));
         const double v3 = volume3(ball);
-        verifySolid(apply("spin", ball, {{"segments", "64"}}), 2 * kPi * v3 * polygonFactor(64),
+        FOURVEO_VERIFY_SOLID(apply("spin", ball, {{"segments", "64"}}), 2 * kPi * v3 * polygonFactor(64),
                     1e-11);
     }
 
@@ -494,7 +478,7 @@ private slots:
         const int n = 40;
         const TetMesh4 mesh =
             apply("circle_product", cube(), {{"radius", "3"}, {"segments", std::to_string(n)}});
-        verifySolid(mesh, 48.0 * kPi * polygonFactor(n));
+        FOURVEO_VERIFY_SOLID(mesh, 48.0 * kPi * polygonFactor(n));
         const MeshReport r = validateMesh(mesh);
         QCOMPARE(r.boundsMin.z(), -4.0); // centred on the cube
         QCOMPARE(r.boundsMax.z(), 4.0);
@@ -504,11 +488,11 @@ private slots:
         const double v3 = volume3(ball);
         const TetMesh4 spheritorus =
             apply("circle_product", ball, {{"radius", "2.5"}, {"plane", "zx"}, {"segments", "64"}});
-        verifySolid(spheritorus, 2 * kPi * 2.5 * v3 * polygonFactor(64), 1e-11);
+        FOURVEO_VERIFY_SOLID(spheritorus, 2 * kPi * 2.5 * v3 * polygonFactor(64), 1e-11);
         verifySlice(spheritorus, 0.0, 2 * v3, 1e-9);
         // The torus (not star-shaped) × a circle.
         const TriMesh3 t = torus(2.0, 0.5);
-        verifySolid(apply("circle_product", t, {{"radius", "1"}, {"segments", "24"}}),
+        FOURVEO_VERIFY_SOLID(apply("circle_product", t, {{"radius", "1"}, {"segments", "24"}}),
                     2 * kPi * 1.0 * volume3(t) * polygonFactor(24), 1e-11);
     }
 
@@ -587,15 +571,15 @@ private slots:
         back.positions = s.positions;
         back.triangles = s.triangles;
         QCOMPARE(volume3(back), 8.0);
-        verifySolid(apply("prism", flipped(cube()), {{"height", "2"}}), 16.0);
-        verifySolid(apply("pyramid", flipped(icosphere()), {{"height", "1"}}),
+        FOURVEO_VERIFY_SOLID(apply("prism", flipped(cube()), {{"height", "2"}}), 16.0);
+        FOURVEO_VERIFY_SOLID(apply("pyramid", flipped(icosphere()), {{"height", "1"}}),
                     volume3(icosphere()) / 4.0);
     }
 
     void duplicatedPositionsAreWelded() {
         const TetMesh4 welded = apply("prism", cube(), {{"height", "2"}});
         const TetMesh4 split = apply("prism", unwelded(cube()), {{"height", "2"}});
-        verifySolid(split, 16.0);
+        FOURVEO_VERIFY_SOLID(split, 16.0);
         QCOMPARE(split.vertexCount(), welded.vertexCount());
         QCOMPARE(split.tetCount(), welded.tetCount());
     }

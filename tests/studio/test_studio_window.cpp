@@ -30,6 +30,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
@@ -45,6 +46,7 @@
 #include <QtTest>
 
 #include <functional>
+#include <memory>
 
 using namespace fourveo;
 
@@ -71,18 +73,40 @@ QAction *menuAction(QMainWindow &window, const QString &menu, const QString &ite
     return prefixed;
 }
 
-/// Answers the next modal dialog with `answer` once it is up (the way a user clicks it).
-void whenModal(std::function<void(QWidget *)> answer) {
-    auto *timer = new QTimer;
+/// Answers the next modal dialog with `answer` once it is up (the way a user clicks it), for as
+/// long as the returned timer lives. It never lets a test hang: when no dialog comes up within
+/// `deadlineMs`, or the answered one is still open then (a check in `answer` failed before it
+/// closed the dialog), the test fails and the dialog is closed.
+[[nodiscard]] std::unique_ptr<QTimer> whenModal(std::function<void(QWidget *)> answer,
+                                                int deadlineMs = 30000) {
+    auto timer = std::make_unique<QTimer>();
     timer->setInterval(20);
-    QObject::connect(timer, &QTimer::timeout, [timer, answer] {
-        if (QWidget *modal = QApplication::activeModalWidget()) {
-            timer->stop();
-            timer->deleteLater();
+    QTimer *poll = timer.get();
+    auto answered = std::make_shared<bool>(false);
+    QElapsedTimer clock;
+    clock.start();
+    QObject::connect(poll, &QTimer::timeout, [poll, answer, answered, clock, deadlineMs] {
+        QWidget *modal = QApplication::activeModalWidget();
+        if (!*answered && modal) {
+            *answered = true;
             answer(modal);
+            return;
+        }
+        if (*answered && !modal) {
+            poll->stop(); // answered and closed
+            return;
+        }
+        if (clock.elapsed() > deadlineMs) {
+            poll->stop();
+            if (modal)
+                modal->close();
+            QTest::qFail(*answered ? "the answered modal dialog was still open at the deadline"
+                                   : "no modal dialog came up before the deadline",
+                         __FILE__, __LINE__);
         }
     });
-    timer->start();
+    poll->start();
+    return timer;
 }
 
 } // namespace
@@ -293,7 +317,7 @@ private slots:
             f.write("this is not a 4DO file\n1 2 3\n");
         }
         QString shown;
-        whenModal([&shown](QWidget *modal) {
+        const auto answering = whenModal([&shown](QWidget *modal) {
             auto *box = qobject_cast<QMessageBox *>(modal);
             shown = box ? box->text() : QString();
             modal->close();
@@ -310,7 +334,7 @@ private slots:
         menuAction(*m_window, "Create", "Hypercube")->trigger();
         const QString folder = m_dir->filePath("out");
         bool finished = false;
-        whenModal([&](QWidget *modal) {
+        const auto answering = whenModal([&](QWidget *modal) {
             auto *dialog = qobject_cast<ui::ExportDialog *>(modal);
             QVERIFY(dialog);
             dialog->patternEdit()->setText(folder + "/cube.####.obj");
@@ -332,7 +356,7 @@ private slots:
         int rows = -1;
         QString title;
         QString formatsStatus;
-        whenModal([&](QWidget *modal) {
+        const auto answering = whenModal([&](QWidget *modal) {
             auto *dialog = qobject_cast<ui::PluginManagerDialog *>(modal);
             QVERIFY(dialog);
             title = dialog->windowTitle();
@@ -366,7 +390,7 @@ private slots:
         sidecar.write(R"({"original":"","savedAt":"2026-12-12T10:00:00"})");
         sidecar.close();
         m_session->newScene();         // the next start: an empty studio
-        whenModal([](QWidget *modal) { // the next start offers it
+        const auto answering = whenModal([](QWidget *modal) { // the next start offers it
             QVERIFY(modal->isVisible());
             auto *box = qobject_cast<QMessageBox *>(modal);
             QVERIFY(box && box->text().contains("autosaved"));

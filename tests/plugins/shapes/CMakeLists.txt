@@ -3,6 +3,7 @@ fourveo_add_test(shapes_generators
     SOURCES test_shapes_generators.cpp
     LIBS fourveo_shapes_core fourveo_mesh
     LABELS shapes)
+target_include_directories(test_shapes_generators PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesh)
 
 # The plugin module, loaded through the SDK's registry from the build tree's plugin folder.
 fourveo_add_test(shapes_plugin

@@ -1,5 +1,7 @@
 // The shape generators: every shape is a closed, consistently oriented, outward boundary without
 // degenerate tetrahedra, with its analytic 4-volume, feature edges and cells.
+#include "solid_check.h"
+
 #include <fourveo/math/vector4.h>
 #include <fourveo/mesh/validate.h>
 #include <fourveo/shapes/shapes.h>
@@ -13,25 +15,6 @@
 using namespace fourveo;
 
 namespace {
-
-// The mesh is a valid solid (closed, oriented, outward, no degenerate or invalid tetrahedra)
-// whose 4-volume matches `volume` to a relative `tolerance`.
-void verifySolid(const TetMesh4 &mesh, double volume, double tolerance = 1e-12) {
-    const MeshReport r = validateMesh(mesh);
-    QVERIFY(r.closed);
-    QCOMPARE(r.boundaryFaces, std::size_t(0));
-    QCOMPARE(r.nonManifoldFaces, std::size_t(0));
-    QVERIFY(r.oriented);
-    QCOMPARE(r.misorientedFaces, std::size_t(0));
-    QVERIFY(r.outward);
-    QCOMPARE(r.degenerateTets, std::size_t(0));
-    QCOMPARE(r.invalidIndices, std::size_t(0));
-    QVERIFY(r.valid());
-    if (std::abs(r.volume - volume) > tolerance * volume)
-        QFAIL(qPrintable(QStringLiteral("4-volume %1, expected %2")
-                             .arg(r.volume, 0, 'g', 17)
-                             .arg(volume, 0, 'g', 17)));
-}
 
 // Every tetrahedron belongs to exactly one cell; `cells` cells of `tetsPerCell` tetrahedra
 // (0: any number).
@@ -79,13 +62,13 @@ private slots:
         const TetMesh4 mesh = shapes::makeHypercube(2.0);
         QCOMPARE(mesh.vertexCount(), std::size_t(16));
         QCOMPARE(mesh.tetCount(), std::size_t(48));
-        verifySolid(mesh, 16.0);
+        FOURVEO_VERIFY_SOLID(mesh, 16.0);
         for (const Vec4 &p : mesh.positions)
             QCOMPARE(p.cwiseAbs(), Vec4(1, 1, 1, 1));
     }
     void hypercubeVolumeScalesWithSizeToTheFourth() {
-        verifySolid(shapes::makeHypercube(0.5), 0.0625);
-        verifySolid(shapes::makeHypercube(3.0), 81.0);
+        FOURVEO_VERIFY_SOLID(shapes::makeHypercube(0.5), 0.0625);
+        FOURVEO_VERIFY_SOLID(shapes::makeHypercube(3.0), 81.0);
     }
     void hypercubeHasEightCubicCellsAndThirtyTwoEdges() {
         const TetMesh4 mesh = shapes::makeHypercube(2.0);
@@ -93,7 +76,7 @@ private slots:
         verifyEdges(mesh, 32, 2.0);
     }
     void hypercubeTetNormalsAreTheAxisOfTheirCell() {
-        // Pinned convention (DESIGN.md): the cell at w = +1 has normal +w, and so on per axis.
+        // Pinned (docs/conventions.md): the cell at w = +1 has normal +w, and so on per axis.
         const TetMesh4 mesh = shapes::makeHypercube(2.0);
         std::array<int, 8> perCell{};
         for (std::size_t t = 0; t < mesh.tetCount(); ++t) {
@@ -210,7 +193,7 @@ private slots:
             QCOMPARE(mesh.tetCount(), std::size_t(5));
             // Regular 5-cell with circumradius r: edge a = r·√(5/2), volume √5/96·a⁴.
             const double a = r * std::sqrt(2.5);
-            verifySolid(mesh, std::sqrt(5.0) / 96.0 * a * a * a * a, 1e-12);
+            FOURVEO_VERIFY_SOLID(mesh, std::sqrt(5.0) / 96.0 * a * a * a * a, 1e-12);
             verifyCells(mesh, 5, 1);
             verifyEdges(mesh, 10, a);
             for (const Vec4 &p : mesh.positions)
@@ -222,7 +205,7 @@ private slots:
             const TetMesh4 mesh = shapes::makeHexadecachoron(r);
             QCOMPARE(mesh.vertexCount(), std::size_t(8));
             QCOMPARE(mesh.tetCount(), std::size_t(16));
-            verifySolid(mesh, 2.0 / 3.0 * r * r * r * r);
+            FOURVEO_VERIFY_SOLID(mesh, 2.0 / 3.0 * r * r * r * r);
             verifyCells(mesh, 16, 1);
             verifyEdges(mesh, 24, std::sqrt(2.0) * r);
             for (const Vec4 &p : mesh.positions)
@@ -233,7 +216,7 @@ private slots:
         for (double scale : {1.0, 0.5}) {
             const TetMesh4 mesh = shapes::makeIcositetrachoron(scale);
             QCOMPARE(mesh.vertexCount(), std::size_t(24));
-            verifySolid(mesh, 8.0 * scale * scale * scale * scale);
+            FOURVEO_VERIFY_SOLID(mesh, 8.0 * scale * scale * scale * scale);
             // Each octahedron is pulled from one vertex to the 4 faces away from it.
             verifyCells(mesh, 24, 4);
             verifyEdges(mesh, 96, std::sqrt(2.0) * scale);
@@ -264,7 +247,7 @@ private slots:
             const TetMesh4 mesh = shapes::makeHypercrystal(edge, height);
             QCOMPARE(mesh.vertexCount(), std::size_t(40));
             const double dodecahedron = (15.0 + 7.0 * std::sqrt(5.0)) / 4.0 * edge * edge * edge;
-            verifySolid(mesh, dodecahedron * height);
+            FOURVEO_VERIFY_SOLID(mesh, dodecahedron * height);
             verifyCells(mesh, 14);
             // 30 edges on each dodecahedron and 20 along w.
             QCOMPARE(mesh.polylineCount(), std::size_t(80));
@@ -308,7 +291,7 @@ private slots:
         const std::size_t count = 2 * 3 * 1 * 2;
         QCOMPARE(mesh.vertexCount(), 16 * count);
         QCOMPARE(mesh.tetCount(), 48 * count);
-        verifySolid(mesh, 1.0 * count);
+        FOURVEO_VERIFY_SOLID(mesh, 1.0 * count);
         verifyCells(mesh, 8 * count, 6);
         verifyEdges(mesh, 32 * count, 1.0);
         // Centred on the origin: the bounds are ±(spacing·(n − 1) + size)/2 per axis.

@@ -4,6 +4,8 @@
 // plugin listing them with their parameters.
 #include "trimesh_measure.h"
 
+#include "solid_check.h"
+
 #include <fourveo/math/transform.h>
 #include <fourveo/mesh/slice.h>
 #include <fourveo/mesh/validate.h>
@@ -38,23 +40,6 @@ double polygonArea(int n, double circumradius) {
 
 double relativeError(double value, double expected) {
     return std::abs(value - expected) / std::abs(expected);
-}
-
-// A valid solid (closed, oriented, outward, nothing degenerate) of 4-volume `volume`. Closed
-// also means conforming: a 2-face that its two cells split differently would leave triangles
-// used by one tetrahedron only.
-void verifySolid(const TetMesh4 &mesh, double volume, double tolerance = 1e-12) {
-    const MeshReport r = validateMesh(mesh);
-    QCOMPARE(r.boundaryFaces, std::size_t(0));
-    QCOMPARE(r.nonManifoldFaces, std::size_t(0));
-    QCOMPARE(r.misorientedFaces, std::size_t(0));
-    QCOMPARE(r.degenerateTets, std::size_t(0));
-    QCOMPARE(r.invalidIndices, std::size_t(0));
-    QVERIFY(r.closed && r.oriented && r.outward && r.valid());
-    if (relativeError(r.volume, volume) > tolerance)
-        QFAIL(qPrintable(QStringLiteral("4-volume %1, expected %2")
-                             .arg(r.volume, 0, 'g', 17)
-                             .arg(volume, 0, 'g', 17)));
 }
 
 // `count` distinct two-vertex feature edges, each as long as one of `lengths`.
@@ -273,7 +258,7 @@ private slots:
         const double edge = radius / kPhi;
         QCOMPARE(mesh.vertexCount(), std::size_t(120));
         QCOMPARE(mesh.tetCount(), std::size_t(600));
-        verifySolid(mesh, k600CellVolume * std::pow(edge, 4));
+        FOURVEO_VERIFY_SOLID(mesh, k600CellVolume * std::pow(edge, 4));
         verifyEdges(mesh, 720, {edge});
         verifyFlatCells(mesh, 600);
         QCOMPARE(cellVertexCounts(mesh), std::vector<std::size_t>(600, 4));
@@ -331,7 +316,7 @@ private slots:
         const double edge = radius / (kPhi * kPhi * std::sqrt(2.0));
         QCOMPARE(mesh.vertexCount(), std::size_t(600));
         QCOMPARE(mesh.tetCount(), std::size_t(120 * 27));
-        verifySolid(mesh, k120CellVolume * std::pow(edge, 4));
+        FOURVEO_VERIFY_SOLID(mesh, k120CellVolume * std::pow(edge, 4));
         verifyEdges(mesh, 1200, {edge});
         verifyFlatCells(mesh, 120);
         QCOMPARE(cellVertexCounts(mesh), std::vector<std::size_t>(120, 20));
@@ -386,7 +371,7 @@ private slots:
         QCOMPARE(mesh.vertexCount(), P * Q);
         // Each q-gonal prism is coned from a vertex over 3(q − 2) triangles, and likewise.
         QCOMPARE(mesh.tetCount(), 6 * P * Q - 6 * P - 6 * Q);
-        verifySolid(mesh, polygonArea(p, rp) * polygonArea(q, rq));
+        FOURVEO_VERIFY_SOLID(mesh, polygonArea(p, rp) * polygonArea(q, rq));
         verifyEdges(mesh, 2 * P * Q, {2.0 * rp * std::sin(kPi / p), 2.0 * rq * std::sin(kPi / q)});
         verifyFlatCells(mesh, P + Q);
         QCOMPARE(adjacentCellPairs(mesh), P * Q + P + Q);
@@ -407,7 +392,7 @@ private slots:
         // Squares of circumradius √2 have edge 2: the tesseract [−1, 1]⁴ rotated by 45° in xy
         // and zw.
         const TetMesh4 mesh = shapes::makeDuoprism(4, 4, std::sqrt(2.0), std::sqrt(2.0));
-        verifySolid(mesh, 16.0);
+        FOURVEO_VERIFY_SOLID(mesh, 16.0);
         QCOMPARE(mesh.tetCount(), shapes::makeHypercube(2.0).tetCount());
         verifyEdges(mesh, 32, {2.0});
     }
@@ -464,7 +449,7 @@ private slots:
         const TetMesh4 mesh = shapes::makeHypercubeGrid(n[0], n[1], n[2], n[3], size, spacing);
         const auto count = std::size_t(n[0] * n[1] * n[2] * n[3]);
         QCOMPARE(mesh.vertexCount(), 16 * count);
-        verifySolid(mesh, double(count) * std::pow(size, 4));
+        FOURVEO_VERIFY_SOLID(mesh, double(count) * std::pow(size, 4));
         verifyEdges(mesh, 32 * count, {size});
         verifyFlatCells(mesh, 8 * count);
         const MeshReport r = validateMesh(mesh);

@@ -2,18 +2,18 @@
 // Curved 4D solids: products of disks, balls and squares (duocylinder, spherinder, cubinder) and
 // the toroidal solids (tiger, spheritorus, torisphere).
 //
-// Every generator returns a closed, outward TetMesh4 (DESIGN.md winding) centred on the origin.
-// Each boundary piece is a 3D parameter grid (angles around circles, latitude and longitude on
-// 2-spheres, radius across disks and balls, position along straight sides) mapped onto the
-// solid's surface, so every vertex lies on the true surface (the mesh is inscribed and its
-// 4-volume approaches the solid's from below). Grid cubes become six tetrahedra along their
-// main diagonal (Kuhn / Freudenthal), always starting from the lowest grid index on every axis,
-// including across the periodic seam of a circle (whose last edge runs from index n − 1 back to
-// 0): a grid face shared by two cubes, or by two pieces, is split the same way on both sides.
-// Grid points that coincide on the solid (a disk's or ball's centre, a sphere's poles) are one
-// vertex, and the tetrahedra that collapse there are left out, so none is degenerate.
-// Vertex normals are the unit outward normals of the smooth surface; on a ridge where two pieces
-// meet, the normalised sum of both pieces' normals (the slicer creases there by angle).
+// Every generator returns a closed, outward TetMesh4 (docs/conventions.md winding) centred on the
+// origin. Each boundary piece is a 3D parameter grid (angles around circles, latitude and longitude
+// on 2-spheres, radius across disks and balls, position along straight sides) mapped onto the
+// solid's surface, so every vertex lies on the true surface (the mesh is inscribed and its 4-volume
+// approaches the solid's from below). Grid cubes become six tetrahedra along their main diagonal
+// (Kuhn / Freudenthal), always starting from the lowest grid index on every axis, including across
+// the periodic seam of a circle (whose last edge runs from index n − 1 back to 0): a grid face
+// shared by two cubes, or by two pieces, is split the same way on both sides. Grid points that
+// coincide on the solid (a disk's or ball's centre, a sphere's poles) are one vertex, and the
+// tetrahedra that collapse there are left out, so none is degenerate. Vertex normals are the unit
+// outward normals of the smooth surface; on a ridge where two pieces meet, the normalised sum of
+// both pieces' normals (the slicer creases there by angle).
 //
 // Resolution: circles have `segments` edges. A 2-sphere has `segments` edges around its equator
 // and max(2, segments / 2) bands from pole to pole (a UV sphere). A flat disk or ball is filled

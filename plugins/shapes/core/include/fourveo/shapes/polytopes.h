@@ -2,11 +2,11 @@
 // The flat-celled polytopes of issue 6: duoprisms, the 120-cell and the 600-cell (the hypercube
 // grid is makeHypercubeGrid in shapes.h).
 //
-// Like every generator of shapes.h, each returns a closed, outward TetMesh4 (DESIGN.md winding)
-// centred on the origin, tetrahedralised conformingly (a 2-face shared by two cells is split the
-// same way on both sides), with the polytope's edges as two-vertex feature polylines and each
-// polytope cell's tetrahedra as one mesh cell. Invalid arguments throw std::invalid_argument with
-// a message naming the function and the argument.
+// Like every generator of shapes.h, each returns a closed, outward TetMesh4 (docs/conventions.md
+// winding) centred on the origin, tetrahedralised conformingly (a 2-face shared by two cells is
+// split the same way on both sides), with the polytope's edges as two-vertex feature polylines and
+// each polytope cell's tetrahedra as one mesh cell. Invalid arguments throw std::invalid_argument
+// with a message naming the function and the argument.
 #include <fourveo/mesh/tetmesh4.h>
 
 namespace fourveo::shapes {

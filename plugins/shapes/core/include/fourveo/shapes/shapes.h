@@ -2,10 +2,10 @@
 // Procedural 4D shapes (paper section 2.2: hypercube, hypersphere, hypercrystal) and the regular
 // convex polytopes with simplicial or octahedral cells.
 //
-// Every generator returns a closed, outward TetMesh4 (DESIGN.md winding) centred on the origin,
-// tetrahedralised conformingly (a 2-face shared by two cells is split the same way on both sides),
-// with the polytope's edges as feature polylines and each polytope cell's tetrahedra as a cell.
-// Invalid arguments (non-finite or non-positive sizes, counts out of range) throw
+// Every generator returns a closed, outward TetMesh4 (docs/conventions.md winding) centred on the
+// origin, tetrahedralised conformingly (a 2-face shared by two cells is split the same way on both
+// sides), with the polytope's edges as feature polylines and each polytope cell's tetrahedra as a
+// cell. Invalid arguments (non-finite or non-positive sizes, counts out of range) throw
 // std::invalid_argument with a message naming the function and the argument.
 #include <fourveo/mesh/tetmesh4.h>
 

@@ -116,7 +116,7 @@ in_system() {
     local name=$1
     shift
     chroot "$work/$name" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin \
-        LANG=C.UTF-8 CCACHE_DIR=/var/cache/fourveo-ccache /bin/bash -c "$*"
+        LANG=C.UTF-8 CCACHE_DIR=/var/cache/fourveo-ccache CCACHE_UMASK=000 /bin/bash -c "$*"
 }
 
 clone_into() { # clone_into DIR OWNER
@@ -158,10 +158,11 @@ if wanted user; then
     in_system user "useradd --create-home --shell /bin/bash artist &&
         echo 'artist ALL=(ALL) NOPASSWD: ALL' > /etc/sudoers.d/artist && chmod 0440 /etc/sudoers.d/artist"
     clone_into "$work/user/home/artist/fourveo" 1000:1000
+    chmod -R a+rwX "$work/ccache" # what root's build added, for the user's build
     step "./studio.sh (artist, through sudo)" "$work/logs/user.log" \
         in_system user "runuser -u artist -- /usr/bin/env -i HOME=/home/artist \
             PATH=/usr/bin:/bin LANG=C.UTF-8 CCACHE_DIR=/var/cache/fourveo-ccache \
-            bash -c 'cd ~/fourveo && ./studio.sh'"
+            CCACHE_UMASK=000 bash -c 'cd ~/fourveo && ./studio.sh'"
 fi
 
 if wanted install; then

@@ -175,7 +175,7 @@ if wanted install; then
     else
         cp "$deb" "$work/install/root/"
         step "apt-get install ./$(basename "$deb")" "$work/logs/install.log" \
-            in_system install "apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
+            in_system install "cd /root && apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
                 apt-get install -y ./$(basename "$deb")"
         step "fourveo-cli generate and slice" "$work/logs/install-cli.log" \
             in_system install "cd /tmp && fourveo-cli --version &&

@@ -10,17 +10,9 @@ if(changed STREQUAL table)
 endif()
 set(copy "${BUILD_DIR}/tests/architecture/architecture-without-gui-in-document.md")
 file(WRITE "${copy}" "${changed}")
-execute_process(
+include("${SOURCE_DIR}/tests/support/expect_failure.cmake")
+expect_failure("QtGui is taken from the document's row"
     COMMAND "${SOURCE_DIR}/tools/check-layers.py" --source "${SOURCE_DIR}" --build "${BUILD_DIR}"
             --table "${copy}"
-    RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
-message("${out}${err}")
-if(result EQUAL 0)
-    message(FATAL_ERROR "the check passed with QtGui taken from the document's row")
-endif()
-if(NOT err MATCHES "libs/document/[^:]+:[0-9]+: includes <QUndoStack> \\(QtGui\\)")
-    message(FATAL_ERROR "the check did not report the document's QUndoStack include")
-endif()
-if(NOT err MATCHES "fourveo_document links QtGui")
-    message(FATAL_ERROR "the check did not report the document's link to Qt Gui")
-endif()
+    MATCHES "libs/document/[^:]+:[0-9]+: includes <QUndoStack> \\(QtGui\\)"
+            "fourveo_document links QtGui")

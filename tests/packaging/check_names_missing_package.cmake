@@ -16,14 +16,8 @@ if(NOT found)
     message(FATAL_ERROR "${LEFT_OUT} is not in deps/debian-packages.txt: nothing to leave out")
 endif()
 file(WRITE "${list_file}" "${text}")
-execute_process(
+include("${SOURCE_DIR}/tests/support/expect_failure.cmake")
+expect_failure("${LEFT_OUT} is left out of the list"
     COMMAND "${SOURCE_DIR}/tools/check-debian-packages.py"
             --build "${BUILD_DIR}" --source "${SOURCE_DIR}" --packages "${list_file}"
-    RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
-message("${out}${err}")
-if(result EQUAL 0)
-    message(FATAL_ERROR "the check passed with ${LEFT_OUT} left out of the list")
-endif()
-if(NOT err MATCHES "belongs to the package ${LEFT_OUT}, which [^\n]* add the line '${LEFT_OUT}'")
-    message(FATAL_ERROR "the check failed without naming ${LEFT_OUT} and the line to add")
-endif()
+    MATCHES "belongs to the package ${LEFT_OUT}, which [^\n]* add the line '${LEFT_OUT}'")

@@ -687,7 +687,7 @@ void TestGraphEditor::curvesArePaintedInTheirColoursWithDashedInfinity() {
 
 void TestGraphEditor::aKeyDraggedOntoAnotherStopsAndSaysSoOnce() {
     Fixture f;
-    QSignalSpy refused(f.editor.get(), &ui::GraphEditor::refused);
+    QSignalSpy refused(f.editor.get(), &ui::GraphEditor::editRefused);
     // Tx at 10 dragged to frame 20 through 15: it stops at 15, next to Tx's key at 20.
     f.drag(f.pixel(10.0, 5.0), f.pixel(20.0, 5.0));
     QVERIFY(f.hasKey(Channel::Tx, 15.0));

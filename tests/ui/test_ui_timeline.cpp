@@ -405,7 +405,7 @@ private slots:
         Fixture f(1.0, 120.0);
         ui::RangeSlider range(f.scene);
         range.show();
-        QSignalSpy refused(&range, &ui::RangeSlider::refused);
+        QSignalSpy refused(&range, &ui::RangeSlider::editRefused);
         const int steps = f.steps();
         typeInto(range.endField(), QStringLiteral("0"));
         QCOMPARE(f.steps(), steps);
@@ -516,7 +516,7 @@ private slots:
         Fixture f(1.0, 120.0);
         ui::TimelinePanel panel(f.scene, f.selection);
         panel.show();
-        QSignalSpy refused(&panel, &ui::TimelinePanel::refused);
+        QSignalSpy refused(&panel, &ui::TimelinePanel::editRefused);
         QCOMPARE(panel.fpsField()->text(), QStringLiteral("24"));
         const int steps = f.steps();
         typeInto(panel.fpsField(), QStringLiteral("29.97"));

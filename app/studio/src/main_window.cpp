@@ -99,13 +99,13 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
         QStringLiteral("QTreeView::indicator { width: 18px; height: 18px; }"
                        "QTreeView::indicator:checked { image: url(:/icons/eye.svg); }"
                        "QTreeView::indicator:unchecked { image: url(:/icons/eye-closed.svg); }"));
-    connect(m_outliner, &ui::OutlinerPanel::statusMessage, this,
+    connect(m_outliner, &ui::OutlinerPanel::editRefused, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
     m_channels = new ui::ChannelBox(m_scene, m_selection);
     m_channels->setPluginRegistry(&m_plugins);
     addPanel(tr("Attribute Editor"), QStringLiteral("attributeEditor"), m_channels,
              Qt::RightDockWidgetArea);
-    connect(m_channels, &ui::ChannelBox::errorOccurred, this,
+    connect(m_channels, &ui::ChannelBox::editRefused, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
     auto *history = new QUndoView(m_scene.undoStack());
     history->setEmptyLabel(tr("<opened>"));
@@ -113,7 +113,7 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     auto *graph = new ui::GraphEditor(m_scene, m_selection);
     QDockWidget *graphDock = addPanel(tr("Graph Editor"), QStringLiteral("graphEditor"), graph,
                                       Qt::BottomDockWidgetArea);
-    connect(graph, &ui::GraphEditor::refused, this,
+    connect(graph, &ui::GraphEditor::editRefused, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
     m_timeline = new ui::TimelinePanel(m_scene, m_selection);
     QDockWidget *timelineDock =
@@ -123,7 +123,7 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
     splitDockWidget(graphDock, timelineDock, Qt::Vertical);
     resizeDocks({graphDock, timelineDock}, {260, 90}, Qt::Vertical);
-    connect(m_timeline, &ui::TimelinePanel::refused, this,
+    connect(m_timeline, &ui::TimelinePanel::editRefused, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
 
     m_autoKey = new QAction(tr("&Auto Key"), this);

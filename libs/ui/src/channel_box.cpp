@@ -507,7 +507,7 @@ bool ChannelBox::Private::pushValues(const std::vector<ChannelValue> &values) {
 void ChannelBox::Private::setError(const QString &message) {
     error->setText(message);
     error->show();
-    emit q->errorOccurred(message);
+    emit q->editRefused(message);
 }
 
 void ChannelBox::Private::clearError() {
@@ -843,7 +843,7 @@ ChannelBox::ChannelBox(doc::Scene &scene, doc::SelectionModel &selection, QWidge
         d->updateName();
         d->updateActions();
     });
-    connect(d->shape, &ShapeParameterEditor::errorOccurred, this,
+    connect(d->shape, &ShapeParameterEditor::editRefused, this,
             [this](const QString &message) { d->setError(message); });
     connect(d->shape, &ShapeParameterEditor::edited, this, [this] { d->clearError(); });
 

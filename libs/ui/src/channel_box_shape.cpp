@@ -148,7 +148,7 @@ void ShapeParameterEditor::apply(const sdk::ParameterSpec &spec, double value) {
     std::string error;
     if (!m_scene.push(new doc::ChangeShapeCommand(m_scene, m_node, shape), &error)) {
         showValues();
-        emit errorOccurred(
+        emit editRefused(
             tr("%1: %2").arg(QString::fromStdString(spec.label), QString::fromStdString(error)));
         return;
     }

@@ -33,7 +33,7 @@ public:
     void shapeChanged();
 
 signals:
-    void errorOccurred(const QString &message);
+    void editRefused(const QString &message);
     void edited();
 
 private:

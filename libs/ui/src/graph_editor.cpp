@@ -514,7 +514,7 @@ bool GraphEditor::push(doc::SceneCommand *command, bool report) {
     const bool pushed = m_scene.push(command, &error);
     m_editing = false;
     if (!pushed && report)
-        emit refused(tr("The graph editor could not make that change: %1")
+        emit editRefused(tr("The graph editor could not make that change: %1")
                          .arg(QString::fromStdString(error)));
     return pushed;
 }

@@ -114,7 +114,7 @@ OutlinerPanel::OutlinerPanel(doc::Scene &scene, doc::SelectionModel &selection, 
     connect(m_model, &QAbstractItemModel::rowsInserted, this, &OutlinerPanel::onRowsInserted);
     // A loaded file may give old ids to other nodes.
     connect(m_model, &QAbstractItemModel::modelReset, this, [this] { m_expanded.clear(); });
-    connect(m_model, &OutlinerModel::editRefused, this, &OutlinerPanel::statusMessage);
+    connect(m_model, &OutlinerModel::editRefused, this, &OutlinerPanel::editRefused);
 
     onDocumentSelectionChanged();
 }
@@ -269,7 +269,7 @@ void OutlinerPanel::deleteSelected() {
         return;
     std::string error;
     if (!m_scene.push(new doc::DeleteNodesCommand(m_scene, ids), &error))
-        emit statusMessage(tr("Cannot delete: %1").arg(QString::fromStdString(error)));
+        emit editRefused(tr("Cannot delete: %1").arg(QString::fromStdString(error)));
 }
 
 void OutlinerPanel::duplicateSelected() {
@@ -280,7 +280,7 @@ void OutlinerPanel::duplicateSelected() {
     const std::vector<NodeId> copies = command->duplicates();
     std::string error;
     if (!m_scene.push(command, &error)) {
-        emit statusMessage(tr("Cannot duplicate: %1").arg(QString::fromStdString(error)));
+        emit editRefused(tr("Cannot duplicate: %1").arg(QString::fromStdString(error)));
         return;
     }
     m_selection.setSelection(copies);
@@ -293,7 +293,7 @@ void OutlinerPanel::groupSelected() {
     std::string error;
     const NodeId group = doc::groupNodes(m_scene, ids, "group", &error);
     if (group == kNoNode) {
-        emit statusMessage(tr("Cannot group: %1").arg(QString::fromStdString(error)));
+        emit editRefused(tr("Cannot group: %1").arg(QString::fromStdString(error)));
         return;
     }
     m_selection.setSelection({group});
@@ -313,7 +313,7 @@ void OutlinerPanel::ungroupSelected() {
             const doc::ReparentNodesCommand check(m_scene, kids, node->parentId(), true,
                                                   node->indexInParent());
             if (!check.isValid()) {
-                emit statusMessage(
+                emit editRefused(
                     tr("Cannot ungroup: %1").arg(QString::fromStdString(check.error())));
                 continue;
             }
@@ -328,7 +328,7 @@ void OutlinerPanel::ungroupSelected() {
     for (NodeId group : groups) {
         std::string error;
         if (!doc::ungroupNode(m_scene, group, &error))
-            emit statusMessage(tr("Cannot ungroup: %1").arg(QString::fromStdString(error)));
+            emit editRefused(tr("Cannot ungroup: %1").arg(QString::fromStdString(error)));
     }
     stack->endMacro();
     m_selection.setSelection(children);

@@ -73,7 +73,7 @@ TimelinePanel::TimelinePanel(doc::Scene &scene, doc::SelectionModel &selection, 
     connect(m_controller, &PlaybackController::loopingChanged, m_loop, &QAction::setChecked);
     // Scrubbing takes the frame from playback, as in Maya.
     connect(m_timeSlider, &TimeSlider::scrubStarted, m_controller, &PlaybackController::pause);
-    connect(m_rangeSlider, &RangeSlider::refused, this, &TimelinePanel::refused);
+    connect(m_rangeSlider, &RangeSlider::editRefused, this, &TimelinePanel::editRefused);
 
     m_currentFrame->showValue(m_scene.currentFrame());
     connect(m_currentFrame, &QAbstractSpinBox::editingFinished, this, [this] {
@@ -145,7 +145,7 @@ void TimelinePanel::commitFps() {
     if (!m_scene.push(new doc::SetTimeSettingsCommand(m_scene, settings))) {
         m_fps->showValue(m_scene.timeSettings().fps);
         m_shownFps = m_fps->value();
-        emit refused(tr("The frame rate must be above 0."));
+        emit editRefused(tr("The frame rate must be above 0."));
     }
 }
 

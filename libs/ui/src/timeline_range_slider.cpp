@@ -59,7 +59,7 @@ void RangeSlider::commit(double start, double end) {
     settings.end = end;
     if (!m_scene.push(new doc::SetTimeSettingsCommand(m_scene, settings))) {
         showSettings();
-        emit refused(tr("The playback range cannot end before it starts."));
+        emit editRefused(tr("The playback range cannot end before it starts."));
     }
 }
 

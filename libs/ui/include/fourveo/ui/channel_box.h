@@ -65,7 +65,7 @@ public:
 
 signals:
     /// An edit was refused: the message says why (also shown in the box until the next edit).
-    void errorOccurred(const QString &message);
+    void editRefused(const QString &message);
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;

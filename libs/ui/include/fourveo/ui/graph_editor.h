@@ -91,7 +91,7 @@ public:
 
 signals:
     /// An edit was refused; `message` says why, for the status bar.
-    void refused(const QString &message);
+    void editRefused(const QString &message);
     void selectedKeysChanged();
 
 private:

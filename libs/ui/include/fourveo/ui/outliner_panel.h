@@ -56,7 +56,7 @@ public slots:
 
 signals:
     /// Why an edit was refused, for the status bar.
-    void statusMessage(const QString &message);
+    void editRefused(const QString &message);
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;

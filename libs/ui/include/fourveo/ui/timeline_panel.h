@@ -45,7 +45,7 @@ public:
 
 signals:
     /// An edit was refused; `message` says why (translated), for the status bar.
-    void refused(const QString &message);
+    void editRefused(const QString &message);
 
 private:
     QAction *makeAction(const QString &text, const QString &toolTip, int icon);

@@ -25,7 +25,7 @@ public:
 
 signals:
     /// An edit was refused; `message` says why (translated), for the status bar.
-    void refused(const QString &message);
+    void editRefused(const QString &message);
 
 private:
     void commitStart();

@@ -4,7 +4,17 @@
 <context>
     <name>fourveo::doc</name>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="+160"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="+100"/>
+        <source>%1: no node %2</source>
+        <translation>%1: Kein Knoten %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: %2 has no key at %3</source>
+        <translation>%1: %2 hat keinen Schlüssel bei %3</translation>
+    </message>
+    <message>
+        <location line="+55"/>
         <source>lock: no channels given</source>
         <translation>Sperren: Keine Kanäle angegeben</translation>
     </message>
@@ -49,7 +59,12 @@
         <translation>Schlüssel löschen: Keine Schlüssel angegeben</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+7"/>
+        <source>delete keys</source>
+        <translation>Schlüssel löschen</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>move keys: no keys given</source>
         <translation>Schlüssel verschieben: Keine Schlüssel angegeben</translation>
     </message>
@@ -59,7 +74,12 @@
         <translation>Schlüssel verschieben: Die Versätze sind keine endlichen Zahlen</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+16"/>
+        <source>move keys</source>
+        <translation>Schlüssel verschieben</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>move keys: %1 is not a valid %2</source>
         <translation>Schlüssel verschieben: %1 ist kein gültiger Wert für %2</translation>
     </message>
@@ -79,7 +99,12 @@
         <translation>Tangenten: Keine Schlüssel angegeben</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+7"/>
+        <source>tangents</source>
+        <translation>Tangenten</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>tangents: the in vector needs finite numbers and x &gt;= 0</source>
         <translation>Tangenten: Der Eingangsvektor benötigt endliche Zahlen und x &gt;= 0</translation>
     </message>
@@ -89,7 +114,7 @@
         <translation>Tangenten: Der Ausgangsvektor benötigt endliche Zahlen und x &gt;= 0</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+29"/>
         <source>euler filter: no node %1</source>
         <translation>Euler-Filter: Kein Knoten %1</translation>
     </message>
@@ -129,7 +154,7 @@
         <translation>Rotorschlüssel: Der Rotor enthält nicht endliche Werte</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+15"/>
         <source>convert rotation: no node with a 4D rotation %1</source>
         <translation>Drehung umwandeln: Kein Knoten %1 mit einer 4D-Drehung</translation>
     </message>
@@ -306,25 +331,73 @@
         <translation>Aktive Kamera: %1 ist keine Kamera</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/edit_rules.cpp" line="+195"/>
+        <location filename="../libs/document/src/edit_rules.cpp" line="+30"/>
+        <source>no nodes given</source>
+        <translation>Keine Knoten angegeben</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>no node %1</source>
+        <translation>Kein Knoten %1</translation>
+    </message>
+    <message>
+        <location line="+87"/>
+        <source>%1: the transform is singular</source>
+        <translation>%1: Die Transformation ist singulär</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>%1: the transform needs %2, which a %3 does not have</source>
+        <translation>%1: Die Transformation braucht %2, das ein %3 nicht hat</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1: no 4D rotation</source>
+        <translation>%1: Keine 4D-Drehung</translation>
+    </message>
+    <message>
+        <location line="+41"/>
         <source>%1 is locked</source>
         <translation>%1 ist gesperrt</translation>
+    </message>
+    <message>
+        <location filename="../libs/document/src/actions.cpp" line="+31"/>
+        <location line="+24"/>
+        <location line="+3"/>
+        <location line="+21"/>
+        <source>group: %1</source>
+        <translation>Gruppieren: %1</translation>
+    </message>
+    <message>
+        <location line="-43"/>
+        <source>group: 3D objects cannot go under a 4D group</source>
+        <translation>Gruppieren: 3D-Objekte können nicht unter eine 4D-Gruppe</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>ungroup: no group %1</source>
+        <translation>Gruppierung aufheben: Keine Gruppe %1</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>ungroup: %1</source>
+        <translation>Gruppierung aufheben: %1</translation>
     </message>
 </context>
 <context>
     <name>fourveo::doc::Commands</name>
     <message>
-        <location filename="../libs/document/src/actions.cpp" line="+63"/>
+        <location line="-30"/>
         <source>Group</source>
         <translation>Gruppieren</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+35"/>
         <source>Ungroup</source>
         <translation>Gruppierung aufheben</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-457"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-453"/>
         <source>Lock Channels</source>
         <translation>Kanäle sperren</translation>
     </message>
@@ -344,22 +417,22 @@
         <translation>Schlüssel löschen</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>Move Keys</source>
         <translation>Schlüssel verschieben</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+68"/>
         <source>Change Tangents</source>
         <translation>Tangenten ändern</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+53"/>
         <source>Euler Filter</source>
         <translation>Euler-Filter</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+22"/>
         <source>Change Infinity</source>
         <translation>Unendlich ändern</translation>
     </message>
@@ -379,7 +452,7 @@
         <translation>Rotorschlüssel setzen</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+26"/>
         <source>Convert Rotation</source>
         <translation>Drehung umwandeln</translation>
     </message>
@@ -462,7 +535,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+95"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+96"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -513,12 +586,12 @@
     </message>
     <message>
         <location line="+84"/>
-        <location line="+304"/>
+        <location line="+305"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-296"/>
+        <location line="-297"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -559,18 +632,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+409"/>
+        <location line="+410"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-408"/>
-        <location line="+432"/>
+        <location line="-409"/>
+        <location line="+433"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-426"/>
+        <location line="-427"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -591,13 +664,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+361"/>
+        <location line="+362"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-363"/>
+        <location line="-364"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -759,7 +832,7 @@
         <translation>&amp;Euler-Filter</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+27"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1623,7 +1696,7 @@
 <context>
     <name>fourveo::ui::Keying</name>
     <message>
-        <location filename="../libs/ui/src/keying.cpp" line="+86"/>
+        <location filename="../libs/ui/src/keying.cpp" line="+85"/>
         <source>Nothing selected to key.</source>
         <translation>Nichts ausgewählt, das geschlüsselt werden könnte.</translation>
     </message>

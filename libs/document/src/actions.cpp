@@ -4,6 +4,7 @@
 #include <fourveo/document/scene.h>
 
 #include "edit_rules.h"
+#include "message.h"
 
 #include <fourveo/math/transform.h>
 
@@ -27,10 +28,14 @@ NodeId groupNodes(Scene &scene, const std::vector<NodeId> &ids, const std::strin
     std::vector<NodeId> top;
     std::string why;
     if (!topMostNodes(scene, ids, top, why))
-        return refuse(error, "group: " + why), kNoNode;
+        return refuse(error, message(QT_TRANSLATE_NOOP("fourveo::doc", "group: %1"), {why})),
+               kNoNode;
     for (NodeId id : top)
         if (scene.node(id)->type() == NodeType::Object3)
-            return refuse(error, "group: 3D objects cannot go under a 4D group"), kNoNode;
+            return refuse(error,
+                          message(QT_TRANSLATE_NOOP(
+                              "fourveo::doc", "group: 3D objects cannot go under a 4D group"))),
+                   kNoNode;
     const Node *first = scene.node(top.front());
     NodeId parent = first->parentId();
     for (NodeId id : top)
@@ -47,9 +52,12 @@ NodeId groupNodes(Scene &scene, const std::vector<NodeId> &ids, const std::strin
         if (scene.worldMatrix(node->parentId(), frame) != scene.worldMatrix(parent, frame) &&
             !writeLocalTransform(*node, parentInverse * scene.worldMatrix(id, frame), frame,
                                  scratch, why))
-            return refuse(error, "group: " + why), kNoNode;
+            return refuse(error, message(QT_TRANSLATE_NOOP("fourveo::doc", "group: %1"), {why})),
+                   kNoNode;
         if (const auto locked = changedLockedChannel(node->animation(), scratch))
-            return refuse(error, "group: " + lockedMessage(*node, *locked)), kNoNode;
+            return refuse(error, message(QT_TRANSLATE_NOOP("fourveo::doc", "group: %1"),
+                                         {lockedMessage(*node, *locked)})),
+                   kNoNode;
     }
 
     auto *add = new AddNodeCommand(scene, NodeType::Group, name, parent, {}, index);
@@ -68,7 +76,8 @@ NodeId groupNodes(Scene &scene, const std::vector<NodeId> &ids, const std::strin
     if (!ok) {
         // Cannot happen for a fresh identity group; if it does, take the half step back.
         stack->undo();
-        return refuse(error, "group: " + why), kNoNode;
+        return refuse(error, message(QT_TRANSLATE_NOOP("fourveo::doc", "group: %1"), {why})),
+               kNoNode;
     }
     return group;
 }
@@ -76,7 +85,8 @@ NodeId groupNodes(Scene &scene, const std::vector<NodeId> &ids, const std::strin
 bool ungroupNode(Scene &scene, NodeId group, std::string *error) {
     const Node *node = group == kNoNode ? nullptr : scene.node(group);
     if (!node || node->type() != NodeType::Group)
-        return refuse(error, "ungroup: no group " + std::to_string(group));
+        return refuse(error, message(QT_TRANSLATE_NOOP("fourveo::doc", "ungroup: no group %1"),
+                                     {std::to_string(group)}));
     std::vector<NodeId> children;
     for (std::size_t i = 0; i < node->childCount(); ++i)
         children.push_back(node->child(i)->id());
@@ -87,7 +97,8 @@ bool ungroupNode(Scene &scene, NodeId group, std::string *error) {
         reparent = new ReparentNodesCommand(scene, children, node->parentId(), true,
                                             node->indexInParent());
         if (!reparent->isValid()) {
-            refuse(error, "ungroup: " + reparent->error());
+            refuse(error,
+                   message(QT_TRANSLATE_NOOP("fourveo::doc", "ungroup: %1"), {reparent->error()}));
             delete reparent;
             return false;
         }

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 
 namespace fourveo::doc {
@@ -93,17 +94,18 @@ struct EditedKey {
 
 /// Finds the key `k` in `edits`; on failure returns nullopt with "<verb>: <what is wrong>".
 std::optional<EditedKey> findEditedKey(const Scene &scene, CurveEdits &edits, const KeyRef &k,
-                                       const char *verb, std::string &error) {
+                                       const std::string &verb, std::string &error) {
     const Node *node = existingNode(scene, k.node);
     if (!node) {
-        error = std::string(verb) + ": no node " + std::to_string(k.node);
+        error = message(QT_TRANSLATE_NOOP("fourveo::doc", "%1: no node %2"),
+                        {verb, std::to_string(k.node)});
         return std::nullopt;
     }
     anim::Curve *curve = edits.curve(*node, k.channel);
     const auto index = curve ? curve->findKey(k.frame) : std::nullopt;
     if (!index) {
-        error = std::string(verb) + ": " + channelLabel(*node, k.channel) + " has no key at " +
-                frameText(k.frame);
+        error = message(QT_TRANSLATE_NOOP("fourveo::doc", "%1: %2 has no key at %3"),
+                        {verb, channelLabel(*node, k.channel), frameText(k.frame)});
         return std::nullopt;
     }
     return EditedKey{node, curve, *index};
@@ -242,7 +244,8 @@ DeleteKeysCommand::DeleteKeysCommand(Scene &scene, const std::vector<KeyRef> &ke
     CurveEdits edits;
     for (const KeyRef &k : keys) {
         std::string error;
-        const auto found = findEditedKey(scene, edits, k, "delete keys", error);
+        const auto found = findEditedKey(
+            scene, edits, k, message(QT_TRANSLATE_NOOP("fourveo::doc", "delete keys")), error);
         if (!found) {
             fail(error);
             return;
@@ -286,7 +289,8 @@ MoveKeysCommand::MoveKeysCommand(Scene &scene, const std::vector<KeyRef> &keys, 
     CurveEdits edits;
     for (const KeyRef &k : keys) {
         std::string error;
-        const auto found = findEditedKey(scene, edits, k, "move keys", error);
+        const auto found = findEditedKey(
+            scene, edits, k, message(QT_TRANSLATE_NOOP("fourveo::doc", "move keys")), error);
         if (!found) {
             fail(error);
             return;
@@ -339,7 +343,8 @@ SetTangentsCommand::SetTangentsCommand(Scene &scene, const std::vector<KeyRef> &
     CurveEdits edits;
     for (const KeyRef &k : keys) {
         std::string error;
-        const auto found = findEditedKey(scene, edits, k, "tangents", error);
+        const auto found = findEditedKey(
+            scene, edits, k, message(QT_TRANSLATE_NOOP("fourveo::doc", "tangents")), error);
         if (!found) {
             fail(error);
             return;
@@ -384,8 +389,6 @@ SetTangentsCommand::SetTangentsCommand(Scene &scene, const std::vector<KeyRef> &
 EulerFilterCommand::EulerFilterCommand(Scene &scene, const std::vector<NodeId> &nodes)
     : AnimationCommand(scene,
                        commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Euler Filter"))) {
-    constexpr Channel kRotations[] = {Channel::Rxy, Channel::Rxz, Channel::Rxw,
-                                      Channel::Ryz, Channel::Ryw, Channel::Rzw};
     CurveEdits edits;
     for (const NodeId id : nodes) {
         const Node *node = existingNode(scene, id);
@@ -394,7 +397,7 @@ EulerFilterCommand::EulerFilterCommand(Scene &scene, const std::vector<NodeId> &
                          {std::to_string(id)}));
             return;
         }
-        for (const Channel c : kRotations)
+        for (const Channel c : kRotationChannels)
             if (anim::Curve *curve = edits.curve(*node, c))
                 anim::eulerFilter(*curve);
     }
@@ -486,12 +489,7 @@ SetRotorKeyCommand::SetRotorKeyCommand(Scene &scene, NodeId node, double frame, 
     finish();
 }
 
-namespace {
-
-constexpr Channel kRotateChannels[kPlaneCount] = {Channel::Rxy, Channel::Rxz, Channel::Rxw,
-                                                  Channel::Ryz, Channel::Ryw, Channel::Rzw};
-
-} // namespace
+static_assert(std::size(kRotationChannels) == std::size_t(kPlaneCount));
 
 ConvertRotationCommand::ConvertRotationCommand(Scene &scene, NodeId node, RotationMode mode)
     : AnimationCommand(
@@ -511,7 +509,7 @@ ConvertRotationCommand::ConvertRotationCommand(Scene &scene, NodeId node, Rotati
     const double current = scene.currentFrame();
     if (mode == RotationMode::Rotor) {
         std::vector<double> frames;
-        for (const Channel c : kRotateChannels)
+        for (const Channel c : kRotationChannels)
             if (const anim::Curve *curve = n->curve(c))
                 for (const anim::Key &k : curve->keys())
                     frames.push_back(k.frame);
@@ -522,10 +520,10 @@ ConvertRotationCommand::ConvertRotationCommand(Scene &scene, NodeId node, Rotati
             for (const double f : frames) {
                 PlaneAngles radians;
                 for (int i = 0; i < kPlaneCount; ++i)
-                    radians[std::size_t(i)] = degToRad(n->valueAt(kRotateChannels[i], f));
+                    radians[std::size_t(i)] = degToRad(n->valueAt(kRotationChannels[i], f));
                 track->setKey(f, stableRotor(Rotor4::fromPlaneAngles(radians)));
             }
-            for (const Channel c : kRotateChannels) {
+            for (const Channel c : kRotationChannels) {
                 animation.values[channelIndex(c)] = n->valueAt(c, current);
                 animation.curves[channelIndex(c)] = nullptr;
             }
@@ -549,7 +547,7 @@ ConvertRotationCommand::ConvertRotationCommand(Scene &scene, NodeId node, Rotati
             for (std::size_t k = 0; k < keys.size(); ++k)
                 curve->setKey(keys[k].frame, degrees[std::size_t(i)][k], anim::TangentType::Auto,
                               anim::TangentType::Auto);
-            animation.curves[channelIndex(kRotateChannels[i])] = std::move(curve);
+            animation.curves[channelIndex(kRotationChannels[i])] = std::move(curve);
         }
         animation.rotorTrack = nullptr;
     }

@@ -27,12 +27,12 @@ bool topMostNodes(const Scene &scene, const std::vector<NodeId> &ids, std::vecto
                   std::string &error) {
     out.clear();
     if (ids.empty()) {
-        error = "no nodes given";
+        error = message(QT_TRANSLATE_NOOP("fourveo::doc", "no nodes given"));
         return false;
     }
     for (NodeId id : ids) {
         if (id == kNoNode || !scene.node(id)) {
-            error = "no node " + std::to_string(id);
+            error = message(QT_TRANSLATE_NOOP("fourveo::doc", "no node %1"), {std::to_string(id)});
             return false;
         }
     }
@@ -119,7 +119,8 @@ bool writeLocalTransform(const Node &node, const Mat5 &local, double frame, Anim
                          std::string &error) {
     TransformComponents c;
     if (!decomposeTransform(local, c)) {
-        error = node.name() + ": the transform is singular";
+        error = message(QT_TRANSLATE_NOOP("fourveo::doc", "%1: the transform is singular"),
+                        {node.name()});
         return false;
     }
     struct Wanted {
@@ -144,14 +145,16 @@ bool writeLocalTransform(const Node &node, const Mat5 &local, double frame, Anim
     for (const Wanted &w : wanted) {
         if (!node.hasChannel(w.channel) && !near(w.value, channelInfo(w.channel).defaultValue) &&
             !(w.angle && near(w.value, 0))) {
-            error = node.name() + ": the transform needs " +
-                    std::string(channelInfo(w.channel).name) + ", which a " +
-                    std::string(nodeTypeName(node.type())) + " does not have";
+            error =
+                message(QT_TRANSLATE_NOOP("fourveo::doc",
+                                          "%1: the transform needs %2, which a %3 does not have"),
+                        {node.name(), std::string(channelInfo(w.channel).name),
+                         std::string(nodeTypeName(node.type()))});
             return false;
         }
     }
     if (rotor && !node.hasChannel(Channel::Rxw)) {
-        error = node.name() + ": no 4D rotation";
+        error = message(QT_TRANSLATE_NOOP("fourveo::doc", "%1: no 4D rotation"), {node.name()});
         return false;
     }
     for (const Wanted &w : wanted) {

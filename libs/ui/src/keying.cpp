@@ -18,11 +18,10 @@ namespace {
 
 using doc::Channel;
 
-constexpr Channel kRotations[] = {Channel::Rxy, Channel::Rxz, Channel::Rxw,
-                                  Channel::Ryz, Channel::Ryw, Channel::Rzw};
+using doc::kRotationChannels;
 
 bool isRotation(Channel c) {
-    for (const Channel r : kRotations)
+    for (const Channel r : kRotationChannels)
         if (r == c)
             return true;
     return false;
@@ -30,7 +29,7 @@ bool isRotation(Channel c) {
 
 /// A locked rotation channel keeps the rotor track too (doc::SetChannelLocksCommand).
 bool rotationLocked(const doc::Node &node) {
-    for (const Channel r : kRotations)
+    for (const Channel r : kRotationChannels)
         if (node.isLocked(r))
             return true;
     return false;

@@ -19,8 +19,7 @@ namespace {
 
 constexpr doc::Channel kTranslate[] = {doc::Channel::Tx, doc::Channel::Ty, doc::Channel::Tz,
                                        doc::Channel::Tw};
-constexpr doc::Channel kRotate[] = {doc::Channel::Rxy, doc::Channel::Rxz, doc::Channel::Rxw,
-                                    doc::Channel::Ryz, doc::Channel::Ryw, doc::Channel::Rzw};
+using doc::kRotationChannels;
 
 } // namespace
 
@@ -58,7 +57,7 @@ bool ViewportPrivate::editCamera(int kind, double amount, DragSession &session) 
     for (int i = 0; i < 4; ++i)
         t[i] = camera->valueAt(kTranslate[i], frame);
     for (int i = 0; i < 6; ++i)
-        angles[std::size_t(i)] = degToRad(camera->valueAt(kRotate[i], frame));
+        angles[std::size_t(i)] = degToRad(camera->valueAt(kRotationChannels[i], frame));
     // A camera in rotor mode turns on its rotor track while it has keys, or gets one with
     // auto-key; otherwise its rotation is still the channels' (node.h).
     const anim::RotorTrack *track = camera->rotorTrack();
@@ -88,7 +87,7 @@ bool ViewportPrivate::editCamera(int kind, double amount, DragSession &session) 
         const Plane plane = kind == TurnXW ? Plane::XW : kind == TurnYW ? Plane::YW : Plane::ZW;
         const PlaneAngles turned = viz::rotateAfterDrag(angles, plane, degToRad(amount));
         for (int i = 0; i < 6; ++i) {
-            channels.push_back(kRotate[i]);
+            channels.push_back(kRotationChannels[i]);
             values.push_back(radToDeg(turned[std::size_t(i)]));
         }
     }

@@ -32,8 +32,7 @@ constexpr doc::Channel kTranslate[] = {doc::Channel::Tx, doc::Channel::Ty, doc::
                                        doc::Channel::Tw};
 constexpr doc::Channel kScale[] = {doc::Channel::Sx, doc::Channel::Sy, doc::Channel::Sz,
                                    doc::Channel::Sw};
-constexpr doc::Channel kRotate[] = {doc::Channel::Rxy, doc::Channel::Rxz, doc::Channel::Rxw,
-                                    doc::Channel::Ryz, doc::Channel::Ryw, doc::Channel::Rzw};
+using doc::kRotationChannels;
 
 double segmentDistance(const viz::Vec2 &p, const viz::Vec2 &a, const viz::Vec2 &b) {
     const viz::Vec2 ab = b - a;
@@ -176,8 +175,9 @@ void ViewportPrivate::startHandleDrag(const HandlePick &pick, const QPointF &pos
         startScale[i] = node->hasChannel(kScale[i]) ? node->valueAt(kScale[i], f) : 1;
     }
     for (int i = 0; i < 6; ++i)
-        startRotate[std::size_t(i)] =
-            node->hasChannel(kRotate[i]) ? degToRad(node->valueAt(kRotate[i], f)) : 0;
+        startRotate[std::size_t(i)] = node->hasChannel(kRotationChannels[i])
+                                          ? degToRad(node->valueAt(kRotationChannels[i], f))
+                                          : 0;
     // A rotor node's turn keys its track: one that has keys, or gets its first with auto key.
     rotorDrag = pick.kind == HandlePick::Kind::Circle &&
                 node->rotationMode() == doc::RotationMode::Rotor && (node->rotorTrack() || autoKey);
@@ -185,7 +185,7 @@ void ViewportPrivate::startHandleDrag(const HandlePick &pick, const QPointF &pos
     std::vector<doc::Channel> channels;
     const doc::Channel *set = tool == viz::Tool::Translate ? kTranslate
                               : tool == viz::Tool::Scale   ? kScale
-                                                           : kRotate;
+                                                           : kRotationChannels;
     for (int i = 0; i < (tool == viz::Tool::Rotate ? 6 : 4); ++i)
         if (node->hasChannel(set[i]) && !node->isLocked(set[i]))
             channels.push_back(set[i]);
@@ -275,9 +275,9 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
         const PlaneAngles r = viz::rotateAfterDrag(startRotate, Plane(active.index), angle);
         const PlaneAngles turned = viz::rotateAfterDrag(startRotate, Plane(active.index), 0.5);
         for (int i = 0; i < 6; ++i)
-            if (node->hasChannel(kRotate[i]) && !node->isLocked(kRotate[i]) &&
+            if (node->hasChannel(kRotationChannels[i]) && !node->isLocked(kRotationChannels[i]) &&
                 std::abs(turned[std::size_t(i)] - startRotate[std::size_t(i)]) > kUnchanged) {
-                channels.push_back(kRotate[i]);
+                channels.push_back(kRotationChannels[i]);
                 values.push_back(radToDeg(r[std::size_t(i)]));
             }
     }

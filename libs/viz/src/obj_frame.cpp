@@ -42,8 +42,9 @@ bool exported(doc::NodeType type) {
 }
 
 // "tx,ty,tz,tw"-style list of the node's channels at `frame`, only those its type has.
+template <std::size_t N>
 void appendChannels(std::string &out, const doc::Node &node, double frame,
-                    std::initializer_list<doc::Channel> channels, bool withNames) {
+                    const doc::Channel (&channels)[N], bool withNames) {
     bool first = true;
     for (const doc::Channel c : channels) {
         if (!node.hasChannel(c))
@@ -76,10 +77,7 @@ void appendTransform(std::string &out, const doc::Node &node, double frame) {
         out += " right=";
         quaternion(r.right());
     } else {
-        appendChannels(
-            out, node, frame,
-            {Channel::Rxy, Channel::Rxz, Channel::Rxw, Channel::Ryz, Channel::Ryw, Channel::Rzw},
-            true);
+        appendChannels(out, node, frame, doc::kRotationChannels, true);
     }
     if (node.hasChannel(Channel::Sx)) {
         out += " scale ";

@@ -39,6 +39,10 @@ enum class Channel : std::uint8_t {
     EyeDistance, ///< camera: perspective eye at view w = d
 };
 constexpr int kChannelCount = 28;
+/// The six plane-rotation channels in plane order (xy xz xw yz yw zw), the order of the rotate
+/// order of docs/conventions.md and of math's planes: the one list of them.
+inline constexpr Channel kRotationChannels[6] = {Channel::Rxy, Channel::Rxz, Channel::Rxw,
+                                                 Channel::Ryz, Channel::Ryw, Channel::Rzw};
 
 constexpr int channelIndex(Channel c) {
     return static_cast<int>(c);

@@ -4,8 +4,7 @@
 
 namespace fourveo {
 
-bool asksOnlyForHelpOrVersion(int argc, const char *const *argv)
-{
+bool asksOnlyForHelpOrVersion(int argc, const char *const *argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string_view word = argv[i];
         if (word == "--help" || word == "-h" || word == "--help-all" || word == "--version" ||

@@ -27,11 +27,11 @@ inline std::string solidProblems(const TetMesh4 &mesh, double volume, double tol
     std::ostringstream why;
     why.precision(17);
     if (!r.valid())
-        why << "not a valid solid: closed " << r.closed << " (" << r.boundaryFaces
-            << " boundary, " << r.nonManifoldFaces << " non-manifold faces), oriented "
-            << r.oriented << " (" << r.misorientedFaces << " misoriented faces), outward "
-            << r.outward << ", " << r.degenerateTets << " degenerate tetrahedra, "
-            << r.invalidIndices << " invalid indices; ";
+        why << "not a valid solid: closed " << r.closed << " (" << r.boundaryFaces << " boundary, "
+            << r.nonManifoldFaces << " non-manifold faces), oriented " << r.oriented << " ("
+            << r.misorientedFaces << " misoriented faces), outward " << r.outward << ", "
+            << r.degenerateTets << " degenerate tetrahedra, " << r.invalidIndices
+            << " invalid indices; ";
     if (!(std::abs(r.volume - volume) <= tolerance * std::abs(volume)))
         why << "4-volume " << r.volume << ", expected " << volume << " (relative tolerance "
             << tolerance << ")";
@@ -40,8 +40,8 @@ inline std::string solidProblems(const TetMesh4 &mesh, double volume, double tol
 
 } // namespace fourveo::test
 
-#define FOURVEO_VERIFY_SOLID(mesh, ...)                                                          \
-    do {                                                                                         \
-        const std::string solidProblems_ = ::fourveo::test::solidProblems(mesh, __VA_ARGS__);    \
-        QVERIFY2(solidProblems_.empty(), solidProblems_.c_str());                                \
+#define FOURVEO_VERIFY_SOLID(mesh, ...)                                                            \
+    do {                                                                                           \
+        const std::string solidProblems_ = ::fourveo::test::solidProblems(mesh, __VA_ARGS__);      \
+        QVERIFY2(solidProblems_.empty(), solidProblems_.c_str());                                  \
     } while (false)

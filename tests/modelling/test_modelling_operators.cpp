@@ -346,7 +346,8 @@ private slots:
                 }
             }
             FOURVEO_VERIFY_SOLID(apply("prism", spiky, {{"height", "0.7"}}), 0.7 * v3, 1e-11);
-            FOURVEO_VERIFY_SOLID(apply("pyramid", spiky, {{"height", "0.7"}}), 0.7 * v3 / 4.0, 1e-11);
+            FOURVEO_VERIFY_SOLID(apply("pyramid", spiky, {{"height", "0.7"}}), 0.7 * v3 / 4.0,
+                                 1e-11);
         }
         QVERIFY2(centroidOutside >= 10, qPrintable(QString::number(centroidOutside)));
     }
@@ -378,7 +379,8 @@ private slots:
         QVERIFY2(contains(error, "piece 2 of 2 (at (-0.5, -0.5, 2.5)) faces inward"),
                  error.c_str());
         // Spin needs no cap: 2π·3·7 with 16-gons.
-        FOURVEO_VERIFY_SOLID(apply("spin", hollow, {{"segments", "16"}}), 42.0 * kPi * polygonFactor(16));
+        FOURVEO_VERIFY_SOLID(apply("spin", hollow, {{"segments", "16"}}),
+                             42.0 * kPi * polygonFactor(16));
     }
 
     void prismAndPyramidRefuseASolidThatIsNotStarShaped() {
@@ -428,24 +430,26 @@ private slots:
         verifySlice(mesh, 0.0, 16.0, 1e-12);
 
         // The same around the other planes (a cube at distance along x, then along y).
-        FOURVEO_VERIFY_SOLID(apply("spin", cube(Vec3(-2, 0, 0)), {{"plane", "yz"}, {"segments", "12"}}),
-                    32.0 * kPi * polygonFactor(12));
-        FOURVEO_VERIFY_SOLID(apply("spin", cube(Vec3(0, 3, 0)), {{"plane", "zx"}, {"segments", "12"}}),
-                    48.0 * kPi * polygonFactor(12));
+        FOURVEO_VERIFY_SOLID(
+            apply("spin", cube(Vec3(-2, 0, 0)), {{"plane", "yz"}, {"segments", "12"}}),
+            32.0 * kPi * polygonFactor(12));
+        FOURVEO_VERIFY_SOLID(
+            apply("spin", cube(Vec3(0, 3, 0)), {{"plane", "zx"}, {"segments", "12"}}),
+            48.0 * kPi * polygonFactor(12));
     }
 
     void spinTakesATorusAndAFlippedInput() {
         // The ring at z ∈ [1, 2]: centroid distance 1.5, volume 8.
         const int n = 48;
         FOURVEO_VERIFY_SOLID(apply("spin", flipped(voxelRing(Vec3(-1.5, -1.5, 1))),
-                          {{"segments", std::to_string(n)}}),
-                    2 * kPi * 1.5 * 8 * polygonFactor(n));
+                                   {{"segments", std::to_string(n)}}),
+                             2 * kPi * 1.5 * 8 * polygonFactor(n));
         // A round torus lifted to z ∈ [0.5, 1.5]: 2π·1·V3, approximately.
         TriMesh3 t = torus(2.0, 0.5);
         for (Vec3 &p : t.positions)
             p.z() += 1.0;
         FOURVEO_VERIFY_SOLID(apply("spin", t, {{"segments", "32"}}),
-                    2 * kPi * 1.0 * volume3(t) * polygonFactor(32), 1e-11);
+                             2 * kPi * 1.0 * volume3(t) * polygonFactor(32), 1e-11);
         const std::string error = refusal("spin", t, {{"plane", "yz"}});
         QVERIFY2(contains(error, "crosses the yz plane"), error.c_str());
     }
@@ -463,8 +467,8 @@ private slots:
         QVERIFY(std::any_of(ball.positions.begin(), ball.positions.end(),
                             [](const Vec3 &p) { return p.z() == 0.0; }));
         const double v3 = volume3(ball);
-        FOURVEO_VERIFY_SOLID(apply("spin", ball, {{"segments", "64"}}), 2 * kPi * v3 * polygonFactor(64),
-                    1e-11);
+        FOURVEO_VERIFY_SOLID(apply("spin", ball, {{"segments", "64"}}),
+                             2 * kPi * v3 * polygonFactor(64), 1e-11);
     }
 
     void spinRefusesASolidCrossingThePlane() {
@@ -493,7 +497,7 @@ private slots:
         // The torus (not star-shaped) × a circle.
         const TriMesh3 t = torus(2.0, 0.5);
         FOURVEO_VERIFY_SOLID(apply("circle_product", t, {{"radius", "1"}, {"segments", "24"}}),
-                    2 * kPi * 1.0 * volume3(t) * polygonFactor(24), 1e-11);
+                             2 * kPi * 1.0 * volume3(t) * polygonFactor(24), 1e-11);
     }
 
     void revolutionTooLargeToHoldIsRefused() {
@@ -573,7 +577,7 @@ private slots:
         QCOMPARE(volume3(back), 8.0);
         FOURVEO_VERIFY_SOLID(apply("prism", flipped(cube()), {{"height", "2"}}), 16.0);
         FOURVEO_VERIFY_SOLID(apply("pyramid", flipped(icosphere()), {{"height", "1"}}),
-                    volume3(icosphere()) / 4.0);
+                             volume3(icosphere()) / 4.0);
     }
 
     void duplicatedPositionsAreWelded() {

@@ -389,7 +389,7 @@ private slots:
         QVERIFY(sidecar.open(QIODevice::WriteOnly));
         sidecar.write(R"({"original":"","savedAt":"2026-12-12T10:00:00"})");
         sidecar.close();
-        m_session->newScene();         // the next start: an empty studio
+        m_session->newScene();                                // the next start: an empty studio
         const auto answering = whenModal([](QWidget *modal) { // the next start offers it
             QVERIFY(modal->isVisible());
             auto *box = qobject_cast<QMessageBox *>(modal);

@@ -15,7 +15,8 @@ namespace {
 
 class SvgIconEngine final : public QIconEngine {
 public:
-    explicit SvgIconEngine(const QString &path) : m_path(path) {}
+    explicit SvgIconEngine(const QString &path)
+        : m_path(path) {}
 
     void paint(QPainter *painter, const QRect &rect, QIcon::Mode mode,
                QIcon::State state) override {

@@ -72,6 +72,9 @@ bool isCorner(std::string_view token) {
 
 bool scanObj(std::string_view text, const std::string &sourceName, ObjScan &out,
              std::string *error) {
+    // A UTF-8 byte-order mark (Windows editors write one) is not part of the first line.
+    if (text.substr(0, 3) == "\xEF\xBB\xBF")
+        text.remove_prefix(3);
     ObjScan scan;
     scan.text.reserve(text.size());
     std::size_t lineNumber = 0;

@@ -96,6 +96,9 @@ bool isIgnoredKeyword(std::string_view keyword) {
 
 // The parse proper; throws LineError and sets `line` to the line being read.
 void parseLines(std::string_view text, TetMesh4 &mesh, std::size_t &line) {
+    // A UTF-8 byte-order mark (Windows editors write one) is not part of the first line.
+    if (text.substr(0, 3) == "\xEF\xBB\xBF")
+        text.remove_prefix(3);
     std::size_t pos = 0;
     line = 0;
     while (pos < text.size()) {

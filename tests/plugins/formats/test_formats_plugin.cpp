@@ -158,6 +158,18 @@ private slots:
         QVERIFY(mesh.normals.empty() && mesh.triangleNormals.empty() && mesh.texcoords.empty());
     }
 
+    void aFileStartingWithAUtf8ByteOrderMarkReadsAsWithout() {
+        // Windows editors save UTF-8 with a byte-order mark; the 4DO and 4OFF readers skip it too.
+        const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+        MeshData plain;
+        MeshData marked;
+        std::string error;
+        QVERIFY2(importObj(text, plain, error), error.c_str());
+        QVERIFY2(importObj("\xEF\xBB\xBF" + text, marked, error), error.c_str());
+        QCOMPARE(std::get<TriMesh3>(marked).positions, std::get<TriMesh3>(plain).positions);
+        QCOMPARE(std::get<TriMesh3>(marked).triangles, std::get<TriMesh3>(plain).triangles);
+    }
+
     void concavePolygonIsTriangulatedWithoutFlippedTriangles() {
         // An L of area 3 whose first corner sees a reflex corner: a fan from it would fold over.
         MeshData data;

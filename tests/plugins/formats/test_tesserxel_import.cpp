@@ -120,6 +120,18 @@ private slots:
         checkTesseract(Indices::Positive, Winding::AsIs);
     }
 
+    void aFileStartingWithAUtf8ByteOrderMarkReadsAsWithout() {
+        const TetMesh4 cube = shapes::makeHypercube(2.0);
+        MeshData data;
+        std::string error;
+        QVERIFY2(import("marked.obj4",
+                        "\xEF\xBB\xBF" + tesserxelText(cube, Indices::Positive, Winding::AsIs),
+                        data, error),
+                 error.c_str());
+        QCOMPARE(std::get<TetMesh4>(data).positions, cube.positions);
+        QVERIFY(std::get<TetMesh4>(data).tets == cube.tets);
+    }
+
     void inwardWindingIsRepairedToOutward() {
         checkTesseract(Indices::Positive, Winding::Inverted);
     }

@@ -51,9 +51,7 @@ struct Fixture {
     }
     QImage grab() {
         view->syncNow();
-        // The first frames may still be in flight after a change: the second capture is after it.
-        view->capture();
-        return view->capture();
+        return view->captureShowingChanges();
     }
     QWindow *window() const { return view->renderWindow(); }
 };

@@ -250,7 +250,7 @@ QImage ViewerWindow::screenshot() {
     QImage image = grab().toImage().convertToFormat(QImage::Format_RGB32);
     QPainter painter(&image);
     for (auto *v : m_viewports) {
-        const QImage view = v->capture();
+        const QImage view = v->captureShowingChanges();
         const QPoint at = v->mapTo(this, QPoint(0, 0));
         const QPoint viewAt = at + QPoint(0, v->height() - view.height());
         painter.drawImage(viewAt, view);

@@ -290,6 +290,12 @@ QImage Viewport::capture(int timeoutMs, const QRect &region) {
     return image;
 }
 
+QImage Viewport::captureShowingChanges(int timeoutMs) {
+    if (capture(timeoutMs, QRect(0, 0, 1, 1)).isNull()) // the frame that takes the change in
+        return {};
+    return capture(timeoutMs);
+}
+
 void Viewport::requestRenderedSignal() {
     Qt3DRender::QRenderCaptureReply *reply = d->graph.capture->requestCapture(QRect(0, 0, 1, 1));
     connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply] {

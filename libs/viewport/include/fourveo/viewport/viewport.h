@@ -83,6 +83,11 @@ public:
     /// Renders and reads back the current image, or only `region` of it (waits for the render
     /// thread, at most timeoutMs); a null image on failure.
     QImage capture(int timeoutMs = 5000, const QRect &region = {});
+    /// The image once every change to the document so far is drawn. Qt3D draws a change in the
+    /// frame after the one in which it reached the renderer, so a capture() right after a change
+    /// may read the frame before it: this waits for one frame rendered after the change, then
+    /// captures. For screenshots and tests (each timeoutMs at most).
+    QImage captureShowingChanges(int timeoutMs = 5000);
     /// Asks the render thread to signal rendered() once the next frame is drawn (a one-pixel
     /// capture; for measuring the frame rate of playback without waiting).
     void requestRenderedSignal();

@@ -10,4 +10,5 @@ add_test(NAME layer_check_catches_an_include_and_a_link_across_layers
         -DBUILD_DIR=${CMAKE_BINARY_DIR}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_catches_a_crossing.cmake)
 set_tests_properties(layers_follow_docs_architecture
-    layer_check_catches_an_include_and_a_link_across_layers PROPERTIES LABELS layers TIMEOUT 60)
+    layer_check_catches_an_include_and_a_link_across_layers PROPERTIES LABELS layers TIMEOUT 60
+    RESOURCE_LOCK fourveo_ninja_logs) # build.ninja, which CPack's build may rewrite meanwhile

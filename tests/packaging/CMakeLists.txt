@@ -18,7 +18,9 @@ if(FOURVEO_DPKG_QUERY AND CMAKE_GENERATOR STREQUAL "Ninja")
             -DLEFT_OUT=libqt6opengl6-dev
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_names_missing_package.cmake)
     set_tests_properties(debian_package_list_covers_the_build
-        debian_package_check_names_a_missing_package PROPERTIES LABELS packages TIMEOUT 120)
+        debian_package_check_names_a_missing_package PROPERTIES LABELS packages TIMEOUT 120
+        # They read build.ninja and Ninja's logs, which CPack's build in debian_package writes.
+        RESOURCE_LOCK fourveo_ninja_logs)
 endif()
 
 find_program(FOURVEO_LINTIAN lintian)
@@ -37,6 +39,7 @@ if(FOURVEO_DPKG_DEB)
     set_tests_properties(debian_package PROPERTIES
         LABELS package
         TIMEOUT 900
+        RESOURCE_LOCK fourveo_ninja_logs
         # The unpacked programs must find their own plugins, not the build tree's.
         ENVIRONMENT "FOURVEO_PLUGIN_PATH=;LC_ALL=C;QT_QPA_PLATFORM=offscreen")
 endif()

@@ -13,7 +13,7 @@ add_custom_target(fourveo_build_info_source
     BYPRODUCTS ${FOURVEO_BUILD_INFO_SOURCE}
     COMMENT "Reading the commit for --version"
     VERBATIM)
-add_library(fourveo_build_info STATIC ${FOURVEO_BUILD_INFO_SOURCE} ask_for_help.cpp)
+add_library(fourveo_build_info STATIC ${FOURVEO_BUILD_INFO_SOURCE})
 add_dependencies(fourveo_build_info fourveo_build_info_source)
 target_include_directories(fourveo_build_info PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 fourveo_warnings(fourveo_build_info)

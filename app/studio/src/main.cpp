@@ -15,6 +15,7 @@
 #include <fourveo/ui/document_session.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences.h>
+#include <fourveo/viewport/process_environment.h>
 #include <fourveo/viewport/viewport.h>
 
 #include <QApplication>
@@ -69,11 +70,7 @@ QString demoScene() {
 } // namespace
 
 int main(int argc, char **argv) {
-    // Qt 6.4's default RHI renderer crashes on Xvfb's software GL (docs/architecture.md).
-    if (qEnvironmentVariableIsEmpty("QT3D_RENDERER"))
-        qputenv("QT3D_RENDERER", "opengl");
-    if (asksOnlyForHelpOrVersion(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
+    viewport::prepareProcessEnvironment(argc, argv);
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Fourveo"));
     QApplication::setApplicationName(QStringLiteral("fourveo"));

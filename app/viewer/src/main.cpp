@@ -13,6 +13,7 @@
 #include <fourveo/document/selection_model.h>
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/viewport/process_environment.h>
 #include <fourveo/viewport/viewport.h>
 
 #include <QApplication>
@@ -26,11 +27,7 @@
 using namespace fourveo;
 
 int main(int argc, char **argv) {
-    // Qt 6.4's default RHI renderer crashes on Xvfb's software GL (docs/architecture.md).
-    if (qEnvironmentVariableIsEmpty("QT3D_RENDERER"))
-        qputenv("QT3D_RENDERER", "opengl");
-    if (asksOnlyForHelpOrVersion(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
+    viewport::prepareProcessEnvironment(argc, argv);
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("fourveo-viewer"));
     QApplication::setApplicationVersion(QString::fromUtf8(buildVersionLine()));

@@ -11,9 +11,4 @@ const char *buildCommit();
 /// "0.1.0 (commit 1cfed70abcde)": what `--version` prints after the program's name.
 const char *buildVersionLine();
 
-/// Whether the command line asks only for --help or --version (-h, -v, --help-all). The
-/// windowed programs then start Qt without a display, so both work over ssh and on a build
-/// machine (help2man makes the man pages from them).
-bool asksOnlyForHelpOrVersion(int argc, const char *const *argv);
-
 } // namespace fourveo

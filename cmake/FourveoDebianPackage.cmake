@@ -10,6 +10,14 @@
 set(FOURVEO_DEB_DIR "${PROJECT_SOURCE_DIR}/packaging/debian")
 set(FOURVEO_MAINTAINER "Fourveo maintainers <maintainers@users.noreply.fourveo.example>")
 
+# The changelog's newest entry is the version being packaged: bump both together.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${FOURVEO_DEB_DIR}/changelog")
+file(STRINGS "${FOURVEO_DEB_DIR}/changelog" _fourveo_changelog_top LIMIT_COUNT 1)
+if(NOT _fourveo_changelog_top MATCHES "^fourveo \\(${PROJECT_VERSION}\\) ")
+    message(FATAL_ERROR "packaging/debian/changelog starts with '${_fourveo_changelog_top}': "
+                        "add an entry for ${PROJECT_VERSION}, the version in CMakeLists.txt")
+endif()
+
 # Every Debian package carries its copyright file and changelog (gzipped, no time stamp).
 set(FOURVEO_DEB_CHANGELOG "${CMAKE_BINARY_DIR}/packaging/changelog.gz")
 add_custom_command(OUTPUT "${FOURVEO_DEB_CHANGELOG}"

@@ -16,6 +16,5 @@ add_executable(fourveo-cli
     src/command_eval.cpp
     src/command_from3d.cpp)
 target_link_libraries(fourveo-cli PRIVATE fourveo_build_info fourveo_sdk fourveo_viz fourveo_mesh fourveo_modelling Qt6::Core Threads::Threads)
-target_compile_definitions(fourveo-cli PRIVATE FOURVEO_VERSION="${PROJECT_VERSION}")
 fourveo_warnings(fourveo-cli)
 install(TARGETS fourveo-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -35,7 +35,6 @@ target_link_libraries(fourveo PRIVATE fourveo_studio_window fourveo_build_info)
 set_target_properties(fourveo PROPERTIES AUTOMOC ON)
 fourveo_warnings(fourveo)
 target_compile_definitions(fourveo PRIVATE
-    FOURVEO_VERSION="${PROJECT_VERSION}"
     FOURVEO_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/resources/scenes")
 install(TARGETS fourveo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/resources/fourveo.desktop

@@ -4,6 +4,7 @@
 #include "exit_codes.h"
 #include "scene_files.h"
 
+#include <fourveo/build_info.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/viz/sequence_export.h>
 #include <fourveo/viz/usd_export.h>
@@ -16,10 +17,6 @@
 #include <filesystem>
 #include <iostream>
 #include <thread>
-
-#ifndef FOURVEO_VERSION
-#define FOURVEO_VERSION "unknown"
-#endif
 
 namespace fourveo::cli {
 
@@ -145,7 +142,7 @@ int runUsda(const doc::Scene &scene, const viz::SequenceExportSettings &s,
     usd.frames = s.frames;
     usd.geometry = s.geometry;
     usd.geometry.threads = s.jobs; // one file, frame after frame: the threads share each slice
-    usd.program = "Fourveo " FOURVEO_VERSION " (fourveo-cli export)";
+    usd.program = std::string("Fourveo ") + buildVersion() + " (fourveo-cli export)";
     usd.source = fs::path(scenePath).filename().string();
     const std::string path = fs::absolute(fs::path(output)).lexically_normal().string();
     std::string error;
@@ -187,7 +184,7 @@ int run(Context &context, const Arguments &args) {
         return usage("the output has no #### for the frame number, but " +
                      std::to_string(s.frames.size()) +
                      " frames were asked for (write DIR/name.####.obj)");
-    s.program = "Fourveo " FOURVEO_VERSION " (fourveo-cli export)";
+    s.program = std::string("Fourveo ") + buildVersion() + " (fourveo-cli export)";
     s.source = fs::path(scenePath).filename().string();
     // Materials come from the scene's whole range too, so every farm task of a sequence writes
     // the same library.

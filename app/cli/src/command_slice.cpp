@@ -4,6 +4,7 @@
 #include "mesh_files.h"
 #include "transform_options.h"
 
+#include <fourveo/build_info.h>
 #include <fourveo/math/view.h>
 #include <fourveo/mesh/prepared_mesh.h>
 #include <fourveo/mesh/projection.h>
@@ -12,10 +13,6 @@
 
 #include <filesystem>
 #include <iostream>
-
-#ifndef FOURVEO_VERSION
-#define FOURVEO_VERSION "unknown"
-#endif
 
 namespace fourveo::cli {
 
@@ -33,7 +30,7 @@ std::string headerComment(const std::string &command, const std::string &source,
                           const TransformComponents &transform, const std::string &view)
 {
     const Camera4 camera;
-    return "Fourveo " FOURVEO_VERSION " (fourveo-cli " + command + ")\n" +
+    return std::string("Fourveo ") + buildVersion() + " (fourveo-cli " + command + ")\n" +
            "source: " + std::filesystem::path(source).filename().string() + "\n" +
            "frame: 0\n" + "camera: from " + vec(camera.from) + " to " + vec(camera.to) + " up " +
            vec(camera.up) + " over " + vec(camera.over) + "\n" + view + "\n" + "object " +

@@ -3,12 +3,11 @@
 
 namespace fourveo {
 
-/// The release, e.g. "0.1.0".
+/// The release, e.g. "0.1.0": what files written by the programs record (the same bytes for
+/// the same input whatever the commit).
 const char *buildVersion();
-/// The commit, e.g. "1cfed70abcde", with "-modified" when the tree had uncommitted changes;
-/// "unknown" when built outside a git checkout.
-const char *buildCommit();
-/// "0.1.0 (commit 1cfed70abcde)": what `--version` prints after the program's name.
+/// "0.1.0 (commit 1cfed70abcde)", with "-modified" after the commit when the tree had
+/// uncommitted changes and "unknown" for it outside a git checkout: what `--version` prints.
 const char *buildVersionLine();
 
 } // namespace fourveo

@@ -2,8 +2,8 @@
 # tools/bare-debian-check.sh [--fresh] [--seed-ccache DIR] [--systems LIST] [WORK_DIR]
 #
 # Proof, on really bare Debian 12 systems, that the README's two commands and the .deb work.
-# Not run by CI: it downloads about a gigabyte of packages and builds Fourveo from a cold
-# cache (about an hour on 2 cores). Run it as root on a Debian machine with network access to
+# Not run by CI: it downloads 514 packages (276 MB) and builds Fourveo from a cold cache (the
+# first system's install and build took 25 minutes on 2 cores). Run it as root on a Debian machine with network access to
 # its apt mirror; WORK_DIR (default /var/tmp/fourveo-bare) keeps the base system between runs.
 #
 #   base     debootstrap --variant=minbase bookworm from the mirror this machine's apt uses:

@@ -73,7 +73,7 @@ set(CPACK_DEBIAN_DEV_PACKAGE_NAME fourveo-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_ARCHITECTURE amd64)
 # Headers have no binaries to compute dependencies from: the SDK headers include Qt Core and
-# Gui and Eigen, and the CMake package finds them (cmake/FourveoConfig.cmake.in).
+# Eigen, and the CMake package finds them (cmake/FourveoConfig.cmake.in).
 set(CPACK_DEBIAN_ENABLE_COMPONENT_DEPENDS ON)
 set(CPACK_COMPONENT_DEV_DEPENDS runtime)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "qt6-base-dev, libeigen3-dev")

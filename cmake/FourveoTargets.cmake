@@ -7,12 +7,12 @@ function(fourveo_warnings target)
     endif()
 endfunction()
 
-# The libraries a plugin compiles against: plugin.h, interfaces.h and parameters.h include
-# headers of sdk, mesh, math and document, and document's headers include anim's. Their headers
+# The libraries a plugin compiles against: plugin.h and interfaces.h include headers of sdk,
+# parameters, mesh and math. Their headers
 # are installed and their targets exported as Fourveo::<name> in the Fourveo CMake package
 # (cmake/FourveoPackage.cmake). The other libraries are installed only as the programs' runtime
 # libraries (no headers, no development symlink): they are not part of the SDK.
-set(FOURVEO_SDK_LIBRARIES math anim mesh document sdk)
+set(FOURVEO_SDK_LIBRARIES math mesh parameters sdk)
 
 # fourveo_add_library(<name> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
 # Creates the shared library fourveo_<name> (alias Fourveo::<name>, the name the installed

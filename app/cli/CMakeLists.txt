@@ -15,6 +15,6 @@ add_executable(fourveo-cli
     src/command_export.cpp
     src/command_eval.cpp
     src/command_from3d.cpp)
-target_link_libraries(fourveo-cli PRIVATE fourveo_build_info fourveo_sdk fourveo_viz fourveo_mesh fourveo_modelling Qt6::Core Threads::Threads)
+target_link_libraries(fourveo-cli PRIVATE fourveo_build_info fourveo_session fourveo_viz fourveo_mesh fourveo_modelling Qt6::Core Threads::Threads)
 fourveo_warnings(fourveo-cli)
 install(TARGETS fourveo-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,7 +7,7 @@ add_library(fourveo_studio_window STATIC
     src/svg_icon_engine.cpp src/svg_icon_engine.h
     ${PROJECT_SOURCE_DIR}/resources/studio.qrc)
 target_include_directories(fourveo_studio_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fourveo_studio_window PUBLIC fourveo_ui fourveo_viewport fourveo_sdk
+target_link_libraries(fourveo_studio_window PUBLIC fourveo_ui fourveo_viewport fourveo_session
                                                    Qt6::Widgets)
 target_link_libraries(fourveo_studio_window PUBLIC Qt6::Svg) # svg_icon_engine.cpp draws the icons
 set_target_properties(fourveo_studio_window PROPERTIES

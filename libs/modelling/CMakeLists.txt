@@ -1,5 +1,5 @@
 # 3D-to-4D modelling operators (prism, pyramid, spin, product with a circle). Plain C++ over the
-# mesh types; the SDK only for its parameter declarations. No Widgets, no Qt3D.
+# mesh types and the SDK's parameter declarations (fourveo_parameters): no Qt.
 fourveo_add_library(modelling
     SOURCES
         src/closed_surface.cpp
@@ -7,4 +7,4 @@ fourveo_add_library(modelling
         src/star_kernel.cpp
         src/sweep.cpp
         src/operators.cpp
-    PUBLIC_LIBS fourveo_mesh fourveo_sdk)
+    PUBLIC_LIBS fourveo_mesh fourveo_parameters)

@@ -1,12 +1,10 @@
-# Plugin interfaces, typed parameters, the plugin registry and the registry-backed ShapeSource of
-# the document. No Widgets (QtGui comes in through the document, for QUndoStack).
+# Plugin interfaces and the plugin registry: all a plugin links. QtCore (QPluginLoader) and the
+# mesh; never the document or Qt Gui (docs/architecture.md, layers).
 fourveo_add_library(sdk
     SOURCES
-        src/parameters.cpp
         src/plugin_metadata.cpp
         src/plugin_registry.cpp
-        src/registry_shape_source.cpp
-    PUBLIC_LIBS fourveo_document fourveo_mesh Qt6::Core)
+    PUBLIC_LIBS fourveo_parameters fourveo_mesh Qt6::Core)
 # Where the registry looks besides FOURVEO_PLUGIN_PATH: the build tree (for programs that run from
 # it), then the installed tree relative to the executable (<bindir>/../<plugin subdir>).
 target_compile_definitions(fourveo_sdk PRIVATE

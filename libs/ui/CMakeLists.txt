@@ -7,6 +7,6 @@ file(GLOB FOURVEO_UI_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/include/fourveo/ui/*.h)
 fourveo_add_library(ui
     SOURCES ${FOURVEO_UI_SOURCES}
-    PUBLIC_LIBS fourveo_document fourveo_sdk Qt6::Widgets
+    PUBLIC_LIBS fourveo_session Qt6::Widgets
     PRIVATE_LIBS fourveo_viz fourveo_modelling)
 set_target_properties(fourveo_ui PROPERTIES AUTOMOC ON)

@@ -5,7 +5,7 @@ add_dependencies(test_cli fourveo-cli)
 
 # The demo scenes of resources/scenes/ are written by this program (see its header comment).
 add_executable(fourveo-make-demo-scenes make_demo_scenes.cpp)
-target_link_libraries(fourveo-make-demo-scenes PRIVATE fourveo_sdk fourveo_document Qt6::Core)
+target_link_libraries(fourveo-make-demo-scenes PRIVATE fourveo_session Qt6::Core)
 fourveo_warnings(fourveo-make-demo-scenes)
 
 # export, eval and info SCENE; the demo scenes; Blender reading an exported sequence.
@@ -18,7 +18,7 @@ fourveo_add_test(cli_usd_export SOURCES usd_export_test.cpp cli_test_util.cpp LI
 target_compile_definitions(test_cli_usd_export PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
 add_dependencies(test_cli_usd_export fourveo-cli)
 
-fourveo_add_test(cli_scenes SOURCES scenes_test.cpp LIBS fourveo_sdk fourveo_document LABELS cli)
+fourveo_add_test(cli_scenes SOURCES scenes_test.cpp LIBS fourveo_session LABELS cli)
 target_compile_definitions(test_cli_scenes PRIVATE
     FOURVEO_MAKE_SCENES_PATH="$<TARGET_FILE:fourveo-make-demo-scenes>")
 add_dependencies(test_cli_scenes fourveo-make-demo-scenes)

@@ -6,7 +6,7 @@
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
 #include <fourveo/sdk/plugin_registry.h>
-#include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/session/registry_shape_source.h>
 
 #include <QCoreApplication>
 
@@ -198,7 +198,7 @@ int main(int argc, char **argv) {
     }
     fourveo::sdk::PluginRegistry registry;
     registry.loadDefault();
-    const fourveo::sdk::RegistryShapeSource source(registry);
+    const fourveo::session::RegistryShapeSource source(registry);
     const std::string out = argv[1];
     for (const auto &[name, text] :
          {std::pair<std::string, std::string>{"passing-through.fourveo", passingThrough()},

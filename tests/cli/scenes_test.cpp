@@ -5,7 +5,7 @@
 #include <fourveo/document/scene_file.h>
 #include <fourveo/mesh/file_io.h>
 #include <fourveo/sdk/plugin_registry.h>
-#include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/session/registry_shape_source.h>
 
 #include <QProcess>
 #include <QTemporaryDir>
@@ -54,14 +54,14 @@ std::string sceneDir() {
 
 struct Loaded {
     sdk::PluginRegistry registry;
-    std::unique_ptr<sdk::RegistryShapeSource> source;
+    std::unique_ptr<session::RegistryShapeSource> source;
     doc::Scene scene;
     std::vector<std::string> warnings;
     std::string error;
     bool ok = false;
     explicit Loaded(const std::string &path) {
         registry.loadDefault();
-        source = std::make_unique<sdk::RegistryShapeSource>(registry);
+        source = std::make_unique<session::RegistryShapeSource>(registry);
         scene.setShapeSource(source.get());
         ok = doc::loadScene(scene, path, &error, &warnings);
     }
@@ -86,7 +86,7 @@ private slots:
     void initTestCase() { QVERIFY(m_probes.addShapeGenerator(std::make_unique<ProbeGenerator>())); }
 
     void numbersReachTheGeneratorExactly() {
-        const sdk::RegistryShapeSource source(m_probes);
+        const session::RegistryShapeSource source(m_probes);
         TetMesh4 mesh;
         std::string error;
         QVERIFY2(source.generate("probe", {{"n", 3}, {"scale", 0.1}, {"flag", 1}, {"kind", 2}},
@@ -125,7 +125,7 @@ private slots:
         QFETCH(QString, parameter);
         QFETCH(double, value);
         QFETCH(QString, message);
-        const sdk::RegistryShapeSource source(m_probes);
+        const session::RegistryShapeSource source(m_probes);
         doc::ShapeParameters params;
         if (!parameter.isEmpty())
             params[parameter.toStdString()] = value;
@@ -141,7 +141,7 @@ private slots:
     void thePluginsHypercubeComesThroughTheSource() {
         sdk::PluginRegistry registry;
         registry.loadDefault();
-        const sdk::RegistryShapeSource source(registry);
+        const session::RegistryShapeSource source(registry);
         TetMesh4 mesh;
         std::string error;
         QVERIFY2(source.generate("hypercube", {{"size", 2}}, mesh, &error), error.c_str());

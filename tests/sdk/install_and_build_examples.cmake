@@ -75,9 +75,14 @@ foreach(file
         include/fourveo/sdk/interfaces.h
         include/fourveo/mesh/tetmesh4.h
         include/fourveo/math/types.h
-        include/fourveo/document/shape_source.h
+        include/fourveo/parameters/parameters.h
         bin/fourveo-cli)
     check("the install has no ${file}" CONDITION EXISTS "${prefix}/${file}")
+endforeach()
+# A plugin needs only the SDK: the document and the animation curves are the programs' business.
+foreach(folder include/fourveo/document include/fourveo/anim include/fourveo/session)
+    check("the SDK install has ${folder}, which a plugin must not need"
+        CONDITION NOT EXISTS "${prefix}/${folder}")
 endforeach()
 file(GLOB installed_plugins "${prefix}/lib/fourveo/plugins/*.so")
 check("no plugins in ${prefix}/lib/fourveo/plugins" CONDITION installed_plugins)
@@ -141,6 +146,11 @@ foreach(example plugin-shape plugin-exporter)
     endforeach()
     file(GLOB plugin "${bin}/plugins/*.so")
     check("examples/${example} built no plugin in ${bin}/plugins" CONDITION plugin)
+    if(LDD)
+        run("ldd ${plugin}" OUTPUT ldd_out COMMAND "${LDD}" ${plugin})
+        check("examples/${example} links more than the SDK:\n${ldd_out}"
+            CONDITION NOT ldd_out MATCHES "libfourveo_(document|anim|session|viz)|libQt6Gui")
+    endif()
     list(APPEND plugin_path "${bin}/plugins")
 endforeach()
 list(JOIN plugin_path ":" plugin_path)

@@ -1,6 +1,6 @@
 // resolveParameters: defaults, parsing, ranges, choices, and that a failure names the parameter
 // and leaves the output untouched.
-#include <fourveo/sdk/parameters.h>
+#include <fourveo/parameters/parameters.h>
 
 #include <QtTest>
 

@@ -13,7 +13,7 @@
 #include <fourveo/document/selection_model.h>
 #include <fourveo/document/value_commands.h>
 #include <fourveo/sdk/plugin_registry.h>
-#include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/session/registry_shape_source.h>
 #include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/document_session.h>
 #include <fourveo/ui/export_dialog.h>
@@ -121,7 +121,7 @@ private slots:
         m_registry = std::make_unique<sdk::PluginRegistry>();
         m_registry->loadDefault();
         QVERIFY2(m_registry->shapeGenerator("hypercube"), "the shapes plugin is not built");
-        m_source = std::make_unique<sdk::RegistryShapeSource>(*m_registry);
+        m_source = std::make_unique<session::RegistryShapeSource>(*m_registry);
         m_scene = std::make_unique<doc::Scene>();
         m_scene->setShapeSource(m_source.get());
         m_selection = std::make_unique<doc::SelectionModel>(*m_scene);
@@ -467,7 +467,7 @@ private:
     std::unique_ptr<QTemporaryDir> m_dir;
     std::unique_ptr<QSettings> m_settings;
     std::unique_ptr<sdk::PluginRegistry> m_registry;
-    std::unique_ptr<sdk::RegistryShapeSource> m_source;
+    std::unique_ptr<session::RegistryShapeSource> m_source;
     std::unique_ptr<doc::Scene> m_scene;
     std::unique_ptr<doc::SelectionModel> m_selection;
     std::unique_ptr<ui::DocumentSession> m_session;

@@ -9,7 +9,7 @@
 #include <fourveo/document/selection_model.h>
 #include <fourveo/document/value_commands.h>
 #include <fourveo/sdk/plugin_registry.h>
-#include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/session/registry_shape_source.h>
 #include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/channel_style.h>
 
@@ -683,7 +683,7 @@ private slots:
     void declaredParametersGiveLabelsRangesAndIntegerFields() {
         sdk::PluginRegistry registry;
         QVERIFY(registry.addShapeGenerator(std::make_unique<HypersphereGenerator>()));
-        const sdk::RegistryShapeSource source(registry);
+        const session::RegistryShapeSource source(registry);
         Studio s;
         s.scene.setShapeSource(&source);
         const NodeId ball =

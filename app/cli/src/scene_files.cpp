@@ -5,7 +5,7 @@
 
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
-#include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/session/registry_shape_source.h>
 #include <fourveo/viz/frame_set.h>
 
 #include <algorithm>
@@ -29,7 +29,7 @@ bool isScenePath(const std::string &path) {
 
 int loadSceneFile(Context &context, const std::string &command, const std::string &path,
                   LoadedScene &out) {
-    out.source = std::make_unique<sdk::RegistryShapeSource>(context.registry());
+    out.source = std::make_unique<session::RegistryShapeSource>(context.registry());
     out.scene = std::make_unique<doc::Scene>();
     out.scene->setShapeSource(out.source.get());
     std::string error;

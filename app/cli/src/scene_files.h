@@ -10,7 +10,7 @@
 namespace fourveo::doc {
 class Scene;
 }
-namespace fourveo::sdk {
+namespace fourveo::session {
 class RegistryShapeSource;
 }
 
@@ -22,7 +22,7 @@ class Context;
 struct LoadedScene {
     LoadedScene();
     ~LoadedScene();
-    std::unique_ptr<sdk::RegistryShapeSource> source;
+    std::unique_ptr<session::RegistryShapeSource> source;
     std::unique_ptr<doc::Scene> scene;
 };
 

@@ -11,7 +11,7 @@
 #include <fourveo/document/scene_file.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/sdk/plugin_registry.h>
-#include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/session/registry_shape_source.h>
 #include <fourveo/ui/document_session.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences.h>
@@ -106,7 +106,7 @@ int main(int argc, char **argv) {
     registry.loadDefault();
     for (const auto &error : registry.errors())
         std::cerr << "WARNING: " << error << "\n";
-    sdk::RegistryShapeSource source(registry);
+    session::RegistryShapeSource source(registry);
     doc::Scene scene;
     scene.setShapeSource(&source);
     doc::SelectionModel selection(scene);

@@ -6,8 +6,8 @@
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
+#include <fourveo/parameters/parameters.h>
 #include <fourveo/sdk/interfaces.h>
-#include <fourveo/sdk/parameters.h>
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/document_session.h>

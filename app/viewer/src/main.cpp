@@ -12,7 +12,7 @@
 #include <fourveo/document/scene_file.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/sdk/plugin_registry.h>
-#include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/session/registry_shape_source.h>
 #include <fourveo/viewport/process_environment.h>
 #include <fourveo/viewport/viewport.h>
 
@@ -57,7 +57,7 @@ int main(int argc, char **argv) {
 
     sdk::PluginRegistry registry;
     registry.loadDefault();
-    sdk::RegistryShapeSource source(registry);
+    session::RegistryShapeSource source(registry);
     doc::Scene scene;
     scene.setShapeSource(&source);
     const QStringList args = parser.positionalArguments();

@@ -3,7 +3,7 @@
 // (or check box, or combo box) each. An edit pushes ChangeShapeCommand, which regenerates the
 // mesh; a refused value is reported and the field shows the shape's value again.
 #include <fourveo/document/types.h>
-#include <fourveo/sdk/parameters.h>
+#include <fourveo/parameters/parameters.h>
 
 #include <QGroupBox>
 

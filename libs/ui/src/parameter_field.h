@@ -2,7 +2,7 @@
 // One editing widget for a declared parameter (sdk::ParameterSpec): a spin box for Double and
 // Int, a check box for Bool, a combo box for Choice. Shared by the shape parameters of the
 // attribute editor and the option boxes that take parameters (Make 4D from 3D).
-#include <fourveo/sdk/parameters.h>
+#include <fourveo/parameters/parameters.h>
 
 #include <functional>
 

@@ -14,7 +14,7 @@
 // sweep), cells (caps, and the sides of each smooth region of the input, split at edges sharper
 // than 30°), and vertex normals (so slices of a smooth input shade smoothly).
 #include <fourveo/mesh/tetmesh4.h>
-#include <fourveo/sdk/parameters.h>
+#include <fourveo/parameters/parameters.h>
 
 #include <array>
 #include <string>

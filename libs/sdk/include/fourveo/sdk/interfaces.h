@@ -2,7 +2,7 @@
 // The plugin interfaces: shape generators, importers and exporters.
 // A plugin implements fourveo::sdk::Plugin (plugin.h) and hands out any number of each.
 #include <fourveo/mesh/tetmesh4.h>
-#include <fourveo/sdk/parameters.h>
+#include <fourveo/parameters/parameters.h>
 
 #include <functional>
 #include <string>

@@ -6,7 +6,7 @@
 // selected. A refused source or parameter shows its message in the dialog, which stays open
 // with the document unchanged.
 #include <fourveo/document/types.h>
-#include <fourveo/sdk/parameters.h>
+#include <fourveo/parameters/parameters.h>
 
 #include <QDialog>
 

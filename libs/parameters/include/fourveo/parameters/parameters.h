@@ -1,6 +1,8 @@
 #pragma once
 // Typed, declared parameters: a generator or a format lists what it takes, with defaults, ranges
 // and labels, so a UI (or the CLI's help) can be generated from the declaration alone.
+// Part of the plugin SDK (namespace sdk; fourveo/sdk/interfaces.h includes it) but a plain C++
+// target of its own, so libraries without Qt (libs/modelling) declare parameters too.
 #include <map>
 #include <string>
 #include <vector>

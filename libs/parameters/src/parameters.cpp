@@ -1,4 +1,4 @@
-#include <fourveo/sdk/parameters.h>
+#include <fourveo/parameters/parameters.h>
 
 #include <array>
 #include <charconv>

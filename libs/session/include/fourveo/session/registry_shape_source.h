@@ -1,16 +1,19 @@
 #pragma once
 // The document's ShapeSource backed by the plugin registry's shape generators: what the studio
-// and fourveo-cli hand a Scene so that loading a .fourveo file regenerates its shapes.
+// and fourveo-cli hand a Scene so that loading a .fourveo file regenerates its shapes. It lives
+// here, above both the document and the SDK, so that plugins need only the SDK.
 #include <fourveo/document/shape_source.h>
 
 namespace fourveo::sdk {
-
 class PluginRegistry;
+}
+
+namespace fourveo::session {
 
 class RegistryShapeSource : public doc::ShapeSource {
 public:
     /// The registry must outlive the source.
-    explicit RegistryShapeSource(const PluginRegistry &registry);
+    explicit RegistryShapeSource(const sdk::PluginRegistry &registry);
 
     /// Looks the generator up, checks the numbers against its declared parameters (Int, Double
     /// and Bool take the number; a Choice takes the index of its entry; String parameters cannot
@@ -20,7 +23,7 @@ public:
                   std::string *error) const override;
 
 private:
-    const PluginRegistry &m_registry;
+    const sdk::PluginRegistry &m_registry;
 };
 
-} // namespace fourveo::sdk
+} // namespace fourveo::session

@@ -1,11 +1,11 @@
-#include <fourveo/sdk/registry_shape_source.h>
+#include <fourveo/session/registry_shape_source.h>
 
 #include <fourveo/sdk/plugin_registry.h>
 
 #include <charconv>
 #include <cmath>
 
-namespace fourveo::sdk {
+namespace fourveo::session {
 
 namespace {
 
@@ -22,27 +22,27 @@ std::string shortest(double value) {
 
 } // namespace
 
-RegistryShapeSource::RegistryShapeSource(const PluginRegistry &registry)
+RegistryShapeSource::RegistryShapeSource(const sdk::PluginRegistry &registry)
     : m_registry(registry) {}
 
 bool RegistryShapeSource::generate(const std::string &generatorId,
                                    const doc::ShapeParameters &params, TetMesh4 &out,
                                    std::string *error) const {
-    const ShapeGenerator *generator = m_registry.shapeGenerator(generatorId);
+    const sdk::ShapeGenerator *generator = m_registry.shapeGenerator(generatorId);
     if (!generator)
         return fail(error, "no shape generator '" + generatorId + "' (is its plugin loaded?)");
-    const std::vector<ParameterSpec> specs = generator->parameters();
+    const std::vector<sdk::ParameterSpec> specs = generator->parameters();
     // The registry checks text values (the CLI's name=value), so numbers go through their
     // shortest round-trip text: the generator sees exactly the stored double.
-    ParameterValues values;
+    sdk::ParameterValues values;
     for (const auto &[id, number] : params) {
-        const ParameterSpec *spec = nullptr;
+        const sdk::ParameterSpec *spec = nullptr;
         for (const auto &s : specs)
             if (s.id == id)
                 spec = &s;
-        if (!spec || spec->type != ParameterType::Choice) {
+        if (!spec || spec->type != sdk::ParameterType::Choice) {
             // Unknown ids are left to resolveParameters, which names them.
-            if (spec && spec->type == ParameterType::String)
+            if (spec && spec->type == sdk::ParameterType::String)
                 return fail(error, generatorId + ": parameter '" + id +
                                        "' takes text, which a scene stores no way to give");
             values[id] = shortest(number);
@@ -55,9 +55,9 @@ bool RegistryShapeSource::generate(const std::string &generatorId,
                                    std::to_string(spec->choices.size()) + " choices");
         values[id] = spec->choices[static_cast<std::size_t>(number)];
     }
-    ResolvedParameters resolved;
+    sdk::ResolvedParameters resolved;
     std::string message;
-    if (!resolveParameters(specs, values, resolved, &message))
+    if (!sdk::resolveParameters(specs, values, resolved, &message))
         return fail(error, generatorId + ": " + message);
     TetMesh4 mesh;
     if (!generator->generate(resolved, mesh, &message))
@@ -66,4 +66,4 @@ bool RegistryShapeSource::generate(const std::string &generatorId,
     return true;
 }
 
-} // namespace fourveo::sdk
+} // namespace fourveo::session

@@ -383,11 +383,21 @@
         <source>ungroup: %1</source>
         <translation>Gruppierung aufheben: %1</translation>
     </message>
+    <message>
+        <location filename="../libs/document/src/keying.cpp" line="+83"/>
+        <source>Nothing selected to key.</source>
+        <translation>Nichts ausgewählt, das geschlüsselt werden könnte.</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>The selection has no key at this frame.</source>
+        <translation>Die Auswahl hat an diesem Bild keinen Schlüssel.</translation>
+    </message>
 </context>
 <context>
     <name>fourveo::doc::Commands</name>
     <message>
-        <location line="-30"/>
+        <location filename="../libs/document/src/actions.cpp" line="-30"/>
         <source>Group</source>
         <translation>Gruppieren</translation>
     </message>
@@ -408,11 +418,13 @@
     </message>
     <message>
         <location line="+25"/>
+        <location filename="../libs/document/src/keying.cpp" line="-31"/>
         <source>Set Key</source>
         <translation>Schlüssel setzen</translation>
     </message>
     <message>
         <location line="+54"/>
+        <location filename="../libs/document/src/keying.cpp" line="+35"/>
         <source>Delete Keys</source>
         <translation>Schlüssel löschen</translation>
     </message>
@@ -530,6 +542,37 @@
         <location line="+22"/>
         <source>Set Active Camera</source>
         <translation>Aktive Kamera festlegen</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::session::DocumentSession</name>
+    <message>
+        <location filename="../libs/session/src/document_session.cpp" line="+54"/>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>The scene has no file yet: choose one with Save As.</source>
+        <translation>Die Szene hat noch keine Datei: Wählen Sie eine mit „Speichern unter“.</translation>
+    </message>
+    <message>
+        <location line="+67"/>
+        <source>%1: cannot create the recovery folder</source>
+        <translation>%1: Der Wiederherstellungsordner kann nicht erstellt werden</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::session::SequenceExportJob</name>
+    <message>
+        <location filename="../libs/session/src/sequence_export_job.cpp" line="+39"/>
+        <source>frame %1: %2</source>
+        <translation>Bild %1: %2</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>material library: %1</source>
+        <translation>Materialbibliothek: %1</translation>
     </message>
 </context>
 <context>
@@ -1246,24 +1289,6 @@
     </message>
 </context>
 <context>
-    <name>fourveo::ui::DocumentSession</name>
-    <message>
-        <location filename="../libs/ui/src/document_session.cpp" line="+54"/>
-        <source>Untitled</source>
-        <translation>Unbenannt</translation>
-    </message>
-    <message>
-        <location line="+44"/>
-        <source>The scene has no file yet: choose one with Save As.</source>
-        <translation>Die Szene hat noch keine Datei: Wählen Sie eine mit „Speichern unter“.</translation>
-    </message>
-    <message>
-        <location line="+67"/>
-        <source>%1: cannot create the recovery folder</source>
-        <translation>%1: Der Wiederherstellungsordner kann nicht erstellt werden</translation>
-    </message>
-</context>
-<context>
     <name>fourveo::ui::ExportDialog</name>
     <message>
         <location filename="../libs/ui/src/export_dialog.cpp" line="+89"/>
@@ -1691,29 +1716,6 @@
         <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-389"/>
         <source>Select animated nodes to see their curves here</source>
         <translation>Wählen Sie animierte Knoten aus, um hier ihre Kurven zu sehen</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::ui::Keying</name>
-    <message>
-        <location filename="../libs/ui/src/keying.cpp" line="+85"/>
-        <source>Nothing selected to key.</source>
-        <translation>Nichts ausgewählt, das geschlüsselt werden könnte.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Set Key</source>
-        <translation>Schlüssel setzen</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>The selection has no key at this frame.</source>
-        <translation>Die Auswahl hat an diesem Bild keinen Schlüssel.</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Delete Keys</source>
-        <translation>Schlüssel löschen</translation>
     </message>
 </context>
 <context>
@@ -2148,19 +2150,6 @@
         <location line="+37"/>
         <source>The playback range cannot end before it starts.</source>
         <translation>Der Wiedergabebereich kann nicht vor seinem Anfang enden.</translation>
-    </message>
-</context>
-<context>
-    <name>fourveo::ui::SequenceExportJob</name>
-    <message>
-        <location filename="../libs/ui/src/sequence_export_job.cpp" line="+39"/>
-        <source>frame %1: %2</source>
-        <translation>Bild %1: %2</translation>
-    </message>
-    <message>
-        <location line="+19"/>
-        <source>material library: %1</source>
-        <translation>Materialbibliothek: %1</translation>
     </message>
 </context>
 <context>

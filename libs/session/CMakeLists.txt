@@ -6,5 +6,5 @@ file(GLOB FOURVEO_SESSION_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/include/fourveo/session/*.h)
 fourveo_add_library(session
     SOURCES ${FOURVEO_SESSION_SOURCES}
-    PUBLIC_LIBS fourveo_document fourveo_sdk Qt6::Core)
+    PUBLIC_LIBS fourveo_viz fourveo_sdk Qt6::Core)
 set_target_properties(fourveo_session PROPERTIES AUTOMOC ON)

@@ -15,3 +15,5 @@ fourveo_add_test(document_file SOURCES test_document_file.cpp
     LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
 fourveo_add_test(document_locks SOURCES test_document_locks.cpp
     LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
+fourveo_add_test(document_keying SOURCES test_document_keying.cpp
+    LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)

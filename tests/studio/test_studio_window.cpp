@@ -13,9 +13,9 @@
 #include <fourveo/document/selection_model.h>
 #include <fourveo/document/value_commands.h>
 #include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/session/document_session.h>
 #include <fourveo/session/registry_shape_source.h>
 #include <fourveo/ui/channel_box.h>
-#include <fourveo/ui/document_session.h>
 #include <fourveo/ui/export_dialog.h>
 #include <fourveo/ui/graph_editor.h>
 #include <fourveo/ui/graph_editor_view.h>
@@ -125,8 +125,8 @@ private slots:
         m_scene = std::make_unique<doc::Scene>();
         m_scene->setShapeSource(m_source.get());
         m_selection = std::make_unique<doc::SelectionModel>(*m_scene);
-        m_session = std::make_unique<ui::DocumentSession>(*m_scene, m_settings.get(),
-                                                          m_dir->filePath("recovery"));
+        m_session = std::make_unique<session::DocumentSession>(*m_scene, m_settings.get(),
+                                                               m_dir->filePath("recovery"));
         m_window = std::make_unique<studio::MainWindow>(*m_scene, *m_selection, *m_session,
                                                         *m_registry, *m_settings);
         m_window->resize(1200, 800);
@@ -470,7 +470,7 @@ private:
     std::unique_ptr<session::RegistryShapeSource> m_source;
     std::unique_ptr<doc::Scene> m_scene;
     std::unique_ptr<doc::SelectionModel> m_selection;
-    std::unique_ptr<ui::DocumentSession> m_session;
+    std::unique_ptr<session::DocumentSession> m_session;
     std::unique_ptr<studio::MainWindow> m_window;
 };
 

@@ -4,7 +4,7 @@
 // and scrubbing never leave an undo step.
 #include "ui_test_util.h"
 
-#include <fourveo/ui/playback_controller.h>
+#include <fourveo/session/playback_controller.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/ui/timeline_range_slider.h>
 #include <fourveo/ui/timeline_time_slider.h>
@@ -62,11 +62,11 @@ struct Fixture {
         if (!scene.push(command, &error))
             qFatal("fixture: %s", error.c_str());
     }
-    void useFakeClock(ui::PlaybackController &controller) {
+    void useFakeClock(session::PlaybackController &controller) {
         controller.setTimeSource([this] { return now; });
     }
     /// Moves the fake clock to `ms` and runs the tick the timer would run then.
-    void tickAt(ui::PlaybackController &controller, double ms) {
+    void tickAt(session::PlaybackController &controller, double ms) {
         now = ms;
         controller.tick();
     }
@@ -96,10 +96,10 @@ private slots:
 
     void playbackAt24FpsShowsStartPlusFloorOfElapsedTimesFps() {
         Fixture f;
-        ui::PlaybackController controller(f.scene, f.selection);
+        session::PlaybackController controller(f.scene, f.selection);
         f.useFakeClock(controller);
         const int steps = f.steps();
-        QSignalSpy playing(&controller, &ui::PlaybackController::playingChanged);
+        QSignalSpy playing(&controller, &session::PlaybackController::playingChanged);
         controller.play();
         QVERIFY(controller.isPlaying());
         QCOMPARE(playing.count(), 1);
@@ -116,7 +116,7 @@ private slots:
 
     void lateTicksSkipTheFramesTheClockPassed() {
         Fixture f;
-        ui::PlaybackController controller(f.scene, f.selection);
+        session::PlaybackController controller(f.scene, f.selection);
         f.useFakeClock(controller);
         controller.play();
         QSignalSpy frames(&f.scene, &doc::Scene::currentFrameChanged);
@@ -131,7 +131,7 @@ private slots:
 
     void theNextTickIsScheduledAtTheNextFramesDueTime() {
         Fixture f;
-        ui::PlaybackController controller(f.scene, f.selection);
+        session::PlaybackController controller(f.scene, f.selection);
         f.useFakeClock(controller);
         QCOMPARE(controller.scheduledDelayMs(), -1);
         controller.play();
@@ -148,7 +148,7 @@ private slots:
 
     void loopingPlaybackWrapsFromTheRangeEndToItsStart() {
         Fixture f(1.0, 10.0);
-        ui::PlaybackController controller(f.scene, f.selection);
+        session::PlaybackController controller(f.scene, f.selection);
         f.useFakeClock(controller);
         QVERIFY(controller.isLooping());
         controller.play();
@@ -165,12 +165,12 @@ private slots:
 
     void playbackWithoutLoopStopsAtTheRangeEnd() {
         Fixture f(1.0, 10.0);
-        ui::PlaybackController controller(f.scene, f.selection);
+        session::PlaybackController controller(f.scene, f.selection);
         f.useFakeClock(controller);
         const int steps = f.steps();
         controller.setLooping(false);
         controller.play();
-        QSignalSpy playing(&controller, &ui::PlaybackController::playingChanged);
+        QSignalSpy playing(&controller, &session::PlaybackController::playingChanged);
         f.tickAt(controller, 375.0);
         QCOMPARE(f.scene.currentFrame(), 10.0);
         QVERIFY(controller.isPlaying());
@@ -188,7 +188,7 @@ private slots:
 
     void theRateComesFromTheTimeSettingsAndANewRatePlaysOnFromTheCurrentFrame() {
         Fixture f(1.0, 1000.0, 30.0);
-        ui::PlaybackController controller(f.scene, f.selection);
+        session::PlaybackController controller(f.scene, f.selection);
         f.useFakeClock(controller);
         controller.play();
         f.tickAt(controller, 1000.0);
@@ -200,7 +200,7 @@ private slots:
 
     void aFrameSetDuringPlaybackPlaysOnFromThere() {
         Fixture f;
-        ui::PlaybackController controller(f.scene, f.selection);
+        session::PlaybackController controller(f.scene, f.selection);
         f.useFakeClock(controller);
         controller.play();
         f.tickAt(controller, 100.0);
@@ -213,7 +213,7 @@ private slots:
 
     void stepsMoveOneWholeFrameAndWrapAroundTheRange() {
         Fixture f(1.0, 10.0);
-        ui::PlaybackController controller(f.scene, f.selection);
+        session::PlaybackController controller(f.scene, f.selection);
         const int steps = f.steps();
         f.scene.setCurrentFrame(5.0);
         controller.stepForward();
@@ -241,7 +241,7 @@ private slots:
 
     void keyJumpsVisitTheSelectedNodesCurveAndRotorKeys() {
         Fixture f;
-        ui::PlaybackController controller(f.scene, f.selection);
+        session::PlaybackController controller(f.scene, f.selection);
         const int steps = f.steps();
         f.selection.setSelection({f.a});
         QCOMPARE(controller.keyFrames(), (std::vector<double>{5.0, 12.0, 20.0, 30.0}));
@@ -270,7 +270,7 @@ private slots:
 
     void keyJumpsDoNothingWithoutASelection() {
         Fixture f;
-        ui::PlaybackController controller(f.scene, f.selection);
+        session::PlaybackController controller(f.scene, f.selection);
         f.scene.setCurrentFrame(10.0);
         controller.nextKey();
         controller.previousKey();

@@ -11,8 +11,8 @@
 #include <fourveo/document/scene_file.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/session/document_session.h>
 #include <fourveo/session/registry_shape_source.h>
-#include <fourveo/ui/document_session.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences.h>
 #include <fourveo/viewport/process_environment.h>
@@ -113,7 +113,7 @@ int main(int argc, char **argv) {
     const QString recovery =
         QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
         QStringLiteral("/recovery");
-    ui::DocumentSession session(scene, &settings, recovery);
+    session::DocumentSession session(scene, &settings, recovery);
     studio::MainWindow window(scene, selection, session, registry, settings);
     window.applyPreferences(preferences);
     const QStringList wh = parser.value(size).split(QLatin1Char('x'));

@@ -3,17 +3,17 @@
 
 #include <fourveo/document/actions.h>
 #include <fourveo/document/animation_commands.h>
+#include <fourveo/document/keying.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/parameters/parameters.h>
 #include <fourveo/sdk/interfaces.h>
 #include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/session/document_session.h>
 #include <fourveo/ui/channel_box.h>
-#include <fourveo/ui/document_session.h>
 #include <fourveo/ui/export_dialog.h>
 #include <fourveo/ui/graph_editor.h>
-#include <fourveo/ui/keying.h>
 #include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/ui/make_4d_dialog.h>
 #include <fourveo/ui/mesh_files.h>
@@ -77,7 +77,7 @@ QIcon studioIcon(const QString &name) {
 } // namespace
 
 MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
-                       ui::DocumentSession &session, const sdk::PluginRegistry &plugins,
+                       session::DocumentSession &session, const sdk::PluginRegistry &plugins,
                        QSettings &settings, QWidget *parent)
     : QMainWindow(parent)
     , m_scene(scene)
@@ -136,12 +136,13 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     buildMenus();
     statusBar()->showMessage(tr("Ready"));
 
-    connect(&m_session, &ui::DocumentSession::titleChanged, this, &MainWindow::updateTitle);
-    connect(&m_session, &ui::DocumentSession::recentFilesChanged, this,
+    connect(&m_session, &session::DocumentSession::titleChanged, this, &MainWindow::updateTitle);
+    connect(&m_session, &session::DocumentSession::recentFilesChanged, this,
             &MainWindow::updateRecentMenu);
-    connect(&m_session, &ui::DocumentSession::autosaveFailed, this, [this](const QString &error) {
-        statusBar()->showMessage(tr("Autosave failed: %1").arg(error));
-    });
+    connect(&m_session, &session::DocumentSession::autosaveFailed, this,
+            [this](const QString &error) {
+                statusBar()->showMessage(tr("Autosave failed: %1").arg(error));
+            });
     connect(&m_selection, &doc::SelectionModel::selectionChanged, this,
             &MainWindow::updateEditActions);
     connect(&m_scene, &doc::Scene::changed, this, &MainWindow::updateEditActions);
@@ -464,7 +465,7 @@ void MainWindow::buildAnimateMenu() {
     QMenu *animate = menuBar()->addMenu(tr("&Animate"));
     QAction *setKey = animate->addAction(tr("&Set Key"), this, [this] {
         std::string error;
-        if (!ui::setTransformKeys(m_scene, m_selection.selected(), m_scene.currentFrame(), &error))
+        if (!doc::setTransformKeys(m_scene, m_selection.selected(), m_scene.currentFrame(), &error))
             statusBar()->showMessage(fromStd(error));
     });
     m_keyed[int(ui::StudioAction::SetKey)] = setKey;
@@ -481,7 +482,7 @@ void MainWindow::buildAnimateMenu() {
             [keySelected, boxSetKey] { keySelected->setEnabled(boxSetKey->isEnabled()); });
     QAction *deleteKeys = animate->addAction(tr("&Delete Keys"), this, [this] {
         std::string error;
-        if (!ui::deleteKeysAt(m_scene, m_selection.selected(), m_scene.currentFrame(), &error))
+        if (!doc::deleteKeysAt(m_scene, m_selection.selected(), m_scene.currentFrame(), &error))
             statusBar()->showMessage(fromStd(error));
     });
     deleteKeys->setStatusTip(tr("Deletes the selected nodes' keys at the current frame"));
@@ -745,7 +746,7 @@ void MainWindow::editPreferences() {
 }
 
 bool MainWindow::offerRecovery(const QString &folder) {
-    for (const ui::Recovery &r : ui::DocumentSession::findRecoveries(folder)) {
+    for (const session::Recovery &r : session::DocumentSession::findRecoveries(folder)) {
         const QString what = r.originalPath.isEmpty() ? tr("an untitled scene") : r.originalPath;
         const QDateTime saved = QDateTime::fromString(r.savedAt, Qt::ISODate);
         const QString when =
@@ -757,7 +758,7 @@ bool MainWindow::offerRecovery(const QString &folder) {
                 .arg(what, when),
             QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Ignore, QMessageBox::Yes);
         if (answer == QMessageBox::Discard) {
-            ui::DocumentSession::discardRecovery(r);
+            session::DocumentSession::discardRecovery(r);
             continue;
         }
         if (answer != QMessageBox::Yes)

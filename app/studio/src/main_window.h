@@ -26,6 +26,9 @@ namespace fourveo::sdk {
 class MeshImporter;
 class PluginRegistry;
 } // namespace fourveo::sdk
+namespace fourveo::session {
+class DocumentSession;
+} // namespace fourveo::session
 namespace fourveo::viewport {
 class Viewport;
 class ViewportPane;
@@ -33,7 +36,6 @@ class ViewportPane;
 
 namespace fourveo::ui {
 class ChannelBox;
-class DocumentSession;
 class OutlinerPanel;
 class TimelinePanel;
 struct Preferences;
@@ -44,7 +46,7 @@ namespace fourveo::studio {
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    MainWindow(doc::Scene &scene, doc::SelectionModel &selection, ui::DocumentSession &session,
+    MainWindow(doc::Scene &scene, doc::SelectionModel &selection, session::DocumentSession &session,
                const sdk::PluginRegistry &plugins, QSettings &settings, QWidget *parent = nullptr);
     ~MainWindow() override;
 
@@ -95,7 +97,7 @@ private:
 
     doc::Scene &m_scene;
     doc::SelectionModel &m_selection;
-    ui::DocumentSession &m_session;
+    session::DocumentSession &m_session;
     const sdk::PluginRegistry &m_plugins;
     QSettings &m_settings;
     void followTool(viewport::Viewport *viewport);

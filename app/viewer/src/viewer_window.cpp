@@ -2,6 +2,7 @@
 
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
+#include <fourveo/session/playback_controller.h>
 #include <fourveo/viewport/viewport.h>
 #include <fourveo/viewport/viewport_pane.h>
 
@@ -53,21 +54,27 @@ ViewerWindow::ViewerWindow(doc::Scene &scene, doc::SelectionModel &selection, QW
     timeLayout->addWidget(m_play);
     timeLayout->addWidget(m_slider, 1);
     timeLayout->addWidget(m_frameLabel);
-    connect(m_play, &QToolButton::toggled, this, &ViewerWindow::setPlaying);
+    // The studio's playback clock (real-time, frames skipped when drawing falls behind).
+    m_playback = new session::PlaybackController(m_scene, m_selection, this);
+    connect(m_play, &QToolButton::toggled, m_playback, &session::PlaybackController::setPlaying);
+    connect(m_playback, &session::PlaybackController::playingChanged, this, [this](bool playing) {
+        const QSignalBlocker block(m_play);
+        m_play->setChecked(playing);
+        m_play->setText(playing ? QStringLiteral("Pause") : QStringLiteral("Play"));
+    });
     connect(m_slider, &QSlider::valueChanged, this, [this](int frame) {
         if (frame != int(std::lround(m_scene.currentFrame())))
             m_scene.setCurrentFrame(frame);
     });
-    connect(&m_scene, &doc::Scene::currentFrameChanged, this, [this] { updateFrameControls(); });
+    connect(&m_scene, &doc::Scene::currentFrameChanged, this, [this](double frame) {
+        updateFrameControls();
+        countShownFrame(frame);
+    });
     connect(&m_scene, &doc::Scene::changed, this, [this](const doc::ChangeEvent &e) {
         if (e.kind == doc::ChangeEvent::Kind::TimeSettingsChanged ||
             e.kind == doc::ChangeEvent::Kind::SceneReset)
             updateFrameControls();
     });
-    m_timer = new QTimer(this);
-    m_timer->setTimerType(Qt::PreciseTimer);
-    connect(m_timer, &QTimer::timeout, this, &ViewerWindow::step);
-
     auto *central = new QWidget;
     auto *layout = new QVBoxLayout(central);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -145,7 +152,8 @@ ViewerWindow::ViewerWindow(doc::Scene &scene, doc::SelectionModel &selection, QW
     auto *playAction = new QAction(this);
     playAction->setShortcuts({QKeySequence(Qt::Key_Space), QKeySequence(QStringLiteral("Alt+V"))});
     playAction->setShortcutContext(Qt::ApplicationShortcut);
-    connect(playAction, &QAction::triggered, m_play, &QToolButton::toggle);
+    connect(playAction, &QAction::triggered, m_playback,
+            &session::PlaybackController::togglePlaying);
     addAction(playAction);
 
     updateFrameControls();
@@ -170,41 +178,25 @@ void ViewerWindow::updateFrameControls() {
 }
 
 void ViewerWindow::setPlaying(bool playing) {
-    if (m_play->isChecked() != playing) {
-        m_play->setChecked(playing); // comes back here through toggled
-        return;
-    }
-    m_play->setText(playing ? QStringLiteral("Pause") : QStringLiteral("Play"));
-    if (playing) {
-        m_playStartFrame = m_scene.currentFrame();
-        m_clock.start();
-        m_timer->start(int(std::max(1.0, 500.0 / m_scene.timeSettings().fps)));
-    } else {
-        m_timer->stop();
-    }
+    m_playback->setPlaying(playing);
 }
 
-void ViewerWindow::step() {
-    // Real-time playback: the frame follows the clock (frames are skipped when drawing is
-    // slower than the scene's rate, as in Maya's "real-time" playback).
+void ViewerWindow::countShownFrame(double frame) {
+    if (!m_counting)
+        return;
+    // Frames the clock passed without showing them; a wrap counts from the range end on.
     const doc::TimeSettings &t = m_scene.timeSettings();
     const double length = std::floor(t.end) - std::ceil(t.start) + 1;
-    const auto tick = static_cast<long long>(std::floor(m_clock.elapsed() * t.fps / 1000.0));
-    double frame = m_playStartFrame + double(tick);
-    if (length > 0)
-        frame = std::ceil(t.start) + std::fmod(frame - std::ceil(t.start), length);
-    if (frame != m_scene.currentFrame()) {
-        m_scene.setCurrentFrame(frame);
-        if (m_counting) {
-            ++m_advanced;
-            m_skipped += int(std::max(0LL, tick - m_lastTick - 1));
-            for (auto *v : m_viewports) {
-                v->syncNow();
-                v->requestRenderedSignal();
-            }
-        }
+    double moved = frame - m_lastFrame;
+    if (moved <= 0 && length > 0)
+        moved += length;
+    ++m_advanced;
+    m_skipped += int(std::max(0.0, std::round(moved) - 1));
+    m_lastFrame = frame;
+    for (auto *v : m_viewports) {
+        v->syncNow();
+        v->requestRenderedSignal();
     }
-    m_lastTick = tick;
 }
 
 namespace {
@@ -221,6 +213,7 @@ double ViewerWindow::measureRealtime(double seconds, double *advanced, double *c
     m_advanced = 0;
     m_skipped = 0;
     m_counting = true;
+    m_lastFrame = m_scene.currentFrame();
     std::array<QMetaObject::Connection, 2> connections;
     for (std::size_t i = 0; i < 2; ++i)
         connections[i] = connect(m_viewports[i], &viewport::Viewport::rendered, this,

@@ -1,7 +1,6 @@
 #pragma once
 // The viewer's window: two viewports on one scene (each with its own mode and camera), a
 // toolbar (undo, redo, tools, auto-key, markers, keymap, help) and a frame slider with play.
-#include <QElapsedTimer>
 #include <QMainWindow>
 
 #include <array>
@@ -9,7 +8,6 @@
 class QComboBox;
 class QLabel;
 class QSlider;
-class QTimer;
 class QToolButton;
 
 namespace fourveo::doc {
@@ -17,6 +15,9 @@ class Scene;
 class SelectionModel;
 } // namespace fourveo::doc
 
+namespace fourveo::session {
+class PlaybackController;
+}
 namespace fourveo::viewport {
 class Viewport;
 }
@@ -44,7 +45,8 @@ public:
 
 private:
     QWidget *makeViewportPane(int index);
-    void step();
+    /// While measuring: counts a frame that playback showed, and the ones it skipped.
+    void countShownFrame(double frame);
     void updateFrameControls();
 
     doc::Scene &m_scene;
@@ -53,14 +55,12 @@ private:
     QSlider *m_slider = nullptr;
     QLabel *m_frameLabel = nullptr;
     QToolButton *m_play = nullptr;
-    QTimer *m_timer = nullptr;
-    QElapsedTimer m_clock;
-    double m_playStartFrame = 0;
+    session::PlaybackController *m_playback = nullptr;
     bool m_counting = false;
     std::array<int, 2> m_rendered{};
     int m_advanced = 0;
     int m_skipped = 0;
-    long long m_lastTick = 0; ///< the playback clock's frame count at the last step
+    double m_lastFrame = 0; ///< the frame shown last while measuring
 };
 
 } // namespace fourveo::viewer

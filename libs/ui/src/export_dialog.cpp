@@ -1,6 +1,6 @@
 #include <fourveo/ui/export_dialog.h>
 
-#include <fourveo/ui/sequence_export_job.h>
+#include <fourveo/session/sequence_export_job.h>
 
 #include <fourveo/document/scene.h>
 #include <fourveo/viz/sequence_export.h>
@@ -59,7 +59,7 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
     : QDialog(parent)
     , m_scene(scene)
     , m_sceneFile(sceneFile)
-    , m_job(new SequenceExportJob(this)) {
+    , m_job(new session::SequenceExportJob(this)) {
     setWindowTitle(tr("Export"));
     const doc::TimeSettings &t = scene.timeSettings();
     auto spin = [](int value) {
@@ -136,7 +136,7 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
     m_close = buttons->addButton(QDialogButtonBox::Close);
     m_export->setDefault(true);
     connect(m_export, &QPushButton::clicked, this, &ExportDialog::startExport);
-    connect(m_cancel, &QPushButton::clicked, m_job, &SequenceExportJob::cancel);
+    connect(m_cancel, &QPushButton::clicked, m_job, &session::SequenceExportJob::cancel);
     connect(m_close, &QPushButton::clicked, this, &ExportDialog::reject);
 
     auto *layout = new QVBoxLayout(this);
@@ -145,19 +145,19 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
     layout->addWidget(m_status);
     layout->addWidget(buttons);
 
-    connect(m_job, &SequenceExportJob::frameDone, this,
+    connect(m_job, &session::SequenceExportJob::frameDone, this,
             [this](int done, int total, const QString &path, bool saved) {
                 m_progress->setMaximum(total);
                 m_progress->setValue(done);
                 m_status->setText(saved ? tr("Saved %1").arg(path)
                                         : tr("Frame %1 of %2 not saved").arg(done).arg(total));
             });
-    connect(m_job, &SequenceExportJob::frameSampled, this, [this](int done, int total) {
+    connect(m_job, &session::SequenceExportJob::frameSampled, this, [this](int done, int total) {
         m_progress->setMaximum(total);
         m_progress->setValue(done);
         m_status->setText(tr("Sampled frame %1 of %2").arg(done).arg(total));
     });
-    connect(m_job, &SequenceExportJob::finished, this, &ExportDialog::onFinished);
+    connect(m_job, &session::SequenceExportJob::finished, this, &ExportDialog::onFinished);
     setExporting(false);
 }
 
@@ -284,7 +284,7 @@ bool ExportDialog::startUsdExport(const QString &path) {
     return true;
 }
 
-void ExportDialog::onFinished(const SequenceExportSummary &summary) {
+void ExportDialog::onFinished(const session::SequenceExportSummary &summary) {
     setExporting(false);
     QString text;
     if (m_runningType == UsdFile) {

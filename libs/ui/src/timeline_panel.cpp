@@ -2,7 +2,7 @@
 
 #include "timeline_number_field.h"
 
-#include <fourveo/ui/playback_controller.h>
+#include <fourveo/session/playback_controller.h>
 #include <fourveo/ui/timeline_range_slider.h>
 #include <fourveo/ui/timeline_time_slider.h>
 
@@ -28,7 +28,7 @@ constexpr int kFpsDecimals = 3; // 23.976, 29.97
 TimelinePanel::TimelinePanel(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent)
     : QWidget(parent)
     , m_scene(scene)
-    , m_controller(new PlaybackController(scene, selection, this))
+    , m_controller(new session::PlaybackController(scene, selection, this))
     , m_timeSlider(new TimeSlider(scene, selection, this))
     , m_rangeSlider(new RangeSlider(scene, this))
     , m_currentFrame(new TimelineNumberField(-kFrameLimit, kFrameLimit, kFrameDecimals, this))
@@ -58,21 +58,27 @@ TimelinePanel::TimelinePanel(doc::Scene &scene, doc::SelectionModel &selection, 
     m_loop->setCheckable(true);
     m_loop->setChecked(m_controller->isLooping());
 
-    connect(m_goToStart, &QAction::triggered, m_controller, &PlaybackController::goToStart);
-    connect(m_previousKey, &QAction::triggered, m_controller, &PlaybackController::previousKey);
-    connect(m_stepBack, &QAction::triggered, m_controller, &PlaybackController::stepBack);
-    connect(m_stepForward, &QAction::triggered, m_controller, &PlaybackController::stepForward);
-    connect(m_nextKey, &QAction::triggered, m_controller, &PlaybackController::nextKey);
-    connect(m_goToEnd, &QAction::triggered, m_controller, &PlaybackController::goToEnd);
+    connect(m_goToStart, &QAction::triggered, m_controller,
+            &session::PlaybackController::goToStart);
+    connect(m_previousKey, &QAction::triggered, m_controller,
+            &session::PlaybackController::previousKey);
+    connect(m_stepBack, &QAction::triggered, m_controller, &session::PlaybackController::stepBack);
+    connect(m_stepForward, &QAction::triggered, m_controller,
+            &session::PlaybackController::stepForward);
+    connect(m_nextKey, &QAction::triggered, m_controller, &session::PlaybackController::nextKey);
+    connect(m_goToEnd, &QAction::triggered, m_controller, &session::PlaybackController::goToEnd);
     connect(m_play, &QAction::triggered, this, [this](bool checked) {
         m_controller->setPlaying(checked);
         showPlaying(m_controller->isPlaying()); // a range without whole frames does not play
     });
-    connect(m_controller, &PlaybackController::playingChanged, this, &TimelinePanel::showPlaying);
-    connect(m_loop, &QAction::triggered, m_controller, &PlaybackController::setLooping);
-    connect(m_controller, &PlaybackController::loopingChanged, m_loop, &QAction::setChecked);
+    connect(m_controller, &session::PlaybackController::playingChanged, this,
+            &TimelinePanel::showPlaying);
+    connect(m_loop, &QAction::triggered, m_controller, &session::PlaybackController::setLooping);
+    connect(m_controller, &session::PlaybackController::loopingChanged, m_loop,
+            &QAction::setChecked);
     // Scrubbing takes the frame from playback, as in Maya.
-    connect(m_timeSlider, &TimeSlider::scrubStarted, m_controller, &PlaybackController::pause);
+    connect(m_timeSlider, &TimeSlider::scrubStarted, m_controller,
+            &session::PlaybackController::pause);
     connect(m_rangeSlider, &RangeSlider::editRefused, this, &TimelinePanel::editRefused);
 
     m_currentFrame->showValue(m_scene.currentFrame());

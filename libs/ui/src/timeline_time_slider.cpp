@@ -1,6 +1,6 @@
 #include <fourveo/ui/timeline_time_slider.h>
 
-#include <fourveo/ui/timeline_keys.h>
+#include <fourveo/document/key_frames.h>
 
 #include <fourveo/document/change_event.h>
 #include <fourveo/document/scene.h>
@@ -77,14 +77,14 @@ QSize TimeSlider::minimumSizeHint() const {
 
 void TimeSlider::onSceneChanged(const doc::ChangeEvent &event) {
     using Kind = doc::ChangeEvent::Kind;
-    if (affectsKeyFrames(event, m_selection.selected()))
+    if (doc::affectsKeyFrames(event, m_selection.selected()))
         updateKeyFrames();
     else if (event.kind == Kind::TimeSettingsChanged)
         update();
 }
 
 void TimeSlider::updateKeyFrames() {
-    m_keyFrames = keyFramesOf(m_scene, m_selection.selected());
+    m_keyFrames = doc::keyFramesOf(m_scene, m_selection.selected());
     update();
 }
 

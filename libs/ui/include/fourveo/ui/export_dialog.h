@@ -19,10 +19,12 @@ namespace fourveo::doc {
 class Scene;
 }
 
-namespace fourveo::ui {
-
+namespace fourveo::session {
 class SequenceExportJob;
 struct SequenceExportSummary;
+} // namespace fourveo::session
+
+namespace fourveo::ui {
 
 class ExportDialog : public QDialog {
     Q_OBJECT
@@ -66,7 +68,7 @@ private:
     std::string sourceName() const;
     /// Shows the progress of an export of `frames` frames and locks the fields.
     void beginExport(FileType type, int frames);
-    void onFinished(const SequenceExportSummary &summary);
+    void onFinished(const session::SequenceExportSummary &summary);
     void onTypeChanged();
     void pickTypeFromPath(const QString &path);
     void setExporting(bool exporting);
@@ -89,7 +91,7 @@ private:
     QPushButton *m_export;
     QPushButton *m_cancel;
     QPushButton *m_close;
-    SequenceExportJob *m_job;
+    session::SequenceExportJob *m_job;
     int m_total = 0;
     FileType m_runningType = ObjSequence;
 };

@@ -14,9 +14,12 @@ class SelectionModel;
 struct ChangeEvent;
 } // namespace fourveo::doc
 
+namespace fourveo::session {
+class PlaybackController;
+}
+
 namespace fourveo::ui {
 
-class PlaybackController;
 class RangeSlider;
 class TimeSlider;
 class TimelineNumberField;
@@ -26,7 +29,7 @@ class TimelinePanel : public QWidget {
 public:
     TimelinePanel(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent = nullptr);
 
-    PlaybackController *controller() const { return m_controller; }
+    session::PlaybackController *controller() const { return m_controller; }
     TimeSlider *timeSlider() const { return m_timeSlider; }
     RangeSlider *rangeSlider() const { return m_rangeSlider; }
     QDoubleSpinBox *currentFrameField() const;
@@ -54,7 +57,7 @@ private:
     void onSceneChanged(const doc::ChangeEvent &event);
 
     doc::Scene &m_scene;
-    PlaybackController *m_controller = nullptr;
+    session::PlaybackController *m_controller = nullptr;
     TimeSlider *m_timeSlider = nullptr;
     RangeSlider *m_rangeSlider = nullptr;
     TimelineNumberField *m_currentFrame = nullptr;

@@ -1,4 +1,4 @@
-#include <fourveo/ui/keying.h>
+#include <fourveo/document/keying.h>
 
 #include <fourveo/anim/curve.h>
 #include <fourveo/anim/rotor_track.h>
@@ -6,19 +6,17 @@
 #include <fourveo/document/node.h>
 #include <fourveo/document/scene.h>
 
+#include "message.h"
+
 #include <QCoreApplication>
 #include <QUndoStack>
 
 #include <cmath>
 #include <functional>
 
-namespace fourveo::ui {
+namespace fourveo::doc {
 
 namespace {
-
-using doc::Channel;
-
-using doc::kRotationChannels;
 
 bool isRotation(Channel c) {
     for (const Channel r : kRotationChannels)
@@ -27,8 +25,8 @@ bool isRotation(Channel c) {
     return false;
 }
 
-/// A locked rotation channel keeps the rotor track too (doc::SetChannelLocksCommand).
-bool rotationLocked(const doc::Node &node) {
+/// A locked rotation channel keeps the rotor track too (SetChannelLocksCommand).
+bool rotationLocked(const Node &node) {
     for (const Channel r : kRotationChannels)
         if (node.isLocked(r))
             return true;
@@ -38,8 +36,8 @@ bool rotationLocked(const doc::Node &node) {
 /// Makes and pushes the commands as one undo step (a macro only when there are several). Each
 /// is made only after the one before it is pushed: an animation command snapshots the nodes it
 /// changes when it is made.
-using MakeCommand = std::function<doc::SceneCommand *()>;
-bool pushAll(doc::Scene &scene, const std::vector<MakeCommand> &makers, const QString &text,
+using MakeCommand = std::function<SceneCommand *()>;
+bool pushAll(Scene &scene, const std::vector<MakeCommand> &makers, const QString &text,
              std::string *error) {
     if (makers.size() == 1)
         return scene.push(makers.front()(), error);
@@ -53,53 +51,52 @@ bool pushAll(doc::Scene &scene, const std::vector<MakeCommand> &makers, const QS
 
 } // namespace
 
-bool setTransformKeys(doc::Scene &scene, const std::vector<doc::NodeId> &nodes, double frame,
+bool setTransformKeys(Scene &scene, const std::vector<NodeId> &nodes, double frame,
                       std::string *error) {
-    std::vector<doc::KeySpec> keys;
+    std::vector<KeySpec> keys;
     std::vector<MakeCommand> rotorKeys;
-    for (const doc::NodeId id : nodes) {
-        const doc::Node *node = scene.node(id);
+    for (const NodeId id : nodes) {
+        const Node *node = scene.node(id);
         if (!node)
             continue;
-        const bool rotor = node->rotationMode() == doc::RotationMode::Rotor;
+        const bool rotor = node->rotationMode() == RotationMode::Rotor;
         std::vector<Channel> channels;
-        for (int i = doc::channelIndex(Channel::Tx); i <= doc::channelIndex(Channel::Hzw); ++i) {
-            const Channel c = doc::channelAt(i);
+        for (int i = channelIndex(Channel::Tx); i <= channelIndex(Channel::Hzw); ++i) {
+            const Channel c = channelAt(i);
             // Maya's Set Key keys what it may: locked channels are left out, not refused.
             if (node->hasChannel(c) && !node->isLocked(c) && !(rotor && isRotation(c)))
                 channels.push_back(c);
         }
-        const auto nodeKeys = doc::keysAtCurrentValues(scene, id, channels, frame);
+        const auto nodeKeys = keysAtCurrentValues(scene, id, channels, frame);
         keys.insert(keys.end(), nodeKeys.begin(), nodeKeys.end());
         if (rotor && !rotationLocked(*node))
             rotorKeys.push_back([&scene, id, frame, orientation = node->orientationAt(frame)] {
-                return new doc::SetRotorKeyCommand(scene, id, frame, orientation);
+                return new SetRotorKeyCommand(scene, id, frame, orientation);
             });
     }
     std::vector<MakeCommand> commands;
     if (!keys.empty())
-        commands.push_back([&scene, keys] { return new doc::SetKeysCommand(scene, keys); });
+        commands.push_back([&scene, keys] { return new SetKeysCommand(scene, keys); });
     commands.insert(commands.end(), rotorKeys.begin(), rotorKeys.end());
     if (commands.empty()) {
         if (error)
-            *error = QCoreApplication::translate("fourveo::ui::Keying", "Nothing selected to key.")
-                         .toStdString();
+            *error = message(QT_TRANSLATE_NOOP("fourveo::doc", "Nothing selected to key."));
         return false;
     }
-    return pushAll(scene, commands, QCoreApplication::translate("fourveo::ui::Keying", "Set Key"),
-                   error);
+    return pushAll(scene, commands,
+                   QCoreApplication::translate("fourveo::doc::Commands", "Set Key"), error);
 }
 
-bool deleteKeysAt(doc::Scene &scene, const std::vector<doc::NodeId> &nodes, double frame,
+bool deleteKeysAt(Scene &scene, const std::vector<NodeId> &nodes, double frame,
                   std::string *error) {
-    std::vector<doc::KeyRef> keys;
+    std::vector<KeyRef> keys;
     std::vector<MakeCommand> rotorDeletes;
-    for (const doc::NodeId id : nodes) {
-        const doc::Node *node = scene.node(id);
+    for (const NodeId id : nodes) {
+        const Node *node = scene.node(id);
         if (!node)
             continue;
-        for (int i = 0; i < doc::kChannelCount; ++i) {
-            const Channel c = doc::channelAt(i);
+        for (int i = 0; i < kChannelCount; ++i) {
+            const Channel c = channelAt(i);
             const anim::Curve *curve = node->isLocked(c) ? nullptr : node->curve(c);
             if (const auto k = curve ? curve->findKey(frame) : std::nullopt)
                 keys.push_back({id, c, curve->key(*k).frame});
@@ -108,22 +105,21 @@ bool deleteKeysAt(doc::Scene &scene, const std::vector<doc::NodeId> &nodes, doub
             for (const auto &key : track->keys())
                 if (std::abs(key.frame - frame) < 1e-9)
                     rotorDeletes.push_back([&scene, id, f = key.frame] {
-                        return new doc::DeleteRotorKeysCommand(scene, id, {f});
+                        return new DeleteRotorKeysCommand(scene, id, {f});
                     });
     }
     std::vector<MakeCommand> commands;
     if (!keys.empty())
-        commands.push_back([&scene, keys] { return new doc::DeleteKeysCommand(scene, keys); });
+        commands.push_back([&scene, keys] { return new DeleteKeysCommand(scene, keys); });
     commands.insert(commands.end(), rotorDeletes.begin(), rotorDeletes.end());
     if (commands.empty()) {
         if (error)
-            *error = QCoreApplication::translate("fourveo::ui::Keying",
-                                                 "The selection has no key at this frame.")
-                         .toStdString();
+            *error = message(
+                QT_TRANSLATE_NOOP("fourveo::doc", "The selection has no key at this frame."));
         return false;
     }
     return pushAll(scene, commands,
-                   QCoreApplication::translate("fourveo::ui::Keying", "Delete Keys"), error);
+                   QCoreApplication::translate("fourveo::doc::Commands", "Delete Keys"), error);
 }
 
-} // namespace fourveo::ui
+} // namespace fourveo::doc

@@ -18,7 +18,7 @@ class SelectionModel;
 struct ChangeEvent;
 } // namespace fourveo::doc
 
-namespace fourveo::ui {
+namespace fourveo::session {
 
 class PlaybackController : public QObject {
     Q_OBJECT
@@ -89,4 +89,4 @@ private:
     int m_scheduledDelayMs = -1;
 };
 
-} // namespace fourveo::ui
+} // namespace fourveo::session

@@ -1,13 +1,13 @@
 // Animate > Set Key (S) and Delete Keys on whole nodes: what gets keyed, one undo step each,
 // rotor-mode nodes keyed on their rotor track.
-#include "ui_test_util.h"
+#include "document_test_util.h"
 
 #include <fourveo/anim/curve.h>
 #include <fourveo/anim/rotor_track.h>
 #include <fourveo/document/animation_commands.h>
+#include <fourveo/document/keying.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/value_commands.h>
-#include <fourveo/ui/keying.h>
 
 #include <QUndoStack>
 #include <QtTest>
@@ -32,7 +32,7 @@ private slots:
         QVERIFY(scene.push(new doc::SetAttributeCommand(scene, cube, Channel::Tw, 0.75)));
         const int steps = scene.undoStack()->count();
         std::string error;
-        QVERIFY2(ui::setTransformKeys(scene, {cube}, 5, &error), error.c_str());
+        QVERIFY2(doc::setTransformKeys(scene, {cube}, 5, &error), error.c_str());
         QCOMPARE(scene.undoStack()->count(), steps + 1);
         const doc::Node *node = scene.node(cube);
         for (const Channel c :
@@ -57,7 +57,7 @@ private slots:
             scene, {{cube, Channel::Tx}, {cube, Channel::Rxw}}, true)));
         const int steps = scene.undoStack()->count();
         std::string error;
-        QVERIFY2(ui::setTransformKeys(scene, {cube}, 5, &error), error.c_str());
+        QVERIFY2(doc::setTransformKeys(scene, {cube}, 5, &error), error.c_str());
         QCOMPARE(scene.undoStack()->count(), steps + 1);
         const doc::Node *node = scene.node(cube);
         QVERIFY(!node->curve(Channel::Tx));
@@ -66,7 +66,7 @@ private slots:
         QVERIFY(node->curve(Channel::Rxy));
         // Delete Keys at the frame likewise leaves a locked channel's key alone.
         QVERIFY(scene.push(new doc::SetChannelLocksCommand(scene, {{cube, Channel::Ty}}, true)));
-        QVERIFY2(ui::deleteKeysAt(scene, {cube}, 5, &error), error.c_str());
+        QVERIFY2(doc::deleteKeysAt(scene, {cube}, 5, &error), error.c_str());
         QVERIFY(node->curve(Channel::Ty));
         QVERIFY(!node->curve(Channel::Tz));
     }
@@ -79,7 +79,7 @@ private slots:
         QVERIFY(scene.push(new doc::SetRotationModeCommand(scene, cube, doc::RotationMode::Rotor)));
         const int steps = scene.undoStack()->count();
         std::string error;
-        QVERIFY2(ui::setTransformKeys(scene, {cube}, 3, &error), error.c_str());
+        QVERIFY2(doc::setTransformKeys(scene, {cube}, 3, &error), error.c_str());
         QCOMPARE(scene.undoStack()->count(), steps + 1);
         const doc::Node *node = scene.node(cube);
         QVERIFY(node->rotorTrack());
@@ -96,13 +96,13 @@ private slots:
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
         const doc::NodeId cube = addCube(scene);
-        QVERIFY(ui::setTransformKeys(scene, {cube}, 1));
-        QVERIFY(ui::setTransformKeys(scene, {cube}, 8));
+        QVERIFY(doc::setTransformKeys(scene, {cube}, 1));
+        QVERIFY(doc::setTransformKeys(scene, {cube}, 8));
         const int steps = scene.undoStack()->count();
         std::string error;
-        QVERIFY(!ui::deleteKeysAt(scene, {cube}, 4, &error)); // nothing there
+        QVERIFY(!doc::deleteKeysAt(scene, {cube}, 4, &error)); // nothing there
         QCOMPARE(scene.undoStack()->count(), steps);
-        QVERIFY(ui::deleteKeysAt(scene, {cube}, 8, &error));
+        QVERIFY(doc::deleteKeysAt(scene, {cube}, 8, &error));
         QCOMPARE(scene.undoStack()->count(), steps + 1);
         QCOMPARE(scene.node(cube)->curve(Channel::Tx)->size(), std::size_t(1));
         QCOMPARE(scene.node(cube)->curve(Channel::Tx)->key(0).frame, 1.0);
@@ -112,4 +112,4 @@ private slots:
 };
 
 QTEST_GUILESS_MAIN(KeyingTest)
-#include "test_ui_keying.moc"
+#include "test_document_keying.moc"

@@ -1,6 +1,6 @@
-#include <fourveo/ui/playback_controller.h>
+#include <fourveo/session/playback_controller.h>
 
-#include <fourveo/ui/timeline_keys.h>
+#include <fourveo/document/key_frames.h>
 
 #include <fourveo/document/change_event.h>
 #include <fourveo/document/scene.h>
@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace fourveo::ui {
+namespace fourveo::session {
 
 namespace {
 
@@ -62,7 +62,7 @@ double PlaybackController::nowMs() const {
 }
 
 std::vector<double> PlaybackController::keyFrames() const {
-    return keyFramesOf(m_scene, m_selection.selected());
+    return doc::keyFramesOf(m_scene, m_selection.selected());
 }
 
 void PlaybackController::play() {
@@ -204,4 +204,4 @@ void PlaybackController::onCurrentFrameChanged(double) {
         restartClock(false);
 }
 
-} // namespace fourveo::ui
+} // namespace fourveo::session

@@ -22,7 +22,7 @@ namespace fourveo::doc {
 class Scene;
 }
 
-namespace fourveo::ui {
+namespace fourveo::session {
 
 /// An autosave left by a session that did not exit cleanly.
 struct Recovery {
@@ -108,4 +108,4 @@ private:
     int m_autosaveMinutes = 0;
 };
 
-} // namespace fourveo::ui
+} // namespace fourveo::session

@@ -1,4 +1,4 @@
-#include <fourveo/ui/document_session.h>
+#include <fourveo/session/document_session.h>
 
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
@@ -19,7 +19,7 @@
 #include <cerrno>
 #include <csignal>
 
-namespace fourveo::ui {
+namespace fourveo::session {
 
 namespace {
 
@@ -244,4 +244,4 @@ void DocumentSession::discardRecovery(const Recovery &recovery) {
     QFile::remove(sidecar);
 }
 
-} // namespace fourveo::ui
+} // namespace fourveo::session

@@ -1,4 +1,4 @@
-#include <fourveo/ui/timeline_keys.h>
+#include <fourveo/document/key_frames.h>
 
 #include <fourveo/document/change_event.h>
 #include <fourveo/document/scene.h>
@@ -8,12 +8,12 @@
 
 #include <algorithm>
 
-namespace fourveo::ui {
+namespace fourveo::doc {
 
-std::vector<double> keyFramesOf(const doc::Scene &scene, const std::vector<doc::NodeId> &nodes) {
+std::vector<double> keyFramesOf(const Scene &scene, const std::vector<NodeId> &nodes) {
     std::vector<double> frames;
-    for (const doc::NodeId id : nodes) {
-        const doc::Node *node = id == doc::kNoNode ? nullptr : scene.node(id);
+    for (const NodeId id : nodes) {
+        const Node *node = id == kNoNode ? nullptr : scene.node(id);
         if (!node)
             continue;
         for (const auto &curve : node->animation().curves)
@@ -29,8 +29,8 @@ std::vector<double> keyFramesOf(const doc::Scene &scene, const std::vector<doc::
     return frames;
 }
 
-bool affectsKeyFrames(const doc::ChangeEvent &event, const std::vector<doc::NodeId> &nodes) {
-    using Kind = doc::ChangeEvent::Kind;
+bool affectsKeyFrames(const ChangeEvent &event, const std::vector<NodeId> &nodes) {
+    using Kind = ChangeEvent::Kind;
     switch (event.kind) {
     case Kind::SceneReset:
         return true;
@@ -44,4 +44,4 @@ bool affectsKeyFrames(const doc::ChangeEvent &event, const std::vector<doc::Node
     }
 }
 
-} // namespace fourveo::ui
+} // namespace fourveo::doc

@@ -1,11 +1,11 @@
 // The studio's document life: title and modified mark, open / save / save as, recent files,
 // autosave, and recovery of the autosave a crashed session left behind.
-#include "ui_test_util.h"
+#include "../document/document_test_util.h"
 
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene_file.h>
 #include <fourveo/document/value_commands.h>
-#include <fourveo/ui/document_session.h>
+#include <fourveo/session/document_session.h>
 
 #include <QFile>
 #include <QSettings>
@@ -43,8 +43,8 @@ private slots:
             std::make_unique<QSettings>(m_dir->filePath("settings.ini"), QSettings::IniFormat);
         m_scene = std::make_unique<doc::Scene>();
         m_scene->setShapeSource(&doc::test::shapeSource());
-        m_session = std::make_unique<ui::DocumentSession>(*m_scene, m_settings.get(),
-                                                          m_dir->filePath("recovery"));
+        m_session = std::make_unique<session::DocumentSession>(*m_scene, m_settings.get(),
+                                                               m_dir->filePath("recovery"));
     }
     void cleanup() {
         m_session.reset();
@@ -56,7 +56,7 @@ private slots:
     void anUntitledSceneIsModifiedExactlyWhileItHasUnsavedEdits() {
         QCOMPARE(m_session->displayName(), QStringLiteral("Untitled"));
         QVERIFY(m_session->windowTitle().contains(QStringLiteral("Untitled[*]")));
-        QSignalSpy title(m_session.get(), &ui::DocumentSession::titleChanged);
+        QSignalSpy title(m_session.get(), &session::DocumentSession::titleChanged);
         QVERIFY(!m_session->isModified());
         QVERIFY(addCube(*m_scene) != doc::kNoNode);
         QVERIFY(m_session->isModified());
@@ -112,7 +112,7 @@ private slots:
         }
         QVERIFY(m_session->open(paths[5], &error));
         const QStringList recent = m_session->recentFiles();
-        QCOMPARE(recent.size(), ui::DocumentSession::kMaxRecentFiles);
+        QCOMPARE(recent.size(), session::DocumentSession::kMaxRecentFiles);
         QCOMPARE(recent.front(), paths[5]);
         QCOMPARE(recent[1], paths[11]);
         QCOMPARE(recent.count(paths[5]), 1);
@@ -141,22 +141,24 @@ private slots:
         const std::string edited = doc::serializeScene(*m_scene);
 
         // While this process runs its autosave is not a crash's...
-        QVERIFY(ui::DocumentSession::findRecoveries(m_dir->filePath("recovery")).empty());
+        QVERIFY(session::DocumentSession::findRecoveries(m_dir->filePath("recovery")).empty());
         // ...but once the process is gone it is: what the next start finds.
         const auto gone = [](qint64) { return false; };
-        const auto found = ui::DocumentSession::findRecoveries(m_dir->filePath("recovery"), gone);
+        const auto found =
+            session::DocumentSession::findRecoveries(m_dir->filePath("recovery"), gone);
         QCOMPARE(found.size(), std::size_t(1));
         QCOMPARE(found[0].originalPath, original);
         QVERIFY(!found[0].savedAt.isEmpty());
 
         doc::Scene next;
         next.setShapeSource(&doc::test::shapeSource());
-        ui::DocumentSession nextSession(next, m_settings.get(), m_dir->filePath("other"));
+        session::DocumentSession nextSession(next, m_settings.get(), m_dir->filePath("other"));
         QVERIFY2(nextSession.recover(found[0], &error), qPrintable(error));
         QCOMPARE(doc::serializeScene(next), edited);
         QVERIFY(nextSession.isModified()); // the edits are not in shot.fourveo yet
         QCOMPARE(nextSession.filePath(), original);
-        QVERIFY(ui::DocumentSession::findRecoveries(m_dir->filePath("recovery"), gone).empty());
+        QVERIFY(
+            session::DocumentSession::findRecoveries(m_dir->filePath("recovery"), gone).empty());
     }
 
     void aBrokenAutosaveIsRefusedAndTheSceneStays() {
@@ -164,8 +166,8 @@ private slots:
         QVERIFY(QDir().mkpath(folder));
         writeText(folder + "/autosave-4242.fourveo", "{ not json");
         writeText(folder + "/autosave-4242.json", "{\"original\":\"\",\"savedAt\":\"x\"}");
-        const auto found =
-            ui::DocumentSession::findRecoveries(folder, [](qint64 pid) { return pid != 4242; });
+        const auto found = session::DocumentSession::findRecoveries(
+            folder, [](qint64 pid) { return pid != 4242; });
         QCOMPARE(found.size(), std::size_t(1));
         addCube(*m_scene);
         const std::string before = doc::serializeScene(*m_scene);
@@ -179,8 +181,8 @@ private:
     std::unique_ptr<QTemporaryDir> m_dir;
     std::unique_ptr<QSettings> m_settings;
     std::unique_ptr<doc::Scene> m_scene;
-    std::unique_ptr<ui::DocumentSession> m_session;
+    std::unique_ptr<session::DocumentSession> m_session;
 };
 
 QTEST_GUILESS_MAIN(DocumentSessionTest)
-#include "test_ui_document_session.moc"
+#include "test_session_document_session.moc"

@@ -18,7 +18,7 @@ struct SequenceExportSettings;
 struct UsdExportSettings;
 } // namespace fourveo::viz
 
-namespace fourveo::ui {
+namespace fourveo::session {
 
 struct SequenceExportSummary {
     int written = 0; ///< OBJ: frame files; USD: the frames in the file once it is written
@@ -54,7 +54,7 @@ signals:
     void frameDone(int done, int total, const QString &path, bool saved);
     /// USD: a frame was sampled into the file being built (written when all are done).
     void frameSampled(int done, int total);
-    void finished(const fourveo::ui::SequenceExportSummary &summary);
+    void finished(const fourveo::session::SequenceExportSummary &summary);
 
 private:
     void finish(std::shared_ptr<SequenceExportSummary> summary);
@@ -66,4 +66,4 @@ private:
     bool m_running = false;
 };
 
-} // namespace fourveo::ui
+} // namespace fourveo::session

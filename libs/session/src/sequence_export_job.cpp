@@ -1,15 +1,15 @@
-#include <fourveo/ui/sequence_export_job.h>
+#include <fourveo/session/sequence_export_job.h>
 
 #include <fourveo/viz/sequence_export.h>
 #include <fourveo/viz/usd_export.h>
 
 #include <QMetaObject>
 
-namespace fourveo::ui {
+namespace fourveo::session {
 
 SequenceExportJob::SequenceExportJob(QObject *parent)
     : QObject(parent) {
-    qRegisterMetaType<fourveo::ui::SequenceExportSummary>();
+    qRegisterMetaType<fourveo::session::SequenceExportSummary>();
 }
 
 SequenceExportJob::~SequenceExportJob() {
@@ -101,4 +101,4 @@ void SequenceExportJob::finish(std::shared_ptr<SequenceExportSummary> summary) {
         Qt::QueuedConnection);
 }
 
-} // namespace fourveo::ui
+} // namespace fourveo::session

@@ -8,19 +8,17 @@
 #include <vector>
 
 namespace fourveo::doc {
-class Scene;
-}
 
-namespace fourveo::ui {
+class Scene;
 
 /// Keys translate, rotate (or the rotor track), scale and shear of `nodes` at `frame`, with
 /// their values there; one undo step. False (with `error`) when nothing could be keyed.
-bool setTransformKeys(doc::Scene &scene, const std::vector<doc::NodeId> &nodes, double frame,
+bool setTransformKeys(Scene &scene, const std::vector<NodeId> &nodes, double frame,
                       std::string *error = nullptr);
 
 /// Deletes every key of `nodes` at `frame` (channel curves and rotor tracks); one undo step.
 /// False (with `error`) when there is no key there.
-bool deleteKeysAt(doc::Scene &scene, const std::vector<doc::NodeId> &nodes, double frame,
+bool deleteKeysAt(Scene &scene, const std::vector<NodeId> &nodes, double frame,
                   std::string *error = nullptr);
 
-} // namespace fourveo::ui
+} // namespace fourveo::doc

@@ -40,21 +40,33 @@
     </message>
     <message>
         <location line="+6"/>
+        <location line="+72"/>
         <source>set key: %1 is not keyable</source>
         <translation>Schlüssel setzen: %1 kann nicht geschlüsselt werden</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-67"/>
+        <location line="+28"/>
         <source>set key: the frame is not finite</source>
         <translation>Schlüssel setzen: Das Bild ist keine endliche Zahl</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-24"/>
         <source>set key: %1 is not a valid %2</source>
         <translation>Schlüssel setzen: %1 ist kein gültiger Wert für %2</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+20"/>
+        <source>set values: nothing to set</source>
+        <translation>Werte setzen: nichts zu setzen</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>%1 does not turn %2: its rotor track does</source>
+        <translation>%1 dreht %2 nicht: das tut seine Rotorspur</translation>
+    </message>
+    <message>
+        <location line="+67"/>
         <source>delete keys: no keys given</source>
         <translation>Schlüssel löschen: Keine Schlüssel angegeben</translation>
     </message>
@@ -139,7 +151,8 @@
         <translation>Gewichtet: Keine Kurve an Knoten %1 %2</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="-256"/>
+        <location line="+275"/>
         <source>rotor key: no node with a 4D rotation %1</source>
         <translation>Rotorschlüssel: Kein Knoten %1 mit einer 4D-Drehung</translation>
     </message>
@@ -149,7 +162,8 @@
         <translation>Rotorschlüssel: Das Bild ist keine endliche Zahl</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-271"/>
+        <location line="+278"/>
         <source>rotor key: the rotor is not finite</source>
         <translation>Rotorschlüssel: Der Rotor enthält nicht endliche Werte</translation>
     </message>
@@ -271,27 +285,31 @@
         <translation>Attribut setzen: Es wird ein Wert pro Ziel benötigt</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-460"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="+8"/>
         <source>set attribute: no %1</source>
         <translation>Attribut setzen: %1 existiert nicht</translation>
     </message>
     <message>
         <location line="+5"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="+5"/>
         <source>set attribute: %1 has no channel %2</source>
         <translation>Attribut setzen: %1 hat keinen Kanal %2</translation>
     </message>
     <message>
         <location line="+5"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="+5"/>
         <source>set attribute: %1 is not a valid %2</source>
         <translation>Attribut setzen: %1 ist kein gültiger Wert für %2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+5"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="+9"/>
         <source>set attribute: %1.%2 given twice</source>
         <translation>Attribut setzen: %1.%2 ist doppelt angegeben</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="+25"/>
         <source>rotation mode: no %1</source>
         <translation>Drehmodus: %1 existiert nicht</translation>
     </message>
@@ -384,12 +402,12 @@
         <translation>Gruppierung aufheben: %1</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/keying.cpp" line="+83"/>
+        <location filename="../libs/document/src/keying.cpp" line="+68"/>
         <source>Nothing selected to key.</source>
         <translation>Nichts ausgewählt, das geschlüsselt werden könnte.</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>The selection has no key at this frame.</source>
         <translation>Die Auswahl hat an diesem Bild keinen Schlüssel.</translation>
     </message>
@@ -407,7 +425,7 @@
         <translation>Gruppierung aufheben</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-453"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-100"/>
         <source>Lock Channels</source>
         <translation>Kanäle sperren</translation>
     </message>
@@ -418,13 +436,19 @@
     </message>
     <message>
         <location line="+25"/>
-        <location filename="../libs/document/src/keying.cpp" line="-31"/>
+        <location line="+125"/>
+        <location filename="../libs/document/src/keying.cpp" line="-32"/>
         <source>Set Key</source>
         <translation>Schlüssel setzen</translation>
     </message>
     <message>
-        <location line="+54"/>
-        <location filename="../libs/document/src/keying.cpp" line="+35"/>
+        <location line="-2"/>
+        <source>Set Channels</source>
+        <translation>Kanäle setzen</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <location filename="../libs/document/src/keying.cpp" line="+36"/>
         <source>Delete Keys</source>
         <translation>Schlüssel löschen</translation>
     </message>
@@ -459,7 +483,8 @@
         <translation>Ungewichtete Tangenten</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="-225"/>
+        <location line="+251"/>
         <source>Set Rotation Key</source>
         <translation>Rotorschlüssel setzen</translation>
     </message>
@@ -519,12 +544,13 @@
         <translation>%1 setzen</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-376"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="+9"/>
         <source>Set Attributes</source>
         <translation>Attribute setzen</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="+56"/>
         <source>Set Rotation Mode</source>
         <translation>Drehmodus festlegen</translation>
     </message>
@@ -623,7 +649,7 @@
         <translation>Bereit</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
@@ -1103,12 +1129,12 @@
         </translation>
     </message>
     <message>
-        <location line="+176"/>
+        <location line="+175"/>
         <source>%1: &quot;%2&quot; is not a valid value</source>
         <translation>%1: „%2“ ist kein gültiger Wert</translation>
     </message>
     <message>
-        <location line="+214"/>
+        <location line="+215"/>
         <source>No selection</source>
         <translation>Keine Auswahl</translation>
     </message>
@@ -1138,11 +1164,6 @@
         <location line="+1"/>
         <source>Unlock Selected</source>
         <translation>Ausgewählte entsperren</translation>
-    </message>
-    <message>
-        <location filename="../libs/ui/src/channel_box_edit.cpp" line="+27"/>
-        <source>Set Channels</source>
-        <translation>Kanäle setzen</translation>
     </message>
 </context>
 <context>
@@ -1483,7 +1504,7 @@
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+583"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+571"/>
         <source>Tangents</source>
         <translation>Tangenten</translation>
     </message>
@@ -1713,7 +1734,7 @@
         <translation>Der Kurveneditor konnte diese Änderung nicht vornehmen: %1</translation>
     </message>
     <message>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-389"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-378"/>
         <source>Select animated nodes to see their curves here</source>
         <translation>Wählen Sie animierte Knoten aus, um hier ihre Kurven zu sehen</translation>
     </message>
@@ -1817,7 +1838,7 @@
         <translation>4D-Kamera</translation>
     </message>
     <message>
-        <location line="+254"/>
+        <location line="+244"/>
         <source>Show</source>
         <translation>Einblenden</translation>
     </message>
@@ -1827,7 +1848,7 @@
         <translation>Ausblenden</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+4"/>
         <source>Cannot change the visibility: %1</source>
         <translation>Sichtbarkeit kann nicht geändert werden: %1</translation>
     </message>
@@ -2217,18 +2238,18 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+86"/>
+        <location line="+92"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-86"/>
-        <location line="+89"/>
+        <location line="-92"/>
+        <location line="+95"/>
         <source>Play / pause (Alt+V or Space)</source>
         <translation>Abspielen / Pause (Alt+V oder Space)</translation>
     </message>
     <message>
-        <location line="-87"/>
+        <location line="-93"/>
         <source>Step Forward</source>
         <translation>Ein Bild vor</translation>
     </message>
@@ -2268,7 +2289,7 @@
         <translation>Wiedergabe in Schleife (aus: Die Wiedergabe stoppt am Bereichsende)</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+56"/>
         <source>FPS</source>
         <translation>fps</translation>
     </message>
@@ -2326,7 +2347,7 @@
         <translation>beides</translation>
     </message>
     <message>
-        <location line="+176"/>
+        <location line="+175"/>
         <source>persp</source>
         <translation>persp.</translation>
     </message>

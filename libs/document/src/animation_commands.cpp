@@ -221,6 +221,98 @@ SetKeysCommand::SetKeysCommand(Scene &scene, const std::vector<KeySpec> &keys, b
     finish();
 }
 
+// --- SetShownValuesCommand -----------------------------------------------------------------
+
+SetShownValuesCommand::SetShownValuesCommand(Scene &scene, const ShownValues &values, bool autoKey)
+    : AnimationCommand(scene, QString()) {
+    if (values.empty()) {
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set values: nothing to set")));
+        return;
+    }
+    if (values.frame && !std::isfinite(*values.frame)) {
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set key: the frame is not finite")));
+        return;
+    }
+    const double keyFrame = anim::snapToFrame(values.frame.value_or(scene.currentFrame()));
+    CurveEdits edits;
+    bool statics = false, keys = false;
+    std::vector<ChannelRef> seen;
+    for (const ChannelValue &v : values.channels) {
+        const Node *node = existingNode(scene, v.target.node);
+        const ChannelInfo &info = channelInfo(v.target.channel);
+        if (!node) {
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set attribute: no %1"),
+                         {"node " + std::to_string(v.target.node)}));
+            return;
+        }
+        if (!node->hasChannel(v.target.channel)) {
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set attribute: %1 has no channel %2"),
+                         {node->name(), std::string(info.name)}));
+            return;
+        }
+        if (!isValidValue(v.target.channel, v.value)) {
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set attribute: %1 is not a valid %2"),
+                         {frameText(v.value), std::string(info.name)}));
+            return;
+        }
+        if (std::find(seen.begin(), seen.end(), v.target) != seen.end()) {
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set attribute: %1.%2 given twice"),
+                         {node->name(), std::string(info.name)}));
+            return;
+        }
+        seen.push_back(v.target);
+        if (isRotationChannel(v.target.channel) && rotationFollowsRotor(*node, autoKey)) {
+            fail(message(
+                QT_TRANSLATE_NOOP("fourveo::doc", "%1 does not turn %2: its rotor track does"),
+                {channelLabel(*node, v.target.channel), node->name()}));
+            return;
+        }
+        if (autoKey || node->curve(v.target.channel)) {
+            if (!info.keyable) {
+                fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set key: %1 is not keyable"),
+                             {channelLabel(*node, v.target.channel)}));
+                return;
+            }
+            const bool discrete = info.kind == ValueKind::Bool || info.kind == ValueKind::Enum;
+            const anim::TangentType type =
+                discrete ? anim::TangentType::Stepped : anim::TangentType::Auto;
+            edits.curveOrNew(*node, v.target.channel).setKey(keyFrame, v.value, type, type);
+            keys = true;
+        } else {
+            edit(v.target.node).values[channelIndex(v.target.channel)] = v.value;
+            statics = true;
+        }
+    }
+    for (const OrientationValue &o : values.orientations) {
+        const Node *node = existingNode(scene, o.node);
+        if (!node || !node->hasChannel(Channel::Rxw)) {
+            fail(message(
+                QT_TRANSLATE_NOOP("fourveo::doc", "rotor key: no node with a 4D rotation %1"),
+                {std::to_string(o.node)}));
+            return;
+        }
+        Animation &animation = edit(o.node);
+        auto track = animation.rotorTrack
+                         ? std::make_shared<anim::RotorTrack>(*animation.rotorTrack)
+                         : std::make_shared<anim::RotorTrack>();
+        if (!track->setKey(keyFrame, stableRotor(o.orientation))) {
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "rotor key: the rotor is not finite")));
+            return;
+        }
+        animation.rotorTrack = std::move(track);
+    }
+    edits.commit(scene, scene.currentFrame(),
+                 [this](NodeId id) -> Animation & { return edit(id); });
+    const bool rotors = !values.orientations.empty();
+    const char *text = int(statics) + int(keys) + int(rotors) > 1
+                           ? QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Channels")
+                       : statics ? QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Attributes")
+                       : keys    ? QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Key")
+                                 : QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Rotation Key");
+    setText(commandText(text));
+    finish();
+}
+
 std::vector<KeySpec> keysAtCurrentValues(const Scene &scene, NodeId node,
                                          const std::vector<Channel> &channels, double frame) {
     std::vector<KeySpec> keys;

@@ -3,6 +3,7 @@
 #include <fourveo/anim/curve.h>
 #include <fourveo/anim/rotor_track.h>
 #include <fourveo/document/animation_commands.h>
+#include <fourveo/document/channel_edit.h>
 #include <fourveo/document/node.h>
 #include <fourveo/document/scene.h>
 
@@ -17,13 +18,6 @@
 namespace fourveo::doc {
 
 namespace {
-
-bool isRotation(Channel c) {
-    for (const Channel r : kRotationChannels)
-        if (r == c)
-            return true;
-    return false;
-}
 
 /// A locked rotation channel keeps the rotor track too (SetChannelLocksCommand).
 bool rotationLocked(const Node &node) {
@@ -53,38 +47,30 @@ bool pushAll(Scene &scene, const std::vector<MakeCommand> &makers, const QString
 
 bool setTransformKeys(Scene &scene, const std::vector<NodeId> &nodes, double frame,
                       std::string *error) {
-    std::vector<KeySpec> keys;
-    std::vector<MakeCommand> rotorKeys;
+    // Set Key is "show what you show now, as keys": the shown-value edit with auto key on, so
+    // a rotor-mode node is keyed on its track, and locked channels are left out, not refused.
+    ShownValues values;
+    values.frame = frame;
     for (const NodeId id : nodes) {
         const Node *node = scene.node(id);
         if (!node)
             continue;
-        const bool rotor = node->rotationMode() == RotationMode::Rotor;
-        std::vector<Channel> channels;
         for (int i = channelIndex(Channel::Tx); i <= channelIndex(Channel::Hzw); ++i) {
             const Channel c = channelAt(i);
-            // Maya's Set Key keys what it may: locked channels are left out, not refused.
-            if (node->hasChannel(c) && !node->isLocked(c) && !(rotor && isRotation(c)))
-                channels.push_back(c);
+            if (isEditableChannel(*node, c, true))
+                values.channels.push_back({{id, c}, node->valueAt(c, frame)});
         }
-        const auto nodeKeys = keysAtCurrentValues(scene, id, channels, frame);
-        keys.insert(keys.end(), nodeKeys.begin(), nodeKeys.end());
-        if (rotor && !rotationLocked(*node))
-            rotorKeys.push_back([&scene, id, frame, orientation = node->orientationAt(frame)] {
-                return new SetRotorKeyCommand(scene, id, frame, orientation);
-            });
+        if (rotationFollowsRotor(*node, true) && !rotationLocked(*node))
+            values.orientations.push_back({id, node->orientationAt(frame)});
     }
-    std::vector<MakeCommand> commands;
-    if (!keys.empty())
-        commands.push_back([&scene, keys] { return new SetKeysCommand(scene, keys); });
-    commands.insert(commands.end(), rotorKeys.begin(), rotorKeys.end());
-    if (commands.empty()) {
+    if (values.empty()) {
         if (error)
             *error = message(QT_TRANSLATE_NOOP("fourveo::doc", "Nothing selected to key."));
         return false;
     }
-    return pushAll(scene, commands,
-                   QCoreApplication::translate("fourveo::doc::Commands", "Set Key"), error);
+    auto *command = new SetShownValuesCommand(scene, values, true);
+    command->setText(QCoreApplication::translate("fourveo::doc::Commands", "Set Key"));
+    return scene.push(command, error);
 }
 
 bool deleteKeysAt(Scene &scene, const std::vector<NodeId> &nodes, double frame,

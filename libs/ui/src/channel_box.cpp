@@ -1,10 +1,11 @@
 #include <fourveo/ui/channel_box.h>
 
-#include "channel_box_edit.h"
 #include "channel_box_shape.h"
 
 #include <fourveo/anim/curve.h>
 #include <fourveo/document/animation_commands.h>
+#include <fourveo/document/channel_edit.h>
+#include <fourveo/document/drag_step.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
@@ -117,11 +118,11 @@ struct ChannelBox::Private {
     /// (scaled by the modifiers of each move).
     struct Slide {
         bool active = false;
-        std::vector<ChannelValue> starts;
-        std::vector<ChannelValue> last;
+        std::vector<doc::ChannelValue> starts;
+        std::vector<doc::ChannelValue> last;
         double pixels = 0.0;
         int lastX = 0;
-        DragStep step;
+        doc::DragStep step;
     };
 
     Private(ChannelBox *q, doc::Scene &scene, doc::SelectionModel &selection)
@@ -154,14 +155,13 @@ struct ChannelBox::Private {
         return n && n->isLocked(channel);
     }
     /// A rotation channel of a node whose rotor track turns it: editing it would change a value
-    /// that does not show, so the box treats it as locked.
+    /// that does not show, so the box treats it as locked (the box sets no keys by itself: it
+    /// follows the document's rule without auto key).
     static bool drivenByRotor(const doc::Node &node, Channel channel) {
-        return doc::channelInfo(channel).kind == doc::ValueKind::Angle &&
-               node.rotationMode() == doc::RotationMode::Rotor && node.rotorTrack();
+        return doc::isRotationChannel(channel) && doc::rotationFollowsRotor(node, false);
     }
     bool editable(const doc::Node &node, Channel channel) const {
-        return node.hasChannel(channel) && !locked(node.id(), channel) &&
-               !drivenByRotor(node, channel);
+        return doc::isEditableChannel(node, channel, false);
     }
     /// Target nodes on which the box may edit `channel`.
     std::vector<const doc::Node *> editableNodes(Channel channel) const {
@@ -186,7 +186,7 @@ struct ChannelBox::Private {
 
     std::vector<Channel> selectedChannels() const;
     std::vector<int> selectedRows() const;
-    bool pushValues(const std::vector<ChannelValue> &values);
+    bool pushValues(const std::vector<doc::ChannelValue> &values);
     void setError(const QString &message);
     void clearError();
 
@@ -299,7 +299,7 @@ QWidget *ChannelBox::Private::makeEditor(int r) {
         auto *box = new QCheckBox;
         box->setContextMenuPolicy(Qt::NoContextMenu);
         connect(box, &QCheckBox::clicked, q, [this, channel](bool on) {
-            std::vector<ChannelValue> values;
+            std::vector<doc::ChannelValue> values;
             for (const doc::Node *node : editableNodes(channel))
                 values.push_back({{node->id(), channel}, on ? 1.0 : 0.0});
             pushValues(values);
@@ -315,7 +315,7 @@ QWidget *ChannelBox::Private::makeEditor(int r) {
         box->addItems({ChannelBox::tr("Slice"), ChannelBox::tr("Projection"),
                        ChannelBox::tr("Both"), ChannelBox::tr("Hidden")});
         connect(box, &QComboBox::activated, q, [this, channel](int index) {
-            std::vector<ChannelValue> values;
+            std::vector<doc::ChannelValue> values;
             for (const doc::Node *node : editableNodes(channel))
                 values.push_back({{node->id(), channel}, double(index)});
             pushValues(values);
@@ -491,12 +491,11 @@ std::vector<Channel> ChannelBox::Private::selectedChannels() const {
     return channels;
 }
 
-bool ChannelBox::Private::pushValues(const std::vector<ChannelValue> &values) {
-    doc::SceneCommand *command = makeChannelEdit(scene, values, false);
-    if (!command)
+bool ChannelBox::Private::pushValues(const std::vector<doc::ChannelValue> &values) {
+    if (values.empty())
         return false;
     std::string message;
-    if (!scene.push(command, &message)) {
+    if (!doc::setShownValues(scene, {values, {}, {}}, false, &message)) {
         setError(QString::fromStdString(message));
         return false;
     }
@@ -535,7 +534,7 @@ void ChannelBox::Private::numberEdited(int r) {
             if (other != r && rows[other].kind == RowKind::Number &&
                 doc::isValidValue(rows[other].channels.front(), *value))
                 channels.push_back(rows[other].channels.front());
-    std::vector<ChannelValue> values;
+    std::vector<doc::ChannelValue> values;
     for (Channel c : channels)
         for (const doc::Node *node : editableNodes(c))
             values.push_back({{node->id(), c}, *value});
@@ -568,7 +567,7 @@ void ChannelBox::Private::colorChosen(const QColor &color) {
     // The dialog picks 8-bit components: store them as k/255, not as their float rounding.
     const double components[4] = {color.red() / 255.0, color.green() / 255.0, color.blue() / 255.0,
                                   color.alpha() / 255.0};
-    std::vector<ChannelValue> values;
+    std::vector<doc::ChannelValue> values;
     for (int i = 0; i < 4; ++i)
         for (const doc::Node *node : editableNodes(kColorChannels[i]))
             values.push_back({{node->id(), kColorChannels[i]}, components[i]});
@@ -611,8 +610,8 @@ void ChannelBox::Private::slideMove(int x, Qt::KeyboardModifiers modifiers) {
     // The modifiers of each move scale that move, so pressing Ctrl mid-drag slows what follows.
     slide.pixels += dx * virtualSliderStep(doc::ValueKind::Distance, modifiers) /
                     virtualSliderStep(doc::ValueKind::Distance, {});
-    std::vector<ChannelValue> values = slide.starts;
-    for (ChannelValue &v : values) {
+    std::vector<doc::ChannelValue> values = slide.starts;
+    for (doc::ChannelValue &v : values) {
         const doc::ValueKind kind = doc::channelInfo(v.target.channel).kind;
         v.value =
             clampToRange(v.target.channel, v.value + slide.pixels * virtualSliderStep(kind, {}));
@@ -623,7 +622,8 @@ void ChannelBox::Private::slideMove(int x, Qt::KeyboardModifiers modifiers) {
         return;
     slide.last = values;
     std::string message;
-    if (!slide.step.push(scene, values, &message))
+    if (!slide.step.push(scene, new doc::SetShownValuesCommand(scene, {values, {}, {}}, false),
+                         &message))
         setError(QString::fromStdString(message));
 }
 

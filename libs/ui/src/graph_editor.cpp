@@ -508,14 +508,14 @@ void GraphEditor::frameSelected() {
 
 // --- Edits ---------------------------------------------------------------------------------
 
-bool GraphEditor::push(doc::SceneCommand *command, bool report) {
+bool GraphEditor::push(doc::SceneCommand *command, bool report, doc::DragStep *step) {
     std::string error;
     m_editing = true;
-    const bool pushed = m_scene.push(command, &error);
+    const bool pushed = step ? step->push(m_scene, command, &error) : m_scene.push(command, &error);
     m_editing = false;
     if (!pushed && report)
         emit editRefused(tr("The graph editor could not make that change: %1")
-                         .arg(QString::fromStdString(error)));
+                             .arg(QString::fromStdString(error)));
     return pushed;
 }
 

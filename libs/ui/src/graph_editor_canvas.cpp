@@ -18,7 +18,6 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
-#include <QUndoStack>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -303,9 +302,8 @@ void GraphCanvas::startDrag(Drag drag, Qt::MouseButton button, const QPointF &po
     m_drag = drag;
     m_dragButton = button;
     m_pressPos = m_lastPos = pos;
-    m_mergeUndo = false;
+    m_dragStep.reset();
     m_dragRefused = false;
-    m_step = -1;
     m_frozen.clear();
     for (const Shown &s : shownCurves())
         m_frozen[keyOf(s.ref)] = s.mapping;
@@ -398,26 +396,16 @@ void GraphCanvas::mouseReleaseEvent(QMouseEvent *event) {
     else if (m_drag == Drag::Box)
         finishBox(pos);
     m_drag = Drag::None;
-    m_mergeUndo = false;
+    m_dragStep.reset();
     m_frozen.clear();
     update();
 }
 
 bool GraphCanvas::pushDragStep(doc::SceneCommand *command) {
-    QUndoStack *stack = m_editor.m_scene.undoStack();
-    // A drag back to where it started makes its step obsolete and the stack drops it: the
-    // next push must start a new step instead of merging into the one before.
-    const bool merge = m_mergeUndo && stack->index() == m_step;
-    command->setMergeable(merge);
-    const int before = stack->index();
     // Say once per drag why the keys stopped, not on every mouse move.
-    if (!m_editor.push(command, !m_dragRefused)) {
+    if (!m_editor.push(command, !m_dragRefused, &m_dragStep)) {
         m_dragRefused = true;
         return false;
-    }
-    if (!merge && stack->index() > before) {
-        m_mergeUndo = true;
-        m_step = stack->index();
     }
     return true;
 }

@@ -5,6 +5,7 @@
 #include <fourveo/ui/graph_editor_view.h>
 
 #include <fourveo/document/channels.h>
+#include <fourveo/document/drag_step.h>
 
 #include <QColor>
 #include <QWidget>
@@ -104,10 +105,8 @@ private:
     /// Tangent drag.
     Handle m_handle;
     ValueMapping m_handleMapping;
-    /// Merging: set after the push that started the drag's undo step, at stack index m_step.
-    bool m_mergeUndo = false;
+    doc::DragStep m_dragStep; ///< the drag's pushes as one undo step
     bool m_dragRefused = false;
-    int m_step = -1;
 };
 
 } // namespace fourveo::ui

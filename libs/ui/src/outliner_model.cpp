@@ -274,40 +274,20 @@ bool OutlinerModel::isEffectivelyHidden(NodeId id) const {
 }
 
 bool OutlinerModel::setNodesVisible(const std::vector<NodeId> &ids, bool visible) {
-    const double frame = m_scene.currentFrame();
-    const double value = visible ? 1.0 : 0.0;
-    std::vector<doc::ChannelRef> targets;
-    std::vector<double> values;
-    std::vector<doc::KeySpec> keys;
+    // The document's rule (channel_edit.h): an animated visibility is keyed at the current
+    // frame, a static one set; all of them in one step.
+    doc::ShownValues shown;
     for (NodeId id : ids) {
         const doc::Node *node = id == kNoNode ? nullptr : m_scene.node(id);
-        if (!node || !node->hasChannel(Channel::Visibility) || isNodeVisible(id) == visible)
-            continue;
-        if (node->curve(Channel::Visibility)) {
-            keys.push_back({id, Channel::Visibility, frame, value});
-        } else {
-            targets.push_back({id, Channel::Visibility});
-            values.push_back(value);
-        }
+        if (node && node->hasChannel(Channel::Visibility) && isNodeVisible(id) != visible)
+            shown.channels.push_back({{id, Channel::Visibility}, visible ? 1.0 : 0.0});
     }
-    if (targets.empty() && keys.empty())
+    if (shown.empty())
         return true;
-    QUndoStack *stack = m_scene.undoStack();
-    const bool macro = !targets.empty() && !keys.empty();
-    if (macro)
-        stack->beginMacro(visible ? tr("Show") : tr("Hide"));
+    auto *command = new doc::SetShownValuesCommand(m_scene, shown, false);
+    command->setText(visible ? tr("Show") : tr("Hide"));
     std::string error;
-    bool ok = true;
-    if (!targets.empty())
-        ok = m_scene.push(new doc::SetAttributeCommand(m_scene, targets, values), &error);
-    // Keyed where the user looks: the current frame, not snapped to a whole frame.
-    if (ok && !keys.empty())
-        ok = m_scene.push(new doc::SetKeysCommand(m_scene, keys, false), &error);
-    if (macro) {
-        stack->endMacro();
-        if (!ok)
-            stack->undo(); // the half that went through goes back
-    }
+    const bool ok = m_scene.push(command, &error);
     if (!ok)
         emit editRefused(tr("Cannot change the visibility: %1").arg(QString::fromStdString(error)));
     return ok;

@@ -8,6 +8,7 @@
 
 #include <fourveo/anim/rotor_track.h>
 #include <fourveo/document/animation_commands.h>
+#include <fourveo/document/channel_edit.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/value_commands.h>
@@ -44,7 +45,7 @@ doc::NodeId ViewportPrivate::ensureCamera() {
     return id;
 }
 
-bool ViewportPrivate::editCamera(int kind, double amount, DragSession &session) {
+bool ViewportPrivate::editCamera(int kind, double amount, doc::DragStep &step) {
     if (!std::isfinite(amount))
         return false;
     const doc::NodeId id = ensureCamera();
@@ -60,14 +61,15 @@ bool ViewportPrivate::editCamera(int kind, double amount, DragSession &session) 
         angles[std::size_t(i)] = degToRad(camera->valueAt(kRotationChannels[i], frame));
     // A camera in rotor mode turns on its rotor track while it has keys, or gets one with
     // auto-key; otherwise its rotation is still the channels' (node.h).
-    const anim::RotorTrack *track = camera->rotorTrack();
-    const bool rotor = camera->rotationMode() == doc::RotationMode::Rotor && (track || autoKey);
+    const bool rotor = doc::rotationFollowsRotor(*camera, autoKey);
     const Rotor4 orientation = camera->orientationAt(frame);
     std::string error;
     if (rotor && kind != ShiftW) {
         const Plane plane = kind == TurnXW ? Plane::XW : kind == TurnYW ? Plane::YW : Plane::ZW;
         const Rotor4 turned = orientation * Rotor4::fromPlaneAngle(plane, degToRad(amount));
-        if (!session.push(new doc::SetRotorKeyCommand(scene, id, frame, turned), &error)) {
+        doc::ShownValues shown;
+        shown.orientations.push_back({id, turned});
+        if (!step.push(scene, new doc::SetShownValuesCommand(scene, shown, autoKey), &error)) {
             message = QString::fromStdString(error);
             updateHeadsUp();
             return false;
@@ -91,8 +93,10 @@ bool ViewportPrivate::editCamera(int kind, double amount, DragSession &session) 
             values.push_back(radToDeg(turned[std::size_t(i)]));
         }
     }
-    const bool keys = editNeedsKeys(scene, id, channels, autoKey);
-    if (!pushChannelEdit(session, scene, id, channels, values, keys, &error)) {
+    if (!step.push(
+            scene,
+            new doc::SetShownValuesCommand(scene, doc::shownValues(id, channels, values), autoKey),
+            &error)) {
         message = QString::fromStdString(error);
         updateHeadsUp();
         return false;

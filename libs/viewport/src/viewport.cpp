@@ -60,8 +60,7 @@ QString hudWord(const char *word) {
 ViewportPrivate::ViewportPrivate(Viewport &q, doc::Scene &scene, doc::SelectionModel &selection)
     : q(q)
     , scene(scene)
-    , selection(selection)
-    , drag(scene) {
+    , selection(selection) {
     // A milder cue than the default keeps the object's own colour recognisable in projections.
     bufferOptions.depthCueStrength = 0.5;
 }

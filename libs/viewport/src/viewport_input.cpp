@@ -3,6 +3,7 @@
 #include "viewport_private.h"
 
 #include <fourveo/document/animation_commands.h>
+#include <fourveo/document/channel_edit.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/viz/picking.h>
@@ -179,17 +180,8 @@ void ViewportPrivate::startHandleDrag(const HandlePick &pick, const QPointF &pos
                                           ? degToRad(node->valueAt(kRotationChannels[i], f))
                                           : 0;
     // A rotor node's turn keys its track: one that has keys, or gets its first with auto key.
-    rotorDrag = pick.kind == HandlePick::Kind::Circle &&
-                node->rotationMode() == doc::RotationMode::Rotor && (node->rotorTrack() || autoKey);
+    rotorDrag = pick.kind == HandlePick::Kind::Circle && doc::rotationFollowsRotor(*node, autoKey);
     startRotor = node->orientationAt(f);
-    std::vector<doc::Channel> channels;
-    const doc::Channel *set = tool == viz::Tool::Translate ? kTranslate
-                              : tool == viz::Tool::Scale   ? kScale
-                                                           : kRotationChannels;
-    for (int i = 0; i < (tool == viz::Tool::Rotate ? 6 : 4); ++i)
-        if (node->hasChannel(set[i]) && !node->isLocked(set[i]))
-            channels.push_back(set[i]);
-    dragKeys = editNeedsKeys(scene, dragNode, channels, autoKey);
     syncHandles();
 }
 
@@ -264,9 +256,9 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
             // R' = R·R_plane(δ), as for Euler channels (handle_drag.h), keyed on the track.
             const Rotor4 turned = startRotor * Rotor4::fromPlaneAngle(Plane(active.index), angle);
             std::string error;
-            if (!drag.push(
-                    new doc::SetRotorKeyCommand(scene, dragNode, scene.currentFrame(), turned),
-                    &error)) {
+            doc::ShownValues shown;
+            shown.orientations.push_back({dragNode, turned});
+            if (!drag.push(scene, new doc::SetShownValuesCommand(scene, shown, autoKey), &error)) {
                 message = QString::fromStdString(error);
                 updateHeadsUp();
             }
@@ -284,7 +276,10 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
     if (channels.empty())
         return;
     std::string error;
-    if (!pushChannelEdit(drag, scene, dragNode, channels, values, dragKeys, &error)) {
+    if (!drag.push(scene,
+                   new doc::SetShownValuesCommand(
+                       scene, doc::shownValues(dragNode, channels, values), autoKey),
+                   &error)) {
         message = QString::fromStdString(error);
         updateHeadsUp();
     }

@@ -1,7 +1,6 @@
 #pragma once
 // The inside of a Viewport: the Qt3D entities it keeps in step with the document, the caches
 // that let a sync redo only what changed, and the state of the drag in progress.
-#include "channel_edit.h"
 #include "frame_graph.h"
 #include "gpu_mesh.h"
 #include "marker_batch.h"
@@ -10,6 +9,7 @@
 
 #include <fourveo/viewport/viewport.h>
 
+#include <fourveo/document/drag_step.h>
 #include <fourveo/document/evaluate.h>
 #include <fourveo/math/rotor4.h>
 #include <fourveo/viz/handle_drag.h>
@@ -122,7 +122,7 @@ struct ViewportPrivate {
 
     // ---- 4D navigation (navigation4d.cpp) ----
     doc::NodeId ensureCamera();
-    bool editCamera(int kind, double amount, DragSession &session);
+    bool editCamera(int kind, double amount, doc::DragStep &step);
     double hyperplaneOffset() const;
 
     Viewport &q;
@@ -197,8 +197,7 @@ struct ViewportPrivate {
     int nav4DButton = 0;
     QPointF pressPos, lastPos;
     HandlePick hover, active;
-    DragSession drag;
-    bool dragKeys = false;
+    doc::DragStep drag;
     doc::NodeId dragNode = doc::kNoNode;
     viz::NodeAxes dragAxes;
     viz::HandleSet dragHandles;

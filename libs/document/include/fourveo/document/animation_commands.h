@@ -3,6 +3,7 @@
 // of the nodes it touches when it is made; undo and redo swap snapshots (AnimationChanges).
 // Keys are addressed by (node, channel, frame); frames snap to whole frames by default.
 #include <fourveo/document/animation_changes.h>
+#include <fourveo/document/channel_edit.h>
 #include <fourveo/document/channels.h>
 #include <fourveo/document/scene_command.h>
 
@@ -46,6 +47,16 @@ class SetKeysCommand : public AnimationCommand {
 public:
     SetKeysCommand(Scene &scene, const std::vector<KeySpec> &keys, bool snapToFrames = true);
     int id() const override { return int(CommandId::SetKeys); }
+};
+
+/// Channel values and orientations as the nodes should show them at the current frame: static
+/// values, keys or rotor keys by the rule in channel_edit.h, in one step (one snapshot per node,
+/// so a static value and a key on one node do not undo each other). Merges with the next push of
+/// a drag on the same nodes. Refused as a whole when any value is.
+class SetShownValuesCommand : public AnimationCommand {
+public:
+    SetShownValuesCommand(Scene &scene, const ShownValues &values, bool autoKey);
+    int id() const override { return int(CommandId::SetShownValues); }
 };
 
 /// Keys for `channels` of `node` at `frame` with the values they have there (the "S" key).

@@ -47,6 +47,12 @@ inline constexpr Channel kRotationChannels[6] = {Channel::Rxy, Channel::Rxz, Cha
 constexpr int channelIndex(Channel c) {
     return static_cast<int>(c);
 }
+constexpr bool isRotationChannel(Channel c) {
+    for (const Channel r : kRotationChannels)
+        if (r == c)
+            return true;
+    return false;
+}
 constexpr Channel channelAt(int index) {
     return static_cast<Channel>(index);
 }

@@ -32,6 +32,7 @@ enum class CommandId : int {
     CameraLookAt,
     SetTimeSettings,
     SetActiveCamera,
+    SetShownValues,
 };
 
 class SceneCommand : public QUndoCommand {

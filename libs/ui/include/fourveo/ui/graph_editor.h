@@ -26,6 +26,7 @@ class QListWidget;
 class QListWidgetItem;
 
 namespace fourveo::doc {
+class DragStep;
 class Scene;
 class SceneCommand;
 class SelectionModel;
@@ -114,8 +115,9 @@ private:
     void setTangentsBroken(bool broken);
     void setInfinity(bool pre, anim::InfinityType type);
     void setWeighted(bool weighted);
-    /// Pushes one edit; a refused one is reported through refused() when `report` is set.
-    bool push(doc::SceneCommand *command, bool report = true);
+    /// Pushes one edit (through `step` for a drag's); a refused one is reported through
+    /// editRefused() when `report` is set.
+    bool push(doc::SceneCommand *command, bool report = true, doc::DragStep *step = nullptr);
 
     doc::Scene &m_scene;
     doc::SelectionModel &m_selection;

@@ -379,7 +379,7 @@
         <translation>%1 ist gesperrt</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/actions.cpp" line="+31"/>
+        <location filename="../libs/document/src/actions.cpp" line="+33"/>
         <location line="+24"/>
         <location line="+3"/>
         <location line="+21"/>
@@ -398,6 +398,7 @@
     </message>
     <message>
         <location line="+13"/>
+        <location line="+29"/>
         <source>ungroup: %1</source>
         <translation>Gruppierung aufheben: %1</translation>
     </message>
@@ -415,14 +416,25 @@
 <context>
     <name>fourveo::doc::Commands</name>
     <message>
-        <location filename="../libs/document/src/actions.cpp" line="-30"/>
+        <location filename="../libs/document/src/actions.cpp" line="-59"/>
         <source>Group</source>
         <translation>Gruppieren</translation>
     </message>
     <message>
         <location line="+35"/>
+        <location line="+37"/>
         <source>Ungroup</source>
         <translation>Gruppierung aufheben</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Show</source>
+        <translation>Einblenden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hide</source>
+        <translation>Ausblenden</translation>
     </message>
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="-100"/>
@@ -604,17 +616,17 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+96"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+97"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Attribute Editor</source>
         <translation>Attribut-Editor</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>&lt;opened&gt;</source>
         <translation>&lt;geöffnet&gt;</translation>
     </message>
@@ -629,12 +641,12 @@
         <translation>Kurveneditor</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>&amp;Auto Key</source>
         <translation>&amp;Automatisch schlüsseln</translation>
     </message>
@@ -654,13 +666,13 @@
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+84"/>
-        <location line="+305"/>
+        <location line="+80"/>
+        <location line="+278"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-297"/>
+        <location line="-270"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -701,18 +713,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+410"/>
+        <location line="+369"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-409"/>
-        <location line="+433"/>
+        <location line="-368"/>
+        <location line="+392"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-427"/>
+        <location line="-386"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -733,13 +745,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+362"/>
+        <location line="+321"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-364"/>
+        <location line="-323"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -764,42 +776,12 @@
         <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>&amp;Delete</source>
-        <translation>&amp;Löschen</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>D&amp;uplicate</source>
-        <translation>&amp;Duplizieren</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>&amp;Group</source>
-        <translation>&amp;Gruppieren</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>U&amp;ngroup</source>
-        <translation>Gruppierung auf&amp;heben</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Ungroup</source>
-        <translation>Gruppierung aufheben</translation>
-    </message>
-    <message>
-        <location line="+9"/>
+        <location line="+22"/>
         <source>Select &amp;All</source>
         <translation>&amp;Alles auswählen</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>&amp;Hide / Show Selection</source>
-        <translation>Auswahl aus-/ein&amp;blenden</translation>
-    </message>
-    <message>
-        <location line="+7"/>
+        <location line="+14"/>
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
@@ -871,7 +853,7 @@
         <translation>Schlüssel &amp;setzen</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Keys the selected nodes&apos; transform at the current frame</source>
         <translation>Setzt am aktuellen Bild Schlüssel auf die Transformation der ausgewählten Knoten</translation>
     </message>
@@ -891,7 +873,7 @@
         <translation>Schlüssel &amp;löschen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Deletes the selected nodes&apos; keys at the current frame</source>
         <translation>Löscht am aktuellen Bild die Schlüssel der ausgewählten Knoten</translation>
     </message>
@@ -901,7 +883,7 @@
         <translation>&amp;Euler-Filter</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1021,7 +1003,7 @@
         <translation>Liste &amp;leeren</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+22"/>
         <source>Imported %1</source>
         <translation>%1 importiert</translation>
     </message>
@@ -1816,9 +1798,72 @@
     </message>
 </context>
 <context>
+    <name>fourveo::ui::NodeEditActions</name>
+    <message>
+        <location filename="../libs/ui/src/node_edit_actions.cpp" line="+18"/>
+        <source>&amp;Delete</source>
+        <translation>&amp;Löschen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>D&amp;uplicate</source>
+        <translation>&amp;Duplizieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Group</source>
+        <translation>&amp;Gruppieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>U&amp;ngroup</source>
+        <translation>Gruppierung auf&amp;heben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Hide</source>
+        <translation>&amp;Ausblenden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Show</source>
+        <translation>&amp;Einblenden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Hide / Show Selection</source>
+        <translation>Auswahl aus-/ein&amp;blenden</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>Cannot delete: %1</source>
+        <translation>Löschen nicht möglich: %1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Cannot duplicate: %1</source>
+        <translation>Duplizieren nicht möglich: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cannot group: %1</source>
+        <translation>Gruppieren nicht möglich: %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Cannot ungroup: %1</source>
+        <translation>Gruppierung aufheben nicht möglich: %1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Cannot change the visibility: %1</source>
+        <translation>Sichtbarkeit kann nicht geändert werden: %1</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::ui::OutlinerModel</name>
     <message>
-        <location filename="../libs/ui/src/outliner_model.cpp" line="+38"/>
+        <location filename="../libs/ui/src/outliner_model.cpp" line="+39"/>
         <source>Group</source>
         <translation>Gruppe</translation>
     </message>
@@ -1838,17 +1883,7 @@
         <translation>4D-Kamera</translation>
     </message>
     <message>
-        <location line="+244"/>
-        <source>Show</source>
-        <translation>Einblenden</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Hide</source>
-        <translation>Ausblenden</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location line="+233"/>
         <source>Cannot change the visibility: %1</source>
         <translation>Sichtbarkeit kann nicht geändert werden: %1</translation>
     </message>
@@ -1882,61 +1917,9 @@
 <context>
     <name>fourveo::ui::OutlinerPanel</name>
     <message>
-        <location filename="../libs/ui/src/outliner_panel.cpp" line="+88"/>
+        <location filename="../libs/ui/src/outliner_panel.cpp" line="+84"/>
         <source>Rename</source>
         <translation>Umbenennen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Delete</source>
-        <translation>Löschen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Duplicate</source>
-        <translation>Duplizieren</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Group</source>
-        <translation>Gruppieren</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+235"/>
-        <source>Ungroup</source>
-        <translation>Gruppierung aufheben</translation>
-    </message>
-    <message>
-        <location line="-234"/>
-        <source>Hide</source>
-        <translation>Ausblenden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Show</source>
-        <translation>Einblenden</translation>
-    </message>
-    <message>
-        <location line="+178"/>
-        <source>Cannot delete: %1</source>
-        <translation>Löschen nicht möglich: %1</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>Cannot duplicate: %1</source>
-        <translation>Duplizieren nicht möglich: %1</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>Cannot group: %1</source>
-        <translation>Gruppieren nicht möglich: %1</translation>
-    </message>
-    <message>
-        <location line="+21"/>
-        <location line="+14"/>
-        <source>Cannot ungroup: %1</source>
-        <translation>Gruppierung aufheben nicht möglich: %1</translation>
     </message>
 </context>
 <context>

@@ -17,6 +17,7 @@
 #include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/ui/make_4d_dialog.h>
 #include <fourveo/ui/mesh_files.h>
+#include <fourveo/ui/node_edit_actions.h>
 #include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences_dialog.h>
@@ -99,22 +100,19 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
         QStringLiteral("QTreeView::indicator { width: 18px; height: 18px; }"
                        "QTreeView::indicator:checked { image: url(:/icons/eye.svg); }"
                        "QTreeView::indicator:unchecked { image: url(:/icons/eye-closed.svg); }"));
-    connect(m_outliner, &ui::OutlinerPanel::editRefused, this,
-            [this](const QString &message) { statusBar()->showMessage(message); });
+    connect(m_outliner, &ui::OutlinerPanel::editRefused, this, &MainWindow::showRefusal);
     m_channels = new ui::ChannelBox(m_scene, m_selection);
     m_channels->setPluginRegistry(&m_plugins);
     addPanel(tr("Attribute Editor"), QStringLiteral("attributeEditor"), m_channels,
              Qt::RightDockWidgetArea);
-    connect(m_channels, &ui::ChannelBox::editRefused, this,
-            [this](const QString &message) { statusBar()->showMessage(message); });
+    connect(m_channels, &ui::ChannelBox::editRefused, this, &MainWindow::showRefusal);
     auto *history = new QUndoView(m_scene.undoStack());
     history->setEmptyLabel(tr("<opened>"));
     addPanel(tr("Undo History"), QStringLiteral("undoHistory"), history, Qt::RightDockWidgetArea);
     auto *graph = new ui::GraphEditor(m_scene, m_selection);
     QDockWidget *graphDock = addPanel(tr("Graph Editor"), QStringLiteral("graphEditor"), graph,
                                       Qt::BottomDockWidgetArea);
-    connect(graph, &ui::GraphEditor::editRefused, this,
-            [this](const QString &message) { statusBar()->showMessage(message); });
+    connect(graph, &ui::GraphEditor::editRefused, this, &MainWindow::showRefusal);
     m_timeline = new ui::TimelinePanel(m_scene, m_selection);
     QDockWidget *timelineDock =
         addPanel(tr("Timeline"), QStringLiteral("timeline"), m_timeline, Qt::BottomDockWidgetArea);
@@ -123,8 +121,7 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
     splitDockWidget(graphDock, timelineDock, Qt::Vertical);
     resizeDocks({graphDock, timelineDock}, {260, 90}, Qt::Vertical);
-    connect(m_timeline, &ui::TimelinePanel::editRefused, this,
-            [this](const QString &message) { statusBar()->showMessage(message); });
+    connect(m_timeline, &ui::TimelinePanel::editRefused, this, &MainWindow::showRefusal);
 
     m_autoKey = new QAction(tr("&Auto Key"), this);
     m_autoKey->setCheckable(true);
@@ -143,12 +140,8 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
             [this](const QString &error) {
                 statusBar()->showMessage(tr("Autosave failed: %1").arg(error));
             });
-    connect(&m_selection, &doc::SelectionModel::selectionChanged, this,
-            &MainWindow::updateEditActions);
-    connect(&m_scene, &doc::Scene::changed, this, &MainWindow::updateEditActions);
     updateTitle();
     updateRecentMenu();
-    updateEditActions();
 
     // The layout of a fresh install, kept for Windows > Reset Layout, then the saved one.
     m_defaultState = saveState();
@@ -336,50 +329,20 @@ void MainWindow::buildEditMenu() {
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
-    auto push = [this](doc::SceneCommand *command) {
-        std::string error;
-        if (!m_scene.push(command, &error))
-            statusBar()->showMessage(fromStd(error));
-    };
-    m_delete = edit->addAction(tr("&Delete"), this, [this, push] {
-        push(new doc::DeleteNodesCommand(m_scene, m_selection.selected()));
-    });
-    m_keyed[int(ui::StudioAction::Delete)] = m_delete;
-    m_delete->setIcon(studioIcon(QStringLiteral("delete")));
-    m_duplicate = edit->addAction(tr("D&uplicate"), this, [this] {
-        auto *duplicate = new doc::DuplicateNodesCommand(m_scene, m_selection.selected());
-        std::string error;
-        if (!m_scene.push(duplicate, &error)) {
-            statusBar()->showMessage(fromStd(error));
-            return;
-        }
-        m_selection.setSelection(duplicate->duplicates());
-    });
-    m_keyed[int(ui::StudioAction::Duplicate)] = m_duplicate;
-    m_duplicate->setIcon(studioIcon(QStringLiteral("duplicate")));
-    m_group = edit->addAction(tr("&Group"), this, [this] {
-        std::string error;
-        const doc::NodeId group = doc::groupNodes(m_scene, m_selection.selected(), "group", &error);
-        if (group == doc::kNoNode)
-            statusBar()->showMessage(fromStd(error));
-        else
-            m_selection.setSelection({group});
-    });
-    m_group->setShortcut(QKeySequence(QStringLiteral("Ctrl+G")));
-    m_group->setIcon(studioIcon(QStringLiteral("group")));
-    m_ungroup = edit->addAction(tr("U&ngroup"), this, [this] {
-        // Enabled only when every selected node is a group; several are one undo step.
-        std::string error;
-        const auto selected = m_selection.selected();
-        if (selected.size() > 1)
-            m_scene.undoStack()->beginMacro(tr("Ungroup"));
-        for (const doc::NodeId id : selected)
-            if (!doc::ungroupNode(m_scene, id, &error))
-                statusBar()->showMessage(fromStd(error));
-        if (selected.size() > 1)
-            m_scene.undoStack()->endMacro();
-    });
-    m_ungroup->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+G")));
+    // The node edits are the outliner's context-menu actions too: one set (node_edit_actions.h).
+    using Kind = ui::NodeEditActions::Kind;
+    ui::NodeEditActions *nodeEdits = m_outliner->editActions();
+    QAction *remove = nodeEdits->action(Kind::Delete);
+    remove->setIcon(studioIcon(QStringLiteral("delete")));
+    m_keyed[int(ui::StudioAction::Delete)] = remove;
+    QAction *duplicate = nodeEdits->action(Kind::Duplicate);
+    duplicate->setIcon(studioIcon(QStringLiteral("duplicate")));
+    m_keyed[int(ui::StudioAction::Duplicate)] = duplicate;
+    QAction *group = nodeEdits->action(Kind::Group);
+    group->setIcon(studioIcon(QStringLiteral("group")));
+    QAction *ungroup = nodeEdits->action(Kind::Ungroup);
+    for (QAction *a : {remove, duplicate, group, ungroup})
+        edit->addAction(a);
     edit->addSeparator();
     QAction *selectAll = edit->addAction(tr("Select &All"), this, [this] {
         std::vector<doc::NodeId> all;
@@ -388,10 +351,10 @@ void MainWindow::buildEditMenu() {
         m_selection.setSelection(all);
     });
     m_keyed[int(ui::StudioAction::SelectAll)] = selectAll;
-    QAction *hide = edit->addAction(tr("&Hide / Show Selection"), m_outliner,
-                                    &ui::OutlinerPanel::toggleSelectedVisibility);
+    QAction *hide = nodeEdits->action(Kind::ToggleVisibility);
+    edit->addAction(hide);
     m_keyed[int(ui::StudioAction::Hide)] = hide;
-    for (QAction *a : {undo, redo, m_delete, m_duplicate, m_group, m_ungroup, selectAll, hide})
+    for (QAction *a : {undo, redo, remove, duplicate, group, ungroup, selectAll, hide})
         a->setShortcutContext(Qt::ApplicationShortcut);
     edit->addSeparator();
     QAction *preferences =
@@ -464,9 +427,10 @@ void MainWindow::buildCreateMenu() {
 void MainWindow::buildAnimateMenu() {
     QMenu *animate = menuBar()->addMenu(tr("&Animate"));
     QAction *setKey = animate->addAction(tr("&Set Key"), this, [this] {
-        std::string error;
-        if (!doc::setTransformKeys(m_scene, m_selection.selected(), m_scene.currentFrame(), &error))
-            statusBar()->showMessage(fromStd(error));
+        tryEdit([this](std::string *error) {
+            return doc::setTransformKeys(m_scene, m_selection.selected(), m_scene.currentFrame(),
+                                         error);
+        });
     });
     m_keyed[int(ui::StudioAction::SetKey)] = setKey;
     setKey->setIcon(studioIcon(QStringLiteral("set-key")));
@@ -481,9 +445,10 @@ void MainWindow::buildAnimateMenu() {
     connect(boxSetKey, &QAction::changed, keySelected,
             [keySelected, boxSetKey] { keySelected->setEnabled(boxSetKey->isEnabled()); });
     QAction *deleteKeys = animate->addAction(tr("&Delete Keys"), this, [this] {
-        std::string error;
-        if (!doc::deleteKeysAt(m_scene, m_selection.selected(), m_scene.currentFrame(), &error))
-            statusBar()->showMessage(fromStd(error));
+        tryEdit([this](std::string *error) {
+            return doc::deleteKeysAt(m_scene, m_selection.selected(), m_scene.currentFrame(),
+                                     error);
+        });
     });
     deleteKeys->setStatusTip(tr("Deletes the selected nodes' keys at the current frame"));
     deleteKeys->setShortcutContext(Qt::ApplicationShortcut);
@@ -491,9 +456,10 @@ void MainWindow::buildAnimateMenu() {
     animate->addAction(m_autoKey);
     animate->addSeparator();
     animate->addAction(tr("&Euler Filter"), this, [this] {
-        std::string error;
-        if (!m_scene.push(new doc::EulerFilterCommand(m_scene, m_selection.selected()), &error))
-            statusBar()->showMessage(fromStd(error));
+        tryEdit([this](std::string *error) {
+            return m_scene.push(new doc::EulerFilterCommand(m_scene, m_selection.selected()),
+                                error);
+        });
     });
     animate->addSeparator();
     // Playback, with the studio's keys (docs/architecture.md; they work while a viewport has the
@@ -646,20 +612,6 @@ void MainWindow::updateRecentMenu() {
     clear->setEnabled(!files.isEmpty());
 }
 
-void MainWindow::updateEditActions() {
-    const auto &selected = m_selection.selected();
-    const bool any = !selected.empty();
-    m_delete->setEnabled(any);
-    m_duplicate->setEnabled(any);
-    m_group->setEnabled(any);
-    bool groups = any;
-    for (const doc::NodeId id : selected) {
-        const doc::Node *node = m_scene.node(id);
-        groups = groups && node && node->type() == doc::NodeType::Group;
-    }
-    m_ungroup->setEnabled(groups);
-}
-
 bool MainWindow::importFile(const sdk::MeshImporter &importer, const QString &path) {
     std::string error;
     sdk::MeshData data;
@@ -793,6 +745,18 @@ void MainWindow::closeEvent(QCloseEvent *event) {
     m_settings.setValue(QLatin1String(kGeometryKey), saveGeometry());
     m_settings.setValue(QLatin1String(kStateKey), saveState());
     event->accept();
+}
+
+void MainWindow::showRefusal(const QString &message) {
+    statusBar()->showMessage(message);
+}
+
+bool MainWindow::tryEdit(const std::function<bool(std::string *error)> &edit) {
+    std::string error;
+    if (edit(&error))
+        return true;
+    showRefusal(fromStd(error));
+    return false;
 }
 
 void MainWindow::showError(const QString &title, const QString &message) {

@@ -8,7 +8,8 @@
 #include <fourveo/viz/handles.h>
 
 #include <array>
-
+#include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -89,11 +90,14 @@ private:
     QWidget *makeViewportPane(int index);
     void updateTitle();
     void updateRecentMenu();
-    void updateEditActions();
     bool save();
     bool saveAs();
     void editPreferences();
     void showError(const QString &title, const QString &message);
+    /// Why the document refused an edit, in the status bar (the panels' editRefused comes here).
+    void showRefusal(const QString &message);
+    /// Runs an edit that says why it was refused in `error` (returning false), and shows why.
+    bool tryEdit(const std::function<bool(std::string *error)> &edit);
 
     doc::Scene &m_scene;
     doc::SelectionModel &m_selection;
@@ -115,10 +119,6 @@ private:
     ui::ChannelBox *m_channels = nullptr;
     ui::TimelinePanel *m_timeline = nullptr;
     QAction *m_autoKey = nullptr;
-    QAction *m_delete = nullptr;
-    QAction *m_duplicate = nullptr;
-    QAction *m_group = nullptr;
-    QAction *m_ungroup = nullptr;
 };
 
 } // namespace fourveo::studio

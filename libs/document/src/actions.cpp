@@ -1,5 +1,7 @@
 #include <fourveo/document/actions.h>
 
+#include <fourveo/document/animation_commands.h>
+#include <fourveo/document/channel_edit.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 
@@ -109,6 +111,67 @@ bool ungroupNode(Scene &scene, NodeId group, std::string *error) {
     stack->push(new DeleteNodesCommand(scene, {group}));
     stack->endMacro();
     return true;
+}
+
+bool ungroupNodes(Scene &scene, const std::vector<NodeId> &ids, std::vector<NodeId> *children,
+                  std::string *error) {
+    // Checked first, so the step below never ends up empty.
+    bool ok = true;
+    std::vector<NodeId> groups;
+    for (const NodeId id : ids) {
+        const Node *node = id == kNoNode ? nullptr : scene.node(id);
+        if (!node || node->type() != NodeType::Group)
+            continue;
+        std::vector<NodeId> kids;
+        for (std::size_t i = 0; i < node->childCount(); ++i)
+            kids.push_back(node->child(i)->id());
+        if (!kids.empty()) {
+            const ReparentNodesCommand check(scene, kids, node->parentId(), true,
+                                             node->indexInParent());
+            if (!check.isValid()) {
+                ok = refuse(error, message(QT_TRANSLATE_NOOP("fourveo::doc", "ungroup: %1"),
+                                           {check.error()}));
+                continue;
+            }
+        }
+        groups.push_back(id);
+        if (children)
+            children->insert(children->end(), kids.begin(), kids.end());
+    }
+    if (groups.empty())
+        return ok;
+    QUndoStack *stack = scene.undoStack();
+    if (groups.size() > 1)
+        stack->beginMacro(QCoreApplication::translate("fourveo::doc::Commands", "Ungroup"));
+    for (const NodeId group : groups)
+        ok = ungroupNode(scene, group, error) && ok;
+    if (groups.size() > 1)
+        stack->endMacro();
+    return ok;
+}
+
+bool isNodeVisible(const Scene &scene, NodeId id) {
+    const Node *node = id == kNoNode ? nullptr : scene.node(id);
+    if (!node || !node->hasChannel(Channel::Visibility))
+        return true;
+    return node->valueAt(Channel::Visibility, scene.currentFrame()) >= 0.5;
+}
+
+bool setNodesVisible(Scene &scene, const std::vector<NodeId> &ids, bool visible,
+                     std::string *error) {
+    ShownValues shown;
+    for (const NodeId id : ids) {
+        const Node *node = id == kNoNode ? nullptr : scene.node(id);
+        if (node && node->hasChannel(Channel::Visibility) && isNodeVisible(scene, id) != visible)
+            shown.channels.push_back({{id, Channel::Visibility}, visible ? 1.0 : 0.0});
+    }
+    if (shown.empty())
+        return true;
+    auto *command = new SetShownValuesCommand(scene, shown, false);
+    command->setText(QCoreApplication::translate(
+        "fourveo::doc::Commands", visible ? QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Show")
+                                          : QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Hide")));
+    return scene.push(command, error);
 }
 
 } // namespace fourveo::doc

@@ -1,5 +1,6 @@
 #include <fourveo/ui/outliner_model.h>
 
+#include <fourveo/document/actions.h>
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/change_event.h>
 #include <fourveo/document/node_commands.h>
@@ -259,10 +260,7 @@ void OutlinerModel::onCurrentFrameChanged() {
 }
 
 bool OutlinerModel::isNodeVisible(NodeId id) const {
-    const doc::Node *node = id == kNoNode ? nullptr : m_scene.node(id);
-    if (!node || !node->hasChannel(Channel::Visibility))
-        return true;
-    return node->valueAt(Channel::Visibility, m_scene.currentFrame()) >= 0.5;
+    return doc::isNodeVisible(m_scene, id);
 }
 
 bool OutlinerModel::isEffectivelyHidden(NodeId id) const {
@@ -274,20 +272,8 @@ bool OutlinerModel::isEffectivelyHidden(NodeId id) const {
 }
 
 bool OutlinerModel::setNodesVisible(const std::vector<NodeId> &ids, bool visible) {
-    // The document's rule (channel_edit.h): an animated visibility is keyed at the current
-    // frame, a static one set; all of them in one step.
-    doc::ShownValues shown;
-    for (NodeId id : ids) {
-        const doc::Node *node = id == kNoNode ? nullptr : m_scene.node(id);
-        if (node && node->hasChannel(Channel::Visibility) && isNodeVisible(id) != visible)
-            shown.channels.push_back({{id, Channel::Visibility}, visible ? 1.0 : 0.0});
-    }
-    if (shown.empty())
-        return true;
-    auto *command = new doc::SetShownValuesCommand(m_scene, shown, false);
-    command->setText(visible ? tr("Show") : tr("Hide"));
     std::string error;
-    const bool ok = m_scene.push(command, &error);
+    const bool ok = doc::setNodesVisible(m_scene, ids, visible, &error);
     if (!ok)
         emit editRefused(tr("Cannot change the visibility: %1").arg(QString::fromStdString(error)));
     return ok;

@@ -1,5 +1,7 @@
-#include <fourveo/ui/outliner_model.h>
 #include <fourveo/ui/outliner_panel.h>
+
+#include <fourveo/ui/node_edit_actions.h>
+#include <fourveo/ui/outliner_model.h>
 
 #include <fourveo/document/actions.h>
 #include <fourveo/document/node_commands.h>
@@ -74,25 +76,22 @@ OutlinerPanel::OutlinerPanel(doc::Scene &scene, doc::SelectionModel &selection, 
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_view);
 
+    // The edits the Edit menu has too, one set of actions (node_edit_actions.h); the tree takes
+    // their keys itself while it has the focus (eventFilter), so they never reach a window
+    // shortcut twice.
+    m_editActions = new NodeEditActions(scene, selection, this);
+    connect(m_editActions, &NodeEditActions::editRefused, this, &OutlinerPanel::editRefused);
+    m_rename = new QAction(tr("Rename"), this);
+    m_rename->setShortcut(QKeySequence(Qt::Key_F2));
+    m_rename->setShortcutContext(Qt::WidgetShortcut);
+    connect(m_rename, &QAction::triggered, this, &OutlinerPanel::renameCurrent);
     m_menu = new QMenu(this);
-    auto add = [this](const QString &text, const QKeySequence &shortcut, auto slot) {
-        auto *action = new QAction(text, this);
-        // Shown in the menu; the keys themselves are handled by eventFilter while the tree has
-        // the focus, so they never clash with the main window's shortcuts.
-        action->setShortcut(shortcut);
-        action->setShortcutContext(Qt::WidgetShortcut);
-        connect(action, &QAction::triggered, this, slot);
-        m_menu->addAction(action);
-        m_actions.push_back(action);
-    };
-    add(tr("Rename"), QKeySequence(Qt::Key_F2), &OutlinerPanel::renameCurrent);
-    add(tr("Delete"), QKeySequence(QKeySequence::Delete), &OutlinerPanel::deleteSelected);
-    add(tr("Duplicate"), QKeySequence(Qt::CTRL | Qt::Key_D), &OutlinerPanel::duplicateSelected);
-    add(tr("Group"), QKeySequence(Qt::CTRL | Qt::Key_G), &OutlinerPanel::groupSelected);
-    add(tr("Ungroup"), QKeySequence(), &OutlinerPanel::ungroupSelected);
-    add(tr("Hide"), QKeySequence(Qt::Key_H), [this] { setSelectedVisible(false); });
-    add(tr("Show"), QKeySequence(Qt::SHIFT | Qt::Key_H), [this] { setSelectedVisible(true); });
-    m_menu->insertSeparator(action(Action::Hide));
+    m_menu->addAction(m_rename);
+    for (const Action a : {Action::Delete, Action::Duplicate, Action::Group, Action::Ungroup})
+        m_menu->addAction(action(a));
+    m_menu->addSeparator();
+    m_menu->addAction(action(Action::Hide));
+    m_menu->addAction(action(Action::Show));
 
     connect(m_view, &QWidget::customContextMenuRequested, this, [this](const QPoint &pos) {
         // Right-clicking an unselected row picks it, as in Maya.
@@ -122,7 +121,24 @@ OutlinerPanel::OutlinerPanel(doc::Scene &scene, doc::SelectionModel &selection, 
 OutlinerPanel::~OutlinerPanel() = default;
 
 QAction *OutlinerPanel::action(Action which) const {
-    return m_actions[std::size_t(which)];
+    using Kind = NodeEditActions::Kind;
+    switch (which) {
+    case Action::Rename:
+        return m_rename;
+    case Action::Delete:
+        return m_editActions->action(Kind::Delete);
+    case Action::Duplicate:
+        return m_editActions->action(Kind::Duplicate);
+    case Action::Group:
+        return m_editActions->action(Kind::Group);
+    case Action::Ungroup:
+        return m_editActions->action(Kind::Ungroup);
+    case Action::Hide:
+        return m_editActions->action(Kind::Hide);
+    case Action::Show:
+        return m_editActions->action(Kind::Show);
+    }
+    return nullptr;
 }
 
 QMenu *OutlinerPanel::contextMenu() {
@@ -135,27 +151,8 @@ std::vector<NodeId> OutlinerPanel::selectedIds() const {
 }
 
 void OutlinerPanel::updateActions() {
-    const std::vector<NodeId> ids = selectedIds();
-    bool anyGroup = false, anyShown = false, anyHidden = false;
-    for (NodeId id : ids) {
-        const doc::Node *node = m_scene.node(id);
-        if (!node)
-            continue;
-        anyGroup = anyGroup || node->type() == doc::NodeType::Group;
-        if (node->hasChannel(doc::Channel::Visibility)) {
-            const bool visible = m_model->isNodeVisible(id);
-            anyShown = anyShown || visible;
-            anyHidden = anyHidden || !visible;
-        }
-    }
-    const bool any = !ids.empty();
-    action(Action::Rename)->setEnabled(m_selection.current() != kNoNode || any);
-    action(Action::Delete)->setEnabled(any);
-    action(Action::Duplicate)->setEnabled(any);
-    action(Action::Group)->setEnabled(any);
-    action(Action::Ungroup)->setEnabled(anyGroup);
-    action(Action::Hide)->setEnabled(anyShown);
-    action(Action::Show)->setEnabled(anyHidden);
+    m_editActions->updateEnabled();
+    m_rename->setEnabled(m_selection.current() != kNoNode || !selectedIds().empty());
 }
 
 void OutlinerPanel::onViewSelectionChanged() {
@@ -264,88 +261,27 @@ void OutlinerPanel::renameCurrent() {
 }
 
 void OutlinerPanel::deleteSelected() {
-    const std::vector<NodeId> ids = selectedIds();
-    if (ids.empty())
-        return;
-    std::string error;
-    if (!m_scene.push(new doc::DeleteNodesCommand(m_scene, ids), &error))
-        emit editRefused(tr("Cannot delete: %1").arg(QString::fromStdString(error)));
+    m_editActions->deleteSelected();
 }
 
 void OutlinerPanel::duplicateSelected() {
-    const std::vector<NodeId> ids = selectedIds();
-    if (ids.empty())
-        return;
-    auto *command = new doc::DuplicateNodesCommand(m_scene, ids);
-    const std::vector<NodeId> copies = command->duplicates();
-    std::string error;
-    if (!m_scene.push(command, &error)) {
-        emit editRefused(tr("Cannot duplicate: %1").arg(QString::fromStdString(error)));
-        return;
-    }
-    m_selection.setSelection(copies);
+    m_editActions->duplicateSelected();
 }
 
 void OutlinerPanel::groupSelected() {
-    const std::vector<NodeId> ids = selectedIds();
-    if (ids.empty())
-        return;
-    std::string error;
-    const NodeId group = doc::groupNodes(m_scene, ids, "group", &error);
-    if (group == kNoNode) {
-        emit editRefused(tr("Cannot group: %1").arg(QString::fromStdString(error)));
-        return;
-    }
-    m_selection.setSelection({group});
+    m_editActions->groupSelected();
 }
 
 void OutlinerPanel::ungroupSelected() {
-    std::vector<NodeId> groups, children;
-    for (NodeId id : selectedIds()) {
-        const doc::Node *node = m_scene.node(id);
-        if (!node || node->type() != doc::NodeType::Group)
-            continue;
-        std::vector<NodeId> kids;
-        for (std::size_t i = 0; i < node->childCount(); ++i)
-            kids.push_back(node->child(i)->id());
-        // The check ungroupNode makes, made first so the step below is never empty.
-        if (!kids.empty()) {
-            const doc::ReparentNodesCommand check(m_scene, kids, node->parentId(), true,
-                                                  node->indexInParent());
-            if (!check.isValid()) {
-                emit editRefused(
-                    tr("Cannot ungroup: %1").arg(QString::fromStdString(check.error())));
-                continue;
-            }
-        }
-        groups.push_back(id);
-        children.insert(children.end(), kids.begin(), kids.end());
-    }
-    if (groups.empty())
-        return;
-    QUndoStack *stack = m_scene.undoStack();
-    stack->beginMacro(tr("Ungroup")); // several groups are one step
-    for (NodeId group : groups) {
-        std::string error;
-        if (!doc::ungroupNode(m_scene, group, &error))
-            emit editRefused(tr("Cannot ungroup: %1").arg(QString::fromStdString(error)));
-    }
-    stack->endMacro();
-    m_selection.setSelection(children);
+    m_editActions->ungroupSelected();
 }
 
 void OutlinerPanel::toggleSelectedVisibility() {
-    bool anyShown = false;
-    for (NodeId id : selectedIds()) {
-        const doc::Node *node = m_scene.node(id);
-        if (node && node->hasChannel(doc::Channel::Visibility) && m_model->isNodeVisible(id))
-            anyShown = true;
-    }
-    setSelectedVisible(!anyShown);
+    m_editActions->toggleSelectedVisibility();
 }
 
 void OutlinerPanel::setSelectedVisible(bool visible) {
-    m_model->setNodesVisible(selectedIds(), visible);
+    m_editActions->setSelectedVisible(visible);
 }
 
 } // namespace fourveo::ui

@@ -22,6 +22,7 @@ class SelectionModel;
 
 namespace fourveo::ui {
 
+class NodeEditActions;
 class OutlinerModel;
 
 class OutlinerPanel : public QWidget {
@@ -35,8 +36,10 @@ public:
 
     QTreeView *view() const { return m_view; }
     OutlinerModel *model() const { return m_model; }
-    /// The action behind a context-menu entry (for the main window's menus too).
+    /// The action behind a context-menu entry; all but Rename are editActions()'.
     QAction *action(Action which) const;
+    /// The node edits shared with the main window's Edit menu (node_edit_actions.h).
+    NodeEditActions *editActions() const { return m_editActions; }
     /// The context menu with its entries enabled for the current selection (not shown).
     QMenu *contextMenu();
 
@@ -74,7 +77,8 @@ private:
     OutlinerModel *m_model = nullptr;
     QTreeView *m_view = nullptr;
     QMenu *m_menu = nullptr;
-    std::vector<QAction *> m_actions;
+    NodeEditActions *m_editActions = nullptr;
+    QAction *m_rename = nullptr;
     /// Expanded nodes by id, so a subtree that comes back (undo of a delete) opens as it was.
     std::unordered_set<doc::NodeId> m_expanded;
     bool m_syncing = false; ///< copying one selection into the other: no echo back

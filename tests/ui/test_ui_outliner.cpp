@@ -4,6 +4,7 @@
 // document and the undo stack, then undoes and checks again.
 #include "ui_test_util.h"
 
+#include <fourveo/ui/node_edit_actions.h>
 #include <fourveo/ui/outliner_model.h>
 #include <fourveo/ui/outliner_panel.h>
 
@@ -856,7 +857,7 @@ private slots:
         OutlinerPanel panel(scene, selection);
         const int steps = scene.undoStack()->count();
         selection.setSelection({g1, g2, cube}); // the shape is not a group: left alone
-        panel.ungroupSelected();
+        panel.editActions()->ungroupSelected();
         QVERIFY(!scene.node(g1) && !scene.node(g2));
         QCOMPARE(childNames(scene, kNoNode), (std::vector<std::string>{"a", "b", "cube"}));
         QCOMPARE(scene.undoStack()->count(), steps + 1);

@@ -226,19 +226,19 @@ bool OutlinerPanel::eventFilter(QObject *watched, QEvent *event) {
         }
         switch (key) {
         case Key::Delete:
-            deleteSelected();
+            m_editActions->deleteSelected();
             break;
         case Key::Duplicate:
-            duplicateSelected();
+            m_editActions->duplicateSelected();
             break;
         case Key::Group:
-            groupSelected();
+            m_editActions->groupSelected();
             break;
         case Key::ToggleVisibility:
-            toggleSelectedVisibility();
+            m_editActions->toggleSelectedVisibility();
             break;
         case Key::Show:
-            setSelectedVisible(true);
+            m_editActions->setSelectedVisible(true);
             break;
         case Key::None:
             break;
@@ -258,30 +258,6 @@ void OutlinerPanel::renameCurrent() {
     m_view->setFocus();
     m_view->scrollTo(index);
     m_view->edit(index);
-}
-
-void OutlinerPanel::deleteSelected() {
-    m_editActions->deleteSelected();
-}
-
-void OutlinerPanel::duplicateSelected() {
-    m_editActions->duplicateSelected();
-}
-
-void OutlinerPanel::groupSelected() {
-    m_editActions->groupSelected();
-}
-
-void OutlinerPanel::ungroupSelected() {
-    m_editActions->ungroupSelected();
-}
-
-void OutlinerPanel::toggleSelectedVisibility() {
-    m_editActions->toggleSelectedVisibility();
-}
-
-void OutlinerPanel::setSelectedVisible(bool visible) {
-    m_editActions->setSelectedVisible(visible);
 }
 
 } // namespace fourveo::ui

@@ -46,16 +46,6 @@ public:
 public slots:
     /// Opens the name editor on the current node.
     void renameCurrent();
-    void deleteSelected();
-    /// Copies the selected nodes and selects the copies.
-    void duplicateSelected();
-    /// Puts the selected nodes under a new group and selects it.
-    void groupSelected();
-    /// Dissolves the selected groups and selects their former children.
-    void ungroupSelected();
-    /// H: hides the selection when any of it is shown, else shows it.
-    void toggleSelectedVisibility();
-    void setSelectedVisible(bool visible);
 
 signals:
     /// Why an edit was refused, for the status bar.

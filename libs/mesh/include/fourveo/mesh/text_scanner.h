@@ -1,0 +1,132 @@
+#pragma once
+// The one line and token scanner of the text readers (4DO, 4OFF, tesserxel's 4D OBJ, the OBJ
+// check), so that all of them skip a UTF-8 byte-order mark, take CRLF line ends, split tokens on
+// the same white space, spell numbers the same way and say where a file is wrong in the same
+// words: "file:line: what is wrong".
+#include <cstddef>
+#include <cstdint>
+#include <new>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fourveo {
+
+/// What a reader throws from inside TextScanner::run: the text after "file:line: ". The scanner
+/// adds the location, so helpers that see only tokens can throw it too.
+struct TextError {
+    std::string what;
+};
+
+enum class NumberStatus { Ok, NotANumber, OutOfRange, NotFinite };
+
+/// The whole token as a finite double, in any C-locale spelling std::from_chars reads (1, -2.5,
+/// .5, 1e-3, 2.5E+2) and with an optional leading '+'. No white space, no "+-1", no hexadecimal;
+/// "nan" and "inf" are NotFinite. Independent of the locale.
+NumberStatus parseDouble(std::string_view token, double &value);
+/// The whole token as digits in `base`, 10 or 16 (no sign, no "0x"); OutOfRange past 2^64 − 1.
+NumberStatus parseUInt64(std::string_view token, std::uint64_t &value, int base = 10);
+/// The whole token as a decimal integer with an optional '-' (no '+').
+NumberStatus parseInt64(std::string_view token, std::int64_t &value);
+/// "<what> '<token>' is not a number" (is out of range, is not finite (NaN and infinity are
+/// invalid)): the readers' words for a rejected double.
+std::string numberProblem(NumberStatus status, std::string_view what, std::string_view token);
+
+class TextScanner {
+public:
+    /// `commentPrefix` starts a comment anywhere on a line, up to its end; empty: no comments.
+    /// `text` must outlive the scanner; a UTF-8 byte-order mark at its start is skipped.
+    explicit TextScanner(std::string_view text, std::string sourceName,
+                         std::string_view commentPrefix = "#");
+
+    /// Moves to the next line, blank or not; false at the end of the text. A final line break
+    /// does not start another line.
+    bool nextLine();
+    /// Moves to the next line that has a token.
+    bool nextContentLine();
+
+    /// The current line without its line break ("\n" or "\r\n") and comment.
+    std::string_view line() const { return std::string_view(m_lineBegin, lineLength()); }
+    /// The current line without its line break, comment included.
+    std::string_view wholeLine() const {
+        return std::string_view(m_lineBegin, static_cast<std::size_t>(m_lineEnd - m_lineBegin));
+    }
+    /// 1-based; at the end of the text the last line, and 1 for an empty text, so that a message
+    /// about the whole file still names a line.
+    std::size_t lineNumber() const { return m_lineNumber > 0 ? m_lineNumber : 1; }
+    /// 1-based byte column of a token of the current line.
+    std::size_t column(std::string_view token) const {
+        return static_cast<std::size_t>(token.data() - m_lineBegin) + 1;
+    }
+    /// The size of the text after any byte-order mark (to cap reservations by what can fit).
+    std::size_t textSize() const { return m_text.size(); }
+
+    /// The next token of the current line, split on spaces, tabs, \r, \v and \f.
+    bool nextToken(std::string_view &token) {
+        while (m_cursor < m_contentEnd && isSpace(*m_cursor))
+            ++m_cursor;
+        if (m_cursor == m_contentEnd)
+            return false;
+        const char *start = m_cursor;
+        while (m_cursor < m_contentEnd && !isSpace(*m_cursor))
+            ++m_cursor;
+        token = std::string_view(start, static_cast<std::size_t>(m_cursor - start));
+        return true;
+    }
+    /// How many tokens nextToken() has still to give on this line.
+    std::size_t countRemainingTokens() const;
+    /// The tokens left on this line, into `out` (cleared first).
+    void remainingTokens(std::vector<std::string_view> &out);
+    /// The rest of the line without surrounding white space, and the line is then used up (a
+    /// name that may contain spaces).
+    std::string_view restOfLine();
+
+    /// Throws TextError{what}, which run() reports at the current line.
+    [[noreturn]] static void fail(std::string what);
+    /// parseDouble, or fail() with numberProblem(status, what, token).
+    double number(std::string_view token, std::string_view what) const {
+        double value = 0.0;
+        const NumberStatus status = parseDouble(token, value);
+        if (status != NumberStatus::Ok)
+            fail(numberProblem(status, what, token));
+        return value;
+    }
+    /// "<sourceName>:<lineNumber()>: <what>".
+    std::string located(std::string_view what) const;
+
+    /// Calls `parse`, which reads through this scanner. Returns true when it returns; when it
+    /// throws TextError or std::bad_alloc, false and error (may be null) says where, as
+    /// located(). Nothing else is caught, and nothing is thrown out of here.
+    template <typename Parse>
+    bool run(Parse &&parse, std::string *error) const {
+        try {
+            parse();
+            return true;
+        } catch (const TextError &e) {
+            setError(error, e.what);
+        } catch (const std::bad_alloc &) {
+            setError(error, "out of memory");
+        }
+        return false;
+    }
+
+private:
+    // \t \n \v \f \r are 9 to 13, and no line holds a \n: two comparisons for the hot loop.
+    static bool isSpace(char c) {
+        return c == ' ' || static_cast<unsigned char>(c - '\t') <= '\r' - '\t';
+    }
+    std::size_t lineLength() const { return static_cast<std::size_t>(m_contentEnd - m_lineBegin); }
+    void setError(std::string *error, std::string_view what) const;
+
+    std::string_view m_text;
+    std::string m_sourceName;
+    std::string m_commentPrefix;
+    std::size_t m_offset = 0; ///< where the next line starts
+    std::size_t m_lineNumber = 0;
+    const char *m_lineBegin = nullptr;
+    const char *m_lineEnd = nullptr;    ///< before the line break
+    const char *m_contentEnd = nullptr; ///< before the comment
+    const char *m_cursor = nullptr;
+};
+
+} // namespace fourveo

@@ -1,0 +1,176 @@
+#include <fourveo/mesh/text_scanner.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace fourveo {
+
+NumberStatus parseDouble(std::string_view token, double &value) {
+    const char *first = token.data();
+    const char *last = first + token.size();
+    // std::from_chars takes no '+', but writers of all these formats print one; a second sign
+    // after it is no number in any of them.
+    if (first != last && *first == '+') {
+        ++first;
+        if (first != last && (*first == '+' || *first == '-'))
+            return NumberStatus::NotANumber;
+    }
+    if (first == last)
+        return NumberStatus::NotANumber;
+    const auto [ptr, ec] = std::from_chars(first, last, value);
+    if (ec == std::errc::result_out_of_range)
+        return NumberStatus::OutOfRange;
+    if (ec != std::errc() || ptr != last)
+        return NumberStatus::NotANumber;
+    if (!std::isfinite(value))
+        return NumberStatus::NotFinite;
+    return NumberStatus::Ok;
+}
+
+namespace {
+
+// The base as a template argument: std::from_chars is several times faster on a base it can see
+// at compile time, and indices are most of what a large mesh file holds.
+template <int Base, typename Integer>
+NumberStatus parseInteger(std::string_view token, Integer &value) {
+    const char *last = token.data() + token.size();
+    const auto [ptr, ec] = std::from_chars(token.data(), last, value, Base);
+    if (ec == std::errc::result_out_of_range)
+        return NumberStatus::OutOfRange;
+    if (ec != std::errc() || ptr != last)
+        return NumberStatus::NotANumber;
+    return NumberStatus::Ok;
+}
+
+} // namespace
+
+NumberStatus parseUInt64(std::string_view token, std::uint64_t &value, int base) {
+    return base == 16 ? parseInteger<16>(token, value) : parseInteger<10>(token, value);
+}
+
+NumberStatus parseInt64(std::string_view token, std::int64_t &value) {
+    return parseInteger<10>(token, value);
+}
+
+std::string numberProblem(NumberStatus status, std::string_view what, std::string_view token) {
+    std::string message(what);
+    if (!message.empty())
+        message += ' ';
+    message += '\'';
+    message += token;
+    switch (status) {
+    case NumberStatus::Ok:
+        return {};
+    case NumberStatus::NotANumber:
+        return message + "' is not a number";
+    case NumberStatus::OutOfRange:
+        return message + "' is out of range";
+    case NumberStatus::NotFinite:
+        return message + "' is not finite (NaN and infinity are invalid)";
+    }
+    return {};
+}
+
+TextScanner::TextScanner(std::string_view text, std::string sourceName,
+                         std::string_view commentPrefix)
+    : m_text(text)
+    , m_sourceName(std::move(sourceName))
+    , m_commentPrefix(commentPrefix) {
+    // Windows editors start UTF-8 with a byte-order mark; it belongs to no line.
+    if (m_text.substr(0, 3) == "\xEF\xBB\xBF")
+        m_text.remove_prefix(3);
+}
+
+bool TextScanner::nextLine() {
+    if (m_offset >= m_text.size()) {
+        m_cursor = m_contentEnd; // the last line gives no more tokens
+        return false;
+    }
+    ++m_lineNumber;
+    const char *base = m_text.data() + m_offset;
+    const std::size_t remaining = m_text.size() - m_offset;
+    // memchr, not std::string_view::find: this loop runs once per line of files with millions.
+    const void *newline = std::memchr(base, '\n', remaining);
+    std::size_t length =
+        newline ? static_cast<std::size_t>(static_cast<const char *>(newline) - base) : remaining;
+    m_offset += newline ? length + 1 : length;
+    if (length > 0 && base[length - 1] == '\r')
+        --length;
+    m_lineBegin = base;
+    m_lineEnd = base + length;
+    m_contentEnd = m_lineEnd;
+    if (m_commentPrefix.size() == 1) {
+        if (const void *comment = std::memchr(base, m_commentPrefix[0], length))
+            m_contentEnd = static_cast<const char *>(comment);
+    } else if (!m_commentPrefix.empty()) {
+        const std::size_t comment = std::string_view(base, length).find(m_commentPrefix);
+        if (comment != std::string_view::npos)
+            m_contentEnd = base + comment;
+    }
+    m_cursor = m_lineBegin;
+    return true;
+}
+
+bool TextScanner::nextContentLine() {
+    while (nextLine()) {
+        while (m_cursor < m_contentEnd && isSpace(*m_cursor))
+            ++m_cursor;
+        if (m_cursor < m_contentEnd)
+            return true;
+    }
+    return false;
+}
+
+std::size_t TextScanner::countRemainingTokens() const {
+    std::size_t count = 0;
+    const char *p = m_cursor;
+    while (p < m_contentEnd) {
+        while (p < m_contentEnd && isSpace(*p))
+            ++p;
+        if (p == m_contentEnd)
+            break;
+        ++count;
+        while (p < m_contentEnd && !isSpace(*p))
+            ++p;
+    }
+    return count;
+}
+
+void TextScanner::remainingTokens(std::vector<std::string_view> &out) {
+    out.clear();
+    std::string_view token;
+    while (nextToken(token))
+        out.push_back(token);
+}
+
+std::string_view TextScanner::restOfLine() {
+    const char *first = m_cursor;
+    const char *last = m_contentEnd;
+    while (first < last && isSpace(*first))
+        ++first;
+    while (last > first && isSpace(last[-1]))
+        --last;
+    m_cursor = m_contentEnd;
+    return std::string_view(first, static_cast<std::size_t>(last - first));
+}
+
+void TextScanner::fail(std::string what) {
+    throw TextError{std::move(what)};
+}
+
+std::string TextScanner::located(std::string_view what) const {
+    std::string message = m_sourceName;
+    message += ':';
+    message += std::to_string(lineNumber());
+    message += ": ";
+    message += what;
+    return message;
+}
+
+void TextScanner::setError(std::string *error, std::string_view what) const {
+    if (error)
+        *error = located(what);
+}
+
+} // namespace fourveo

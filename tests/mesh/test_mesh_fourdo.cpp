@@ -293,6 +293,24 @@ private slots:
         QVERIFY2(parse("v -1.25 +3 1e-3 2.5E+2\n", mesh, &error), error.c_str());
         QCOMPARE(mesh.positions[0], Vec4(-1.25, 3, 0.001, 250));
     }
+    void aFileStartingWithAUtf8ByteOrderMarkReadsAsWithout() {
+        // Windows editors save UTF-8 with a byte-order mark; the header must still come first.
+        const std::string text = format4do(richMesh());
+        TetMesh4 plain;
+        TetMesh4 marked;
+        std::string error;
+        QVERIFY2(parse(text, plain, &error), error.c_str());
+        QVERIFY2(parse("\xEF\xBB\xBF" + text, marked, &error), error.c_str());
+        compareMeshes(plain, marked);
+    }
+    void errorLinesCountTheSameWithAByteOrderMarkAndCrlf() {
+        TetMesh4 mesh;
+        std::string error;
+        QVERIFY(!parse("\xEF\xBB\xBF"
+                       "4DO 1\r\n# comment\r\n\r\nv 0 0 0 0\r\nv 1 0 0 4x\r\n",
+                       mesh, &error));
+        QCOMPARE(error, std::string("test.4do:5: v coordinate '4x' is not a number"));
+    }
     void failureLeavesTheOutputUntouched() {
         TetMesh4 mesh = test::makePentachoron();
         const TetMesh4 before = mesh;

@@ -1,4 +1,4 @@
-// 4DO v1 reader. One pass over the text, line by line, with std::from_chars and no streams.
+// 4DO v1 reader. One pass over the text, line by line (text_scanner.h), and no streams.
 //
 // TetMesh4 keeps normals, texture coordinates and colours per vertex, while 4DO may index them
 // separately from positions (`tformat v/vn/vt`) or give them per tetrahedron (`tformat vt v`) or
@@ -10,14 +10,12 @@
 // format4do writes). Per-tetrahedron colours (`tformat co ...`) go to tetColors.
 #include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/fourdo.h>
+#include <fourveo/mesh/text_scanner.h>
 
 #include <algorithm>
 #include <array>
-#include <charconv>
-#include <cmath>
 #include <cstring>
 #include <limits>
-#include <optional>
 #include <unordered_map>
 
 namespace fourveo {
@@ -47,42 +45,17 @@ struct Corner {
     bool plain() const { return normal == kNone && tex == kNone && color == kNone; }
 };
 
-struct ParseError {
-    std::string message;
-};
-
 class Parser {
 public:
     Parser(std::string_view text, const std::string &name)
-        : text_(text)
-        , name_(name) {}
+        : scanner_(text, name) {}
 
     bool run(TetMesh4 &out, std::string *error);
 
 private:
-    // --- tokens of the current line ---
-    bool nextToken(std::string_view &token) {
-        while (cur_ < end_ && (*cur_ == ' ' || *cur_ == '\t' || *cur_ == '\v' || *cur_ == '\f'))
-            ++cur_;
-        if (cur_ == end_)
-            return false;
-        const char *start = cur_;
-        while (cur_ < end_ && *cur_ != ' ' && *cur_ != '\t' && *cur_ != '\v' && *cur_ != '\f')
-            ++cur_;
-        token = std::string_view(start, static_cast<std::size_t>(cur_ - start));
-        return true;
-    }
-    std::size_t countRemainingTokens() {
-        const char *save = cur_;
-        std::size_t n = 0;
-        std::string_view t;
-        while (nextToken(t))
-            ++n;
-        cur_ = save;
-        return n;
-    }
-
-    [[noreturn]] void fail(const std::string &what) { throw ParseError{what}; }
+    bool nextToken(std::string_view &token) { return scanner_.nextToken(token); }
+    std::size_t countRemainingTokens() const { return scanner_.countRemainingTokens(); }
+    [[noreturn]] static void fail(std::string what) { TextScanner::fail(std::move(what)); }
 
     static bool iequals(std::string_view a, std::string_view b) {
         if (a.size() != b.size())
@@ -95,21 +68,8 @@ private:
         return true;
     }
 
-    double parseNumber(std::string_view token, const char *what) {
-        const char *first = token.data();
-        const char *last = first + token.size();
-        if (first != last && *first == '+')
-            ++first; // from_chars does not take a leading '+', 4DO allows it
-        double value = 0.0;
-        const auto [ptr, ec] = std::from_chars(first, last, value);
-        if (ec == std::errc::result_out_of_range)
-            fail(std::string(what) + " '" + std::string(token) + "' is out of range");
-        if (ec != std::errc() || ptr != last || first == last || *first == '+')
-            fail(std::string(what) + " '" + std::string(token) + "' is not a number");
-        if (!std::isfinite(value))
-            fail(std::string(what) + " '" + std::string(token) +
-                 "' is not finite (NaN and infinity are invalid)");
-        return value;
+    double parseNumber(std::string_view token, const char *what) const {
+        return scanner_.number(token, what);
     }
 
     static std::string plural(std::string_view what) {
@@ -127,10 +87,10 @@ private:
             fail(std::string(command) + " has negative index " + std::string(token) +
                  " (indices are 0-based and non-negative; relative indices are not supported)");
         std::uint64_t value = 0;
-        const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-        if (ec == std::errc::result_out_of_range)
+        const NumberStatus status = parseUInt64(token, value);
+        if (status == NumberStatus::OutOfRange)
             fail(std::string(command) + " index " + std::string(token) + " is too large");
-        if (ec != std::errc() || ptr != token.data() + token.size())
+        if (status != NumberStatus::Ok)
             fail(std::string(command) + " has a bad index '" + std::string(token) + "'");
         if (value >= count)
             fail(std::string(command) + " refers to " + what + " " + std::to_string(value) +
@@ -188,11 +148,10 @@ private:
         return c;
     }
 
-    std::string_view text_;
-    const std::string &name_;
-    const char *cur_ = nullptr;
-    const char *end_ = nullptr;
-    int line_ = 0;
+    void command(std::string_view keyword);
+    int line() const { return static_cast<int>(scanner_.lineNumber()); }
+
+    TextScanner scanner_;
     bool sawCommand_ = false;
     const char *firstData_ = nullptr;
 
@@ -331,9 +290,8 @@ void Parser::color() {
         if (hex.size() != 6 && hex.size() != 8)
             fail("co value '" + std::string(t) +
                  "' needs 6 or 8 hex digits (0xRRGGBB or 0xRRGGBBAA)");
-        std::uint32_t value = 0;
-        const auto [ptr, ec] = std::from_chars(hex.data(), hex.data() + hex.size(), value, 16);
-        if (ec != std::errc() || ptr != hex.data() + hex.size())
+        std::uint64_t value = 0;
+        if (parseUInt64(hex, value, 16) != NumberStatus::Ok)
             fail("co value '" + std::string(t) + "' is not hexadecimal");
         if (hex.size() == 6)
             value = (value << 8) | 0xffu;
@@ -343,11 +301,11 @@ void Parser::color() {
         std::uint8_t v[4] = {255, 255, 255, 255};
         for (std::size_t i = 0; i < n; ++i) {
             nextToken(t);
-            unsigned value = 0;
-            const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-            if (ec == std::errc() && ptr == t.data() + t.size() && value > 255)
+            std::uint64_t value = 0;
+            const NumberStatus status = parseUInt64(t, value);
+            if (status == NumberStatus::OutOfRange || (status == NumberStatus::Ok && value > 255))
                 fail("co component " + std::string(t) + " is out of range 0..255");
-            if (ec != std::errc() || ptr != t.data() + t.size())
+            if (status != NumberStatus::Ok)
                 fail("co component '" + std::string(t) +
                      "' is not an integer 0..255 (or use one 0xRRGGBB[AA] value)");
             v[i] = static_cast<std::uint8_t>(value);
@@ -364,7 +322,7 @@ void Parser::format(ElementFormat &format, const char *command, bool used) {
     const char *element = command[0] == 't' ? "t" : "p";
     ElementFormat f;
     f.explicitlySet = true;
-    f.line = line_;
+    f.line = line();
     f.perVertex.clear();
     std::vector<std::string_view> tokens;
     std::string_view token;
@@ -513,7 +471,7 @@ void Parser::tet() {
     noteData("t");
     if (!tetSeen_) {
         tetSeen_ = true;
-        firstTetLine_ = line_;
+        firstTetLine_ = line();
     }
     const ElementFormat &f = tformat_;
     // One pass over the tokens (at most 3 per-tetrahedron items and 4 vertices).
@@ -592,7 +550,7 @@ void Parser::polyline() {
     noteData("p");
     if (!polylineSeen_) {
         polylineSeen_ = true;
-        firstPolylineLine_ = line_;
+        firstPolylineLine_ = line();
     }
     const ElementFormat &f = pformat_;
     const std::size_t n = countRemainingTokens();
@@ -634,20 +592,8 @@ void Parser::cell() {
     mesh_.addCell(members);
 }
 
-// A material or library name: the rest of the line, with surrounding quotes removed.
-static std::string_view nameArgument(const char *&cur, const char *end) {
-    while (cur < end && (*cur == ' ' || *cur == '\t'))
-        ++cur;
-    const char *last = end;
-    while (last > cur && (last[-1] == ' ' || last[-1] == '\t'))
-        --last;
-    std::string_view name(cur, static_cast<std::size_t>(last - cur));
-    cur = end;
-    return name;
-}
-
 void Parser::mtllib() {
-    std::string_view name = nameArgument(cur_, end_);
+    std::string_view name = scanner_.restOfLine(); // may hold spaces
     if (name.empty())
         fail("mtllib needs a file name");
     if (name.front() == '"') {
@@ -663,7 +609,7 @@ void Parser::mtllib() {
 }
 
 void Parser::usemtl() {
-    std::string_view name = nameArgument(cur_, end_);
+    std::string_view name = scanner_.restOfLine(); // may hold spaces
     if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
         name = name.substr(1, name.size() - 2);
     materialSeen_ = true;
@@ -797,81 +743,61 @@ void Parser::resolve(TetMesh4 &mesh) {
     }
 }
 
-bool Parser::run(TetMesh4 &out, std::string *error) {
-    const std::size_t size = text_.size();
-    std::size_t offset = 0;
-    // A UTF-8 byte order mark is not part of the first command.
-    if (size >= 3 && std::memcmp(text_.data(), "\xEF\xBB\xBF", 3) == 0)
-        offset = 3;
-    try {
-        while (offset < size) {
-            ++line_;
-            const char *base = text_.data() + offset;
-            const std::size_t remaining = size - offset;
-            const void *newline = std::memchr(base, '\n', remaining);
-            std::size_t length =
-                newline ? static_cast<std::size_t>(static_cast<const char *>(newline) - base)
-                        : remaining;
-            offset += newline ? length + 1 : length;
-            if (length > 0 && base[length - 1] == '\r')
-                --length;
-            if (const void *hash = std::memchr(base, '#', length))
-                length = static_cast<std::size_t>(static_cast<const char *>(hash) - base);
-            cur_ = base;
-            end_ = base + length;
-            std::string_view keyword;
-            if (!nextToken(keyword))
-                continue;
-            if (std::memchr(keyword.data(), '\0', keyword.size()))
-                fail("the file contains a NUL byte (not a text file?)");
-            // The hot commands first.
-            const char k0 = static_cast<char>(keyword[0] | 0x20);
-            if (keyword.size() == 1 && k0 == 'v')
-                vertex();
-            else if (keyword.size() == 1 && k0 == 't')
-                tet();
-            else if (iequals(keyword, "vn"))
-                normal();
-            else if (iequals(keyword, "vt"))
-                texcoord();
-            else if (iequals(keyword, "co"))
-                color();
-            else if (keyword.size() == 1 && k0 == 'p')
-                polyline();
-            else if (keyword.size() == 1 && k0 == 'c')
-                cell();
-            else if (iequals(keyword, "4do"))
-                header();
-            else if (iequals(keyword, "tformat"))
-                format(tformat_, "tformat", tetSeen_);
-            else if (iequals(keyword, "pformat"))
-                format(pformat_, "pformat", polylineSeen_);
-            else if (iequals(keyword, "orient"))
-                orient();
-            else if (iequals(keyword, "mtllib"))
-                mtllib();
-            else if (iequals(keyword, "usemtl"))
-                usemtl();
-            else {
-                std::string shown(keyword.substr(0, 40));
-                for (char &c : shown)
-                    if (static_cast<unsigned char>(c) < 0x20 ||
-                        static_cast<unsigned char>(c) >= 0x7f)
-                        c = '?';
-                fail("unknown command '" + shown + "'");
-            }
-            sawCommand_ = true;
-        }
-        resolve(mesh_);
-    } catch (const ParseError &e) {
-        if (error)
-            *error = name_ + ":" + std::to_string(line_) + ": " + e.message;
-        return false;
-    } catch (const std::bad_alloc &) {
-        if (error)
-            *error = name_ + ":" + std::to_string(line_) + ": out of memory";
-        return false;
+void Parser::command(std::string_view keyword) {
+    // The hot commands first.
+    const char k0 = static_cast<char>(keyword[0] | 0x20);
+    if (keyword.size() == 1 && k0 == 'v')
+        vertex();
+    else if (keyword.size() == 1 && k0 == 't')
+        tet();
+    else if (iequals(keyword, "vn"))
+        normal();
+    else if (iequals(keyword, "vt"))
+        texcoord();
+    else if (iequals(keyword, "co"))
+        color();
+    else if (keyword.size() == 1 && k0 == 'p')
+        polyline();
+    else if (keyword.size() == 1 && k0 == 'c')
+        cell();
+    else if (iequals(keyword, "4do"))
+        header();
+    else if (iequals(keyword, "tformat"))
+        format(tformat_, "tformat", tetSeen_);
+    else if (iequals(keyword, "pformat"))
+        format(pformat_, "pformat", polylineSeen_);
+    else if (iequals(keyword, "orient"))
+        orient();
+    else if (iequals(keyword, "mtllib"))
+        mtllib();
+    else if (iequals(keyword, "usemtl"))
+        usemtl();
+    else {
+        std::string shown(keyword.substr(0, 40));
+        for (char &c : shown)
+            if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
+                c = '?';
+        fail("unknown command '" + shown + "'");
     }
+}
+
+bool Parser::run(TetMesh4 &out, std::string *error) {
+    const bool parsed = scanner_.run(
+        [&] {
+            while (scanner_.nextLine()) {
+                std::string_view keyword;
+                if (!nextToken(keyword))
+                    continue;
+                if (std::memchr(keyword.data(), '\0', keyword.size()))
+                    fail("the file contains a NUL byte (not a text file?)");
+                command(keyword);
+                sawCommand_ = true;
+            }
+            resolve(mesh_);
+        },
+        error);
+    if (!parsed)
+        return false;
     out = std::move(mesh_);
     return true;
 }

@@ -1,98 +1,29 @@
 #include "off4_reader.h"
 
+#include <fourveo/mesh/text_scanner.h>
 #include <fourveo/mesh/validate.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <new>
+#include <cstdint>
 #include <vector>
 
 namespace fourveo::formats {
 
 namespace {
 
-// Thrown inside the parser with the text after "file:line: ".
-struct LineError {
-    std::string message;
-};
-
 // Counts above this are refused before anything is reserved for them.
-constexpr unsigned long long kMaxCount = 1ull << 31;
+constexpr std::uint64_t kMaxCount = std::uint64_t(1) << 31;
 
-// The file as lines of fields, comments and blank lines skipped, each with its line number.
-class Lines {
-public:
-    explicit Lines(std::string_view text)
-        : m_text(text) {
-        if (m_text.substr(0, 3) == "\xEF\xBB\xBF")
-            m_text.remove_prefix(3); // a UTF-8 byte order mark, as some Windows editors write
-    }
-
-    /// Moves to the next line with content; false at the end of the file.
-    bool next() {
-        while (m_pos < m_text.size()) {
-            ++m_line;
-            std::size_t end = m_text.find('\n', m_pos);
-            if (end == std::string_view::npos)
-                end = m_text.size();
-            std::string_view content = m_text.substr(m_pos, end - m_pos);
-            m_pos = end + 1;
-            content = content.substr(0, content.find('#'));
-            split(content);
-            if (!m_fields.empty())
-                return true;
-        }
-        m_fields.clear();
-        return false;
-    }
-    const std::vector<std::string_view> &fields() const { return m_fields; }
-    std::size_t textSize() const { return m_text.size(); }
-    /// The current line; at the end of the file, the last line (at least 1).
-    std::size_t line() const { return std::max<std::size_t>(m_line, 1); }
-
-private:
-    void split(std::string_view line) {
-        m_fields.clear();
-        std::size_t pos = 0;
-        while (pos < line.size()) {
-            const std::size_t start = line.find_first_not_of(" \t\r\f\v", pos);
-            if (start == std::string_view::npos)
-                break;
-            std::size_t end = line.find_first_of(" \t\r\f\v", start);
-            if (end == std::string_view::npos)
-                end = line.size();
-            m_fields.push_back(line.substr(start, end - start));
-            pos = end;
-        }
-    }
-
-    std::string_view m_text;
-    std::size_t m_pos = 0;
-    std::size_t m_line = 0;
-    std::vector<std::string_view> m_fields;
-};
-
-bool parseCount(std::string_view token, unsigned long long &value) {
-    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    return ec == std::errc() && ptr == token.data() + token.size();
+bool parseCount(std::string_view token, std::uint64_t &value) {
+    return parseUInt64(token, value) == NumberStatus::Ok;
 }
 
 double parseCoordinate(std::string_view token, std::size_t vertex) {
-    const char *first = token.data();
-    const char *last = first + token.size();
-    if (first != last && *first == '+')
-        ++first; // from_chars does not take a leading '+', some writers print one
     double value = 0.0;
-    const auto [ptr, ec] = std::from_chars(first, last, value);
-    const std::string what =
-        "vertex " + std::to_string(vertex) + ": coordinate '" + std::string(token) + "' ";
-    if (ec == std::errc::result_out_of_range)
-        throw LineError{what + "is out of range"};
-    if (ec != std::errc() || ptr != last || first == last || *first == '+')
-        throw LineError{what + "is not a number"};
-    if (!std::isfinite(value))
-        throw LineError{what + "is not finite (NaN and infinity are invalid)"};
+    const NumberStatus status = parseDouble(token, value);
+    if (status != NumberStatus::Ok) // the message is built only for a bad number
+        throw TextError{
+            numberProblem(status, "vertex " + std::to_string(vertex) + ": coordinate", token)};
     return value;
 }
 
@@ -106,27 +37,27 @@ std::vector<Index> parseList(const std::vector<std::string_view> &fields, const 
                              std::size_t number, const char *item, const char *items,
                              std::size_t minimum, std::size_t available) {
     const std::string self = std::string(what) + " " + std::to_string(number);
-    unsigned long long n = 0;
+    std::uint64_t n = 0;
     if (!parseCount(fields[0], n))
-        throw LineError{self + ": the " + item + " count '" + std::string(fields[0]) +
+        throw TextError{self + ": the " + item + " count '" + std::string(fields[0]) +
                         "' is not a non-negative integer"};
     if (n < minimum)
-        throw LineError{self + " has " + plural(n, item, items) + ", a " + what +
+        throw TextError{self + " has " + plural(n, item, items) + ", a " + what +
                         " needs at least " + std::to_string(minimum)};
     const std::size_t given = fields.size() - 1;
     if (given < n || (given > n && given != n + 1 && given != n + 3 && given != n + 4))
-        throw LineError{self + " says " + plural(n, item, items) + " but the line has " +
+        throw TextError{self + " says " + plural(n, item, items) + " but the line has " +
                         std::to_string(given) + " numbers after the count (only a colour of 1, " +
                         "3 or 4 numbers may follow the indices)"};
     std::vector<Index> list(n);
     for (std::size_t k = 0; k < n; ++k) {
         const std::string_view token = fields[k + 1];
-        unsigned long long value = 0;
+        std::uint64_t value = 0;
         if (!parseCount(token, value))
-            throw LineError{self + ": " + item + " index '" + std::string(token) +
+            throw TextError{self + ": " + item + " index '" + std::string(token) +
                             "' is not a non-negative integer"};
         if (value >= available)
-            throw LineError{self + ": " + item + " index " + std::string(token) +
+            throw TextError{self + ": " + item + " index " + std::string(token) +
                             " is out of range (the file has " + plural(available, item, items) +
                             ", numbered from 0)"};
         list[k] = static_cast<Index>(value);
@@ -135,7 +66,7 @@ std::vector<Index> parseList(const std::vector<std::string_view> &fields, const 
     std::sort(sorted.begin(), sorted.end());
     if (const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
         repeat != sorted.end())
-        throw LineError{self + " repeats " + item + " " + std::to_string(*repeat)};
+        throw TextError{self + " repeats " + item + " " + std::to_string(*repeat)};
     return list;
 }
 
@@ -151,42 +82,50 @@ std::string otherFlavour(std::size_t numbers) {
            " numbers, 4OFF needs 4: V F E C (vertices, faces, edges, cells)";
 }
 
-void parse(Lines &lines, Polytope4 &out) {
-    if (!lines.next())
-        throw LineError{"the file is empty, expected the header 4OFF"};
-    const std::string_view header = lines.fields()[0];
+void parse(TextScanner &lines, Polytope4 &out) {
+    // Each line with content as its fields; 4OFF has no keywords, only numbers.
+    std::vector<std::string_view> fields;
+    const auto next = [&] {
+        if (!lines.nextContentLine())
+            return false;
+        lines.remainingTokens(fields);
+        return true;
+    };
+    if (!next())
+        throw TextError{"the file is empty, expected the header 4OFF"};
+    const std::string_view header = fields[0];
     if (header != "4OFF") {
         const bool offFamily = header.size() >= 3 && header.substr(header.size() - 3) == "OFF";
-        throw LineError{"expected the header 4OFF, found '" + std::string(header) + "'" +
+        throw TextError{"expected the header 4OFF, found '" + std::string(header) + "'" +
                         (offFamily ? " (a 3D OFF polyhedron header: a 3D surface has no 4D "
                                      "cells, so it cannot become a 4D solid)"
                                    : "")};
     }
     // The counts may follow the header on its line or come on the next one.
-    std::vector<std::string_view> counts(lines.fields().begin() + 1, lines.fields().end());
+    std::vector<std::string_view> counts(fields.begin() + 1, fields.end());
     if (counts.empty()) {
-        if (!lines.next())
-            throw LineError{"end of file after the header, expected the counts V F E C"};
-        counts = lines.fields();
+        if (!next())
+            throw TextError{"end of file after the header, expected the counts V F E C"};
+        counts = fields;
     }
-    unsigned long long value[4] = {};
+    std::uint64_t value[4] = {};
     for (std::size_t k = 0; k < counts.size() && k < 4; ++k) {
         if (!parseCount(counts[k], value[k]))
-            throw LineError{"the counts V F E C must be non-negative integers, found '" +
+            throw TextError{"the counts V F E C must be non-negative integers, found '" +
                             std::string(counts[k]) + "'"};
         if (value[k] >= kMaxCount)
-            throw LineError{"the count " + std::string(counts[k]) + " is too large"};
+            throw TextError{"the count " + std::string(counts[k]) + " is too large"};
     }
     if (counts.size() != 4)
-        throw LineError{otherFlavour(counts.size())};
+        throw TextError{otherFlavour(counts.size())};
     const std::size_t vertexCount = value[0], faceCount = value[1], cellCount = value[3];
     if (cellCount == 0)
-        throw LineError{"the counts say C = 0: this file lists " +
+        throw TextError{"the counts say C = 0: this file lists " +
                         plural(faceCount, "polygon", "polygons") +
                         " but no cells, a surface without the 3D cells that bound a 4D solid, "
                         "so it cannot become a solid"};
     if (vertexCount == 0 || faceCount == 0)
-        throw LineError{"the counts say V = " + std::to_string(vertexCount) + " and F = " +
+        throw TextError{"the counts say V = " + std::to_string(vertexCount) + " and F = " +
                         std::to_string(faceCount) + ": cells need faces and faces need vertices"};
 
     // Reserve no more than the text can hold (each item takes at least two characters).
@@ -196,15 +135,14 @@ void parse(Lines &lines, Polytope4 &out) {
     reserve(out.vertices, vertexCount);
     const auto endOfFile = [&](std::size_t done, std::size_t total, const char *one,
                                const char *many) {
-        return LineError{"end of file after " + std::to_string(done) + " of the " +
+        return TextError{"end of file after " + std::to_string(done) + " of the " +
                          plural(total, one, many) + " the counts announce"};
     };
     for (std::size_t v = 0; v < vertexCount; ++v) {
-        if (!lines.next())
+        if (!next())
             throw endOfFile(v, vertexCount, "vertex", "vertices");
-        const std::vector<std::string_view> &fields = lines.fields();
         if (fields.size() != 4)
-            throw LineError{"vertex " + std::to_string(v) + " has " +
+            throw TextError{"vertex " + std::to_string(v) + " has " +
                             plural(fields.size(), "number", "numbers") +
                             ", a 4OFF vertex has 4 (x y z w)"};
         out.vertices.emplace_back(parseCoordinate(fields[0], v), parseCoordinate(fields[1], v),
@@ -213,41 +151,31 @@ void parse(Lines &lines, Polytope4 &out) {
     reserve(out.faces, faceCount);
     reserve(out.faceLines, faceCount);
     for (std::size_t f = 0; f < faceCount; ++f) {
-        if (!lines.next())
+        if (!next())
             throw endOfFile(f, faceCount, "face", "faces");
-        out.faces.push_back(
-            parseList(lines.fields(), "face", f, "vertex", "vertices", 3, vertexCount));
-        out.faceLines.push_back(lines.line());
+        out.faces.push_back(parseList(fields, "face", f, "vertex", "vertices", 3, vertexCount));
+        out.faceLines.push_back(lines.lineNumber());
     }
     reserve(out.cells, cellCount);
     reserve(out.cellLines, cellCount);
     for (std::size_t c = 0; c < cellCount; ++c) {
-        if (!lines.next())
+        if (!next())
             throw endOfFile(c, cellCount, "cell", "cells");
-        out.cells.push_back(parseList(lines.fields(), "cell", c, "face", "faces", 4, faceCount));
-        out.cellLines.push_back(lines.line());
+        out.cells.push_back(parseList(fields, "cell", c, "face", "faces", 4, faceCount));
+        out.cellLines.push_back(lines.lineNumber());
     }
-    if (lines.next())
-        throw LineError{"unexpected content after the last of the " +
+    if (next())
+        throw TextError{"unexpected content after the last of the " +
                         plural(cellCount, "cell", "cells") + " the counts announce"};
 }
 
 } // namespace
 
 bool parseOff4(std::string_view text, const std::string &name, Polytope4 &out, std::string *error) {
-    Lines lines(text);
+    TextScanner lines(text, name);
     Polytope4 polytope;
-    try {
-        parse(lines, polytope);
-    } catch (const LineError &e) {
-        if (error)
-            *error = name + ":" + std::to_string(lines.line()) + ": " + e.message;
+    if (!lines.run([&] { parse(lines, polytope); }, error))
         return false;
-    } catch (const std::bad_alloc &) {
-        if (error)
-            *error = name + ":" + std::to_string(lines.line()) + ": out of memory";
-        return false;
-    }
     out = std::move(polytope);
     return true;
 }

@@ -313,6 +313,9 @@ private slots:
         QTest::addColumn<int>("line");
         QTest::addColumn<QString>("what");
         QTest::newRow("bad number") << "v 0 0 0\nv 1 x 0\n" << 2 << "'x' is not a number";
+        QTest::newRow("number out of range") << "v 0 0 0\r\nv 1 1e999 0\r\n"
+                                             << 2 << "'1e999' is out of range";
+        QTest::newRow("infinite number") << "\xEF\xBB\xBFv inf 0 0\n" << 1 << "'inf' is not finite";
         QTest::newRow("too few numbers") << "v 0 0\n" << 1 << "'v' takes 3 to 6 numbers, found 2";
         QTest::newRow("index past the end")
             << "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 3\nf 1 2 4\n"

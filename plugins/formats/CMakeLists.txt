@@ -1,12 +1,10 @@
 # The "formats" plugin: 4DO import/export (libs/mesh fourdo.h) and OBJ import (tinyobjloader)
 # and export (libs/mesh obj.h), tesserxel 4D OBJ import, 4OFF import.
 
-# fourveo_formats_core: the format code without Qt (polygon triangulation, the 4OFF reader and
-# polytope tetrahedraliser), so tests and benchmarks can link it directly.
+# fourveo_formats_core: the format code without Qt (the 4OFF reader; the polytope
+# tetrahedraliser it feeds is libs/mesh's), so tests and benchmarks can link it directly.
 add_library(fourveo_formats_core STATIC
-    src/off4_reader.cpp
-    src/polygon_triangulation.cpp
-    src/polytope_tetrahedralise.cpp)
+    src/off4_reader.cpp)
 set_target_properties(fourveo_formats_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fourveo_formats_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(fourveo_formats_core PUBLIC fourveo_mesh)

@@ -1,7 +1,8 @@
 #include "obj_import.h"
 
 #include "obj_scan.h"
-#include "polygon_triangulation.h"
+
+#include <fourveo/mesh/polygon_triangulation.h>
 
 #include <tiny_obj_loader.h>
 

@@ -4,8 +4,7 @@
 // "m f0 .. f(m-1)" (face indices); '#' starts a comment anywhere, blank lines are ignored, and a
 // colour after a face or cell (1, 3 or 4 numbers, as OFF allows) is ignored.
 // No Qt: the plugin, its tests and the benchmark all call these.
-#include "polytope_tetrahedralise.h"
-
+#include <fourveo/mesh/polytope_tetrahedralise.h>
 #include <fourveo/mesh/tetmesh4.h>
 
 #include <functional>

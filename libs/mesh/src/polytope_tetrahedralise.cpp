@@ -1,8 +1,7 @@
-#include "polytope_tetrahedralise.h"
-
-#include "polygon_triangulation.h"
+#include <fourveo/mesh/polytope_tetrahedralise.h>
 
 #include <fourveo/math/vector4.h>
+#include <fourveo/mesh/polygon_triangulation.h>
 
 #include <algorithm>
 #include <array>
@@ -14,7 +13,7 @@
 #include <tuple>
 #include <utility>
 
-namespace fourveo::formats {
+namespace fourveo {
 
 namespace {
 
@@ -681,4 +680,4 @@ bool tetrahedralisePolytope(const Polytope4 &polytope, const std::string &name, 
     }
 }
 
-} // namespace fourveo::formats
+} // namespace fourveo

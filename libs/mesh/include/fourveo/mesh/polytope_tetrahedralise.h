@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace fourveo::formats {
+namespace fourveo {
 
 struct Polytope4 {
     std::vector<Vec4> vertices;
@@ -39,4 +39,4 @@ struct Polytope4 {
 bool tetrahedralisePolytope(const Polytope4 &polytope, const std::string &name, TetMesh4 &out,
                             std::string *error);
 
-} // namespace fourveo::formats
+} // namespace fourveo

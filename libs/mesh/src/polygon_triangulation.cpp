@@ -1,8 +1,8 @@
-#include "polygon_triangulation.h"
+#include <fourveo/mesh/polygon_triangulation.h>
 
 #include <Eigen/Geometry>
 
-namespace fourveo::formats {
+namespace fourveo {
 
 namespace {
 
@@ -83,4 +83,4 @@ std::vector<std::array<int, 3>> triangulatePolygon(const std::vector<Vec3> &corn
     return out;
 }
 
-} // namespace fourveo::formats
+} // namespace fourveo

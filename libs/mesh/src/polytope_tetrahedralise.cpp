@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <numbers>
 #include <optional>
 #include <tuple>
@@ -48,8 +47,20 @@ public:
         for (std::size_t c = 0; c < m_p.cells.size(); ++c)
             planCell(c);
         keepPulledSidesApart();
+        // Each temporary goes as soon as it is used: on a large polytope fresh memory costs more
+        // than the arithmetic, and the orientation needs the most.
+        m_faceTriangles = {};
+        std::size_t tets = 0; // a cone from a cell's vertex skips the triangles through it
+        for (const CellPlan &plan : m_plans)
+            for (const Triangle &t : plan.triangles)
+                tets += !plan.pull || std::find(t.begin(), t.end(), plan.lowest) == t.end();
+        m_mesh.tets.reserve(tets);
+        m_tetCell.reserve(tets);
+        m_mesh.cellTets.reserve(tets);
+        m_mesh.cellOffsets.reserve(m_p.cells.size() + 1);
         for (std::size_t c = 0; c < m_p.cells.size(); ++c)
             coneCell(c);
+        m_plans = {};
         orientByPropagation();
         addFeatureEdges();
         return std::move(m_mesh);
@@ -295,8 +306,13 @@ private:
             }
         }
         std::sort(edges.begin(), edges.end());
-        // neighbours[pos]: (other face position, whether the two must differ in flip)
-        std::vector<std::vector<std::pair<std::size_t, bool>>> neighbours(cell.size());
+        // The neighbours of the face at position pos, one per edge of its loop, from
+        // neighbours[first[pos]]: (other face position, whether the two must differ in flip).
+        std::vector<std::size_t> first(cell.size() + 1, 0);
+        for (std::size_t pos = 0; pos < cell.size(); ++pos)
+            first[pos + 1] = first[pos] + m_p.faces[cell[pos]].size();
+        std::vector<std::pair<std::size_t, bool>> neighbours(edges.size());
+        std::vector<std::size_t> filled(first.begin(), first.end() - 1);
         for (std::size_t k = 0; k < edges.size();) {
             std::size_t end = k;
             while (end < edges.size() && edges[end].a == edges[k].a && edges[end].b == edges[k].b)
@@ -308,29 +324,28 @@ private:
                                    " of its faces (a closed cell has each edge in exactly two)");
             const CellEdge &e0 = edges[k], &e1 = edges[k + 1];
             // Same direction in both loops: one of the two faces must be reversed.
-            neighbours[e0.pos].push_back({e1.pos, e0.forward == e1.forward});
-            neighbours[e1.pos].push_back({e0.pos, e0.forward == e1.forward});
+            neighbours[filled[e0.pos]++] = {e1.pos, e0.forward == e1.forward};
+            neighbours[filled[e1.pos]++] = {e0.pos, e0.forward == e1.forward};
             k = end;
         }
         std::vector<int> flip(cell.size(), -1);
         flip[0] = 0;
-        std::deque<std::size_t> queue{0};
-        std::size_t reached = 1;
-        while (!queue.empty()) {
-            const std::size_t pos = queue.front();
-            queue.pop_front();
-            for (const auto &[other, differ] : neighbours[pos]) {
+        std::vector<std::size_t> queue{0};
+        queue.reserve(cell.size());
+        for (std::size_t head = 0; head < queue.size(); ++head) {
+            const std::size_t pos = queue[head];
+            for (std::size_t k = first[pos]; k < first[pos + 1]; ++k) {
+                const auto [other, differ] = neighbours[k];
                 const int wanted = flip[pos] ^ (differ ? 1 : 0);
                 if (flip[other] < 0) {
                     flip[other] = wanted;
-                    ++reached;
                     queue.push_back(other);
                 } else if (flip[other] != wanted) {
                     cellFailure(c, "is not orientable (its faces cannot be wound consistently)");
                 }
             }
         }
-        if (reached != cell.size())
+        if (queue.size() != cell.size())
             cellFailure(c, "is not one connected surface: its faces fall apart in pieces");
         return std::vector<bool>(flip.begin(), flip.end());
     }
@@ -343,8 +358,10 @@ private:
     }
 
     static double longestEdge(const Vec4 &p, const Vec4 &a, const Vec4 &b, const Vec4 &c) {
-        return std::max({(a - p).norm(), (b - p).norm(), (c - p).norm(), (b - a).norm(),
-                         (c - b).norm(), (a - c).norm()});
+        // One square root: it rises with its argument, so this is the longest of the norms.
+        return std::sqrt(
+            std::max({(a - p).squaredNorm(), (b - p).squaredNorm(), (c - p).squaredNorm(),
+                      (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()}));
     }
 
     // True when every cone from p to a triangle not containing `skip` has positive 3-volume.
@@ -460,35 +477,77 @@ private:
     // the boundary would then have a triangle shared by four tetrahedra. Such cells are coned
     // from a point of their own instead, whose inner triangles no other cell can have.
     void keepPulledSidesApart() {
-        std::vector<Triangle> faceTriangles;
+        // A cell's lowest vertex is the lowest of each of its inner triangles (an added face
+        // centre is numbered after every vertex), so only face triangles that start with it can
+        // be one, and only cells pulled from the same vertex can share one: a duoprism or a
+        // 120-cell then looks at a few triangles per cell instead of sorting all of them.
+        const std::size_t n = m_p.vertices.size();
+        std::vector<std::uint32_t> pulledFrom(n, 0);
+        for (const CellPlan &plan : m_plans)
+            pulledFrom[plan.lowest] += plan.pull ? 1 : 0;
+        // The face triangles from vertex v, sorted, each with its face.
+        std::vector<std::size_t> start(n + 1, 0);
         for (const std::vector<Triangle> &triangles : m_faceTriangles)
             for (const Triangle &t : triangles)
-                faceTriangles.push_back(sorted(t));
-        std::sort(faceTriangles.begin(), faceTriangles.end());
-        auto isFaceTriangle = [&](const Triangle &t) {
-            return std::binary_search(faceTriangles.begin(), faceTriangles.end(), t);
-        };
-        // (inner triangle, cell) for every pulled cell; each cell lists each of its once.
+                if (const Index low = sorted(t)[0]; pulledFrom[low] > 0)
+                    ++start[low + 1];
+        for (std::size_t v = 1; v <= n; ++v)
+            start[v] += start[v - 1];
+        std::vector<std::pair<Triangle, Index>> faceTriangles(start[n]);
+        {
+            std::vector<std::size_t> next(start.begin(), start.end() - 1);
+            for (std::size_t f = 0; f < m_faceTriangles.size(); ++f)
+                for (const Triangle &t : m_faceTriangles[f])
+                    if (const Triangle key = sorted(t); pulledFrom[key[0]] > 0)
+                        faceTriangles[next[key[0]]++] = {key, static_cast<Index>(f)};
+        }
+        for (std::size_t v = 0; v < n; ++v)
+            std::sort(faceTriangles.begin() + static_cast<std::ptrdiff_t>(start[v]),
+                      faceTriangles.begin() + static_cast<std::ptrdiff_t>(start[v + 1]));
+        // (inner triangle, cell) for every pulled cell that shares its vertex with another; each
+        // cell lists each of its once.
         std::vector<std::pair<Triangle, std::size_t>> inner;
+        std::vector<std::size_t> faceCell(m_p.faces.size(), m_plans.size()); // marks own faces
+        // Marks the vertices of the face triangles from the cell's vertex: a side with another
+        // vertex is none of them, which settles most sides without a search.
+        std::vector<std::size_t> onFaceTriangle(m_mesh.positions.size(), m_plans.size());
+        std::vector<Triangle> own;
         for (std::size_t c = 0; c < m_plans.size(); ++c) {
             const CellPlan &plan = m_plans[c];
             if (!plan.pull)
                 continue;
-            std::vector<Triangle> ownFaces; // the cell's own face triangles
+            const auto first =
+                faceTriangles.begin() + static_cast<std::ptrdiff_t>(start[plan.lowest]);
+            const auto last =
+                faceTriangles.begin() + static_cast<std::ptrdiff_t>(start[plan.lowest + 1]);
             for (Index f : m_p.cells[c])
-                for (const Triangle &t : m_faceTriangles[f])
-                    ownFaces.push_back(sorted(t));
-            std::sort(ownFaces.begin(), ownFaces.end());
-            std::vector<Triangle> own;
+                faceCell[f] = c;
+            for (auto e = first; e != last; ++e)
+                for (const Index v : e->first)
+                    onFaceTriangle[v] = c;
+            own.clear();
+            const bool shared = pulledFrom[plan.lowest] > 1;
             for (const Triangle &t : plan.triangles) {
                 if (t[0] == plan.lowest || t[1] == plan.lowest || t[2] == plan.lowest)
                     continue;
                 for (std::size_t k = 0; k < 3; ++k) {
                     const Triangle side = sorted({plan.lowest, t[k], t[(k + 1) % 3]});
-                    if (!isFaceTriangle(side))
-                        own.push_back(side);
-                    else if (!std::binary_search(ownFaces.begin(), ownFaces.end(), side))
+                    if (onFaceTriangle[t[k]] != c || onFaceTriangle[t[(k + 1) % 3]] != c) {
+                        if (shared)
+                            own.push_back(side);
+                        continue;
+                    }
+                    const auto [match, matchEnd] = std::equal_range(
+                        first, last, std::pair<Triangle, Index>{side, 0},
+                        [](const auto &x, const auto &y) { return x.first < y.first; });
+                    if (match == matchEnd) {
+                        if (shared)
+                            own.push_back(side);
+                    } else if (std::none_of(match, matchEnd, [&](const auto &e) {
+                                   return faceCell[e.second] == c;
+                               })) {
                         m_plans[c].pull = false; // another cell's face runs through it
+                    }
                 }
             }
             std::sort(own.begin(), own.end());
@@ -506,7 +565,7 @@ private:
     }
 
     void coneCell(std::size_t c) {
-        const CellPlan &plan = m_plans[c];
+        CellPlan &plan = m_plans[c];
         std::optional<Index> apex;
         if (plan.pull) {
             apex = plan.lowest;
@@ -533,69 +592,102 @@ private:
             m_tetCell.push_back(static_cast<std::uint32_t>(c));
         }
         m_mesh.addCell(cellTets);
+        plan.triangles = {};
     }
 
-    struct Side {
-        Index a, b, c;      // sorted
-        std::uint32_t tet;  // tetrahedron
-        std::int8_t parity; // +1 or −1: the orientation the tetrahedron induces on it
-        bool operator<(const Side &o) const {
-            return std::tie(a, b, c, tet) < std::tie(o.a, o.b, o.c, o.tet);
-        }
+    // A tetrahedron's side, sorted (a < b < c), and the orientation the tetrahedron induces on
+    // it: the boundary of (v0 v1 v2 v3) is +(v1 v2 v3) − (v0 v2 v3) + (v0 v1 v3) − (v0 v1 v2),
+    // and sorting folds the permutation's sign in.
+    struct SortedSide {
+        std::array<Index, 3> v;
+        bool negative;
     };
-
-    // The oriented boundary of (v0 v1 v2 v3) is +(v1 v2 v3) − (v0 v2 v3) + (v0 v1 v3) − (v0 v1 v2);
-    // each side is stored sorted, with the sign of the sorting permutation folded in.
-    static Side side(const Tet &tet, std::size_t omit, std::uint32_t t) {
+    static SortedSide side(const Tet &tet, std::size_t omit) {
         std::array<Index, 3> v{};
         std::size_t k = 0;
         for (std::size_t i = 0; i < 4; ++i) {
             if (i != omit)
                 v[k++] = tet[i];
         }
-        int parity = omit % 2 == 0 ? 1 : -1;
+        bool negative = omit % 2 != 0;
         for (int pass = 0; pass < 2; ++pass) { // bubble sort of three, counting swaps
             for (std::size_t i = 0; i + 1 < 3; ++i) {
                 if (v[i] > v[i + 1]) {
                     std::swap(v[i], v[i + 1]);
-                    parity = -parity;
+                    negative = !negative;
                 }
             }
         }
-        return {v[0], v[1], v[2], t, static_cast<std::int8_t>(parity)};
+        return {v, negative};
     }
+
+    // A side in the bucket of its lowest vertex a.
+    struct Side {
+        Index b, c;
+        std::uint32_t tetAndSign; // tetrahedron << 1 | induces the negative orientation
+        bool operator<(const Side &o) const {
+            return std::tie(b, c, tetAndSign) < std::tie(o.b, o.c, o.tetAndSign);
+        }
+        bool sameTriangle(const Side &o) const { return b == o.b && c == o.c; }
+        std::uint32_t tet() const { return tetAndSign >> 1; }
+    };
 
     void orientByPropagation() {
         const std::size_t count = m_mesh.tets.size();
-        std::vector<Side> sides;
-        sides.reserve(4 * count);
-        for (std::size_t t = 0; t < count; ++t) {
-            for (std::size_t omit = 0; omit < 4; ++omit)
-                sides.push_back(side(m_mesh.tets[t], omit, static_cast<std::uint32_t>(t)));
+        if (count >= (std::size_t(1) << 30))
+            throw Failure{m_name + ": too many tetrahedra"};
+        // Each tetrahedron's four neighbours as (neighbour << 1 | whether it must be flipped
+        // relative to this one, when both induce the same orientation on the shared triangle).
+        std::vector<std::array<std::uint32_t, 4>> neighbours(count);
+        {
+            // The sides in (a, b, c, tet) order: the sides (tet << 2 | omitted corner) counted
+            // into buckets by a, then each bucket's sides made and sorted on their own. Several
+            // times faster than one sort of them all, and a third of the memory.
+            std::vector<std::size_t> bucket(m_mesh.positions.size() + 1, 0);
+            for (const Tet &tet : m_mesh.tets)
+                for (std::size_t omit = 0; omit < 4; ++omit)
+                    ++bucket[side(tet, omit).v[0] + 1];
+            for (std::size_t v = 1; v < bucket.size(); ++v)
+                bucket[v] += bucket[v - 1];
+            std::vector<std::uint32_t> entries(4 * count);
+            {
+                std::vector<std::size_t> next(bucket.begin(), bucket.end() - 1);
+                for (std::size_t t = 0; t < count; ++t)
+                    for (std::size_t omit = 0; omit < 4; ++omit)
+                        entries[next[side(m_mesh.tets[t], omit).v[0]]++] =
+                            static_cast<std::uint32_t>(t << 2 | omit);
+            }
+            std::vector<std::uint8_t> filled(count, 0);
+            std::vector<Side> sides;
+            for (std::size_t a = 0; a + 1 < bucket.size(); ++a) {
+                sides.clear();
+                for (std::size_t e = bucket[a]; e < bucket[a + 1]; ++e) {
+                    const std::uint32_t t = entries[e] >> 2;
+                    const SortedSide s = side(m_mesh.tets[t], entries[e] & 3);
+                    sides.push_back({s.v[1], s.v[2], t << 1 | (s.negative ? 1u : 0u)});
+                }
+                std::sort(sides.begin(), sides.end());
+                const auto last = sides.cend();
+                for (auto s = sides.cbegin(); s != last; s += 2) {
+                    if (s + 1 == last || !s[1].sameTriangle(*s) ||
+                        (s + 2 != last && s[2].sameTriangle(*s)))
+                        throw Failure{m_name + ": the boundary is not closed: the triangle " +
+                                      std::to_string(a) + " " + std::to_string(s->b) + " " +
+                                      std::to_string(s->c) + " (in cell " +
+                                      std::to_string(m_tetCell[s->tet()]) +
+                                      ") is not shared by exactly two tetrahedra"};
+                    const std::uint32_t t = s->tet(), o = s[1].tet();
+                    const std::uint32_t differ = (s->tetAndSign & 1) == (s[1].tetAndSign & 1);
+                    neighbours[t][filled[t]++] = o << 1 | differ;
+                    neighbours[o][filled[o]++] = t << 1 | differ;
+                }
+            }
         }
-        std::sort(sides.begin(), sides.end());
-        // Each tetrahedron's four neighbours, and whether the neighbour must be flipped relative
-        // to it (both induce the same orientation on the shared triangle).
-        std::vector<std::array<std::pair<std::uint32_t, bool>, 4>> neighbours(count);
-        std::vector<std::uint8_t> filled(count, 0);
-        for (std::size_t k = 0; k < sides.size(); k += 2) {
-            const Side &s = sides[k];
-            if (k + 1 >= sides.size() || sides[k + 1].a != s.a || sides[k + 1].b != s.b ||
-                sides[k + 1].c != s.c ||
-                (k + 2 < sides.size() && sides[k + 2].a == s.a && sides[k + 2].b == s.b &&
-                 sides[k + 2].c == s.c))
-                throw Failure{
-                    m_name + ": the boundary is not closed: the triangle " + std::to_string(s.a) +
-                    " " + std::to_string(s.b) + " " + std::to_string(s.c) + " (in cell " +
-                    std::to_string(m_tetCell[s.tet]) + ") is not shared by exactly two tetrahedra"};
-            const Side &o = sides[k + 1];
-            const bool differ = s.parity == o.parity;
-            neighbours[s.tet][filled[s.tet]++] = {o.tet, differ};
-            neighbours[o.tet][filled[o.tet]++] = {s.tet, differ};
-        }
-        std::vector<int> flip(count, -1);
+        std::vector<std::int8_t> flip(count, -1);
         std::vector<std::uint32_t> component(count, 0);
         std::vector<double> componentVolume;
+        std::vector<std::uint32_t> queue;
+        queue.reserve(count);
         for (std::size_t seed = 0; seed < count; ++seed) {
             if (flip[seed] >= 0)
                 continue;
@@ -603,12 +695,13 @@ private:
             componentVolume.push_back(0.0);
             flip[seed] = 0;
             component[seed] = id;
-            std::deque<std::uint32_t> queue{static_cast<std::uint32_t>(seed)};
-            while (!queue.empty()) {
-                const std::uint32_t t = queue.front();
-                queue.pop_front();
-                for (const auto &[other, differ] : neighbours[t]) {
-                    const int wanted = flip[t] ^ (differ ? 1 : 0);
+            queue.clear();
+            queue.push_back(static_cast<std::uint32_t>(seed));
+            for (std::size_t head = 0; head < queue.size(); ++head) {
+                const std::uint32_t t = queue[head];
+                for (const std::uint32_t link : neighbours[t]) {
+                    const std::uint32_t other = link >> 1;
+                    const auto wanted = static_cast<std::int8_t>(flip[t] ^ (link & 1));
                     if (flip[other] < 0) {
                         flip[other] = wanted;
                         component[other] = id;
@@ -649,19 +742,28 @@ private:
     }
 
     void addFeatureEdges() {
-        std::vector<std::pair<Index, Index>> edges;
+        // Each edge (a < b) as a << 32 | b, which sorts as the pairs do.
+        std::vector<std::uint64_t> edges;
         for (const std::vector<Index> &loop : m_p.faces) {
             for (std::size_t k = 0; k < loop.size(); ++k) {
                 const Index a = loop[k], b = loop[(k + 1) % loop.size()];
-                edges.emplace_back(std::min(a, b), std::max(a, b));
+                edges.push_back(std::uint64_t(std::min(a, b)) << 32 | std::max(a, b));
             }
         }
         std::sort(edges.begin(), edges.end());
         edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        // Two-vertex polylines, as addEdge() makes them, without a vector for each.
+        if (edges.empty())
+            return;
         m_mesh.polylineOffsets.reserve(edges.size() + 1);
         m_mesh.polylineVertices.reserve(2 * edges.size());
-        for (const auto &[a, b] : edges)
-            m_mesh.addEdge(a, b);
+        if (m_mesh.polylineOffsets.empty())
+            m_mesh.polylineOffsets.push_back(0);
+        for (const std::uint64_t edge : edges) {
+            m_mesh.polylineVertices.push_back(static_cast<Index>(edge >> 32));
+            m_mesh.polylineVertices.push_back(static_cast<Index>(edge));
+            m_mesh.polylineOffsets.push_back(static_cast<Index>(m_mesh.polylineVertices.size()));
+        }
     }
 };
 

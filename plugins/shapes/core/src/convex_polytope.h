@@ -1,25 +1,18 @@
 #pragma once
-// Tetrahedralising a convex 4-polytope given by its vertices, polygonal 2-faces and 3-cells.
-// Shared by every generator of a flat-celled convex polytope (simplex, 16-cell, 24-cell, prisms,
-// and later the 120-cell, the 600-cell and duoprisms).
-#include <fourveo/mesh/tetmesh4.h>
+// Building a convex 4-polytope from its vertices, polygonal 2-faces and 3-cells, for every
+// generator of a flat-celled convex polytope (simplex, 16-cell, 24-cell, the 120-cell, the
+// 600-cell, duoprisms, prisms); libs/mesh's tetrahedralisePolytope turns it into tetrahedra.
+#include <fourveo/mesh/polytope_tetrahedralise.h>
 
 #include <vector>
 
 namespace fourveo::shapes::detail {
 
-struct ConvexPolytope {
-    std::vector<Vec4> vertices;
-    /// Planar convex polygons as vertex loops (either direction).
-    std::vector<std::vector<Index>> faces;
-    /// Each cell as the indices of its faces.
-    std::vector<std::vector<Index>> cells;
-
-    /// Adds the face `loop` unless a face with the same vertices exists; returns its index.
-    Index addFace(const std::vector<Index> &loop);
-    /// Adds a cell bounded by `faceLoops` (each added through addFace).
-    void addCell(const std::vector<std::vector<Index>> &faceLoops);
-};
+/// Adds the face `loop` to `polytope` unless a face with the same vertices exists; returns its
+/// index.
+Index addFace(Polytope4 &polytope, const std::vector<Index> &loop);
+/// Adds a cell bounded by `faceLoops` (each added through addFace).
+void addCell(Polytope4 &polytope, const std::vector<std::vector<Index>> &faceLoops);
 
 /// Orders the vertices of a planar convex polygon into a loop around their centroid.
 std::vector<Index> orderedLoop(const std::vector<Vec4> &vertices, std::vector<Index> polygon);
@@ -31,12 +24,10 @@ std::vector<std::vector<Index>> equilateralTriangles(const std::vector<Vec4> &ve
                                                      const std::vector<Index> &cellVertices,
                                                      double edge);
 
-/// The boundary as a closed, outward TetMesh4 without added vertices. Each face is fanned from
-/// its lowest-index vertex, so both cells on a face split it the same way (conforming); each cell
-/// is coned from its lowest-index vertex to the face triangles not containing it (a pulling
-/// triangulation, valid for convex cells). Tetrahedra are wound outward relative to the vertex
-/// centroid, which lies inside a convex polytope. Feature polylines are the face edges, each once;
-/// mesh cells are the polytope's cells.
-TetMesh4 tetrahedraliseConvexPolytope(const ConvexPolytope &polytope);
+/// tetrahedralisePolytope of a polytope that `generator` built. For a convex polytope it fans each
+/// face and cones each cell from its lowest-index vertex, so no vertex is added. The input is
+/// right by construction, so a refusal is a bug: it is thrown as std::logic_error
+/// ("generator: ..."), which the plugin's generator wrapper reports like a bad argument.
+TetMesh4 tetrahedralise(const Polytope4 &polytope, const char *generator);
 
 } // namespace fourveo::shapes::detail

@@ -19,7 +19,7 @@ TetMesh4 makeDuoprism(int p, int q, double radiusP, double radiusQ) {
 
     const auto up = static_cast<Index>(p), uq = static_cast<Index>(q);
     auto vertex = [uq](Index i, Index j) { return i * uq + j; };
-    detail::ConvexPolytope polytope;
+    Polytope4 polytope;
     polytope.vertices.reserve(std::size_t(up) * uq);
     for (Index i = 0; i < up; ++i) {
         const double a = 2.0 * kPi * i / p;
@@ -30,7 +30,7 @@ TetMesh4 makeDuoprism(int p, int q, double radiusP, double radiusQ) {
         }
     }
 
-    // The faces are known by construction, so they are listed directly (ConvexPolytope::addFace
+    // The faces are known by construction, so they are listed directly (detail::addFace
     // searches the faces linearly, which is quadratic in the p·q squares). Square (i, j) is
     // edge i of the p-gon times edge j of the q-gon; then the q copies of the p-gon (one per
     // q-gon vertex j), then the p copies of the q-gon.
@@ -70,7 +70,7 @@ TetMesh4 makeDuoprism(int p, int q, double radiusP, double radiusQ) {
             cell.push_back(square(i, j));
         polytope.cells.push_back(std::move(cell));
     }
-    return detail::tetrahedraliseConvexPolytope(polytope);
+    return detail::tetrahedralise(polytope, function);
 }
 
 } // namespace fourveo::shapes

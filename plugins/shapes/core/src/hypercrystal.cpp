@@ -73,7 +73,7 @@ TetMesh4 makeHypercrystal(double edge, double height) {
     const auto n = static_cast<Index>(d.vertices.size());
 
     // Vertex v of the dodecahedron gives v (bottom, w = −h/2) and v + n (top, w = +h/2).
-    detail::ConvexPolytope polytope;
+    Polytope4 polytope;
     for (double w : {-0.5 * height, 0.5 * height}) {
         for (const Vec3 &v : d.vertices)
             polytope.vertices.emplace_back(v.x(), v.y(), v.z(), w);
@@ -86,8 +86,8 @@ TetMesh4 makeHypercrystal(double edge, double height) {
             v += n;
         top.push_back(lifted);
     }
-    polytope.addCell(bottom);
-    polytope.addCell(top);
+    detail::addCell(polytope, bottom);
+    detail::addCell(polytope, top);
     // One pentagonal prism per pentagon: its two copies and a square per pentagon edge.
     for (std::size_t f = 0; f < bottom.size(); ++f) {
         std::vector<std::vector<Index>> prism{bottom[f], top[f]};
@@ -96,9 +96,9 @@ TetMesh4 makeHypercrystal(double edge, double height) {
             const Index a = loop[i], b = loop[(i + 1) % loop.size()];
             prism.push_back({a, b, b + n, a + n});
         }
-        polytope.addCell(prism);
+        detail::addCell(polytope, prism);
     }
-    return detail::tetrahedraliseConvexPolytope(polytope);
+    return detail::tetrahedralise(polytope, "makeHypercrystal");
 }
 
 } // namespace fourveo::shapes

@@ -120,7 +120,7 @@ SixHundredCell sixHundredCell(bool mirrored) {
 TetMesh4 make600Cell(double circumradius) {
     detail::requirePositive("make600Cell", "circumradius", circumradius);
     const SixHundredCell c = sixHundredCell(false);
-    detail::ConvexPolytope polytope;
+    Polytope4 polytope;
     polytope.vertices.reserve(c.vertices.size());
     for (const Vec4 &v : c.vertices)
         polytope.vertices.push_back(circumradius * v);
@@ -130,13 +130,13 @@ TetMesh4 make600Cell(double circumradius) {
     polytope.cells.reserve(c.tetFaces.size());
     for (const std::array<Index, 4> &f : c.tetFaces)
         polytope.cells.push_back({f[0], f[1], f[2], f[3]});
-    return detail::tetrahedraliseConvexPolytope(polytope);
+    return detail::tetrahedralise(polytope, "make600Cell");
 }
 
 TetMesh4 make120Cell(double circumradius) {
     detail::requirePositive("make120Cell", "circumradius", circumradius);
     const SixHundredCell c = sixHundredCell(true);
-    detail::ConvexPolytope polytope;
+    Polytope4 polytope;
     // Vertex t is the direction of tetrahedron t's centroid, at the circumradius.
     polytope.vertices.reserve(c.tets.size());
     for (const std::array<Index, 4> &t : c.tets) {
@@ -162,7 +162,7 @@ TetMesh4 make120Cell(double circumradius) {
         polytope.cells[c.edges[e][0]].push_back(e);
         polytope.cells[c.edges[e][1]].push_back(e);
     }
-    return detail::tetrahedraliseConvexPolytope(polytope);
+    return detail::tetrahedralise(polytope, "make120Cell");
 }
 
 } // namespace fourveo::shapes

@@ -15,13 +15,13 @@ namespace {
 // A polytope whose cells are simplicial polyhedra with edge length `edge`, each given by its
 // vertex indices.
 TetMesh4 simplicialCellPolytope(std::vector<Vec4> vertices,
-                                const std::vector<std::vector<Index>> &cellVertexSets,
-                                double edge) {
-    detail::ConvexPolytope polytope;
+                                const std::vector<std::vector<Index>> &cellVertexSets, double edge,
+                                const char *generator) {
+    Polytope4 polytope;
     polytope.vertices = std::move(vertices);
     for (const std::vector<Index> &cell : cellVertexSets)
-        polytope.addCell(detail::equilateralTriangles(polytope.vertices, cell, edge));
-    return detail::tetrahedraliseConvexPolytope(polytope);
+        detail::addCell(polytope, detail::equilateralTriangles(polytope.vertices, cell, edge));
+    return detail::tetrahedralise(polytope, generator);
 }
 
 } // namespace
@@ -49,7 +49,8 @@ TetMesh4 makePentachoron(double circumradius) {
         }
         cells.push_back(cell);
     }
-    return simplicialCellPolytope(std::move(vertices), cells, std::sqrt(2.0) * scale);
+    return simplicialCellPolytope(std::move(vertices), cells, std::sqrt(2.0) * scale,
+                                  "makePentachoron");
 }
 
 TetMesh4 makeHexadecachoron(double circumradius) {
@@ -67,7 +68,8 @@ TetMesh4 makeHexadecachoron(double circumradius) {
             cell.push_back(2 * axis + ((signs >> axis) & 1));
         cells.push_back(cell);
     }
-    return simplicialCellPolytope(std::move(vertices), cells, std::sqrt(2.0) * circumradius);
+    return simplicialCellPolytope(std::move(vertices), cells, std::sqrt(2.0) * circumradius,
+                                  "makeHexadecachoron");
 }
 
 TetMesh4 makeIcositetrachoron(double scale) {
@@ -110,7 +112,8 @@ TetMesh4 makeIcositetrachoron(double scale) {
     }
     for (Vec4 &v : lattice)
         v *= scale;
-    return simplicialCellPolytope(std::move(lattice), cells, std::sqrt(2.0) * scale);
+    return simplicialCellPolytope(std::move(lattice), cells, std::sqrt(2.0) * scale,
+                                  "makeIcositetrachoron");
 }
 
 } // namespace fourveo::shapes

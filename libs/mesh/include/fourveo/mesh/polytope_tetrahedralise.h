@@ -1,6 +1,8 @@
 #pragma once
-// Tetrahedralising a 4-polytope given as vertices, polygonal faces and polyhedral cells (the
-// content of a 4OFF file) into a closed, outward TetMesh4. Faces and cells may be nonconvex.
+// Tetrahedralising a 4-polytope given as vertices, polygonal faces and polyhedral cells into a
+// closed, outward TetMesh4: the one tetrahedraliser of the 4OFF importer (the content of a 4OFF
+// file) and of the generators of flat-celled polytopes (simplex, 16-, 24-, 120- and 600-cell,
+// duoprisms, prisms). Faces and cells may be nonconvex, so a file's polytope need not be.
 #include <fourveo/mesh/tetmesh4.h>
 
 #include <cstddef>

@@ -148,22 +148,24 @@ void parse(TextScanner &lines, Polytope4 &out) {
         out.vertices.emplace_back(parseCoordinate(fields[0], v), parseCoordinate(fields[1], v),
                                   parseCoordinate(fields[2], v), parseCoordinate(fields[3], v));
     }
-    reserve(out.faces, faceCount);
-    reserve(out.faceLines, faceCount);
-    for (std::size_t f = 0; f < faceCount; ++f) {
-        if (!next())
-            throw endOfFile(f, faceCount, "face", "faces");
-        out.faces.push_back(parseList(fields, "face", f, "vertex", "vertices", 3, vertexCount));
-        out.faceLines.push_back(lines.lineNumber());
-    }
-    reserve(out.cells, cellCount);
-    reserve(out.cellLines, cellCount);
-    for (std::size_t c = 0; c < cellCount; ++c) {
-        if (!next())
-            throw endOfFile(c, cellCount, "cell", "cells");
-        out.cells.push_back(parseList(fields, "cell", c, "face", "faces", 4, faceCount));
-        out.cellLines.push_back(lines.lineNumber());
-    }
+    // The faces (loops of at least 3 vertices), then the cells (at least 4 faces), each with its
+    // line for the tetrahedraliser's messages.
+    const auto readLists = [&](std::vector<std::vector<Index>> &lists,
+                               std::vector<std::size_t> &lineOf, std::size_t count,
+                               const char *what, const char *whats, const char *item,
+                               const char *items, std::size_t minimum, std::size_t available) {
+        reserve(lists, count);
+        reserve(lineOf, count);
+        for (std::size_t k = 0; k < count; ++k) {
+            if (!next())
+                throw endOfFile(k, count, what, whats);
+            lists.push_back(parseList(fields, what, k, item, items, minimum, available));
+            lineOf.push_back(lines.lineNumber());
+        }
+    };
+    readLists(out.faces, out.faceLines, faceCount, "face", "faces", "vertex", "vertices", 3,
+              vertexCount);
+    readLists(out.cells, out.cellLines, cellCount, "cell", "cells", "face", "faces", 4, faceCount);
     if (next())
         throw TextError{"unexpected content after the last of the " +
                         plural(cellCount, "cell", "cells") + " the counts announce"};

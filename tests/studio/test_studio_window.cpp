@@ -38,6 +38,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -190,6 +191,20 @@ private slots:
         m_scene->undoStack()->undo();
         QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tw));
         QCOMPARE(m_scene->currentFrame(), 10.0); // the frame is no undo step
+    }
+
+    void aRefusalLeavesTheStatusBarWhenTheNextEditGoesThrough() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        // Nothing is keyed yet: Delete Keys is refused, and the status bar says why.
+        menuAction(*m_window, "Animate", "Delete Keys")->trigger();
+        const QString refusal = m_window->statusBar()->currentMessage();
+        QVERIFY2(refusal.contains("no key"), qPrintable(refusal));
+        // Something else that does not change the document keeps it.
+        m_scene->setCurrentFrame(5);
+        QCOMPARE(m_window->statusBar()->currentMessage(), refusal);
+        // The next edit that goes through drops it.
+        menuAction(*m_window, "Animate", "Set Key")->trigger();
+        QCOMPARE(m_window->statusBar()->currentMessage(), QString());
     }
 
     void setKeyOnSelectedChannelsKeysOnlyThoseChannels() {

@@ -140,6 +140,7 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
             [this](const QString &error) {
                 statusBar()->showMessage(tr("Autosave failed: %1").arg(error));
             });
+    connect(m_scene.undoStack(), &QUndoStack::indexChanged, this, &MainWindow::dropStaleRefusal);
     updateTitle();
     updateRecentMenu();
 
@@ -748,7 +749,15 @@ void MainWindow::closeEvent(QCloseEvent *event) {
 }
 
 void MainWindow::showRefusal(const QString &message) {
+    m_refusal = message;
     statusBar()->showMessage(message);
+}
+
+void MainWindow::dropStaleRefusal() {
+    // An edit went through: the reason an earlier one was refused no longer applies.
+    if (!m_refusal.isEmpty() && statusBar()->currentMessage() == m_refusal)
+        statusBar()->clearMessage();
+    m_refusal.clear();
 }
 
 bool MainWindow::tryEdit(const std::function<bool(std::string *error)> &edit) {

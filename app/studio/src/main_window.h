@@ -96,10 +96,13 @@ private:
     void showError(const QString &title, const QString &message);
     /// Why the document refused an edit, in the status bar (the panels' editRefused comes here).
     void showRefusal(const QString &message);
+    /// Clears the status bar's refusal once an edit succeeds (or is undone or redone).
+    void dropStaleRefusal();
     /// Runs an edit that says why it was refused in `error` (returning false), and shows why.
     bool tryEdit(const std::function<bool(std::string *error)> &edit);
 
     doc::Scene &m_scene;
+    QString m_refusal; ///< the refusal the status bar shows, until an edit goes through
     doc::SelectionModel &m_selection;
     session::DocumentSession &m_session;
     const sdk::PluginRegistry &m_plugins;

@@ -39,10 +39,12 @@ std::string node(int id, const std::string &name, const std::string &type, int p
            (attributes.empty() ? "" : R"(, "attributes": {)" + attributes + "}") + extra + "}";
 }
 
-std::string scene(double start, double end, const std::string &nodes) {
+/// `current`: the frame the scene opens at (the start when negative).
+std::string scene(double start, double end, const std::string &nodes, double current = -1) {
     return R"({"format": "fourveo-scene", "version": 1, "time": {"start": )" + num(start) +
-           R"(, "end": )" + num(end) + R"(, "fps": 24, "current": )" + num(start) +
-           R"(}, "activeCamera": null, "nodes": [)" + nodes + "]}";
+           R"(, "end": )" + num(end) + R"(, "fps": 24, "current": )" +
+           num(current < 0 ? start : current) + R"(}, "activeCamera": null, "nodes": [)" + nodes +
+           "]}";
 }
 
 /// A closed slab: an n×n grid of quads on top (y = 0) and bottom (y = −thickness) over
@@ -96,7 +98,10 @@ std::string groundSlab(int n, double half, double thickness) {
 }
 
 /// A hypercube rotating in xw as it travels along w through the 3D world, a hypersphere rising
-/// through it, and a 3D ground slab: 120 frames.
+/// through it, and a 3D ground slab: 120 frames. It opens at frame 78, where the hypercube cuts
+/// the hyperplane w = 0 and the hypersphere rises out of its top: both are seen at once (at frame
+/// 1 the hypercube is still off the hyperplane and the sphere under the ground; at 60 the sphere
+/// is inside the cube).
 std::string passingThrough() {
     std::string nodes;
     nodes += node(1, "hypercube", "shape4", 0,
@@ -113,7 +118,7 @@ std::string passingThrough() {
     nodes += ", " + node(3, "ground", "object3", 0,
                          R"("ty": -1.5, "colorR": 0.55, "colorG": 0.55, "colorB": 0.5)",
                          groundSlab(8, 5, 0.1));
-    return scene(1, 120, nodes);
+    return scene(1, 120, nodes, 78);
 }
 
 /// After the original Fourveo prototype's hypergrid sequence: a 3×3×3 grid of hypercubes in a

@@ -44,6 +44,7 @@
 #include <QTimer>
 #include <QTreeWidget>
 #include <QUndoStack>
+#include <QVector3D>
 #include <QtTest>
 
 #include <functional>
@@ -319,6 +320,38 @@ private slots:
         QVERIFY(m_window->openFile(path));
         QCOMPARE(doc::serializeScene(*m_scene), saved);
         QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 1), 0.5);
+    }
+
+    void theDemoSceneOpensWithBothShapesInTheSliceView() {
+        // What `./studio.sh` opens: the hypercube (orange) and the hypersphere (blue) must both be
+        // in the slice viewport's first picture, not only the ground.
+        QVERIFY(m_window->openFile(FOURVEO_SOURCE_DIR "/resources/scenes/passing-through.fourveo"));
+        viewport::Viewport *slice = m_window->viewport(0);
+        QCOMPARE(slice->mode(), std::optional<viz::GeometryMode>(viz::GeometryMode::Slice));
+        QVERIFY(QTest::qWaitForWindowExposed(slice->renderWindow()));
+        slice->syncNow();
+        const QImage image = slice->captureShowingChanges();
+        QVERIFY(!image.isNull());
+        auto pixelsOfHue = [&image](const QColor &colour) {
+            const QVector3D want =
+                QVector3D(float(colour.redF()), float(colour.greenF()), float(colour.blueF()))
+                    .normalized();
+            int count = 0;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x) {
+                    const QRgb p = image.pixel(x, y);
+                    const QVector3D rgb(float(qRed(p)), float(qGreen(p)), float(qBlue(p)));
+                    if (rgb.length() > 40.0f && (rgb.normalized() - want).length() < 0.12f)
+                        ++count;
+                }
+            return count;
+        };
+        const int hypercube = pixelsOfHue(QColor::fromRgbF(1.0f, 0.45f, 0.1f));
+        const int hypersphere = pixelsOfHue(QColor::fromRgbF(0.2f, 0.5f, 1.0f));
+        // A shape seen is hundreds of pixels even in this small viewport; hidden (the sphere in
+        // the cube, or under the ground) it is a few dozen edge pixels at most.
+        QVERIFY2(hypercube > 150, qPrintable(QString("hypercube pixels: %1").arg(hypercube)));
+        QVERIFY2(hypersphere > 150, qPrintable(QString("hypersphere pixels: %1").arg(hypersphere)));
     }
 
     void importingAMalformedFileShowsTheErrorAndChangesNothing() {

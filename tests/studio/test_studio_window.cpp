@@ -31,6 +31,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
@@ -192,6 +193,59 @@ private slots:
         m_scene->undoStack()->undo();
         QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tw));
         QCOMPARE(m_scene->currentFrame(), 10.0); // the frame is no undo step
+    }
+
+    void sKeysWithTheFocusInAnAttributeFieldAndNoLetterLandsInIt() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        const doc::NodeId cube = m_scene->nodes().front()->id();
+        auto *box = m_window->findChild<ui::ChannelBox *>();
+        QVERIFY(box);
+        auto *rxw = box->findChild<QLineEdit *>("rxw");
+        QVERIFY(rxw);
+        m_window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+        rxw->setFocus();
+        rxw->selectAll();
+        QTest::keyClicks(rxw, "30");
+        QTest::keyClick(rxw, Qt::Key_Return);
+        QCOMPARE(m_scene->node(cube)->value(doc::Channel::Rxw), 30.0);
+        QVERIFY(rxw->hasFocus());
+        // S with the focus still in the field: the window's Set Key, not an "s" in the cell.
+        QTest::keyClick(rxw, Qt::Key_S);
+        const anim::Curve *curve = m_scene->node(cube)->curve(doc::Channel::Rxw);
+        QVERIFY(curve);
+        QCOMPARE(curve->key(0).value, 30.0);
+        QCOMPARE(rxw->text(), QStringLiteral("30"));
+        // Ctrl+Z there undoes the document's last step (the key), not the field's typing.
+        QTest::keyClick(rxw, Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Rxw));
+        QCOMPARE(rxw->text(), QStringLiteral("30"));
+        // Esc gives up what is typed: the field shows the value again and nothing is refused
+        // when the focus moves on.
+        const int steps = m_scene->undoStack()->count();
+        rxw->selectAll();
+        QTest::keyClicks(rxw, "45");
+        QTest::keyClick(rxw, Qt::Key_Escape);
+        QCOMPARE(rxw->text(), QStringLiteral("30"));
+        box->findChild<QLineEdit *>("rxy")->setFocus();
+        QCOMPARE(m_scene->undoStack()->count(), steps);
+        QCOMPARE(m_scene->node(cube)->value(doc::Channel::Rxw), 30.0);
+        QVERIFY(!box->findChild<QLabel *>("error")->isVisible());
+        // Nor does confirming an unchanged field throw the redo away.
+        QVERIFY(m_scene->undoStack()->canRedo());
+
+        // The same in the timeline's frame field.
+        auto *timeline = m_window->findChild<ui::TimelinePanel *>();
+        QDoubleSpinBox *frame = timeline->currentFrameField();
+        frame->setFocus();
+        frame->selectAll();
+        QTest::keyClicks(frame, "12");
+        QTest::keyClick(frame, Qt::Key_Return);
+        QCOMPARE(m_scene->currentFrame(), 12.0);
+        QTest::keyClick(frame, Qt::Key_S);
+        QVERIFY(m_scene->node(cube)->curve(doc::Channel::Rxw));
+        QCOMPARE(m_scene->node(cube)->curve(doc::Channel::Rxw)->key(0).frame, 12.0);
+        QCOMPARE(frame->text(), QStringLiteral("12"));
     }
 
     void aRefusalLeavesTheStatusBarWhenTheNextEditGoesThrough() {

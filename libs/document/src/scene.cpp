@@ -88,6 +88,13 @@ bool Scene::push(SceneCommand *command, std::string *error) {
         delete command;
         return false;
     }
+    if (command->isObsolete()) {
+        // Nothing would change. Pushing it would still throw away the redo history (QUndoStack
+        // clears it before it drops an obsolete command): confirming a field after an undo must
+        // not lose the redo.
+        delete command;
+        return true;
+    }
     d->stack->push(command);
     return true;
 }

@@ -1,6 +1,7 @@
 #include <fourveo/ui/channel_box.h>
 
 #include "channel_box_shape.h"
+#include "number_field_keys.h"
 
 #include <fourveo/anim/curve.h>
 #include <fourveo/document/animation_commands.h>
@@ -292,6 +293,8 @@ QWidget *ChannelBox::Private::makeEditor(int r) {
         // The channel menu, not the text menu, as everywhere else in the channel box.
         edit->setContextMenuPolicy(Qt::NoContextMenu);
         connect(edit, &QLineEdit::editingFinished, q, [this, r] { numberEdited(r); });
+        // Esc shows the channel's value again: what was typed is given up, not committed.
+        installNumberFieldKeys(edit, edit, [this, r] { refreshRow(r); });
         editor = edit;
         break;
     }

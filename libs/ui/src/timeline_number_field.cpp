@@ -1,5 +1,8 @@
 #include "timeline_number_field.h"
 
+#include "number_field_keys.h"
+
+#include <QLineEdit>
 #include <QSignalBlocker>
 
 #include <algorithm>
@@ -14,6 +17,10 @@ TimelineNumberField::TimelineNumberField(double minimum, double maximum, int dec
     // The document changes on editingFinished only: one step per edit, not one per keystroke.
     setKeyboardTracking(false);
     setAccelerated(true);
+    // The studio's shortcuts work while the field has the focus and nothing is typed; Esc gives
+    // up what was typed (number_field_keys.h).
+    installNumberFieldKeys(this, lineEdit(),
+                           [this] { lineEdit()->setText(textFromValue(value())); });
 }
 
 void TimelineNumberField::showValue(double value) {

@@ -246,6 +246,17 @@ private slots:
         QVERIFY(m_scene->node(cube)->curve(doc::Channel::Rxw));
         QCOMPARE(m_scene->node(cube)->curve(doc::Channel::Rxw)->key(0).frame, 12.0);
         QCOMPARE(frame->text(), QStringLiteral("12"));
+
+        // And with the focus in the outliner and in the graph editor.
+        auto keyAt = [&](QWidget *focus, double at) {
+            m_scene->setCurrentFrame(at);
+            focus->setFocus();
+            QTest::keyClick(focus, Qt::Key_S);
+            const anim::Curve *c = m_scene->node(cube)->curve(doc::Channel::Rxw);
+            return c && c->findKey(at).has_value();
+        };
+        QVERIFY(keyAt(m_window->findChild<ui::OutlinerPanel *>()->view(), 20));
+        QVERIFY(keyAt(m_window->findChild<ui::GraphEditor *>()->canvas(), 30));
     }
 
     void aRefusalLeavesTheStatusBarWhenTheNextEditGoesThrough() {

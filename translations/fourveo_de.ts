@@ -14,7 +14,7 @@
         <translation>%1: %2 hat keinen Schlüssel bei %3</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+89"/>
         <source>lock: no channels given</source>
         <translation>Sperren: Keine Kanäle angegeben</translation>
     </message>
@@ -66,7 +66,7 @@
         <translation>%1 dreht %2 nicht: das tut seine Rotorspur</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+61"/>
         <source>delete keys: no keys given</source>
         <translation>Schlüssel löschen: Keine Schlüssel angegeben</translation>
     </message>
@@ -151,8 +151,8 @@
         <translation>Gewichtet: Keine Kurve an Knoten %1 %2</translation>
     </message>
     <message>
-        <location line="-256"/>
-        <location line="+275"/>
+        <location line="-250"/>
+        <location line="+269"/>
         <source>rotor key: no node with a 4D rotation %1</source>
         <translation>Rotorschlüssel: Kein Knoten %1 mit einer 4D-Drehung</translation>
     </message>
@@ -162,8 +162,8 @@
         <translation>Rotorschlüssel: Das Bild ist keine endliche Zahl</translation>
     </message>
     <message>
-        <location line="-271"/>
-        <location line="+278"/>
+        <location line="-265"/>
+        <location line="+272"/>
         <source>rotor key: the rotor is not finite</source>
         <translation>Rotorschlüssel: Der Rotor enthält nicht endliche Werte</translation>
     </message>
@@ -203,7 +203,7 @@
         <translation>Ausrichten: %1</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/node_commands.cpp" line="+49"/>
+        <location filename="../libs/document/src/node_commands.cpp" line="+50"/>
         <source>add node: 3D objects are imported (ImportMeshCommand)</source>
         <translation>Knoten hinzufügen: 3D-Objekte werden importiert (ImportMeshCommand)</translation>
     </message>
@@ -285,7 +285,7 @@
         <translation>Attribut setzen: Es wird ein Wert pro Ziel benötigt</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-460"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-454"/>
         <location filename="../libs/document/src/value_commands.cpp" line="+8"/>
         <source>set attribute: no %1</source>
         <translation>Attribut setzen: %1 existiert nicht</translation>
@@ -408,7 +408,7 @@
         <translation>Nichts ausgewählt, das geschlüsselt werden könnte.</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+35"/>
         <source>The selection has no key at this frame.</source>
         <translation>Die Auswahl hat an diesem Bild keinen Schlüssel.</translation>
     </message>
@@ -448,19 +448,27 @@
     </message>
     <message>
         <location line="+25"/>
-        <location line="+125"/>
-        <location filename="../libs/document/src/keying.cpp" line="-32"/>
         <source>Set Key</source>
         <translation>Schlüssel setzen</translation>
     </message>
     <message>
-        <location line="-2"/>
-        <source>Set Channels</source>
-        <translation>Kanäle setzen</translation>
+        <location line="-83"/>
+        <source>%1 nodes</source>
+        <translation>%1 Knoten</translation>
     </message>
     <message>
-        <location line="+23"/>
-        <location filename="../libs/document/src/keying.cpp" line="+36"/>
+        <location line="+3"/>
+        <source>Set Key on %1 at %2</source>
+        <translation>Schlüssel auf %1 bei %2 setzen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Set Rotation Key on %1 at %2</source>
+        <translation>Rotationsschlüssel auf %1 bei %2 setzen</translation>
+    </message>
+    <message>
+        <location line="+216"/>
+        <location filename="../libs/document/src/keying.cpp" line="+4"/>
         <source>Delete Keys</source>
         <translation>Schlüssel löschen</translation>
     </message>
@@ -495,8 +503,7 @@
         <translation>Ungewichtete Tangenten</translation>
     </message>
     <message>
-        <location line="-225"/>
-        <location line="+251"/>
+        <location line="+26"/>
         <source>Set Rotation Key</source>
         <translation>Rotorschlüssel setzen</translation>
     </message>
@@ -551,18 +558,18 @@
         <translation>Unterordnen</translation>
     </message>
     <message>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-568"/>
         <location filename="../libs/document/src/value_commands.cpp" line="-169"/>
         <source>Set %1</source>
         <translation>%1 setzen</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-376"/>
         <location filename="../libs/document/src/value_commands.cpp" line="+9"/>
         <source>Set Attributes</source>
         <translation>Attribute setzen</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/value_commands.cpp" line="+56"/>
+        <location line="+56"/>
         <source>Set Rotation Mode</source>
         <translation>Drehmodus festlegen</translation>
     </message>
@@ -666,7 +673,7 @@
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+83"/>
         <location line="+278"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
@@ -1073,12 +1080,12 @@
 <context>
     <name>fourveo::ui::ChannelBox</name>
     <message>
-        <location filename="../libs/ui/src/channel_box.cpp" line="+270"/>
+        <location filename="../libs/ui/src/channel_box.cpp" line="+271"/>
         <source>Color</source>
         <translation>Farbe</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+47"/>
         <source>Slice</source>
         <translation>Schnitt</translation>
     </message>
@@ -2401,6 +2408,36 @@ Auswahl: ein Objekt anklicken (seinen Schnitt, seine Projektion oder Markierung)
   J / L: xw um -5 / +5 Grad drehen;  I / K: yw;  U / O: zw
 Anzeige: 1 Schnitt, 2 Projektion, 3 beides, 4 eigener Modus jeder Form;
   P Parallel- / Perspektivprojektion; M Markierungen ein / aus; G Raster ein / aus</translation>
+    </message>
+    <message>
+        <location filename="../libs/viewport/src/navigation4d.cpp" line="+45"/>
+        <source>Created the 4D camera %1, which 4D navigation moves: a shape&apos;s marker is red above its hyperplane, blue below, white on it</source>
+        <translation>4D-Kamera %1 angelegt, die die 4D-Navigation bewegt: die Markierung einer Form ist rot über ihrer Hyperebene, blau darunter, weiß auf ihr</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Move %1 along w</source>
+        <translation>%1 entlang w verschieben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Turn %1 (%2)</source>
+        <translation>%1 drehen (%2)</translation>
+    </message>
+    <message>
+        <location filename="../libs/viewport/src/viewport_input.cpp" line="+293"/>
+        <source>Move %1</source>
+        <translation>%1 verschieben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Scale %1</source>
+        <translation>%1 skalieren</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Rotate %1 (%2)</source>
+        <translation>%1 rotieren (%2)</translation>
     </message>
 </context>
 <context>

@@ -9,6 +9,7 @@
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/channel_edit.h>
 #include <fourveo/document/drag_step.h>
+#include <fourveo/document/keying.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/value_commands.h>
 
@@ -52,7 +53,7 @@ private slots:
         QCOMPARE(node->value(Channel::Tx), 2.0);
         QCOMPARE(node->curve(Channel::Ty)->size(), std::size_t(2));
         QCOMPARE(node->valueAt(Channel::Ty, 4.0), 3.0);
-        QCOMPARE(stack->command(stack->index() - 1)->text(), QStringLiteral("Set Channels"));
+        QCOMPARE(stack->command(stack->index() - 1)->text(), QStringLiteral("Set cube"));
 
         stack->undo();
         QCOMPARE(stack->index(), steps);
@@ -62,6 +63,25 @@ private slots:
         // Redo gives both halves again: the static value is not lost to the key's snapshot.
         QCOMPARE(scene.node(cube)->value(Channel::Tx), 2.0);
         QCOMPARE(scene.node(cube)->valueAt(Channel::Ty, 4.0), 3.0);
+    }
+
+    void undoNamesSayWhatChanged() {
+        doc::Scene scene;
+        scene.setShapeSource(&doc::test::shapeSource());
+        const doc::NodeId cube = addCube(scene);
+        QUndoStack *stack = scene.undoStack();
+        QCOMPARE(stack->text(0), QStringLiteral("Add cube"));
+        QVERIFY(doc::setShownValues(scene, values({{{cube, Channel::Tx}, 1.0}}), false));
+        QCOMPARE(stack->text(stack->index() - 1), QStringLiteral("Set cube.tx"));
+        scene.setCurrentFrame(48);
+        QVERIFY(doc::setShownValues(scene, values({{{cube, Channel::Rxw}, 90.0}}), true));
+        QCOMPARE(stack->text(stack->index() - 1), QStringLiteral("Set Key on cube.rxw at 48"));
+        QVERIFY(doc::setTransformKeys(scene, {cube}, 12));
+        QCOMPARE(stack->text(stack->index() - 1), QStringLiteral("Set Key on cube at 12"));
+        const doc::NodeId other = addCube(scene);
+        QVERIFY(doc::setShownValues(
+            scene, values({{{cube, Channel::Tz}, 2.0}, {{other, Channel::Tz}, 2.0}}), false));
+        QCOMPARE(stack->text(stack->index() - 1), QStringLiteral("Set 2 nodes"));
     }
 
     void keysLandOnTheWholeFrameNearestTheCurrentOne() {

@@ -46,6 +46,7 @@
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QVector3D>
+#include <QWindow>
 #include <QtTest>
 
 #include <functional>
@@ -257,6 +258,17 @@ private slots:
         };
         QVERIFY(keyAt(m_window->findChild<ui::OutlinerPanel *>()->view(), 20));
         QVERIFY(keyAt(m_window->findChild<ui::GraphEditor *>()->canvas(), 30));
+    }
+
+    void theFourDCameraThatNavigationCreatesIsAnnounced() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        QCOMPARE(m_scene->activeCamera(), doc::kNoNode);
+        QWindow *view = m_window->viewport(0)->renderWindow();
+        QTest::keyClick(view, Qt::Key_BracketRight);
+        QVERIFY(m_scene->activeCamera() != doc::kNoNode);
+        const QString message = m_window->statusBar()->currentMessage();
+        QVERIFY2(message.contains("Created the 4D camera camera4d"), qPrintable(message));
+        QCOMPARE(m_scene->undoStack()->undoText(), QStringLiteral("Move camera4d along w"));
     }
 
     void aRefusalLeavesTheStatusBarWhenTheNextEditGoesThrough() {

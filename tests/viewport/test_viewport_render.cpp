@@ -164,7 +164,7 @@ private slots:
     void ctrlDragOnXHandleSnapsTranslateXToQuarterUnits();
     void scaleDragWithAutoKeyKeysScaleXAtTheCurrentFrameInOneUndoStep();
     void editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUndoBringsItBack();
-    void shiftingTheHyperplaneCreatesACameraAndEachKeyPressIsOneUndoStep();
+    void shiftingTheHyperplaneCreatesACameraAndPressesOfOneKeyInARowAreOneUndoStep();
     void objectsDrawnInOneBatchKeepTheirColoursAndOnlySelectedOnesAreHighlighted();
     void markerOfAShapeAboveTheHyperplaneIsRedWithADarkRim();
     void aTurnedProjectionKeepsItsIndexListsAndDrawsLikeAFreshViewport();
@@ -270,6 +270,7 @@ void TestViewportRender::dragOnXHandleMovesTranslateXByTheDragAndMakesOneUndoSte
     QCOMPARE(cube->value(doc::Channel::Tz), 0.0);
     QCOMPARE(cube->value(doc::Channel::Tw), 0.0);
     QCOMPARE(f.scene->undoStack()->count(), 1);
+    QCOMPARE(f.scene->undoStack()->undoText(), QStringLiteral("Move cube"));
     f.scene->undoStack()->undo();
     QCOMPARE(cube->value(doc::Channel::Tx), 0.0);
 }
@@ -361,6 +362,7 @@ void TestViewportRender::dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep() {
                            doc::Channel::Ryw, doc::Channel::Rzw})
         QVERIFY(std::abs(cube->value(c)) < 1e-9);
     QCOMPARE(f.scene->undoStack()->count(), 1);
+    QCOMPARE(f.scene->undoStack()->undoText(), QStringLiteral("Rotate cube (xy)"));
 }
 
 void TestViewportRender::editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUndoBringsItBack() {
@@ -379,7 +381,8 @@ void TestViewportRender::editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUn
     QVERIFY(sameRgb(back.pixel(centre), before.pixel(centre), 3));
 }
 
-void TestViewportRender::shiftingTheHyperplaneCreatesACameraAndEachKeyPressIsOneUndoStep() {
+void TestViewportRender::
+    shiftingTheHyperplaneCreatesACameraAndPressesOfOneKeyInARowAreOneUndoStep() {
     Fixture f(kTealCube);
     QCOMPARE(f.scene->activeCamera(), doc::kNoNode);
     QVERIFY(f.window()->isExposed());
@@ -394,13 +397,22 @@ void TestViewportRender::shiftingTheHyperplaneCreatesACameraAndEachKeyPressIsOne
     f.view->syncNow();
     QVERIFY2(f.view->headsUpText().contains(QStringLiteral("hyperplane w 0.20")),
              qPrintable(f.view->headsUpText()));
-    // Adding the camera, then one step per key press.
-    QCOMPARE(f.scene->undoStack()->count(), 3);
-    f.scene->undoStack()->undo();
-    QVERIFY(std::abs(f.scene->node(camera)->value(doc::Channel::Tw) - 0.1) < 1e-12);
-    // L turns the view 5 degrees in xw: the camera's rxw channel.
+    // Adding the camera, then one step for the two presses of ] in a row.
+    QCOMPARE(f.scene->undoStack()->count(), 2);
+    QCOMPARE(f.scene->undoStack()->text(1), QStringLiteral("Move camera4d along w"));
+    // L turns the view 5 degrees in xw (the camera's rxw channel): another key, another step.
     QTest::keyClick(f.window(), Qt::Key_L);
     QVERIFY(std::abs(f.scene->node(camera)->value(doc::Channel::Rxw) - 5.0) < 1e-9);
+    QCOMPARE(f.scene->undoStack()->count(), 3);
+    f.scene->undoStack()->undo();
+    QCOMPARE(f.scene->node(camera)->value(doc::Channel::Rxw), 0.0);
+    QVERIFY(std::abs(f.scene->node(camera)->value(doc::Channel::Tw) - 0.2) < 1e-12);
+    f.scene->undoStack()->undo();
+    QCOMPARE(f.scene->node(camera)->value(doc::Channel::Tw), 0.0); // both presses of ]
+    // After an undo, ] starts a step of its own again.
+    QTest::keyClick(f.window(), Qt::Key_BracketRight);
+    QCOMPARE(f.scene->undoStack()->count(), 2);
+    QCOMPARE(f.scene->undoStack()->index(), 2);
 }
 
 QTEST_MAIN(TestViewportRender)

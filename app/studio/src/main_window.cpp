@@ -190,7 +190,9 @@ void MainWindow::applyShortcuts(ui::KeymapChoice keymap) {
             a->setShortcuts(ui::shortcutsFor(keymap, ui::StudioAction(i)));
 }
 
-void MainWindow::followTool(viewport::Viewport *source) {
+void MainWindow::watchViewport(viewport::Viewport *source) {
+    connect(source, &viewport::Viewport::announced, this,
+            [this](const QString &message) { statusBar()->showMessage(message); });
     // The tool is global, as in Maya: Q W E R in one viewport set it in all of them.
     connect(source, &viewport::Viewport::headsUpChanged, this, [this, source] {
         const viz::Tool t = source->tool();
@@ -217,7 +219,7 @@ void MainWindow::newViewport() {
     v->setKeymap(first->keymap());
     m_panes.push_back(pane);
     m_viewports.push_back(v);
-    followTool(v);
+    watchViewport(v);
     QDockWidget *dock =
         addPanel(tr("Viewport %1").arg(number), QStringLiteral("viewport%1").arg(number), pane,
                  Qt::RightDockWidgetArea);
@@ -251,7 +253,7 @@ void MainWindow::buildToolBar() {
         });
     }
     for (auto *v : m_viewports)
-        followTool(v);
+        watchViewport(v);
     bar->addSeparator();
     bar->addAction(m_autoKey);
 }

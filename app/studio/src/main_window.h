@@ -107,7 +107,8 @@ private:
     session::DocumentSession &m_session;
     const sdk::PluginRegistry &m_plugins;
     QSettings &m_settings;
-    void followTool(viewport::Viewport *viewport);
+    /// Keeps the viewport's tool in step with the others, and shows its announcements.
+    void watchViewport(viewport::Viewport *viewport);
     /// The preset's keys on the actions that have preset-dependent keys (shown in the menus).
     void applyShortcuts(ui::KeymapChoice keymap);
 

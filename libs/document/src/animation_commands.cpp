@@ -111,6 +111,40 @@ std::optional<EditedKey> findEditedKey(const Scene &scene, CurveEdits &edits, co
     return EditedKey{node, curve, *index};
 }
 
+/// What an edit of shown values did, for its undo entry: "Set hypercube.rxw", "Set Key on
+/// hypercube.rxw at 48", "Set Key on hypercube at 12", "Set Rotation Key on cam at 3", with the
+/// node when there is one, the channel when there is one.
+QString shownValuesText(const Scene &scene, const ShownValues &values, bool statics, bool keys,
+                        double keyFrame) {
+    std::vector<NodeId> nodes;
+    for (const ChannelValue &v : values.channels)
+        if (std::find(nodes.begin(), nodes.end(), v.target.node) == nodes.end())
+            nodes.push_back(v.target.node);
+    for (const OrientationValue &o : values.orientations)
+        if (std::find(nodes.begin(), nodes.end(), o.node) == nodes.end())
+            nodes.push_back(o.node);
+    const bool rotors = !values.orientations.empty();
+    const Node *node = nodes.size() == 1 ? scene.node(nodes.front()) : nullptr;
+    // One node, one channel: name both; one node: the node; several: how many.
+    QString what;
+    if (node && values.channels.size() == 1 && !rotors)
+        what = QString::fromStdString(channelLabel(*node, values.channels.front().target.channel));
+    else if (node)
+        what = QString::fromStdString(node->name());
+    else
+        what =
+            commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "%1 nodes")).arg(nodes.size());
+    const QString frame = QString::fromStdString(frameText(keyFrame));
+    if (keys && !statics && !rotors)
+        return commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Key on %1 at %2"))
+            .arg(what, frame);
+    if (rotors && !statics && !keys)
+        return commandText(
+                   QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Rotation Key on %1 at %2"))
+            .arg(what, frame);
+    return commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set %1")).arg(what);
+}
+
 } // namespace
 
 // --- AnimationCommand ----------------------------------------------------------------------
@@ -303,13 +337,7 @@ SetShownValuesCommand::SetShownValuesCommand(Scene &scene, const ShownValues &va
     }
     edits.commit(scene, scene.currentFrame(),
                  [this](NodeId id) -> Animation & { return edit(id); });
-    const bool rotors = !values.orientations.empty();
-    const char *text = int(statics) + int(keys) + int(rotors) > 1
-                           ? QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Channels")
-                       : statics ? QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Attributes")
-                       : keys    ? QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Key")
-                                 : QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Set Rotation Key");
-    setText(commandText(text));
+    setText(shownValuesText(scene, values, statics, keys, keyFrame));
     finish();
 }
 

@@ -68,9 +68,8 @@ bool setTransformKeys(Scene &scene, const std::vector<NodeId> &nodes, double fra
             *error = message(QT_TRANSLATE_NOOP("fourveo::doc", "Nothing selected to key."));
         return false;
     }
-    auto *command = new SetShownValuesCommand(scene, values, true);
-    command->setText(QCoreApplication::translate("fourveo::doc::Commands", "Set Key"));
-    return scene.push(command, error);
+    // Named by what it keys: "Set Key on hypercube at 12".
+    return scene.push(new SetShownValuesCommand(scene, values, true), error);
 }
 
 bool deleteKeysAt(Scene &scene, const std::vector<NodeId> &nodes, double frame,

@@ -43,8 +43,9 @@ AddNodeCommand::AddNodeCommand(Scene &scene, const QString &text)
 
 AddNodeCommand::AddNodeCommand(Scene &scene, NodeType type, const std::string &name, NodeId parent,
                                const ShapeSpec &shape, int index)
-    : SceneCommand(scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Add %1"))
-                              .arg(QString::fromStdString(defaultName(type)))) {
+    : SceneCommand(scene,
+                   commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Add %1"))
+                       .arg(QString::fromStdString(name.empty() ? defaultName(type) : name))) {
     if (type == NodeType::Object3) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc",
                                        "add node: 3D objects are imported (ImportMeshCommand)")));

@@ -42,7 +42,18 @@ doc::NodeId ViewportPrivate::ensureCamera() {
         return doc::kNoNode;
     }
     drag.reset();
+    emit q.announced(Viewport::tr("Created the 4D camera %1, which 4D navigation moves: a shape's "
+                                  "marker is red above its hyperplane, blue below, white on it")
+                         .arg(QString::fromStdString(scene.node(id)->name())));
     return id;
+}
+
+QString ViewportPrivate::cameraEditText(int kind, const doc::Node &camera) const {
+    const QString name = QString::fromStdString(camera.name());
+    if (kind == ShiftW)
+        return Viewport::tr("Move %1 along w").arg(name);
+    const char *plane = kind == TurnXW ? "xw" : kind == TurnYW ? "yw" : "zw";
+    return Viewport::tr("Turn %1 (%2)").arg(name, QLatin1String(plane));
 }
 
 bool ViewportPrivate::editCamera(int kind, double amount, doc::DragStep &step) {
@@ -69,7 +80,9 @@ bool ViewportPrivate::editCamera(int kind, double amount, doc::DragStep &step) {
         const Rotor4 turned = orientation * Rotor4::fromPlaneAngle(plane, degToRad(amount));
         doc::ShownValues shown;
         shown.orientations.push_back({id, turned});
-        if (!step.push(scene, new doc::SetShownValuesCommand(scene, shown, autoKey), &error)) {
+        auto *command = new doc::SetShownValuesCommand(scene, shown, autoKey);
+        command->setText(cameraEditText(kind, *camera));
+        if (!step.push(scene, command, &error)) {
             message = QString::fromStdString(error);
             updateHeadsUp();
             return false;
@@ -93,10 +106,10 @@ bool ViewportPrivate::editCamera(int kind, double amount, doc::DragStep &step) {
             values.push_back(radToDeg(turned[std::size_t(i)]));
         }
     }
-    if (!step.push(
-            scene,
-            new doc::SetShownValuesCommand(scene, doc::shownValues(id, channels, values), autoKey),
-            &error)) {
+    auto *command =
+        new doc::SetShownValuesCommand(scene, doc::shownValues(id, channels, values), autoKey);
+    command->setText(cameraEditText(kind, *camera));
+    if (!step.push(scene, command, &error)) {
         message = QString::fromStdString(error);
         updateHeadsUp();
         return false;

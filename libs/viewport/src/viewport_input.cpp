@@ -258,7 +258,9 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
             std::string error;
             doc::ShownValues shown;
             shown.orientations.push_back({dragNode, turned});
-            if (!drag.push(scene, new doc::SetShownValuesCommand(scene, shown, autoKey), &error)) {
+            auto *command = new doc::SetShownValuesCommand(scene, shown, autoKey);
+            command->setText(handleDragText(*node));
+            if (!drag.push(scene, command, &error)) {
                 message = QString::fromStdString(error);
                 updateHeadsUp();
             }
@@ -276,13 +278,25 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
     if (channels.empty())
         return;
     std::string error;
-    if (!drag.push(scene,
-                   new doc::SetShownValuesCommand(
-                       scene, doc::shownValues(dragNode, channels, values), autoKey),
-                   &error)) {
+    auto *command = new doc::SetShownValuesCommand(
+        scene, doc::shownValues(dragNode, channels, values), autoKey);
+    command->setText(handleDragText(*node));
+    if (!drag.push(scene, command, &error)) {
         message = QString::fromStdString(error);
         updateHeadsUp();
     }
+}
+
+QString ViewportPrivate::handleDragText(const doc::Node &node) const {
+    const QString name = QString::fromStdString(node.name());
+    if (tool == viz::Tool::Translate)
+        return Viewport::tr("Move %1").arg(name);
+    if (tool == viz::Tool::Scale)
+        return Viewport::tr("Scale %1").arg(name);
+    // The plane of the ring: "xw" from the channel "rxw".
+    const std::string_view channel = doc::channelInfo(kRotationChannels[active.index]).name;
+    return Viewport::tr("Rotate %1 (%2)")
+        .arg(name, QString::fromLatin1(channel.data() + 1, qsizetype(channel.size() - 1)));
 }
 
 // ---- events -------------------------------------------------------------------------------
@@ -291,6 +305,7 @@ void ViewportPrivate::mousePress(QMouseEvent *event) {
     if (gesture != Gesture::None)
         return;
     message.clear();
+    lastCameraKey = 0;
     const QPointF pos = event->position();
     pressPos = lastPos = pos;
     gestureButton = event->button();
@@ -392,6 +407,15 @@ bool ViewportPrivate::key(QKeyEvent *event) {
     }
     if (mods != Qt::NoModifier && mods != Qt::ShiftModifier)
         return false;
+    // Presses of one camera key in a row, at one frame, are one undo step (DragStep merges them
+    // only while nothing else was pushed in between).
+    const bool repeat = event->key() == lastCameraKey && scene.currentFrame() == lastCameraKeyFrame;
+    lastCameraKey = 0;
+    auto cameraKey = [&] {
+        lastCameraKey = event->key();
+        lastCameraKeyFrame = scene.currentFrame();
+        return repeat;
+    };
     switch (event->key()) {
     case Qt::Key_Q:
         setTool(viz::Tool::Select);
@@ -413,22 +437,22 @@ bool ViewportPrivate::key(QKeyEvent *event) {
         q.setHandlePixels(handlePixels / 1.25);
         return true;
     case Qt::Key_BracketLeft:
-        q.shiftHyperplane(-0.1);
+        q.shiftHyperplane(-0.1, cameraKey());
         return true;
     case Qt::Key_BracketRight:
-        q.shiftHyperplane(0.1);
+        q.shiftHyperplane(0.1, cameraKey());
         return true;
     case Qt::Key_J:
     case Qt::Key_L:
-        q.turn4D(0, event->key() == Qt::Key_L ? 5.0 : -5.0);
+        q.turn4D(0, event->key() == Qt::Key_L ? 5.0 : -5.0, cameraKey());
         return true;
     case Qt::Key_I:
     case Qt::Key_K:
-        q.turn4D(1, event->key() == Qt::Key_K ? 5.0 : -5.0);
+        q.turn4D(1, event->key() == Qt::Key_K ? 5.0 : -5.0, cameraKey());
         return true;
     case Qt::Key_U:
     case Qt::Key_O:
-        q.turn4D(2, event->key() == Qt::Key_O ? 5.0 : -5.0);
+        q.turn4D(2, event->key() == Qt::Key_O ? 5.0 : -5.0, cameraKey());
         return true;
     case Qt::Key_1:
         q.setMode(viz::GeometryMode::Slice);

@@ -33,6 +33,9 @@ class QTransform;
 namespace Qt3DRender {
 class QGeometryRenderer;
 }
+namespace fourveo::doc {
+class Node;
+}
 
 namespace fourveo::viewport {
 
@@ -123,6 +126,9 @@ struct ViewportPrivate {
     // ---- 4D navigation (navigation4d.cpp) ----
     doc::NodeId ensureCamera();
     bool editCamera(int kind, double amount, doc::DragStep &step);
+    /// Undo names: "Move hypercube", "Rotate hypercube (xw)", "Turn camera4d (yw)".
+    QString handleDragText(const doc::Node &node) const;
+    QString cameraEditText(int kind, const doc::Node &camera) const;
     double hyperplaneOffset() const;
 
     Viewport &q;
@@ -198,6 +204,8 @@ struct ViewportPrivate {
     QPointF pressPos, lastPos;
     HandlePick hover, active;
     doc::DragStep drag;
+    int lastCameraKey = 0; ///< the camera key pressed last (0: another key or a click came since)
+    double lastCameraKeyFrame = 0.0;
     doc::NodeId dragNode = doc::kNoNode;
     viz::NodeAxes dragAxes;
     viz::HandleSet dragHandles;

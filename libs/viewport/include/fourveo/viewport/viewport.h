@@ -104,6 +104,9 @@ signals:
     void headsUpChanged(const QString &text);
     /// A frame asked for by requestRenderedSignal() was drawn.
     void rendered();
+    /// Something an edit did that the picture does not show: the 4D camera that 4D navigation
+    /// created in a scene without one. For the status bar.
+    void announced(const QString &message);
 
 protected:
     void resizeEvent(QResizeEvent *event) override;

@@ -280,6 +280,31 @@ private slots:
 
     // --- TimeSlider --------------------------------------------------------------------------
 
+    void theTimeSlidersFrameNumbersNeverRunTogetherAndTheLastFrameKeepsItsNumber() {
+        Fixture f(1.0, 120.0);
+        ui::TimeSlider slider(f.scene, f.selection);
+        slider.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&slider));
+        // Every width from a narrow dock to a wide screen, the studio's 1100 or so among them
+        // (where "115" and a flipped "120" used to meet as "115120").
+        for (int width = 240; width <= 1800; width += 3) {
+            slider.resize(width, 40);
+            const auto labels = slider.frameLabels();
+            QVERIFY2(!labels.empty(), qPrintable(QString("no numbers at width %1").arg(width)));
+            for (std::size_t i = 1; i < labels.size(); ++i)
+                QVERIFY2(labels[i - 1].rect.right() + 2 < labels[i].rect.left(),
+                         qPrintable(QString("width %1: %2 runs into %3")
+                                        .arg(width)
+                                        .arg(labels[i - 1].text, labels[i].text)));
+            for (const auto &label : labels)
+                QVERIFY(label.rect.left() >= 0 && label.rect.right() < width);
+            if (labels.back().frame != 120.0 &&
+                std::fmod(120.0, labels.size() > 1 ? labels[1].frame - labels[0].frame : 1.0) ==
+                    0.0)
+                QFAIL(qPrintable(QString("width %1: 120 lost its number").arg(width)));
+        }
+    }
+
     void clickingTheTimeSliderAtAKnownXSetsThatFrame() {
         Fixture f(1.0, 120.0);
         ui::TimeSlider slider(f.scene, f.selection);

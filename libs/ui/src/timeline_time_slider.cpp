@@ -112,6 +112,39 @@ void TimeSlider::mouseReleaseEvent(QMouseEvent *event) {
         m_scrubbing = false;
 }
 
+double TimeSlider::widestLabel(double first, double last) const {
+    const QFontMetrics metrics = fontMetrics();
+    return metrics.horizontalAdvance(
+               locale().toString(qlonglong(std::max(std::abs(first), std::abs(last))))) +
+           metrics.horizontalAdvance(QStringLiteral("-00"));
+}
+
+std::vector<TimeSlider::FrameLabel> TimeSlider::frameLabels() const {
+    const doc::TimeSettings &t = m_scene.timeSettings();
+    const double first = std::ceil(t.start - kFrameEpsilon);
+    const double last = std::floor(t.end + kFrameEpsilon);
+    std::vector<FrameLabel> labels;
+    if (last < first)
+        return labels;
+    const QFontMetrics metrics = fontMetrics();
+    const double step = labelStep(pixelsPerFrame(), widestLabel(first, last));
+    constexpr int kGap = 4; // the least room between two numbers
+    for (double f = std::ceil(first / step) * step; f <= last; f += step) {
+        const QString text = locale().toString(qlonglong(f));
+        const int textWidth = metrics.horizontalAdvance(text);
+        const int x = int(std::lround(xForFrame(f)));
+        // Right of its tick, or left of it where it would leave the widget.
+        const int left = x + 2 + textWidth <= width() ? x + 2 : x - 2 - textWidth;
+        const QRect rect(left, 0, textWidth, metrics.height());
+        // A number flipped left of its tick can run into the one before ("115120"): drop the
+        // one before, so the range's last frame keeps its number.
+        while (!labels.empty() && labels.back().rect.right() + kGap > rect.left())
+            labels.pop_back();
+        labels.push_back({f, text, rect});
+    }
+    return labels;
+}
+
 void TimeSlider::paintEvent(QPaintEvent *) {
     QPainter painter(this);
     const QPalette &pal = palette();
@@ -127,10 +160,7 @@ void TimeSlider::paintEvent(QPaintEvent *) {
     const int bottom = height() - 1;
 
     // Ticks: every frame while they stay 3 pixels apart, numbers where they do not touch.
-    const double widestLabel = metrics.horizontalAdvance(locale().toString(
-                                   qlonglong(std::max(std::abs(first), std::abs(last))))) +
-                               metrics.horizontalAdvance(QStringLiteral("-00"));
-    const double step = labelStep(ppf, widestLabel);
+    const double step = labelStep(ppf, widestLabel(first, last));
     const double minorStep = ppf >= 3.0 ? 1.0 : (step / 5.0 * ppf >= 3.0 ? step / 5.0 : step);
     painter.setPen(pal.color(QPalette::WindowText));
     if (last >= first) {
@@ -138,14 +168,9 @@ void TimeSlider::paintEvent(QPaintEvent *) {
             const bool major = std::fmod(std::abs(f), step) < 0.5;
             const int x = int(std::lround(xForFrame(f)));
             painter.drawLine(x, major ? rulerTop : (rulerTop + bottom) / 2, x, bottom);
-            if (major) {
-                // Right of its tick, or left of it where it would leave the widget.
-                const QString label = locale().toString(qlonglong(f));
-                const int labelWidth = metrics.horizontalAdvance(label);
-                const int labelX = x + 2 + labelWidth <= width() ? x + 2 : x - 2 - labelWidth;
-                painter.drawText(labelX, rulerTop - metrics.descent() - 1, label);
-            }
         }
+        for (const FrameLabel &label : frameLabels())
+            painter.drawText(label.rect.left(), rulerTop - metrics.descent() - 1, label.text);
     }
 
     // The selected nodes' keys, over the ticks.

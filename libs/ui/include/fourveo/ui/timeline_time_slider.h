@@ -4,6 +4,8 @@
 // frame follows the mouse in whole frames (playback state, no undo step).
 #include <fourveo/document/types.h>
 
+#include <QRect>
+#include <QString>
 #include <QWidget>
 
 #include <vector>
@@ -34,6 +36,16 @@ public:
     /// The whole frame whose cell holds `x`, clamped to the range's whole frames.
     double frameAt(double x) const;
 
+    /// A frame number on the ruler and where it is drawn (its text's box).
+    struct FrameLabel {
+        double frame = 0.0;
+        QString text;
+        QRect rect;
+    };
+    /// The numbered frames at the current size: every step-th frame, each right of its tick (or
+    /// left of it at the right end), none touching another; one that would is left out.
+    std::vector<FrameLabel> frameLabels() const;
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
@@ -51,6 +63,8 @@ private:
     void onSceneChanged(const doc::ChangeEvent &event);
     void updateKeyFrames();
     void scrubTo(double x);
+    /// The width a frame number may take, with room around it.
+    double widestLabel(double first, double last) const;
 
     doc::Scene &m_scene;
     doc::SelectionModel &m_selection;

@@ -298,10 +298,10 @@ private slots:
                                         .arg(labels[i - 1].text, labels[i].text)));
             for (const auto &label : labels)
                 QVERIFY(label.rect.left() >= 0 && label.rect.right() < width);
-            if (labels.back().frame != 120.0 &&
-                std::fmod(120.0, labels.size() > 1 ? labels[1].frame - labels[0].frame : 1.0) ==
-                    0.0)
-                QFAIL(qPrintable(QString("width %1: 120 lost its number").arg(width)));
+            // When the numbering reaches the range's end, the end keeps its number.
+            const double step = labels.size() > 1 ? labels[1].frame - labels[0].frame : 1.0;
+            if (std::fmod(120.0, step) == 0.0)
+                QCOMPARE(labels.back().frame, 120.0);
         }
     }
 

@@ -1301,12 +1301,12 @@
 <context>
     <name>fourveo::ui::ExportDialog</name>
     <message>
-        <location filename="../libs/ui/src/export_dialog.cpp" line="+89"/>
+        <location filename="../libs/ui/src/export_dialog.cpp" line="+91"/>
         <source>Browse...</source>
         <translation>Durchsuchen...</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Export To</source>
         <translation>Exportieren nach</translation>
     </message>
@@ -1331,7 +1331,7 @@
         <translation>Projektion mit Schnitt</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Start frame</source>
         <translation>Startbild</translation>
     </message>
@@ -1347,29 +1347,29 @@
     </message>
     <message>
         <location line="-6"/>
-        <location line="+65"/>
+        <location line="+71"/>
         <source>Files (#### is the frame)</source>
         <translation>Dateien (#### ist die Bildnummer)</translation>
     </message>
     <message>
-        <location line="-57"/>
+        <location line="-63"/>
         <source>Geometry</source>
         <translation>Geometrie</translation>
     </message>
     <message>
         <location line="-7"/>
-        <location line="+65"/>
+        <location line="+71"/>
         <source>Frames at once</source>
         <translation>Bilder gleichzeitig</translation>
     </message>
     <message>
-        <location line="-118"/>
-        <location line="+71"/>
+        <location line="-128"/>
+        <location line="+76"/>
         <source>Export</source>
         <translation>Exportieren</translation>
     </message>
     <message>
-        <location line="-51"/>
+        <location line="-56"/>
         <source>OBJ sequence (one .obj per frame)</source>
         <translation>OBJ-Sequenz (eine .obj je Bild)</translation>
     </message>
@@ -1384,7 +1384,7 @@
         <translation>Eine OBJ-Sequenz schreibt eine Datei je Bild mit einer gemeinsamen .mtl; USD schreibt eine einzige .usda, deren Meshes in jedem Bild abgetastet sind.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>OBJ sequence (*.obj)</source>
         <translation>OBJ-Sequenz (*.obj)</translation>
     </message>
@@ -1394,12 +1394,12 @@
         <translation>USD ASCII (*.usda)</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+27"/>
         <source>File type</source>
         <translation>Dateityp</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Cancel Export</source>
         <translation>Export abbrechen</translation>
     </message>
@@ -1419,7 +1419,7 @@
         <translation>Bild %1 von %2 abgetastet</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+27"/>
         <source>File</source>
         <translation>Datei</translation>
     </message>
@@ -1429,7 +1429,17 @@
         <translation>Threads je Bild</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+1"/>
+        <source>How many threads compute each frame&apos;s meshes: more is faster on more processor cores.</source>
+        <translation>Wie viele Threads die Netze jedes Bildes berechnen: mehr ist schneller auf mehr Prozessorkernen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How many frames are computed and written at the same time (one thread each): more is faster on more processor cores.</source>
+        <translation>Wie viele Bilder gleichzeitig berechnet und geschrieben werden (je ein Thread): mehr ist schneller auf mehr Prozessorkernen.</translation>
+    </message>
+    <message>
+        <location line="+33"/>
         <source>The file name must end in .obj.</source>
         <translation>Der Dateiname muss auf .obj enden.</translation>
     </message>
@@ -2148,7 +2158,7 @@
 <context>
     <name>fourveo::ui::RangeSlider</name>
     <message>
-        <location filename="../libs/ui/src/timeline_range_slider.cpp" line="+24"/>
+        <location filename="../libs/ui/src/timeline_range_slider.cpp" line="+25"/>
         <source>Playback start frame</source>
         <translation>Startbild der Wiedergabe</translation>
     </message>
@@ -2158,7 +2168,17 @@
         <translation>Endbild der Wiedergabe</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+5"/>
+        <source>Start</source>
+        <translation>Anfang</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>End</source>
+        <translation>Ende</translation>
+    </message>
+    <message>
+        <location line="+39"/>
         <source>The playback range cannot end before it starts.</source>
         <translation>Der Wiedergabebereich kann nicht vor seinem Anfang enden.</translation>
     </message>

@@ -89,6 +89,19 @@ private slots:
         QVERIFY(dialog.exportButton()->isEnabled());
     }
 
+    void theWholePathShowsAndFramesAtOnceSaysWhatItIs() {
+        QTemporaryDir dir;
+        ui::ExportDialog dialog(*m_scene, dir.filePath("a-scene-with-a-long-name.fourveo"));
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        QLineEdit *path = dialog.patternEdit();
+        QVERIFY2(path->width() > path->fontMetrics().horizontalAdvance(path->text()),
+                 qPrintable(QString("%1 px for %2").arg(path->width()).arg(path->text())));
+        auto *jobs = dialog.findChild<QSpinBox *>("jobs");
+        QVERIFY(jobs);
+        QVERIFY2(jobs->toolTip().contains("at the same time"), qPrintable(jobs->toolTip()));
+    }
+
     void cancellingLeavesOnlyCompleteFrames() {
         QTemporaryDir dir;
         ui::ExportDialog dialog(*m_scene, QString());
@@ -99,8 +112,12 @@ private slots:
         QSignalSpy finished(&dialog, &ui::ExportDialog::exportFinished);
         QVERIFY(dialog.startExport());
         QVERIFY(dialog.cancelButton()->isEnabled());
+        // Nothing that would change the export is clickable while it runs, Browse included.
+        QPushButton *browse = dialog.findChild<QPushButton *>("browse");
+        QVERIFY(browse && !browse->isEnabled());
         QTest::mouseClick(dialog.cancelButton(), Qt::LeftButton);
         QVERIFY(finished.wait(20000));
+        QVERIFY(browse->isEnabled());
         QCOMPARE(finished.front().front().toBool(), false); // not every frame was written
         QVERIFY(filesIn(folder, "*.tmp").isEmpty());
         const int written = int(filesIn(folder, "cube.*.obj").size());

@@ -16,6 +16,7 @@
 
 #include <QAction>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QToolButton>
 #include <QUndoStack>
@@ -279,6 +280,19 @@ private slots:
     }
 
     // --- TimeSlider --------------------------------------------------------------------------
+
+    void theRangeFieldsAreNamedStartAndEnd() {
+        Fixture f(1.0, 120.0);
+        ui::RangeSlider range(f.scene);
+        QStringList names;
+        for (const QLabel *label : range.findChildren<QLabel *>()) {
+            if (label->buddy() == range.startField())
+                names << label->text();
+            if (label->buddy() == range.endField())
+                names << label->text();
+        }
+        QCOMPARE(names, QStringList({"Start", "End"}));
+    }
 
     void theTimeSlidersFrameNumbersNeverRunTogetherAndTheLastFrameKeepsItsNumber() {
         Fixture f(1.0, 120.0);

@@ -86,8 +86,11 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
                           "writes one .usda whose meshes are sampled at every frame."));
     connect(m_type, &QComboBox::currentIndexChanged, this, &ExportDialog::onTypeChanged);
     connect(m_pattern, &QLineEdit::textEdited, this, &ExportDialog::pickTypeFromPath);
-    auto *browse = new QPushButton(tr("Browse..."));
-    connect(browse, &QPushButton::clicked, this, [this] {
+    // Wide enough for a whole path of the default folder, so it is read, not guessed at.
+    m_pattern->setMinimumWidth(fontMetrics().horizontalAdvance(m_defaultObjPath) + 24);
+    m_browse = new QPushButton(tr("Browse..."));
+    m_browse->setObjectName(QStringLiteral("browse"));
+    connect(m_browse, &QPushButton::clicked, this, [this] {
         const QString obj = tr("OBJ sequence (*.obj)");
         const QString usd = tr("USD ASCII (*.usda)");
         QString filter = fileType() == UsdFile ? usd : obj;
@@ -104,11 +107,12 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
     });
     auto *patternRow = new QHBoxLayout;
     patternRow->addWidget(m_pattern, 1);
-    patternRow->addWidget(browse);
+    patternRow->addWidget(m_browse);
     m_mode = new QComboBox;
     m_mode->addItems(
         {tr("As set per shape"), tr("Slice"), tr("Projection"), tr("Projection with slice")});
     m_jobs = new QSpinBox;
+    m_jobs->setObjectName(QStringLiteral("jobs"));
     m_jobs->setRange(1, 64);
     m_jobs->setValue(std::max(1, QThread::idealThreadCount()));
 
@@ -122,6 +126,7 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
     form->addRow(m_patternLabel, patternRow);
     form->addRow(tr("Geometry"), m_mode);
     form->addRow(m_jobsLabel, m_jobs);
+    updateTypeLabels();
 
     m_progress = new QProgressBar;
     m_progress->setRange(0, 1);
@@ -176,9 +181,19 @@ void ExportDialog::onTypeChanged() {
         m_pattern->setText(usd ? m_defaultUsdPath : m_defaultObjPath);
     else if (!hasEnding && !path.isEmpty())
         m_pattern->setText(withEnding(path, usd ? kUsdEnding : kObjEnding));
+    updateTypeLabels();
+}
+
+void ExportDialog::updateTypeLabels() {
     // The labels say what the fields mean for this type.
+    const bool usd = fileType() == UsdFile;
     m_patternLabel->setText(usd ? tr("File") : tr("Files (#### is the frame)"));
     m_jobsLabel->setText(usd ? tr("Threads per frame") : tr("Frames at once"));
+    m_jobs->setToolTip(usd ? tr("How many threads compute each frame's meshes: more is faster "
+                                "on more processor cores.")
+                           : tr("How many frames are computed and written at the same time (one "
+                                "thread each): more is faster on more processor cores."));
+    m_jobsLabel->setToolTip(m_jobs->toolTip());
 }
 
 void ExportDialog::pickTypeFromPath(const QString &path) {
@@ -319,8 +334,8 @@ void ExportDialog::setExporting(bool exporting) {
     m_export->setEnabled(!exporting);
     m_cancel->setEnabled(exporting);
     m_close->setEnabled(!exporting);
-    for (QWidget *w : std::initializer_list<QWidget *>{m_type, m_pattern, m_start, m_end, m_step,
-                                                       m_mode, m_jobs})
+    for (QWidget *w : std::initializer_list<QWidget *>{m_type, m_pattern, m_browse, m_start, m_end,
+                                                       m_step, m_mode, m_jobs})
         w->setEnabled(!exporting);
 }
 

@@ -6,6 +6,7 @@
 #include <fourveo/document/value_commands.h>
 
 #include <QHBoxLayout>
+#include <QLabel>
 
 namespace fourveo::ui {
 
@@ -25,7 +26,16 @@ RangeSlider::RangeSlider(doc::Scene &scene, QWidget *parent)
     m_end->setToolTip(tr("Playback end frame"));
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    // Named, as the FPS field beside them is: a newcomer reads "Start 1  End 120", not two
+    // bare numbers.
+    auto *startLabel = new QLabel(tr("Start"), this);
+    startLabel->setBuddy(m_start);
+    auto *endLabel = new QLabel(tr("End"), this);
+    endLabel->setBuddy(m_end);
+    layout->addWidget(startLabel);
     layout->addWidget(m_start);
+    layout->addSpacing(6);
+    layout->addWidget(endLabel);
     layout->addWidget(m_end);
     showSettings();
     connect(m_start, &QAbstractSpinBox::editingFinished, this, &RangeSlider::commitStart);

@@ -70,6 +70,7 @@ private:
     void beginExport(FileType type, int frames);
     void onFinished(const session::SequenceExportSummary &summary);
     void onTypeChanged();
+    void updateTypeLabels();
     void pickTypeFromPath(const QString &path);
     void setExporting(bool exporting);
 
@@ -88,6 +89,7 @@ private:
     QSpinBox *m_jobs;
     QProgressBar *m_progress;
     QLabel *m_status;
+    QPushButton *m_browse = nullptr;
     QPushButton *m_export;
     QPushButton *m_cancel;
     QPushButton *m_close;

@@ -260,6 +260,24 @@ private slots:
         QVERIFY(keyAt(m_window->findChild<ui::GraphEditor *>()->canvas(), 30));
     }
 
+    void eachShapeRowInTheOutlinerShowsItsCreateMenuIcon() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        menuAction(*m_window, "Create", "Hypersphere")->trigger();
+        auto *model = m_window->findChild<ui::OutlinerPanel *>()->model();
+        QCOMPARE(model->rowCount(), 2);
+        auto rowImage = [model](int row) {
+            const QIcon icon = model->data(model->index(row, 0), Qt::DecorationRole).value<QIcon>();
+            return icon.pixmap(16, 16).toImage();
+        };
+        auto menuImage = [this](const char *item) {
+            return menuAction(*m_window, "Create", item)->icon().pixmap(16, 16).toImage();
+        };
+        QVERIFY(!rowImage(0).isNull());
+        QCOMPARE(rowImage(0), menuImage("Hypercube"));
+        QCOMPARE(rowImage(1), menuImage("Hypersphere"));
+        QVERIFY(rowImage(0) != rowImage(1));
+    }
+
     void theFourDCameraThatNavigationCreatesIsAnnounced() {
         menuAction(*m_window, "Create", "Hypercube")->trigger();
         QCOMPARE(m_scene->activeCamera(), doc::kNoNode);

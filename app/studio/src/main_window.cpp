@@ -4,6 +4,7 @@
 #include <fourveo/document/actions.h>
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/keying.h>
+#include <fourveo/document/node.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
@@ -18,6 +19,7 @@
 #include <fourveo/ui/make_4d_dialog.h>
 #include <fourveo/ui/mesh_files.h>
 #include <fourveo/ui/node_edit_actions.h>
+#include <fourveo/ui/outliner_model.h>
 #include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences_dialog.h>
@@ -95,6 +97,21 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
 
     m_outliner = new ui::OutlinerPanel(m_scene, m_selection);
     addPanel(tr("Outliner"), QStringLiteral("outliner"), m_outliner, Qt::LeftDockWidgetArea);
+    // Each row shows the icon its Create menu entry has: a hypercube looks like one.
+    m_outliner->model()->setIconProvider([](const doc::Node &node) {
+        switch (node.type()) {
+        case doc::NodeType::Shape4:
+            return node.shape().isImported() ? studioIcon(QStringLiteral("import"))
+                                             : studioIcon(fromStd(node.shape().generatorId));
+        case doc::NodeType::Camera4:
+            return studioIcon(QStringLiteral("camera4d"));
+        case doc::NodeType::Group:
+            return studioIcon(QStringLiteral("group-node"));
+        case doc::NodeType::Object3:
+            return studioIcon(QStringLiteral("object3d"));
+        }
+        return QIcon();
+    });
     // The visibility check box drawn as Maya's eye.
     m_outliner->view()->setStyleSheet(
         QStringLiteral("QTreeView::indicator { width: 18px; height: 18px; }"

@@ -259,6 +259,12 @@ void OutlinerModel::onCurrentFrameChanged() {
             subtreeDataChanged(node->id(), kVisibilityRoles);
 }
 
+void OutlinerModel::setIconProvider(IconProvider provider) {
+    m_iconProvider = std::move(provider);
+    beginResetModel(); // every row's icon may differ now
+    endResetModel();
+}
+
 bool OutlinerModel::isNodeVisible(NodeId id) const {
     return doc::isNodeVisible(m_scene, id);
 }
@@ -317,6 +323,9 @@ QVariant OutlinerModel::data(const QModelIndex &index, int role) const {
     case Qt::EditRole:
         return QString::fromStdString(node->name());
     case Qt::DecorationRole:
+        if (m_iconProvider)
+            if (const QIcon icon = m_iconProvider(*node); !icon.isNull())
+                return icon;
         return typeIcon(node->type());
     case Qt::ToolTipRole:
         return typeLabel(node->type());

@@ -6,11 +6,15 @@
 #include <fourveo/document/types.h>
 
 #include <QAbstractItemModel>
+#include <QIcon>
+
+#include <functional>
 
 #include <unordered_map>
 #include <vector>
 
 namespace fourveo::doc {
+class Node;
 class Scene;
 struct ChangeEvent;
 } // namespace fourveo::doc
@@ -42,6 +46,11 @@ public:
     bool setNodesVisible(const std::vector<doc::NodeId> &ids, bool visible);
     /// The node's own Visibility at the current frame (not its parents').
     bool isNodeVisible(doc::NodeId id) const;
+
+    /// The icon of a node's row: the studio gives each shape its Create menu icon. Without one
+    /// (or when it returns a null icon) a row shows its type's standard icon.
+    using IconProvider = std::function<QIcon(const doc::Node &node)>;
+    void setIconProvider(IconProvider provider);
 
     QModelIndex index(int row, int column, const QModelIndex &parent = {}) const override;
     QModelIndex parent(const QModelIndex &child) const override;
@@ -92,6 +101,7 @@ private:
     std::vector<doc::NodeId> decodeIds(const QMimeData *data) const;
 
     doc::Scene &m_scene;
+    IconProvider m_iconProvider;
     /// The tree as the views last saw it, the root (kNoNode) included. Events arrive after the
     /// scene has changed, so the rows to remove or move are found here, not in the scene.
     std::unordered_map<doc::NodeId, Item> m_items;

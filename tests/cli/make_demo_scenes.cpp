@@ -39,11 +39,14 @@ std::string node(int id, const std::string &name, const std::string &type, int p
            (attributes.empty() ? "" : R"(, "attributes": {)" + attributes + "}") + extra + "}";
 }
 
-/// `current`: the frame the scene opens at (the start when negative).
-std::string scene(double start, double end, const std::string &nodes, double current = -1) {
+/// `current`: the frame the scene opens at (the start when negative); `camera`: the id of the
+/// active 4D camera, 0 for none.
+std::string scene(double start, double end, const std::string &nodes, double current = -1,
+                  int camera = 0) {
     return R"({"format": "fourveo-scene", "version": 1, "time": {"start": )" + num(start) +
            R"(, "end": )" + num(end) + R"(, "fps": 24, "current": )" +
-           num(current < 0 ? start : current) + R"(}, "activeCamera": null, "nodes": [)" + nodes +
+           num(current < 0 ? start : current) + R"(}, "activeCamera": )" +
+           (camera ? std::to_string(camera) : std::string("null")) + R"(, "nodes": [)" + nodes +
            "]}";
 }
 
@@ -190,7 +193,11 @@ std::string shapeGallery() {
                           R"(", "parameters": {)" + e.parameters + "}}");
         ++id;
     }
-    return scene(1, 120, nodes);
+    // The projection views put the eye at view w = eyeDistance: at the default 2, a shape far
+    // off the centre stretches across its neighbours as it turns through w. Seen from 10, each
+    // projection stays in its own square of the grid (scenes_test.cpp checks they never meet).
+    nodes += ", " + node(id, "gallery_camera", "camera4", 0, R"("eyeDistance": 10)", "");
+    return scene(1, 120, nodes, -1, id);
 }
 
 } // namespace

@@ -1,11 +1,13 @@
 // Scenes through the plugins: RegistryShapeSource (the document's shapes from the registry's
 // generators) and the demo scenes of resources/scenes/ (canonical, and what the brief asks for).
 #include <fourveo/anim/curve.h>
+#include <fourveo/document/evaluate.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
 #include <fourveo/mesh/file_io.h>
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/session/registry_shape_source.h>
+#include <fourveo/viz/frame_geometry.h>
 
 #include <QProcess>
 #include <QTemporaryDir>
@@ -207,6 +209,8 @@ private slots:
         registry.loadDefault();
         std::vector<std::string> inGallery;
         for (const doc::Node *node : l.scene.nodes()) {
+            if (node->type() == doc::NodeType::Camera4)
+                continue; // the gallery's camera, which shows the shapes apart
             QVERIFY2(node->mesh4(), node->name().c_str());
             QVERIFY(node->curve(doc::Channel::Rxw));
             inGallery.push_back(node->shape().generatorId);
@@ -217,6 +221,47 @@ private slots:
                          inGallery.end(),
                      generator->id().c_str());
         QCOMPARE(inGallery.size(), registry.shapeGenerators().size());
+    }
+
+    void theShapeGallerysProjectionsStayApartAsTheyTurn() {
+        // In the Both and Projection views each shape must be seen on its own: the 3D boxes of
+        // their perspective projections (what those viewports draw) may not overlap, at any
+        // point of the turn in xw, seen from above (x and z) where the grid lays them out.
+        Loaded l(sceneDir() + "shape-gallery.fourveo");
+        QVERIFY2(l.ok, l.error.c_str());
+        viz::FrameGeometryOptions options;
+        options.mode = viz::GeometryMode::Projection;
+        for (double frame = 1; frame <= 120; frame += 7) {
+            const viz::FrameGeometry geometry =
+                viz::computeFrameGeometry(doc::evaluate(l.scene, frame), options);
+            struct Box {
+                std::string name;
+                double x0, x1, z0, z1;
+            };
+            std::vector<Box> boxes;
+            for (const viz::ObjectGeometry &object : geometry.objects) {
+                if (object.mesh.positions.empty())
+                    continue;
+                Box box{l.scene.node(object.id)->name(), 1e300, -1e300, 1e300, -1e300};
+                for (const Vec3 &p : object.mesh.positions) {
+                    box.x0 = std::min(box.x0, p.x());
+                    box.x1 = std::max(box.x1, p.x());
+                    box.z0 = std::min(box.z0, p.z());
+                    box.z1 = std::max(box.z1, p.z());
+                }
+                boxes.push_back(box);
+            }
+            QCOMPARE(boxes.size(), std::size_t(16));
+            for (std::size_t i = 0; i < boxes.size(); ++i)
+                for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+                    const Box &a = boxes[i], &b = boxes[j];
+                    const bool apart = a.x1 < b.x0 || b.x1 < a.x0 || a.z1 < b.z0 || b.z1 < a.z0;
+                    QVERIFY2(apart, qPrintable(QString("frame %1: %2 overlaps %3")
+                                                   .arg(frame)
+                                                   .arg(QString::fromStdString(a.name),
+                                                        QString::fromStdString(b.name))));
+                }
+        }
     }
 
     void hypergridIs27HypercubesInAGroupTurningInXyYwZw() {

@@ -623,12 +623,12 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+97"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+101"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+24"/>
         <source>Attribute Editor</source>
         <translation>Attribut-Editor</translation>
     </message>
@@ -674,12 +674,12 @@
     </message>
     <message>
         <location line="+83"/>
-        <location line="+278"/>
+        <location line="+279"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-270"/>
+        <location line="-271"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -720,18 +720,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+369"/>
+        <location line="+407"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-368"/>
-        <location line="+392"/>
+        <location line="-406"/>
+        <location line="+430"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-386"/>
+        <location line="-424"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -752,13 +752,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+321"/>
+        <location line="+359"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-323"/>
+        <location line="-361"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -793,7 +793,7 @@
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&amp;Create</source>
         <translation>&amp;Erstellen</translation>
     </message>
@@ -970,12 +970,7 @@
         <translation>&amp;Tastenkürzel</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Keyboard Shortcuts</source>
-        <translation>Tastenkürzel</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+13"/>
         <source>&amp;User Guide</source>
         <translation>Benutzer&amp;handbuch</translation>
     </message>
@@ -1005,7 +1000,17 @@
         <translation>&lt;b&gt;Fourveo %1&lt;/b&gt;&lt;p&gt;Ein Studio zum Animieren von Objekten in vier räumlichen Dimensionen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+23"/>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Viewport: %1</source>
+        <translation>Ansicht: %1</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>&amp;Clear Recent Files</source>
         <translation>Liste &amp;leeren</translation>
     </message>
@@ -1900,12 +1905,12 @@
         <translation>4D-Kamera</translation>
     </message>
     <message>
-        <location line="+233"/>
+        <location line="+239"/>
         <source>Cannot change the visibility: %1</source>
         <translation>Sichtbarkeit kann nicht geändert werden: %1</translation>
     </message>
     <message>
-        <location line="+75"/>
+        <location line="+78"/>
         <source>A node needs a name.</source>
         <translation>Ein Knoten braucht einen Namen.</translation>
     </message>
@@ -2197,6 +2202,34 @@
     </message>
 </context>
 <context>
+    <name>fourveo::ui::ShortcutsDialog</name>
+    <message>
+        <location filename="../libs/ui/src/shortcuts_dialog.cpp" line="+17"/>
+        <source>Keyboard Shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Keymap: %1 (Edit &gt; Preferences)</source>
+        <translation>Tastenbelegung: %1 (Bearbeiten &gt; Einstellungen)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Search actions and keys</source>
+        <translation>Aktionen und Tasten suchen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Action</source>
+        <translation>Aktion</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Keys</source>
+        <translation>Tasten</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::ui::TimeSlider</name>
     <message>
         <location filename="../libs/ui/src/timeline_time_slider.cpp" line="+40"/>
@@ -2382,52 +2415,356 @@
         <translation> · Markierungen aus</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>Keymap: %1</source>
-        <translation>Tastenbelegung: %1</translation>
+        <location line="+7"/>
+        <source>Camera</source>
+        <translation>Kamera</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>  Alt+LMB tumble, Alt+MMB track, Alt+RMB or wheel dolly
-  F frame selected, A frame all
-</source>
-        <translation>  Alt+LMT kreisen, Alt+MMT schwenken, Alt+RMT oder Mausrad zoomen
-  F Auswahl einpassen, A alles einpassen
-</translation>
+        <location line="+0"/>
+        <source>Selection</source>
+        <translation>Auswahl</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Tools</source>
+        <translation>Werkzeuge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>4D navigation</source>
+        <translation>4D-Navigation</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Display</source>
+        <translation>Anzeige</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>  MMB orbit, Shift+MMB pan, Ctrl+MMB or wheel zoom
-  Keypad . frame selected, Home frame all
-</source>
-        <translation>  MMT kreisen, Umschalt+MMT schwenken, Strg+MMT oder Mausrad zoomen
-  Ziffernblock . Auswahl einpassen, Pos1 alles einpassen
-</translation>
+        <source>Alt+LMB drag</source>
+        <translation>Alt+LMT ziehen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Tumble</source>
+        <translation>Drehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Alt+MMB drag</source>
+        <translation>Alt+MMT ziehen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Track</source>
+        <translation>Verschieben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Alt+RMB drag, wheel</source>
+        <translation>Alt+RMT ziehen, Mausrad</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Dolly</source>
+        <translation>Heranfahren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>F</source>
+        <translation>F</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+6"/>
+        <source>Frame the selection</source>
+        <translation>Auswahl einpassen</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+6"/>
+        <source>Frame all</source>
+        <translation>Alles einpassen</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>MMB drag</source>
+        <translation>MMT ziehen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Orbit</source>
+        <translation>Umkreisen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shift+MMB drag</source>
+        <translation>Umschalt+MMT ziehen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pan</source>
+        <translation>Schwenken</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ctrl+MMB drag, wheel</source>
+        <translation>Strg+MMT ziehen, Mausrad</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Zoom</source>
+        <translation>Zoomen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Keypad .</source>
+        <translation>Ziffernblock .</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Home</source>
+        <translation>Pos1</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Tools: Q select, W translate, E rotate, R scale; + / - handle size; Ctrl snaps a drag
-Select: click an object (its slice, projection or marker), Shift+click toggles,
-  click on empty space clears
-4D navigation (moves the scene&apos;s 4D camera; undoable, keyed with auto-key):
-  Shift+Alt+LMB drag: turn in xw (left/right) and yw (up/down)
-  Shift+Alt+RMB drag: turn in zw (left/right)
-  Shift+Alt+MMB drag: move the hyperplane along view w (up/down)
-  [ and ]: move the hyperplane by -0.1 / +0.1 along view w
-  J / L: turn xw -5 / +5 degrees;  I / K: yw;  U / O: zw
-Display: 1 slice, 2 projection, 3 both, 4 each shape&apos;s own mode;
-  P parallel / perspective projection; M markers on / off; G grid on / off</source>
-        <translation>Werkzeuge: Q auswählen, W verschieben, E drehen, R skalieren; + / - Griffgröße; Strg rastet beim Ziehen ein
-Auswahl: ein Objekt anklicken (seinen Schnitt, seine Projektion oder Markierung), Umschalt+Klick schaltet um,
-  ein Klick ins Leere hebt die Auswahl auf
-4D-Navigation (bewegt die 4D-Kamera der Szene; rückgängig zu machen, mit automatischem Schlüsseln geschlüsselt):
-  Umschalt+Alt+LMT ziehen: in xw (links/rechts) und yw (auf/ab) drehen
-  Umschalt+Alt+RMT ziehen: in zw (links/rechts) drehen
-  Umschalt+Alt+MMT ziehen: die Hyperebene entlang Ansicht-w bewegen (auf/ab)
-  [ und ]: die Hyperebene um -0,1 / +0,1 entlang Ansicht-w bewegen
-  J / L: xw um -5 / +5 Grad drehen;  I / K: yw;  U / O: zw
-Anzeige: 1 Schnitt, 2 Projektion, 3 beides, 4 eigener Modus jeder Form;
-  P Parallel- / Perspektivprojektion; M Markierungen ein / aus; G Raster ein / aus</translation>
+        <source>Click</source>
+        <translation>Klick</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Select an object (its slice, projection or marker)</source>
+        <translation>Ein Objekt auswählen (seinen Schnitt, seine Projektion oder Markierung)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shift+click</source>
+        <translation>Umschalt+Klick</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Add to or take from the selection</source>
+        <translation>Zur Auswahl hinzufügen oder aus ihr entfernen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Click on empty space</source>
+        <translation>Klick ins Leere</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Clear the selection</source>
+        <translation>Auswahl aufheben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Q</source>
+        <translation>Q</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Select tool</source>
+        <translation>Auswahlwerkzeug</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>W</source>
+        <translation>W</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Move tool</source>
+        <translation>Verschiebewerkzeug</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>E</source>
+        <translation>E</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Rotate tool</source>
+        <translation>Rotationswerkzeug</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>R</source>
+        <translation>R</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Scale tool</source>
+        <translation>Skalierwerkzeug</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>+ / -</source>
+        <translation>+ / -</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Larger / smaller handles</source>
+        <translation>Größere / kleinere Griffe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ctrl+drag</source>
+        <translation>Strg+ziehen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Snap a handle drag</source>
+        <translation>Griffziehen einrasten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shift+Alt+LMB drag</source>
+        <translation>Umschalt+Alt+LMT ziehen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Turn in xw (left/right), yw (up/down)</source>
+        <translation>In xw (links/rechts), yw (hoch/runter) drehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shift+Alt+RMB drag</source>
+        <translation>Umschalt+Alt+RMT ziehen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Turn in zw (left/right)</source>
+        <translation>In zw (links/rechts) drehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shift+Alt+MMB drag</source>
+        <translation>Umschalt+Alt+MMT ziehen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Move the hyperplane along view w</source>
+        <translation>Die Hyperebene entlang Ansicht-w verschieben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>[ / ]</source>
+        <translation>[ / ]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Move the hyperplane by -0.1 / +0.1 along view w</source>
+        <translation>Die Hyperebene um -0,1 / +0,1 entlang Ansicht-w verschieben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>J / L</source>
+        <translation>J / L</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Turn in xw by -5 / +5 degrees</source>
+        <translation>In xw um -5 / +5 Grad drehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>I / K</source>
+        <translation>I / K</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Turn in yw by -5 / +5 degrees</source>
+        <translation>In yw um -5 / +5 Grad drehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>U / O</source>
+        <translation>U / O</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Turn in zw by -5 / +5 degrees</source>
+        <translation>In zw um -5 / +5 Grad drehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>1</source>
+        <translation>1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Slice</source>
+        <translation>Schnitt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>2</source>
+        <translation>2</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Projection</source>
+        <translation>Projektion</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>3</source>
+        <translation>3</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Projection with slice</source>
+        <translation>Projektion mit Schnitt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>4</source>
+        <translation>4</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Each shape&apos;s own mode</source>
+        <translation>Modus jeder Form</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>P</source>
+        <translation>P</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Parallel / perspective projection</source>
+        <translation>Parallel- / Perspektivprojektion</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>M</source>
+        <translation>M</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Markers on / off</source>
+        <translation>Markierungen ein / aus</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>G</source>
+        <translation>G</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Grid on / off</source>
+        <translation>Raster ein / aus</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Keymap: %1</source>
+        <translation>Tastenbelegung: %1</translation>
     </message>
     <message>
         <location filename="../libs/viewport/src/navigation4d.cpp" line="+45"/>

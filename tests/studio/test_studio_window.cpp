@@ -23,6 +23,7 @@
 #include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences.h>
+#include <fourveo/ui/shortcuts_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
 
@@ -258,6 +259,31 @@ private slots:
         };
         QVERIFY(keyAt(m_window->findChild<ui::OutlinerPanel *>()->view(), 20));
         QVERIFY(keyAt(m_window->findChild<ui::GraphEditor *>()->canvas(), 30));
+    }
+
+    void keyboardShortcutsListsEveryBindingAndSearchNarrowsIt() {
+        // F1 with the focus in a viewport (a window of its own inside the main window).
+        m_window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+        QTest::keyClick(m_window->viewport(0)->renderWindow(), Qt::Key_F1);
+        auto *dialog = m_window->findChild<ui::ShortcutsDialog *>();
+        QVERIFY(dialog);
+        QVERIFY(dialog->isVisible());
+        const QStringList all = dialog->shownRows();
+        for (const char *row : {"Set Key: S", "Delete: Del", "Undo: Ctrl+Z", "Move tool: W",
+                                "Tumble: Alt+LMB drag", "[ / ]"})
+            QVERIFY2(all.join('\n').contains(row), row);
+        QTest::keyClicks(dialog->searchField(), "key");
+        const QStringList found = dialog->shownRows();
+        QVERIFY(found.size() < all.size());
+        QVERIFY(found.contains("Set Key: S"));
+        for (const QString &row : found)
+            QVERIFY2(row.contains("key", Qt::CaseInsensitive) || row.contains("Key"),
+                     qPrintable(row));
+        // F1 again brings the same list up, not a second one.
+        menuAction(*m_window, "Help", "Keyboard Shortcuts")->trigger();
+        QCOMPARE(m_window->findChildren<ui::ShortcutsDialog *>().size(), qsizetype(1));
+        dialog->close();
     }
 
     void eachShapeRowInTheOutlinerShowsItsCreateMenuIcon() {

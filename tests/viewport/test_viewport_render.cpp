@@ -554,7 +554,7 @@ void TestViewportRender::blenderMiddleDragsOrbitAndPanWhileAltLeftDragDoesNothin
     drag(f, Qt::MiddleButton, centre, centre + QPointF(0, 40), Qt::ShiftModifier);
     QVERIFY((f.view->camera().target - orbited.target).norm() > 0.1);
     QCOMPARE(f.view->camera().yawDegrees, orbited.yawDegrees);
-    QVERIFY(f.view->helpText().contains(QStringLiteral("MMB orbit")));
+    QVERIFY(f.view->helpText().contains(QStringLiteral("MMB drag: Orbit")));
 }
 
 void TestViewportRender::shiftAltDragsTurnTheViewAndMoveTheHyperplaneOneUndoStepPerDrag() {

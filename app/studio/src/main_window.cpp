@@ -23,9 +23,11 @@
 #include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences_dialog.h>
+#include <fourveo/ui/shortcuts_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
 #include <fourveo/viewport/viewport_pane.h>
+#include <fourveo/viz/navigation.h>
 
 #include <QAction>
 #include <QActionGroup>
@@ -380,6 +382,7 @@ void MainWindow::buildEditMenu() {
     QAction *preferences =
         edit->addAction(tr("&Preferences..."), this, &MainWindow::editPreferences);
     preferences->setShortcut(QKeySequence::Preferences);
+    preferences->setShortcutContext(Qt::ApplicationShortcut);
 }
 
 void MainWindow::buildCreateMenu() {
@@ -571,9 +574,18 @@ void MainWindow::buildWindowsMenu() {
 void MainWindow::buildHelpMenu() {
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     QAction *keys = help->addAction(tr("&Keyboard Shortcuts"), this, [this] {
-        QMessageBox::information(this, tr("Keyboard Shortcuts"), m_viewports[0]->helpText());
+        // One list, beside the window, to look a key up while working; F1 again brings it up.
+        if (!m_shortcutsDialog) {
+            m_shortcutsDialog = new ui::ShortcutsDialog(
+                fromStd(viz::keymap(m_viewports[0]->keymap()).name), shortcutEntries(), this);
+            m_shortcutsDialog->setAttribute(Qt::WA_DeleteOnClose);
+        }
+        m_shortcutsDialog->show();
+        m_shortcutsDialog->raise();
+        m_shortcutsDialog->activateWindow();
     });
     keys->setShortcut(QKeySequence::HelpContents);
+    keys->setShortcutContext(Qt::ApplicationShortcut); // from a viewport's window too
     help->addAction(tr("&User Guide"), this, [this] {
         // Installed beside the program (share/doc/fourveo), else the source tree's copy.
         QString guide = QDir(QCoreApplication::applicationDirPath())
@@ -589,6 +601,34 @@ void MainWindow::buildHelpMenu() {
                               "spatial dimensions.</p>")
                                .arg(QApplication::applicationVersion()));
     });
+}
+
+std::vector<ui::ShortcutEntry> MainWindow::shortcutEntries() const {
+    std::vector<ui::ShortcutEntry> entries;
+    auto plain = [](QString text) {
+        return text.remove(QLatin1Char('&')).remove(QStringLiteral("..."));
+    };
+    // Every menu entry with keys, under its menu's name (submenus under theirs).
+    std::function<void(const QMenu *)> addMenu = [&](const QMenu *menu) {
+        for (const QAction *action : menu->actions()) {
+            if (action->menu()) {
+                addMenu(action->menu());
+                continue;
+            }
+            QStringList keys;
+            for (const QKeySequence &k : action->shortcuts())
+                keys << k.toString(QKeySequence::NativeText);
+            if (!keys.isEmpty())
+                entries.push_back(
+                    {plain(menu->title()), plain(action->text()), keys.join(tr(", "))});
+        }
+    };
+    for (const QAction *top : menuBar()->actions())
+        if (top->menu())
+            addMenu(top->menu());
+    for (const viewport::Viewport::Binding &b : m_viewports.front()->bindings())
+        entries.push_back({tr("Viewport: %1").arg(b.group), b.action, b.keys});
+    return entries;
 }
 
 void MainWindow::resetLayout() {

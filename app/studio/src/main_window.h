@@ -3,6 +3,7 @@
 // and the menus. It owns no document state of its own: the scene, the selection and the
 // session (file, autosave) are given to it.
 #include <QMainWindow>
+#include <QPointer>
 
 #include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/viz/handles.h>
@@ -37,6 +38,8 @@ class ViewportPane;
 
 namespace fourveo::ui {
 class ChannelBox;
+struct ShortcutEntry;
+class ShortcutsDialog;
 class OutlinerPanel;
 class TimelinePanel;
 struct Preferences;
@@ -94,6 +97,8 @@ private:
     bool saveAs();
     void editPreferences();
     void showError(const QString &title, const QString &message);
+    /// What Help > Keyboard Shortcuts lists: every menu entry with keys, the viewports' bindings.
+    std::vector<ui::ShortcutEntry> shortcutEntries() const;
     /// Why the document refused an edit, in the status bar (the panels' editRefused comes here).
     void showRefusal(const QString &message);
     /// Clears the status bar's refusal once an edit succeeds (or is undone or redone).
@@ -103,6 +108,7 @@ private:
 
     doc::Scene &m_scene;
     QString m_refusal; ///< the refusal the status bar shows, until an edit goes through
+    QPointer<ui::ShortcutsDialog> m_shortcutsDialog; ///< Help > Keyboard Shortcuts, while open
     doc::SelectionModel &m_selection;
     session::DocumentSession &m_session;
     const sdk::PluginRegistry &m_plugins;

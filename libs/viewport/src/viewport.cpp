@@ -238,27 +238,59 @@ QString Viewport::headsUpText() const {
     return text;
 }
 
+std::vector<Viewport::Binding> Viewport::bindings() const {
+    const QString camera = tr("Camera"), select = tr("Selection"), tools = tr("Tools"),
+                  navigation = tr("4D navigation"), display = tr("Display");
+    std::vector<Binding> b;
+    if (d->keymapPreset == viz::KeymapPreset::Maya) {
+        b.push_back({camera, tr("Alt+LMB drag"), tr("Tumble")});
+        b.push_back({camera, tr("Alt+MMB drag"), tr("Track")});
+        b.push_back({camera, tr("Alt+RMB drag, wheel"), tr("Dolly")});
+        b.push_back({camera, tr("F"), tr("Frame the selection")});
+        b.push_back({camera, tr("A"), tr("Frame all")});
+    } else {
+        b.push_back({camera, tr("MMB drag"), tr("Orbit")});
+        b.push_back({camera, tr("Shift+MMB drag"), tr("Pan")});
+        b.push_back({camera, tr("Ctrl+MMB drag, wheel"), tr("Zoom")});
+        b.push_back({camera, tr("Keypad ."), tr("Frame the selection")});
+        b.push_back({camera, tr("Home"), tr("Frame all")});
+    }
+    b.push_back({select, tr("Click"), tr("Select an object (its slice, projection or marker)")});
+    b.push_back({select, tr("Shift+click"), tr("Add to or take from the selection")});
+    b.push_back({select, tr("Click on empty space"), tr("Clear the selection")});
+    b.push_back({tools, tr("Q"), tr("Select tool")});
+    b.push_back({tools, tr("W"), tr("Move tool")});
+    b.push_back({tools, tr("E"), tr("Rotate tool")});
+    b.push_back({tools, tr("R"), tr("Scale tool")});
+    b.push_back({tools, tr("+ / -"), tr("Larger / smaller handles")});
+    b.push_back({tools, tr("Ctrl+drag"), tr("Snap a handle drag")});
+    b.push_back(
+        {navigation, tr("Shift+Alt+LMB drag"), tr("Turn in xw (left/right), yw (up/down)")});
+    b.push_back({navigation, tr("Shift+Alt+RMB drag"), tr("Turn in zw (left/right)")});
+    b.push_back({navigation, tr("Shift+Alt+MMB drag"), tr("Move the hyperplane along view w")});
+    b.push_back({navigation, tr("[ / ]"), tr("Move the hyperplane by -0.1 / +0.1 along view w")});
+    b.push_back({navigation, tr("J / L"), tr("Turn in xw by -5 / +5 degrees")});
+    b.push_back({navigation, tr("I / K"), tr("Turn in yw by -5 / +5 degrees")});
+    b.push_back({navigation, tr("U / O"), tr("Turn in zw by -5 / +5 degrees")});
+    b.push_back({display, tr("1"), tr("Slice")});
+    b.push_back({display, tr("2"), tr("Projection")});
+    b.push_back({display, tr("3"), tr("Projection with slice")});
+    b.push_back({display, tr("4"), tr("Each shape's own mode")});
+    b.push_back({display, tr("P"), tr("Parallel / perspective projection")});
+    b.push_back({display, tr("M"), tr("Markers on / off")});
+    b.push_back({display, tr("G"), tr("Grid on / off")});
+    return b;
+}
+
 QString Viewport::helpText() const {
     const viz::Keymap &k = viz::keymap(d->keymapPreset);
-    QString text = tr("Keymap: %1").arg(QString::fromStdString(k.name)) + QLatin1Char('\n');
-    if (d->keymapPreset == viz::KeymapPreset::Maya)
-        text += tr("  Alt+LMB tumble, Alt+MMB track, Alt+RMB or wheel dolly\n"
-                   "  F frame selected, A frame all\n");
-    else
-        text += tr("  MMB orbit, Shift+MMB pan, Ctrl+MMB or wheel zoom\n"
-                   "  Keypad . frame selected, Home frame all\n");
-    text += tr("Tools: Q select, W translate, E rotate, R scale; + / - handle size; Ctrl snaps a "
-               "drag\n"
-               "Select: click an object (its slice, projection or marker), Shift+click toggles,\n"
-               "  click on empty space clears\n"
-               "4D navigation (moves the scene's 4D camera; undoable, keyed with auto-key):\n"
-               "  Shift+Alt+LMB drag: turn in xw (left/right) and yw (up/down)\n"
-               "  Shift+Alt+RMB drag: turn in zw (left/right)\n"
-               "  Shift+Alt+MMB drag: move the hyperplane along view w (up/down)\n"
-               "  [ and ]: move the hyperplane by -0.1 / +0.1 along view w\n"
-               "  J / L: turn xw -5 / +5 degrees;  I / K: yw;  U / O: zw\n"
-               "Display: 1 slice, 2 projection, 3 both, 4 each shape's own mode;\n"
-               "  P parallel / perspective projection; M markers on / off; G grid on / off");
+    QString text = tr("Keymap: %1").arg(QString::fromStdString(k.name));
+    QString group;
+    for (const Binding &b : bindings()) {
+        if (b.group != group)
+            text += QLatin1Char('\n') + (group = b.group) + QLatin1Char(':');
+        text += QStringLiteral("\n  ") + b.keys + QStringLiteral(": ") + b.action;
+    }
     return text;
 }
 

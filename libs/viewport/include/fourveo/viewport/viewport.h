@@ -17,6 +17,8 @@
 #include <QImage>
 #include <QWidget>
 
+#include <vector>
+
 #include <memory>
 #include <optional>
 
@@ -72,7 +74,16 @@ public:
 
     /// "frame 12 · slice · hyperplane w +0.00 · translate", as the heads-up line shows it.
     QString headsUpText() const;
-    /// The mouse and key bindings of the current keymap, 4D navigation and tools.
+    /// One mouse or key binding of the viewport: its group ("Camera", "Tools", ...), the keys
+    /// or mouse buttons, and what they do; all translated.
+    struct Binding {
+        QString group;
+        QString keys;
+        QString action;
+    };
+    /// The bindings of the current keymap: camera, selection, tools, 4D navigation, display.
+    std::vector<Binding> bindings() const;
+    /// The same as text, a line a binding (the viewer's help box).
     QString helpText() const;
 
     /// The Qt3D window (input goes to it; tests send events there).

@@ -10,6 +10,7 @@
 
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/node_commands.h>
+#include <fourveo/document/scene_file.h>
 #include <fourveo/document/selection_model.h>
 
 #include <fourveo/anim/curve.h>
@@ -19,8 +20,12 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QSignalSpy>
+#include <QStyle>
+#include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <fstream>
 
 #include <cmath>
 #include <vector>
@@ -127,6 +132,8 @@ bool near(double a, double b, double tolerance = 1e-9) {
 class TestGraphEditor : public QObject {
     Q_OBJECT
 private slots:
+    void theCurveListShowsWholeNames();
+    void openingAnotherSceneFramesItsRange();
     void viewMapsFramesAndValuesToPixelsAndBack();
     void zoomAboutAPointKeepsThatPointUnderIt();
     void panMovesTheGraphWithTheMouse();
@@ -697,6 +704,44 @@ void TestGraphEditor::aKeyDraggedOntoAnotherStopsAndSaysSoOnce() {
     QCOMPARE(f.steps(), 4);
     f.undo();
     QVERIFY(f.hasKey(Channel::Tx, 10.0));
+}
+
+void TestGraphEditor::theCurveListShowsWholeNames() {
+    Fixture f;
+    QVERIFY(f.scene.push(new doc::RenameNodeCommand(f.scene, f.a, "a_hypercube_with_a_long_name")));
+    f.push(new doc::SetKeysCommand(f.scene, {{f.a, Channel::Rxw, 1.0, 0.0}}));
+    auto *list = f.editor->findChild<QListWidget *>();
+    QVERIFY(list);
+    QApplication::processEvents();
+    for (int row = 0; row < list->count(); ++row) {
+        const QString text = list->item(row)->text();
+        const int needed = list->fontMetrics().horizontalAdvance(text) +
+                           list->style()->pixelMetric(QStyle::PM_IndicatorWidth);
+        QVERIFY2(needed < list->viewport()->width(),
+                 qPrintable(QString("%1 needs %2 px of %3")
+                                .arg(text)
+                                .arg(needed)
+                                .arg(list->viewport()->width())));
+    }
+}
+
+void TestGraphEditor::openingAnotherSceneFramesItsRange() {
+    Fixture f;
+    const std::string text =
+        R"({"format": "fourveo-scene", "version": 1, "time": {"start": 1, "end": 240, "fps": 24,)"
+        R"( "current": 1}, "activeCamera": null, "nodes": []})";
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("other.fourveo").toStdString();
+    {
+        std::ofstream file(path);
+        file << text;
+    }
+    std::string error;
+    QVERIFY2(doc::loadScene(f.scene, path, &error), error.c_str());
+    QCOMPARE(f.scene.nodeCount(), std::size_t(0));
+    const ui::GraphView &view = f.editor->view();
+    QVERIFY2(view.frameMin <= 1.0 && view.frameMax >= 240.0,
+             qPrintable(QString("%1 to %2").arg(view.frameMin).arg(view.frameMax)));
 }
 
 void TestGraphEditor::canvasKeysWinOverWindowShortcuts() {

@@ -18,6 +18,7 @@
 #include <QListWidget>
 #include <QMenu>
 #include <QSplitter>
+#include <QStyle>
 #include <QToolBar>
 #include <QToolButton>
 
@@ -110,17 +111,17 @@ GraphEditor::GraphEditor(doc::Scene &scene, doc::SelectionModel &selection, QWid
     leftLayout->addLayout(fields);
     leftLayout->addWidget(m_channelList, 1);
 
-    auto *splitter = new QSplitter(Qt::Horizontal, this);
-    splitter->addWidget(left);
-    splitter->addWidget(m_canvas);
-    splitter->setStretchFactor(0, 0);
-    splitter->setStretchFactor(1, 1);
-    splitter->setSizes({160, 600});
+    m_splitter = new QSplitter(Qt::Horizontal, this);
+    m_splitter->addWidget(left);
+    m_splitter->addWidget(m_canvas);
+    m_splitter->setStretchFactor(0, 0);
+    m_splitter->setStretchFactor(1, 1);
+    m_splitter->setSizes({160, 600});
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     layout->addWidget(toolBar);
-    layout->addWidget(splitter, 1);
+    layout->addWidget(m_splitter, 1);
 
     connect(&m_scene, &doc::Scene::changed, this, &GraphEditor::onSceneChanged);
     connect(&m_scene, &doc::Scene::currentFrameChanged, m_canvas,
@@ -294,6 +295,27 @@ void GraphEditor::updateLabels() {
             m_updatingList = false;
         }
     }
+    fitListToNames();
+}
+
+void GraphEditor::fitListToNames() {
+    if (!m_splitter)
+        return; // still being built
+    // "hypercube.Rotate XW" whole: a list too narrow for its longest name widens by what is
+    // missing (the check box beside the text counted), up to a third of the editor; the user may
+    // drag it wider still.
+    int widest = 0;
+    for (int row = 0; row < m_channelList->count(); ++row)
+        widest = std::max(widest, m_channelList->fontMetrics().horizontalAdvance(
+                                      m_channelList->item(row)->text()));
+    const int needed = widest + m_channelList->style()->pixelMetric(QStyle::PM_IndicatorWidth) + 12;
+    const int missing = needed - m_channelList->viewport()->width();
+    const QList<int> sizes = m_splitter->sizes();
+    const int total = sizes.value(0) + sizes.value(1);
+    if (missing <= 0 || total <= 0)
+        return;
+    const int left = std::min(sizes.value(0) + missing, std::max(sizes.value(0), total / 3));
+    m_splitter->setSizes({left, total - left});
 }
 
 void GraphEditor::onItemChanged(QListWidgetItem *item) {
@@ -328,6 +350,7 @@ void GraphEditor::onSceneChanged(const doc::ChangeEvent &event) {
     case Kind::SceneReset:
         m_hidden.clear(); // another document: its ids name other nodes
         rebuildChannels();
+        frameAll(); // and its range, not the last scene's view
         break;
     case Kind::NodeAdded:
     case Kind::NodeRemoved:
@@ -491,8 +514,14 @@ void GraphEditor::setNormalised(bool normalised) {
 }
 
 void GraphEditor::frameAll() {
-    if (const auto bounds = m_canvas->keyBounds(m_canvas->allShownKeys()))
+    if (const auto bounds = m_canvas->keyBounds(m_canvas->allShownKeys())) {
         m_canvas->view().frameRect(*bounds, kFrameMargin);
+    } else {
+        // No curves to fit: the playback range, as Maya's graph editor shows an empty one.
+        const doc::TimeSettings &t = m_scene.timeSettings();
+        m_canvas->view().frameRect(QRectF(QPointF(t.start, -1.0), QPointF(t.end, 1.0)),
+                                   kFrameMargin);
+    }
     m_canvas->update();
 }
 

@@ -24,6 +24,7 @@ class QAction;
 class QDoubleSpinBox;
 class QListWidget;
 class QListWidgetItem;
+class QSplitter;
 
 namespace fourveo::doc {
 class DragStep;
@@ -101,6 +102,7 @@ private:
     void buildActions();
     void rebuildChannels();
     void updateLabels();
+    void fitListToNames();
     void onSceneChanged(const doc::ChangeEvent &event);
     void onItemChanged(QListWidgetItem *item);
     void pruneSelection();
@@ -122,6 +124,7 @@ private:
     doc::Scene &m_scene;
     doc::SelectionModel &m_selection;
     QListWidget *m_channelList = nullptr;
+    QSplitter *m_splitter = nullptr; ///< the curve list and the graph
     GraphCanvas *m_canvas = nullptr;
     std::vector<doc::ChannelRef> m_channels;
     /// Unchecked channels, remembered while their node stays selected or comes back.

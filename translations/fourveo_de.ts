@@ -1502,12 +1502,12 @@
 <context>
     <name>fourveo::ui::GraphEditor</name>
     <message>
-        <location filename="../libs/ui/src/graph_editor.cpp" line="+53"/>
-        <source>Animated channels of the selection: uncheck to hide a curve</source>
-        <translation>Animierte Kanäle der Auswahl: Häkchen entfernen, um eine Kurve auszublenden</translation>
+        <location filename="../libs/ui/src/graph_editor.cpp" line="+54"/>
+        <source>Animated channels of the selection: select some to show only those, uncheck one to hide its curve</source>
+        <translation>Animierte Kanäle der Auswahl: einige auswählen, um nur diese zu zeigen, einen abwählen, um seine Kurve auszublenden</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+13"/>
         <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+571"/>
         <source>Tangents</source>
         <translation>Tangenten</translation>
@@ -1560,7 +1560,7 @@
         <translation>Wert</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+65"/>
         <source>Auto</source>
         <translation>Automatisch</translation>
     </message>
@@ -1652,23 +1652,23 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+338"/>
+        <location line="+374"/>
         <source>Break Tangents</source>
         <translation>Tangenten brechen</translation>
     </message>
     <message>
-        <location line="-337"/>
+        <location line="-373"/>
         <source>The selected keys&apos; in and out handles move on their own</source>
         <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel bewegen sich einzeln</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+335"/>
+        <location line="+371"/>
         <source>Unify Tangents</source>
         <translation>Tangenten vereinen</translation>
     </message>
     <message>
-        <location line="-333"/>
+        <location line="-369"/>
         <source>The selected keys&apos; in and out handles point one way and turn together</source>
         <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel zeigen in eine Richtung und drehen sich gemeinsam</translation>
     </message>
@@ -1733,7 +1733,7 @@
         <translation>Ausgewählte Schlüssel löschen (Delete)</translation>
     </message>
     <message>
-        <location line="+282"/>
+        <location line="+318"/>
         <source>The graph editor could not make that change: %1</source>
         <translation>Der Kurveneditor konnte diese Änderung nicht vornehmen: %1</translation>
     </message>

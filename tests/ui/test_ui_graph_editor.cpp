@@ -134,6 +134,7 @@ class TestGraphEditor : public QObject {
 private slots:
     void theCurveListShowsWholeNames();
     void openingAnotherSceneFramesItsRange();
+    void pickingCurvesInTheListShowsOnlyThose();
     void viewMapsFramesAndValuesToPixelsAndBack();
     void zoomAboutAPointKeepsThatPointUnderIt();
     void panMovesTheGraphWithTheMouse();
@@ -742,6 +743,24 @@ void TestGraphEditor::openingAnotherSceneFramesItsRange() {
     const ui::GraphView &view = f.editor->view();
     QVERIFY2(view.frameMin <= 1.0 && view.frameMax >= 240.0,
              qPrintable(QString("%1 to %2").arg(view.frameMin).arg(view.frameMax)));
+}
+
+void TestGraphEditor::pickingCurvesInTheListShowsOnlyThose() {
+    Fixture f;
+    auto *list = f.editor->findChild<QListWidget *>();
+    QCOMPARE(f.editor->shownCurves().size(), std::size_t(2)); // A.tx and A.ty
+    QListWidgetItem *ty = nullptr;
+    for (int row = 0; row < list->count(); ++row)
+        if (list->item(row)->text().endsWith("Translate Y"))
+            ty = list->item(row);
+    QVERIFY(ty);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(ty).center());
+    QCOMPARE(f.editor->shownCurves().size(), std::size_t(1));
+    QCOMPARE(f.editor->shownCurves().front().channel, Channel::Ty);
+    // Its keys are the ones the canvas offers: frames 5 and 15, not x's 1, 10 and 20.
+    QVERIFY(!f.editor->isShown({f.a, Channel::Tx}));
+    list->clearSelection(); // nothing picked: every checked curve again
+    QCOMPARE(f.editor->shownCurves().size(), std::size_t(2));
 }
 
 void TestGraphEditor::canvasKeysWinOverWindowShortcuts() {

@@ -51,7 +51,10 @@ GraphEditor::GraphEditor(doc::Scene &scene, doc::SelectionModel &selection, QWid
     , m_canvas(new GraphCanvas(*this)) {
     setObjectName(QStringLiteral("graphEditor"));
     m_channelList->setObjectName(QStringLiteral("graphChannels"));
-    m_channelList->setToolTip(tr("Animated channels of the selection: uncheck to hide a curve"));
+    m_channelList->setToolTip(tr("Animated channels of the selection: select some to show only "
+                                 "those, uncheck one to hide its curve"));
+    // Maya's isolate: the curves picked in the list are the ones the graph shows.
+    m_channelList->setSelectionMode(QAbstractItemView::ExtendedSelection);
     buildActions();
 
     auto *toolBar = new QToolBar(this);
@@ -131,6 +134,11 @@ GraphEditor::GraphEditor(doc::Scene &scene, doc::SelectionModel &selection, QWid
         frameAll();
     });
     connect(m_channelList, &QListWidget::itemChanged, this, &GraphEditor::onItemChanged);
+    connect(m_channelList, &QListWidget::itemSelectionChanged, this, [this] {
+        pruneSelection(); // keys of curves no longer shown are no longer picked
+        updateActions();
+        m_canvas->update();
+    });
     rebuildChannels();
     frameAll();
 }
@@ -332,16 +340,24 @@ void GraphEditor::onItemChanged(QListWidgetItem *item) {
     m_canvas->update();
 }
 
+std::vector<doc::ChannelRef> GraphEditor::isolatedCurves() const {
+    std::vector<doc::ChannelRef> picked;
+    for (const QListWidgetItem *item : m_channelList->selectedItems())
+        picked.push_back(refOf(item));
+    return picked;
+}
+
 std::vector<doc::ChannelRef> GraphEditor::shownCurves() const {
+    const std::vector<doc::ChannelRef> isolated = isolatedCurves();
     std::vector<doc::ChannelRef> shown;
     for (const doc::ChannelRef &ref : m_channels)
-        if (!contains(m_hidden, ref))
+        if (!contains(m_hidden, ref) && (isolated.empty() || contains(isolated, ref)))
             shown.push_back(ref);
     return shown;
 }
 
 bool GraphEditor::isShown(const doc::ChannelRef &channel) const {
-    return contains(m_channels, channel) && !contains(m_hidden, channel);
+    return contains(shownCurves(), channel);
 }
 
 void GraphEditor::onSceneChanged(const doc::ChangeEvent &event) {

@@ -59,7 +59,10 @@ public:
 
     /// The animated channels of the selected nodes, in list order.
     const std::vector<doc::ChannelRef> &channels() const { return m_channels; }
-    /// The listed channels whose box is checked.
+    /// The curves picked in the list (Maya's isolate): when any are, only they are shown.
+    std::vector<doc::ChannelRef> isolatedCurves() const;
+    /// The listed channels whose box is checked (and, while some are picked in the list, only
+    /// the picked ones): the curves the graph draws and edits.
     std::vector<doc::ChannelRef> shownCurves() const;
     bool isShown(const doc::ChannelRef &channel) const;
 

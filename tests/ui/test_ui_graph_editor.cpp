@@ -17,6 +17,7 @@
 
 #include <QAction>
 #include <QDoubleSpinBox>
+#include <QFontMetrics>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QSignalSpy>
@@ -135,6 +136,7 @@ private slots:
     void theCurveListShowsWholeNames();
     void openingAnotherSceneFramesItsRange();
     void pickingCurvesInTheListShowsOnlyThose();
+    void theGridsNumbersNeverLieOverOneAnother();
     void viewMapsFramesAndValuesToPixelsAndBack();
     void zoomAboutAPointKeepsThatPointUnderIt();
     void panMovesTheGraphWithTheMouse();
@@ -761,6 +763,34 @@ void TestGraphEditor::pickingCurvesInTheListShowsOnlyThose() {
     QVERIFY(!f.editor->isShown({f.a, Channel::Tx}));
     list->clearSelection(); // nothing picked: every checked curve again
     QCOMPARE(f.editor->shownCurves().size(), std::size_t(2));
+}
+
+void TestGraphEditor::theGridsNumbersNeverLieOverOneAnother() {
+    const QFontMetrics metrics(QApplication::font());
+    // The view of the demo's rotate curve ("400" at the top met the frame "0") and others:
+    // zoomed in and out, panned so that the grid lines fall anywhere near the corner.
+    int checked = 0;
+    for (const double valueMax : {1.0, 3.7, 42.0, 400.0, 1e5})
+        for (const double frameMin : {-2.0, -0.4, 0.0, 3.0, 997.0})
+            for (const double height : {120.0, 200.0, 480.0}) {
+                ui::GraphView view;
+                view.pixels = QRectF(0, 0, 1200, height);
+                view.frameMin = frameMin;
+                view.frameMax = frameMin + 127.0;
+                view.valueMin = -0.05 * valueMax;
+                view.valueMax = valueMax;
+                const auto labels = ui::axisLabels(view, metrics);
+                QVERIFY(!labels.empty());
+                for (std::size_t i = 0; i < labels.size(); ++i)
+                    for (std::size_t j = i + 1; j < labels.size(); ++j)
+                        QVERIFY2(!labels[i].rect.intersects(labels[j].rect),
+                                 qPrintable(QString("%1 and %2 (frames from %3, values to %4)")
+                                                .arg(labels[i].text, labels[j].text)
+                                                .arg(frameMin)
+                                                .arg(valueMax)));
+                ++checked;
+            }
+    QCOMPARE(checked, 75);
 }
 
 void TestGraphEditor::canvasKeysWinOverWindowShortcuts() {

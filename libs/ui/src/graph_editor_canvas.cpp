@@ -204,44 +204,22 @@ void GraphCanvas::paintEvent(QPaintEvent *) {
     }
 }
 
-namespace {
-/// The multiples of `step` inside [from, to], at most `limit` of them. Counted by index: far
-/// from 0, adding a tiny step to a large number would not move it.
-std::vector<double> gridLines(double from, double to, double step, int limit) {
-    std::vector<double> lines;
-    const double first = std::ceil(from / step);
-    if (!std::isfinite(first))
-        return lines;
-    for (int i = 0; i < limit; ++i) {
-        const double at = (first + i) * step;
-        if (at > to)
-            break;
-        lines.push_back(std::abs(at) < step * 1e-6 ? 0.0 : at);
-    }
-    return lines;
-}
-} // namespace
-
 void GraphCanvas::drawGrid(QPainter &painter) const {
     // At least 60 pixels between frame lines, 40 between value lines: about 30 lines at most
     // on a large screen, so 200 is only a guard.
-    const double frameStep = gridStep(m_view.framesPerPixel(), 60.0);
-    const double valueStep = gridStep(m_view.valuesPerPixel(), 40.0);
-    const QFontMetrics metrics(font());
-    for (const double f : gridLines(m_view.frameMin, m_view.frameMax, frameStep, 200)) {
+    for (const double f : gridLines(m_view.frameMin, m_view.frameMax, frameGridStep(m_view), 200)) {
         const double x = m_view.frameToPixel(f);
         painter.setPen(f == 0.0 ? kAxisLine : kGridLine);
         painter.drawLine(QPointF(x, 0.0), QPointF(x, height()));
-        painter.setPen(kGridText);
-        painter.drawText(QPointF(x + 3.0, metrics.ascent() + 2.0), QString::number(f, 'g', 6));
     }
-    for (const double v : gridLines(m_view.valueMin, m_view.valueMax, valueStep, 200)) {
+    for (const double v : gridLines(m_view.valueMin, m_view.valueMax, valueGridStep(m_view), 200)) {
         const double y = m_view.valueToPixel(v);
         painter.setPen(v == 0.0 ? kAxisLine : kGridLine);
         painter.drawLine(QPointF(0.0, y), QPointF(width(), y));
-        painter.setPen(kGridText);
-        painter.drawText(QPointF(3.0, y - 3.0), QString::number(v, 'g', 6));
     }
+    painter.setPen(kGridText);
+    for (const AxisLabel &label : axisLabels(m_view, QFontMetrics(font())))
+        painter.drawText(label.baseline, label.text);
 }
 
 void GraphCanvas::drawCurves(QPainter &painter) const {

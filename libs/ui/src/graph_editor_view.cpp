@@ -2,6 +2,8 @@
 
 #include <fourveo/anim/curve.h>
 
+#include <QFontMetrics>
+
 #include <algorithm>
 #include <cmath>
 
@@ -109,6 +111,53 @@ double gridStep(double unitsPerPixel, double minPixels) {
         if (m * power >= minUnits)
             return m * power;
     return 10.0 * power;
+}
+
+std::vector<double> gridLines(double from, double to, double step, int limit) {
+    // Counted by index: far from 0, adding a tiny step to a large number would not move it.
+    std::vector<double> lines;
+    const double first = std::ceil(from / step);
+    if (!std::isfinite(first))
+        return lines;
+    for (int i = 0; i < limit; ++i) {
+        const double at = (first + i) * step;
+        if (at > to)
+            break;
+        lines.push_back(std::abs(at) < step * 1e-6 ? 0.0 : at);
+    }
+    return lines;
+}
+
+double frameGridStep(const GraphView &view) {
+    return gridStep(view.framesPerPixel(), 60.0);
+}
+
+double valueGridStep(const GraphView &view) {
+    return gridStep(view.valuesPerPixel(), 40.0);
+}
+
+std::vector<AxisLabel> axisLabels(const GraphView &view, const QFontMetrics &metrics) {
+    // About 30 lines at most on a large screen, so 200 is only a guard.
+    std::vector<AxisLabel> labels;
+    const double band = metrics.height() + 4.0; // the frames' numbers live above this
+    for (const double f : gridLines(view.frameMin, view.frameMax, frameGridStep(view), 200)) {
+        const QString text = QString::number(f, 'g', 6);
+        const QPointF baseline(view.frameToPixel(f) + 3.0, metrics.ascent() + 2.0);
+        labels.push_back({text,
+                          QRectF(baseline.x(), baseline.y() - metrics.ascent(),
+                                 metrics.horizontalAdvance(text), metrics.height()),
+                          baseline});
+    }
+    for (const double v : gridLines(view.valueMin, view.valueMax, valueGridStep(view), 200)) {
+        const QString text = QString::number(v, 'g', 6);
+        const QPointF baseline(3.0, view.valueToPixel(v) - 3.0);
+        const QRectF rect(baseline.x(), baseline.y() - metrics.ascent(),
+                          metrics.horizontalAdvance(text), metrics.height());
+        if (rect.top() < band)
+            continue;
+        labels.push_back({text, rect, baseline});
+    }
+    return labels;
 }
 
 } // namespace fourveo::ui

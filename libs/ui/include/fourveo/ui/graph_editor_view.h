@@ -5,6 +5,11 @@
 // display that maps each curve's key value range to −1..1.
 #include <QPointF>
 #include <QRectF>
+#include <QString>
+
+#include <vector>
+
+class QFontMetrics;
 
 namespace fourveo::anim {
 class Curve;
@@ -65,5 +70,23 @@ struct GraphView {
 /// A round grid spacing (1, 2 or 5 times a power of ten) of at least `minPixels` pixels at
 /// `unitsPerPixel`.
 double gridStep(double unitsPerPixel, double minPixels);
+
+/// The multiples of `step` inside [from, to], at most `limit` of them.
+std::vector<double> gridLines(double from, double to, double step, int limit);
+
+/// The grid's frame steps (at least 60 pixels apart) and value steps (40) in `view`.
+double frameGridStep(const GraphView &view);
+double valueGridStep(const GraphView &view);
+
+/// A number of the graph's grid and the box its text takes, in widget pixels.
+struct AxisLabel {
+    QString text;
+    QRectF rect;
+    QPointF baseline; ///< where the text is drawn from
+};
+/// The grid's numbers: frames along the top, right of their lines; values down the left, above
+/// theirs. None lies over another: a value whose number would reach into the frames' band at
+/// the top is left out (the corner where "400" met "0").
+std::vector<AxisLabel> axisLabels(const GraphView &view, const QFontMetrics &metrics);
 
 } // namespace fourveo::ui

@@ -1,5 +1,6 @@
 #pragma once
 // Shared by the document tests: a ShapeSource over fourveo_shapes_core and small helpers.
+#include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/shape_source.h>
 
@@ -43,6 +44,13 @@ public:
 inline const TestShapeSource &shapeSource() {
     static const TestShapeSource source;
     return source;
+}
+
+/// A hypercube at the top level, added as one undo step; kNoNode when refused.
+inline NodeId addHypercube(Scene &scene, const std::string &name = "cube") {
+    auto *add =
+        new AddNodeCommand(scene, NodeType::Shape4, name, kNoNode, ShapeSpec{"hypercube", {}});
+    return scene.push(add) ? add->nodeId() : kNoNode;
 }
 
 inline bool near(const Mat5 &a, const Mat5 &b, double tolerance = 1e-9) {

@@ -22,11 +22,6 @@ using doc::Channel;
 class ChannelEditTest : public QObject {
     Q_OBJECT
 
-    doc::NodeId addCube(doc::Scene &scene) {
-        auto *add = new doc::AddNodeCommand(scene, doc::NodeType::Shape4, "cube", doc::kNoNode,
-                                            doc::ShapeSpec{"hypercube", {}});
-        return scene.push(add) ? add->nodeId() : doc::kNoNode;
-    }
     static doc::ShownValues values(std::vector<doc::ChannelValue> channels) {
         return {std::move(channels), {}, {}};
     }
@@ -35,7 +30,7 @@ private slots:
     void staticAndAnimatedChannelsOfOneNodeAreSetAndKeyedInOneStep() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         QVERIFY(scene.push(new doc::SetKeysCommand(scene, {{cube, Channel::Ty, 1.0, 0.0}})));
         scene.setCurrentFrame(4.0);
         QUndoStack *stack = scene.undoStack();
@@ -68,7 +63,7 @@ private slots:
     void undoNamesSayWhatChanged() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         QUndoStack *stack = scene.undoStack();
         QCOMPARE(stack->text(0), QStringLiteral("Add cube"));
         QVERIFY(doc::setShownValues(scene, values({{{cube, Channel::Tx}, 1.0}}), false));
@@ -78,7 +73,7 @@ private slots:
         QCOMPARE(stack->text(stack->index() - 1), QStringLiteral("Set Key on cube.rxw at 48"));
         QVERIFY(doc::setTransformKeys(scene, {cube}, 12));
         QCOMPARE(stack->text(stack->index() - 1), QStringLiteral("Set Key on cube at 12"));
-        const doc::NodeId other = addCube(scene);
+        const doc::NodeId other = doc::test::addHypercube(scene);
         QVERIFY(doc::setShownValues(
             scene, values({{{cube, Channel::Tz}, 2.0}, {{other, Channel::Tz}, 2.0}}), false));
         QCOMPARE(stack->text(stack->index() - 1), QStringLiteral("Set 2 nodes"));
@@ -87,7 +82,7 @@ private slots:
     void keysLandOnTheWholeFrameNearestTheCurrentOne() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         QVERIFY(
             scene.push(new doc::SetKeysCommand(scene, {{cube, Channel::Visibility, 1.0, 1.0}})));
         scene.setCurrentFrame(6.4);
@@ -104,7 +99,7 @@ private slots:
     void autoKeyKeysAStaticChannelAndWithoutItTheValueIsStatic() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         scene.setCurrentFrame(10.0);
         QVERIFY(doc::setShownValues(scene, values({{{cube, Channel::Tz}, 1.5}}), true));
         QVERIFY(scene.node(cube)->curve(Channel::Tz));
@@ -117,7 +112,7 @@ private slots:
     void aLockedChannelRefusesTheWholeEditAndNothingChanges() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         QVERIFY(scene.push(new doc::SetChannelLocksCommand(scene, {{cube, Channel::Ty}}, true)));
         QUndoStack *stack = scene.undoStack();
         const int steps = stack->count();
@@ -138,7 +133,7 @@ private slots:
     void aRotorTrackTurnsItsNodeSoTheAnglesAreRefusedAndTheOrientationIsKeyed() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         QVERIFY(scene.push(new doc::SetRotationModeCommand(scene, cube, doc::RotationMode::Rotor)));
         const doc::Node *node = scene.node(cube);
         // Rotor mode without a track: the angles still turn it, unless auto key starts a track.
@@ -166,7 +161,7 @@ private slots:
     void aDragIsOneStepThatMergesOnlyWhileItIsOnTop() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         QUndoStack *stack = scene.undoStack();
         const int steps = stack->count();
         auto move = [&](double x) {

@@ -18,17 +18,11 @@ using doc::Channel;
 class KeyingTest : public QObject {
     Q_OBJECT
 
-    doc::NodeId addCube(doc::Scene &scene) {
-        auto *add = new doc::AddNodeCommand(scene, doc::NodeType::Shape4, "cube", doc::kNoNode,
-                                            doc::ShapeSpec{"hypercube", {}});
-        return scene.push(add) ? add->nodeId() : doc::kNoNode;
-    }
-
 private slots:
     void setKeyKeysTheTransformAtItsCurrentValuesInOneStep() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         QVERIFY(scene.push(new doc::SetAttributeCommand(scene, cube, Channel::Tw, 0.75)));
         const int steps = scene.undoStack()->count();
         std::string error;
@@ -52,7 +46,7 @@ private slots:
     void setKeyLeavesLockedChannelsOutInsteadOfRefusing() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         QVERIFY(scene.push(new doc::SetChannelLocksCommand(
             scene, {{cube, Channel::Tx}, {cube, Channel::Rxw}}, true)));
         const int steps = scene.undoStack()->count();
@@ -74,7 +68,7 @@ private slots:
     void aRotorNodeIsKeyedOnItsTrackNotItsAngles() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         QVERIFY(scene.push(new doc::SetAttributeCommand(scene, cube, Channel::Rxw, 30)));
         QVERIFY(scene.push(new doc::SetRotationModeCommand(scene, cube, doc::RotationMode::Rotor)));
         const int steps = scene.undoStack()->count();
@@ -95,7 +89,7 @@ private slots:
     void deleteKeysRemovesTheKeysAtTheFrameOnly() {
         doc::Scene scene;
         scene.setShapeSource(&doc::test::shapeSource());
-        const doc::NodeId cube = addCube(scene);
+        const doc::NodeId cube = doc::test::addHypercube(scene);
         QVERIFY(doc::setTransformKeys(scene, {cube}, 1));
         QVERIFY(doc::setTransformKeys(scene, {cube}, 8));
         const int steps = scene.undoStack()->count();

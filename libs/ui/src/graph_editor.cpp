@@ -401,11 +401,12 @@ void GraphEditor::onSceneChanged(const doc::ChangeEvent &event) {
 void GraphEditor::setSelectedKeys(std::vector<doc::KeyRef> keys) {
     std::vector<doc::KeyRef> kept;
     std::vector<KeySlot> places;
+    const std::vector<doc::ChannelRef> shown = shownCurves(); // once, not once a key
     for (const doc::KeyRef &key : keys) {
         const doc::Node *node = m_scene.node(key.node);
         const anim::Curve *curve = node ? node->curve(key.channel) : nullptr;
         const auto index = curve ? curve->findKey(key.frame) : std::nullopt;
-        if (index && isShown({key.node, key.channel}) &&
+        if (index && contains(shown, {key.node, key.channel}) &&
             std::find(kept.begin(), kept.end(), key) == kept.end()) {
             kept.push_back(key);
             places.push_back({*index, curve->size()});

@@ -37,8 +37,9 @@ NodeEditActions::NodeEditActions(doc::Scene &scene, doc::SelectionModel &selecti
         a->setShortcutContext(Qt::WidgetShortcut); // shown in menus; a window makes them global
     connect(&m_selection, &doc::SelectionModel::selectionChanged, this,
             &NodeEditActions::updateEnabled);
+    // Not on every frame of playback: only Hide and Show depend on the frame (an animated
+    // visibility), and the outliner updates them when it opens its menu, their only place.
     connect(&m_scene, &doc::Scene::changed, this, &NodeEditActions::updateEnabled);
-    connect(&m_scene, &doc::Scene::currentFrameChanged, this, &NodeEditActions::updateEnabled);
     updateEnabled();
 }
 

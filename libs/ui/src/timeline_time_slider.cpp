@@ -112,11 +112,14 @@ void TimeSlider::mouseReleaseEvent(QMouseEvent *event) {
         m_scrubbing = false;
 }
 
-double TimeSlider::widestLabel(double first, double last) const {
+double TimeSlider::numberStep() const {
+    const doc::TimeSettings &t = m_scene.timeSettings();
+    const double widest = std::max(std::abs(std::ceil(t.start - kFrameEpsilon)),
+                                   std::abs(std::floor(t.end + kFrameEpsilon)));
     const QFontMetrics metrics = fontMetrics();
-    return metrics.horizontalAdvance(
-               locale().toString(qlonglong(std::max(std::abs(first), std::abs(last))))) +
-           metrics.horizontalAdvance(QStringLiteral("-00"));
+    const double room = metrics.horizontalAdvance(locale().toString(qlonglong(widest))) +
+                        metrics.horizontalAdvance(QStringLiteral("-00"));
+    return labelStep(pixelsPerFrame(), room);
 }
 
 std::vector<TimeSlider::FrameLabel> TimeSlider::frameLabels() const {
@@ -127,7 +130,7 @@ std::vector<TimeSlider::FrameLabel> TimeSlider::frameLabels() const {
     if (last < first)
         return labels;
     const QFontMetrics metrics = fontMetrics();
-    const double step = labelStep(pixelsPerFrame(), widestLabel(first, last));
+    const double step = numberStep();
     constexpr int kGap = 4; // the least room between two numbers
     for (double f = std::ceil(first / step) * step; f <= last; f += step) {
         const QString text = locale().toString(qlonglong(f));
@@ -160,7 +163,7 @@ void TimeSlider::paintEvent(QPaintEvent *) {
     const int bottom = height() - 1;
 
     // Ticks: every frame while they stay 3 pixels apart, numbers where they do not touch.
-    const double step = labelStep(ppf, widestLabel(first, last));
+    const double step = numberStep();
     const double minorStep = ppf >= 3.0 ? 1.0 : (step / 5.0 * ppf >= 3.0 ? step / 5.0 : step);
     painter.setPen(pal.color(QPalette::WindowText));
     if (last >= first) {

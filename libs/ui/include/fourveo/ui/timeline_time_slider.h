@@ -63,8 +63,8 @@ private:
     void onSceneChanged(const doc::ChangeEvent &event);
     void updateKeyFrames();
     void scrubTo(double x);
-    /// The width a frame number may take, with room around it.
-    double widestLabel(double first, double last) const;
+    /// Frames between numbered ticks: the smallest round step whose numbers do not touch.
+    double numberStep() const;
 
     doc::Scene &m_scene;
     doc::SelectionModel &m_selection;

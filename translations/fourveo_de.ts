@@ -14,7 +14,7 @@
         <translation>%1: %2 hat keinen Schlüssel bei %3</translation>
     </message>
     <message>
-        <location line="+89"/>
+        <location line="+105"/>
         <source>lock: no channels given</source>
         <translation>Sperren: Keine Kanäle angegeben</translation>
     </message>
@@ -40,12 +40,12 @@
     </message>
     <message>
         <location line="+6"/>
-        <location line="+72"/>
+        <location line="+82"/>
         <source>set key: %1 is not keyable</source>
         <translation>Schlüssel setzen: %1 kann nicht geschlüsselt werden</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-77"/>
         <location line="+28"/>
         <source>set key: the frame is not finite</source>
         <translation>Schlüssel setzen: Das Bild ist keine endliche Zahl</translation>
@@ -61,12 +61,12 @@
         <translation>Werte setzen: nichts zu setzen</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+45"/>
         <source>%1 does not turn %2: its rotor track does</source>
         <translation>%1 dreht %2 nicht: das tut seine Rotorspur</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+91"/>
         <source>delete keys: no keys given</source>
         <translation>Schlüssel löschen: Keine Schlüssel angegeben</translation>
     </message>
@@ -151,8 +151,8 @@
         <translation>Gewichtet: Keine Kurve an Knoten %1 %2</translation>
     </message>
     <message>
-        <location line="-250"/>
-        <location line="+269"/>
+        <location line="-268"/>
+        <location line="+287"/>
         <source>rotor key: no node with a 4D rotation %1</source>
         <translation>Rotorschlüssel: Kein Knoten %1 mit einer 4D-Drehung</translation>
     </message>
@@ -162,7 +162,8 @@
         <translation>Rotorschlüssel: Das Bild ist keine endliche Zahl</translation>
     </message>
     <message>
-        <location line="-265"/>
+        <location line="-282"/>
+        <location line="+17"/>
         <location line="+272"/>
         <source>rotor key: the rotor is not finite</source>
         <translation>Rotorschlüssel: Der Rotor enthält nicht endliche Werte</translation>
@@ -285,7 +286,7 @@
         <translation>Attribut setzen: Es wird ein Wert pro Ziel benötigt</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-454"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-484"/>
         <location filename="../libs/document/src/value_commands.cpp" line="+8"/>
         <source>set attribute: no %1</source>
         <translation>Attribut setzen: %1 existiert nicht</translation>
@@ -374,7 +375,7 @@
         <translation>%1: Keine 4D-Drehung</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+48"/>
         <source>%1 is locked</source>
         <translation>%1 ist gesperrt</translation>
     </message>
@@ -437,7 +438,7 @@
         <translation>Ausblenden</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-100"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-108"/>
         <source>Lock Channels</source>
         <translation>Kanäle sperren</translation>
     </message>
@@ -452,7 +453,7 @@
         <translation>Schlüssel setzen</translation>
     </message>
     <message>
-        <location line="-83"/>
+        <location line="-99"/>
         <source>%1 nodes</source>
         <translation>%1 Knoten</translation>
     </message>
@@ -467,7 +468,7 @@
         <translation>Rotationsschlüssel auf %1 bei %2 setzen</translation>
     </message>
     <message>
-        <location line="+216"/>
+        <location line="+270"/>
         <location filename="../libs/document/src/keying.cpp" line="+4"/>
         <source>Delete Keys</source>
         <translation>Schlüssel löschen</translation>
@@ -558,7 +559,7 @@
         <translation>Unterordnen</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/animation_commands.cpp" line="-568"/>
+        <location filename="../libs/document/src/animation_commands.cpp" line="-622"/>
         <location filename="../libs/document/src/value_commands.cpp" line="-169"/>
         <source>Set %1</source>
         <translation>%1 setzen</translation>
@@ -623,7 +624,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+101"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+104"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -643,7 +644,7 @@
         <translation>Rückgängig-Verlauf</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+7"/>
         <source>Graph Editor</source>
         <translation>Kurveneditor</translation>
     </message>
@@ -653,17 +654,17 @@
         <translation>Zeitleiste</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>&amp;Auto Key</source>
         <translation>&amp;Automatisch schlüsseln</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Drags key the channels they change at the current frame</source>
-        <translation>Beim Ziehen werden die geänderten Kanäle am aktuellen Bild geschlüsselt</translation>
+        <source>Edits key the animated channels they change at the current frame</source>
+        <translation>Änderungen setzen Keys auf die animierten Kanäle, die sie am aktuellen Frame ändern</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
@@ -1085,7 +1086,7 @@
 <context>
     <name>fourveo::ui::ChannelBox</name>
     <message>
-        <location filename="../libs/ui/src/channel_box.cpp" line="+271"/>
+        <location filename="../libs/ui/src/channel_box.cpp" line="+275"/>
         <source>Color</source>
         <translation>Farbe</translation>
     </message>
@@ -1123,7 +1124,7 @@
         </translation>
     </message>
     <message>
-        <location line="+175"/>
+        <location line="+181"/>
         <source>%1: &quot;%2&quot; is not a valid value</source>
         <translation>%1: „%2“ ist kein gültiger Wert</translation>
     </message>
@@ -1508,7 +1509,7 @@
     </message>
     <message>
         <location line="+13"/>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+571"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+549"/>
         <source>Tangents</source>
         <translation>Tangenten</translation>
     </message>
@@ -1652,23 +1653,23 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+374"/>
+        <location line="+375"/>
         <source>Break Tangents</source>
         <translation>Tangenten brechen</translation>
     </message>
     <message>
-        <location line="-373"/>
+        <location line="-374"/>
         <source>The selected keys&apos; in and out handles move on their own</source>
         <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel bewegen sich einzeln</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+371"/>
+        <location line="+372"/>
         <source>Unify Tangents</source>
         <translation>Tangenten vereinen</translation>
     </message>
     <message>
-        <location line="-369"/>
+        <location line="-370"/>
         <source>The selected keys&apos; in and out handles point one way and turn together</source>
         <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel zeigen in eine Richtung und drehen sich gemeinsam</translation>
     </message>
@@ -1733,12 +1734,12 @@
         <translation>Ausgewählte Schlüssel löschen (Delete)</translation>
     </message>
     <message>
-        <location line="+318"/>
+        <location line="+319"/>
         <source>The graph editor could not make that change: %1</source>
         <translation>Der Kurveneditor konnte diese Änderung nicht vornehmen: %1</translation>
     </message>
     <message>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-378"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-356"/>
         <source>Select animated nodes to see their curves here</source>
         <translation>Wählen Sie animierte Knoten aus, um hier ihre Kurven zu sehen</translation>
     </message>
@@ -1857,7 +1858,7 @@
         <translation>Auswahl aus-/ein&amp;blenden</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+65"/>
         <source>Cannot delete: %1</source>
         <translation>Löschen nicht möglich: %1</translation>
     </message>
@@ -2782,7 +2783,7 @@
         <translation>%1 drehen (%2)</translation>
     </message>
     <message>
-        <location filename="../libs/viewport/src/viewport_input.cpp" line="+293"/>
+        <location filename="../libs/viewport/src/viewport_input.cpp" line="+294"/>
         <source>Move %1</source>
         <translation>%1 verschieben</translation>
     </message>

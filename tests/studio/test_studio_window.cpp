@@ -38,10 +38,12 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QTreeWidget>
@@ -195,6 +197,87 @@ private slots:
         m_scene->undoStack()->undo();
         QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tw));
         QCOMPARE(m_scene->currentFrame(), 10.0); // the frame is no undo step
+    }
+
+    void everyTransformChannelOfAHypercubeShowsWholeAt1440x900() {
+        m_window->resize(1440, 900);
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        QCoreApplication::processEvents();
+        auto *box = m_window->findChild<ui::ChannelBox *>();
+        QVERIFY(box->isVisible());
+        auto *table = box->findChild<QTableWidget *>("channels");
+        QCOMPARE(table->verticalScrollBar()->value(), 0);
+        for (int i = doc::channelIndex(doc::Channel::Tx); i <= doc::channelIndex(doc::Channel::Hzw);
+             ++i) {
+            const auto name = doc::channelInfo(doc::channelAt(i)).name;
+            auto *field =
+                box->findChild<QLineEdit *>(QString::fromLatin1(name.data(), name.size()));
+            QVERIFY2(field, name.data());
+            // Shown whole: no scrolling needed to reach it.
+            QVERIFY2(field->isVisible(), name.data());
+            QCOMPARE(field->visibleRegion().boundingRect(), field->rect());
+        }
+    }
+
+    void keysAppearOnlyBySOrWithAutoKeyOnChannelsThatHaveCurves() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        const doc::NodeId cube = m_scene->nodes().front()->id();
+        QVERIFY(
+            m_scene->push(new doc::SetKeysCommand(*m_scene, {{cube, doc::Channel::Rxw, 1, 0}})));
+        auto *box = m_window->findChild<ui::ChannelBox *>();
+        auto *timeline = m_window->findChild<ui::TimelinePanel *>();
+        QDoubleSpinBox *frame = timeline->currentFrameField();
+        auto type = [](QLineEdit *field, const char *text) {
+            field->setFocus();
+            field->selectAll();
+            QTest::keyClicks(field, text);
+            QTest::keyClick(field, Qt::Key_Return);
+        };
+        auto goTo = [&](const char *at) { type(frame->findChild<QLineEdit *>(), at); };
+        m_window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+        goTo("48");
+        QCOMPARE(m_scene->currentFrame(), 48.0);
+        const doc::Node *node = m_scene->node(cube);
+        auto *rxw = box->findChild<QLineEdit *>("rxw");
+        auto *tx = box->findChild<QLineEdit *>("tx");
+
+        // Auto Key off: the animated channel changes, unkeyed and tinted; the other is static.
+        QAction *autoKey = menuAction(*m_window, "Animate", "Auto Key");
+        QVERIFY(autoKey && !autoKey->isChecked());
+        type(rxw, "90");
+        type(tx, "1");
+        QCOMPARE(node->curve(doc::Channel::Rxw)->size(), std::size_t(1));
+        QVERIFY(!node->curve(doc::Channel::Tx));
+        QCOMPARE(node->valueAt(doc::Channel::Rxw, 48), 90.0);
+        QVERIFY(doc::isUnkeyed(*m_scene, *node, doc::Channel::Rxw));
+        QCOMPARE(m_scene->undoStack()->undoText(),
+                 QStringLiteral("Set %1.tx").arg(QString::fromStdString(node->name())));
+        // S keys what the channels show.
+        QTest::keyClick(rxw, Qt::Key_S);
+        QCOMPARE(node->curve(doc::Channel::Rxw)->size(), std::size_t(2));
+        QCOMPARE(node->curve(doc::Channel::Rxw)->key(1).value, 90.0);
+        QVERIFY(!doc::isUnkeyed(*m_scene, *node, doc::Channel::Rxw));
+        m_scene->undoStack()->undo(); // the S: unkeyed again
+        QVERIFY(doc::isUnkeyed(*m_scene, *node, doc::Channel::Rxw));
+        // Another frame: the channel returns to its curve.
+        goTo("30");
+        QCOMPARE(node->valueAt(doc::Channel::Rxw, 30), 0.0);
+        QCOMPARE(rxw->text(), QStringLiteral("0"));
+
+        // Auto Key on: only channels with curves are keyed (Maya's default), no new curve.
+        autoKey->trigger();
+        QVERIFY(autoKey->isChecked());
+        const int steps = m_scene->undoStack()->index();
+        type(rxw, "45");
+        QCOMPARE(node->curve(doc::Channel::Rxw)->size(), std::size_t(2));
+        QCOMPARE(node->valueAt(doc::Channel::Rxw, 30), 45.0);
+        QVERIFY(node->curve(doc::Channel::Rxw)->findKey(30).has_value());
+        type(tx, "2"); // S was undone: tx has no curve
+        QVERIFY(!node->curve(doc::Channel::Tx));
+        QCOMPARE(node->value(doc::Channel::Tx), 2.0);
+        QCOMPARE(m_scene->undoStack()->index(), steps + 2);
+        autoKey->trigger();
     }
 
     void sKeysWithTheFocusInAnAttributeFieldAndNoLetterLandsInIt() {
@@ -380,8 +463,9 @@ private slots:
         setKey->trigger();
         tw->selectAll();
         QTest::keyClicks(tw, "1.5");
-        QTest::keyClick(tw, Qt::Key_Return); // keyed channel: a key at frame 10
+        QTest::keyClick(tw, Qt::Key_Return); // keyed channel, auto key off: changed, not keyed
         QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 10), 1.5);
+        setKey->trigger(); // S keys it at frame 10
         QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 1), 0.5);
         // Move the frame-10 key to frame 20 in the graph editor: shown alone, framed, dragged.
         auto *graph = m_window->findChild<ui::GraphEditor *>();
@@ -408,7 +492,10 @@ private slots:
         const auto undo = [this] { m_scene->undoStack()->undo(); };
         undo(); // the key move
         QVERIFY(m_scene->node(cube)->curve(doc::Channel::Tw)->findKey(10));
-        undo(); // the typed key at frame 10
+        undo(); // S on the typed value
+        QCOMPARE(m_scene->node(cube)->curve(doc::Channel::Tw)->key(1).value, 0.5);
+        QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 10), 1.5); // unkeyed again
+        undo(); // the typed value
         QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 10), 0.5);
         undo(); // S at frame 10
         QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tw)->findKey(10));

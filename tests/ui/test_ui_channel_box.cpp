@@ -234,10 +234,11 @@ private slots:
         QCOMPARE(s.edit(Channel::Tw)->text(), QString("1.5"));
     }
 
-    void typingIntoAnAnimatedChannelKeysItAtTheCurrentFrame() {
+    void withAutoKeyTypingIntoAnAnimatedChannelKeysItAtTheCurrentFrame() {
         Studio s;
         const NodeId cube = s.cube();
         s.show({cube});
+        s.box->setAutoKey(true);
         s.key(cube, Channel::Tx, 1, 0);
         s.scene.setCurrentFrame(10);
         const int before = s.steps();
@@ -251,10 +252,43 @@ private slots:
         QCOMPARE(s.node(cube).valueAt(Channel::Tx, 10), 3.0);
         QCOMPARE(s.node(cube).value(Channel::Tx), 0.0); // the static value is not the target
         QCOMPARE(s.tint(Channel::Tx), ui::ChannelBox::keyOnFrameColor());
+        // A channel without keys takes the value, unkeyed (Maya's auto key).
+        Studio::type(s.edit(Channel::Ty), "2");
+        QVERIFY(!s.node(cube).curve(Channel::Ty));
+        QCOMPARE(s.node(cube).value(Channel::Ty), 2.0);
+        QVERIFY(!s.tinted(Channel::Ty));
+        s.undo();
         s.undo();
         QCOMPARE(s.node(cube).curve(Channel::Tx)->size(), std::size_t(1));
         QCOMPARE(s.node(cube).valueAt(Channel::Tx, 10), 0.0);
         QCOMPARE(s.edit(Channel::Tx)->text(), QString("0"));
+        QCOMPARE(s.tint(Channel::Tx), ui::ChannelBox::keyedColor());
+    }
+
+    void withoutAutoKeyATypedAnimatedChannelShowsChangedNotKeyedUntilTheFrameChanges() {
+        Studio s;
+        const NodeId cube = s.cube();
+        s.show({cube});
+        s.key(cube, Channel::Tx, 1, 0);
+        s.scene.setCurrentFrame(10);
+        const int before = s.steps();
+        Studio::type(s.edit(Channel::Tx), "3");
+        QCOMPARE(s.steps(), before + 1);
+        QCOMPARE(s.node(cube).curve(Channel::Tx)->size(), std::size_t(1)); // no key
+        QCOMPARE(s.node(cube).valueAt(Channel::Tx, 10), 3.0);
+        QCOMPARE(s.edit(Channel::Tx)->text(), QString("3"));
+        QCOMPARE(s.tint(Channel::Tx), ui::ChannelBox::unkeyedColor());
+        // Set Key on the channel keys the value shown.
+        s.selectChannels({Channel::Tx});
+        s.action("setKeyAction")->trigger();
+        QCOMPARE(s.node(cube).curve(Channel::Tx)->size(), std::size_t(2));
+        QCOMPARE(s.node(cube).curve(Channel::Tx)->key(1).value, 3.0);
+        QCOMPARE(s.tint(Channel::Tx), ui::ChannelBox::keyOnFrameColor());
+        // Unkeyed again, then another frame: back to the curve and its tint.
+        Studio::type(s.edit(Channel::Tx), "5");
+        QCOMPARE(s.tint(Channel::Tx), ui::ChannelBox::unkeyedColor());
+        s.scene.setCurrentFrame(11);
+        QCOMPARE(s.edit(Channel::Tx)->text(), QString("3"));
         QCOMPARE(s.tint(Channel::Tx), ui::ChannelBox::keyedColor());
     }
 
@@ -354,10 +388,11 @@ private slots:
         QVERIFY(qAbs(s.node(cube).value(Channel::Tx) - 2.0) < 1e-12);
     }
 
-    void dragOnAnAnimatedChannelKeysTheCurrentFrameInOneStep() {
+    void withAutoKeyADragOnAnAnimatedChannelKeysTheCurrentFrameInOneStep() {
         Studio s;
         const NodeId cube = s.cube();
         s.show({cube});
+        s.box->setAutoKey(true);
         s.key(cube, Channel::Tz, 1, 0.5);
         s.scene.setCurrentFrame(12);
         const int before = s.steps();
@@ -369,6 +404,20 @@ private slots:
         QVERIFY(qAbs(tz->key(1).value - 1.5) < 1e-12);
         s.undo();
         QCOMPARE(s.node(cube).curve(Channel::Tz)->size(), std::size_t(1));
+    }
+
+    void withoutAutoKeyADragOnAnAnimatedChannelSetsNoKey() {
+        Studio s;
+        const NodeId cube = s.cube();
+        s.show({cube});
+        s.key(cube, Channel::Tz, 1, 0.5);
+        s.scene.setCurrentFrame(12);
+        const int before = s.steps();
+        s.drag(Channel::Tz, 100);
+        QCOMPARE(s.steps(), before + 1);
+        QCOMPARE(s.node(cube).curve(Channel::Tz)->size(), std::size_t(1));
+        QVERIFY(qAbs(s.node(cube).valueAt(Channel::Tz, 12) - 1.5) < 1e-12);
+        QCOMPARE(s.tint(Channel::Tz), ui::ChannelBox::unkeyedColor());
     }
 
     void setKeyFromTheMenuKeysTheSelectedChannelsAtTheirCurrentValues() {
@@ -558,7 +607,9 @@ private slots:
         QCOMPARE(s.node(c).value(Channel::Tw), 0.0);
         s.selection.setCurrent(b);
 
-        // One node animates the channel, the other does not: still one step.
+        // One node animates the channel, the other does not: still one step (auto key on keys
+        // the animated one).
+        s.box->setAutoKey(true);
         s.key(a, Channel::Tz, 1, 0);
         s.scene.setCurrentFrame(5);
         const int before = s.steps();

@@ -162,7 +162,8 @@ private slots:
     void frameAllRightAfterAnEditFramesTheSceneAsItIsNow();
     void dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep();
     void ctrlDragOnXHandleSnapsTranslateXToQuarterUnits();
-    void scaleDragWithAutoKeyKeysScaleXAtTheCurrentFrameInOneUndoStep();
+    void scaleDragWithAutoKeyKeysTheAnimatedScaleXAtTheCurrentFrameInOneUndoStep();
+    void moveDragWithoutAutoKeySetsNoKeyAndTheNextFrameShowsTheCurveAgain();
     void editMovingTheShapeOffTheHyperplaneEmptiesTheCentreAndUndoBringsItBack();
     void shiftingTheHyperplaneCreatesACameraAndPressesOfOneKeyInARowAreOneUndoStep();
     void objectsDrawnInOneBatchKeepTheirColoursAndOnlySelectedOnesAreHighlighted();
@@ -325,8 +326,10 @@ void TestViewportRender::ctrlDragOnXHandleSnapsTranslateXToQuarterUnits() {
     QCOMPARE(f.scene->undoStack()->count(), 1);
 }
 
-void TestViewportRender::scaleDragWithAutoKeyKeysScaleXAtTheCurrentFrameInOneUndoStep() {
+void TestViewportRender::scaleDragWithAutoKeyKeysTheAnimatedScaleXAtTheCurrentFrameInOneUndoStep() {
     Fixture f(kTealCube);
+    QVERIFY(f.scene->push(new doc::SetKeysCommand(*f.scene, {{1, doc::Channel::Sx, 1.0, 1.0}})));
+    f.scene->undoStack()->clear();
     f.scene->setCurrentFrame(5);
     f.view->setAutoKey(true);
     const viz::HandleSet &handles = handlesOfNode1(f, viz::Tool::Scale);
@@ -335,21 +338,48 @@ void TestViewportRender::scaleDragWithAutoKeyKeysScaleXAtTheCurrentFrameInOneUnd
     const auto from = f.view->toWindow(handles.origin + 0.7 * handles.size * x.direction);
     const auto to = f.view->toWindow(handles.origin + 1.4 * handles.size * x.direction);
     QVERIFY(from && to);
-    QVERIFY(!f.scene->node(1)->curve(doc::Channel::Sx));
     dragHandle(f, *from, *to, Qt::NoModifier);
     const doc::Node *cube = f.scene->node(1);
     const anim::Curve *sx = cube->curve(doc::Channel::Sx);
     QVERIFY(sx);
-    QCOMPARE(sx->size(), std::size_t(1));
-    QCOMPARE(sx->key(0).frame, 5.0);
-    QVERIFY2(sx->key(0).value > 1.2, qPrintable(QString::number(sx->key(0).value)));
-    // Only scale x changes, and only scale x is keyed.
+    QCOMPARE(sx->size(), std::size_t(2));
+    QCOMPARE(sx->key(1).frame, 5.0);
+    QVERIFY2(sx->key(1).value > 1.2, qPrintable(QString::number(sx->key(1).value)));
+    // Only scale x changes, and only scale x, which had keys, is keyed.
     QVERIFY(!cube->curve(doc::Channel::Sy) && !cube->curve(doc::Channel::Tx));
     QCOMPARE(cube->valueAt(doc::Channel::Sy, 5), 1.0);
     QCOMPARE(f.scene->undoStack()->count(), 1);
     f.scene->undoStack()->undo();
-    QVERIFY(!f.scene->node(1)->curve(doc::Channel::Sx));
+    QCOMPARE(f.scene->node(1)->curve(doc::Channel::Sx)->size(), std::size_t(1));
     QCOMPARE(f.scene->node(1)->valueAt(doc::Channel::Sx, 5), 1.0);
+}
+
+void TestViewportRender::moveDragWithoutAutoKeySetsNoKeyAndTheNextFrameShowsTheCurveAgain() {
+    Fixture f(kTealCube);
+    QVERIFY(f.scene->push(new doc::SetKeysCommand(
+        *f.scene, {{1, doc::Channel::Tx, 1.0, 0.0}, {1, doc::Channel::Tw, 1.0, 0.0}})));
+    f.scene->undoStack()->clear();
+    f.scene->setCurrentFrame(5);
+    const viz::HandleSet &handles = handlesOfNode1(f, viz::Tool::Translate);
+    QVERIFY(handles.valid);
+    const viz::AxisHandle &x = handles.axes[0];
+    const double grab = 0.7 * handles.size;
+    const auto from = f.view->toWindow(handles.origin + grab * x.direction);
+    const auto to = f.view->toWindow(handles.origin + (grab + 1.0) * x.direction);
+    QVERIFY(from && to);
+    dragHandle(f, *from, *to, Qt::NoModifier);
+    const doc::Node *cube = f.scene->node(1);
+    QCOMPARE(f.scene->undoStack()->count(), 1);
+    // No key anywhere: the curves keep their one key, the cube shows the move at frame 5.
+    QCOMPARE(cube->curve(doc::Channel::Tx)->size(), std::size_t(1));
+    QCOMPARE(cube->curve(doc::Channel::Tw)->size(), std::size_t(1));
+    QVERIFY(!cube->curve(doc::Channel::Ty));
+    QVERIFY2(std::abs(cube->valueAt(doc::Channel::Tx, 5) - 1.0) < 0.05,
+             qPrintable(QString::number(cube->valueAt(doc::Channel::Tx, 5))));
+    QVERIFY(doc::isUnkeyed(*f.scene, *cube, doc::Channel::Tx));
+    QVERIFY(!doc::isUnkeyed(*f.scene, *cube, doc::Channel::Tw));
+    f.scene->setCurrentFrame(6);
+    QCOMPARE(cube->valueAt(doc::Channel::Tx, 6), 0.0);
 }
 
 void TestViewportRender::dragAlongTheXyCircleTurnsRxyOnlyInOneUndoStep() {
@@ -617,6 +647,7 @@ double offPlane(const Mat4 &m, int a, int b) {
 void TestViewportRender::rotateDragOfARotorNodeKeysItsOrientationInTheDraggedPlaneInOneUndoStep() {
     Fixture f(kTealCube);
     makeRotorNode(f, 1);
+    f.view->setAutoKey(true); // the track has a key: auto key keys it
     // As for Euler channels: about 19.6 degrees in xy.
     QVERIFY(dragXyCircleOfNode1From45To65Degrees(f));
     const anim::RotorTrack *track = f.scene->node(1)->rotorTrack();
@@ -639,6 +670,7 @@ void TestViewportRender::turningTheViewOfARotorCameraKeysItsTrack() {
     const doc::NodeId camera = f.scene->activeCamera();
     QVERIFY(camera != doc::kNoNode);
     makeRotorNode(f, camera);
+    f.view->setAutoKey(true);
     // L turns the view 5 degrees in xw: the camera's orientation turns by 5 degrees in xw.
     QTest::keyClick(f.window(), Qt::Key_L);
     const Mat4 m = f.scene->node(camera)->rotorTrack()->evaluate(1).toMatrix();

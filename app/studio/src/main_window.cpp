@@ -68,6 +68,9 @@ namespace {
 
 const char *const kGeometryKey = "studio/geometry";
 const char *const kStateKey = "studio/windowState";
+// The dock layout's version: a layout saved by a build with another default is not restored
+// (1: the attribute editor runs down to the timeline, the undo history a tab behind it).
+constexpr int kLayoutVersion = 1;
 
 QString fromStd(const std::string &s) {
     return QString::fromStdString(s);
@@ -122,12 +125,17 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     connect(m_outliner, &ui::OutlinerPanel::editRefused, this, &MainWindow::showRefusal);
     m_channels = new ui::ChannelBox(m_scene, m_selection);
     m_channels->setPluginRegistry(&m_plugins);
-    addPanel(tr("Attribute Editor"), QStringLiteral("attributeEditor"), m_channels,
-             Qt::RightDockWidgetArea);
+    QDockWidget *channelsDock = addPanel(tr("Attribute Editor"), QStringLiteral("attributeEditor"),
+                                         m_channels, Qt::RightDockWidgetArea);
     connect(m_channels, &ui::ChannelBox::editRefused, this, &MainWindow::showRefusal);
     auto *history = new QUndoView(m_scene.undoStack());
     history->setEmptyLabel(tr("<opened>"));
-    addPanel(tr("Undo History"), QStringLiteral("undoHistory"), history, Qt::RightDockWidgetArea);
+    QDockWidget *historyDock = addPanel(tr("Undo History"), QStringLiteral("undoHistory"), history,
+                                        Qt::RightDockWidgetArea);
+    // A tab behind the attribute editor, as Maya's Attribute Editor and Tool Settings sit behind
+    // its channel box: the channels get the whole column.
+    tabifyDockWidget(channelsDock, historyDock);
+    channelsDock->raise();
     auto *graph = new ui::GraphEditor(m_scene, m_selection);
     QDockWidget *graphDock = addPanel(tr("Graph Editor"), QStringLiteral("graphEditor"), graph,
                                       Qt::BottomDockWidgetArea);
@@ -135,19 +143,23 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     m_timeline = new ui::TimelinePanel(m_scene, m_selection);
     QDockWidget *timelineDock =
         addPanel(tr("Timeline"), QStringLiteral("timeline"), m_timeline, Qt::BottomDockWidgetArea);
-    // As in Maya: the time slider runs along the whole bottom, the graph editor above it.
+    // As in Maya, the channel box runs from the top down to the time slider, so every transform
+    // channel of a 4D shape shows at 1440×900; the time slider, with the graph editor above it,
+    // runs from the left edge to the channel box.
     setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
-    setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     splitDockWidget(graphDock, timelineDock, Qt::Vertical);
     resizeDocks({graphDock, timelineDock}, {260, 90}, Qt::Vertical);
+    resizeDocks({channelsDock}, {400}, Qt::Horizontal);
     connect(m_timeline, &ui::TimelinePanel::editRefused, this, &MainWindow::showRefusal);
 
     m_autoKey = new QAction(tr("&Auto Key"), this);
     m_autoKey->setCheckable(true);
-    m_autoKey->setToolTip(tr("Drags key the channels they change at the current frame"));
+    m_autoKey->setToolTip(tr("Edits key the animated channels they change at the current frame"));
     connect(m_autoKey, &QAction::toggled, this, [this](bool on) {
         for (auto *v : m_viewports)
             v->setAutoKey(on);
+        m_channels->setAutoKey(on);
     });
     buildMenus();
     statusBar()->showMessage(tr("Ready"));
@@ -164,9 +176,9 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     updateRecentMenu();
 
     // The layout of a fresh install, kept for Windows > Reset Layout, then the saved one.
-    m_defaultState = saveState();
+    m_defaultState = saveState(kLayoutVersion);
     restoreGeometry(m_settings.value(QLatin1String(kGeometryKey)).toByteArray());
-    restoreState(m_settings.value(QLatin1String(kStateKey)).toByteArray());
+    restoreState(m_settings.value(QLatin1String(kStateKey)).toByteArray(), kLayoutVersion);
 }
 
 MainWindow::~MainWindow() = default;
@@ -632,7 +644,7 @@ std::vector<ui::ShortcutEntry> MainWindow::shortcutEntries() const {
 }
 
 void MainWindow::resetLayout() {
-    restoreState(m_defaultState);
+    restoreState(m_defaultState, kLayoutVersion);
     const auto docks = findChildren<QDockWidget *>();
     for (QDockWidget *dock : docks)
         dock->show();
@@ -803,7 +815,7 @@ void MainWindow::closeEvent(QCloseEvent *event) {
         return;
     }
     m_settings.setValue(QLatin1String(kGeometryKey), saveGeometry());
-    m_settings.setValue(QLatin1String(kStateKey), saveState());
+    m_settings.setValue(QLatin1String(kStateKey), saveState(kLayoutVersion));
     event->accept();
 }
 

@@ -167,7 +167,7 @@ bool setNodesVisible(Scene &scene, const std::vector<NodeId> &ids, bool visible,
     }
     if (shown.empty())
         return true;
-    auto *command = new SetShownValuesCommand(scene, shown, false);
+    auto *command = new SetShownValuesCommand(scene, shown, Keying::Off);
     command->setText(QCoreApplication::translate(
         "fourveo::doc::Commands", visible ? QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Show")
                                           : QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Hide")));

@@ -174,6 +174,22 @@ Animation &AnimationCommand::edit(NodeId node) {
 void AnimationCommand::finish() {
     if (!isValid())
         return;
+    // A channel whose curve this edit changes shows its curve again: its unkeyed value goes
+    // (so does an unkeyed orientation when the rotor track changes). An emptied set compares
+    // equal to none.
+    for (std::size_t i = 0; i < m_changes.nodes.size(); ++i) {
+        const Animation &before = m_changes.before[i];
+        Animation &after = m_changes.after[i];
+        for (int c = 0; c < kChannelCount; ++c)
+            if (after.unkeyed.channels[c] &&
+                !sameCurve(before.curves[c].get(), after.curves[c].get()))
+                after.unkeyed.channels.reset(c);
+        if (after.unkeyed.orientation &&
+            !sameRotorTrack(before.rotorTrack.get(), after.rotorTrack.get()))
+            after.unkeyed.orientation = nullptr;
+        if (after.unkeyed.empty())
+            after.unkeyed = {};
+    }
     // Every animation edit comes through here, so this one check keeps locked channels locked.
     for (std::size_t i = 0; i < m_changes.nodes.size(); ++i)
         if (const auto channel = changedLockedChannel(m_changes.before[i], m_changes.after[i])) {
@@ -257,7 +273,7 @@ SetKeysCommand::SetKeysCommand(Scene &scene, const std::vector<KeySpec> &keys, b
 
 // --- SetShownValuesCommand -----------------------------------------------------------------
 
-SetShownValuesCommand::SetShownValuesCommand(Scene &scene, const ShownValues &values, bool autoKey)
+SetShownValuesCommand::SetShownValuesCommand(Scene &scene, const ShownValues &values, Keying keying)
     : AnimationCommand(scene, QString()) {
     if (values.empty()) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set values: nothing to set")));
@@ -268,8 +284,16 @@ SetShownValuesCommand::SetShownValuesCommand(Scene &scene, const ShownValues &va
         return;
     }
     const double keyFrame = anim::snapToFrame(values.frame.value_or(scene.currentFrame()));
+    const double now = scene.currentFrame();
     CurveEdits edits;
     bool statics = false, keys = false;
+    // The unkeyed values this edit leaves, starting from those already shown at this frame.
+    auto unkeyedOf = [&](NodeId id) -> UnkeyedValues & {
+        UnkeyedValues &unkeyed = edit(id).unkeyed;
+        if (unkeyed.frame != now)
+            unkeyed = {now, {}, {}, nullptr};
+        return unkeyed;
+    };
     std::vector<ChannelRef> seen;
     for (const ChannelValue &v : values.channels) {
         const Node *node = existingNode(scene, v.target.node);
@@ -295,13 +319,15 @@ SetShownValuesCommand::SetShownValuesCommand(Scene &scene, const ShownValues &va
             return;
         }
         seen.push_back(v.target);
-        if (isRotationChannel(v.target.channel) && rotationFollowsRotor(*node, autoKey)) {
+        if (isRotationChannel(v.target.channel) && rotationFollowsRotor(*node, keying)) {
             fail(message(
                 QT_TRANSLATE_NOOP("fourveo::doc", "%1 does not turn %2: its rotor track does"),
                 {channelLabel(*node, v.target.channel), node->name()}));
             return;
         }
-        if (autoKey || node->curve(v.target.channel)) {
+        const int index = channelIndex(v.target.channel);
+        const anim::Curve *curve = node->curve(v.target.channel);
+        if (keying == Keying::Every || (curve && keying == Keying::AutoKey)) {
             if (!info.keyable) {
                 fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "set key: %1 is not keyable"),
                              {channelLabel(*node, v.target.channel)}));
@@ -311,7 +337,17 @@ SetShownValuesCommand::SetShownValuesCommand(Scene &scene, const ShownValues &va
             const anim::TangentType type =
                 discrete ? anim::TangentType::Stepped : anim::TangentType::Auto;
             edits.curveOrNew(*node, v.target.channel).setKey(keyFrame, v.value, type, type);
+            edit(v.target.node).unkeyed.channels.reset(index);
             keys = true;
+        } else if (curve) {
+            // Changed, not keyed: shown at this frame until keyed or the frame changes. The
+            // value the curve has here is no change.
+            UnkeyedValues &unkeyed = unkeyedOf(v.target.node);
+            const bool onCurve =
+                sanitizeCurveValue(v.target.channel, anim::evaluateCurve(*curve, now)) == v.value;
+            unkeyed.channels.set(index, !onCurve);
+            unkeyed.values[index] = onCurve ? 0.0 : v.value;
+            statics = true;
         } else {
             edit(v.target.node).values[channelIndex(v.target.channel)] = v.value;
             statics = true;
@@ -326,6 +362,24 @@ SetShownValuesCommand::SetShownValuesCommand(Scene &scene, const ShownValues &va
             return;
         }
         Animation &animation = edit(o.node);
+        if (keying == Keying::Off && animation.rotorTrack) {
+            // Changed, not keyed, as for a channel with a curve.
+            if (!o.orientation.left().coeffs().allFinite() ||
+                !o.orientation.right().coeffs().allFinite()) {
+                fail(message(
+                    QT_TRANSLATE_NOOP("fourveo::doc", "rotor key: the rotor is not finite")));
+                return;
+            }
+            UnkeyedValues &unkeyed = unkeyedOf(o.node);
+            const Rotor4 onTrack = animation.rotorTrack->evaluate(now);
+            const Rotor4 shown = stableRotor(o.orientation);
+            const bool same = onTrack.left().coeffs() == shown.left().coeffs() &&
+                              onTrack.right().coeffs() == shown.right().coeffs();
+            unkeyed.orientation = same ? nullptr : std::make_shared<const Rotor4>(shown);
+            statics = true;
+            continue;
+        }
+        animation.unkeyed.orientation = nullptr;
         auto track = animation.rotorTrack
                          ? std::make_shared<anim::RotorTrack>(*animation.rotorTrack)
                          : std::make_shared<anim::RotorTrack>();

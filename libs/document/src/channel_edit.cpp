@@ -15,19 +15,28 @@ ShownValues shownValues(NodeId node, const std::vector<Channel> &channels,
     return shown;
 }
 
-bool rotationFollowsRotor(const Node &node, bool autoKey) {
-    return node.rotationMode() == RotationMode::Rotor && (node.rotorTrack() || autoKey);
+bool rotationFollowsRotor(const Node &node, Keying keying) {
+    return node.rotationMode() == RotationMode::Rotor &&
+           (node.rotorTrack() || keying == Keying::Every);
 }
 
-bool isEditableChannel(const Node &node, Channel channel, bool autoKey) {
+bool isEditableChannel(const Node &node, Channel channel, Keying keying) {
     return node.hasChannel(channel) && !node.isLocked(channel) &&
-           !(isRotationChannel(channel) && rotationFollowsRotor(node, autoKey));
+           !(isRotationChannel(channel) && rotationFollowsRotor(node, keying));
 }
 
-bool setShownValues(Scene &scene, const ShownValues &values, bool autoKey, std::string *error) {
+bool setShownValues(Scene &scene, const ShownValues &values, Keying keying, std::string *error) {
     if (values.empty())
         return true;
-    return scene.push(new SetShownValuesCommand(scene, values, autoKey), error);
+    return scene.push(new SetShownValuesCommand(scene, values, keying), error);
+}
+
+bool isUnkeyed(const Scene &scene, const Node &node, Channel channel) {
+    const UnkeyedValues &unkeyed = node.animation().unkeyed;
+    if (isRotationChannel(channel) && unkeyed.orientation &&
+        unkeyed.frame == scene.currentFrame() && rotationFollowsRotor(node, Keying::Off))
+        return true;
+    return unkeyed.at(channel, scene.currentFrame()) != nullptr;
 }
 
 } // namespace fourveo::doc

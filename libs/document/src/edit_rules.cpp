@@ -178,8 +178,10 @@ bool writeLocalTransform(const Node &node, const Mat5 &local, double frame, Anim
 namespace fourveo::doc {
 
 std::optional<Channel> changedLockedChannel(const Animation &before, const Animation &after) {
-    const bool rotationChanged = before.rotationMode != after.rotationMode ||
-                                 !sameRotorTrack(before.rotorTrack.get(), after.rotorTrack.get());
+    const bool rotationChanged =
+        before.rotationMode != after.rotationMode ||
+        !sameRotorTrack(before.rotorTrack.get(), after.rotorTrack.get()) ||
+        (after.unkeyed.orientation && after.unkeyed.orientation != before.unkeyed.orientation);
     for (int i = 0; i < kChannelCount; ++i) {
         if (!before.locked[i])
             continue;
@@ -187,7 +189,12 @@ std::optional<Channel> changedLockedChannel(const Animation &before, const Anima
         // Bit for bit: a locked value is not "changed" to itself, but −0 or a NaN are changes.
         const bool valueChanged =
             std::memcmp(&before.values[i], &after.values[i], sizeof(double)) != 0;
-        if (valueChanged || !sameCurve(before.curves[i].get(), after.curves[i].get()) ||
+        // A new unkeyed value would show instead of the locked curve.
+        const bool unkeyedChanged =
+            after.unkeyed.channels[i] &&
+            (!before.unkeyed.channels[i] || before.unkeyed.values[i] != after.unkeyed.values[i]);
+        if (valueChanged || unkeyedChanged ||
+            !sameCurve(before.curves[i].get(), after.curves[i].get()) ||
             (rotationChanged && channelInfo(channel).kind == ValueKind::Angle))
             return channel;
     }

@@ -57,10 +57,10 @@ bool setTransformKeys(Scene &scene, const std::vector<NodeId> &nodes, double fra
             continue;
         for (int i = channelIndex(Channel::Tx); i <= channelIndex(Channel::Hzw); ++i) {
             const Channel c = channelAt(i);
-            if (isEditableChannel(*node, c, true))
+            if (isEditableChannel(*node, c, Keying::Every))
                 values.channels.push_back({{id, c}, node->valueAt(c, frame)});
         }
-        if (rotationFollowsRotor(*node, true) && !rotationLocked(*node))
+        if (rotationFollowsRotor(*node, Keying::Every) && !rotationLocked(*node))
             values.orientations.push_back({id, node->orientationAt(frame)});
     }
     if (values.empty()) {
@@ -69,7 +69,7 @@ bool setTransformKeys(Scene &scene, const std::vector<NodeId> &nodes, double fra
         return false;
     }
     // Named by what it keys: "Set Key on hypercube at 12".
-    return scene.push(new SetShownValuesCommand(scene, values, true), error);
+    return scene.push(new SetShownValuesCommand(scene, values, Keying::Every), error);
 }
 
 bool deleteKeysAt(Scene &scene, const std::vector<NodeId> &nodes, double frame,

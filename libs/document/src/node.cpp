@@ -57,9 +57,24 @@ bool sameRotorTrack(const anim::RotorTrack *a, const anim::RotorTrack *b) {
     return true;
 }
 
+bool sameUnkeyed(const UnkeyedValues &a, const UnkeyedValues &b) {
+    if (a.empty() && b.empty())
+        return true;
+    if (a.frame != b.frame || a.channels != b.channels)
+        return false;
+    for (int i = 0; i < kChannelCount; ++i)
+        if (a.channels[i] && a.values[i] != b.values[i])
+            return false;
+    if (!a.orientation || !b.orientation)
+        return a.orientation == b.orientation;
+    return a.orientation->left().coeffs() == b.orientation->left().coeffs() &&
+           a.orientation->right().coeffs() == b.orientation->right().coeffs();
+}
+
 bool sameAnimation(const Animation &a, const Animation &b) {
     if (a.values != b.values || a.locked != b.locked || a.rotationMode != b.rotationMode ||
-        !sameRotorTrack(a.rotorTrack.get(), b.rotorTrack.get()))
+        !sameRotorTrack(a.rotorTrack.get(), b.rotorTrack.get()) ||
+        !sameUnkeyed(a.unkeyed, b.unkeyed))
         return false;
     for (int i = 0; i < kChannelCount; ++i)
         if (!sameCurve(a.curves[i].get(), b.curves[i].get()))
@@ -101,6 +116,8 @@ const anim::Curve *Node::curve(Channel channel) const {
 }
 
 double Node::valueAt(Channel channel, double frame) const {
+    if (const double *unkeyed = m_animation.unkeyed.at(channel, frame))
+        return *unkeyed;
     const int i = channelIndex(channel);
     const anim::Curve *c = m_animation.curves[i].get();
     if (!c)
@@ -109,8 +126,12 @@ double Node::valueAt(Channel channel, double frame) const {
 }
 
 Rotor4 Node::orientationAt(double frame) const {
-    if (m_animation.rotationMode == RotationMode::Rotor && m_animation.rotorTrack)
+    if (m_animation.rotationMode == RotationMode::Rotor && m_animation.rotorTrack) {
+        const UnkeyedValues &unkeyed = m_animation.unkeyed;
+        if (unkeyed.orientation && unkeyed.frame == frame)
+            return *unkeyed.orientation;
         return m_animation.rotorTrack->evaluate(frame);
+    }
     PlaneAngles angles;
     for (int k = 0; k < kPlaneCount; ++k)
         angles[k] = degToRad(valueAt(channelAt(channelIndex(Channel::Rxy) + k), frame));
@@ -128,7 +149,7 @@ Mat5 Node::localMatrix(double frame) const {
         h[k] = at(channelAt(channelIndex(Channel::Hxy) + k));
     Mat4 rotation;
     if (m_animation.rotationMode == RotationMode::Rotor && m_animation.rotorTrack) {
-        rotation = m_animation.rotorTrack->evaluate(frame).toMatrix();
+        rotation = orientationAt(frame).toMatrix();
     } else {
         PlaneAngles angles;
         for (int k = 0; k < kPlaneCount; ++k)

@@ -58,6 +58,15 @@ double Scene::currentFrame() const {
 void Scene::setCurrentFrame(double frame) {
     if (!std::isfinite(frame) || frame == d->currentFrame)
         return;
+    // Changed, not keyed values belong to the frame they were set at: moving on returns those
+    // channels to their curves. No undo step: the change's own step stays, and its redo sets the
+    // value at its frame again.
+    for (const Node *node : nodes())
+        if (!node->animation().unkeyed.empty() && node->animation().unkeyed.frame != frame) {
+            Animation animation = node->animation();
+            animation.unkeyed = {};
+            SceneEditor::setAnimation(*this, node->id(), animation);
+        }
     d->currentFrame = frame;
     emit currentFrameChanged(frame);
 }
@@ -251,13 +260,21 @@ void SceneEditor::setAnimation(Scene &scene, NodeId id, const Animation &animati
     node.m_animation = animation;
     for (int i = 0; i < kChannelCount; ++i) {
         const Channel c = channelAt(i);
-        if (old.values[i] != animation.values[i] || old.locked[i] != animation.locked[i])
+        const double *wasUnkeyed = old.unkeyed.channels[i] ? &old.unkeyed.values[i] : nullptr;
+        const double *isUnkeyed =
+            animation.unkeyed.channels[i] ? &animation.unkeyed.values[i] : nullptr;
+        const bool unkeyedChanged = (wasUnkeyed == nullptr) != (isUnkeyed == nullptr) ||
+                                    (wasUnkeyed && (*wasUnkeyed != *isUnkeyed ||
+                                                    old.unkeyed.frame != animation.unkeyed.frame));
+        if (old.values[i] != animation.values[i] || old.locked[i] != animation.locked[i] ||
+            unkeyedChanged)
             emit scene.changed({ChangeEvent::Kind::AttributeChanged, id, c});
         if (!sameCurve(old.curves[i].get(), animation.curves[i].get()))
             emit scene.changed({ChangeEvent::Kind::CurveChanged, id, c});
     }
     if (old.rotationMode != animation.rotationMode ||
-        !sameRotorTrack(old.rotorTrack.get(), animation.rotorTrack.get()))
+        !sameRotorTrack(old.rotorTrack.get(), animation.rotorTrack.get()) ||
+        old.unkeyed.orientation != animation.unkeyed.orientation)
         emit scene.changed({ChangeEvent::Kind::RotationChanged, id, std::nullopt});
 }
 

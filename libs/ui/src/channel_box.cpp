@@ -102,13 +102,16 @@ QColor ChannelBox::keyedColor() {
 QColor ChannelBox::keyOnFrameColor() {
     return QColor(212, 64, 70); // a stronger red: a key sits at the current frame
 }
+QColor ChannelBox::unkeyedColor() {
+    return QColor(230, 150, 60); // Blender's orange for a changed value not keyed yet
+}
 QColor ChannelBox::lockedColor() {
     return QColor(104, 112, 122);
 }
 
 struct ChannelBox::Private {
     enum class RowKind { Number, Flag, Choice, Swatch };
-    enum class Tint { None, Keyed, KeyOnFrame, Locked };
+    enum class Tint { None, Keyed, KeyOnFrame, Unkeyed, Locked };
     struct Row {
         RowKind kind;
         std::vector<Channel> channels; ///< one, or the four colour channels for the swatch
@@ -156,14 +159,14 @@ struct ChannelBox::Private {
         return n && n->isLocked(channel);
     }
     /// A rotation channel of a node whose rotor track turns it: editing it would change a value
-    /// that does not show, so the box treats it as locked (the box sets no keys by itself: it
-    /// follows the document's rule without auto key).
-    static bool drivenByRotor(const doc::Node &node, Channel channel) {
-        return doc::isRotationChannel(channel) && doc::rotationFollowsRotor(node, false);
+    /// that does not show, so the box treats it as locked.
+    bool drivenByRotor(const doc::Node &node, Channel channel) const {
+        return doc::isRotationChannel(channel) && doc::rotationFollowsRotor(node, keying());
     }
     bool editable(const doc::Node &node, Channel channel) const {
-        return doc::isEditableChannel(node, channel, false);
+        return doc::isEditableChannel(node, channel, keying());
     }
+    doc::Keying keying() const { return doc::keyingFor(autoKey); }
     /// Target nodes on which the box may edit `channel`.
     std::vector<const doc::Node *> editableNodes(Channel channel) const {
         std::vector<const doc::Node *> nodes;
@@ -209,6 +212,7 @@ struct ChannelBox::Private {
 
     ChannelBox *q;
     doc::Scene &scene;
+    bool autoKey = false;
     doc::SelectionModel &selection;
     QLineEdit *name = nullptr; ///< the current node's name; typing renames it
     QLabel *others = nullptr;  ///< "and 2 more": the other selected nodes edits also go to
@@ -437,7 +441,11 @@ ChannelBox::Private::Tint ChannelBox::Private::tintOf(const doc::Node &node, con
     for (Channel c : row.channels) {
         if (locked(node.id(), c) || drivenByRotor(node, c))
             return Tint::Locked;
-        if (const anim::Curve *curve = node.curve(c)) {
+        if (doc::isUnkeyed(scene, node, c))
+            tint = Tint::Unkeyed;
+        else if (const anim::Curve *curve = node.curve(c)) {
+            if (tint == Tint::Unkeyed)
+                continue;
             if (curve->findKey(scene.currentFrame()))
                 tint = Tint::KeyOnFrame;
             else if (tint == Tint::None)
@@ -462,8 +470,10 @@ void ChannelBox::Private::applyTint(int r, Tint tint) {
     }
     const QColor background = tint == Tint::Keyed        ? ChannelBox::keyedColor()
                               : tint == Tint::KeyOnFrame ? ChannelBox::keyOnFrameColor()
+                              : tint == Tint::Unkeyed    ? ChannelBox::unkeyedColor()
                                                          : ChannelBox::lockedColor();
-    const QColor text = tint == Tint::Keyed ? QColor(Qt::black) : QColor(Qt::white);
+    const QColor text =
+        tint == Tint::Keyed || tint == Tint::Unkeyed ? QColor(Qt::black) : QColor(Qt::white);
     item->setBackground(background);
     item->setForeground(text);
     QPalette palette = editor->palette();
@@ -498,7 +508,7 @@ bool ChannelBox::Private::pushValues(const std::vector<doc::ChannelValue> &value
     if (values.empty())
         return false;
     std::string message;
-    if (!doc::setShownValues(scene, {values, {}, {}}, false, &message)) {
+    if (!doc::setShownValues(scene, {values, {}, {}}, keying(), &message)) {
         setError(QString::fromStdString(message));
         return false;
     }
@@ -625,7 +635,7 @@ void ChannelBox::Private::slideMove(int x, Qt::KeyboardModifiers modifiers) {
         return;
     slide.last = values;
     std::string message;
-    if (!slide.step.push(scene, new doc::SetShownValuesCommand(scene, {values, {}, {}}, false),
+    if (!slide.step.push(scene, new doc::SetShownValuesCommand(scene, {values, {}, {}}, keying()),
                          &message))
         setError(QString::fromStdString(message));
 }
@@ -865,6 +875,14 @@ void ChannelBox::setPluginRegistry(const sdk::PluginRegistry *registry) {
 
 QAction *ChannelBox::setKeyOnSelectedChannelsAction() const {
     return d->setKeyAction;
+}
+
+void ChannelBox::setAutoKey(bool on) {
+    d->autoKey = on;
+}
+
+bool ChannelBox::autoKey() const {
+    return d->autoKey;
 }
 
 bool ChannelBox::isLocked(doc::NodeId node, Channel channel) const {

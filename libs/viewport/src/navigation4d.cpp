@@ -70,9 +70,9 @@ bool ViewportPrivate::editCamera(int kind, double amount, doc::DragStep &step) {
         t[i] = camera->valueAt(kTranslate[i], frame);
     for (int i = 0; i < 6; ++i)
         angles[std::size_t(i)] = degToRad(camera->valueAt(kRotationChannels[i], frame));
-    // A camera in rotor mode turns on its rotor track while it has keys, or gets one with
-    // auto-key; otherwise its rotation is still the channels' (node.h).
-    const bool rotor = doc::rotationFollowsRotor(*camera, autoKey);
+    // A camera in rotor mode turns on its rotor track while it has keys (Set Key makes the
+    // first); otherwise its rotation is still the channels' (node.h).
+    const bool rotor = doc::rotationFollowsRotor(*camera, doc::keyingFor(autoKey));
     const Rotor4 orientation = camera->orientationAt(frame);
     std::string error;
     if (rotor && kind != ShiftW) {
@@ -80,7 +80,7 @@ bool ViewportPrivate::editCamera(int kind, double amount, doc::DragStep &step) {
         const Rotor4 turned = orientation * Rotor4::fromPlaneAngle(plane, degToRad(amount));
         doc::ShownValues shown;
         shown.orientations.push_back({id, turned});
-        auto *command = new doc::SetShownValuesCommand(scene, shown, autoKey);
+        auto *command = new doc::SetShownValuesCommand(scene, shown, doc::keyingFor(autoKey));
         command->setText(cameraEditText(kind, *camera));
         if (!step.push(scene, command, &error)) {
             message = QString::fromStdString(error);
@@ -106,8 +106,8 @@ bool ViewportPrivate::editCamera(int kind, double amount, doc::DragStep &step) {
             values.push_back(radToDeg(turned[std::size_t(i)]));
         }
     }
-    auto *command =
-        new doc::SetShownValuesCommand(scene, doc::shownValues(id, channels, values), autoKey);
+    auto *command = new doc::SetShownValuesCommand(scene, doc::shownValues(id, channels, values),
+                                                   doc::keyingFor(autoKey));
     command->setText(cameraEditText(kind, *camera));
     if (!step.push(scene, command, &error)) {
         message = QString::fromStdString(error);

@@ -179,8 +179,9 @@ void ViewportPrivate::startHandleDrag(const HandlePick &pick, const QPointF &pos
         startRotate[std::size_t(i)] = node->hasChannel(kRotationChannels[i])
                                           ? degToRad(node->valueAt(kRotationChannels[i], f))
                                           : 0;
-    // A rotor node's turn keys its track: one that has keys, or gets its first with auto key.
-    rotorDrag = pick.kind == HandlePick::Kind::Circle && doc::rotationFollowsRotor(*node, autoKey);
+    // A rotor node turns on its track once it has keys (Set Key makes the first).
+    rotorDrag = pick.kind == HandlePick::Kind::Circle &&
+                doc::rotationFollowsRotor(*node, doc::keyingFor(autoKey));
     startRotor = node->orientationAt(f);
     syncHandles();
 }
@@ -258,7 +259,7 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
             std::string error;
             doc::ShownValues shown;
             shown.orientations.push_back({dragNode, turned});
-            auto *command = new doc::SetShownValuesCommand(scene, shown, autoKey);
+            auto *command = new doc::SetShownValuesCommand(scene, shown, doc::keyingFor(autoKey));
             command->setText(handleDragText(*node));
             if (!drag.push(scene, command, &error)) {
                 message = QString::fromStdString(error);
@@ -279,7 +280,7 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
         return;
     std::string error;
     auto *command = new doc::SetShownValuesCommand(
-        scene, doc::shownValues(dragNode, channels, values), autoKey);
+        scene, doc::shownValues(dragNode, channels, values), doc::keyingFor(autoKey));
     command->setText(handleDragText(*node));
     if (!drag.push(scene, command, &error)) {
         message = QString::fromStdString(error);

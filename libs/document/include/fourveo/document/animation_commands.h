@@ -55,7 +55,7 @@ public:
 /// a drag on the same nodes. Refused as a whole when any value is.
 class SetShownValuesCommand : public AnimationCommand {
 public:
-    SetShownValuesCommand(Scene &scene, const ShownValues &values, bool autoKey);
+    SetShownValuesCommand(Scene &scene, const ShownValues &values, Keying keying);
     int id() const override { return int(CommandId::SetShownValues); }
 };
 

@@ -25,6 +25,24 @@ class Rotor4;
 
 namespace fourveo::doc {
 
+/// Values set on animated channels with auto key off (Blender's orange "changed, not keyed"
+/// fields; Maya likewise shows them until the time changes). Each replaces its channel's curve,
+/// and `orientation` the rotor track, at `frame` only. Setting a key on a channel or changing
+/// its curve drops its value; Scene::setCurrentFrame drops them all. Undo snapshots carry them;
+/// files never do.
+struct UnkeyedValues {
+    double frame = 0.0;
+    std::bitset<kChannelCount> channels;
+    std::array<double, kChannelCount> values{};
+    std::shared_ptr<const Rotor4> orientation; ///< null: the rotor track shows
+    bool empty() const { return channels.none() && !orientation; }
+    /// The unkeyed value `channel` shows at `frame`, or null.
+    const double *at(Channel channel, double frame) const {
+        const int i = channelIndex(channel);
+        return frame == this->frame && channels[i] ? &values[i] : nullptr;
+    }
+};
+
 /// Everything about a node that animates: static values, curves and the rotation source.
 /// Curves and the rotor track are shared immutable values, so copying an Animation (undo
 /// snapshots) copies pointers, and an edit replaces a curve instead of changing it.
@@ -36,6 +54,9 @@ struct Animation {
     /// Maya's locked channels: no command changes their value, curve or (for a rotation
     /// channel) the node's rotor track until they are unlocked. Saved with the scene.
     std::bitset<kChannelCount> locked;
+    /// Changed, not keyed (channel_edit.h): what animated channels show instead of their curves
+    /// at one frame while auto key is off, until they are keyed or the frame changes.
+    UnkeyedValues unkeyed;
 
     /// Every channel at its default value, no curves, Euler rotation.
     static Animation defaults();
@@ -43,6 +64,7 @@ struct Animation {
 
 /// Same content: values bit for bit, curves and rotor keys equal key by key.
 bool sameAnimation(const Animation &a, const Animation &b);
+bool sameUnkeyed(const UnkeyedValues &a, const UnkeyedValues &b);
 bool sameCurve(const anim::Curve *a, const anim::Curve *b);
 bool sameRotorTrack(const anim::RotorTrack *a, const anim::RotorTrack *b);
 
@@ -82,7 +104,8 @@ public:
     double value(Channel channel) const { return m_animation.values[channelIndex(channel)]; }
     /// The curve of a channel, or null.
     const anim::Curve *curve(Channel channel) const;
-    /// The curve's (sanitised) value at `frame`, or the static value.
+    /// The unkeyed value at `frame` (UnkeyedValues), else the curve's (sanitised) value there,
+    /// else the static value.
     double valueAt(Channel channel, double frame) const;
     bool isLocked(Channel channel) const { return m_animation.locked[channelIndex(channel)]; }
     RotationMode rotationMode() const { return m_animation.rotationMode; }
@@ -92,8 +115,8 @@ public:
     /// The local matrix T·R·H·S at `frame` (for a 3D object, its 3D transform embedded in 5x5
     /// with w untouched; for a camera T·R).
     Mat5 localMatrix(double frame) const;
-    /// The rotation at `frame` as a rotor: the rotor track's in rotor mode while it has keys,
-    /// else the six angle channels'.
+    /// The rotation at `frame` as a rotor: the rotor track's (or its unkeyed orientation) in
+    /// rotor mode while it has keys, else the six angle channels'.
     Rotor4 orientationAt(double frame) const;
 
     /// 4D shapes only.

@@ -5,12 +5,13 @@
 // Every edit is one undo step on the scene's stack; with several nodes selected an edit goes to
 // each selected node that has the channel, while the rows show the current node.
 //
-// Rows (the channels, labelled with channelLabel()): numbers as line edits (a typed value sets
-// the static value, or keys an animated channel at the current frame; invalid text is refused),
+// Rows (the channels, labelled with channelLabel()): numbers as line edits (a typed value follows
+// the document's rule, channel_edit.h: a static value, a key on an animated channel with auto
+// key on, else a "changed, not keyed" value until S or a frame change; invalid text is refused),
 // flags as check boxes, the display mode as a combo box, the colour as a swatch that opens a
 // colour dialog (the four colour channels in one step), followed by the four colour numbers.
 // Middle-drag on a channel's name is the virtual slider (see virtualSliderStep()). The row tint
-// says keyed (has a curve), key at the current frame, or locked. The context menu on selected
+// says keyed (has a curve), key at the current frame, changed not keyed, or locked. The context menu on selected
 // rows: Set Key, Delete Key, Break Connection, Lock and Unlock. Lock and Unlock are document
 // edits (SetChannelLocksCommand, one undo step, saved with the scene); a locked channel is
 // read-only here and every command refuses to change it. The rotation channels of a node turned
@@ -58,10 +59,16 @@ public:
     /// The channel shows as locked: locked in the document, or turned by the rotor track.
     bool isLocked(doc::NodeId node, doc::Channel channel) const;
 
+    /// Auto key (the studio's Animate > Auto Key): edits key the animated channels they change.
+    void setAutoKey(bool on);
+    bool autoKey() const;
+
     /// The row tints (name cell and editor background).
     static QColor keyedColor();
     static QColor keyOnFrameColor();
     static QColor lockedColor();
+    /// Changed at this frame, not keyed (Blender's orange field).
+    static QColor unkeyedColor();
 
 signals:
     /// An edit was refused: the message says why (also shown in the box until the next edit).

@@ -20,6 +20,7 @@
 #include <QFontMetrics>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QStyle>
 #include <QTemporaryDir>
@@ -725,7 +726,11 @@ void TestGraphEditor::theCurveListShowsWholeNames() {
                                 .arg(text)
                                 .arg(needed)
                                 .arg(list->viewport()->width())));
+        // Whole, margins and all: nothing to scroll to.
+        QVERIFY2(list->visualItemRect(list->item(row)).width() <= list->viewport()->width(),
+                 qPrintable(text));
     }
+    QCOMPARE(list->horizontalScrollBar()->maximum(), 0);
 }
 
 void TestGraphEditor::openingAnotherSceneFramesItsRange() {

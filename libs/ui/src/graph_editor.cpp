@@ -18,6 +18,7 @@
 #include <QListWidget>
 #include <QMenu>
 #include <QSplitter>
+#include <QTimer>
 #include <QStyle>
 #include <QToolBar>
 #include <QToolButton>
@@ -306,17 +307,19 @@ void GraphEditor::updateLabels() {
     fitListToNames();
 }
 
+void GraphEditor::resizeEvent(QResizeEvent *event) {
+    QWidget::resizeEvent(event);
+    // After the splitter has laid its children out at the new size.
+    QTimer::singleShot(0, this, &GraphEditor::fitListToNames);
+}
+
 void GraphEditor::fitListToNames() {
     if (!m_splitter)
         return; // still being built
     // "hypercube.Rotate XW" whole: a list too narrow for its longest name widens by what is
-    // missing (the check box beside the text counted), up to a third of the editor; the user may
-    // drag it wider still.
-    int widest = 0;
-    for (int row = 0; row < m_channelList->count(); ++row)
-        widest = std::max(widest, m_channelList->fontMetrics().horizontalAdvance(
-                                      m_channelList->item(row)->text()));
-    const int needed = widest + m_channelList->style()->pixelMetric(QStyle::PM_IndicatorWidth) + 12;
+    // missing, up to a third of the editor; the user may drag it wider still.
+    // The delegate's width of the widest row: its text, check box, icon and margins.
+    const int needed = m_channelList->count() ? m_channelList->sizeHintForColumn(0) : 0;
     const int missing = needed - m_channelList->viewport()->width();
     const QList<int> sizes = m_splitter->sizes();
     const int total = sizes.value(0) + sizes.value(1);

@@ -99,6 +99,11 @@ signals:
     void editRefused(const QString &message);
     void selectedKeysChanged();
 
+protected:
+    /// The list is fitted to its names again once the editor has its real size (it is filled
+    /// before the window lays its docks out).
+    void resizeEvent(QResizeEvent *event) override;
+
 private:
     friend class GraphCanvas;
 

@@ -58,6 +58,9 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
 # them (shlibs) and lets ldconfig run once per dpkg run (the trigger).
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON) # CPack has no per-package form of this one
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA "${FOURVEO_DEB_DIR}/triggers")
+# Qt's own texts in the studio's language (Cancel, Yes, No, the file dialog, key names such as
+# "Entf"): without it a German studio still runs, with those in English.
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS qt6-translations-l10n)
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
     "studio for animating objects in four spatial dimensions
 Fourveo builds 4D scenes (hypercubes, hyperspheres, the regular polytopes,

@@ -2,6 +2,7 @@
 #     SOURCES <file>...
 #     METADATA <file.json.in>
 #     [LIBS <target>...]                 # linked privately, besides Fourveo::sdk
+#     [TRANSLATIONS <name>_<lang>.ts...] # the plugin's texts in other languages
 #     [ID <id>] [NAME <display name>]    # default: <name>
 #     [VERSION <x.y.z>] [COMPAT_VERSION <x.y.z>]   # default: PROJECT_VERSION
 #     [OUTPUT_DIRECTORY <dir>]           # default: see below
@@ -41,6 +42,13 @@
 #         "description": "What it provides"
 #     }
 # The host accepts the plugin iff compatApiVersion <= host API <= apiVersion.
+#
+# TRANSLATIONS: Qt Linguist files (my_plugin_de.ts) of the texts the plugin's sources mark with
+# QT_TRANSLATE_NOOP / QCoreApplication::translate. Each is compiled (lrelease) into the module as
+# the resource :/fourveo/plugins/<ID>/translations/my_plugin_de.qm, which the studio's plugin
+# registry installs when the studio speaks German (PluginRegistry::setLanguage). The target
+# update_translations (or <target>_lupdate) refreshes the .ts files from the sources. Needs Qt's
+# LinguistTools (Debian: qt6-tools-dev and qt6-l10n-tools).
 include(GNUInstallDirs)
 
 # The API numbers come from the plugin.h the plugins compile against, so they cannot disagree:
@@ -77,7 +85,7 @@ set_property(GLOBAL PROPERTY FOURVEO_COMPAT_API_VERSION "${FOURVEO_COMPAT_API_VE
 function(fourveo_add_plugin name)
     cmake_parse_arguments(ARG "NO_INSTALL"
         "METADATA;ID;NAME;VERSION;COMPAT_VERSION;OUTPUT_DIRECTORY;INSTALL_DIRECTORY"
-        "SOURCES;LIBS" ${ARGN})
+        "SOURCES;LIBS;TRANSLATIONS" ${ARGN})
     if(NOT ARG_SOURCES OR NOT ARG_METADATA)
         message(FATAL_ERROR "fourveo_add_plugin(${name}): SOURCES and METADATA are required")
     endif()
@@ -170,5 +178,16 @@ function(fourveo_add_plugin name)
     endif()
     if(NOT ARG_NO_INSTALL)
         install(TARGETS ${target} LIBRARY DESTINATION "${install_dir}")
+    endif()
+
+    if(ARG_TRANSLATIONS)
+        if(NOT COMMAND qt_add_translations)
+            find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
+        endif()
+        # In the module itself, under the plugin's id, so two plugins' catalogues never meet.
+        qt_add_translations(${target}
+            TS_FILES ${ARG_TRANSLATIONS}
+            RESOURCE_PREFIX "/fourveo/plugins/${FOURVEO_PLUGIN_ID}/translations"
+            LUPDATE_OPTIONS -no-obsolete -locations relative)
     endif()
 endfunction()

@@ -1085,7 +1085,7 @@
 <context>
     <name>fourveo::ui::ChannelBox</name>
     <message>
-        <location filename="../libs/ui/src/channel_box.cpp" line="+271"/>
+        <location filename="../libs/ui/src/channel_box.cpp" line="+258"/>
         <source>Color</source>
         <translation>Farbe</translation>
     </message>
@@ -1502,13 +1502,13 @@
 <context>
     <name>fourveo::ui::GraphEditor</name>
     <message>
-        <location filename="../libs/ui/src/graph_editor.cpp" line="+54"/>
+        <location filename="../libs/ui/src/graph_editor.cpp" line="+55"/>
         <source>Animated channels of the selection: select some to show only those, uncheck one to hide its curve</source>
         <translation>Animierte Kanäle der Auswahl: einige auswählen, um nur diese zu zeigen, einen abwählen, um seine Kurve auszublenden</translation>
     </message>
     <message>
         <location line="+13"/>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+571"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+549"/>
         <source>Tangents</source>
         <translation>Tangenten</translation>
     </message>
@@ -1652,23 +1652,23 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+374"/>
+        <location line="+378"/>
         <source>Break Tangents</source>
         <translation>Tangenten brechen</translation>
     </message>
     <message>
-        <location line="-373"/>
+        <location line="-377"/>
         <source>The selected keys&apos; in and out handles move on their own</source>
         <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel bewegen sich einzeln</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+371"/>
+        <location line="+375"/>
         <source>Unify Tangents</source>
         <translation>Tangenten vereinen</translation>
     </message>
     <message>
-        <location line="-369"/>
+        <location line="-373"/>
         <source>The selected keys&apos; in and out handles point one way and turn together</source>
         <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel zeigen in eine Richtung und drehen sich gemeinsam</translation>
     </message>
@@ -1698,22 +1698,27 @@
         <translation>Alles einpassen</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Frame all shown curves (A)</source>
-        <translation>Alle angezeigten Kurven einpassen (A)</translation>
+        <location line="+2"/>
+        <source>Frame all shown curves (%1)</source>
+        <translation>Alle gezeigten Kurven einpassen (%1)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
+        <source>Frame the selected keys (%1)</source>
+        <translation>Ausgewählte Schlüssel einpassen (%1)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Delete the selected keys (%1)</source>
+        <translation>Ausgewählte Schlüssel löschen (%1)</translation>
+    </message>
+    <message>
+        <location line="-10"/>
         <source>Frame Selected</source>
         <translation>Auswahl einpassen</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Frame the selected keys (F)</source>
-        <translation>Ausgewählte Schlüssel einpassen (F)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Snap</source>
         <translation>Einrasten</translation>
     </message>
@@ -1728,17 +1733,12 @@
         <translation>Schlüssel löschen</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Delete the selected keys (Delete)</source>
-        <translation>Ausgewählte Schlüssel löschen (Delete)</translation>
-    </message>
-    <message>
-        <location line="+318"/>
+        <location line="+321"/>
         <source>The graph editor could not make that change: %1</source>
         <translation>Der Kurveneditor konnte diese Änderung nicht vornehmen: %1</translation>
     </message>
     <message>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-378"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-356"/>
         <source>Select animated nodes to see their curves here</source>
         <translation>Wählen Sie animierte Knoten aus, um hier ihre Kurven zu sehen</translation>
     </message>
@@ -1857,7 +1857,7 @@
         <translation>Auswahl aus-/ein&amp;blenden</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+65"/>
         <source>Cannot delete: %1</source>
         <translation>Löschen nicht möglich: %1</translation>
     </message>
@@ -2240,7 +2240,7 @@
 <context>
     <name>fourveo::ui::TimelinePanel</name>
     <message>
-        <location filename="../libs/ui/src/timeline_panel.cpp" line="+38"/>
+        <location filename="../libs/ui/src/timeline_panel.cpp" line="+39"/>
         <source>Current frame</source>
         <translation>Aktuelles Bild</translation>
     </message>
@@ -2270,39 +2270,38 @@
         <translation>Zum vorherigen Schlüssel der Auswahl springen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Step Back</source>
         <translation>Ein Bild zurück</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Step back one frame (Alt+,)</source>
-        <translation>Ein Bild zurückgehen (Alt+,)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <location line="+92"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-92"/>
-        <location line="+95"/>
-        <source>Play / pause (Alt+V or Space)</source>
-        <translation>Abspielen / Pause (Alt+V oder Space)</translation>
-    </message>
-    <message>
-        <location line="-93"/>
+        <location line="-89"/>
         <source>Step Forward</source>
         <translation>Ein Bild vor</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Step forward one frame (Alt+.)</source>
-        <translation>Ein Bild vorgehen (Alt+.)</translation>
+        <location line="-4"/>
+        <source>Step back one frame</source>
+        <translation>Ein Bild zurückgehen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <source>Play / pause</source>
+        <translation>Abspielen / Pause</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Step forward one frame</source>
+        <translation>Ein Bild vor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Next Key</source>
         <translation>Nächster Schlüssel</translation>
     </message>
@@ -2342,15 +2341,28 @@
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+12"/>
         <source>The frame rate must be above 0.</source>
         <translation>Die Bildrate muss größer als 0 sein.</translation>
     </message>
 </context>
 <context>
+    <name>fourveo::ui::keys</name>
+    <message>
+        <location filename="../libs/ui/src/key_text.cpp" line="+20"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source> or </source>
+        <translation> oder </translation>
+    </message>
+</context>
+<context>
     <name>fourveo::viewport::Viewport</name>
     <message>
-        <location filename="../libs/viewport/src/viewport.cpp" line="+29"/>
+        <location filename="../libs/viewport/src/viewport.cpp" line="+31"/>
         <source>select</source>
         <translation>auswählen</translation>
     </message>
@@ -2400,7 +2412,7 @@
         <translation>parallel</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+6"/>
         <source>frame %1 · %2 (%3) · hyperplane w %4 · %5</source>
         <translation>Bild %1 · %2 (%3) · Hyperebene w %4 · %5</translation>
     </message>
@@ -2415,7 +2427,7 @@
         <translation> · Markierungen aus</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+29"/>
         <source>Camera</source>
         <translation>Kamera</translation>
     </message>
@@ -2440,84 +2452,75 @@
         <translation>Anzeige</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Alt+LMB drag</source>
-        <translation>Alt+LMT ziehen</translation>
+        <location line="+20"/>
+        <source>click</source>
+        <translation>Klick</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+8"/>
+        <source>drag</source>
+        <translation>ziehen</translation>
+    </message>
+    <message>
+        <location line="-23"/>
         <source>Tumble</source>
         <translation>Drehen</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Alt+MMB drag</source>
-        <translation>Alt+MMT ziehen</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Track</source>
         <translation>Verschieben</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Alt+RMB drag, wheel</source>
-        <translation>Alt+RMT ziehen, Mausrad</translation>
-    </message>
-    <message>
-        <location line="+0"/>
+        <location line="+2"/>
         <source>Dolly</source>
         <translation>Heranfahren</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>F</source>
-        <translation>F</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Frame the selection</source>
         <translation>Auswahl einpassen</translation>
     </message>
     <message>
-        <location line="-5"/>
-        <source>A</source>
-        <translation>A</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+6"/>
+        <location line="-6"/>
+        <location line="+7"/>
         <source>Frame all</source>
         <translation>Alles einpassen</translation>
     </message>
     <message>
-        <location line="-4"/>
+        <location line="-16"/>
         <source>MMB drag</source>
         <translation>MMT ziehen</translation>
     </message>
     <message>
         <location line="+0"/>
+        <source>LMB drag</source>
+        <translation>LMT ziehen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>RMB drag</source>
+        <translation>RMT ziehen</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+7"/>
+        <source>%1, wheel</source>
+        <translation>%1, Mausrad</translation>
+    </message>
+    <message>
+        <location line="-3"/>
         <source>Orbit</source>
         <translation>Umkreisen</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Shift+MMB drag</source>
-        <translation>Umschalt+MMT ziehen</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Pan</source>
         <translation>Schwenken</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Ctrl+MMB drag, wheel</source>
-        <translation>Strg+MMT ziehen, Mausrad</translation>
-    </message>
-    <message>
-        <location line="+0"/>
+        <location line="+2"/>
         <source>Zoom</source>
         <translation>Zoomen</translation>
     </message>
@@ -2527,12 +2530,7 @@
         <translation>Ziffernblock .</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Home</source>
-        <translation>Pos1</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Click</source>
         <translation>Klick</translation>
     </message>
@@ -2542,12 +2540,7 @@
         <translation>Ein Objekt auswählen (seinen Schnitt, seine Projektion oder Markierung)</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Shift+click</source>
-        <translation>Umschalt+Klick</translation>
-    </message>
-    <message>
-        <location line="+0"/>
+        <location line="+2"/>
         <source>Add to or take from the selection</source>
         <translation>Zur Auswahl hinzufügen oder aus ihr entfernen</translation>
     </message>
@@ -2563,201 +2556,101 @@
     </message>
     <message>
         <location line="+1"/>
-        <source>Q</source>
-        <translation>Q</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Select tool</source>
         <translation>Auswahlwerkzeug</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>W</source>
-        <translation>W</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Move tool</source>
         <translation>Verschiebewerkzeug</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>E</source>
-        <translation>E</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Rotate tool</source>
         <translation>Rotationswerkzeug</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>R</source>
-        <translation>R</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Scale tool</source>
         <translation>Skalierwerkzeug</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>+ / -</source>
-        <translation>+ / -</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Larger / smaller handles</source>
         <translation>Größere / kleinere Griffe</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Ctrl+drag</source>
-        <translation>Strg+ziehen</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Snap a handle drag</source>
         <translation>Griffziehen einrasten</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Shift+Alt+LMB drag</source>
-        <translation>Umschalt+Alt+LMT ziehen</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Turn in xw (left/right), yw (up/down)</source>
         <translation>In xw (links/rechts), yw (hoch/runter) drehen</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Shift+Alt+RMB drag</source>
-        <translation>Umschalt+Alt+RMT ziehen</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Turn in zw (left/right)</source>
         <translation>In zw (links/rechts) drehen</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Shift+Alt+MMB drag</source>
-        <translation>Umschalt+Alt+MMT ziehen</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Move the hyperplane along view w</source>
         <translation>Die Hyperebene entlang Ansicht-w verschieben</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>[ / ]</source>
-        <translation>[ / ]</translation>
-    </message>
-    <message>
-        <location line="+0"/>
+        <location line="+2"/>
         <source>Move the hyperplane by -0.1 / +0.1 along view w</source>
         <translation>Die Hyperebene um -0,1 / +0,1 entlang Ansicht-w verschieben</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>J / L</source>
-        <translation>J / L</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Turn in xw by -5 / +5 degrees</source>
         <translation>In xw um -5 / +5 Grad drehen</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>I / K</source>
-        <translation>I / K</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Turn in yw by -5 / +5 degrees</source>
         <translation>In yw um -5 / +5 Grad drehen</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>U / O</source>
-        <translation>U / O</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Turn in zw by -5 / +5 degrees</source>
         <translation>In zw um -5 / +5 Grad drehen</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>1</source>
-        <translation>1</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Slice</source>
         <translation>Schnitt</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>2</source>
-        <translation>2</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Projection</source>
         <translation>Projektion</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>3</source>
-        <translation>3</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Projection with slice</source>
         <translation>Projektion mit Schnitt</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>4</source>
-        <translation>4</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Each shape&apos;s own mode</source>
         <translation>Modus jeder Form</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>P</source>
-        <translation>P</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Parallel / perspective projection</source>
         <translation>Parallel- / Perspektivprojektion</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>M</source>
-        <translation>M</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Markers on / off</source>
         <translation>Markierungen ein / aus</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>G</source>
-        <translation>G</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Grid on / off</source>
         <translation>Raster ein / aus</translation>
     </message>

@@ -11,4 +11,6 @@ fourveo_add_plugin(example_shape
     SOURCES cubic_pyramid_plugin.cpp
     METADATA example_shape.json.in
     ID example.plugin-shape
-    NAME "Example: cubic pyramid")
+    NAME "Example: cubic pyramid"
+    # Its texts in German, installed by the studio when it speaks German.
+    TRANSLATIONS example_shape_de.ts)

@@ -1,8 +1,11 @@
 // An example shape generator plugin: the cubic pyramid, a cube of edge `size` in the hyperplane
 // w = 0 coned to the apex (0, 0, 0, height). Its boundary has seven cells: the cube itself and
 // one square pyramid over each of the cube's six faces. 4-volume = size³ · height / 4.
+// Its texts are English, translated when the host asks for them: the German in
+// example_shape_de.ts is built into the module (docs/plugin-sdk.md, section 8).
 #include <fourveo/sdk/plugin.h>
 
+#include <QCoreApplication>
 #include <QObject>
 
 #include <array>
@@ -18,11 +21,17 @@ using fourveo::TetMesh4;
 using fourveo::Vec4;
 namespace sdk = fourveo::sdk;
 
+/// An English text of this plugin (marked QT_TRANSLATE_NOOP("example.cubic-pyramid", ...)) in
+/// the user's language.
+std::string translated(const char *text) {
+    return QCoreApplication::translate("example.cubic-pyramid", text).toStdString();
+}
+
 sdk::ParameterSpec lengthParameter(const char *id, const char *label, const char *description) {
     sdk::ParameterSpec spec;
     spec.id = id;
-    spec.label = label;
-    spec.description = description;
+    spec.label = translated(label);
+    spec.description = translated(description);
     spec.type = sdk::ParameterType::Double;
     spec.defaultValue = 1.0;
     // The registry refuses values outside [minimum, maximum] before generate() runs, so the
@@ -95,13 +104,21 @@ void build(double size, double height, TetMesh4 &mesh) {
 class CubicPyramid final : public sdk::ShapeGenerator {
 public:
     std::string id() const override { return "example.cubic-pyramid"; }
-    std::string label() const override { return "Cubic pyramid"; }
+    std::string label() const override {
+        return translated(QT_TRANSLATE_NOOP("example.cubic-pyramid", "Cubic pyramid"));
+    }
     std::string description() const override {
-        return "a cube in w = 0 coned to an apex at w = height (example plugin)";
+        return translated(
+            QT_TRANSLATE_NOOP("example.cubic-pyramid",
+                              "a cube in w = 0 coned to an apex at w = height (example plugin)"));
     }
     std::vector<sdk::ParameterSpec> parameters() const override {
-        return {lengthParameter("size", "Size", "edge length of the base cube"),
-                lengthParameter("height", "Height", "w of the apex above the cube")};
+        return {lengthParameter(
+                    "size", QT_TRANSLATE_NOOP("example.cubic-pyramid", "Size"),
+                    QT_TRANSLATE_NOOP("example.cubic-pyramid", "edge length of the base cube")),
+                lengthParameter(
+                    "height", QT_TRANSLATE_NOOP("example.cubic-pyramid", "Height"),
+                    QT_TRANSLATE_NOOP("example.cubic-pyramid", "w of the apex above the cube"))};
     }
     bool generate(const sdk::ResolvedParameters &parameters, TetMesh4 &out,
                   std::string *error) const override {

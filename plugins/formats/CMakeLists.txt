@@ -14,6 +14,7 @@ fourveo_add_plugin(formats
     SOURCES
         src/formats_plugin.cpp
         src/fourdo_format.cpp
+        src/messages.cpp
         src/obj_format.cpp
         src/obj_import.cpp
         src/obj_scan.cpp
@@ -24,5 +25,7 @@ fourveo_add_plugin(formats
     ID formats
     NAME "Mesh formats"
     # The double-precision build keeps every digit our OBJ writer prints.
-    LIBS tinyobjloader::tinyobjloader_double fourveo_formats_core)
+    LIBS tinyobjloader::tinyobjloader_double fourveo_formats_core
+    # The format names, option labels and the importers' own messages in German (messages.h).
+    TRANSLATIONS ${PROJECT_SOURCE_DIR}/translations/formats_de.ts)
 target_compile_definitions(fourveo_formats_plugin PRIVATE FOURVEO_VERSION="${PROJECT_VERSION}")

@@ -15,4 +15,6 @@ fourveo_add_plugin(shapes
     SOURCES ${FOURVEO_SHAPES_PLUGIN_SOURCES}
     METADATA shapes.json.in
     NAME "Shapes"
-    LIBS fourveo_shapes_core)
+    LIBS fourveo_shapes_core
+    # The shape names, parameter labels and descriptions in German (generator.h).
+    TRANSLATIONS ${PROJECT_SOURCE_DIR}/translations/shapes_de.ts)

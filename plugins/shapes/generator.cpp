@@ -19,9 +19,16 @@ public:
         , m_build(std::move(build)) {}
 
     std::string id() const override { return m_id; }
-    std::string label() const override { return m_label; }
-    std::string description() const override { return m_description; }
-    std::vector<sdk::ParameterSpec> parameters() const override { return m_parameters; }
+    std::string label() const override { return translated(m_label); }
+    std::string description() const override { return translated(m_description); }
+    std::vector<sdk::ParameterSpec> parameters() const override {
+        std::vector<sdk::ParameterSpec> shown = m_parameters;
+        for (sdk::ParameterSpec &spec : shown) {
+            spec.label = translated(spec.label);
+            spec.description = translated(spec.description);
+        }
+        return shown;
+    }
 
     bool generate(const sdk::ResolvedParameters &parameters, TetMesh4 &out,
                   std::string *error) const override {
@@ -32,7 +39,9 @@ public:
             return true;
         } catch (const std::bad_alloc &) {
             if (error)
-                *error = m_id + ": out of memory";
+                *error = QCoreApplication::translate("fourveo::shapes", "%1: out of memory")
+                             .arg(QString::fromStdString(m_id))
+                             .toStdString();
         } catch (const std::exception &e) {
             if (error)
                 *error = e.what();
@@ -47,6 +56,10 @@ private:
 };
 
 } // namespace
+
+std::string translated(const std::string &text) {
+    return QCoreApplication::translate(kTextContext, text.c_str()).toStdString();
+}
 
 sdk::ParameterSpec length(std::string id, std::string label, std::string description,
                           double defaultValue) {

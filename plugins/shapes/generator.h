@@ -2,7 +2,14 @@
 // The pieces every generator family of the shapes plugin shares: the SDK ShapeGenerator that
 // wraps a core build function, and helpers that declare typed, ranged parameters. Each family
 // (basic_generators.cpp, ...) appends its generators with one add*Generators function.
+//
+// Labels and descriptions are English, marked QT_TRANSLATE_NOOP("fourveo::shapes", ...) where
+// they are written, and translated each time the host asks for them: the plugin's catalogue
+// (shapes_de.ts, built into the module) is installed by the host's registry when the studio
+// speaks German, and fourveo-cli, which installs none, reads the English.
 #include <fourveo/sdk/interfaces.h>
+
+#include <QCoreApplication>
 
 #include <functional>
 #include <memory>
@@ -20,6 +27,12 @@ using GeneratorList = std::vector<std::unique_ptr<sdk::ShapeGenerator>>;
 // functions check again (and throw) for callers that bypass the ranges.
 constexpr double kMinimumSize = 1e-3;
 constexpr double kMaximumSize = 1e3;
+
+/// The translation context of the plugin's texts.
+inline constexpr const char *kTextContext = "fourveo::shapes";
+
+/// `text` (an English text marked for kTextContext) in the user's language, as UTF-8.
+std::string translated(const std::string &text);
 
 /// A Double parameter in [kMinimumSize, kMaximumSize].
 sdk::ParameterSpec length(std::string id, std::string label, std::string description,

@@ -74,6 +74,12 @@ foreach(library libc6 libstdc\\+\\+6 libqt6core6 libqt6gui6 libqt6widgets6 libqt
         CONDITION depends MATCHES "(^|, )${library} \\(>= [^)]+\\)")
 endforeach()
 check("fourveo does not depend on itself" CONDITION NOT depends MATCHES "fourveo")
+# Qt's own texts (Cancel, Yes, "Entf") in the studio's language: recommended, as Debian's
+# Qt programs do, since the studio runs without them.
+run(recommends dpkg-deb --field "${runtime}" Recommends)
+string(STRIP "${recommends}" recommends)
+check("fourveo recommends qt6-translations-l10n ('${recommends}')"
+    CONDITION recommends MATCHES "(^|, )qt6-translations-l10n($|,)")
 run(dev_depends dpkg-deb --field "${dev}" Depends)
 message(STATUS "fourveo-dev Depends: ${dev_depends}")
 check("fourveo-dev depends on exactly this fourveo"

@@ -146,6 +146,12 @@ foreach(example plugin-shape plugin-exporter)
     endforeach()
     file(GLOB plugin "${bin}/plugins/*.so")
     check("examples/${example} built no plugin in ${bin}/plugins" CONDITION plugin)
+    if(example STREQUAL "plugin-shape")
+        # fourveo_add_plugin(... TRANSLATIONS) works outside Fourveo's tree: lrelease ran, and its
+        # .qm went into the module's resources.
+        file(GLOB_RECURSE catalogue "${bin}/example_shape_de.qm")
+        check("examples/plugin-shape compiled no German catalogue in ${bin}" CONDITION catalogue)
+    endif()
     if(LDD)
         run("ldd ${plugin}" OUTPUT ldd_out COMMAND "${LDD}" ${plugin})
         check("examples/${example} links more than the SDK:\n${ldd_out}"

@@ -93,6 +93,46 @@ private slots:
                   info.exporters.size());
     }
 
+    void aLanguageInstallsEachPluginsOwnCatalogueForTheRegistrysLife() {
+        // Without a language (fourveo-cli) nothing is installed: the plugins speak English.
+        PluginRegistry english;
+        english.loadFrom({FOURVEO_BUILD_PLUGIN_DIR});
+        const PluginInfo *formats = findPlugin(english, "formats");
+        QVERIFY(formats);
+        QVERIFY(formats->translations.empty());
+        const MeshImporter *importer = english.importer("4do");
+        QCOMPARE(importer->format().name, std::string("4DO tetrahedral mesh"));
+        {
+            // "de_AT" has no catalogue of its own and falls back to "de".
+            PluginRegistry german;
+            german.setLanguage("de_AT");
+            QCOMPARE(german.language(), std::string("de_AT"));
+            german.loadFrom({FOURVEO_BUILD_PLUGIN_DIR});
+            const PluginInfo *translated = findPlugin(german, "formats");
+            QVERIFY(translated);
+            QCOMPARE(
+                translated->translations,
+                std::vector<std::string>{":/fourveo/plugins/formats/translations/formats_de.qm"});
+            // The plugin translates when asked, so its texts are German wherever they are read.
+            QCOMPARE(german.importer("4do")->format().name, std::string("4DO-Tetraedernetz"));
+            QCOMPARE(importer->format().name, std::string("4DO-Tetraedernetz"));
+            if (const PluginInfo *shapes = findPlugin(german, "shapes")) {
+                QCOMPARE(shapes->translations.size(), std::size_t(1));
+                QCOMPARE(german.shapeGenerator("hypercube")->label(), std::string("Hyperwürfel"));
+                QCOMPARE(german.shapeGenerator("hypercube")->parameters().front().label,
+                         std::string("Größe"));
+            }
+        }
+        // The catalogues went with the registry that installed them.
+        QCOMPARE(importer->format().name, std::string("4DO tetrahedral mesh"));
+        // A language no plugin has installs nothing.
+        PluginRegistry french;
+        french.setLanguage("fr");
+        french.loadFrom({FOURVEO_BUILD_PLUGIN_DIR});
+        for (const PluginInfo &info : french.plugins())
+            QVERIFY(info.translations.empty());
+    }
+
     void goodFixtureLoadsAndItsGeneratorRuns() {
         PluginRegistry registry;
         registry.loadFrom({fixtureDir("good")});

@@ -8,3 +8,13 @@ add_dependencies(test_studio_window fourveo_shapes_plugin fourveo_formats_plugin
 set_tests_properties(studio_window PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
     TIMEOUT 180)
+# The studio in German: Qt's buttons and dialogs (qt6-translations-l10n), the built-in plugins'
+# texts, key names and numbers with a decimal comma.
+fourveo_add_test(studio_german
+    SOURCES test_studio_german.cpp
+    LIBS fourveo_studio_window
+    LABELS gl)
+add_dependencies(test_studio_german fourveo_shapes_plugin fourveo_formats_plugin)
+set_tests_properties(studio_german PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+    TIMEOUT 180)

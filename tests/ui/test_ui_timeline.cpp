@@ -5,6 +5,7 @@
 #include "ui_test_util.h"
 
 #include <fourveo/session/playback_controller.h>
+#include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/ui/timeline_range_slider.h>
 #include <fourveo/ui/timeline_time_slider.h>
@@ -459,14 +460,14 @@ private slots:
 
     // --- TimelinePanel -------------------------------------------------------------------------
 
-    void theButtonsTooltipsNameTheDesignShortcuts() {
+    void theButtonsTooltipsNameTheShortcutsOfTheKeymap() {
         Fixture f;
         ui::TimelinePanel panel(f.scene, f.selection);
-        QVERIFY(panel.playAction()->toolTip().contains(QStringLiteral("Alt+V")));
-        QVERIFY(panel.playAction()->toolTip().contains(QStringLiteral("Space")));
-        QVERIFY(panel.stepForwardAction()->toolTip().contains(QStringLiteral("Alt+.")));
-        QVERIFY(panel.stepBackAction()->toolTip().contains(QStringLiteral("Alt+,")));
-        // The main window owns the shortcuts.
+        const std::vector<std::pair<QAction *, ui::StudioAction>> keyed{
+            {panel.playAction(), ui::StudioAction::Play},
+            {panel.stepForwardAction(), ui::StudioAction::StepForward},
+            {panel.stepBackAction(), ui::StudioAction::StepBack}};
+        // The main window owns the shortcuts: without them the tips name no keys.
         for (QAction *action :
              {panel.goToStartAction(), panel.previousKeyAction(), panel.stepBackAction(),
               panel.playAction(), panel.stepForwardAction(), panel.nextKeyAction(),
@@ -474,6 +475,24 @@ private slots:
             QVERIFY(action->shortcut().isEmpty());
             QVERIFY(buttonFor(panel, action));
         }
+        QCOMPARE(panel.playAction()->toolTip(), QStringLiteral("Play / pause"));
+        for (const auto &[action, which] : keyed)
+            action->setShortcuts(ui::shortcutsFor(ui::KeymapChoice::Maya, which));
+        QCOMPARE(panel.playAction()->toolTip(), QStringLiteral("Play / pause (Alt+V or Space)"));
+        QCOMPARE(panel.playAction()->statusTip(), panel.playAction()->toolTip());
+        QCOMPARE(panel.stepForwardAction()->toolTip(),
+                 QStringLiteral("Step forward one frame (Alt+.)"));
+        QCOMPARE(panel.stepBackAction()->toolTip(), QStringLiteral("Step back one frame (Alt+,)"));
+        // Another keymap, other keys in the tips; playing (which renames the button) keeps them.
+        for (const auto &[action, which] : keyed)
+            action->setShortcuts(ui::shortcutsFor(ui::KeymapChoice::Blender, which));
+        QCOMPARE(panel.playAction()->toolTip(), QStringLiteral("Play / pause (Space)"));
+        panel.playAction()->trigger();
+        QCOMPARE(panel.playAction()->text(), QStringLiteral("Pause"));
+        QCOMPARE(panel.playAction()->toolTip(), QStringLiteral("Play / pause (Space)"));
+        panel.playAction()->trigger();
+        QCOMPARE(panel.stepForwardAction()->toolTip(),
+                 QStringLiteral("Step forward one frame (Right)"));
     }
 
     void thePanelsButtonsDriveThePlaybackWithoutUndoSteps() {

@@ -98,9 +98,14 @@ int main(int argc, char **argv) {
 
     QSettings settings;
     const ui::Preferences preferences = ui::loadPreferences(settings);
-    studio::installTranslations(app, studio::languageFor(preferences.language));
+    const QString language = studio::languageFor(preferences.language);
+    const bool translated = studio::installTranslations(app, language);
 
     sdk::PluginRegistry registry;
+    // The plugins' texts (shape names, parameter labels, importers' messages) from their own
+    // catalogues, in the language the studio speaks.
+    if (translated)
+        registry.setLanguage(language.toStdString());
     // Windows > Plug-in Manager's choice: listed, not loaded.
     registry.setDisabledPlugins(ui::disabledPluginIds(settings));
     registry.loadDefault();

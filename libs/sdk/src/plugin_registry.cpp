@@ -10,6 +10,7 @@
 #include <QJsonObject>
 #include <QLibrary>
 #include <QPluginLoader>
+#include <QTranslator>
 
 #include <algorithm>
 #include <cctype>
@@ -20,6 +21,10 @@
 namespace fourveo::sdk {
 
 struct PluginRegistry::Private {
+    // The plugins' catalogues: removed from the application when the registry goes (their data
+    // lives in the libraries, which stay loaded).
+    std::vector<std::unique_ptr<QTranslator>> translators;
+    std::string language;
     // Providers first so they are destroyed before anything else; the libraries themselves stay
     // loaded until the process ends (their code backs the providers and Qt's plugin cache).
     std::vector<std::unique_ptr<ShapeGenerator>> generators;
@@ -34,6 +39,7 @@ struct PluginRegistry::Private {
 
     void loadFile(const QString &path);
     bool registerPlugin(Plugin &plugin, PluginInfo &info);
+    void installTranslations(PluginInfo &info);
 };
 
 namespace {
@@ -265,8 +271,35 @@ void PluginRegistry::Private::loadFile(const QString &path) {
         return refuse(info.error);
     info.loaded = true;
     info.error.clear();
+    installTranslations(info);
     pluginPaths[info.id] = info.path;
     plugins.push_back(info);
+}
+
+void PluginRegistry::Private::installTranslations(PluginInfo &info) {
+    if (language.empty() || !QCoreApplication::instance())
+        return;
+    const QString folder =
+        QStringLiteral(":/fourveo/plugins/%1/translations").arg(QString::fromStdString(info.id));
+    const QStringList files =
+        QDir(folder).entryList({QStringLiteral("*.qm")}, QDir::Files, QDir::Name);
+    // "de_AT" first, then "de": the first of the two that the plugin has.
+    const QString full = QString::fromStdString(language);
+    for (const QString &wanted : {full, full.section(QLatin1Char('_'), 0, 0)}) {
+        const QString ending = QLatin1Char('_') + wanted + QStringLiteral(".qm");
+        for (const QString &file : files) {
+            if (!file.endsWith(ending))
+                continue;
+            auto translator = std::make_unique<QTranslator>();
+            const QString path = folder + QLatin1Char('/') + file;
+            if (translator->load(path) && QCoreApplication::installTranslator(translator.get())) {
+                info.translations.push_back(path.toStdString());
+                translators.push_back(std::move(translator));
+            }
+        }
+        if (!info.translations.empty())
+            return;
+    }
 }
 
 bool PluginRegistry::Private::registerPlugin(Plugin &plugin, PluginInfo &info) {
@@ -322,6 +355,14 @@ bool PluginRegistry::addImporter(std::unique_ptr<MeshImporter> importer, std::st
 
 bool PluginRegistry::addExporter(std::unique_ptr<MeshExporter> exporter, std::string *error) {
     return addBuiltIn(d->exporters, d->owners, std::move(exporter), error);
+}
+
+void PluginRegistry::setLanguage(std::string language) {
+    d->language = std::move(language);
+}
+
+const std::string &PluginRegistry::language() const {
+    return d->language;
 }
 
 void PluginRegistry::setDisabledPlugins(std::set<std::string> ids) {

@@ -1,6 +1,7 @@
 #include <fourveo/ui/channel_box.h>
 
 #include "channel_box_shape.h"
+#include "locale_number.h"
 #include "number_field_keys.h"
 
 #include <fourveo/anim/curve.h>
@@ -21,7 +22,6 @@
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QLineEdit>
-#include <QLocale>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
@@ -43,23 +43,10 @@ namespace {
 constexpr std::array<Channel, 4> kColorChannels{Channel::ColorR, Channel::ColorG, Channel::ColorB,
                                                 Channel::ColorA};
 
-/// Maya shows three decimals; trailing zeros go ("1.5", "45", "0").
+/// Maya shows three decimals; trailing zeros go ("1.5", "45", "0"), in the user's locale
+/// ("1,5" in German).
 QString formatValue(double value) {
-    QString text = QString::number(value, 'f', 3);
-    while (text.contains(QLatin1Char('.')) &&
-           (text.endsWith(QLatin1Char('0')) || text.endsWith(QLatin1Char('.'))))
-        text.chop(1);
-    return text == QLatin1String("-0") ? QStringLiteral("0") : text;
-}
-
-/// "0.5" always; the user's locale ("0,5") as well.
-std::optional<double> parseValue(const QString &text) {
-    bool ok = false;
-    const double value = QLocale::c().toDouble(text.trimmed(), &ok);
-    if (ok)
-        return value;
-    const double local = QLocale().toDouble(text.trimmed(), &ok);
-    return ok ? std::optional<double>(local) : std::nullopt;
+    return formatNumber(value, 3);
 }
 
 QString channelName(Channel channel) {
@@ -521,7 +508,7 @@ void ChannelBox::Private::numberEdited(int r) {
     const Channel channel = rows[r].channels.front();
     auto *edit = static_cast<QLineEdit *>(rows[r].editor);
     const QString text = edit->text();
-    const std::optional<double> value = parseValue(text);
+    const std::optional<double> value = parseNumber(text);
     if (!value || !doc::isValidValue(channel, *value)) {
         setError(
             ChannelBox::tr("%1: \"%2\" is not a valid value").arg(channelLabel(channel), text));

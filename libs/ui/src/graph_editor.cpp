@@ -1,6 +1,7 @@
 #include <fourveo/ui/graph_editor.h>
 
 #include "graph_editor_canvas.h"
+#include "key_text.h"
 #include "timeline_number_field.h"
 
 #include <fourveo/ui/channel_style.h>
@@ -231,17 +232,20 @@ void GraphEditor::buildActions() {
     m_normalise->setToolTip(tr("Show every curve's key values as -1 to 1"));
     connect(m_normalise, &QAction::triggered, this, &GraphEditor::setNormalised);
     m_frameAll = new QAction(tr("Frame All"), this);
-    m_frameAll->setToolTip(tr("Frame all shown curves (A)"));
+    m_frameAll->setToolTip(
+        tr("Frame all shown curves (%1)").arg(keysText({QKeySequence(Qt::Key_A)})));
     connect(m_frameAll, &QAction::triggered, this, &GraphEditor::frameAll);
     m_frameSelected = new QAction(tr("Frame Selected"), this);
-    m_frameSelected->setToolTip(tr("Frame the selected keys (F)"));
+    m_frameSelected->setToolTip(
+        tr("Frame the selected keys (%1)").arg(keysText({QKeySequence(Qt::Key_F)})));
     connect(m_frameSelected, &QAction::triggered, this, &GraphEditor::frameSelected);
     m_snap = new QAction(tr("Snap"), this);
     m_snap->setCheckable(true);
     m_snap->setChecked(true);
     m_snap->setToolTip(tr("Moved keys land on whole frames"));
     m_deleteKeys = new QAction(tr("Delete Keys"), this);
-    m_deleteKeys->setToolTip(tr("Delete the selected keys (Delete)"));
+    m_deleteKeys->setToolTip(
+        tr("Delete the selected keys (%1)").arg(keysText({QKeySequence(Qt::Key_Delete)})));
     connect(m_deleteKeys, &QAction::triggered, this, &GraphEditor::deleteSelectedKeys);
     updateActions();
 }

@@ -1,5 +1,7 @@
 #include <fourveo/ui/graph_editor_view.h>
 
+#include "locale_number.h"
+
 #include <fourveo/anim/curve.h>
 
 #include <QFontMetrics>
@@ -141,7 +143,7 @@ std::vector<AxisLabel> axisLabels(const GraphView &view, const QFontMetrics &met
     std::vector<AxisLabel> labels;
     const double band = metrics.height() + 4.0; // the frames' numbers live above this
     for (const double f : gridLines(view.frameMin, view.frameMax, frameGridStep(view), 200)) {
-        const QString text = QString::number(f, 'g', 6);
+        const QString text = formatSignificant(f, 6);
         const QPointF baseline(view.frameToPixel(f) + 3.0, metrics.ascent() + 2.0);
         labels.push_back({text,
                           QRectF(baseline.x(), baseline.y() - metrics.ascent(),
@@ -149,7 +151,7 @@ std::vector<AxisLabel> axisLabels(const GraphView &view, const QFontMetrics &met
                           baseline});
     }
     for (const double v : gridLines(view.valueMin, view.valueMax, valueGridStep(view), 200)) {
-        const QString text = QString::number(v, 'g', 6);
+        const QString text = formatSignificant(v, 6);
         const QPointF baseline(3.0, view.valueToPixel(v) - 3.0);
         const QRectF rect(baseline.x(), baseline.y() - metrics.ascent(),
                           metrics.horizontalAdvance(text), metrics.height());

@@ -1,5 +1,6 @@
 #include "timeline_number_field.h"
 
+#include "locale_number.h"
 #include "number_field_keys.h"
 
 #include <QLineEdit>
@@ -48,16 +49,21 @@ QSize TimelineNumberField::narrowed(QSize size) const {
 }
 
 QString TimelineNumberField::textFromValue(double value) const {
-    QString text = locale().toString(value, 'f', decimals());
-    const QChar point = locale().decimalPoint().front();
-    if (text.contains(point)) {
-        while (text.endsWith(QLatin1Char('0')))
-            text.chop(1);
-        if (text.endsWith(point))
-            text.chop(1);
-    }
-    text.remove(locale().groupSeparator());
-    return text;
+    return formatNumber(value, decimals(), locale());
+}
+
+double TimelineNumberField::valueFromText(const QString &text) const {
+    // QDoubleSpinBox would take "2.25" in German as 225 (the '.' groups thousands there).
+    if (const std::optional<double> value = parseNumber(text, locale()))
+        return *value;
+    return QDoubleSpinBox::valueFromText(text);
+}
+
+QValidator::State TimelineNumberField::validate(QString &text, int &pos) const {
+    if (const std::optional<double> value = parseNumber(text, locale()))
+        if (*value >= minimum() && *value <= maximum())
+            return QValidator::Acceptable;
+    return QDoubleSpinBox::validate(text, pos);
 }
 
 } // namespace fourveo::ui

@@ -1,6 +1,7 @@
 #pragma once
 // The timeline's number fields (frames, fps): a spin box that shows whole numbers without
-// decimals (Maya's "1", "120") and other values with as many decimals as they need.
+// decimals (Maya's "1", "120") and other values with as many decimals as they need, in the
+// locale's format ("1,5" in German); it reads a '.' typed by habit as the decimal point too.
 #include <QDoubleSpinBox>
 
 namespace fourveo::ui {
@@ -20,6 +21,8 @@ public:
 
 protected:
     QString textFromValue(double value) const override;
+    double valueFromText(const QString &text) const override;
+    QValidator::State validate(QString &text, int &pos) const override;
 
 private:
     QSize narrowed(QSize size) const;

@@ -1,5 +1,6 @@
 #include <fourveo/ui/timeline_panel.h>
 
+#include "key_text.h"
 #include "timeline_number_field.h"
 
 #include <fourveo/session/playback_controller.h>
@@ -43,12 +44,12 @@ TimelinePanel::TimelinePanel(doc::Scene &scene, doc::SelectionModel &selection, 
                              QStyle::SP_MediaSkipBackward);
     m_previousKey = makeAction(tr("Previous Key"), tr("Go to the previous key of the selection"),
                                QStyle::SP_ArrowLeft);
-    m_stepBack = makeAction(tr("Step Back"), tr("Step back one frame (Alt+,)"),
-                            QStyle::SP_MediaSeekBackward);
-    m_play = makeAction(tr("Play"), tr("Play / pause (Alt+V or Space)"), QStyle::SP_MediaPlay);
+    m_stepBack =
+        makeAction(tr("Step Back"), tr("Step back one frame"), QStyle::SP_MediaSeekBackward);
+    m_play = makeAction(tr("Play"), tr("Play / pause"), QStyle::SP_MediaPlay);
     m_play->setCheckable(true);
-    m_stepForward = makeAction(tr("Step Forward"), tr("Step forward one frame (Alt+.)"),
-                               QStyle::SP_MediaSeekForward);
+    m_stepForward =
+        makeAction(tr("Step Forward"), tr("Step forward one frame"), QStyle::SP_MediaSeekForward);
     m_nextKey = makeAction(tr("Next Key"), tr("Go to the next key of the selection"),
                            QStyle::SP_ArrowRight);
     m_goToEnd = makeAction(tr("Go to End"), tr("Go to the end of the playback range"),
@@ -130,8 +131,8 @@ QDoubleSpinBox *TimelinePanel::fpsField() const {
 
 QAction *TimelinePanel::makeAction(const QString &text, const QString &toolTip, int icon) {
     auto *action = new QAction(style()->standardIcon(QStyle::StandardPixmap(icon)), text, this);
-    action->setToolTip(toolTip);
-    action->setStatusTip(toolTip);
+    // The tips name the keys the keymap gives the action (the main window sets them).
+    showShortcutsInTips(action, toolTip);
     return action;
 }
 
@@ -139,8 +140,6 @@ void TimelinePanel::showPlaying(bool playing) {
     m_play->setChecked(playing);
     m_play->setText(playing ? tr("Pause") : tr("Play"));
     m_play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
-    // setText resets the tooltip to the text when it was never set apart from it.
-    m_play->setToolTip(tr("Play / pause (Alt+V or Space)"));
 }
 
 void TimelinePanel::commitFps() {

@@ -10,7 +10,9 @@
 
 #include <QCoreApplication>
 #include <QEventLoop>
+#include <QKeySequence>
 #include <QLabel>
+#include <QLocale>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -224,10 +226,13 @@ QString Viewport::headsUpText() const {
         d->projection == ProjectionKind::Perspective ? tr("persp") : tr("parallel");
     // An offset that rounds to zero shows as 0.00, never -0.00.
     const double offset = std::abs(d->hyperplaneOffset()) < 0.005 ? 0.0 : d->hyperplaneOffset();
+    // Numbers in the user's locale ("0,50" in German), without thousands' separators.
+    QLocale numbers;
+    numbers.setNumberOptions(numbers.numberOptions() | QLocale::OmitGroupSeparator);
     QString text = tr("frame %1 · %2 (%3) · hyperplane w %4 · %5")
-                       .arg(d->scene.currentFrame(), 0, 'f', 0)
+                       .arg(numbers.toString(d->scene.currentFrame(), 'f', 0))
                        .arg(hudWord(modeName(d->mode)), proj)
-                       .arg(offset, 0, 'f', 2)
+                       .arg(numbers.toString(offset, 'f', 2))
                        .arg(hudWord(toolName(d->tool)));
     if (d->autoKey)
         text += tr(" · auto-key");
@@ -238,47 +243,75 @@ QString Viewport::headsUpText() const {
     return text;
 }
 
+namespace {
+
+/// A key as the user's language names it, as the menus do ("Pos1", "Leertaste" in German).
+QString keyName(QKeyCombination key) {
+    return QKeySequence(key).toString(QKeySequence::NativeText);
+}
+
+/// Two keys of a pair: "[ / ]".
+QString keyPair(Qt::Key first, Qt::Key second) {
+    return keyName(first) + QStringLiteral(" / ") + keyName(second);
+}
+
+/// `modifiers` named as QKeySequence names them ("Strg+", "Alt+Umschalt+" in German), before a
+/// mouse action: withModifiers(Qt::AltModifier, "LMB drag") is "Alt+LMB drag".
+QString withModifiers(Qt::KeyboardModifiers modifiers, const QString &action) {
+    // QKeySequence names modifiers only together with a key: name one and drop the key.
+    const QString named = keyName(QKeyCombination(modifiers, Qt::Key_A));
+    return named.left(named.size() - keyName(Qt::Key_A).size()) + action;
+}
+
+} // namespace
+
 std::vector<Viewport::Binding> Viewport::bindings() const {
     const QString camera = tr("Camera"), select = tr("Selection"), tools = tr("Tools"),
                   navigation = tr("4D navigation"), display = tr("Display");
+    const QString lmb = tr("LMB drag"), mmb = tr("MMB drag"), rmb = tr("RMB drag");
+    const Qt::KeyboardModifiers shiftAlt = Qt::ShiftModifier | Qt::AltModifier;
     std::vector<Binding> b;
     if (d->keymapPreset == viz::KeymapPreset::Maya) {
-        b.push_back({camera, tr("Alt+LMB drag"), tr("Tumble")});
-        b.push_back({camera, tr("Alt+MMB drag"), tr("Track")});
-        b.push_back({camera, tr("Alt+RMB drag, wheel"), tr("Dolly")});
-        b.push_back({camera, tr("F"), tr("Frame the selection")});
-        b.push_back({camera, tr("A"), tr("Frame all")});
+        b.push_back({camera, withModifiers(Qt::AltModifier, lmb), tr("Tumble")});
+        b.push_back({camera, withModifiers(Qt::AltModifier, mmb), tr("Track")});
+        b.push_back(
+            {camera, tr("%1, wheel").arg(withModifiers(Qt::AltModifier, rmb)), tr("Dolly")});
+        b.push_back({camera, keyName(Qt::Key_F), tr("Frame the selection")});
+        b.push_back({camera, keyName(Qt::Key_A), tr("Frame all")});
     } else {
-        b.push_back({camera, tr("MMB drag"), tr("Orbit")});
-        b.push_back({camera, tr("Shift+MMB drag"), tr("Pan")});
-        b.push_back({camera, tr("Ctrl+MMB drag, wheel"), tr("Zoom")});
+        b.push_back({camera, mmb, tr("Orbit")});
+        b.push_back({camera, withModifiers(Qt::ShiftModifier, mmb), tr("Pan")});
+        b.push_back(
+            {camera, tr("%1, wheel").arg(withModifiers(Qt::ControlModifier, mmb)), tr("Zoom")});
         b.push_back({camera, tr("Keypad ."), tr("Frame the selection")});
-        b.push_back({camera, tr("Home"), tr("Frame all")});
+        b.push_back({camera, keyName(Qt::Key_Home), tr("Frame all")});
     }
     b.push_back({select, tr("Click"), tr("Select an object (its slice, projection or marker)")});
-    b.push_back({select, tr("Shift+click"), tr("Add to or take from the selection")});
+    b.push_back({select, withModifiers(Qt::ShiftModifier, tr("click")),
+                 tr("Add to or take from the selection")});
     b.push_back({select, tr("Click on empty space"), tr("Clear the selection")});
-    b.push_back({tools, tr("Q"), tr("Select tool")});
-    b.push_back({tools, tr("W"), tr("Move tool")});
-    b.push_back({tools, tr("E"), tr("Rotate tool")});
-    b.push_back({tools, tr("R"), tr("Scale tool")});
-    b.push_back({tools, tr("+ / -"), tr("Larger / smaller handles")});
-    b.push_back({tools, tr("Ctrl+drag"), tr("Snap a handle drag")});
+    b.push_back({tools, keyName(Qt::Key_Q), tr("Select tool")});
+    b.push_back({tools, keyName(Qt::Key_W), tr("Move tool")});
+    b.push_back({tools, keyName(Qt::Key_E), tr("Rotate tool")});
+    b.push_back({tools, keyName(Qt::Key_R), tr("Scale tool")});
+    b.push_back({tools, keyPair(Qt::Key_Plus, Qt::Key_Minus), tr("Larger / smaller handles")});
+    b.push_back({tools, withModifiers(Qt::ControlModifier, tr("drag")), tr("Snap a handle drag")});
     b.push_back(
-        {navigation, tr("Shift+Alt+LMB drag"), tr("Turn in xw (left/right), yw (up/down)")});
-    b.push_back({navigation, tr("Shift+Alt+RMB drag"), tr("Turn in zw (left/right)")});
-    b.push_back({navigation, tr("Shift+Alt+MMB drag"), tr("Move the hyperplane along view w")});
-    b.push_back({navigation, tr("[ / ]"), tr("Move the hyperplane by -0.1 / +0.1 along view w")});
-    b.push_back({navigation, tr("J / L"), tr("Turn in xw by -5 / +5 degrees")});
-    b.push_back({navigation, tr("I / K"), tr("Turn in yw by -5 / +5 degrees")});
-    b.push_back({navigation, tr("U / O"), tr("Turn in zw by -5 / +5 degrees")});
-    b.push_back({display, tr("1"), tr("Slice")});
-    b.push_back({display, tr("2"), tr("Projection")});
-    b.push_back({display, tr("3"), tr("Projection with slice")});
-    b.push_back({display, tr("4"), tr("Each shape's own mode")});
-    b.push_back({display, tr("P"), tr("Parallel / perspective projection")});
-    b.push_back({display, tr("M"), tr("Markers on / off")});
-    b.push_back({display, tr("G"), tr("Grid on / off")});
+        {navigation, withModifiers(shiftAlt, lmb), tr("Turn in xw (left/right), yw (up/down)")});
+    b.push_back({navigation, withModifiers(shiftAlt, rmb), tr("Turn in zw (left/right)")});
+    b.push_back({navigation, withModifiers(shiftAlt, mmb), tr("Move the hyperplane along view w")});
+    b.push_back({navigation, keyPair(Qt::Key_BracketLeft, Qt::Key_BracketRight),
+                 tr("Move the hyperplane by -0.1 / +0.1 along view w")});
+    b.push_back({navigation, keyPair(Qt::Key_J, Qt::Key_L), tr("Turn in xw by -5 / +5 degrees")});
+    b.push_back({navigation, keyPair(Qt::Key_I, Qt::Key_K), tr("Turn in yw by -5 / +5 degrees")});
+    b.push_back({navigation, keyPair(Qt::Key_U, Qt::Key_O), tr("Turn in zw by -5 / +5 degrees")});
+    b.push_back({display, keyName(Qt::Key_1), tr("Slice")});
+    b.push_back({display, keyName(Qt::Key_2), tr("Projection")});
+    b.push_back({display, keyName(Qt::Key_3), tr("Projection with slice")});
+    b.push_back({display, keyName(Qt::Key_4), tr("Each shape's own mode")});
+    b.push_back({display, keyName(Qt::Key_P), tr("Parallel / perspective projection")});
+    b.push_back({display, keyName(Qt::Key_M), tr("Markers on / off")});
+    b.push_back({display, keyName(Qt::Key_G), tr("Grid on / off")});
     return b;
 }
 

@@ -1,5 +1,6 @@
 #include "fourdo_format.h"
 
+#include "messages.h"
 #include "progress.h"
 
 #include <fourveo/mesh/fourdo.h>
@@ -7,7 +8,10 @@
 namespace fourveo::formats {
 
 sdk::FileFormat fourdoFormat() {
-    return {"4do", "4DO tetrahedral mesh", {"4do"}, sdk::MeshKind::Tet4};
+    return {"4do",
+            message(QT_TRANSLATE_NOOP("fourveo::formats", "4DO tetrahedral mesh")),
+            {"4do"},
+            sdk::MeshKind::Tet4};
 }
 
 bool FourdoImporter::read(const std::string &path, const sdk::ResolvedParameters &,
@@ -29,8 +33,11 @@ bool FourdoExporter::write(const std::string &path, const sdk::MeshData &data,
                            const sdk::ProgressCallback &progress, std::string *error) const {
     const auto *mesh = std::get_if<TetMesh4>(&data);
     if (!mesh)
-        return fail(error, path + ": 4DO holds 4D tetrahedral meshes and this is a 3D triangle "
-                                  "mesh; export it as OBJ instead");
+        return fail(error, message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                     "%1: 4DO holds 4D tetrahedral meshes and "
+                                                     "this is a 3D triangle mesh; export it as "
+                                                     "OBJ instead"),
+                                   {path}));
     if (!reportProgress(progress, 0.0, path, error))
         return false;
     const std::string text = format4do(*mesh, headerComment(options));

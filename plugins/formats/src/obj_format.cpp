@@ -1,5 +1,6 @@
 #include "obj_format.h"
 
+#include "messages.h"
 #include "obj_import.h"
 #include "progress.h"
 
@@ -8,7 +9,10 @@
 namespace fourveo::formats {
 
 sdk::FileFormat objFormat() {
-    return {"obj", "Wavefront OBJ triangle mesh", {"obj"}, sdk::MeshKind::Tri3};
+    return {"obj",
+            message(QT_TRANSLATE_NOOP("fourveo::formats", "Wavefront OBJ triangle mesh")),
+            {"obj"},
+            sdk::MeshKind::Tri3};
 }
 
 bool ObjImporter::read(const std::string &path, const sdk::ResolvedParameters &, sdk::MeshData &out,
@@ -29,8 +33,8 @@ namespace {
 sdk::ParameterSpec flag(const char *id, const char *label, const char *description) {
     sdk::ParameterSpec spec;
     spec.id = id;
-    spec.label = label;
-    spec.description = description;
+    spec.label = message(label);
+    spec.description = message(description);
     spec.type = sdk::ParameterType::Bool;
     spec.defaultValue = 1.0;
     return spec;
@@ -41,14 +45,18 @@ sdk::ParameterSpec flag(const char *id, const char *label, const char *descripti
 std::vector<sdk::ParameterSpec> ObjExporter::options() const {
     sdk::ParameterSpec object;
     object.id = "object";
-    object.label = "Object name";
-    object.description = "The name on the file's `o` line";
+    object.label = message(QT_TRANSLATE_NOOP("fourveo::formats", "Object name"));
+    object.description =
+        message(QT_TRANSLATE_NOOP("fourveo::formats", "The name on the file's `o` line"));
     object.type = sdk::ParameterType::String;
     object.defaultText = "fourveo";
-    return {flag("normals", "Normals", "Write vn lines when the mesh has normals"),
-            flag("texcoords", "Texture coordinates", "Write vt lines when the mesh has them"),
-            flag("segments", "Segments", "Write feature edges as l lines"), object,
-            commentOption()};
+    return {flag("normals", QT_TRANSLATE_NOOP("fourveo::formats", "Normals"),
+                 QT_TRANSLATE_NOOP("fourveo::formats", "Write vn lines when the mesh has normals")),
+            flag("texcoords", QT_TRANSLATE_NOOP("fourveo::formats", "Texture coordinates"),
+                 QT_TRANSLATE_NOOP("fourveo::formats", "Write vt lines when the mesh has them")),
+            flag("segments", QT_TRANSLATE_NOOP("fourveo::formats", "Segments"),
+                 QT_TRANSLATE_NOOP("fourveo::formats", "Write feature edges as l lines")),
+            object, commentOption()};
 }
 
 bool ObjExporter::write(const std::string &path, const sdk::MeshData &data,
@@ -56,8 +64,11 @@ bool ObjExporter::write(const std::string &path, const sdk::MeshData &data,
                         const sdk::ProgressCallback &progress, std::string *error) const {
     const auto *mesh = std::get_if<TriMesh3>(&data);
     if (!mesh)
-        return fail(error, path + ": OBJ holds 3D triangle meshes; slice or project the 4D mesh "
-                                  "first (fourveo-cli slice/project), or export it as 4DO");
+        return fail(error, message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                     "%1: OBJ holds 3D triangle meshes; slice "
+                                                     "or project the 4D mesh first (fourveo-cli "
+                                                     "slice/project), or export it as 4DO"),
+                                   {path}));
     if (!reportProgress(progress, 0.0, path, error))
         return false;
     // Options that were not resolved (an empty ResolvedParameters) keep the defaults.

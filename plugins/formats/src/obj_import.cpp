@@ -1,5 +1,6 @@
 #include "obj_import.h"
 
+#include "messages.h"
 #include "obj_scan.h"
 
 #include <fourveo/mesh/polygon_triangulation.h>
@@ -67,18 +68,26 @@ private:
 };
 
 bool Converter::checkCorner(const Corner &c, const std::string &at, std::string *error) const {
-    auto check = [&](int index, std::size_t count, const char *kind) {
+    // `outOfRange` says "<kind> index %1 is out of range (the file has %2)".
+    auto check = [&](int index, std::size_t count, const char *outOfRange) {
         if (index >= 0 && static_cast<std::size_t>(index) < count)
             return true;
         if (error)
-            *error = at + kind + " index " + std::to_string(index + 1) +
-                     " is out of range (the file has " + std::to_string(count) + ")";
+            *error = at + message(outOfRange, {std::to_string(index + 1), std::to_string(count)});
         return false;
     };
     // tinyobjloader resolved negative (relative) indices; the counts are those of the first pass.
-    return check(c.v, m_scan.positions.size(), "vertex") &&
-           (c.vt < 0 || check(c.vt, m_scan.texcoords.size(), "texture coordinate")) &&
-           (c.vn < 0 || check(c.vn, m_scan.normals.size(), "normal"));
+    return check(c.v, m_scan.positions.size(),
+                 QT_TRANSLATE_NOOP("fourveo::formats",
+                                   "vertex index %1 is out of range (the file has %2)")) &&
+           (c.vt < 0 || check(c.vt, m_scan.texcoords.size(),
+                              QT_TRANSLATE_NOOP("fourveo::formats",
+                                                "texture coordinate index %1 is out of range "
+                                                "(the file has %2)"))) &&
+           (c.vn < 0 || check(c.vn, m_scan.normals.size(),
+                              QT_TRANSLATE_NOOP("fourveo::formats",
+                                                "normal index %1 is out of range (the file has "
+                                                "%2)")));
 }
 
 bool Converter::collect(const std::vector<tinyobj::shape_t> &shapes, std::string *error) {

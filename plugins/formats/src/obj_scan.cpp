@@ -1,5 +1,7 @@
 #include "obj_scan.h"
 
+#include "messages.h"
+
 #include <fourveo/mesh/text_scanner.h>
 
 #include <array>
@@ -51,7 +53,8 @@ bool scanObj(std::string_view text, const std::string &sourceName, ObjScan &out,
     const auto parse = [&] {
         while (lines.nextLine()) {
             if (lines.wholeLine().find('\0') != std::string_view::npos)
-                TextScanner::fail("binary data; this is not an OBJ text file");
+                TextScanner::fail(message(QT_TRANSLATE_NOOP(
+                    "fourveo::formats", "binary data; this is not an OBJ text file")));
             scan.text.append(lines.line());
             scan.text.push_back('\n');
             lines.remainingTokens(t);
@@ -62,7 +65,9 @@ bool scanObj(std::string_view text, const std::string &sourceName, ObjScan &out,
             for (std::string_view k : kKnownStatements)
                 known = known || k == keyword;
             if (!known)
-                TextScanner::fail("unknown statement '" + std::string(keyword) + "'");
+                TextScanner::fail(
+                    message(QT_TRANSLATE_NOOP("fourveo::formats", "unknown statement '%1'"),
+                            {std::string(keyword)}));
 
             if (keyword == "v" || keyword == "vn" || keyword == "vt") {
                 // v x y z [w] (or x y z r g b), vn x y z, vt u [v [w]]
@@ -70,10 +75,16 @@ bool scanObj(std::string_view text, const std::string &sourceName, ObjScan &out,
                 const std::size_t maximum = keyword == "v" ? 6 : 3;
                 const std::size_t count = t.size() - 1;
                 if (count < minimum || count > maximum)
-                    TextScanner::fail("'" + std::string(keyword) + "' takes " +
-                                      std::to_string(minimum) +
-                                      (minimum == maximum ? "" : " to " + std::to_string(maximum)) +
-                                      " numbers, found " + std::to_string(count));
+                    TextScanner::fail(
+                        minimum == maximum
+                            ? message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                        "'%1' takes %2 numbers, found %3"),
+                                      {std::string(keyword), std::to_string(minimum),
+                                       std::to_string(count)})
+                            : message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                        "'%1' takes %2 to %3 numbers, found %4"),
+                                      {std::string(keyword), std::to_string(minimum),
+                                       std::to_string(maximum), std::to_string(count)}));
                 std::array<double, 6> numbers{};
                 for (std::size_t i = 1; i < t.size(); ++i)
                     numbers[i - 1] = lines.number(t[i], {});
@@ -85,17 +96,23 @@ bool scanObj(std::string_view text, const std::string &sourceName, ObjScan &out,
             } else if (keyword == "f" || keyword == "l") {
                 const std::size_t minimum = keyword == "f" ? 3 : 2;
                 if (t.size() - 1 < minimum)
-                    TextScanner::fail("'" + std::string(keyword) + "' needs at least " +
-                                      std::to_string(minimum) + " vertices, found " +
-                                      std::to_string(t.size() - 1));
+                    TextScanner::fail(
+                        message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                  "'%1' needs at least %2 vertices, found %3"),
+                                {std::string(keyword), std::to_string(minimum),
+                                 std::to_string(t.size() - 1)}));
                 if (keyword == "f" && t.size() - 1 > kMaxFaceCorners)
-                    TextScanner::fail("a face with " + std::to_string(t.size() - 1) +
-                                      " vertices; at most " + std::to_string(kMaxFaceCorners) +
-                                      " are supported");
+                    TextScanner::fail(message(
+                        QT_TRANSLATE_NOOP("fourveo::formats",
+                                          "a face with %1 vertices; at most %2 are supported"),
+                        {std::to_string(t.size() - 1), std::to_string(kMaxFaceCorners)}));
                 for (std::size_t i = 1; i < t.size(); ++i)
                     if (!isCorner(t[i]))
-                        TextScanner::fail("'" + std::string(t[i]) +
-                                          "' is not a vertex reference like 3, 3/1, 3//2 or 3/1/2");
+                        TextScanner::fail(
+                            message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                      "'%1' is not a vertex reference like 3, "
+                                                      "3/1, 3//2 or 3/1/2"),
+                                    {std::string(t[i])}));
                 (keyword == "f" ? scan.faceLines : scan.lineLines).push_back(lines.lineNumber());
             }
         }

@@ -1,12 +1,16 @@
 #include "off4_format.h"
 
+#include "messages.h"
 #include "off4_reader.h"
 #include "progress.h"
 
 namespace fourveo::formats {
 
 sdk::FileFormat off4Format() {
-    return {"4off", "4OFF polytope (Stella4D, miratope)", {"off", "4off"}, sdk::MeshKind::Tet4};
+    return {"4off",
+            message(QT_TRANSLATE_NOOP("fourveo::formats", "4OFF polytope (Stella4D, miratope)")),
+            {"off", "4off"},
+            sdk::MeshKind::Tet4};
 }
 
 bool Off4Importer::read(const std::string &path, const sdk::ResolvedParameters &,

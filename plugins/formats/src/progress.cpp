@@ -1,5 +1,7 @@
 #include "progress.h"
 
+#include "messages.h"
+
 #include <fourveo/mesh/file_io.h>
 
 namespace fourveo::formats {
@@ -8,7 +10,7 @@ bool reportProgress(const sdk::ProgressCallback &progress, double fraction, cons
                     std::string *error) {
     if (!progress || progress(fraction))
         return true;
-    return fail(error, path + ": cancelled");
+    return fail(error, message(QT_TRANSLATE_NOOP("fourveo::formats", "%1: cancelled"), {path}));
 }
 
 void finishProgress(const sdk::ProgressCallback &progress) {
@@ -39,8 +41,10 @@ bool writeTextWithProgress(const sdk::ProgressCallback &progress, const std::str
 sdk::ParameterSpec commentOption() {
     sdk::ParameterSpec spec;
     spec.id = "comment";
-    spec.label = "Header comment";
-    spec.description = "Written as # lines at the top of the file; empty: the program and version";
+    spec.label = message(QT_TRANSLATE_NOOP("fourveo::formats", "Header comment"));
+    spec.description = message(QT_TRANSLATE_NOOP(
+        "fourveo::formats",
+        "Written as # lines at the top of the file; empty: the program and version"));
     spec.type = sdk::ParameterType::String;
     return spec;
 }

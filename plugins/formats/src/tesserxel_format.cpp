@@ -1,5 +1,6 @@
 #include "tesserxel_format.h"
 
+#include "messages.h"
 #include "progress.h"
 
 #include <fourveo/mesh/text_scanner.h>
@@ -13,7 +14,9 @@ namespace fourveo::formats {
 
 sdk::FileFormat tesserxelFormat() {
     return {"tesserxel",
-            "tesserxel 4D OBJ tetrahedral mesh (rename tesserxel's .obj files to .obj4)",
+            message(QT_TRANSLATE_NOOP(
+                "fourveo::formats",
+                "tesserxel 4D OBJ tetrahedral mesh (rename tesserxel's .obj files to .obj4)")),
             {"obj4"},
             sdk::MeshKind::Tet4};
 }
@@ -21,7 +24,9 @@ sdk::FileFormat tesserxelFormat() {
 namespace {
 
 std::string vertexCount(std::size_t count) {
-    return std::to_string(count) + (count == 1 ? " vertex is" : " vertices are");
+    return count == 1 ? message(QT_TRANSLATE_NOOP("fourveo::formats", "1 vertex is"))
+                      : message(QT_TRANSLATE_NOOP("fourveo::formats", "%1 vertices are"),
+                                {std::to_string(count)});
 }
 
 // A 1-based OBJ index (negative: relative to the end) into the `count` vertices read so far.
@@ -31,17 +36,24 @@ Index parseIndex(std::string_view token, std::size_t count) {
     std::int64_t value = 0;
     const NumberStatus status = parseInt64(vertex, value);
     if (status == NumberStatus::OutOfRange)
-        throw TextError{"t index " + std::string(token) + " is out of range (only " +
-                        vertexCount(count) + " defined so far)"};
+        throw TextError{message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                  "t index %1 is out of range (only %2 defined "
+                                                  "so far)"),
+                                {std::string(token), vertexCount(count)})};
     if (status != NumberStatus::Ok)
-        throw TextError{"t has a bad index '" + std::string(token) + "'"};
+        throw TextError{message(QT_TRANSLATE_NOOP("fourveo::formats", "t has a bad index '%1'"),
+                                {std::string(token)})};
     if (value == 0)
-        throw TextError{"t has index 0 (indices are 1-based; negative ones count from the end)"};
+        throw TextError{message(QT_TRANSLATE_NOOP(
+            "fourveo::formats",
+            "t has index 0 (indices are 1-based; negative ones count from the end)"))};
     const auto n = static_cast<std::int64_t>(count);
     const std::int64_t zeroBased = value > 0 ? value - 1 : n + value;
     if (zeroBased < 0 || zeroBased >= n)
-        throw TextError{"t refers to vertex " + std::string(vertex) + " but only " +
-                        vertexCount(count) + " defined so far"};
+        throw TextError{message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                  "t refers to vertex %1 but only %2 defined so "
+                                                  "far"),
+                                {std::string(vertex), vertexCount(count)})};
     return static_cast<Index>(zeroBased);
 }
 
@@ -63,8 +75,11 @@ void parseLines(TextScanner &lines, TetMesh4 &mesh) {
             // tesserxel's writer (ObjFile.stringify) drops a trailing " 0.000000" and its reader
             // pads it back, so "v x y z" is a vertex at w = 0.
             if (fields.size() != 4 && fields.size() != 5)
-                throw TextError{"v takes 4 coordinates (x y z w; w = 0 may be left out), found " +
-                                std::to_string(fields.size() - 1)};
+                throw TextError{message(
+                    QT_TRANSLATE_NOOP("fourveo::formats",
+                                      "v takes 4 coordinates (x y z w; w = 0 may be left out), "
+                                      "found %1"),
+                    {std::to_string(fields.size() - 1)})};
             const char *what = "v coordinate";
             mesh.positions.emplace_back(lines.number(fields[1], what),
                                         lines.number(fields[2], what),
@@ -72,23 +87,31 @@ void parseLines(TextScanner &lines, TetMesh4 &mesh) {
                                         fields.size() == 5 ? lines.number(fields[4], what) : 0.0);
         } else if (keyword == "t") {
             if (fields.size() != 5)
-                throw TextError{"t takes 4 vertex indices (a b c d), found " +
-                                std::to_string(fields.size() - 1)};
+                throw TextError{message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                          "t takes 4 vertex indices (a b c d), "
+                                                          "found %1"),
+                                        {std::to_string(fields.size() - 1)})};
             Tet tet{};
             for (std::size_t i = 0; i < 4; ++i)
                 tet[i] = parseIndex(fields[i + 1], mesh.positions.size());
             mesh.tets.push_back(tet);
         } else if (keyword == "f") {
-            throw TextError{"f is a face: this is a tesserxel face mesh, and only tetrahedral "
-                            "meshes (t lines) are read"};
+            throw TextError{message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                      "f is a face: this is a tesserxel face "
+                                                      "mesh, and only tetrahedral meshes (t "
+                                                      "lines) are read"))};
         } else if (!isIgnoredKeyword(keyword)) {
-            throw TextError{"unknown keyword '" + std::string(keyword) +
-                            "' (tesserxel 4D OBJ has v, t and #; vn, vt, o, g, s, usemtl and "
-                            "mtllib are ignored)"};
+            throw TextError{message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                      "unknown keyword '%1' (tesserxel 4D OBJ "
+                                                      "has v, t and #; vn, vt, o, g, s, usemtl "
+                                                      "and mtllib are ignored)"),
+                                    {std::string(keyword)})};
         }
     }
     if (mesh.tets.empty())
-        throw TextError{"end of file and no tetrahedra ('t a b c d' lines)"};
+        throw TextError{message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                  "end of file and no tetrahedra ('t a b c d' "
+                                                  "lines)"))};
 }
 
 // Welds, orients outward and validates; returns "" or what is wrong with the whole mesh.
@@ -98,17 +121,24 @@ std::string repairAndCheck(TetMesh4 &mesh) {
     repairMesh(mesh, repair);
     const MeshReport report = validateMesh(mesh, repair.degenerateTolerance);
     if (report.degenerateTets > 0)
-        return std::to_string(report.degenerateTets) +
-               " degenerate tetrahedra (zero 3-volume or a repeated vertex)";
+        return message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                         "%1 degenerate tetrahedra (zero 3-volume or a repeated "
+                                         "vertex)"),
+                       {std::to_string(report.degenerateTets)});
     if (!report.closed)
-        return "the boundary is not closed (" + std::to_string(report.boundaryFaces) +
-               " faces belong to one tetrahedron, " + std::to_string(report.nonManifoldFaces) +
-               " to three or more)";
+        return message(
+            QT_TRANSLATE_NOOP("fourveo::formats",
+                              "the boundary is not closed (%1 faces belong to one "
+                              "tetrahedron, %2 to three or more)"),
+            {std::to_string(report.boundaryFaces), std::to_string(report.nonManifoldFaces)});
     if (!report.oriented)
-        return "the boundary cannot be oriented consistently (" +
-               std::to_string(report.misorientedFaces) + " faces disagree)";
+        return message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                         "the boundary cannot be oriented consistently (%1 faces "
+                                         "disagree)"),
+                       {std::to_string(report.misorientedFaces)});
     if (!report.valid())
-        return "the boundary does not enclose a positive 4-volume";
+        return message(QT_TRANSLATE_NOOP("fourveo::formats",
+                                         "the boundary does not enclose a positive 4-volume"));
     return {};
 }
 

@@ -28,6 +28,9 @@ struct PluginInfo {
     std::vector<std::string> shapeGenerators;
     std::vector<std::string> importers;
     std::vector<std::string> exporters;
+    /// The plugin's translation catalogues that the registry installed for its language
+    /// (setLanguage), as resource paths; empty when it has none for that language.
+    std::vector<std::string> translations;
 };
 
 class PluginRegistry {
@@ -55,6 +58,16 @@ public:
     /// its reason. Plugins already loaded stay loaded: their providers may be in use.
     void setDisabledPlugins(std::set<std::string> ids);
     const std::set<std::string> &disabledPlugins() const;
+
+    /// The language ("de", "de_AT") whose translations later loadFrom() calls install for each
+    /// plugin they load, as Qt Creator's plugins have theirs: the catalogues a plugin carries as
+    /// Qt resources, :/fourveo/plugins/<plugin id>/translations/<name>_<language>.qm (what
+    /// fourveo_add_plugin(... TRANSLATIONS <name>_de.ts) builds in), go on QCoreApplication for as
+    /// long as the registry lives, so the plugin's QCoreApplication::translate() calls find them.
+    /// "de_AT" falls back to "de". Empty (the default) installs none: a program that does not ask,
+    /// fourveo-cli, keeps the plugins' English.
+    void setLanguage(std::string language);
+    const std::string &language() const;
 
     /// Registers providers that live in the program itself (tests, built-ins). Refuses (false,
     /// with a message) an id that is already registered.

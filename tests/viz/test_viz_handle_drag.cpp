@@ -121,6 +121,55 @@ private slots:
         QVERIFY(near(translateAfterDrag(*axes, Vec4(1, 2, 3, 4), 7, 1.0), Vec4(1, 2, 3, 4)));
     }
 
+    void inWorldOrientationAnXwTurnedNodeMovesAlongTheWorldsXNotItsOwn() {
+        // rxw = 90°: the node's own x axis is world w (its handle has no 3D length), but in
+        // World orientation the x arrow is the world's x and dragging it changes translate x
+        // only; in Object orientation the same drag moves along the node's x, which is w.
+        const Evaluated e = evaluated(hypercube(1, "cube", R"("rxw": 90)"));
+        const auto world = nodeAxes(e.eval, 1, AxisOrientation::World);
+        QVERIFY(world);
+        QCOMPARE(world->orientation, AxisOrientation::World);
+        const HandleSet h = computeHandles(*world);
+        QVERIFY((h.axes[0].direction - Vec3(1, 0, 0)).norm() < 1e-12);
+        QVERIFY(std::abs(h.axes[0].length - 1.0) < 1e-12);
+        QCOMPARE(h.axes[3].length, 0.0); // world w is along view w
+        QVERIFY(near(translateAfterDrag(*world, Vec4::Zero(), 0, 1.5), Vec4(1.5, 0, 0, 0)));
+        QVERIFY(near(translateAfterDrag(*world, Vec4::Zero(), 3, 0.5), Vec4(0, 0, 0, 0.5)));
+        const auto object = nodeAxes(e.eval, 1, AxisOrientation::Object);
+        QVERIFY(near(translateAfterDrag(*object, Vec4::Zero(), 0, 1.5), Vec4(0, 0, 0, 1.5)));
+        // The rotation the rings and scale handles use is the node's in both.
+        QVERIFY((world->rotation - object->rotation).norm() < 1e-12);
+    }
+
+    void worldAxesUnderATurnedScaledParentMoveThePivotAlongTheWorldsAxis() {
+        // Parent turned 90° in xy and scaled 2: world x is the parent's −y, half a parent unit
+        // per world unit. A World x drag of 1 moves the pivot one unit along view x.
+        const std::string group = R"({"id": 1, "name": "rig", "type": "group", "parent": null,
+            "attributes": {"rxy": 90, "sx": 2, "sy": 2, "sz": 2, "sw": 2}})";
+        const Evaluated e = evaluated(group + ", " + hypercube(2, "cube", R"("rxw": 30)", 1));
+        const auto axes = nodeAxes(e.eval, 2, AxisOrientation::World);
+        QVERIFY(axes);
+        const HandleSet h = computeHandles(*axes);
+        QVERIFY((h.axes[0].direction - Vec3(1, 0, 0)).norm() < 1e-12);
+        QVERIFY(std::abs(axes->viewScale[0] - 1.0) < 1e-12);
+        const Vec4 t = translateAfterDrag(*axes, Vec4::Zero(), 0, 1.0);
+        QVERIFY(near(t, Vec4(0, -0.5, 0, 0)));
+        const Evaluated moved =
+            evaluated(group + ", " + hypercube(2, "cube", R"("rxw": 30, "ty": -0.5)", 1));
+        QVERIFY((nodeAxes(moved.eval, 2)->origin - axes->origin - Vec4(1, 0, 0, 0)).norm() < 1e-12);
+    }
+
+    void aThreeDObjectsWorldAxesHaveNoW() {
+        const Evaluated e = evaluated(unitCube(1, "box", R"("rxy": 90)"));
+        const auto axes = nodeAxes(e.eval, 1, AxisOrientation::World);
+        QVERIFY(axes && axes->is3D);
+        const HandleSet h = computeHandles(*axes);
+        QVERIFY((h.axes[0].direction - Vec3(1, 0, 0)).norm() < 1e-12);
+        QVERIFY(!h.axes[3].enabled);
+        QVERIFY(near(translateAfterDrag(*axes, Vec4::Zero(), 0, 2.0), Vec4(2, 0, 0, 0)));
+        QVERIFY(near(translateAfterDrag(*axes, Vec4::Zero(), 3, 1.0), Vec4::Zero()));
+    }
+
     void aThreeDObjectNeverMovesInW() {
         const Evaluated e = evaluated(unitCube(1, "box"));
         const auto axes = nodeAxes(e.eval, 1);

@@ -57,8 +57,8 @@ Vec4 translateAfterDrag(const NodeAxes &axes, const Vec4 &startTranslate, int ax
     const double scale = axes.viewScale[axis];
     if (!(scale > 0.0))
         return startTranslate;
-    // Moving `distance` along the unit view axis is distance/scale parent units along R·e_axis.
-    return startTranslate + (distance / scale) * axes.rotation.col(axis);
+    // Moving `distance` along the unit view axis is distance/scale units of frame·e_axis.
+    return startTranslate + (distance / scale) * axes.frame.col(axis);
 }
 
 double scaleFactorFromDrag(double distance, double size) {

@@ -63,7 +63,8 @@ doc::Color4 handleHighlightColor() {
     return {1.0, 1.0, 1.0, 1.0};
 }
 
-std::optional<NodeAxes> nodeAxes(const doc::EvaluatedScene &scene, doc::NodeId id) {
+std::optional<NodeAxes> nodeAxes(const doc::EvaluatedScene &scene, doc::NodeId id,
+                                 AxisOrientation orientation) {
     const doc::EvaluatedNode *node = scene.find(id);
     if (!node)
         return std::nullopt;
@@ -102,8 +103,11 @@ std::optional<NodeAxes> nodeAxes(const doc::EvaluatedScene &scene, doc::NodeId i
     if (!local.allFinite())
         return std::nullopt;
     out.rotation = rotationOf(local);
+    out.orientation = orientation;
+    // World: the parent-space vectors that the parent's world matrix takes to the world's axes.
+    out.frame = orientation == AxisOrientation::World ? Mat4(parentLu.inverse()) : out.rotation;
 
-    const Mat4 axes = out.parentToView * out.rotation;
+    const Mat4 axes = out.parentToView * out.frame;
     for (int a = 0; a < 4; ++a) {
         const double n = axes.col(a).norm();
         out.viewScale[a] = std::isfinite(n) ? n : 0.0;

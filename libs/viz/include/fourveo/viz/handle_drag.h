@@ -58,10 +58,11 @@ std::optional<double> axisDragDistance(const AxisHandle &handle, const Vec3 &ori
 double screenDragAmount(const Vec2 &pixelDelta, const Vec2 &pixelsPerUnit,
                         double fallbackUnitsPerPixel);
 
-/// New translate channels (parent space) when the node moves `distance` view units along its
-/// axis `axis`: start + distance / viewScale[axis] · R·e_axis. For an unrotated node under an
-/// identity parent, dragging x by d adds d to translate x. Returns `start` when the axis has
-/// collapsed (viewScale 0) or the axis is disabled (w of a 3D object).
+/// New translate channels (parent space) when the node moves `distance` view units along the
+/// handle axis `axis`: start + distance / viewScale[axis] · frame·e_axis (the node's rotated
+/// axis in Object orientation, the world's axis in World). For an unrotated node under an
+/// identity parent, dragging x by d adds d to translate x in either. Returns `start` when the
+/// axis has collapsed (viewScale 0) or the axis is disabled (w of a 3D object).
 Vec4 translateAfterDrag(const NodeAxes &axes, const Vec4 &startTranslate, int axis,
                         double distance);
 

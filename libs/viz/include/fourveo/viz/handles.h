@@ -14,6 +14,11 @@ namespace fourveo::viz {
 
 enum class Tool { Select, Translate, Rotate, Scale };
 
+/// Which way the move handle's arrows point (Maya's Move Tool "Axis Orientation"): along the
+/// node's own rotated axes (Object, the paper's widget) or along the scene's x, y, z and w
+/// (World). Rotation circles and scale handles always follow the node's own axes.
+enum class AxisOrientation { Object, World };
+
 constexpr int kCircleVertexCount = 32;
 
 /// Handle colours: x red, y green, z blue, w yellow.
@@ -32,21 +37,28 @@ struct NodeAxes {
     /// equal to the rotation channels' matrix for positive scales; a negative scale shows as a
     /// half-turn (that axis's handle points the way the scaled axis does).
     Mat4 rotation = Mat4::Identity();
+    /// The axes the handles stand for, as parent-space directions (column a for axis a): the
+    /// node's rotation R (Object), or the scene's world axes taken into parent space, the
+    /// inverse of the parent's world linear part (World). viewAxes and viewScale are of these.
+    Mat4 frame = Mat4::Identity();
+    AxisOrientation orientation = AxisOrientation::Object;
     /// Parent space → view space, linear part (view · parent world; for a 3D object only the
     /// parent's 3D part, since 3D objects live in view space).
     Mat4 parentToView = Mat4::Identity();
     /// The node's origin (its pivot) in view space; the handles' 3D centre is its xyz.
     Vec4 origin = Vec4::Zero();
-    /// Column a: unit view-space direction of axis a, unit(parentToView·R·e_a) (zero when the
-    /// axis collapses, e.g. under a zero scale in a parent).
+    /// Column a: unit view-space direction of axis a, unit(parentToView·frame·e_a) (zero when
+    /// the axis collapses, e.g. under a zero scale in a parent).
     Mat4 viewAxes = Mat4::Zero();
-    /// |parentToView·R·e_a|: view units per parent unit along axis a.
+    /// |parentToView·frame·e_a|: view units per unit of frame column a.
     Vec4 viewScale = Vec4::Zero();
 };
 
 /// Nullopt when the node is unknown or its or its parent's world matrix is singular or not
-/// finite.
-std::optional<NodeAxes> nodeAxes(const doc::EvaluatedScene &scene, doc::NodeId node);
+/// finite. In World orientation the axes are the world's, seen through the 4D view: after a
+/// 90° xw turn of the node its x handle still points along view x (unless the view is turned).
+std::optional<NodeAxes> nodeAxes(const doc::EvaluatedScene &scene, doc::NodeId node,
+                                 AxisOrientation orientation = AxisOrientation::Object);
 
 struct AxisHandle {
     int axis = 0; ///< 0..3 for x, y, z, w

@@ -14,8 +14,9 @@ fourveo_add_test(viz_frame_set SOURCES test_viz_frame_set.cpp LIBS fourveo_viz L
 foreach(name camera3 picking render_buffers)
     fourveo_add_test(viz_${name} SOURCES test_viz_${name}.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
 endforeach()
-# Overlays: projected markers, transform handles and the axis indicator, handle drag maths.
-foreach(name markers handles handle_drag)
+# Overlays: projected markers, transform handles and the axis indicator, handle drag maths,
+# rings seen edge-on.
+foreach(name markers handles handle_drag edge_on_ring)
     fourveo_add_test(viz_${name} SOURCES test_viz_${name}.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
 endforeach()
 # The OBJ sequence engine of `fourveo-cli export`.

@@ -245,8 +245,10 @@ private slots:
     }
 
     void axisLabelsAreStrokeLettersInsideTheUnitSquare() {
-        // x: two diagonals; y: a fork on a stem; z: top, diagonal, bottom; w: four zigzags.
-        const std::map<char, std::size_t> strokes{{'x', 2}, {'y', 3}, {'z', 3}, {'w', 4}};
+        // x: two diagonals; y: a fork on a stem; z: top, diagonal, bottom; w: four zigzags;
+        // the signs of an edge-on ring's turn: + a cross, - a bar.
+        const std::map<char, std::size_t> strokes{{'x', 2}, {'y', 3}, {'z', 3},
+                                                  {'w', 4}, {'+', 2}, {'-', 1}};
         for (const auto &[letter, count] : strokes) {
             const auto s = labelStrokes(letter);
             QCOMPARE(s.size(), count);

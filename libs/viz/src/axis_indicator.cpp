@@ -42,6 +42,10 @@ std::vector<std::array<Vec2, 2>> labelStrokes(char label) {
                 {at(-0.25, -0.5), at(0, 0.2)},
                 {at(0, 0.2), at(0.25, -0.5)},
                 {at(0.25, -0.5), at(0.5, 0.5)}};
+    case '+':
+        return {{at(-0.5, 0), at(0.5, 0)}, {at(0, -0.5), at(0, 0.5)}};
+    case '-':
+        return {{at(-0.5, 0), at(0.5, 0)}};
     default:
         return {};
     }

@@ -29,8 +29,9 @@ inline std::array<IndicatorAxis, 4> computeAxisIndicator(const doc::EvaluatedSce
     return computeAxisIndicator(scene.view);
 }
 
-/// The label letter ('x', 'y', 'z' or 'w') as straight strokes in the square [−½, ½]² (x right,
-/// y up), for drawing it with the indicator's lines; none for any other character.
+/// The label letter ('x', 'y', 'z' or 'w') or sign ('+' or '-', the sides of an edge-on ring's
+/// turn) as straight strokes in the square [−½, ½]² (x right, y up), for drawing it with lines;
+/// none for any other character.
 std::vector<std::array<Vec2, 2>> labelStrokes(char label);
 
 } // namespace fourveo::viz

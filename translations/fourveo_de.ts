@@ -623,7 +623,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+101"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+105"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -663,7 +663,7 @@
         <translation>Beim Ziehen werden die geänderten Kanäle am aktuellen Bild geschlüsselt</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
@@ -673,13 +673,13 @@
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+83"/>
-        <location line="+279"/>
+        <location line="+87"/>
+        <location line="+305"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-271"/>
+        <location line="-297"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -704,7 +704,27 @@
         <translation>Skalieren (R)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+14"/>
+        <source>Move Axis:</source>
+        <translation>Verschiebeachsen:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Object</source>
+        <translation>Objekt</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>World</source>
+        <translation>Welt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The move tool&apos;s axes: the object&apos;s own, or the world&apos;s (W held + click in a viewport)</source>
+        <translation>Die Achsen des Verschiebewerkzeugs: die eigenen des Objekts oder die der Welt (W gedrückt + Klick in einem Ansichtsfenster)</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1508,7 +1528,7 @@
     </message>
     <message>
         <location line="+13"/>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+571"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="+549"/>
         <source>Tangents</source>
         <translation>Tangenten</translation>
     </message>
@@ -1652,23 +1672,23 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+374"/>
+        <location line="+375"/>
         <source>Break Tangents</source>
         <translation>Tangenten brechen</translation>
     </message>
     <message>
-        <location line="-373"/>
+        <location line="-374"/>
         <source>The selected keys&apos; in and out handles move on their own</source>
         <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel bewegen sich einzeln</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+371"/>
+        <location line="+372"/>
         <source>Unify Tangents</source>
         <translation>Tangenten vereinen</translation>
     </message>
     <message>
-        <location line="-369"/>
+        <location line="-370"/>
         <source>The selected keys&apos; in and out handles point one way and turn together</source>
         <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel zeigen in eine Richtung und drehen sich gemeinsam</translation>
     </message>
@@ -1733,12 +1753,12 @@
         <translation>Ausgewählte Schlüssel löschen (Delete)</translation>
     </message>
     <message>
-        <location line="+318"/>
+        <location line="+319"/>
         <source>The graph editor could not make that change: %1</source>
         <translation>Der Kurveneditor konnte diese Änderung nicht vornehmen: %1</translation>
     </message>
     <message>
-        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-378"/>
+        <location filename="../libs/ui/src/graph_editor_canvas.cpp" line="-356"/>
         <source>Select animated nodes to see their curves here</source>
         <translation>Wählen Sie animierte Knoten aus, um hier ihre Kurven zu sehen</translation>
     </message>
@@ -1857,7 +1877,7 @@
         <translation>Auswahl aus-/ein&amp;blenden</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+65"/>
         <source>Cannot delete: %1</source>
         <translation>Löschen nicht möglich: %1</translation>
     </message>
@@ -2355,12 +2375,7 @@
         <translation>auswählen</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>translate</source>
-        <translation>verschieben</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>rotate</source>
         <translation>drehen</translation>
     </message>
@@ -2390,7 +2405,7 @@
         <translation>beides</translation>
     </message>
     <message>
-        <location line="+175"/>
+        <location line="+184"/>
         <source>persp</source>
         <translation>persp.</translation>
     </message>
@@ -2400,9 +2415,31 @@
         <translation>parallel</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>frame %1 · %2 (%3) · hyperplane w %4 · %5</source>
-        <translation>Bild %1 · %2 (%3) · Hyperebene w %4 · %5</translation>
+        <location line="+7"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>world</source>
+        <comment>move axis orientation</comment>
+        <translation>Welt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>object</source>
+        <comment>move axis orientation</comment>
+        <translation>Objekt</translation>
+    </message>
+    <message>
+        <location line="-211"/>
+        <source>move</source>
+        <translation>verschieben</translation>
+    </message>
+    <message>
+        <location line="+214"/>
+        <source>%1 · frame %2 · %3 (%4) · hyperplane w %5</source>
+        <translation>%1 · Bild %2 · %3 (%4) · Hyperebene w %5</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -2583,6 +2620,16 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>W held + click</source>
+        <translation>W gedrückt + Klick</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move tool&apos;s axis orientation: Object or World (a menu)</source>
+        <translation>Achsenausrichtung des Verschiebewerkzeugs: Objekt oder Welt (ein Menü)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>E</source>
         <translation>E</translation>
     </message>
@@ -2620,6 +2667,16 @@
         <location line="+0"/>
         <source>Snap a handle drag</source>
         <translation>Griffziehen einrasten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag across a ring seen as a line</source>
+        <translation>Quer über einen als Linie gesehenen Ring ziehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Turn in its plane (+ and - beside it show which way)</source>
+        <translation>In seiner Ebene drehen (+ und - daneben zeigen die Richtung)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2782,7 +2839,12 @@
         <translation>%1 drehen (%2)</translation>
     </message>
     <message>
-        <location filename="../libs/viewport/src/viewport_input.cpp" line="+293"/>
+        <location filename="../libs/viewport/src/viewport_input.cpp" line="+339"/>
+        <source>%1 %2%3°</source>
+        <translation>%1 %2%3°</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>Move %1</source>
         <translation>%1 verschieben</translation>
     </message>
@@ -2792,9 +2854,24 @@
         <translation>%1 skalieren</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Rotate %1 (%2)</source>
         <translation>%1 rotieren (%2)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Move Axis</source>
+        <translation>Verschiebeachsen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Object</source>
+        <translation>Objekt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>World</source>
+        <translation>Welt</translation>
     </message>
 </context>
 <context>

@@ -29,12 +29,14 @@
 
 #include <QAbstractButton>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -270,8 +272,10 @@ private slots:
         QVERIFY(dialog);
         QVERIFY(dialog->isVisible());
         const QStringList all = dialog->shownRows();
-        for (const char *row : {"Set Key: S", "Delete: Del", "Undo: Ctrl+Z", "Move tool: W",
-                                "Tumble: Alt+LMB drag", "[ / ]"})
+        for (const char *row :
+             {"Set Key: S", "Delete: Del", "Undo: Ctrl+Z", "Move tool: W",
+              "Move tool's axis orientation: Object or World (a menu): W held + click",
+              "Tumble: Alt+LMB drag", "[ / ]"})
             QVERIFY2(all.join('\n').contains(row), row);
         QTest::keyClicks(dialog->searchField(), "key");
         const QStringList found = dialog->shownRows();
@@ -606,6 +610,55 @@ private slots:
         m_window->applyPreferences(ui::Preferences{});
         QCOMPARE(menuAction(*m_window, "Edit", "Select All")->shortcut(), QKeySequence("Ctrl+A"));
         QCOMPARE(m_window->viewport(1)->keymap(), viz::KeymapPreset::Maya);
+    }
+
+    void theMoveAxisIsOneForAllViewportsAndIsKeptForTheNextStart() {
+        auto *chooser = m_window->findChild<QComboBox *>("moveAxisChooser");
+        QVERIFY(chooser);
+        QCOMPARE(chooser->currentText(), QStringLiteral("Object"));
+        // Picked in the tools bar: every viewport's move tool takes the world's axes.
+        chooser->setFocus();
+        QTest::keyClick(chooser, Qt::Key_Down);
+        QCOMPARE(chooser->currentText(), QStringLiteral("World"));
+        for (int i = 0; i < m_window->viewportCount(); ++i)
+            QCOMPARE(m_window->viewport(i)->moveAxis(), viz::AxisOrientation::World);
+        m_window->newViewport();
+        QCOMPARE(m_window->viewport(2)->moveAxis(), viz::AxisOrientation::World);
+        QCOMPARE(m_settings->value("tools/moveAxisOrientation").toString(),
+                 QStringLiteral("world"));
+
+        // The next start begins with it.
+        m_window.reset();
+        m_window = std::make_unique<studio::MainWindow>(*m_scene, *m_selection, *m_session,
+                                                        *m_registry, *m_settings);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        chooser = m_window->findChild<QComboBox *>("moveAxisChooser");
+        QCOMPARE(chooser->currentText(), QStringLiteral("World"));
+        QCOMPARE(m_window->viewport(0)->moveAxis(), viz::AxisOrientation::World);
+        QVERIFY2(m_window->viewport(0)->headsUpText().startsWith("select · "),
+                 qPrintable(m_window->viewport(0)->headsUpText()));
+
+        // W held with a click in the second viewport, Object from its menu: all follow.
+        QWindow *second = m_window->viewport(1)->renderWindow();
+        QTest::keyPress(second, Qt::Key_W);
+        QTest::mousePress(second, Qt::LeftButton, Qt::NoModifier, QPoint(20, 20));
+        auto *menu = qobject_cast<QMenu *>(QApplication::activePopupWidget());
+        QVERIFY(menu);
+        QAction *object = nullptr;
+        for (QAction *a : menu->actions())
+            if (a->text() == QStringLiteral("Object"))
+                object = a;
+        QVERIFY(object);
+        QTest::mouseClick(menu, Qt::LeftButton, Qt::NoModifier,
+                          menu->actionGeometry(object).center());
+        QTest::keyRelease(second, Qt::Key_W);
+        QCOMPARE(chooser->currentText(), QStringLiteral("Object"));
+        QCOMPARE(m_window->viewport(0)->moveAxis(), viz::AxisOrientation::Object);
+        QVERIFY2(m_window->viewport(0)->headsUpText().startsWith("move (object) · "),
+                 qPrintable(m_window->viewport(0)->headsUpText()));
+        QCOMPARE(m_settings->value("tools/moveAxisOrientation").toString(),
+                 QStringLiteral("object"));
     }
 
     void theGermanTranslationLoadsAndRenamesTheMenus() {

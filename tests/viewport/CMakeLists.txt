@@ -8,3 +8,13 @@ target_include_directories(test_viewport_render PRIVATE ${PROJECT_SOURCE_DIR}/te
 set_tests_properties(viewport_render PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
     TIMEOUT 120)
+
+# The move tool's axis orientation and the rings seen edge-on, through the render window (gl).
+fourveo_add_test(viewport_handles
+    SOURCES test_viewport_handles.cpp
+    LIBS fourveo_viewport fourveo_shapes_core Qt6::Widgets
+    LABELS gl)
+target_include_directories(test_viewport_handles PRIVATE ${PROJECT_SOURCE_DIR}/tests/viz)
+set_tests_properties(viewport_handles PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+    TIMEOUT 120)

@@ -33,6 +33,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDateTime>
 #include <QDesktopServices>
 #include <QDir>
@@ -41,6 +42,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QIcon>
+#include <QLabel>
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -68,6 +70,8 @@ namespace {
 
 const char *const kGeometryKey = "studio/geometry";
 const char *const kStateKey = "studio/windowState";
+/// The move tool's axis orientation: "object" or "world".
+const char *const kMoveAxisKey = "tools/moveAxisOrientation";
 
 QString fromStd(const std::string &s) {
     return QString::fromStdString(s);
@@ -150,6 +154,9 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
             v->setAutoKey(on);
     });
     buildMenus();
+    setMoveAxis(m_settings.value(QLatin1String(kMoveAxisKey)).toString() == QLatin1String("world")
+                    ? viz::AxisOrientation::World
+                    : viz::AxisOrientation::Object);
     statusBar()->showMessage(tr("Ready"));
 
     connect(&m_session, &session::DocumentSession::titleChanged, this, &MainWindow::updateTitle);
@@ -212,7 +219,8 @@ void MainWindow::applyShortcuts(ui::KeymapChoice keymap) {
 void MainWindow::watchViewport(viewport::Viewport *source) {
     connect(source, &viewport::Viewport::announced, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
-    // The tool is global, as in Maya: Q W E R in one viewport set it in all of them.
+    // The tool is global, as in Maya: Q W E R in one viewport set it in all of them; so is the
+    // move tool's axis orientation (W held + click in one viewport).
     connect(source, &viewport::Viewport::headsUpChanged, this, [this, source] {
         const viz::Tool t = source->tool();
         for (auto *v : m_viewports)
@@ -221,6 +229,8 @@ void MainWindow::watchViewport(viewport::Viewport *source) {
         for (const auto &[action, tool] : m_toolActions)
             if (tool == t)
                 action->setChecked(true);
+        if (m_moveAxis && source->moveAxis() != viz::AxisOrientation(m_moveAxis->currentIndex()))
+            setMoveAxis(source->moveAxis());
     });
 }
 
@@ -232,6 +242,7 @@ void MainWindow::newViewport() {
     // The new one starts like the others: same tool, markers, grid, auto-key and keymap.
     const viewport::Viewport *first = m_viewports.front();
     v->setTool(first->tool());
+    v->setMoveAxis(first->moveAxis());
     v->setMarkersVisible(first->markersVisible());
     v->setGridVisible(first->gridVisible());
     v->setAutoKey(first->autoKey());
@@ -271,10 +282,36 @@ void MainWindow::buildToolBar() {
                 v->setTool(t);
         });
     }
+    // The move tool's setting, as Maya's Tool Settings has it: Axis Orientation.
+    bar->addSeparator();
+    auto *label = new QLabel(tr("Move Axis:"));
+    label->setContentsMargins(4, 0, 4, 0);
+    bar->addWidget(label);
+    m_moveAxis = new QComboBox;
+    m_moveAxis->setObjectName(QStringLiteral("moveAxisChooser"));
+    // In the order of viz::AxisOrientation.
+    m_moveAxis->addItems({tr("Object"), tr("World")});
+    m_moveAxis->setToolTip(tr("The move tool's axes: the object's own, or the world's (W held + "
+                              "click in a viewport)"));
+    label->setBuddy(m_moveAxis);
+    connect(m_moveAxis, &QComboBox::activated, this,
+            [this](int index) { setMoveAxis(viz::AxisOrientation(index)); });
+    bar->addWidget(m_moveAxis);
     for (auto *v : m_viewports)
         watchViewport(v);
     bar->addSeparator();
     bar->addAction(m_autoKey);
+}
+
+void MainWindow::setMoveAxis(viz::AxisOrientation orientation) {
+    // The chooser first: the viewports' headsUpChanged then finds nothing left to follow.
+    m_moveAxis->setCurrentIndex(int(orientation));
+    for (auto *v : m_viewports)
+        if (v->moveAxis() != orientation)
+            v->setMoveAxis(orientation);
+    m_settings.setValue(QLatin1String(kMoveAxisKey), orientation == viz::AxisOrientation::World
+                                                         ? QStringLiteral("world")
+                                                         : QStringLiteral("object"));
 }
 
 void MainWindow::buildFileMenu() {

@@ -15,6 +15,7 @@
 #include <vector>
 
 class QAction;
+class QComboBox;
 class QDockWidget;
 class QImage;
 class QMenu;
@@ -117,6 +118,9 @@ private:
     void watchViewport(viewport::Viewport *viewport);
     /// The preset's keys on the actions that have preset-dependent keys (shown in the menus).
     void applyShortcuts(ui::KeymapChoice keymap);
+    /// The move tool's axis orientation in every viewport and the tools bar, kept in the
+    /// settings for the next start (as Maya keeps its tool settings).
+    void setMoveAxis(viz::AxisOrientation orientation);
 
     std::vector<viewport::ViewportPane *> m_panes;
     std::vector<viewport::Viewport *> m_viewports;
@@ -129,6 +133,7 @@ private:
     ui::ChannelBox *m_channels = nullptr;
     ui::TimelinePanel *m_timeline = nullptr;
     QAction *m_autoKey = nullptr;
+    QComboBox *m_moveAxis = nullptr; ///< the tools bar's "Move Axis" chooser
 };
 
 } // namespace fourveo::studio

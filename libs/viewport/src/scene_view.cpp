@@ -7,6 +7,7 @@
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/viz/axis_indicator.h>
+#include <fourveo/viz/edge_on_ring.h>
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QTransform>
@@ -306,7 +307,11 @@ void ViewportPrivate::syncHandles() {
     handleAxes.reset();
     handleNode = doc::kNoNode;
     if (tool != viz::Tool::Select && node != doc::kNoNode && selection.isSelected(node)) {
-        handleAxes = viz::nodeAxes(evaluated, node);
+        // The move tool's arrows follow its axis orientation; rings and scale handles are the
+        // node's own.
+        handleAxes =
+            viz::nodeAxes(evaluated, node,
+                          tool == viz::Tool::Translate ? moveAxis : viz::AxisOrientation::Object);
         if (handleAxes) {
             handles = viz::computeHandles(*handleAxes, handleSize(handleAxes->origin.head<3>()));
             handleNode = node;
@@ -355,9 +360,51 @@ void ViewportPrivate::syncHandles() {
                 pushLine(lineScratch, c.points[std::size_t(k)],
                          c.points[std::size_t((k + 1) % viz::kCircleVertexCount)], color);
         }
+        pushTurnIndicator();
     }
     handleLineVertices->set(lineScratch);
     handleLines->setVertexCount(handleLineVertices->count());
+}
+
+void ViewportPrivate::pushTurnIndicator() {
+    if (!turnIndicator || gesture != Gesture::Handle)
+        return;
+    const viz::TurnIndicator &t = *turnIndicator;
+    // Pixels to the 3D world in the plane through the handles' centre that faces the camera,
+    // where a pixel is `scale` world units: the indicator is drawn at the ring's depth.
+    const double w = windowWidth(), h = windowHeight();
+    const Vec3 centre = dragHandles.origin;
+    const auto at = camera.toScreen(centre, w, h);
+    if (!at)
+        return;
+    const double scale = camera.worldPerPixel(camera.depthOf(centre), h);
+    const Vec3 right = camera.right(), up = camera.up();
+    auto world = [&](const viz::Vec2 &px) {
+        return Vec3(centre + scale * ((px.x() - at->x()) * right - (px.y() - at->y()) * up));
+    };
+    const doc::Color4 color = viz::planeColor(Plane(t.plane));
+    pushLine(lineScratch, world(t.guideFrom), world(t.guideTo), color);
+    // The signs, upright on screen.
+    auto label = [&](char sign, const viz::Vec2 &middle) {
+        for (const auto &stroke : viz::labelStrokes(sign)) {
+            const viz::Vec2 a = middle + t.labelSize * viz::Vec2(stroke[0].x(), -stroke[0].y());
+            const viz::Vec2 b = middle + t.labelSize * viz::Vec2(stroke[1].x(), -stroke[1].y());
+            pushLine(lineScratch, world(a), world(b), color);
+        }
+    };
+    label('+', t.plusLabel);
+    label('-', t.minusLabel);
+    if (t.arrow) {
+        // An arrowhead: two barbs back from the tip, 30° either side of the way it turns.
+        constexpr double kBarb = 10.0;
+        const viz::Vec2 back = -t.arrowDirection;
+        const viz::Vec2 side(-back.y(), back.x());
+        const double c = std::cos(degToRad(30.0)), s = std::sin(degToRad(30.0));
+        pushLine(lineScratch, world(t.arrowTip), world(t.arrowTip + kBarb * (c * back + s * side)),
+                 color);
+        pushLine(lineScratch, world(t.arrowTip), world(t.arrowTip + kBarb * (c * back - s * side)),
+                 color);
+    }
 }
 
 void ViewportPrivate::syncIndicator() {

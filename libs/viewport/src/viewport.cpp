@@ -28,7 +28,7 @@ const char *toolName(viz::Tool tool) {
     case viz::Tool::Select:
         return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "select");
     case viz::Tool::Translate:
-        return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "translate");
+        return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "move");
     case viz::Tool::Rotate:
         return QT_TRANSLATE_NOOP("fourveo::viewport::Viewport", "rotate");
     case viz::Tool::Scale:
@@ -141,6 +141,15 @@ viz::Tool Viewport::tool() const {
     return d->tool;
 }
 
+void Viewport::setMoveAxis(viz::AxisOrientation orientation) {
+    d->moveAxis = orientation;
+    d->syncHandles();
+    d->updateHeadsUp();
+}
+viz::AxisOrientation Viewport::moveAxis() const {
+    return d->moveAxis;
+}
+
 void Viewport::setMarkersVisible(bool visible) {
     d->markersVisible = visible;
     d->scheduleSync();
@@ -224,11 +233,20 @@ QString Viewport::headsUpText() const {
         d->projection == ProjectionKind::Perspective ? tr("persp") : tr("parallel");
     // An offset that rounds to zero shows as 0.00, never -0.00.
     const double offset = std::abs(d->hyperplaneOffset()) < 0.005 ? 0.0 : d->hyperplaneOffset();
-    QString text = tr("frame %1 · %2 (%3) · hyperplane w %4 · %5")
+    // The tool comes first: it and the turn of a ring drag are what changes under the user's
+    // hand, and a narrow viewport cuts off the end of the line.
+    QString tool = hudWord(toolName(d->tool));
+    if (d->tool == viz::Tool::Translate) // the move tool's axis orientation, as Maya names it
+        tool = tr("%1 (%2)").arg(tool, d->moveAxis == viz::AxisOrientation::World
+                                           ? tr("world", "move axis orientation")
+                                           : tr("object", "move axis orientation"));
+    if (!d->dragReadout.isEmpty())
+        tool += QLatin1Char(' ') + d->dragReadout;
+    QString text = tr("%1 · frame %2 · %3 (%4) · hyperplane w %5")
+                       .arg(tool)
                        .arg(d->scene.currentFrame(), 0, 'f', 0)
                        .arg(hudWord(modeName(d->mode)), proj)
-                       .arg(offset, 0, 'f', 2)
-                       .arg(hudWord(toolName(d->tool)));
+                       .arg(offset, 0, 'f', 2);
     if (d->autoKey)
         text += tr(" · auto-key");
     if (!d->markersVisible)
@@ -260,10 +278,14 @@ std::vector<Viewport::Binding> Viewport::bindings() const {
     b.push_back({select, tr("Click on empty space"), tr("Clear the selection")});
     b.push_back({tools, tr("Q"), tr("Select tool")});
     b.push_back({tools, tr("W"), tr("Move tool")});
+    b.push_back({tools, tr("W held + click"),
+                 tr("Move tool's axis orientation: Object or World (a menu)")});
     b.push_back({tools, tr("E"), tr("Rotate tool")});
     b.push_back({tools, tr("R"), tr("Scale tool")});
     b.push_back({tools, tr("+ / -"), tr("Larger / smaller handles")});
     b.push_back({tools, tr("Ctrl+drag"), tr("Snap a handle drag")});
+    b.push_back({tools, tr("Drag across a ring seen as a line"),
+                 tr("Turn in its plane (+ and - beside it show which way)")});
     b.push_back(
         {navigation, tr("Shift+Alt+LMB drag"), tr("Turn in xw (left/right), yw (up/down)")});
     b.push_back({navigation, tr("Shift+Alt+RMB drag"), tr("Turn in zw (left/right)")});
@@ -347,6 +369,14 @@ const viz::FrameGeometry &Viewport::frameGeometry() const {
 }
 const viz::HandleSet &Viewport::handles() const {
     return d->handles;
+}
+
+std::optional<viz::TurnIndicator> Viewport::turnIndicator() const {
+    return d->gesture == ViewportPrivate::Gesture::Handle ? d->turnIndicator : std::nullopt;
+}
+
+std::optional<viz::EdgeOnRing> Viewport::edgeOnRing(Plane plane) const {
+    return d->tool == viz::Tool::Rotate ? d->edgeOnRing(int(plane)) : std::nullopt;
 }
 
 void Viewport::resizeEvent(QResizeEvent *event) {

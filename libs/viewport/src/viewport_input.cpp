@@ -1,5 +1,6 @@
-// Mouse and keys: 3D navigation through the keymap, 4D navigation, click selection, and handle
-// drags measured from the press (handle_drag.h) and pushed as one merged undo step.
+// Mouse and keys: 3D navigation through the keymap, 4D navigation, click selection, the W
+// menu of the move tool's axis orientation, and handle drags measured from the press
+// (handle_drag.h; rings seen as lines, edge_on_ring.h) and pushed as one merged undo step.
 #include "viewport_private.h"
 
 #include <fourveo/document/animation_commands.h>
@@ -8,12 +9,15 @@
 #include <fourveo/document/selection_model.h>
 #include <fourveo/viz/picking.h>
 
+#include <QActionGroup>
 #include <QKeyEvent>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
 #include <cmath>
+#include <limits>
 
 namespace fourveo::viewport {
 
@@ -76,6 +80,14 @@ void RenderWindow::keyPressEvent(QKeyEvent *event) {
     if (!d.key(event))
         Qt3DExtras::Qt3DWindow::keyPressEvent(event);
 }
+void RenderWindow::keyReleaseEvent(QKeyEvent *event) {
+    d.keyRelease(event);
+    Qt3DExtras::Qt3DWindow::keyReleaseEvent(event);
+}
+void RenderWindow::focusOutEvent(QFocusEvent *event) {
+    d.wHeld = false; // its release goes to another window
+    Qt3DExtras::Qt3DWindow::focusOutEvent(event);
+}
 void RenderWindow::resizeEvent(QResizeEvent *event) {
     Qt3DExtras::Qt3DWindow::resizeEvent(event);
     d.updateCamera();
@@ -86,6 +98,13 @@ void RenderWindow::resizeEvent(QResizeEvent *event) {
 viz::Ray3 ViewportPrivate::ray3(const QPointF &pos) const {
     const viz::Ray r = camera.rayThrough(pos.x(), pos.y(), windowWidth(), windowHeight());
     return {r.origin, r.direction};
+}
+
+std::optional<viz::EdgeOnRing> ViewportPrivate::edgeOnRing(int plane) const {
+    if (!handles.valid || !handleAxes || plane < 0 || plane >= kPlaneCount)
+        return std::nullopt;
+    return viz::edgeOnRing(handles.circles[std::size_t(plane)], *handleAxes, camera, windowWidth(),
+                           windowHeight());
 }
 
 HandlePick ViewportPrivate::pickHandle(const QPointF &pos) const {
@@ -99,10 +118,22 @@ HandlePick ViewportPrivate::pickHandle(const QPointF &pos) const {
     if (!origin)
         return best;
     if (tool == viz::Tool::Rotate) {
+        // The nearest ring within reach: kHandleGrabPixels of a circle or an ellipse, the wider
+        // kEdgeOnGrabPixels of a ring that shows as a line (edge_on_ring.h).
+        bestDistance = std::numeric_limits<double>::infinity();
         for (int c = 0; c < 6; ++c) {
             const viz::RotationCircle &circle = handles.circles[std::size_t(c)];
             if (!circle.enabled)
                 continue;
+            if (const auto line = edgeOnRing(c)) {
+                // Which half is under the mouse does not matter: the drag goes across the line.
+                const double dist = viz::distanceTo(*line, p);
+                if (dist < viz::kEdgeOnGrabPixels && dist < bestDistance) {
+                    bestDistance = dist;
+                    best = {HandlePick::Kind::Circle, c, 0};
+                }
+                continue;
+            }
             for (int k = 0; k < viz::kCircleVertexCount; ++k) {
                 const auto a = camera.toScreen(circle.points[std::size_t(k)], w, h);
                 const auto b = camera.toScreen(
@@ -110,7 +141,7 @@ HandlePick ViewportPrivate::pickHandle(const QPointF &pos) const {
                 if (!a || !b)
                     continue;
                 const double dist = segmentDistance(p, *a, *b);
-                if (dist < bestDistance) {
+                if (dist < kHandleGrabPixels && dist < bestDistance) {
                     bestDistance = dist;
                     best = {HandlePick::Kind::Circle, c,
                             (p - *a).norm() <= (p - *b).norm() ? k
@@ -182,6 +213,9 @@ void ViewportPrivate::startHandleDrag(const HandlePick &pick, const QPointF &pos
     // A rotor node's turn keys its track: one that has keys, or gets its first with auto key.
     rotorDrag = pick.kind == HandlePick::Kind::Circle && doc::rotationFollowsRotor(*node, autoKey);
     startRotor = node->orientationAt(f);
+    dragEdgeOn = pick.kind == HandlePick::Kind::Circle ? edgeOnRing(pick.index) : std::nullopt;
+    if (dragEdgeOn)
+        turnIndicator = viz::turnIndicator(*dragEdgeOn, toVec2(pos), toVec2(pos));
     syncHandles();
 }
 
@@ -240,18 +274,25 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
                 }
         }
     } else if (active.kind == HandlePick::Kind::Circle) {
-        const viz::RotationCircle &circle = dragHandles.circles[std::size_t(active.index)];
-        const Vec3 point = circle.points[std::size_t(active.vertex)];
-        const Vec3 tangent = viz::circleTangent(circle, active.vertex);
-        // The grabbed point's movement on screen per radian (a small step, so perspective is
-        // followed closely).
-        constexpr double step = 1e-3;
-        const auto a = camera.toScreen(point, w, h);
-        const auto b = camera.toScreen(point + step * tangent, w, h);
-        const viz::Vec2 perRadian = a && b ? viz::Vec2((*b - *a) / step) : viz::Vec2::Zero();
-        double angle = viz::screenDragAmount(delta, perRadian, degToRad(0.5));
+        double angle = 0.0;
+        if (dragEdgeOn) {
+            // A ring seen as a line turns by the drag across it (edge_on_ring.h).
+            angle = viz::edgeOnTurn(*dragEdgeOn, delta);
+        } else {
+            const viz::RotationCircle &circle = dragHandles.circles[std::size_t(active.index)];
+            const Vec3 point = circle.points[std::size_t(active.vertex)];
+            const Vec3 tangent = viz::circleTangent(circle, active.vertex);
+            // The grabbed point's movement on screen per radian (a small step, so perspective
+            // is followed closely).
+            constexpr double step = 1e-3;
+            const auto a = camera.toScreen(point, w, h);
+            const auto b = camera.toScreen(point + step * tangent, w, h);
+            const viz::Vec2 perRadian = a && b ? viz::Vec2((*b - *a) / step) : viz::Vec2::Zero();
+            angle = viz::screenDragAmount(delta, perRadian, degToRad(0.5));
+        }
         if (snap)
             angle = viz::snapToIncrement(angle, degToRad(increments.rotateDegrees));
+        showTurn(angle, pos);
         if (rotorDrag) {
             // R' = R·R_plane(δ), as for Euler channels (handle_drag.h), keyed on the track.
             const Rotor4 turned = startRotor * Rotor4::fromPlaneAngle(Plane(active.index), angle);
@@ -287,16 +328,57 @@ void ViewportPrivate::moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers m
     }
 }
 
+QString ViewportPrivate::planeName(int plane) {
+    // "xw" from the channel "rxw".
+    const std::string_view channel = doc::channelInfo(kRotationChannels[plane]).name;
+    return QString::fromLatin1(channel.data() + 1, qsizetype(channel.size() - 1));
+}
+
+void ViewportPrivate::showTurn(double radians, const QPointF &pos) {
+    // A turn that rounds to zero shows as +0.0, never -0.0.
+    const double degrees = std::abs(radToDeg(radians)) < 0.05 ? 0.0 : radToDeg(radians);
+    dragReadout = Viewport::tr("%1 %2%3°")
+                      .arg(planeName(active.index), degrees < 0 ? QString() : QStringLiteral("+"))
+                      .arg(degrees, 0, 'f', 1);
+    updateHeadsUp();
+    if (dragEdgeOn) {
+        turnIndicator = viz::turnIndicator(*dragEdgeOn, toVec2(pressPos), toVec2(pos));
+        turnIndicator->radians = radians; // as snapped
+        syncHandles();
+    }
+}
+
 QString ViewportPrivate::handleDragText(const doc::Node &node) const {
     const QString name = QString::fromStdString(node.name());
     if (tool == viz::Tool::Translate)
         return Viewport::tr("Move %1").arg(name);
     if (tool == viz::Tool::Scale)
         return Viewport::tr("Scale %1").arg(name);
-    // The plane of the ring: "xw" from the channel "rxw".
-    const std::string_view channel = doc::channelInfo(kRotationChannels[active.index]).name;
-    return Viewport::tr("Rotate %1 (%2)")
-        .arg(name, QString::fromLatin1(channel.data() + 1, qsizetype(channel.size() - 1)));
+    return Viewport::tr("Rotate %1 (%2)").arg(name, planeName(active.index));
+}
+
+void ViewportPrivate::showMoveAxisMenu(const QPointF &pos) {
+    // Maya's W marking menu, reduced to what the move tool has: its axis orientation. It opens
+    // where the mouse is; a press-drag-release onto an entry or a click on one picks it.
+    auto *menu = new QMenu(&q);
+    menu->setObjectName(QStringLiteral("moveAxisMenu"));
+    menu->setAttribute(Qt::WA_DeleteOnClose);
+    menu->addSection(Viewport::tr("Move Axis"));
+    auto *group = new QActionGroup(menu);
+    const std::pair<QString, viz::AxisOrientation> entries[] = {
+        {Viewport::tr("Object"), viz::AxisOrientation::Object},
+        {Viewport::tr("World"), viz::AxisOrientation::World}};
+    for (const auto &[label, orientation] : entries) {
+        QAction *a = menu->addAction(label);
+        a->setCheckable(true);
+        a->setChecked(moveAxis == orientation);
+        group->addAction(a);
+        QObject::connect(a, &QAction::triggered, &q, [this, o = orientation] {
+            q.setTool(viz::Tool::Translate);
+            q.setMoveAxis(o);
+        });
+    }
+    menu->popup(window->mapToGlobal(pos.toPoint()));
 }
 
 // ---- events -------------------------------------------------------------------------------
@@ -322,6 +404,10 @@ void ViewportPrivate::mousePress(QMouseEvent *event) {
     }
     if (event->button() != Qt::LeftButton)
         return;
+    if (wHeld && mods == Qt::NoModifier) {
+        showMoveAxisMenu(pos);
+        return; // the menu takes the rest of the press
+    }
     const HandlePick pick = pickHandle(pos);
     if (pick.kind != HandlePick::Kind::None) {
         startHandleDrag(pick, pos);
@@ -385,6 +471,9 @@ void ViewportPrivate::mouseRelease(QMouseEvent *event) {
     }
     if (ended == Gesture::Handle) {
         active = {};
+        dragEdgeOn.reset();
+        turnIndicator.reset();
+        dragReadout.clear();
         syncHandles();
     }
     updateHeadsUp();
@@ -421,6 +510,8 @@ bool ViewportPrivate::key(QKeyEvent *event) {
         setTool(viz::Tool::Select);
         return true;
     case Qt::Key_W:
+        if (!event->isAutoRepeat())
+            wHeld = mods == Qt::NoModifier;
         setTool(viz::Tool::Translate);
         return true;
     case Qt::Key_E:
@@ -479,6 +570,11 @@ bool ViewportPrivate::key(QKeyEvent *event) {
     default:
         return false;
     }
+}
+
+void ViewportPrivate::keyRelease(QKeyEvent *event) {
+    if (event->key() == Qt::Key_W && !event->isAutoRepeat())
+        wHeld = false;
 }
 
 } // namespace fourveo::viewport

@@ -50,6 +50,8 @@ protected:
     void mouseReleaseEvent(QMouseEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
+    void keyReleaseEvent(QKeyEvent *event) override;
+    void focusOutEvent(QFocusEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
 
 private:
@@ -103,6 +105,8 @@ struct ViewportPrivate {
     void syncObjects();
     void syncMarkers();
     void syncHandles();
+    /// The lines of the turn indicator (edge_on_ring.h) into lineScratch.
+    void pushTurnIndicator();
     void syncIndicator();
     void updateCamera();
     void updateHeadsUp();
@@ -114,6 +118,10 @@ struct ViewportPrivate {
     void mouseRelease(QMouseEvent *event);
     void wheel(QWheelEvent *event);
     bool key(QKeyEvent *event);
+    void keyRelease(QKeyEvent *event);
+    /// Maya's W marking menu: the move tool's axis orientation, at `pos` of the render window.
+    void showMoveAxisMenu(const QPointF &pos);
+    std::optional<viz::EdgeOnRing> edgeOnRing(int plane) const;
     HandlePick pickHandle(const QPointF &pos) const;
     void clickSelect(const QPointF &pos, Qt::KeyboardModifiers modifiers);
     void startHandleDrag(const HandlePick &pick, const QPointF &pos);
@@ -128,6 +136,11 @@ struct ViewportPrivate {
     bool editCamera(int kind, double amount, doc::DragStep &step);
     /// Undo names: "Move hypercube", "Rotate hypercube (xw)", "Turn camera4d (yw)".
     QString handleDragText(const doc::Node &node) const;
+    /// "xw" for Plane::XW.
+    static QString planeName(int plane);
+    /// The turn of the ring drag so far, in the heads-up line and, for a ring seen as a line,
+    /// its indicator; `pos` is where the mouse is.
+    void showTurn(double radians, const QPointF &pos);
     QString cameraEditText(int kind, const doc::Node &camera) const;
     double hyperplaneOffset() const;
 
@@ -139,6 +152,7 @@ struct ViewportPrivate {
     std::optional<viz::GeometryMode> mode;
     ProjectionKind projection = ProjectionKind::Perspective;
     viz::Tool tool = viz::Tool::Select;
+    viz::AxisOrientation moveAxis = viz::AxisOrientation::Object;
     bool markersVisible = true;
     bool autoKey = false;
     viz::KeymapPreset keymapPreset = viz::KeymapPreset::Maya;
@@ -202,6 +216,7 @@ struct ViewportPrivate {
     viz::NavAction navAction = viz::NavAction::None;
     int nav4DButton = 0;
     QPointF pressPos, lastPos;
+    bool wHeld = false; ///< W is down (not a repeat): a click opens the move tool's menu
     HandlePick hover, active;
     doc::DragStep drag;
     int lastCameraKey = 0; ///< the camera key pressed last (0: another key or a click came since)
@@ -216,7 +231,11 @@ struct ViewportPrivate {
     /// auto-key) keys its orientation, startRotor turned in the dragged plane.
     bool rotorDrag = false;
     Rotor4 startRotor;
-    QString message; ///< the last refusal, shown on the heads-up line until the next gesture
+    /// A ring drag on a ring that shows as a line: turned by dragging across it.
+    std::optional<viz::EdgeOnRing> dragEdgeOn;
+    std::optional<viz::TurnIndicator> turnIndicator;
+    QString dragReadout; ///< the turn of a ring drag, for the heads-up line ("xw +23.0°")
+    QString message;     ///< the last refusal, shown on the heads-up line until the next gesture
 };
 
 /// The modifiers of a 4D navigation drag (the same in both keymaps): Shift+Alt.

@@ -10,6 +10,7 @@
 #include <fourveo/document/types.h>
 #include <fourveo/mesh/projection.h>
 #include <fourveo/viz/camera3.h>
+#include <fourveo/viz/edge_on_ring.h>
 #include <fourveo/viz/frame_geometry.h>
 #include <fourveo/viz/handles.h>
 #include <fourveo/viz/navigation.h>
@@ -46,6 +47,10 @@ public:
     ProjectionKind projection() const;
     void setTool(viz::Tool tool);
     viz::Tool tool() const;
+    /// The move handle's axes: the node's own (Object, the default) or the world's (Maya's Move
+    /// Tool "Axis Orientation"; W held + click in the viewport offers both).
+    void setMoveAxis(viz::AxisOrientation orientation);
+    viz::AxisOrientation moveAxis() const;
     /// Projected markers on or off (paper 4.2: "he can hide these markers").
     void setMarkersVisible(bool visible);
     bool markersVisible() const;
@@ -72,7 +77,8 @@ public:
     bool shiftHyperplane(double distance, bool merge = false);
     bool turn4D(int axis, double degrees, bool merge = false);
 
-    /// "frame 12 · slice · hyperplane w +0.00 · translate", as the heads-up line shows it.
+    /// "move (object) · frame 12 · slice (persp) · hyperplane w 0.00", as the heads-up line shows
+    /// it; while a ring is dragged the tool has the turn so far ("rotate xw +23.0° · frame 12").
     QString headsUpText() const;
     /// One mouse or key binding of the viewport: its group ("Camera", "Tools", ...), the keys
     /// or mouse buttons, and what they do; all translated.
@@ -109,6 +115,11 @@ public:
     /// The handles drawn at the last sync (valid only when a node is current and a transform
     /// tool is active).
     const viz::HandleSet &handles() const;
+    /// What shows which way a ring seen edge-on turns while it is dragged (pixels of the render
+    /// window); nullopt when no such drag is under way.
+    std::optional<viz::TurnIndicator> turnIndicator() const;
+    /// The rotation ring of `plane` as a line on screen, when it shows as one now.
+    std::optional<viz::EdgeOnRing> edgeOnRing(Plane plane) const;
 
 signals:
     /// Mode, tool, camera or anything else the heads-up line shows changed.

@@ -624,7 +624,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+104"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+108"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -664,7 +664,7 @@
         <translation>Änderungen setzen Keys auf die animierten Kanäle, die sie am aktuellen Frame ändern</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+10"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
@@ -674,13 +674,13 @@
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+83"/>
-        <location line="+279"/>
+        <location line="+87"/>
+        <location line="+305"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-271"/>
+        <location line="-297"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -705,7 +705,27 @@
         <translation>Skalieren (R)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+14"/>
+        <source>Move Axis:</source>
+        <translation>Verschiebeachsen:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Object</source>
+        <translation>Objekt</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>World</source>
+        <translation>Welt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The move tool&apos;s axes: the object&apos;s own, or the world&apos;s (W held + click in a viewport)</source>
+        <translation>Die Achsen des Verschiebewerkzeugs: die eigenen des Objekts oder die der Welt (W gedrückt + Klick in einem Ansichtsfenster)</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2368,12 +2388,7 @@
         <translation>auswählen</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>translate</source>
-        <translation>verschieben</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>rotate</source>
         <translation>drehen</translation>
     </message>
@@ -2403,7 +2418,7 @@
         <translation>beides</translation>
     </message>
     <message>
-        <location line="+175"/>
+        <location line="+184"/>
         <source>persp</source>
         <translation>persp.</translation>
     </message>
@@ -2413,12 +2428,7 @@
         <translation>parallel</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>frame %1 · %2 (%3) · hyperplane w %4 · %5</source>
-        <translation>Bild %1 · %2 (%3) · Hyperebene w %4 · %5</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+21"/>
         <source> · auto-key</source>
         <translation> · automatisch schlüsseln</translation>
     </message>
@@ -2458,12 +2468,12 @@
         <translation>Klick</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>drag</source>
         <translation>ziehen</translation>
     </message>
     <message>
-        <location line="-23"/>
+        <location line="-25"/>
         <source>Tumble</source>
         <translation>Drehen</translation>
     </message>
@@ -2495,7 +2505,34 @@
         <translation>MMT ziehen</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-256"/>
+        <source>move</source>
+        <translation>verschieben</translation>
+    </message>
+    <message>
+        <location line="+209"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>world</source>
+        <comment>move axis orientation</comment>
+        <translation>Welt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>object</source>
+        <comment>move axis orientation</comment>
+        <translation>Objekt</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 · frame %2 · %3 (%4) · hyperplane w %5</source>
+        <translation>%1 · Bild %2 · %3 (%4) · Hyperebene w %5</translation>
+    </message>
+    <message>
+        <location line="+39"/>
         <source>LMB drag</source>
         <translation>LMT ziehen</translation>
     </message>
@@ -2567,6 +2604,16 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>%1 held + click</source>
+        <translation>%1 gehalten + Klick</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move tool&apos;s axis orientation: Object or World (a menu)</source>
+        <translation>Achsenausrichtung des Verschiebewerkzeugs: Objekt oder Welt (ein Menü)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Rotate tool</source>
         <translation>Rotationswerkzeug</translation>
     </message>
@@ -2584,6 +2631,16 @@
         <location line="+1"/>
         <source>Snap a handle drag</source>
         <translation>Griffziehen einrasten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag across a ring seen as a line</source>
+        <translation>Quer über einen als Linie gesehenen Ring ziehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Turn in its plane (+ and - beside it show which way)</source>
+        <translation>In seiner Ebene drehen (+ und - daneben zeigen die Richtung)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2676,7 +2733,12 @@
         <translation>%1 drehen (%2)</translation>
     </message>
     <message>
-        <location filename="../libs/viewport/src/viewport_input.cpp" line="+294"/>
+        <location filename="../libs/viewport/src/viewport_input.cpp" line="+341"/>
+        <source>%1 %2%3°</source>
+        <translation>%1 %2%3°</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>Move %1</source>
         <translation>%1 verschieben</translation>
     </message>
@@ -2686,9 +2748,24 @@
         <translation>%1 skalieren</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Rotate %1 (%2)</source>
         <translation>%1 rotieren (%2)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Move Axis</source>
+        <translation>Verschiebeachsen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Object</source>
+        <translation>Objekt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>World</source>
+        <translation>Welt</translation>
     </message>
 </context>
 <context>

@@ -345,7 +345,7 @@ private slots:
         QVERIFY(m_window->viewport(0)->shiftHyperplane(0.25, false));
         m_window->viewport(0)->syncNow();
         const QString hud = m_window->viewport(0)->headsUpText();
-        QVERIFY2(hud.startsWith(QStringLiteral("Bild 8 · ")) &&
+        QVERIFY2(hud.contains(QStringLiteral("Bild 8 · ")) &&
                      hud.contains(QStringLiteral("Hyperebene w 0,25")),
                  qPrintable(hud));
     }

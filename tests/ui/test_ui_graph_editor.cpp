@@ -9,6 +9,7 @@
 #include <fourveo/ui/graph_editor_view.h>
 
 #include <fourveo/document/animation_commands.h>
+#include <fourveo/document/keying.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene_file.h>
 #include <fourveo/document/selection_model.h>
@@ -712,25 +713,37 @@ void TestGraphEditor::aKeyDraggedOntoAnotherStopsAndSaysSoOnce() {
 
 void TestGraphEditor::theCurveListShowsWholeNames() {
     Fixture f;
-    QVERIFY(f.scene.push(new doc::RenameNodeCommand(f.scene, f.a, "a_hypercube_with_a_long_name")));
-    f.push(new doc::SetKeysCommand(f.scene, {{f.a, Channel::Rxw, 1.0, 0.0}}));
     auto *list = f.editor->findChild<QListWidget *>();
     QVERIFY(list);
+    auto showsWholeNames = [&] {
+        QApplication::processEvents();
+        for (int row = 0; row < list->count(); ++row) {
+            const QString text = list->item(row)->text();
+            const int needed = list->fontMetrics().horizontalAdvance(text) +
+                               list->style()->pixelMetric(QStyle::PM_IndicatorWidth);
+            if (needed >= list->viewport()->width() ||
+                list->visualItemRect(list->item(row)).width() > list->viewport()->width()) {
+                qWarning("%s needs %d px of %d", qPrintable(text), needed,
+                         list->viewport()->width());
+                return false;
+            }
+        }
+        // Whole, margins and all: nothing to scroll to sideways.
+        return list->horizontalScrollBar()->maximum() == 0;
+    };
+    // Set Key on every transform channel of "hypercube" in an editor as high as the studio's at
+    // 1440x900: more names than rows, so the list scrolls up and down and its scroll bar takes
+    // width from the names.
+    QVERIFY(f.scene.push(new doc::RenameNodeCommand(f.scene, f.a, "hypercube")));
+    f.editor->resize(f.editor->width(), 260);
     QApplication::processEvents();
-    for (int row = 0; row < list->count(); ++row) {
-        const QString text = list->item(row)->text();
-        const int needed = list->fontMetrics().horizontalAdvance(text) +
-                           list->style()->pixelMetric(QStyle::PM_IndicatorWidth);
-        QVERIFY2(needed < list->viewport()->width(),
-                 qPrintable(QString("%1 needs %2 px of %3")
-                                .arg(text)
-                                .arg(needed)
-                                .arg(list->viewport()->width())));
-        // Whole, margins and all: nothing to scroll to.
-        QVERIFY2(list->visualItemRect(list->item(row)).width() <= list->viewport()->width(),
-                 qPrintable(text));
-    }
-    QCOMPARE(list->horizontalScrollBar()->maximum(), 0);
+    QVERIFY(doc::setTransformKeys(f.scene, {f.a}, 1.0));
+    QCOMPARE(list->count(), 20);
+    QVERIFY(showsWholeNames());
+    QVERIFY(list->verticalScrollBar()->maximum() > 0);
+    // A longer name widens it again (up to a third of the editor).
+    QVERIFY(f.scene.push(new doc::RenameNodeCommand(f.scene, f.a, "a_long_hypercube")));
+    QVERIFY(showsWholeNames());
 }
 
 void TestGraphEditor::openingAnotherSceneFramesItsRange() {

@@ -18,9 +18,10 @@
 #include <QFormLayout>
 #include <QListWidget>
 #include <QMenu>
+#include <QScrollBar>
 #include <QSplitter>
-#include <QTimer>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 
@@ -323,8 +324,17 @@ void GraphEditor::fitListToNames() {
     // "hypercube.Rotate XW" whole: a list too narrow for its longest name widens by what is
     // missing, up to a third of the editor; the user may drag it wider still.
     // The delegate's width of the widest row: its text, check box, icon and margins.
-    const int needed = m_channelList->count() ? m_channelList->sizeHintForColumn(0) : 0;
-    const int missing = needed - m_channelList->viewport()->width();
+    const int rows = m_channelList->count();
+    const int needed = rows ? m_channelList->sizeHintForColumn(0) : 0;
+    // A list longer than it is high gets a vertical scroll bar, which takes its width from the
+    // names: count it before it shows.
+    const int frame = 2 * m_channelList->frameWidth();
+    const bool scrolls = rows * m_channelList->sizeHintForRow(0) > m_channelList->height() - frame;
+    const int scrollBar =
+        scrolls ? m_channelList->style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr,
+                                                      m_channelList->verticalScrollBar())
+                : 0;
+    const int missing = needed - (m_channelList->width() - frame - scrollBar);
     const QList<int> sizes = m_splitter->sizes();
     const int total = sizes.value(0) + sizes.value(1);
     if (missing <= 0 || total <= 0)

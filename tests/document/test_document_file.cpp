@@ -23,6 +23,7 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <random>
 
 using namespace fourveo;
@@ -32,6 +33,9 @@ namespace {
 
 const std::string kFixture = FOURVEO_SOURCE_DIR "/tests/document/fixtures/scene-v1.fourveo";
 const QString kSchema = FOURVEO_SOURCE_DIR "/docs/scene-format.schema.json";
+/// The second viewport's camera in badViewsSayTheirLineAndChangeNothing's file.
+const char *const kSecondCamera =
+    R"("camera": {"target": [1, 2, 3], "distance": 5, "yaw": 0, "pitch": -30, "fieldOfView": 60, "near": 0.1, "far": 500})";
 
 void push(Scene &scene, SceneCommand *command) {
     std::string error;
@@ -45,6 +49,29 @@ NodeId add(Scene &scene, SceneCommand *command) {
         id = a->nodeId();
     push(scene, command);
     return id;
+}
+
+/// Three viewports, one of each mode but per-shape, one closed, cameras with awkward numbers.
+SceneViews richViews() {
+    SceneViews views;
+    views.split = 1.0 / 3.0;
+    ViewportView a;
+    a.camera.target = Vec3(0.1 + 0.2, -1e-300, 5e20);
+    a.camera.distance = 1.0 / 7.0;
+    a.camera.yawDegrees = -725.125;
+    a.camera.pitchDegrees = 89.9;
+    a.camera.nearPlane = a.camera.distance / 200;
+    a.camera.farPlane = a.camera.distance * 200;
+    ViewportView b;
+    b.mode = ViewportMode::PerShape;
+    b.projection = ProjectionKind::Parallel;
+    b.camera.fovYDegrees = 30.000000000000004;
+    ViewportView c;
+    c.mode = ViewportMode::Both;
+    c.shown = false;
+    c.camera.pitchDegrees = -90;
+    views.viewports = {a, b, c};
+    return views;
 }
 
 /// A scene with one of everything and awkward numbers: random keys of every tangent type,
@@ -137,6 +164,7 @@ void buildRichScene(Scene &scene) {
          new SetChannelLocksCommand(
              scene, {{cube, Channel::Tx}, {cube, Channel::Rxw}, {floor, Channel::Sz}}, true));
     scene.setCurrentFrame(17.25);
+    scene.setViews(richViews());
 }
 
 std::string readText(const std::string &path) {
@@ -283,69 +311,69 @@ private slots:
         QTest::newRow("syntax error, with its line")
             << QString("{\n  \"format\": \"fourveo-scene\",\n  \"version\": 1,,\n}\n") << ":3: ";
         QTest::newRow("not an object") << "[1, 2]"
-                                       << ": /: expected an object (not a Fourveo scene)";
+                                       << ":1: /: expected an object (not a Fourveo scene)";
         QTest::newRow("wrong format tag")
             << R"({"format": "blender", "version": 1})"
-            << ": /format: expected \"fourveo-scene\" (not a Fourveo scene)";
+            << ":1: /format: expected \"fourveo-scene\" (not a Fourveo scene)";
         QTest::newRow("newer version")
             << R"({"format": "fourveo-scene", "version": 2, "time": {}, "nodes": []})"
-            << ": /version: version 2 is newer than this program reads (up to 1)";
+            << ":1: /version: version 2 is newer than this program reads (up to 1)";
         QTest::newRow("wrong type of value")
             << head +
                    R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null, "attributes": {"tx": "far"}}]})"
-            << ": /nodes/0/attributes/tx: expected a number, got a string";
+            << ":1: /nodes/0/attributes/tx: expected a number, got a string";
         QTest::newRow("wrong type of flag")
             << head +
                    R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null, "attributes": {"visibility": 1}}]})"
-            << ": /nodes/0/attributes/visibility: expected true or false, got a number";
+            << ":1: /nodes/0/attributes/visibility: expected true or false, got a number";
         QTest::newRow("attribute the type lacks")
             << head +
                    R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null, "attributes": {"colorR": 1}}]})"
-            << ": /nodes/0/attributes/colorR: a group has no attribute colorR";
+            << ":1: /nodes/0/attributes/colorR: a group has no attribute colorR";
         QTest::newRow("unknown parent id")
             << head + R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null},
                                    {"id": 2, "name": "b", "type": "group", "parent": 9}]})"
-            << ": /nodes/1/parent: unknown parent id 9";
+            << ":2: /nodes/1/parent: unknown parent id 9";
         QTest::newRow("duplicate ids")
             << head + R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null},
                                    {"id": 1, "name": "b", "type": "group", "parent": null}]})"
-            << ": /nodes/1/id: duplicate id 1 (also /nodes/0)";
+            << ":2: /nodes/1/id: duplicate id 1 (also /nodes/0)";
         QTest::newRow("cyclic parents")
             << head + R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": 2},
                                    {"id": 2, "name": "b", "type": "group", "parent": 1}]})"
-            << ": /nodes/0/parent: cyclic parents (node 1 ends up under itself)";
+            << ":1: /nodes/0/parent: cyclic parents (node 1 ends up under itself)";
         QTest::newRow("missing nodes") << head.chopped(2) + "}"
-                                       << ": /nodes: missing";
+                                       << ":1: /nodes: missing";
         QTest::newRow("bad id")
             << head + R"("nodes": [{"id": -3, "name": "a", "type": "group", "parent": null}]})"
-            << ": /nodes/0/id: expected a node id (a positive integer)";
+            << ":1: /nodes/0/id: expected a node id (a positive integer)";
         QTest::newRow("unknown node type")
             << head + R"("nodes": [{"id": 1, "name": "a", "type": "light", "parent": null}]})"
-            << ": /nodes/0/type: unknown node type \"light\"";
+            << ":1: /nodes/0/type: unknown node type \"light\"";
         QTest::newRow("two keys on one frame")
             << head +
                    R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null, "attributes": {"tx": {"curve": {"keys": [
                   {"time": 1, "value": 0, "in": {"type": "auto", "x": 1, "y": 0}, "out": {"type": "auto", "x": 1, "y": 0}},
                   {"time": 1, "value": 2, "in": {"type": "auto", "x": 1, "y": 0}, "out": {"type": "auto", "x": 1, "y": 0}}]}}}}]})"
-            << ": /nodes/0/attributes/tx/curve/keys: ";
+            << ":1: /nodes/0/attributes/tx/curve/keys: ";
         QTest::newRow("bad embedded 4DO")
             << head +
                    R"("nodes": [{"id": 1, "name": "a", "type": "shape4", "parent": null, "mesh4": "4DO 1\nv 0 0 0\n"}]})"
-            << ": /nodes/0/mesh4: 4DO:2: ";
+            << ":1: /nodes/0/mesh4: 4DO:2: ";
         QTest::newRow("3D object under a 4D group")
             << head + R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null},
                                    {"id": 2, "name": "b", "type": "object3", "parent": 1, "mesh3": {"positions": [], "triangles": []}}]})"
-            << ": /nodes/1/parent: a object3 cannot go under a group";
+            << ":2: /nodes/1/parent: a object3 cannot go under a group";
         QTest::newRow("index out of range")
             << head +
                    R"("nodes": [{"id": 1, "name": "a", "type": "object3", "parent": null, "mesh3": {"positions": [0, 0, 0], "triangles": [0, 0, 1]}}]})"
-            << ": /nodes/0/mesh3/triangles/2: expected an index below 1";
+            << ":1: /nodes/0/mesh3/triangles/2: expected an index below 1";
         QTest::newRow("active camera that is no camera")
             << head +
                    R"("activeCamera": 1, "nodes": [{"id": 1, "name": "a", "type": "group", "parent": null}]})"
-            << ": /activeCamera: no camera with id 1";
+            << ":1: /activeCamera: no camera with id 1";
         QTest::newRow("unknown key") << head + R"("nodes": [], "colour": 3})"
-                                     << ": /colour: unknown key";
+                                     << ":1: /colour: unknown key";
     }
 
     void badFilesGetTheirOwnMessageAndLeaveTheDocumentUnchanged() {
@@ -365,6 +393,163 @@ private slots:
         QCOMPARE(serializeScene(scene), before);
         QCOMPARE(scene.undoStack()->count(), 1);
         QVERIFY(scene.isModified());
+    }
+
+    void theViewsRoundTripExactlyAndAreNoEdit() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        QVERIFY(!scene.views());
+        // A scene without views writes none (the CLI's, an older program's).
+        QVERIFY(serializeScene(scene).find("\"views\"") == std::string::npos);
+        QSignalSpy changed(&scene, &Scene::changed);
+        QSignalSpy modified(&scene, &Scene::modifiedChanged);
+        scene.setViews(richViews());
+        // View state, as the current frame: no undo step, not modified, no change to redraw.
+        QCOMPARE(scene.undoStack()->count(), 0);
+        QVERIFY(!scene.isModified());
+        QCOMPARE(changed.count(), 0);
+        QCOMPARE(modified.count(), 0);
+        const std::string file = path("views.fourveo");
+        std::string error;
+        QVERIFY2(saveScene(scene, file, &error), error.c_str());
+        Scene loaded;
+        loaded.setShapeSource(&test::shapeSource());
+        QVERIFY2(loadScene(loaded, file, &error), error.c_str());
+        QVERIFY(loaded.views());
+        QVERIFY(*loaded.views() == richViews()); // every number exactly
+        QCOMPARE(loaded.views()->viewports[0].camera.target.z(), 5e20);
+        QCOMPARE(loaded.views()->viewports[2].shown, false);
+        QCOMPARE(serializeScene(loaded), readText(file));
+        // Loading a file without views drops the ones the scene had: the studio's default view.
+        QVERIFY2(loadScene(loaded, kFixture, &error), error.c_str());
+        QVERIFY(!loaded.views());
+        // New empties them too.
+        scene.setViews(richViews());
+        resetScene(scene);
+        QVERIFY(!scene.views());
+    }
+
+    void badViewsSayTheirLineAndChangeNothing_data() {
+        QTest::addColumn<QString>("from");
+        QTest::addColumn<QString>("to");
+        QTest::addColumn<QString>("message"); // after "<file>"
+        QTest::newRow("unknown mode") << R"("mode": "both")"
+                                      << R"("mode": "wireframe")"
+                                      << ":10: /views/viewports/1/mode: unknown viewport mode "
+                                         "\"wireframe\" (slice, projection, both, per-shape)";
+        QTest::newRow("projection not a name")
+            << R"("projection": "parallel")"
+            << R"("projection": 2)"
+            << ":10: /views/viewports/1/projection: expected a string, got a number";
+        QTest::newRow("zero distance") << R"("distance": 5)"
+                                       << R"("distance": 0)"
+                                       << ":11: /views/viewports/1/camera/distance: expected a "
+                                          "number > 0";
+        QTest::newRow("pitch past the pole")
+            << R"("pitch": -30)"
+            << R"("pitch": 95)"
+            << ":11: /views/viewports/1/camera/pitch: expected degrees from -90 to 90";
+        QTest::newRow("far before near")
+            << R"("far": 500)"
+            << R"("far": 0.05)"
+            << ":11: /views/viewports/1/camera/far: expected a number greater than near";
+        QTest::newRow("target of two numbers")
+            << "[1, 2, 3]"
+            << "[1, 2]"
+            << ":11: /views/viewports/1/camera/target: expected [x, y, z]";
+        QTest::newRow("unknown camera key") << R"("fieldOfView": 60)"
+                                            << R"("fov": 60)"
+                                            << ":11: /views/viewports/1/camera/fov: unknown key";
+        QTest::newRow("camera missing") << kSecondCamera << R"("shown": true)"
+                                        << ":10: /views/viewports/1/camera: missing";
+        QTest::newRow("split out of range") << R"("split": 0.25)"
+                                            << R"("split": 1.5)"
+                                            << ":7: /views/split: expected a number from 0 to 1";
+        QTest::newRow("first viewport closed")
+            << R"({"mode": "slice",)"
+            << R"({"mode": "slice", "shown": false,)"
+            << ":9: /views/viewports/0/shown: the first two viewports are always shown (see "
+               "split)";
+    }
+
+    void badViewsSayTheirLineAndChangeNothing() {
+        QFETCH(QString, from);
+        QFETCH(QString, to);
+        QFETCH(QString, message);
+        const QString good = QString(R"({
+  "format": "fourveo-scene",
+  "version": 1,
+  "time": {"start": 1, "end": 10, "fps": 24},
+  "nodes": [{"id": 1, "name": "a", "type": "group", "parent": null}],
+  "views": {
+    "split": 0.25,
+    "viewports": [
+      {"mode": "slice", "projection": "perspective", "camera": {"target": [0, 0, 0], "distance": 8, "yaw": 35, "pitch": 25, "fieldOfView": 45, "near": 0.04, "far": 1600}},
+      {"mode": "both", "projection": "parallel",
+       %1}
+    ]
+  }
+}
+)")
+                                 .arg(kSecondCamera);
+        // The good file reads, with its views.
+        const std::string goodFile = path("good-views.fourveo");
+        write(goodFile, good.toStdString());
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        std::string error;
+        QVERIFY2(loadScene(scene, goodFile, &error), error.c_str());
+        QVERIFY(scene.views());
+        QCOMPARE(scene.views()->split, 0.25);
+        QCOMPARE(scene.views()->viewports.size(), std::size_t(2));
+        QCOMPARE(scene.views()->viewports[1].projection, ProjectionKind::Parallel);
+        QCOMPARE(scene.views()->viewports[1].camera.target, Vec3(1, 2, 3));
+        push(scene, new SetAttributeCommand(scene, 1, Channel::Tx, 4.0)); // an unsaved edit
+        const std::string before = serializeScene(scene);
+        const SceneViews viewsBefore = *scene.views();
+
+        QVERIFY2(good.contains(from), qPrintable(from));
+        const std::string file = path("bad-views.fourveo");
+        write(file, QString(good).replace(from, to).toStdString());
+        QVERIFY(!loadScene(scene, file, &error));
+        QCOMPARE(QString::fromStdString(error), QString::fromStdString(file) + message);
+        QCOMPARE(serializeScene(scene), before);
+        QVERIFY(scene.views() && *scene.views() == viewsBefore);
+        QCOMPARE(scene.undoStack()->count(), 1);
+        QVERIFY(scene.isModified());
+    }
+
+    void aContentErrorNamesTheLineItsValueIsOn() {
+        // Bad values deep in a file as the program writes it: each message names the line of
+        // the value, found by its JSON pointer (the reader reads values, not text).
+        Scene rich;
+        rich.setShapeSource(&test::shapeSource());
+        buildRichScene(rich);
+        const std::string good = serializeScene(rich);
+        struct Case {
+            std::string from, to, pointer;
+        };
+        const Case cases[] = {
+            {"\"sz\": 3.5", "\"sz\": \"big\"", "/nodes/4/attributes/sz"},
+            {"\"fieldOfView\": 30.000000000000004", "\"fieldOfView\": 0",
+             "/views/viewports/1/camera/fieldOfView"},
+            {"\"mode\": \"both\"", "\"mode\": \"all\"", "/views/viewports/2/mode"},
+            {"\"name\": \"floor\"", "\"name\": \"\"", "/nodes/4/name"},
+        };
+        for (const Case &c : cases) {
+            const std::size_t at = good.find(c.from);
+            QVERIFY2(at != std::string::npos, c.from.c_str());
+            const int line = int(std::count(good.begin(), good.begin() + long(at), '\n')) + 1;
+            std::string text = good;
+            text.replace(at, c.from.size(), c.to);
+            Scene scene;
+            scene.setShapeSource(&test::shapeSource());
+            std::string error;
+            QVERIFY(!parseScene(text, "rich.fourveo", scene, &error));
+            const std::string want =
+                "rich.fourveo:" + std::to_string(line) + ": " + c.pointer + ": ";
+            QVERIFY2(error.rfind(want, 0) == 0, (error + " (want " + want + ")").c_str());
+        }
     }
 
     void corruptedFilesGiveAMessageAndNeverCrash() {

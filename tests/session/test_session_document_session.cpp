@@ -102,6 +102,40 @@ private slots:
         QCOMPARE(m_scene->undoStack()->count(), 0);
     }
 
+    void saveSaveAsAndAutosaveFirstLetTheViewsBeBroughtUpToDate() {
+        // The studio's views change with no edit: the session asks for them before it writes.
+        doc::SceneViews views;
+        views.viewports.resize(2);
+        int asked = 0;
+        connect(m_session.get(), &session::DocumentSession::aboutToWrite, this, [&] {
+            ++asked;
+            views.viewports[0].camera.yawDegrees = 10.0 * asked;
+            m_scene->setViews(views);
+        });
+        auto yawIn = [](const QString &path) {
+            doc::Scene read;
+            read.setShapeSource(&doc::test::shapeSource());
+            std::string error;
+            if (!doc::loadScene(read, path.toStdString(), &error) || !read.views())
+                return -1.0;
+            return read.views()->viewports[0].camera.yawDegrees;
+        };
+        addCube(*m_scene);
+        const QString path = m_dir->filePath("views.fourveo");
+        QString error;
+        QVERIFY2(m_session->saveAs(path, &error), qPrintable(error));
+        QCOMPARE(yawIn(path), 10.0);
+        addCube(*m_scene);
+        QVERIFY(m_session->autosaveNow(&error));
+        QCOMPARE(yawIn(m_session->autosavePath()), 20.0);
+        QVERIFY2(m_session->save(&error), qPrintable(error));
+        QCOMPARE(yawIn(path), 30.0);
+        QCOMPARE(asked, 3);
+        // Nothing unsaved: the autosave has nothing to write and asks for nothing.
+        QVERIFY(m_session->autosaveNow(&error));
+        QCOMPARE(asked, 3);
+    }
+
     void recentFilesAreNewestFirstWithoutRepeatsAndAtMostTen() {
         addCube(*m_scene);
         QString error;

@@ -10,6 +10,7 @@
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
+#include <fourveo/document/scene_views.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/document/value_commands.h>
 #include <fourveo/sdk/plugin_registry.h>
@@ -26,10 +27,13 @@
 #include <fourveo/ui/shortcuts_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
+#include <fourveo/viewport/viewport_pane.h>
 
 #include <QAbstractButton>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -40,6 +44,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -113,6 +118,96 @@ QAction *menuAction(QMainWindow &window, const QString &menu, const QString &ite
     poll->start();
     return timer;
 }
+
+/// View > Display Mode > Viewport `number` > `label` (the submenus are made when it opens).
+bool chooseDisplayMode(QMainWindow &window, int number, const QString &label) {
+    QAction *modes = menuAction(window, "View", "Display Mode");
+    if (!modes || !modes->menu())
+        return false;
+    emit modes->menu()->aboutToShow();
+    for (QAction *a : modes->menu()->actions())
+        if (plain(a->text()) == QStringLiteral("Viewport %1").arg(number) && a->menu())
+            for (QAction *entry : a->menu()->actions())
+                if (plain(entry->text()) == label) {
+                    entry->trigger();
+                    return true;
+                }
+    return false;
+}
+
+viewport::ViewportPane *paneOf(viewport::Viewport *v) {
+    return qobject_cast<viewport::ViewportPane *>(v->parentWidget());
+}
+
+/// The pane's mode and projection choosers, as they read.
+QStringList choosersOf(viewport::Viewport *v) {
+    QStringList texts;
+    for (const QComboBox *box : paneOf(v)->findChildren<QComboBox *>())
+        texts << box->currentText();
+    return texts;
+}
+
+/// A mouse drag on a viewport's window with `button` and `modifiers` held, in five moves.
+void dragIn(viewport::Viewport *v, Qt::MouseButton button, QPointF by,
+            Qt::KeyboardModifiers modifiers) {
+    QWindow *window = v->renderWindow();
+    const QPointF from(window->width() / 2.0, window->height() / 2.0);
+    QTest::mousePress(window, button, modifiers, from.toPoint());
+    for (int i = 1; i <= 5; ++i) {
+        const QPointF at = from + by * (i / 5.0);
+        QMouseEvent move(QEvent::MouseMove, at, window->mapToGlobal(at), Qt::NoButton, button,
+                         modifiers);
+        QCoreApplication::sendEvent(window, &move);
+    }
+    QTest::mouseRelease(window, button, modifiers, (from + by).toPoint());
+}
+
+void wheelIn(viewport::Viewport *v, int angleDelta) {
+    QWindow *window = v->renderWindow();
+    const QPointF at(window->width() / 2.0, window->height() / 2.0);
+    QWheelEvent event(at, window->mapToGlobal(at), QPoint(), QPoint(0, angleDelta), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(window, &event);
+}
+
+/// Every number of two cameras, exactly (the file writes each in full).
+bool sameCamera(const viz::Camera3 &a, const viz::Camera3 &b) {
+    return a.target == b.target && a.distance == b.distance && a.yawDegrees == b.yawDegrees &&
+           a.pitchDegrees == b.pitchDegrees && a.fovYDegrees == b.fovYDegrees &&
+           a.nearPlane == b.nearPlane && a.farPlane == b.farPlane;
+}
+
+QString describe(const viz::Camera3 &c) {
+    return QStringLiteral("target (%1, %2, %3) distance %4 yaw %5 pitch %6 fov %7 near %8 far %9")
+        .arg(c.target.x(), 0, 'g', 17)
+        .arg(c.target.y(), 0, 'g', 17)
+        .arg(c.target.z(), 0, 'g', 17)
+        .arg(c.distance, 0, 'g', 17)
+        .arg(c.yawDegrees, 0, 'g', 17)
+        .arg(c.pitchDegrees, 0, 'g', 17)
+        .arg(c.fovYDegrees, 0, 'g', 17)
+        .arg(c.nearPlane, 0, 'g', 17)
+        .arg(c.farPlane, 0, 'g', 17);
+}
+
+/// The splitter that holds viewports 1 and 2.
+QSplitter *splitOf(studio::MainWindow &window) {
+    return qobject_cast<QSplitter *>(paneOf(window.viewport(0))->parentWidget());
+}
+
+/// A second studio on a document of its own, as the next start of the program would be.
+struct SecondStudio {
+    SecondStudio(const sdk::PluginRegistry &registry, const doc::ShapeSource *source,
+                 QSettings &settings, const QString &recovery)
+        : session(scene, &settings, recovery)
+        , window(scene, selection, session, registry, settings) {
+        scene.setShapeSource(source);
+    }
+    doc::Scene scene;
+    doc::SelectionModel selection{scene};
+    session::DocumentSession session;
+    studio::MainWindow window;
+};
 
 } // namespace
 
@@ -577,22 +672,205 @@ private slots:
         QCOMPARE(m_window->viewportCount(), 3);
         viewport::Viewport *third = m_window->viewport(2);
         QCOMPARE(third->mode(), std::optional(viz::GeometryMode::Projection));
+        // In a window of its own, on screen (floating a dock hides it until it is shown again).
+        QVERIFY(third->isVisible());
+        QVERIFY(third->window() != m_window.get());
         // W in the first viewport: the tool is the studio's, every viewport follows.
         m_window->viewport(0)->setTool(viz::Tool::Translate);
         QCOMPARE(third->tool(), viz::Tool::Translate);
-        // View > Display Mode > Viewport 3 > Slice (the submenus are made when it opens).
-        QAction *modes = menuAction(*m_window, "View", "Display Mode");
-        QVERIFY(modes && modes->menu());
-        emit modes->menu()->aboutToShow();
-        QMenu *sub = nullptr;
-        for (QAction *a : modes->menu()->actions())
-            if (plain(a->text()) == "Viewport 3")
-                sub = a->menu();
-        QVERIFY(sub);
-        for (QAction *a : sub->actions())
-            if (plain(a->text()) == "Slice")
-                a->trigger();
+        QVERIFY(chooseDisplayMode(*m_window, 3, "Slice"));
         QCOMPARE(third->mode(), std::optional(viz::GeometryMode::Slice));
+    }
+
+    void aReopenedSceneShowsTheViewsItWasSavedWith() {
+        QVERIFY(m_window->openFile(FOURVEO_SOURCE_DIR "/resources/scenes/passing-through.fourveo"));
+        // The layout: a third viewport (View > New Viewport) in Both, and the bar between the
+        // first two dragged 80 pixels to the left (in a window wide enough for that).
+        m_window->resize(1800, 800);
+        menuAction(*m_window, "View", "New Viewport")->trigger();
+        QCOMPARE(m_window->viewportCount(), 3);
+        QVERIFY(chooseDisplayMode(*m_window, 3, "Both"));
+        QSplitter *split = splitOf(*m_window);
+        QVERIFY(split);
+        const int before = split->sizes().value(0);
+        QSplitterHandle *bar = split->handle(1);
+        const QPoint grip(bar->width() / 2, bar->height() / 2);
+        QTest::mousePress(bar, Qt::LeftButton, Qt::NoModifier, grip);
+        QTest::mouseMove(bar, grip - QPoint(80, 0));
+        QTest::mouseRelease(bar, Qt::LeftButton, Qt::NoModifier, grip - QPoint(80, 0));
+        const QList<int> sizes = split->sizes();
+        QVERIFY2(sizes.value(0) < before - 40,
+                 qPrintable(QString("%1, before %2").arg(sizes.value(0)).arg(before)));
+        // The modes: viewport 1 each shape's own (View > Display Mode), viewport 2 projection and
+        // parallel by its keys (2, P); the choosers follow the keys.
+        QVERIFY(chooseDisplayMode(*m_window, 1, "As set per shape"));
+        viewport::Viewport *first = m_window->viewport(0);
+        viewport::Viewport *second = m_window->viewport(1);
+        QTest::keyClick(second->renderWindow(), Qt::Key_2);
+        QTest::keyClick(second->renderWindow(), Qt::Key_P);
+        second->syncNow();
+        QCOMPARE(choosersOf(second), QStringList({"Projection", "Parallel"}));
+        // The cameras: viewport 1 tumbled (Alt+left drag), viewport 2 dollied (the wheel),
+        // viewport 3 tracked (Alt+middle drag).
+        const viz::Camera3 framed = first->camera();
+        dragIn(first, Qt::LeftButton, QPointF(70, -30), Qt::AltModifier);
+        QVERIFY(!sameCamera(first->camera(), framed));
+        const viz::Camera3 secondFramed = second->camera();
+        wheelIn(second, 360);
+        QVERIFY(!sameCamera(second->camera(), secondFramed));
+        viewport::Viewport *third = m_window->viewport(2);
+        const viz::Camera3 thirdFramed = third->camera();
+        dragIn(third, Qt::MiddleButton, QPointF(-25, 40), Qt::AltModifier);
+        QVERIFY(!sameCamera(third->camera(), thirdFramed));
+        // None of it is an edit: no undo step, nothing unsaved.
+        QCOMPARE(m_scene->undoStack()->count(), 0);
+        QVERIFY(!m_window->isWindowModified());
+
+        const QString path = m_dir->filePath("views.fourveo");
+        QString error;
+        QVERIFY2(m_session->saveAs(path, &error), qPrintable(error));
+        std::vector<viz::Camera3> cameras;
+        std::vector<std::optional<viz::GeometryMode>> modes;
+        std::vector<ProjectionKind> projections;
+        for (int i = 0; i < 3; ++i) {
+            cameras.push_back(m_window->viewport(i)->camera());
+            modes.push_back(m_window->viewport(i)->mode());
+            projections.push_back(m_window->viewport(i)->projection());
+        }
+        QCOMPARE(modes, (std::vector<std::optional<viz::GeometryMode>>{
+                            std::nullopt, viz::GeometryMode::Projection, viz::GeometryMode::Both}));
+        QCOMPARE(projections,
+                 (std::vector<ProjectionKind>{ProjectionKind::Perspective, ProjectionKind::Parallel,
+                                              ProjectionKind::Perspective}));
+
+        // The next start: a window of its own, with four viewports before it opens the file.
+        SecondStudio next(*m_registry, m_source.get(), *m_settings, m_dir->filePath("next"));
+        next.window.resize(m_window->size());
+        next.window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&next.window));
+        menuAction(next.window, "View", "New Viewport")->trigger();
+        menuAction(next.window, "View", "New Viewport")->trigger();
+        QCOMPARE(next.window.viewportCount(), 4);
+        QVERIFY(next.window.openFile(path));
+        QCOMPARE(next.window.viewportCount(), 3);
+        // Drawn, and the window's events handled: nothing framed the view over the saved one.
+        for (int i = 0; i < 3; ++i)
+            QVERIFY(!next.window.viewport(i)->captureShowingChanges().isNull());
+        QTest::qWait(50);
+        for (int i = 0; i < 3; ++i) {
+            viewport::Viewport *v = next.window.viewport(i);
+            QVERIFY2(
+                sameCamera(v->camera(), cameras[std::size_t(i)]),
+                qPrintable(QString("viewport %1: %2, saved %3")
+                               .arg(i + 1)
+                               .arg(describe(v->camera()), describe(cameras[std::size_t(i)]))));
+            QCOMPARE(v->mode(), modes[std::size_t(i)]);
+            QCOMPARE(v->projection(), projections[std::size_t(i)]);
+            QCOMPARE(choosersOf(v), choosersOf(m_window->viewport(i)));
+        }
+        const QList<int> reopened = splitOf(next.window)->sizes();
+        QVERIFY2(std::abs(reopened.value(0) - sizes.value(0)) <= 1,
+                 qPrintable(QString("%1, saved %2").arg(reopened.value(0)).arg(sizes.value(0))));
+        QVERIFY(!next.window.isWindowModified());
+        QCOMPARE(next.scene.undoStack()->count(), 0);
+        // The same picture in the first viewport of both windows (same size, same camera).
+        const QImage saved = first->captureShowingChanges();
+        const QImage shown = next.window.viewport(0)->captureShowingChanges();
+        QCOMPARE(shown.size(), saved.size());
+        QVERIFY(shown == saved);
+
+        // Orbiting after the save is not kept: opening the file again shows the saved view.
+        dragIn(first, Qt::LeftButton, QPointF(-40, 20), Qt::AltModifier);
+        QVERIFY(!sameCamera(first->camera(), cameras[0]));
+        QVERIFY(!m_window->isWindowModified()); // Open asks nothing
+        QVERIFY(m_window->openFile(path));
+        QVERIFY2(sameCamera(first->camera(), cameras[0]), qPrintable(describe(first->camera())));
+    }
+
+    void aClosedViewportWindowStaysClosedAndRecoveryShowsTheAutosavedViews() {
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        menuAction(*m_window, "View", "New Viewport")->trigger();
+        menuAction(*m_window, "View", "New Viewport")->trigger();
+        QCOMPARE(m_window->viewportCount(), 4);
+        auto dockOf = [](viewport::Viewport *v) {
+            QWidget *w = v;
+            while (w && !qobject_cast<QDockWidget *>(w))
+                w = w->parentWidget();
+            return qobject_cast<QDockWidget *>(w);
+        };
+        QDockWidget *third = dockOf(m_window->viewport(2));
+        QVERIFY(third && third->isVisible());
+        third->close(); // its window's close button
+        dragIn(m_window->viewport(3), Qt::LeftButton, QPointF(30, 30), Qt::AltModifier);
+        QTest::keyClick(m_window->viewport(0)->renderWindow(), Qt::Key_3);
+        m_window->viewport(0)->syncNow();
+        std::vector<viz::Camera3> cameras;
+        for (int i = 0; i < 4; ++i)
+            cameras.push_back(m_window->viewport(i)->camera());
+        QVERIFY(m_session->autosaveNow()); // unsaved: the hypercube
+        const QString crashed = m_dir->filePath("crashed");
+        QVERIFY(QDir().mkpath(crashed));
+        QVERIFY(QFile::copy(m_session->autosavePath(), crashed + "/autosave-999999.fourveo"));
+        QFile sidecar(crashed + "/autosave-999999.json");
+        QVERIFY(sidecar.open(QIODevice::WriteOnly));
+        sidecar.write(R"({"original":"","savedAt":"2026-12-12T10:00:00"})");
+        sidecar.close();
+
+        // The next start: two viewports, framed as by default.
+        SecondStudio next(*m_registry, m_source.get(), *m_settings, m_dir->filePath("next"));
+        next.window.resize(m_window->size());
+        next.window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&next.window));
+        const auto answering = whenModal([](QWidget *modal) {
+            auto *box = qobject_cast<QMessageBox *>(modal);
+            QVERIFY(box);
+            box->button(QMessageBox::Yes)->click();
+        });
+        QVERIFY(next.window.offerRecovery(crashed));
+        QVERIFY(next.window.isWindowModified());
+        QCOMPARE(next.window.viewportCount(), 4);
+        QDockWidget *closed = dockOf(next.window.viewport(2));
+        QDockWidget *open = dockOf(next.window.viewport(3));
+        QVERIFY(closed && open);
+        QVERIFY(closed->isHidden());
+        QVERIFY(!open->isHidden());
+        QCOMPARE(next.window.viewport(0)->mode(), std::optional(viz::GeometryMode::Both));
+        for (int i = 0; i < 4; ++i)
+            QVERIFY2(sameCamera(next.window.viewport(i)->camera(), cameras[std::size_t(i)]),
+                     qPrintable(QString("viewport %1: %2")
+                                    .arg(i + 1)
+                                    .arg(describe(next.window.viewport(i)->camera()))));
+        // Saving it keeps the closed window closed (and the views in the file).
+        const QString path = m_dir->filePath("recovered.fourveo");
+        QString error;
+        QVERIFY2(next.session.saveAs(path, &error), qPrintable(error));
+        QVERIFY(next.scene.views());
+        QCOMPARE(next.scene.views()->viewports.size(), std::size_t(4));
+        QCOMPARE(next.scene.views()->viewports[2].shown, false);
+        QCOMPARE(next.scene.views()->viewports[3].shown, true);
+    }
+
+    void aSceneSavedWithoutViewsOpensFramedInTheViewportsThereAre() {
+        // A file the CLI or an older program wrote: no views. The viewports stay, with their
+        // modes, and each frames everything (the view it had is no help for another scene).
+        menuAction(*m_window, "View", "New Viewport")->trigger();
+        QVERIFY(chooseDisplayMode(*m_window, 2, "Projection"));
+        QVERIFY(m_window->openFile(FOURVEO_SOURCE_DIR "/resources/scenes/passing-through.fourveo"));
+        QVERIFY(!m_scene->views());
+        QCOMPARE(m_window->viewportCount(), 3);
+        QCOMPARE(m_window->viewport(1)->mode(), std::optional(viz::GeometryMode::Projection));
+        // Tumbled and dollied away: not framed.
+        viewport::Viewport *first = m_window->viewport(0);
+        dragIn(first, Qt::LeftButton, QPointF(50, 0), Qt::AltModifier);
+        wheelIn(first, -600);
+        const viz::Camera3 away = first->camera();
+        QVERIFY(m_window->openFile(FOURVEO_SOURCE_DIR "/resources/scenes/passing-through.fourveo"));
+        const viz::Camera3 reopened = first->camera();
+        QVERIFY(!sameCamera(reopened, away));
+        // Framed: Frame All (A) moves it no further.
+        first->frameAll();
+        QVERIFY2(sameCamera(first->camera(), reopened), qPrintable(describe(first->camera())));
+        QCOMPARE(first->camera().yawDegrees, away.yawDegrees); // framed from where it looked
     }
 
     void theKeymapPresetChangesTheMenuShortcutsAndTheViewports() {

@@ -142,8 +142,8 @@ int main(int argc, char **argv) {
             std::cerr << "fourveo: --select: no node '" << parser.value(select).toStdString()
                       << "'\n";
     }
-    for (int i = 0; i < 2; ++i)
-        window.viewport(i)->frameAll();
+    // The scene's saved views, or everything framed at the frame asked for.
+    window.restoreViews();
     if (parser.isSet(measureStartup)) {
         // Both viewports report their first frame read back from GL; the clock started when
         // the kernel started the process, so loading the libraries counts too.

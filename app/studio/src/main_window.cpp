@@ -7,6 +7,7 @@
 #include <fourveo/document/node.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
+#include <fourveo/document/scene_views.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/parameters/parameters.h>
 #include <fourveo/sdk/interfaces.h>
@@ -55,6 +56,7 @@
 #include <QUrl>
 
 #include <algorithm>
+#include <cmath>
 
 // The icons are compiled into this static library: the program that links it registers them
 // (Q_INIT_RESOURCE must be called outside any namespace).
@@ -92,10 +94,10 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     , m_settings(settings) {
     initStudioResources();
     setWindowIcon(studioIcon(QStringLiteral("fourveo")));
-    auto *splitter = new QSplitter(Qt::Horizontal);
-    splitter->addWidget(makeViewportPane(0));
-    splitter->addWidget(makeViewportPane(1));
-    setCentralWidget(splitter);
+    m_split = new QSplitter(Qt::Horizontal);
+    m_split->addWidget(makeViewportPane(0));
+    m_split->addWidget(makeViewportPane(1));
+    setCentralWidget(m_split);
 
     m_outliner = new ui::OutlinerPanel(m_scene, m_selection);
     addPanel(tr("Outliner"), QStringLiteral("outliner"), m_outliner, Qt::LeftDockWidgetArea);
@@ -160,6 +162,14 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
                 statusBar()->showMessage(tr("Autosave failed: %1").arg(error));
             });
     connect(m_scene.undoStack(), &QUndoStack::indexChanged, this, &MainWindow::dropStaleRefusal);
+    // The views are the window's until a save writes them into the scene (as the current frame,
+    // they are no edit: orbiting marks nothing modified), and an opened scene's are shown.
+    connect(&m_session, &session::DocumentSession::aboutToWrite, this,
+            [this] { m_scene.setViews(views()); });
+    connect(&m_scene, &doc::Scene::changed, this, [this](const doc::ChangeEvent &event) {
+        if (event.kind == doc::ChangeEvent::Kind::SceneReset)
+            restoreViews();
+    });
     updateTitle();
     updateRecentMenu();
 
@@ -242,9 +252,73 @@ void MainWindow::newViewport() {
     QDockWidget *dock =
         addPanel(tr("Viewport %1").arg(number), QStringLiteral("viewport%1").arg(number), pane,
                  Qt::RightDockWidgetArea);
-    dock->setFloating(true);
+    dock->setFloating(true); // which hides it (a new window): show it
     dock->resize(640, 480);
+    dock->show();
     v->frameAll();
+}
+
+QDockWidget *MainWindow::dockOf(std::size_t index) const {
+    if (index < 2 || index >= m_panes.size())
+        return nullptr;
+    for (QWidget *w = m_panes[index]->parentWidget(); w && w != this; w = w->parentWidget())
+        if (auto *dock = qobject_cast<QDockWidget *>(w))
+            return dock;
+    return nullptr;
+}
+
+void MainWindow::removeLastViewport() {
+    QDockWidget *dock = dockOf(m_panes.size() - 1);
+    if (!dock)
+        return; // the first two stay
+    m_panes.pop_back();
+    m_viewports.pop_back();
+    // Deleted later, not now: this runs inside the scene's SceneReset signal, which may still
+    // be on its way to this viewport.
+    dock->hide();
+    dock->deleteLater();
+}
+
+doc::SceneViews MainWindow::views() const {
+    doc::SceneViews views;
+    const QList<int> sizes = m_split->sizes();
+    const double total = double(sizes.value(0) + sizes.value(1));
+    views.split = total > 0 ? sizes.value(0) / total : 0.5;
+    for (std::size_t i = 0; i < m_panes.size(); ++i) {
+        doc::ViewportView view = m_panes[i]->view();
+        if (QDockWidget *dock = dockOf(i))
+            view.shown = !dock->isHidden();
+        views.viewports.push_back(view);
+    }
+    return views;
+}
+
+void MainWindow::restoreViews() {
+    if (!m_scene.views()) {
+        // The default view of a scene that has none: everything in sight.
+        for (auto *v : m_viewports)
+            v->frameAll();
+        return;
+    }
+    const doc::SceneViews views = *m_scene.views();
+    const std::size_t count = std::max<std::size_t>(2, views.viewports.size());
+    while (m_panes.size() < count)
+        newViewport();
+    while (m_panes.size() > count)
+        removeLastViewport();
+    for (std::size_t i = 0; i < count; ++i) {
+        if (i >= views.viewports.size()) {
+            m_viewports[i]->frameAll(); // a file with one viewport: the second as by default
+            continue;
+        }
+        m_panes[i]->setView(views.viewports[i]);
+        if (QDockWidget *dock = dockOf(i))
+            dock->setVisible(views.viewports[i].shown);
+    }
+    QList<int> sizes = m_split->sizes();
+    const int total = std::max(sizes.value(0) + sizes.value(1), 2);
+    const int first = int(std::lround(views.split * total));
+    m_split->setSizes({first, total - first});
 }
 
 void MainWindow::buildToolBar() {
@@ -700,8 +774,6 @@ bool MainWindow::openFile(const QString &path) {
         showError(tr("Open Scene"), error);
         return false;
     }
-    for (auto *v : m_viewports)
-        v->frameAll();
     statusBar()->showMessage(warnings.isEmpty() ? tr("Opened %1").arg(path)
                                                 : warnings.join(QLatin1Char('\n')));
     return true;

@@ -19,10 +19,12 @@ class QDockWidget;
 class QImage;
 class QMenu;
 class QSettings;
+class QSplitter;
 
 namespace fourveo::doc {
 class Scene;
 class SelectionModel;
+struct SceneViews;
 } // namespace fourveo::doc
 namespace fourveo::sdk {
 class MeshImporter;
@@ -58,6 +60,14 @@ public:
     int viewportCount() const { return int(m_viewports.size()); }
     /// View > New Viewport: one more viewport (projection mode) in a floating dock.
     void newViewport();
+    /// What the scene file keeps of the views (docs/scene-format.md, "views"): every viewport's
+    /// mode, projection and 3D camera, whether its window is shown, and how the first two share
+    /// the width. Save and autosave write it (DocumentSession::aboutToWrite).
+    doc::SceneViews views() const;
+    /// Shows the scene's saved views exactly: as many viewports as it has (two at least), their
+    /// modes, projections and cameras, and the split. A scene without them keeps the viewports
+    /// and their modes and frames everything in each. Opening, recovering and New do this.
+    void restoreViews();
     /// Opens `path` (the error is shown when it cannot be read; the document stays as it was).
     bool openFile(const QString &path);
     /// Reads a mesh through an importer plugin and adds it (one undo step); errors are shown and
@@ -91,6 +101,10 @@ private:
     QDockWidget *addPanel(const QString &title, const QString &objectName, QWidget *panel,
                           Qt::DockWidgetArea area);
     QWidget *makeViewportPane(int index);
+    /// The dock of a viewport that has a window of its own (the third and later), else null.
+    QDockWidget *dockOf(std::size_t index) const;
+    /// Closes the last viewport, a window of its own, for good.
+    void removeLastViewport();
     void updateTitle();
     void updateRecentMenu();
     bool save();
@@ -118,6 +132,7 @@ private:
     /// The preset's keys on the actions that have preset-dependent keys (shown in the menus).
     void applyShortcuts(ui::KeymapChoice keymap);
 
+    QSplitter *m_split = nullptr; ///< viewports 1 and 2, side by side
     std::vector<viewport::ViewportPane *> m_panes;
     std::vector<viewport::Viewport *> m_viewports;
     std::vector<std::pair<QAction *, viz::Tool>> m_toolActions;

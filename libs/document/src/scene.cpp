@@ -62,6 +62,14 @@ void Scene::setCurrentFrame(double frame) {
     emit currentFrameChanged(frame);
 }
 
+const std::optional<SceneViews> &Scene::views() const {
+    return d->views;
+}
+
+void Scene::setViews(std::optional<SceneViews> views) {
+    d->views = std::move(views);
+}
+
 void Scene::setShapeSource(const ShapeSource *source) {
     d->source = source;
 }
@@ -294,6 +302,7 @@ void SceneEditor::replaceContents(Scene &target, Scene &source) {
     std::swap(t.time, s.time);
     const bool frameChanged = t.currentFrame != s.currentFrame;
     std::swap(t.currentFrame, s.currentFrame);
+    std::swap(t.views, s.views);
     s.stack->clear();
     emit target.changed({ChangeEvent::Kind::SceneReset, kNoNode, std::nullopt});
     if (frameChanged)

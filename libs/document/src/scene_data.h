@@ -17,6 +17,7 @@ struct SceneData {
     NodeId activeCamera = kNoNode;
     TimeSettings time;
     double currentFrame = 1.0;
+    std::optional<SceneViews> views;
     const ShapeSource *source = nullptr;
     QUndoStack *stack = nullptr; ///< a child of the Scene
 };

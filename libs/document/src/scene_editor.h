@@ -40,8 +40,8 @@ public:
     static void setActiveCamera(Scene &scene, NodeId camera);
     static void setTimeSettings(Scene &scene, const TimeSettings &settings);
 
-    /// Moves all of `source`'s contents (nodes, settings, current frame) into `target`, empties
-    /// and cleans target's undo stack, and emits SceneReset. `source` is left empty.
+    /// Moves all of `source`'s contents (nodes, settings, current frame, views) into `target`,
+    /// empties and cleans target's undo stack, and emits SceneReset. `source` is left empty.
     static void replaceContents(Scene &target, Scene &source);
 
 private:

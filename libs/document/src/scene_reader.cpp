@@ -1,10 +1,11 @@
-// parseScene: the .fourveo reader. Every check names the JSON pointer of what is wrong; nothing
-// is built until the whole file has been checked.
+// parseScene: the .fourveo reader. Every check names the line and the JSON pointer of what is
+// wrong; nothing is built until the whole file has been checked.
 #include <fourveo/document/scene_file.h>
 
 #include <fourveo/document/scene.h>
 
 #include "edit_rules.h"
+#include "json_lines.h"
 #include "scene_editor.h"
 
 #include <fourveo/anim/curve.h>
@@ -59,8 +60,10 @@ struct NodeRecord {
 
 class Reader {
 public:
-    Reader(std::string source, Scene &scene, std::vector<std::string> *warnings)
-        : m_source(std::move(source))
+    Reader(std::string_view text, std::string source, Scene &scene,
+           std::vector<std::string> *warnings)
+        : m_text(text)
+        , m_source(std::move(source))
         , m_scene(scene)
         , m_warnings(warnings) {}
 
@@ -68,8 +71,13 @@ public:
     const std::string &error() const { return m_error; }
 
 private:
+    /// "file:line: /pointer: what".
+    std::string place(const std::string &pointer) const {
+        return m_source + ":" + std::to_string(detail::lineOfPointer(m_text, pointer)) + ": " +
+               (pointer.empty() ? "/" : pointer);
+    }
     bool fail(const std::string &pointer, const std::string &what) {
-        m_error = m_source + ": " + (pointer.empty() ? "/" : pointer) + ": " + what;
+        m_error = place(pointer) + ": " + what;
         return false;
     }
     bool expected(const std::string &pointer, const char *what, const QJsonValue &got) {
@@ -77,7 +85,7 @@ private:
     }
     void warn(const std::string &pointer, const std::string &what) {
         if (m_warnings)
-            m_warnings->push_back(m_source + ": " + pointer + ": " + what);
+            m_warnings->push_back(place(pointer) + ": " + what);
     }
 
     bool onlyKeys(const QJsonObject &object, const std::string &pointer,
@@ -103,7 +111,11 @@ private:
     bool readShape(const QJsonObject &object, const std::string &pointer, Node &node);
     bool readMesh3(const QJsonValue &value, const std::string &pointer, Node &node);
     bool buildTree(std::vector<NodeRecord> &records);
+    bool readViews(const QJsonValue &value, SceneViews &out);
+    bool readViewport(const QJsonValue &value, const std::string &pointer, ViewportView &out);
+    bool readViewCamera(const QJsonValue &value, const std::string &pointer, ViewCamera &out);
 
+    std::string_view m_text;
     std::string m_source;
     Scene &m_scene;
     std::vector<std::string> *m_warnings;
@@ -182,7 +194,7 @@ bool Reader::read(const QJsonObject &root) {
         return fail("/version", "version " + std::to_string(std::int64_t(v)) +
                                     " is newer than this program reads (up to " +
                                     std::to_string(kSceneFormatVersion) + ")");
-    if (!onlyKeys(root, "", {"format", "version", "time", "activeCamera", "nodes"}))
+    if (!onlyKeys(root, "", {"format", "version", "time", "activeCamera", "nodes", "views"}))
         return false;
     if (!readTime(root))
         return false;
@@ -210,6 +222,107 @@ bool Reader::read(const QJsonObject &root) {
             return fail("/activeCamera", "no camera with id " + std::to_string(camera));
     }
     SceneEditor::setActiveCamera(m_scene, camera);
+
+    const QJsonValue views = root.value(QLatin1String("views"));
+    if (!views.isUndefined()) {
+        SceneViews read;
+        if (!readViews(views, read))
+            return false;
+        m_scene.setViews(std::move(read));
+    }
+    return true;
+}
+
+bool Reader::readViews(const QJsonValue &value, SceneViews &out) {
+    const std::string p = "/views";
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(object, p, {"split", "viewports"}) ||
+        !number(object, p, "split", out.split, false))
+        return false;
+    if (out.split < 0.0 || out.split > 1.0)
+        return fail(p + "/split", "expected a number from 0 to 1");
+    const QJsonValue list = object.value(QLatin1String("viewports"));
+    if (list.isUndefined())
+        return fail(p + "/viewports", "missing");
+    if (!list.isArray())
+        return expected(p + "/viewports", "an array", list);
+    const QJsonArray viewports = list.toArray();
+    if (viewports.isEmpty())
+        return fail(p + "/viewports", "expected at least one viewport");
+    out.viewports.resize(std::size_t(viewports.size()));
+    for (qsizetype i = 0; i < viewports.size(); ++i) {
+        const std::string q = p + "/viewports/" + std::to_string(i);
+        if (!readViewport(viewports.at(i), q, out.viewports[std::size_t(i)]))
+            return false;
+        if (i < 2 && !out.viewports[std::size_t(i)].shown)
+            return fail(q + "/shown", "the first two viewports are always shown (see split)");
+    }
+    return true;
+}
+
+bool Reader::readViewport(const QJsonValue &value, const std::string &p, ViewportView &out) {
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(object, p, {"mode", "projection", "shown", "camera"}))
+        return false;
+    std::string mode, projection;
+    if (!string(object, p, "mode", mode) || !string(object, p, "projection", projection))
+        return false;
+    const std::optional<ViewportMode> m = viewportModeFromName(mode);
+    if (!m)
+        return fail(p + "/mode",
+                    "unknown viewport mode \"" + mode + "\" (slice, projection, both, per-shape)");
+    const std::optional<ProjectionKind> k = projectionKindFromName(projection);
+    if (!k)
+        return fail(p + "/projection",
+                    "unknown projection \"" + projection + "\" (perspective, parallel)");
+    out.mode = *m;
+    out.projection = *k;
+    const QJsonValue shown = object.value(QLatin1String("shown"));
+    if (!shown.isUndefined() && !shown.isBool())
+        return expected(p + "/shown", "true or false", shown);
+    out.shown = shown.toBool(true);
+    const QJsonValue camera = object.value(QLatin1String("camera"));
+    if (camera.isUndefined())
+        return fail(p + "/camera", "missing");
+    return readViewCamera(camera, p + "/camera", out.camera);
+}
+
+bool Reader::readViewCamera(const QJsonValue &value, const std::string &p, ViewCamera &out) {
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(object, p, {"target", "distance", "yaw", "pitch", "fieldOfView", "near", "far"}))
+        return false;
+    const QJsonValue target = object.value(QLatin1String("target"));
+    if (target.isUndefined())
+        return fail(p + "/target", "missing");
+    const QJsonArray xyz = target.toArray();
+    if (!target.isArray() || xyz.size() != 3)
+        return fail(p + "/target", "expected [x, y, z]");
+    for (int k = 0; k < 3; ++k) {
+        if (!xyz.at(k).isDouble() || !std::isfinite(xyz.at(k).toDouble()))
+            return fail(p + "/target/" + std::to_string(k), "expected a number");
+        out.target[k] = xyz.at(k).toDouble();
+    }
+    if (!number(object, p, "distance", out.distance) || !number(object, p, "yaw", out.yawDegrees) ||
+        !number(object, p, "pitch", out.pitchDegrees) ||
+        !number(object, p, "fieldOfView", out.fovYDegrees) ||
+        !number(object, p, "near", out.nearPlane) || !number(object, p, "far", out.farPlane))
+        return false;
+    if (out.distance <= 0.0)
+        return fail(p + "/distance", "expected a number > 0");
+    if (out.pitchDegrees < -90.0 || out.pitchDegrees > 90.0)
+        return fail(p + "/pitch", "expected degrees from -90 to 90");
+    if (out.fovYDegrees <= 0.0 || out.fovYDegrees >= 180.0)
+        return fail(p + "/fieldOfView", "expected degrees between 0 and 180");
+    if (out.nearPlane <= 0.0)
+        return fail(p + "/near", "expected a number > 0");
+    if (out.farPlane <= out.nearPlane)
+        return fail(p + "/far", "expected a number greater than near");
     return true;
 }
 
@@ -690,15 +803,6 @@ bool Reader::buildTree(std::vector<NodeRecord> &records) {
     return true;
 }
 
-/// 1-based line of a byte offset.
-int lineOf(std::string_view text, qsizetype offset) {
-    int line = 1;
-    for (qsizetype i = 0; i < offset && i < qsizetype(text.size()); ++i)
-        if (text[std::size_t(i)] == '\n')
-            ++line;
-    return line;
-}
-
 } // namespace
 
 bool parseScene(std::string_view text, const std::string &sourceName, Scene &scene,
@@ -708,16 +812,18 @@ bool parseScene(std::string_view text, const std::string &sourceName, Scene &sce
         QByteArray::fromRawData(text.data(), qsizetype(text.size())), &parseError);
     if (parseError.error != QJsonParseError::NoError) {
         if (error)
-            *error = sourceName + ":" + std::to_string(lineOf(text, parseError.offset)) + ": " +
-                     str(parseError.errorString());
+            *error = sourceName + ":" +
+                     std::to_string(detail::lineOfOffset(text, std::size_t(parseError.offset))) +
+                     ": " + str(parseError.errorString());
         return false;
     }
     if (!document.isObject()) {
         if (error)
-            *error = sourceName + ": /: expected an object (not a Fourveo scene)";
+            *error = sourceName + ":" + std::to_string(detail::lineOfPointer(text, "")) +
+                     ": /: expected an object (not a Fourveo scene)";
         return false;
     }
-    Reader reader(sourceName, scene, warnings);
+    Reader reader(text, sourceName, scene, warnings);
     if (!reader.read(document.object())) {
         if (error)
             *error = reader.error();

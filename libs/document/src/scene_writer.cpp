@@ -246,6 +246,54 @@ void writeSubtree(JsonWriter &w, const Node &node) {
         writeSubtree(w, *node.child(i));
 }
 
+void writeVec3(JsonWriter &w, const Vec3 &v) {
+    w.beginArray(true);
+    for (int k = 0; k < 3; ++k)
+        w.value(v[k]);
+    w.endArray();
+}
+
+/// "views": how the studio showed the scene (scene_views.h); absent when the scene has none.
+void writeViews(JsonWriter &w, const SceneViews &views) {
+    w.key("views");
+    w.beginObject();
+    w.key("split");
+    w.value(views.split);
+    w.key("viewports");
+    w.beginArray();
+    for (const ViewportView &v : views.viewports) {
+        w.beginObject();
+        w.key("mode");
+        w.value(viewportModeName(v.mode));
+        w.key("projection");
+        w.value(projectionKindName(v.projection));
+        if (!v.shown) { // shown is the default
+            w.key("shown");
+            w.value(false);
+        }
+        w.key("camera");
+        w.beginObject(true);
+        w.key("target");
+        writeVec3(w, v.camera.target);
+        w.key("distance");
+        w.value(v.camera.distance);
+        w.key("yaw");
+        w.value(v.camera.yawDegrees);
+        w.key("pitch");
+        w.value(v.camera.pitchDegrees);
+        w.key("fieldOfView");
+        w.value(v.camera.fovYDegrees);
+        w.key("near");
+        w.value(v.camera.nearPlane);
+        w.key("far");
+        w.value(v.camera.farPlane);
+        w.endObject();
+        w.endObject();
+    }
+    w.endArray();
+    w.endObject();
+}
+
 } // namespace
 
 std::string serializeScene(const Scene &scene) {
@@ -279,6 +327,8 @@ std::string serializeScene(const Scene &scene) {
     for (std::size_t i = 0; i < root.childCount(); ++i)
         writeSubtree(w, *root.child(i));
     w.endArray();
+    if (scene.views())
+        writeViews(w, *scene.views());
     w.endObject();
     return w.take();
 }

@@ -102,6 +102,7 @@ bool DocumentSession::save(QString *error) {
 }
 
 bool DocumentSession::saveAs(const QString &path, QString *error) {
+    emit aboutToWrite();
     std::string message;
     if (!doc::saveScene(m_scene, path.toStdString(), &message)) {
         if (error)
@@ -169,6 +170,7 @@ bool DocumentSession::autosaveNow(QString *error) {
     info[QStringLiteral("original")] = m_filePath;
     info[QStringLiteral("savedAt")] = QDateTime::currentDateTime().toString(Qt::ISODate);
     const QByteArray sidecar = QJsonDocument(info).toJson(QJsonDocument::Compact);
+    emit aboutToWrite();
     std::string message;
     // The scene first: a sidecar never names an autosave that is not complete.
     if (!writeFileAtomically(autosavePath().toStdString(), doc::serializeScene(m_scene),

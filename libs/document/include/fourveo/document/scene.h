@@ -6,12 +6,14 @@
 // an edit (a push, undo, redo, load) must not run while anything else reads the scene.
 #include <fourveo/document/change_event.h>
 #include <fourveo/document/node.h>
+#include <fourveo/document/scene_views.h>
 
 #include <fourveo/math/types.h>
 
 #include <QObject>
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -55,6 +57,14 @@ public:
     /// Commands that depend on time (keep-world reparent, look-at, deleting the last key) use it.
     double currentFrame() const;
     void setCurrentFrame(double frame);
+
+    /// How the studio showed the scene when it was last saved or opened (scene_views.h): view
+    /// state like the current frame, so setting it is no undo step, does not mark the scene
+    /// modified and emits nothing; it is written with the scene. Empty for a scene that has none
+    /// (made by the CLI or an older program, or never saved from the studio): the studio then
+    /// shows its default view.
+    const std::optional<SceneViews> &views() const;
+    void setViews(std::optional<SceneViews> views);
 
     /// Set by the application; not owned. Commands that make or change a generated shape, and
     /// loading, fail without one.

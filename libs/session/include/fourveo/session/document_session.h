@@ -54,8 +54,8 @@ public:
     /// Empties the scene (File > New).
     void newScene();
     /// Opens `path`. On failure the scene, the file path and everything else stay as they were;
-    /// `error` is "file:line: what is wrong" (or the JSON pointer). `warnings` lists shapes whose
-    /// generator is missing.
+    /// `error` is "file:line: what is wrong" (with the JSON pointer of a bad value). `warnings`
+    /// lists shapes whose generator is missing.
     bool open(const QString &path, QString *error, QStringList *warnings = nullptr);
     /// Saves to the current file (atomically). False with an error when there is none yet.
     bool save(QString *error);
@@ -94,6 +94,9 @@ signals:
     void recentFilesChanged();
     /// An autosave could not be written (shown in the status bar).
     void autosaveFailed(const QString &error);
+    /// Save, Save As or an autosave is about to write the scene: the place to bring what the file
+    /// keeps of the views up to date (doc::Scene::setViews), which no edit does.
+    void aboutToWrite();
 
 private:
     void setFilePath(const QString &path);

@@ -2,6 +2,7 @@
 // A viewport with its header row: "Viewport N", the display mode (slice, projection, both, or
 // each shape's own) and the projection (perspective, parallel). The studio and the viewer both
 // lay their viewports out as panes.
+#include <fourveo/document/scene_views.h>
 #include <fourveo/viz/frame_geometry.h>
 
 #include <QWidget>
@@ -32,12 +33,22 @@ public:
     std::optional<viz::GeometryMode> mode() const;
     void setMode(std::optional<viz::GeometryMode> mode);
 
+    /// What a scene file keeps of this viewport: its mode, projection and 3D camera, exactly
+    /// (`shown` is the window's to set).
+    doc::ViewportView view() const;
+    /// Shows `view`'s mode, projection (the choosers follow) and camera, exactly as given.
+    void setView(const doc::ViewportView &view);
+
 signals:
     void modeChanged();
 
 private:
+    /// The choosers show what the viewport does, also after its keys (1 to 4, P) changed it.
+    void showViewportSettings();
+
     Viewport *m_viewport;
     QComboBox *m_modes;
+    QComboBox *m_projection;
 };
 
 } // namespace fourveo::viewport

@@ -137,6 +137,43 @@ private slots:
         QVERIFY(std::abs(signedVolume(ground) - 10.0 * 10.0 * 0.1) < 1e-4);
     }
 
+    void theStudiosViewsChangeNothingTheCliDoesAndABadOneIsRefused() {
+        // The same scene with and without the views the studio saves with it (its viewports'
+        // cameras): the CLI exports the same bytes and its info says the same.
+        const QByteArray nodes = hypercubeNode(1, "cube", R"("tw": 0.5)");
+        const QByteArray views = R"(, "views": {"split": 0.5, "viewports": [
+            {"mode": "both", "projection": "parallel", "camera": {"target": [0, 1, 0], "distance": 3, "yaw": 10, "pitch": -20, "fieldOfView": 30, "near": 0.01, "far": 100}}]})";
+        QVERIFY(QDir().mkpath(path("plain")) && QDir().mkpath(path("viewed")));
+        writeText(path("plain/cube.fourveo"), sceneText(nodes));
+        QByteArray viewed = sceneText(nodes);
+        viewed.insert(viewed.size() - 1, views);
+        writeText(path("viewed/cube.fourveo"), viewed);
+        for (const char *dir : {"plain", "viewed"}) {
+            const Run r = cli({"export", path(QString(dir) + "/cube.fourveo"), "-o",
+                               path(QString(dir) + "/out/c.####.obj"), "-s", "1", "-e", "2",
+                               "--mode", "both"});
+            QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        }
+        const QStringList files = filesIn(path("plain/out"));
+        QCOMPARE(files, filesIn(path("viewed/out")));
+        QCOMPARE(files.size(), 3);
+        for (const QString &f : files)
+            QVERIFY2(readAll(path("plain/out/") + f) == readAll(path("viewed/out/") + f),
+                     qPrintable(f));
+        const Run plainInfo = cli({"info", path("plain/cube.fourveo")});
+        const Run viewedInfo = cli({"info", path("viewed/cube.fourveo")});
+        QCOMPARE(viewedInfo.exitCode, 0);
+        QCOMPARE(viewedInfo.out.section('\n', 1), plainInfo.out.section('\n', 1)); // after "file:"
+        // A bad view is a bad file, with its line, for the CLI too.
+        writeText(path("viewed/bad.fourveo"),
+                  QByteArray(viewed).replace("\"distance\": 3", "\"distance\": -3"));
+        const Run bad = cli({"info", path("viewed/bad.fourveo")});
+        QCOMPARE(bad.exitCode, 3);
+        QVERIFY2(bad.err.contains(path("viewed/bad.fourveo") +
+                                  ":3: /views/viewports/0/camera/distance: expected a number > 0"),
+                 qPrintable(bad.err));
+    }
+
     void jobsOneAndTwoWriteTheSameBytes_data() {
         QTest::addColumn<QString>("scene");
         QTest::addColumn<QString>("frames");

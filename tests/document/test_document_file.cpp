@@ -531,6 +531,8 @@ private slots:
         };
         const Case cases[] = {
             {"\"sz\": 3.5", "\"sz\": \"big\"", "/nodes/4/attributes/sz"},
+            // A key written with an escape is found by what it says.
+            {"\"sz\": 3.5", "\"\\u0073z\": \"big\"", "/nodes/4/attributes/sz"},
             {"\"fieldOfView\": 30.000000000000004", "\"fieldOfView\": 0",
              "/views/viewports/1/camera/fieldOfView"},
             {"\"mode\": \"both\"", "\"mode\": \"all\"", "/views/viewports/2/mode"},

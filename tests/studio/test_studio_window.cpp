@@ -55,6 +55,8 @@
 #include <QWindow>
 #include <QtTest>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <memory>
 
@@ -773,11 +775,20 @@ private slots:
                  qPrintable(QString("%1, saved %2").arg(reopened.value(0)).arg(sizes.value(0))));
         QVERIFY(!next.window.isWindowModified());
         QCOMPARE(next.scene.undoStack()->count(), 0);
-        // The same picture in the first viewport of both windows (same size, same camera).
+        // The same picture in the first viewport of both windows (same size, same camera): a few
+        // pixels may differ where a marker and an edge tie in depth, no more.
         const QImage saved = first->captureShowingChanges();
         const QImage shown = next.window.viewport(0)->captureShowingChanges();
         QCOMPARE(shown.size(), saved.size());
-        QVERIFY(shown == saved);
+        int differing = 0;
+        for (int y = 0; y < shown.height(); ++y)
+            for (int x = 0; x < shown.width(); ++x) {
+                const QRgb a = shown.pixel(x, y), b = saved.pixel(x, y);
+                differing += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                                       std::abs(qBlue(a) - qBlue(b))}) > 24;
+            }
+        QVERIFY2(differing <= shown.width() * shown.height() / 1000,
+                 qPrintable(QString("%1 pixels differ").arg(differing)));
 
         // Orbiting after the save is not kept: opening the file again shows the saved view.
         dragIn(first, Qt::LeftButton, QPointF(-40, 20), Qt::AltModifier);

@@ -15,6 +15,6 @@ shot() { # shot NAME [studio options...]
         xvfb-run -a -s "-screen 0 1440x900x24" "$bin" --size 1440x900 --screenshot "$out/$name.png" "$@"
     echo "wrote $out/$name.png"
 }
-shot studio-demo --frame 60 --select hypercube
+shot studio-demo --select hypercube # opens at frame 78
 shot studio-hypergrid resources/scenes/hypergrid.fourveo --frame 40 --select hypergrid
 shot studio-gallery resources/scenes/shape-gallery.fourveo --frame 20

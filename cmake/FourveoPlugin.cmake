@@ -3,6 +3,7 @@
 #     METADATA <file.json.in>
 #     [LIBS <target>...]                 # linked privately, besides Fourveo::sdk
 #     [TRANSLATIONS <name>_<lang>.ts...] # the plugin's texts in other languages
+#     [TRANSLATION_SOURCES <file>...]    # more files whose marked texts the .ts files hold
 #     [ID <id>] [NAME <display name>]    # default: <name>
 #     [VERSION <x.y.z>] [COMPAT_VERSION <x.y.z>]   # default: PROJECT_VERSION
 #     [OUTPUT_DIRECTORY <dir>]           # default: see below
@@ -47,7 +48,9 @@
 # QT_TRANSLATE_NOOP / QCoreApplication::translate. Each is compiled (lrelease) into the module as
 # the resource :/fourveo/plugins/<ID>/translations/my_plugin_de.qm, which the studio's plugin
 # registry installs when the studio speaks German (PluginRegistry::setLanguage). The target
-# update_translations (or <target>_lupdate) refreshes the .ts files from the sources. Needs Qt's
+# update_translations (or <target>_lupdate) refreshes the .ts files from the sources, and from
+# TRANSLATION_SOURCES: code built elsewhere whose texts the plugin carries (the formats plugin
+# carries the German of libs/mesh's reader messages, message_text.h). Needs Qt's
 # LinguistTools (Debian: qt6-tools-dev and qt6-l10n-tools).
 include(GNUInstallDirs)
 
@@ -85,7 +88,7 @@ set_property(GLOBAL PROPERTY FOURVEO_COMPAT_API_VERSION "${FOURVEO_COMPAT_API_VE
 function(fourveo_add_plugin name)
     cmake_parse_arguments(ARG "NO_INSTALL"
         "METADATA;ID;NAME;VERSION;COMPAT_VERSION;OUTPUT_DIRECTORY;INSTALL_DIRECTORY"
-        "SOURCES;LIBS;TRANSLATIONS" ${ARGN})
+        "SOURCES;LIBS;TRANSLATIONS;TRANSLATION_SOURCES" ${ARGN})
     if(NOT ARG_SOURCES OR NOT ARG_METADATA)
         message(FATAL_ERROR "fourveo_add_plugin(${name}): SOURCES and METADATA are required")
     endif()
@@ -185,8 +188,13 @@ function(fourveo_add_plugin name)
             find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
         endif()
         # In the module itself, under the plugin's id, so two plugins' catalogues never meet.
+        set(lupdate_sources)
+        if(ARG_TRANSLATION_SOURCES)
+            set(lupdate_sources SOURCES ${ARG_SOURCES} ${ARG_TRANSLATION_SOURCES})
+        endif()
         qt_add_translations(${target}
             TS_FILES ${ARG_TRANSLATIONS}
+            ${lupdate_sources}
             RESOURCE_PREFIX "/fourveo/plugins/${FOURVEO_PLUGIN_ID}/translations"
             LUPDATE_OPTIONS -no-obsolete -locations relative)
     endif()

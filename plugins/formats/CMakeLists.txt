@@ -26,6 +26,14 @@ fourveo_add_plugin(formats
     NAME "Mesh formats"
     # The double-precision build keeps every digit our OBJ writer prints.
     LIBS tinyobjloader::tinyobjloader_double fourveo_formats_core
-    # The format names, option labels and the importers' own messages in German (messages.h).
-    TRANSLATIONS ${PROJECT_SOURCE_DIR}/translations/formats_de.ts)
+    # The format names, option labels and the importers' own messages in German (messages.h),
+    # with the German of libs/mesh's reader messages (context fourveo::mesh, message_text.h):
+    # those reach the user through this plugin's importers, which install the translator.
+    TRANSLATIONS ${PROJECT_SOURCE_DIR}/translations/formats_de.ts
+    TRANSLATION_SOURCES
+        src/off4_reader.cpp
+        ${PROJECT_SOURCE_DIR}/libs/mesh/src/file_io.cpp
+        ${PROJECT_SOURCE_DIR}/libs/mesh/src/fourdo_parser.cpp
+        ${PROJECT_SOURCE_DIR}/libs/mesh/src/polytope_tetrahedralise.cpp
+        ${PROJECT_SOURCE_DIR}/libs/mesh/src/text_scanner.cpp)
 target_compile_definitions(fourveo_formats_plugin PRIVATE FOURVEO_VERSION="${PROJECT_VERSION}")

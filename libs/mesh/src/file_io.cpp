@@ -1,5 +1,7 @@
 #include <fourveo/mesh/file_io.h>
 
+#include <fourveo/mesh/message_text.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -12,9 +14,11 @@ namespace fourveo {
 
 namespace {
 
+// `what` is marked for "fourveo::mesh"; the system's reason (strerror) stays as the C library
+// gives it.
 bool fail(std::string *error, const std::string &path, const char *what, int err) {
     if (error) {
-        *error = path + ": " + what;
+        *error = path + ": " + meshText(what);
         if (err != 0)
             *error += std::string(": ") + std::strerror(err);
     }
@@ -26,16 +30,16 @@ bool fail(std::string *error, const std::string &path, const char *what, int err
 bool readFile(const std::string &path, std::string &out, std::string *error) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0)
-        return fail(error, path, "cannot open", errno);
+        return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot open"), errno);
     struct stat info {};
     if (::fstat(fd, &info) != 0) {
         const int err = errno;
         ::close(fd);
-        return fail(error, path, "cannot read", err);
+        return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot read"), err);
     }
     if (S_ISDIR(info.st_mode)) {
         ::close(fd);
-        return fail(error, path, "is a directory", 0);
+        return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "is a directory"), 0);
     }
     std::string data;
     // The size is a hint: the file may grow or shrink while it is read.
@@ -50,7 +54,7 @@ bool readFile(const std::string &path, std::string &out, std::string *error) {
                 continue;
             const int err = errno;
             ::close(fd);
-            return fail(error, path, "cannot read", err);
+            return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot read"), err);
         }
         if (n == 0)
             break;
@@ -68,7 +72,7 @@ namespace {
 bool writeTemporary(const std::string &tmp, std::string_view data, bool flush, std::string *error) {
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd < 0)
-        return fail(error, tmp, "cannot create", errno);
+        return fail(error, tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot create"), errno);
     auto abandon = [&](const char *what, int err) {
         ::close(fd);
         ::unlink(tmp.c_str());
@@ -80,16 +84,16 @@ bool writeTemporary(const std::string &tmp, std::string_view data, bool flush, s
         if (n < 0) {
             if (errno == EINTR)
                 continue;
-            return abandon("cannot write", errno);
+            return abandon(QT_TRANSLATE_NOOP("fourveo::mesh", "cannot write"), errno);
         }
         written += static_cast<std::size_t>(n);
     }
     if (flush && ::fsync(fd) != 0)
-        return abandon("cannot flush", errno);
+        return abandon(QT_TRANSLATE_NOOP("fourveo::mesh", "cannot flush"), errno);
     if (::close(fd) != 0) {
         const int err = errno;
         ::unlink(tmp.c_str());
-        return fail(error, tmp, "cannot close", err);
+        return fail(error, tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot close"), err);
     }
     return true;
 }
@@ -110,7 +114,7 @@ bool flushFileSystem(const std::string &folder, std::string *error) {
     const std::string where = folder.empty() ? std::string(".") : folder;
     const int fd = ::open(where.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0)
-        return fail(error, where, "cannot open", errno);
+        return fail(error, where, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot open"), errno);
 #ifdef __linux__
     const bool flushed = ::syncfs(fd) == 0;
 #else
@@ -119,7 +123,7 @@ bool flushFileSystem(const std::string &folder, std::string *error) {
 #endif
     const int err = errno;
     ::close(fd);
-    return flushed || fail(error, where, "cannot flush", err);
+    return flushed || fail(error, where, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot flush"), err);
 }
 
 bool renameIntoPlace(const std::string &tmpPath, const std::string &path, std::string *error) {
@@ -127,7 +131,7 @@ bool renameIntoPlace(const std::string &tmpPath, const std::string &path, std::s
         return true;
     const int err = errno;
     ::unlink(tmpPath.c_str());
-    return fail(error, path, "cannot replace", err);
+    return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot replace"), err);
 }
 
 } // namespace fourveo

@@ -10,6 +10,7 @@
 // format4do writes). Per-tetrahedron colours (`tformat co ...`) go to tetColors.
 #include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/fourdo.h>
+#include <fourveo/mesh/message_text.h>
 #include <fourveo/mesh/text_scanner.h>
 
 #include <algorithm>
@@ -56,6 +57,12 @@ private:
     bool nextToken(std::string_view &token) { return scanner_.nextToken(token); }
     std::size_t countRemainingTokens() const { return scanner_.countRemainingTokens(); }
     [[noreturn]] static void fail(std::string what) { TextScanner::fail(std::move(what)); }
+    /// fail() with `english` (marked for "fourveo::mesh") in the user's language.
+    [[noreturn]] static void fail(const char *english,
+                                  std::initializer_list<std::string_view> args) {
+        TextScanner::fail(meshText(english, args));
+    }
+    [[noreturn]] static void fail(const char *english) { fail(english, {}); }
 
     static bool iequals(std::string_view a, std::string_view b) {
         if (a.size() != b.size())
@@ -68,47 +75,70 @@ private:
         return true;
     }
 
+    // `what` is marked for "fourveo::mesh" and translated only for a bad number.
     double parseNumber(std::string_view token, const char *what) const {
-        return scanner_.number(token, what);
+        double value = 0.0;
+        const NumberStatus status = parseDouble(token, value);
+        if (status != NumberStatus::Ok)
+            fail(numberProblem(status, meshText(what), token));
+        return value;
     }
 
-    static std::string plural(std::string_view what) {
-        if (what == "vertex")
-            return "vertices";
-        if (what == "tetrahedron")
-            return "tetrahedra";
-        return std::string(what) + "s";
-    }
+    // What an index refers to, in the words of a message: "vertex 7", "1 vertex is",
+    // "3 vertices are" (each language has its own plural and word order).
+    struct IndexKind {
+        const char *one;    ///< "vertex %1"
+        const char *single; ///< "1 vertex is"
+        const char *many;   ///< "%1 vertices are"
+    };
+    static constexpr IndexKind kVertexIndex = {
+        QT_TRANSLATE_NOOP("fourveo::mesh", "vertex %1"),
+        QT_TRANSLATE_NOOP("fourveo::mesh", "1 vertex is"),
+        QT_TRANSLATE_NOOP("fourveo::mesh", "%1 vertices are")};
+    static constexpr IndexKind kNormalIndex = {
+        QT_TRANSLATE_NOOP("fourveo::mesh", "normal %1"),
+        QT_TRANSLATE_NOOP("fourveo::mesh", "1 normal is"),
+        QT_TRANSLATE_NOOP("fourveo::mesh", "%1 normals are")};
+    static constexpr IndexKind kTexIndex = {
+        QT_TRANSLATE_NOOP("fourveo::mesh", "texture coordinate %1"),
+        QT_TRANSLATE_NOOP("fourveo::mesh", "1 texture coordinate is"),
+        QT_TRANSLATE_NOOP("fourveo::mesh", "%1 texture coordinates are")};
+    static constexpr IndexKind kColorIndex = {QT_TRANSLATE_NOOP("fourveo::mesh", "colour %1"),
+                                              QT_TRANSLATE_NOOP("fourveo::mesh", "1 colour is"),
+                                              QT_TRANSLATE_NOOP("fourveo::mesh", "%1 colours are")};
+    static constexpr IndexKind kTetIndex = {
+        QT_TRANSLATE_NOOP("fourveo::mesh", "tetrahedron %1"),
+        QT_TRANSLATE_NOOP("fourveo::mesh", "1 tetrahedron is"),
+        QT_TRANSLATE_NOOP("fourveo::mesh", "%1 tetrahedra are")};
 
     // A 0-based index into a list of `count` items of kind `what` defined so far.
     std::uint32_t parseIndex(std::string_view token, std::size_t count, const char *command,
-                             const char *what) {
+                             const IndexKind &what) {
         if (!token.empty() && token[0] == '-')
-            fail(std::string(command) + " has negative index " + std::string(token) +
-                 " (indices are 0-based and non-negative; relative indices are not supported)");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                                   "%1 has negative index %2 (indices are 0-based and "
+                                   "non-negative; relative indices are not supported)"),
+                 {command, token});
         std::uint64_t value = 0;
         const NumberStatus status = parseUInt64(token, value);
         if (status == NumberStatus::OutOfRange)
-            fail(std::string(command) + " index " + std::string(token) + " is too large");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "%1 index %2 is too large"), {command, token});
         if (status != NumberStatus::Ok)
-            fail(std::string(command) + " has a bad index '" + std::string(token) + "'");
-        if (value >= count)
-            fail(std::string(command) + " refers to " + what + " " + std::to_string(value) +
-                 " but only " + std::to_string(count) + " " + (count == 1 ? what : plural(what)) +
-                 (count == 1 ? " is" : " are") + " defined so far");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "%1 has a bad index '%2'"), {command, token});
+        if (value >= count) {
+            const std::string counted = std::to_string(count);
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "%1 refers to %2 but only %3 defined so far"),
+                 {command, meshText(what.one, {std::to_string(value)}),
+                  count == 1 ? meshText(what.single) : meshText(what.many, {counted})});
+        }
         return static_cast<std::uint32_t>(value);
     }
 
-    void expectArity(const char *command, std::size_t minimum, std::size_t maximum,
-                     const char *what) {
+    // `english` says what the command takes, with %1 for the count found.
+    void expectArity(std::size_t count, const char *english) {
         const std::size_t n = countRemainingTokens();
-        if (n < minimum || n > maximum) {
-            std::string expected = std::to_string(minimum);
-            if (maximum != minimum)
-                expected += " or " + std::to_string(maximum);
-            fail(std::string(command) + " takes " + expected + " " + what + ", found " +
-                 std::to_string(n));
-        }
+        if (n != count)
+            fail(english, {std::to_string(n)});
     }
 
     void noteData(const char *command) {
@@ -177,24 +207,30 @@ private:
 
 void Parser::header() {
     if (sawCommand_)
-        fail("the 4DO header must be the first command of the file");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                               "the 4DO header must be the first command of the file"));
     std::string_view version;
     if (!nextToken(version))
-        fail("the 4DO header needs a version: '4DO 1'");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "the 4DO header needs a version: '4DO 1'"));
     std::string_view extra;
     if (version != "1")
-        fail("unsupported 4DO version '" + std::string(version) + "' (only '4DO 1' is known)");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                               "unsupported 4DO version '%1' (only '4DO 1' is known)"),
+             {version});
     if (nextToken(extra))
-        fail("unexpected '" + std::string(extra) + "' after '4DO 1'");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "unexpected '%1' after '4DO 1'"), {extra});
 }
 
 void Parser::orient() {
     if (orientSet_)
-        fail("orient may be given only once");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "orient may be given only once"));
     if (firstData_)
-        fail(std::string("orient must come before any vertex data, but '") + firstData_ +
-             "' came first");
-    expectArity("orient", 4, 4, "signed axes (for example 'orient X Y Z W')");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                               "orient must come before any vertex data, but '%1' came first"),
+             {firstData_});
+    expectArity(4, QT_TRANSLATE_NOOP("fourveo::mesh",
+                                     "orient takes 4 signed axes (for example 'orient X Y Z W'), "
+                                     "found %1"));
     bool used[4] = {false, false, false, false};
     for (int i = 0; i < 4; ++i) {
         std::string_view token;
@@ -211,10 +247,12 @@ void Parser::orient() {
             index = c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : c == 'w' ? 3 : -1;
         }
         if (index < 0)
-            fail("orient axis '" + std::string(token) +
-                 "' is not one of X Y Z W (optionally signed)");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                                   "orient axis '%1' is not one of X Y Z W (optionally signed)"),
+                 {token});
         if (used[index])
-            fail("orient names axis " + std::string(1, "XYZW"[index]) + " twice");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "orient names axis %1 twice"),
+                 {std::string_view("XYZW" + index, 1)});
         used[index] = true;
         orientAxis_[i] = index;
         orientSign_[i] = sign;
@@ -227,13 +265,14 @@ void Parser::vertex() {
     std::string_view t[4], extra;
     for (int i = 0; i < 4; ++i)
         if (!nextToken(t[i]))
-            fail("v takes 4 coordinates (x y z w), found " + std::to_string(i));
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "v takes 4 coordinates (x y z w), found %1"),
+                 {std::to_string(i)});
     if (nextToken(extra))
-        fail("v takes 4 coordinates (x y z w), found " +
-             std::to_string(4 + 1 + countRemainingTokens()));
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "v takes 4 coordinates (x y z w), found %1"),
+             {std::to_string(4 + 1 + countRemainingTokens())});
     Vec4 p;
     for (int i = 0; i < 4; ++i)
-        p[i] = parseNumber(t[i], "v coordinate");
+        p[i] = parseNumber(t[i], QT_TRANSLATE_NOOP("fourveo::mesh", "v coordinate"));
     if (orientSet_) {
         Vec4 q;
         for (int i = 0; i < 4; ++i)
@@ -241,18 +280,18 @@ void Parser::vertex() {
         p = q;
     }
     if (mesh_.positions.size() >= kNone)
-        fail("too many vertices");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "too many vertices"));
     mesh_.positions.push_back(p);
 }
 
 void Parser::normal() {
     noteData("vn");
-    expectArity("vn", 4, 4, "components (x y z w)");
+    expectArity(4, QT_TRANSLATE_NOOP("fourveo::mesh", "vn takes 4 components (x y z w), found %1"));
     std::string_view t;
     Vec4 n;
     for (int i = 0; i < 4; ++i) {
         nextToken(t);
-        n[i] = parseNumber(t, "vn component");
+        n[i] = parseNumber(t, QT_TRANSLATE_NOOP("fourveo::mesh", "vn component"));
     }
     if (orientSet_) {
         Vec4 q;
@@ -265,12 +304,13 @@ void Parser::normal() {
 
 void Parser::texcoord() {
     noteData("vt");
-    expectArity("vt", 3, 3, "texture coordinates (u v w)");
+    expectArity(
+        3, QT_TRANSLATE_NOOP("fourveo::mesh", "vt takes 3 texture coordinates (u v w), found %1"));
     std::string_view t;
     Vec3 uvw;
     for (int i = 0; i < 3; ++i) {
         nextToken(t);
-        uvw[i] = parseNumber(t, "vt coordinate");
+        uvw[i] = parseNumber(t, QT_TRANSLATE_NOOP("fourveo::mesh", "vt coordinate"));
     }
     texcoords_.push_back(uvw);
 }
@@ -283,16 +323,19 @@ void Parser::color() {
     if (n == 1) {
         nextToken(t);
         if (t.size() < 2 || t[0] != '0' || (t[1] != 'x' && t[1] != 'X'))
-            fail("co takes 3 or 4 components (r g b [a], 0..255) or one 0xRRGGBB[AA] value, found "
-                 "'" +
-                 std::string(t) + "'");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                                   "co takes 3 or 4 components (r g b [a], 0..255) "
+                                   "or one 0xRRGGBB[AA] value, found '%1'"),
+                 {t});
         const std::string_view hex = t.substr(2);
         if (hex.size() != 6 && hex.size() != 8)
-            fail("co value '" + std::string(t) +
-                 "' needs 6 or 8 hex digits (0xRRGGBB or 0xRRGGBBAA)");
+            fail(
+                QT_TRANSLATE_NOOP("fourveo::mesh",
+                                  "co value '%1' needs 6 or 8 hex digits (0xRRGGBB or 0xRRGGBBAA)"),
+                {t});
         std::uint64_t value = 0;
         if (parseUInt64(hex, value, 16) != NumberStatus::Ok)
-            fail("co value '" + std::string(t) + "' is not hexadecimal");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "co value '%1' is not hexadecimal"), {t});
         if (hex.size() == 6)
             value = (value << 8) | 0xffu;
         c = Rgba8{static_cast<std::uint8_t>(value >> 24), static_cast<std::uint8_t>(value >> 16),
@@ -304,16 +347,20 @@ void Parser::color() {
             std::uint64_t value = 0;
             const NumberStatus status = parseUInt64(t, value);
             if (status == NumberStatus::OutOfRange || (status == NumberStatus::Ok && value > 255))
-                fail("co component " + std::string(t) + " is out of range 0..255");
+                fail(QT_TRANSLATE_NOOP("fourveo::mesh", "co component %1 is out of range 0..255"),
+                     {t});
             if (status != NumberStatus::Ok)
-                fail("co component '" + std::string(t) +
-                     "' is not an integer 0..255 (or use one 0xRRGGBB[AA] value)");
+                fail(QT_TRANSLATE_NOOP("fourveo::mesh", "co component '%1' is not an integer "
+                                                        "0..255 (or use one 0xRRGGBB[AA] value)"),
+                     {t});
             v[i] = static_cast<std::uint8_t>(value);
         }
         c = Rgba8{v[0], v[1], v[2], v[3]};
     } else {
-        fail("co takes 3 or 4 components (r g b [a]) or one 0xRRGGBB[AA] value, found " +
-             std::to_string(n));
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                               "co takes 3 or 4 components (r g b [a]) or one 0xRRGGBB[AA] value, "
+                               "found %1"),
+             {std::to_string(n)});
     }
     colors_.push_back(c);
 }
@@ -329,25 +376,31 @@ void Parser::format(ElementFormat &format, const char *command, bool used) {
     while (nextToken(token))
         tokens.push_back(token);
     if (tokens.empty())
-        fail(std::string(command) + " needs at least the per-vertex list (for example '" + command +
-             " v')");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                               "%1 needs at least the per-vertex list (for example '%1 v')"),
+             {command});
     auto attrOf = [&](std::string_view name) {
         for (int a = 0; a < kAttrCount; ++a)
             if (iequals(name, kAttrName[a]))
                 return static_cast<Attr>(a);
-        fail(std::string(command) + " keyword '" + std::string(name) +
-             "' is not one of v vn vt co");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "%1 keyword '%2' is not one of v vn vt co"),
+             {command, name});
     };
     bool seenElement[kAttrCount] = {false, false, false, false};
     bool seen[kAttrCount] = {false, false, false, false};
     for (std::size_t i = 0; i + 1 < tokens.size(); ++i) {
         if (tokens[i].find('/') != std::string_view::npos)
-            fail(std::string(command) + ": the slash-separated per-vertex list must come last");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                                   "%1: the slash-separated per-vertex list must come last"),
+                 {command});
         const Attr a = attrOf(tokens[i]);
         if (a == kPos)
-            fail(std::string(command) + ": 'v' belongs to the per-vertex list (the last item)");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                                   "%1: 'v' belongs to the per-vertex list (the last item)"),
+                 {command});
         if (seenElement[a])
-            fail(std::string(command) + " lists '" + kAttrName[a] + "' twice");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "%1 lists '%2' twice"),
+                 {command, kAttrName[a]});
         seenElement[a] = true;
         f.perElement.push_back(a);
     }
@@ -356,13 +409,18 @@ void Parser::format(ElementFormat &format, const char *command, bool used) {
         const std::size_t slash = list.find('/');
         const Attr a = attrOf(list.substr(0, slash));
         if (seen[a])
-            fail(std::string(command) + " lists '" + kAttrName[a] + "' twice");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "%1 lists '%2' twice"),
+                 {command, kAttrName[a]});
         // Per-element data that Fourveo keeps per vertex would clash with per-vertex data; only a
         // tetrahedron colour has a place of its own.
         const bool ownPlace = command[0] == 't' && a == kColor;
         if (seenElement[a] && !ownPlace)
-            fail(std::string(command) + " gives '" + kAttrName[a] + "' both per " +
-                 (command[0] == 't' ? "tetrahedron" : "polyline") + " and per vertex");
+            fail(command[0] == 't'
+                     ? QT_TRANSLATE_NOOP("fourveo::mesh",
+                                         "%1 gives '%2' both per tetrahedron and per vertex")
+                     : QT_TRANSLATE_NOOP("fourveo::mesh",
+                                         "%1 gives '%2' both per polyline and per vertex"),
+                 {command, kAttrName[a]});
         seen[a] = true;
         f.perVertex.push_back(a);
         if (slash == std::string_view::npos)
@@ -370,8 +428,11 @@ void Parser::format(ElementFormat &format, const char *command, bool used) {
         list.remove_prefix(slash + 1);
     }
     if (!seen[kPos])
-        fail(std::string(command) +
-             ": every vertex needs a position, the per-vertex list must include 'v'");
+        fail(
+            QT_TRANSLATE_NOOP("fourveo::mesh",
+                              "%1: every vertex needs a position, the per-vertex list must include "
+                              "'v'"),
+            {command});
     f.text.clear();
     for (const std::string_view t : tokens) {
         if (!f.text.empty())
@@ -382,13 +443,15 @@ void Parser::format(ElementFormat &format, const char *command, bool used) {
     if (format.explicitlySet) {
         if (f == format)
             return; // repeating the same format changes nothing
-        fail(std::string(command) + " cannot change within a file: '" + format.text +
-             "' was set at line " + std::to_string(format.line) + ", now '" + f.text + "'");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                               "%1 cannot change within a file: '%2' was set at line %3, now '%4'"),
+             {command, format.text, std::to_string(format.line), f.text});
     }
     if (used && !(f == format))
-        fail(std::string(command) + " '" + f.text + "' comes after the first " + element +
-             " (line " + std::to_string(command[0] == 't' ? firstTetLine_ : firstPolylineLine_) +
-             "), which used the default format 'v'");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "%1 '%2' comes after the first %3 (line %4), "
+                                                "which used the default format 'v'"),
+             {command, f.text, element,
+              std::to_string(command[0] == 't' ? firstTetLine_ : firstPolylineLine_)});
     format = std::move(f);
     if (&format == &tformat_) {
         for (int a = 0; a < kAttrCount; ++a)
@@ -409,27 +472,31 @@ std::uint32_t Parser::corner(std::string_view token, const ElementFormat &format
         if ((slash == std::string_view::npos) != (i + 1 == fields)) {
             const std::size_t found =
                 static_cast<std::size_t>(std::count(token.begin(), token.end(), '/')) + 1;
-            fail(std::string(command) + " vertex " + std::to_string(which + 1) + " '" +
-                 std::string(token) + "' has " + std::to_string(found) + " field" +
-                 (found == 1 ? "" : "s") + " but the format '" + format.text + "' needs " +
-                 std::to_string(fields) + " (all vertices use the same format)");
+            fail(found == 1 ? QT_TRANSLATE_NOOP("fourveo::mesh",
+                                                "%1 vertex %2 '%3' has 1 field but the format '%5' "
+                                                "needs %6 (all vertices use the same format)")
+                            : QT_TRANSLATE_NOOP("fourveo::mesh",
+                                                "%1 vertex %2 '%3' has %4 fields but the format "
+                                                "'%5' needs %6 (all vertices use the same format)"),
+                 {command, std::to_string(which + 1), token, std::to_string(found), format.text,
+                  std::to_string(fields)});
         }
         const std::string_view field = rest.substr(0, slash);
         if (field.empty())
-            fail(std::string(command) + " vertex " + std::to_string(which + 1) + " '" +
-                 std::string(token) + "' has an empty field");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "%1 vertex %2 '%3' has an empty field"),
+                 {command, std::to_string(which + 1), token});
         switch (format.perVertex[i]) {
         case kPos:
-            position = parseIndex(field, mesh_.positions.size(), command, "vertex");
+            position = parseIndex(field, mesh_.positions.size(), command, kVertexIndex);
             break;
         case kNormal:
-            c.normal = parseIndex(field, normals_.size(), command, "normal");
+            c.normal = parseIndex(field, normals_.size(), command, kNormalIndex);
             break;
         case kTex:
-            c.tex = parseIndex(field, texcoords_.size(), command, "texture coordinate");
+            c.tex = parseIndex(field, texcoords_.size(), command, kTexIndex);
             break;
         case kColor:
-            c.color = parseIndex(field, colors_.size(), command, "colour");
+            c.color = parseIndex(field, colors_.size(), command, kColorIndex);
             break;
         default:
             break;
@@ -448,13 +515,13 @@ void Parser::elementAttrs(const ElementFormat &format, const char *command, Corn
         nextToken(token);
         switch (a) {
         case kNormal:
-            shared.normal = parseIndex(token, normals_.size(), command, "normal");
+            shared.normal = parseIndex(token, normals_.size(), command, kNormalIndex);
             break;
         case kTex:
-            shared.tex = parseIndex(token, texcoords_.size(), command, "texture coordinate");
+            shared.tex = parseIndex(token, texcoords_.size(), command, kTexIndex);
             break;
         case kColor: {
-            const std::uint32_t c = parseIndex(token, colors_.size(), command, "colour");
+            const std::uint32_t c = parseIndex(token, colors_.size(), command, kColorIndex);
             if (elementColor)
                 *elementColor = c;
             else
@@ -484,22 +551,26 @@ void Parser::tet() {
     if (n != expected || nextToken(extra)) {
         if (n == expected)
             n += 1 + countRemainingTokens();
-        fail("t takes " + std::to_string(expected) + " items with the format '" + f.text + "' (" +
-             (f.perElement.empty() ? std::string() : "per-tetrahedron data, then ") +
-             "4 vertices), found " + std::to_string(n));
+        fail(f.perElement.empty()
+                 ? QT_TRANSLATE_NOOP("fourveo::mesh",
+                                     "t takes %1 items with the format '%2' (4 vertices), found %3")
+                 : QT_TRANSLATE_NOOP("fourveo::mesh",
+                                     "t takes %1 items with the format '%2' (per-tetrahedron data, "
+                                     "then 4 vertices), found %3"),
+             {std::to_string(expected), f.text, std::to_string(n)});
     }
     Corner shared;
     std::uint32_t tetColor = kNone;
     for (std::size_t i = 0; i < f.perElement.size(); ++i) {
         switch (f.perElement[i]) {
         case kNormal:
-            shared.normal = parseIndex(tokens[i], normals_.size(), "t", "normal");
+            shared.normal = parseIndex(tokens[i], normals_.size(), "t", kNormalIndex);
             break;
         case kTex:
-            shared.tex = parseIndex(tokens[i], texcoords_.size(), "t", "texture coordinate");
+            shared.tex = parseIndex(tokens[i], texcoords_.size(), "t", kTexIndex);
             break;
         case kColor:
-            tetColor = parseIndex(tokens[i], colors_.size(), "t", "colour");
+            tetColor = parseIndex(tokens[i], colors_.size(), "t", kColorIndex);
             break;
         default:
             break;
@@ -511,13 +582,13 @@ void Parser::tet() {
     for (std::size_t i = 0; i < 4; ++i) {
         corners[i] = shared;
         if (f.perVertex.size() == 1)
-            tet[i] = parseIndex(vertexTokens[i], mesh_.positions.size(), "t", "vertex");
+            tet[i] = parseIndex(vertexTokens[i], mesh_.positions.size(), "t", kVertexIndex);
         else
             tet[i] = corner(vertexTokens[i], f, corners[i], "t", i);
     }
     const std::size_t t = mesh_.tets.size();
     if (t >= (std::size_t(1) << 31))
-        fail("too many tetrahedra");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "too many tetrahedra"));
     mesh_.tets.push_back(tet);
     // Corners are stored only once one differs from what identityCorner() rebuilds from the
     // position (the common `v/vn` with equal indices, as format4do writes, stores nothing).
@@ -555,9 +626,18 @@ void Parser::polyline() {
     const ElementFormat &f = pformat_;
     const std::size_t n = countRemainingTokens();
     if (n < f.perElement.size() + 2)
-        fail("p needs " + std::string(f.perElement.empty() ? "" : "its per-polyline data and ") +
-             "at least 2 vertices with the format '" + f.text + "', found " + std::to_string(n) +
-             " item" + (n == 1 ? "" : "s"));
+        fail(f.perElement.empty()
+                 ? (n == 1 ? QT_TRANSLATE_NOOP("fourveo::mesh", "p needs at least 2 vertices with "
+                                                                "the format '%1', found 1 item")
+                           : QT_TRANSLATE_NOOP("fourveo::mesh", "p needs at least 2 vertices with "
+                                                                "the format '%1', found %2 items"))
+                 : (n == 1 ? QT_TRANSLATE_NOOP("fourveo::mesh",
+                                               "p needs its per-polyline data and at least 2 "
+                                               "vertices with the format '%1', found 1 item")
+                           : QT_TRANSLATE_NOOP("fourveo::mesh",
+                                               "p needs its per-polyline data and at least 2 "
+                                               "vertices with the format '%1', found %2 items")),
+             {f.text, std::to_string(n)});
     Corner shared;
     elementAttrs(f, "p", shared, nullptr);
     std::string_view token;
@@ -567,7 +647,7 @@ void Parser::polyline() {
     while (nextToken(token)) {
         Corner c = shared;
         const std::uint32_t v = f.perVertex.size() == 1
-                                    ? parseIndex(token, mesh_.positions.size(), "p", "vertex")
+                                    ? parseIndex(token, mesh_.positions.size(), "p", kVertexIndex)
                                     : corner(token, f, c, "p", which);
         vertices.push_back(v);
         if (!c.plain() && !polylineCornersUsed_) {
@@ -586,25 +666,29 @@ void Parser::cell() {
     std::string_view token;
     std::vector<Index> members;
     while (nextToken(token))
-        members.push_back(parseIndex(token, mesh_.tets.size(), "c", "tetrahedron"));
+        members.push_back(parseIndex(token, mesh_.tets.size(), "c", kTetIndex));
     if (members.empty())
-        fail("c needs at least one tetrahedron index");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "c needs at least one tetrahedron index"));
     mesh_.addCell(members);
 }
 
 void Parser::mtllib() {
     std::string_view name = scanner_.restOfLine(); // may hold spaces
     if (name.empty())
-        fail("mtllib needs a file name");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "mtllib needs a file name"));
     if (name.front() == '"') {
         if (name.size() < 2 || name.back() != '"')
-            fail("mtllib name " + std::string(name) + " has an unmatched quote");
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "mtllib name %1 has an unmatched quote"),
+                 {name});
         name = name.substr(1, name.size() - 2);
     } else if (name.find_first_of(" \t") != std::string_view::npos) {
-        fail("mtllib name '" + std::string(name) + "' contains spaces and must be quoted");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                               "mtllib name '%1' contains spaces and must be quoted"),
+             {name});
     }
     if (name.find('/') != std::string_view::npos || name.find('\\') != std::string_view::npos)
-        fail("mtllib name '" + std::string(name) + "' must not contain directories");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "mtllib name '%1' must not contain directories"),
+             {name});
     mesh_.materialLibraries.emplace_back(name);
 }
 
@@ -777,7 +861,7 @@ void Parser::command(std::string_view keyword) {
         for (char &c : shown)
             if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
                 c = '?';
-        fail("unknown command '" + shown + "'");
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "unknown command '%1'"), {shown});
     }
 }
 
@@ -789,7 +873,8 @@ bool Parser::run(TetMesh4 &out, std::string *error) {
                 if (!nextToken(keyword))
                     continue;
                 if (std::memchr(keyword.data(), '\0', keyword.size()))
-                    fail("the file contains a NUL byte (not a text file?)");
+                    fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                                           "the file contains a NUL byte (not a text file?)"));
                 command(keyword);
                 sawCommand_ = true;
             }

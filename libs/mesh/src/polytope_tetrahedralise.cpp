@@ -1,6 +1,7 @@
 #include <fourveo/mesh/polytope_tetrahedralise.h>
 
 #include <fourveo/math/vector4.h>
+#include <fourveo/mesh/message_text.h>
 #include <fourveo/mesh/polygon_triangulation.h>
 
 #include <algorithm>
@@ -91,41 +92,66 @@ private:
             return m_name + ":" + std::to_string(lines[i]) + ": ";
         return m_name + ": ";
     }
-    [[noreturn]] void faceFailure(std::size_t f, const std::string &what) const {
-        throw Failure{at(m_p.faceLines, f) + "face " + std::to_string(f) + " " + what};
+    // `english` (marked for "fourveo::mesh") names the face or cell as %1; `args` are %2 on.
+    [[noreturn]] void failAt(const std::vector<std::size_t> &lines, std::size_t i,
+                             const char *english,
+                             std::initializer_list<std::string_view> args) const {
+        const std::string number = std::to_string(i);
+        std::vector<std::string_view> all{number};
+        all.insert(all.end(), args.begin(), args.end());
+        throw Failure{at(lines, i) + meshText(english, all)};
     }
-    [[noreturn]] void cellFailure(std::size_t c, const std::string &what) const {
-        throw Failure{at(m_p.cellLines, c) + "cell " + std::to_string(c) + " " + what};
+    [[noreturn]] void faceFailure(std::size_t f, const char *english,
+                                  std::initializer_list<std::string_view> args = {}) const {
+        failAt(m_p.faceLines, f, english, args);
+    }
+    [[noreturn]] void cellFailure(std::size_t c, const char *english,
+                                  std::initializer_list<std::string_view> args = {}) const {
+        failAt(m_p.cellLines, c, english, args);
+    }
+    // A failure of the whole polytope: "name: what".
+    [[noreturn]] void failWhole(const char *english,
+                                std::initializer_list<std::string_view> args = {}) const {
+        throw Failure{m_name + ": " + meshText(english, args)};
     }
 
     // Parsers check these already; a caller building a Polytope4 by hand gets a message too.
     void checkIndices() const {
         if (m_p.cells.empty())
-            throw Failure{m_name + ": the polytope has no cells"};
+            failWhole(QT_TRANSLATE_NOOP("fourveo::mesh", "the polytope has no cells"));
         for (std::size_t f = 0; f < m_p.faces.size(); ++f) {
             const std::vector<Index> &loop = m_p.faces[f];
             if (loop.size() < 3)
-                faceFailure(f, "has " + std::to_string(loop.size()) +
-                                   " vertices, a face needs at least 3");
+                faceFailure(f,
+                            QT_TRANSLATE_NOOP("fourveo::mesh",
+                                              "face %1 has %2 vertices, a face needs at least 3"),
+                            {std::to_string(loop.size())});
             std::vector<Index> sorted = loop;
             std::sort(sorted.begin(), sorted.end());
             if (sorted.back() >= m_p.vertices.size())
-                faceFailure(f, "refers to vertex " + std::to_string(sorted.back()) +
-                                   ", which does not exist");
+                faceFailure(f,
+                            QT_TRANSLATE_NOOP("fourveo::mesh",
+                                              "face %1 refers to vertex %2, which does not exist"),
+                            {std::to_string(sorted.back())});
             if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-                faceFailure(f, "repeats a vertex");
+                faceFailure(f, QT_TRANSLATE_NOOP("fourveo::mesh", "face %1 repeats a vertex"));
         }
         for (std::size_t c = 0; c < m_p.cells.size(); ++c) {
             std::vector<Index> sorted = m_p.cells[c];
             std::sort(sorted.begin(), sorted.end());
             if (sorted.size() < 4)
-                cellFailure(c, "has " + std::to_string(sorted.size()) +
-                                   " faces, a polyhedral cell needs at least 4");
+                cellFailure(c,
+                            QT_TRANSLATE_NOOP("fourveo::mesh",
+                                              "cell %1 has %2 faces, a polyhedral cell needs at "
+                                              "least 4"),
+                            {std::to_string(sorted.size())});
             if (sorted.back() >= m_p.faces.size())
-                cellFailure(c, "refers to face " + std::to_string(sorted.back()) +
-                                   ", which does not exist");
+                cellFailure(c,
+                            QT_TRANSLATE_NOOP("fourveo::mesh",
+                                              "cell %1 refers to face %2, which does not exist"),
+                            {std::to_string(sorted.back())});
             if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-                cellFailure(c, "repeats a face");
+                cellFailure(c, QT_TRANSLATE_NOOP("fourveo::mesh", "cell %1 repeats a face"));
         }
     }
 
@@ -143,13 +169,22 @@ private:
             std::string list;
             for (std::size_t c : cells)
                 list += (list.empty() ? "" : ", ") + std::to_string(c);
-            const std::string belongs =
-                cells.empty() ? "belongs to no cell"
-                : cells.size() == 1
-                    ? "belongs to one cell only (cell " + list + ")"
-                    : "belongs to " + std::to_string(cells.size()) + " cells (cells " + list + ")";
-            faceFailure(f, belongs + "; in a closed polytope every face is shared by exactly two "
-                                     "cells");
+            if (cells.empty())
+                faceFailure(f, QT_TRANSLATE_NOOP("fourveo::mesh",
+                                                 "face %1 belongs to no cell; in a closed polytope "
+                                                 "every face is shared by exactly two cells"));
+            if (cells.size() == 1)
+                faceFailure(f,
+                            QT_TRANSLATE_NOOP("fourveo::mesh",
+                                              "face %1 belongs to one cell only (cell %2); in a "
+                                              "closed polytope every face is shared by exactly "
+                                              "two cells"),
+                            {list});
+            faceFailure(f,
+                        QT_TRANSLATE_NOOP("fourveo::mesh",
+                                          "face %1 belongs to %2 cells (cells %3); in a closed "
+                                          "polytope every face is shared by exactly two cells"),
+                        {std::to_string(cells.size()), list});
         }
         std::vector<std::pair<std::vector<Index>, std::size_t>> keys;
         keys.reserve(m_p.faces.size());
@@ -161,8 +196,10 @@ private:
         std::sort(keys.begin(), keys.end());
         for (std::size_t k = 1; k < keys.size(); ++k) {
             if (keys[k].first == keys[k - 1].first)
-                faceFailure(keys[k].second,
-                            "has the same vertices as face " + std::to_string(keys[k - 1].second));
+                faceFailure(
+                    keys[k].second,
+                    QT_TRANSLATE_NOOP("fourveo::mesh", "face %1 has the same vertices as face %2"),
+                    {std::to_string(keys[k - 1].second)});
         }
     }
 
@@ -186,7 +223,9 @@ private:
         }
         const double radius = u.norm();
         if (radius == 0.0)
-            faceFailure(f, "is degenerate: all its vertices are at the same point");
+            faceFailure(f, QT_TRANSLATE_NOOP("fourveo::mesh",
+                                             "face %1 is degenerate: all its vertices are at the "
+                                             "same point"));
         u /= radius;
         Vec4 v = Vec4::Zero();
         for (Index i : loop) {
@@ -196,7 +235,9 @@ private:
                 v = off;
         }
         if (v.norm() <= kFlatTolerance * radius)
-            faceFailure(f, "is degenerate: its vertices lie on one line");
+            faceFailure(f,
+                        QT_TRANSLATE_NOOP("fourveo::mesh",
+                                          "face %1 is degenerate: its vertices lie on one line"));
         v.normalize();
         std::vector<Eigen::Vector2d> flat(n);
         for (std::size_t k = 0; k < n; ++k) {
@@ -204,8 +245,11 @@ private:
             flat[k] = Eigen::Vector2d(d.dot(u), d.dot(v));
             const double off = (d - flat[k].x() * u - flat[k].y() * v).norm();
             if (off > kFlatTolerance * radius)
-                faceFailure(f, "is not planar: vertex " + std::to_string(loop[k]) + " lies " +
-                                   std::to_string(off) + " off the plane of the others");
+                faceFailure(f,
+                            QT_TRANSLATE_NOOP("fourveo::mesh",
+                                              "face %1 is not planar: vertex %2 lies %3 off the "
+                                              "plane of the others"),
+                            {std::to_string(loop[k]), std::to_string(off)});
         }
 
         double area = 0.0; // twice the signed area (shoelace)
@@ -230,8 +274,10 @@ private:
             // triangles the other way.)
             for (std::size_t k = 0; k < n; ++k)
                 if (cross2(flat[k], flat[(k + 1) % n]) * sign <= kAreaTolerance * radius * radius)
-                    faceFailure(f, "winds around its centre more than once but not as a star "
-                                   "polygon: its centre does not see every edge the same way");
+                    faceFailure(f, QT_TRANSLATE_NOOP("fourveo::mesh",
+                                                     "face %1 winds around its centre more than "
+                                                     "once but not as a star polygon: its centre "
+                                                     "does not see every edge the same way"));
             const Index middle = static_cast<Index>(m_mesh.positions.size());
             m_mesh.positions.push_back(centre);
             for (std::size_t k = 0; k < n; ++k)
@@ -277,8 +323,10 @@ private:
             for (std::size_t k = 0; k < n && !proper(corners); ++k)
                 corners = fan(k);
             if (!proper(corners))
-                faceFailure(f, "cannot be split into triangles: it is self-intersecting, or has "
-                               "corners in a straight line where no corner sees the whole face");
+                faceFailure(f, QT_TRANSLATE_NOOP("fourveo::mesh",
+                                                 "face %1 cannot be split into triangles: it is "
+                                                 "self-intersecting, or has corners in a straight "
+                                                 "line where no corner sees the whole face"));
         }
         for (const std::array<int, 3> &t : corners)
             m_faceTriangles[f].push_back({loop[t[0]], loop[t[1]], loop[t[2]]});
@@ -318,10 +366,13 @@ private:
             while (end < edges.size() && edges[end].a == edges[k].a && edges[end].b == edges[k].b)
                 ++end;
             if (end - k != 2)
-                cellFailure(c, "is not closed: its edge " + std::to_string(edges[k].a) + "-" +
-                                   std::to_string(edges[k].b) + " belongs to " +
-                                   std::to_string(end - k) +
-                                   " of its faces (a closed cell has each edge in exactly two)");
+                cellFailure(c,
+                            QT_TRANSLATE_NOOP("fourveo::mesh",
+                                              "cell %1 is not closed: its edge %2-%3 belongs to %4 "
+                                              "of its faces (a closed cell has each edge in "
+                                              "exactly two)"),
+                            {std::to_string(edges[k].a), std::to_string(edges[k].b),
+                             std::to_string(end - k)});
             const CellEdge &e0 = edges[k], &e1 = edges[k + 1];
             // Same direction in both loops: one of the two faces must be reversed.
             neighbours[filled[e0.pos]++] = {e1.pos, e0.forward == e1.forward};
@@ -341,12 +392,16 @@ private:
                     flip[other] = wanted;
                     queue.push_back(other);
                 } else if (flip[other] != wanted) {
-                    cellFailure(c, "is not orientable (its faces cannot be wound consistently)");
+                    cellFailure(c, QT_TRANSLATE_NOOP("fourveo::mesh",
+                                                     "cell %1 is not orientable (its faces cannot "
+                                                     "be wound consistently)"));
                 }
             }
         }
         if (queue.size() != cell.size())
-            cellFailure(c, "is not one connected surface: its faces fall apart in pieces");
+            cellFailure(c, QT_TRANSLATE_NOOP("fourveo::mesh",
+                                             "cell %1 is not one connected surface: its faces fall "
+                                             "apart in pieces"));
         return std::vector<bool>(flip.begin(), flip.end());
     }
 
@@ -408,16 +463,23 @@ private:
             if (k == 0)
                 radius = best.norm();
             if (best.norm() <= kFlatTolerance * radius || radius == 0.0)
-                cellFailure(c, k < 2 ? "is degenerate: its vertices lie on one line"
-                                     : "is degenerate: its vertices lie in one plane");
+                cellFailure(c, k < 2 ? QT_TRANSLATE_NOOP("fourveo::mesh",
+                                                         "cell %1 is degenerate: its vertices lie "
+                                                         "on one line")
+                                     : QT_TRANSLATE_NOOP("fourveo::mesh",
+                                                         "cell %1 is degenerate: its vertices lie "
+                                                         "in one plane"));
             frame[k] = best.normalized();
         }
         const Vec4 normal = cross4(frame[0], frame[1], frame[2]).normalized();
         for (Index v : vertices) {
             const double off = std::abs((m_p.vertices[v] - centre).dot(normal));
             if (off > kFlatTolerance * radius)
-                cellFailure(c, "is not flat: vertex " + std::to_string(v) + " lies " +
-                                   std::to_string(off) + " off the hyperplane of the others");
+                cellFailure(c,
+                            QT_TRANSLATE_NOOP("fourveo::mesh",
+                                              "cell %1 is not flat: vertex %2 lies %3 off the "
+                                              "hyperplane of the others"),
+                            {std::to_string(v), std::to_string(off)});
         }
 
         // The cell's triangles wound consistently, then outward in its 3-space (positive volume).
@@ -439,7 +501,7 @@ private:
             moment += cone6 * (centre + a + b + d) / 4.0;
         }
         if (std::abs(volume) <= 6.0 * kConeTolerance * radius * radius * radius)
-            cellFailure(c, "encloses no 3-volume");
+            cellFailure(c, QT_TRANSLATE_NOOP("fourveo::mesh", "cell %1 encloses no 3-volume"));
         if (volume < 0.0) {
             for (Triangle &t : triangles)
                 std::swap(t[1], t[2]);
@@ -579,9 +641,11 @@ private:
             }
         }
         if (!apex)
-            cellFailure(c, "is not star-shaped from its lowest vertex, its centroid or the mean "
-                           "of its vertices, so it cannot be coned into tetrahedra without "
-                           "inverting some; split it into star-shaped cells");
+            cellFailure(c, QT_TRANSLATE_NOOP("fourveo::mesh",
+                                             "cell %1 is not star-shaped from its lowest vertex, "
+                                             "its centroid or the mean of its vertices, so it "
+                                             "cannot be coned into tetrahedra without inverting "
+                                             "some; split it into star-shaped cells"));
 
         std::vector<Index> cellTets;
         for (const Triangle &t : plan.triangles) {
@@ -635,7 +699,7 @@ private:
     void orientByPropagation() {
         const std::size_t count = m_mesh.tets.size();
         if (count >= (std::size_t(1) << 30))
-            throw Failure{m_name + ": too many tetrahedra"};
+            failWhole(QT_TRANSLATE_NOOP("fourveo::mesh", "too many tetrahedra"));
         // Each tetrahedron's four neighbours as (neighbour << 1 | whether it must be flipped
         // relative to this one, when both induce the same orientation on the shared triangle).
         std::vector<std::array<std::uint32_t, 4>> neighbours(count);
@@ -671,11 +735,12 @@ private:
                 for (auto s = sides.cbegin(); s != last; s += 2) {
                     if (s + 1 == last || !s[1].sameTriangle(*s) ||
                         (s + 2 != last && s[2].sameTriangle(*s)))
-                        throw Failure{m_name + ": the boundary is not closed: the triangle " +
-                                      std::to_string(a) + " " + std::to_string(s->b) + " " +
-                                      std::to_string(s->c) + " (in cell " +
-                                      std::to_string(m_tetCell[s->tet()]) +
-                                      ") is not shared by exactly two tetrahedra"};
+                        failWhole(QT_TRANSLATE_NOOP("fourveo::mesh",
+                                                    "the boundary is not closed: the triangle %1 "
+                                                    "%2 %3 (in cell %4) is not shared by exactly "
+                                                    "two tetrahedra"),
+                                  {std::to_string(a), std::to_string(s->b), std::to_string(s->c),
+                                   std::to_string(m_tetCell[s->tet()])});
                     const std::uint32_t t = s->tet(), o = s[1].tet();
                     const std::uint32_t differ = (s->tetAndSign & 1) == (s[1].tetAndSign & 1);
                     neighbours[t][filled[t]++] = o << 1 | differ;
@@ -707,12 +772,11 @@ private:
                         component[other] = id;
                         queue.push_back(other);
                     } else if (flip[other] != wanted) {
-                        throw Failure{m_name +
-                                      ": the boundary cannot be oriented consistently (it is not "
-                                      "orientable): cells " +
-                                      std::to_string(m_tetCell[t]) + " and " +
-                                      std::to_string(m_tetCell[other]) +
-                                      " disagree across a shared triangle"};
+                        failWhole(QT_TRANSLATE_NOOP("fourveo::mesh",
+                                                    "the boundary cannot be oriented consistently "
+                                                    "(it is not orientable): cells %1 and %2 "
+                                                    "disagree across a shared triangle"),
+                                  {std::to_string(m_tetCell[t]), std::to_string(m_tetCell[other])});
                     }
                 }
             }
@@ -731,9 +795,9 @@ private:
         const double size = (high - low).norm();
         for (std::size_t c = 0; c < componentVolume.size(); ++c) {
             if (std::abs(componentVolume[c]) <= 1e-12 * size * size * size * size)
-                throw Failure{m_name +
-                              ": the boundary encloses no 4-volume: its cells fold onto each "
-                              "other (a flat or doubled-up polytope)"};
+                failWhole(QT_TRANSLATE_NOOP("fourveo::mesh",
+                                            "the boundary encloses no 4-volume: its cells fold "
+                                            "onto each other (a flat or doubled-up polytope)"));
         }
         for (std::size_t t = 0; t < count; ++t) {
             if (componentVolume[component[t]] < 0.0)

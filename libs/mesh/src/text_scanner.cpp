@@ -1,5 +1,7 @@
 #include <fourveo/mesh/text_scanner.h>
 
+#include <fourveo/mesh/message_text.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -54,22 +56,28 @@ NumberStatus parseInt64(std::string_view token, std::int64_t &value) {
 }
 
 std::string numberProblem(NumberStatus status, std::string_view what, std::string_view token) {
-    std::string message(what);
-    if (!message.empty())
-        message += ' ';
-    message += '\'';
-    message += token;
+    // `what` comes in the reader's words (already translated); the sentence is the engine's.
+    const bool named = !what.empty();
+    const char *pattern = nullptr;
     switch (status) {
     case NumberStatus::Ok:
         return {};
     case NumberStatus::NotANumber:
-        return message + "' is not a number";
+        pattern = named ? QT_TRANSLATE_NOOP("fourveo::mesh", "%1 '%2' is not a number")
+                        : QT_TRANSLATE_NOOP("fourveo::mesh", "'%2' is not a number");
+        break;
     case NumberStatus::OutOfRange:
-        return message + "' is out of range";
+        pattern = named ? QT_TRANSLATE_NOOP("fourveo::mesh", "%1 '%2' is out of range")
+                        : QT_TRANSLATE_NOOP("fourveo::mesh", "'%2' is out of range");
+        break;
     case NumberStatus::NotFinite:
-        return message + "' is not finite (NaN and infinity are invalid)";
+        pattern = named ? QT_TRANSLATE_NOOP("fourveo::mesh",
+                                            "%1 '%2' is not finite (NaN and infinity are invalid)")
+                        : QT_TRANSLATE_NOOP("fourveo::mesh",
+                                            "'%2' is not finite (NaN and infinity are invalid)");
+        break;
     }
-    return {};
+    return pattern ? meshText(pattern, {what, token}) : std::string();
 }
 
 TextScanner::TextScanner(std::string_view text, std::string sourceName,
@@ -171,6 +179,10 @@ std::string TextScanner::located(std::string_view what) const {
 void TextScanner::setError(std::string *error, std::string_view what) const {
     if (error)
         *error = located(what);
+}
+
+void TextScanner::setOutOfMemory(std::string *error) const {
+    setError(error, meshText(QT_TRANSLATE_NOOP("fourveo::mesh", "out of memory")));
 }
 
 } // namespace fourveo

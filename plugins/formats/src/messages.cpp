@@ -1,5 +1,7 @@
 #include "messages.h"
 
+#include <fourveo/mesh/message_text.h>
+
 #include <QCoreApplication>
 
 #include <vector>
@@ -7,23 +9,12 @@
 namespace fourveo::formats {
 
 std::string message(const char *english, std::initializer_list<std::string> args) {
-    const std::string pattern = QCoreApplication::translate(kTextContext, english).toStdString();
-    const std::vector<std::string> values(args);
-    std::string out;
-    out.reserve(pattern.size() + 32);
-    for (std::size_t i = 0; i < pattern.size(); ++i) {
-        const char c = pattern[i];
-        if (c == '%' && i + 1 < pattern.size() && pattern[i + 1] >= '1' && pattern[i + 1] <= '9') {
-            const std::size_t n = std::size_t(pattern[i + 1] - '1');
-            if (n < values.size()) {
-                out += values[n];
-                ++i;
-                continue;
-            }
-        }
-        out += c;
-    }
-    return out;
+    const std::vector<std::string_view> values(args.begin(), args.end());
+    return substitutePlaceholders(translateText(kTextContext, english), values);
+}
+
+std::string translateText(const char *context, const char *english) {
+    return QCoreApplication::translate(context, english).toStdString();
 }
 
 } // namespace fourveo::formats

@@ -29,7 +29,8 @@ NumberStatus parseUInt64(std::string_view token, std::uint64_t &value, int base 
 /// The whole token as a decimal integer with an optional '-' (no '+').
 NumberStatus parseInt64(std::string_view token, std::int64_t &value);
 /// "<what> '<token>' is not a number" (is out of range, is not finite (NaN and infinity are
-/// invalid)): the readers' words for a rejected double.
+/// invalid)): the readers' words for a rejected double, through meshText() (message_text.h), so
+/// in the user's language when a translator is installed; `what` is given already translated.
 std::string numberProblem(NumberStatus status, std::string_view what, std::string_view token);
 
 class TextScanner {
@@ -105,7 +106,7 @@ public:
         } catch (const TextError &e) {
             setError(error, e.what);
         } catch (const std::bad_alloc &) {
-            setError(error, "out of memory");
+            setOutOfMemory(error);
         }
         return false;
     }
@@ -117,6 +118,7 @@ private:
     }
     std::size_t lineLength() const { return static_cast<std::size_t>(m_contentEnd - m_lineBegin); }
     void setError(std::string *error, std::string_view what) const;
+    void setOutOfMemory(std::string *error) const;
 
     std::string_view m_text;
     std::string m_sourceName;

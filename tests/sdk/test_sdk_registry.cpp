@@ -5,9 +5,11 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <algorithm>
+#include <fstream>
 #include <set>
 
 using namespace fourveo;
@@ -131,6 +133,69 @@ private slots:
         french.loadFrom({FOURVEO_BUILD_PLUGIN_DIR});
         for (const PluginInfo &info : french.plugins())
             QVERIFY(info.translations.empty());
+    }
+
+    void readerErrorsFromTheEngineComeThroughThePluginInTheRegistrysLanguage() {
+        // libs/mesh's messages (the 4DO parser, the number checks, the file reads, the polytope
+        // tetrahedraliser) and the 4OFF reader's, read through the importer interface.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const auto write = [&](const char *name, const char *text) {
+            const std::string path = dir.filePath(name).toStdString();
+            std::ofstream(path) << text;
+            return path;
+        };
+        const std::string badNumber = write("bad.4do", "4DO 1\nv 0 0 0 0\nv 1 0 4x 0\n");
+        const std::string badIndex = write("index.4do", "4DO 1\nv 0 0 0 0\nv 1 0 0 0\nt 0 1 2 3\n");
+        const std::string missing = dir.filePath("absent.4do").toStdString();
+        const std::string openCell =
+            write("open.4off", "4OFF\n4 1 0 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n"
+                               "3 0 1 2\n4 0 0 0 0\n");
+        // One tetrahedral cell alone: each of its faces belongs to one cell only.
+        const std::string lonelyCell =
+            write("lonely.4off", "4OFF\n4 4 6 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n"
+                                 "3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n4 0 1 2 3\n");
+        const auto readError = [](const PluginRegistry &registry, const char *format,
+                                  const std::string &path) {
+            MeshData data;
+            std::string error;
+            if (registry.importer(format)->read(path, {}, data, {}, &error))
+                return std::string("(read without an error)");
+            return error;
+        };
+        {
+            PluginRegistry german;
+            german.setLanguage("de");
+            german.loadFrom({FOURVEO_BUILD_PLUGIN_DIR});
+            // German after the untranslated "file:line: ", with the German word order.
+            QCOMPARE(readError(german, "4do", badNumber),
+                     badNumber + ":3: v-Koordinate '4x' ist keine Zahl");
+            QCOMPARE(readError(german, "4do", badIndex),
+                     badIndex + ":4: t verweist auf Eckpunkt 2, aber bisher sind erst 2 Eckpunkte "
+                                "definiert");
+            QCOMPARE(readError(german, "4do", missing)
+                         .rfind(missing + ": kann nicht geöffnet werden: ", 0),
+                     std::size_t(0));
+            QCOMPARE(readError(german, "4off", lonelyCell),
+                     lonelyCell +
+                         ":7: Fläche 0 gehört nur zu einer Zelle (Zelle 0); in einem "
+                         "geschlossenen Polytop teilen sich genau zwei Zellen jede Fläche");
+            QCOMPARE(readError(german, "4off", openCell),
+                     openCell + ":8: Zelle 0 wiederholt Fläche 0");
+        }
+        // Without a language (fourveo-cli) the same files give the English.
+        PluginRegistry english;
+        english.loadFrom({FOURVEO_BUILD_PLUGIN_DIR});
+        QCOMPARE(readError(english, "4do", badNumber),
+                 badNumber + ":3: v coordinate '4x' is not a number");
+        QCOMPARE(readError(english, "4do", badIndex),
+                 badIndex + ":4: t refers to vertex 2 but only 2 vertices are defined so far");
+        QCOMPARE(readError(english, "4off", lonelyCell),
+                 lonelyCell + ":7: face 0 belongs to one cell only (cell 0); in a closed polytope "
+                              "every face is shared by exactly two cells");
+        QCOMPARE(readError(english, "4off", openCell), openCell + ":8: cell 0 repeats face 0");
+        QCOMPARE(readError(english, "4do", missing),
+                 missing + ": cannot open: No such file or directory");
     }
 
     void goodFixtureLoadsAndItsGeneratorRuns() {

@@ -86,7 +86,19 @@ private slots:
         }
         const Run r = cli({"info", bad});
         QCOMPARE(r.exitCode, 3);
-        QVERIFY2(r.err.contains("bad.4do:3:"), qPrintable(r.err));
+        // The engine's English, which scripts parse: fourveo-cli installs no translation, not
+        // even in a German environment (the studio's plugins carry the German).
+        const QString english =
+            bad +
+            QStringLiteral(":3: v coordinate 'nan' is not finite (NaN and infinity are invalid)");
+        QVERIFY2(r.err.contains(english), qPrintable(r.err));
+        QProcessEnvironment german = QProcessEnvironment::systemEnvironment();
+        german.insert(QStringLiteral("LANGUAGE"), QStringLiteral("de"));
+        german.insert(QStringLiteral("LANG"), QStringLiteral("de_DE.UTF-8"));
+        german.insert(QStringLiteral("LC_ALL"), QStringLiteral("de_DE.UTF-8"));
+        const Run inGerman = cli({"info", bad}, 120000, german);
+        QCOMPARE(inGerman.exitCode, 3);
+        QVERIFY2(inGerman.err.contains(english), qPrintable(inGerman.err));
         QCOMPARE(cli({"slice", bad, "-o", path("bad.obj")}).exitCode, 3);
         QVERIFY(!QFile::exists(path("bad.obj")));
     }

@@ -19,10 +19,13 @@ struct Run {
     QString err;
 };
 
-/// Runs fourveo-cli. A run that does not start, crashes or outlives `timeoutMs` (it is then
-/// killed) has exit code -1 and says so in `err`, so no check can take it for a success.
-inline Run cli(const QStringList &args, int timeoutMs = 120000) {
+/// Runs fourveo-cli (in `environment`, by default the test's). A run that does not start,
+/// crashes or outlives `timeoutMs` (it is then killed) has exit code -1 and says so in `err`, so
+/// no check can take it for a success.
+inline Run cli(const QStringList &args, int timeoutMs = 120000,
+               const QProcessEnvironment &environment = QProcessEnvironment::systemEnvironment()) {
     QProcess p;
+    p.setProcessEnvironment(environment);
     p.start(QStringLiteral(FOURVEO_CLI_PATH), args);
     const bool finished = p.waitForFinished(timeoutMs);
     if (!finished) {

@@ -1,6 +1,7 @@
 // The studio in German as a German user meets it: Qt's own buttons and file dialog, the
-// built-in plugins' shape names, parameter labels and importer messages, the names of keys, and
-// numbers shown and typed with a decimal comma, while the scene file keeps its decimal point.
+// built-in plugins' shape names, parameter labels and importer messages (the engine's reader
+// messages among them), the names of keys, and numbers shown and typed with a decimal comma,
+// while the scene file keeps its decimal point.
 // The process speaks German from the start (initTestCase), as the studio does after
 // installTranslations at start-up.
 #include "main_window.h"
@@ -244,6 +245,27 @@ private slots:
         QCOMPARE(shown, bad + QStringLiteral(":4: f ist eine Fläche: dies ist ein "
                                              "tesserxel-Flächennetz, gelesen werden nur "
                                              "Tetraedernetze (t-Zeilen)"));
+    }
+
+    void theEnginesReaderErrorsAreGermanAfterTheirFileAndLine() {
+        // The 4DO reader is libs/mesh's, which has no Qt; the formats plugin gives it the
+        // studio's language, and the German comes with the plugin's catalogue.
+        const sdk::MeshImporter *importer = m_registry->importer("4do");
+        QVERIFY(importer);
+        const QString bad = m_dir->filePath("bad.4do");
+        {
+            QFile f(bad);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("4DO 1\nv 0 0 0 0\nv 1 0 4x 0\n");
+        }
+        QString shown;
+        const auto answering = whenModal([&shown](QWidget *modal) {
+            auto *box = qobject_cast<QMessageBox *>(modal);
+            shown = box ? box->text() : QString();
+            modal->close();
+        });
+        QVERIFY(!m_window->importFile(*importer, bad));
+        QCOMPARE(shown, bad + QStringLiteral(":3: v-Koordinate '4x' ist keine Zahl"));
     }
 
     // --- Key names -----------------------------------------------------------------------------

@@ -394,6 +394,11 @@
         <source>unexpected content after the last of the %1 the counts announce</source>
         <translation>unerwarteter Inhalt nach der letzten der %1, die die Anzahlen ankündigen</translation>
     </message>
+    <message>
+        <location line="+36"/>
+        <source>%1: internal error: the tetrahedralised boundary is not valid (%2 degenerate tetrahedra, %3 unpaired faces, %4 misoriented faces, 4-volume %5)</source>
+        <translation>%1: interner Fehler: der in Tetraeder zerlegte Rand ist ungültig (%2 entartete Tetraeder, %3 ungepaarte Flächen, %4 falsch orientierte Flächen, 4-Volumen %5)</translation>
+    </message>
 </context>
 <context>
     <name>fourveo::mesh</name>

@@ -283,11 +283,15 @@ bool importOff4(std::string_view text, const std::string &name, TetMesh4 &out, s
     const MeshReport report = validateMesh(mesh);
     if (!report.valid()) {
         if (error)
-            *error = name + ": internal error: the tetrahedralised boundary is not valid (" +
-                     std::to_string(report.degenerateTets) + " degenerate tetrahedra, " +
-                     std::to_string(report.boundaryFaces + report.nonManifoldFaces) +
-                     " unpaired faces, " + std::to_string(report.misorientedFaces) +
-                     " misoriented faces, 4-volume " + std::to_string(report.volume) + ")";
+            *error = readerText(QT_TRANSLATE_NOOP("fourveo::formats",
+                                                  "%1: internal error: the tetrahedralised "
+                                                  "boundary is not valid (%2 degenerate "
+                                                  "tetrahedra, %3 unpaired faces, %4 misoriented "
+                                                  "faces, 4-volume %5)"),
+                                {name, std::to_string(report.degenerateTets),
+                                 std::to_string(report.boundaryFaces + report.nonManifoldFaces),
+                                 std::to_string(report.misorientedFaces),
+                                 std::to_string(report.volume)});
         return false;
     }
     out = std::move(mesh);

@@ -603,7 +603,7 @@
         <translation>Die Szene hat noch keine Datei: Wählen Sie eine mit „Speichern unter“.</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+68"/>
         <source>%1: cannot create the recovery folder</source>
         <translation>%1: Der Wiederherstellungsordner kann nicht erstellt werden</translation>
     </message>
@@ -624,7 +624,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+108"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+110"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -654,7 +654,7 @@
         <translation>Zeitleiste</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>&amp;Auto Key</source>
         <translation>&amp;Automatisch schlüsseln</translation>
     </message>
@@ -674,8 +674,8 @@
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+87"/>
-        <location line="+305"/>
+        <location line="+95"/>
+        <location line="+369"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
@@ -747,12 +747,12 @@
     </message>
     <message>
         <location line="-406"/>
-        <location line="+430"/>
+        <location line="+428"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-424"/>
+        <location line="-422"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -1041,7 +1041,7 @@
         <translation>%1 importiert</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+11"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
@@ -1523,7 +1523,7 @@
 <context>
     <name>fourveo::ui::GraphEditor</name>
     <message>
-        <location filename="../libs/ui/src/graph_editor.cpp" line="+56"/>
+        <location filename="../libs/ui/src/graph_editor.cpp" line="+57"/>
         <source>Animated channels of the selection: select some to show only those, uncheck one to hide its curve</source>
         <translation>Animierte Kanäle der Auswahl: einige auswählen, um nur diese zu zeigen, einen abwählen, um seine Kurve auszublenden</translation>
     </message>
@@ -1673,23 +1673,23 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+380"/>
+        <location line="+389"/>
         <source>Break Tangents</source>
         <translation>Tangenten brechen</translation>
     </message>
     <message>
-        <location line="-379"/>
+        <location line="-388"/>
         <source>The selected keys&apos; in and out handles move on their own</source>
         <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel bewegen sich einzeln</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+377"/>
+        <location line="+386"/>
         <source>Unify Tangents</source>
         <translation>Tangenten vereinen</translation>
     </message>
     <message>
-        <location line="-375"/>
+        <location line="-384"/>
         <source>The selected keys&apos; in and out handles point one way and turn together</source>
         <translation>Die Ein- und Ausgangsgriffe der ausgewählten Schlüssel zeigen in eine Richtung und drehen sich gemeinsam</translation>
     </message>
@@ -1754,7 +1754,7 @@
         <translation>Schlüssel löschen</translation>
     </message>
     <message>
-        <location line="+323"/>
+        <location line="+332"/>
         <source>The graph editor could not make that change: %1</source>
         <translation>Der Kurveneditor konnte diese Änderung nicht vornehmen: %1</translation>
     </message>
@@ -2771,7 +2771,7 @@
 <context>
     <name>fourveo::viewport::ViewportPane</name>
     <message>
-        <location filename="../libs/viewport/src/viewport_pane.cpp" line="+33"/>
+        <location filename="../libs/viewport/src/viewport_pane.cpp" line="+72"/>
         <source>Slice</source>
         <translation>Schnitt</translation>
     </message>
@@ -2801,7 +2801,7 @@
         <translation>Parallel</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>

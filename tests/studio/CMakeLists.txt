@@ -1,7 +1,7 @@
 # The studio's main window driven as a user would: menus, dialogs, files. It shows Qt3D
 # viewports, so it needs a GL context: run under xvfb-run (./studio.sh test does). Label gl.
 fourveo_add_test(studio_window
-    SOURCES test_studio_window.cpp
+    SOURCES test_studio_window.cpp studio_test_util.cpp
     LIBS fourveo_studio_window
     LABELS gl)
 add_dependencies(test_studio_window fourveo_shapes_plugin fourveo_formats_plugin)
@@ -11,7 +11,7 @@ set_tests_properties(studio_window PROPERTIES
 # The studio in German: Qt's buttons and dialogs (qt6-translations-l10n), the built-in plugins'
 # texts, key names and numbers with a decimal comma.
 fourveo_add_test(studio_german
-    SOURCES test_studio_german.cpp
+    SOURCES test_studio_german.cpp studio_test_util.cpp
     LIBS fourveo_studio_window
     LABELS gl)
 add_dependencies(test_studio_german fourveo_shapes_plugin fourveo_formats_plugin)

@@ -5,6 +5,7 @@
 // The process speaks German from the start (initTestCase), as the studio does after
 // installTranslations at start-up.
 #include "main_window.h"
+#include "studio_test_util.h"
 #include "translations.h"
 
 #include <fourveo/document/node.h>
@@ -44,55 +45,9 @@
 #include <memory>
 
 using namespace fourveo;
+using namespace fourveo::studio::test;
 
 namespace {
-
-QString plain(QString text) {
-    return text.remove(QLatin1Char('&')).remove(QStringLiteral("..."));
-}
-
-/// The menu bar's `menu` > `item` (texts without '&' and "...").
-QAction *menuAction(QMainWindow &window, const QString &menu, const QString &item) {
-    for (QAction *top : window.menuBar()->actions())
-        if (plain(top->text()) == menu && top->menu())
-            for (QAction *a : top->menu()->actions())
-                if (plain(a->text()) == item)
-                    return a;
-    qWarning("no menu item %s > %s", qPrintable(menu), qPrintable(item));
-    return nullptr;
-}
-
-/// Answers the next modal dialog with `answer` once it is up, as a user clicks it; a dialog
-/// that does not come up, or stays open, within `deadlineMs` fails the test and is closed.
-[[nodiscard]] std::unique_ptr<QTimer> whenModal(std::function<void(QWidget *)> answer,
-                                                int deadlineMs = 30000) {
-    auto timer = std::make_unique<QTimer>();
-    timer->setInterval(20);
-    QTimer *poll = timer.get();
-    auto answered = std::make_shared<bool>(false);
-    QElapsedTimer clock;
-    clock.start();
-    QObject::connect(poll, &QTimer::timeout, [poll, answer, answered, clock, deadlineMs] {
-        QWidget *modal = QApplication::activeModalWidget();
-        if (!*answered && modal) {
-            *answered = true;
-            answer(modal);
-            return;
-        }
-        if (*answered && !modal) {
-            poll->stop();
-            return;
-        }
-        if (clock.elapsed() > deadlineMs) {
-            poll->stop();
-            if (modal)
-                modal->close();
-            QTest::qFail("the modal dialog did not come up or did not close", __FILE__, __LINE__);
-        }
-    });
-    poll->start();
-    return timer;
-}
 
 /// The texts of a dialog's buttons (without '&'), in their order.
 QStringList buttonTexts(const QWidget *dialog) {

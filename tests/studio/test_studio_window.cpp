@@ -2,6 +2,7 @@
 // step, save and reopen, import a malformed file, export through the dialog, recover after a
 // crash. Dialogs are answered by a watcher, as a user would click them.
 #include "main_window.h"
+#include "studio_test_util.h"
 #include "translations.h"
 
 #include <fourveo/anim/curve.h>
@@ -64,65 +65,9 @@
 #include <memory>
 
 using namespace fourveo;
+using namespace fourveo::studio::test;
 
 namespace {
-
-QString plain(QString text) {
-    return text.remove(QLatin1Char('&')).remove(QStringLiteral("..."));
-}
-
-/// The menu bar's action `menu` > `item` (texts without '&' and "..."); an item whose text
-/// only starts with `item` ("Undo Add hypercube") when none is equal.
-QAction *menuAction(QMainWindow &window, const QString &menu, const QString &item) {
-    QAction *prefixed = nullptr;
-    for (QAction *top : window.menuBar()->actions())
-        if (plain(top->text()) == menu && top->menu())
-            for (QAction *a : top->menu()->actions()) {
-                if (plain(a->text()) == item)
-                    return a;
-                if (!prefixed && plain(a->text()).startsWith(item))
-                    prefixed = a;
-            }
-    if (!prefixed)
-        qWarning("no menu item %s > %s", qPrintable(menu), qPrintable(item));
-    return prefixed;
-}
-
-/// Answers the next modal dialog with `answer` once it is up (the way a user clicks it), for as
-/// long as the returned timer lives. It never lets a test hang: when no dialog comes up within
-/// `deadlineMs`, or the answered one is still open then (a check in `answer` failed before it
-/// closed the dialog), the test fails and the dialog is closed.
-[[nodiscard]] std::unique_ptr<QTimer> whenModal(std::function<void(QWidget *)> answer,
-                                                int deadlineMs = 30000) {
-    auto timer = std::make_unique<QTimer>();
-    timer->setInterval(20);
-    QTimer *poll = timer.get();
-    auto answered = std::make_shared<bool>(false);
-    QElapsedTimer clock;
-    clock.start();
-    QObject::connect(poll, &QTimer::timeout, [poll, answer, answered, clock, deadlineMs] {
-        QWidget *modal = QApplication::activeModalWidget();
-        if (!*answered && modal) {
-            *answered = true;
-            answer(modal);
-            return;
-        }
-        if (*answered && !modal) {
-            poll->stop(); // answered and closed
-            return;
-        }
-        if (clock.elapsed() > deadlineMs) {
-            poll->stop();
-            if (modal)
-                modal->close();
-            QTest::qFail(*answered ? "the answered modal dialog was still open at the deadline"
-                                   : "no modal dialog came up before the deadline",
-                         __FILE__, __LINE__);
-        }
-    });
-    poll->start();
-    return timer;
-}
 
 /// View > Display Mode > Viewport `number` > `label` (the submenus are made when it opens).
 bool chooseDisplayMode(QMainWindow &window, int number, const QString &label) {
@@ -595,7 +540,7 @@ private slots:
         undo(); // S on the typed value
         QCOMPARE(m_scene->node(cube)->curve(doc::Channel::Tw)->key(1).value, 0.5);
         QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 10), 1.5); // unkeyed again
-        undo(); // the typed value
+        undo();                                                            // the typed value
         QCOMPARE(m_scene->node(cube)->valueAt(doc::Channel::Tw, 10), 0.5);
         undo(); // S at frame 10
         QVERIFY(!m_scene->node(cube)->curve(doc::Channel::Tw)->findKey(10));

@@ -591,6 +591,140 @@
     </message>
 </context>
 <context>
+    <name>fourveo::modelling</name>
+    <message>
+        <location filename="../libs/modelling/src/operators.cpp" line="+168"/>
+        <source>Segments</source>
+        <translation>Segmente</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>steps around the full turn (more: rounder, heavier)</source>
+        <translation>Schritte für die volle Umdrehung (mehr: runder, schwerer)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Axis plane</source>
+        <translation>Achsenebene</translation>
+    </message>
+    <message>
+        <location line="+250"/>
+        <source>Centred</source>
+        <translation>Zentriert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>from w = -height/2 to height/2 (off: from w = 0 to height)</source>
+        <translation>von w = -Höhe/2 bis Höhe/2 (aus: von w = 0 bis Höhe)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Prism (product with a segment)</source>
+        <translation>Prisma (Produkt mit einer Strecke)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Extrudes the solid along w: the solid × a segment. The caps need each separate piece of the solid star-shaped, without hollows.</source>
+        <translation>Extrudiert den Körper entlang w: der Körper × eine Strecke. Für die Deckel muss jedes einzelne Stück des Körpers sternförmig sein, ohne Hohlräume.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+11"/>
+        <source>Height</source>
+        <translation>Höhe</translation>
+    </message>
+    <message>
+        <location line="-10"/>
+        <source>length along w</source>
+        <translation>Länge entlang w</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Pyramid</source>
+        <translation>Pyramide</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cones the solid (at w = 0) to an apex at w = height above its centroid. The base needs each separate piece of the solid star-shaped, without hollows.</source>
+        <translation>Führt den Körper (bei w = 0) kegelförmig zu einer Spitze bei w = Höhe über seinem Schwerpunkt. Für die Grundfläche muss jedes einzelne Stück des Körpers sternförmig sein, ohne Hohlräume.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the apex&apos;s w</source>
+        <translation>das w der Spitze</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Apex offset x</source>
+        <translation>Versatz der Spitze x</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the apex&apos;s x minus the solid&apos;s centroid&apos;s</source>
+        <translation>x der Spitze minus x des Schwerpunkts</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Apex offset y</source>
+        <translation>Versatz der Spitze y</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the apex&apos;s y minus the solid&apos;s centroid&apos;s</source>
+        <translation>y der Spitze minus y des Schwerpunkts</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Apex offset z</source>
+        <translation>Versatz der Spitze z</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the apex&apos;s z minus the solid&apos;s centroid&apos;s</source>
+        <translation>z der Spitze minus z des Schwerpunkts</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Spin</source>
+        <translation>Rotation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Revolves the solid a full turn around a plane through the origin; the third axis turns into w. The solid must lie on one side of the plane (it may touch it).</source>
+        <translation>Dreht den Körper eine volle Umdrehung um eine Ebene durch den Ursprung; die dritte Achse wird zu w. Der Körper muss auf einer Seite der Ebene liegen (er darf sie berühren).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the fixed plane: xy turns z into w, yz turns x, zx turns y</source>
+        <translation>die feste Ebene: bei xy wird z zu w, bei yz x, bei zx y</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Product with a circle</source>
+        <translation>Produkt mit einem Kreis</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The solid × a circle: the solid revolved around a plane at distance radius from its centroid (a ball gives a spheritorus), centred on the solid.</source>
+        <translation>Der Körper × ein Kreis: der Körper, gedreht um eine Ebene im Abstand Radius von seinem Schwerpunkt (eine Kugel ergibt einen Sphäritorus), um den Körper zentriert.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Radius</source>
+        <translation>Radius</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>from the solid&apos;s centroid to the axis plane</source>
+        <translation>vom Schwerpunkt des Körpers bis zur Achsenebene</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the plane of the axis: xy turns z into w, yz turns x, zx turns y</source>
+        <translation>die Ebene der Achse: bei xy wird z zu w, bei yz x, bei zx y</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::session::DocumentSession</name>
     <message>
         <location filename="../libs/session/src/document_session.cpp" line="+54"/>
@@ -1767,7 +1901,7 @@
 <context>
     <name>fourveo::ui::Make4dDialog</name>
     <message>
-        <location filename="../libs/ui/src/make_4d_dialog.cpp" line="+59"/>
+        <location filename="../libs/ui/src/make_4d_dialog.cpp" line="+65"/>
         <source>4D Shape from 3D</source>
         <translation>4D-Form aus 3D</translation>
     </message>
@@ -1802,7 +1936,7 @@
         <translation>Erstellen</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+89"/>
         <source>3D Mesh</source>
         <translation>3D-Netz</translation>
     </message>

@@ -24,6 +24,7 @@
 
 #include <QAbstractButton>
 #include <QApplication>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -41,6 +42,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 
@@ -200,6 +202,31 @@ private slots:
         QCOMPARE(shown, bad + QStringLiteral(":4: f ist eine Fläche: dies ist ein "
                                              "tesserxel-Flächennetz, gelesen werden nur "
                                              "Tetraedernetze (t-Zeilen)"));
+    }
+
+    void theMake4DOperatorsAndTheirParametersAreGerman() {
+        QAction *make4d = m_window->findChild<QAction *>(QStringLiteral("make4dAction"));
+        QVERIFY(make4d);
+        QStringList operators, labels;
+        QString description;
+        auto answer = whenModal([&](QWidget *dialog) {
+            auto *choice = dialog->findChild<QComboBox *>(QStringLiteral("operator"));
+            for (int i = 0; choice && i < choice->count(); ++i)
+                operators << choice->itemText(i);
+            for (const QLabel *label : dialog->findChildren<QLabel *>())
+                if (label->isVisible())
+                    labels << label->text();
+            dialog->close();
+        });
+        make4d->trigger();
+        QCOMPARE(operators, QStringList({"Prisma (Produkt mit einer Strecke)", "Pyramide",
+                                         "Rotation", "Produkt mit einem Kreis"}));
+        QVERIFY2(labels.contains(QStringLiteral("Höhe")), qPrintable(labels.join(" | ")));
+        QVERIFY2(labels.contains(QStringLiteral("Zentriert")), qPrintable(labels.join(" | ")));
+        QVERIFY2(
+            std::any_of(labels.begin(), labels.end(),
+                        [](const QString &t) { return t.startsWith("Extrudiert den Körper"); }),
+            qPrintable(labels.join(" | ")));
     }
 
     void theEnginesReaderErrorsAreGermanAfterTheirFileAndLine() {

@@ -6,6 +6,10 @@
 
 #include <fourveo/modelling/operators.h>
 
+// The labels and descriptions are marked for the studio's catalogue (context
+// fourveo::modelling); the Make 4D dialog shows them translated.
+#include <fourveo/mesh/message_text.h>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -160,8 +164,11 @@ sdk::ParameterSpec numberSpec(const char *id, const char *label, const char *des
 }
 
 sdk::ParameterSpec segmentsSpec() {
-    sdk::ParameterSpec p = numberSpec(
-        "segments", "Segments", "steps around the full turn (more: rounder, heavier)", 32, 3, 4096);
+    sdk::ParameterSpec p =
+        numberSpec("segments", QT_TRANSLATE_NOOP("fourveo::modelling", "Segments"),
+                   QT_TRANSLATE_NOOP("fourveo::modelling",
+                                     "steps around the full turn (more: rounder, heavier)"),
+                   32, 3, 4096);
     p.type = sdk::ParameterType::Int;
     return p;
 }
@@ -170,7 +177,7 @@ sdk::ParameterSpec segmentsSpec() {
 sdk::ParameterSpec planeSpec(const char *description) {
     sdk::ParameterSpec p;
     p.id = "plane";
-    p.label = "Axis plane";
+    p.label = QT_TRANSLATE_NOOP("fourveo::modelling", "Axis plane");
     p.description = description;
     p.type = sdk::ParameterType::Choice;
     p.choices = {"xy", "yz", "zx"};
@@ -420,49 +427,74 @@ std::vector<Operator> makeOperators() {
 
     sdk::ParameterSpec centred;
     centred.id = "centred";
-    centred.label = "Centred";
-    centred.description = "from w = -height/2 to height/2 (off: from w = 0 to height)";
+    centred.label = QT_TRANSLATE_NOOP("fourveo::modelling", "Centred");
+    centred.description = QT_TRANSLATE_NOOP(
+        "fourveo::modelling", "from w = -height/2 to height/2 (off: from w = 0 to height)");
     centred.type = sdk::ParameterType::Bool;
     centred.defaultValue = 1.0;
     // An oblique prism (product with a slanted segment) is this prism sheared along w, which the
     // object's transform already offers (shear hxw, hyw, hzw): no second entry for it.
     list.push_back(
         {"prism",
-         "Prism (product with a segment)",
-         "Extrudes the solid along w: the solid × a segment. The caps need each separate "
-         "piece of the solid star-shaped, without hollows.",
-         {numberSpec("height", "Height", "length along w", 1.0, 1e-6, 1e6), centred},
+         QT_TRANSLATE_NOOP("fourveo::modelling", "Prism (product with a segment)"),
+         QT_TRANSLATE_NOOP(
+             "fourveo::modelling",
+             "Extrudes the solid along w: the solid × a segment. The caps need each separate "
+             "piece of the solid star-shaped, without hollows."),
+         {numberSpec("height", QT_TRANSLATE_NOOP("fourveo::modelling", "Height"),
+                     QT_TRANSLATE_NOOP("fourveo::modelling", "length along w"), 1.0, 1e-6, 1e6),
+          centred},
          &prism});
     list.push_back(
         {"pyramid",
-         "Pyramid",
-         "Cones the solid (at w = 0) to an apex at w = height above its centroid. The base "
-         "needs each separate piece of the solid star-shaped, without hollows.",
-         {numberSpec("height", "Height", "the apex's w", 1.0, 1e-6, 1e6),
-          numberSpec("apex_x", "Apex offset x", "the apex's x minus the solid's centroid's", 0.0,
-                     -1e6, 1e6),
-          numberSpec("apex_y", "Apex offset y", "the apex's y minus the solid's centroid's", 0.0,
-                     -1e6, 1e6),
-          numberSpec("apex_z", "Apex offset z", "the apex's z minus the solid's centroid's", 0.0,
-                     -1e6, 1e6)},
+         QT_TRANSLATE_NOOP("fourveo::modelling", "Pyramid"),
+         QT_TRANSLATE_NOOP(
+             "fourveo::modelling",
+             "Cones the solid (at w = 0) to an apex at w = height above its centroid. The base "
+             "needs each separate piece of the solid star-shaped, without hollows."),
+         {numberSpec("height", QT_TRANSLATE_NOOP("fourveo::modelling", "Height"),
+                     QT_TRANSLATE_NOOP("fourveo::modelling", "the apex's w"), 1.0, 1e-6, 1e6),
+          numberSpec(
+              "apex_x", QT_TRANSLATE_NOOP("fourveo::modelling", "Apex offset x"),
+              QT_TRANSLATE_NOOP("fourveo::modelling", "the apex's x minus the solid's centroid's"),
+              0.0, -1e6, 1e6),
+          numberSpec(
+              "apex_y", QT_TRANSLATE_NOOP("fourveo::modelling", "Apex offset y"),
+              QT_TRANSLATE_NOOP("fourveo::modelling", "the apex's y minus the solid's centroid's"),
+              0.0, -1e6, 1e6),
+          numberSpec(
+              "apex_z", QT_TRANSLATE_NOOP("fourveo::modelling", "Apex offset z"),
+              QT_TRANSLATE_NOOP("fourveo::modelling", "the apex's z minus the solid's centroid's"),
+              0.0, -1e6, 1e6)},
          &pyramid});
     list.push_back(
         {"spin",
-         "Spin",
-         "Revolves the solid a full turn around a plane through the origin; the third "
-         "axis turns into w. The solid must lie on one side of the plane (it may touch "
-         "it).",
-         {planeSpec("the fixed plane: xy turns z into w, yz turns x, zx turns y"), segmentsSpec()},
+         QT_TRANSLATE_NOOP("fourveo::modelling", "Spin"),
+         QT_TRANSLATE_NOOP(
+             "fourveo::modelling",
+             "Revolves the solid a full turn around a plane through the origin; the third "
+             "axis turns into w. The solid must lie on one side of the plane (it may touch "
+             "it)."),
+         {planeSpec(QT_TRANSLATE_NOOP(
+              "fourveo::modelling", "the fixed plane: xy turns z into w, yz turns x, zx turns y")),
+          segmentsSpec()},
          &spin});
-    list.push_back({"circle_product",
-                    "Product with a circle",
-                    "The solid × a circle: the solid revolved around a plane at distance radius "
-                    "from its centroid (a ball gives a spheritorus), centred on the solid.",
-                    {numberSpec("radius", "Radius", "from the solid's centroid to the axis plane",
-                                2.0, 1e-6, 1e6),
-                     planeSpec("the plane of the axis: xy turns z into w, yz turns x, zx turns y"),
-                     segmentsSpec()},
-                    &circleProduct});
+    list.push_back(
+        {"circle_product",
+         QT_TRANSLATE_NOOP("fourveo::modelling", "Product with a circle"),
+         QT_TRANSLATE_NOOP(
+             "fourveo::modelling",
+             "The solid × a circle: the solid revolved around a plane at distance radius "
+             "from its centroid (a ball gives a spheritorus), centred on the solid."),
+         {numberSpec("radius", QT_TRANSLATE_NOOP("fourveo::modelling", "Radius"),
+                     QT_TRANSLATE_NOOP("fourveo::modelling",
+                                       "from the solid's centroid to the axis plane"),
+                     2.0, 1e-6, 1e6),
+          planeSpec(QT_TRANSLATE_NOOP(
+              "fourveo::modelling",
+              "the plane of the axis: xy turns z into w, yz turns x, zx turns y")),
+          segmentsSpec()},
+         &circleProduct});
     return list;
 }
 

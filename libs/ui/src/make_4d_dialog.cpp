@@ -12,6 +12,7 @@
 #include <fourveo/sdk/plugin_registry.h>
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -48,6 +49,11 @@ TriMesh3 worldMesh(const doc::Scene &scene, const doc::Node &node, double frame)
     return mesh;
 }
 
+/// The operators' labels and descriptions, marked in libs/modelling for the studio's catalogue.
+QString modellingText(const std::string &english) {
+    return QCoreApplication::translate("fourveo::modelling", english.c_str());
+}
+
 } // namespace
 
 Make4dDialog::Make4dDialog(doc::Scene &scene, doc::SelectionModel &selection,
@@ -62,7 +68,7 @@ Make4dDialog::Make4dDialog(doc::Scene &scene, doc::SelectionModel &selection,
     m_operator = new QComboBox;
     m_operator->setObjectName(QStringLiteral("operator"));
     for (const modelling::Operator &op : modelling::operators())
-        m_operator->addItem(fromStd(op.label), fromStd(op.id));
+        m_operator->addItem(modellingText(op.label), fromStd(op.id));
     m_description = new QLabel;
     m_description->setWordWrap(true);
 
@@ -161,15 +167,17 @@ void Make4dDialog::rebuildParameters() {
     m_specs.clear();
     const modelling::Operator *op =
         modelling::findOperator(m_operator->currentData().toString().toStdString());
-    m_description->setText(op ? fromStd(op->description) : QString());
+    m_description->setText(op ? modellingText(op->description) : QString());
     if (!op)
         return;
-    for (const sdk::ParameterSpec &spec : op->parameters) {
+    for (const sdk::ParameterSpec &declared : op->parameters) {
+        sdk::ParameterSpec spec = declared; // its tip in the user's language
+        spec.description = modellingText(declared.description).toStdString();
         QWidget *field = createParameterField(spec, m_parameters, this, {});
         if (!field)
             continue;
         showParameterValue(field, spec.defaultValue);
-        m_parameterForm->addRow(fromStd(spec.label), field);
+        m_parameterForm->addRow(modellingText(spec.label), field);
         m_fields.push_back(field);
         m_specs.push_back(spec);
     }
@@ -257,7 +265,7 @@ bool Make4dDialog::create() {
     }
     TetMesh4 mesh;
     if (!modelling::applyOperator(*op, surface, values, mesh, &error)) {
-        showError(fromStd(op->label) + QStringLiteral(": ") + fromStd(error));
+        showError(modellingText(op->label) + QStringLiteral(": ") + fromStd(error));
         return false;
     }
     const QString name = m_name->text().trimmed();

@@ -429,6 +429,53 @@ private slots:
         QVERIFY(!scene.views());
     }
 
+    void aKeyGivenTwiceIsAnErrorWithItsPointerAndLineAndNothingIsRead() {
+        const std::string twice = R"({
+  "format": "fourveo-scene",
+  "version": 1,
+  "nodes": [{"id": 1, "name": "a", "type": "group", "parent": null,
+             "attributes": {"tx": 1,
+                            "tx": 2}}]
+})";
+        // A second "nodes" would have dropped every node without a word.
+        const std::string nodesTwice = R"({"format": "fourveo-scene", "version": 1,
+  "nodes": [{"id": 1, "name": "a", "type": "group", "parent": null}],
+  "nodes": []})";
+        // An escaped key is the same key: "t\u0078" is "tx".
+        const std::string escaped =
+            R"({"format": "fourveo-scene", "version": 1, "nodes": [{"id": 1, "name": "a",
+  "type": "group", "parent": null, "attributes": {"tx": 1, "t\u0078": 2}}]})";
+        const struct {
+            const std::string &text;
+            std::string message;
+        } cases[] = {
+            {twice,
+             "twice.fourveo:6: /nodes/0/attributes/tx: given twice (each key may appear once)"},
+            {nodesTwice, "twice.fourveo:3: /nodes: given twice (each key may appear once)"},
+            {escaped,
+             "twice.fourveo:2: /nodes/0/attributes/tx: given twice (each key may appear once)"},
+        };
+        for (const auto &c : cases) {
+            Scene scene;
+            scene.setShapeSource(&test::shapeSource());
+            const doc::NodeId kept = test::addHypercube(scene);
+            std::string error;
+            QVERIFY(!parseScene(c.text, "twice.fourveo", scene, &error));
+            QCOMPARE(QString::fromStdString(error), QString::fromStdString(c.message));
+            QCOMPARE(scene.nodeCount(), std::size_t(1)); // the open scene stays as it was
+            QVERIFY(scene.node(kept));
+        }
+    }
+
+    void aVersionBeyondAnyIntegerIsReportedAsWritten() {
+        Scene scene;
+        std::string error;
+        QVERIFY(!parseScene(R"({"format": "fourveo-scene", "version": 1e19, "nodes": []})",
+                            "big.fourveo", scene, &error));
+        QVERIFY2(error.find("version 10000000000000000000 is newer") != std::string::npos,
+                 error.c_str());
+    }
+
     void badViewsSayTheirLineAndChangeNothing_data() {
         QTest::addColumn<QString>("from");
         QTest::addColumn<QString>("to");

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_set>
 
 namespace fourveo::doc::detail {
 
@@ -31,7 +32,57 @@ public:
         return found;
     }
 
+    /// Walks the value here. At the first object member whose key came before in that object,
+    /// sets `pointer` to the member's pointer and returns where its second key starts.
+    std::optional<std::size_t> findDuplicateKey(std::string &pointer) {
+        skipSpace();
+        const char c = peek();
+        if (c != '{' && c != '[') {
+            skipValue();
+            return std::nullopt;
+        }
+        const char close = c == '{' ? '}' : ']';
+        ++m_at;
+        skipSpace();
+        std::unordered_set<std::string> keys;
+        for (std::size_t index = 0; m_at < m_text.size() && peek() != close; ++index) {
+            const std::size_t length = pointer.size();
+            pointer += '/';
+            if (c == '{') {
+                const std::size_t keyAt = m_at;
+                std::string key = readString();
+                pointer += escapeToken(key);
+                if (!keys.insert(std::move(key)).second)
+                    return keyAt;
+                skipSpace();
+                ++m_at; // ':'
+            } else {
+                pointer += std::to_string(index);
+            }
+            if (const auto found = findDuplicateKey(pointer))
+                return found;
+            pointer.resize(length);
+            skipSpace();
+            if (peek() == ',') {
+                ++m_at;
+                skipSpace();
+            }
+        }
+        ++m_at;
+        return std::nullopt;
+    }
+
 private:
+    /// RFC 6901: '~' is written "~0", '/' "~1".
+    static std::string escapeToken(std::string_view key) {
+        std::string out;
+        for (const char ch : key)
+            out += ch == '~'   ? std::string("~0")
+                   : ch == '/' ? std::string("~1")
+                               : std::string(1, ch);
+        return out;
+    }
+
     char peek() const { return m_at < m_text.size() ? m_text[m_at] : '\0'; }
 
     void skipSpace() {
@@ -128,11 +179,19 @@ private:
         return out;
     }
 
+    /// At a '"': past its closing quote, decoding nothing (a value may be a whole embedded mesh).
+    void skipString() {
+        for (++m_at; m_at < m_text.size() && peek() != '"'; ++m_at)
+            if (peek() == '\\')
+                ++m_at;
+        ++m_at;
+    }
+
     void skipValue() {
         skipSpace();
         const char c = peek();
         if (c == '"') {
-            readString();
+            skipString();
         } else if (c == '{' || c == '[') {
             const char close = c == '{' ? '}' : ']';
             ++m_at;
@@ -144,7 +203,7 @@ private:
             for (;;) {
                 if (c == '{') {
                     skipSpace();
-                    readString();
+                    skipString();
                     skipSpace();
                     ++m_at; // ':'
                 }
@@ -218,6 +277,14 @@ int lineOfOffset(std::string_view text, std::size_t offset) {
 
 int lineOfPointer(std::string_view text, std::string_view pointer) {
     return lineOfOffset(text, Walker(text).find(pointer));
+}
+
+std::optional<DuplicateKey> firstDuplicateKey(std::string_view text) {
+    std::string pointer;
+    const auto at = Walker(text).findDuplicateKey(pointer);
+    if (!at)
+        return std::nullopt;
+    return DuplicateKey{pointer, lineOfOffset(text, *at)};
 }
 
 } // namespace fourveo::doc::detail

@@ -18,6 +18,7 @@
 #include <QJsonParseError>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <set>
@@ -25,6 +26,13 @@
 namespace fourveo::doc {
 
 namespace {
+
+/// A whole number as it was written, however large (no conversion to an integer type).
+std::string numberText(double value) {
+    char buffer[400];
+    std::snprintf(buffer, sizeof buffer, "%.0f", value);
+    return buffer;
+}
 
 std::string str(const QString &s) {
     return s.toStdString();
@@ -191,7 +199,7 @@ bool Reader::read(const QJsonObject &root) {
     if (!version.isDouble() || v != std::floor(v) || v < 1.0)
         return fail("/version", "expected a positive integer");
     if (v > kSceneFormatVersion)
-        return fail("/version", "version " + std::to_string(std::int64_t(v)) +
+        return fail("/version", "version " + numberText(v) +
                                     " is newer than this program reads (up to " +
                                     std::to_string(kSceneFormatVersion) + ")");
     if (!onlyKeys(root, "", {"format", "version", "time", "activeCamera", "nodes", "views"}))
@@ -821,6 +829,14 @@ bool parseScene(std::string_view text, const std::string &sourceName, Scene &sce
         if (error)
             *error = sourceName + ":" + std::to_string(detail::lineOfPointer(text, "")) +
                      ": /: expected an object (not a Fourveo scene)";
+        return false;
+    }
+    // The parser keeps the last of two equal keys without a word; a second "nodes" would drop
+    // every node. Unknown keys are errors so that nothing is dropped silently: so are these.
+    if (const auto duplicate = detail::firstDuplicateKey(text)) {
+        if (error)
+            *error = sourceName + ":" + std::to_string(duplicate->line) + ": " +
+                     duplicate->pointer + ": given twice (each key may appear once)";
         return false;
     }
     Reader reader(text, sourceName, scene, warnings);

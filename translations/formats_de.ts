@@ -789,6 +789,11 @@
         <translation>die Datei enthält ein NUL-Byte (keine Textdatei?)</translation>
     </message>
     <message>
+        <location line="+8"/>
+        <source>the file has no 4DO header: it is empty or only comments (a 4DO file starts with &apos;4DO 1&apos;)</source>
+        <translation>die Datei hat keinen 4DO-Kopf: Sie ist leer oder enthält nur Kommentare (eine 4DO-Datei beginnt mit „4DO 1“)</translation>
+    </message>
+    <message>
         <location filename="../libs/mesh/src/polytope_tetrahedralise.cpp" line="-581"/>
         <source>the polytope has no cells</source>
         <translation>das Polytop hat keine Zellen</translation>

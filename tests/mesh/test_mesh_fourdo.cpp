@@ -375,6 +375,10 @@ private slots:
         row("unknown_keyword.4do", "5: unknown command 'f'");
         row("bad_number.4do", "2: v coordinate '4x' is not a number");
         row("header_not_first.4do", "3: the 4DO header must be the first command of the file");
+        row("empty.4do", "1: the file has no 4DO header: it is empty or only comments (a 4DO file "
+                         "starts with '4DO 1')");
+        row("only_comments.4do", "2: the file has no 4DO header: it is empty or only comments (a "
+                                 "4DO file starts with '4DO 1')");
         row("polyline_too_short.4do",
             "4: p needs at least 2 vertices with the format 'v', found 1 item");
         row("tformat_without_position.4do",
@@ -396,7 +400,7 @@ private slots:
     void everyMalformedFileIsCovered() {
         // Each fixture in the folder has its row above.
         const QStringList files = QDir(QString::fromStdString(kMalformedDir)).entryList({"*.4do"});
-        QCOMPARE(files.size(), 22);
+        QCOMPARE(files.size(), 24);
     }
 };
 

@@ -878,6 +878,12 @@ bool Parser::run(TetMesh4 &out, std::string *error) {
                 command(keyword);
                 sawCommand_ = true;
             }
+            // An empty file (or one of comments) is no mesh, as any other file without the
+            // header is refused: a truncated or wrong file must not read as an empty shape.
+            if (!sawCommand_)
+                fail(QT_TRANSLATE_NOOP("fourveo::mesh",
+                                       "the file has no 4DO header: it is empty or only comments "
+                                       "(a 4DO file starts with '4DO 1')"));
             resolve(mesh_);
         },
         error);

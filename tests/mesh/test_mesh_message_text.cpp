@@ -95,6 +95,27 @@ private slots:
         QVERIFY(!parse4do("v 0 0 0\n", "y.4do", mesh, &error));
         QCOMPARE(error, std::string("y.4do:1: v takes 4 coordinates (x y z w), found 3"));
     }
+
+    void aLongArgumentIsCutAtACharacterWithAnEllipsis() {
+        const std::string longWord(300, 'a');
+        const std::string cut = substitutePlaceholders("'%1'", {longWord});
+        QCOMPARE(cut, "'" + std::string(kMaxArgumentBytes, 'a') + "\xE2\x80\xA6'");
+        // A two-byte character across the limit is left out whole, never halved.
+        const std::string umlauts = std::string(kMaxArgumentBytes - 1, 'a') + "\xC3\xA4" + "bbb";
+        QCOMPARE(substitutePlaceholders("%1", {umlauts}),
+                 std::string(kMaxArgumentBytes - 1, 'a') + "\xE2\x80\xA6");
+        // Short ones stay whole.
+        QCOMPARE(substitutePlaceholders("%1", {"4x"}), std::string("4x"));
+    }
+
+    void aTenMegabyteTokenGivesAMessageOfOneLine() {
+        TetMesh4 mesh;
+        std::string error;
+        const std::string text = "4DO 1\nv 0 0 0 " + std::string(10'000'000, '7') + "x\n";
+        QVERIFY(!parse4do(text, "big.4do", mesh, &error));
+        QVERIFY2(error.size() < 400, std::to_string(error.size()).c_str());
+        QVERIFY2(error.rfind("big.4do:2: v coordinate '7777", 0) == 0, error.substr(0, 80).c_str());
+    }
 };
 
 QTEST_APPLESS_MAIN(TestMeshMessageText)

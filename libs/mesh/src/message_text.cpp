@@ -9,6 +9,19 @@ namespace {
 // Atomic: a host installs its translator once, while importers may already run on workers.
 std::atomic<TextTranslator> g_translator{nullptr};
 
+/// `value` whole, or its first kMaxArgumentBytes (cut before a UTF-8 continuation byte) and "…".
+void appendArgument(std::string &out, std::string_view value) {
+    if (value.size() <= kMaxArgumentBytes) {
+        out += value;
+        return;
+    }
+    std::size_t cut = kMaxArgumentBytes;
+    while (cut > 0 && (static_cast<unsigned char>(value[cut]) & 0xC0) == 0x80)
+        --cut;
+    out += value.substr(0, cut);
+    out += "\xE2\x80\xA6"; // …
+}
+
 } // namespace
 
 TextTranslator setTextTranslator(TextTranslator translator) {
@@ -24,7 +37,7 @@ std::string substitutePlaceholders(std::string_view pattern,
         if (c == '%' && i + 1 < pattern.size() && pattern[i + 1] >= '1' && pattern[i + 1] <= '9') {
             const std::size_t n = std::size_t(pattern[i + 1] - '1');
             if (n < args.size()) {
-                out += args[n];
+                appendArgument(out, args[n]);
                 ++i;
                 continue;
             }

@@ -29,9 +29,13 @@ using TextTranslator = std::string (*)(const char *context, const char *english)
 /// returns the one it replaces, so that an installer can put it back.
 TextTranslator setTextTranslator(TextTranslator translator);
 
-/// `pattern` with %1 to %9 replaced by `args` in one pass, so a value holding "%2" stays as it
-/// is and a translation may put the placeholders in another order; a placeholder without an
-/// argument, and any other '%', is kept.
+/// The longest argument a message quotes whole: a longer one (a 10 MB token of a broken file) is
+/// cut to this many bytes and "…", so a message stays a line a person reads.
+inline constexpr std::size_t kMaxArgumentBytes = 200;
+
+/// `pattern` with %1 to %9 replaced by `args` (each cut to kMaxArgumentBytes) in one pass, so a
+/// value holding "%2" stays as it is and a translation may put the placeholders in another order; a
+/// placeholder without an argument, and any other '%', is kept.
 std::string substitutePlaceholders(std::string_view pattern,
                                    std::span<const std::string_view> args);
 inline std::string substitutePlaceholders(std::string_view pattern,

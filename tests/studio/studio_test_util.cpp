@@ -1,15 +1,66 @@
 #include "studio_test_util.h"
 
+#include "main_window.h"
+
+#include <fourveo/document/scene.h>
+#include <fourveo/document/selection_model.h>
+#include <fourveo/sdk/plugin_registry.h>
+#include <fourveo/session/document_session.h>
+#include <fourveo/session/registry_shape_source.h>
+
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
+#include <QSettings>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
 
 namespace fourveo::studio::test {
+
+StudioUnderTest::StudioUnderTest() = default;
+
+StudioUnderTest::~StudioUnderTest() {
+    closeStudio();
+}
+
+bool StudioUnderTest::openStudio(const QString &language) {
+    m_dir = std::make_unique<QTemporaryDir>();
+    m_settings = std::make_unique<QSettings>(m_dir->filePath("settings.ini"), QSettings::IniFormat);
+    m_registry = std::make_unique<sdk::PluginRegistry>();
+    if (!language.isEmpty())
+        m_registry->setLanguage(language.toStdString());
+    m_registry->loadDefault();
+    if (!m_registry->shapeGenerator("hypercube")) {
+        qWarning("the shapes plugin is not built");
+        return false;
+    }
+    m_source = std::make_unique<session::RegistryShapeSource>(*m_registry);
+    m_scene = std::make_unique<doc::Scene>();
+    m_scene->setShapeSource(m_source.get());
+    m_selection = std::make_unique<doc::SelectionModel>(*m_scene);
+    m_session = std::make_unique<session::DocumentSession>(*m_scene, m_settings.get(),
+                                                           m_dir->filePath("recovery"));
+    m_window = std::make_unique<studio::MainWindow>(*m_scene, *m_selection, *m_session, *m_registry,
+                                                    *m_settings);
+    m_window->resize(1200, 800);
+    m_window->show();
+    return QTest::qWaitForWindowExposed(m_window.get());
+}
+
+void StudioUnderTest::closeStudio() {
+    m_window.reset();
+    m_session.reset();
+    m_selection.reset();
+    m_scene.reset();
+    m_source.reset();
+    m_registry.reset();
+    m_settings.reset();
+    m_dir.reset();
+}
 
 QString plain(QString text) {
     return text.remove(QLatin1Char('&')).remove(QStringLiteral("..."));

@@ -8,10 +8,49 @@
 
 class QAction;
 class QMainWindow;
+class QSettings;
+class QTemporaryDir;
 class QTimer;
 class QWidget;
 
+namespace fourveo::doc {
+class Scene;
+class SelectionModel;
+} // namespace fourveo::doc
+namespace fourveo::sdk {
+class PluginRegistry;
+}
+namespace fourveo::session {
+class DocumentSession;
+class RegistryShapeSource;
+} // namespace fourveo::session
+namespace fourveo::studio {
+class MainWindow;
+}
+
 namespace fourveo::studio::test {
+
+/// A fresh studio for each test function, as a user starts it: settings and recovery files in a
+/// temporary folder, the built-in plugins, a shown main window. A test class derives from it
+/// (after QObject) and calls openStudio() in init() and closeStudio() in cleanup().
+struct StudioUnderTest {
+    StudioUnderTest();
+    ~StudioUnderTest();
+    /// The plugins speak `language` when one is given. False when the window did not show or
+    /// the shapes plugin is not built.
+    [[nodiscard]] bool openStudio(const QString &language = {});
+    /// Everything goes, the window first.
+    void closeStudio();
+
+    std::unique_ptr<QTemporaryDir> m_dir;
+    std::unique_ptr<QSettings> m_settings;
+    std::unique_ptr<sdk::PluginRegistry> m_registry;
+    std::unique_ptr<session::RegistryShapeSource> m_source;
+    std::unique_ptr<doc::Scene> m_scene;
+    std::unique_ptr<doc::SelectionModel> m_selection;
+    std::unique_ptr<session::DocumentSession> m_session;
+    std::unique_ptr<studio::MainWindow> m_window;
+};
 
 /// `text` without '&' and "...".
 QString plain(QString text);

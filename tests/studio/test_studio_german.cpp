@@ -62,7 +62,7 @@ QStringList buttonTexts(const QWidget *dialog) {
 
 } // namespace
 
-class StudioGermanTest : public QObject {
+class StudioGermanTest : public QObject, StudioUnderTest {
     Q_OBJECT
 private slots:
     void initTestCase() {
@@ -72,37 +72,11 @@ private slots:
         m_qtCatalogue = studio::hasQtTranslations(QStringLiteral("de"));
     }
 
-    void init() {
-        m_dir = std::make_unique<QTemporaryDir>();
-        m_settings =
-            std::make_unique<QSettings>(m_dir->filePath("settings.ini"), QSettings::IniFormat);
-        m_registry = std::make_unique<sdk::PluginRegistry>();
-        m_registry->setLanguage("de");
-        m_registry->loadDefault();
-        QVERIFY2(m_registry->shapeGenerator("hypercube"), "the shapes plugin is not built");
-        m_source = std::make_unique<session::RegistryShapeSource>(*m_registry);
-        m_scene = std::make_unique<doc::Scene>();
-        m_scene->setShapeSource(m_source.get());
-        m_selection = std::make_unique<doc::SelectionModel>(*m_scene);
-        m_session = std::make_unique<session::DocumentSession>(*m_scene, m_settings.get(),
-                                                               m_dir->filePath("recovery"));
-        m_window = std::make_unique<studio::MainWindow>(*m_scene, *m_selection, *m_session,
-                                                        *m_registry, *m_settings);
-        m_window->resize(1200, 800);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    }
+    void init() { QVERIFY(openStudio(QStringLiteral("de"))); }
 
     void cleanup() {
         m_scene->undoStack()->setClean(); // no "unsaved changes" question as the window goes
-        m_window.reset();
-        m_session.reset();
-        m_selection.reset();
-        m_scene.reset();
-        m_source.reset();
-        m_registry.reset();
-        m_settings.reset();
-        m_dir.reset();
+        closeStudio();
     }
 
     // --- Qt's own buttons and dialogs ----------------------------------------------------------
@@ -356,14 +330,6 @@ private slots:
 
 private:
     bool m_qtCatalogue = false;
-    std::unique_ptr<QTemporaryDir> m_dir;
-    std::unique_ptr<QSettings> m_settings;
-    std::unique_ptr<sdk::PluginRegistry> m_registry;
-    std::unique_ptr<session::RegistryShapeSource> m_source;
-    std::unique_ptr<doc::Scene> m_scene;
-    std::unique_ptr<doc::SelectionModel> m_selection;
-    std::unique_ptr<session::DocumentSession> m_session;
-    std::unique_ptr<studio::MainWindow> m_window;
 };
 
 QTEST_MAIN(StudioGermanTest)

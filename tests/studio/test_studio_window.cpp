@@ -161,38 +161,11 @@ struct SecondStudio {
 
 } // namespace
 
-class StudioWindowTest : public QObject {
+class StudioWindowTest : public QObject, StudioUnderTest {
     Q_OBJECT
 private slots:
-    void init() {
-        m_dir = std::make_unique<QTemporaryDir>();
-        m_settings =
-            std::make_unique<QSettings>(m_dir->filePath("settings.ini"), QSettings::IniFormat);
-        m_registry = std::make_unique<sdk::PluginRegistry>();
-        m_registry->loadDefault();
-        QVERIFY2(m_registry->shapeGenerator("hypercube"), "the shapes plugin is not built");
-        m_source = std::make_unique<session::RegistryShapeSource>(*m_registry);
-        m_scene = std::make_unique<doc::Scene>();
-        m_scene->setShapeSource(m_source.get());
-        m_selection = std::make_unique<doc::SelectionModel>(*m_scene);
-        m_session = std::make_unique<session::DocumentSession>(*m_scene, m_settings.get(),
-                                                               m_dir->filePath("recovery"));
-        m_window = std::make_unique<studio::MainWindow>(*m_scene, *m_selection, *m_session,
-                                                        *m_registry, *m_settings);
-        m_window->resize(1200, 800);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    }
-    void cleanup() {
-        m_window.reset();
-        m_session.reset();
-        m_selection.reset();
-        m_scene.reset();
-        m_source.reset();
-        m_registry.reset();
-        m_settings.reset();
-        m_dir.reset();
-    }
+    void init() { QVERIFY(openStudio()); }
+    void cleanup() { closeStudio(); }
 
     void createMenuMakesAHypercubeAndUndoTakesItAway() {
         QAction *create = menuAction(*m_window, "Create", "Hypercube");
@@ -1006,14 +979,6 @@ private slots:
     }
 
 private:
-    std::unique_ptr<QTemporaryDir> m_dir;
-    std::unique_ptr<QSettings> m_settings;
-    std::unique_ptr<sdk::PluginRegistry> m_registry;
-    std::unique_ptr<session::RegistryShapeSource> m_source;
-    std::unique_ptr<doc::Scene> m_scene;
-    std::unique_ptr<doc::SelectionModel> m_selection;
-    std::unique_ptr<session::DocumentSession> m_session;
-    std::unique_ptr<studio::MainWindow> m_window;
 };
 
 QTEST_MAIN(StudioWindowTest)

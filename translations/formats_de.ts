@@ -963,5 +963,30 @@
         <source>out of memory</source>
         <translation>nicht genug Arbeitsspeicher</translation>
     </message>
+    <message>
+        <location filename="../libs/mesh/src/float_range.cpp" line="+68"/>
+        <source>normal %1 has %2 = %3</source>
+        <translation>Normale %1 hat %2 = %3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>texture coordinate %1 has %2 = %3</source>
+        <translation>Texturkoordinate %1 hat %2 = %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>vertex %1 has %2 = %3</source>
+        <translation>Eckpunkt %1 hat %2 = %3</translation>
+    </message>
+    <message>
+        <location filename="../libs/mesh/src/fourdo.cpp" line="+92"/>
+        <source>4DO: %1, which is not a finite number</source>
+        <translation>4DO: %1, und das ist keine endliche Zahl</translation>
+    </message>
+    <message>
+        <location filename="../libs/mesh/src/obj.cpp" line="+76"/>
+        <source>OBJ: %1, which single precision cannot hold</source>
+        <translation>OBJ: %1, was einfache Genauigkeit nicht fassen kann</translation>
+    </message>
 </context>
 </TS>

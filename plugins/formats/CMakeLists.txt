@@ -33,7 +33,10 @@ fourveo_add_plugin(formats
     TRANSLATION_SOURCES
         src/off4_reader.cpp
         ${PROJECT_SOURCE_DIR}/libs/mesh/src/file_io.cpp
+        ${PROJECT_SOURCE_DIR}/libs/mesh/src/float_range.cpp
+        ${PROJECT_SOURCE_DIR}/libs/mesh/src/fourdo.cpp
         ${PROJECT_SOURCE_DIR}/libs/mesh/src/fourdo_parser.cpp
+        ${PROJECT_SOURCE_DIR}/libs/mesh/src/obj.cpp
         ${PROJECT_SOURCE_DIR}/libs/mesh/src/polytope_tetrahedralise.cpp
         ${PROJECT_SOURCE_DIR}/libs/mesh/src/text_scanner.cpp)
 target_compile_definitions(fourveo_formats_plugin PRIVATE FOURVEO_VERSION="${PROJECT_VERSION}")

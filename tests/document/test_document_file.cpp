@@ -24,6 +24,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 
 using namespace fourveo;
@@ -279,6 +280,45 @@ private slots:
         push(scene, new AddNodeCommand(scene, NodeType::Group, "h"));
         QVERIFY(!saveScene(scene, path("no/such/dir/x.fourveo"), &error));
         QVERIFY(scene.isModified());
+    }
+
+    void aNumberThatIsNotFiniteIsRefusedWithItsNodeAndChannel() {
+        // Issue 16: the writer turned inf and NaN into 0 silently. Values set through commands
+        // are checked, but a mesh can bring one in: the save is refused, naming the node and
+        // what holds the number, and the file on disk stays as it was.
+        const double inf = std::numeric_limits<double>::infinity();
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        {
+            Scene scene;
+            scene.setShapeSource(&test::shapeSource());
+            TriMesh3 tri;
+            tri.positions = {Vec3(0, 0, 0), Vec3(1, nan, 0), Vec3(0, 1, 0)};
+            tri.triangles = {{0, 1, 2}};
+            push(scene, new ImportMeshCommand(scene, tri, "floor"));
+            const std::string file = path("nan.fourveo");
+            write(file, "old contents");
+            std::string error;
+            QVERIFY(!saveScene(scene, file, &error));
+            QCOMPARE(error, file + ": node 'floor', mesh3: nan, which is not a finite "
+                                   "number; a scene file holds finite numbers only, so nothing "
+                                   "was written");
+            QCOMPARE(readText(file), std::string("old contents"));
+            QVERIFY(!QFile::exists(QString::fromStdString(file + ".tmp")));
+            QVERIFY(scene.isModified());
+            QVERIFY(serializeScene(scene, &error).empty());
+        }
+        {
+            Scene scene;
+            scene.setShapeSource(&test::shapeSource());
+            TetMesh4 mesh = shapes::makeHypercube(2.0);
+            mesh.positions[3].w() = -inf;
+            push(scene, new ImportMeshCommand(scene, mesh, "imported"));
+            std::string error;
+            QVERIFY(serializeScene(scene, &error).empty());
+            QCOMPARE(error, std::string("node 'imported', mesh4: vertex 4 has w = -inf, which is "
+                                        "not a finite number; a scene file holds finite numbers "
+                                        "only, so nothing was written"));
+        }
     }
 
     void loadReplacesTheDocumentWithACleanEmptyStack() {

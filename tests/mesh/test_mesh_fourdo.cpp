@@ -5,6 +5,7 @@
 #include <fourveo/mesh/fourdo.h>
 #include <fourveo/mesh/validate.h>
 
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <cmath>
@@ -401,6 +402,51 @@ private slots:
         // Each fixture in the folder has its row above.
         const QStringList files = QDir(QString::fromStdString(kMalformedDir)).entryList({"*.4do"});
         QCOMPARE(files.size(), 24);
+    }
+    void aNonFiniteNumberIsRefusedAndNothingIsWritten_data() {
+        QTest::addColumn<int>("what"); // 0 position, 1 normal, 2 texcoord
+        QTest::addColumn<double>("value");
+        QTest::addColumn<QString>("expected");
+        const double inf = std::numeric_limits<double>::infinity();
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        QTest::newRow("position inf") << 0 << inf << "4DO: vertex 2 has z = inf";
+        QTest::newRow("position -inf") << 0 << -inf << "4DO: vertex 2 has z = -inf";
+        QTest::newRow("position nan") << 0 << nan << "4DO: vertex 2 has z = nan";
+        QTest::newRow("normal nan") << 1 << nan << "4DO: normal 2 has z = nan";
+        QTest::newRow("texcoord inf") << 2 << inf << "4DO: texture coordinate 2 has w = inf";
+    }
+    void aNonFiniteNumberIsRefusedAndNothingIsWritten() {
+        // Issue 16: no writer prints inf or NaN. 4DO holds doubles, so 1e300 is fine; only
+        // numbers that are not finite are refused, with the vertex and its axis named.
+        QFETCH(int, what);
+        QFETCH(double, value);
+        QFETCH(QString, expected);
+        TetMesh4 mesh;
+        mesh.positions = {Vec4(0, 0, 0, 0), Vec4(1, 0, 1e300, 0), Vec4(0, 1, 0, 0),
+                          Vec4(0, 0, 1, 0), Vec4(0, 0, 0, 1)};
+        mesh.normals.assign(5, Vec4(0, 0, 0, 1));
+        mesh.texcoords.assign(5, Vec3(0, 0, 0));
+        mesh.tets = {{0, 1, 2, 3}, {0, 1, 2, 4}};
+        std::string error;
+        QVERIFY(!format4do(mesh, {}, &error).empty()); // 1e300 is a finite double
+        QVERIFY(error.empty());
+        if (what == 0)
+            mesh.positions[1][2] = value;
+        else if (what == 1)
+            mesh.normals[1][2] = value;
+        else
+            mesh.texcoords[1][2] = value;
+        QVERIFY(format4do(mesh, {}, &error).empty());
+        QCOMPARE(QString::fromStdString(error).left(expected.size()), expected);
+
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("m.4do").toStdString();
+        QVERIFY(!write4do(path, mesh, &error));
+        QVERIFY2(QString::fromStdString(error).startsWith(QString::fromStdString(path) + ": " +
+                                                          expected),
+                 error.c_str());
+        QVERIFY(!QFile::exists(dir.filePath("m.4do")));
+        QVERIFY(!QFile::exists(dir.filePath("m.4do.tmp")));
     }
 };
 

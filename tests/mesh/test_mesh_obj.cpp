@@ -8,6 +8,7 @@
 #include <bit>
 #include <charconv>
 #include <cstdlib>
+#include <limits>
 #include <random>
 
 using namespace fourveo;
@@ -210,6 +211,49 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(!readFile(dir.path().toStdString(), out, &error));
         QCOMPARE(error, dir.path().toStdString() + ": is a directory");
+    }
+    void aNumberNoFloatHoldsIsRefusedNotWrittenAsInf_data() {
+        QTest::addColumn<double>("value");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("4e38") << 4e38 << "OBJ: vertex 3 has y = 4e+38";
+        QTest::newRow("-1e300") << -1e300 << "OBJ: vertex 3 has y = -1e+300";
+        QTest::newRow("inf") << std::numeric_limits<double>::infinity()
+                             << "OBJ: vertex 3 has y = inf";
+        QTest::newRow("nan") << std::numeric_limits<double>::quiet_NaN()
+                             << "OBJ: vertex 3 has y = nan";
+    }
+    void aNumberNoFloatHoldsIsRefusedNotWrittenAsInf() {
+        // Issue 16: a coordinate beyond ±FLT_MAX became `v inf -1 -1`. The writer refuses it
+        // (nothing appended, the index bases unchanged) and names the vertex and its axis.
+        QFETCH(double, value);
+        QFETCH(QString, expected);
+        TriMesh3 mesh = quad();
+        mesh.positions[2].y() = double(std::numeric_limits<float>::max()); // the largest float
+        std::string error;
+        QVERIFY(formatObj(mesh, {}, "q", {}, &error).find("3.4028235e+38") != std::string::npos);
+        QVERIFY(error.empty());
+
+        mesh.positions[2].y() = value;
+        std::string out = "# kept\n";
+        ObjIndexBase base;
+        QVERIFY(!appendObjObject(out, mesh, "q", "m", base, {}, &error));
+        QCOMPARE(out, std::string("# kept\n"));
+        QCOMPARE(base.position, std::size_t(1));
+        QCOMPARE(QString::fromStdString(error).left(expected.size()), expected);
+        QVERIFY(formatObj(mesh, "header", "q", {}, &error).empty());
+    }
+    void aNonFiniteNormalIsRefusedOnlyWhenWritten() {
+        TriMesh3 mesh = quad();
+        mesh.normals[0].x() = std::numeric_limits<double>::quiet_NaN();
+        std::string error;
+        QVERIFY(formatObj(mesh, {}, "q", {}, &error).empty());
+        QVERIFY2(error.find("normal 1 has x = nan") != std::string::npos, error.c_str());
+        ObjWriteOptions noNormals;
+        noNormals.normals = false;
+        error.clear();
+        const std::string text = formatObj(mesh, {}, "q", noNormals, &error);
+        QVERIFY(error.empty());
+        QVERIFY(text.find("nan") == std::string::npos && text.find("v 1 1 0\n") != text.npos);
     }
 };
 

@@ -67,7 +67,10 @@ void JsonWriter::key(std::string_view name) {
 
 void JsonWriter::value(double number) {
     beforeValue();
-    // JSON has no NaN or infinity; the document never holds them (values are checked).
+    // JSON has no NaN or infinity; the document should never hold them (values are checked),
+    // and if one gets through, the caller refuses the text (refusedValue()).
+    if (!std::isfinite(number) && m_refused.subject.empty())
+        m_refused = {m_subject, std::isnan(number) ? "nan" : number > 0 ? "inf" : "-inf"};
     if (!std::isfinite(number) || number == 0.0)
         number = 0.0; // also turns −0 into 0, which is how a reader gives it back
     char buffer[32];

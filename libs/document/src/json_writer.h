@@ -27,6 +27,23 @@ public:
     /// Finishes with a newline and hands over the text.
     std::string take();
 
+    /// What the values written next belong to ("node 'Cube', channel tx"), for refused().
+    void setSubject(std::string subject) { m_subject = std::move(subject); }
+    /// A number the text cannot hold: what it belongs to and what it is ("inf").
+    struct Refusal {
+        std::string subject;
+        std::string what;
+    };
+    /// JSON has no NaN or infinity: value(double) writes 0 in their place and remembers the
+    /// first one here, so the caller refuses the whole text. Its subject is empty when every
+    /// number was finite.
+    const Refusal &refused() const { return m_refused; }
+    /// Records a refusal of the caller's own (a mesh that cannot be written), unless one is.
+    void refuse(std::string subject, std::string what) {
+        if (m_refused.subject.empty())
+            m_refused = {std::move(subject), std::move(what)};
+    }
+
 private:
     struct Level {
         bool object;
@@ -40,6 +57,8 @@ private:
     std::string m_out;
     std::vector<Level> m_levels;
     bool m_afterKey = false;
+    std::string m_subject;
+    Refusal m_refused;
 };
 
 } // namespace fourveo::doc::detail

@@ -9,7 +9,14 @@
 namespace fourveo::doc {
 
 bool saveScene(Scene &scene, const std::string &path, std::string *error) {
-    if (!writeFileAtomically(path, serializeScene(scene), error))
+    std::string refusal;
+    const std::string text = serializeScene(scene, &refusal);
+    if (!refusal.empty()) {
+        if (error)
+            *error = path + ": " + refusal;
+        return false;
+    }
+    if (!writeFileAtomically(path, text, error))
         return false;
     scene.setClean();
     return true;

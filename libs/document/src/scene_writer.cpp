@@ -5,9 +5,11 @@
 #include <fourveo/document/scene.h>
 
 #include "json_writer.h"
+#include "message.h"
 
 #include <fourveo/anim/curve.h>
 #include <fourveo/anim/rotor_track.h>
+#include <fourveo/mesh/float_range.h>
 #include <fourveo/mesh/fourdo.h>
 
 namespace fourveo::doc {
@@ -70,6 +72,15 @@ void writeStaticValue(JsonWriter &w, Channel channel, double value) {
     }
 }
 
+// What a refused number belongs to, as the save's message names it (json_writer.h).
+std::string nodeSubject(const Node &node) {
+    return message(QT_TRANSLATE_NOOP("fourveo::doc", "node '%1'"), {node.name()});
+}
+
+std::string nodeSubject(const Node &node, const char *what, const std::string &name = {}) {
+    return message(what, {node.name(), name});
+}
+
 void writeAttributes(JsonWriter &w, const Node &node) {
     // Only what differs from a new node: defaults are implied.
     bool any = false;
@@ -85,6 +96,8 @@ void writeAttributes(JsonWriter &w, const Node &node) {
             any = true;
         }
         w.key(channelInfo(c).name);
+        w.setSubject(nodeSubject(node, QT_TRANSLATE_NOOP("fourveo::doc", "node '%1', channel %2"),
+                                 std::string(channelInfo(c).name)));
         if (!curve) {
             writeStaticValue(w, c, value);
             continue;
@@ -126,6 +139,7 @@ void writeRotation(JsonWriter &w, const Node &node) {
     if (node.rotationMode() == RotationMode::Euler && !track)
         return;
     w.key("rotation");
+    w.setSubject(nodeSubject(node, QT_TRANSLATE_NOOP("fourveo::doc", "node '%1', rotation keys")));
     w.beginObject();
     w.key("mode");
     w.value(rotationModeName(node.rotationMode()));
@@ -201,6 +215,7 @@ void writeMesh3(JsonWriter &w, const TriMesh3 &mesh) {
 }
 
 void writeNode(JsonWriter &w, const Node &node) {
+    w.setSubject(nodeSubject(node));
     w.beginObject();
     w.key("id");
     w.value(std::uint64_t(node.id()));
@@ -219,6 +234,11 @@ void writeNode(JsonWriter &w, const Node &node) {
     if (node.type() == NodeType::Shape4) {
         if (node.shape().isImported()) {
             w.key("mesh4");
+            if (node.mesh4())
+                if (const auto bad = findNonFinite(node.mesh4()->mesh()))
+                    w.refuse(
+                        nodeSubject(node, QT_TRANSLATE_NOOP("fourveo::doc", "node '%1', mesh4")),
+                        describeOutOfRange(*bad));
             w.value(node.mesh4() ? format4do(node.mesh4()->mesh()) : format4do(TetMesh4{}));
         } else {
             w.key("shape");
@@ -229,12 +249,15 @@ void writeNode(JsonWriter &w, const Node &node) {
             w.beginObject();
             for (const auto &[id, value] : node.shape().parameters) {
                 w.key(id);
+                w.setSubject(nodeSubject(
+                    node, QT_TRANSLATE_NOOP("fourveo::doc", "node '%1', parameter %2"), id));
                 w.value(value);
             }
             w.endObject();
             w.endObject();
         }
     }
+    w.setSubject(nodeSubject(node, QT_TRANSLATE_NOOP("fourveo::doc", "node '%1', mesh3")));
     if (node.type() == NodeType::Object3)
         writeMesh3(w, node.mesh3() ? *node.mesh3() : TriMesh3{});
     w.endObject();
@@ -255,6 +278,7 @@ void writeVec3(JsonWriter &w, const Vec3 &v) {
 
 /// "views": how the studio showed the scene (scene_views.h); absent when the scene has none.
 void writeViews(JsonWriter &w, const SceneViews &views) {
+    w.setSubject(message(QT_TRANSLATE_NOOP("fourveo::doc", "the views")));
     w.key("views");
     w.beginObject();
     w.key("split");
@@ -296,8 +320,9 @@ void writeViews(JsonWriter &w, const SceneViews &views) {
 
 } // namespace
 
-std::string serializeScene(const Scene &scene) {
+std::string serializeScene(const Scene &scene, std::string *error) {
     JsonWriter w;
+    w.setSubject(message(QT_TRANSLATE_NOOP("fourveo::doc", "the time settings")));
     w.beginObject();
     w.key("format");
     w.value("fourveo-scene");
@@ -330,6 +355,15 @@ std::string serializeScene(const Scene &scene) {
     if (scene.views())
         writeViews(w, *scene.views());
     w.endObject();
+    if (!w.refused().subject.empty()) {
+        if (error)
+            *error = message(QT_TRANSLATE_NOOP("fourveo::doc",
+                                               "%1: %2, which is not a finite number; a scene "
+                                               "file holds finite numbers only, so nothing was "
+                                               "written"),
+                             {w.refused().subject, w.refused().what});
+        return {};
+    }
     return w.take();
 }
 

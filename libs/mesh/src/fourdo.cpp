@@ -1,6 +1,8 @@
 // 4DO v1 writer (the reader is fourdo_parser.cpp).
 #include <fourveo/mesh/file_io.h>
+#include <fourveo/mesh/float_range.h>
 #include <fourveo/mesh/fourdo.h>
+#include <fourveo/mesh/message_text.h>
 
 #include "number_format.h"
 
@@ -84,7 +86,14 @@ void writeName(Writer &w, const char *keyword, std::string_view name) {
 
 } // namespace
 
-std::string format4do(const TetMesh4 &mesh, std::string_view headerComment) {
+std::string format4do(const TetMesh4 &mesh, std::string_view headerComment, std::string *error) {
+    if (const auto bad = findNonFinite(mesh)) {
+        if (error)
+            *error = meshText(
+                QT_TRANSLATE_NOOP("fourveo::mesh", "4DO: %1, which is not a finite number"),
+                {describeOutOfRange(*bad)});
+        return {};
+    }
     std::string out;
     const std::size_t nv = mesh.positions.size();
     const std::size_t nt = mesh.tets.size();
@@ -245,7 +254,14 @@ std::string format4do(const TetMesh4 &mesh, std::string_view headerComment) {
 
 bool write4do(const std::string &path, const TetMesh4 &mesh, std::string *error,
               std::string_view headerComment) {
-    return writeFileAtomically(path, format4do(mesh, headerComment), error);
+    std::string refusal;
+    const std::string text = format4do(mesh, headerComment, &refusal);
+    if (!refusal.empty()) {
+        if (error)
+            *error = path + ": " + refusal;
+        return false;
+    }
+    return writeFileAtomically(path, text, error);
 }
 
 } // namespace fourveo

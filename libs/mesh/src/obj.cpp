@@ -2,6 +2,9 @@
 
 #include "number_format.h"
 
+#include <fourveo/mesh/float_range.h>
+#include <fourveo/mesh/message_text.h>
+
 #include <algorithm>
 
 namespace fourveo {
@@ -59,9 +62,23 @@ void appendObjComment(std::string &out, std::string_view comment) {
     }
 }
 
-void appendObjObject(std::string &out, const TriMesh3 &mesh, std::string_view name,
-                     std::string_view material, ObjIndexBase &base,
-                     const ObjWriteOptions &options) {
+bool appendObjObject(std::string &out, const TriMesh3 &mesh, std::string_view name,
+                     std::string_view material, ObjIndexBase &base, const ObjWriteOptions &options,
+                     std::string *error) {
+    const std::size_t np = mesh.positions.size();
+    const bool withTexcoords =
+        options.texcoords && !mesh.texcoords.empty() && mesh.texcoords.size() == np;
+    const bool withNormals = options.normals && !mesh.normals.empty() &&
+                             mesh.triangleNormals.size() == mesh.triangles.size();
+    const bool withSegments = options.segments && !mesh.segments.empty();
+    if (const auto bad = findFloatOutOfRange(mesh, withNormals, withTexcoords)) {
+        if (error)
+            *error = meshText(
+                QT_TRANSLATE_NOOP("fourveo::mesh", "OBJ: %1, which single precision cannot hold"),
+                {describeOutOfRange(*bad)});
+        return false;
+    }
+
     if (!name.empty()) {
         out += "o ";
         appendLineText(out, name);
@@ -72,13 +89,6 @@ void appendObjObject(std::string &out, const TriMesh3 &mesh, std::string_view na
         appendLineText(out, material);
         out += '\n';
     }
-
-    const std::size_t np = mesh.positions.size();
-    const bool withTexcoords =
-        options.texcoords && !mesh.texcoords.empty() && mesh.texcoords.size() == np;
-    const bool withNormals = options.normals && !mesh.normals.empty() &&
-                             mesh.triangleNormals.size() == mesh.triangles.size();
-    const bool withSegments = options.segments && !mesh.segments.empty();
 
     // One upper bound up front, then raw writes: no per-line reallocation or bounds checks. The
     // index width comes from the largest index actually present, so bad indices cannot overrun.
@@ -164,14 +174,17 @@ void appendObjObject(std::string &out, const TriMesh3 &mesh, std::string_view na
         base.texcoord += np;
     if (withNormals)
         base.normal += mesh.normals.size();
+    return true;
 }
 
 std::string formatObj(const TriMesh3 &mesh, std::string_view headerComment,
-                      std::string_view objectName, const ObjWriteOptions &options) {
+                      std::string_view objectName, const ObjWriteOptions &options,
+                      std::string *error) {
     std::string out;
     appendObjComment(out, headerComment);
     ObjIndexBase base;
-    appendObjObject(out, mesh, objectName, {}, base, options);
+    if (!appendObjObject(out, mesh, objectName, {}, base, options, error))
+        return {};
     return out;
 }
 

@@ -173,8 +173,9 @@ bool DocumentSession::autosaveNow(QString *error) {
     emit aboutToWrite();
     std::string message;
     // The scene first: a sidecar never names an autosave that is not complete.
-    if (!writeFileAtomically(autosavePath().toStdString(), doc::serializeScene(m_scene),
-                             &message) ||
+    const std::string text = doc::serializeScene(m_scene, &message);
+    if (!message.empty() || // a number that is not finite: the last autosave stays as it was
+        !writeFileAtomically(autosavePath().toStdString(), text, &message) ||
         !writeFileAtomically(sidecarPath().toStdString(),
                              std::string_view(sidecar.constData(), std::size_t(sidecar.size())),
                              &message)) {

@@ -40,7 +40,10 @@ bool FourdoExporter::write(const std::string &path, const sdk::MeshData &data,
                                    {path}));
     if (!reportProgress(progress, 0.0, path, error))
         return false;
-    const std::string text = format4do(*mesh, headerComment(options));
+    std::string refusal;
+    const std::string text = format4do(*mesh, headerComment(options), &refusal);
+    if (!refusal.empty()) // inf or NaN: nothing is written
+        return fail(error, path + ": " + refusal);
     return writeTextWithProgress(progress, path, text, error);
 }
 

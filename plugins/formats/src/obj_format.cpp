@@ -80,7 +80,10 @@ bool ObjExporter::write(const std::string &path, const sdk::MeshData &data,
     write.texcoords = option("texcoords");
     write.segments = option("segments");
     const std::string name = options.texts.count("object") ? options.text("object") : "fourveo";
-    const std::string text = formatObj(*mesh, headerComment(options), name, write);
+    std::string refusal;
+    const std::string text = formatObj(*mesh, headerComment(options), name, write, &refusal);
+    if (!refusal.empty()) // a number no float holds: nothing is written
+        return fail(error, path + ": " + refusal);
     return writeTextWithProgress(progress, path, text, error);
 }
 

@@ -13,8 +13,10 @@ class Scene;
 constexpr int kSceneFormatVersion = 1;
 
 /// The file text: keys in a fixed order, numbers in shortest round-trip form, so writing a
-/// scene that was just read gives the same bytes.
-std::string serializeScene(const Scene &scene);
+/// scene that was just read gives the same bytes. A number that is inf or NaN (JSON has none) is
+/// never written: the result is then empty, with `error` (when given) naming the node and the
+/// channel, e.g. "node 'Cube', channel tx: inf is not a finite number, …".
+std::string serializeScene(const Scene &scene, std::string *error = nullptr);
 
 /// Reads scene text into `scene`, which must be new (empty, with its ShapeSource set). On
 /// failure returns false with "<sourceName>:<line>: ..." for JSON syntax errors or
@@ -24,7 +26,8 @@ std::string serializeScene(const Scene &scene);
 bool parseScene(std::string_view text, const std::string &sourceName, Scene &scene,
                 std::string *error, std::vector<std::string> *warnings = nullptr);
 
-/// Writes the scene atomically (temporary file, then rename) and marks it clean.
+/// Writes the scene atomically (temporary file, then rename) and marks it clean; refuses like
+/// serializeScene ("<path>: node 'Cube', channel tx: inf …"), leaving the file as it was.
 bool saveScene(Scene &scene, const std::string &path, std::string *error);
 
 /// Reads `path` into a new scene and, only when that succeeds, replaces `scene`'s contents

@@ -29,8 +29,12 @@ bool read4do(const std::string &path, TetMesh4 &out, std::string *error);
 /// shortest round-trip form), one tformat (for example `tformat co v/vn`, every vertex attribute
 /// with its position's index), usemtl, t, c and p commands. Reading the result back gives the same
 /// mesh, bit for bit, as long as the materials list is in order of first use.
-std::string format4do(const TetMesh4 &mesh, std::string_view headerComment = {});
-/// Writes a 4DO file atomically (temporary file, then rename).
+/// A position, normal or texture coordinate that is inf or NaN is never written: the result is
+/// then empty (4DO text always has its header), with `error` (when given) naming the number.
+std::string format4do(const TetMesh4 &mesh, std::string_view headerComment = {},
+                      std::string *error = nullptr);
+/// Writes a 4DO file atomically (temporary file, then rename); refuses like format4do, writing
+/// nothing.
 bool write4do(const std::string &path, const TetMesh4 &mesh, std::string *error,
               std::string_view headerComment = {});
 

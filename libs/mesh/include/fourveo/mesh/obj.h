@@ -28,13 +28,19 @@ void appendObjComment(std::string &out, std::string_view comment);
 /// Coordinates are rounded to float, since OBJ consumers (Blender, Maya, Houdini, tinyobjloader)
 /// read floats, and written as the shortest text that reads back as that float
 /// (std::to_chars(float)). Control characters in names become spaces.
-void appendObjObject(std::string &out, const TriMesh3 &mesh, std::string_view name,
+/// A number that no float holds (beyond ±3.4e38, inf or NaN; see float_range.h) is never written:
+/// then `out` and `base` are left as they were and false is returned, with `error` (when given)
+/// saying which number it is. Callers check their geometry before (findFloatOutOfRange) to name
+/// the object and frame; this is the last line of defence.
+bool appendObjObject(std::string &out, const TriMesh3 &mesh, std::string_view name,
                      std::string_view material, ObjIndexBase &base,
-                     const ObjWriteOptions &options = {});
+                     const ObjWriteOptions &options = {}, std::string *error = nullptr);
 
 /// A whole single-object file: the header comment (see appendObjComment), then the object with
-/// 1-based indices and no material.
+/// 1-based indices and no material. When a number does not fit a float: empty, with `error`
+/// (when given) saying which (see appendObjObject).
 std::string formatObj(const TriMesh3 &mesh, std::string_view headerComment = {},
-                      std::string_view objectName = "fourveo", const ObjWriteOptions &options = {});
+                      std::string_view objectName = "fourveo", const ObjWriteOptions &options = {},
+                      std::string *error = nullptr);
 
 } // namespace fourveo

@@ -413,6 +413,51 @@
         <source>The selection has no key at this frame.</source>
         <translation>Die Auswahl hat an diesem Bild keinen Schlüssel.</translation>
     </message>
+    <message>
+        <location filename="../libs/document/src/scene_writer.cpp" line="+77"/>
+        <source>node &apos;%1&apos;</source>
+        <translation>Knoten &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>node &apos;%1&apos;, channel %2</source>
+        <translation>Knoten &apos;%1&apos;, Kanal %2</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>node &apos;%1&apos;, rotation keys</source>
+        <translation>Knoten &apos;%1&apos;, Rotationsschlüssel</translation>
+    </message>
+    <message>
+        <location line="+98"/>
+        <source>node &apos;%1&apos;, mesh4</source>
+        <translation>Knoten &apos;%1&apos;, mesh4</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>node &apos;%1&apos;, parameter %2</source>
+        <translation>Knoten &apos;%1&apos;, Parameter %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>node &apos;%1&apos;, mesh3</source>
+        <translation>Knoten &apos;%1&apos;, mesh3</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>the views</source>
+        <translation>die Ansichten</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>the time settings</source>
+        <translation>die Zeiteinstellungen</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>%1: %2, which is not a finite number; a scene file holds finite numbers only, so nothing was written</source>
+        <translation>%1: %2, und das ist keine endliche Zahl; eine Szenendatei enthält nur endliche Zahlen, darum wurde nichts geschrieben</translation>
+    </message>
 </context>
 <context>
     <name>fourveo::doc::Commands</name>
@@ -1461,7 +1506,7 @@
 <context>
     <name>fourveo::ui::ExportDialog</name>
     <message>
-        <location filename="../libs/ui/src/export_dialog.cpp" line="+91"/>
+        <location filename="../libs/ui/src/export_dialog.cpp" line="+99"/>
         <source>Browse...</source>
         <translation>Durchsuchen...</translation>
     </message>
@@ -1605,17 +1650,17 @@
     </message>
     <message>
         <location line="+8"/>
-        <location line="+46"/>
+        <location line="+49"/>
         <source>The end frame comes before the start frame.</source>
         <translation>Das Endbild liegt vor dem Startbild.</translation>
     </message>
     <message>
-        <location line="-40"/>
+        <location line="-43"/>
         <source>Several frames need #### in the file name for the frame number.</source>
         <translation>Bei mehreren Bildern muss der Dateiname #### für die Bildnummer enthalten.</translation>
     </message>
     <message numerus="yes">
-        <location line="+25"/>
+        <location line="+28"/>
         <source>Exporting %n frame(s)...</source>
         <translation>
             <numerusform>%n Bild wird exportiert...</numerusform>
@@ -2387,7 +2432,7 @@
 <context>
     <name>fourveo::ui::TimeSlider</name>
     <message>
-        <location filename="../libs/ui/src/timeline_time_slider.cpp" line="+40"/>
+        <location filename="../libs/ui/src/timeline_time_slider.cpp" line="+48"/>
         <source>Time slider: click or drag to change the current frame</source>
         <translation>Zeitregler: Klicken oder ziehen, um das aktuelle Bild zu ändern</translation>
     </message>
@@ -2938,6 +2983,24 @@
         <location line="+6"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::viz</name>
+    <message>
+        <location filename="../libs/viz/src/frame_range.cpp" line="+52"/>
+        <source>frame %1: %2</source>
+        <translation>Bild %1: %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>object &apos;%1&apos;: %2 in view space, which single precision cannot hold (OBJ and USD files store floats, at most ±3.4e+38); bring its transform, its parents&apos; or the camera&apos;s back in range</source>
+        <translation>Objekt &apos;%1&apos;: %2 im Ansichtsraum, was einfache Genauigkeit nicht fassen kann (OBJ- und USD-Dateien speichern Gleitkommazahlen, höchstens ±3.4e+38); bringen Sie seine Transformation, die seiner Eltern oder die der Kamera wieder in diesen Bereich</translation>
+    </message>
+    <message>
+        <location line="+75"/>
+        <source>object &apos;%1&apos;: its transform to view space is not finite (its scales or translations, with its parents&apos; and the camera&apos;s, overflow double precision); bring them back in range</source>
+        <translation>Objekt &apos;%1&apos;: Seine Transformation in den Ansichtsraum ist nicht endlich (seine Skalierungen oder Verschiebungen übersteigen zusammen mit denen seiner Eltern und der Kamera die doppelte Genauigkeit); bringen Sie sie wieder in den Bereich</translation>
     </message>
 </context>
 </TS>

@@ -24,6 +24,7 @@ file(GLOB_RECURSE FOURVEO_TRANSLATED_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/libs/viewport/src/*.cpp
     ${PROJECT_SOURCE_DIR}/libs/document/src/*.cpp
     ${PROJECT_SOURCE_DIR}/libs/session/src/*.cpp
+    ${PROJECT_SOURCE_DIR}/libs/viz/src/*.cpp
     ${PROJECT_SOURCE_DIR}/libs/modelling/src/operators.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*.h)
 qt_add_translations(fourveo_studio_window

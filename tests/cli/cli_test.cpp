@@ -211,6 +211,54 @@ private slots:
         QVERIFY(!QFile::exists(path("x.4do")));
     }
 
+    void aTransformBeyondSinglePrecisionIsRefusedAndWritesNothing_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("slice --translate 4e38")
+            << QStringList{"slice", "--translate", "4e38,0,0,0"} << "has x = 4e+38";
+        QTest::newRow("slice --scale 1e300")
+            << QStringList{"slice", "--scale", "1e300"} << "e+300";
+        QTest::newRow("project --parallel --scale 1e39")
+            << QStringList{"project", "--parallel", "--scale", "1e39"} << "e+39";
+        QTest::newRow("project --perspective --translate 0,0,5e38,0")
+            << QStringList{"project", "--perspective", "3", "--translate", "0,0,5e38,0"}
+            << "has z = ";
+    }
+    void aTransformBeyondSinglePrecisionIsRefusedAndWritesNothing() {
+        // Issue 16: these wrote `v inf -1 -1` and exited 0. OBJ holds floats: the vertex that
+        // leaves their range is named with its value, the exit code is 1 and no file is made.
+        QFETCH(QStringList, args);
+        QFETCH(QString, expected);
+        const QString out = path("overflow.obj");
+        QFile::remove(out);
+        const QString command = args.takeFirst();
+        const Run r = cli(QStringList{command, tesseract()} + args + QStringList{"-o", out});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.startsWith("fourveo-cli: " + command + ": 'tesseract.4do': vertex "),
+                 qPrintable(r.err));
+        QVERIFY2(r.err.contains(expected), qPrintable(r.err));
+        QVERIFY2(r.err.contains("single precision cannot hold"), qPrintable(r.err));
+        QVERIFY(!QFile::exists(out));
+        QVERIFY(!QFile::exists(out + ".tmp"));
+    }
+    void aLargeTransformWithinSinglePrecisionIsWritten() {
+        const Run r =
+            cli({"slice", tesseract(), "--translate", "3e38,0,0,0", "-o", path("far.obj")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const ObjGroup obj = readObj(path("far.obj"));
+        // x = 3e38 ± 1 rounds to 3e38: the cube is flat in x, but every number is a float.
+        QVERIFY(!obj.v.empty());
+        for (const auto &v : obj.v)
+            QVERIFY(std::isfinite(v[0]) && std::abs(v[0] - 3e38) < 1e32);
+    }
+    void threadsBeyondAnIntAreAUsageError() {
+        // Range-checked before the conversion to int (which is undefined out of range).
+        const Run r = cli({"slice", tesseract(), "--threads", "1e20", "-o", path("t.obj")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("--threads takes a whole number from 0 to 4096"),
+                 qPrintable(r.err));
+    }
+
     void writeFailureIsARuntimeFailure() {
         const Run r = cli({"slice", tesseract(), "-o", "/nonexistent-folder/out.obj"});
         QCOMPARE(r.exitCode, 1);

@@ -173,6 +173,63 @@ private slots:
         QCOMPARE(reports, 0);
         QCOMPARE(result.written, std::size_t(0));
     }
+
+    void aFrameBeyondSinglePrecisionRefusesTheWholeExport_data() {
+        QTest::addColumn<QByteArray>("nodes");
+        QTest::addColumn<QByteArray>("expected");
+        // A 4D shape moved beyond ±3.4e38 by a keyed tx at frame 3 only: frames 1 and 2 would
+        // fit, yet none is written.
+        QTest::newRow("4D shape at frame 3")
+            << QByteArray(
+                   hypercube(1, "Tesseract",
+                             R"("tx": {"value": 0, "curve": {"weighted": false, "preInfinity":
+                         "constant", "postInfinity": "constant", "keys": [
+                         {"time": 1, "value": 0, "in": {"type": "stepped", "x": 1, "y": 0},
+                          "out": {"type": "stepped", "x": 1, "y": 0}},
+                         {"time": 3, "value": -4e38, "in": {"type": "stepped", "x": 1, "y": 0},
+                          "out": {"type": "stepped", "x": 1, "y": 0}}]}})")
+                       .c_str())
+            << QByteArray("frame 3: object 'Tesseract': vertex ");
+        // A 3D object scaled beyond the range, in every mode.
+        QTest::newRow("3D object") << QByteArray(unitCube(2, "box", R"("sy": 1e39)").c_str())
+                                   << QByteArray("frame 1: object 'box': vertex ");
+        // Projected in parallel: the projection is checked like the slice.
+        QTest::newRow("projection")
+            << QByteArray(
+                   hypercube(1, "Tesseract", R"("sz": 1e39, "displayMode": "projection")").c_str())
+            << QByteArray("frame 1: object 'Tesseract': vertex ");
+    }
+    void aFrameBeyondSinglePrecisionRefusesTheWholeExport() {
+        QFETCH(QByteArray, nodes);
+        QFETCH(QByteArray, expected);
+        const auto scene = sceneFromNodes(nodes.toStdString());
+        static int n = 0;
+        const fs::path dir = folder(("range" + std::to_string(++n)).c_str());
+        auto s = settingsFor(dir, 1, 5, 2);
+        s.geometry.projection = ProjectionKind::Parallel;
+        int reports = 0;
+        SequenceExportCallbacks callbacks;
+        callbacks.frameDone = [&](const FrameReport &) { ++reports; };
+        const SequenceExportResult result = exportSequence(*scene, s, callbacks);
+        QVERIFY2(result.setupError.rfind(expected.toStdString(), 0) == 0,
+                 result.setupError.c_str());
+        QVERIFY2(result.setupError.find("single precision cannot hold") != std::string::npos,
+                 result.setupError.c_str());
+        QCOMPARE(reports, 0);
+        QCOMPARE(result.written, std::size_t(0));
+        QVERIFY(!fs::exists(dir)); // not even the folder or the .mtl
+    }
+    void aBoxBeyondTheRangeWithVerticesInsideIsStillWritten() {
+        // The box bound is a quick test only: a hypercube at x = 3.3999e38 has a bound above
+        // its margin, but every vertex is a float, so the exact check lets it through.
+        const auto scene = sceneFromNodes(hypercube(1, "Tesseract", R"("tx": 3.3999e38)"));
+        const auto s = settingsFor(folder("nearlimit"), 1, 2, 1);
+        const SequenceExportResult result = exportSequence(*scene, s);
+        QVERIFY2(result.complete(2), result.setupError.c_str());
+        const std::string text = folderContents(folder("nearlimit")).at("shot.0001.obj");
+        QVERIFY(text.find("v 3.3999e+38 ") != std::string::npos);
+        QVERIFY(text.find("inf") == std::string::npos);
+    }
 };
 
 QTEST_GUILESS_MAIN(VizSequenceExportTest)

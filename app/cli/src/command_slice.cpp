@@ -6,11 +6,13 @@
 
 #include <fourveo/build_info.h>
 #include <fourveo/math/view.h>
+#include <fourveo/mesh/float_range.h>
 #include <fourveo/mesh/prepared_mesh.h>
 #include <fourveo/mesh/projection.h>
 #include <fourveo/mesh/slice.h>
 #include <fourveo/sdk/plugin_registry.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -70,24 +72,43 @@ int readCommon(Context &context, const Arguments &args, const std::string &comma
         return fail(ExitUsage, command + ": " + error);
     if (const auto threads = args.value("threads")) {
         double n = 0;
-        if (!parseNumber(*threads, n) || n < 0 || n != static_cast<int>(n))
-            return fail(ExitUsage, command + ": --threads takes a whole number >= 0");
+        // Range first: converting a double beyond int's range is undefined.
+        if (!parseNumber(*threads, n) || n < 0 || n > 4096 || n != std::floor(n))
+            return fail(ExitUsage, command + ": --threads takes a whole number from 0 to 4096");
         in.slice.threads = static_cast<int>(n);
     }
     in.slice.normals = !args.has("no-normals");
     return loadTetMesh(context.registry(), args.positionals[0], in.mesh);
 }
 
-int write(Context &context, const CommonInputs &in, const TriMesh3 &result,
-          const std::string &comment)
+/// A transform that overflows the floats OBJ holds is refused here, where the geometry is made,
+/// with the vertex and its value named, and nothing is written.
+int checkRange(const std::string &command, const std::string &source, const Mat5 &transform,
+               const TriMesh3 &result)
 {
-    if (const int code = saveMesh(context.registry(), in.output, result, comment); code != ExitOk)
-        return code;
-    std::cout << "wrote " << in.output << ": " << result.positions.size() << " vertices, "
-              << result.triangles.size() << " triangles";
+    const std::string object = std::filesystem::path(source).filename().string();
+    if (!transform.allFinite())
+        return fail(ExitFailure, command + ": '" + object +
+                                     "': the transform overflows double precision; nothing written");
+    if (const auto bad = findFloatOutOfRange(result))
+        return fail(ExitFailure, command + ": '" + object + "': " + describeOutOfRange(*bad) +
+                                     " under the transform, which single precision cannot hold "
+                                     "(OBJ stores floats, at most ±3.4e+38); nothing written");
+    return ExitOk;
+}
+
+int write(Context &context, const CommonInputs &in, TriMesh3 &&result, const std::string &comment)
+{
+    std::string summary = std::to_string(result.positions.size()) + " vertices, " +
+                          std::to_string(result.triangles.size()) + " triangles";
     if (!result.segments.empty())
-        std::cout << ", " << result.segments.size() << " segments";
-    std::cout << "\n";
+        summary += ", " + std::to_string(result.segments.size()) + " segments";
+    // Moved into the exporter's MeshData: a projection of a big mesh is hundreds of megabytes.
+    if (const int code = saveMesh(context.registry(), in.output, sdk::MeshData(std::move(result)),
+                                  comment);
+        code != ExitOk)
+        return code;
+    std::cout << "wrote " << in.output << ": " << summary << "\n";
     return ExitOk;
 }
 
@@ -97,10 +118,13 @@ int runSlice(Context &context, const Arguments &args)
     if (const int code = readCommon(context, args, "slice", in); code != ExitOk)
         return code;
     const PreparedMesh prepared(std::move(in.mesh));
-    const TriMesh3 result = slice(prepared, composeTransform(in.transform), in.slice);
+    const Mat5 transform = composeTransform(in.transform);
+    TriMesh3 result = slice(prepared, transform, in.slice);
+    if (const int code = checkRange("slice", args.positionals[0], transform, result); code != ExitOk)
+        return code;
     const std::string comment = headerComment("slice", args.positionals[0], in.transform,
                                               "slice: hyperplane w = " + formatNumber(in.slice.w));
-    return write(context, in, result, comment);
+    return write(context, in, std::move(result), comment);
 }
 
 int runProject(Context &context, const Arguments &args)
@@ -126,8 +150,12 @@ int runProject(Context &context, const Arguments &args)
     if (options.withSlice)
         view += ", with the cross-section at w = " + formatNumber(in.slice.w);
     const PreparedMesh prepared(std::move(in.mesh));
-    const TriMesh3 result = project(prepared, composeTransform(in.transform), options);
-    return write(context, in, result,
+    const Mat5 transform = composeTransform(in.transform);
+    TriMesh3 result = project(prepared, transform, options);
+    if (const int code = checkRange("project", args.positionals[0], transform, result);
+        code != ExitOk)
+        return code;
+    return write(context, in, std::move(result),
                  headerComment("project", args.positionals[0], in.transform, view));
 }
 

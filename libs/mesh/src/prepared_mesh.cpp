@@ -1,3 +1,4 @@
+#include <fourveo/mesh/prepared_bounds.h>
 #include <fourveo/mesh/prepared_mesh.h>
 
 #include "parallel.h"
@@ -500,6 +501,14 @@ std::size_t PreparedMesh::edgeCount() const {
 }
 std::size_t PreparedMesh::droppedTetCount() const {
     return m_data->droppedTets;
+}
+
+void preparedBounds(const PreparedMesh &mesh, Vec4 &lo, Vec4 &hi) {
+    const Box4 &box = mesh.data().bounds;
+    for (int a = 0; a < 4; ++a) {
+        lo[a] = box.lo[std::size_t(a)];
+        hi[a] = box.hi[std::size_t(a)];
+    }
 }
 
 } // namespace fourveo

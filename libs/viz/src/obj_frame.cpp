@@ -282,9 +282,10 @@ std::string objFrameHeader(const doc::Scene &scene, const doc::EvaluatedScene &f
     return out;
 }
 
-void appendObjFrame(std::string &out, const doc::Scene &scene, const doc::EvaluatedScene &frame,
+bool appendObjFrame(std::string &out, const doc::Scene &scene, const doc::EvaluatedScene &frame,
                     const FrameGeometry &geometry, const ObjNames &names,
-                    const MaterialLibrary &materials, const ObjFrameSettings &settings) {
+                    const MaterialLibrary &materials, const ObjFrameSettings &settings,
+                    std::string *error) {
     appendObjComment(out, objFrameHeader(scene, frame, geometry, names, settings));
     if (!settings.materialLibrary.empty()) {
         out += "mtllib ";
@@ -298,10 +299,16 @@ void appendObjFrame(std::string &out, const doc::Scene &scene, const doc::Evalua
             continue; // an object away from the hyperplane leaves no group behind
         const std::string *material =
             settings.materialLibrary.empty() ? nullptr : materials.material(g.id, g.color);
-        appendObjObject(out, withSection(g, merged), names.name(g.id),
-                        material ? std::string_view(*material) : std::string_view(), base,
-                        settings.write);
+        std::string refusal;
+        if (!appendObjObject(out, withSection(g, merged), names.name(g.id),
+                             material ? std::string_view(*material) : std::string_view(), base,
+                             settings.write, &refusal)) {
+            if (error)
+                *error = "object '" + names.name(g.id) + "': " + refusal;
+            return false;
+        }
     }
+    return true;
 }
 
 std::string describeView(const FrameGeometryOptions &options, double eyeDistance) {

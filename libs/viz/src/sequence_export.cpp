@@ -1,5 +1,6 @@
 #include <fourveo/viz/sequence_export.h>
 
+#include <fourveo/viz/frame_range.h>
 #include <fourveo/viz/obj_frame.h>
 
 #include <fourveo/document/evaluate.h>
@@ -96,15 +97,29 @@ private:
     void stage(int frame, WorkerBuffers &b, Slot &slot) {
         std::error_code ec;
         if (m_settings.skipExisting && fs::is_regular_file(m_settings.pattern.path(frame), ec)) {
+            // A run killed while re-exporting over a sequence can leave this frame's FILE.tmp
+            // beside its old file; the frame is not written again, so its leftover goes now.
+            fs::remove(tmpPath(frame), ec);
             slot.state = State::Skipped;
             return;
         }
         doc::evaluate(m_scene, frame, b.evaluated);
         computeFrameGeometry(b.evaluated, m_settings.geometry, b.geometry);
+        // Every frame was checked before the export began (checkFrameRange); this exact check
+        // and the writer's own are what remains for what the bounds cannot foresee.
+        slot.error =
+            checkFrameGeometryRange(m_scene, std::nullopt, b.geometry); // (reported with its frame)
+        if (!slot.error.empty()) {
+            slot.state = State::Failed;
+            return;
+        }
         b.frameSettings.view = describeView(m_settings.geometry, b.evaluated.perspectiveDistance);
         b.text.clear();
-        appendObjFrame(b.text, m_scene, b.evaluated, b.geometry, m_names, m_materials,
-                       b.frameSettings);
+        if (!appendObjFrame(b.text, m_scene, b.evaluated, b.geometry, m_names, m_materials,
+                            b.frameSettings, &slot.error)) {
+            slot.state = State::Failed;
+            return;
+        }
         slot.state =
             writeUnflushedFile(tmpPath(frame), b.text, &slot.error) ? State::Staged : State::Failed;
     }
@@ -227,8 +242,12 @@ SequenceExportResult exportSequence(const doc::Scene &scene, const SequenceExpor
     {
         // The lists overlap (usually the frames are the scene's range): each frame is evaluated
         // once; add() keeps the first-seen order either way.
+        // Every frame to write is checked here too, against the range of floats, so that a
+        // transform that overflows refuses the export before any file is written.
         std::unordered_set<int> seen;
+        const std::unordered_set<int> written(settings.frames.begin(), settings.frames.end());
         doc::EvaluatedScene evaluated;
+        FrameGeometry scratch;
         for (const auto *list : {&settings.materialFrames, &settings.frames})
             for (const int frame : *list) {
                 if (!seen.insert(frame).second)
@@ -238,6 +257,12 @@ SequenceExportResult exportSequence(const doc::Scene &scene, const SequenceExpor
                     return result;
                 }
                 doc::evaluate(scene, frame, evaluated);
+                if (written.count(frame)) {
+                    result.setupError =
+                        checkFrameRange(scene, frame, evaluated, settings.geometry, scratch);
+                    if (!result.setupError.empty())
+                        return result;
+                }
                 materials.add(evaluated, names);
             }
     }

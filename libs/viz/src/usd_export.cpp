@@ -2,8 +2,11 @@
 
 #include <fourveo/document/scene.h>
 #include <fourveo/mesh/file_io.h>
+#include <fourveo/mesh/float_range.h>
+#include <fourveo/viz/frame_range.h>
 
 #include <algorithm>
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <unordered_map>
@@ -16,6 +19,8 @@ namespace {
 // USD stores points as 32-bit floats (point3f): the shortest text that reads back as the same
 // float, so files stay small and round-trip exactly.
 void appendFloat(std::string &out, double value) {
+    // formatUsda checks every frame's geometry first (checkFrameGeometryRange): no inf is written.
+    assert(fitsFloat(value));
     auto f = static_cast<float>(value);
     if (f == 0.0f)
         f = 0.0f; // -0 is written 0
@@ -195,7 +200,7 @@ std::string usdIdentifier(const std::string &name) {
 }
 
 std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &settings,
-                       const UsdExportCallbacks *callbacks) {
+                       const UsdExportCallbacks *callbacks, std::string *error) {
     std::vector<int> frames = settings.frames;
     std::sort(frames.begin(), frames.end());
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
@@ -209,7 +214,20 @@ std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &setting
         if (callbacks && callbacks->stopRequested && callbacks->stopRequested())
             return {};
         doc::evaluate(scene, frames[i], evaluated);
-        computeFrameGeometry(evaluated, settings.geometry, geometry);
+        // The whole layer is built before anything is written: a frame whose transforms
+        // overflow, or whose geometry leaves the floats of point3f, refuses the export, and no
+        // file is made.
+        std::string refusal =
+            checkFrameRange(scene, frames[i], evaluated, settings.geometry, geometry);
+        if (refusal.empty()) {
+            computeFrameGeometry(evaluated, settings.geometry, geometry);
+            refusal = checkFrameGeometryRange(scene, frames[i], geometry);
+        }
+        if (!refusal.empty()) {
+            if (error)
+                *error = std::move(refusal);
+            return {};
+        }
         for (const ObjectGeometry &g : geometry.objects) {
             MeshTrack &track = tracks[g.id];
             track.fillTo(frames, i);
@@ -293,10 +311,12 @@ bool writeUsda(const doc::Scene &scene, const UsdExportSettings &settings, const
             *error = path + ": no frames to export";
         return false;
     }
-    const std::string text = formatUsda(scene, settings, callbacks);
-    if (text.empty()) { // frames were given, so only a stop leaves nothing
+    std::string refusal;
+    const std::string text = formatUsda(scene, settings, callbacks, &refusal);
+    if (text.empty()) { // frames were given, so only a stop or a refusal leaves nothing
         if (error)
-            *error = path + ": export cancelled, nothing written";
+            *error = refusal.empty() ? path + ": export cancelled, nothing written"
+                                     : path + ": " + refusal;
         return false;
     }
     return writeFileAtomically(path, text, error);

@@ -76,9 +76,11 @@ std::string objFrameHeader(const doc::Scene &scene, const doc::EvaluatedScene &f
                            const ObjFrameSettings &settings);
 
 /// Appends a whole frame file to `out`. Depends only on its arguments, so any thread computing
-/// the same frame writes the same bytes.
-void appendObjFrame(std::string &out, const doc::Scene &scene, const doc::EvaluatedScene &frame,
+/// the same frame writes the same bytes. A number no float holds is never written: false, with
+/// `error` (when given) naming the object and the number, and `out` is then incomplete.
+bool appendObjFrame(std::string &out, const doc::Scene &scene, const doc::EvaluatedScene &frame,
                     const FrameGeometry &geometry, const ObjNames &names,
-                    const MaterialLibrary &materials, const ObjFrameSettings &settings);
+                    const MaterialLibrary &materials, const ObjFrameSettings &settings,
+                    std::string *error = nullptr);
 
 } // namespace fourveo::viz

@@ -60,8 +60,10 @@ struct SequenceExportResult {
     std::size_t written = 0;
     std::size_t skipped = 0;
     std::size_t failed = 0;
-    bool stopped = false;     ///< stopRequested() ended the export early
-    std::string setupError;   ///< the folder could not be made: nothing was written
+    bool stopped = false; ///< stopRequested() ended the export early
+    /// Nothing was written: the folder could not be made, or a frame's geometry holds a number
+    /// no float holds (the message names the frame, the object and the value; frame_range.h).
+    std::string setupError;
     std::string libraryError; ///< the .mtl could not be written (the frames still were)
 
     bool complete(std::size_t frames) const {

@@ -40,13 +40,15 @@ struct UsdExportCallbacks {
 std::string usdIdentifier(const std::string &name);
 
 /// The whole .usda text. Empty `frames`, or a stop requested through `callbacks`, gives an
-/// empty string.
+/// empty string; so does a frame whose geometry holds a number no float holds (a transform that
+/// overflows), with `error` (when given) naming the frame, the object and the value.
 std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &settings,
-                       const UsdExportCallbacks *callbacks = nullptr);
+                       const UsdExportCallbacks *callbacks = nullptr, std::string *error = nullptr);
 
 /// Writes formatUsda() to `path` atomically (path.tmp, then renamed). False with a message in
 /// `error` when there are no frames, the export was stopped through `callbacks` (no file then,
-/// not even the .tmp) or the file cannot be written.
+/// not even the .tmp), a frame holds a number no float holds (no file either) or the file
+/// cannot be written.
 bool writeUsda(const doc::Scene &scene, const UsdExportSettings &settings, const std::string &path,
                std::string *error, const UsdExportCallbacks *callbacks = nullptr);
 

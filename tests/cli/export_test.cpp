@@ -269,6 +269,67 @@ private slots:
         QVERIFY(r.out.contains("Done: 4 of 5 frames written, 1 failed"));
     }
 
+    void aTransformBeyondSinglePrecisionRefusesTheExport_data() {
+        QTest::addColumn<QByteArray>("nodes");
+        QTest::addColumn<QString>("expected");
+        const QByteArray stepped = R"("in": {"type": "stepped", "x": 1, "y": 0}, )"
+                                   R"("out": {"type": "stepped", "x": 1, "y": 0})";
+        QTest::newRow("tx 4e38") << hypercubeNode(1, "Tesseract", R"("tx": 4e38)")
+                                 << "frame 1: object 'Tesseract': vertex ";
+        // Fine until frame 12, where the key jumps: the frame is named, and no earlier frame
+        // is written either.
+        QTest::newRow("tx keyed to 4e38 at frame 12")
+            << hypercubeNode(1, "Tesseract",
+                             R"("tx": {"value": 0, "curve": {"weighted": false, )"
+                             R"("preInfinity": "constant", "postInfinity": "constant", "keys": [)"
+                             R"({"time": 1, "value": 0, )" +
+                                 stepped +
+                                 R"(}, )"
+                                 R"({"time": 12, "value": 4e38, )" +
+                                 stepped + R"(}]}})")
+            << "frame 12: object 'Tesseract': vertex ";
+        // Each scale fits, their product down the hierarchy does not.
+        QTest::newRow("parent sx 1e20 times sx 1e20")
+            << R"({"id": 1, "name": "rig", "type": "group", "parent": null,
+                  "attributes": {"sx": 1e20}}, )" +
+                   hypercubeNode(2, "Tesseract", R"("sx": 1e20)")
+                       .replace("\"parent\": null", "\"parent\": 1")
+            << "frame 1: object 'Tesseract': vertex ";
+        // The product overflows double precision itself.
+        QTest::newRow("parent sx 1e200 times sx 1e200")
+            << R"({"id": 1, "name": "rig", "type": "group", "parent": null,
+                  "attributes": {"sx": 1e200}}, )" +
+                   hypercubeNode(2, "Tesseract", R"("sx": 1e200)")
+                       .replace("\"parent\": null", "\"parent\": 1")
+            << "frame 1: object 'Tesseract': its transform to view space is not finite";
+    }
+    void aTransformBeyondSinglePrecisionRefusesTheExport() {
+        // Issue 16: a scene whose tx is 4e38 exported `v inf -1 -1` and exited 0. Every frame
+        // is checked before the first file is written: the export is refused with the frame,
+        // the object and the value, exits 1 and writes nothing, the .mtl included; the same
+        // for a .usda.
+        QFETCH(QByteArray, nodes);
+        QFETCH(QString, expected);
+        static int n = 0;
+        const QString dir = path(QStringLiteral("overflow%1").arg(++n));
+        const QString file = scene(QStringLiteral("overflow%1.fourveo").arg(n), nodes);
+        const Run r = cli({"export", file, "-o", dir + "/o.####.obj", "--frames", "1-20"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.startsWith("ERROR: " + expected), qPrintable(r.err));
+        QVERIFY2(r.err.contains("single precision cannot hold") ||
+                     r.err.contains("overflow double precision"),
+                 qPrintable(r.err));
+        QVERIFY(!r.out.contains("Saved:"));
+        QCOMPARE(filesIn(dir), QStringList());
+
+        const QString usda = dir + "/o.usda";
+        const Run u = cli({"export", file, "-o", usda, "--frames", "1-20"});
+        QCOMPARE(u.exitCode, 1);
+        QVERIFY2(u.err.startsWith("ERROR: " + usda + ": " + expected), qPrintable(u.err));
+        QVERIFY(!QFile::exists(usda));
+        QVERIFY(!QFile::exists(usda + ".tmp"));
+    }
+
     void usageErrorsExitTwo_data() {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("message");
@@ -440,6 +501,49 @@ private slots:
                  QString("4 0\n"));
         QCOMPARE(cli({"eval", path("nowhere.fourveo"), "--node", "a", "--channel", "tw"}).exitCode,
                  3);
+    }
+
+    void infoCountsTheFramesOfAnyRange_data() {
+        QTest::addColumn<QByteArray>("time");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("1 to 10") << QByteArray(R"("start": 1, "end": 10)") << "(10 frames)";
+        QTest::newRow("1.5 to 2.5") << QByteArray(R"("start": 1.5, "end": 2.5)") << "(1 frame)";
+        QTest::newRow("0.2 to 0.8") << QByteArray(R"("start": 0.2, "end": 0.8)") << "(0 frames)";
+        // Issue 16: an end of 1e20 showed "(0 frames)", through a conversion out of range.
+        QTest::newRow("0 to 1e20")
+            << QByteArray(R"("start": 0, "end": 1e20)") << "(about 1e+20 frames)";
+        QTest::newRow("-1e300 to 1e300")
+            << QByteArray(R"("start": -1e300, "end": 1e300)") << "(about 2e+300 frames)";
+        QTest::newRow("0 to 2^53 - 1")
+            << QByteArray(R"("start": 0, "end": 9007199254740991)") << "(9007199254740992 frames)";
+    }
+    void infoCountsTheFramesOfAnyRange() {
+        QFETCH(QByteArray, time);
+        QFETCH(QString, expected);
+        const QString file = path("range.fourveo");
+        writeText(file, R"({"format": "fourveo-scene", "version": 1, "time": {)" + time +
+                            R"(, "fps": 24}, "nodes": []})");
+        const Run r = cli({"info", file});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains(expected + " at 24 fps"), qPrintable(r.out));
+    }
+    void exportOfARangeBeyondTheFrameNumbersIsRefused() {
+        // The range is clamped to ±1e9 before it becomes int (undefined beyond); a range that
+        // lies wholly beyond is refused rather than clamped onto a frame it does not hold.
+        const QString file = path("far.fourveo");
+        writeText(file, R"({"format": "fourveo-scene", "version": 1, "time": {"start": 1e20,
+                            "end": 1e20, "fps": 24}, "nodes": []})");
+        const Run r = cli({"export", file, "-o", path("far/f.####.obj")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("the scene's range, 1e+20 to 1e+20, lies beyond"),
+                 qPrintable(r.err));
+        const QString wide = path("wide.fourveo");
+        writeText(wide, R"({"format": "fourveo-scene", "version": 1, "time": {"start": 0,
+                            "end": 1e20, "fps": 24}, "nodes": []})");
+        const Run w = cli({"export", wide, "-o", path("wide/f.####.obj")});
+        QCOMPARE(w.exitCode, 2);
+        QVERIFY2(w.err.contains("more than"), qPrintable(w.err));
+        QVERIFY(!QDir(path("wide")).exists());
     }
 
     void infoSummarisesAScene() {

@@ -5,6 +5,7 @@
 
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/node_commands.h>
+#include <fourveo/document/value_commands.h>
 #include <fourveo/ui/export_dialog.h>
 
 #include <QComboBox>
@@ -172,6 +173,57 @@ private slots:
         QCOMPARE(sampleTimes(usda, "int[] faceVertexIndices"), frames);
         QVERIFY2(dialog.statusText().contains("Exported 4 of 4 frames to " + path),
                  qPrintable(dialog.statusText()));
+    }
+
+    void aFrameBeyondSinglePrecisionIsRefusedWithItsObjectAndNothingIsWritten() {
+        // Issue 16: the studio's File > Export wrote `v inf …` for a tx of 4e38. Both file
+        // types now refuse before writing, and the dialog shows why: frame, object and value.
+        const doc::NodeId cube = m_scene->nodes().front()->id();
+        QVERIFY(m_scene->push(new doc::SetKeysCommand(
+            *m_scene, {{cube, doc::Channel::Tx, 1, 0.0}, {cube, doc::Channel::Tx, 4, 4e38}})));
+        for (const auto type : {ui::ExportDialog::ObjSequence, ui::ExportDialog::UsdFile}) {
+            QTemporaryDir dir;
+            ui::ExportDialog dialog(*m_scene, dir.filePath("shot.fourveo"));
+            dialog.typeBox()->setCurrentIndex(type);
+            const QString folder = dir.filePath("out");
+            dialog.patternEdit()->setText(folder + (type == ui::ExportDialog::UsdFile
+                                                        ? QStringLiteral("/cube.usda")
+                                                        : QStringLiteral("/cube.####.obj")));
+            dialog.startBox()->setValue(1);
+            dialog.endBox()->setValue(5);
+            dialog.modeBox()->setCurrentIndex(1); // slice
+            QSignalSpy finished(&dialog, &ui::ExportDialog::exportFinished);
+            QTest::mouseClick(dialog.exportButton(), Qt::LeftButton);
+            QVERIFY(finished.count() == 1 || finished.wait(20000));
+            QCOMPARE(finished.front().front().toBool(), false);
+            // The first frame whose cube leaves the float range is named (frame 4, the key, or
+            // one before it where the curve passes 3.4e38), with the cube and the value.
+            const QString status = dialog.statusText();
+            QVERIFY2(status.contains(QRegularExpression("frame [234]: object 'cube': vertex \\d+ "
+                                                        "has x = ")),
+                     qPrintable(status));
+            QVERIFY2(status.contains("single precision cannot hold"), qPrintable(status));
+            QVERIFY2(filesIn(folder, "*").isEmpty(), qPrintable(filesIn(folder, "*").join(' ')));
+        }
+    }
+
+    void aRangeBeyondTheFieldsIsClampedBeforeItBecomesInt() {
+        // Issue 16: a scene's end of 1e20 is valid; the dialog converted it to int (undefined
+        // there) for its fields and for the frames its materials come from.
+        QVERIFY(m_scene->push(new doc::SetTimeSettingsCommand(*m_scene, {-1e20, 1e20, 24})));
+        QTemporaryDir dir;
+        ui::ExportDialog dialog(*m_scene, dir.filePath("shot.fourveo"));
+        QCOMPARE(dialog.startBox()->value(), -1000000);
+        QCOMPARE(dialog.endBox()->value(), 1000000);
+        const QString folder = dir.filePath("out");
+        dialog.patternEdit()->setText(folder + "/cube.####.obj");
+        dialog.startBox()->setValue(1);
+        dialog.endBox()->setValue(2);
+        QSignalSpy finished(&dialog, &ui::ExportDialog::exportFinished);
+        QVERIFY(dialog.startExport());
+        QVERIFY(finished.count() == 1 || finished.wait(120000));
+        QCOMPARE(finished.front().front().toBool(), true);
+        QCOMPARE(filesIn(folder, "*.obj"), QStringList({"cube.0001.obj", "cube.0002.obj"}));
     }
 
     void fileTypeAndPathEndingFollowEachOther() {

@@ -148,6 +148,20 @@ private slots:
         QCOMPARE(controller.scheduledDelayMs(), -1);
     }
 
+    void aTinyFrameRateSchedulesAtMostADayAhead() {
+        // Issue 16: fps 1e-300 is a valid scene; the next frame is due 1e303 ms ahead, which
+        // was converted to int out of range. The timer waits a day and looks again.
+        Fixture f(1.0, 1000.0, 1e-300);
+        session::PlaybackController controller(f.scene, f.selection);
+        f.useFakeClock(controller);
+        controller.play();
+        QCOMPARE(controller.scheduledDelayMs(), 86400000);
+        f.tickAt(controller, 1e9);
+        QCOMPARE(f.scene.currentFrame(), 1.0);
+        QCOMPARE(controller.scheduledDelayMs(), 86400000);
+        controller.pause();
+    }
+
     void loopingPlaybackWrapsFromTheRangeEndToItsStart() {
         Fixture f(1.0, 10.0);
         session::PlaybackController controller(f.scene, f.selection);
@@ -318,6 +332,39 @@ private slots:
             if (std::fmod(120.0, step) == 0.0)
                 QCOMPARE(labels.back().frame, 120.0);
         }
+    }
+
+    void aRangeBeyondAnyIntegerIsNumberedAndPaintedWithoutOverflow_data() {
+        QTest::addColumn<double>("start");
+        QTest::addColumn<double>("end");
+        QTest::addColumn<QString>("lastLabel"); // a part of the last number
+        // Issue 16: a scene's end of 1e20 is valid; the ruler converted frames to qlonglong
+        // (undefined beyond 9.2e18) and stopped its steps at 1e12, 1e8 labels a paint.
+        QTest::newRow("0 to 1e20") << 0.0 << 1e20 << "e+";
+        QTest::newRow("-1e300 to 1e300") << -1e300 << 1e300 << "e+";
+        // A range where one frame is below the spacing of doubles: the steps cannot advance.
+        QTest::newRow("1e17 to 1e17 + 64") << 1e17 << 1e17 + 64 << "";
+    }
+    void aRangeBeyondAnyIntegerIsNumberedAndPaintedWithoutOverflow() {
+        QFETCH(double, start);
+        QFETCH(double, end);
+        QFETCH(QString, lastLabel);
+        Fixture f(start, end);
+        ui::TimeSlider slider(f.scene, f.selection);
+        slider.resize(800, 40);
+        slider.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&slider));
+        const auto labels = slider.frameLabels();
+        QVERIFY(labels.size() < 800); // a handful of numbers, not one per step of 1e12
+        for (std::size_t i = 1; i < labels.size(); ++i)
+            QVERIFY(labels[i - 1].frame < labels[i].frame);
+        if (!lastLabel.isEmpty()) {
+            QVERIFY(!labels.empty());
+            QVERIFY2(labels.back().text.contains(lastLabel), qPrintable(labels.back().text));
+        }
+        slider.repaint(); // paints ticks, numbers and the current frame's number
+        const QImage shot = slider.grab().toImage();
+        QCOMPARE(shot.width(), slider.width() * int(shot.devicePixelRatio()));
     }
 
     void clickingTheTimeSliderAtAKnownXSetsThatFrame() {

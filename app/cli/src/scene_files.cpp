@@ -113,8 +113,18 @@ bool resolveFrames(const Arguments &args, const doc::Scene &scene, std::vector<i
     if (!needsScene)
         return true;
     const doc::TimeSettings &time = scene.timeSettings();
-    int start = static_cast<int>(std::ceil(std::max(time.start, -1e9)));
-    int end = static_cast<int>(std::floor(std::min(time.end, 1e9)));
+    // The scene's range may lie anywhere a double does (an end of 1e20): clamped to the frames a
+    // sequence can number before the conversion, which is undefined out of int's range.
+    constexpr double kFrameLimit = 1e9;
+    if (!args.has("start") && !args.has("end") &&
+        (time.start > kFrameLimit || time.end < -kFrameLimit)) {
+        *error = "the scene's range, " + formatNumber(time.start) + " to " +
+                 formatNumber(time.end) + ", lies beyond the frames a sequence numbers (-1e9 to "
+                 "1e9); give the frames with --frames or -s/-e";
+        return false;
+    }
+    int start = static_cast<int>(std::ceil(std::clamp(time.start, -kFrameLimit, kFrameLimit)));
+    int end = static_cast<int>(std::floor(std::clamp(time.end, -kFrameLimit, kFrameLimit)));
     int step = 1;
     if (args.has("start") && !wholeNumber(args, "start", start, error))
         return false;

@@ -13,6 +13,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <limits>
 
@@ -66,6 +67,21 @@ std::string shapeText(const doc::Node &node) {
     const int mode = static_cast<int>(node.value(doc::Channel::DisplayMode));
     text += ", " + std::string(doc::displayModeName(static_cast<doc::DisplayMode>(mode)));
     return text;
+}
+
+/// "101 frames": the whole frames from start to end, counted in double precision and range-checked
+/// before any conversion (an end of 1e20 is a valid scene, and a cast of it to an integer is
+/// undefined). Beyond 2^53, where a double no longer counts every frame, the count is "about".
+std::string wholeFramesText(const doc::TimeSettings &time) {
+    const double count = std::floor(time.end) - std::ceil(time.start) + 1;
+    if (!(count > 0))
+        return "0 frames";
+    constexpr double kExact = 9007199254740992.0; // 2^53
+    if (count <= kExact) {
+        const auto n = static_cast<unsigned long long>(count);
+        return std::to_string(n) + (n == 1 ? " frame" : " frames");
+    }
+    return "about " + formatNumber(count) + " frames";
 }
 
 } // namespace
@@ -146,10 +162,8 @@ int reportScene(Context &context, const std::string &path, bool json) {
     std::string out;
     out += "file:          " + path + "\n";
     out += "kind:          Fourveo scene\n";
-    const long long wholeFrames =
-        std::max(0LL, static_cast<long long>(std::floor(time.end) - std::ceil(time.start)) + 1);
     out += "frames:        " + formatNumber(time.start) + " .. " + formatNumber(time.end) + " (" +
-           std::to_string(wholeFrames) + " frames) at " + formatNumber(time.fps) +
+           wholeFramesText(time) + ") at " + formatNumber(time.fps) +
            " fps, current " + formatNumber(scene.currentFrame()) + "\n";
     out += "camera:        " +
            (camera ? "'" + camera->name() + "' (#" + std::to_string(camera->id()) + ")"

@@ -137,7 +137,9 @@ void PlaybackController::tick() {
     }
     setFrame(frame);
     const double due = m_startMs + (ticks + 1.0) * 1000.0 / t.fps;
-    m_scheduledDelayMs = std::max(0, int(std::ceil(due - now)));
+    // A scene's fps may be tiny (1e-300 is valid): the delay is clamped to a day before the
+    // conversion to int, which is undefined beyond its range; the timer re-arms each frame.
+    m_scheduledDelayMs = int(std::clamp(std::ceil(due - now), 0.0, 86400000.0));
     m_timer->start(m_scheduledDelayMs);
 }
 

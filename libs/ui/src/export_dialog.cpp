@@ -28,6 +28,14 @@ namespace fourveo::ui {
 
 namespace {
 
+/// The frames the fields offer: a scene's range may lie anywhere a double does (an end of 1e20),
+/// so frames are clamped to these before they become int, which is undefined beyond its range.
+constexpr int kFrameLimit = 1000000;
+
+int wholeFrame(double frame) {
+    return int(std::clamp(frame, double(-kFrameLimit), double(kFrameLimit)));
+}
+
 /// Modes in the order of the combo box; the first is "each shape's own display mode".
 const std::optional<viz::GeometryMode> kModes[] = {
     std::nullopt, viz::GeometryMode::Slice, viz::GeometryMode::Projection, viz::GeometryMode::Both};
@@ -64,12 +72,12 @@ ExportDialog::ExportDialog(const doc::Scene &scene, const QString &sceneFile, QW
     const doc::TimeSettings &t = scene.timeSettings();
     auto spin = [](int value) {
         auto *box = new QSpinBox;
-        box->setRange(-1000000, 1000000);
+        box->setRange(-kFrameLimit, kFrameLimit);
         box->setValue(value);
         return box;
     };
-    m_start = spin(int(std::ceil(t.start)));
-    m_end = spin(int(std::floor(t.end)));
+    m_start = spin(wholeFrame(std::ceil(t.start)));
+    m_end = spin(wholeFrame(std::floor(t.end)));
     m_step = spin(1);
     m_step->setRange(1, 100000);
     const QFileInfo file(sceneFile);
@@ -241,8 +249,11 @@ bool ExportDialog::startExport() {
         m_status->setText(tr("Several frames need #### in the file name for the frame number."));
         return false;
     }
+    // The materials come from the scene's whole range too, as the CLI's do, as far as the
+    // fields reach (a range to 1e20 is valid; its frames beyond are not exported from here).
     const doc::TimeSettings &t = m_scene.timeSettings();
-    for (int f = int(std::ceil(t.start)); f <= int(std::floor(t.end)); ++f)
+    for (int f = wholeFrame(std::ceil(t.start)), last = wholeFrame(std::floor(t.end)); f <= last;
+         ++f)
         s.materialFrames.push_back(f);
     s.geometry.mode = kModes[std::clamp(m_mode->currentIndex(), 0, 3)];
     s.geometry.threads = 1; // frames run side by side, one thread each

@@ -26,8 +26,16 @@ const QColor kMarkerColor(60, 150, 220); // the current frame, translucent over 
 double labelStep(double pixelsPerFrame, double labelWidth) {
     for (double decade = 1.0;; decade *= 10.0)
         for (const double factor : {1.0, 2.0, 5.0})
-            if (decade * factor * pixelsPerFrame >= labelWidth || decade > 1e12)
-                return decade * factor;
+            if (decade * factor * pixelsPerFrame >= labelWidth || decade > 1e300)
+                return decade * factor; // (the bound ends the loop for a zero or NaN width)
+}
+
+/// A whole frame as the ruler writes it. A scene's range may lie anywhere a double does (an end
+/// of 1e20), beyond qlonglong, whose conversion would be undefined there.
+QString frameText(const QLocale &locale, double frame) {
+    if (std::abs(frame) < 9.2e18)
+        return locale.toString(qlonglong(frame));
+    return locale.toString(frame, 'g', 6);
 }
 
 } // namespace
@@ -117,7 +125,7 @@ double TimeSlider::numberStep() const {
     const double widest = std::max(std::abs(std::ceil(t.start - kFrameEpsilon)),
                                    std::abs(std::floor(t.end + kFrameEpsilon)));
     const QFontMetrics metrics = fontMetrics();
-    const double room = metrics.horizontalAdvance(locale().toString(qlonglong(widest))) +
+    const double room = metrics.horizontalAdvance(frameText(locale(), widest)) +
                         metrics.horizontalAdvance(QStringLiteral("-00"));
     return labelStep(pixelsPerFrame(), room);
 }
@@ -132,8 +140,9 @@ std::vector<TimeSlider::FrameLabel> TimeSlider::frameLabels() const {
     const QFontMetrics metrics = fontMetrics();
     const double step = numberStep();
     constexpr int kGap = 4; // the least room between two numbers
-    for (double f = std::ceil(first / step) * step; f <= last; f += step) {
-        const QString text = locale().toString(qlonglong(f));
+    // A step below the spacing of doubles there (a range from 1e17 to 1e17 + 100) would stall.
+    for (double f = std::ceil(first / step) * step; f <= last && f + step > f; f += step) {
+        const QString text = frameText(locale(), f);
         const int textWidth = metrics.horizontalAdvance(text);
         const int x = int(std::lround(xForFrame(f)));
         // Right of its tick, or left of it where it would leave the widget.
@@ -167,7 +176,8 @@ void TimeSlider::paintEvent(QPaintEvent *) {
     const double minorStep = ppf >= 3.0 ? 1.0 : (step / 5.0 * ppf >= 3.0 ? step / 5.0 : step);
     painter.setPen(pal.color(QPalette::WindowText));
     if (last >= first) {
-        for (double f = std::ceil(first / minorStep) * minorStep; f <= last; f += minorStep) {
+        for (double f = std::ceil(first / minorStep) * minorStep; f <= last && f + minorStep > f;
+             f += minorStep) {
             const bool major = std::fmod(std::abs(f), step) < 0.5;
             const int x = int(std::lround(xForFrame(f)));
             painter.drawLine(x, major ? rulerTop : (rulerTop + bottom) / 2, x, bottom);
@@ -196,7 +206,7 @@ void TimeSlider::paintEvent(QPaintEvent *) {
     painter.setPen(kMarkerColor.darker(130));
     painter.drawRect(marker);
     const QString currentLabel = current == std::floor(current)
-                                     ? locale().toString(qlonglong(current))
+                                     ? frameText(locale(), current)
                                      : locale().toString(current, 'f', 2);
     painter.setPen(pal.color(QPalette::WindowText));
     painter.drawText(QPointF(marker.right() + 3, bottom - metrics.descent() - 1), currentLabel);

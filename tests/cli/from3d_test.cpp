@@ -62,6 +62,37 @@ private slots:
         QVERIFY(readAll(path("t.4do")).contains("from3d prism"));
     }
 
+    void piecesFarApartMakeAPrism_data() {
+        QTest::addColumn<double>("distance");
+        QTest::newRow("1e4") << 1e4;
+        QTest::newRow("3e4") << 3e4; // was "the mesh encloses no volume (15.999999999993932)"
+        QTest::newRow("1e8") << 1e8; // was "triangle 1 ... has no area"
+    }
+    void piecesFarApartMakeAPrism() {
+        // Issue 16: two closed 2×2×2 boxes `distance` apart are two tesseracts of 4-volume 16.
+        QFETCH(double, distance);
+        QByteArray text = kCubeVertices + kCubeFaces + kLastFace;
+        for (int i = 0; i < 8; ++i) {
+            const double x = (i == 1 || i == 2 || i == 5 || i == 6) ? 1 : -1;
+            const double y = (i == 2 || i == 3 || i == 6 || i == 7) ? 1 : -1;
+            const double z = i >= 4 ? 1 : -1;
+            text += "v " + QByteArray::number(distance + x, 'g', 17) + " " + QByteArray::number(y) +
+                    " " + QByteArray::number(z) + "\n";
+        }
+        text += "f 9 12 11 10\nf 13 14 15 16\nf 9 10 14 13\nf 10 11 15 14\nf 11 12 16 15\n"
+                "f 12 9 13 16\n";
+        const QString obj = path(QStringLiteral("two-%1.obj").arg(distance));
+        writeText(obj, text);
+        const QString out = path(QStringLiteral("two-%1.4do").arg(distance));
+        const Run r = cli({"from3d", "prism", obj, "height=2", "-o", out});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QJsonObject o = info(out);
+        QCOMPARE(o["valid"].toBool(), true);
+        QVERIFY2(std::abs(o["volume4"].toDouble() - 32.0) < 1e-5,
+                 qPrintable(QString::number(o["volume4"].toDouble(), 'g', 17)));
+        QCOMPARE(o["cells"].toInt(), 16);
+    }
+
     void objWithSeamsIsWelded() {
         // Every face with its own four vertices, as exporters write at UV seams.
         const char *faces[6][4] = {{"-1 -1 -1", "-1 1 -1", "1 1 -1", "1 -1 -1"},

@@ -366,6 +366,68 @@ private slots:
         FOURVEO_VERIFY_SOLID(apply("pyramid", two, {{"height", "2"}}), 8.0);
     }
 
+    void farApartPiecesMakeAPrism_data() {
+        QTest::addColumn<double>("distance");
+        QTest::addColumn<double>("tolerance"); // of the 4-volume, summed far from the origin
+        QTest::newRow("1e4 apart") << 1e4 << 1e-11;
+        // Issue 16: refused as "the mesh encloses no volume (15.999999999993932)".
+        QTest::newRow("3e4 apart") << 3e4 << 1e-11;
+        // Issue 16: refused as "triangle 1 ... has no area".
+        QTest::newRow("1e8 apart") << 1e8 << 1e-7;
+    }
+    void farApartPiecesMakeAPrism() {
+        // Tolerances relative to each triangle and to the volume's own terms, not to the
+        // bounding box of the whole: two 2×2×2 boxes any distance apart are two tesseracts.
+        QFETCH(double, distance);
+        QFETCH(double, tolerance);
+        TriMesh3 two = cube();
+        const TriMesh3 far = cube(Vec3(distance, 0, 0));
+        for (const auto &t : far.triangles)
+            two.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+        two.positions.insert(two.positions.end(), far.positions.begin(), far.positions.end());
+        // 4-volume: 2 boxes × 8 × the height 2.
+        const TetMesh4 mesh = apply("prism", two, {{"height", "2"}});
+        FOURVEO_VERIFY_SOLID(mesh, 32.0, tolerance);
+        QCOMPARE(mesh.cellCount(), std::size_t(16));
+        const MeshReport r = validateMesh(mesh);
+        QCOMPARE(r.boundsMin, Vec4(-1, -1, -1, -1));
+        QCOMPARE(r.boundsMax, Vec4(distance + 1, 1, 1, 1));
+    }
+    void aTinyMeshMakesAPrism() {
+        // The cube scaled by 1e-6 (and two such cubes 1e-2 apart): nothing is lost to an
+        // absolute tolerance.
+        TriMesh3 tiny = cube();
+        for (Vec3 &p : tiny.positions)
+            p *= 1e-6;
+        const TetMesh4 one = apply("prism", tiny, {{"height", "1e-6"}});
+        FOURVEO_VERIFY_SOLID(one, 8e-18 * 1e-6);
+        TriMesh3 two = tiny;
+        for (const auto &t : tiny.triangles)
+            two.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+        for (const Vec3 &p : tiny.positions)
+            two.positions.push_back(p + Vec3(1e-2, 0, 0));
+        FOURVEO_VERIFY_SOLID(apply("prism", two, {{"height", "1e-6"}}), 2 * 8e-18 * 1e-6, 1e-9);
+    }
+    void aFlatOrLinearTriangleIsStillRefused() {
+        // The relative tolerances keep refusing what has no area or no volume, far out too.
+        for (const double offset : {0.0, 1e8}) {
+            TriMesh3 box = cube(Vec3(offset, 0, 0));
+            // Corners on a line: the third corner of triangle 1 moved onto its first edge.
+            const auto t = box.triangles[0];
+            box.positions[t[2]] = 0.5 * (box.positions[t[0]] + box.positions[t[1]]);
+            const std::string line = refusal("prism", box);
+            QVERIFY2(contains(line, "triangle 1 at") && contains(line, "has no area"),
+                     line.c_str());
+            // A tetrahedron squashed into the plane z = 0: its faces have area, it has no volume.
+            TriMesh3 flat;
+            flat.positions = {Vec3(offset, 0, 0), Vec3(offset + 1, 0, 0), Vec3(offset, 1, 0),
+                              Vec3(offset + 0.3, 0.3, 0)};
+            flat.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+            const std::string none = refusal("prism", flat);
+            QVERIFY2(contains(none, "the mesh encloses no volume"), none.c_str());
+        }
+    }
+
     void hollowSolidIsRefusedByTheCapsAndSpunWhole() {
         // The cube [−1, 1]³ with a cavity [−0.5, 0.5]³ (wound inward): volume 7.
         TriMesh3 hollow = cube(Vec3(0, 0, 3));

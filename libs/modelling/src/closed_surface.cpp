@@ -120,29 +120,41 @@ bool closedSurface(const TriMesh3 &surface, ClosedSurface &out, std::string *err
                                " both its triangles running the same way along it, " +
                                where(firstMisoriented) + "; flip the triangles on one side");
 
-    // Scale for the tolerances below: the diagonal of the bounding box.
+    // The tolerances below are relative to what each number is made of, never to the size of
+    // the whole mesh: pieces far apart (two boxes 10^8 apart) make a large bounding box, yet
+    // each triangle and the volume are as exact as their own numbers allow.
     Vec3 lo = result.positions[0], hi = lo;
     for (const Vec3 &p : result.positions) {
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
     }
-    const double extent = (hi - lo).norm();
-    double volume = 0.0;
+    double volume = 0.0, volumeMagnitude = 0.0;
     Vec3 moment = Vec3::Zero();
     const Vec3 origin = 0.5 * (lo + hi); // tetrahedra from a nearby point lose less precision
     for (std::size_t t = 0; t < result.triangles.size(); ++t) {
-        const Vec3 a = result.positions[result.triangles[t][0]] - origin;
-        const Vec3 b = result.positions[result.triangles[t][1]] - origin;
-        const Vec3 c = result.positions[result.triangles[t][2]] - origin;
-        const Vec3 area = (b - a).cross(c - a);
-        if (area.norm() <= 1e-14 * extent * extent)
-            return fail(error, "triangle " + std::to_string(t + 1) + " at " + point(a + origin) +
+        const Vec3 &pa = result.positions[result.triangles[t][0]];
+        const Vec3 &pb = result.positions[result.triangles[t][1]];
+        const Vec3 &pc = result.positions[result.triangles[t][2]];
+        const Vec3 area = (pb - pa).cross(pc - pa);
+        // A triangle whose corners lie on a line has a cross product of rounding only: at most
+        // a few ulps of its corners' coordinates times its longest edge. Anything well above
+        // that, and above 1e-14 of the longest edge squared (a needle), has an area.
+        const double longest = std::sqrt(
+            std::max({(pb - pa).squaredNorm(), (pc - pa).squaredNorm(), (pc - pb).squaredNorm()}));
+        const double coordinates = std::max(
+            {pa.cwiseAbs().maxCoeff(), pb.cwiseAbs().maxCoeff(), pc.cwiseAbs().maxCoeff()});
+        if (!(area.norm() > 1e-14 * longest * (longest + coordinates)))
+            return fail(error, "triangle " + std::to_string(t + 1) + " at " + point(pa) +
                                    " has no area (its corners lie on a line)");
+        const Vec3 a = pa - origin, b = pb - origin, c = pc - origin;
         const double v = a.dot(b.cross(c)) / 6.0;
         volume += v;
+        volumeMagnitude += std::abs(v);
         moment += v * (a + b + c) / 4.0;
     }
-    if (std::abs(volume) <= 1e-12 * extent * extent * extent)
+    // The volume is a sum of signed tetrahedra from `origin`; its rounding is a small multiple
+    // of machine epsilon times the sum of their sizes, whatever the mesh's extent.
+    if (!(std::abs(volume) > 1e-12 * volumeMagnitude))
         return fail(error, "the mesh encloses no volume (" + number(volume) + ")");
     if (volume < 0.0) { // wound clockwise seen from outside: turn it outward
         for (auto &t : result.triangles)

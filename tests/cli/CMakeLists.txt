@@ -13,6 +13,14 @@ fourveo_add_test(cli_export SOURCES export_test.cpp cli_test_util.cpp LIBS Qt6::
 target_compile_definitions(test_cli_export PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
 add_dependencies(test_cli_export fourveo-cli)
 
+# kill -9 at staggered moments of an export: only complete files under final names, and a rerun
+# leaves no FILE.tmp (issue 16).
+fourveo_add_test(cli_export_kill SOURCES export_kill_test.cpp cli_test_util.cpp LIBS Qt6::Core
+    LABELS cli TIMEOUT 900)
+target_compile_definitions(test_cli_export_kill PRIVATE
+    FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
+add_dependencies(test_cli_export_kill fourveo-cli)
+
 # export -o FILE.usda: the frame range as one USD ASCII file.
 fourveo_add_test(cli_usd_export SOURCES usd_export_test.cpp cli_test_util.cpp LIBS Qt6::Core LABELS cli)
 target_compile_definitions(test_cli_usd_export PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")

@@ -979,12 +979,12 @@
         <translation>Eckpunkt %1 hat %2 = %3</translation>
     </message>
     <message>
-        <location filename="../libs/mesh/src/fourdo.cpp" line="+92"/>
+        <location filename="../libs/mesh/src/fourdo.cpp" line="+93"/>
         <source>4DO: %1, which is not a finite number</source>
         <translation>4DO: %1, und das ist keine endliche Zahl</translation>
     </message>
     <message>
-        <location filename="../libs/mesh/src/obj.cpp" line="+76"/>
+        <location filename="../libs/mesh/src/obj.cpp" line="+77"/>
         <source>OBJ: %1, which single precision cannot hold</source>
         <translation>OBJ: %1, was einfache Genauigkeit nicht fassen kann</translation>
     </message>

@@ -76,16 +76,20 @@ FaceGroups matchFaces(const TetMesh4 &m) {
                 found.push_back({i->use, static_cast<Index>(i - entries.begin())});
     }
     found.push_back({kNone, uses}); // sentinel: end of the last group
-    std::vector<Index> order(found.size() - 1);
-    for (std::size_t g = 0; g < order.size(); ++g)
-        order[g] = static_cast<Index>(g);
-    std::sort(order.begin(), order.end(),
-              [&](Index a, Index b) { return found[a][0] < found[b][0]; });
+    // Groups in order of their first use: a group's first use is its smallest, so walking the
+    // uses in order and taking each group at its first use orders them without a sort (a sort
+    // of millions of groups by an indirect key took most of this function's time).
+    std::vector<Index> groupAt(uses, kNone);
+    for (std::size_t g = 0; g + 1 < found.size(); ++g)
+        groupAt[found[g][0]] = static_cast<Index>(g);
     FaceGroups groups;
     groups.uses.reserve(uses);
-    groups.offsets.reserve(order.size() + 1);
+    groups.offsets.reserve(found.size());
     groups.offsets.push_back(0);
-    for (Index g : order) {
+    for (Index u = 0; u < uses; ++u) {
+        const Index g = groupAt[u];
+        if (g == kNone)
+            continue;
         for (Index i = found[g][1]; i < found[g + 1][1]; ++i)
             groups.uses.push_back(entries[i].use);
         groups.offsets.push_back(static_cast<Index>(groups.uses.size()));
@@ -211,8 +215,9 @@ const ProjectionData &projectionData(const PreparedMeshData &d) {
             // Feature edges from the cell faces: an edge whose cell-face triangles do not all
             // lie in one plane. Edges are identified by the prepared mesh's edge ids.
             p->derivedEdges = true;
-            std::vector<std::array<Index, 2>> around; // (edge id, face index)
-            around.reserve(3 * faceUses.size());
+            // (edge id, face index) for the three edges of every cell face, sorted by edge and
+            // then face: a counting sort by edge id (the ids are dense), filled in face order.
+            std::vector<Index> faceEdges(3 * faceUses.size());
             for (std::size_t f = 0; f < faceUses.size(); ++f) {
                 const Index t = faceUses[f] / 4;
                 const MeshChunk &ch = d.chunks[d.chunkOfTet(t)];
@@ -223,11 +228,20 @@ const ProjectionData &projectionData(const PreparedMeshData &d) {
                     while (!((kEdgeSlot[slot][0] == std::min(a, b)) &&
                              kEdgeSlot[slot][1] == std::max(a, b)))
                         ++slot;
-                    around.push_back(
-                        {d.globalEdge(ch, d.localTetEdges[t][slot]), static_cast<Index>(f)});
+                    faceEdges[3 * f + std::size_t(i)] = d.globalEdge(ch, d.localTetEdges[t][slot]);
                 }
             }
-            std::sort(around.begin(), around.end());
+            std::vector<Index> edgeStart(d.edges.size() + 1, 0);
+            for (const Index e : faceEdges)
+                ++edgeStart[e + 1];
+            for (std::size_t e = 0; e < d.edges.size(); ++e)
+                edgeStart[e + 1] += edgeStart[e];
+            std::vector<std::array<Index, 2>> around(faceEdges.size());
+            {
+                std::vector<Index> fill(edgeStart.begin(), edgeStart.end() - 1);
+                for (std::size_t k = 0; k < faceEdges.size(); ++k)
+                    around[fill[faceEdges[k]]++] = {faceEdges[k], static_cast<Index>(k / 3)};
+            }
             const auto &faces = p->faces;
             const auto &verts = p->vertices;
             for (std::size_t i = 0; i < around.size();) {

@@ -7,6 +7,7 @@
 #include <fourveo/document/value_commands.h>
 #include <fourveo/session/document_session.h>
 
+#include <QDir>
 #include <QFile>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -209,6 +210,56 @@ private slots:
         QVERIFY(!m_session->recover(found[0], &error));
         QVERIFY(error.contains(QStringLiteral("autosave-4242.fourveo:1")));
         QCOMPARE(doc::serializeScene(*m_scene), before);
+    }
+
+    void aCompleteAutosaveAlwaysHasTheSidecarThatOffersIt() {
+        // The autosave's two files are written one after the other; a crash (here: the write of
+        // the sidecar failing) between them must not leave a complete autosave that no start
+        // offers. The sidecar's temporary file cannot be made: a folder is in its way.
+        const QString folder = m_dir->filePath("recovery");
+        QString sidecar = m_session->autosavePath();
+        sidecar.replace(sidecar.size() - 8, 8, QStringLiteral(".json"));
+        QVERIFY(QDir().mkpath(sidecar + ".tmp"));
+        addCube(*m_scene);
+        QString error;
+        QVERIFY(!m_session->autosaveNow(&error));
+        QVERIFY2(error.contains(QStringLiteral(".json.tmp")), qPrintable(error));
+        const auto gone = [](qint64) { return false; };
+        const bool complete = QFile::exists(m_session->autosavePath());
+        const auto found = session::DocumentSession::findRecoveries(folder, gone);
+        if (complete) {
+            QCOMPARE(found.size(), std::size_t(1)); // failed before the fix: none
+            QCOMPARE(found[0].autosavePath, m_session->autosavePath());
+        } else {
+            QVERIFY(found.empty());
+        }
+        QVERIFY(QDir(sidecar + ".tmp").removeRecursively());
+        QVERIFY(m_session->autosaveNow(&error));
+        QCOMPARE(session::DocumentSession::findRecoveries(folder, gone).size(), std::size_t(1));
+    }
+
+    void theNextStartRemovesWhatCrashedAutosavesLeftAndCannotOffer() {
+        const QString folder = m_dir->filePath("recovery");
+        QVERIFY(QDir().mkpath(folder));
+        // 4242 crashed while writing its autosave over an older one (offered); 4243 while
+        // writing its first one (the sidecar was there, the autosave not yet); 4244 between
+        // removing its sidecar and its autosave. 77 is still running: its files stay.
+        writeText(folder + "/autosave-4242.json", "{\"original\":\"\",\"savedAt\":\"x\"}");
+        writeText(folder + "/autosave-4242.fourveo", "{}");
+        writeText(folder + "/autosave-4242.fourveo.tmp", "{\"format\": \"fourv");
+        writeText(folder + "/autosave-4243.json", "{\"original\":\"\",\"savedAt\":\"x\"}");
+        writeText(folder + "/autosave-4243.fourveo.tmp", "{\"format\": \"fourv");
+        writeText(folder + "/autosave-4244.fourveo", "{}");
+        writeText(folder + "/autosave-77.json.tmp", "{");
+        writeText(folder + "/autosave-77.fourveo.tmp", "{");
+        writeText(folder + "/notes.txt", "not ours");
+        const auto found =
+            session::DocumentSession::findRecoveries(folder, [](qint64 pid) { return pid == 77; });
+        QCOMPARE(found.size(), std::size_t(1));
+        QCOMPARE(found[0].pid, qint64(4242));
+        QCOMPARE(QDir(folder).entryList(QDir::Files, QDir::Name),
+                 QStringList({"autosave-4242.fourveo", "autosave-4242.json",
+                              "autosave-77.fourveo.tmp", "autosave-77.json.tmp", "notes.txt"}));
     }
 
 private:

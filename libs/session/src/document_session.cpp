@@ -29,6 +29,38 @@ QString fromStd(const std::string &s) {
     return QString::fromStdString(s);
 }
 
+/// The process id in "autosave-<pid>.<suffix>" (the suffix may be "fourveo.tmp"); 0 when the
+/// name is not an autosave's.
+qint64 autosavePid(const QString &name) {
+    static const QLatin1String prefix("autosave-");
+    if (!name.startsWith(prefix))
+        return 0;
+    const qsizetype dot = name.indexOf(QLatin1Char('.'), prefix.size());
+    bool ok = false;
+    const qint64 pid = name.mid(prefix.size(), dot - prefix.size()).toLongLong(&ok);
+    return ok && dot > 0 ? pid : 0;
+}
+
+/// What the sessions that are gone left and no start can offer: the temporary files of a write
+/// that was cut off (a whole scene's size each), a sidecar whose autosave was never written and
+/// an autosave whose sidecar is gone (a crash in the middle of removing the two). Without this
+/// every crash in the middle of an autosave would leave its files in the folder for ever.
+void removeLeftovers(const QDir &dir, const std::function<bool(qint64)> &isRunning) {
+    for (const QString &name : dir.entryList({QStringLiteral("autosave-*")}, QDir::Files)) {
+        const qint64 pid = autosavePid(name);
+        if (pid <= 0 || isRunning(pid))
+            continue;
+        const QString base = QStringLiteral("autosave-%1.").arg(pid);
+        const bool leftover =
+            name.endsWith(QLatin1String(".tmp")) ||
+            (name == base + QLatin1String("json") &&
+             !dir.exists(base + QLatin1String("fourveo"))) ||
+            (name == base + QLatin1String("fourveo") && !dir.exists(base + QLatin1String("json")));
+        if (leftover)
+            QFile::remove(dir.filePath(name));
+    }
+}
+
 } // namespace
 
 DocumentSession::DocumentSession(doc::Scene &scene, QSettings *settings,
@@ -172,11 +204,13 @@ bool DocumentSession::autosaveNow(QString *error) {
     const QByteArray sidecar = QJsonDocument(info).toJson(QJsonDocument::Compact);
     emit aboutToWrite();
     std::string message;
-    // The scene first: a sidecar never names an autosave that is not complete.
-    if (!writeFileAtomically(autosavePath().toStdString(), doc::serializeScene(m_scene),
-                             &message) ||
-        !writeFileAtomically(sidecarPath().toStdString(),
+    // The sidecar first: each file is written atomically, so the autosave under its name is
+    // always a complete scene, and once it is there its sidecar is too. Written the other way
+    // round, a crash between the two left a complete first autosave that no start offered.
+    if (!writeFileAtomically(sidecarPath().toStdString(),
                              std::string_view(sidecar.constData(), std::size_t(sidecar.size())),
+                             &message) ||
+        !writeFileAtomically(autosavePath().toStdString(), doc::serializeScene(m_scene),
                              &message)) {
         if (error)
             *error = fromStd(message);
@@ -200,12 +234,12 @@ DocumentSession::findRecoveries(const QString &folder,
                                 const std::function<bool(qint64)> &isRunning) {
     std::vector<Recovery> found;
     const QDir dir(folder);
+    removeLeftovers(dir, isRunning);
     const QStringList sidecars =
         dir.entryList({QStringLiteral("autosave-*.json")}, QDir::Files, QDir::Name);
     for (const QString &name : sidecars) {
-        bool ok = false;
-        const qint64 pid = name.mid(9, name.size() - 9 - 5).toLongLong(&ok);
-        if (!ok || isRunning(pid))
+        const qint64 pid = autosavePid(name);
+        if (pid <= 0 || isRunning(pid))
             continue;
         Recovery r;
         r.pid = pid;

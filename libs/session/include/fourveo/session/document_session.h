@@ -5,8 +5,9 @@
 //
 // Recovery: while the scene has unsaved changes, an autosave writes it (atomically) to
 // `<recovery folder>/autosave-<pid>.fourveo`, with `autosave-<pid>.json` naming the file it
-// belongs to. Saving, opening, New and a clean exit remove them. Files whose process is gone are
-// what a crash left behind: the next start offers them (findRecoveries()).
+// belongs to (written first, so a complete autosave always has it). Saving, opening, New and a
+// clean exit remove them. Files whose process is gone are what a crash left behind: the next
+// start offers them (findRecoveries()).
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -76,7 +77,9 @@ public:
     /// Removes this session's autosave (after a save, or when the user threw the changes away).
     void discardAutosave();
 
-    /// The autosaves in `folder` whose process is no longer running, newest first.
+    /// The autosaves in `folder` whose process is no longer running, newest first. What those
+    /// processes left that cannot be offered (the temporary file of a write a crash cut off, a
+    /// sidecar without its autosave) is removed.
     static std::vector<Recovery>
     findRecoveries(const QString &folder,
                    const std::function<bool(qint64 pid)> &isRunning = processIsRunning);

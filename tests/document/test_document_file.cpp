@@ -18,6 +18,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -25,6 +26,9 @@
 
 #include <algorithm>
 #include <random>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 using namespace fourveo;
 using namespace fourveo::doc;
@@ -279,6 +283,31 @@ private slots:
         push(scene, new AddNodeCommand(scene, NodeType::Group, "h"));
         QVERIFY(!saveScene(scene, path("no/such/dir/x.fourveo"), &error));
         QVERIFY(scene.isModified());
+    }
+
+    void saveKeepsTheFilesPermissionsAndWritesThroughALink() {
+        Scene scene;
+        push(scene, new AddNodeCommand(scene, NodeType::Group, "g"));
+        // A scene its owner keeps private stays private (the temporary file was made 0666 less
+        // the umask, and the rename gave the scene that mode).
+        const std::string file = path("private.fourveo");
+        write(file, "old contents");
+        QVERIFY(::chmod(file.c_str(), 0600) == 0);
+        std::string error;
+        QVERIFY2(saveScene(scene, file, &error), error.c_str());
+        struct stat info {};
+        QVERIFY(::stat(file.c_str(), &info) == 0);
+        QCOMPARE(info.st_mode & 07777, mode_t(0600));
+        QCOMPARE(readText(file), serializeScene(scene));
+        // Saving to a symbolic link replaces the file it points to; the link stays a link.
+        const std::string real = path("real.fourveo");
+        const std::string link = path("link.fourveo");
+        write(real, "old contents");
+        QVERIFY(::symlink(real.c_str(), link.c_str()) == 0);
+        QVERIFY2(saveScene(scene, link, &error), error.c_str());
+        QVERIFY(QFileInfo(QString::fromStdString(link)).isSymLink());
+        QCOMPARE(readText(real), serializeScene(scene));
+        QVERIFY(!QFile::exists(QString::fromStdString(real + ".tmp")));
     }
 
     void loadReplacesTheDocumentWithACleanEmptyStack() {

@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include <fcntl.h>
@@ -68,11 +69,16 @@ bool readFile(const std::string &path, std::string &out, std::string *error) {
 
 namespace {
 
-/// Writes and closes `tmp`, flushing it first when asked; removes it on any failure.
-bool writeTemporary(const std::string &tmp, std::string_view data, bool flush, std::string *error) {
+/// Writes and closes `tmp`, flushing it first when asked; removes it on any failure. With
+/// `mode`, the file gets those permission bits (those of the file it is to replace).
+bool writeTemporary(const std::string &tmp, std::string_view data, bool flush, std::string *error,
+                    const mode_t *mode = nullptr) {
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd < 0)
         return fail(error, tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot create"), errno);
+    // Best effort, as editors do: the file could be someone else's, whose mode we may not set.
+    if (mode)
+        (void)::fchmod(fd, *mode);
     auto abandon = [&](const char *what, int err) {
         ::close(fd);
         ::unlink(tmp.c_str());
@@ -101,9 +107,22 @@ bool writeTemporary(const std::string &tmp, std::string_view data, bool flush, s
 } // namespace
 
 bool writeFileAtomically(const std::string &path, std::string_view data, std::string *error) {
-    const std::string tmp = path + ".tmp";
+    // Through a symbolic link the file it points to is replaced, not the link; and the new file
+    // keeps the old one's permissions (a scene kept private stays private).
+    std::string target = path;
+    struct stat info {};
+    if (::lstat(path.c_str(), &info) == 0 && S_ISLNK(info.st_mode)) {
+        if (char *resolved = ::realpath(path.c_str(), nullptr)) {
+            target = resolved;
+            std::free(resolved);
+        }
+    }
+    const bool replaces = ::stat(target.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+    const mode_t mode = info.st_mode & 07777;
+    const std::string tmp = target + ".tmp";
     // The data must be on disk before the rename makes it visible under the real name.
-    return writeTemporary(tmp, data, true, error) && renameIntoPlace(tmp, path, error);
+    return writeTemporary(tmp, data, true, error, replaces ? &mode : nullptr) &&
+           renameIntoPlace(tmp, target, error);
 }
 
 bool writeUnflushedFile(const std::string &tmpPath, std::string_view data, std::string *error) {

@@ -9,7 +9,9 @@ namespace fourveo {
 bool readFile(const std::string &path, std::string &out, std::string *error);
 
 /// Writes `path.tmp`, flushes it, then renames it over `path`, so readers never see a partial
-/// file and a failed write leaves the old file as it was.
+/// file and a failed write leaves the old file as it was. The new file keeps the permissions of
+/// the one it replaces; a `path` that is a symbolic link has the file it points to replaced
+/// (through `<that file>.tmp`), the link staying a link.
 bool writeFileAtomically(const std::string &path, std::string_view data, std::string *error);
 
 // Group commit, for writing many files at once (an OBJ sequence): a flush per file costs a

@@ -18,3 +18,13 @@ add_dependencies(test_studio_german fourveo_shapes_plugin fourveo_formats_plugin
 set_tests_properties(studio_german PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
     TIMEOUT 180)
+# The studio under faults: Save onto a full disk (a tmpfs it mounts as root, else a file size
+# limit) and into a read-only folder, and a scene with a missing plug-in's shape.
+fourveo_add_test(studio_faults
+    SOURCES test_studio_faults.cpp studio_test_util.cpp
+    LIBS fourveo_studio_window fourveo_shapes_core
+    LABELS gl)
+add_dependencies(test_studio_faults fourveo_shapes_plugin fourveo_formats_plugin)
+set_tests_properties(studio_faults PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+    TIMEOUT 180)

@@ -6,6 +6,7 @@
 #include <fourveo/anim/curve.h>
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/node_commands.h>
+#include <fourveo/document/scene_file.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/document/value_commands.h>
 #include <fourveo/sdk/plugin_registry.h>
@@ -766,6 +767,46 @@ private slots:
         QCOMPARE(s.node(ball).shape().parameters.count("segments"), std::size_t(0));
         QCOMPARE(s.node(ball).mesh4()->mesh().tetCount(), std::size_t(48 * 8));
         QCOMPARE(segments->value(), 2);
+    }
+
+    void aShapeWhosePluginIsMissingSaysSoAndKeepsItsParametersUnedited() {
+        sdk::PluginRegistry registry;
+        QVERIFY(registry.addShapeGenerator(std::make_unique<HypersphereGenerator>()));
+        const session::RegistryShapeSource source(registry);
+        Studio s;
+        s.scene.setShapeSource(&source);
+        std::string error;
+        std::vector<std::string> warnings;
+        QVERIFY2(doc::parseScene(
+                     R"({"format": "fourveo-scene", "version": 1,
+                         "time": {"start": 1, "end": 10, "fps": 24},
+                         "nodes": [{"id": 3, "name": "knot", "type": "shape4", "parent": null,
+                                    "shape": {"generator": "torus", "parameters": {"tube": 0.25}}}]})",
+                     "knot.fourveo", s.scene, &error, &warnings),
+                 error.c_str());
+        QCOMPARE(warnings.size(), std::size_t(1));
+        s.show({3});
+        s.box->setPluginRegistry(&registry);
+        auto *group = s.box->findChild<QGroupBox *>("shapeParameters");
+        QVERIFY(group->isVisible());
+        QCOMPARE(group->title(), QString("Shape: torus"));
+        auto *note = s.box->findChild<QLabel *>("missingGenerator");
+        QVERIFY(note);
+        QTRY_VERIFY(note->isVisible());
+        QCOMPARE(note->text(), QString("No loaded plug-in provides the generator \"torus\": the "
+                                       "shape is not drawn, and its parameters are kept and saved "
+                                       "as they are."));
+        auto *tube = s.box->findChild<QDoubleSpinBox *>("param_tube");
+        QVERIFY(tube);
+        QCOMPARE(tube->value(), 0.25);
+        QVERIFY(!tube->isEnabled()); // nothing could make its mesh: no edit may change it
+        QCOMPARE(s.steps(), 0);
+        // A shape whose generator is there has no such note.
+        const NodeId ball = s.add(doc::NodeType::Shape4, "ball", {"hypersphere", {}});
+        s.show({ball});
+        s.box->setPluginRegistry(&registry);
+        QVERIFY(!s.box->findChild<QLabel *>("missingGenerator"));
+        QVERIFY(s.box->findChild<QDoubleSpinBox *>("param_radius")->isEnabled());
     }
 
     void rowsFollowTheFrameAndEditsFromElsewhere() {

@@ -51,6 +51,7 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QStyle>
 #include <QToolBar>
 #include <QTreeView>
 #include <QUndoStack>
@@ -108,12 +109,17 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
 
     m_outliner = new ui::OutlinerPanel(m_scene, m_selection);
     addPanel(tr("Outliner"), QStringLiteral("outliner"), m_outliner, Qt::LeftDockWidgetArea);
-    // Each row shows the icon its Create menu entry has: a hypercube looks like one.
-    m_outliner->model()->setIconProvider([](const doc::Node &node) {
+    // Each row shows the icon its Create menu entry has: a hypercube looks like one. A shape
+    // whose generator no loaded plug-in provides has a warning sign instead (the attribute
+    // editor says which generator is missing).
+    m_outliner->model()->setIconProvider([this](const doc::Node &node) {
         switch (node.type()) {
         case doc::NodeType::Shape4:
-            return node.shape().isImported() ? studioIcon(QStringLiteral("import"))
-                                             : studioIcon(fromStd(node.shape().generatorId));
+            if (node.shape().isImported())
+                return studioIcon(QStringLiteral("import"));
+            if (!m_plugins.shapeGenerator(node.shape().generatorId))
+                return style()->standardIcon(QStyle::SP_MessageBoxWarning);
+            return studioIcon(fromStd(node.shape().generatorId));
         case doc::NodeType::Camera4:
             return studioIcon(QStringLiteral("camera4d"));
         case doc::NodeType::Group:

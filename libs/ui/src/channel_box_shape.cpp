@@ -7,6 +7,7 @@
 #include <fourveo/sdk/plugin_registry.h>
 
 #include <QFormLayout>
+#include <QLabel>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -112,19 +113,33 @@ void ShapeParameterEditor::rebuild() {
         m_registry ? m_registry->shapeGenerator(m_generator) : nullptr;
     setTitle(
         tr("Shape: %1").arg(QString::fromStdString(generator ? generator->label() : m_generator)));
+    // A scene from a studio with a plug-in this one lacks: the node keeps its parameters and is
+    // saved as it was read, but nothing here can make its mesh, so nothing may edit them.
+    const bool missing = m_registry && !generator;
 
     m_fields = new QWidget(this);
     auto *form = new QFormLayout(m_fields);
     form->setContentsMargins(0, 0, 0, 0);
+    if (missing) {
+        auto *note = new QLabel(
+            tr("No loaded plug-in provides the generator \"%1\": the shape is not drawn, and "
+               "its parameters are kept and saved as they are.")
+                .arg(QString::fromStdString(m_generator)),
+            m_fields);
+        note->setObjectName(QStringLiteral("missingGenerator"));
+        note->setWordWrap(true);
+        form->addRow(note);
+    }
     for (const sdk::ParameterSpec &spec : m_specs) {
         QWidget *widget = createParameterField(spec, m_fields, this,
                                                [this, spec](double value) { apply(spec, value); });
+        widget->setEnabled(!missing);
         form->addRow(QString::fromStdString(spec.label), widget);
         m_widgets.push_back(widget);
     }
     layout()->addWidget(m_fields);
     showValues();
-    setVisible(!m_specs.empty());
+    setVisible(missing || !m_specs.empty());
 }
 
 void ShapeParameterEditor::showValues() {

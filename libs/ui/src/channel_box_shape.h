@@ -1,7 +1,8 @@
 #pragma once
 // The channel box's lower part: the generator parameters of a generated 4D shape, one spin box
 // (or check box, or combo box) each. An edit pushes ChangeShapeCommand, which regenerates the
-// mesh; a refused value is reported and the field shows the shape's value again.
+// mesh; a refused value is reported and the field shows the shape's value again. A shape whose
+// generator no loaded plug-in provides says so and shows its stored parameters, not editable.
 #include <fourveo/document/types.h>
 #include <fourveo/parameters/parameters.h>
 

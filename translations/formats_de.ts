@@ -403,13 +403,13 @@
 <context>
     <name>fourveo::mesh</name>
     <message>
-        <location filename="../libs/mesh/src/file_io.cpp" line="+33"/>
-        <location line="+84"/>
+        <location filename="../libs/mesh/src/file_io.cpp" line="+34"/>
+        <location line="+102"/>
         <source>cannot open</source>
         <translation>kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-79"/>
+        <location line="-97"/>
         <location line="+19"/>
         <source>cannot read</source>
         <translation>kann nicht gelesen werden</translation>
@@ -420,28 +420,28 @@
         <translation>ist ein Ordner</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+35"/>
         <source>cannot create</source>
         <translation>kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>cannot write</source>
         <translation>kann nicht geschrieben werden</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+34"/>
+        <location line="+47"/>
         <source>cannot flush</source>
         <translation>kann nicht auf die Platte geschrieben werden</translation>
     </message>
     <message>
-        <location line="-30"/>
+        <location line="-43"/>
         <source>cannot close</source>
         <translation>kann nicht geschlossen werden</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+51"/>
         <source>cannot replace</source>
         <translation>kann nicht ersetzt werden</translation>
     </message>

@@ -727,7 +727,7 @@
 <context>
     <name>fourveo::session::DocumentSession</name>
     <message>
-        <location filename="../libs/session/src/document_session.cpp" line="+54"/>
+        <location filename="../libs/session/src/document_session.cpp" line="+86"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -758,12 +758,12 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+110"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+111"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+29"/>
         <source>Attribute Editor</source>
         <translation>Attribut-Editor</translation>
     </message>
@@ -2346,12 +2346,17 @@
 <context>
     <name>fourveo::ui::ShapeParameterEditor</name>
     <message>
-        <location filename="../libs/ui/src/channel_box_shape.cpp" line="+114"/>
+        <location filename="../libs/ui/src/channel_box_shape.cpp" line="+115"/>
         <source>Shape: %1</source>
         <translation>Form: %1</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+10"/>
+        <source>No loaded plug-in provides the generator &quot;%1&quot;: the shape is not drawn, and its parameters are kept and saved as they are.</source>
+        <translation>Kein geladenes Plug-in stellt den Generator „%1“ bereit: Die Form wird nicht gezeichnet, und ihre Parameter bleiben erhalten und werden unverändert gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>

@@ -44,7 +44,6 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Test)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets 3DCore 3DRender 3DExtras 3DInput)
 # The studio: its SVG icons and its translations (translations/*.ts).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Svg LinguistTools)
-find_package(tinyobjloader REQUIRED)
 
 include(cmake/FourveoTargets.cmake)
 include(cmake/FourveoPlugin.cmake)

@@ -1,5 +1,5 @@
-# The "formats" plugin: 4DO import/export (libs/mesh fourdo.h) and OBJ import (tinyobjloader)
-# and export (libs/mesh obj.h), tesserxel 4D OBJ import, 4OFF import.
+# The "formats" plugin: 4DO import/export (libs/mesh fourdo.h), OBJ import (obj_import.cpp) and
+# export (libs/mesh obj.h), tesserxel 4D OBJ import, 4OFF import.
 
 # fourveo_formats_core: the format code without Qt (the 4OFF reader; the polytope
 # tetrahedraliser it feeds is libs/mesh's), so tests and benchmarks can link it directly.
@@ -17,15 +17,13 @@ fourveo_add_plugin(formats
         src/messages.cpp
         src/obj_format.cpp
         src/obj_import.cpp
-        src/obj_scan.cpp
         src/off4_format.cpp
         src/progress.cpp
         src/tesserxel_format.cpp
     METADATA formats.json.in
     ID formats
     NAME "Mesh formats"
-    # The double-precision build keeps every digit our OBJ writer prints.
-    LIBS tinyobjloader::tinyobjloader_double fourveo_formats_core
+    LIBS fourveo_formats_core
     # The format names, option labels and the importers' own messages in German (messages.h),
     # with the German of libs/mesh's reader messages (context fourveo::mesh, message_text.h):
     # those reach the user through this plugin's importers, which install the translator.

@@ -1,6 +1,7 @@
 // .fourveo files: byte-identical round trips, the schema, atomic saves, loading that replaces the
 // document only on success, a message of its own for every kind of bad file, and the version-1
 // fixture that every later version must still read.
+#include "../support/address_space_limit.h"
 #include "document_test_util.h"
 #include "schema_check.h"
 
@@ -22,6 +23,10 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QUndoStack>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <random>
@@ -360,6 +365,14 @@ private slots:
             << head +
                    R"("nodes": [{"id": 1, "name": "a", "type": "shape4", "parent": null, "mesh4": "4DO 1\nv 0 0 0\n"}]})"
             << ":1: /nodes/0/mesh4: 4DO:2: ";
+        QTest::newRow("empty embedded 4DO")
+            << head +
+                   R"("nodes": [{"id": 1, "name": "a", "type": "shape4", "parent": null, "mesh4": ""}]})"
+            << ":1: /nodes/0/mesh4: 4DO:1: the file has no 4DO header: it is empty or only "
+               "comments";
+        QTest::newRow("NUL byte") << QString::fromLatin1(
+                                         "{\n  \"format\": \"fourveo-scene\",\0\n}\n", 34)
+                                  << ":2: the file contains a NUL byte (not a text file?)";
         QTest::newRow("3D object under a 4D group")
             << head + R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null},
                                    {"id": 2, "name": "b", "type": "object3", "parent": 1, "mesh3": {"positions": [], "triangles": []}}]})"
@@ -393,6 +406,35 @@ private slots:
         QCOMPARE(serializeScene(scene), before);
         QCOMPARE(scene.undoStack()->count(), 1);
         QVERIFY(scene.isModified());
+    }
+
+    void aSceneThatIsNoRegularFileOrHugeZerosIsRefusedAtOnce() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        std::string error;
+        // A FIFO without a writer would block the open forever.
+        const std::string fifo = path("pipe.fourveo");
+        QCOMPARE(::mkfifo(fifo.c_str(), 0644), 0);
+        QVERIFY(!loadScene(scene, fifo, &error));
+        QCOMPARE(error, fifo + ": is not a regular file");
+        QVERIFY(!loadScene(scene, "/dev/zero", &error));
+        QCOMPARE(error, std::string("/dev/zero: is not a regular file"));
+        // 400 MB of NUL bytes with 64 MB of address space to spare: refused at its first piece,
+        // where reading it whole first died of std::bad_alloc (exit 134).
+        const std::string zeros = path("zeros.fourveo");
+        const int fd = ::open(zeros.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        QVERIFY(fd >= 0);
+        QCOMPARE(::ftruncate(fd, 400'000'000), 0);
+        ::close(fd);
+        const test_support::ChildOutcome outcome =
+            test_support::runWithAddressSpaceHeadroom(64u << 20, [&]() -> std::string {
+                Scene other;
+                std::string message;
+                return loadScene(other, zeros, &message) ? "read" : message;
+            });
+        QVERIFY(outcome.exitedNormally);
+        QCOMPARE(outcome.output, zeros + ":1: the file contains a NUL byte (not a text file?)");
+        QFile::remove(QString::fromStdString(zeros));
     }
 
     void theViewsRoundTripExactlyAndAreNoEdit() {

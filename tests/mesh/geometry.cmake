@@ -10,3 +10,5 @@ fourveo_add_test(mesh_polytope_tetrahedralise SOURCES test_mesh_polytope_tetrahe
 # The line and token scanner that every text reader (4DO here, 4OFF, tesserxel, OBJ) reads with.
 fourveo_add_test(mesh_text_scanner SOURCES test_mesh_text_scanner.cpp LIBS fourveo_mesh LABELS mesh)
 fourveo_add_test(mesh_message_text SOURCES test_mesh_message_text.cpp LIBS fourveo_mesh LABELS mesh)
+# Input files: only regular ones, NUL bytes at their line, reading in pieces in little memory.
+fourveo_add_test(mesh_input_files SOURCES test_mesh_input_files.cpp LIBS fourveo_mesh LABELS mesh)

@@ -18,7 +18,8 @@ bool saveScene(Scene &scene, const std::string &path, std::string *error) {
 bool loadScene(Scene &scene, const std::string &path, std::string *error,
                std::vector<std::string> *warnings) {
     std::string text;
-    if (!readFile(path, text, error))
+    // JSON holds no NUL byte: a binary or huge file of zeros is refused at its first piece.
+    if (!readTextFile(path, text, error))
         return false;
     // Read into a scene of its own: the open document changes only when everything is fine.
     Scene loaded;

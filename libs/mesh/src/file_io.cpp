@@ -2,9 +2,11 @@
 
 #include <fourveo/mesh/message_text.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <new>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -27,43 +29,116 @@ bool fail(std::string *error, const std::string &path, const char *what, int err
 
 } // namespace
 
-bool readFile(const std::string &path, std::string &out, std::string *error) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0)
-        return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot open"), errno);
+InputFile::~InputFile() {
+    if (m_fd >= 0)
+        ::close(m_fd);
+}
+
+bool InputFile::open(const std::string &path, std::string *error) {
+    m_path = path;
+    // O_NONBLOCK: opening a FIFO without a writer returns at once instead of waiting for one.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+    if (fd < 0) {
+        const int err = errno;
+        struct stat info {};
+        // A socket cannot be opened at all (ENXIO): say what it is rather than the system's words.
+        if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode) && !S_ISDIR(info.st_mode))
+            return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "is not a regular file"),
+                        0);
+        return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot open"), err);
+    }
     struct stat info {};
     if (::fstat(fd, &info) != 0) {
         const int err = errno;
         ::close(fd);
         return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot read"), err);
     }
-    if (S_ISDIR(info.st_mode)) {
+    if (!S_ISREG(info.st_mode)) {
         ::close(fd);
-        return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "is a directory"), 0);
+        return fail(error, path,
+                    S_ISDIR(info.st_mode)
+                        ? QT_TRANSLATE_NOOP("fourveo::mesh", "is a directory")
+                        : QT_TRANSLATE_NOOP("fourveo::mesh", "is not a regular file"),
+                    0);
     }
-    std::string data;
-    // The size is a hint: the file may grow or shrink while it is read.
-    data.resize(info.st_size > 0 ? static_cast<std::size_t>(info.st_size) : 0);
-    std::size_t used = 0;
-    for (;;) {
-        if (used == data.size())
-            data.resize(data.empty() ? 65536 : data.size() * 2);
-        const ssize_t n = ::read(fd, data.data() + used, data.size() - used);
-        if (n < 0) {
-            if (errno == EINTR)
-                continue;
-            const int err = errno;
-            ::close(fd);
-            return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot read"), err);
-        }
-        if (n == 0)
-            break;
-        used += static_cast<std::size_t>(n);
-    }
-    ::close(fd);
-    data.resize(used);
-    out = std::move(data);
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    m_fd = fd;
+    m_size = info.st_size > 0 ? static_cast<std::uint64_t>(info.st_size) : 0;
     return true;
+}
+
+std::ptrdiff_t InputFile::read(char *into, std::size_t size) {
+    for (;;) {
+        const ssize_t n = ::read(m_fd, into, size);
+        if (n >= 0 || errno != EINTR)
+            return n;
+    }
+}
+
+std::string InputFile::readError(int err) {
+    return meshText(QT_TRANSLATE_NOOP("fourveo::mesh", "cannot read")) + ": " + std::strerror(err);
+}
+
+namespace {
+
+constexpr std::size_t kFirstChunk = std::size_t(1) << 20;
+
+// The whole file into `out`; with `refuseNul`, stops at the first NUL byte and names its line.
+bool readWhole(const std::string &path, std::string &out, std::string *error, bool refuseNul) {
+    InputFile file;
+    if (!file.open(path, error))
+        return false;
+    try {
+        std::string data;
+        // The size is a hint (the file may grow or shrink while it is read), and a text file is
+        // first looked at in a small piece, so a huge binary one is refused before it is held.
+        const std::size_t expected = static_cast<std::size_t>(file.size());
+        data.resize(refuseNul ? std::min(expected, kFirstChunk) : expected);
+        std::size_t used = 0;
+        for (;;) {
+            if (used == data.size())
+                data.resize(used < expected ? expected : std::max(kFirstChunk, used * 2));
+            const std::ptrdiff_t n = file.read(data.data() + used, data.size() - used);
+            if (n < 0) {
+                if (error)
+                    *error = path + ": " + InputFile::readError(errno);
+                return false;
+            }
+            if (n == 0)
+                break;
+            const char *piece = data.data() + used;
+            used += static_cast<std::size_t>(n);
+            if (refuseNul) {
+                if (const void *nul = std::memchr(piece, '\0', static_cast<std::size_t>(n))) {
+                    if (error) {
+                        const char *at = static_cast<const char *>(nul);
+                        const std::size_t line =
+                            1 + static_cast<std::size_t>(std::count(static_cast<const char *>(data.data()), at, '\n'));
+                        *error = path + ":" + std::to_string(line) + ": " +
+                                 meshText(QT_TRANSLATE_NOOP(
+                                     "fourveo::mesh",
+                                     "the file contains a NUL byte (not a text file?)"));
+                    }
+                    return false;
+                }
+            }
+        }
+        data.resize(used);
+        out = std::move(data);
+        return true;
+    } catch (const std::bad_alloc &) {
+        return fail(error, path, QT_TRANSLATE_NOOP("fourveo::mesh", "out of memory"), 0);
+    }
+}
+
+} // namespace
+
+bool readFile(const std::string &path, std::string &out, std::string *error) {
+    return readWhole(path, out, error, false);
+}
+
+bool readTextFile(const std::string &path, std::string &out, std::string *error) {
+    return readWhole(path, out, error, true);
 }
 
 namespace {

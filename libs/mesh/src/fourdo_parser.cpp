@@ -50,6 +50,8 @@ class Parser {
 public:
     Parser(std::string_view text, const std::string &name)
         : scanner_(text, name) {}
+    Parser(InputFile &file, const std::string &name)
+        : scanner_(file, name) {}
 
     bool run(TetMesh4 &out, std::string *error);
 
@@ -872,9 +874,6 @@ bool Parser::run(TetMesh4 &out, std::string *error) {
                 std::string_view keyword;
                 if (!nextToken(keyword))
                     continue;
-                if (std::memchr(keyword.data(), '\0', keyword.size()))
-                    fail(QT_TRANSLATE_NOOP("fourveo::mesh",
-                                           "the file contains a NUL byte (not a text file?)"));
                 command(keyword);
                 sawCommand_ = true;
             }
@@ -902,10 +901,12 @@ bool parse4do(std::string_view text, const std::string &sourceName, TetMesh4 &ou
 }
 
 bool read4do(const std::string &path, TetMesh4 &out, std::string *error) {
-    std::string text;
-    if (!readFile(path, text, error))
+    // Read in pieces as it is parsed: the memory is the mesh, not the mesh and the whole text.
+    InputFile file;
+    if (!file.open(path, error))
         return false;
-    return parse4do(text, path, out, error);
+    Parser parser(file, path);
+    return parser.run(out, error);
 }
 
 } // namespace fourveo

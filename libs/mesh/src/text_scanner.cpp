@@ -1,6 +1,10 @@
 #include <fourveo/mesh/text_scanner.h>
 
+#include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/message_text.h>
+
+#include <algorithm>
+#include <cerrno>
 
 #include <charconv>
 #include <cmath>
@@ -80,17 +84,87 @@ std::string numberProblem(NumberStatus status, std::string_view what, std::strin
     return pattern ? meshText(pattern, {what, token}) : std::string();
 }
 
+namespace {
+
+constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+constexpr std::size_t kPiece = std::size_t(1) << 20;
+
+} // namespace
+
 TextScanner::TextScanner(std::string_view text, std::string sourceName,
                          std::string_view commentPrefix)
     : m_text(text)
+    , m_atEnd(true)
     , m_sourceName(std::move(sourceName))
     , m_commentPrefix(commentPrefix) {
     // Windows editors start UTF-8 with a byte-order mark; it belongs to no line.
-    if (m_text.substr(0, 3) == "\xEF\xBB\xBF")
+    if (m_text.substr(0, 3) == kByteOrderMark)
         m_text.remove_prefix(3);
+    m_textSize = m_text.size();
+    m_nul = static_cast<const char *>(std::memchr(m_text.data(), '\0', m_text.size()));
+}
+
+TextScanner::TextScanner(InputFile &file, std::string sourceName, std::string_view commentPrefix)
+    : m_textSize(static_cast<std::size_t>(file.size()))
+    , m_file(&file)
+    , m_sourceName(std::move(sourceName))
+    , m_commentPrefix(commentPrefix) {}
+
+TextScanner::~TextScanner() = default;
+
+void TextScanner::failNul() {
+    fail(meshText(
+        QT_TRANSLATE_NOOP("fourveo::mesh", "the file contains a NUL byte (not a text file?)")));
+}
+
+void TextScanner::refill() {
+    const bool first = m_buffer == nullptr;
+    const std::size_t kept = m_text.size() - m_offset;
+    if (kept == m_capacity) {
+        // The line does not fit: a buffer twice as large (a file holds few such lines).
+        const std::size_t capacity = std::max(kPiece, 2 * m_capacity);
+        std::unique_ptr<char[]> larger(new char[capacity]);
+        if (kept > 0)
+            std::memcpy(larger.get(), m_text.data() + m_offset, kept);
+        m_buffer = std::move(larger);
+        m_capacity = capacity;
+    } else if (kept > 0) {
+        std::memmove(m_buffer.get(), m_text.data() + m_offset, kept);
+    }
+    char *buffer = m_buffer.get();
+    m_offset = 0;
+    std::size_t filled = kept;
+    while (filled < m_capacity) {
+        const std::ptrdiff_t n = m_file->read(buffer + filled, m_capacity - filled);
+        if (n < 0)
+            fail(m_file->readError(errno));
+        if (n == 0) {
+            m_atEnd = true;
+            break;
+        }
+        filled += static_cast<std::size_t>(n);
+    }
+    // Only the part before the first NUL is ever read, so the NUL is looked for once.
+    m_nul = static_cast<const char *>(std::memchr(buffer, '\0', filled));
+    m_text = std::string_view(buffer, filled);
+    if (first && m_text.substr(0, 3) == kByteOrderMark)
+        m_offset = 3;
 }
 
 bool TextScanner::nextLine() {
+    const void *newline = nullptr;
+    for (;;) {
+        const std::size_t remaining = m_text.size() - m_offset;
+        newline = std::memchr(m_text.data() + m_offset, '\n', remaining);
+        if (newline || m_atEnd)
+            break;
+        // The line goes on past what is read: unless it holds a NUL already, read on.
+        if (m_nul && m_nul >= m_text.data() + m_offset) {
+            ++m_lineNumber;
+            failNul();
+        }
+        refill();
+    }
     if (m_offset >= m_text.size()) {
         m_cursor = m_contentEnd; // the last line gives no more tokens
         return false;
@@ -98,10 +172,10 @@ bool TextScanner::nextLine() {
     ++m_lineNumber;
     const char *base = m_text.data() + m_offset;
     const std::size_t remaining = m_text.size() - m_offset;
-    // memchr, not std::string_view::find: this loop runs once per line of files with millions.
-    const void *newline = std::memchr(base, '\n', remaining);
     std::size_t length =
         newline ? static_cast<std::size_t>(static_cast<const char *>(newline) - base) : remaining;
+    if (m_nul && m_nul < base + length)
+        failNul();
     m_offset += newline ? length + 1 : length;
     if (length > 0 && base[length - 1] == '\r')
         --length;

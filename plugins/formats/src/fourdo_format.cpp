@@ -17,11 +17,10 @@ sdk::FileFormat fourdoFormat() {
 bool FourdoImporter::read(const std::string &path, const sdk::ResolvedParameters &,
                           sdk::MeshData &out, const sdk::ProgressCallback &progress,
                           std::string *error) const {
-    std::string text;
-    if (!readTextWithProgress(progress, path, 0.3, text, error))
+    if (!reportProgress(progress, 0.0, path, error))
         return false;
     TetMesh4 mesh;
-    if (!parse4do(text, path, mesh, error))
+    if (!read4do(path, mesh, error) || !reportProgress(progress, 0.9, path, error))
         return false;
     out = std::move(mesh);
     finishProgress(progress);

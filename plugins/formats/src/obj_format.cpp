@@ -17,11 +17,10 @@ sdk::FileFormat objFormat() {
 
 bool ObjImporter::read(const std::string &path, const sdk::ResolvedParameters &, sdk::MeshData &out,
                        const sdk::ProgressCallback &progress, std::string *error) const {
-    std::string text;
-    if (!readTextWithProgress(progress, path, 0.2, text, error))
+    if (!reportProgress(progress, 0.0, path, error))
         return false;
     TriMesh3 mesh;
-    if (!parseObj(text, path, mesh, error))
+    if (!readObj(path, mesh, error) || !reportProgress(progress, 0.9, path, error))
         return false;
     out = std::move(mesh);
     finishProgress(progress);

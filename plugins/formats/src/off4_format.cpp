@@ -16,14 +16,13 @@ sdk::FileFormat off4Format() {
 bool Off4Importer::read(const std::string &path, const sdk::ResolvedParameters &,
                         sdk::MeshData &out, const sdk::ProgressCallback &progress,
                         std::string *error) const {
-    std::string text;
-    if (!readTextWithProgress(progress, path, 0.2, text, error))
+    if (!reportProgress(progress, 0.0, path, error))
         return false;
     const std::function<bool(double)> scaled = [&progress](double fraction) {
         return !progress || progress(0.2 + 0.8 * fraction);
     };
     TetMesh4 mesh;
-    if (!importOff4(text, path, mesh, error, scaled))
+    if (!importOff4File(path, mesh, error, scaled))
         return false;
     out = std::move(mesh);
     finishProgress(progress);

@@ -1,5 +1,6 @@
 #include "off4_reader.h"
 
+#include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/message_text.h>
 #include <fourveo/mesh/text_scanner.h>
 #include <fourveo/mesh/validate.h>
@@ -205,7 +206,6 @@ void parse(TextScanner &lines, Polytope4 &out) {
                                                      "the counts say V = %1 and F = %2: cells need "
                                                      "faces and faces need vertices"),
                                    {std::to_string(vertexCount), std::to_string(faceCount)})};
-
     // Reserve no more than the text can hold (each item takes at least two characters).
     const auto reserve = [&](auto &vector, std::size_t count) {
         vector.reserve(std::min(count, lines.textSize() / 2));
@@ -254,8 +254,9 @@ void parse(TextScanner &lines, Polytope4 &out) {
 
 } // namespace
 
-bool parseOff4(std::string_view text, const std::string &name, Polytope4 &out, std::string *error) {
-    TextScanner lines(text, name);
+namespace {
+
+bool parseWith(TextScanner &lines, Polytope4 &out, std::string *error) {
     Polytope4 polytope;
     if (!lines.run([&] { parse(lines, polytope); }, error))
         return false;
@@ -263,7 +264,7 @@ bool parseOff4(std::string_view text, const std::string &name, Polytope4 &out, s
     return true;
 }
 
-bool importOff4(std::string_view text, const std::string &name, TetMesh4 &out, std::string *error,
+bool importWith(TextScanner &lines, const std::string &name, TetMesh4 &out, std::string *error,
                 const std::function<bool(double)> &progress) {
     const auto cancelled = [&](double fraction) {
         if (!progress || progress(fraction))
@@ -273,7 +274,7 @@ bool importOff4(std::string_view text, const std::string &name, TetMesh4 &out, s
         return true;
     };
     Polytope4 polytope;
-    if (!parseOff4(text, name, polytope, error) || cancelled(0.4))
+    if (!parseWith(lines, polytope, error) || cancelled(0.4))
         return false;
     TetMesh4 mesh;
     if (!tetrahedralisePolytope(polytope, name, mesh, error) || cancelled(0.9))
@@ -296,6 +297,28 @@ bool importOff4(std::string_view text, const std::string &name, TetMesh4 &out, s
     }
     out = std::move(mesh);
     return true;
+}
+
+} // namespace
+
+bool parseOff4(std::string_view text, const std::string &name, Polytope4 &out, std::string *error) {
+    TextScanner lines(text, name);
+    return parseWith(lines, out, error);
+}
+
+bool importOff4(std::string_view text, const std::string &name, TetMesh4 &out, std::string *error,
+                const std::function<bool(double)> &progress) {
+    TextScanner lines(text, name);
+    return importWith(lines, name, out, error, progress);
+}
+
+bool importOff4File(const std::string &path, TetMesh4 &out, std::string *error,
+                    const std::function<bool(double)> &progress) {
+    InputFile file;
+    if (!file.open(path, error))
+        return false;
+    TextScanner lines(file, path);
+    return importWith(lines, path, out, error, progress);
 }
 
 } // namespace fourveo::formats

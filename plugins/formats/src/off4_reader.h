@@ -26,5 +26,9 @@ bool parseOff4(std::string_view text, const std::string &name, Polytope4 &out, s
 /// success.
 bool importOff4(std::string_view text, const std::string &name, TetMesh4 &out, std::string *error,
                 const std::function<bool(double)> &progress = {});
+/// importOff4 of the file at `path`, read in pieces as it is parsed (libs/mesh file_io.h: only a
+/// regular file is read; errors name the path).
+bool importOff4File(const std::string &path, TetMesh4 &out, std::string *error,
+                    const std::function<bool(double)> &progress = {});
 
 } // namespace fourveo::formats

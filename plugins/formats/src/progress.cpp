@@ -24,12 +24,6 @@ bool fail(std::string *error, const std::string &message) {
     return false;
 }
 
-bool readTextWithProgress(const sdk::ProgressCallback &progress, const std::string &path,
-                          double afterRead, std::string &text, std::string *error) {
-    return reportProgress(progress, 0.0, path, error) && readFile(path, text, error) &&
-           reportProgress(progress, afterRead, path, error);
-}
-
 bool writeTextWithProgress(const sdk::ProgressCallback &progress, const std::string &path,
                            const std::string &text, std::string *error) {
     if (!reportProgress(progress, 0.5, path, error) || !writeFileAtomically(path, text, error))

@@ -24,11 +24,6 @@ sdk::ParameterSpec commentOption();
 /// version.
 std::string headerComment(const sdk::ResolvedParameters &options);
 
-/// Reads `path` as text between progress reports 0 and `afterRead`; false on a read error or a
-/// cancel, with the message in *error.
-bool readTextWithProgress(const sdk::ProgressCallback &progress, const std::string &path,
-                          double afterRead, std::string &text, std::string *error);
-
 /// The end of every export: a last chance to cancel before the file is touched, the atomic
 /// write, then completion.
 bool writeTextWithProgress(const sdk::ProgressCallback &progress, const std::string &path,

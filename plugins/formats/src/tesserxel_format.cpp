@@ -3,6 +3,7 @@
 #include "messages.h"
 #include "progress.h"
 
+#include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/text_scanner.h>
 #include <fourveo/mesh/validate.h>
 
@@ -144,23 +145,45 @@ std::string repairAndCheck(TetMesh4 &mesh) {
 
 } // namespace
 
+namespace {
+
+// The parse, then the repairs and checks of the whole mesh; `out` changes only on success.
+bool importWith(TextScanner &lines, const std::string &name, TetMesh4 &out, std::string *error,
+                const sdk::ProgressCallback &progress) {
+    TetMesh4 mesh;
+    if (!lines.run([&] { parseLines(lines, mesh); }, error))
+        return false;
+    if (!reportProgress(progress, 0.7, name, error))
+        return false;
+    if (const std::string problem = repairAndCheck(mesh); !problem.empty())
+        return fail(error, name + ": " + problem);
+    out = std::move(mesh);
+    return true;
+}
+
+} // namespace
+
 bool TesserxelImporter::read(const std::string &path, const sdk::ResolvedParameters &,
                              sdk::MeshData &out, const sdk::ProgressCallback &progress,
                              std::string *error) const {
-    std::string text;
-    if (!readTextWithProgress(progress, path, 0.3, text, error))
+    if (!reportProgress(progress, 0.0, path, error))
         return false;
+    InputFile file;
+    if (!file.open(path, error))
+        return false;
+    TextScanner lines(file, path); // read in pieces as it is parsed, never whole
     TetMesh4 mesh;
-    TextScanner lines(text, path);
-    if (!lines.run([&] { parseLines(lines, mesh); }, error))
+    if (!importWith(lines, path, mesh, error, progress))
         return false;
-    if (!reportProgress(progress, 0.7, path, error))
-        return false;
-    if (const std::string problem = repairAndCheck(mesh); !problem.empty())
-        return fail(error, path + ": " + problem);
     out = std::move(mesh);
     finishProgress(progress);
     return true;
+}
+
+bool parseTesserxel(std::string_view text, const std::string &name, TetMesh4 &out,
+                    std::string *error, const sdk::ProgressCallback &progress) {
+    TextScanner lines(text, name);
+    return importWith(lines, name, out, error, progress);
 }
 
 } // namespace fourveo::formats

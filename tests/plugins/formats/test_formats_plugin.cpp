@@ -1,5 +1,7 @@
 // 4DO and OBJ through the formats plugin: round trips, triangulation, kept normals and texture
 // coordinates, refusals of the wrong mesh kind, errors with file:line, progress and cancelling.
+#include "../../support/address_space_limit.h"
+
 #include <fourveo/sdk/plugin_registry.h>
 
 #include <Eigen/Geometry>
@@ -7,6 +9,10 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -330,7 +336,7 @@ private slots:
         QTest::newRow("unknown statement") << "v 0 0 0\nbogus 1 2\n"
                                            << 2 << "unknown statement 'bogus'";
         QTest::newRow("binary") << QString::fromLatin1("v 0 0 0\nab\0cd\n", 14) << 2
-                                << "binary data";
+                                << "the file contains a NUL byte (not a text file?)";
     }
     void malformedObjGivesFileLineAndLeavesOutUnchanged() {
         QFETCH(QString, text);
@@ -366,6 +372,106 @@ private slots:
         QVERIFY2(located.match(QString::fromStdString(error)).hasMatch(), error.c_str());
         QCOMPARE(kindOf(out), MeshKind::Tri3);
         QCOMPARE(std::get<TriMesh3>(out).positions.size(), std::size_t(1));
+    }
+
+    void everyImporterRefusesWhatIsNoRegularFileAtOnce() {
+        // A FIFO without a writer would block the reader forever, /dev/zero never ends.
+        const std::string fifo = path("pipe");
+        QCOMPARE(::mkfifo(fifo.c_str(), 0644), 0);
+        for (const char *id : {"4do", "4off", "tesserxel", "obj"}) {
+            const MeshImporter *importer = m_registry.importer(id);
+            QVERIFY(importer);
+            for (const std::string &file : {fifo, std::string("/dev/zero")}) {
+                MeshData out;
+                std::string error;
+                QVERIFY(!importer->read(file, {}, out, {}, &error));
+                QCOMPARE(error, file + ": is not a regular file");
+            }
+        }
+    }
+
+    void aHugeFileOfZerosIsRefusedAtItsFirstLineInLittleMemory() {
+        // `truncate -s` of 400 MB, read by every importer with 64 MB of address space to spare:
+        // a reader that takes the whole file first dies of std::bad_alloc (exit 134).
+        for (const char *id : {"4do", "4off", "tesserxel", "obj"}) {
+            const MeshImporter *importer = m_registry.importer(id);
+            QVERIFY(importer);
+            const std::string file = path("zeros.") + importer->format().extensions.front();
+            const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            QVERIFY(fd >= 0);
+            QCOMPARE(::ftruncate(fd, 400'000'000), 0);
+            ::close(fd);
+            const test_support::ChildOutcome outcome =
+                test_support::runWithAddressSpaceHeadroom(64u << 20, [&]() -> std::string {
+                    MeshData out;
+                    std::string error;
+                    return importer->read(file, {}, out, {}, &error) ? "read" : error;
+                });
+            QVERIFY2(outcome.exitedNormally, id);
+            QCOMPARE(outcome.output, file + ":1: the file contains a NUL byte (not a text file?)");
+            QFile::remove(QString::fromStdString(file));
+        }
+    }
+
+    void aLargeObjIsReadInPiecesWithItsLinesRight() {
+        // A grid of 300 × 300 positions (3.4 MB, more than one piece of the reader) with quads,
+        // normals, texture coordinates, negative indices and two groups; an error at its end
+        // names the right line.
+        const int side = 300;
+        std::string text = "# grid\n";
+        for (int j = 0; j < side; ++j)
+            for (int i = 0; i < side; ++i)
+                text += "v " + std::to_string(i) + " " + std::to_string(j) + " 0\nvt " +
+                        std::to_string(i) + " " + std::to_string(j) + "\n";
+        text += "vn 0 0 1\ng first\n";
+        for (int j = 0; j + 1 < side; ++j) {
+            if (j == side / 2)
+                text += "g second\n";
+            for (int i = 0; i + 1 < side; ++i) {
+                const int a = j * side + i + 1, b = a + 1, c = a + side + 1, d = a + side;
+                text += "f " + std::to_string(a) + "/" + std::to_string(a) + "/1 " +
+                        std::to_string(b) + "/" + std::to_string(b) + "/-1 " + std::to_string(c) +
+                        "/" + std::to_string(c) + "/1 " + std::to_string(d) + "/" +
+                        std::to_string(d) + "/1\n";
+            }
+        }
+        MeshData data;
+        std::string error;
+        QVERIFY2(importObj(text, data, error), error.c_str());
+        const TriMesh3 &mesh = std::get<TriMesh3>(data);
+        QCOMPARE(mesh.positions.size(), std::size_t(side * side));
+        QCOMPARE(mesh.triangles.size(), std::size_t(2 * (side - 1) * (side - 1)));
+        QCOMPARE(mesh.texcoords.size(), mesh.positions.size());
+        QCOMPARE(mesh.texcoords[side + 2], Vec3(2, 1, 0));
+        QCOMPARE(mesh.triangleNormals.size(), mesh.triangles.size());
+        QCOMPARE(mesh.triangleGroup.size(), mesh.triangles.size());
+        QCOMPARE(mesh.triangleGroup.front(), 0);
+        QCOMPARE(mesh.triangleGroup.back(), 1);
+        double area = 0;
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+            area += doubleAreaZ(mesh, t) / 2;
+        QCOMPARE(area, double((side - 1) * (side - 1)));
+        const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n'));
+        QVERIFY(!importObj(text + "f 1 2 x\n", data, error));
+        QCOMPARE(error, path("input.obj") + ":" + std::to_string(lines + 1) +
+                            ": 'x' is not a vertex reference like 3, 3/1, 3//2 or 3/1/2");
+    }
+
+    void aFaceMayReferToVerticesDefinedAfterIt() {
+        // Positive indices are absolute, so a face may come before its vertices (a polygon is
+        // then triangulated at the end, in its place); one past the last is refused at its line.
+        MeshData data;
+        std::string error;
+        QVERIFY2(importObj("f 1 2 3 4\nf 1 2 3\nv 0 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\n", data, error),
+                 error.c_str());
+        const TriMesh3 &mesh = std::get<TriMesh3>(data);
+        QCOMPARE(mesh.triangles.size(), std::size_t(3));
+        QCOMPARE(mesh.triangles[2], (std::array<Index, 3>{0, 1, 2}));
+        QCOMPARE(doubleAreaZ(mesh, 0) / 2 + doubleAreaZ(mesh, 1) / 2, 2.0);
+        QVERIFY(!importObj("v 0 0 0\nf 1 2 3\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n", data, error));
+        QCOMPARE(error, path("input.obj") + ":5: vertex index -4 is out of range (the file has 3)");
+        QVERIFY(!importObj("v 0 0 0\nf 1 2 3\nl 1 9\nv 1 0 0\nv 0 1 0\n", data, error));
+        QCOMPARE(error, path("input.obj") + ":3: vertex index 9 is out of range (the file has 3)");
     }
 
     void missingFilesAreNamedInTheError() {

@@ -5,6 +5,8 @@
 // of five tesseracts that is not star-shaped from its centroid) are oriented by propagation and
 // have their volumes; a non-orientable ring, other 4OFF flavours and malformed files give their
 // messages (file:line where a line is at fault) and leave the output as it was.
+#include "../../support/address_space_limit.h"
+
 #include <fourveo/mesh/slice.h>
 #include <fourveo/mesh/validate.h>
 #include <fourveo/sdk/plugin_registry.h>
@@ -927,11 +929,26 @@ private slots:
         row("content after the cells", 0, "", 0, "3 0 1 2",
             ":28: unexpected content after the last of the 5 cells the counts announce");
         row("empty file", 0, "", 0, "", "");
+        // Counts are checked before anything is reserved for them, and a reservation never
+        // exceeds what the text can hold (a header claiming 10^12 vertices in 100 bytes).
+        row("count of 10^12", 3, "1000000000000 10 10 5", 0, "",
+            ":3: the count 1000000000000 is too large");
         row("no vertices", 3, "0 10 10 5", 0, "",
             ":3: the counts say V = 0 and F = 10: cells need faces and faces need vertices");
         row("face not planar", 12, "4 0 1 2 3", 0, "", "");
         row("flat cell", 9, "1 1 0 0", 0, "",
             ":23: cell 0 is degenerate: its vertices lie in one plane");
+    }
+
+    void countsTheFileCannotHoldReserveNothingLarge() {
+        // Just under the limit of 2^31: 2^31 − 1 vertices of 32 bytes would be 64 GB. With
+        // 64 MB of address space to spare the reader must stop at the end of the little file.
+        const std::string text = "4OFF\n2147483647 2147483647 0 2147483647\n0 0 0 0\n";
+        const test_support::ChildOutcome outcome = test_support::runWithAddressSpaceHeadroom(
+            64u << 20, [&]() -> std::string { return failure(text).toStdString(); });
+        QVERIFY(outcome.exitedNormally);
+        QCOMPARE(QString::fromStdString(outcome.output),
+                 QString(":3: end of file after 1 of the 2147483647 vertices the counts announce"));
     }
 
     void malformedFilesGiveFileLineMessages() {

@@ -1,12 +1,46 @@
 #pragma once
-// Whole-file reads and atomic writes shared by every format.
+// File reads and atomic writes shared by every format.
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
 namespace fourveo {
 
-/// Reads a whole file. On failure returns false and sets error to "<path>: <reason>".
+/// A regular file open for reading. Anything else is refused at open, at once: a FIFO with no
+/// writer would block the reader forever, /dev/zero and /dev/urandom never end, and a socket or a
+/// device holds no document.
+class InputFile {
+public:
+    InputFile() = default;
+    ~InputFile();
+    InputFile(const InputFile &) = delete;
+    InputFile &operator=(const InputFile &) = delete;
+
+    /// On failure returns false and sets error to "<path>: <reason>" ("is not a regular file",
+    /// "is a directory", "cannot open: <system reason>").
+    bool open(const std::string &path, std::string *error);
+    /// The size when it was opened; a hint, since the file may change while it is read.
+    std::uint64_t size() const { return m_size; }
+    const std::string &path() const { return m_path; }
+    /// Reads up to `size` bytes; the count read, 0 at the end of the file, -1 on an error (errno
+    /// says which).
+    std::ptrdiff_t read(char *into, std::size_t size);
+    /// "cannot read: <the system's reason for err>", for a failed read().
+    static std::string readError(int err);
+
+private:
+    int m_fd = -1;
+    std::uint64_t m_size = 0;
+    std::string m_path;
+};
+
+/// Reads a whole regular file. On failure returns false and sets error to "<path>: <reason>".
 bool readFile(const std::string &path, std::string &out, std::string *error);
+/// readFile for a text format that must hold no NUL byte: the reading stops at the first one with
+/// "<path>:<line>: the file contains a NUL byte (not a text file?)", so a huge binary file (or
+/// one of zeros) is refused at once instead of read whole into memory first.
+bool readTextFile(const std::string &path, std::string &out, std::string *error);
 
 /// Writes `path.tmp`, flushes it, then renames it over `path`, so readers never see a partial
 /// file and a failed write leaves the old file as it was.

@@ -2,15 +2,19 @@
 // The one line and token scanner of the text readers (4DO, 4OFF, tesserxel's 4D OBJ, the OBJ
 // check), so that all of them skip a UTF-8 byte-order mark, take CRLF line ends, split tokens on
 // the same white space, spell numbers the same way and say where a file is wrong in the same
-// words: "file:line: what is wrong".
+// words: "file:line: what is wrong". A NUL byte is refused at its line, before anything after it
+// is read: no text format holds one, and a huge binary file must not be read to its end.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <new>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace fourveo {
+
+class InputFile;
 
 /// What a reader throws from inside TextScanner::run: the text after "file:line: ". The scanner
 /// adds the location, so helpers that see only tokens can throw it too.
@@ -39,6 +43,11 @@ public:
     /// `text` must outlive the scanner; a UTF-8 byte-order mark at its start is skipped.
     explicit TextScanner(std::string_view text, std::string sourceName,
                          std::string_view commentPrefix = "#");
+    /// Reads `file` (which must outlive the scanner) in pieces as the lines are asked for, so the
+    /// memory is one piece and the longest line, never the whole file. The views that line(),
+    /// nextToken() and the others give stay valid until the next nextLine().
+    TextScanner(InputFile &file, std::string sourceName, std::string_view commentPrefix = "#");
+    ~TextScanner();
 
     /// Moves to the next line, blank or not; false at the end of the text. A final line break
     /// does not start another line.
@@ -59,8 +68,9 @@ public:
     std::size_t column(std::string_view token) const {
         return static_cast<std::size_t>(token.data() - m_lineBegin) + 1;
     }
-    /// The size of the text after any byte-order mark (to cap reservations by what can fit).
-    std::size_t textSize() const { return m_text.size(); }
+    /// The size of the text (of the file when it is read in pieces; to check counts in headers
+    /// and cap reservations by what can fit).
+    std::size_t textSize() const { return m_textSize; }
 
     /// The next token of the current line, split on spaces, tabs, \r, \v and \f.
     bool nextToken(std::string_view &token) {
@@ -119,8 +129,18 @@ private:
     std::size_t lineLength() const { return static_cast<std::size_t>(m_contentEnd - m_lineBegin); }
     void setError(std::string *error, std::string_view what) const;
     void setOutOfMemory(std::string *error) const;
+    /// Keeps the unread rest of the window and reads the next piece of the file after it (a
+    /// larger buffer when one line fills the whole).
+    void refill();
+    [[noreturn]] static void failNul();
 
-    std::string_view m_text;
+    std::string_view m_text; ///< all of it, or the window of the file read so far
+    std::size_t m_textSize = 0;
+    const char *m_nul = nullptr; ///< the first NUL byte of the window, if any
+    InputFile *m_file = nullptr;
+    std::unique_ptr<char[]> m_buffer;
+    std::size_t m_capacity = 0;
+    bool m_atEnd = false; ///< the file has been read to its end (always so for a text in memory)
     std::string m_sourceName;
     std::string m_commentPrefix;
     std::size_t m_offset = 0; ///< where the next line starts

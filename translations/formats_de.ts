@@ -9,7 +9,7 @@
         <translation>4DO-Tetraedernetz</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+23"/>
         <source>%1: 4DO holds 4D tetrahedral meshes and this is a 3D triangle mesh; export it as OBJ instead</source>
         <translation>%1: 4DO enthält 4D-Tetraedernetze, dies ist ein 3D-Dreiecksnetz; exportieren Sie es stattdessen als OBJ</translation>
     </message>
@@ -19,7 +19,7 @@
         <translation>Wavefront-OBJ-Dreiecksnetz</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+34"/>
         <source>Object name</source>
         <translation>Objektname</translation>
     </message>
@@ -64,52 +64,48 @@
         <translation>%1: OBJ enthält 3D-Dreiecksnetze; schneiden oder projizieren Sie das 4D-Netz zuerst (fourveo-cli slice/project) oder exportieren Sie es als 4DO</translation>
     </message>
     <message>
-        <location filename="../plugins/formats/src/obj_import.cpp" line="+81"/>
+        <location filename="../plugins/formats/src/obj_import.cpp" line="+52"/>
         <source>vertex index %1 is out of range (the file has %2)</source>
         <translation>Eckpunktindex %1 liegt außerhalb des Bereichs (die Datei hat %2)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>texture coordinate index %1 is out of range (the file has %2)</source>
         <translation>Texturkoordinatenindex %1 liegt außerhalb des Bereichs (die Datei hat %2)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
         <source>normal index %1 is out of range (the file has %2)</source>
         <translation>Normalenindex %1 liegt außerhalb des Bereichs (die Datei hat %2)</translation>
     </message>
     <message>
-        <location filename="../plugins/formats/src/obj_scan.cpp" line="+56"/>
-        <source>binary data; this is not an OBJ text file</source>
-        <translation>Binärdaten; dies ist keine OBJ-Textdatei</translation>
-    </message>
-    <message>
-        <location line="+13"/>
+        <location line="+251"/>
         <source>unknown statement &apos;%1&apos;</source>
         <translation>unbekannte Anweisung &apos;%1&apos;</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="-119"/>
         <source>&apos;%1&apos; takes %2 numbers, found %3</source>
         <translation>&apos;%1&apos; nimmt %2 Zahlen, gefunden: %3</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
         <source>&apos;%1&apos; takes %2 to %3 numbers, found %4</source>
         <translation>&apos;%1&apos; nimmt %2 bis %3 Zahlen, gefunden: %4</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+34"/>
+        <location line="+60"/>
         <source>&apos;%1&apos; needs at least %2 vertices, found %3</source>
         <translation>&apos;%1&apos; braucht mindestens %2 Eckpunkte, gefunden: %3</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-56"/>
         <source>a face with %1 vertices; at most %2 are supported</source>
         <translation>eine Fläche mit %1 Eckpunkten; höchstens %2 werden unterstützt</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-77"/>
         <source>&apos;%1&apos; is not a vertex reference like 3, 3/1, 3//2 or 3/1/2</source>
         <translation>&apos;%1&apos; ist kein Eckpunktverweis wie 3, 3/1, 3//2 oder 3/1/2</translation>
     </message>
@@ -120,12 +116,12 @@
     </message>
     <message>
         <location filename="../plugins/formats/src/progress.cpp" line="+13"/>
-        <location filename="../plugins/formats/src/off4_reader.cpp" line="+272"/>
+        <location filename="../plugins/formats/src/off4_reader.cpp" line="+273"/>
         <source>%1: cancelled</source>
         <translation>%1: abgebrochen</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+25"/>
         <source>Header comment</source>
         <translation>Kopfkommentar</translation>
     </message>
@@ -135,7 +131,7 @@
         <translation>Als #-Zeilen an den Anfang der Datei geschrieben; leer: Programm und Version</translation>
     </message>
     <message>
-        <location filename="../plugins/formats/src/tesserxel_format.cpp" line="+17"/>
+        <location filename="../plugins/formats/src/tesserxel_format.cpp" line="+18"/>
         <source>tesserxel 4D OBJ tetrahedral mesh (rename tesserxel&apos;s .obj files to .obj4)</source>
         <translation>tesserxel-4D-OBJ-Tetraedernetz (benennen Sie die .obj-Dateien von tesserxel in .obj4 um)</translation>
     </message>
@@ -380,7 +376,7 @@
         <translation>die Anzahlen nennen V = %1 und F = %2: Zellen brauchen Flächen und Flächen brauchen Eckpunkte</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>end of file after %1 of the %2 the counts announce</source>
         <translation>Dateiende nach %1 der %2, die die Anzahlen ankündigen</translation>
     </message>
@@ -395,7 +391,7 @@
         <translation>unerwarteter Inhalt nach der letzten der %1, die die Anzahlen ankündigen</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+37"/>
         <source>%1: internal error: the tetrahedralised boundary is not valid (%2 degenerate tetrahedra, %3 unpaired faces, %4 misoriented faces, 4-volume %5)</source>
         <translation>%1: interner Fehler: der in Tetraeder zerlegte Rand ist ungültig (%2 entartete Tetraeder, %3 ungepaarte Flächen, %4 falsch orientierte Flächen, 4-Volumen %5)</translation>
     </message>
@@ -403,24 +399,30 @@
 <context>
     <name>fourveo::mesh</name>
     <message>
-        <location filename="../libs/mesh/src/file_io.cpp" line="+33"/>
-        <location line="+84"/>
+        <location filename="../libs/mesh/src/file_io.cpp" line="+46"/>
+        <location line="+15"/>
+        <source>is not a regular file</source>
+        <translation>ist keine reguläre Datei</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <location line="+144"/>
         <source>cannot open</source>
         <translation>kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-79"/>
-        <location line="+19"/>
+        <location line="-138"/>
+        <location line="+25"/>
         <source>cannot read</source>
         <translation>kann nicht gelesen werden</translation>
     </message>
     <message>
-        <location line="-15"/>
+        <location line="-19"/>
         <source>is a directory</source>
         <translation>ist ein Ordner</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+90"/>
         <source>cannot create</source>
         <translation>kann nicht angelegt werden</translation>
     </message>
@@ -446,7 +448,7 @@
         <translation>kann nicht ersetzt werden</translation>
     </message>
     <message>
-        <location filename="../libs/mesh/src/fourdo_parser.cpp" line="+95"/>
+        <location filename="../libs/mesh/src/fourdo_parser.cpp" line="+97"/>
         <source>vertex %1</source>
         <translation>Eckpunkt %1</translation>
     </message>
@@ -784,12 +786,13 @@
         <translation>unbekannter Befehl &apos;%1&apos;</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location filename="../libs/mesh/src/file_io.cpp" line="-91"/>
+        <location filename="../libs/mesh/src/text_scanner.cpp" line="+117"/>
         <source>the file contains a NUL byte (not a text file?)</source>
         <translation>die Datei enthält ein NUL-Byte (keine Textdatei?)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location filename="../libs/mesh/src/fourdo_parser.cpp" line="+17"/>
         <source>the file has no 4DO header: it is empty or only comments (a 4DO file starts with &apos;4DO 1&apos;)</source>
         <translation>die Datei hat keinen 4DO-Kopf: Sie ist leer oder enthält nur Kommentare (eine 4DO-Datei beginnt mit „4DO 1“)</translation>
     </message>
@@ -929,7 +932,7 @@
         <translation>der Rand umschließt kein 4-Volumen: seine Zellen falten sich aufeinander (ein flaches oder doppelt gelegtes Polytop)</translation>
     </message>
     <message>
-        <location filename="../libs/mesh/src/text_scanner.cpp" line="+66"/>
+        <location filename="../libs/mesh/src/text_scanner.cpp" line="-47"/>
         <source>%1 &apos;%2&apos; is not a number</source>
         <translation>%1 &apos;%2&apos; ist keine Zahl</translation>
     </message>
@@ -959,7 +962,9 @@
         <translation>&apos;%2&apos; ist nicht endlich (NaN und Unendlich sind ungültig)</translation>
     </message>
     <message>
-        <location line="+109"/>
+        <location filename="../plugins/formats/src/obj_import.cpp" line="+245"/>
+        <location filename="../libs/mesh/src/file_io.cpp" line="+12"/>
+        <location filename="../libs/mesh/src/text_scanner.cpp" line="+179"/>
         <source>out of memory</source>
         <translation>nicht genug Arbeitsspeicher</translation>
     </message>

@@ -182,6 +182,14 @@ private slots:
                          "geschlossenen Polytop teilen sich genau zwei Zellen jede Fläche");
             QCOMPARE(readError(german, "4off", openCell),
                      openCell + ":8: Zelle 0 wiederholt Fläche 0");
+            // What is no regular file, and a NUL byte at its line, through every reader.
+            for (const char *format : {"4do", "4off", "tesserxel", "obj"})
+                QCOMPARE(readError(german, format, "/dev/zero"),
+                         std::string("/dev/zero: ist keine reguläre Datei"));
+            const std::string binary = write("binary.obj", "v 0 0 0\n\x01\x02");
+            std::ofstream(binary, std::ios::app) << std::string(1, '\0');
+            QCOMPARE(readError(german, "obj", binary),
+                     binary + ":2: die Datei enthält ein NUL-Byte (keine Textdatei?)");
         }
         // Without a language (fourveo-cli) the same files give the English.
         PluginRegistry english;

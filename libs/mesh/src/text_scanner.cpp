@@ -51,11 +51,11 @@ NumberStatus parseInteger(std::string_view token, Integer &value) {
 
 } // namespace
 
-NumberStatus parseUInt64(std::string_view token, std::uint64_t &value, int base) {
+NumberStatus detail::parseUInt64Slow(std::string_view token, std::uint64_t &value, int base) {
     return base == 16 ? parseInteger<16>(token, value) : parseInteger<10>(token, value);
 }
 
-NumberStatus parseInt64(std::string_view token, std::int64_t &value) {
+NumberStatus detail::parseInt64Slow(std::string_view token, std::int64_t &value) {
     return parseInteger<10>(token, value);
 }
 

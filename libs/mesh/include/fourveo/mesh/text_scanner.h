@@ -28,10 +28,44 @@ enum class NumberStatus { Ok, NotANumber, OutOfRange, NotFinite };
 /// .5, 1e-3, 2.5E+2) and with an optional leading '+'. No white space, no "+-1", no hexadecimal;
 /// "nan" and "inf" are NotFinite. Independent of the locale.
 NumberStatus parseDouble(std::string_view token, double &value);
+namespace detail {
+NumberStatus parseUInt64Slow(std::string_view token, std::uint64_t &value, int base);
+NumberStatus parseInt64Slow(std::string_view token, std::int64_t &value);
+
+/// Up to 18 decimal digits, which cannot overflow: the indices that fill a mesh file, read
+/// inline (a call to std::from_chars costs as much as the digits).
+inline bool shortDecimal(std::string_view digits, std::uint64_t &value) {
+    if (digits.empty() || digits.size() > 18)
+        return false;
+    std::uint64_t v = 0;
+    for (const char c : digits) {
+        const unsigned d = static_cast<unsigned>(static_cast<unsigned char>(c)) - '0';
+        if (d > 9)
+            return false;
+        v = v * 10 + d;
+    }
+    value = v;
+    return true;
+}
+} // namespace detail
+
 /// The whole token as digits in `base`, 10 or 16 (no sign, no "0x"); OutOfRange past 2^64 − 1.
-NumberStatus parseUInt64(std::string_view token, std::uint64_t &value, int base = 10);
+inline NumberStatus parseUInt64(std::string_view token, std::uint64_t &value, int base = 10) {
+    if (base == 10 && detail::shortDecimal(token, value))
+        return NumberStatus::Ok;
+    return detail::parseUInt64Slow(token, value, base);
+}
 /// The whole token as a decimal integer with an optional '-' (no '+').
-NumberStatus parseInt64(std::string_view token, std::int64_t &value);
+inline NumberStatus parseInt64(std::string_view token, std::int64_t &value) {
+    const bool negative = !token.empty() && token[0] == '-';
+    std::uint64_t magnitude = 0;
+    if (detail::shortDecimal(negative ? token.substr(1) : token, magnitude)) {
+        value =
+            negative ? -static_cast<std::int64_t>(magnitude) : static_cast<std::int64_t>(magnitude);
+        return NumberStatus::Ok;
+    }
+    return detail::parseInt64Slow(token, value);
+}
 /// "<what> '<token>' is not a number" (is out of range, is not finite (NaN and infinity are
 /// invalid)): the readers' words for a rejected double, through meshText() (message_text.h), so
 /// in the user's language when a translator is installed; `what` is given already translated.

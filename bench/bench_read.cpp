@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -170,6 +171,48 @@ void readBenchmark(benchmark::State &state, const std::string &path) {
     state.counters["peakMB"] = static_cast<double>(peak) / 1e6;
     state.counters["peak/mesh"] = mesh > 0 ? static_cast<double>(peak) / mesh : 0.0;
 }
+
+} // namespace
+
+// `fourveo-bench read FILE...`: each file read once through its importer, with the CPU time
+// (one core), the file's MB per CPU second, the peak memory of the read and the mesh's memory.
+int readCommand(int argc, char **argv) {
+    if (argc < 3) {
+        std::fprintf(stderr, "usage: fourveo-bench read FILE...\n");
+        return 2;
+    }
+    for (int i = 2; i < argc; ++i) {
+        const std::string path = argv[i];
+        const sdk::MeshImporter *importer = registry().importerForPath(path);
+        if (!importer) {
+            std::fprintf(stderr, "%s: no importer\n", path.c_str());
+            return 1;
+        }
+        const std::size_t before = statusField("VmRSS:");
+        resetPeak();
+        timespec start{}, end{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &start);
+        sdk::MeshData data;
+        std::string error;
+        if (!importer->read(path, {}, data, {}, &error)) {
+            std::fprintf(stderr, "%s\n", error.c_str());
+            return 1;
+        }
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &end);
+        const double seconds =
+            double(end.tv_sec - start.tv_sec) + 1e-9 * double(end.tv_nsec - start.tv_nsec);
+        const double fileMB = double(std::filesystem::file_size(path)) / 1e6;
+        const double peakMB = double(statusField("VmHWM:") - before) / 1e6;
+        const double meshMB = double(meshBytes(data)) / 1e6;
+        std::printf("%s: %.1f MB in %.3f s CPU = %.0f MB/s; peak %.1f MB above the start, mesh "
+                    "%.1f MB, peak/mesh %.2f\n",
+                    path.c_str(), fileMB, seconds, fileMB / seconds, peakMB, meshMB,
+                    meshMB > 0 ? peakMB / meshMB : 0.0);
+    }
+    return 0;
+}
+
+namespace {
 
 void BM_Read4do(benchmark::State &state) {
     readBenchmark(state, fourdoFile());

@@ -1,6 +1,7 @@
 // fourveo-bench: the Google Benchmark suites of bench_*.cpp, plus one plain command:
 //
 //   fourveo-bench slice --mesh FILE.4do [--runs N] [--threads N] [--w W]
+//   fourveo-bench read FILE...   (bench_read.cpp: CPU time, MB/s and peak memory of each read)
 //
 // reads a 4DO file, prepares it and slices it N times (default 50) at view w = W (default 0)
 // with the identity transform, then prints `median <ms> ms` and throughput lines.
@@ -103,9 +104,13 @@ int sliceCommand(int argc, char **argv) {
 
 } // namespace
 
+int readCommand(int argc, char **argv); // bench_read.cpp
+
 int main(int argc, char **argv) {
     if (argc >= 2 && std::string(argv[1]) == "slice")
         return sliceCommand(argc, argv);
+    if (argc >= 2 && std::string(argv[1]) == "read")
+        return readCommand(argc, argv);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv))
         return 1;

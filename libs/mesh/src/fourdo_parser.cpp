@@ -167,6 +167,7 @@ private:
     void elementAttrs(const ElementFormat &format, const char *command, Corner &shared,
                       std::uint32_t *elementColor);
     void resolve(TetMesh4 &mesh);
+    bool takeListsWhole(TetMesh4 &mesh);
 
     /// The corner of position p when every per-vertex attribute of the tformat has p's index.
     Corner identityCorner(std::uint32_t p) const {
@@ -713,6 +714,43 @@ void Parser::usemtl() {
     }
 }
 
+// The case format4do writes: every tetrahedron and polyline corner takes each attribute of the
+// tformat with its position's index, and each of those lists is exactly as long as the positions
+// (and no other list is). The general resolution below then gives every vertex the attribute with
+// its own index and splits nothing, so the lists are moved into the mesh as they are: no pass
+// over the corners and no second copy of the lists in memory.
+bool Parser::takeListsWhole(TetMesh4 &mesh) {
+    const std::size_t nv = mesh.positions.size();
+    if (tetCornersUsed_ || mesh.tets.empty())
+        return false;
+    const std::size_t sizes[kAttrCount] = {nv, normals_.size(), texcoords_.size(), colors_.size()};
+    bool anyAttribute = false;
+    for (int a = kNormal; a < kAttrCount; ++a) {
+        if (tformatVertexHas_[a] != (sizes[a] == nv))
+            return false;
+        anyAttribute = anyAttribute || tformatVertexHas_[a];
+    }
+    if (!anyAttribute)
+        return false; // nothing to take; the general path has nothing to do either
+    if (polylineCornersUsed_) {
+        for (std::size_t i = 0; i < polylineCorners_.size(); ++i) {
+            const Corner &c = polylineCorners_[i];
+            const Corner same = identityCorner(mesh.polylineVertices[i]);
+            if (c.normal != same.normal || c.tex != same.tex || c.color != same.color)
+                return false;
+        }
+    } else if (!mesh.polylineVertices.empty()) {
+        return false; // plain polyline corners next to tetrahedra with attributes: splits
+    }
+    if (tformatVertexHas_[kNormal])
+        mesh.normals = std::move(normals_);
+    if (tformatVertexHas_[kTex])
+        mesh.texcoords = std::move(texcoords_);
+    if (tformatVertexHas_[kColor])
+        mesh.colors = std::move(colors_);
+    return true;
+}
+
 void Parser::resolve(TetMesh4 &mesh) {
     const std::size_t nv = mesh.positions.size();
     const std::size_t nt = mesh.tets.size();
@@ -720,6 +758,8 @@ void Parser::resolve(TetMesh4 &mesh) {
         mesh.tetMaterial.resize(nt, currentMaterial_ < 0 ? -1 : mesh.tetMaterial.back());
     if (polylineCornersUsed_)
         polylineCorners_.resize(mesh.polylineVertices.size());
+    if (takeListsWhole(mesh))
+        return;
 
     // Which attribute arrays the mesh gets.
     bool referenced[kAttrCount] = {false, false, false, false};

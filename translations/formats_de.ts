@@ -399,19 +399,19 @@
 <context>
     <name>fourveo::mesh</name>
     <message>
-        <location filename="../libs/mesh/src/file_io.cpp" line="+46"/>
+        <location filename="../libs/mesh/src/file_io.cpp" line="+47"/>
         <location line="+15"/>
         <source>is not a regular file</source>
         <translation>ist keine reguläre Datei</translation>
     </message>
     <message>
         <location line="-13"/>
-        <location line="+144"/>
+        <location line="+162"/>
         <source>cannot open</source>
         <translation>kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-138"/>
+        <location line="-156"/>
         <location line="+25"/>
         <source>cannot read</source>
         <translation>kann nicht gelesen werden</translation>
@@ -422,28 +422,28 @@
         <translation>ist ein Ordner</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+92"/>
         <source>cannot create</source>
         <translation>kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>cannot write</source>
         <translation>kann nicht geschrieben werden</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+34"/>
+        <location line="+47"/>
         <source>cannot flush</source>
         <translation>kann nicht auf die Platte geschrieben werden</translation>
     </message>
     <message>
-        <location line="-30"/>
+        <location line="-43"/>
         <source>cannot close</source>
         <translation>kann nicht geschlossen werden</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+51"/>
         <source>cannot replace</source>
         <translation>kann nicht ersetzt werden</translation>
     </message>
@@ -543,7 +543,7 @@
         <translation>%1 verweist auf %2, aber bisher %3 definiert</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+81"/>
         <source>the 4DO header must be the first command of the file</source>
         <translation>der 4DO-Kopf muss der erste Befehl der Datei sein</translation>
     </message>
@@ -781,12 +781,12 @@
         <translation>der mtllib-Name &apos;%1&apos; darf keine Ordner enthalten</translation>
     </message>
     <message>
-        <location line="+174"/>
+        <location line="+213"/>
         <source>unknown command &apos;%1&apos;</source>
         <translation>unbekannter Befehl &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../libs/mesh/src/file_io.cpp" line="-91"/>
+        <location filename="../libs/mesh/src/file_io.cpp" line="-109"/>
         <location filename="../libs/mesh/src/text_scanner.cpp" line="+117"/>
         <source>the file contains a NUL byte (not a text file?)</source>
         <translation>die Datei enthält ein NUL-Byte (keine Textdatei?)</translation>
@@ -967,6 +967,31 @@
         <location filename="../libs/mesh/src/text_scanner.cpp" line="+179"/>
         <source>out of memory</source>
         <translation>nicht genug Arbeitsspeicher</translation>
+    </message>
+    <message>
+        <location filename="../libs/mesh/src/float_range.cpp" line="+68"/>
+        <source>normal %1 has %2 = %3</source>
+        <translation>Normale %1 hat %2 = %3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>texture coordinate %1 has %2 = %3</source>
+        <translation>Texturkoordinate %1 hat %2 = %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>vertex %1 has %2 = %3</source>
+        <translation>Eckpunkt %1 hat %2 = %3</translation>
+    </message>
+    <message>
+        <location filename="../libs/mesh/src/fourdo.cpp" line="+93"/>
+        <source>4DO: %1, which is not a finite number</source>
+        <translation>4DO: %1, und das ist keine endliche Zahl</translation>
+    </message>
+    <message>
+        <location filename="../libs/mesh/src/obj.cpp" line="+77"/>
+        <source>OBJ: %1, which single precision cannot hold</source>
+        <translation>OBJ: %1, was einfache Genauigkeit nicht fassen kann</translation>
     </message>
 </context>
 </TS>

@@ -762,26 +762,37 @@
     </message>
     <message>
         <location line="+7"/>
+        <location line="+8"/>
         <source>mtllib needs a file name</source>
         <translation>mtllib braucht einen Dateinamen</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-5"/>
         <source>mtllib name %1 has an unmatched quote</source>
         <translation>der mtllib-Name %1 hat ein Anführungszeichen ohne Gegenstück</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>mtllib name &apos;%1&apos; contains spaces and must be quoted</source>
         <translation>der mtllib-Name &apos;%1&apos; enthält Leerzeichen und muss in Anführungszeichen stehen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
+        <source>mtllib name &apos;%1&apos; must not contain a quote</source>
+        <translation>der mtllib-Name &apos;%1&apos; darf kein Anführungszeichen enthalten</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>mtllib name &apos;%1&apos; must not contain directories</source>
         <translation>der mtllib-Name &apos;%1&apos; darf keine Ordner enthalten</translation>
     </message>
     <message>
-        <location line="+213"/>
+        <location line="+10"/>
+        <source>usemtl name &apos;%1&apos; must not contain a quote</source>
+        <translation>der usemtl-Name &apos;%1&apos; darf kein Anführungszeichen enthalten</translation>
+    </message>
+    <message>
+        <location line="+206"/>
         <source>unknown command &apos;%1&apos;</source>
         <translation>unbekannter Befehl &apos;%1&apos;</translation>
     </message>
@@ -984,7 +995,7 @@
         <translation>Eckpunkt %1 hat %2 = %3</translation>
     </message>
     <message>
-        <location filename="../libs/mesh/src/fourdo.cpp" line="+93"/>
+        <location filename="../libs/mesh/src/fourdo.cpp" line="+94"/>
         <source>4DO: %1, which is not a finite number</source>
         <translation>4DO: %1, und das ist keine endliche Zahl</translation>
     </message>

@@ -288,6 +288,18 @@ private slots:
         QVERIFY((mesh.tetMaterial == std::vector<std::int32_t>{-1, 0, -1}));
         QCOMPARE(mesh.materials, std::vector<std::string>{"two words"});
     }
+    void aNameTheReaderWouldRefuseIsWrittenWithUnderscores() {
+        // A quote, a comment sign or a control character in a material or library name would
+        // not read back as written; the writer puts '_' in their place.
+        TetMesh4 mesh = richMesh();
+        mesh.materials = {"say \"hi\"", "tab\there"};
+        mesh.materialLibraries = {"lib#1.pbr"};
+        TetMesh4 back;
+        std::string error;
+        QVERIFY2(parse(format4do(mesh), back, &error), error.c_str());
+        QCOMPARE(back.materials, (std::vector<std::string>{"say _hi_", "tab_here"}));
+        QCOMPARE(back.materialLibraries, std::vector<std::string>{"lib_1.pbr"});
+    }
     void numbersInEveryAllowedSpelling() {
         TetMesh4 mesh;
         std::string error;
@@ -387,6 +399,10 @@ private slots:
         row("tet_wrong_arity.4do", "6: t takes 4 items with the format 'v' (4 vertices), found 3");
         row("mtllib_unquoted_space.4do",
             "2: mtllib name 'my materials.pbr' contains spaces and must be quoted");
+        // Found by the 4DO fuzz target: these were read, and format4do wrote them back as
+        // something else (a bare `mtllib`, which is refused, or a name without its quotes).
+        row("mtllib_empty_quoted.4do", "2: mtllib needs a file name");
+        row("usemtl_inner_quote.4do", "6: usemtl name '\"steel\"' must not contain a quote");
     }
     void malformedFileGivesSpecificError() {
         QFETCH(QString, file);
@@ -401,7 +417,7 @@ private slots:
     void everyMalformedFileIsCovered() {
         // Each fixture in the folder has its row above.
         const QStringList files = QDir(QString::fromStdString(kMalformedDir)).entryList({"*.4do"});
-        QCOMPARE(files.size(), 24);
+        QCOMPARE(files.size(), 26);
     }
     void aNonFiniteNumberIsRefusedAndNothingIsWritten_data() {
         QTest::addColumn<int>("what"); // 0 position, 1 normal, 2 texcoord

@@ -69,7 +69,8 @@ void writeColor(Writer &w, const Rgba8 &c) {
     w.commit(p);
 }
 
-// A name on a line of its own: quoted when it contains spaces (4DO mtllib rule).
+// A name on a line of its own: quoted when it contains spaces (4DO mtllib rule). What the reader
+// would not take back (a control character, a comment sign, a quote) becomes '_'.
 void writeName(Writer &w, const char *keyword, std::string_view name) {
     std::string line = keyword;
     line += ' ';
@@ -77,7 +78,7 @@ void writeName(Writer &w, const char *keyword, std::string_view name) {
     if (quote)
         line += '"';
     for (char c : name)
-        line += (static_cast<unsigned char>(c) < 0x20 || c == '#') ? '_' : c;
+        line += (static_cast<unsigned char>(c) < 0x20 || c == '#' || c == '"') ? '_' : c;
     if (quote)
         line += '"';
     line += '\n';

@@ -684,11 +684,18 @@ void Parser::mtllib() {
             fail(QT_TRANSLATE_NOOP("fourveo::mesh", "mtllib name %1 has an unmatched quote"),
                  {name});
         name = name.substr(1, name.size() - 2);
+        // `mtllib ""` names no file, and format4do would write it back as a bare `mtllib`.
+        if (name.empty())
+            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "mtllib needs a file name"));
     } else if (name.find_first_of(" \t") != std::string_view::npos) {
         fail(QT_TRANSLATE_NOOP("fourveo::mesh",
                                "mtllib name '%1' contains spaces and must be quoted"),
              {name});
     }
+    // A quote inside a name could not be written back unchanged: the quotes only enclose it.
+    if (name.find('"') != std::string_view::npos)
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "mtllib name '%1' must not contain a quote"),
+             {name});
     if (name.find('/') != std::string_view::npos || name.find('\\') != std::string_view::npos)
         fail(QT_TRANSLATE_NOOP("fourveo::mesh", "mtllib name '%1' must not contain directories"),
              {name});
@@ -699,6 +706,9 @@ void Parser::usemtl() {
     std::string_view name = scanner_.restOfLine(); // may hold spaces
     if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
         name = name.substr(1, name.size() - 2);
+    if (name.find('"') != std::string_view::npos)
+        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "usemtl name '%1' must not contain a quote"),
+             {name});
     materialSeen_ = true;
     if (name.empty()) {
         // Fourveo extension written by format4do: back to no material.

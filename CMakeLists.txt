@@ -10,6 +10,19 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FOURVEO_WERROR "Treat warnings as errors" OFF)
 option(FOURVEO_BUILD_TESTS "Build the tests" ON)
 option(FOURVEO_BUILD_BENCH "Build the benchmarks" ON)
+# OFF leaves out what needs a GL context: the Qt3D viewport, the studio, the viewer and their
+# tests (label gl), with their man pages and the package test. The sanitizer builds (the asan
+# and tsan presets) run no GL test, so they need not build them.
+option(FOURVEO_BUILD_GL "Build the Qt3D viewport, the studio and the viewer" ON)
+# The libFuzzer targets of tests/fuzz (docs/fuzzing.md): Clang only, and every library is built
+# with the fuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link), as the asan preset does.
+option(FOURVEO_FUZZ "Build the libFuzzer targets (Clang)" OFF)
+if(FOURVEO_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "FOURVEO_FUZZ needs Clang (libFuzzer); this is ${CMAKE_CXX_COMPILER_ID}")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -1,4 +1,6 @@
 add_subdirectory(build_info)
 add_subdirectory(cli)
-add_subdirectory(viewer)
-add_subdirectory(studio)
+if(FOURVEO_BUILD_GL)
+    add_subdirectory(viewer)
+    add_subdirectory(studio)
+endif()

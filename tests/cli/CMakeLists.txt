@@ -39,3 +39,5 @@ add_dependencies(test_cli_blender_addon fourveo-cli)
 fourveo_add_test(cli_from3d SOURCES from3d_test.cpp cli_test_util.cpp LIBS Qt6::Core LABELS cli)
 target_compile_definitions(test_cli_from3d PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
 add_dependencies(test_cli_from3d fourveo-cli fourveo_formats_plugin)
+# Label threads (the tsan preset): export with --jobs 2.
+set_property(TEST cli_export cli_usd_export APPEND PROPERTY LABELS threads)

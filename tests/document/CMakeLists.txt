@@ -19,3 +19,5 @@ fourveo_add_test(document_keying SOURCES test_document_keying.cpp
     LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
 fourveo_add_test(document_channel_edit SOURCES test_document_channel_edit.cpp
     LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
+# Label threads (the tsan preset): shared meshes prepared and scenes evaluated on two threads.
+set_property(TEST document_animation document_evaluate APPEND PROPERTY LABELS threads)

@@ -26,3 +26,8 @@ fourveo_add_test(viz_sequence_export
     LABELS viz)
 # The single-file USD ASCII export of `fourveo-cli export -o shot.usda`.
 fourveo_add_test(viz_usd_export SOURCES test_viz_usd_export.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
+# Label threads (the tsan preset): the frame pipeline's pieces that run on several threads
+# without GL (shapes side by side, render buffers split, centroids at once) and the sequence
+# export's jobs.
+set_property(TEST viz_frame_geometry viz_render_buffers viz_markers viz_sequence_export
+    APPEND PROPERTY LABELS threads)

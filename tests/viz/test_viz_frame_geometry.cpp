@@ -175,6 +175,34 @@ private slots:
         }
     }
 
+    void shapesComputedSideBySideOnThreadsMatchOneThread() {
+        // Four shapes of the same size: computeFrameGeometry gives each thread whole shapes
+        // (the viewport's and the export's frame pipeline), and the result is the one thread's.
+        // The ThreadSanitizer build runs this (label threads).
+        const auto scene = sceneFromNodes(hypercube(1, "a", R"("tw": 0.2)") + "," +
+                                          hypercube(2, "b", R"("rxw": 30)") + "," +
+                                          hypercube(3, "c", R"("tx": 3, "ryw": 45)") + "," +
+                                          hypercube(4, "d", R"("ty": -3, "tw": -0.5)"));
+        const doc::EvaluatedScene evaluated = doc::evaluate(*scene, 1);
+        FrameGeometryOptions one;
+        one.threads = 1;
+        FrameGeometryOptions two;
+        two.threads = 2;
+        const FrameGeometry single = computeFrameGeometry(evaluated, one);
+        FrameGeometry parallel;
+        for (int round = 0; round < 3; ++round) { // reused buffers too
+            computeFrameGeometry(evaluated, two, parallel);
+            QCOMPARE(parallel.objects.size(), std::size_t(4));
+            for (std::size_t i = 0; i < 4; ++i) {
+                QCOMPARE(parallel.objects[i].id, single.objects[i].id);
+                QVERIFY(!parallel.objects[i].mesh.empty());
+                QCOMPARE(parallel.objects[i].mesh.positions, single.objects[i].mesh.positions);
+                QCOMPARE(parallel.objects[i].mesh.triangles, single.objects[i].mesh.triangles);
+                QCOMPARE(parallel.objects[i].mesh.normals, single.objects[i].mesh.normals);
+            }
+        }
+    }
+
     void modeNamesRoundTrip() {
         for (const GeometryMode m :
              {GeometryMode::Slice, GeometryMode::Projection, GeometryMode::Both})

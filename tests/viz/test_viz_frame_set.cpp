@@ -109,6 +109,33 @@ private slots:
         QCOMPARE(out, Frames{42}); // untouched
     }
 
+    void aLowerLimitRefusesEveryKindOfEntryPastIt_data() {
+        QTest::addColumn<QString>("spec");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("range") << "1-11"
+                               << "'1-11': more than 10 frames";
+        QTest::newRow("every 2nd") << "1-30x2"
+                                   << "'1-30x2': more than 10 frames";
+        QTest::newRow("inverted") << "1-11y2"
+                                  << "'1-11y2': more than 10 frames";
+        QTest::newRow("staggered") << "1-11:2"
+                                   << "'1-11:2': more than 10 frames";
+        QTest::newRow("the list") << "1-6,11-16"
+                                  << "'1-6,11-16': more than 10 frames";
+    }
+    void aLowerLimitRefusesEveryKindOfEntryPastIt() {
+        // The fuzz target (tests/fuzz) runs with a limit of its own, so each input stays fast.
+        QFETCH(QString, spec);
+        QFETCH(QString, message);
+        Frames out{42};
+        std::string error;
+        QVERIFY(!parseFrameSet(spec.toStdString(), out, &error, 10));
+        QCOMPARE(QString::fromStdString(error), message);
+        QCOMPARE(out, Frames{42});
+        QVERIFY(parseFrameSet("1-10", out, &error, 10));
+        QCOMPARE(out.size(), std::size_t(10));
+    }
+
     void frameRangeCountsUpByTheStep() {
         QCOMPARE(frameRange(1, 10, 4), (Frames{1, 5, 9}));
         QCOMPARE(frameRange(-2, 0), (Frames{-2, -1, 0}));

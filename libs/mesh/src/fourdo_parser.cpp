@@ -252,7 +252,7 @@ void Parser::orient() {
                  {token});
         if (used[index])
             fail(QT_TRANSLATE_NOOP("fourveo::mesh", "orient names axis %1 twice"),
-                 {std::string_view("XYZW" + index, 1)});
+                 {std::string_view(&"XYZW"[index], 1)});
         used[index] = true;
         orientAxis_[i] = index;
         orientSign_[i] = sign;

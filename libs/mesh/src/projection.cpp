@@ -142,7 +142,7 @@ void project(const PreparedMesh &mesh, const Mat5 &objectToView, const Projectio
                     if (!dropDegenerate)
                         return true;
                     const auto n = faceNormal(f); // zero-area projections are dropped
-                    return !((n[0] == 0) & (n[1] == 0) & (n[2] == 0));
+                    return !(n[0] == 0 && n[1] == 0 && n[2] == 0);
                 },
                 [&](std::size_t i, std::size_t j) {
                     out.triangles[j] = pd.faces[i];

@@ -489,7 +489,7 @@ void cutChunkWith(const PreparedMeshData &d, const SliceParams &P, SliceScratch 
         const double vx = p2[0] - p0[0], vy = p2[1] - p0[1], vz = p2[2] - p0[2];
         return Point3{uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
     };
-    auto isZero = [](const Point3 &n) { return (n[0] == 0) & (n[1] == 0) & (n[2] == 0); };
+    auto isZero = [](const Point3 &n) { return n[0] == 0 && n[1] == 0 && n[2] == 0; };
     const std::uint8_t *nearVertex = ws.cutNearVertex.data();
     if constexpr (!kNormals) {
         for (std::uint32_t c = 0; c < cutCount; ++c) {

@@ -11,8 +11,9 @@ namespace {
 // One comma-separated entry, read left to right. Every failure names the entry.
 class EntryParser {
 public:
-    explicit EntryParser(std::string_view entry)
-        : m_entry(entry) {}
+    EntryParser(std::string_view entry, long long maxFrames)
+        : m_entry(entry)
+        , m_maxFrames(maxFrames) {}
 
     bool parse(std::vector<long long> &frames, std::string *error) {
         long long start = 0;
@@ -86,8 +87,8 @@ private:
     }
 
     bool checkSize(long long count, std::string *error) {
-        if (count > kMaxFrameSetSize)
-            return fail(error, "more than " + std::to_string(kMaxFrameSetSize) + " frames");
+        if (count > m_maxFrames)
+            return fail(error, "more than " + std::to_string(m_maxFrames) + " frames");
         return true;
     }
 
@@ -150,6 +151,7 @@ private:
     // Frames stay well inside int, so sums and differences never overflow.
     static constexpr long long kLimit = 1'000'000'000;
     std::string_view m_entry;
+    long long m_maxFrames;
     std::size_t m_pos = 0;
 };
 
@@ -163,7 +165,8 @@ std::string_view trimmed(std::string_view text) {
 
 } // namespace
 
-bool parseFrameSet(std::string_view spec, std::vector<int> &frames, std::string *error) {
+bool parseFrameSet(std::string_view spec, std::vector<int> &frames, std::string *error,
+                   long long maxFrames) {
     if (trimmed(spec).empty()) {
         if (error)
             *error = "the frame set is empty";
@@ -182,12 +185,12 @@ bool parseFrameSet(std::string_view spec, std::vector<int> &frames, std::string 
                     "'" + std::string(spec) + "': entry " + std::to_string(index) + " is empty";
             return false;
         }
-        if (!EntryParser(entry).parse(all, error))
+        if (!EntryParser(entry, maxFrames).parse(all, error))
             return false;
-        if (static_cast<long long>(all.size()) > kMaxFrameSetSize) {
+        if (static_cast<long long>(all.size()) > maxFrames) {
             if (error)
-                *error = "'" + std::string(spec) + "': more than " +
-                         std::to_string(kMaxFrameSetSize) + " frames";
+                *error = "'" + std::string(spec) + "': more than " + std::to_string(maxFrames) +
+                         " frames";
             return false;
         }
         if (comma == std::string_view::npos)

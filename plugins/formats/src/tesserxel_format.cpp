@@ -151,15 +151,24 @@ bool TesserxelImporter::read(const std::string &path, const sdk::ResolvedParamet
     if (!readTextWithProgress(progress, path, 0.3, text, error))
         return false;
     TetMesh4 mesh;
-    TextScanner lines(text, path);
-    if (!lines.run([&] { parseLines(lines, mesh); }, error))
+    if (!parseTesserxel(text, path, mesh, error, progress))
         return false;
-    if (!reportProgress(progress, 0.7, path, error))
-        return false;
-    if (const std::string problem = repairAndCheck(mesh); !problem.empty())
-        return fail(error, path + ": " + problem);
     out = std::move(mesh);
     finishProgress(progress);
+    return true;
+}
+
+bool parseTesserxel(std::string_view text, const std::string &name, TetMesh4 &out,
+                    std::string *error, const sdk::ProgressCallback &progress) {
+    TetMesh4 mesh;
+    TextScanner lines(text, name);
+    if (!lines.run([&] { parseLines(lines, mesh); }, error))
+        return false;
+    if (!reportProgress(progress, 0.7, name, error))
+        return false;
+    if (const std::string problem = repairAndCheck(mesh); !problem.empty())
+        return fail(error, name + ": " + problem);
+    out = std::move(mesh);
     return true;
 }
 

@@ -2,13 +2,22 @@
 // Import of tesserxel's 4D OBJ (tetrahedral meshes): `v x y z w`, `t a b c d` (1-based, negative
 // indices count back from the last vertex so far), `#` comments. Its files end in ".obj", which the
 // 3D OBJ importer takes, so this importer answers to ".obj4".
+#include <fourveo/mesh/tetmesh4.h>
 #include <fourveo/sdk/interfaces.h>
 
 #include <string>
+#include <string_view>
 
 namespace fourveo::formats {
 
 sdk::FileFormat tesserxelFormat();
+
+/// Reads tesserxel text (what TesserxelImporter::read does after reading the file): parses it,
+/// then welds, orients and validates the mesh. Errors: "name:line: ..." for a bad line,
+/// "name: ..." for a problem of the whole mesh; `out` is changed only on success. `progress`
+/// (may be empty) hears 0.7 after the parse and may cancel there.
+bool parseTesserxel(std::string_view text, const std::string &name, TetMesh4 &out,
+                    std::string *error, const sdk::ProgressCallback &progress = {});
 
 class TesserxelImporter : public sdk::MeshImporter {
 public:

@@ -22,8 +22,10 @@ constexpr long long kMaxFrameSetSize = 10'000'000;
 
 /// Parses `spec` into frames, in order. On failure returns false, leaves `frames` alone and sets
 /// `error` to a message that quotes the entry and says what is wrong, e.g.
-/// "'1-10x0': the step must not be 0".
-bool parseFrameSet(std::string_view spec, std::vector<int> &frames, std::string *error);
+/// "'1-10x0': the step must not be 0". More than `maxFrames` frames are refused before they are
+/// made ("more than N frames"); the fuzz target passes a lower limit to stay fast.
+bool parseFrameSet(std::string_view spec, std::vector<int> &frames, std::string *error,
+                   long long maxFrames = kMaxFrameSetSize);
 
 /// The frames from `start` to `end` (both included) every `step` (> 0); start > end gives none.
 std::vector<int> frameRange(int start, int end, int step = 1);

@@ -232,6 +232,29 @@ private slots:
         QCOMPARE(floor->mesh3()->positions[1].z(), 5e20);
     }
 
+    void aRotorKeyOffTheUnitSphereIsWrittenOnceAndThenKept() {
+        // The scene fuzz target's finding: a key 2e-9 off the unit sphere is normalised when
+        // read; the written file, read again, must write the same bytes (normalising the written
+        // quaternion again moved its last digits: ...475, ...474 became ...477, ...475).
+        const std::string text = R"({"format": "fourveo-scene", "version": 1, "nodes": [
+            {"id": 1, "name": "s", "type": "shape4", "parent": null,
+             "rotation": {"mode": "rotor", "keys": [
+               {"time": 1, "left": [1, 0, 0, 0], "right": [1, 0, 0, 0]},
+               {"time": 25, "left": [0.7071067811865476, -0.7071067811865475, 0, 0],
+                "right": [0.7071067831865476, -0.7071067811865475, 0, 0]}]},
+             "shape": {"generator": "hypercube", "parameters": {"size": 2}}}]})";
+        std::string error;
+        Scene first;
+        first.setShapeSource(&test::shapeSource());
+        QVERIFY2(parseScene(text, "drift.fourveo", first, &error), error.c_str());
+        const std::string written = serializeScene(first);
+        Scene second;
+        second.setShapeSource(&test::shapeSource());
+        QVERIFY2(parseScene(written, "drift.fourveo", second, &error), error.c_str());
+        QCOMPARE(serializeScene(second), written);
+        QVERIFY(written.find("0.7071067831865476") == std::string::npos); // normalised once
+    }
+
     void savedFilesAndTheFixtureMatchTheSchema() {
         const QJsonObject schema = readJson(kSchema).toObject();
         QVERIFY(!schema.isEmpty());

@@ -40,6 +40,22 @@ public:
 
 const FuzzShapeSource kSource;
 
+// The first line where two texts differ, both versions.
+std::string firstDifference(const std::string &a, const std::string &b) {
+    std::size_t line = 1, start = 0;
+    for (std::size_t i = 0; i < a.size() && i < b.size() && a[i] == b[i]; ++i) {
+        if (a[i] == '\n') {
+            ++line;
+            start = i + 1;
+        }
+    }
+    auto lineAt = [start](const std::string &text) {
+        return text.substr(start, text.find('\n', start) - start);
+    };
+    return "line " + std::to_string(line) + ":\n  first:  " + lineAt(a) +
+           "\n  second: " + lineAt(b);
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
@@ -59,7 +75,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     if (!doc::parseScene(written, "written.fourveo", again, &error))
         fuzz::broken("serializeScene wrote what parseScene refuses", error + "\n" + written);
     fuzz::check(again.nodeCount() == scene.nodeCount(), "the written scene has other nodes");
-    fuzz::check(doc::serializeScene(again) == written, "writing the read-back scene differs",
-                written);
+    const std::string rewritten = doc::serializeScene(again);
+    if (rewritten != written)
+        fuzz::broken("writing the read-back scene differs", firstDifference(written, rewritten));
     return 0;
 }

@@ -361,6 +361,28 @@ private slots:
             Rotor4::fromDoubleRotation(Plane::XY, degToRad(85), degToRad(-75)), 1e-14));
     }
 
+    void construct_keepsUnitQuaternionsBitForBit() {
+        // A rotor rebuilt from its own quaternions is the same to the bit (a scene file read back
+        // writes the same bytes); normalising again moved the last digits, so every save and
+        // reopen changed the file (found by the scene fuzz target, tests/fuzz).
+        std::mt19937 rng(16);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (int i = 0; i < 10000; ++i) {
+            const Eigen::Quaterniond l(u(rng), u(rng), u(rng), u(rng));
+            const Eigen::Quaterniond r(u(rng), u(rng), u(rng), u(rng));
+            const Rotor4 once(l, r);
+            const Rotor4 again(once.left(), once.right());
+            QCOMPARE(again.left().coeffs(), once.left().coeffs());
+            QCOMPARE(again.right().coeffs(), once.right().coeffs());
+        }
+        // The quaternion of the fuzz input: off the unit sphere by 2e-9, so it is normalised.
+        const Eigen::Quaterniond off(0.7071067831865476, -0.7071067811865475, 0, 0);
+        const Rotor4 rotor(Eigen::Quaterniond::Identity(), off);
+        QVERIFY(std::abs(rotor.right().norm() - 1.0) < 1e-15);
+        QVERIFY(rotor.right().coeffs() != off.coeffs());
+        QCOMPARE(Rotor4(rotor.left(), rotor.right()).right().coeffs(), rotor.right().coeffs());
+    }
+
     void isSameRotation_acceptsJointSignOnly() {
         const Rotor4 r = Rotor4::fromDoubleRotation(Plane::XW, 0.4, 1.1);
         QVERIFY(r.isSameRotation(negated(r)));

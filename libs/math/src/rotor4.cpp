@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fourveo {
 
@@ -136,9 +137,22 @@ Rotor4::Rotor4()
     : m_left(Eigen::Quaterniond::Identity())
     , m_right(Eigen::Quaterniond::Identity()) {}
 
+namespace {
+
+// `q` itself when it is unit to rounding, else normalised. Normalising a quaternion that is
+// already unit moves its last bits, so a rotor rebuilt from its own quaternions (a scene file
+// read back) would differ from the one written, and every save and reopen would drift. Within
+// 8 ulp of 1 is what one normalisation leaves.
+Eigen::Quaterniond unitQuaternion(const Eigen::Quaterniond &q) {
+    const double deviation = std::abs(q.squaredNorm() - 1.0);
+    return deviation <= 8 * std::numeric_limits<double>::epsilon() ? q : q.normalized();
+}
+
+} // namespace
+
 Rotor4::Rotor4(const Eigen::Quaterniond &left, const Eigen::Quaterniond &right)
-    : m_left(left.normalized())
-    , m_right(right.normalized()) {
+    : m_left(unitQuaternion(left))
+    , m_right(unitQuaternion(right)) {
     // Normalising here keeps long chains of compositions from drifting off the unit sphere.
 }
 

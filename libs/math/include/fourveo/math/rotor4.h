@@ -15,7 +15,8 @@ using Bivector4 = PlaneAngles;
 class Rotor4 {
 public:
     Rotor4(); ///< identity
-    /// Normalises both quaternions.
+    /// Normalises both quaternions; one already unit to rounding is kept bit for bit, so
+    /// Rotor4(r.left(), r.right()) is r exactly.
     Rotor4(const Eigen::Quaterniond &left, const Eigen::Quaterniond &right);
 
     /// A simple rotation R_ab(θ) with the sign convention of planeRotation().

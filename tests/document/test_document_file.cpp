@@ -236,7 +236,8 @@ private slots:
         // The scene fuzz target's finding: a key 2e-9 off the unit sphere is normalised when
         // read; the written file, read again, must write the same bytes (normalising the written
         // quaternion again moved its last digits: ...475, ...474 became ...477, ...475).
-        const std::string text = R"({"format": "fourveo-scene", "version": 1, "nodes": [
+        const std::string text = R"({"format": "fourveo-scene", "version": 1,
+          "time": {"start": 1, "end": 48, "fps": 24}, "nodes": [
             {"id": 1, "name": "s", "type": "shape4", "parent": null,
              "rotation": {"mode": "rotor", "keys": [
                {"time": 1, "left": [1, 0, 0, 0], "right": [1, 0, 0, 0]},

@@ -126,7 +126,11 @@ function(fourveo_add_plugin name)
     add_library(${target} MODULE ${ARG_SOURCES})
     target_link_libraries(${target} PRIVATE Fourveo::sdk ${ARG_LIBS})
     # A symbol the plugin uses but nothing provides fails the build, not the user's next start.
-    target_link_options(${target} PRIVATE "LINKER:--no-undefined")
+    # Not in a sanitizer or fuzzing build (the asan and tsan presets): their runtimes are linked
+    # into executables only, so a plugin leaves those symbols to the program that loads it.
+    if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=" AND NOT FOURVEO_FUZZ)
+        target_link_options(${target} PRIVATE "LINKER:--no-undefined")
+    endif()
     # moc resolves Q_PLUGIN_METADATA(FILE ...) through the include path; AUTOMOC then also
     # re-runs moc when the generated JSON changes.
     target_include_directories(${target} PRIVATE "${metadata_dir}")

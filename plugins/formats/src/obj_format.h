@@ -1,5 +1,5 @@
 #pragma once
-// OBJ import (tinyobjloader) and export (libs/mesh obj.h) for TriMesh3.
+// OBJ import (obj_import.h) and export (libs/mesh obj.h) for TriMesh3.
 #include <fourveo/sdk/interfaces.h>
 
 namespace fourveo::formats {

@@ -7,36 +7,14 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 
 namespace {
 
 using namespace fourveo;
 
-// A height field of side² positions (about 500k) and 2·(side − 1)² triangles (about 1M), with
-// smooth per-position normals: coordinates with the digit counts of real slices.
+// A height field of 708² positions (about 500k) and about 1M triangles (mesh_builders.h).
 const TriMesh3 &objMesh() {
-    static const TriMesh3 mesh = [] {
-        TriMesh3 m;
-        const int side = 708;
-        for (int j = 0; j < side; ++j) {
-            for (int i = 0; i < side; ++i) {
-                const double x = i * 0.0137 - 3.1, y = j * 0.0121 - 2.2;
-                m.positions.emplace_back(x, y, std::sin(x) * std::cos(y));
-                m.normals.push_back(Vec3(std::cos(x), std::sin(y), 1.0).normalized());
-            }
-        }
-        for (int j = 0; j + 1 < side; ++j) {
-            for (int i = 0; i + 1 < side; ++i) {
-                const Index a = static_cast<Index>(j * side + i), b = a + 1,
-                            c = a + static_cast<Index>(side), d = c + 1;
-                m.triangles.push_back({a, b, d});
-                m.triangles.push_back({a, d, c});
-            }
-        }
-        m.triangleNormals = m.triangles;
-        return m;
-    }();
+    static const TriMesh3 mesh = test::makeWavyHeightField(708);
     return mesh;
 }
 

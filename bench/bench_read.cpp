@@ -12,7 +12,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -104,22 +103,7 @@ std::string tesserxelFile() {
 // A height field of 1000² positions with normals and 2·999² triangles (about 110 MB of OBJ).
 std::string objFile() {
     static const std::string path = [] {
-        TriMesh3 m;
-        const int side = 1000;
-        for (int j = 0; j < side; ++j)
-            for (int i = 0; i < side; ++i) {
-                const double x = i * 0.0137 - 3.1, y = j * 0.0121 - 2.2;
-                m.positions.emplace_back(x, y, std::sin(x) * std::cos(y));
-                m.normals.push_back(Vec3(std::cos(x), std::sin(y), 1.0).normalized());
-            }
-        for (int j = 0; j + 1 < side; ++j)
-            for (int i = 0; i + 1 < side; ++i) {
-                const Index a = static_cast<Index>(j * side + i), b = a + 1,
-                            c = a + static_cast<Index>(side), d = c + 1;
-                m.triangles.push_back({a, b, d});
-                m.triangles.push_back({a, d, c});
-            }
-        m.triangleNormals = m.triangles;
+        const TriMesh3 m = test::makeWavyHeightField(1000);
         const std::string p = benchFile("fourveo-bench-read.obj");
         std::ofstream(p, std::ios::binary) << formatObj(m, "fourveo-bench", "grid", {});
         return p;

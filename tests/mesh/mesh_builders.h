@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace fourveo::test {
@@ -125,6 +126,29 @@ inline TetMesh4 makePentachoron() {
         mesh.tets.push_back(t);
     }
     return mesh;
+}
+
+/// A height field of side² positions and 2·(side − 1)² triangles over [-3.1, …] × [-2.2, …],
+/// with smooth per-position normals: coordinates with the digit counts of real slices.
+inline TriMesh3 makeWavyHeightField(int side) {
+    TriMesh3 m;
+    for (int j = 0; j < side; ++j) {
+        for (int i = 0; i < side; ++i) {
+            const double x = i * 0.0137 - 3.1, y = j * 0.0121 - 2.2;
+            m.positions.emplace_back(x, y, std::sin(x) * std::cos(y));
+            m.normals.push_back(Vec3(std::cos(x), std::sin(y), 1.0).normalized());
+        }
+    }
+    for (int j = 0; j + 1 < side; ++j) {
+        for (int i = 0; i + 1 < side; ++i) {
+            const Index a = static_cast<Index>(j * side + i), b = a + 1,
+                        c = a + static_cast<Index>(side), d = c + 1;
+            m.triangles.push_back({a, b, d});
+            m.triangles.push_back({a, d, c});
+        }
+    }
+    m.triangleNormals = m.triangles;
+    return m;
 }
 
 } // namespace fourveo::test

@@ -114,7 +114,8 @@ bool readWhole(const std::string &path, std::string &out, std::string *error, bo
                     if (error) {
                         const char *at = static_cast<const char *>(nul);
                         const std::size_t line =
-                            1 + static_cast<std::size_t>(std::count(static_cast<const char *>(data.data()), at, '\n'));
+                            1 + static_cast<std::size_t>(
+                                    std::count(static_cast<const char *>(data.data()), at, '\n'));
                         *error = path + ":" + std::to_string(line) + ": " +
                                  meshText(QT_TRANSLATE_NOOP(
                                      "fourveo::mesh",

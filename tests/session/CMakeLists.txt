@@ -9,8 +9,10 @@ fourveo_add_test(session_document_session SOURCES test_session_document_session.
 add_executable(save_kill_child save_kill_child.cpp)
 target_link_libraries(save_kill_child PRIVATE fourveo_session fourveo_shapes_core Qt6::Test)
 fourveo_warnings(save_kill_child)
+# About a minute on two idle cores, four under a loaded machine: 100 child processes each read,
+# and the test parses, a 3.8 MB scene.
 fourveo_add_test(session_kill_save SOURCES test_session_kill_save.cpp
-    LIBS fourveo_session fourveo_shapes_core LABELS session)
+    LIBS fourveo_session fourveo_shapes_core LABELS session TIMEOUT 900)
 target_compile_definitions(test_session_kill_save PRIVATE
     SAVE_KILL_CHILD="$<TARGET_FILE:save_kill_child>")
 add_dependencies(test_session_kill_save save_kill_child)

@@ -7,6 +7,7 @@
 #include <fourveo/document/value_commands.h>
 #include <fourveo/session/document_session.h>
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QSettings>
@@ -236,6 +237,35 @@ private slots:
         QVERIFY(QDir(sidecar + ".tmp").removeRecursively());
         QVERIFY(m_session->autosaveNow(&error));
         QCOMPARE(session::DocumentSession::findRecoveries(folder, gone).size(), std::size_t(1));
+    }
+
+    void aCrashedSessionThatHadThisProcesssIdIsStillOffered() {
+        // In a container the studio is the same pid at every start: the autosave of the one that
+        // crashed has this process's id, but it started at another time (here: one tick after
+        // boot). It is offered, and this session's own autosave goes elsewhere.
+        if (!QFile::exists(QStringLiteral("/proc/self/stat")))
+            QSKIP("no /proc: autosaves are told apart by their process id alone");
+        const QString folder = m_dir->filePath("recovery");
+        QVERIFY(QDir().mkpath(folder));
+        const QString base =
+            folder + QStringLiteral("/autosave-%1-1").arg(QCoreApplication::applicationPid());
+        doc::Scene crashed;
+        crashed.setShapeSource(&doc::test::shapeSource());
+        QVERIFY(addCube(crashed) != doc::kNoNode);
+        writeText(base + ".json", "{\"original\":\"\",\"savedAt\":\"2026-12-24T10:00:00\"}");
+        writeText(base + ".fourveo", QByteArray::fromStdString(doc::serializeScene(crashed)));
+        const auto found = session::DocumentSession::findRecoveries(folder);
+        QCOMPARE(found.size(), std::size_t(1)); // failed before the fix: taken for this process
+        QCOMPARE(found[0].pid, QCoreApplication::applicationPid());
+        QCOMPARE(found[0].autosavePath, base + ".fourveo");
+        addCube(*m_scene);
+        QVERIFY(m_session->autosaveNow());
+        QVERIFY(m_session->autosavePath() != found[0].autosavePath);
+        // This session's own autosave is its own, not a crash's.
+        QCOMPARE(session::DocumentSession::findRecoveries(folder).size(), std::size_t(1));
+        m_session->discardAutosave();
+        QVERIFY(QFile::exists(base + ".fourveo"));
+        QVERIFY(QFile::exists(base + ".json"));
     }
 
     void theNextStartRemovesWhatCrashedAutosavesLeftAndCannotOffer() {

@@ -29,16 +29,62 @@ QString fromStd(const std::string &s) {
     return QString::fromStdString(s);
 }
 
-/// The process id in "autosave-<pid>.<suffix>" (the suffix may be "fourveo.tmp"); 0 when the
-/// name is not an autosave's.
-qint64 autosavePid(const QString &name) {
+/// When the kernel started process `pid`, in clock ticks since boot (/proc/<pid>/stat, field
+/// 22); 0 when that is not known (no /proc, or no such process).
+qint64 processStart(qint64 pid) {
+    QFile stat(QStringLiteral("/proc/%1/stat").arg(pid));
+    if (!stat.open(QIODevice::ReadOnly))
+        return 0;
+    const QByteArray text = stat.readAll();
+    // Field 2, the command, is in parentheses and may hold spaces and ')': count after the last.
+    const qsizetype close = text.lastIndexOf(')');
+    if (close < 0)
+        return 0;
+    const QList<QByteArray> fields = text.mid(close + 2).split(' '); // from field 3 on
+    bool ok = false;
+    const qint64 ticks = fields.size() > 19 ? fields[19].toLongLong(&ok) : 0;
+    return ok ? ticks : 0;
+}
+
+/// Whose an autosave file is: "autosave-<pid>-<start>.<suffix>" (the suffix may be
+/// "fourveo.tmp"), or "autosave-<pid>.<suffix>" where the start of a process is not known.
+struct AutosaveName {
+    QString base; ///< the name up to the suffix's dot; empty when it is not an autosave's
+    qint64 pid = 0;
+    qint64 start = 0; ///< 0: not recorded
+};
+
+AutosaveName parseAutosaveName(const QString &name) {
     static const QLatin1String prefix("autosave-");
     if (!name.startsWith(prefix))
-        return 0;
+        return {};
     const qsizetype dot = name.indexOf(QLatin1Char('.'), prefix.size());
+    if (dot < 0)
+        return {};
+    const QString id = name.mid(prefix.size(), dot - prefix.size());
+    const qsizetype dash = id.indexOf(QLatin1Char('-'));
+    AutosaveName parsed;
     bool ok = false;
-    const qint64 pid = name.mid(prefix.size(), dot - prefix.size()).toLongLong(&ok);
-    return ok && dot > 0 ? pid : 0;
+    parsed.pid = id.left(dash).toLongLong(&ok);
+    if (!ok || parsed.pid <= 0)
+        return {};
+    if (dash >= 0) {
+        parsed.start = id.mid(dash + 1).toLongLong(&ok);
+        if (!ok || parsed.start <= 0)
+            return {};
+    }
+    parsed.base = name.left(dot);
+    return parsed;
+}
+
+/// Whether the process that wrote `file` still runs. A process id alone is not enough: a later
+/// process may be given the same one (a container starts its program as the same pid every
+/// time, this very studio among them), so where the start is known it must match too.
+bool writerRuns(const AutosaveName &file, const std::function<bool(qint64)> &isRunning) {
+    if (!isRunning(file.pid))
+        return false;
+    const qint64 start = file.start > 0 ? processStart(file.pid) : 0;
+    return start == 0 || start == file.start;
 }
 
 /// What the sessions that are gone left and no start can offer: the temporary files of a write
@@ -47,15 +93,14 @@ qint64 autosavePid(const QString &name) {
 /// every crash in the middle of an autosave would leave its files in the folder for ever.
 void removeLeftovers(const QDir &dir, const std::function<bool(qint64)> &isRunning) {
     for (const QString &name : dir.entryList({QStringLiteral("autosave-*")}, QDir::Files)) {
-        const qint64 pid = autosavePid(name);
-        if (pid <= 0 || isRunning(pid))
+        const AutosaveName file = parseAutosaveName(name);
+        if (file.base.isEmpty() || writerRuns(file, isRunning))
             continue;
-        const QString base = QStringLiteral("autosave-%1.").arg(pid);
-        const bool leftover =
-            name.endsWith(QLatin1String(".tmp")) ||
-            (name == base + QLatin1String("json") &&
-             !dir.exists(base + QLatin1String("fourveo"))) ||
-            (name == base + QLatin1String("fourveo") && !dir.exists(base + QLatin1String("json")));
+        const QString json = file.base + QLatin1String(".json");
+        const QString scene = file.base + QLatin1String(".fourveo");
+        const bool leftover = name.endsWith(QLatin1String(".tmp")) ||
+                              (name == json && !dir.exists(scene)) ||
+                              (name == scene && !dir.exists(json));
         if (leftover)
             QFile::remove(dir.filePath(name));
     }
@@ -178,14 +223,19 @@ void DocumentSession::setAutosaveMinutes(int minutes) {
         m_autosaveTimer->start(m_autosaveMinutes * 60 * 1000);
 }
 
+QString DocumentSession::autosaveBase() const {
+    const qint64 pid = QCoreApplication::applicationPid();
+    static const qint64 start = processStart(pid); // this process's, which never changes
+    return start > 0 ? QStringLiteral("autosave-%1-%2").arg(pid).arg(start)
+                     : QStringLiteral("autosave-%1").arg(pid);
+}
+
 QString DocumentSession::autosavePath() const {
-    return QDir(m_recoveryFolder)
-        .filePath(QStringLiteral("autosave-%1.fourveo").arg(QCoreApplication::applicationPid()));
+    return QDir(m_recoveryFolder).filePath(autosaveBase() + QStringLiteral(".fourveo"));
 }
 
 QString DocumentSession::sidecarPath() const {
-    return QDir(m_recoveryFolder)
-        .filePath(QStringLiteral("autosave-%1.json").arg(QCoreApplication::applicationPid()));
+    return QDir(m_recoveryFolder).filePath(autosaveBase() + QStringLiteral(".json"));
 }
 
 bool DocumentSession::autosaveNow(QString *error) {
@@ -238,12 +288,12 @@ DocumentSession::findRecoveries(const QString &folder,
     const QStringList sidecars =
         dir.entryList({QStringLiteral("autosave-*.json")}, QDir::Files, QDir::Name);
     for (const QString &name : sidecars) {
-        const qint64 pid = autosavePid(name);
-        if (pid <= 0 || isRunning(pid))
+        const AutosaveName autosave = parseAutosaveName(name);
+        if (autosave.base.isEmpty() || writerRuns(autosave, isRunning))
             continue;
         Recovery r;
-        r.pid = pid;
-        r.autosavePath = dir.filePath(QStringLiteral("autosave-%1.fourveo").arg(pid));
+        r.pid = autosave.pid;
+        r.autosavePath = dir.filePath(autosave.base + QStringLiteral(".fourveo"));
         if (!QFileInfo::exists(r.autosavePath))
             continue;
         QFile file(dir.filePath(name));

@@ -4,10 +4,12 @@
 // shows messages; this class does the work and can be tested without a window.
 //
 // Recovery: while the scene has unsaved changes, an autosave writes it (atomically) to
-// `<recovery folder>/autosave-<pid>.fourveo`, with `autosave-<pid>.json` naming the file it
-// belongs to (written first, so a complete autosave always has it). Saving, opening, New and a
-// clean exit remove them. Files whose process is gone are what a crash left behind: the next
-// start offers them (findRecoveries()).
+// `<recovery folder>/autosave-<pid>-<start>.fourveo`, with `autosave-<pid>-<start>.json` naming
+// the file it belongs to (written first, so a complete autosave always has it). `<start>` is
+// when the process started (clock ticks since boot, where /proc tells; without it the name is
+// `autosave-<pid>.*`), so a later process given the same pid is not taken for the one that
+// wrote them. Saving, opening, New and a clean exit remove them. Files whose process is gone
+// are what a crash left behind: the next start offers them (findRecoveries()).
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -77,7 +79,8 @@ public:
     /// Removes this session's autosave (after a save, or when the user threw the changes away).
     void discardAutosave();
 
-    /// The autosaves in `folder` whose process is no longer running, newest first. What those
+    /// The autosaves in `folder` whose process is no longer running (`isRunning` says no, or a
+    /// process of that id runs but started at another time), newest first. What those
     /// processes left that cannot be offered (the temporary file of a write a crash cut off, a
     /// sidecar without its autosave) is removed.
     static std::vector<Recovery>
@@ -105,6 +108,8 @@ private:
     void setFilePath(const QString &path);
     void addRecentFile(const QString &path);
     QString sidecarPath() const;
+    /// "autosave-<pid>-<start>", the name of this session's files without their suffix.
+    QString autosaveBase() const;
 
     doc::Scene &m_scene;
     QSettings *m_settings;

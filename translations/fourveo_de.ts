@@ -727,7 +727,7 @@
 <context>
     <name>fourveo::session::DocumentSession</name>
     <message>
-        <location filename="../libs/session/src/document_session.cpp" line="+86"/>
+        <location filename="../libs/session/src/document_session.cpp" line="+131"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -737,7 +737,7 @@
         <translation>Die Szene hat noch keine Datei: Wählen Sie eine mit „Speichern unter“.</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+73"/>
         <source>%1: cannot create the recovery folder</source>
         <translation>%1: Der Wiederherstellungsordner kann nicht erstellt werden</translation>
     </message>

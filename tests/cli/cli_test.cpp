@@ -216,8 +216,7 @@ private slots:
         QTest::addColumn<QString>("expected");
         QTest::newRow("slice --translate 4e38")
             << QStringList{"slice", "--translate", "4e38,0,0,0"} << "has x = 4e+38";
-        QTest::newRow("slice --scale 1e300")
-            << QStringList{"slice", "--scale", "1e300"} << "e+300";
+        QTest::newRow("slice --scale 1e300") << QStringList{"slice", "--scale", "1e300"} << "e+300";
         QTest::newRow("project --parallel --scale 1e39")
             << QStringList{"project", "--parallel", "--scale", "1e39"} << "e+39";
         QTest::newRow("project --perspective --translate 0,0,5e38,0")

@@ -1,6 +1,8 @@
 // Cells, cell faces and feature edges for projections.
 #include "projection_data.h"
 
+#include "parallel.h"
+
 #include <fourveo/math/vector4.h>
 
 #include <algorithm>
@@ -40,17 +42,29 @@ struct FaceGroups {
 FaceGroups matchFaces(const TetMesh4 &m) {
     const std::size_t nv = m.positions.size();
     std::vector<Index> offset(nv + 1, 0);
+    // The face's three vertices in ascending order, by a min/max network (the middle one is
+    // what the smallest and largest leave of the three, by xor, repeated vertices included):
+    // this runs twice for every face of every tetrahedron.
     auto sorted = [&](Index use) {
         const Tet &k = m.tets[use / 4];
-        std::array<Index, 3> f{};
-        for (int i = 0; i < 3; ++i)
-            f[i] = k[kFaceCorners[use % 4][i]];
-        std::sort(f.begin(), f.end());
-        return f;
+        const auto &corners = kFaceCorners[use % 4];
+        const Index x = k[corners[0]], y = k[corners[1]], z = k[corners[2]];
+        const Index lo = std::min({x, y, z}), hi = std::max({x, y, z});
+        return std::array<Index, 3>{lo, x ^ y ^ z ^ lo ^ hi, hi};
     };
     const Index uses = static_cast<Index>(4 * m.tets.size());
-    for (Index u = 0; u < uses; ++u)
-        ++offset[sorted(u)[0] + 1];
+    // Counting and filling the buckets run in parallel: the order inside a bucket does not
+    // matter, as each bucket is sorted by (mid, high, use) below.
+    const int threads = hardwareThreads();
+    constexpr std::size_t kGrain = 1 << 16;
+    parallelFor(threads, uses, kGrain, [&](std::size_t b, std::size_t e) {
+        for (std::size_t u = b; u < e; ++u) {
+            const Tet &k = m.tets[u / 4];
+            const auto &corners = kFaceCorners[u % 4];
+            const Index lo = std::min({k[corners[0]], k[corners[1]], k[corners[2]]});
+            std::atomic_ref<Index>(offset[lo + 1]).fetch_add(1, std::memory_order_relaxed);
+        }
+    });
     for (std::size_t v = 0; v < nv; ++v)
         offset[v + 1] += offset[v];
     struct Entry {
@@ -59,21 +73,43 @@ FaceGroups matchFaces(const TetMesh4 &m) {
     std::vector<Entry> entries(uses);
     {
         std::vector<Index> fill(offset.begin(), offset.end() - 1);
-        for (Index u = 0; u < uses; ++u) {
-            const auto f = sorted(u);
-            entries[fill[f[0]]++] = {f[1], f[2], u};
-        }
-    }
-    // Groups in bucket order first: (start in entries, first use).
-    std::vector<std::array<Index, 2>> found;
-    for (std::size_t v = 0; v < nv; ++v) {
-        auto b = entries.begin() + offset[v], e = entries.begin() + offset[v + 1];
-        std::sort(b, e, [](const Entry &x, const Entry &y) {
-            return std::tie(x.mid, x.high, x.use) < std::tie(y.mid, y.high, y.use);
+        parallelFor(threads, uses, kGrain, [&](std::size_t b, std::size_t e) {
+            for (std::size_t u = b; u < e; ++u) {
+                const auto f = sorted(static_cast<Index>(u));
+                const Index slot =
+                    std::atomic_ref<Index>(fill[f[0]]).fetch_add(1, std::memory_order_relaxed);
+                entries[slot] = {f[1], f[2], static_cast<Index>(u)};
+            }
         });
-        for (auto i = b; i != e; ++i)
-            if (i == b || i->mid != (i - 1)->mid || i->high != (i - 1)->high)
-                found.push_back({i->use, static_cast<Index>(i - entries.begin())});
+    }
+    // Groups in bucket order first: (first use, start in entries). The buckets are sorted in
+    // parallel, in fixed ranges of vertices whose lists are then joined in order, so the result
+    // is the same for any number of threads.
+    constexpr std::size_t kRanges = 64;
+    const std::size_t perRange = (nv + kRanges - 1) / kRanges;
+    std::vector<std::vector<std::array<Index, 2>>> foundIn(kRanges);
+    parallelFor(hardwareThreads(), kRanges, 1, [&](std::size_t rangeBegin, std::size_t rangeEnd) {
+        for (std::size_t r = rangeBegin; r < rangeEnd; ++r) {
+            auto &list = foundIn[r];
+            for (std::size_t v = r * perRange; v < std::min(nv, (r + 1) * perRange); ++v) {
+                auto b = entries.begin() + offset[v], e = entries.begin() + offset[v + 1];
+                std::sort(b, e, [](const Entry &x, const Entry &y) {
+                    return std::tie(x.mid, x.high, x.use) < std::tie(y.mid, y.high, y.use);
+                });
+                for (auto i = b; i != e; ++i)
+                    if (i == b || i->mid != (i - 1)->mid || i->high != (i - 1)->high)
+                        list.push_back({i->use, static_cast<Index>(i - entries.begin())});
+            }
+        }
+    });
+    std::size_t groupCount = 0;
+    for (const auto &list : foundIn)
+        groupCount += list.size();
+    std::vector<std::array<Index, 2>> found;
+    found.reserve(groupCount + 1);
+    for (auto &list : foundIn) {
+        found.insert(found.end(), list.begin(), list.end());
+        std::vector<std::array<Index, 2>>().swap(list);
     }
     found.push_back({kNone, uses}); // sentinel: end of the last group
     // Groups in order of their first use: a group's first use is its smallest, so walking the

@@ -406,12 +406,12 @@
     </message>
     <message>
         <location line="-13"/>
-        <location line="+162"/>
+        <location line="+163"/>
         <source>cannot open</source>
         <translation>kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-157"/>
         <location line="+25"/>
         <source>cannot read</source>
         <translation>kann nicht gelesen werden</translation>
@@ -422,7 +422,7 @@
         <translation>ist ein Ordner</translation>
     </message>
     <message>
-        <location line="+92"/>
+        <location line="+93"/>
         <source>cannot create</source>
         <translation>kann nicht angelegt werden</translation>
     </message>

@@ -781,7 +781,8 @@ private slots:
                      R"({"format": "fourveo-scene", "version": 1,
                          "time": {"start": 1, "end": 10, "fps": 24},
                          "nodes": [{"id": 3, "name": "knot", "type": "shape4", "parent": null,
-                                    "shape": {"generator": "torus", "parameters": {"tube": 0.25}}}]})",
+                                    "shape": {"generator": "torus",
+                                              "parameters": {"tube": 0.25, "segments": 24}}}]})",
                      "knot.fourveo", s.scene, &error, &warnings),
                  error.c_str());
         QCOMPARE(warnings.size(), std::size_t(1));
@@ -800,6 +801,11 @@ private slots:
         QVERIFY(tube);
         QCOMPARE(tube->value(), 0.25);
         QVERIFY(!tube->isEnabled()); // nothing could make its mesh: no edit may change it
+        // Without the generator's specs a whole number is taken for a count: 24, not 24.0000.
+        auto *segments = s.box->findChild<QSpinBox *>("param_segments");
+        QVERIFY(segments);
+        QCOMPARE(segments->value(), 24);
+        QVERIFY(!segments->isEnabled());
         QCOMPARE(s.steps(), 0);
         // A shape whose generator is there has no such note.
         const NodeId ball = s.add(doc::NodeType::Shape4, "ball", {"hypersphere", {}});

@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 
 namespace fourveo::ui {
 
@@ -80,7 +81,11 @@ std::vector<sdk::ParameterSpec> ShapeParameterEditor::parameters() const {
         sdk::ParameterSpec spec;
         spec.id = id;
         spec.label = id;
-        spec.type = sdk::ParameterType::Double;
+        // A generator no loaded plug-in provides gives no specs, and its fields are only shown:
+        // a whole number is shown as one (segments 24, not 24.0000). Without a registry the
+        // fields edit the values, and a number may then take any value.
+        const bool wholeAndMissing = m_registry && std::floor(value) == value;
+        spec.type = wholeAndMissing ? sdk::ParameterType::Int : sdk::ParameterType::Double;
         spec.defaultValue = value;
         specs.push_back(std::move(spec));
     }

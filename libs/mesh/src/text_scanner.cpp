@@ -101,7 +101,9 @@ TextScanner::TextScanner(std::string_view text, std::string sourceName,
     if (m_text.substr(0, 3) == kByteOrderMark)
         m_text.remove_prefix(3);
     m_textSize = m_text.size();
-    m_nul = static_cast<const char *>(std::memchr(m_text.data(), '\0', m_text.size()));
+    m_nul = m_text.empty()
+                ? nullptr
+                : static_cast<const char *>(std::memchr(m_text.data(), '\0', m_text.size()));
 }
 
 TextScanner::TextScanner(InputFile &file, std::string sourceName, std::string_view commentPrefix)
@@ -155,7 +157,8 @@ bool TextScanner::nextLine() {
     const void *newline = nullptr;
     for (;;) {
         const std::size_t remaining = m_text.size() - m_offset;
-        newline = std::memchr(m_text.data() + m_offset, '\n', remaining);
+        // Before the first piece is read the text has no storage (memchr must not see null).
+        newline = remaining ? std::memchr(m_text.data() + m_offset, '\n', remaining) : nullptr;
         if (newline || m_atEnd)
             break;
         // The line goes on past what is read: unless it holds a NUL already, read on.

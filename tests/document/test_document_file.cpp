@@ -602,6 +602,42 @@ private slots:
         }
     }
 
+    // A broken scene's huge key or value is quoted cut, as a mesh file's token is: the message
+    // stays a line a person reads and still names the line and what is wrong.
+    void hugeKeysAndValuesAreCutInTheMessage() {
+        const std::string huge(1000000, 'x');
+        // Plain strings: moc reads this file too, and loses its way in raw strings that end in
+        // a quote.
+        const std::string header = "{\"format\": \"fourveo-scene\", \"version\": 1, "
+                                   "\"time\": {\"start\": 1, \"end\": 10, \"fps\": 24}, ";
+        const std::string node =
+            "\"nodes\": [{\"id\": 1, \"name\": \"a\", \"parent\": null, \"type\": ";
+        const std::string quotedHuge = "\"" + huge + "\"";
+        const struct {
+            std::string text;
+            std::string start; // the message up to the cut
+            std::string end;   // after it
+        } cases[] = {
+            {header + quotedHuge + ": 1, \"nodes\": []}", "huge.fourveo:1: /xxx",
+             "\xE2\x80\xA6: unknown key"},
+            {header + "\"nodes\": [], " + quotedHuge + ": 1, " + quotedHuge + ": 2}",
+             "huge.fourveo:1: /xxx", "\xE2\x80\xA6: given twice (each key may appear once)"},
+            {header + node + quotedHuge + "}]}",
+             "huge.fourveo:1: /nodes/0/type: unknown node type \"xxx", "x\xE2\x80\xA6\""},
+        };
+        for (const auto &c : cases) {
+            Scene scene;
+            std::string error;
+            QVERIFY(!parseScene(c.text, "huge.fourveo", scene, &error));
+            QVERIFY2(error.size() < 400, error.substr(0, 400).c_str());
+            QVERIFY2(error.rfind(c.start, 0) == 0, error.c_str());
+            QVERIFY2(error.size() >= c.end.size() &&
+                         error.compare(error.size() - c.end.size(), c.end.size(), c.end) == 0,
+                     error.c_str());
+            QCOMPARE(scene.nodeCount(), std::size_t(0));
+        }
+    }
+
     void aVersionBeyondAnyIntegerIsReportedAsWritten() {
         Scene scene;
         std::string error;

@@ -71,6 +71,20 @@ private slots:
         QVERIFY(!scene.push(new SetChannelLocksCommand(scene, {}, true), &error));
     }
 
+    // Messages quote names as mesh files quote tokens: a name of a thousand letters (a scene
+    // written by a script) is cut to the first 200 bytes and "…".
+    void aHugeNodeNameIsCutInTheMessage() {
+        Scene scene;
+        scene.setShapeSource(&test::shapeSource());
+        const std::string name(1000, 'n');
+        const NodeId cube = addCube(scene, name);
+        QVERIFY(scene.push(new SetChannelLocksCommand(scene, {{cube, Channel::Tx}}, true)));
+        std::string error;
+        QVERIFY(!scene.push(new SetAttributeCommand(scene, cube, Channel::Tx, 4.0), &error));
+        QCOMPARE(QString::fromStdString(error),
+                 QString::fromStdString(std::string(200, 'n') + "\xE2\x80\xA6 is locked"));
+    }
+
     void everyEditOfALockedChannelIsRefusedWholeAndChangesNothing() {
         Scene scene;
         scene.setShapeSource(&test::shapeSource());

@@ -1,29 +1,20 @@
 #include "message.h"
 
+#include <fourveo/mesh/message_text.h>
+
 #include <QCoreApplication>
 
+#include <string_view>
 #include <vector>
 
 namespace fourveo::doc {
 
 std::string message(const char *text, std::initializer_list<std::string> args) {
     const std::string pattern = QCoreApplication::translate("fourveo::doc", text).toStdString();
-    const std::vector<std::string> values(args);
-    std::string out;
-    out.reserve(pattern.size() + 32);
-    for (std::size_t i = 0; i < pattern.size(); ++i) {
-        const char c = pattern[i];
-        if (c == '%' && i + 1 < pattern.size() && pattern[i + 1] >= '1' && pattern[i + 1] <= '9') {
-            const std::size_t n = std::size_t(pattern[i + 1] - '1');
-            if (n < values.size()) {
-                out += values[n];
-                ++i;
-                continue;
-            }
-        }
-        out += c;
-    }
-    return out;
+    // The mesh library's substitution, so a scene's message quotes its input as a mesh file's
+    // does: a 10 MB name in a broken scene is cut, not echoed whole.
+    const std::vector<std::string_view> values(args.begin(), args.end());
+    return substitutePlaceholders(pattern, std::span<const std::string_view>(values));
 }
 
 } // namespace fourveo::doc

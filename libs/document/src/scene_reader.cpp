@@ -11,6 +11,7 @@
 #include <fourveo/anim/curve.h>
 #include <fourveo/anim/rotor_track.h>
 #include <fourveo/mesh/fourdo.h>
+#include <fourveo/mesh/message_text.h>
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -58,6 +59,12 @@ const char *typeName(const QJsonValue &v) {
     return "nothing";
 }
 
+/// A value of the file in a message, in double quotes and cut as message arguments are (a
+/// 10 MB string in a broken scene must not be echoed whole).
+std::string quoted(const std::string &value) {
+    return "\"" + shortenedForMessage(value) + "\"";
+}
+
 /// One node as read, before the tree is built.
 struct NodeRecord {
     std::string pointer;
@@ -79,10 +86,10 @@ public:
     const std::string &error() const { return m_error; }
 
 private:
-    /// "file:line: /pointer: what".
+    /// "file:line: /pointer: what"; a pointer through a huge key is cut as message arguments are.
     std::string place(const std::string &pointer) const {
         return m_source + ":" + std::to_string(detail::lineOfPointer(m_text, pointer)) + ": " +
-               (pointer.empty() ? "/" : pointer);
+               (pointer.empty() ? std::string("/") : shortenedForMessage(pointer));
     }
     bool fail(const std::string &pointer, const std::string &what) {
         m_error = place(pointer) + ": " + what;
@@ -281,12 +288,12 @@ bool Reader::readViewport(const QJsonValue &value, const std::string &p, Viewpor
         return false;
     const std::optional<ViewportMode> m = viewportModeFromName(mode);
     if (!m)
-        return fail(p + "/mode",
-                    "unknown viewport mode \"" + mode + "\" (slice, projection, both, per-shape)");
+        return fail(p + "/mode", "unknown viewport mode " + quoted(mode) +
+                                     " (slice, projection, both, per-shape)");
     const std::optional<ProjectionKind> k = projectionKindFromName(projection);
     if (!k)
         return fail(p + "/projection",
-                    "unknown projection \"" + projection + "\" (perspective, parallel)");
+                    "unknown projection " + quoted(projection) + " (perspective, parallel)");
     out.mode = *m;
     out.projection = *k;
     const QJsonValue shown = object.value(QLatin1String("shown"));
@@ -378,7 +385,7 @@ bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord 
         return fail(p + "/name", "the name is empty");
     const std::optional<NodeType> nodeType = nodeTypeFromName(type);
     if (!nodeType)
-        return fail(p + "/type", "unknown node type \"" + type + "\"");
+        return fail(p + "/type", "unknown node type " + quoted(type));
     record.node = SceneEditor::createNode(record.id, *nodeType, name);
     Node &node = *record.node;
 
@@ -431,7 +438,7 @@ bool Reader::readLocks(const QJsonValue &value, const std::string &p, Node &node
         const std::string name = str(names[i].toString());
         const std::optional<Channel> channel = channelFromName(name);
         if (!channel)
-            return fail(q, "unknown attribute \"" + name + "\"");
+            return fail(q, "unknown attribute " + quoted(name));
         if (!node.hasChannel(*channel))
             return fail(q, "a " + std::string(nodeTypeName(node.type())) + " has no attribute " +
                                name);
@@ -495,8 +502,8 @@ bool Reader::readStatic(const QJsonValue &v, const std::string &p, Channel chann
             return expected(p, "a display mode name", v);
         const std::optional<DisplayMode> mode = displayModeFromName(str(v.toString()));
         if (!mode)
-            return fail(p, "unknown display mode \"" + str(v.toString()) +
-                               "\" (slice, projection, both, hidden)");
+            return fail(p, "unknown display mode " + quoted(str(v.toString())) +
+                               " (slice, projection, both, hidden)");
         out = double(int(*mode));
         return true;
     }
@@ -522,7 +529,7 @@ bool Reader::readTangent(const QJsonValue &value, const std::string &p, anim::Ta
         return false;
     const auto t = anim::tangentTypeFromName(type);
     if (!t)
-        return fail(p + "/type", "unknown tangent type \"" + type + "\"");
+        return fail(p + "/type", "unknown tangent type " + quoted(type));
     out.type = *t;
     return true;
 }
@@ -836,7 +843,8 @@ bool parseScene(std::string_view text, const std::string &sourceName, Scene &sce
     if (const auto duplicate = detail::firstDuplicateKey(text)) {
         if (error)
             *error = sourceName + ":" + std::to_string(duplicate->line) + ": " +
-                     duplicate->pointer + ": given twice (each key may appear once)";
+                     shortenedForMessage(duplicate->pointer) +
+                     ": given twice (each key may appear once)";
         return false;
     }
     Reader reader(text, sourceName, scene, warnings);

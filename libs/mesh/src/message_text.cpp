@@ -9,7 +9,6 @@ namespace {
 // Atomic: a host installs its translator once, while importers may already run on workers.
 std::atomic<TextTranslator> g_translator{nullptr};
 
-/// `value` whole, or its first kMaxArgumentBytes (cut before a UTF-8 continuation byte) and "…".
 void appendArgument(std::string &out, std::string_view value) {
     if (value.size() <= kMaxArgumentBytes) {
         out += value;
@@ -23,6 +22,12 @@ void appendArgument(std::string &out, std::string_view value) {
 }
 
 } // namespace
+
+std::string shortenedForMessage(std::string_view value) {
+    std::string out;
+    appendArgument(out, value);
+    return out;
+}
 
 TextTranslator setTextTranslator(TextTranslator translator) {
     return g_translator.exchange(translator);

@@ -33,6 +33,10 @@ TextTranslator setTextTranslator(TextTranslator translator);
 /// cut to this many bytes and "…", so a message stays a line a person reads.
 inline constexpr std::size_t kMaxArgumentBytes = 200;
 
+/// `value` whole when it has at most kMaxArgumentBytes, else its first kMaxArgumentBytes (cut
+/// before a UTF-8 continuation byte) and "…": how every message quotes input.
+std::string shortenedForMessage(std::string_view value);
+
 /// `pattern` with %1 to %9 replaced by `args` (each cut to kMaxArgumentBytes) in one pass, so a
 /// value holding "%2" stays as it is and a translation may put the placeholders in another order; a
 /// placeholder without an argument, and any other '%', is kept.

@@ -5,10 +5,12 @@
 # input (crash-*, leak-*, timeout-*, oom-*) is copied into tests/fuzz/corpus/<target>/ so that the
 # target's ctest replays it from then on; fix the bug and add a regression test (docs/fuzzing.md).
 #
-#   tools/fuzz-long.sh [-n RUNS] [-t SECONDS] [TARGET...]
+#   tools/fuzz-long.sh [-n RUNS] [-t SECONDS] [-b DIR] [TARGET...]
 #
 #   -n RUNS     executions per target (default 10000000)
 #   -t SECONDS  time limit per target (default 3600)
+#   -b DIR      run the fuzz_* programs in DIR/bin (a copy of build/asan's bin and lib) instead of
+#               building them: a campaign of hours keeps its programs while the tree is rebuilt
 #   TARGET      fourdo, off4, ... (default: every target in tests/fuzz/CMakeLists.txt)
 #
 # The growing corpus of each target is kept in build/asan/fuzz-long/<target>/corpus, so a second
@@ -20,12 +22,14 @@ source=$PWD
 
 runs=10000000
 seconds=3600
-while getopts "n:t:h" option; do
+programs=
+while getopts "n:t:b:h" option; do
     case "$option" in
     n) runs=$OPTARG ;;
     t) seconds=$OPTARG ;;
+    b) programs=$(cd "$OPTARG" && pwd)/bin ;;
     *)
-        sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
+        sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'
         exit 2
         ;;
     esac
@@ -38,15 +42,18 @@ else
 fi
 
 # The build: the asan preset (Clang, ASan + UBSan, FOURVEO_FUZZ=ON), ccache as studio.sh uses it.
-export CCACHE_BASEDIR="$source" CCACHE_NOHASHDIR=1
-if [ ! -f build/asan/build.ninja ]; then
-    cmake --preset asan >/dev/null
+if [ -z "$programs" ]; then
+    export CCACHE_BASEDIR="$source" CCACHE_NOHASHDIR=1
+    if [ ! -f build/asan/build.ninja ]; then
+        cmake --preset asan >/dev/null
+    fi
+    build_targets=()
+    for target in "${targets[@]}"; do
+        build_targets+=("fuzz_$target")
+    done
+    cmake --build --preset asan --target "${build_targets[@]}"
+    programs=$source/build/asan/bin
 fi
-build_targets=()
-for target in "${targets[@]}"; do
-    build_targets+=("fuzz_$target")
-done
-cmake --build --preset asan --target "${build_targets[@]}"
 
 # What the presets set for the sanitizers, so a report ends the run as it does under ctest.
 options=$(python3 -c '
@@ -72,7 +79,7 @@ for target in "${targets[@]}"; do
     log=$work/fuzz.log
     failed=0
     # New inputs go into the first folder (the kept corpus); the seeds are only read.
-    if build/asan/bin/fuzz_"$target" -runs="$runs" -max_total_time="$seconds" -timeout=20 \
+    if "$programs/fuzz_$target" -runs="$runs" -max_total_time="$seconds" -timeout=20 \
         -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 "${dict[@]}" \
         -artifact_prefix="$work/crashes/" "$work/corpus" "tests/fuzz/corpus/$target" \
         >"$log" 2>&1; then

@@ -47,5 +47,11 @@ add_dependencies(test_cli_blender_addon fourveo-cli)
 fourveo_add_test(cli_from3d SOURCES from3d_test.cpp cli_test_util.cpp LIBS Qt6::Core LABELS cli)
 target_compile_definitions(test_cli_from3d PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
 add_dependencies(test_cli_from3d fourveo-cli fourveo_formats_plugin)
-# Label threads (the tsan preset): export with --jobs 2.
-set_property(TEST cli_export cli_usd_export APPEND PROPERTY LABELS threads)
+# export with --jobs 1 and 2 writes the same bytes (OBJ sequence and .usda). Label threads: the
+# tsan preset's race check of the export (export_jobs_agree.cmake says why not the suites above).
+add_test(NAME cli_export_jobs_agree
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:fourveo-cli>
+        -DSCENE=${PROJECT_SOURCE_DIR}/resources/scenes/passing-through.fourveo
+        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export_jobs_agree
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/export_jobs_agree.cmake)
+set_tests_properties(cli_export_jobs_agree PROPERTIES LABELS "cli;threads" TIMEOUT 600)

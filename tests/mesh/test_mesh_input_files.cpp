@@ -242,6 +242,74 @@ private slots:
             QVERIFY2(got[i] == expected[i], ("line " + std::to_string(i + 1)).c_str());
     }
 
+    // The first pass of a large file's reader (countLineKeywords): the same counts from the file
+    // read in pieces as from the text, with keywords cut by a 1 MiB seam, blanks before them, any
+    // case, CRLF, and lines that only look alike ("vx", "v#", comments) not counted.
+    void theLineCountsOfAFileInPiecesAreThoseOfItsText() {
+        std::string text = "4DO 1\n# v 1 2 3 4\n";
+        std::size_t v = 0, vn = 0, t = 0;
+        for (int i = 0; text.size() < 3'900'000; ++i) {
+            switch (i % 6) {
+            case 0:
+                text += "v 1 2 3 4\n", ++v;
+                break;
+            case 1:
+                text += "  VN 0 0 0 1\r\n", ++vn;
+                break;
+            case 2:
+                text += "\tt 0 1 2 3\n", ++t;
+                break;
+            case 3:
+                text += "vx 1\n";
+                break;
+            case 4:
+                text += std::string(i % 113, ' ') + "v\n", ++v;
+                break;
+            default:
+                text += "v#1\n# t\n";
+                break;
+            }
+        }
+        // The file is read in pieces of 1 MiB: a seam inside a long run of blanks before a
+        // keyword, and one between the letters of "vn".
+        auto padTo = [&](std::size_t size) {
+            while (text.size() + 10 < size)
+                text += "# filler\n";
+            text += std::string(size - text.size() - 1, '#') + "\n";
+        };
+        padTo(std::size_t(4) << 20);
+        padTo((std::size_t(5) << 20) - 60);
+        text += std::string(120, ' ') + "t 0 1 2 3\n", ++t;
+        padTo((std::size_t(6) << 20) - 1);
+        text += "vn 0 0 0 1\n", ++vn;
+        const std::string file = path("counts.4do");
+        writeText(file, text + "t");
+        ++t; // the last line, without a line break
+        const std::vector<std::size_t> expected = {v, vn, t, 0};
+        QCOMPARE(countLineKeywords(text + "t", {"v", "vn", "t", "co"}), expected);
+        InputFile input;
+        std::string error;
+        QVERIFY2(input.open(file, &error), error.c_str());
+        QCOMPARE(countLineKeywords(input, {"v", "vn", "t", "co"}), expected);
+        // The pass leaves the reading position alone: the scanner still starts at line 1.
+        TextScanner scanner(input, "counts.4do");
+        QVERIFY(scanner.nextLine());
+        QCOMPARE(scanner.wholeLine(), std::string_view("4DO 1"));
+    }
+
+    void theLineCountsStopAtANulByte() {
+        std::string text = "v 1 2 3 4\nv 1 2 3 4\n";
+        text += '\0';
+        text += "v 1 2 3 4\n";
+        const std::string file = path("counts-nul.4do");
+        writeText(file, text);
+        InputFile input;
+        std::string error;
+        QVERIFY2(input.open(file, &error), error.c_str());
+        QCOMPARE(countLineKeywords(input, {"v"}), std::vector<std::size_t>{2});
+        QCOMPARE(countLineKeywords(text, {"v"}), std::vector<std::size_t>{2});
+    }
+
     void anEmptyFileGivesNoLine() {
         const std::string file = path("empty.txt");
         writeText(file, "");

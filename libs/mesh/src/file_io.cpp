@@ -76,6 +76,14 @@ std::ptrdiff_t InputFile::read(char *into, std::size_t size) {
     }
 }
 
+std::ptrdiff_t InputFile::readAt(char *into, std::size_t size, std::uint64_t offset) {
+    for (;;) {
+        const ssize_t n = ::pread(m_fd, into, size, static_cast<off_t>(offset));
+        if (n >= 0 || errno != EINTR)
+            return n;
+    }
+}
+
 std::string InputFile::readError(int err) {
     return meshText(QT_TRANSLATE_NOOP("fourveo::mesh", "cannot read")) + ": " + std::strerror(err);
 }

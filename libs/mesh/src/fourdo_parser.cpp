@@ -11,6 +11,7 @@
 #include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/fourdo.h>
 #include <fourveo/mesh/message_text.h>
+#include <fourveo/mesh/reserve.h>
 #include <fourveo/mesh/text_scanner.h>
 
 #include <algorithm>
@@ -54,6 +55,15 @@ public:
         : scanner_(file, name) {}
 
     bool run(TetMesh4 &out, std::string *error);
+    /// Reserves the arrays of a large file at once, from the counts of its v, vn, vt, co, t and
+    /// c lines (countLines).
+    void reserve(const std::vector<std::size_t> &counts);
+    static std::vector<std::size_t> countLines(InputFile &file) {
+        return countLineKeywords(file, {"v", "vn", "vt", "co", "t", "c"});
+    }
+    static std::vector<std::size_t> countLines(std::string_view text) {
+        return countLineKeywords(text, {"v", "vn", "vt", "co", "t", "c"});
+    }
 
 private:
     bool nextToken(std::string_view &token) { return scanner_.nextToken(token); }
@@ -137,6 +147,19 @@ private:
     }
 
     // `english` says what the command takes, with %1 for the count found.
+    /// The line's remaining `count` tokens into `out` when it has exactly that many, else
+    /// fail(english, {how many it has}): one pass over the line where it is right.
+    void takeTokens(std::string_view *out, std::size_t count, const char *english) {
+        std::size_t n = 0;
+        while (n < count && nextToken(out[n]))
+            ++n;
+        std::string_view extra;
+        if (n == count && nextToken(extra))
+            n += 1 + countRemainingTokens();
+        if (n != count)
+            fail(english, {std::to_string(n)});
+    }
+
     void expectArity(std::size_t count, const char *english) {
         const std::size_t n = countRemainingTokens();
         if (n != count)
@@ -200,6 +223,7 @@ private:
     ElementFormat tformat_, pformat_;
     bool tetSeen_ = false, polylineSeen_ = false;
     int firstTetLine_ = 0, firstPolylineLine_ = 0;
+    std::vector<Index> cellMembers_;      ///< the tetrahedra of the c line being read
     std::vector<Corner> tetCorners_;      ///< 4 per tetrahedron, only when any is not plain
     std::vector<Corner> polylineCorners_; ///< one per polyline vertex, likewise
     bool tetCornersUsed_ = false, polylineCornersUsed_ = false;
@@ -265,14 +289,9 @@ void Parser::orient() {
 
 void Parser::vertex() {
     noteData("v");
-    std::string_view t[4], extra;
-    for (int i = 0; i < 4; ++i)
-        if (!nextToken(t[i]))
-            fail(QT_TRANSLATE_NOOP("fourveo::mesh", "v takes 4 coordinates (x y z w), found %1"),
-                 {std::to_string(i)});
-    if (nextToken(extra))
-        fail(QT_TRANSLATE_NOOP("fourveo::mesh", "v takes 4 coordinates (x y z w), found %1"),
-             {std::to_string(4 + 1 + countRemainingTokens())});
+    std::string_view t[4];
+    takeTokens(t, 4,
+               QT_TRANSLATE_NOOP("fourveo::mesh", "v takes 4 coordinates (x y z w), found %1"));
     Vec4 p;
     for (int i = 0; i < 4; ++i)
         p[i] = parseNumber(t[i], QT_TRANSLATE_NOOP("fourveo::mesh", "v coordinate"));
@@ -289,13 +308,12 @@ void Parser::vertex() {
 
 void Parser::normal() {
     noteData("vn");
-    expectArity(4, QT_TRANSLATE_NOOP("fourveo::mesh", "vn takes 4 components (x y z w), found %1"));
-    std::string_view t;
+    std::string_view t[4];
+    takeTokens(t, 4,
+               QT_TRANSLATE_NOOP("fourveo::mesh", "vn takes 4 components (x y z w), found %1"));
     Vec4 n;
-    for (int i = 0; i < 4; ++i) {
-        nextToken(t);
-        n[i] = parseNumber(t, QT_TRANSLATE_NOOP("fourveo::mesh", "vn component"));
-    }
+    for (int i = 0; i < 4; ++i)
+        n[i] = parseNumber(t[i], QT_TRANSLATE_NOOP("fourveo::mesh", "vn component"));
     if (orientSet_) {
         Vec4 q;
         for (int i = 0; i < 4; ++i)
@@ -307,14 +325,13 @@ void Parser::normal() {
 
 void Parser::texcoord() {
     noteData("vt");
-    expectArity(
-        3, QT_TRANSLATE_NOOP("fourveo::mesh", "vt takes 3 texture coordinates (u v w), found %1"));
-    std::string_view t;
+    std::string_view t[3];
+    takeTokens(
+        t, 3,
+        QT_TRANSLATE_NOOP("fourveo::mesh", "vt takes 3 texture coordinates (u v w), found %1"));
     Vec3 uvw;
-    for (int i = 0; i < 3; ++i) {
-        nextToken(t);
-        uvw[i] = parseNumber(t, QT_TRANSLATE_NOOP("fourveo::mesh", "vt coordinate"));
-    }
+    for (int i = 0; i < 3; ++i)
+        uvw[i] = parseNumber(t[i], QT_TRANSLATE_NOOP("fourveo::mesh", "vt coordinate"));
     texcoords_.push_back(uvw);
 }
 
@@ -471,7 +488,12 @@ std::uint32_t Parser::corner(std::string_view token, const ElementFormat &format
     std::string_view rest = token;
     const std::size_t fields = format.perVertex.size();
     for (std::size_t i = 0; i < fields; ++i) {
-        const std::size_t slash = rest.find('/');
+        // A field is a few digits: this loop finds the slash sooner than a call to memchr.
+        std::size_t slash = 0;
+        while (slash < rest.size() && rest[slash] != '/')
+            ++slash;
+        if (slash == rest.size())
+            slash = std::string_view::npos;
         if ((slash == std::string_view::npos) != (i + 1 == fields)) {
             const std::size_t found =
                 static_cast<std::size_t>(std::count(token.begin(), token.end(), '/')) + 1;
@@ -667,12 +689,12 @@ void Parser::polyline() {
 void Parser::cell() {
     noteData("c");
     std::string_view token;
-    std::vector<Index> members;
+    cellMembers_.clear(); // one list for every c line, not an allocation each
     while (nextToken(token))
-        members.push_back(parseIndex(token, mesh_.tets.size(), "c", kTetIndex));
-    if (members.empty())
+        cellMembers_.push_back(parseIndex(token, mesh_.tets.size(), "c", kTetIndex));
+    if (cellMembers_.empty())
         fail(QT_TRANSLATE_NOOP("fourveo::mesh", "c needs at least one tetrahedron index"));
-    mesh_.addCell(members);
+    mesh_.addCell(cellMembers_);
 }
 
 void Parser::mtllib() {
@@ -944,9 +966,28 @@ bool Parser::run(TetMesh4 &out, std::string *error) {
 
 } // namespace
 
+// Below this a file is read without the first pass that counts its lines: growing its arrays
+// costs less than reading it twice.
+constexpr std::size_t kCountFirst = std::size_t(1) << 20;
+
+void Parser::reserve(const std::vector<std::size_t> &counts) {
+    reserveForFilling(mesh_.positions, counts[0]);
+    reserveForFilling(normals_, counts[1]);
+    reserveForFilling(texcoords_, counts[2]);
+    reserveForFilling(colors_, counts[3]);
+    reserveForFilling(mesh_.tets, counts[4]);
+    // Cells group the tetrahedra, usually each in one cell (polytopes, the generators).
+    if (counts[5] > 0) {
+        reserveForFilling(mesh_.cellOffsets, counts[5] + 1);
+        reserveForFilling(mesh_.cellTets, counts[4]);
+    }
+}
+
 bool parse4do(std::string_view text, const std::string &sourceName, TetMesh4 &out,
               std::string *error) {
     Parser parser(text, sourceName);
+    if (text.size() >= kCountFirst)
+        parser.reserve(Parser::countLines(text));
     return parser.run(out, error);
 }
 
@@ -956,6 +997,8 @@ bool read4do(const std::string &path, TetMesh4 &out, std::string *error) {
     if (!file.open(path, error))
         return false;
     Parser parser(file, path);
+    if (file.size() >= kCountFirst)
+        parser.reserve(Parser::countLines(file));
     return parser.run(out, error);
 }
 

@@ -91,6 +91,118 @@ constexpr std::size_t kPiece = std::size_t(1) << 20;
 
 } // namespace
 
+namespace {
+
+// countLineKeywords over a text given in pieces.
+class KeywordCounter {
+public:
+    explicit KeywordCounter(std::initializer_list<std::string_view> keywords)
+        : m_keywords(keywords)
+        , m_counts(keywords.size(), 0) {}
+
+    /// The longest word kept for the next piece when a piece ends inside it: a longer one is no
+    /// keyword of any format.
+    static constexpr std::size_t kMaxCarry = 64;
+
+    /// Counts the lines that start in `text`; `final`: nothing follows it. Returns how many bytes
+    /// at its end are a line's first word that the text cuts off: the caller gives them again in
+    /// front of the next piece.
+    std::size_t feed(std::string_view text, bool final) {
+        const std::size_t n = text.size();
+        std::size_t i = 0;
+        while (i < n) {
+            if (m_atLineStart) {
+                std::size_t first = i;
+                while (first < n && (text[first] == ' ' || text[first] == '\t'))
+                    ++first;
+                if (first == n && !final)
+                    return 0; // still before the keyword, however long the blanks
+                std::size_t last = first;
+                while (last < n && !endsKeyword(text[last]))
+                    ++last;
+                if (last == n && !final && last - first <= kMaxCarry)
+                    return n - first;
+                classify(text.substr(first, last - first));
+                m_atLineStart = false;
+                i = last;
+            }
+            const void *newline = std::memchr(text.data() + i, '\n', n - i);
+            if (!newline)
+                return 0;
+            i = static_cast<std::size_t>(static_cast<const char *>(newline) - text.data()) + 1;
+            m_atLineStart = true;
+        }
+        return 0;
+    }
+    std::vector<std::size_t> counts() && { return std::move(m_counts); }
+
+private:
+    static bool endsKeyword(char c) {
+        return c == ' ' || static_cast<unsigned char>(c - '\t') <= '\r' - '\t';
+    }
+    void classify(std::string_view word) {
+        std::size_t k = 0;
+        for (const std::string_view keyword : m_keywords) {
+            if (keyword.size() == word.size()) {
+                bool same = true;
+                for (std::size_t c = 0; c < word.size() && same; ++c)
+                    same = (word[c] | 0x20) == keyword[c];
+                if (same) {
+                    ++m_counts[k];
+                    return;
+                }
+            }
+            ++k;
+        }
+    }
+
+    std::initializer_list<std::string_view> m_keywords;
+    std::vector<std::size_t> m_counts;
+    bool m_atLineStart = true;
+};
+
+constexpr std::size_t kCountPiece = std::size_t(1) << 20;
+
+} // namespace
+
+std::vector<std::size_t> countLineKeywords(InputFile &file,
+                                           std::initializer_list<std::string_view> keywords) {
+    KeywordCounter counter(keywords);
+    std::unique_ptr<char[]> buffer(new char[KeywordCounter::kMaxCarry + kCountPiece]);
+    std::size_t carried = 0;
+    std::uint64_t offset = 0;
+    for (;;) {
+        const std::ptrdiff_t n = file.readAt(buffer.get() + carried, kCountPiece, offset);
+        if (n <= 0) {
+            counter.feed(std::string_view(buffer.get(), carried), true);
+            break;
+        }
+        offset += static_cast<std::uint64_t>(n);
+        std::string_view piece(buffer.get(), carried + static_cast<std::size_t>(n));
+        const void *nul = std::memchr(buffer.get() + carried, '\0', static_cast<std::size_t>(n));
+        if (nul)
+            piece = piece.substr(
+                0, static_cast<std::size_t>(static_cast<const char *>(nul) - buffer.get()));
+        const std::size_t kept = counter.feed(piece, nul != nullptr);
+        if (nul)
+            break;
+        std::memmove(buffer.get(), piece.data() + piece.size() - kept, kept);
+        carried = kept;
+    }
+    return std::move(counter).counts();
+}
+
+std::vector<std::size_t> countLineKeywords(std::string_view text,
+                                           std::initializer_list<std::string_view> keywords) {
+    KeywordCounter counter(keywords);
+    const void *nul = text.empty() ? nullptr : std::memchr(text.data(), '\0', text.size());
+    if (nul)
+        text =
+            text.substr(0, static_cast<std::size_t>(static_cast<const char *>(nul) - text.data()));
+    counter.feed(text, true);
+    return std::move(counter).counts();
+}
+
 TextScanner::TextScanner(std::string_view text, std::string sourceName,
                          std::string_view commentPrefix)
     : m_text(text)

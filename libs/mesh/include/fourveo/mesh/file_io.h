@@ -26,6 +26,9 @@ public:
     /// Reads up to `size` bytes; the count read, 0 at the end of the file, -1 on an error (errno
     /// says which).
     std::ptrdiff_t read(char *into, std::size_t size);
+    /// Reads up to `size` bytes at `offset`, as read() does, without moving the position read()
+    /// goes on from (a first pass over the file before the reading proper).
+    std::ptrdiff_t readAt(char *into, std::size_t size, std::uint64_t offset);
     /// "cannot read: <the system's reason for err>", for a failed read().
     static std::string readError(int err);
 

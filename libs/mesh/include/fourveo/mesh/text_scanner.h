@@ -6,6 +6,7 @@
 // is read: no text format holds one, and a huge binary file must not be read to its end.
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <new>
 #include <string>
@@ -70,6 +71,16 @@ inline NumberStatus parseInt64(std::string_view token, std::int64_t &value) {
 /// invalid)): the readers' words for a rejected double, through meshText() (message_text.h), so
 /// in the user's language when a translator is installed; `what` is given already translated.
 std::string numberProblem(NumberStatus status, std::string_view what, std::string_view token);
+
+/// How many lines start with each of `keywords` (blanks before it; a blank or the line's end
+/// after it; letters in any case), in their order: the first pass over a large file, so that a
+/// reader can reserve its arrays once at their final size (reserve.h). Only a hint: it stops at a
+/// NUL byte or a read error with what it has counted, and reads the file with
+/// InputFile::readAt, leaving its reading position where it was.
+std::vector<std::size_t> countLineKeywords(InputFile &file,
+                                           std::initializer_list<std::string_view> keywords);
+std::vector<std::size_t> countLineKeywords(std::string_view text,
+                                           std::initializer_list<std::string_view> keywords);
 
 class TextScanner {
 public:

@@ -1,0 +1,26 @@
+#pragma once
+// Reserving a reader's large arrays once, at their final size (from countLineKeywords() of
+// text_scanner.h): an array grown by doubling is copied at every step and touches about twice
+// its final memory, and on a large mesh file the page faults of that memory cost more than the
+// parse itself (most of all on a virtual machine).
+#include <cstddef>
+#include <vector>
+
+namespace fourveo {
+
+/// Asks the kernel to back the whole 2 MiB pages inside [data, data + bytes) with huge pages when
+/// they are first touched (Linux's transparent huge pages in their `madvise` mode, Debian's
+/// default): filling a large array then takes a 512th of the page faults. Does nothing for a
+/// small range or where there are no transparent huge pages.
+void adviseHugePages(void *data, std::size_t bytes);
+
+/// `v.reserve(count)` and, for a large array, adviseHugePages() over its room.
+template <typename T, typename Allocator>
+void reserveForFilling(std::vector<T, Allocator> &v, std::size_t count) {
+    if (count <= v.capacity())
+        return;
+    v.reserve(count);
+    adviseHugePages(v.data(), v.capacity() * sizeof(T));
+}
+
+} // namespace fourveo

@@ -12,6 +12,7 @@
 #include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/message_text.h>
 #include <fourveo/mesh/polygon_triangulation.h>
+#include <fourveo/mesh/reserve.h>
 #include <fourveo/mesh/text_scanner.h>
 
 #include <algorithm>
@@ -74,6 +75,22 @@ public:
         , m_sourceName(sourceName) {}
 
     bool run(TriMesh3 &out, std::string *error);
+    /// Reserves the arrays of a large file once, from the counts of its v, vn, vt and f lines
+    /// (countLines): a face is at least one triangle.
+    void reserve(const std::vector<std::size_t> &counts) {
+        reserveForFilling(m_positions, counts[0]);
+        reserveForFilling(m_normals, counts[1]);
+        reserveForFilling(m_texcoords, counts[2]);
+        reserveForFilling(m_triangles, counts[3]);
+        if (counts[1] > 0)
+            reserveForFilling(m_triNormals, counts[3]);
+        if (counts[2] > 0)
+            reserveForFilling(m_triTexcoords, counts[3]);
+    }
+    template <typename Text>
+    static std::vector<std::size_t> countLines(Text &text) {
+        return countLineKeywords(text, {"v", "vn", "vt", "f"});
+    }
 
 private:
     void parse();
@@ -399,10 +416,16 @@ bool Reader::run(TriMesh3 &out, std::string *error) {
 
 } // namespace
 
+// Below this a file is read without the first pass that counts its lines (growing its arrays
+// costs less than reading it twice).
+constexpr std::uint64_t kCountFirst = std::uint64_t(1) << 20;
+
 bool parseObj(std::string_view text, const std::string &sourceName, TriMesh3 &out,
               std::string *error) {
     TextScanner lines(text, sourceName);
     Reader reader(lines, sourceName);
+    if (text.size() >= kCountFirst)
+        reader.reserve(Reader::countLines(text));
     return reader.run(out, error);
 }
 
@@ -412,6 +435,8 @@ bool readObj(const std::string &path, TriMesh3 &out, std::string *error) {
         return false;
     TextScanner lines(file, path);
     Reader reader(lines, path);
+    if (file.size() >= kCountFirst)
+        reader.reserve(Reader::countLines(file));
     return reader.run(out, error);
 }
 

@@ -4,6 +4,7 @@
 #include "progress.h"
 
 #include <fourveo/mesh/file_io.h>
+#include <fourveo/mesh/reserve.h>
 #include <fourveo/mesh/text_scanner.h>
 #include <fourveo/mesh/validate.h>
 
@@ -57,6 +58,10 @@ Index parseIndex(std::string_view token, std::size_t count) {
                                 {std::string(vertex), vertexCount(count)})};
     return static_cast<Index>(zeroBased);
 }
+
+// Below this a file is read without the first pass that counts its lines (growing its arrays
+// costs less than reading it twice).
+constexpr std::uint64_t kCountFirst = std::uint64_t(1) << 20;
 
 bool isIgnoredKeyword(std::string_view keyword) {
     for (const std::string_view ignored : {"vn", "vt", "o", "g", "s", "usemtl", "mtllib"}) {
@@ -148,9 +153,14 @@ std::string repairAndCheck(TetMesh4 &mesh) {
 namespace {
 
 // The parse, then the repairs and checks of the whole mesh; `out` changes only on success.
-bool importWith(TextScanner &lines, const std::string &name, TetMesh4 &out, std::string *error,
-                const sdk::ProgressCallback &progress) {
+// `counts`: of the v and t lines (countLineKeywords), to reserve the arrays once; or empty.
+bool importWith(TextScanner &lines, const std::vector<std::size_t> &counts, const std::string &name,
+                TetMesh4 &out, std::string *error, const sdk::ProgressCallback &progress) {
     TetMesh4 mesh;
+    if (counts.size() == 2) {
+        reserveForFilling(mesh.positions, counts[0]);
+        reserveForFilling(mesh.tets, counts[1]);
+    }
     if (!lines.run([&] { parseLines(lines, mesh); }, error))
         return false;
     if (!reportProgress(progress, 0.7, name, error))
@@ -172,8 +182,11 @@ bool TesserxelImporter::read(const std::string &path, const sdk::ResolvedParamet
     if (!file.open(path, error))
         return false;
     TextScanner lines(file, path); // read in pieces as it is parsed, never whole
+    const std::vector<std::size_t> counts = file.size() >= kCountFirst
+                                                ? countLineKeywords(file, {"v", "t"})
+                                                : std::vector<std::size_t>{};
     TetMesh4 mesh;
-    if (!importWith(lines, path, mesh, error, progress))
+    if (!importWith(lines, counts, path, mesh, error, progress))
         return false;
     out = std::move(mesh);
     finishProgress(progress);
@@ -183,7 +196,7 @@ bool TesserxelImporter::read(const std::string &path, const sdk::ResolvedParamet
 bool parseTesserxel(std::string_view text, const std::string &name, TetMesh4 &out,
                     std::string *error, const sdk::ProgressCallback &progress) {
     TextScanner lines(text, name);
-    return importWith(lines, name, out, error, progress);
+    return importWith(lines, {}, name, out, error, progress);
 }
 
 } // namespace fourveo::formats

@@ -47,11 +47,16 @@ endfunction()
 # fourveo_add_test(<name> SOURCES ... LIBS ... [LABELS ...] [TIMEOUT <seconds>])
 # A QtTest executable registered with CTest; tests run from the build tree. Every test has a
 # time limit (default 300 s, twenty times the slowest test today) so a hung test fails instead
-# of stopping the run.
+# of stopping the run. Under a sanitizer (the asan and tsan presets) the limits are four times
+# as long: the code runs several times slower there by design (mesh_slice_cases took 237 s of
+# its 300 under ASan on a loaded 2-core machine).
 function(fourveo_add_test name)
     cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
     if(NOT ARG_TIMEOUT)
         set(ARG_TIMEOUT 300)
+    endif()
+    if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+        math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")
     endif()
     set(target test_${name})
     add_executable(${target} ${ARG_SOURCES})

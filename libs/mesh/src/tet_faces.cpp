@@ -45,6 +45,10 @@ void matchRange(const TetMesh4 &mesh, const std::vector<std::uint32_t> &offsets,
                 bool wantPairs, FaceMatch &result) {
     std::vector<FaceEntry> entries;
     entries.reserve(64);
+    // A star entry gives 4/3 faces on average and a closed surface pairs them: reserving 2/3 of
+    // the entries spares the pairs' regrowth, which cost as much as the matching on a large mesh.
+    if (wantPairs)
+        result.pairs.reserve(result.pairs.size() + (offsets[last] - offsets[first]) * 2 / 3 + 16);
     for (std::size_t v = first; v < last; ++v) {
         entries.clear();
         for (std::uint32_t i = offsets[v]; i < offsets[v + 1]; ++i) {
@@ -154,6 +158,10 @@ FaceMatch matchFaces(const TetMesh4 &mesh, const std::vector<std::uint8_t> &skip
     }
 
     FaceMatch result = std::move(parts[0]);
+    std::size_t pairCount = 0;
+    for (const FaceMatch &part : parts)
+        pairCount += part.pairs.size();
+    result.pairs.reserve(pairCount);
     for (std::size_t i = 1; i < threads; ++i) {
         result.boundaryFaces += parts[i].boundaryFaces;
         result.nonManifoldFaces += parts[i].nonManifoldFaces;

@@ -2,7 +2,8 @@
 // Reserving a reader's large arrays once, at their final size (from countLineKeywords() of
 // text_scanner.h): an array grown by doubling is copied at every step and touches about twice
 // its final memory, and on a large mesh file the page faults of that memory cost more than the
-// parse itself (most of all on a virtual machine).
+// parse itself (most of all on a virtual machine). The writers' output buffers take the same
+// huge-page advice (number_format.h).
 #include <cstddef>
 #include <vector>
 

@@ -1,5 +1,7 @@
 // OBJ writing: exact text, 1-based indices across objects, shortest float round trip, and the
 // atomic file write it is saved with.
+#include "mesh_builders.h"
+
 #include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/obj.h>
 
@@ -202,6 +204,68 @@ private slots:
         QVERIFY(error.rfind(target.toStdString() + ": cannot replace", 0) == 0);
         QVERIFY(!QFile::exists(target + ".tmp"));
     }
+    // writeObjFile hands the text on 8 MB at a time: a mesh of 718,000 triangles (over 24 MB of
+    // text, drained several times) gives the bytes formatObj makes whole, segments included.
+    void aFileWrittenAsItIsFormattedHasTheTextOfFormatObj() {
+        TriMesh3 mesh = test::makeWavyHeightField(600);
+        mesh.segments = {{0, 1}, {1, 2}, {2, 601}};
+        const std::string whole = formatObj(mesh, "header\nline two", "wavy", {});
+        QVERIFY(whole.size() > 24'000'000);
+        QTemporaryDir dir;
+        const QString path = dir.filePath("wavy.obj");
+        std::string error;
+        QVERIFY2(writeObjFile(path.toStdString(), mesh, "header\nline two", "wavy", {}, &error),
+                 error.c_str());
+        QVERIFY(readAll(path) == whole);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"wavy.obj"});
+    }
+
+    // A number no float holds is found before anything is written, and a write that fails
+    // (the temporary's place taken) says where: either way the old file stays and no .tmp is left.
+    void aRefusedOrFailedFileWriteKeepsTheOldFile() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("keep.obj");
+        std::string error;
+        QVERIFY(writeFileAtomically(path.toStdString(), "old\n", &error));
+        TriMesh3 bad = quad();
+        bad.positions[1].x() = 1e39;
+        QVERIFY(!writeObjFile(path.toStdString(), bad, {}, "q", {}, &error));
+        QVERIFY2(error.rfind(path.toStdString() + ": OBJ: vertex 2 has x = 1e+39", 0) == 0,
+                 error.c_str());
+        QCOMPARE(readAll(path), std::string("old\n"));
+        QVERIFY(!QFile::exists(path + ".tmp"));
+        QVERIFY(QDir(dir.path()).mkdir("keep.obj.tmp"));
+        QVERIFY(!writeObjFile(path.toStdString(), quad(), {}, "q", {}, &error));
+        QVERIFY2(error.rfind(path.toStdString() + ".tmp: cannot create", 0) == 0, error.c_str());
+        QCOMPARE(readAll(path), std::string("old\n"));
+    }
+
+    // An AtomicFileWriter given up before commit() removes its temporary and keeps the old file;
+    // committed, the file has every piece, and a replaced file keeps its permissions.
+    void aFileWrittenInPiecesAppearsWholeOrNotAtAll() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("pieces.txt");
+        std::string error;
+        QVERIFY(writeFileAtomically(path.toStdString(), "old\n", &error));
+        QVERIFY(QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner));
+        const QFile::Permissions privateFile = QFile::permissions(path);
+        {
+            AtomicFileWriter file;
+            QVERIFY2(file.open(path.toStdString(), &error), error.c_str());
+            QVERIFY(file.write("half", &error));
+            QVERIFY(QFile::exists(path + ".tmp"));
+        }
+        QVERIFY(!QFile::exists(path + ".tmp"));
+        QCOMPARE(readAll(path), std::string("old\n"));
+        AtomicFileWriter file;
+        QVERIFY(file.open(path.toStdString(), &error));
+        QVERIFY(file.write("one ", &error) && file.write("two\n", &error));
+        QVERIFY2(file.commit(&error), error.c_str());
+        QCOMPARE(readAll(path), std::string("one two\n"));
+        QCOMPARE(QFile::permissions(path), privateFile);
+        QVERIFY(!QFile::exists(path + ".tmp"));
+    }
+
     void readFileReportsPathAndReason() {
         std::string out = "unchanged", error;
         QVERIFY(!readFile("/nonexistent/file.obj", out, &error));

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -153,33 +154,31 @@ bool readTextFile(const std::string &path, std::string &out, std::string *error)
 
 namespace {
 
-/// Writes and closes `tmp`, flushing it first when asked; removes it on any failure. With
-/// `mode`, the file gets those permission bits (those of the file it is to replace).
-bool writeTemporary(const std::string &tmp, std::string_view data, bool flush, std::string *error,
-                    const mode_t *mode = nullptr) {
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd < 0)
-        return fail(error, tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot create"), errno);
-    // Best effort, as editors do: the file could be someone else's, whose mode we may not set.
-    if (mode)
-        (void)::fchmod(fd, *mode);
-    auto abandon = [&](const char *what, int err) {
-        ::close(fd);
-        ::unlink(tmp.c_str());
-        return fail(error, tmp, what, err);
-    };
+/// Writes all of `data` to `fd`; 0, or the errno of the write that failed.
+int writeAll(int fd, std::string_view data) {
     std::size_t written = 0;
     while (written < data.size()) {
         const ssize_t n = ::write(fd, data.data() + written, data.size() - written);
         if (n < 0) {
             if (errno == EINTR)
                 continue;
-            return abandon(QT_TRANSLATE_NOOP("fourveo::mesh", "cannot write"), errno);
+            return errno;
         }
         written += static_cast<std::size_t>(n);
     }
-    if (flush && ::fsync(fd) != 0)
-        return abandon(QT_TRANSLATE_NOOP("fourveo::mesh", "cannot flush"), errno);
+    return 0;
+}
+
+/// Writes and closes `tmp` without flushing it; removes it on any failure.
+bool writeTemporary(const std::string &tmp, std::string_view data, std::string *error) {
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0)
+        return fail(error, tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot create"), errno);
+    if (const int err = writeAll(fd, data)) {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        return fail(error, tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot write"), err);
+    }
     if (::close(fd) != 0) {
         const int err = errno;
         ::unlink(tmp.c_str());
@@ -190,27 +189,76 @@ bool writeTemporary(const std::string &tmp, std::string_view data, bool flush, s
 
 } // namespace
 
-bool writeFileAtomically(const std::string &path, std::string_view data, std::string *error) {
+AtomicFileWriter::~AtomicFileWriter() {
+    abandon();
+}
+
+void AtomicFileWriter::abandon() {
+    if (m_fd < 0)
+        return;
+    ::close(m_fd);
+    ::unlink(m_tmp.c_str());
+    m_fd = -1;
+}
+
+bool AtomicFileWriter::open(const std::string &path, std::string *error) {
+    abandon();
     // Through a symbolic link the file it points to is replaced, not the link; and the new file
     // keeps the old one's permissions (a scene kept private stays private).
-    std::string target = path;
+    m_target = path;
     struct stat info {};
     if (::lstat(path.c_str(), &info) == 0 && S_ISLNK(info.st_mode)) {
         if (char *resolved = ::realpath(path.c_str(), nullptr)) {
-            target = resolved;
+            m_target = resolved;
             std::free(resolved);
         }
     }
-    const bool replaces = ::stat(target.c_str(), &info) == 0 && S_ISREG(info.st_mode);
-    const mode_t mode = info.st_mode & 07777;
-    const std::string tmp = target + ".tmp";
+    const bool replaces = ::stat(m_target.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+    m_tmp = m_target + ".tmp";
+    m_fd = ::open(m_tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (m_fd < 0)
+        return fail(error, m_tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot create"), errno);
+    // Best effort, as editors do: the file could be someone else's, whose mode we may not set.
+    if (replaces)
+        (void)::fchmod(m_fd, info.st_mode & 07777);
+    return true;
+}
+
+bool AtomicFileWriter::write(std::string_view data, std::string *error) {
+    if (m_fd < 0)
+        return fail(error, m_tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot write"), EBADF);
+    if (const int err = writeAll(m_fd, data)) {
+        abandon();
+        return fail(error, m_tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot write"), err);
+    }
+    return true;
+}
+
+bool AtomicFileWriter::commit(std::string *error) {
+    if (m_fd < 0)
+        return fail(error, m_tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot write"), EBADF);
     // The data must be on disk before the rename makes it visible under the real name.
-    return writeTemporary(tmp, data, true, error, replaces ? &mode : nullptr) &&
-           renameIntoPlace(tmp, target, error);
+    if (::fsync(m_fd) != 0) {
+        const int err = errno;
+        abandon();
+        return fail(error, m_tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot flush"), err);
+    }
+    const int fd = std::exchange(m_fd, -1);
+    if (::close(fd) != 0) {
+        const int err = errno;
+        ::unlink(m_tmp.c_str());
+        return fail(error, m_tmp, QT_TRANSLATE_NOOP("fourveo::mesh", "cannot close"), err);
+    }
+    return renameIntoPlace(m_tmp, m_target, error);
+}
+
+bool writeFileAtomically(const std::string &path, std::string_view data, std::string *error) {
+    AtomicFileWriter file;
+    return file.open(path, error) && file.write(data, error) && file.commit(error);
 }
 
 bool writeUnflushedFile(const std::string &tmpPath, std::string_view data, std::string *error) {
-    return writeTemporary(tmpPath, data, false, error);
+    return writeTemporary(tmpPath, data, error);
 }
 
 bool flushFileSystem(const std::string &folder, std::string *error) {

@@ -79,11 +79,14 @@ bool ObjExporter::write(const std::string &path, const sdk::MeshData &data,
     write.texcoords = option("texcoords");
     write.segments = option("segments");
     const std::string name = options.texts.count("object") ? options.text("object") : "fourveo";
-    std::string refusal;
-    const std::string text = formatObj(*mesh, headerComment(options), name, write, &refusal);
-    if (!refusal.empty()) // a number no float holds: nothing is written
-        return fail(error, path + ": " + refusal);
-    return writeTextWithProgress(progress, path, text, error);
+    if (!reportProgress(progress, 0.5, path, error))
+        return false;
+    // Written as it is formatted: a projection of a large mesh is hundreds of megabytes of text,
+    // which need not be held whole. A number no float holds writes nothing.
+    if (!writeObjFile(path, *mesh, headerComment(options), name, write, error))
+        return false;
+    finishProgress(progress);
+    return true;
 }
 
 } // namespace fourveo::formats

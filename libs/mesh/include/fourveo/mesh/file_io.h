@@ -51,6 +51,29 @@ bool readTextFile(const std::string &path, std::string &out, std::string *error)
 /// (through `<that file>.tmp`), the link staying a link.
 bool writeFileAtomically(const std::string &path, std::string_view data, std::string *error);
 
+/// writeFileAtomically in pieces, for a file too large to build whole in memory: open() creates
+/// `path.tmp` (next to the file a symbolic link points to, with the permissions of the file it is
+/// to replace), write() appends to it, commit() flushes it and renames it over `path`. A failed
+/// step, or destruction before commit(), removes `path.tmp` and leaves the old file as it was.
+class AtomicFileWriter {
+public:
+    AtomicFileWriter() = default;
+    ~AtomicFileWriter();
+    AtomicFileWriter(const AtomicFileWriter &) = delete;
+    AtomicFileWriter &operator=(const AtomicFileWriter &) = delete;
+
+    bool open(const std::string &path, std::string *error);
+    bool write(std::string_view data, std::string *error);
+    bool commit(std::string *error);
+
+private:
+    void abandon();
+
+    int m_fd = -1;
+    std::string m_target; ///< the file replaced: `path`, or the file its link points to
+    std::string m_tmp;
+};
+
 // Group commit, for writing many files at once (an OBJ sequence): a flush per file costs a
 // journal commit each and serialises the writers, so each file is written to `path.tmp` without
 // a flush, a whole batch is made durable with one flush of the file system, and only then is

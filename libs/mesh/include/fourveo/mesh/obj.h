@@ -43,4 +43,11 @@ std::string formatObj(const TriMesh3 &mesh, std::string_view headerComment = {},
                       std::string_view objectName = "fourveo", const ObjWriteOptions &options = {},
                       std::string *error = nullptr);
 
+/// formatObj written to `path` as it is formatted, a few megabytes at a time, through
+/// AtomicFileWriter (file_io.h): the file is never held whole in memory (a projection of a large
+/// mesh is hundreds of megabytes of text) and a reader never sees half of it. A number that does
+/// not fit a float writes nothing, as formatObj; errors are "path: what is wrong".
+bool writeObjFile(const std::string &path, const TriMesh3 &mesh, std::string_view headerComment,
+                  std::string_view objectName, const ObjWriteOptions &options, std::string *error);
+
 } // namespace fourveo

@@ -365,6 +365,9 @@ private slots:
         row("wrong_arity.4do", "3: v takes 4 coordinates (x y z w), found 3");
         row("index_out_of_range.4do",
             "11: t refers to vertex 12 but only 8 vertices are defined so far");
+        // "a/a" corners are read by a shorter path; its messages are the long path's.
+        row("normal_index_out_of_range.4do",
+            "8: t refers to normal 1 but only 1 normal is defined so far");
         row("forward_reference.4do",
             "6: t refers to vertex 4 but only 4 vertices are defined so far");
         row("forward_cell_reference.4do",
@@ -417,7 +420,7 @@ private slots:
     void everyMalformedFileIsCovered() {
         // Each fixture in the folder has its row above.
         const QStringList files = QDir(QString::fromStdString(kMalformedDir)).entryList({"*.4do"});
-        QCOMPARE(files.size(), 26);
+        QCOMPARE(files.size(), 27);
     }
     void aNonFiniteNumberIsRefusedAndNothingIsWritten_data() {
         QTest::addColumn<int>("what"); // 0 position, 1 normal, 2 texcoord

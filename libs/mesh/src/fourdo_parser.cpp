@@ -484,6 +484,21 @@ void Parser::format(ElementFormat &format, const char *command, bool used) {
 // One corner token such as "3/1/0" against the per-vertex list; returns the position index.
 std::uint32_t Parser::corner(std::string_view token, const ElementFormat &format, Corner &c,
                              const char *command, std::size_t which) {
+    // "a/a" in the format v/vn, as format4do writes every corner of a mesh with per-vertex
+    // normals: the number is read once for both fields (each still checked against its list).
+    if (format.perVertex.size() == 2 && format.perVertex[0] == kPos &&
+        format.perVertex[1] == kNormal && token.size() % 2 == 1 && token.size() > 1) {
+        const std::size_t half = token.size() / 2;
+        const std::string_view first = token.substr(0, half);
+        if (token[half] == '/' && first == token.substr(half + 1)) {
+            const std::uint32_t position =
+                parseIndex(first, mesh_.positions.size(), command, kVertexIndex);
+            if (position >= normals_.size())
+                parseIndex(first, normals_.size(), command, kNormalIndex); // says what is wrong
+            c.normal = position;
+            return position;
+        }
+    }
     std::uint32_t position = kNone;
     std::string_view rest = token;
     const std::size_t fields = format.perVertex.size();

@@ -3,8 +3,8 @@
 // `fourveo-cli generate hypersphere segments=40` (3,072,000 tetrahedra) held in memory:
 // prepare it (PreparedMesh), slice or project it under the identity as the CLI does (normals
 // on, every core), check the result against the float range, format the OBJ text and write it
-// to a file (atomically, as the formats plugin does). Reading the 4DO file is left out: it is
-// the same for both and has benchmarks of its own.
+// to a file (atomically and in pieces, as the formats plugin does). Reading the 4DO file is left
+// out: it is the same for both and has benchmarks of its own.
 //
 // Each iteration starts from a fresh copy of the mesh (the copy is not timed), so the
 // projection's cell faces and feature edges are built every time, as in a CLI run.
@@ -38,14 +38,14 @@ std::string outputPath() {
     return (std::filesystem::temp_directory_path() / "fourveo-bench-pipeline.obj").string();
 }
 
+// As the formats plugin's OBJ exporter writes: formatted and written a few megabytes at a time.
 void writeObj(const TriMesh3 &result, benchmark::State &state, double &bytes) {
     std::string error;
-    const std::string text = formatObj(result, "fourveo-bench", "hypersphere", {}, &error);
-    if (!error.empty() || !writeFileAtomically(outputPath(), text, &error)) {
+    if (!writeObjFile(outputPath(), result, "fourveo-bench", "hypersphere", {}, &error)) {
         state.SkipWithError(error.c_str());
         return;
     }
-    bytes = double(text.size());
+    bytes = double(std::filesystem::file_size(outputPath()));
 }
 
 /// User and system time of the whole process (every thread), in seconds: the wall clock of a

@@ -297,6 +297,28 @@ private slots:
         QCOMPARE(scanner.wholeLine(), std::string_view("4DO 1"));
     }
 
+    // The first pass counts keyword lines; a file of 24 MB of bare "v" lines would have asked for
+    // 400 MB of vertices. The reservation is capped by what real lines could hold, and a refused
+    // one is only a hint: with 64 MB of address space to spare the reader still says what is
+    // wrong at line 2 instead of dying of std::bad_alloc.
+    void bareKeywordLinesReserveNoMoreThanTheFileCanHold() {
+        const std::string file = path("bare.4do");
+        std::string text = "4DO 1\n";
+        text.reserve(24'000'010);
+        while (text.size() < 24'000'000)
+            text += "v\n";
+        writeText(file, text);
+        const test_support::ChildOutcome outcome =
+            test_support::runWithAddressSpaceHeadroom(64u << 20, [&]() -> std::string {
+                std::string error;
+                TetMesh4 mesh;
+                return read4do(file, mesh, &error) ? "read4do read it" : error;
+            });
+        QVERIFY(outcome.exitedNormally);
+        QCOMPARE(outcome.output, file + ":2: v takes 4 coordinates (x y z w), found 0");
+        QFile::remove(QString::fromStdString(file));
+    }
+
     void theLineCountsStopAtANulByte() {
         std::string text = "v 1 2 3 4\nv 1 2 3 4\n";
         text += '\0';

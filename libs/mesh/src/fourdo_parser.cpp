@@ -57,7 +57,7 @@ public:
     bool run(TetMesh4 &out, std::string *error);
     /// Reserves the arrays of a large file at once, from the counts of its v, vn, vt, co, t and
     /// c lines (countLines).
-    void reserve(const std::vector<std::size_t> &counts);
+    void reserve(const std::vector<std::size_t> &counts, std::uint64_t textBytes);
     static std::vector<std::size_t> countLines(InputFile &file) {
         return countLineKeywords(file, {"v", "vn", "vt", "co", "t", "c"});
     }
@@ -985,16 +985,21 @@ bool Parser::run(TetMesh4 &out, std::string *error) {
 // costs less than reading it twice.
 constexpr std::size_t kCountFirst = std::size_t(1) << 20;
 
-void Parser::reserve(const std::vector<std::size_t> &counts) {
-    reserveForFilling(mesh_.positions, counts[0]);
-    reserveForFilling(normals_, counts[1]);
-    reserveForFilling(texcoords_, counts[2]);
-    reserveForFilling(colors_, counts[3]);
-    reserveForFilling(mesh_.tets, counts[4]);
+void Parser::reserve(const std::vector<std::size_t> &counts, std::uint64_t textBytes) {
+    // The shortest line of each: "v a b c d", "vn a b c d", "vt a b c", "co r g b", "t a b c d",
+    // "c a", with its line break.
+    auto count = [&](std::size_t i, std::size_t shortest) {
+        return plausibleCount(counts[i], textBytes, shortest);
+    };
+    reserveForFilling(mesh_.positions, count(0, 10));
+    reserveForFilling(normals_, count(1, 11));
+    reserveForFilling(texcoords_, count(2, 9));
+    reserveForFilling(colors_, count(3, 9));
+    reserveForFilling(mesh_.tets, count(4, 10));
     // Cells group the tetrahedra, usually each in one cell (polytopes, the generators).
     if (counts[5] > 0) {
-        reserveForFilling(mesh_.cellOffsets, counts[5] + 1);
-        reserveForFilling(mesh_.cellTets, counts[4]);
+        reserveForFilling(mesh_.cellOffsets, count(5, 4) + 1);
+        reserveForFilling(mesh_.cellTets, count(4, 10));
     }
 }
 
@@ -1002,7 +1007,7 @@ bool parse4do(std::string_view text, const std::string &sourceName, TetMesh4 &ou
               std::string *error) {
     Parser parser(text, sourceName);
     if (text.size() >= kCountFirst)
-        parser.reserve(Parser::countLines(text));
+        parser.reserve(Parser::countLines(text), text.size());
     return parser.run(out, error);
 }
 
@@ -1013,7 +1018,7 @@ bool read4do(const std::string &path, TetMesh4 &out, std::string *error) {
         return false;
     Parser parser(file, path);
     if (file.size() >= kCountFirst)
-        parser.reserve(Parser::countLines(file));
+        parser.reserve(Parser::countLines(file), file.size());
     return parser.run(out, error);
 }
 

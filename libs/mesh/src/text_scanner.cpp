@@ -89,10 +89,6 @@ namespace {
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 constexpr std::size_t kPiece = std::size_t(1) << 20;
 
-} // namespace
-
-namespace {
-
 // countLineKeywords over a text given in pieces.
 class KeywordCounter {
 public:
@@ -161,18 +157,16 @@ private:
     bool m_atLineStart = true;
 };
 
-constexpr std::size_t kCountPiece = std::size_t(1) << 20;
-
 } // namespace
 
 std::vector<std::size_t> countLineKeywords(InputFile &file,
                                            std::initializer_list<std::string_view> keywords) {
     KeywordCounter counter(keywords);
-    std::unique_ptr<char[]> buffer(new char[KeywordCounter::kMaxCarry + kCountPiece]);
+    std::unique_ptr<char[]> buffer(new char[KeywordCounter::kMaxCarry + kPiece]);
     std::size_t carried = 0;
     std::uint64_t offset = 0;
     for (;;) {
-        const std::ptrdiff_t n = file.readAt(buffer.get() + carried, kCountPiece, offset);
+        const std::ptrdiff_t n = file.readAt(buffer.get() + carried, kPiece, offset);
         if (n <= 0) {
             counter.feed(std::string_view(buffer.get(), carried), true);
             break;

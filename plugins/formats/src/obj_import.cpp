@@ -77,15 +77,20 @@ public:
     bool run(TriMesh3 &out, std::string *error);
     /// Reserves the arrays of a large file once, from the counts of its v, vn, vt and f lines
     /// (countLines): a face is at least one triangle.
-    void reserve(const std::vector<std::size_t> &counts) {
-        reserveForFilling(m_positions, counts[0]);
-        reserveForFilling(m_normals, counts[1]);
-        reserveForFilling(m_texcoords, counts[2]);
-        reserveForFilling(m_triangles, counts[3]);
+    void reserve(const std::vector<std::size_t> &counts, std::uint64_t textBytes) {
+        // The shortest line of each: "v a b c", "vn a b c", "vt u", "f a b c", with its break.
+        auto count = [&](std::size_t i, std::size_t shortest) {
+            return plausibleCount(counts[i], textBytes, shortest);
+        };
+        const std::size_t faces = count(3, 8);
+        reserveForFilling(m_positions, count(0, 8));
+        reserveForFilling(m_normals, count(1, 9));
+        reserveForFilling(m_texcoords, count(2, 5));
+        reserveForFilling(m_triangles, faces);
         if (counts[1] > 0)
-            reserveForFilling(m_triNormals, counts[3]);
+            reserveForFilling(m_triNormals, faces);
         if (counts[2] > 0)
-            reserveForFilling(m_triTexcoords, counts[3]);
+            reserveForFilling(m_triTexcoords, faces);
     }
     template <typename Text>
     static std::vector<std::size_t> countLines(Text &text) {
@@ -425,7 +430,7 @@ bool parseObj(std::string_view text, const std::string &sourceName, TriMesh3 &ou
     TextScanner lines(text, sourceName);
     Reader reader(lines, sourceName);
     if (text.size() >= kCountFirst)
-        reader.reserve(Reader::countLines(text));
+        reader.reserve(Reader::countLines(text), text.size());
     return reader.run(out, error);
 }
 
@@ -436,7 +441,7 @@ bool readObj(const std::string &path, TriMesh3 &out, std::string *error) {
     TextScanner lines(file, path);
     Reader reader(lines, path);
     if (file.size() >= kCountFirst)
-        reader.reserve(Reader::countLines(file));
+        reader.reserve(Reader::countLines(file), file.size());
     return reader.run(out, error);
 }
 

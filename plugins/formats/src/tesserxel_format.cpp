@@ -158,8 +158,9 @@ bool importWith(TextScanner &lines, const std::vector<std::size_t> &counts, cons
                 TetMesh4 &out, std::string *error, const sdk::ProgressCallback &progress) {
     TetMesh4 mesh;
     if (counts.size() == 2) {
-        reserveForFilling(mesh.positions, counts[0]);
-        reserveForFilling(mesh.tets, counts[1]);
+        // The shortest lines, "v x y z" (w = 0 left out) and "t a b c d", with their breaks.
+        reserveForFilling(mesh.positions, plausibleCount(counts[0], lines.textSize(), 8));
+        reserveForFilling(mesh.tets, plausibleCount(counts[1], lines.textSize(), 10));
     }
     if (!lines.run([&] { parseLines(lines, mesh); }, error))
         return false;

@@ -981,10 +981,6 @@ bool Parser::run(TetMesh4 &out, std::string *error) {
 
 } // namespace
 
-// Below this a file is read without the first pass that counts its lines: growing its arrays
-// costs less than reading it twice.
-constexpr std::size_t kCountFirst = std::size_t(1) << 20;
-
 void Parser::reserve(const std::vector<std::size_t> &counts, std::uint64_t textBytes) {
     // The shortest line of each: "v a b c d", "vn a b c d", "vt a b c", "co r g b", "t a b c d",
     // "c a", with its line break.
@@ -1006,7 +1002,7 @@ void Parser::reserve(const std::vector<std::size_t> &counts, std::uint64_t textB
 bool parse4do(std::string_view text, const std::string &sourceName, TetMesh4 &out,
               std::string *error) {
     Parser parser(text, sourceName);
-    if (text.size() >= kCountFirst)
+    if (text.size() >= kCountLinesFrom)
         parser.reserve(Parser::countLines(text), text.size());
     return parser.run(out, error);
 }
@@ -1017,7 +1013,7 @@ bool read4do(const std::string &path, TetMesh4 &out, std::string *error) {
     if (!file.open(path, error))
         return false;
     Parser parser(file, path);
-    if (file.size() >= kCountFirst)
+    if (file.size() >= kCountLinesFrom)
         parser.reserve(Parser::countLines(file), file.size());
     return parser.run(out, error);
 }

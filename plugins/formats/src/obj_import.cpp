@@ -421,15 +421,11 @@ bool Reader::run(TriMesh3 &out, std::string *error) {
 
 } // namespace
 
-// Below this a file is read without the first pass that counts its lines (growing its arrays
-// costs less than reading it twice).
-constexpr std::uint64_t kCountFirst = std::uint64_t(1) << 20;
-
 bool parseObj(std::string_view text, const std::string &sourceName, TriMesh3 &out,
               std::string *error) {
     TextScanner lines(text, sourceName);
     Reader reader(lines, sourceName);
-    if (text.size() >= kCountFirst)
+    if (text.size() >= kCountLinesFrom)
         reader.reserve(Reader::countLines(text), text.size());
     return reader.run(out, error);
 }
@@ -440,7 +436,7 @@ bool readObj(const std::string &path, TriMesh3 &out, std::string *error) {
         return false;
     TextScanner lines(file, path);
     Reader reader(lines, path);
-    if (file.size() >= kCountFirst)
+    if (file.size() >= kCountLinesFrom)
         reader.reserve(Reader::countLines(file), file.size());
     return reader.run(out, error);
 }

@@ -59,10 +59,6 @@ Index parseIndex(std::string_view token, std::size_t count) {
     return static_cast<Index>(zeroBased);
 }
 
-// Below this a file is read without the first pass that counts its lines (growing its arrays
-// costs less than reading it twice).
-constexpr std::uint64_t kCountFirst = std::uint64_t(1) << 20;
-
 bool isIgnoredKeyword(std::string_view keyword) {
     for (const std::string_view ignored : {"vn", "vt", "o", "g", "s", "usemtl", "mtllib"}) {
         if (keyword == ignored)
@@ -183,7 +179,7 @@ bool TesserxelImporter::read(const std::string &path, const sdk::ResolvedParamet
     if (!file.open(path, error))
         return false;
     TextScanner lines(file, path); // read in pieces as it is parsed, never whole
-    const std::vector<std::size_t> counts = file.size() >= kCountFirst
+    const std::vector<std::size_t> counts = file.size() >= kCountLinesFrom
                                                 ? countLineKeywords(file, {"v", "t"})
                                                 : std::vector<std::size_t>{};
     TetMesh4 mesh;

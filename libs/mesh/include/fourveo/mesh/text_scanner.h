@@ -77,6 +77,9 @@ std::string numberProblem(NumberStatus status, std::string_view what, std::strin
 /// reader can reserve its arrays once at their final size (reserve.h). Only a hint: it stops at a
 /// NUL byte or a read error with what it has counted, and reads the file with
 /// InputFile::readAt, leaving its reading position where it was.
+/// The size of text from which the readers make that first pass: below it, growing the arrays
+/// costs less than reading the file twice.
+inline constexpr std::uint64_t kCountLinesFrom = std::uint64_t(1) << 20;
 std::vector<std::size_t> countLineKeywords(InputFile &file,
                                            std::initializer_list<std::string_view> keywords);
 std::vector<std::size_t> countLineKeywords(std::string_view text,

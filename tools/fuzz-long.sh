@@ -95,6 +95,9 @@ for target in "${targets[@]}"; do
     crash=-
     for found in "$work/crashes/"*; do
         [ -e "$found" ] || continue
+        # libFuzzer's slow-unit-* is the slowest input so far, not a failure (a process paused or
+        # starved of CPU makes one); a real hang is a timeout-* (-timeout=20).
+        case "$(basename "$found")" in slow-unit-*) continue ;; esac
         status=1
         copy=tests/fuzz/corpus/$target/$(basename "$found")
         cp "$found" "$copy"

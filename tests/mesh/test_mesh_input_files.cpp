@@ -21,6 +21,15 @@
 
 #include <fstream>
 
+// AddressSanitizer (GCC says so with a macro, Clang with __has_feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define FOURVEO_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FOURVEO_UNDER_ASAN 1
+#endif
+#endif
+
 using namespace fourveo;
 
 namespace {
@@ -297,15 +306,29 @@ private slots:
         QCOMPARE(scanner.wholeLine(), std::string_view("4DO 1"));
     }
 
-    // The first pass counts keyword lines; a file of 24 MB of bare "v" lines would have asked for
-    // 400 MB of vertices. The reservation is capped by what real lines could hold, and a refused
-    // one is only a hint: with 64 MB of address space to spare the reader still says what is
-    // wrong at line 2 instead of dying of std::bad_alloc.
+    // The first pass counts keyword lines, and a file of bare "v" lines (which the reader then
+    // refuses) must not reserve for vertices it cannot hold. 12 MB of them would have asked for
+    // 192 MB; capped by what real "v a b c d" lines could hold it is 38 MB, within 64 MB of
+    // address space to spare (under ASan, where a refused allocation aborts, this row fails
+    // without the cap). At 24 MB even the capped reservation does not fit, and a refused one is
+    // only a hint: the reader still says what is wrong at line 2.
+    void bareKeywordLinesReserveNoMoreThanTheFileCanHold_data() {
+        QTest::addColumn<int>("megabytes");
+        QTest::newRow("capped reservation") << 12;
+        QTest::newRow("refused reservation") << 24;
+    }
     void bareKeywordLinesReserveNoMoreThanTheFileCanHold() {
+        QFETCH(int, megabytes);
+#if defined(FOURVEO_UNDER_ASAN)
+        // AddressSanitizer reports a refused allocation as an error instead of throwing.
+        if (megabytes > 12)
+            QSKIP("a refused allocation aborts under AddressSanitizer");
+#endif
         const std::string file = path("bare.4do");
         std::string text = "4DO 1\n";
-        text.reserve(24'000'010);
-        while (text.size() < 24'000'000)
+        const std::size_t size = std::size_t(megabytes) * 1'000'000;
+        text.reserve(size + 10);
+        while (text.size() < size)
             text += "v\n";
         writeText(file, text);
         const test_support::ChildOutcome outcome =

@@ -101,8 +101,22 @@ QJsonObject nodeInFile(const QString &path, int id) {
 
 class StudioFaultsTest : public QObject, public StudioUnderTest {
     Q_OBJECT
+private:
+    // File > Save, where it fails: the message box's title and text, then OK.
+    void saveAndAnswerTheMessage(QString &title, QString &shown) {
+        const auto answering = whenModal([&](QWidget *modal) {
+            auto *box = qobject_cast<QMessageBox *>(modal);
+            QVERIFY(box);
+            title = box->windowTitle();
+            shown = box->text();
+            box->button(QMessageBox::Ok)->click();
+        });
+        menuAction(*m_window, "File", "Save")->trigger(); // returns when the box is closed
+    }
+
 private slots:
     void init() { QVERIFY(openStudio()); }
+
     void cleanup() { closeStudio(); }
 
     void saveOnAFullDiskShowsTheReasonAndKeepsTheFileAndTheChanges() {
@@ -138,14 +152,7 @@ private slots:
                 limit = std::make_unique<FileSizeLimit>(64 * 1024);
                 QVERIFY(limit->m_set);
             }
-            const auto answering = whenModal([&](QWidget *modal) {
-                auto *box = qobject_cast<QMessageBox *>(modal);
-                QVERIFY(box);
-                title = box->windowTitle();
-                shown = box->text();
-                box->button(QMessageBox::Ok)->click();
-            });
-            menuAction(*m_window, "File", "Save")->trigger(); // returns when the box is closed
+            saveAndAnswerTheMessage(title, shown);
         }
         QCOMPARE(title, QString("Save Scene"));
         QCOMPARE(shown, path + ".tmp: cannot write: " + std::strerror(reason));
@@ -234,16 +241,7 @@ private slots:
         QVERIFY(m_scene->push(new doc::SetAttributeCommand(*m_scene, cube, doc::Channel::Tw, 0.5)));
         const std::string edited = doc::serializeScene(*m_scene);
         QString title, shown;
-        {
-            const auto answering = whenModal([&](QWidget *modal) {
-                auto *box = qobject_cast<QMessageBox *>(modal);
-                QVERIFY(box);
-                title = box->windowTitle();
-                shown = box->text();
-                box->button(QMessageBox::Ok)->click();
-            });
-            menuAction(*m_window, "File", "Save")->trigger();
-        }
+        { saveAndAnswerTheMessage(title, shown); }
         QCOMPARE(title, QString("Save Scene"));
         QCOMPARE(shown, path + ".tmp: cannot create: " + std::strerror(reason));
         QCOMPARE(readAll(path), old);

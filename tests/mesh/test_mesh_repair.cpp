@@ -5,6 +5,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <random>
 
 using namespace fourveo;
@@ -51,6 +52,49 @@ TetMesh4 solidKleinBottle(int k) {
         mesh.tets.push_back({c, a2, b2, c2});
     }
     return mesh;
+}
+
+// Which vertex each vertex welds into, found by comparing every pair (the lowest-numbered vertex
+// within tolerance of a kept one): what findWelds' cells must reproduce.
+std::vector<Index> bruteForceWelds(const std::vector<Vec4> &positions, double tolerance) {
+    std::vector<Index> target(positions.size());
+    std::vector<Index> kept;
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        target[i] = static_cast<Index>(i);
+        for (Index j : kept) {
+            if ((positions[j] - positions[i]).squaredNorm() <= tolerance * tolerance) {
+                target[i] = j;
+                break;
+            }
+        }
+        if (target[i] == i)
+            kept.push_back(static_cast<Index>(i));
+    }
+    return target;
+}
+
+// The welds repairMesh makes, read back through each vertex's colour (its original number).
+std::vector<Index> repairWelds(const std::vector<Vec4> &positions, double tolerance) {
+    TetMesh4 mesh;
+    mesh.positions = positions;
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        mesh.colors.push_back(Rgba8{static_cast<std::uint8_t>(i & 255),
+                                    static_cast<std::uint8_t>((i >> 8) & 255),
+                                    static_cast<std::uint8_t>((i >> 16) & 255), 255});
+    // One tetrahedron per vertex keeps the renumbering visible: its first corner.
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        mesh.tets.push_back({static_cast<Index>(i), 0, 0, 0});
+    RepairOptions options;
+    options.weldTolerance = tolerance;
+    options.dropDegenerate = false;
+    options.orient = false;
+    repairMesh(mesh, options);
+    std::vector<Index> target;
+    for (const Tet &t : mesh.tets) {
+        const Rgba8 c = mesh.colors[t[0]];
+        target.push_back(Index(c.r) | Index(c.g) << 8 | Index(c.b) << 16);
+    }
+    return target;
 }
 
 } // namespace
@@ -252,6 +296,50 @@ private slots:
         const RepairReport r = repairMesh(mesh, options);
         QCOMPARE(r.unorientableComponents, std::size_t(0));
         QCOMPARE(validateMesh(mesh).misorientedFaces, std::size_t(0));
+    }
+    void weldsMatchEveryPairComparisonOnClustersNearCellWalls() {
+        // Clusters of points a little closer and a little farther than the tolerance, spread so
+        // that many sit near cell walls, plus one far outlier that makes the first cells coarse.
+        for (const bool outlier : {false, true}) {
+            std::mt19937 rng(outlier ? 5 : 4);
+            std::uniform_real_distribution<double> centre(-1.0, 1.0), unit(-1.0, 1.0);
+            const double tolerance = 1e-3;
+            std::vector<Vec4> points;
+            for (int c = 0; c < 300; ++c) {
+                const Vec4 at(centre(rng), centre(rng), centre(rng), centre(rng));
+                for (int k = 0; k < 6; ++k) {
+                    const Vec4 d(unit(rng), unit(rng), unit(rng), unit(rng));
+                    const double r = tolerance * (k % 2 ? 0.6 : 1.4) * (0.5 + 0.5 * (k / 2));
+                    points.push_back(at + d.normalized() * r);
+                }
+            }
+            if (outlier)
+                points.emplace_back(1e9, 0.0, 0.0, 0.0);
+            const std::vector<Index> expected = bruteForceWelds(points, tolerance);
+            QVERIFY(std::count_if(expected.begin(), expected.end(),
+                                  [i = Index(0)](Index t) mutable { return t != i++; }) > 200);
+            QVERIFY(repairWelds(points, tolerance) == expected);
+        }
+    }
+    void aDenseClusterBesideAFarOutlierWeldsAsEveryPairComparisonSays() {
+        // 12⁴ points 1.5·tolerance apart (none weld) and one 10⁹ away: the spacing-sized cells
+        // would put the whole grid in one cell; the retry with fine cells gives the same welds.
+        std::vector<Vec4> points;
+        const double tolerance = 1e-6;
+        for (int a = 0; a < 12; ++a)
+            for (int b = 0; b < 12; ++b)
+                for (int c = 0; c < 12; ++c)
+                    for (int d = 0; d < 12; ++d)
+                        points.emplace_back(a, b, c, d);
+        for (Vec4 &p : points)
+            p *= 1.5 * tolerance;
+        points.push_back(points[77] + Vec4(0.5 * tolerance, 0, 0, 0)); // the one weld
+        points.emplace_back(1e9, 1e9, 1e9, 1e9);
+        const std::vector<Index> target = repairWelds(points, tolerance);
+        QCOMPARE(target[points.size() - 2], Index(77));
+        for (std::size_t i = 0; i + 2 < points.size(); ++i)
+            QCOMPARE(target[i], Index(i));
+        QCOMPARE(target.back(), Index(points.size() - 1));
     }
 };
 

@@ -3,6 +3,8 @@
 
 #include <fourveo/mesh/validate.h>
 
+#include <cmath>
+
 #include <QtTest>
 
 using namespace fourveo;
@@ -116,6 +118,24 @@ private slots:
         QVERIFY(!r.closed);
         QCOMPARE(r.nonManifoldFaces, std::size_t(4));
         QCOMPARE(r.misorientedFaces, std::size_t(4));
+    }
+    void aMeshLargeEnoughToMatchInBlocksIsCheckedAsAWhole() {
+        // 48·20³ = 384,000 tetrahedra: their faces are matched in several blocks of vertices
+        // (tet_faces.cpp); a hole and a flipped tetrahedron must still be seen across blocks.
+        TetMesh4 mesh = test::makeSubdividedTesseract(20);
+        QCOMPARE(mesh.tetCount(), std::size_t(384000));
+        MeshReport r = validateMesh(mesh);
+        QVERIFY(r.valid());
+        QCOMPARE(r.boundaryFaces, std::size_t(0));
+        QVERIFY(std::abs(r.volume - 16.0) < 1e-9);
+        flipTet(mesh, 200000);
+        r = validateMesh(mesh);
+        QVERIFY(r.closed);
+        QCOMPARE(r.misorientedFaces, std::size_t(4));
+        mesh.tets.erase(mesh.tets.begin() + 300000);
+        r = validateMesh(mesh);
+        QCOMPARE(r.boundaryFaces, std::size_t(4));
+        QCOMPARE(r.nonManifoldFaces, std::size_t(0));
     }
     void emptyMeshIsNotValid() {
         const MeshReport r = validateMesh(TetMesh4{});

@@ -69,19 +69,42 @@ private:
     std::size_t mask_ = 0;
 };
 
+// The edge of the cells findWelds first tries: about the spacing of the vertices (a 3-dimensional
+// boundary of n vertices in a box of extent E: E / ∛n), so that a cell holds about one vertex and
+// a vertex is rarely near a wall — one cell is looked in, not the 16 of cells 2·tolerance wide.
+double spacingCellSize(const std::vector<Vec4> &positions, double tolerance) {
+    Vec4 lo = Vec4::Constant(std::numeric_limits<double>::max()), hi = -lo;
+    for (const Vec4 &p : positions) {
+        if (p.allFinite()) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+    }
+    const double extent = (hi - lo).maxCoeff();
+    const double spacing =
+        extent / std::cbrt(static_cast<double>(std::max<std::size_t>(positions.size(), 1)));
+    return std::isfinite(spacing) ? std::max(2.0 * tolerance, spacing) : 2.0 * tolerance;
+}
+
 // Maps every vertex to the kept vertex it merges into (kept vertices map to themselves, and the
-// kept one is always the lowest-numbered of its cluster). Returns the number of kept vertices.
-std::size_t findWelds(const std::vector<Vec4> &positions, double tolerance,
-                      std::vector<Index> &target) {
+// kept one is always the lowest-numbered of its cluster). Returns the number of kept vertices, or
+// kNone when more than `budget` candidates were compared: the cells were too coarse for how the
+// vertices crowd (a dense cluster beside a far outlier), and the caller retries with finer ones.
+// Cells are at least 2·tolerance wide, so that a vertex within tolerance of p lies in p's cell or
+// in the next one along an axis where p is within tolerance of a cell wall.
+std::size_t findWelds(const std::vector<Vec4> &positions, double tolerance, double cellSize,
+                      std::size_t budget, std::vector<Index> &target) {
     const std::size_t n = positions.size();
     target.assign(n, kNone);
     CellTable table(n);
     std::vector<Index> next(n, kNone);
     std::size_t kept = 0;
+    std::size_t compared = 0;
     const bool exact = !(tolerance > 0.0);
-    // Cells of size 2·tolerance: a point within tolerance of p lies in p's cell or, along each
-    // axis, in the one neighbour on the side of p's nearer cell wall — 16 cells in all.
-    const double inv = exact ? 0.0 : 1.0 / (2.0 * tolerance);
+    const double inv = exact ? 0.0 : 1.0 / std::max(cellSize, 2.0 * tolerance);
+    // The tolerance in cell units, a little widened so that rounding in p·inv never hides a
+    // neighbour cell; looking in one cell too many costs a probe, never a wrong weld.
+    const double reach = tolerance * inv * (1.0 + 1e-6) + 1e-12;
     const double tol2 = tolerance * tolerance;
     constexpr double kLimit = 4.0e18;
     for (std::size_t i = 0; i < n; ++i) {
@@ -92,7 +115,9 @@ std::size_t findWelds(const std::vector<Vec4> &positions, double tolerance,
             continue;
         }
         std::int64_t cell[4];
-        std::int64_t side[4];
+        // Along each axis, the cells to look in: p's own and, when p is within reach of a wall,
+        // the one beyond it (never both walls: a cell is at least 2·tolerance wide).
+        std::int64_t neighbour[4] = {0, 0, 0, 0};
         std::uint64_t ownKey = 0;
         if (exact) {
             for (int a = 0; a < 4; ++a) {
@@ -106,27 +131,36 @@ std::size_t findWelds(const std::vector<Vec4> &positions, double tolerance,
                 const double scaled = std::clamp(p[a] * inv, -kLimit, kLimit);
                 const double f = std::floor(scaled);
                 cell[a] = static_cast<std::int64_t>(f);
-                side[a] = (scaled - f) < 0.5 ? -1 : 1;
+                const double fraction = scaled - f;
+                neighbour[a] = fraction <= reach ? -1 : (1.0 - fraction <= reach ? 1 : 0);
                 ownKey = mix(ownKey, static_cast<std::uint64_t>(cell[a]));
             }
         }
+        int probeMask = 0; // the axes with a neighbour cell, as bits
+        for (int a = 0; a < 4; ++a)
+            probeMask |= neighbour[a] != 0 ? 1 << a : 0;
         Index match = kNone;
-        const int probes = exact ? 1 : 16;
-        for (int probe = 0; probe < probes; ++probe) {
+        // Every subset of those axes: p's cell (the empty subset) and the neighbours.
+        for (int probe = probeMask;; probe = (probe - 1) & probeMask) {
             std::uint64_t key = ownKey;
             if (probe != 0) {
                 key = 0;
                 for (int a = 0; a < 4; ++a)
-                    key = mix(key, static_cast<std::uint64_t>(cell[a] +
-                                                              (((probe >> a) & 1) ? side[a] : 0)));
+                    key = mix(key, static_cast<std::uint64_t>(
+                                       cell[a] + ((probe >> a) & 1 ? neighbour[a] : 0)));
             }
             for (Index j = table.find(key); j != kNone; j = next[j]) {
                 const bool near =
                     exact ? positions[j] == p : (positions[j] - p).squaredNorm() <= tol2;
                 if (near && j < match)
                     match = j;
+                ++compared;
             }
+            if (probe == 0)
+                break;
         }
+        if (compared > budget)
+            return kNone;
         if (match != kNone) {
             target[i] = match;
         } else {
@@ -201,7 +235,16 @@ void rebuildCells(TetMesh4 &mesh, Map &&map) {
 
 std::size_t weld(TetMesh4 &mesh, double tolerance) {
     std::vector<Index> target;
-    const std::size_t kept = findWelds(mesh.positions, tolerance, target);
+    // Coarse cells first; cells of 2·tolerance (at most 16 looked in per vertex, and few vertices
+    // more than tolerance apart fit in one) when they crowd. Either gives the same welds.
+    const std::size_t n = mesh.positions.size();
+    std::size_t kept = tolerance > 0.0 ? findWelds(mesh.positions, tolerance,
+                                                   spacingCellSize(mesh.positions, tolerance),
+                                                   8 * n + 4096, target)
+                                       : kNone;
+    if (kept == kNone)
+        kept = findWelds(mesh.positions, tolerance, 0.0, std::numeric_limits<std::size_t>::max(),
+                         target);
     const std::size_t welded = mesh.positions.size() - kept;
     if (welded == 0)
         return 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <thread>
 
 namespace fourveo::detail {
@@ -38,29 +39,45 @@ inline std::uint32_t sort3(std::uint32_t &a, std::uint32_t &b, std::uint32_t &c)
     return parity;
 }
 
-// Matches the faces whose smallest vertex lies in [first, last), using the star of each vertex
-// (the tetrahedra in which it is one of the three smallest vertices).
+// The position in k of its smallest vertex.
+inline int lowestCorner(const Tet &k) {
+    int lowest = 0;
+    for (int i = 1; i < 4; ++i)
+        lowest = k[i] < k[lowest] ? i : lowest;
+    return lowest;
+}
+
+// Matches the faces whose smallest vertex lies in [first, last), using the star of each vertex:
+// vertex v's star is star[offsets[v] - base, offsets[v + 1] - base), and an entry (t << 1) | 0
+// there says v is t's smallest vertex (the smallest of the three faces through it), (t << 1) | 1
+// that v is its second smallest (the smallest of the face opposite the smallest).
 void matchRange(const TetMesh4 &mesh, const std::vector<std::uint32_t> &offsets,
-                const std::vector<std::uint32_t> &star, std::size_t first, std::size_t last,
-                bool wantPairs, FaceMatch &result) {
+                const std::vector<std::uint32_t> &star, std::uint32_t base, std::size_t first,
+                std::size_t last, bool wantPairs, FaceMatch &result) {
     std::vector<FaceEntry> entries;
     entries.reserve(64);
-    // A star entry gives 4/3 faces on average and a closed surface pairs them: reserving 2/3 of
-    // the entries spares the pairs' regrowth, which cost as much as the matching on a large mesh.
+    // A star entry gives two faces on average and a closed surface pairs them: reserving one
+    // pair per entry spares the pairs' regrowth, which cost as much as the matching.
     if (wantPairs)
-        result.pairs.reserve(result.pairs.size() + (offsets[last] - offsets[first]) * 2 / 3 + 16);
+        result.pairs.reserve(result.pairs.size() + (offsets[last] - offsets[first]) + 16);
+    auto add = [&](const Tet &k, std::uint32_t t, int f) {
+        std::uint32_t a = k[kFaceVerts[f][0]], b = k[kFaceVerts[f][1]], c = k[kFaceVerts[f][2]];
+        const std::uint32_t parity = sort3(a, b, c) ^ kFaceSign[f];
+        entries.push_back({(static_cast<std::uint64_t>(b) << 32) | c, (t << 1) | parity});
+    };
     for (std::size_t v = first; v < last; ++v) {
         entries.clear();
         for (std::uint32_t i = offsets[v]; i < offsets[v + 1]; ++i) {
-            const std::uint32_t t = star[i];
+            const std::uint32_t entry = star[i - base];
+            const std::uint32_t t = entry >> 1;
             const Tet &k = mesh.tets[t];
-            for (int f = 0; f < 4; ++f) {
-                std::uint32_t a = k[kFaceVerts[f][0]], b = k[kFaceVerts[f][1]],
-                              c = k[kFaceVerts[f][2]];
-                const std::uint32_t parity = sort3(a, b, c) ^ kFaceSign[f];
-                if (a == v)
-                    entries.push_back(
-                        {(static_cast<std::uint64_t>(b) << 32) | c, (t << 1) | parity});
+            const int lowest = lowestCorner(k);
+            if (entry & 1u) {
+                add(k, t, lowest);
+            } else {
+                for (int f = 0; f < 4; ++f)
+                    if (f != lowest)
+                        add(k, t, f);
             }
         }
         std::sort(entries.begin(), entries.end(), [](const FaceEntry &x, const FaceEntry &y) {
@@ -100,74 +117,95 @@ FaceMatch matchFaces(const TetMesh4 &mesh, const std::vector<std::uint8_t> &skip
     const std::size_t nt = mesh.tets.size();
     auto used = [&](std::size_t t) { return skip.empty() || skip[t] == 0; };
 
-    // Every face of a tetrahedron has one of its three smallest vertices as its smallest vertex:
-    // list each tetrahedron in the stars of those three (a counting sort, no per-face storage).
+    // Every face through a tetrahedron's smallest vertex has it as its smallest vertex, and the
+    // face opposite it has the second smallest: list each tetrahedron in the stars of those two
+    // (a counting sort, no per-face storage).
     std::vector<std::uint32_t> offsets(nv + 1, 0);
-    auto forLowerThree = [&](const Tet &k, auto &&fn) {
-        const Index top = std::max(std::max(k[0], k[1]), std::max(k[2], k[3]));
-        int skipped = 0;
-        for (int i = 0; i < 4; ++i) {
-            if (k[i] == top && skipped == 0) {
-                skipped = 1;
-                continue;
-            }
-            fn(k[i]);
-        }
+    auto forLowerTwo = [&](std::size_t t, auto &&fn) {
+        const Tet &k = mesh.tets[t];
+        const int lowest = lowestCorner(k);
+        Index second = std::numeric_limits<Index>::max();
+        for (int i = 0; i < 4; ++i)
+            second = i != lowest && k[i] < second ? k[i] : second;
+        const auto tag = static_cast<std::uint32_t>(t) << 1;
+        fn(k[lowest], tag);
+        fn(second, tag | 1u);
     };
     for (std::size_t t = 0; t < nt; ++t) {
         if (used(t))
-            forLowerThree(mesh.tets[t], [&](Index v) { ++offsets[v + 1]; });
+            forLowerTwo(t, [&](Index v, std::uint32_t) { ++offsets[v + 1]; });
     }
     for (std::size_t v = 0; v < nv; ++v)
         offsets[v + 1] += offsets[v];
-    std::vector<std::uint32_t> star(offsets[nv]);
-    {
-        std::vector<std::uint32_t> cursor(offsets.begin(), offsets.end() - 1);
+
+    // The stars of all vertices at once would take 8 bytes per tetrahedron, half a mesh's own
+    // 16: they are built for one block of vertices at a time, each block another pass over the
+    // tetrahedra. Four blocks (2 bytes per tetrahedron) keep those passes cheap beside the
+    // matching; small meshes take one.
+    const std::uint32_t blockEntries = std::max(std::uint32_t(1) << 19, offsets[nv] / 4 + 1);
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<FaceMatch> parts;
+    std::vector<std::uint32_t> star;
+    std::vector<std::uint32_t> cursor;
+    for (std::size_t blockFirst = 0; blockFirst < nv;) {
+        const std::uint32_t base = offsets[blockFirst];
+        std::size_t blockLast = static_cast<std::size_t>(
+            std::upper_bound(offsets.begin() + static_cast<std::ptrdiff_t>(blockFirst) + 1,
+                             offsets.end(), base + blockEntries) -
+            offsets.begin() - 1);
+        blockLast = std::clamp(blockLast, blockFirst + 1, nv); // one vertex at least
+        star.assign(offsets[blockLast] - base, 0);
+        cursor.assign(offsets.begin() + static_cast<std::ptrdiff_t>(blockFirst),
+                      offsets.begin() + static_cast<std::ptrdiff_t>(blockLast));
         for (std::size_t t = 0; t < nt; ++t) {
             if (used(t))
-                forLowerThree(mesh.tets[t],
-                              [&](Index v) { star[cursor[v]++] = static_cast<std::uint32_t>(t); });
+                forLowerTwo(t, [&](Index v, std::uint32_t entry) {
+                    if (v >= blockFirst && v < blockLast)
+                        star[cursor[v - blockFirst]++ - base] = entry;
+                });
         }
-    }
 
-    // The vertex ranges are independent; split them between threads and merge in order so the
-    // result does not depend on the thread count.
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t threads = star.size() < (1u << 16) ? 1 : std::min<std::size_t>(hw, 8);
-    std::vector<FaceMatch> parts(threads);
-    std::vector<std::size_t> bounds(threads + 1, nv);
-    bounds[0] = 0;
-    for (std::size_t i = 1; i < threads; ++i) {
-        // Balance by star size, not by vertex count.
-        const std::uint32_t target = static_cast<std::uint32_t>(star.size() * i / threads);
-        bounds[i] = static_cast<std::size_t>(
-            std::lower_bound(offsets.begin(), offsets.end(), target) - offsets.begin());
-        bounds[i] = std::clamp(bounds[i], bounds[i - 1], nv);
-    }
-    if (threads == 1) {
-        matchRange(mesh, offsets, star, 0, nv, wantPairs, parts[0]);
-    } else {
+        // The vertex ranges are independent; split them between threads and merge in order so
+        // the result does not depend on the thread count.
+        const std::size_t threads = star.size() < (1u << 16) ? 1 : std::min<std::size_t>(hw, 8);
+        std::vector<std::size_t> bounds(threads + 1, blockLast);
+        bounds[0] = blockFirst;
+        for (std::size_t i = 1; i < threads; ++i) {
+            // Balance by star size, not by vertex count.
+            const std::uint32_t target =
+                base + static_cast<std::uint32_t>(star.size() * i / threads);
+            bounds[i] = static_cast<std::size_t>(
+                std::lower_bound(offsets.begin() + static_cast<std::ptrdiff_t>(blockFirst),
+                                 offsets.begin() + static_cast<std::ptrdiff_t>(blockLast), target) -
+                offsets.begin());
+            bounds[i] = std::clamp(bounds[i], bounds[i - 1], blockLast);
+        }
+        const std::size_t firstPart = parts.size();
+        parts.resize(firstPart + threads);
         std::vector<std::thread> pool;
         for (std::size_t i = 1; i < threads; ++i)
             pool.emplace_back([&, i] {
-                matchRange(mesh, offsets, star, bounds[i], bounds[i + 1], wantPairs, parts[i]);
+                matchRange(mesh, offsets, star, base, bounds[i], bounds[i + 1], wantPairs,
+                           parts[firstPart + i]);
             });
-        matchRange(mesh, offsets, star, bounds[0], bounds[1], wantPairs, parts[0]);
+        matchRange(mesh, offsets, star, base, bounds[0], bounds[1], wantPairs, parts[firstPart]);
         for (std::thread &t : pool)
             t.join();
+        blockFirst = blockLast;
     }
 
-    FaceMatch result = std::move(parts[0]);
+    FaceMatch result;
     std::size_t pairCount = 0;
     for (const FaceMatch &part : parts)
         pairCount += part.pairs.size();
     result.pairs.reserve(pairCount);
-    for (std::size_t i = 1; i < threads; ++i) {
-        result.boundaryFaces += parts[i].boundaryFaces;
-        result.nonManifoldFaces += parts[i].nonManifoldFaces;
-        result.misorientedFaces += parts[i].misorientedFaces;
-        result.faceCount += parts[i].faceCount;
-        result.pairs.insert(result.pairs.end(), parts[i].pairs.begin(), parts[i].pairs.end());
+    for (FaceMatch &part : parts) {
+        result.boundaryFaces += part.boundaryFaces;
+        result.nonManifoldFaces += part.nonManifoldFaces;
+        result.misorientedFaces += part.misorientedFaces;
+        result.faceCount += part.faceCount;
+        result.pairs.insert(result.pairs.end(), part.pairs.begin(), part.pairs.end());
+        part.pairs = {}; // free as it goes: the pairs are the largest array here
     }
     return result;
 }

@@ -67,32 +67,45 @@ bool isIgnoredKeyword(std::string_view keyword) {
     return false;
 }
 
-// The parse proper; TextScanner::run() puts the file and line before its TextErrors.
+// Up to kMaxFields tokens of the current line into `fields`; returns how many the line has in all
+// (more than kMaxFields when it is longer), so that a count in a message is the true one.
+constexpr std::size_t kMaxFields = 5;
+std::size_t lineFields(TextScanner &lines, std::string_view (&fields)[kMaxFields]) {
+    std::size_t n = 0;
+    while (n < kMaxFields && lines.nextToken(fields[n]))
+        ++n;
+    std::string_view extra;
+    if (n == kMaxFields && lines.nextToken(extra))
+        n += 1 + lines.countRemainingTokens();
+    return n;
+}
+
+// The parse proper; TextScanner::run() puts the file and line before its TextErrors. The tokens
+// go into a fixed array, not a vector: a large file is millions of short lines.
 void parseLines(TextScanner &lines, TetMesh4 &mesh) {
-    std::vector<std::string_view> fields;
+    std::string_view fields[kMaxFields];
     while (lines.nextContentLine()) {
-        lines.remainingTokens(fields);
+        const std::size_t count = lineFields(lines, fields);
         const std::string_view keyword = fields[0];
         if (keyword == "v") {
             // tesserxel's writer (ObjFile.stringify) drops a trailing " 0.000000" and its reader
             // pads it back, so "v x y z" is a vertex at w = 0.
-            if (fields.size() != 4 && fields.size() != 5)
+            if (count != 4 && count != 5)
                 throw TextError{message(
                     QT_TRANSLATE_NOOP("fourveo::formats",
                                       "v takes 4 coordinates (x y z w; w = 0 may be left out), "
                                       "found %1"),
-                    {std::to_string(fields.size() - 1)})};
+                    {std::to_string(count - 1)})};
             const char *what = "v coordinate";
-            mesh.positions.emplace_back(lines.number(fields[1], what),
-                                        lines.number(fields[2], what),
-                                        lines.number(fields[3], what),
-                                        fields.size() == 5 ? lines.number(fields[4], what) : 0.0);
+            mesh.positions.emplace_back(
+                lines.number(fields[1], what), lines.number(fields[2], what),
+                lines.number(fields[3], what), count == 5 ? lines.number(fields[4], what) : 0.0);
         } else if (keyword == "t") {
-            if (fields.size() != 5)
+            if (count != 5)
                 throw TextError{message(QT_TRANSLATE_NOOP("fourveo::formats",
                                                           "t takes 4 vertex indices (a b c d), "
                                                           "found %1"),
-                                        {std::to_string(fields.size() - 1)})};
+                                        {std::to_string(count - 1)})};
             Tet tet{};
             for (std::size_t i = 0; i < 4; ++i)
                 tet[i] = parseIndex(fields[i + 1], mesh.positions.size());
@@ -117,11 +130,24 @@ void parseLines(TextScanner &lines, TetMesh4 &mesh) {
 }
 
 // Welds, orients outward and validates; returns "" or what is wrong with the whole mesh.
+// tesserxel's files promise no orientation, but most are oriented outward already: the mesh is
+// checked first and oriented only when that finds it inside out or inconsistent, which spares the
+// orientation's face matching and adjacency (twice the memory of the mesh) in the common case.
+// A closed, consistently oriented mesh with a positive 4-volume is taken as it is, so the inner
+// boundary of a hollow solid keeps facing inward.
 std::string repairAndCheck(TetMesh4 &mesh) {
     RepairOptions repair;
     repair.dropDegenerate = false; // a flat tetrahedron is the file's error, reported below
+    repair.orient = false;
     repairMesh(mesh, repair);
-    const MeshReport report = validateMesh(mesh, repair.degenerateTolerance);
+    MeshReport report = validateMesh(mesh, repair.degenerateTolerance);
+    if (report.closed && report.degenerateTets == 0 && !report.outward) {
+        RepairOptions orientOnly;
+        orientOnly.weldVertices = false;
+        orientOnly.dropDegenerate = false;
+        repairMesh(mesh, orientOnly);
+        report = validateMesh(mesh, repair.degenerateTolerance);
+    }
     if (report.degenerateTets > 0)
         return message(QT_TRANSLATE_NOOP("fourveo::formats",
                                          "%1 degenerate tetrahedra (zero 3-volume or a repeated "

@@ -136,6 +136,28 @@ private slots:
         checkTesseract(Indices::Positive, Winding::Inverted);
     }
 
+    void aHollowSolidKeepsItsInnerBoundaryFacingInward() {
+        // A tesseract of side 4 with a hole of side 2: the inner boundary is inverted, as a
+        // hollow solid's must be, and the whole is closed, oriented and of 4-volume 256 − 16.
+        TetMesh4 hollow = shapes::makeHypercube(4.0);
+        const TetMesh4 hole = shapes::makeHypercube(2.0);
+        const auto base = static_cast<Index>(hollow.positions.size());
+        hollow.positions.insert(hollow.positions.end(), hole.positions.begin(),
+                                hole.positions.end());
+        for (Tet t : hole.tets) {
+            std::swap(t[2], t[3]);
+            hollow.tets.push_back({t[0] + base, t[1] + base, t[2] + base, t[3] + base});
+        }
+        MeshData data;
+        std::string error;
+        QVERIFY2(import("hollow.obj4", tesserxelText(hollow, Indices::Positive, Winding::AsIs),
+                        data, error),
+                 error.c_str());
+        const MeshReport report = validateMesh(std::get<TetMesh4>(data));
+        QVERIFY(report.valid());
+        QVERIFY(std::abs(report.volume - 240.0) < 1e-9);
+    }
+
     void negativeIndicesCountBackFromTheLastVertex() {
         checkTesseract(Indices::Negative, Winding::AsIs);
     }

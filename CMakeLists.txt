@@ -64,6 +64,7 @@ include(cmake/FourveoPlugin.cmake)
 add_subdirectory(libs)
 add_subdirectory(plugins)
 add_subdirectory(app)
+add_subdirectory(python)
 # The CMake package for plugins built against the installed SDK (examples/, docs/plugin-sdk.md).
 include(cmake/FourveoPackage.cmake)
 

@@ -61,6 +61,9 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA "${FOURVEO_DEB_DIR}/triggers")
 # Qt's own texts in the studio's language (Cancel, Yes, No, the file dialog, key names such as
 # "Entf"): without it a German studio still runs, with those in English.
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS qt6-translations-l10n)
+# The Python package `fourveo` (docs/python.md) is in /usr/lib/python3/dist-packages; CPack
+# adds the libraries' dependencies (SHLIBDEPS) to this.
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS python3)
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
     "studio for animating objects in four spatial dimensions
 Fourveo builds 4D scenes (hypercubes, hyperspheres, the regular polytopes,

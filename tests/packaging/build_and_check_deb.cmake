@@ -63,8 +63,8 @@ check("fourveo has no headers or CMake files (they are fourveo-dev's)"
 check("neither package has test programs, test plugins or benchmarks"
     CONDITION NOT "${runtime_files}${dev_files}" MATCHES "test_|fixture|fourveo-bench")
 
-# Depends: computed by dpkg-shlibdeps from the binaries (none written by hand in the runtime
-# package), so they name the Qt, Qt3D and C++ runtime libraries the programs link.
+# Depends: computed by dpkg-shlibdeps from the binaries, so they name the Qt, Qt3D and C++
+# runtime libraries the programs link; by hand only python3, for the Python package.
 run(depends dpkg-deb --field "${runtime}" Depends)
 string(STRIP "${depends}" depends)
 message(STATUS "fourveo Depends: ${depends}")
@@ -73,6 +73,8 @@ foreach(library libc6 libstdc\\+\\+6 libqt6core6 libqt6gui6 libqt6widgets6 libqt
     check("fourveo depends on ${library} (versioned, from shlibdeps)"
         CONDITION depends MATCHES "(^|, )${library} \\(>= [^)]+\\)")
 endforeach()
+check("fourveo depends on python3 (its Python package)"
+    CONDITION depends MATCHES "(^|, )python3($|,)")
 check("fourveo does not depend on itself" CONDITION NOT depends MATCHES "fourveo")
 # Qt's own texts (Cancel, Yes, "Entf") in the studio's language: recommended, as Debian's
 # Qt programs do, since the studio runs without them.
@@ -109,6 +111,15 @@ run(out "${root}/usr/bin/fourveo-cli" slice "${root}/a.4do" -o "${root}/a.obj")
 file(STRINGS "${root}/a.obj" vertices REGEX "^v ")
 check("the unpacked fourveo-cli slices a generated hypercube into an OBJ with vertices"
     CONDITION vertices)
+# The Python package: where Debian's python3 finds it, and finding the library it was
+# installed with from its own folder (the unpacked tree's here, /usr's once installed).
+set(site "${root}/usr/lib/python3/dist-packages")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${site}" --unset=FOURVEO_LIBRARY
+        python3 -c
+        "import fourveo, fourveo._paths as p; s = fourveo.new_scene(); b = s.create_shape('hypercube'); print(s.geometry(1, 'slice').triangle_count, p.LIBRARY)"
+    RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+check("the unpacked Python package loads its own library and slices a hypercube ('${out}${err}')"
+    CONDITION result EQUAL 0 AND out MATCHES "^[1-9][0-9]* ${root}/usr/lib/")
 file(REMOVE_RECURSE "${root}")
 
 # lintian: no errors. Its warnings are printed for the record.

@@ -1,0 +1,140 @@
+#ifndef FOURVEO_SCRIPT_FOURVEO_H
+#define FOURVEO_SCRIPT_FOURVEO_H
+/* The scripting C ABI (docs/architecture.md, "Scripting"): plain C over opaque handles, so that
+ * one build serves every Python (through ctypes) and any other language with a C FFI.
+ *
+ * Errors: a function that fails returns NULL, 0 (a node id) or -1 and changes nothing;
+ * fv_last_error() then gives the message, for the calling thread, until its next failure.
+ * Strings and arrays returned belong to the handle: valid until the next call that edits or
+ * frees it. Node ids are never 0. Frames are real numbers (sub-frames evaluate between keys). */
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32)
+#define FV_API __declspec(dllexport)
+#else
+#define FV_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Raised when a function changes meaning; the Python package refuses another version. */
+#define FV_ABI_VERSION 1
+
+typedef struct fv_scene fv_scene;
+typedef struct fv_geometry fv_geometry;
+typedef uint64_t fv_node_id;
+
+FV_API int fv_abi_version(void);
+/* Fourveo's version, "0.1.0". */
+FV_API const char *fv_version(void);
+/* The message of this thread's last failed call ("" before any). */
+FV_API const char *fv_last_error(void);
+
+/* --- scenes ---------------------------------------------------------------------------- */
+/* A new empty scene (frames 1-120 at 24 fps), or NULL when the plugins cannot be loaded. */
+FV_API fv_scene *fv_scene_new(void);
+/* The scene in a .fourveo file, or NULL ("file:line: ..." in fv_last_error()). Warnings (a
+ * generator whose plugin is missing) are kept: fv_scene_warning(). */
+FV_API fv_scene *fv_scene_open(const char *path);
+FV_API void fv_scene_free(fv_scene *scene);
+FV_API size_t fv_scene_warning_count(const fv_scene *scene);
+FV_API const char *fv_scene_warning(const fv_scene *scene, size_t index);
+/* Writes the scene (a temporary file renamed over the old one: never half a file) and marks
+ * it saved. */
+FV_API int fv_scene_save(fv_scene *scene, const char *path);
+/* The file it was opened from or last saved to, "" for a new scene. */
+FV_API const char *fv_scene_path(const fv_scene *scene);
+/* 1 when edited since it was opened or saved. */
+FV_API int fv_scene_modified(const fv_scene *scene);
+
+FV_API void fv_scene_time_range(const fv_scene *scene, double *start, double *end, double *fps);
+/* One undo step; refused when end < start or fps <= 0. */
+FV_API int fv_scene_set_time_range(fv_scene *scene, double start, double end, double fps);
+FV_API double fv_scene_current_frame(const fv_scene *scene);
+/* Playback state, as in the studio: no undo step. */
+FV_API void fv_scene_set_current_frame(fv_scene *scene, double frame);
+
+/* --- nodes ----------------------------------------------------------------------------- */
+/* The ids of every node in id order into out[0..capacity); returns how many there are. */
+FV_API size_t fv_scene_nodes(const fv_scene *scene, fv_node_id *out, size_t capacity);
+/* The node called `name`, or 0. */
+FV_API fv_node_id fv_scene_find(const fv_scene *scene, const char *name);
+/* NULL for an unknown id. Types: "group", "shape4", "object3", "camera4". */
+FV_API const char *fv_node_name(const fv_scene *scene, fv_node_id node);
+FV_API const char *fv_node_type(const fv_scene *scene, fv_node_id node);
+/* The parent, 0 for a top-level node; the generator ("" for an imported mesh, NULL for a node
+ * that is no 4D shape). */
+FV_API fv_node_id fv_node_parent(const fv_scene *scene, fv_node_id node);
+FV_API const char *fv_node_generator(const fv_scene *scene, fv_node_id node);
+
+/* Makes a node: type "group", "camera4" or "shape4" (then `generator` names a shape generator
+ * of any loaded plugin, with `count` parameters by name). The name is made unique. Returns the
+ * new id, or 0. One undo step. */
+FV_API fv_node_id fv_scene_create(fv_scene *scene, const char *type, const char *name,
+                                  fv_node_id parent, const char *generator,
+                                  const char *const *parameter_names,
+                                  const double *parameter_values, size_t count);
+/* Deletes nodes with their children: one undo step. */
+FV_API int fv_scene_delete(fv_scene *scene, const fv_node_id *nodes, size_t count);
+FV_API int fv_node_rename(fv_scene *scene, fv_node_id node, const char *name);
+/* Moves the nodes under `parent` (0: top level), keeping their world placement at the current
+ * frame when keep_world is 1. */
+FV_API int fv_scene_reparent(fv_scene *scene, const fv_node_id *nodes, size_t count,
+                             fv_node_id parent, int keep_world);
+
+/* --- attributes ------------------------------------------------------------------------ */
+/* Attributes are the scene file's channel names: tx ty tz tw, rxy rxz rxw ryz ryw rzw (degrees),
+ * sx sy sz sw, hxy ... (shear), visibility, ... (docs/scene-format.md). */
+FV_API int fv_node_get(const fv_scene *scene, fv_node_id node, const char *attribute, double frame,
+                       double *value);
+/* Maya's setAttr: the value the attribute shows at the current frame. A static attribute
+ * takes it; an animated one shows it "changed, not keyed" until it is keyed or the frame
+ * changes. Refused for a locked or unknown attribute and an invalid value. One undo step. */
+FV_API int fv_node_set(fv_scene *scene, fv_node_id node, const char *attribute, double value);
+/* Maya's setKeyframe: a key at `frame` (snapped to a whole frame) with clamped auto tangents;
+ * a key already there takes the value. One undo step. */
+FV_API int fv_node_set_key(fv_scene *scene, fv_node_id node, const char *attribute, double frame,
+                           double value);
+/* The frames of the attribute's keys into out[0..capacity); returns how many there are. */
+FV_API size_t fv_node_key_frames(const fv_scene *scene, fv_node_id node, const char *attribute,
+                                 double *out, size_t capacity);
+FV_API int fv_node_locked(const fv_scene *scene, fv_node_id node, const char *attribute);
+FV_API int fv_node_set_locked(fv_scene *scene, fv_node_id node, const char *attribute, int locked);
+
+/* --- undo ------------------------------------------------------------------------------ */
+FV_API int fv_scene_undo(fv_scene *scene);
+FV_API int fv_scene_redo(fv_scene *scene);
+/* The number of undo steps and the position in them (QUndoStack's count and index). */
+FV_API int fv_scene_undo_count(const fv_scene *scene);
+FV_API int fv_scene_undo_index(const fv_scene *scene);
+/* Everything pushed between begin and end is one undo step named `name`. end with keep = 0
+ * undoes the chunk instead (a script that failed). Chunks nest. */
+FV_API void fv_scene_begin_chunk(fv_scene *scene, const char *name);
+FV_API int fv_scene_end_chunk(fv_scene *scene, int keep);
+
+/* --- geometry -------------------------------------------------------------------------- */
+/* The evaluated scene at `frame` as the viewport shows it, in view space: every visible 4D
+ * shape's cross-section ("slice"), projection ("projection") or both ("both"), or each as its
+ * display mode says (NULL), and the visible 3D objects, as one triangle list. */
+FV_API fv_geometry *fv_scene_geometry(const fv_scene *scene, double frame, const char *mode);
+FV_API void fv_geometry_free(fv_geometry *geometry);
+FV_API size_t fv_geometry_vertex_count(const fv_geometry *geometry);
+FV_API size_t fv_geometry_triangle_count(const fv_geometry *geometry);
+/* x y z per vertex. */
+FV_API const float *fv_geometry_positions(const fv_geometry *geometry);
+/* Three vertex indices per triangle, counter-clockwise seen from outside. */
+FV_API const uint32_t *fv_geometry_triangles(const fv_geometry *geometry);
+/* x y z per triangle corner (3 per triangle: Blender's loop normals, Maya's face-vertex
+ * normals). */
+FV_API const float *fv_geometry_corner_normals(const fv_geometry *geometry);
+/* The node each triangle belongs to. */
+FV_API const fv_node_id *fv_geometry_triangle_nodes(const fv_geometry *geometry);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,404 @@
+"""Fourveo from Python: scenes, nodes, attributes, undo and geometry (docs/python.md).
+
+    import fourveo
+    scene = fourveo.open("shot.fourveo")
+    cube = scene.node("cube")
+    with scene.undo_chunk("Move up"):
+        cube.set("ty", 1.5)
+    mesh = scene.geometry(frame=12.5)
+
+Every edit is a document command, undone as the studio undoes it; errors raise FourveoError
+with the messages fourveo-cli prints.
+"""
+import contextlib
+import ctypes
+
+from . import _library as _c
+from ._library import FourveoError
+
+__all__ = ["FourveoError", "Geometry", "Node", "Scene", "new_scene", "open", "version"]
+
+
+def version():
+    """Fourveo's version, as ``fourveo-cli --version`` prints it."""
+    return _c.decode(_c.lib.fv_version())
+
+
+def new_scene():
+    """An empty scene: frames 1 to 120 at 24 fps, no nodes (Maya's File > New Scene)."""
+    handle = _c.lib.fv_scene_new()
+    if not handle:
+        raise _c.error()
+    return Scene(handle)
+
+
+def open(path):  # noqa: A001 - maya.cmds.file(o=True) and bpy.ops.wm.open_mainfile read so
+    """The scene in a ``.fourveo`` file; FourveoError names the file, line and what is wrong."""
+    handle = _c.lib.fv_scene_open(_c.encode(str(path)))
+    if not handle:
+        raise _c.error()
+    return Scene(handle)
+
+
+class Scene:
+    """One open document with its own undo stack."""
+
+    def __init__(self, handle):
+        self._handle = handle
+
+    def __del__(self):
+        if getattr(self, "_handle", None):
+            _c.lib.fv_scene_free(self._handle)
+            self._handle = None
+
+    # --- files and time ------------------------------------------------------------------
+    @property
+    def path(self):
+        """The file it was opened from or last saved to ("" for a new scene)."""
+        return _c.decode(_c.lib.fv_scene_path(self._handle))
+
+    @property
+    def modified(self):
+        return bool(_c.lib.fv_scene_modified(self._handle))
+
+    @property
+    def warnings(self):
+        """What opening it warned of (a generator whose plugin is missing)."""
+        count = _c.lib.fv_scene_warning_count(self._handle)
+        return [_c.decode(_c.lib.fv_scene_warning(self._handle, i)) for i in range(count)]
+
+    def save(self, path=None):
+        """Writes the scene (to `path`, else where it came from) through a temporary file, so
+        the old file stays whole until the new one is complete."""
+        target = str(path) if path is not None else self.path
+        _c.check(_c.lib.fv_scene_save(self._handle, _c.encode(target)))
+
+    def time_range(self):
+        """(start, end, fps), as Maya's playbackOptions(min, max) and the scene's rate."""
+        start, end, fps = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()
+        _c.lib.fv_scene_time_range(self._handle, start, end, fps)
+        return start.value, end.value, fps.value
+
+    def set_time_range(self, start=None, end=None, fps=None):
+        """Changes any of the three (one undo step)."""
+        old_start, old_end, old_fps = self.time_range()
+        _c.check(
+            _c.lib.fv_scene_set_time_range(
+                self._handle,
+                old_start if start is None else start,
+                old_end if end is None else end,
+                old_fps if fps is None else fps,
+            )
+        )
+
+    @property
+    def start(self):
+        return self.time_range()[0]
+
+    @property
+    def end(self):
+        return self.time_range()[1]
+
+    @property
+    def fps(self):
+        return self.time_range()[2]
+
+    @property
+    def current_frame(self):
+        """The frame the scene shows (Maya's currentTime, bpy's frame_current); setting it is
+        playback state, no undo step. Any real number: 12.5 is between frames 12 and 13."""
+        return _c.lib.fv_scene_current_frame(self._handle)
+
+    @current_frame.setter
+    def current_frame(self, frame):
+        _c.lib.fv_scene_set_current_frame(self._handle, float(frame))
+
+    # --- nodes ---------------------------------------------------------------------------
+    def nodes(self):
+        """Every node, in id order (Maya's ls())."""
+        count = _c.lib.fv_scene_nodes(self._handle, None, 0)
+        ids = (ctypes.c_uint64 * count)()
+        _c.lib.fv_scene_nodes(self._handle, ids, count)
+        return [Node(self, i) for i in ids]
+
+    def node(self, name_or_id):
+        """The node with this name or id; FourveoError when there is none."""
+        if isinstance(name_or_id, Node):
+            return name_or_id
+        if isinstance(name_or_id, int):
+            if not _c.lib.fv_node_name(self._handle, name_or_id):
+                raise _c.error()
+            return Node(self, name_or_id)
+        found = _c.lib.fv_scene_find(self._handle, _c.encode(name_or_id))
+        if not found:
+            raise _c.error()
+        return Node(self, found)
+
+    def _create(self, node_type, name, parent, generator=None, parameters=None):
+        parameters = parameters or {}
+        names = (ctypes.c_char_p * len(parameters))(*[_c.encode(k) for k in parameters])
+        values = (ctypes.c_double * len(parameters))(*[float(v) for v in parameters.values()])
+        created = _c.lib.fv_scene_create(
+            self._handle,
+            _c.encode(node_type),
+            _c.encode(name or ""),
+            _node_id(parent),
+            _c.encode(generator),
+            names,
+            values,
+            len(parameters),
+        )
+        if not created:
+            raise _c.error()
+        return Node(self, created)
+
+    def create_shape(self, generator, name=None, parent=None, **parameters):
+        """A 4D shape from any loaded generator (plugins included) with its parameters, as
+        ``fourveo-cli generate`` takes them: ``create_shape("hypersphere", segments=24)``."""
+        return self._create("shape4", name, parent, generator, parameters)
+
+    def create_group(self, name=None, parent=None):
+        return self._create("group", name, parent)
+
+    def create_camera(self, name=None, parent=None):
+        """A 4D camera; the scene's first becomes its active camera."""
+        return self._create("camera4", name, parent)
+
+    def delete(self, *nodes):
+        """Deletes nodes with their children, as one undo step."""
+        ids = (ctypes.c_uint64 * len(nodes))(*[_node_id(n) for n in nodes])
+        _c.check(_c.lib.fv_scene_delete(self._handle, ids, len(nodes)))
+
+    def reparent(self, nodes, parent=None, keep_world=True):
+        """Moves nodes under `parent` (None: top level), keeping where they are in the world at
+        the current frame unless keep_world is False (Maya's parent, parent -r)."""
+        nodes = [nodes] if isinstance(nodes, (Node, int, str)) else list(nodes)
+        ids = (ctypes.c_uint64 * len(nodes))(*[_node_id(self.node(n)) for n in nodes])
+        parent_id = _node_id(self.node(parent)) if parent is not None else 0
+        _c.check(_c.lib.fv_scene_reparent(self._handle, ids, len(nodes), parent_id, int(keep_world)))
+
+    # --- undo ----------------------------------------------------------------------------
+    def undo(self):
+        _c.check(_c.lib.fv_scene_undo(self._handle))
+
+    def redo(self):
+        _c.check(_c.lib.fv_scene_redo(self._handle))
+
+    @property
+    def undo_count(self):
+        """How many undo steps there are (QUndoStack.count)."""
+        return _c.lib.fv_scene_undo_count(self._handle)
+
+    @property
+    def undo_index(self):
+        """How many of them are done (QUndoStack.index): undo() lowers it, redo() raises it."""
+        return _c.lib.fv_scene_undo_index(self._handle)
+
+    @contextlib.contextmanager
+    def undo_chunk(self, name="Script"):
+        """Everything done in the block is one undo step (Maya's undoInfo(openChunk=True));
+        when the block raises, all of it is undone and the exception goes on."""
+        _c.lib.fv_scene_begin_chunk(self._handle, _c.encode(name))
+        try:
+            yield self
+        except BaseException:
+            _c.lib.fv_scene_end_chunk(self._handle, 0)
+            raise
+        _c.lib.fv_scene_end_chunk(self._handle, 1)
+
+    # --- geometry ------------------------------------------------------------------------
+    def geometry(self, frame=None, mode=None):
+        """What the viewport shows at `frame` (default: the current frame) as arrays: every
+        visible 4D shape's cross-section ("slice"), projection ("projection") or both, or each
+        as its display mode says (None), and the visible 3D objects, in view space."""
+        frame = self.current_frame if frame is None else float(frame)
+        handle = _c.lib.fv_scene_geometry(self._handle, frame, _c.encode(mode))
+        if not handle:
+            raise _c.error()
+        return Geometry(handle)
+
+
+class Node:
+    """A node of a scene, by id: it stays the same node through renames and reparenting."""
+
+    def __init__(self, scene, node_id):
+        self.scene = scene
+        self.id = int(node_id)
+
+    def __eq__(self, other):
+        return isinstance(other, Node) and other.scene is self.scene and other.id == self.id
+
+    def __hash__(self):
+        return hash((id(self.scene), self.id))
+
+    def __repr__(self):
+        return f"<fourveo.Node {self.id} {self.name!r} ({self.type})>"
+
+    def _text(self, function):
+        raw = function(self.scene._handle, self.id)
+        if raw is None:
+            raise _c.error()
+        return _c.decode(raw)
+
+    @property
+    def name(self):
+        return self._text(_c.lib.fv_node_name)
+
+    @property
+    def type(self):
+        """"group", "shape4", "object3" or "camera4"."""
+        return self._text(_c.lib.fv_node_type)
+
+    @property
+    def generator(self):
+        """The shape generator of a 4D shape ("" for an imported mesh), None for other nodes."""
+        raw = _c.lib.fv_node_generator(self.scene._handle, self.id)
+        return _c.decode(raw)
+
+    @property
+    def parent(self):
+        """The parent node, None at the top level."""
+        parent = _c.lib.fv_node_parent(self.scene._handle, self.id)
+        return Node(self.scene, parent) if parent else None
+
+    def rename(self, name):
+        """Renames the node (made unique: "cube" → "cube1"); returns the name it got."""
+        _c.check(_c.lib.fv_node_rename(self.scene._handle, self.id, _c.encode(name)))
+        return self.name
+
+    def get(self, attribute, frame=None):
+        """The attribute's value at `frame` (default: the current frame), any real frame:
+        ``get("tx", 12.5)`` (Maya's getAttr(time=...)). Angles in degrees."""
+        frame = self.scene.current_frame if frame is None else float(frame)
+        value = ctypes.c_double()
+        _c.check(
+            _c.lib.fv_node_get(self.scene._handle, self.id, _c.encode(attribute), frame, value)
+        )
+        return value.value
+
+    def set(self, attribute, value):
+        """Maya's setAttr: the value the attribute shows at the current frame (an animated one
+        until it is keyed or the frame changes). One undo step."""
+        _c.check(
+            _c.lib.fv_node_set(self.scene._handle, self.id, _c.encode(attribute), float(value))
+        )
+
+    def set_key(self, attribute, frame=None, value=None):
+        """Maya's setKeyframe: a key at `frame` (default: the current frame, snapped to a
+        whole frame) with `value` (default: what the attribute shows there)."""
+        frame = self.scene.current_frame if frame is None else float(frame)
+        value = self.get(attribute, frame) if value is None else float(value)
+        _c.check(
+            _c.lib.fv_node_set_key(
+                self.scene._handle, self.id, _c.encode(attribute), frame, value
+            )
+        )
+
+    def keys(self, attribute):
+        """The frames of the attribute's keys (Maya's keyframe(q=True, tc=True))."""
+        count = _c.lib.fv_node_key_frames(
+            self.scene._handle, self.id, _c.encode(attribute), None, 0
+        )
+        frames = (ctypes.c_double * count)()
+        _c.lib.fv_node_key_frames(self.scene._handle, self.id, _c.encode(attribute), frames, count)
+        if count == 0 and _c.lib.fv_node_locked(self.scene._handle, self.id, _c.encode(attribute)) < 0:
+            raise _c.error()
+        return list(frames)
+
+    def locked(self, attribute):
+        return bool(
+            _c.check(_c.lib.fv_node_locked(self.scene._handle, self.id, _c.encode(attribute)))
+        )
+
+    def lock(self, attribute, locked=True):
+        """Maya's setAttr(lock=True): no edit changes a locked attribute."""
+        _c.check(
+            _c.lib.fv_node_set_locked(
+                self.scene._handle, self.id, _c.encode(attribute), int(bool(locked))
+            )
+        )
+
+    def unlock(self, attribute):
+        self.lock(attribute, False)
+
+    def reparent(self, parent=None, keep_world=True):
+        self.scene.reparent([self], parent, keep_world)
+
+
+def _node_id(node):
+    if node is None:
+        return 0
+    return node.id if isinstance(node, Node) else int(node)
+
+
+try:  # numpy views the arrays without a copy where it is present; it is not required
+    import numpy as _numpy
+except ImportError:
+    _numpy = None
+
+
+class Geometry:
+    """One frame's triangles, owned by the library: the arrays view its memory without a copy
+    and stay valid as long as this object (each array keeps it alive)."""
+
+    def __init__(self, handle):
+        self._handle = handle
+        self.vertex_count = _c.lib.fv_geometry_vertex_count(handle)
+        self.triangle_count = _c.lib.fv_geometry_triangle_count(handle)
+
+    def __del__(self):
+        if getattr(self, "_handle", None):
+            _c.lib.fv_geometry_free(self._handle)
+            self._handle = None
+
+    def _array(self, address, ctype, rows, columns, numpy_type):
+        count = rows * columns
+        if count == 0 or not address:
+            raw = (ctype * 0)()
+        else:
+            raw = (ctype * count).from_address(address)
+        raw._owner = self  # the ctypes array keeps the geometry (and its memory) alive
+        if _numpy is not None:
+            array = _numpy.frombuffer(raw, dtype=numpy_type, count=count)
+            return array.reshape((rows, columns)) if columns > 1 else array
+        # Without numpy: a memoryview of the same memory, shaped the same way (Blender's
+        # foreach_set takes either).
+        code = {ctypes.c_float: "f", ctypes.c_uint32: "I", ctypes.c_uint64: "Q"}[ctype]
+        bytes_view = memoryview(raw).cast("B")
+        if columns > 1 and rows > 0:  # memoryview cannot take a shape with a zero in it
+            return bytes_view.cast(code, (rows, columns))
+        return bytes_view.cast(code)
+
+    @property
+    def positions(self):
+        """float32, (vertex_count, 3): x y z in view space."""
+        return self._array(
+            _c.lib.fv_geometry_positions(self._handle), ctypes.c_float, self.vertex_count, 3, "float32"
+        )
+
+    @property
+    def triangles(self):
+        """uint32, (triangle_count, 3): vertex indices, counter-clockwise seen from outside."""
+        return self._array(
+            _c.lib.fv_geometry_triangles(self._handle), ctypes.c_uint32, self.triangle_count, 3, "uint32"
+        )
+
+    @property
+    def corner_normals(self):
+        """float32, (3 · triangle_count, 3): a normal per triangle corner (Blender's loop
+        normals, in the order of the triangles)."""
+        return self._array(
+            _c.lib.fv_geometry_corner_normals(self._handle),
+            ctypes.c_float,
+            3 * self.triangle_count,
+            3,
+            "float32",
+        )
+
+    @property
+    def triangle_nodes(self):
+        """uint64, (triangle_count,): the id of the node each triangle belongs to."""
+        return self._array(
+            _c.lib.fv_geometry_triangle_nodes(self._handle), ctypes.c_uint64, self.triangle_count, 1, "uint64"
+        )
+

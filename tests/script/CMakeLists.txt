@@ -1,0 +1,16 @@
+# The Python package (docs/python.md) in the Python that runs the tests: every example of the
+# page, and the API's behaviour against the document's (undo steps, refusals, located messages,
+# sub-frames, geometry arrays). Through the #!/usr/bin/env python3 line, as a user runs it, with
+# the PYTHONPATH the page documents.
+foreach(test_name IN ITEMS python_doc_examples python_api)
+    if(test_name STREQUAL "python_doc_examples")
+        set(command ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_examples.py ${PROJECT_SOURCE_DIR}/docs/python.md)
+    else()
+        set(command ${CMAKE_CURRENT_SOURCE_DIR}/test_python_api.py -v)
+    endif()
+    add_test(NAME ${test_name} COMMAND ${command})
+    set_tests_properties(${test_name} PROPERTIES
+        LABELS "script"
+        TIMEOUT 300
+        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FOURVEO_PLUGIN_PATH=")
+endforeach()

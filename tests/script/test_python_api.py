@@ -1,0 +1,167 @@
+#!/usr/bin/env python3
+"""The Python package against the document's behaviour: undo steps (count and index after every
+step, as the studio's undo tests assert them), refusals that change nothing, located messages,
+sub-frame evaluation, and geometry arrays that view the library's memory."""
+import gc
+import os
+import tempfile
+import unittest
+
+import fourveo
+
+
+class UndoSteps(unittest.TestCase):
+    def test_each_edit_is_one_step_and_undo_redo_walk_them(self):
+        scene = fourveo.new_scene()
+        self.assertEqual((scene.undo_count, scene.undo_index), (0, 0))
+        box = scene.create_shape("hypercube", name="box")
+        self.assertEqual((scene.undo_count, scene.undo_index), (1, 1))
+        box.set("tx", 2.0)
+        self.assertEqual((scene.undo_count, scene.undo_index), (2, 2))
+        box.rename("crate")
+        self.assertEqual((scene.undo_count, scene.undo_index), (3, 3))
+        scene.undo()
+        self.assertEqual((scene.undo_count, scene.undo_index), (3, 2))
+        self.assertEqual(box.name, "box")
+        scene.undo()
+        self.assertEqual(box.get("tx"), 0.0)
+        scene.undo()
+        self.assertEqual((scene.undo_count, scene.undo_index), (3, 0))
+        self.assertEqual(scene.nodes(), [])
+        with self.assertRaisesRegex(fourveo.FourveoError, "nothing to undo"):
+            scene.undo()
+        scene.redo()
+        scene.redo()
+        self.assertEqual(scene.node("box").get("tx"), 2.0)
+
+    def test_nested_chunks_make_one_step_and_an_inner_failure_rolls_back_the_whole(self):
+        scene = fourveo.new_scene()
+        box = scene.create_shape("hypercube", name="box")
+        with scene.undo_chunk("outer"):
+            box.set("tx", 1.0)
+            with scene.undo_chunk("inner"):
+                box.set("ty", 1.0)
+        self.assertEqual((scene.undo_count, scene.undo_index), (2, 2))
+        with self.assertRaises(ValueError):
+            with scene.undo_chunk("outer"):
+                box.set("tz", 1.0)
+                with scene.undo_chunk("inner"):
+                    box.set("tw", 1.0)
+                    raise ValueError("inner fails")
+        self.assertEqual((box.get("tz"), box.get("tw")), (0.0, 0.0))
+        self.assertEqual((scene.undo_count, scene.undo_index), (2, 2))
+
+    def test_a_chunk_that_changes_nothing_leaves_no_step(self):
+        scene = fourveo.new_scene()
+        with scene.undo_chunk("nothing"):
+            pass
+        self.assertEqual((scene.undo_count, scene.undo_index), (0, 0))
+
+    def test_a_refused_edit_changes_nothing_and_leaves_no_step(self):
+        scene = fourveo.new_scene()
+        box = scene.create_shape("hypercube", name="box")
+        box.lock("tx")
+        steps = (scene.undo_count, scene.undo_index)
+        with self.assertRaises(fourveo.FourveoError):
+            box.set("tx", 5.0)
+        with self.assertRaisesRegex(fourveo.FourveoError, "no attribute 'tq'"):
+            box.set("tq", 5.0)
+        with self.assertRaisesRegex(fourveo.FourveoError, "hypercube"):
+            scene.create_shape("hypercube", size=-1.0)
+        with self.assertRaisesRegex(fourveo.FourveoError, "no node named 'ghost'"):
+            scene.node("ghost")
+        self.assertEqual((scene.undo_count, scene.undo_index), steps)
+        self.assertEqual(box.get("tx"), 0.0)
+
+
+class Evaluation(unittest.TestCase):
+    def test_sub_frames_lie_between_the_keys_of_a_linear_ramp(self):
+        scene = fourveo.new_scene()
+        box = scene.create_shape("hypercube", name="box")
+        box.set_key("tx", frame=1, value=0.0)
+        box.set_key("tx", frame=3, value=0.0)
+        box.set_key("tx", frame=11, value=10.0)
+        values = [box.get("tx", 3.0 + i / 4) for i in range(33)]
+        self.assertEqual(box.keys("tx"), [1.0, 3.0, 11.0])
+        self.assertAlmostEqual(values[0], 0.0)
+        self.assertAlmostEqual(values[-1], 10.0)
+        self.assertTrue(all(a <= b for a, b in zip(values, values[1:])), values)
+        self.assertGreater(box.get("tx", 7.5), box.get("tx", 7.25))
+
+    def test_a_saved_scene_reopens_with_the_same_values_and_no_temporary_file_left(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "shot.fourveo")
+            scene = fourveo.new_scene()
+            box = scene.create_shape("hypersphere", name="ball", segments=6)
+            box.set_key("rxw", frame=1, value=0.0)
+            box.set_key("rxw", frame=24, value=90.0)
+            scene.save(path)
+            self.assertFalse(scene.modified)
+            self.assertEqual(os.listdir(folder), ["shot.fourveo"])
+            again = fourveo.open(path)
+            ball = again.node("ball")
+            self.assertEqual(ball.generator, "hypersphere")
+            for frame in (1.0, 5.5, 24.0):
+                self.assertEqual(ball.get("rxw", frame), box.get("rxw", frame))
+
+    def test_a_bad_scene_file_raises_its_located_message_and_a_good_one_still_opens(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "shot.fourveo")
+            scene = fourveo.new_scene()
+            scene.create_shape("hypercube", name="box").set("tx", 3.5)
+            scene.save(path)
+            with open(path) as f:
+                text = f.read()
+            line = text[: text.index('"tx": 3.5')].count("\n") + 1
+            with open(path, "w") as f:
+                f.write(text.replace('"tx": 3.5', '"tx": "one"'))
+            with self.assertRaises(fourveo.FourveoError) as caught:
+                fourveo.open(path)
+            self.assertTrue(
+                str(caught.exception).startswith(f"{path}:{line}: /nodes/0/attributes/tx"),
+                str(caught.exception),
+            )
+
+
+class GeometryArrays(unittest.TestCase):
+    def test_the_slice_of_a_moved_tesseract_is_the_moved_cube(self):
+        scene = fourveo.new_scene()
+        box = scene.create_shape("hypercube", name="box", size=2.0)
+        box.set("tx", 3.0)
+        mesh = scene.geometry(frame=1, mode="slice")
+        xs = [p[0] for p in mesh.positions.tolist()]
+        self.assertAlmostEqual(min(xs), 2.0, places=6)
+        self.assertAlmostEqual(max(xs), 4.0, places=6)
+        self.assertEqual(len(mesh.corner_normals), 3 * mesh.triangle_count)
+        used = {i for t in mesh.triangles.tolist() for i in t}
+        self.assertEqual(used, set(range(mesh.vertex_count)))
+
+    def test_a_shape_away_from_the_hyperplane_has_no_slice_and_arrays_are_empty(self):
+        scene = fourveo.new_scene()
+        scene.create_shape("hypercube", name="box").set("tw", 5.0)
+        mesh = scene.geometry(frame=1, mode="slice")
+        self.assertEqual((mesh.vertex_count, mesh.triangle_count), (0, 0))
+        self.assertEqual(len(mesh.positions), 0)
+
+    def test_arrays_keep_their_memory_after_the_geometry_object_is_dropped(self):
+        scene = fourveo.new_scene()
+        scene.create_shape("hypersphere", name="ball", segments=8)
+        positions = scene.geometry(frame=1, mode="slice").positions
+        gc.collect()
+        expected = [p for p in scene.geometry(frame=1, mode="slice").positions.tolist()]
+        self.assertEqual(positions.tolist(), expected)
+
+    @unittest.skipUnless(fourveo._numpy is not None, "numpy is not installed")
+    def test_with_numpy_the_arrays_view_the_library_memory_without_a_copy(self):
+        scene = fourveo.new_scene()
+        scene.create_shape("hypercube", name="box")
+        mesh = scene.geometry(frame=1, mode="slice")
+        a, b = mesh.positions, mesh.positions
+        self.assertEqual(a.dtype.name, "float32")
+        self.assertEqual(a.shape, (mesh.vertex_count, 3))
+        self.assertFalse(a.flags.owndata)
+        self.assertEqual(a.__array_interface__["data"][0], b.__array_interface__["data"][0])
+
+
+if __name__ == "__main__":
+    unittest.main()

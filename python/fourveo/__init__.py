@@ -16,7 +16,18 @@ import ctypes
 from . import _library as _c
 from ._library import FourveoError
 
-__all__ = ["FourveoError", "Geometry", "Node", "Scene", "new_scene", "open", "version"]
+__all__ = [
+    "FourveoError",
+    "Geometry",
+    "Mesh",
+    "Node",
+    "Scene",
+    "generate",
+    "new_scene",
+    "open",
+    "read_mesh",
+    "version",
+]
 
 
 def version():
@@ -38,6 +49,30 @@ def open(path):  # noqa: A001 - maya.cmds.file(o=True) and bpy.ops.wm.open_mainf
     if not handle:
         raise _c.error()
     return Scene(handle)
+
+
+def _parameters(parameters):
+    names = (ctypes.c_char_p * len(parameters))(*[_c.encode(k) for k in parameters])
+    values = (ctypes.c_double * len(parameters))(*[float(v) for v in parameters.values()])
+    return names, values, len(parameters)
+
+
+def generate(generator, **parameters):
+    """A 4D mesh from any loaded shape generator, as ``fourveo-cli generate`` makes it:
+    ``generate("hypersphere", segments=40)``."""
+    handle = _c.lib.fv_mesh_generate(_c.encode(generator), *_parameters(parameters))
+    if not handle:
+        raise _c.error()
+    return Mesh(handle)
+
+
+def read_mesh(path):
+    """A mesh file through the format plugins, by extension: 4DO, 4OFF and tesserxel's .obj4
+    give a 4D mesh, OBJ a 3D one. FourveoError says ``file:line: what is wrong``."""
+    handle = _c.lib.fv_mesh_read(_c.encode(str(path)))
+    if not handle:
+        raise _c.error()
+    return Mesh(handle)
 
 
 class Scene:
@@ -135,18 +170,13 @@ class Scene:
         return Node(self, found)
 
     def _create(self, node_type, name, parent, generator=None, parameters=None):
-        parameters = parameters or {}
-        names = (ctypes.c_char_p * len(parameters))(*[_c.encode(k) for k in parameters])
-        values = (ctypes.c_double * len(parameters))(*[float(v) for v in parameters.values()])
         created = _c.lib.fv_scene_create(
             self._handle,
             _c.encode(node_type),
             _c.encode(name or ""),
             _node_id(parent),
             _c.encode(generator),
-            names,
-            values,
-            len(parameters),
+            *_parameters(parameters or {}),
         )
         if not created:
             raise _c.error()
@@ -163,6 +193,16 @@ class Scene:
     def create_camera(self, name=None, parent=None):
         """A 4D camera; the scene's first becomes its active camera."""
         return self._create("camera4", name, parent)
+
+    def import_mesh(self, path, name=None, parent=None):
+        """A mesh file as a node: a 4D mesh (4DO, 4OFF, .obj4) as a shape4 that holds it, a 3D
+        mesh (OBJ) as an object3 (the studio's File > Import). One undo step."""
+        created = _c.lib.fv_scene_import(
+            self._handle, _c.encode(str(path)), _c.encode(name or ""), _node_id(parent)
+        )
+        if not created:
+            raise _c.error()
+        return Node(self, created)
 
     def delete(self, *nodes):
         """Deletes nodes with their children, as one undo step."""
@@ -352,18 +392,26 @@ class Geometry:
             self._handle = None
 
     def _array(self, address, ctype, rows, columns, numpy_type):
+        return Geometry._view(self, address, ctype, rows, columns, numpy_type)
+
+    @staticmethod
+    def _view(owner, address, ctype, rows, columns, numpy_type):
+        """`rows` × `columns` values of `ctype` at `address`, viewed without a copy; the view
+        keeps `owner` (whose handle owns the memory) alive."""
         count = rows * columns
         if count == 0 or not address:
             raw = (ctype * 0)()
         else:
             raw = (ctype * count).from_address(address)
-        raw._owner = self  # the ctypes array keeps the geometry (and its memory) alive
+        raw._owner = owner  # the ctypes array keeps the owner (and its memory) alive
         if _numpy is not None:
             array = _numpy.frombuffer(raw, dtype=numpy_type, count=count)
             return array.reshape((rows, columns)) if columns > 1 else array
         # Without numpy: a memoryview of the same memory, shaped the same way (Blender's
         # foreach_set takes either).
-        code = {ctypes.c_float: "f", ctypes.c_uint32: "I", ctypes.c_uint64: "Q"}[ctype]
+        code = {ctypes.c_float: "f", ctypes.c_double: "d", ctypes.c_uint32: "I", ctypes.c_uint64: "Q"}[
+            ctype
+        ]
         bytes_view = memoryview(raw).cast("B")
         if columns > 1 and rows > 0:  # memoryview cannot take a shape with a zero in it
             return bytes_view.cast(code, (rows, columns))
@@ -402,3 +450,69 @@ class Geometry:
             _c.lib.fv_geometry_triangle_nodes(self._handle), ctypes.c_uint64, self.triangle_count, 1, "uint64"
         )
 
+
+
+def _transform(matrix):
+    """A 5x5 affine matrix (nested sequences or a numpy array) as 25 doubles, or None."""
+    if matrix is None:
+        return None
+    rows = [list(map(float, row)) for row in matrix]
+    if len(rows) != 5 or any(len(row) != 5 for row in rows):
+        raise FourveoError("transform: a 5x5 matrix is needed (4D affine, homogeneous)")
+    return (ctypes.c_double * 25)(*[v for row in rows for v in row])
+
+
+class Mesh:
+    """A mesh outside any scene: 4D (tetrahedra) or 3D (triangles)."""
+
+    def __init__(self, handle):
+        self._handle = handle
+        self.dimension = _c.lib.fv_mesh_dimension(handle)
+        self.vertex_count = _c.lib.fv_mesh_vertex_count(handle)
+        self.cell_count = _c.lib.fv_mesh_cell_count(handle)
+
+    def __del__(self):
+        if getattr(self, "_handle", None):
+            _c.lib.fv_mesh_free(self._handle)
+            self._handle = None
+
+    def __repr__(self):
+        kind = "tetrahedra" if self.dimension == 4 else "triangles"
+        return f"<fourveo.Mesh {self.dimension}D: {self.vertex_count} vertices, {self.cell_count} {kind}>"
+
+    @property
+    def positions(self):
+        """float64, (vertex_count, dimension)."""
+        return Geometry._view(
+            self, _c.lib.fv_mesh_positions(self._handle), ctypes.c_double,
+            self.vertex_count, self.dimension, "float64",
+        )
+
+    @property
+    def cells(self):
+        """uint32, (cell_count, 4) tetrahedra or (cell_count, 3) triangles."""
+        return Geometry._view(
+            self, _c.lib.fv_mesh_cells(self._handle), ctypes.c_uint32,
+            self.cell_count, self.dimension, "uint32",
+        )
+
+    def write(self, path):
+        """Writes by extension (.4do, .off, .obj4 for 4D; .obj for 3D), atomically."""
+        _c.check(_c.lib.fv_mesh_write(self._handle, _c.encode(str(path))))
+
+    def slice(self, w=0.0, transform=None):
+        """The cross-section with the hyperplane w = `w` after `transform` (5x5): a Geometry."""
+        handle = _c.lib.fv_mesh_slice(self._handle, _transform(transform), float(w))
+        if not handle:
+            raise _c.error()
+        return Geometry(handle)
+
+    def project(self, transform=None, eye_distance=None):
+        """The projection to 3D after `transform`: parallel (drops w), or perspective from the
+        eye at w = eye_distance."""
+        handle = _c.lib.fv_mesh_project(
+            self._handle, _transform(transform), float(eye_distance or 0.0)
+        )
+        if not handle:
+            raise _c.error()
+        return Geometry(handle)

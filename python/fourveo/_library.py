@@ -14,6 +14,8 @@ ABI_VERSION = 1
 class FourveoError(Exception):
     """A call the library refused; the message is the CLI's (``scene.fourveo:12: ...``)."""
 
+    __module__ = "fourveo"  # tracebacks say fourveo.FourveoError, where users catch it
+
 
 def _load():
     path = os.environ.get("FOURVEO_LIBRARY") or _paths.LIBRARY
@@ -83,7 +85,19 @@ _PROTOTYPES = {
     "fv_scene_undo_index": (c_int, [scene_p]),
     "fv_scene_begin_chunk": (None, [scene_p, c_str]),
     "fv_scene_end_chunk": (c_int, [scene_p, c_int]),
+    "fv_scene_import": (node_id, [scene_p, c_str, c_str, node_id]),
     "fv_scene_geometry": (geometry_p, [scene_p, c_double, c_str]),
+    "fv_mesh_generate": (ctypes.c_void_p, [c_str, ctypes.POINTER(c_str), double_p, c_size]),
+    "fv_mesh_read": (ctypes.c_void_p, [c_str]),
+    "fv_mesh_write": (c_int, [ctypes.c_void_p, c_str]),
+    "fv_mesh_free": (None, [ctypes.c_void_p]),
+    "fv_mesh_dimension": (c_int, [ctypes.c_void_p]),
+    "fv_mesh_vertex_count": (c_size, [ctypes.c_void_p]),
+    "fv_mesh_cell_count": (c_size, [ctypes.c_void_p]),
+    "fv_mesh_positions": (ctypes.c_void_p, [ctypes.c_void_p]),
+    "fv_mesh_cells": (ctypes.c_void_p, [ctypes.c_void_p]),
+    "fv_mesh_slice": (geometry_p, [ctypes.c_void_p, double_p, c_double]),
+    "fv_mesh_project": (geometry_p, [ctypes.c_void_p, double_p, c_double]),
     "fv_geometry_free": (None, [geometry_p]),
     "fv_geometry_vertex_count": (c_size, [geometry_p]),
     "fv_geometry_triangle_count": (c_size, [geometry_p]),

@@ -123,6 +123,77 @@ class Evaluation(unittest.TestCase):
             )
 
 
+def volume_and_area(geometry):
+    """The signed volume and the area enclosed by a triangle list (plain Python)."""
+    points = geometry.positions.tolist()
+    volume = area = 0.0
+    for a, b, c in geometry.triangles.tolist():
+        p, q, r = points[a], points[b], points[c]
+        cross = (
+            (q[1] - p[1]) * (r[2] - p[2]) - (q[2] - p[2]) * (r[1] - p[1]),
+            (q[2] - p[2]) * (r[0] - p[0]) - (q[0] - p[0]) * (r[2] - p[2]),
+            (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]),
+        )
+        area += 0.5 * sum(x * x for x in cross) ** 0.5
+        volume += (p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0])
+                   + p[2] * (q[0] * r[1] - q[1] * r[0])) / 6.0
+    return volume, area
+
+
+class Meshes(unittest.TestCase):
+    def test_a_tesseract_cut_anywhere_inside_is_a_cube_of_volume_8_and_area_24(self):
+        tesseract = fourveo.generate("hypercube", size=2.0)
+        self.assertEqual((tesseract.dimension, tesseract.vertex_count, tesseract.cell_count),
+                         (4, 16, 48))
+        for w in (-0.5, 0.0, 0.25, 0.75):
+            volume, area = volume_and_area(tesseract.slice(w))
+            self.assertAlmostEqual(volume, 8.0, places=9)  # positive: outward
+            self.assertAlmostEqual(area, 24.0, places=9)
+
+    def test_a_transform_moves_the_mesh_before_it_is_cut(self):
+        tesseract = fourveo.generate("hypercube", size=2.0)
+        moved_in_w = [[1, 0, 0, 0, 0], [0, 1, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 1, 5.0],
+                      [0, 0, 0, 0, 1]]
+        self.assertEqual(tesseract.slice(0.0, moved_in_w).triangle_count, 0)
+        self.assertAlmostEqual(volume_and_area(tesseract.slice(5.0, moved_in_w))[0], 8.0)
+        with self.assertRaisesRegex(fourveo.FourveoError, "last row"):
+            tesseract.slice(0.0, [[1] * 5] * 5)
+        with self.assertRaisesRegex(fourveo.FourveoError, "5x5"):
+            tesseract.slice(0.0, [[1, 0], [0, 1]])
+
+    def test_a_written_4do_reads_back_equal_and_imports_as_a_shape(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "ball.4do")
+            ball = fourveo.generate("hypersphere", segments=6)
+            ball.write(path)
+            again = fourveo.read_mesh(path)
+            self.assertEqual(again.positions.tolist(), ball.positions.tolist())
+            self.assertEqual(again.cells.tolist(), ball.cells.tolist())
+            scene = fourveo.new_scene()
+            node = scene.import_mesh(path)
+            self.assertEqual((node.name, node.type, node.generator), ("ball", "shape4", ""))
+            self.assertEqual((scene.undo_count, scene.undo_index), (1, 1))
+            self.assertEqual(scene.geometry(1, "slice").triangle_count,
+                             ball.slice(0.0).triangle_count)
+
+    def test_a_3d_mesh_is_read_but_not_cut_and_a_4d_one_is_not_written_as_obj(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "box.obj")
+            with open(path, "w") as f:
+                f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+            box = fourveo.read_mesh(path)
+            self.assertEqual((box.dimension, box.vertex_count, box.cell_count), (3, 4, 4))
+            with self.assertRaisesRegex(fourveo.FourveoError, "only a 4D mesh"):
+                box.slice()
+            with self.assertRaisesRegex(fourveo.FourveoError, "slice or project the 4D mesh"):
+                fourveo.generate("hypercube").write(os.path.join(folder, "cube.obj"))
+            with self.assertRaisesRegex(fourveo.FourveoError, r"bad\.4do:2: "):
+                bad = os.path.join(folder, "bad.4do")
+                with open(bad, "w") as f:
+                    f.write("4DO 1\nv 1 2\n")
+                fourveo.read_mesh(bad)
+
+
 class GeometryArrays(unittest.TestCase):
     def test_the_slice_of_a_moved_tesseract_is_the_moved_cube(self):
         scene = fourveo.new_scene()

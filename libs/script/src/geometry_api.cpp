@@ -11,11 +11,11 @@
 using namespace fourveo;
 using script::fail;
 
-namespace {
+namespace fourveo::script {
 
 // Appends one object's mesh: positions once, triangles renumbered, a normal per corner (the
 // mesh's own where it has them, else the triangle's face normal).
-void append(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out) {
+void appendTriangles(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out) {
     const auto base = static_cast<std::uint32_t>(out.positions.size() / 3);
     for (const Vec3 &p : mesh.positions) {
         out.positions.push_back(static_cast<float>(p.x()));
@@ -43,7 +43,7 @@ void append(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out) {
     }
 }
 
-} // namespace
+} // namespace fourveo::script
 
 extern "C" {
 
@@ -63,8 +63,8 @@ fv_geometry *fv_scene_geometry(const fv_scene *scene, double frame, const char *
     const viz::FrameGeometry geometry = viz::computeFrameGeometry(evaluated, options);
     auto out = std::make_unique<fv_geometry>();
     for (const viz::ObjectGeometry &object : geometry.objects) {
-        append(object.mesh, object.id, *out);
-        append(object.section, object.id, *out);
+        script::appendTriangles(object.mesh, object.id, *out);
+        script::appendTriangles(object.section, object.id, *out);
     }
     return out.release();
 }

@@ -4,6 +4,8 @@
 
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_command.h>
+#include <fourveo/mesh/prepared_mesh.h>
+#include <fourveo/sdk/interfaces.h>
 #include <fourveo/session/registry_shape_source.h>
 
 #include <memory>
@@ -19,12 +21,23 @@ struct fv_scene {
     bool chunkFailed = false; ///< one of them ended with keep = 0: the outermost rolls back
 };
 
+/// A mesh on its own, outside any scene: 4D (tetrahedra) or 3D (triangles), as the format
+/// plugins read and write them. Slicing it prepares it once.
+struct fv_mesh {
+    fourveo::sdk::MeshData data;
+    std::unique_ptr<fourveo::PreparedMesh> prepared; ///< made on the first slice or projection
+};
+
 struct fv_geometry {
     std::vector<float> positions;
     std::vector<std::uint32_t> triangles;
     std::vector<float> cornerNormals;
     std::vector<fv_node_id> triangleNodes;
 };
+
+namespace fourveo::sdk {
+class PluginRegistry;
+}
 
 namespace fourveo::script {
 
@@ -37,12 +50,20 @@ T fail(const std::string &message, T result) {
     return result;
 }
 
+/// The plugins of FOURVEO_PLUGIN_PATH and of <this library's folder>/fourveo/plugins, loaded
+/// on first use.
+const sdk::PluginRegistry &registry();
+
 /// A scene with the shapes of every loaded plugin behind it, or null (the error set).
 fv_scene *makeScene();
 
 /// Pushes `command` on the scene's undo stack; when the document refuses it (it is deleted,
 /// nothing changed), sets the error and returns false.
 bool pushCommand(fv_scene *scene, doc::SceneCommand *command);
+
+/// Appends `mesh` to `out`: its positions, its triangles renumbered, a normal per corner (the
+/// mesh's own, else the face's), `node` for each triangle.
+void appendTriangles(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out);
 
 /// The node, or null with "no node with id N" set.
 const doc::Node *findNode(const fv_scene *scene, fv_node_id id);

@@ -25,6 +25,8 @@ std::string libraryFolder() {
     return std::filesystem::path(info.dli_fname).parent_path().string();
 }
 
+} // namespace
+
 const sdk::PluginRegistry &registry() {
     static sdk::PluginRegistry plugins;
     static std::once_flag once;
@@ -45,8 +47,6 @@ const sdk::PluginRegistry &registry() {
     });
     return plugins;
 }
-
-} // namespace
 
 fv_scene *makeScene() {
     auto handle = std::make_unique<fv_scene>();

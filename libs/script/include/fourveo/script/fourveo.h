@@ -25,6 +25,7 @@ extern "C" {
 
 typedef struct fv_scene fv_scene;
 typedef struct fv_geometry fv_geometry;
+typedef struct fv_mesh fv_mesh;
 typedef uint64_t fv_node_id;
 
 FV_API int fv_abi_version(void);
@@ -104,6 +105,11 @@ FV_API size_t fv_node_key_frames(const fv_scene *scene, fv_node_id node, const c
 FV_API int fv_node_locked(const fv_scene *scene, fv_node_id node, const char *attribute);
 FV_API int fv_node_set_locked(fv_scene *scene, fv_node_id node, const char *attribute, int locked);
 
+/* Imports a mesh file as a node: a 4D mesh (4DO, 4OFF, tesserxel .obj4) as a shape4 holding
+ * it, a 3D mesh (OBJ) as an object3, through the format plugins. One undo step. */
+FV_API fv_node_id fv_scene_import(fv_scene *scene, const char *path, const char *name,
+                                  fv_node_id parent);
+
 /* --- undo ------------------------------------------------------------------------------ */
 FV_API int fv_scene_undo(fv_scene *scene);
 FV_API int fv_scene_redo(fv_scene *scene);
@@ -132,6 +138,31 @@ FV_API const uint32_t *fv_geometry_triangles(const fv_geometry *geometry);
 FV_API const float *fv_geometry_corner_normals(const fv_geometry *geometry);
 /* The node each triangle belongs to. */
 FV_API const fv_node_id *fv_geometry_triangle_nodes(const fv_geometry *geometry);
+
+/* --- meshes on their own ----------------------------------------------------------------- */
+/* A 4D mesh from a shape generator with `count` parameters by name, or NULL. */
+FV_API fv_mesh *fv_mesh_generate(const char *generator, const char *const *parameter_names,
+                                 const double *parameter_values, size_t count);
+/* Reads any format a plugin reads, by extension: 4DO, 4OFF, .obj4 (4D), OBJ (3D). */
+FV_API fv_mesh *fv_mesh_read(const char *path);
+/* Writes by extension (a temporary file renamed: never half a file). */
+FV_API int fv_mesh_write(const fv_mesh *mesh, const char *path);
+FV_API void fv_mesh_free(fv_mesh *mesh);
+/* 4 for a tetrahedral 4D mesh, 3 for a triangle mesh. */
+FV_API int fv_mesh_dimension(const fv_mesh *mesh);
+FV_API size_t fv_mesh_vertex_count(const fv_mesh *mesh);
+/* Tetrahedra (4D) or triangles (3D). */
+FV_API size_t fv_mesh_cell_count(const fv_mesh *mesh);
+/* dimension() doubles per vertex. */
+FV_API const double *fv_mesh_positions(const fv_mesh *mesh);
+/* 4 (4D) or 3 (3D) vertex indices per cell. */
+FV_API const uint32_t *fv_mesh_cells(const fv_mesh *mesh);
+/* The cross-section of a 4D mesh with the hyperplane w = `w` after `transform` (a row-major 5x5
+ * affine matrix, NULL: none), as triangles; node ids are 0. */
+FV_API fv_geometry *fv_mesh_slice(fv_mesh *mesh, const double *transform, double w);
+/* The projection of a 4D mesh after `transform` to 3D: parallel (drops w) or, with
+ * eye_distance > 0, perspective from the eye at w = eye_distance. */
+FV_API fv_geometry *fv_mesh_project(fv_mesh *mesh, const double *transform, double eye_distance);
 
 #ifdef __cplusplus
 }

@@ -2,7 +2,7 @@
 # ctypes, so one build loads in any CPython 3 (the system's, Blender's own). The build tree gets
 # a copy in <build>/python (PYTHONPATH=<build>/python); the install puts it where Debian's
 # python3 looks without anything set. _paths.py says where the library is, in each.
-set(FOURVEO_PYTHON_SOURCES fourveo/__init__.py fourveo/_library.py)
+set(FOURVEO_PYTHON_SOURCES fourveo/__init__.py fourveo/_library.py fourveo/blender.py)
 set(FOURVEO_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where the Python package is installed, below the prefix (Debian's python3 reads lib/python3/dist-packages under /usr)")
 

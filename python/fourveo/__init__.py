@@ -247,12 +247,15 @@ class Scene:
         _c.lib.fv_scene_end_chunk(self._handle, 1)
 
     # --- geometry ------------------------------------------------------------------------
-    def geometry(self, frame=None, mode=None):
+    def geometry(self, frame=None, mode=None, z_up=False):
         """What the viewport shows at `frame` (default: the current frame) as arrays: every
         visible 4D shape's cross-section ("slice"), projection ("projection") or both, or each
-        as its display mode says (None), and the visible 3D objects, in view space."""
+        as its display mode says (None), and the visible 3D objects, in view space (Y up, as
+        OBJ files are), or with z_up in Blender's axes: (x, y, z) as (x, -z, y)."""
         frame = self.current_frame if frame is None else float(frame)
-        handle = _c.lib.fv_scene_geometry(self._handle, frame, _c.encode(mode))
+        handle = _c.lib.fv_scene_geometry(
+            self._handle, frame, _c.encode(mode), _c.GEOMETRY_Z_UP if z_up else 0
+        )
         if not handle:
             raise _c.error()
         return Geometry(handle)
@@ -394,6 +397,26 @@ class Geometry:
     def _array(self, address, ctype, rows, columns, numpy_type):
         return Geometry._view(self, address, ctype, rows, columns, numpy_type)
 
+    _ARRAYS = {
+        # name: (address function, value type, columns, numpy type)
+        "positions": ("fv_geometry_positions", ctypes.c_float, 3, "float32"),
+        "triangles": ("fv_geometry_triangles", ctypes.c_uint32, 3, "uint32"),
+        "local_triangles": ("fv_geometry_local_triangles", ctypes.c_uint32, 3, "uint32"),
+        "corner_normals": ("fv_geometry_corner_normals", ctypes.c_float, 3, "float32"),
+        "triangle_nodes": ("fv_geometry_triangle_nodes", ctypes.c_uint64, 1, "uint64"),
+    }
+
+    def flat(self, name):
+        """One of the arrays ("positions", "triangles", "local_triangles", "corner_normals",
+        "triangle_nodes") as one flat row, without a copy: what Blender's foreach_set takes."""
+        function, ctype, columns, numpy_type = self._ARRAYS[name]
+        rows = self.vertex_count if name == "positions" else self.triangle_count
+        if name == "corner_normals":
+            rows *= 3
+        address = getattr(_c.lib, function)(self._handle)
+        return Geometry._view(self, address, ctype, 1, rows * columns, numpy_type).reshape(-1) \
+            if _numpy is not None else Geometry._view(self, address, ctype, rows * columns, 1, numpy_type)
+
     @staticmethod
     def _view(owner, address, ctype, rows, columns, numpy_type):
         """`rows` × `columns` values of `ctype` at `address`, viewed without a copy; the view
@@ -442,6 +465,25 @@ class Geometry:
             3,
             "float32",
         )
+
+    @property
+    def local_triangles(self):
+        """uint32, (triangle_count, 3): the triangles with each index counted from the first
+        vertex of its object, so that an object's rows are a mesh of their own."""
+        return self._array(
+            _c.lib.fv_geometry_local_triangles(self._handle), ctypes.c_uint32, self.triangle_count, 3, "uint32"
+        )
+
+    def objects(self):
+        """Where each object lies in the arrays, object after object: a list of
+        (node_id, first_vertex, vertex_count, first_triangle, triangle_count)."""
+        found = []
+        node = ctypes.c_uint64()
+        numbers = [ctypes.c_size_t() for _ in range(4)]
+        for index in range(_c.lib.fv_geometry_object_count(self._handle)):
+            _c.check(_c.lib.fv_geometry_object(self._handle, index, node, *numbers))
+            found.append((node.value,) + tuple(n.value for n in numbers))
+        return found
 
     @property
     def triangle_nodes(self):

@@ -9,6 +9,7 @@ import os
 from . import _paths
 
 ABI_VERSION = 1
+GEOMETRY_Z_UP = 1  # fourveo.h: FV_GEOMETRY_Z_UP
 
 
 class FourveoError(Exception):
@@ -86,7 +87,7 @@ _PROTOTYPES = {
     "fv_scene_begin_chunk": (None, [scene_p, c_str]),
     "fv_scene_end_chunk": (c_int, [scene_p, c_int]),
     "fv_scene_import": (node_id, [scene_p, c_str, c_str, node_id]),
-    "fv_scene_geometry": (geometry_p, [scene_p, c_double, c_str]),
+    "fv_scene_geometry": (geometry_p, [scene_p, c_double, c_str, c_int]),
     "fv_mesh_generate": (ctypes.c_void_p, [c_str, ctypes.POINTER(c_str), double_p, c_size]),
     "fv_mesh_read": (ctypes.c_void_p, [c_str]),
     "fv_mesh_write": (c_int, [ctypes.c_void_p, c_str]),
@@ -105,6 +106,12 @@ _PROTOTYPES = {
     "fv_geometry_triangles": (ctypes.c_void_p, [geometry_p]),
     "fv_geometry_corner_normals": (ctypes.c_void_p, [geometry_p]),
     "fv_geometry_triangle_nodes": (ctypes.c_void_p, [geometry_p]),
+    "fv_geometry_local_triangles": (ctypes.c_void_p, [geometry_p]),
+    "fv_geometry_object_count": (c_size, [geometry_p]),
+    "fv_geometry_object": (
+        c_int,
+        [geometry_p, c_size, node_p] + [ctypes.POINTER(c_size)] * 4,
+    ),
 }
 for _name, (_restype, _argtypes) in _PROTOTYPES.items():
     _function = getattr(lib, _name)

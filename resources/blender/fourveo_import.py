@@ -1,4 +1,10 @@
-# Fourveo OBJ sequence importer for Blender (3.4 and later).
+# Fourveo for Blender (3.4 and later): a live Fourveo scene, and the OBJ sequence importer.
+#
+# File > Import > Fourveo Scene (.fourveo) links a scene file: one object per Fourveo object,
+# whose mesh the Fourveo library rebuilds at every frame change (sub-frames too), and which
+# follows the file when the studio saves it. It needs the Python package `fourveo` (installed
+# with Fourveo, or a folder given in the add-on's preferences); the logic is the package's
+# fourveo.blender. See docs/blender.md, "A live Fourveo scene".
 #
 # fourveo-cli export writes a 4D scene as one OBJ file per frame (name.0001.obj, ...) with one
 # shared name.mtl. This add-on imports such a sequence as ONE object whose mesh follows the
@@ -15,11 +21,11 @@
 bl_info = {
     "name": "Fourveo OBJ Sequence",
     "author": "Fourveo",
-    "version": (0, 1, 0),
+    "version": (0, 2, 0),
     "blender": (3, 4, 0),
-    "location": "File > Import > Fourveo OBJ Sequence (.obj)",
-    "description": "Import a fourveo-cli OBJ export (name.####.obj) as one object whose mesh "
-    "follows the current frame",
+    "location": "File > Import > Fourveo Scene (.fourveo), Fourveo OBJ Sequence (.obj)",
+    "description": "Link a Fourveo scene live (meshes rebuilt at every frame), or import a "
+    "fourveo-cli OBJ export (name.####.obj) as one object whose mesh follows the current frame",
     "category": "Import-Export",
 }
 
@@ -586,6 +592,11 @@ def fourveo_frame_change_post(scene, depsgraph=None):
         except FourveoError as e:
             # A handler cannot report to the UI; the console has it, and the last mesh stays.
             print("Fourveo: %s: %s" % (obj.name, e), file=sys.stderr)
+    # The live scenes (one handler for both kinds, defined below), only when some are linked.
+    if any(c.get("fourveo_scene") for c in bpy.data.collections):
+        live = _live_if_loaded()
+        if live is not None:
+            live.on_frame_change(scene)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -728,34 +739,163 @@ class OBJECT_PT_fourveo_sequence(bpy.types.Panel):
         layout.label(text="Axes: forward %s, up %s" % (seq.axis_forward, seq.axis_up))
 
 
+# ---------------------------------------------------------------------------------------------
+# A live Fourveo scene (version 2): the logic is the fourveo package's fourveo.blender
+# ---------------------------------------------------------------------------------------------
+
+
+def _fourveo_blender():
+    """fourveo.blender, from where Python finds it or from the folder in the preferences."""
+    try:
+        import fourveo.blender as live
+        return live
+    except ImportError:
+        pass
+    addon = bpy.context.preferences.addons.get(__name__)
+    folder = addon.preferences.package_folder if addon else ""
+    folder = bpy.path.abspath(folder) if folder else ""
+    if folder and os.path.isdir(folder) and folder not in sys.path:
+        sys.path.append(folder)
+    try:
+        import fourveo.blender as live
+        return live
+    except ImportError as error:
+        raise FourveoError(
+            "the Python package fourveo is not found (%s): install Fourveo, or give its "
+            "folder (build/default/python, /usr/lib/python3/dist-packages) in the add-on's "
+            "preferences" % error) from None
+
+
+def _live_if_loaded():
+    """fourveo.blender when it can be imported, else None (the handlers then do nothing)."""
+    try:
+        return _fourveo_blender()
+    except FourveoError:
+        return None
+
+
+class FourveoPreferences(bpy.types.AddonPreferences):
+    bl_idname = __name__
+
+    package_folder: StringProperty(
+        name="Fourveo Python folder",
+        description="The folder that holds the Python package fourveo, when this Blender's "
+        "Python does not find it by itself (a Blender with its own Python)",
+        subtype="DIR_PATH")
+
+    def draw(self, context):
+        self.layout.prop(self, "package_folder")
+
+
+class IMPORT_SCENE_OT_fourveo_scene(bpy.types.Operator, ImportHelper):
+    """Link a Fourveo scene: one object per Fourveo object, rebuilt at every frame change"""
+
+    bl_idname = "import_scene.fourveo_scene"
+    bl_label = "Import Fourveo Scene"
+    bl_options = {"REGISTER", "UNDO"}
+
+    filename_ext = ".fourveo"
+    filter_glob: StringProperty(default="*.fourveo", options={"HIDDEN"})
+
+    def execute(self, context):
+        try:
+            live = _fourveo_blender()
+            link = live.link(context, self.filepath)
+        except Exception as error:  # FourveoError from either module: the located message
+            if type(error).__name__ != "FourveoError":
+                raise
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        _start_polling()
+        collection = link.collection
+        self.report({"INFO"}, "Fourveo: %s linked, %d objects" %
+                    (collection.name, len(collection.objects)))
+        return {"FINISHED"}
+
+
+class SCENE_OT_fourveo_reload(bpy.types.Operator):
+    """Read the linked Fourveo scenes again (Blender also does when their files change)"""
+
+    bl_idname = "scene.fourveo_reload"
+    bl_label = "Reload Fourveo Scenes"
+
+    def execute(self, context):
+        try:
+            live = _fourveo_blender()
+        except FourveoError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        failed = [m for m in (live.reload(link) for link in live.links()) if m]
+        for message in failed:
+            self.report({"ERROR"}, message)
+        return {"CANCELLED"} if failed else {"FINISHED"}
+
+
+@persistent
+def fourveo_live_load_post(dummy=None):
+    if "fourveo.blender" in sys.modules:
+        sys.modules["fourveo.blender"].forget()  # the links of the .blend that was open
+    if any(c.get("fourveo_scene") for c in bpy.data.collections):
+        live = _live_if_loaded()
+        if live is not None and live.links():
+            _start_polling()
+
+
+def _poll_files():
+    live = _live_if_loaded()
+    return live.poll_files() if live is not None else None
+
+
+def _start_polling():
+    if not bpy.app.background and not bpy.app.timers.is_registered(_poll_files):
+        bpy.app.timers.register(_poll_files, first_interval=1.0, persistent=True)
+
+
+def menu_import_scene(self, context):
+    self.layout.operator(IMPORT_SCENE_OT_fourveo_scene.bl_idname, text="Fourveo Scene (.fourveo)")
+
+
 def menu_import(self, context):
     self.layout.operator(IMPORT_SCENE_OT_fourveo_sequence.bl_idname,
                          text="Fourveo OBJ Sequence (.obj)")
 
 
 _classes = (FourveoSequenceFrame, FourveoSequenceMaterial, FourveoSequence,
-            IMPORT_SCENE_OT_fourveo_sequence, OBJECT_PT_fourveo_sequence)
+            IMPORT_SCENE_OT_fourveo_sequence, OBJECT_PT_fourveo_sequence, FourveoPreferences,
+            IMPORT_SCENE_OT_fourveo_scene, SCENE_OT_fourveo_reload)
+
+_HANDLERS = (("frame_change_post", "fourveo_frame_change_post"),
+             ("load_post", "fourveo_live_load_post"))
 
 
 def _remove_handlers():
     # By name, so a handler left by an earlier copy of the add-on (reloaded scripts) goes too.
-    handlers = bpy.app.handlers.frame_change_post
-    for h in [h for h in handlers if getattr(h, "__name__", "") == "fourveo_frame_change_post"]:
-        handlers.remove(h)
+    for kind, name in _HANDLERS:
+        handlers = getattr(bpy.app.handlers, kind)
+        for h in [h for h in handlers if getattr(h, "__name__", "") == name]:
+            handlers.remove(h)
 
 
 def register():
     for cls in _classes:
         bpy.utils.register_class(cls)
     bpy.types.Object.fourveo_sequence = PointerProperty(type=FourveoSequence)
+    bpy.types.TOPBAR_MT_file_import.append(menu_import_scene)
     bpy.types.TOPBAR_MT_file_import.append(menu_import)
     _remove_handlers()
     bpy.app.handlers.frame_change_post.append(fourveo_frame_change_post)
+    bpy.app.handlers.load_post.append(fourveo_live_load_post)
 
 
 def unregister():
     _remove_handlers()
+    if bpy.app.timers.is_registered(_poll_files):
+        bpy.app.timers.unregister(_poll_files)
+    live = _live_if_loaded()
+    if live is not None:
+        live.forget()
     bpy.types.TOPBAR_MT_file_import.remove(menu_import)
+    bpy.types.TOPBAR_MT_file_import.remove(menu_import_scene)
     del bpy.types.Object.fourveo_sequence
     for cls in reversed(_classes):
         bpy.utils.unregister_class(cls)

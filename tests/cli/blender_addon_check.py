@@ -108,7 +108,8 @@ check(os.path.realpath(module.__file__).startswith(os.path.realpath(user_scripts
 check(module.bl_info["blender"] <= bpy.app.version, "bl_info asks for a newer Blender")
 menu = [f for f in bpy.types.TOPBAR_MT_file_import._dyn_ui_initialize()
         if getattr(f, "__module__", "") == MODULE]
-check(len(menu) == 1, "File > Import has %d Fourveo entries" % len(menu))
+# Two entries: Fourveo Scene (.fourveo), the live link, and Fourveo OBJ Sequence (.obj).
+check(len(menu) == 2, "File > Import has %d Fourveo entries, not 2" % len(menu))
 
 
 def handlers():

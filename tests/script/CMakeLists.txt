@@ -14,3 +14,14 @@ foreach(test_name IN ITEMS python_doc_examples python_api)
         TIMEOUT 300
         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FOURVEO_PLUGIN_PATH=")
 endforeach()
+
+# The live Fourveo scene of the Blender add-on in a real Blender (blender_live_test.py): meshes
+# equal to fourveo-cli's export, a farm-style Cycles render equal to the OBJ frames' render, the
+# reload. Skipped (exit 77) without `blender` on PATH; run with ctest -L blender.
+add_test(NAME blender_live_scene
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender_live_test.py ${PROJECT_SOURCE_DIR}
+        ${CMAKE_BINARY_DIR}/python $<TARGET_FILE:fourveo-cli>)
+set_tests_properties(blender_live_scene PROPERTIES
+    LABELS "blender;script"
+    SKIP_RETURN_CODE 77
+    TIMEOUT 1200)

@@ -16,17 +16,28 @@ namespace fourveo::script {
 // Appends one object's mesh: positions once, triangles renumbered, a normal per corner (the
 // mesh's own where it has them, else the triangle's face normal).
 void appendTriangles(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out) {
-    const auto base = static_cast<std::uint32_t>(out.positions.size() / 3);
-    for (const Vec3 &p : mesh.positions) {
-        out.positions.push_back(static_cast<float>(p.x()));
-        out.positions.push_back(static_cast<float>(p.y()));
-        out.positions.push_back(static_cast<float>(p.z()));
-    }
+    if (mesh.triangles.empty())
+        return;
+    const std::size_t base = out.positions.size() / 3;
+    if (out.objects.empty() || out.objects.back().node != node || node == 0)
+        out.objects.push_back({node, base, 0, out.triangleNodes.size(), 0});
+    fv_geometry::Object &object = out.objects.back();
+    const auto objectBase = static_cast<std::uint32_t>(base - object.firstVertex);
+    // Blender's axes: (x, y, z) → (x, −z, y), a rotation, for positions and normals alike.
+    auto put = [&](std::vector<float> &to, const Vec3 &v) {
+        const double y = out.zUp ? -v.z() : v.y(), z = out.zUp ? v.y() : v.z();
+        for (const double c : {v.x(), y, z})
+            to.push_back(std::isfinite(c) ? static_cast<float>(c) : 0.f);
+    };
+    for (const Vec3 &p : mesh.positions)
+        put(out.positions, p);
     const bool cornerNormals = mesh.triangleNormals.size() == mesh.triangles.size();
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const auto &tri = mesh.triangles[t];
-        for (int c = 0; c < 3; ++c)
-            out.triangles.push_back(base + tri[c]);
+        for (int c = 0; c < 3; ++c) {
+            out.triangles.push_back(static_cast<std::uint32_t>(base) + tri[c]);
+            out.localTriangles.push_back(objectBase + tri[c]);
+        }
         out.triangleNodes.push_back(node);
         const Vec3 face = (mesh.positions[tri[1]] - mesh.positions[tri[0]])
                               .cross(mesh.positions[tri[2]] - mesh.positions[tri[0]])
@@ -37,17 +48,19 @@ void appendTriangles(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out) {
                 n = mesh.normals[mesh.triangleNormals[t][c]];
             else if (mesh.normals.size() == mesh.positions.size())
                 n = mesh.normals[tri[c]];
-            for (int a = 0; a < 3; ++a)
-                out.cornerNormals.push_back(std::isfinite(n[a]) ? static_cast<float>(n[a]) : 0.f);
+            put(out.cornerNormals, n);
         }
     }
+    object.vertexCount += mesh.positions.size();
+    object.triangleCount += mesh.triangles.size();
 }
 
 } // namespace fourveo::script
 
 extern "C" {
 
-fv_geometry *fv_scene_geometry(const fv_scene *scene, double frame, const char *mode) {
+fv_geometry *fv_scene_geometry(const fv_scene *scene, double frame, const char *mode,
+                               int flags) {
     if (!std::isfinite(frame))
         return fail("geometry: frame " + std::to_string(frame) + " is not a number",
                     static_cast<fv_geometry *>(nullptr));
@@ -62,6 +75,7 @@ fv_geometry *fv_scene_geometry(const fv_scene *scene, double frame, const char *
     const doc::EvaluatedScene evaluated = doc::evaluate(*scene->scene, frame);
     const viz::FrameGeometry geometry = viz::computeFrameGeometry(evaluated, options);
     auto out = std::make_unique<fv_geometry>();
+    out->zUp = (flags & FV_GEOMETRY_Z_UP) != 0;
     for (const viz::ObjectGeometry &object : geometry.objects) {
         script::appendTriangles(object.mesh, object.id, *out);
         script::appendTriangles(object.section, object.id, *out);
@@ -95,6 +109,30 @@ const float *fv_geometry_corner_normals(const fv_geometry *geometry) {
 
 const fv_node_id *fv_geometry_triangle_nodes(const fv_geometry *geometry) {
     return geometry->triangleNodes.data();
+}
+
+const uint32_t *fv_geometry_local_triangles(const fv_geometry *geometry) {
+    return geometry->localTriangles.data();
+}
+
+size_t fv_geometry_object_count(const fv_geometry *geometry) {
+    return geometry->objects.size();
+}
+
+int fv_geometry_object(const fv_geometry *geometry, size_t index, fv_node_id *node,
+                       size_t *firstVertex, size_t *vertexCount, size_t *firstTriangle,
+                       size_t *triangleCount) {
+    if (index >= geometry->objects.size())
+        return fail("geometry: no object " + std::to_string(index) + " (there are " +
+                        std::to_string(geometry->objects.size()) + ")",
+                    -1);
+    const fv_geometry::Object &object = geometry->objects[index];
+    *node = object.node;
+    *firstVertex = object.firstVertex;
+    *vertexCount = object.vertexCount;
+    *firstTriangle = object.firstTriangle;
+    *triangleCount = object.triangleCount;
+    return 0;
 }
 
 } // extern "C"

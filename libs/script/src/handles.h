@@ -29,10 +29,17 @@ struct fv_mesh {
 };
 
 struct fv_geometry {
+    struct Object {
+        fv_node_id node = 0;
+        std::size_t firstVertex = 0, vertexCount = 0, firstTriangle = 0, triangleCount = 0;
+    };
     std::vector<float> positions;
     std::vector<std::uint32_t> triangles;
+    std::vector<std::uint32_t> localTriangles; ///< from the first vertex of the triangle's object
     std::vector<float> cornerNormals;
     std::vector<fv_node_id> triangleNodes;
+    std::vector<Object> objects;
+    bool zUp = false; ///< FV_GEOMETRY_Z_UP: (x, y, z) stored as (x, -z, y)
 };
 
 namespace fourveo::sdk {
@@ -61,8 +68,9 @@ fv_scene *makeScene();
 /// nothing changed), sets the error and returns false.
 bool pushCommand(fv_scene *scene, doc::SceneCommand *command);
 
-/// Appends `mesh` to `out`: its positions, its triangles renumbered, a normal per corner (the
-/// mesh's own, else the face's), `node` for each triangle.
+/// Appends `mesh` to `out` as (part of) the object of `node`: its positions, its triangles
+/// renumbered, a normal per corner (the mesh's own, else the face's), `node` for each triangle.
+/// Consecutive calls for one node extend its object.
 void appendTriangles(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out);
 
 /// The node, or null with "no node with id N" set.

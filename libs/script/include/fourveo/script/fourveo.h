@@ -122,10 +122,17 @@ FV_API void fv_scene_begin_chunk(fv_scene *scene, const char *name);
 FV_API int fv_scene_end_chunk(fv_scene *scene, int keep);
 
 /* --- geometry -------------------------------------------------------------------------- */
+/* fv_scene_geometry's flags. Z_UP: Blender's axes, (x, y, z) of view space (Y up, as OBJ files
+ * are) as (x, -z, y), which is what Blender's OBJ importer makes of them (a rotation: windings
+ * and normals stay right). */
+#define FV_GEOMETRY_Z_UP 1
+
 /* The evaluated scene at `frame` as the viewport shows it, in view space: every visible 4D
  * shape's cross-section ("slice"), projection ("projection") or both ("both"), or each as its
- * display mode says (NULL), and the visible 3D objects, as one triangle list. */
-FV_API fv_geometry *fv_scene_geometry(const fv_scene *scene, double frame, const char *mode);
+ * display mode says (NULL), and the visible 3D objects, as one triangle list, object after
+ * object (fv_geometry_object). */
+FV_API fv_geometry *fv_scene_geometry(const fv_scene *scene, double frame, const char *mode,
+                                      int flags);
 FV_API void fv_geometry_free(fv_geometry *geometry);
 FV_API size_t fv_geometry_vertex_count(const fv_geometry *geometry);
 FV_API size_t fv_geometry_triangle_count(const fv_geometry *geometry);
@@ -138,6 +145,15 @@ FV_API const uint32_t *fv_geometry_triangles(const fv_geometry *geometry);
 FV_API const float *fv_geometry_corner_normals(const fv_geometry *geometry);
 /* The node each triangle belongs to. */
 FV_API const fv_node_id *fv_geometry_triangle_nodes(const fv_geometry *geometry);
+/* The triangles again, each index counted from its object's first vertex: an object's part of
+ * the arrays is a mesh of its own (fv_geometry_object gives where it lies). */
+FV_API const uint32_t *fv_geometry_local_triangles(const fv_geometry *geometry);
+/* The objects in the arrays (a visible object with nothing at this frame has none). */
+FV_API size_t fv_geometry_object_count(const fv_geometry *geometry);
+/* Where object `index` lies: its node, and its vertices' and triangles' first index and count. */
+FV_API int fv_geometry_object(const fv_geometry *geometry, size_t index, fv_node_id *node,
+                              size_t *first_vertex, size_t *vertex_count,
+                              size_t *first_triangle, size_t *triangle_count);
 
 /* --- meshes on their own ----------------------------------------------------------------- */
 /* A 4D mesh from a shape generator with `count` parameters by name, or NULL. */

@@ -348,6 +348,73 @@ class Node:
             raise _c.error()
         return list(frames)
 
+    def delete_key(self, attribute, frame):
+        """Deletes the attribute's key at `frame` (Maya's cutKey(time=(f, f)))."""
+        _c.check(_c.lib.fv_node_delete_key(self.scene._handle, self.id, _c.encode(attribute),
+                                           float(frame)))
+
+    def set_tangents(self, attribute, frame, in_type=None, out_type=None):
+        """The tangent types of the key at `frame` (Maya's keyTangent(itt=..., ott=...)):
+        "auto", "spline", "linear", "flat", "stepped", "stepped-next", "fixed"; None leaves
+        a side as it is."""
+        _c.check(_c.lib.fv_node_set_tangents(
+            self.scene._handle, self.id, _c.encode(attribute), float(frame), _c.encode(in_type),
+            _c.encode(out_type)))
+
+    def tangents(self, attribute, frame):
+        """(in type, out type) of the key at `frame`."""
+        in_type, out_type = ctypes.c_char_p(), ctypes.c_char_p()
+        _c.check(_c.lib.fv_node_tangents(self.scene._handle, self.id, _c.encode(attribute),
+                                         float(frame), in_type, out_type))
+        return _c.decode(in_type.value), _c.decode(out_type.value)
+
+    def set_infinity(self, attribute, pre=None, post=None):
+        """What the curve does before its first and after its last key (Maya's setInfinity):
+        "constant", "linear", "cycle", "cycle-with-offset", "oscillate"; None leaves a side."""
+        _c.check(_c.lib.fv_node_set_infinity(self.scene._handle, self.id, _c.encode(attribute),
+                                             _c.encode(pre), _c.encode(post)))
+
+    def infinity(self, attribute):
+        """(pre, post) infinity of the attribute's curve."""
+        pre, post = ctypes.c_char_p(), ctypes.c_char_p()
+        _c.check(_c.lib.fv_node_infinity(self.scene._handle, self.id, _c.encode(attribute),
+                                         pre, post))
+        return _c.decode(pre.value), _c.decode(post.value)
+
+    @property
+    def rotation_mode(self):
+        """"euler" (the six angle attributes turn the node) or "rotor" (its rotor keys do)."""
+        return self._text(_c.lib.fv_node_rotation_mode)
+
+    @rotation_mode.setter
+    def rotation_mode(self, mode):
+        _c.check(_c.lib.fv_node_set_rotation_mode(self.scene._handle, self.id, _c.encode(mode)))
+
+    def set_rotor_key(self, frame, rxy=0.0, rxz=0.0, rxw=0.0, ryz=0.0, ryw=0.0, rzw=0.0):
+        """A rotor key at `frame`: the orientation the six plane angles (degrees, in the fixed
+        rotate order) give, interpolated between keys along the shortest 4D rotation. It turns
+        the node while rotation_mode is "rotor"."""
+        angles = (ctypes.c_double * 6)(rxy, rxz, rxw, ryz, ryw, rzw)
+        _c.check(_c.lib.fv_node_set_rotor_key(self.scene._handle, self.id, float(frame), angles))
+
+    def delete_rotor_key(self, frame):
+        _c.check(_c.lib.fv_node_delete_rotor_key(self.scene._handle, self.id, float(frame)))
+
+    def rotor_keys(self):
+        """The frames of the node's rotor keys."""
+        count = _c.lib.fv_node_rotor_key_frames(self.scene._handle, self.id, None, 0)
+        frames = (ctypes.c_double * count)()
+        _c.lib.fv_node_rotor_key_frames(self.scene._handle, self.id, frames, count)
+        return list(frames)
+
+    def orientation(self, frame=None):
+        """The 4x4 rotation the node applies at `frame` (rows of a list), from its rotor keys
+        in rotor mode, else from its six angles."""
+        frame = self.scene.current_frame if frame is None else float(frame)
+        values = (ctypes.c_double * 16)()
+        _c.check(_c.lib.fv_node_orientation(self.scene._handle, self.id, frame, values))
+        return [list(values[4 * r:4 * r + 4]) for r in range(4)]
+
     def locked(self, attribute):
         return bool(
             _c.check(_c.lib.fv_node_locked(self.scene._handle, self.id, _c.encode(attribute)))

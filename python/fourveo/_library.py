@@ -80,6 +80,21 @@ _PROTOTYPES = {
     "fv_node_key_frames": (c_size, [scene_p, node_id, c_str, double_p, c_size]),
     "fv_node_locked": (c_int, [scene_p, node_id, c_str]),
     "fv_node_set_locked": (c_int, [scene_p, node_id, c_str, c_int]),
+    "fv_node_delete_key": (c_int, [scene_p, node_id, c_str, c_double]),
+    "fv_node_set_tangents": (c_int, [scene_p, node_id, c_str, c_double, c_str, c_str]),
+    "fv_node_tangents": (
+        c_int, [scene_p, node_id, c_str, c_double, ctypes.POINTER(c_str), ctypes.POINTER(c_str)]
+    ),
+    "fv_node_set_infinity": (c_int, [scene_p, node_id, c_str, c_str, c_str]),
+    "fv_node_infinity": (
+        c_int, [scene_p, node_id, c_str, ctypes.POINTER(c_str), ctypes.POINTER(c_str)]
+    ),
+    "fv_node_set_rotor_key": (c_int, [scene_p, node_id, c_double, double_p]),
+    "fv_node_delete_rotor_key": (c_int, [scene_p, node_id, c_double]),
+    "fv_node_rotor_key_frames": (c_size, [scene_p, node_id, double_p, c_size]),
+    "fv_node_orientation": (c_int, [scene_p, node_id, c_double, double_p]),
+    "fv_node_rotation_mode": (c_str, [scene_p, node_id]),
+    "fv_node_set_rotation_mode": (c_int, [scene_p, node_id, c_str]),
     "fv_scene_undo": (c_int, [scene_p]),
     "fv_scene_redo": (c_int, [scene_p]),
     "fv_scene_undo_count": (c_int, [scene_p]),

@@ -140,6 +140,61 @@ def volume_and_area(geometry):
     return volume, area
 
 
+class Animation(unittest.TestCase):
+    def test_tangents_infinity_and_key_deletion_change_the_curve_and_undo(self):
+        scene = fourveo.new_scene()
+        box = scene.create_shape("hypercube", name="box")
+        box.set_key("tx", frame=1, value=0.0)
+        box.set_key("tx", frame=11, value=10.0)
+        self.assertEqual(box.tangents("tx", 1), ("auto", "auto"))
+        smooth = box.get("tx", 3.0)
+        box.set_tangents("tx", 1, out_type="linear")
+        box.set_tangents("tx", 11, in_type="linear")
+        self.assertEqual(box.tangents("tx", 1), ("auto", "linear"))
+        self.assertAlmostEqual(box.get("tx", 3.0), 2.0)  # a straight line from 0 to 10
+        self.assertNotAlmostEqual(smooth, 2.0)
+        box.set_tangents("tx", 1, out_type="stepped")
+        self.assertEqual(box.get("tx", 10.5), 0.0)  # held until the next key
+        self.assertEqual(box.infinity("tx"), ("constant", "constant"))
+        box.set_infinity("tx", post="cycle")
+        self.assertEqual(box.infinity("tx"), ("constant", "cycle"))
+        self.assertEqual(box.get("tx", 13.0), box.get("tx", 3.0))  # one cycle is 10 frames
+        steps = scene.undo_index
+        box.delete_key("tx", 11)
+        self.assertEqual(box.keys("tx"), [1.0])
+        scene.undo()
+        self.assertEqual((box.keys("tx"), scene.undo_index), ([1.0, 11.0], steps))
+        with self.assertRaisesRegex(fourveo.FourveoError, "no key at frame 5"):
+            box.delete_key("tx", 5)
+        with self.assertRaisesRegex(fourveo.FourveoError, "no tangent type 'wobbly'"):
+            box.set_tangents("tx", 1, in_type="wobbly")
+        with self.assertRaisesRegex(fourveo.FourveoError, "has no keys"):
+            box.set_infinity("ty", pre="linear")
+
+    def test_rotor_keys_turn_the_node_in_rotor_mode_along_the_shortest_rotation(self):
+        scene = fourveo.new_scene()
+        box = scene.create_shape("hypercube", name="box")
+        box.set_rotor_key(1)
+        box.set_rotor_key(11, rxw=90.0)
+        self.assertEqual(box.rotor_keys(), [1.0, 11.0])
+        self.assertEqual(box.rotation_mode, "euler")
+        self.assertEqual(box.orientation(11)[0][0], 1.0)  # euler mode: the angles, all 0
+        box.rotation_mode = "rotor"
+        half = box.orientation(6)
+        # Halfway: 45 degrees in the xw plane, x and w mixed equally, y and z untouched.
+        self.assertAlmostEqual(abs(half[0][0]), 0.5 ** 0.5)
+        self.assertAlmostEqual(abs(half[0][3]), 0.5 ** 0.5)
+        self.assertAlmostEqual(half[1][1], 1.0)
+        self.assertAlmostEqual(half[2][2], 1.0)
+        end = box.orientation(11)
+        self.assertAlmostEqual(end[0][0], 0.0)
+        self.assertAlmostEqual(abs(end[0][3]), 1.0)
+        box.delete_rotor_key(11)
+        self.assertEqual(box.rotor_keys(), [1.0])
+        with self.assertRaisesRegex(fourveo.FourveoError, "no rotation mode 'quaternion'"):
+            box.rotation_mode = "quaternion"
+
+
 class Meshes(unittest.TestCase):
     def test_a_tesseract_cut_anywhere_inside_is_a_cube_of_volume_8_and_area_24(self):
         tesseract = fourveo.generate("hypercube", size=2.0)

@@ -59,8 +59,7 @@ void appendTriangles(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out) {
 
 extern "C" {
 
-fv_geometry *fv_scene_geometry(const fv_scene *scene, double frame, const char *mode,
-                               int flags) {
+fv_geometry *fv_scene_geometry(const fv_scene *scene, double frame, const char *mode, int flags) {
     if (!std::isfinite(frame))
         return fail("geometry: frame " + std::to_string(frame) + " is not a number",
                     static_cast<fv_geometry *>(nullptr));

@@ -110,6 +110,39 @@ FV_API int fv_node_set_locked(fv_scene *scene, fv_node_id node, const char *attr
 FV_API fv_node_id fv_scene_import(fv_scene *scene, const char *path, const char *name,
                                   fv_node_id parent);
 
+/* Deletes the attribute's key at `frame` (within 1e-6). One undo step. */
+FV_API int fv_node_delete_key(fv_scene *scene, fv_node_id node, const char *attribute,
+                              double frame);
+/* The tangent types of the key at `frame`, as Maya names them in the scene format: "auto",
+ * "spline", "linear", "flat", "stepped", "stepped-next", "fixed". NULL leaves a side as it is.
+ * One undo step. */
+FV_API int fv_node_set_tangents(fv_scene *scene, fv_node_id node, const char *attribute,
+                                double frame, const char *in_type, const char *out_type);
+FV_API int fv_node_tangents(const fv_scene *scene, fv_node_id node, const char *attribute,
+                            double frame, const char **in_type, const char **out_type);
+/* What the curve does before its first and after its last key: "constant", "linear", "cycle",
+ * "cycle-with-offset", "oscillate". NULL leaves a side as it is. One undo step. */
+FV_API int fv_node_set_infinity(fv_scene *scene, fv_node_id node, const char *attribute,
+                                const char *pre, const char *post);
+FV_API int fv_node_infinity(const fv_scene *scene, fv_node_id node, const char *attribute,
+                            const char **pre, const char **post);
+
+/* Rotor keys (a node's orientation keyed as 4D rotations, interpolated without gimbal lock).
+ * The rotor is given by its six plane angles in degrees, xy xz xw yz yw zw, composed in the
+ * fixed rotate order (docs/conventions.md). The track turns the node while its rotation mode is
+ * "rotor" (fv_node_set_rotation_mode); keying leaves the mode as it is. One undo step. */
+FV_API int fv_node_set_rotor_key(fv_scene *scene, fv_node_id node, double frame,
+                                 const double *plane_angles_degrees);
+FV_API int fv_node_delete_rotor_key(fv_scene *scene, fv_node_id node, double frame);
+FV_API size_t fv_node_rotor_key_frames(const fv_scene *scene, fv_node_id node, double *out,
+                                       size_t capacity);
+/* The orientation at `frame` as the 4x4 rotation matrix it applies (row-major, 16 values). */
+FV_API int fv_node_orientation(const fv_scene *scene, fv_node_id node, double frame,
+                               double *matrix);
+/* "euler" or "rotor". */
+FV_API const char *fv_node_rotation_mode(const fv_scene *scene, fv_node_id node);
+FV_API int fv_node_set_rotation_mode(fv_scene *scene, fv_node_id node, const char *mode);
+
 /* --- undo ------------------------------------------------------------------------------ */
 FV_API int fv_scene_undo(fv_scene *scene);
 FV_API int fv_scene_redo(fv_scene *scene);
@@ -152,8 +185,8 @@ FV_API const uint32_t *fv_geometry_local_triangles(const fv_geometry *geometry);
 FV_API size_t fv_geometry_object_count(const fv_geometry *geometry);
 /* Where object `index` lies: its node, and its vertices' and triangles' first index and count. */
 FV_API int fv_geometry_object(const fv_geometry *geometry, size_t index, fv_node_id *node,
-                              size_t *first_vertex, size_t *vertex_count,
-                              size_t *first_triangle, size_t *triangle_count);
+                              size_t *first_vertex, size_t *vertex_count, size_t *first_triangle,
+                              size_t *triangle_count);
 
 /* --- meshes on their own ----------------------------------------------------------------- */
 /* A 4D mesh from a shape generator with `count` parameters by name, or NULL. */

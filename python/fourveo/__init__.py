@@ -246,6 +246,38 @@ class Scene:
             raise
         _c.lib.fv_scene_end_chunk(self._handle, 1)
 
+    # --- export --------------------------------------------------------------------------
+    def export(self, output, frames=None, mode=None, jobs=0, progress=None):
+        """Writes the frames as ``fourveo-cli export`` does: an OBJ sequence
+        (``"shots/pt/pt.####.obj"``, with one shared .mtl) or one USD layer (``"shot.usda"``).
+        `frames`: a frame set in the CLI's grammar (``"1-120"``, ``"1-10x3,20"``), or a list of
+        whole frames; None: the scene's range. `progress(done, total)` is called after each
+        frame; returning False cancels (no partial file is left). Returns True when every frame
+        was written, False when cancelled; raises FourveoError on an error."""
+        if frames is not None and not isinstance(frames, str):
+            frames = ",".join(str(int(f)) for f in frames)
+        raised = []
+
+        def report(done, total, _user):
+            if progress is None:
+                return 0
+            try:
+                return 0 if progress(done, total) is not False else 1
+            except BaseException as error:  # stop, and raise it once the library returns
+                raised.append(error)
+                return 1
+
+        callback = _c.progress_function(report)
+        status = _c.lib.fv_scene_export(
+            self._handle, _c.encode(str(output)), _c.encode(frames), _c.encode(mode), int(jobs),
+            callback, None,
+        )
+        if raised:
+            raise raised[0]
+        if status < 0:
+            raise _c.error()
+        return status == 0
+
     # --- geometry ------------------------------------------------------------------------
     def geometry(self, frame=None, mode=None, z_up=False):
         """What the viewport shows at `frame` (default: the current frame) as arrays: every

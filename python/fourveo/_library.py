@@ -46,6 +46,8 @@ c_double = ctypes.c_double
 double_p = ctypes.POINTER(ctypes.c_double)
 node_p = ctypes.POINTER(ctypes.c_uint64)
 
+progress_function = ctypes.CFUNCTYPE(c_int, c_size, c_size, ctypes.c_void_p)
+
 _PROTOTYPES = {
     "fv_version": (c_str, []),
     "fv_last_error": (c_str, []),
@@ -103,6 +105,9 @@ _PROTOTYPES = {
     "fv_scene_end_chunk": (c_int, [scene_p, c_int]),
     "fv_scene_import": (node_id, [scene_p, c_str, c_str, node_id]),
     "fv_scene_geometry": (geometry_p, [scene_p, c_double, c_str, c_int]),
+    "fv_scene_export": (
+        c_int, [scene_p, c_str, c_str, c_str, c_int, progress_function, ctypes.c_void_p]
+    ),
     "fv_mesh_generate": (ctypes.c_void_p, [c_str, ctypes.POINTER(c_str), double_p, c_size]),
     "fv_mesh_read": (ctypes.c_void_p, [c_str]),
     "fv_mesh_write": (c_int, [ctypes.c_void_p, c_str]),

@@ -195,6 +195,70 @@ class Animation(unittest.TestCase):
             box.rotation_mode = "quaternion"
 
 
+class Export(unittest.TestCase):
+    def moving_scene(self):
+        scene = fourveo.new_scene()
+        box = scene.create_shape("hypercube", name="box")
+        box.set_key("tw", frame=1, value=-0.5)
+        box.set_key("tw", frame=10, value=0.5)
+        return scene
+
+    def test_an_obj_sequence_reports_every_frame_and_equals_the_cli_frames_it_names(self):
+        with tempfile.TemporaryDirectory() as folder:
+            seen = []
+            done = self.moving_scene().export(
+                os.path.join(folder, "seq", "box.####.obj"), frames="1-10x3", jobs=2,
+                progress=lambda done, total: seen.append((done, total)))
+            self.assertTrue(done)
+            self.assertEqual(seen, [(1, 4), (2, 4), (3, 4), (4, 4)])
+            files = sorted(os.listdir(os.path.join(folder, "seq")))
+            self.assertEqual(files, ["box.0001.obj", "box.0004.obj", "box.0007.obj",
+                                     "box.0010.obj", "box.mtl"])
+            with open(os.path.join(folder, "seq", "box.0004.obj")) as f:
+                text = f.read()
+            self.assertIn("\no box", text)
+            self.assertIn("mtllib box.mtl", text)
+
+    def test_cancelling_leaves_no_partial_file_and_says_so(self):
+        with tempfile.TemporaryDirectory() as folder:
+            # 200 frames of a 100,000-tetrahedron hypersphere: the one worker is still far from
+            # the end when the first frame's report cancels.
+            scene = fourveo.new_scene()
+            ball = scene.create_shape("hypersphere", name="ball", segments=20)
+            ball.set_key("tw", frame=1, value=-0.9)
+            ball.set_key("tw", frame=200, value=0.9)
+            reports = []
+            done = scene.export(os.path.join(folder, "ball.####.obj"), frames="1-200", jobs=1,
+                                progress=lambda done, total: (reports.append(done), False)[1])
+            self.assertFalse(done)
+            self.assertEqual(reports, [1])  # nothing is reported after the cancel
+            left = sorted(os.listdir(folder))
+            self.assertFalse([f for f in left if f.endswith(".tmp")], left)
+            self.assertLess(len([f for f in left if f.endswith(".obj")]), 200)
+            usda = os.path.join(folder, "shot.usda")
+            self.assertFalse(self.moving_scene().export(usda, progress=lambda d, t: False))
+            self.assertFalse(os.path.exists(usda) or os.path.exists(usda + ".tmp"))
+
+    def test_a_usda_holds_every_frame_and_an_exception_in_progress_stops_and_propagates(self):
+        with tempfile.TemporaryDirectory() as folder:
+            usda = os.path.join(folder, "shot.usda")
+            self.assertTrue(self.moving_scene().export(usda, frames=[1, 5, 10]))
+            with open(usda) as f:
+                text = f.read()
+            self.assertIn("startTimeCode = 1", text)
+            self.assertIn("endTimeCode = 10", text)
+
+            def broken(done, total):
+                raise KeyError("the script's own bug")
+
+            with self.assertRaises(KeyError):
+                self.moving_scene().export(os.path.join(folder, "b.usda"), progress=broken)
+            with self.assertRaisesRegex(fourveo.FourveoError, "must end in .obj or .usda"):
+                self.moving_scene().export(os.path.join(folder, "shot.abc"))
+            with self.assertRaisesRegex(fourveo.FourveoError, "the step must not be 0"):
+                self.moving_scene().export(os.path.join(folder, "x.####.obj"), frames="1-10x0")
+
+
 class Meshes(unittest.TestCase):
     def test_a_tesseract_cut_anywhere_inside_is_a_cube_of_volume_8_and_area_24(self):
         tesseract = fourveo.generate("hypercube", size=2.0)

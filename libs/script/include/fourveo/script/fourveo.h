@@ -188,6 +188,21 @@ FV_API int fv_geometry_object(const fv_geometry *geometry, size_t index, fv_node
                               size_t *first_vertex, size_t *vertex_count, size_t *first_triangle,
                               size_t *triangle_count);
 
+/* --- export ------------------------------------------------------------------------------ */
+/* Called on the calling thread after each frame is written: frames done, frames in all, and the
+ * `user` pointer given to fv_scene_export. Returning non-zero stops the export. */
+typedef int (*fv_progress)(size_t done, size_t total, void *user);
+
+/* Writes the scene's frames as fourveo-cli export does: an OBJ sequence (output
+ * DIR/name.####.obj, one shared DIR/name.mtl) or one USD layer (output FILE.usda). `frames`: a
+ * frame set in fourveo-cli's grammar ("1-120", "1-10x3,20"), NULL for the scene's whole frames;
+ * `mode`: "slice", "projection", "both" or NULL (each shape's display mode); `jobs`: frames
+ * written at once (0: one per core). Returns 0 when every frame was written, 1 when `progress`
+ * stopped it (no partial file is left: a finished OBJ frame stays, a .usda is not written), -1
+ * on an error (a frame that failed, a bad frame set, a folder that cannot be made). */
+FV_API int fv_scene_export(fv_scene *scene, const char *output, const char *frames,
+                           const char *mode, int jobs, fv_progress progress, void *user);
+
 /* --- meshes on their own ----------------------------------------------------------------- */
 /* A 4D mesh from a shape generator with `count` parameters by name, or NULL. */
 FV_API fv_mesh *fv_mesh_generate(const char *generator, const char *const *parameter_names,

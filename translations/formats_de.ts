@@ -64,7 +64,7 @@
         <translation>%1: OBJ enthält 3D-Dreiecksnetze; schneiden oder projizieren Sie das 4D-Netz zuerst (fourveo-cli slice/project) oder exportieren Sie es als 4DO</translation>
     </message>
     <message>
-        <location filename="../plugins/formats/src/obj_import.cpp" line="+52"/>
+        <location filename="../plugins/formats/src/obj_import.cpp" line="+53"/>
         <source>vertex index %1 is out of range (the file has %2)</source>
         <translation>Eckpunktindex %1 liegt außerhalb des Bereichs (die Datei hat %2)</translation>
     </message>
@@ -79,7 +79,7 @@
         <translation>Normalenindex %1 liegt außerhalb des Bereichs (die Datei hat %2)</translation>
     </message>
     <message>
-        <location line="+251"/>
+        <location line="+272"/>
         <source>unknown statement &apos;%1&apos;</source>
         <translation>unbekannte Anweisung &apos;%1&apos;</translation>
     </message>
@@ -131,7 +131,7 @@
         <translation>Als #-Zeilen an den Anfang der Datei geschrieben; leer: Programm und Version</translation>
     </message>
     <message>
-        <location filename="../plugins/formats/src/tesserxel_format.cpp" line="+18"/>
+        <location filename="../plugins/formats/src/tesserxel_format.cpp" line="+19"/>
         <source>tesserxel 4D OBJ tetrahedral mesh (rename tesserxel&apos;s .obj files to .obj4)</source>
         <translation>tesserxel-4D-OBJ-Tetraedernetz (benennen Sie die .obj-Dateien von tesserxel in .obj4 um)</translation>
     </message>
@@ -166,12 +166,12 @@
         <translation>t verweist auf Eckpunkt %1, aber erst %2 bisher definiert</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+40"/>
         <source>v takes 4 coordinates (x y z w; w = 0 may be left out), found %1</source>
         <translation>v nimmt 4 Koordinaten (x y z w; w = 0 darf fehlen), gefunden: %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>t takes 4 vertex indices (a b c d), found %1</source>
         <translation>t nimmt 4 Eckpunktindizes (a b c d), gefunden: %1</translation>
     </message>
@@ -191,7 +191,7 @@
         <translation>Dateiende und keine Tetraeder (&apos;t a b c d&apos;-Zeilen)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+25"/>
         <source>%1 degenerate tetrahedra (zero 3-volume or a repeated vertex)</source>
         <translation>%1 entartete Tetraeder (3-Volumen null oder ein wiederholter Eckpunkt)</translation>
     </message>
@@ -399,56 +399,61 @@
 <context>
     <name>fourveo::mesh</name>
     <message>
-        <location filename="../libs/mesh/src/file_io.cpp" line="+47"/>
+        <location filename="../libs/mesh/src/file_io.cpp" line="+48"/>
         <location line="+15"/>
         <source>is not a regular file</source>
         <translation>ist keine reguläre Datei</translation>
     </message>
     <message>
         <location line="-13"/>
-        <location line="+163"/>
+        <location line="+218"/>
         <source>cannot open</source>
         <translation>kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-157"/>
-        <location line="+25"/>
+        <location line="-212"/>
+        <location line="+33"/>
         <source>cannot read</source>
         <translation>kann nicht gelesen werden</translation>
     </message>
     <message>
-        <location line="-19"/>
+        <location line="-27"/>
         <source>is a directory</source>
         <translation>ist ein Ordner</translation>
     </message>
     <message>
-        <location line="+93"/>
+        <location line="+114"/>
+        <location line="+44"/>
         <source>cannot create</source>
         <translation>kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="-40"/>
+        <location line="+49"/>
+        <location line="+3"/>
+        <location line="+7"/>
         <source>cannot write</source>
         <translation>kann nicht geschrieben werden</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+47"/>
+        <location line="+33"/>
         <source>cannot flush</source>
         <translation>kann nicht auf die Platte geschrieben werden</translation>
     </message>
     <message>
-        <location line="-43"/>
+        <location line="-92"/>
+        <location line="+65"/>
         <source>cannot close</source>
         <translation>kann nicht geschlossen werden</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+35"/>
         <source>cannot replace</source>
         <translation>kann nicht ersetzt werden</translation>
     </message>
     <message>
-        <location filename="../libs/mesh/src/fourdo_parser.cpp" line="+97"/>
+        <location filename="../libs/mesh/src/fourdo_parser.cpp" line="+107"/>
         <source>vertex %1</source>
         <translation>Eckpunkt %1</translation>
     </message>
@@ -543,7 +548,7 @@
         <translation>%1 verweist auf %2, aber bisher %3 definiert</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+95"/>
         <source>the 4DO header must be the first command of the file</source>
         <translation>der 4DO-Kopf muss der erste Befehl der Datei sein</translation>
     </message>
@@ -588,13 +593,12 @@
         <translation>orient nennt die Achse %1 zweimal</translation>
     </message>
     <message>
-        <location line="+14"/>
-        <location line="+3"/>
+        <location line="+13"/>
         <source>v takes 4 coordinates (x y z w), found %1</source>
         <translation>v nimmt 4 Koordinaten (x y z w), gefunden: %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>v coordinate</source>
         <translation>v-Koordinate</translation>
     </message>
@@ -604,27 +608,27 @@
         <translation>zu viele Eckpunkte</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>vn takes 4 components (x y z w), found %1</source>
         <translation>vn nimmt 4 Komponenten (x y z w), gefunden: %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
         <source>vn component</source>
         <translation>vn-Komponente</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>vt takes 3 texture coordinates (u v w), found %1</source>
         <translation>vt nimmt 3 Texturkoordinaten (u v w), gefunden: %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
         <source>vt coordinate</source>
         <translation>vt-Koordinate</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>co takes 3 or 4 components (r g b [a], 0..255) or one 0xRRGGBB[AA] value, found &apos;%1&apos;</source>
         <translation>co nimmt 3 oder 4 Komponenten (r g b [a], 0..255) oder einen 0xRRGGBB[AA]-Wert, gefunden: &apos;%1&apos;</translation>
     </message>
@@ -705,7 +709,7 @@
         <translation>%1 &apos;%2&apos; kommt nach dem ersten %3 (Zeile %4), das das Standardformat &apos;v&apos; verwendet hat</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+44"/>
         <source>%1 vertex %2 &apos;%3&apos; has 1 field but the format &apos;%5&apos; needs %6 (all vertices use the same format)</source>
         <translation>%1-Eckpunkt %2 &apos;%3&apos; hat 1 Feld, aber das Format &apos;%5&apos; braucht %6 (alle Eckpunkte verwenden dasselbe Format)</translation>
     </message>
@@ -797,8 +801,8 @@
         <translation>unbekannter Befehl &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../libs/mesh/src/file_io.cpp" line="-109"/>
-        <location filename="../libs/mesh/src/text_scanner.cpp" line="+117"/>
+        <location filename="../libs/mesh/src/file_io.cpp" line="-156"/>
+        <location filename="../libs/mesh/src/text_scanner.cpp" line="+225"/>
         <source>the file contains a NUL byte (not a text file?)</source>
         <translation>die Datei enthält ein NUL-Byte (keine Textdatei?)</translation>
     </message>
@@ -943,7 +947,7 @@
         <translation>der Rand umschließt kein 4-Volumen: seine Zellen falten sich aufeinander (ein flaches oder doppelt gelegtes Polytop)</translation>
     </message>
     <message>
-        <location filename="../libs/mesh/src/text_scanner.cpp" line="-47"/>
+        <location filename="../libs/mesh/src/text_scanner.cpp" line="-155"/>
         <source>%1 &apos;%2&apos; is not a number</source>
         <translation>%1 &apos;%2&apos; ist keine Zahl</translation>
     </message>
@@ -975,7 +979,7 @@
     <message>
         <location filename="../plugins/formats/src/obj_import.cpp" line="+245"/>
         <location filename="../libs/mesh/src/file_io.cpp" line="+12"/>
-        <location filename="../libs/mesh/src/text_scanner.cpp" line="+179"/>
+        <location filename="../libs/mesh/src/text_scanner.cpp" line="+288"/>
         <source>out of memory</source>
         <translation>nicht genug Arbeitsspeicher</translation>
     </message>
@@ -1000,7 +1004,7 @@
         <translation>4DO: %1, und das ist keine endliche Zahl</translation>
     </message>
     <message>
-        <location filename="../libs/mesh/src/obj.cpp" line="+77"/>
+        <location filename="../libs/mesh/src/obj.cpp" line="+88"/>
         <source>OBJ: %1, which single precision cannot hold</source>
         <translation>OBJ: %1, was einfache Genauigkeit nicht fassen kann</translation>
     </message>

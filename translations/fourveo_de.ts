@@ -803,7 +803,7 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+111"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+113"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
@@ -833,7 +833,7 @@
         <translation>Zeitleiste</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+22"/>
         <source>&amp;Auto Key</source>
         <translation>&amp;Automatisch schlüsseln</translation>
     </message>
@@ -843,17 +843,28 @@
         <translation>Änderungen setzen Keys auf die animierten Kanäle, die sie am aktuellen Frame ändern</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-5"/>
+        <location line="+15"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-21"/>
+        <source>Script Editor</source>
+        <translation>Skript-Editor</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Running a script (Esc stops it)</source>
+        <translation>Ein Skript läuft (Esc hält es an)</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+95"/>
+        <location line="+109"/>
         <location line="+369"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
@@ -2389,9 +2400,63 @@
     </message>
 </context>
 <context>
+    <name>fourveo::ui::ScriptEditor</name>
+    <message>
+        <location filename="../libs/ui/src/script_editor.cpp" line="+65"/>
+        <source>Python: import fourveo; scene = fourveo.scene() … Ctrl+Enter runs the selection or everything</source>
+        <translation>Python: import fourveo; scene = fourveo.scene() … Strg+Eingabe führt die Auswahl oder alles aus</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Run</source>
+        <translation>Ausführen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Run the selection, or all of the input (Ctrl+Enter)</source>
+        <translation>Die Auswahl oder die ganze Eingabe ausführen (Strg+Eingabe)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop</source>
+        <translation>Anhalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Interrupt the running script (Esc)</source>
+        <translation>Das laufende Skript unterbrechen (Esc)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Clear History</source>
+        <translation>Verlauf leeren</translation>
+    </message>
+    <message>
+        <location line="+93"/>
+        <source>Interrupted: the scene is as it was before the script.
+</source>
+        <translation>Unterbrochen: die Szene ist wie vor dem Skript.
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The script failed: the scene is as it was before it.
+</source>
+        <translation>Das Skript ist fehlgeschlagen: die Szene ist wie vor ihm.
+</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: %2
+</source>
+        <translation type="unfinished">%1: %2
+ {1:?}</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::ui::ShapeParameterEditor</name>
     <message>
-        <location filename="../libs/ui/src/channel_box_shape.cpp" line="+115"/>
+        <location filename="../libs/ui/src/channel_box_shape.cpp" line="+120"/>
         <source>Shape: %1</source>
         <translation>Form: %1</translation>
     </message>

@@ -8,5 +8,5 @@ file(GLOB FOURVEO_UI_SOURCES CONFIGURE_DEPENDS
 fourveo_add_library(ui
     SOURCES ${FOURVEO_UI_SOURCES}
     PUBLIC_LIBS fourveo_session Qt6::Widgets
-    PRIVATE_LIBS fourveo_viz fourveo_modelling)
+    PRIVATE_LIBS fourveo_viz fourveo_modelling fourveo_script)
 set_target_properties(fourveo_ui PROPERTIES AUTOMOC ON)

@@ -26,6 +26,7 @@ __all__ = [
     "new_scene",
     "open",
     "read_mesh",
+    "scene",
     "version",
 ]
 
@@ -33,6 +34,16 @@ __all__ = [
 def version():
     """Fourveo's version, as ``fourveo-cli --version`` prints it."""
     return _c.decode(_c.lib.fv_version())
+
+
+def scene():
+    """The scene open in the studio, for scripts run in its Script Editor (Maya's scripts see
+    the open scene the same way). Edits go through the studio's undo stack: Edit > Undo takes
+    back a script's run as one step. Outside the studio: FourveoError."""
+    handle = _c.lib.fv_studio_scene()
+    if not handle:
+        raise _c.error()
+    return Scene(handle)
 
 
 def new_scene():

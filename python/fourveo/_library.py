@@ -51,6 +51,7 @@ progress_function = ctypes.CFUNCTYPE(c_int, c_size, c_size, ctypes.c_void_p)
 _PROTOTYPES = {
     "fv_version": (c_str, []),
     "fv_last_error": (c_str, []),
+    "fv_studio_scene": (scene_p, []),
     "fv_scene_new": (scene_p, []),
     "fv_scene_open": (scene_p, [c_str]),
     "fv_scene_free": (None, [scene_p]),

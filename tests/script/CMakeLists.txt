@@ -25,3 +25,17 @@ set_tests_properties(blender_live_scene PROPERTIES
     LABELS "blender;script"
     SKIP_RETURN_CODE 77
     TIMEOUT 1200)
+
+# The Script Editor's embedded Python without a window (libs/script_host).
+fourveo_add_test(script_runner SOURCES test_script_runner.cpp
+    LIBS fourveo_script fourveo_session Qt6::Gui LABELS script)
+target_compile_definitions(test_script_runner PRIVATE
+    FOURVEO_PLUGIN_DIR="${FOURVEO_BUILD_PLUGIN_DIR}")
+add_dependencies(test_script_runner fourveo_script_host fourveo_python fourveo_shapes_plugin)
+
+# The Script Editor panel, driven as a user would (offscreen widgets).
+fourveo_add_test(script_editor SOURCES test_script_editor.cpp
+    LIBS fourveo_ui fourveo_session LABELS "script;ui")
+target_compile_definitions(test_script_editor PRIVATE
+    FOURVEO_PLUGIN_DIR="${FOURVEO_BUILD_PLUGIN_DIR}")
+add_dependencies(test_script_editor fourveo_script_host fourveo_python fourveo_shapes_plugin)

@@ -149,6 +149,9 @@ int main(int argc, char **argv) {
     }
     // The scene's saved views, or everything framed at the frame asked for.
     window.restoreViews();
+    // The user's userSetup.py, once the window is up (it loads Python; without one, Python
+    // loads only when the Script Editor first runs something).
+    QTimer::singleShot(0, &window, [&window] { window.runStartupScript(); });
     if (parser.isSet(measureStartup)) {
         // Both viewports report their first frame read back from GL; the clock started when
         // the kernel started the process, so loading the libraries counts too.

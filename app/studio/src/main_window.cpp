@@ -16,6 +16,7 @@
 #include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/export_dialog.h>
 #include <fourveo/ui/graph_editor.h>
+#include <fourveo/ui/script_editor.h>
 #include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/ui/make_4d_dialog.h>
 #include <fourveo/ui/mesh_files.h>
@@ -49,6 +50,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStyle>
@@ -163,6 +165,18 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     splitDockWidget(graphDock, timelineDock, Qt::Vertical);
     resizeDocks({graphDock, timelineDock}, {260, 90}, Qt::Vertical);
     connect(m_timeline, &ui::TimelinePanel::editRefused, this, &MainWindow::showRefusal);
+    // Maya's Script Editor (Windows > General Editors > Script Editor): closed at first, a
+    // floating window when opened, as Maya's is; Python loads on the first run.
+    m_scriptEditor = new ui::ScriptEditor(
+        m_scene, [this] { return m_session.filePath().toStdString(); });
+    QDockWidget *scriptDock = addPanel(tr("Script Editor"), QStringLiteral("scriptEditor"),
+                                       m_scriptEditor, Qt::BottomDockWidgetArea);
+    scriptDock->setFloating(true);
+    scriptDock->resize(720, 480);
+    scriptDock->hide();
+    connect(m_scriptEditor, &ui::ScriptEditor::runningChanged, this, [this](bool running) {
+        statusBar()->showMessage(running ? tr("Running a script (Esc stops it)") : tr("Ready"));
+    });
 
     m_autoKey = new QAction(tr("&Auto Key"), this);
     m_autoKey->setCheckable(true);
@@ -204,6 +218,20 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
 }
 
 MainWindow::~MainWindow() = default;
+
+bool MainWindow::runStartupScript() {
+    const QString folder =
+        QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) +
+        QStringLiteral("/scripts");
+    const QString startup = folder + QStringLiteral("/userSetup.py");
+    if (!QFileInfo::exists(startup))
+        return true;
+    if (m_scriptEditor->runFile(startup))
+        return true;
+    if (QDockWidget *dock = findChild<QDockWidget *>(QStringLiteral("scriptEditor")))
+        dock->show();
+    return false;
+}
 
 QWidget *MainWindow::makeViewportPane(int index) {
     auto *pane =

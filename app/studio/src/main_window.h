@@ -48,6 +48,10 @@ class TimelinePanel;
 struct Preferences;
 } // namespace fourveo::ui
 
+namespace fourveo::ui {
+class ScriptEditor;
+}
+
 namespace fourveo::studio {
 
 class MainWindow : public QMainWindow {
@@ -74,6 +78,13 @@ public:
     /// Reads a mesh through an importer plugin and adds it (one undo step); errors are shown and
     /// change nothing.
     bool importFile(const sdk::MeshImporter &importer, const QString &path);
+    /// Windows > Script Editor's panel (hidden until shown; Python loads on its first run).
+    ui::ScriptEditor *scriptEditor() const { return m_scriptEditor; }
+    /// Runs the user's start-up script, <config>/scripts/userSetup.py (Maya's userSetup.py),
+    /// when there is one: Python is loaded then, after the window is up. Its folder is on
+    /// sys.path for every script. Returns false when the script failed (the Script Editor then
+    /// opens, showing why).
+    bool runStartupScript();
     /// Autosave interval and keymap from the preferences (the language applies at start-up).
     void applyPreferences(const ui::Preferences &preferences);
     /// Offers the autosaves a crash left in `folder`, newest first: recover, discard or keep for
@@ -126,6 +137,7 @@ private:
     QPointer<ui::ShortcutsDialog> m_shortcutsDialog; ///< Help > Keyboard Shortcuts, while open
     doc::SelectionModel &m_selection;
     session::DocumentSession &m_session;
+    ui::ScriptEditor *m_scriptEditor = nullptr;
     const sdk::PluginRegistry &m_plugins;
     QSettings &m_settings;
     /// Keeps the viewport's tool in step with the others, and shows its announcements.

@@ -14,7 +14,9 @@
 
 struct fv_scene {
     std::unique_ptr<fourveo::session::RegistryShapeSource> source;
-    std::unique_ptr<fourveo::doc::Scene> scene;
+    std::unique_ptr<fourveo::doc::Scene> ownedScene; ///< null for the studio's (borrowed) scene
+    fourveo::doc::Scene *scene = nullptr;            ///< ownedScene, or the studio's
+    bool borrowed = false; ///< fv_studio_scene(): fv_scene_free leaves it alone
     std::string path;
     std::vector<std::string> warnings;
     int chunkDepth = 0;       ///< open undo chunks (fv_scene_begin_chunk)

@@ -51,7 +51,8 @@ const sdk::PluginRegistry &registry() {
 fv_scene *makeScene() {
     auto handle = std::make_unique<fv_scene>();
     handle->source = std::make_unique<session::RegistryShapeSource>(registry());
-    handle->scene = std::make_unique<doc::Scene>();
+    handle->ownedScene = std::make_unique<doc::Scene>();
+    handle->scene = handle->ownedScene.get();
     handle->scene->setShapeSource(handle->source.get());
     return handle.release();
 }
@@ -94,7 +95,8 @@ fv_scene *fv_scene_open(const char *path) {
 }
 
 void fv_scene_free(fv_scene *scene) {
-    delete scene;
+    if (scene && !scene->borrowed)
+        delete scene;
 }
 
 size_t fv_scene_warning_count(const fv_scene *scene) {

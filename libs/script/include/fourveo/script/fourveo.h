@@ -35,6 +35,9 @@ FV_API const char *fv_version(void);
 FV_API const char *fv_last_error(void);
 
 /* --- scenes ---------------------------------------------------------------------------- */
+/* The document open in the program that runs the script (the studio's Script Editor), borrowed:
+ * fv_scene_free leaves it alone. NULL outside such a program (script_runner.h). */
+FV_API fv_scene *fv_studio_scene(void);
 /* A new empty scene (frames 1-120 at 24 fps), or NULL when the plugins cannot be loaded. */
 FV_API fv_scene *fv_scene_new(void);
 /* The scene in a .fourveo file, or NULL ("file:line: ..." in fv_last_error()). Warnings (a

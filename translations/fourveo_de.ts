@@ -2449,8 +2449,8 @@
         <location line="+13"/>
         <source>%1: %2
 </source>
-        <translation type="unfinished">%1: %2
- {1:?}</translation>
+        <translation>%1: %2
+</translation>
     </message>
 </context>
 <context>

@@ -479,6 +479,41 @@ private slots:
         QCOMPARE(byId.out, QString("121 360\n"));
     }
 
+    void subFramesAreEvaluatedAndExportedForMotionBlurSamples() {
+        // tw is a linear ramp from -2.5 at frame 1 to 2.5 at 120: the samples lie on it.
+        const Run eval = cli({"eval", demo("passing-through.fourveo"), "--node", "hypercube",
+                              "--channel", "tw", "--frames", "40-41x0.25"});
+        QCOMPARE(eval.exitCode, 0);
+        const QStringList lines = eval.out.split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 5);
+        const QStringList frames{"40", "40.25", "40.5", "40.75", "41"};
+        for (int i = 0; i < 5; ++i) {
+            QCOMPARE(lines[i].section(' ', 0, 0), frames[i]);
+            const double frame = frames[i].toDouble();
+            QVERIFY(std::abs(lines[i].section(' ', 1).toDouble() -
+                             (-2.5 + 5.0 * (frame - 1) / 119)) < 1e-12);
+        }
+        // An OBJ sequence with sub-frames names every frame with three decimals, so that the
+        // files sort by time; each sample's header says its frame.
+        const Run obj = cli({"export", demo("passing-through.fourveo"), "-o",
+                             path("blur/b.####.obj"), "--frames", "40-41x0.5"});
+        QCOMPARE(obj.exitCode, 0);
+        QCOMPARE(filesIn(path("blur")),
+                 (QStringList{"b.0040.000.obj", "b.0040.500.obj", "b.0041.000.obj", "b.mtl"}));
+        QVERIFY(readAll(path("blur/b.0040.500.obj")).contains("# frame: 40.5\n"));
+        QVERIFY(obj.out.contains("Fra:40.5 (2/3) Saved: '"));
+        // USD time codes are real numbers: the sub-frame is a time sample of its own.
+        const Run usd = cli({"export", demo("passing-through.fourveo"), "-o", path("blur.usda"),
+                             "--frames", "40,40.5,41"});
+        QCOMPARE(usd.exitCode, 0);
+        QVERIFY(readAll(path("blur.usda")).contains("\n            40.5: ["));
+        // Whole-frame steps stay OpenCue's, and a y step on sub-frames is refused.
+        const Run y = cli({"eval", demo("passing-through.fourveo"), "--node", "hypercube",
+                           "--channel", "tw", "--frames", "1-2y0.5"});
+        QCOMPARE(y.exitCode, 2);
+        QVERIFY(y.err.contains("a y step and its range take whole frames"));
+    }
+
     void evalRefusesUnknownNodesAndChannels() {
         const QString s = demo("passing-through.fourveo");
         Run r = cli({"eval", s, "--node", "nope", "--channel", "tw"});

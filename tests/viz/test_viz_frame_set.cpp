@@ -8,6 +8,7 @@ using namespace fourveo::viz;
 
 using Frames = std::vector<int>;
 Q_DECLARE_METATYPE(Frames)
+Q_DECLARE_METATYPE(std::vector<double>)
 
 class VizFrameSetTest : public QObject {
     Q_OBJECT
@@ -48,6 +49,69 @@ private slots:
         std::string error;
         QVERIFY2(parseFrameSet(spec.toStdString(), out, &error), error.c_str());
         QCOMPARE(out, frames);
+        // The sub-frame grammar is a superset: every OpenCue set gives the same frames.
+        std::vector<double> samples;
+        QVERIFY2(parseFrameSamples(spec.toStdString(), samples, &error), error.c_str());
+        QCOMPARE(samples, std::vector<double>(frames.begin(), frames.end()));
+    }
+
+    void subFramesComeInThousandths_data() {
+        QTest::addColumn<QString>("spec");
+        QTest::addColumn<std::vector<double>>("frames");
+        QTest::newRow("quarter steps") << "1-2x0.25" << std::vector<double>{1, 1.25, 1.5, 1.75, 2};
+        QTest::newRow("one sub-frame") << "12.5" << std::vector<double>{12.5};
+        QTest::newRow("negative below one") << "-0.5" << std::vector<double>{-0.5};
+        QTest::newRow("fractional ends, whole step") << "1.5-3.5" << std::vector<double>{1.5, 2.5, 3.5};
+        QTest::newRow("falling sub-frames") << "2-1x-0.5" << std::vector<double>{2, 1.5, 1};
+        QTest::newRow("three decimals") << "0-0.003x0.001"
+                                         << std::vector<double>{0, 0.001, 0.002, 0.003};
+        QTest::newRow("motion blur around frames") << "11.75,12,12.25"
+                                                  << std::vector<double>{11.75, 12, 12.25};
+        QTest::newRow("repeats kept once") << "1-2x0.5,1.5" << std::vector<double>{1, 1.5, 2};
+        QTest::newRow("whole y and : still work") << "1-6y2,7-9:2"
+                                                  << std::vector<double>{2, 4, 6, 7, 9, 8};
+    }
+    void subFramesComeInThousandths() {
+        QFETCH(QString, spec);
+        QFETCH(std::vector<double>, frames);
+        std::vector<double> out;
+        std::string error;
+        QVERIFY2(parseFrameSamples(spec.toStdString(), out, &error), error.c_str());
+        QCOMPARE(out, frames);
+        // OpenCue's grammar has no sub-frames: the same spec is refused there.
+        Frames whole;
+        if (spec.contains(QLatin1Char('.')))
+            QVERIFY(!parseFrameSet(spec.toStdString(), whole, &error));
+    }
+
+    void badSubFrameSpecsSayWhatIsWrong_data() {
+        QTest::addColumn<QString>("spec");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("four decimals") << "1-2x0.0001"
+                                       << "'1-2x0.0001': sub-frames go down to thousandths";
+        QTest::newRow("y with a fraction") << "1-10y0.5"
+                                           << "'1-10y0.5': a y step and its range take whole";
+        QTest::newRow("stagger from a sub-frame") << "1.5-10:2"
+                                                  << "'1.5-10:2': a : step and its range take";
+        QTest::newRow("dot without digits") << "1.-3" << "'1.-3': expected '-' or '..'";
+        QTest::newRow("zero step") << "1-2x0.0" << "'1-2x0.0': the step must not be 0";
+        QTest::newRow("direction") << "1-2x-0.5" << "a negative step needs a falling range (1 to 2)";
+    }
+    void badSubFrameSpecsSayWhatIsWrong() {
+        QFETCH(QString, spec);
+        QFETCH(QString, message);
+        std::vector<double> out{42.0};
+        std::string error;
+        QVERIFY(!parseFrameSamples(spec.toStdString(), out, &error));
+        QVERIFY2(QString::fromStdString(error).contains(message), error.c_str());
+        QCOMPARE(out, std::vector<double>{42.0}); // left alone
+    }
+
+    void frameTextIsShortestAndWholeFramesHaveNoPoint() {
+        QCOMPARE(frameText(12.0), std::string("12"));
+        QCOMPARE(frameText(-3.0), std::string("-3"));
+        QCOMPARE(frameText(12.25), std::string("12.25"));
+        QCOMPARE(frameText(0.001), std::string("0.001"));
     }
 
     void badSpecsSayWhatIsWrong_data() {

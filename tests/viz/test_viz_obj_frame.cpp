@@ -208,6 +208,23 @@ private slots:
         QVERIFY(SequencePattern::parse("dir#1/x.#.obj", p, &error)); // '#' in folders is text
         QCOMPARE(p.path(3), std::string("dir#1/x.3.obj"));
     }
+    void subFramePathsAddThreeDecimalsAfterThePaddedWholeFrame() {
+        SequencePattern p;
+        std::string error;
+        QVERIFY(SequencePattern::parse("out/shot.####.obj", p, &error));
+        QCOMPARE(p.path(12.25), std::string("out/shot.0012.250.obj"));
+        QCOMPARE(p.path(12.0), std::string("out/shot.0012.obj")); // whole frames keep their name
+        QCOMPARE(p.path(0.001), std::string("out/shot.0000.001.obj"));
+        QCOMPARE(p.path(-0.5), std::string("out/shot.-000.500.obj"));
+        QCOMPARE(p.path(-1.75), std::string("out/shot.-001.750.obj"));
+        QCOMPARE(p.path(12345.5), std::string("out/shot.12345.500.obj"));
+        // A sequence with sub-frames names its whole frames with decimals too, so that its
+        // files sort by time.
+        QCOMPARE(p.path(12.0, true), std::string("out/shot.0012.000.obj"));
+        QVERIFY(p.path(12.0, true) < p.path(12.25, true) &&
+                p.path(12.25, true) < p.path(12.75, true) &&
+                p.path(12.75, true) < p.path(13.0, true));
+    }
 
     void sequencePatternsWithTwoRunsOrNoFileAreRefused() {
         SequencePattern p;

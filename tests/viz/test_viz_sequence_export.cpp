@@ -60,7 +60,7 @@ private slots:
     void everyFrameIsReportedOnceInFrameOrder() {
         const auto scene = demoScene();
         std::vector<std::size_t> indices;
-        std::vector<int> frames;
+        std::vector<double> frames;
         SequenceExportCallbacks callbacks;
         callbacks.frameDone = [&](const FrameReport &r) {
             QCOMPARE(r.outcome, FrameReport::Outcome::Saved);

@@ -329,7 +329,7 @@ std::string keyed(const char *channel, double a, double b) {
 UsdaFile exportFrames(const doc::Scene &scene, std::vector<int> frames,
                       const FrameGeometryOptions &geometry = {}) {
     UsdExportSettings s;
-    s.frames = std::move(frames);
+    s.frames.assign(frames.begin(), frames.end());
     s.geometry = geometry;
     s.program = "Fourveo test";
     s.source = "test \"scene\".fourveo";

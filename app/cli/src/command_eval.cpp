@@ -3,6 +3,8 @@
 #include "exit_codes.h"
 #include "scene_files.h"
 
+#include <fourveo/viz/frame_set.h>
+
 #include <fourveo/document/channels.h>
 #include <fourveo/document/scene.h>
 
@@ -67,7 +69,7 @@ int run(Context &context, const Arguments &args) {
     const auto channel = doc::channelFromName(*channelName);
     if (!channel)
         return usage("unknown channel '" + *channelName + "'");
-    std::vector<int> frames;
+    std::vector<double> frames;
     bool needsScene = false;
     std::string error;
     if (!parseFrameOptions(args, frames, needsScene, &error))
@@ -86,8 +88,8 @@ int run(Context &context, const Arguments &args) {
         return usage("a " + std::string(doc::nodeTypeName(node->type())) + " has no channel '" +
                      *channelName + "' (its channels: " + channelsOf(node->type()) + ")");
     std::string out;
-    for (const int frame : frames)
-        out += std::to_string(frame) + " " + formatNumber(node->valueAt(*channel, frame)) + "\n";
+    for (const double frame : frames)
+        out += viz::frameText(frame) + " " + formatNumber(node->valueAt(*channel, frame)) + "\n";
     std::cout << out << std::flush;
     return ExitOk;
 }
@@ -102,7 +104,8 @@ Command evalCommand() {
     return {"eval",
             "print a channel's value at every frame of a scene",
             "eval SCENE.fourveo --node NAME --channel CH [--frames SPEC | -s START -e END -j STEP]",
-            "Prints one line 'FRAME VALUE' per frame (default: the scene's range), as the scene\n"
+            "Prints one line 'FRAME VALUE' per frame (default: the scene's range; sub-frames\n"
+            "with --frames 1-2x0.25, as motion-blur samples take them), as the scene\n"
             "evaluates it: the curve's value (clamped to the channel's range) or the static\n"
             "value. Channels by their file names (docs/scene-format.md): tx ty tz tw, rxy rxz rxw\n"
             "ryz ryw rzw (degrees), sx sy sz sw, hxy ... hzw, visibility, colorR colorG colorB\n"

@@ -6,6 +6,7 @@
 
 #include <fourveo/build_info.h>
 #include <fourveo/document/scene.h>
+#include <fourveo/viz/frame_set.h>
 #include <fourveo/viz/sequence_export.h>
 #include <fourveo/viz/usd_export.h>
 
@@ -55,10 +56,11 @@ bool stopRequested() {
 void printFrame(const viz::FrameReport &report, std::size_t total) {
     std::string out;
     if (report.outcome == viz::FrameReport::Outcome::Failed) {
-        std::cerr << "ERROR: frame " << report.frame << ": " << report.error << std::endl;
+        std::cerr << "ERROR: frame " << viz::frameText(report.frame) << ": " << report.error
+                  << std::endl;
     } else {
         const bool saved = report.outcome == viz::FrameReport::Outcome::Saved;
-        out += "Fra:" + std::to_string(report.frame) + " (" + std::to_string(report.index + 1) +
+        out += "Fra:" + viz::frameText(report.frame) + " (" + std::to_string(report.index + 1) +
                "/" + std::to_string(total) + ")";
         out += saved ? " Saved: '" : " Skipped: '";
         out += report.path;

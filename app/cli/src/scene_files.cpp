@@ -44,7 +44,8 @@ int loadSceneFile(Context &context, const std::string &command, const std::strin
 
 std::vector<OptionSpec> frameOptionSpecs() {
     return {
-        {"frames", 'f', "SPEC", "frames: 7, 1-10, 1-10x3, 1-10y3, 10-1x-1, 1-10:3, 1..10, lists"},
+        {"frames", 'f', "SPEC",
+         "frames: 7, 1-10, 1-10x3, 1-10y3, 10-1x-1, 1-10:3, 1..10, lists; sub-frames 1-2x0.25"},
         {"start", 's', "START", "first frame (with -e and -j instead of --frames)"},
         {"end", 'e', "END", "last frame"},
         {"step", 'j', "STEP", "every STEP-th frame from START (default 1)"}};
@@ -65,7 +66,7 @@ bool wholeNumber(const Arguments &args, const std::string &name, int &out, std::
 
 } // namespace
 
-bool parseFrameOptions(const Arguments &args, std::vector<int> &frames, bool &needsScene,
+bool parseFrameOptions(const Arguments &args, std::vector<double> &frames, bool &needsScene,
                        std::string *error) {
     const bool range = args.has("start") || args.has("end") || args.has("step");
     if (args.has("frames")) {
@@ -75,7 +76,7 @@ bool parseFrameOptions(const Arguments &args, std::vector<int> &frames, bool &ne
         }
         needsScene = false;
         std::string message;
-        if (!viz::parseFrameSet(*args.value("frames"), frames, &message)) {
+        if (!viz::parseFrameSamples(*args.value("frames"), frames, &message)) {
             *error = "--frames " + message;
             return false;
         }
@@ -100,12 +101,13 @@ bool parseFrameOptions(const Arguments &args, std::vector<int> &frames, bool &ne
             *error = "more than " + std::to_string(viz::kMaxFrameSetSize) + " frames";
             return false;
         }
-        frames = viz::frameRange(start, end, step);
+        const std::vector<int> range = viz::frameRange(start, end, step);
+        frames.assign(range.begin(), range.end());
     }
     return true;
 }
 
-bool resolveFrames(const Arguments &args, const doc::Scene &scene, std::vector<int> &frames,
+bool resolveFrames(const Arguments &args, const doc::Scene &scene, std::vector<double> &frames,
                    std::string *error) {
     bool needsScene = false;
     if (!parseFrameOptions(args, frames, needsScene, error))
@@ -142,7 +144,8 @@ bool resolveFrames(const Arguments &args, const doc::Scene &scene, std::vector<i
         *error = "more than " + std::to_string(viz::kMaxFrameSetSize) + " frames";
         return false;
     }
-    frames = viz::frameRange(start, end, step);
+    const std::vector<int> range = viz::frameRange(start, end, step);
+    frames.assign(range.begin(), range.end());
     return true;
 }
 

@@ -37,13 +37,14 @@ int loadSceneFile(Context &context, const std::string &command, const std::strin
 /// --frames, --start/-s, --end/-e, --step/-j.
 std::vector<OptionSpec> frameOptionSpecs();
 
-/// The frames the options ask for, before the scene is read: false with a message for a bad
+/// The frames the options ask for, sub-frames included (--frames 1-2x0.25, motion-blur
+/// samples; -s/-e/-j take whole frames), before the scene is read: false with a message for a bad
 /// spec, a non-integer start/end/step, or --frames together with -s/-e/-j. `needsScene` is set
 /// when the frames depend on the scene's range (no --frames, or -s/-e missing).
-bool parseFrameOptions(const Arguments &args, std::vector<int> &frames, bool &needsScene,
+bool parseFrameOptions(const Arguments &args, std::vector<double> &frames, bool &needsScene,
                        std::string *error);
 /// Completes parseFrameOptions with the scene's frame range (its whole frames).
-bool resolveFrames(const Arguments &args, const doc::Scene &scene, std::vector<int> &frames,
+bool resolveFrames(const Arguments &args, const doc::Scene &scene, std::vector<double> &frames,
                    std::string *error);
 
 } // namespace fourveo::cli

@@ -30,16 +30,17 @@ bool endsWith(std::string text, const std::string &suffix) {
 }
 
 // The scene's whole frames, start rounded up and end down (fourveo-cli's default range).
-bool sceneFrames(const doc::Scene &scene, std::vector<int> &frames) {
+bool sceneFrames(const doc::Scene &scene, std::vector<double> &frames) {
     const doc::TimeSettings &time = scene.timeSettings();
     constexpr double kFrameLimit = 1e9;
     if (time.start > kFrameLimit || time.end < -kFrameLimit)
         return fail(std::string("export: the scene's range lies beyond the frames a sequence "
                                 "numbers (-1e9 to 1e9); give the frames"),
                     false);
-    frames = viz::frameRange(
+    const std::vector<int> whole = viz::frameRange(
         static_cast<int>(std::ceil(std::clamp(time.start, -kFrameLimit, kFrameLimit))),
         static_cast<int>(std::floor(std::clamp(time.end, -kFrameLimit, kFrameLimit))));
+    frames.assign(whole.begin(), whole.end());
     return true;
 }
 
@@ -57,10 +58,10 @@ int fv_scene_export(fv_scene *scene, const char *output, const char *frameSpec, 
     const bool usda = endsWith(target, ".usda");
     if (!usda && !endsWith(target, ".obj"))
         return fail("export: the output must end in .obj or .usda, got '" + target + "'", -1);
-    std::vector<int> frames;
+    std::vector<double> frames;
     std::string error;
     if (frameSpec) {
-        if (!viz::parseFrameSet(frameSpec, frames, &error))
+        if (!viz::parseFrameSamples(frameSpec, frames, &error))
             return fail("export: frames " + error, -1);
     } else if (!sceneFrames(*scene->scene, frames)) {
         return -1;

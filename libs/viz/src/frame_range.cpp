@@ -1,4 +1,5 @@
 #include <fourveo/viz/frame_range.h>
+#include <fourveo/viz/frame_set.h>
 
 #include <fourveo/document/scene.h>
 #include <fourveo/math/view.h>
@@ -46,14 +47,14 @@ std::string objectName(const doc::Scene &scene, doc::NodeId id) {
 }
 
 /// "frame 12: " before `what`; without a frame (the caller names it itself), `what` alone.
-std::string framed(std::optional<int> frame, const std::string &what) {
+std::string framed(std::optional<double> frame, const std::string &what) {
     if (!frame)
         return what;
     return replaced(text(QT_TRANSLATE_NOOP("fourveo::viz", "frame %1: %2")),
-                    {std::to_string(*frame), what});
+                    {frameText(*frame), what});
 }
 
-std::string refusal(const doc::Scene &scene, std::optional<int> frame, doc::NodeId id,
+std::string refusal(const doc::Scene &scene, std::optional<double> frame, doc::NodeId id,
                     const NumberOutOfRange &where) {
     return framed(frame,
                   replaced(text(QT_TRANSLATE_NOOP(
@@ -112,7 +113,7 @@ bool objectBoundFits(const TriMesh3 &mesh, const Eigen::Matrix4d &transform) {
 
 } // namespace
 
-std::string checkFrameGeometryRange(const doc::Scene &scene, std::optional<int> frame,
+std::string checkFrameGeometryRange(const doc::Scene &scene, std::optional<double> frame,
                                     const FrameGeometry &geometry) {
     for (const ObjectGeometry &g : geometry.objects)
         for (const TriMesh3 *mesh : {&g.mesh, &g.section})
@@ -121,7 +122,7 @@ std::string checkFrameGeometryRange(const doc::Scene &scene, std::optional<int> 
     return {};
 }
 
-std::string checkFrameRange(const doc::Scene &scene, int frame,
+std::string checkFrameRange(const doc::Scene &scene, double frame,
                             const doc::EvaluatedScene &evaluated,
                             const FrameGeometryOptions &options, FrameGeometry &scratch) {
     bool fits = true;

@@ -1,6 +1,7 @@
 #include <fourveo/viz/frame_set.h>
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <unordered_set>
 
@@ -11,9 +12,12 @@ namespace {
 // One comma-separated entry, read left to right. Every failure names the entry.
 class EntryParser {
 public:
-    EntryParser(std::string_view entry, long long maxFrames)
+    /// `scale` 1: whole frames (OpenCue's grammar); 1000: frames in thousandths, so a number
+    /// may have up to three decimals (parseFrameSamples).
+    EntryParser(std::string_view entry, long long maxFrames, long long scale = 1)
         : m_entry(entry)
-        , m_maxFrames(maxFrames) {}
+        , m_maxFrames(maxFrames)
+        , m_scale(scale) {}
 
     bool parse(std::vector<long long> &frames, std::string *error) {
         long long start = 0;
@@ -30,7 +34,7 @@ public:
         if (!number(end, "an end frame", error))
             return false;
         if (atEnd())
-            return expand(start, end, end >= start ? 1 : -1, frames, error);
+            return expand(start, end, end >= start ? m_scale : -m_scale, frames, error);
         const char kind = m_entry[m_pos++];
         if (kind != 'x' && kind != 'y' && kind != ':')
             return fail(error,
@@ -46,13 +50,21 @@ public:
         if (start != end && (step > 0) != (end > start))
             return fail(error, std::string(step > 0 ? "a positive" : "a negative") +
                                    " step needs a " + (step > 0 ? "rising" : "falling") +
-                                   " range (" + std::to_string(start) + " to " +
-                                   std::to_string(end) + ")");
+                                   " range (" + text(start) + " to " + text(end) + ")");
         if (kind == 'x')
             return expand(start, end, step, frames, error);
-        if (kind == 'y')
-            return inverted(start, end, step, frames, error);
-        return staggered(start, end, step, frames, error);
+        // y and : are defined on whole frames: worked out in frames, then scaled back.
+        if (start % m_scale != 0 || end % m_scale != 0 || step % m_scale != 0)
+            return fail(error, std::string("a ") + kind +
+                                   " step and its range take whole frames (sub-frames go with x)");
+        std::vector<long long> whole;
+        const bool ok = kind == 'y' ? inverted(start / m_scale, end / m_scale, step / m_scale,
+                                               whole, error)
+                                    : staggered(start / m_scale, end / m_scale, step / m_scale,
+                                                whole, error);
+        for (const long long f : whole)
+            frames.push_back(f * m_scale);
+        return ok;
     }
 
 private:
@@ -70,6 +82,11 @@ private:
         return false;
     }
 
+    /// A frame as the message shows it: 12, or 12.25 in thousandths.
+    std::string text(long long value) const {
+        return m_scale == 1 ? std::to_string(value) : frameText(double(value) / double(m_scale));
+    }
+
     bool number(long long &out, const std::string &what, std::string *error) {
         const char *begin = m_entry.data() + m_pos;
         const char *end = m_entry.data() + m_entry.size();
@@ -83,6 +100,27 @@ private:
             return fail(error, "expected " + what + " at '" + std::string(begin, end) + "'");
         }
         m_pos += static_cast<std::size_t>(ptr - begin);
+        if (m_scale == 1)
+            return true;
+        // Thousandths: the whole part scaled, then up to three decimals. "-0.5" is negative
+        // though its whole part is 0, so the sign is taken from the text.
+        const bool negative = *begin == '-';
+        long long fraction = 0, digits = 0;
+        // A '.' followed by a digit starts decimals; ".." is the range separator (1..5).
+        if (m_pos + 1 < m_entry.size() && m_entry[m_pos] == '.' && m_entry[m_pos + 1] >= '0' &&
+            m_entry[m_pos + 1] <= '9') {
+            ++m_pos;
+            while (m_pos < m_entry.size() && m_entry[m_pos] >= '0' && m_entry[m_pos] <= '9') {
+                if (++digits > 3)
+                    return fail(error, "sub-frames go down to thousandths (three decimals), "
+                                       "not '" + std::string(begin, m_entry.data() + m_pos + 1) +
+                                           "'");
+                fraction = fraction * 10 + (m_entry[m_pos++] - '0');
+            }
+            for (long long d = digits; d < 3; ++d)
+                fraction *= 10;
+        }
+        out = out * m_scale + (negative ? -fraction : fraction);
         return true;
     }
 
@@ -152,6 +190,7 @@ private:
     static constexpr long long kLimit = 1'000'000'000;
     std::string_view m_entry;
     long long m_maxFrames;
+    long long m_scale = 1;
     std::size_t m_pos = 0;
 };
 
@@ -165,8 +204,11 @@ std::string_view trimmed(std::string_view text) {
 
 } // namespace
 
-bool parseFrameSet(std::string_view spec, std::vector<int> &frames, std::string *error,
-                   long long maxFrames) {
+namespace {
+
+// Both grammars: every entry parsed in units of 1/scale frame, then each frame kept once.
+bool parseScaled(std::string_view spec, long long scale, long long maxFrames,
+                 std::vector<long long> &out, std::string *error) {
     if (trimmed(spec).empty()) {
         if (error)
             *error = "the frame set is empty";
@@ -185,7 +227,7 @@ bool parseFrameSet(std::string_view spec, std::vector<int> &frames, std::string 
                     "'" + std::string(spec) + "': entry " + std::to_string(index) + " is empty";
             return false;
         }
-        if (!EntryParser(entry, maxFrames).parse(all, error))
+        if (!EntryParser(entry, maxFrames, scale).parse(all, error))
             return false;
         if (static_cast<long long>(all.size()) > maxFrames) {
             if (error)
@@ -198,16 +240,45 @@ bool parseFrameSet(std::string_view spec, std::vector<int> &frames, std::string 
         start = comma + 1;
         ++index;
     }
-    std::vector<int> result;
-    result.reserve(all.size());
+    out.clear();
+    out.reserve(all.size());
     std::unordered_set<long long> seen;
     seen.reserve(all.size());
     for (const long long f : all) {
         if (seen.insert(f).second)
-            result.push_back(static_cast<int>(f));
+            out.push_back(f);
     }
-    frames = std::move(result);
     return true;
+}
+
+} // namespace
+
+bool parseFrameSet(std::string_view spec, std::vector<int> &frames, std::string *error,
+                   long long maxFrames) {
+    std::vector<long long> all;
+    if (!parseScaled(spec, 1, maxFrames, all, error))
+        return false;
+    frames.assign(all.begin(), all.end());
+    return true;
+}
+
+bool parseFrameSamples(std::string_view spec, std::vector<double> &frames, std::string *error,
+                       long long maxFrames) {
+    std::vector<long long> all;
+    if (!parseScaled(spec, 1000, maxFrames, all, error))
+        return false;
+    frames.clear();
+    frames.reserve(all.size());
+    for (const long long milli : all)
+        frames.push_back(static_cast<double>(milli) / 1000.0);
+    return true;
+}
+
+std::string frameText(double frame) {
+    if (frame == std::floor(frame) && std::abs(frame) < 1e15)
+        return std::to_string(static_cast<long long>(frame));
+    char buffer[32];
+    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, frame).ptr);
 }
 
 std::vector<int> frameRange(int start, int end, int step) {

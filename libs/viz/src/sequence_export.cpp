@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <filesystem>
 #include <mutex>
@@ -48,7 +49,9 @@ public:
         , m_callbacks(callbacks)
         , m_names(names)
         , m_materials(materials)
-        , m_slots(settings.frames.size()) {}
+        , m_slots(settings.frames.size())
+        , m_subFrames(std::any_of(settings.frames.begin(), settings.frames.end(),
+                                  [](double f) { return f != std::floor(f); })) {}
 
     void run(SequenceExportResult &result) {
         const int jobs = std::max(1, std::min<int>(m_settings.jobs, int(m_slots.size())));
@@ -66,7 +69,11 @@ public:
 private:
     bool stopRequested() const { return m_callbacks.stopRequested && m_callbacks.stopRequested(); }
 
-    std::string tmpPath(int frame) const { return m_settings.pattern.path(frame) + ".tmp"; }
+    /// A frame's file; with sub-frames in the set every frame's name has decimals (sorting).
+    std::string framePath(double frame) const {
+        return m_settings.pattern.path(frame, m_subFrames);
+    }
+    std::string tmpPath(double frame) const { return framePath(frame) + ".tmp"; }
 
     void work() {
         WorkerBuffers buffers;
@@ -94,9 +101,9 @@ private:
         m_changed.notify_one();
     }
 
-    void stage(int frame, WorkerBuffers &b, Slot &slot) {
+    void stage(double frame, WorkerBuffers &b, Slot &slot) {
         std::error_code ec;
-        if (m_settings.skipExisting && fs::is_regular_file(m_settings.pattern.path(frame), ec)) {
+        if (m_settings.skipExisting && fs::is_regular_file(framePath(frame), ec)) {
             // A run killed while re-exporting over a sequence can leave this frame's FILE.tmp
             // beside its old file; the frame is not written again, so its leftover goes now.
             fs::remove(tmpPath(frame), ec);
@@ -173,7 +180,7 @@ private:
             FrameReport report;
             report.index = index;
             report.frame = m_settings.frames[index];
-            report.path = m_settings.pattern.path(report.frame);
+            report.path = framePath(report.frame);
             if (slot.state == State::Staged) {
                 const std::string tmp = tmpPath(report.frame);
                 if (!flushed) {
@@ -211,6 +218,7 @@ private:
     const ObjNames &m_names;
     const MaterialLibrary &m_materials;
     std::vector<Slot> m_slots;
+    bool m_subFrames = false; ///< some frame of the set is a sub-frame: every name has decimals
     std::atomic<std::size_t> m_taken{0};
     std::mutex m_mutex;
     std::condition_variable m_changed;
@@ -244,12 +252,12 @@ SequenceExportResult exportSequence(const doc::Scene &scene, const SequenceExpor
         // once; add() keeps the first-seen order either way.
         // Every frame to write is checked here too, against the range of floats, so that a
         // transform that overflows refuses the export before any file is written.
-        std::unordered_set<int> seen;
-        const std::unordered_set<int> written(settings.frames.begin(), settings.frames.end());
+        std::unordered_set<double> seen;
+        const std::unordered_set<double> written(settings.frames.begin(), settings.frames.end());
         doc::EvaluatedScene evaluated;
         FrameGeometry scratch;
         for (const auto *list : {&settings.materialFrames, &settings.frames})
-            for (const int frame : *list) {
+            for (const double frame : *list) {
                 if (!seen.insert(frame).second)
                     continue;
                 if (stop()) {

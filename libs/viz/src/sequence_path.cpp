@@ -1,5 +1,9 @@
 #include <fourveo/viz/sequence_path.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
 #include <cstdio>
 
 namespace fourveo::viz {
@@ -36,11 +40,24 @@ bool SequencePattern::parse(const std::string &pattern, SequencePattern &out, st
     return true;
 }
 
-std::string SequencePattern::path(int frame) const {
+std::string SequencePattern::path(double frame, bool decimals) const {
     if (m_width == 0)
         return m_folder + m_prefix;
-    char digits[32];
-    std::snprintf(digits, sizeof digits, "%0*d", m_width, frame);
+    // Sub-frames come in thousandths (parseFrameSamples): the whole part padded as a whole
+    // frame is (the sign inside the width, as printf's %04d puts it), then the fraction.
+    const long long milli = std::llround(frame * 1000.0);
+    const long long fraction = std::llabs(milli % 1000);
+    const bool negative = milli < 0;
+    std::string digits = std::to_string(std::llabs(milli / 1000));
+    const std::size_t width = static_cast<std::size_t>(m_width) - (negative ? 1 : 0);
+    if (digits.size() < width)
+        digits.insert(0, width - digits.size(), '0');
+    if (negative)
+        digits.insert(0, 1, '-');
+    if (fraction != 0 || decimals) {
+        const std::string decimals = std::to_string(fraction);
+        digits += '.' + std::string(3 - decimals.size(), '0') + decimals;
+    }
     return m_folder + m_prefix + digits + m_suffix;
 }
 

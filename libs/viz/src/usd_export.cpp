@@ -4,6 +4,7 @@
 #include <fourveo/mesh/file_io.h>
 #include <fourveo/mesh/float_range.h>
 #include <fourveo/viz/frame_range.h>
+#include <fourveo/viz/frame_set.h>
 
 #include <algorithm>
 #include <cassert>
@@ -70,26 +71,26 @@ struct MeshTrack {
     std::string extent;      ///< at the frames with points only (an empty mesh has no bounds)
     std::size_t sampled = 0; ///< frames written so far (index into the sorted frames)
     bool hasGeometry = false;
-    std::vector<std::pair<int, doc::Color4>> colors; ///< at the frames where it has geometry
+    std::vector<std::pair<double, doc::Color4>> colors; ///< at the frames where it has geometry
 
-    void appendEmpty(int frame) {
+    void appendEmpty(double frame) {
         for (std::string *s : {&points, &counts, &indices}) {
             *s += kSampleIndent;
-            appendInt(*s, frame);
+            *s += frameText(frame);
             *s += ": [],\n";
         }
         ++sampled;
     }
 
-    void fillTo(const std::vector<int> &frames, std::size_t index) {
+    void fillTo(const std::vector<double> &frames, std::size_t index) {
         while (sampled < index)
             appendEmpty(frames[sampled]);
     }
 
-    void append(int frame, const ObjectGeometry &g) {
+    void append(double frame, const ObjectGeometry &g) {
         for (std::string *s : {&points, &counts, &indices}) {
             *s += kSampleIndent;
-            appendInt(*s, frame);
+            *s += frameText(frame);
             *s += ": [";
         }
         // A "both" object is one mesh: the projection, then the cross-section inside it.
@@ -113,7 +114,7 @@ struct MeshTrack {
             }
         if (!first) { // some point was written
             extent += kSampleIndent;
-            appendInt(extent, frame);
+            extent += frameText(frame);
             extent += ": [";
             for (const Eigen::Vector3f *corner : {&lo, &hi}) {
                 extent += corner == &lo ? "(" : "), (";
@@ -176,7 +177,7 @@ void appendDisplayColor(std::string &out, const MeshTrack &track) {
     out += "        color3f[] primvars:displayColor.timeSamples = {\n";
     for (const auto &[frame, color] : track.colors) {
         out += kSampleIndent;
-        appendInt(out, frame);
+        out += frameText(frame);
         out += ": ";
         appendColor(out, color);
         out += ",\n";
@@ -201,7 +202,7 @@ std::string usdIdentifier(const std::string &name) {
 
 std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &settings,
                        const UsdExportCallbacks *callbacks, std::string *error) {
-    std::vector<int> frames = settings.frames;
+    std::vector<double> frames = settings.frames;
     std::sort(frames.begin(), frames.end());
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
     if (frames.empty())
@@ -263,10 +264,10 @@ std::string formatUsda(const doc::Scene &scene, const UsdExportSettings &setting
         out += "    doc = " + quoted(settings.program + separator + settings.source) + '\n';
     }
     out += "    endTimeCode = ";
-    appendInt(out, frames.back());
+    out += frameText(frames.back());
     out += "\n    framesPerSecond = " + fps;
     out += "\n    metersPerUnit = 1\n    startTimeCode = ";
-    appendInt(out, frames.front());
+    out += frameText(frames.front());
     out += "\n    timeCodesPerSecond = " + fps;
     out += "\n    upAxis = \"Y\"\n)\n\ndef Xform \"World\"\n{\n";
 

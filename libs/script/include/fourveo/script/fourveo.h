@@ -198,7 +198,8 @@ typedef int (*fv_progress)(size_t done, size_t total, void *user);
 
 /* Writes the scene's frames as fourveo-cli export does: an OBJ sequence (output
  * DIR/name.####.obj, one shared DIR/name.mtl) or one USD layer (output FILE.usda). `frames`: a
- * frame set in fourveo-cli's grammar ("1-120", "1-10x3,20"), NULL for the scene's whole frames;
+ * frame set in fourveo-cli's grammar ("1-120", "1-10x3,20", sub-frames "1-2x0.25"), NULL for
+ * the scene's whole frames;
  * `mode`: "slice", "projection", "both" or NULL (each shape's display mode); `jobs`: frames
  * written at once (0: one per core). Returns 0 when every frame was written, 1 when `progress`
  * stopped it (no partial file is left: a finished OBJ frame stays, a .usda is not written), -1

@@ -18,14 +18,14 @@ namespace fourveo::viz {
 /// "frame 12: object 'Tesseract': vertex 3 has x = 4e+38 in view space, which single precision
 /// cannot hold …" (translated, context fourveo::viz); without `frame`, from "object" on (for a
 /// caller that reports the frame itself).
-std::string checkFrameGeometryRange(const doc::Scene &scene, std::optional<int> frame,
+std::string checkFrameGeometryRange(const doc::Scene &scene, std::optional<double> frame,
                                     const FrameGeometry &geometry);
 
 /// The same refusal for an evaluated frame, before its geometry is computed: each object's
 /// bounding box under its transform bounds what a slice or projection makes of it (16 corners a
 /// shape, whatever its size). Only when a bound does not fit is the frame's geometry computed
 /// (into `scratch`) and checked exactly.
-std::string checkFrameRange(const doc::Scene &scene, int frame,
+std::string checkFrameRange(const doc::Scene &scene, double frame,
                             const doc::EvaluatedScene &evaluated,
                             const FrameGeometryOptions &options, FrameGeometry &scratch);
 

@@ -27,6 +27,15 @@ constexpr long long kMaxFrameSetSize = 10'000'000;
 bool parseFrameSet(std::string_view spec, std::vector<int> &frames, std::string *error,
                    long long maxFrames = kMaxFrameSetSize);
 
+/// parseFrameSet's grammar with sub-frames, for motion-blur samples (fourveo-cli eval and
+/// export): a frame or a range end may have up to three decimals, and an x step may be a
+/// fraction: "1-2x0.25" is 1 1.25 1.5 1.75 2, "12.5" one sub-frame. A y or : step, and the ends of
+/// its range, stay whole frames. Every OpenCue set gives the same frames as parseFrameSet.
+bool parseFrameSamples(std::string_view spec, std::vector<double> &frames, std::string *error,
+                       long long maxFrames = kMaxFrameSetSize);
+/// A frame as messages and USD time codes write it: "12" for a whole frame, "12.25" else.
+std::string frameText(double frame);
+
 /// The frames from `start` to `end` (both included) every `step` (> 0); start > end gives none.
 std::vector<int> frameRange(int start, int end, int step = 1);
 

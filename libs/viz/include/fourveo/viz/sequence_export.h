@@ -26,7 +26,7 @@ namespace fourveo::viz {
 
 struct SequenceExportSettings {
     SequencePattern pattern;
-    std::vector<int> frames; ///< in the order they are written and reported
+    std::vector<double> frames; ///< in the order they are written and reported (sub-frames too)
     FrameGeometryOptions geometry;
     ObjWriteOptions write;
     int jobs = 1;              ///< frames computed at once
@@ -35,13 +35,13 @@ struct SequenceExportSettings {
     std::string source;        ///< the scene's file name, for the header
     /// Frames whose colours go into the .mtl besides `frames` (the scene's whole range, so every
     /// farm task of one sequence writes the same library).
-    std::vector<int> materialFrames;
+    std::vector<double> materialFrames;
 };
 
 struct FrameReport {
     enum class Outcome { Saved, Skipped, Failed };
     std::size_t index = 0; ///< position in SequenceExportSettings::frames
-    int frame = 0;
+    double frame = 0.0;
     Outcome outcome = Outcome::Saved;
     std::string path;  ///< the frame's file
     std::string error; ///< why a failed frame failed

@@ -16,7 +16,11 @@ public:
 
     /// False when the pattern has no '#': it names one file, whatever the frame.
     bool hasFrameNumber() const { return m_width > 0; }
-    std::string path(int frame) const;
+    /// A sub-frame adds its fraction in three decimals after the padded whole part:
+    /// name.0012.250.obj for 12.25. A whole frame keeps its name (name.0012.obj), or with
+    /// `decimals` gets them too (name.0012.000.obj): a sequence with sub-frames names all its
+    /// frames so, and its files sort by time.
+    std::string path(double frame, bool decimals = false) const;
     /// The material library beside the frames: the file name without its frame number and
     /// extension, e.g. DIR/name.####.obj → DIR/name.mtl ("materials.mtl" when nothing is left).
     std::string materialLibraryPath() const;

@@ -20,7 +20,7 @@ namespace fourveo::viz {
 
 struct UsdExportSettings {
     /// The frames to sample, in any order; written ascending, each once. Must not be empty.
-    std::vector<int> frames;
+    std::vector<double> frames; ///< sub-frames too: USD time codes are real numbers
     FrameGeometryOptions geometry;
     std::string program; ///< for the layer's doc string, e.g. "Fourveo 0.1.0 (fourveo-cli export)"
     std::string source;  ///< the scene file's name, for the doc string

@@ -395,6 +395,16 @@
         <source>%1: internal error: the tetrahedralised boundary is not valid (%2 degenerate tetrahedra, %3 unpaired faces, %4 misoriented faces, 4-volume %5)</source>
         <translation>%1: interner Fehler: der in Tetraeder zerlegte Rand ist ungültig (%2 entartete Tetraeder, %3 ungepaarte Flächen, %4 falsch orientierte Flächen, 4-Volumen %5)</translation>
     </message>
+    <message>
+        <location filename="../plugins/formats/src/tet_text_export.cpp" line="+28"/>
+        <source>vertex %1 has a coordinate that is not a finite number</source>
+        <translation>Eckpunkt %1 hat eine Koordinate, die keine endliche Zahl ist</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>%1: %2 holds 4D tetrahedral meshes and this is a 3D triangle mesh; export it as OBJ instead</source>
+        <translation>%1: %2 enthält 4D-Tetraedernetze, dies ist ein 3D-Dreiecksnetz; exportieren Sie es stattdessen als OBJ</translation>
+    </message>
 </context>
 <context>
     <name>fourveo::mesh</name>

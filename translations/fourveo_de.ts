@@ -3058,7 +3058,7 @@
 <context>
     <name>fourveo::viz</name>
     <message>
-        <location filename="../libs/viz/src/frame_range.cpp" line="+52"/>
+        <location filename="../libs/viz/src/frame_range.cpp" line="+53"/>
         <source>frame %1: %2</source>
         <translation>Bild %1: %2</translation>
     </message>

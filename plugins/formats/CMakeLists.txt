@@ -1,5 +1,5 @@
 # The "formats" plugin: 4DO import/export (libs/mesh fourdo.h), OBJ import (obj_import.cpp) and
-# export (libs/mesh obj.h), tesserxel 4D OBJ import, 4OFF import.
+# export (libs/mesh obj.h), tesserxel 4D OBJ and 4OFF import and export (tet_text_export.cpp).
 
 # fourveo_formats_core: the format code without Qt (the 4OFF reader; the polytope
 # tetrahedraliser it feeds is libs/mesh's), so tests and benchmarks can link it directly.
@@ -31,6 +31,7 @@ fourveo_add_plugin(formats
         src/fourdo_format.cpp
         src/obj_format.cpp
         src/off4_format.cpp
+        src/tet_text_export.cpp
     METADATA formats.json.in
     ID formats
     NAME "Mesh formats"
@@ -44,6 +45,7 @@ fourveo_add_plugin(formats
         src/obj_import.cpp
         src/progress.cpp
         src/tesserxel_format.cpp
+        src/tet_text_export.cpp
         src/off4_reader.cpp
         ${PROJECT_SOURCE_DIR}/libs/mesh/src/file_io.cpp
         ${PROJECT_SOURCE_DIR}/libs/mesh/src/float_range.cpp

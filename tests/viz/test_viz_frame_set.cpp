@@ -61,15 +61,16 @@ private slots:
         QTest::newRow("quarter steps") << "1-2x0.25" << std::vector<double>{1, 1.25, 1.5, 1.75, 2};
         QTest::newRow("one sub-frame") << "12.5" << std::vector<double>{12.5};
         QTest::newRow("negative below one") << "-0.5" << std::vector<double>{-0.5};
-        QTest::newRow("fractional ends, whole step") << "1.5-3.5" << std::vector<double>{1.5, 2.5, 3.5};
+        QTest::newRow("fractional ends, whole step")
+            << "1.5-3.5" << std::vector<double>{1.5, 2.5, 3.5};
         QTest::newRow("falling sub-frames") << "2-1x-0.5" << std::vector<double>{2, 1.5, 1};
-        QTest::newRow("three decimals") << "0-0.003x0.001"
-                                         << std::vector<double>{0, 0.001, 0.002, 0.003};
-        QTest::newRow("motion blur around frames") << "11.75,12,12.25"
-                                                  << std::vector<double>{11.75, 12, 12.25};
+        QTest::newRow("three decimals")
+            << "0-0.003x0.001" << std::vector<double>{0, 0.001, 0.002, 0.003};
+        QTest::newRow("motion blur around frames")
+            << "11.75,12,12.25" << std::vector<double>{11.75, 12, 12.25};
         QTest::newRow("repeats kept once") << "1-2x0.5,1.5" << std::vector<double>{1, 1.5, 2};
-        QTest::newRow("whole y and : still work") << "1-6y2,7-9:2"
-                                                  << std::vector<double>{2, 4, 6, 7, 9, 8};
+        QTest::newRow("whole y and : still work")
+            << "1-6y2,7-9:2" << std::vector<double>{2, 4, 6, 7, 9, 8};
     }
     void subFramesComeInThousandths() {
         QFETCH(QString, spec);
@@ -93,9 +94,12 @@ private slots:
                                            << "'1-10y0.5': a y step and its range take whole";
         QTest::newRow("stagger from a sub-frame") << "1.5-10:2"
                                                   << "'1.5-10:2': a : step and its range take";
-        QTest::newRow("dot without digits") << "1.-3" << "'1.-3': expected '-' or '..'";
-        QTest::newRow("zero step") << "1-2x0.0" << "'1-2x0.0': the step must not be 0";
-        QTest::newRow("direction") << "1-2x-0.5" << "a negative step needs a falling range (1 to 2)";
+        QTest::newRow("dot without digits") << "1.-3"
+                                            << "'1.-3': expected '-' or '..'";
+        QTest::newRow("zero step") << "1-2x0.0"
+                                   << "'1-2x0.0': the step must not be 0";
+        QTest::newRow("direction") << "1-2x-0.5"
+                                   << "a negative step needs a falling range (1 to 2)";
     }
     void badSubFrameSpecsSayWhatIsWrong() {
         QFETCH(QString, spec);

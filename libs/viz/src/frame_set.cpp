@@ -58,10 +58,9 @@ public:
             return fail(error, std::string("a ") + kind +
                                    " step and its range take whole frames (sub-frames go with x)");
         std::vector<long long> whole;
-        const bool ok = kind == 'y' ? inverted(start / m_scale, end / m_scale, step / m_scale,
-                                               whole, error)
-                                    : staggered(start / m_scale, end / m_scale, step / m_scale,
-                                                whole, error);
+        const bool ok =
+            kind == 'y' ? inverted(start / m_scale, end / m_scale, step / m_scale, whole, error)
+                        : staggered(start / m_scale, end / m_scale, step / m_scale, whole, error);
         for (const long long f : whole)
             frames.push_back(f * m_scale);
         return ok;
@@ -113,8 +112,8 @@ private:
             while (m_pos < m_entry.size() && m_entry[m_pos] >= '0' && m_entry[m_pos] <= '9') {
                 if (++digits > 3)
                     return fail(error, "sub-frames go down to thousandths (three decimals), "
-                                       "not '" + std::string(begin, m_entry.data() + m_pos + 1) +
-                                           "'");
+                                       "not '" +
+                                           std::string(begin, m_entry.data() + m_pos + 1) + "'");
                 fraction = fraction * 10 + (m_entry[m_pos++] - '0');
             }
             for (long long d = digits; d < 3; ++d)

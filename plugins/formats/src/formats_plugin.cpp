@@ -5,6 +5,7 @@
 #include "obj_format.h"
 #include "off4_format.h"
 #include "tesserxel_format.h"
+#include "tet_text_export.h"
 
 #include <fourveo/mesh/message_text.h>
 #include <fourveo/sdk/plugin.h>
@@ -36,6 +37,8 @@ public:
         std::vector<std::unique_ptr<sdk::MeshExporter>> out;
         out.push_back(std::make_unique<FourdoExporter>());
         out.push_back(std::make_unique<ObjExporter>());
+        out.push_back(std::make_unique<TesserxelExporter>());
+        out.push_back(std::make_unique<Off4Exporter>());
         return out;
     }
 

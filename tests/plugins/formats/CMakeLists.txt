@@ -26,3 +26,12 @@ fourveo_add_test(off4_import
 add_dependencies(test_off4_import fourveo_formats_plugin)
 target_compile_definitions(test_off4_import PRIVATE
     FOURVEO_FORMATS_PLUGIN_DIR="$<TARGET_FILE_DIR:fourveo_formats_plugin>")
+
+# The tesserxel and 4OFF exporters, read back through the plugin's own importers.
+fourveo_add_test(tet_text_export
+    SOURCES test_tet_text_export.cpp
+    LIBS fourveo_sdk fourveo_shapes_core
+    LABELS formats)
+add_dependencies(test_tet_text_export fourveo_formats_plugin)
+target_compile_definitions(test_tet_text_export PRIVATE
+    FOURVEO_FORMATS_PLUGIN_DIR="$<TARGET_FILE_DIR:fourveo_formats_plugin>")

@@ -290,15 +290,15 @@ class Scene:
         return status == 0
 
     # --- geometry ------------------------------------------------------------------------
-    def geometry(self, frame=None, mode=None, z_up=False):
+    def geometry(self, frame=None, mode=None, z_up=False, velocities=False):
         """What the viewport shows at `frame` (default: the current frame) as arrays: every
         visible 4D shape's cross-section ("slice"), projection ("projection") or both, or each
         as its display mode says (None), and the visible 3D objects, in view space (Y up, as
-        OBJ files are), or with z_up in Blender's axes: (x, y, z) as (x, -z, y)."""
+        OBJ files are), or with z_up in Blender's axes: (x, y, z) as (x, -z, y). With
+        velocities, Geometry.velocities says how each vertex moves (units per second)."""
         frame = self.current_frame if frame is None else float(frame)
-        handle = _c.lib.fv_scene_geometry(
-            self._handle, frame, _c.encode(mode), _c.GEOMETRY_Z_UP if z_up else 0
-        )
+        flags = (_c.GEOMETRY_Z_UP if z_up else 0) | (_c.GEOMETRY_VELOCITIES if velocities else 0)
+        handle = _c.lib.fv_scene_geometry(self._handle, frame, _c.encode(mode), flags)
         if not handle:
             raise _c.error()
         return Geometry(handle)
@@ -513,6 +513,7 @@ class Geometry:
         "triangles": ("fv_geometry_triangles", ctypes.c_uint32, 3, "uint32"),
         "local_triangles": ("fv_geometry_local_triangles", ctypes.c_uint32, 3, "uint32"),
         "corner_normals": ("fv_geometry_corner_normals", ctypes.c_float, 3, "float32"),
+        "velocities": ("fv_geometry_velocities", ctypes.c_float, 3, "float32"),
         "triangle_nodes": ("fv_geometry_triangle_nodes", ctypes.c_uint64, 1, "uint64"),
     }
 
@@ -520,7 +521,7 @@ class Geometry:
         """One of the arrays ("positions", "triangles", "local_triangles", "corner_normals",
         "triangle_nodes") as one flat row, without a copy: what Blender's foreach_set takes."""
         function, ctype, columns, numpy_type = self._ARRAYS[name]
-        rows = self.vertex_count if name == "positions" else self.triangle_count
+        rows = self.vertex_count if name in ("positions", "velocities") else self.triangle_count
         if name == "corner_normals":
             rows *= 3
         address = getattr(_c.lib, function)(self._handle)
@@ -575,6 +576,16 @@ class Geometry:
             3,
             "float32",
         )
+
+    @property
+    def velocities(self):
+        """float32, (vertex_count, 3): how each vertex moves, in units per second (only when
+        asked for: scene.geometry(velocities=True); None otherwise). The same geometry a
+        hundredth of a frame away gives them; an object whose triangles change there has zeros."""
+        address = _c.lib.fv_geometry_velocities(self._handle)
+        if not address:
+            return None
+        return self._array(address, ctypes.c_float, self.vertex_count, 3, "float32")
 
     @property
     def local_triangles(self):

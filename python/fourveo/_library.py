@@ -10,6 +10,7 @@ from . import _paths
 
 ABI_VERSION = 1
 GEOMETRY_Z_UP = 1  # fourveo.h: FV_GEOMETRY_Z_UP
+GEOMETRY_VELOCITIES = 2  # fourveo.h: FV_GEOMETRY_VELOCITIES
 
 
 class FourveoError(Exception):
@@ -126,6 +127,7 @@ _PROTOTYPES = {
     "fv_geometry_positions": (ctypes.c_void_p, [geometry_p]),
     "fv_geometry_triangles": (ctypes.c_void_p, [geometry_p]),
     "fv_geometry_corner_normals": (ctypes.c_void_p, [geometry_p]),
+    "fv_geometry_velocities": (ctypes.c_void_p, [geometry_p]),
     "fv_geometry_triangle_nodes": (ctypes.c_void_p, [geometry_p]),
     "fv_geometry_local_triangles": (ctypes.c_void_p, [geometry_p]),
     "fv_geometry_object_count": (c_size, [geometry_p]),

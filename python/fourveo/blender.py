@@ -25,6 +25,7 @@ from . import open as open_scene
 SCENE_PROPERTY = "fourveo_scene"  # on the collection: the linked .fourveo file
 ERROR_PROPERTY = "fourveo_error"  # on the collection: why the last reload failed, or ""
 NODE_PROPERTY = "fourveo_node"  # on each object: the node it shows
+VELOCITY_ATTRIBUTE = "velocity"  # the point attribute Cycles' motion blur reads
 CREASE_DEGREES = 30.0  # Fourveo's own crease angle for cross-section normals (slice.h)
 
 _links = {}  # collection name -> Link
@@ -90,12 +91,15 @@ class Link:
                 if mesh is not None and mesh.users == 0:
                     bpy.data.meshes.remove(mesh)
 
-    def show(self, frame):
-        """Rebuilds every object's mesh for `frame` (a real number: 12.25 is a sub-frame)."""
+    def show(self, frame, velocities=False):
+        """Rebuilds every object's mesh for `frame` (a real number: 12.25 is a sub-frame), with
+        the "velocity" attribute when `velocities` (the render has motion blur: computing them
+        costs a second evaluation, which scrubbing without blur need not pay)."""
         if self.scene is None:
             return
-        geometry = self.scene.geometry(frame, z_up=True)
+        geometry = self.scene.geometry(frame, z_up=True, velocities=velocities)
         positions = _array("f", geometry.flat("positions"))
+        velocity = _array("f", geometry.flat("velocities")) if velocities else None
         triangles = _array("i", geometry.flat("local_triangles"))
         placed = {}
         for node_id, first_vertex, vertex_count, first_triangle, triangle_count in geometry.objects():
@@ -106,7 +110,9 @@ class Link:
             _fill_mesh(obj.data,
                        positions[3 * first_vertex:3 * (first_vertex + vertex_count)],
                        triangles[3 * first_triangle:3 * (first_triangle + triangle_count)],
-                       vertex_count, triangle_count)
+                       vertex_count, triangle_count,
+                       velocity[3 * first_vertex:3 * (first_vertex + vertex_count)]
+                       if velocity is not None else None)
         self.shown_frame = frame
 
 
@@ -135,9 +141,10 @@ def _material(node):
     return material
 
 
-def _fill_mesh(mesh, positions, triangles, vertex_count, triangle_count):
+def _fill_mesh(mesh, positions, triangles, vertex_count, triangle_count, velocities):
     """Replaces the mesh's geometry (its material stays): foreach_set from the library's
-    arrays, no per-vertex Python."""
+    arrays, no per-vertex Python. The "velocity" point attribute is what Cycles' motion blur
+    reads (units per second), so a changing cross-section blurs as it moves."""
     mesh.clear_geometry()
     if triangle_count:
         mesh.vertices.add(vertex_count)
@@ -148,6 +155,13 @@ def _fill_mesh(mesh, positions, triangles, vertex_count, triangle_count):
         mesh.polygons.foreach_set("loop_start", array("i", range(0, 3 * triangle_count, 3)))
         mesh.polygons.foreach_set("loop_total", array("i", [3]) * triangle_count)
         mesh.polygons.foreach_set("use_smooth", array("b", [1]) * triangle_count)
+        if velocities is not None:
+            velocity = mesh.attributes.get(VELOCITY_ATTRIBUTE) or mesh.attributes.new(
+                VELOCITY_ATTRIBUTE, "FLOAT_VECTOR", "POINT")
+            velocity.data.foreach_set("vector", velocities)
+    stale = mesh.attributes.get(VELOCITY_ATTRIBUTE)
+    if velocities is None and stale is not None:
+        mesh.attributes.remove(stale)  # no motion blur: no velocities left from an earlier frame
     # Smooth across the cut, sharp at creases: the look of Fourveo's own normals.
     mesh.use_auto_smooth = True
     mesh.auto_smooth_angle = math.radians(CREASE_DEGREES)
@@ -167,12 +181,17 @@ def link(context, path):
     live = Link(collection, path)
     live.load()
     _links[collection.name] = live
-    live.show(current_frame(context.scene))
+    live.show(current_frame(context.scene), wants_velocities(context.scene))
     return live
 
 
 def current_frame(scene):
     return scene.frame_current + scene.frame_subframe
+
+
+def wants_velocities(scene):
+    """Cycles reads the velocity attribute for motion blur; without blur it is not made."""
+    return bool(scene.render.use_motion_blur)
 
 
 def links():
@@ -203,7 +222,7 @@ def reload(live):
         collection[ERROR_PROPERTY] = str(error)
         return str(error)
     collection[ERROR_PROPERTY] = ""
-    live.show(current_frame(bpy.context.scene))
+    live.show(current_frame(bpy.context.scene), wants_velocities(bpy.context.scene))
     return ""
 
 
@@ -214,7 +233,7 @@ def on_frame_change(scene):
             message = reload(live)
             if message:
                 print(f"Fourveo: {message}")
-        live.show(current_frame(scene))
+        live.show(current_frame(scene), wants_velocities(scene))
 
 
 def poll_files():

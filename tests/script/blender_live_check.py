@@ -115,6 +115,24 @@ def step_link(package_dir, scene_path, obj_dir, blend):
     scene.frame_set(46, subframe=0.0)
     at46 = mesh_of(sphere)[0]
     check(half != at45 and half != at46, "sub-frame 45.5 shows neither frame 45 nor frame 46")
+    # Motion blur: with it on, every mesh has the "velocity" point attribute Cycles reads; the
+    # static ground does not move, the travelling hypersphere does. Without it, none is made.
+    check(all(o.data.attributes.get("velocity") is None for o in collection.objects),
+          "without motion blur the meshes carry no velocities")
+    scene.render.use_motion_blur = True
+    scene.frame_set(45)
+    for obj in collection.objects:
+        attribute = obj.data.attributes.get("velocity")
+        check(attribute is not None and len(attribute.data) == len(obj.data.vertices),
+              f"{obj.name} has a velocity per vertex")
+    ground = [tuple(v.vector) for v in collection.objects["ground"].data.attributes["velocity"].data]
+    check(all(v == (0.0, 0.0, 0.0) for v in ground), "the static ground has zero velocities")
+    moving = [tuple(v.vector) for v in sphere.data.attributes["velocity"].data]
+    check(any(any(abs(c) > 1e-3 for c in v) for v in moving), "the hypersphere's vertices move")
+    scene.render.use_motion_blur = False
+    scene.frame_set(46)
+    check(all(o.data.attributes.get("velocity") is None for o in collection.objects),
+          "motion blur turned off again: the velocities go")
     render = scene.render
     render.engine = "CYCLES"
     scene.cycles.samples = 16
@@ -210,16 +228,21 @@ def step_timing(package_dir, *scenes):
         check(bpy.ops.import_scene.fourveo_scene(filepath=path) == {"FINISHED"},
               f"{os.path.basename(path)} links")
         scene = bpy.context.scene
-        times = []
-        for frame in range(2, 26):
-            start = time.perf_counter()
-            scene.frame_set(frame)
-            times.append(time.perf_counter() - start)
-        triangles = sum(len(o.data.polygons) for c in bpy.data.collections for o in c.objects)
-        times.sort()
-        print("timing: %s: frame change %.1f ms median, %.1f ms slowest of %d (%d triangles "
-              "shown)" % (os.path.basename(path), 1e3 * times[len(times) // 2], 1e3 * times[-1],
-                          len(times), triangles))
+        for blur in (False, True):  # with motion blur the velocities are computed too
+            scene.render.use_motion_blur = blur
+            times = []
+            for frame in range(2, 26):
+                start = time.perf_counter()
+                scene.frame_set(frame)
+                times.append(time.perf_counter() - start)
+            triangles = sum(len(o.data.polygons) for c in bpy.data.collections
+                            for o in c.objects)
+            times.sort()
+            print("timing: %s%s: frame change %.1f ms median, %.1f ms slowest of %d (%d "
+                  "triangles shown)" % (os.path.basename(path),
+                                        " with motion blur" if blur else "",
+                                        1e3 * times[len(times) // 2], 1e3 * times[-1],
+                                        len(times), triangles))
 
 
 {"link": step_link, "objrender": step_objrender, "reload": step_reload,

@@ -326,6 +326,30 @@ class GeometryArrays(unittest.TestCase):
         used = {i for t in mesh.triangles.tolist() for i in t}
         self.assertEqual(used, set(range(mesh.vertex_count)))
 
+    def test_velocities_are_units_per_second_of_how_each_vertex_moves(self):
+        scene = fourveo.new_scene()
+        scene.set_time_range(fps=24)
+        box = scene.create_shape("hypercube", name="box")
+        box.set_key("tx", frame=1, value=0.0)
+        box.set_key("tx", frame=25, value=24.0)  # one unit a frame: 24 units a second
+        box.set_tangents("tx", 1, out_type="linear")
+        box.set_tangents("tx", 25, in_type="linear")
+        still = scene.create_shape("hypercube", name="still")
+        still.set("ty", 5.0)
+        mesh = scene.geometry(frame=10, mode="slice", velocities=True)
+        rows = mesh.velocities.tolist()
+        self.assertEqual(len(rows), mesh.vertex_count)
+        for node_id, first, count, _, _ in mesh.objects():
+            for vx, vy, vz in rows[first:first + count]:
+                expected = 24.0 if node_id == box.id else 0.0
+                self.assertAlmostEqual(vx, expected, delta=1e-2)
+                self.assertAlmostEqual(vy, 0.0, delta=1e-2)
+                self.assertAlmostEqual(vz, 0.0, delta=1e-2)
+        # In Blender's axes the same motion: x stays x.
+        blender = scene.geometry(frame=10, mode="slice", z_up=True, velocities=True)
+        self.assertAlmostEqual(blender.velocities.tolist()[0][0], 24.0, delta=1e-2)
+        self.assertIsNone(scene.geometry(frame=10, mode="slice").velocities)
+
     def test_a_shape_away_from_the_hyperplane_has_no_slice_and_arrays_are_empty(self):
         scene = fourveo.new_scene()
         scene.create_shape("hypercube", name="box").set("tw", 5.0)

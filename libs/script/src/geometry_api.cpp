@@ -6,7 +6,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 using namespace fourveo;
 using script::fail;
@@ -55,6 +57,67 @@ void appendTriangles(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out) {
     object.triangleCount += mesh.triangles.size();
 }
 
+namespace {
+
+// The scene's geometry at `frame`, as fv_scene_geometry makes it (without velocities).
+std::unique_ptr<fv_geometry> frameGeometry(const doc::Scene &scene, double frame,
+                                           const viz::FrameGeometryOptions &options, bool zUp) {
+    const doc::EvaluatedScene evaluated = doc::evaluate(scene, frame);
+    const viz::FrameGeometry geometry = viz::computeFrameGeometry(evaluated, options);
+    auto out = std::make_unique<fv_geometry>();
+    out->zUp = zUp;
+    for (const viz::ObjectGeometry &object : geometry.objects) {
+        appendTriangles(object.mesh, object.id, *out);
+        appendTriangles(object.section, object.id, *out);
+    }
+    return out;
+}
+
+// Whether object `index` has the same node and triangles in both.
+bool sameTopology(const fv_geometry &a, const fv_geometry &b, std::size_t index) {
+    if (index >= b.objects.size())
+        return false;
+    const fv_geometry::Object &x = a.objects[index], &y = b.objects[index];
+    if (x.node != y.node || x.vertexCount != y.vertexCount || x.triangleCount != y.triangleCount)
+        return false;
+    return std::equal(a.localTriangles.begin() + std::ptrdiff_t(3 * x.firstTriangle),
+                      a.localTriangles.begin() +
+                          std::ptrdiff_t(3 * (x.firstTriangle + x.triangleCount)),
+                      b.localTriangles.begin() + std::ptrdiff_t(3 * y.firstTriangle));
+}
+
+} // namespace
+
+// Velocities by finite difference: the same geometry a hundredth of a frame later, or earlier
+// when an object's triangles differ there; zero for an object that differs both ways.
+void addVelocities(const doc::Scene &scene, double frame, const viz::FrameGeometryOptions &options,
+                   fv_geometry &out) {
+    constexpr double kStep = 0.01; // frames
+    const double fps = scene.timeSettings().fps > 0 ? scene.timeSettings().fps : 24.0;
+    out.velocities.assign(out.positions.size(), 0.f);
+    const std::unique_ptr<fv_geometry> later =
+        frameGeometry(scene, frame + kStep, options, out.zUp);
+    std::unique_ptr<fv_geometry> earlier;
+    for (std::size_t i = 0; i < out.objects.size(); ++i) {
+        const fv_geometry *other = later.get();
+        double seconds = kStep / fps;
+        if (!sameTopology(out, *later, i)) {
+            if (!earlier)
+                earlier = frameGeometry(scene, frame - kStep, options, out.zUp);
+            if (!sameTopology(out, *earlier, i))
+                continue;
+            other = earlier.get();
+            seconds = -seconds;
+        }
+        const fv_geometry::Object &mine = out.objects[i], &theirs = other->objects[i];
+        for (std::size_t k = 0; k < 3 * mine.vertexCount; ++k) {
+            const double d = double(other->positions[3 * theirs.firstVertex + k]) -
+                             double(out.positions[3 * mine.firstVertex + k]);
+            out.velocities[3 * mine.firstVertex + k] = static_cast<float>(d / seconds);
+        }
+    }
+}
+
 } // namespace fourveo::script
 
 extern "C" {
@@ -71,14 +134,10 @@ fv_geometry *fv_scene_geometry(const fv_scene *scene, double frame, const char *
                         static_cast<fv_geometry *>(nullptr));
     }
     options.edges = false;
-    const doc::EvaluatedScene evaluated = doc::evaluate(*scene->scene, frame);
-    const viz::FrameGeometry geometry = viz::computeFrameGeometry(evaluated, options);
-    auto out = std::make_unique<fv_geometry>();
-    out->zUp = (flags & FV_GEOMETRY_Z_UP) != 0;
-    for (const viz::ObjectGeometry &object : geometry.objects) {
-        script::appendTriangles(object.mesh, object.id, *out);
-        script::appendTriangles(object.section, object.id, *out);
-    }
+    std::unique_ptr<fv_geometry> out =
+        script::frameGeometry(*scene->scene, frame, options, (flags & FV_GEOMETRY_Z_UP) != 0);
+    if (flags & FV_GEOMETRY_VELOCITIES)
+        script::addVelocities(*scene->scene, frame, options, *out);
     return out.release();
 }
 
@@ -100,6 +159,10 @@ const float *fv_geometry_positions(const fv_geometry *geometry) {
 
 const uint32_t *fv_geometry_triangles(const fv_geometry *geometry) {
     return geometry->triangles.data();
+}
+
+const float *fv_geometry_velocities(const fv_geometry *geometry) {
+    return geometry->velocities.empty() ? nullptr : geometry->velocities.data();
 }
 
 const float *fv_geometry_corner_normals(const fv_geometry *geometry) {

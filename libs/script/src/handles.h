@@ -39,6 +39,7 @@ struct fv_geometry {
     std::vector<std::uint32_t> triangles;
     std::vector<std::uint32_t> localTriangles; ///< from the first vertex of the triangle's object
     std::vector<float> cornerNormals;
+    std::vector<float> velocities; ///< FV_GEOMETRY_VELOCITIES: 3 per vertex, else empty
     std::vector<fv_node_id> triangleNodes;
     std::vector<Object> objects;
     bool zUp = false; ///< FV_GEOMETRY_Z_UP: (x, y, z) stored as (x, -z, y)

@@ -162,6 +162,11 @@ FV_API int fv_scene_end_chunk(fv_scene *scene, int keep);
  * are) as (x, -z, y), which is what Blender's OBJ importer makes of them (a rotation: windings
  * and normals stay right). */
 #define FV_GEOMETRY_Z_UP 1
+/* VELOCITIES: a velocity per vertex (fv_geometry_velocities), in units per second at the scene's
+ * fps: how each vertex moves, from the same geometry a hundredth of a frame later (or earlier).
+ * An object whose triangles differ there (a cut passing a vertex) gets zero velocities. What
+ * Cycles' motion blur reads from a mesh's "velocity" attribute. */
+#define FV_GEOMETRY_VELOCITIES 2
 
 /* The evaluated scene at `frame` as the viewport shows it, in view space: every visible 4D
  * shape's cross-section ("slice"), projection ("projection") or both ("both"), or each as its
@@ -179,6 +184,8 @@ FV_API const uint32_t *fv_geometry_triangles(const fv_geometry *geometry);
 /* x y z per triangle corner (3 per triangle: Blender's loop normals, Maya's face-vertex
  * normals). */
 FV_API const float *fv_geometry_corner_normals(const fv_geometry *geometry);
+/* x y z per vertex, units per second; NULL without FV_GEOMETRY_VELOCITIES. */
+FV_API const float *fv_geometry_velocities(const fv_geometry *geometry);
 /* The node each triangle belongs to. */
 FV_API const fv_node_id *fv_geometry_triangle_nodes(const fv_geometry *geometry);
 /* The triangles again, each index counted from its object's first vertex: an object's part of

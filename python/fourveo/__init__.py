@@ -525,8 +525,7 @@ class Geometry:
         if name == "corner_normals":
             rows *= 3
         address = getattr(_c.lib, function)(self._handle)
-        return Geometry._view(self, address, ctype, 1, rows * columns, numpy_type).reshape(-1) \
-            if _numpy is not None else Geometry._view(self, address, ctype, rows * columns, 1, numpy_type)
+        return Geometry._view(self, address, ctype, rows * columns, 1, numpy_type)
 
     @staticmethod
     def _view(owner, address, ctype, rows, columns, numpy_type):

@@ -22,15 +22,9 @@ constexpr double kKeyTolerance = 1e-6;
 // The node, its channel and that channel's curve, or an error (no such node, attribute or curve).
 bool resolveCurve(const fv_scene *scene, fv_node_id id, const char *attribute,
                   doc::Channel &channel, const anim::Curve *&curve) {
-    const doc::Node *node = script::findNode(scene, id);
-    if (!node)
+    const doc::Node *node = nullptr;
+    if (!script::resolveChannel(scene, id, attribute, node, channel))
         return false;
-    const std::optional<doc::Channel> found = doc::channelFromName(attribute ? attribute : "");
-    if (!found || !node->hasChannel(*found))
-        return fail(node->name() + ": no attribute '" + std::string(attribute ? attribute : "") +
-                        "' on a " + std::string(doc::nodeTypeName(node->type())),
-                    false);
-    channel = *found;
     curve = node->curve(channel);
     if (!curve)
         return fail(node->name() + "." + attribute + " has no keys", false);

@@ -9,27 +9,23 @@ using namespace fourveo;
 using script::fail;
 using script::pushCommand;
 
-namespace {
+namespace fourveo::script {
 
-// The node and channel, or an error naming what is wrong (an unknown node or attribute, or an
-// attribute this type of node does not have).
-bool resolve(const fv_scene *scene, fv_node_id id, const char *attribute, const doc::Node *&node,
-             doc::Channel &channel) {
-    node = script::findNode(scene, id);
+bool resolveChannel(const fv_scene *scene, fv_node_id id, const char *attribute,
+                    const doc::Node *&node, doc::Channel &channel) {
+    node = findNode(scene, id);
     if (!node)
         return false;
     const std::optional<doc::Channel> found = doc::channelFromName(attribute ? attribute : "");
-    if (!found || !node->hasChannel(*found)) {
-        script::setLastError(node->name() + ": no attribute '" +
-                             std::string(attribute ? attribute : "") + "' on a " +
-                             std::string(doc::nodeTypeName(node->type())));
-        return false;
-    }
+    if (!found || !node->hasChannel(*found))
+        return fail(node->name() + ": no attribute '" + std::string(attribute ? attribute : "") +
+                        "' on a " + std::string(doc::nodeTypeName(node->type())),
+                    false);
     channel = *found;
     return true;
 }
 
-} // namespace
+} // namespace fourveo::script
 
 extern "C" {
 
@@ -37,7 +33,7 @@ int fv_node_get(const fv_scene *scene, fv_node_id id, const char *attribute, dou
                 double *value) {
     const doc::Node *node = nullptr;
     doc::Channel channel{};
-    if (!resolve(scene, id, attribute, node, channel))
+    if (!script::resolveChannel(scene, id, attribute, node, channel))
         return -1;
     *value = node->valueAt(channel, frame);
     return 0;
@@ -46,7 +42,7 @@ int fv_node_get(const fv_scene *scene, fv_node_id id, const char *attribute, dou
 int fv_node_set(fv_scene *scene, fv_node_id id, const char *attribute, double value) {
     const doc::Node *node = nullptr;
     doc::Channel channel{};
-    if (!resolve(scene, id, attribute, node, channel))
+    if (!script::resolveChannel(scene, id, attribute, node, channel))
         return -1;
     doc::ShownValues shown;
     shown.channels.push_back({doc::ChannelRef{id, channel}, value});
@@ -60,7 +56,7 @@ int fv_node_set_key(fv_scene *scene, fv_node_id id, const char *attribute, doubl
                     double value) {
     const doc::Node *node = nullptr;
     doc::Channel channel{};
-    if (!resolve(scene, id, attribute, node, channel))
+    if (!script::resolveChannel(scene, id, attribute, node, channel))
         return -1;
     return pushCommand(scene, new doc::SetKeysCommand(*scene->scene,
                                                       {doc::KeySpec{id, channel, frame, value}}))
@@ -72,7 +68,7 @@ size_t fv_node_key_frames(const fv_scene *scene, fv_node_id id, const char *attr
                           size_t capacity) {
     const doc::Node *node = nullptr;
     doc::Channel channel{};
-    if (!resolve(scene, id, attribute, node, channel))
+    if (!script::resolveChannel(scene, id, attribute, node, channel))
         return 0;
     const anim::Curve *curve = node->curve(channel);
     if (!curve)
@@ -86,7 +82,7 @@ size_t fv_node_key_frames(const fv_scene *scene, fv_node_id id, const char *attr
 int fv_node_locked(const fv_scene *scene, fv_node_id id, const char *attribute) {
     const doc::Node *node = nullptr;
     doc::Channel channel{};
-    if (!resolve(scene, id, attribute, node, channel))
+    if (!script::resolveChannel(scene, id, attribute, node, channel))
         return -1;
     return node->isLocked(channel) ? 1 : 0;
 }
@@ -94,7 +90,7 @@ int fv_node_locked(const fv_scene *scene, fv_node_id id, const char *attribute) 
 int fv_node_set_locked(fv_scene *scene, fv_node_id id, const char *attribute, int locked) {
     const doc::Node *node = nullptr;
     doc::Channel channel{};
-    if (!resolve(scene, id, attribute, node, channel))
+    if (!script::resolveChannel(scene, id, attribute, node, channel))
         return -1;
     return pushCommand(scene, new doc::SetChannelLocksCommand(
                                   *scene->scene, {doc::ChannelRef{id, channel}}, locked != 0))

@@ -60,6 +60,14 @@ T fail(const std::string &message, T result) {
     return result;
 }
 
+/// The folder libfourveo_script was loaded from (the plugins and the Python host are beside it).
+std::string libraryFolder();
+
+/// The node and the channel `attribute` names on it, or false with the error set (no such node,
+/// no such attribute, or one this type of node does not have).
+bool resolveChannel(const fv_scene *scene, fv_node_id id, const char *attribute,
+                    const doc::Node *&node, doc::Channel &channel);
+
 /// The plugins of FOURVEO_PLUGIN_PATH and of <this library's folder>/fourveo/plugins, loaded
 /// on first use.
 const sdk::PluginRegistry &registry();

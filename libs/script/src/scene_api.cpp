@@ -14,18 +14,14 @@
 
 namespace fourveo::script {
 
-namespace {
-
-// The folder this library was loaded from: the plugins are beside it in <libdir>/fourveo/plugins,
-// in the build tree as once installed, whichever Python loaded it.
+// The plugins are beside this library in <libdir>/fourveo/plugins, in the build tree as once
+// installed, whichever program or Python loaded it.
 std::string libraryFolder() {
     Dl_info info{};
     if (dladdr(reinterpret_cast<void *>(&libraryFolder), &info) == 0 || !info.dli_fname)
         return {};
     return std::filesystem::path(info.dli_fname).parent_path().string();
 }
-
-} // namespace
 
 const sdk::PluginRegistry &registry() {
     static sdk::PluginRegistry plugins;

@@ -5,8 +5,6 @@
 
 #include <dlfcn.h>
 
-#include <filesystem>
-
 namespace fourveo::script {
 
 namespace {
@@ -26,13 +24,6 @@ std::function<std::string()> &studioPath() {
     return path;
 }
 
-std::string thisLibraryFolder() {
-    Dl_info info{};
-    if (dladdr(reinterpret_cast<void *>(&thisLibraryFolder), &info) == 0 || !info.dli_fname)
-        return {};
-    return std::filesystem::path(info.dli_fname).parent_path().string();
-}
-
 } // namespace
 
 void setStudioScene(doc::Scene *scene, std::function<std::string()> path) {
@@ -45,7 +36,7 @@ ScriptRunner *loadScriptRunner(std::string *error) {
     if (runner)
         return runner;
     // By its SONAME beside this library: the build tree and the install have the same layout.
-    const std::string path = thisLibraryFolder() + "/libfourveo_script_host.so.0";
+    const std::string path = libraryFolder() + "/libfourveo_script_host.so.0";
     void *library = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
     if (!library) {
         if (error)

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 using namespace fourveo;
 using script::fail;
@@ -41,16 +42,20 @@ void appendTriangles(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out) {
             out.localTriangles.push_back(objectBase + tri[c]);
         }
         out.triangleNodes.push_back(node);
-        const Vec3 face = (mesh.positions[tri[1]] - mesh.positions[tri[0]])
-                              .cross(mesh.positions[tri[2]] - mesh.positions[tri[0]])
-                              .normalized();
+        // The face's own normal only for a corner the mesh gives none (the slicer gives them).
+        std::optional<Vec3> face;
         for (int c = 0; c < 3; ++c) {
-            Vec3 n = face;
-            if (cornerNormals && mesh.triangleNormals[t][c] < mesh.normals.size())
-                n = mesh.normals[mesh.triangleNormals[t][c]];
-            else if (mesh.normals.size() == mesh.positions.size())
-                n = mesh.normals[tri[c]];
-            put(out.cornerNormals, n);
+            if (cornerNormals && mesh.triangleNormals[t][c] < mesh.normals.size()) {
+                put(out.cornerNormals, mesh.normals[mesh.triangleNormals[t][c]]);
+            } else if (mesh.normals.size() == mesh.positions.size()) {
+                put(out.cornerNormals, mesh.normals[tri[c]]);
+            } else {
+                if (!face)
+                    face = (mesh.positions[tri[1]] - mesh.positions[tri[0]])
+                               .cross(mesh.positions[tri[2]] - mesh.positions[tri[0]])
+                               .normalized();
+                put(out.cornerNormals, *face);
+            }
         }
     }
     object.vertexCount += mesh.positions.size();

@@ -2,7 +2,8 @@
 # ctypes, so one build loads in any CPython 3 (the system's, Blender's own). The build tree gets
 # a copy in <build>/python (PYTHONPATH=<build>/python); the install puts it where Debian's
 # python3 looks without anything set. _paths.py says where the library is, in each.
-set(FOURVEO_PYTHON_SOURCES fourveo/__init__.py fourveo/_library.py fourveo/blender.py)
+set(FOURVEO_PYTHON_SOURCES fourveo/__init__.py fourveo/_library.py fourveo/blender.py
+    fourveo/geometry.py fourveo/scene.py)
 # Where Debian's python3 looks without anything set: /usr/lib/python3/dist-packages for the
 # system's packages (the .deb), <prefix>/lib/python3.<minor>/dist-packages elsewhere (the
 # default /usr/local). The prefix is the one of the install, not of the configure (CPack

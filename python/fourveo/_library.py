@@ -160,3 +160,10 @@ def check(status):
     if status < 0:
         raise error()
     return status
+
+
+def parameters(parameters):
+    """A dict of parameters as the (names, values, count) of the C ABI."""
+    names = (ctypes.c_char_p * len(parameters))(*[encode(k) for k in parameters])
+    values = (ctypes.c_double * len(parameters))(*[float(v) for v in parameters.values()])
+    return names, values, len(parameters)

@@ -365,7 +365,7 @@ class GeometryArrays(unittest.TestCase):
         expected = [p for p in scene.geometry(frame=1, mode="slice").positions.tolist()]
         self.assertEqual(positions.tolist(), expected)
 
-    @unittest.skipUnless(fourveo._numpy is not None, "numpy is not installed")
+    @unittest.skipUnless(fourveo.geometry._numpy is not None, "numpy is not installed")
     def test_with_numpy_the_arrays_view_the_library_memory_without_a_copy(self):
         scene = fourveo.new_scene()
         scene.create_shape("hypercube", name="box")

@@ -32,6 +32,12 @@ void appendTriangles(const TriMesh3 &mesh, fv_node_id node, fv_geometry &out) {
         for (const double c : {v.x(), y, z})
             to.push_back(std::isfinite(c) ? static_cast<float>(c) : 0.f);
     };
+    // Sized once: these arrays are as long as the mesh is.
+    out.positions.reserve(out.positions.size() + 3 * mesh.positions.size());
+    out.triangles.reserve(out.triangles.size() + 3 * mesh.triangles.size());
+    out.localTriangles.reserve(out.localTriangles.size() + 3 * mesh.triangles.size());
+    out.cornerNormals.reserve(out.cornerNormals.size() + 9 * mesh.triangles.size());
+    out.triangleNodes.reserve(out.triangleNodes.size() + mesh.triangles.size());
     for (const Vec3 &p : mesh.positions)
         put(out.positions, p);
     const bool cornerNormals = mesh.triangleNormals.size() == mesh.triangles.size();

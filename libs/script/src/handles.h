@@ -28,6 +28,9 @@ struct fv_scene {
 struct fv_mesh {
     fourveo::sdk::MeshData data;
     std::unique_ptr<fourveo::PreparedMesh> prepared; ///< made on the first slice or projection
+    /// The last slice's or projection's triangles: their buffers serve the next one, so that a
+    /// script slicing frame after frame allocates (and faults in) nothing new.
+    fourveo::TriMesh3 scratch;
 };
 
 struct fv_geometry {

@@ -157,7 +157,8 @@ fv_geometry *fv_mesh_slice(fv_mesh *mesh, const double *transform, double w) {
     options.w = w;
     options.texcoords = false;
     auto out = std::make_unique<fv_geometry>();
-    script::appendTriangles(slice(*ready, matrix, options), 0, *out);
+    slice(*ready, matrix, options, mesh->scratch);
+    script::appendTriangles(mesh->scratch, 0, *out);
     return out.release();
 }
 
@@ -175,7 +176,8 @@ fv_geometry *fv_mesh_project(fv_mesh *mesh, const double *transform, double eyeD
         options.eyeDistance = eyeDistance;
     }
     auto out = std::make_unique<fv_geometry>();
-    script::appendTriangles(project(*ready, matrix, options), 0, *out);
+    project(*ready, matrix, options, mesh->scratch);
+    script::appendTriangles(mesh->scratch, 0, *out);
     return out.release();
 }
 

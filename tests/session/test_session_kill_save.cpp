@@ -26,6 +26,9 @@ using namespace fourveo;
 namespace {
 
 constexpr int kRuns = 50;
+// Kills land at random moments, so on a loaded machine all 50 may miss the write itself: the
+// runs go on, each checked the same way, until one has cut a write off (or this many ran).
+constexpr int kMaxRuns = 200;
 constexpr quint32 kSeed = 16; // the number: the same kill moments on every run
 
 QByteArray readAll(const QString &path) {
@@ -94,8 +97,8 @@ private slots:
         QRandomGenerator random(kSeed);
         const std::string oldText = reparsed(m_old);
         const std::string &newText = m_edited[0];
-        int old = 0, replaced = 0, cutOff = 0;
-        for (int run = 0; run < kRuns; ++run) {
+        int old = 0, replaced = 0, cutOff = 0, run = 0;
+        for (; run < kRuns || (cutOff == 0 && run < kMaxRuns); ++run) {
             qint64 pid = 0;
             QVERIFY(killWhileWriting("save", random.bounded(1.3 * window), &pid));
             if (QFile::exists(m_scenePath + ".tmp"))
@@ -126,7 +129,7 @@ private slots:
             }
         }
         qInfo("%d kills: %d left the old file, %d the new one, %d cut a write off (*.tmp left)",
-              kRuns, old, replaced, cutOff);
+              run, old, replaced, cutOff);
         // The scene is big enough that some kills land in the middle of the write.
         QVERIFY(cutOff > 0);
         // What a cut-off Save leaves beside the file does not stop the next one.
@@ -144,8 +147,8 @@ private slots:
         const double window = writeDuration("autosave");
         QVERIFY(window > 0);
         QRandomGenerator random(kSeed + 1);
-        int first = 0, second = 0, cutOff = 0;
-        for (int run = 0; run < kRuns; ++run) {
+        int first = 0, second = 0, cutOff = 0, run = 0;
+        for (; run < kRuns || (cutOff == 0 && run < kMaxRuns); ++run) {
             qint64 pid = 0;
             QVERIFY(killWhileWriting("autosave", random.bounded(1.3 * window), &pid));
             const QStringList left = QDir(m_recovery).entryList({"*.tmp"}, QDir::Files);
@@ -165,7 +168,7 @@ private slots:
                      qPrintable(QString("run %1: the recovery is neither autosave").arg(run)));
             ++(text == m_edited[0] ? first : second);
         }
-        qInfo("%d kills: %d recovered the first autosave, %d the second, %d cut a write off", kRuns,
+        qInfo("%d kills: %d recovered the first autosave, %d the second, %d cut a write off", run,
               first, second, cutOff);
         QVERIFY(cutOff > 0);
     }

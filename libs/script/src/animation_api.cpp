@@ -55,16 +55,22 @@ bool optionalName(const char *name, const char *what, FromName fromName, std::op
     return true;
 }
 
+// The attribute's key at `frame` with its channel, or null with the error set.
+const anim::Key *keyOf(const fv_scene *scene, fv_node_id id, const char *attribute, double frame,
+                       doc::Channel &channel) {
+    const anim::Curve *curve = nullptr;
+    if (!resolveCurve(scene, id, attribute, channel, curve))
+        return nullptr;
+    return keyAt(*curve, attribute, frame);
+}
+
 } // namespace
 
 extern "C" {
 
 int fv_node_delete_key(fv_scene *scene, fv_node_id node, const char *attribute, double frame) {
     doc::Channel channel{};
-    const anim::Curve *curve = nullptr;
-    if (!resolveCurve(scene, node, attribute, channel, curve))
-        return -1;
-    const anim::Key *key = keyAt(*curve, attribute, frame);
+    const anim::Key *key = keyOf(scene, node, attribute, frame, channel);
     if (!key)
         return -1;
     return pushCommand(scene, new doc::DeleteKeysCommand(*scene->scene,
@@ -76,10 +82,7 @@ int fv_node_delete_key(fv_scene *scene, fv_node_id node, const char *attribute, 
 int fv_node_set_tangents(fv_scene *scene, fv_node_id node, const char *attribute, double frame,
                          const char *inType, const char *outType) {
     doc::Channel channel{};
-    const anim::Curve *curve = nullptr;
-    if (!resolveCurve(scene, node, attribute, channel, curve))
-        return -1;
-    const anim::Key *key = keyAt(*curve, attribute, frame);
+    const anim::Key *key = keyOf(scene, node, attribute, frame, channel);
     if (!key)
         return -1;
     doc::TangentChange change;
@@ -95,10 +98,7 @@ int fv_node_set_tangents(fv_scene *scene, fv_node_id node, const char *attribute
 int fv_node_tangents(const fv_scene *scene, fv_node_id node, const char *attribute, double frame,
                      const char **inType, const char **outType) {
     doc::Channel channel{};
-    const anim::Curve *curve = nullptr;
-    if (!resolveCurve(scene, node, attribute, channel, curve))
-        return -1;
-    const anim::Key *key = keyAt(*curve, attribute, frame);
+    const anim::Key *key = keyOf(scene, node, attribute, frame, channel);
     if (!key)
         return -1;
     // The names are string literals (key.cpp): their views end in a NUL.

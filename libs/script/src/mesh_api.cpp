@@ -58,6 +58,14 @@ const PreparedMesh *prepared(fv_mesh *mesh, const char *what) {
     return mesh->prepared.get();
 }
 
+// The mesh prepared for cutting or projecting under `transform`, or null with the error set.
+const PreparedMesh *preparedUnder(fv_mesh *mesh, const double *transform, const char *what,
+                                  Mat5 &matrix) {
+    if (!readTransform(transform, matrix))
+        return nullptr;
+    return prepared(mesh, what);
+}
+
 } // namespace
 
 extern "C" {
@@ -145,12 +153,10 @@ const uint32_t *fv_mesh_cells(const fv_mesh *mesh) {
 }
 
 fv_geometry *fv_mesh_slice(fv_mesh *mesh, const double *transform, double w) {
-    Mat5 matrix;
     if (!std::isfinite(w))
         return fail(std::string("slice: w is not a number"), static_cast<fv_geometry *>(nullptr));
-    if (!readTransform(transform, matrix))
-        return nullptr;
-    const PreparedMesh *ready = prepared(mesh, "slice");
+    Mat5 matrix;
+    const PreparedMesh *ready = preparedUnder(mesh, transform, "slice", matrix);
     if (!ready)
         return nullptr;
     SliceOptions options;
@@ -164,9 +170,7 @@ fv_geometry *fv_mesh_slice(fv_mesh *mesh, const double *transform, double w) {
 
 fv_geometry *fv_mesh_project(fv_mesh *mesh, const double *transform, double eyeDistance) {
     Mat5 matrix;
-    if (!readTransform(transform, matrix))
-        return nullptr;
-    const PreparedMesh *ready = prepared(mesh, "project");
+    const PreparedMesh *ready = preparedUnder(mesh, transform, "project", matrix);
     if (!ready)
         return nullptr;
     ProjectionOptions options;

@@ -38,9 +38,11 @@ void checkSamples(std::string_view spec, const std::vector<int> *whole) {
     }
     fuzz::check(!samples.empty() && samples.size() <= std::size_t(kFuzzMaxFrames),
                 "no sub-frames, or more than allowed");
+    // A sub-frame is a whole number of thousandths divided by 1000, the double nearest to it:
+    // f · 1000 is off by up to 1000 ulps of f, more than any fixed tolerance at large frames
+    // (136480042.3 · 1000 is 1.5e-5 off), so the check divides back instead.
     for (const double f : samples)
-        fuzz::check(std::abs(f * 1000.0 - std::round(f * 1000.0)) < 1e-6,
-                    "a sub-frame finer than a thousandth");
+        fuzz::check(std::round(f * 1000.0) / 1000.0 == f, "a sub-frame finer than a thousandth");
     std::vector<double> sorted = samples;
     std::sort(sorted.begin(), sorted.end());
     fuzz::check(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end(),

@@ -47,6 +47,25 @@ inline int lowestCorner(const Tet &k) {
     return lowest;
 }
 
+// Sorts a star's faces by key only: the runs of one key are all the matching reads, and the order
+// within a run does not matter. A star holds a few dozen faces, where insertion sort on the one
+// 64-bit key beats std::sort with a two-key comparison.
+void sortByKey(std::vector<FaceEntry> &entries) {
+    if (entries.size() > 64) {
+        std::sort(entries.begin(), entries.end(),
+                  [](const FaceEntry &x, const FaceEntry &y) { return x.key < y.key; });
+        return;
+    }
+    FaceEntry *data = entries.data();
+    for (std::size_t i = 1; i < entries.size(); ++i) {
+        const FaceEntry entry = data[i];
+        std::size_t j = i;
+        for (; j > 0 && data[j - 1].key > entry.key; --j)
+            data[j] = data[j - 1];
+        data[j] = entry;
+    }
+}
+
 // Matches the faces whose smallest vertex lies in [first, last), using the star of each vertex:
 // vertex v's star is star[offsets[v] - base, offsets[v + 1] - base), and an entry (t << 1) | 0
 // there says v is t's smallest vertex (the smallest of the three faces through it), (t << 1) | 1
@@ -80,9 +99,7 @@ void matchRange(const TetMesh4 &mesh, const std::vector<std::uint32_t> &offsets,
                         add(k, t, f);
             }
         }
-        std::sort(entries.begin(), entries.end(), [](const FaceEntry &x, const FaceEntry &y) {
-            return x.key != y.key ? x.key < y.key : x.use < y.use;
-        });
+        sortByKey(entries);
         for (std::size_t run = 0; run < entries.size();) {
             std::size_t end = run + 1;
             std::size_t odd = faceUseParity(entries[run].use);
@@ -99,8 +116,10 @@ void matchRange(const TetMesh4 &mesh, const std::vector<std::uint32_t> &offsets,
                 if (2 * odd != n)
                     ++result.misorientedFaces;
                 if (n == 2) {
+                    // The smaller use first, as a sort by (key, use) would give them.
                     if (wantPairs)
-                        result.pairs.push_back({entries[run].use, entries[run + 1].use});
+                        result.pairs.push_back({std::min(entries[run].use, entries[run + 1].use),
+                                                std::max(entries[run].use, entries[run + 1].use)});
                 } else {
                     ++result.nonManifoldFaces;
                 }

@@ -19,6 +19,29 @@ namespace detail {
 
 namespace {
 
+// cross4(e1, e2, e3) inline: this loop runs over every tetrahedron of every mesh read, and the
+// call and its return through memory cost as much as the arithmetic.
+inline Vec4 normalOf(const Vec4 &a, const Vec4 &b, const Vec4 &c) {
+    const double ab01 = a[0] * b[1] - a[1] * b[0], ab02 = a[0] * b[2] - a[2] * b[0];
+    const double ab03 = a[0] * b[3] - a[3] * b[0], ab12 = a[1] * b[2] - a[2] * b[1];
+    const double ab13 = a[1] * b[3] - a[3] * b[1], ab23 = a[2] * b[3] - a[3] * b[2];
+    // n_i = det[a, b, c, e_i], the cofactors of the last column (as cross4 in libs/math).
+    return Vec4(-(c[3] * ab12 - c[2] * ab13 + c[1] * ab23), c[3] * ab02 - c[2] * ab03 + c[0] * ab23,
+                -(c[3] * ab01 - c[1] * ab03 + c[0] * ab13),
+                c[2] * ab01 - c[1] * ab02 + c[0] * ab12);
+}
+
+// Whether a tetrahedron with |n|² = normal2 and longest squared edge longest2 has a 3-volume
+// |n| / 6 of at least tolerance · longest³ and above 0. Squared, without the two square roots,
+// where the squares cannot overflow; NaN is never solid.
+inline bool isSolid(double normal2, double longest2, double tolerance) {
+    if (tolerance >= 0.0 && longest2 < 1e100)
+        return normal2 >= 36.0 * tolerance * tolerance * longest2 * longest2 * longest2 &&
+               normal2 > 0.0;
+    const double volume3 = std::sqrt(normal2) / 6.0;
+    return volume3 >= tolerance * longest2 * std::sqrt(longest2) && volume3 > 0.0;
+}
+
 // Classifies tetrahedra [first, last) and returns the sum of their volume terms.
 double classifyRange(const TetMesh4 &mesh, double tolerance, std::size_t first, std::size_t last,
                      std::uint8_t *state) {
@@ -40,14 +63,12 @@ double classifyRange(const TetMesh4 &mesh, double tolerance, std::size_t first, 
         const Vec4 &v2 = mesh.positions[k[2]];
         const Vec4 &v3 = mesh.positions[k[3]];
         const Vec4 e1 = v1 - v0, e2 = v2 - v0, e3 = v3 - v0;
-        const Vec4 n = cross4(e1, e2, e3);
+        const Vec4 n = normalOf(e1, e2, e3);
         // |cross4(e1, e2, e3)|² is the Gram determinant of the edges, so the 3-volume is |n| / 6.
         const double longest2 =
             std::max({e1.squaredNorm(), e2.squaredNorm(), e3.squaredNorm(), (v2 - v1).squaredNorm(),
                       (v3 - v1).squaredNorm(), (v3 - v2).squaredNorm()});
-        const double volume3 = n.norm() / 6.0;
-        const double longest = std::sqrt(longest2);
-        if (!(volume3 >= tolerance * longest2 * longest) || !(volume3 > 0.0)) {
+        if (!isSolid(n.squaredNorm(), longest2, tolerance)) {
             state[t] = 2;
             continue;
         }

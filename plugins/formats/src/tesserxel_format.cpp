@@ -8,8 +8,11 @@
 #include <fourveo/mesh/text_scanner.h>
 #include <fourveo/mesh/validate.h>
 
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace fourveo::formats {
@@ -80,11 +83,90 @@ std::size_t lineFields(TextScanner &lines, std::string_view (&fields)[kMaxFields
     return n;
 }
 
+// The white space TextScanner splits tokens on.
+inline bool isBlank(char c) {
+    return c == ' ' || static_cast<unsigned char>(c - '\t') <= '\r' - '\t';
+}
+
+// The line's keyword when it is `keyword` followed by a blank; `p` is then past both.
+inline bool startsWithKeyword(const char *&p, const char *end, char keyword) {
+    while (p < end && isBlank(*p))
+        ++p;
+    if (end - p < 2 || p[0] != keyword || !isBlank(p[1]))
+        return false;
+    p += 2;
+    return true;
+}
+
+// The fast paths read the lines that make up nearly all of a large file, "t a b c d" with
+// 1-based indices of vertices read so far and "v x y z [w]" with finite numbers, in one pass over
+// their characters, without the token views of the general path (which was two thirds of the
+// parse). Anything else (a negative or bad index, a '+', too few or many fields, a number that is
+// not finite) returns false with nothing read, and the general path reads the line or says what is
+// wrong with it.
+bool readTetLine(std::string_view line, std::size_t vertexCount, Tet &tet) {
+    const char *p = line.data();
+    const char *end = p + line.size();
+    if (!startsWithKeyword(p, end, 't'))
+        return false;
+    for (std::size_t i = 0; i < 4; ++i) {
+        while (p < end && isBlank(*p))
+            ++p;
+        const char *digits = p;
+        std::uint64_t value = 0;
+        while (p < end && static_cast<unsigned>(*p - '0') <= 9 && p - digits < 11)
+            value = value * 10 + static_cast<unsigned>(*p++ - '0');
+        if (p == digits || (p < end && !isBlank(*p)) || value == 0 || value > vertexCount)
+            return false;
+        tet[i] = static_cast<Index>(value - 1);
+    }
+    while (p < end && isBlank(*p))
+        ++p;
+    return p == end;
+}
+
+bool readVertexLine(std::string_view line, Vec4 &position) {
+    const char *p = line.data();
+    const char *end = p + line.size();
+    if (!startsWithKeyword(p, end, 'v'))
+        return false;
+    double xyzw[4] = {0.0, 0.0, 0.0, 0.0};
+    int count = 0;
+    for (;;) {
+        while (p < end && isBlank(*p))
+            ++p;
+        if (p == end)
+            break;
+        if (count == 4 || *p == '+')
+            return false;
+        const auto [next, status] = std::from_chars(p, end, xyzw[count]);
+        if (status != std::errc() || (next < end && !isBlank(*next)) || !std::isfinite(xyzw[count]))
+            return false;
+        p = next;
+        ++count;
+    }
+    if (count < 3)
+        return false;
+    position = Vec4(xyzw[0], xyzw[1], xyzw[2], xyzw[3]);
+    return true;
+}
+
 // The parse proper; TextScanner::run() puts the file and line before its TextErrors. The tokens
 // go into a fixed array, not a vector: a large file is millions of short lines.
 void parseLines(TextScanner &lines, TetMesh4 &mesh) {
     std::string_view fields[kMaxFields];
+    Tet fastTet{};
+    Vec4 fastPosition;
     while (lines.nextContentLine()) {
+        const std::string_view line = lines.line();
+        if (readTetLine(line, mesh.positions.size(), fastTet)) {
+            mesh.tets.push_back(fastTet);
+            continue;
+        }
+        if (readVertexLine(line, fastPosition)) {
+            mesh.positions.push_back(fastPosition);
+            continue;
+        }
         const std::size_t count = lineFields(lines, fields);
         const std::string_view keyword = fields[0];
         if (keyword == "v") {

@@ -212,6 +212,45 @@ private slots:
         QVERIFY(std::abs(report.volume - 1.0 / 24.0) < 1e-15); // the corner simplex: 1/4!
     }
 
+    // The reader has a fast path for plain "v x y z w" and "t a b c d" lines and a general one
+    // for every other spelling: a tesseract whose lines alternate between the two reads the same.
+    void linesTheFastPathLeavesToTheGeneralOneReadTheSame() {
+        const TetMesh4 cube = shapes::makeHypercube(2.0);
+        std::string text;
+        for (std::size_t i = 0; i < cube.positions.size(); ++i) {
+            const Vec4 &p = cube.positions[i];
+            if (i % 2 == 0) { // fast: blanks of every kind, w left out when 0
+                text += "\tv  " + shortest(p.x()) + "\t" + shortest(p.y()) + " " + shortest(p.z()) +
+                        (p.w() == 0.0 ? "" : " " + shortest(p.w())) + " \r\n";
+            } else { // general: a '+' sign on the coordinates that are not negative
+                text += "v";
+                for (int c = 0; c < 4; ++c)
+                    text += (p[c] < 0.0 ? " " : " +") + shortest(p[c]);
+                text += "\n";
+            }
+        }
+        const long long n = static_cast<long long>(cube.positions.size());
+        for (std::size_t i = 0; i < cube.tets.size(); ++i) {
+            const Tet &k = cube.tets[i];
+            text += "t";
+            for (const Index v : k) {
+                if (i % 3 == 0)
+                    text += " " + std::to_string(v - n); // general: counted from the end
+                else if (i % 3 == 1)
+                    text += " " + std::to_string(v + 1) + "/1/1"; // general: a corner
+                else
+                    text += "  " + std::to_string(v + 1); // fast
+            }
+            text += i % 2 ? "\n" : "#\n";
+        }
+        MeshData data;
+        std::string error;
+        QVERIFY2(import("spellings.obj4", text, data, error), error.c_str());
+        const TetMesh4 &back = std::get<TetMesh4>(data);
+        QCOMPARE(back.positions, cube.positions);
+        QVERIFY(back.tets == cube.tets);
+    }
+
     void malformedFilesGiveFileLineMessages_data() {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("expected"); // after "<path>"

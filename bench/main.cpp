@@ -6,6 +6,7 @@
 // reads a 4DO file, prepares it and slices it N times (default 50) at view w = W (default 0)
 // with the identity transform, then prints `median <ms> ms` and throughput lines.
 // Any other arguments go to Google Benchmark (--benchmark_filter=..., etc.).
+#include <fourveo/mesh/allocator_tuning.h>
 #include <fourveo/mesh/fourdo.h>
 #include <fourveo/mesh/prepared_mesh.h>
 #include <fourveo/mesh/slice.h>
@@ -107,6 +108,8 @@ int sliceCommand(int argc, char **argv) {
 int readCommand(int argc, char **argv); // bench_read.cpp
 
 int main(int argc, char **argv) {
+    // As fourveo-cli does, so that `read` and the benchmarks measure what the CLI does.
+    fourveo::keepFreedMemoryForReuse();
     if (argc >= 2 && std::string(argv[1]) == "slice")
         return sliceCommand(argc, argv);
     if (argc >= 2 && std::string(argv[1]) == "read")

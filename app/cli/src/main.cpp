@@ -2,6 +2,7 @@
 #include "command.h"
 #include "exit_codes.h"
 
+#include <fourveo/mesh/allocator_tuning.h>
 #include <fourveo/build_info.h>
 #include <fourveo/sdk/plugin_registry.h>
 
@@ -87,6 +88,7 @@ int runCommand(const Command &command, const std::vector<std::string> &words)
 int main(int argc, char **argv)
 {
     using namespace fourveo::cli;
+    fourveo::keepFreedMemoryForReuse(); // one mesh read, worked on, written: allocator_tuning.h
     // QCoreApplication gives the plugin loader the program's folder; nothing here needs an event loop.
     QCoreApplication app(argc, argv);
     std::vector<std::string> words(argv + 1, argv + argc);

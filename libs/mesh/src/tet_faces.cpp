@@ -15,36 +15,34 @@ struct FaceEntry {
     FaceUse use;
 };
 
-// The induced boundary orientation of an oriented 3-simplex [k0 k1 k2 k3]: the face opposite
-// vertex i is the remaining vertices in order with sign (−1)^i.
-constexpr std::array<std::array<int, 3>, 4> kFaceVerts = {
-    {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
-constexpr std::array<std::uint32_t, 4> kFaceSign = {0, 1, 0, 1};
-
-// Sorts a triple in place and returns the parity of the permutation applied.
-inline std::uint32_t sort3(std::uint32_t &a, std::uint32_t &b, std::uint32_t &c) {
-    std::uint32_t parity = 0;
-    if (a > b) {
-        std::swap(a, b);
-        parity ^= 1;
-    }
-    if (b > c) {
-        std::swap(b, c);
-        parity ^= 1;
-    }
-    if (a > b) {
-        std::swap(a, b);
-        parity ^= 1;
-    }
-    return parity;
+// A tetrahedron's vertices in increasing order, and the parity of the permutation that sorts
+// them: five compare-exchanges without a branch.
+struct SortedTet {
+    std::uint32_t s[4];
+    std::uint32_t parity;
+};
+inline void compareExchange(std::uint32_t &a, std::uint32_t &b, std::uint32_t &parity) {
+    const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+    parity ^= a > b ? 1u : 0u;
+    a = lo;
+    b = hi;
+}
+inline SortedTet sortTet(const Tet &k) {
+    SortedTet r{{k[0], k[1], k[2], k[3]}, 0};
+    compareExchange(r.s[0], r.s[1], r.parity);
+    compareExchange(r.s[2], r.s[3], r.parity);
+    compareExchange(r.s[0], r.s[2], r.parity);
+    compareExchange(r.s[1], r.s[3], r.parity);
+    compareExchange(r.s[1], r.s[2], r.parity);
+    return r;
 }
 
-// The position in k of its smallest vertex.
-inline int lowestCorner(const Tet &k) {
-    int lowest = 0;
-    for (int i = 1; i < 4; ++i)
-        lowest = k[i] < k[lowest] ? i : lowest;
-    return lowest;
+// The smallest and second smallest vertex of a tetrahedron (equal when it repeats its smallest).
+inline void lowerTwo(const Tet &k, std::uint32_t &lowest, std::uint32_t &second) {
+    const std::uint32_t lo1 = std::min(k[0], k[1]), hi1 = std::max(k[0], k[1]);
+    const std::uint32_t lo2 = std::min(k[2], k[3]), hi2 = std::max(k[2], k[3]);
+    lowest = std::min(lo1, lo2);
+    second = std::min(std::max(lo1, lo2), std::min(hi1, hi2));
 }
 
 // Sorts a star's faces by key only: the runs of one key are all the matching reads, and the order
@@ -79,9 +77,11 @@ void matchRange(const TetMesh4 &mesh, const std::vector<std::uint32_t> &offsets,
     // pair per entry spares the pairs' regrowth, which cost as much as the matching.
     if (wantPairs)
         result.pairs.reserve(result.pairs.size() + (offsets[last] - offsets[first]) + 16);
-    auto add = [&](const Tet &k, std::uint32_t t, int f) {
-        std::uint32_t a = k[kFaceVerts[f][0]], b = k[kFaceVerts[f][1]], c = k[kFaceVerts[f][2]];
-        const std::uint32_t parity = sort3(a, b, c) ^ kFaceSign[f];
+    // The boundary orientation an oriented tetrahedron [k0 k1 k2 k3] induces on the face opposite
+    // k_i is the remaining vertices in order with sign (−1)^i. Sorted, [s0 s1 s2 s3] has the
+    // tetrahedron's orientation times the sorting's sign σ, so the face opposite s_j, whose
+    // vertices are the others in increasing order, has parity σ ^ (j & 1) in that order.
+    auto add = [&](std::uint32_t b, std::uint32_t c, std::uint32_t t, std::uint32_t parity) {
         entries.push_back({(static_cast<std::uint64_t>(b) << 32) | c, (t << 1) | parity});
     };
     for (std::size_t v = first; v < last; ++v) {
@@ -89,14 +89,13 @@ void matchRange(const TetMesh4 &mesh, const std::vector<std::uint32_t> &offsets,
         for (std::uint32_t i = offsets[v]; i < offsets[v + 1]; ++i) {
             const std::uint32_t entry = star[i - base];
             const std::uint32_t t = entry >> 1;
-            const Tet &k = mesh.tets[t];
-            const int lowest = lowestCorner(k);
+            const SortedTet k = sortTet(mesh.tets[t]);
             if (entry & 1u) {
-                add(k, t, lowest);
-            } else {
-                for (int f = 0; f < 4; ++f)
-                    if (f != lowest)
-                        add(k, t, f);
+                add(k.s[2], k.s[3], t, k.parity); // the face opposite s0, through s1 = v
+            } else {                              // the three faces through s0 = v
+                add(k.s[2], k.s[3], t, k.parity ^ 1u);
+                add(k.s[1], k.s[3], t, k.parity);
+                add(k.s[1], k.s[2], t, k.parity ^ 1u);
             }
         }
         sortByKey(entries);
@@ -141,13 +140,10 @@ FaceMatch matchFaces(const TetMesh4 &mesh, const std::vector<std::uint8_t> &skip
     // (a counting sort, no per-face storage).
     std::vector<std::uint32_t> offsets(nv + 1, 0);
     auto forLowerTwo = [&](std::size_t t, auto &&fn) {
-        const Tet &k = mesh.tets[t];
-        const int lowest = lowestCorner(k);
-        Index second = std::numeric_limits<Index>::max();
-        for (int i = 0; i < 4; ++i)
-            second = i != lowest && k[i] < second ? k[i] : second;
+        std::uint32_t lowest = 0, second = 0;
+        lowerTwo(mesh.tets[t], lowest, second);
         const auto tag = static_cast<std::uint32_t>(t) << 1;
-        fn(k[lowest], tag);
+        fn(lowest, tag);
         fn(second, tag | 1u);
     };
     for (std::size_t t = 0; t < nt; ++t) {

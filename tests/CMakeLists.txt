@@ -2,6 +2,7 @@
 add_subdirectory(math)
 add_subdirectory(anim)
 add_subdirectory(mesh)
+add_subdirectory(rig)
 add_subdirectory(document)
 add_subdirectory(viz)
 add_subdirectory(sdk)

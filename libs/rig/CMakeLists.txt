@@ -1,0 +1,7 @@
+# Skeletal animation's maths: joints, skin weights, skinning, two-bone IK, automatic weights.
+# Plain C++ and Eigen over the mesh library: no Qt here (docs/architecture.md, layers).
+fourveo_add_library(rig
+    SOURCES
+        src/kd_tree.cpp
+        src/skin_weights.cpp
+    PUBLIC_LIBS fourveo_mesh)

@@ -3,7 +3,7 @@
 file(GLOB FOURVEO_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(FOURVEO_BENCH_SOURCES)
     add_executable(fourveo-bench ${FOURVEO_BENCH_SOURCES})
-    target_link_libraries(fourveo-bench PRIVATE fourveo_mesh fourveo_anim fourveo_document fourveo_viz fourveo_shapes_core fourveo_formats_core
+    target_link_libraries(fourveo-bench PRIVATE fourveo_mesh fourveo_anim fourveo_rig fourveo_document fourveo_viz fourveo_shapes_core fourveo_formats_core
         fourveo_sdk benchmark::benchmark Threads::Threads)
     # bench_slice.cpp reports how many bytes the slicer reads, from the prepared layout.
     target_include_directories(fourveo-bench PRIVATE ${PROJECT_SOURCE_DIR}/libs/mesh/src)

@@ -4,4 +4,8 @@ fourveo_add_library(rig
     SOURCES
         src/kd_tree.cpp
         src/skin_weights.cpp
+        src/joint.cpp
+        src/skinning.cpp
+        src/centres_of_rotation.cpp
+        src/two_bone_ik.cpp
     PUBLIC_LIBS fourveo_mesh)

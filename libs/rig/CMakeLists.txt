@@ -8,4 +8,6 @@ fourveo_add_library(rig
         src/skinning.cpp
         src/centres_of_rotation.cpp
         src/two_bone_ik.cpp
+        src/tet_bvh.cpp
+        src/automatic_weights.cpp
     PUBLIC_LIBS fourveo_mesh)

@@ -4,3 +4,5 @@ fourveo_add_test(rig_skinning SOURCES test_rig_skinning.cpp LIBS fourveo_rig LAB
 fourveo_add_test(rig_skinning_threads SOURCES test_rig_skinning_threads.cpp
     LIBS fourveo_rig Threads::Threads LABELS rig threads)
 fourveo_add_test(rig_two_bone_ik SOURCES test_rig_two_bone_ik.cpp LIBS fourveo_rig LABELS rig)
+fourveo_add_test(rig_automatic_weights SOURCES test_rig_automatic_weights.cpp LIBS fourveo_rig
+    LABELS rig)

@@ -6,6 +6,7 @@ fourveo_add_library(rig
         src/skin_weights.cpp
         src/joint.cpp
         src/skinning.cpp
+        src/skinning_avx2.cpp
         src/centres_of_rotation.cpp
         src/two_bone_ik.cpp
         src/tet_bvh.cpp

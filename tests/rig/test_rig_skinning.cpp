@@ -5,6 +5,7 @@
 
 #include <fourveo/math/rotor4.h>
 #include <fourveo/math/transform.h>
+#include <fourveo/math/vector4.h>
 #include <fourveo/rig/centres_of_rotation.h>
 #include <fourveo/rig/joint.h>
 #include <fourveo/rig/skinning.h>
@@ -96,11 +97,25 @@ struct CandyWrapper {
     }
 };
 
+void kernels() {
+    QTest::addColumn<bool>("unused");
+    QTest::newRow("simd") << true;
+    QTest::newRow("portable") << false;
+}
+
 } // namespace
 
 class RigSkinningTest : public QObject {
     Q_OBJECT
 private slots:
+    // Every skinning test runs twice: with the AVX2 + FMA kernels (where the CPU has them) and
+    // with the portable loops.
+    void init() {
+        const char *tag = QTest::currentDataTag();
+        setSkinningSimd(!tag || std::string(tag) != "portable");
+    }
+    void cleanup() { setSkinningSimd(true); }
+
     void jointLocalMatrix_isTranslateOrientRotateScale() {
         std::mt19937 rng(1);
         const Vec4 t(1, 2, 3, 4), s(2, 0.5, 1, 3);
@@ -135,6 +150,7 @@ private slots:
         QVERIFY(world[2] == before[2]);
     }
 
+    void bindPose_givesBackTheMesh_bothMethods_data() { kernels(); }
     void bindPose_givesBackTheMesh_bothMethods() {
         std::mt19937 rng(3);
         const RandomSkin s = randomSkin(rng, 3000, 7);
@@ -156,6 +172,7 @@ private slots:
         QVERIFY(maxDistance(out, s.rest) < 1e-12);
     }
 
+    void vertexBoundToOneJoint_movesRigidlyWithIt_bothMethods_data() { kernels(); }
     void vertexBoundToOneJoint_movesRigidlyWithIt_bothMethods() {
         std::mt19937 rng(4);
         std::vector<Vec4> rest;
@@ -189,6 +206,7 @@ private slots:
         QVERIFY(maxDistance(out, expected) < 1e-12);
     }
 
+    void linearAndRotorBlend_agreeWhenAllInfluencesShareOneRotation_data() { kernels(); }
     void linearAndRotorBlend_agreeWhenAllInfluencesShareOneRotation() {
         std::mt19937 rng(5);
         const RandomSkin s = randomSkin(rng, 2000, 6);
@@ -210,6 +228,7 @@ private slots:
         QVERIFY(maxDistance(linear, rotor) < 1e-12);
     }
 
+    void rotorBlend_doesNotDependOnTheSignOfAnyJointsQuaternionPair_data() { kernels(); }
     void rotorBlend_doesNotDependOnTheSignOfAnyJointsQuaternionPair() {
         std::mt19937 rng(6);
         const RandomSkin s = randomSkin(rng, 3000, 5);
@@ -240,6 +259,7 @@ private slots:
         QVERIFY(maxDistance(reference, flipped) > 1e-3);
     }
 
+    void rotorBlend_keepsTheCandyWrappersVolumeLinearBlendLosesIt_data() { kernels(); }
     void rotorBlend_keepsTheCandyWrappersVolumeLinearBlendLosesIt() {
         const CandyWrapper c;
         const double restVolume = enclosedVolume(c.mesh, c.mesh.positions);
@@ -263,6 +283,34 @@ private slots:
         QVERIFY(std::abs(rotorLoss) < 0.02);
     }
 
+    void simdAndPortableKernels_agreeToRounding() {
+        if (!skinningUsesSimd())
+            QSKIP("this CPU has no AVX2 + FMA: only the portable loops run");
+        std::mt19937 rng(9);
+        const RandomSkin s = randomSkin(rng, 5000, 9);
+        const std::vector<Mat5> bind = randomRigidMatrices(rng, 9);
+        const std::vector<Mat5> world = randomRigidMatrices(rng, 9);
+        std::vector<Vec4> centres;
+        for (std::size_t v = 0; v < s.rest.size(); ++v)
+            centres.push_back(randomVec(rng, 2.0));
+        SkinBinding binding;
+        QVERIFY(bindSkin(s.weights, bind, s.rest.size(), centres, binding));
+        SkinningPalette palette;
+        QVERIFY(updateSkinningPalette(binding, world, palette));
+        for (bool rotor : {false, true}) {
+            std::vector<Vec4> simd(s.rest.size()), portable(s.rest.size());
+            auto run = [&](std::vector<Vec4> &out) {
+                return rotor ? skinRotorBlend(binding, palette, s.rest, out)
+                             : skinLinearBlend(binding, palette, s.rest, out);
+            };
+            QVERIFY(run(simd));
+            setSkinningSimd(false);
+            QVERIFY(run(portable));
+            setSkinningSimd(true);
+            QVERIFY(maxDistance(simd, portable) < 1e-12);
+        }
+    }
+
     void centresOfRotation_lieOnTheAxisOfASymmetricLimb() {
         const CandyWrapper c;
         std::vector<Vec4> centres;
@@ -282,6 +330,57 @@ private slots:
             QVERIFY(std::abs(centres[v][0] - p[0]) < 0.5);
         }
         qInfo("largest distance of a centre from the axis: %.3g", offAxis);
+    }
+
+    void centresOfRotation_matchTheBruteForceSumOfThePaper() {
+        // Le and Hodgins' formula summed over every tetrahedron, against the grouped and binned
+        // computation, on a limb with three joints so that some vertices have three influences.
+        const TetMesh4 mesh = gridBox({12, 2, 2, 2}, Vec4(2.0, 0.5, 0.5, 0.5));
+        std::vector<std::vector<Influence>> lists;
+        for (const Vec4 &p : mesh.positions) {
+            const double x = p[0] + 0.1 * p[1] + 0.05 * p[3];
+            lists.push_back({{0, std::exp(-(x + 1.5) * (x + 1.5))},
+                             {1, std::exp(-x * x)},
+                             {2, std::exp(-(x - 1.5) * (x - 1.5))}});
+        }
+        SkinWeights w;
+        QVERIFY(buildSkinWeights(lists, 4, w));
+        std::vector<Vec4> centres;
+        QVERIFY(computeCentresOfRotation(mesh, w, centres));
+        auto dense = [&](std::size_t v) {
+            Eigen::Vector3d r = Eigen::Vector3d::Zero();
+            for (const Influence &inf : w.influences(v))
+                r[inf.joint] = inf.weight;
+            return r;
+        };
+        double worst = 0.0;
+        for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+            const Eigen::Vector3d wp = dense(v);
+            Vec4 num = Vec4::Zero();
+            double den = 0.0;
+            for (const Tet &t : mesh.tets) {
+                const Vec4 &p0 = mesh.positions[t[0]];
+                const double vol = cross4(mesh.positions[t[1]] - p0, mesh.positions[t[2]] - p0,
+                                          mesh.positions[t[3]] - p0)
+                                       .norm() /
+                                   6.0;
+                const Eigen::Vector3d wq =
+                    0.25 * (dense(t[0]) + dense(t[1]) + dense(t[2]) + dense(t[3]));
+                double s = 0.0;
+                for (int j = 0; j < 3; ++j)
+                    for (int k = j + 1; k < 3; ++k) {
+                        const double d = wp[j] * wq[k] - wp[k] * wq[j];
+                        s += wp[j] * wp[k] * wq[j] * wq[k] * std::exp(-d * d / 0.01);
+                    }
+                num += s * vol * 0.25 *
+                       (p0 + mesh.positions[t[1]] + mesh.positions[t[2]] + mesh.positions[t[3]]);
+                den += s * vol;
+            }
+            const Vec4 expected = den > 0.0 ? Vec4(num / den) : mesh.positions[v];
+            worst = std::max(worst, (centres[v] - expected).norm());
+        }
+        qInfo("largest distance from the brute-force centre: %.3g", worst);
+        QVERIFY(worst < 1e-4);
     }
 
     void bind_refusesBadWeightsAndMatricesWithoutChangingTheBinding() {

@@ -17,7 +17,15 @@ struct PairEntry {
     double a = 0.0, b = 0.0; ///< w_tj, w_tk
     double m = 0.0;          ///< w_tj w_tk vol_t
     Vec4 mx = Vec4::Zero();  ///< m · x_t
+    // For a bin of several tetrahedra: Σ m (a − ā) x and Σ m (b − b̄) x, the first moments that
+    // correct the numerator to first order in the spread (the denominator has none: ā and b̄
+    // are m-weighted means).
+    Vec4 mxa = Vec4::Zero();
+    Vec4 mxb = Vec4::Zero();
 };
+
+// Squares per unit of weight in a group's (w_tj, w_tk) plane (see the binning below).
+constexpr std::uint32_t kBins = 256;
 
 std::uint64_t pairKey(JointIndex j, JointIndex k) {
     return (static_cast<std::uint64_t>(std::min(j, k)) << 32) | std::max(j, k);
@@ -85,9 +93,42 @@ bool computeCentresOfRotation(const TetMesh4 &mesh, const SkinWeights &weights,
                 if (inserted)
                     groups.emplace_back();
                 const double m = mean[j].weight * mean[k].weight * vol;
+                if (!(m > 0.0))
+                    continue; // a zero weight listed in the table
+
                 groups[it->second].push_back({mean[j].weight, mean[k].weight, m, m * x});
             }
         }
+    }
+
+    // Tetrahedra of a group whose (w_tj, w_tk) fall in the same square of side 1 / kBins are
+    // merged into one entry: their m and m·x add up (exactly), and the Gaussian is evaluated at
+    // their m-weighted mean (a, b), so the error is of second order in the square's size.
+    for (std::vector<PairEntry> &group : groups) {
+        std::unordered_map<std::uint32_t, std::uint32_t> binOf;
+        std::vector<PairEntry> binned;
+        for (const PairEntry &e : group) {
+            const auto ia = static_cast<std::uint32_t>(std::min(e.a, 1.0) * kBins);
+            const auto ib = static_cast<std::uint32_t>(std::min(e.b, 1.0) * kBins);
+            auto [it, inserted] =
+                binOf.try_emplace(ia * (kBins + 1) + ib, static_cast<std::uint32_t>(binned.size()));
+            if (inserted)
+                binned.push_back({0.0, 0.0, 0.0, Vec4::Zero()});
+            PairEntry &bin = binned[it->second];
+            bin.a += e.m * e.a; // Σ m a for now, divided by Σ m below
+            bin.b += e.m * e.b;
+            bin.m += e.m;
+            bin.mx += e.mx;
+            bin.mxa += e.a * e.mx; // Σ m a x for now, less ā Σ m x below
+            bin.mxb += e.b * e.mx;
+        }
+        for (PairEntry &bin : binned) {
+            bin.a /= bin.m;
+            bin.b /= bin.m;
+            bin.mxa -= bin.a * bin.mx;
+            bin.mxb -= bin.b * bin.mx;
+        }
+        group = std::move(binned);
     }
 
     std::vector<Vec4> result(mesh.vertexCount());
@@ -110,7 +151,10 @@ bool computeCentresOfRotation(const TetMesh4 &mesh, const SkinWeights &weights,
                     for (const PairEntry &e : groups[it->second]) {
                         const double d = wj * e.b - wk * e.a;
                         const double s = wjk * std::exp(-d * d * inverseSigma2);
-                        numerator += s * e.mx;
+                        // g = −d²/σ²: ∂g/∂a = 2 wk d / σ², ∂g/∂b = −2 wj d / σ².
+                        const double ga = 2.0 * wk * d * inverseSigma2;
+                        const double gb = -2.0 * wj * d * inverseSigma2;
+                        numerator += s * (e.mx + ga * e.mxa + gb * e.mxb);
                         denominator += s * e.m;
                     }
                 }

@@ -1,15 +1,40 @@
 #include <fourveo/rig/skinning.h>
 
+#include "skinning_kernels.h"
+
 #include <fourveo/math/rotor4.h>
 #include <fourveo/mesh/parallel_for.h>
 
 #include <Eigen/SVD>
 
+#include <atomic>
 #include <cmath>
 
 namespace fourveo::rig {
 
 namespace {
+
+// The kernels read the palette and the positions as flat arrays of doubles.
+static_assert(sizeof(SkinningPalette::Affine) == 20 * sizeof(double));
+static_assert(sizeof(SkinningPalette::RotorCoeffs) == 8 * sizeof(double));
+static_assert(sizeof(Vec4) == 4 * sizeof(double));
+
+std::atomic<bool> g_simd{true};
+
+bool useSimd() {
+    return g_simd.load(std::memory_order_relaxed) && detail::haveAvx2Fma();
+}
+
+detail::KernelData kernelData(const SkinBinding &binding, const SkinningPalette &palette,
+                              std::span<const Vec4> rest, std::span<Vec4> out) {
+    return {binding.weights().offsets.data(),
+            binding.weights().entries.data(),
+            palette.affine.empty() ? nullptr : palette.affine[0].data(),
+            palette.rotors.empty() ? nullptr : palette.rotors[0].data(),
+            binding.centres().empty() ? nullptr : binding.centres()[0].data(),
+            rest.empty() ? nullptr : rest[0].data(),
+            out.empty() ? nullptr : out[0].data()};
+}
 
 // Vertices per block handed to a thread: large enough that the hand-out costs nothing next to
 // the work (a block is ~50 µs of linear blend), small enough to balance two loaded cores.
@@ -211,6 +236,13 @@ bool skinLinearBlend(const SkinBinding &binding, const SkinningPalette &palette,
                      std::string *error) {
     if (!checkSizes(binding, palette, rest, out, error))
         return false;
+    if (useSimd()) {
+        const detail::KernelData data = kernelData(binding, palette, rest, out);
+        parallelFor(threads, rest.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+            detail::linearBlendAvx2(data, begin, end);
+        });
+        return true;
+    }
     const std::uint32_t *offsets = binding.weights().offsets.data();
     const Influence *entries = binding.weights().entries.data();
     const SkinningPalette::Affine *affine = palette.affine.data();
@@ -233,6 +265,13 @@ bool skinRotorBlend(const SkinBinding &binding, const SkinningPalette &palette,
                     std::string *error) {
     if (!checkSizes(binding, palette, rest, out, error))
         return false;
+    if (!palette.anyStretch && useSimd()) {
+        const detail::KernelData simd = kernelData(binding, palette, rest, out);
+        parallelFor(threads, rest.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+            detail::rotorBlendAvx2(simd, begin, end);
+        });
+        return true;
+    }
     const RotorKernelData data{binding.weights().offsets.data(),
                                binding.weights().entries.data(),
                                palette.affine.data(),
@@ -248,6 +287,14 @@ bool skinRotorBlend(const SkinBinding &binding, const SkinningPalette &palette,
             rotorBlendRange<false>(data, begin, end);
     });
     return true;
+}
+
+void setSkinningSimd(bool enabled) {
+    g_simd.store(enabled, std::memory_order_relaxed);
+}
+
+bool skinningUsesSimd() {
+    return useSimd();
 }
 
 } // namespace fourveo::rig

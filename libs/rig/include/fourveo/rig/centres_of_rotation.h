@@ -9,8 +9,16 @@
 // weights, and the similarity s(w_p, w_q) = Σ_{j<k} w_pj w_pk w_qj w_qk e^{−(w_pj w_qk −
 // w_pk w_qj)² / σ²}. A term needs both joints j and k in both w_p and w_q, so only the
 // tetrahedra sharing at least two influences with the vertex count: the tetrahedra are grouped by
-// each pair of joints they hold, and a vertex sums over the groups of its own pairs (exact, no
-// approximation; the cost is the sum of the group sizes over the vertices' pairs).
+// each pair of joints they hold, and a vertex sums over the groups of its own pairs.
+//
+// Within a group a tetrahedron's term depends on it only through (w_tj, w_tk), vol_t and x_t, and
+// the Gaussian is smooth in (w_tj, w_tk) (width ≥ σ): the tetrahedra whose (w_tj, w_tk) fall in
+// one square of side 1/256 are merged, their vol-weighted sums kept exactly, the Gaussian taken
+// at their mean (w_tj, w_tk) with a first-order correction of the numerator. This is an
+// approximation: on the test limb the centres are within 2e-5 (of a limb 4 long) of the
+// brute-force sum (rig_skinning::centresOfRotation_matchTheBruteForceSumOfThePaper), and it
+// turns a 100k-tetrahedron, 4-joint limb from 77 s of exact sums into well under a second
+// (bench_rig.cpp). A group's cost is then its number of occupied squares, not of tetrahedra.
 //
 // A vertex with no similar tetrahedron (one influence, or a pair no tetrahedron holds) gets its
 // own rest position as its centre: the paper's fallback, linear blend's translation (and for one

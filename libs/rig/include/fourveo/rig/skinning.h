@@ -92,4 +92,11 @@ bool skinRotorBlend(const SkinBinding &binding, const SkinningPalette &palette,
                     std::span<const Vec4> rest, std::span<Vec4> out, int threads = 0,
                     std::string *error = nullptr);
 
+/// The loops run AVX2 + FMA kernels on CPUs that have them (checked at run time; rotor blend with
+/// stretch always takes the portable Eigen loop). false forces the portable loops everywhere, for
+/// tests and benchmarks that compare the two; the results agree to rounding (FMA rounds once).
+void setSkinningSimd(bool enabled);
+/// True when the next call would run the AVX2 + FMA kernels.
+bool skinningUsesSimd();
+
 } // namespace fourveo::rig

@@ -40,27 +40,27 @@ FOURVEO_RIG_TARGET inline __m256d broadcastSum(__m256d v) {
     return _mm256_add_pd(halves, _mm256_permute_pd(halves, 0b0101));
 }
 
+// Hamilton products on the coefficient order (x, y, z, w) = w + x·i + y·j + z·k, as sums of
+// signed permutations: q·v = q.w v + q.x (i v) + q.y (j v) + q.z (k v) and
+// v·q = q.w v + q.x (v i) + q.y (v j) + q.z (v k). The signs are flipped with XOR masks.
 // Lane k of v in every lane.
 template <int k>
 FOURVEO_RIG_TARGET inline __m256d lane(__m256d v) {
     return _mm256_permute4x64_pd(v, _MM_SHUFFLE(k, k, k, k));
 }
 
-// Hamilton products on the coefficient order (x, y, z, w) = w + x·i + y·j + z·k, as sums of
-// signed permutations: q·v = q.w v + q.x (i v) + q.y (j v) + q.z (k v) and
-// v·q = q.w v + q.x (v i) + q.y (v j) + q.z (v k).
-FOURVEO_RIG_TARGET inline __m256d signs(double a, double b, double c, double d) {
-    return _mm256_setr_pd(a, b, c, d);
+FOURVEO_RIG_TARGET inline __m256d flip(__m256d v, double a, double b, double c, double d) {
+    return _mm256_xor_pd(v, _mm256_setr_pd(a, b, c, d));
 }
 
 FOURVEO_RIG_TARGET inline __m256d leftMultiply(__m256d q, __m256d v) {
     // i v = (w, −z, y, −x), j v = (z, w, −x, −y), k v = (−y, x, w, −z)
     const __m256d iv =
-        _mm256_mul_pd(_mm256_permute4x64_pd(v, _MM_SHUFFLE(0, 1, 2, 3)), signs(1, -1, 1, -1));
+        flip(_mm256_permute4x64_pd(v, _MM_SHUFFLE(0, 1, 2, 3)), 0.0, -0.0, 0.0, -0.0);
     const __m256d jv =
-        _mm256_mul_pd(_mm256_permute4x64_pd(v, _MM_SHUFFLE(1, 0, 3, 2)), signs(1, 1, -1, -1));
+        flip(_mm256_permute4x64_pd(v, _MM_SHUFFLE(1, 0, 3, 2)), 0.0, 0.0, -0.0, -0.0);
     const __m256d kv =
-        _mm256_mul_pd(_mm256_permute4x64_pd(v, _MM_SHUFFLE(2, 3, 0, 1)), signs(-1, 1, 1, -1));
+        flip(_mm256_permute4x64_pd(v, _MM_SHUFFLE(2, 3, 0, 1)), -0.0, 0.0, 0.0, -0.0);
     __m256d r = _mm256_mul_pd(lane<3>(q), v);
     r = _mm256_fmadd_pd(lane<0>(q), iv, r);
     r = _mm256_fmadd_pd(lane<1>(q), jv, r);
@@ -70,11 +70,11 @@ FOURVEO_RIG_TARGET inline __m256d leftMultiply(__m256d q, __m256d v) {
 FOURVEO_RIG_TARGET inline __m256d rightMultiply(__m256d v, __m256d q) {
     // v i = (w, z, −y, −x), v j = (−z, w, x, −y), v k = (y, −x, w, −z)
     const __m256d vi =
-        _mm256_mul_pd(_mm256_permute4x64_pd(v, _MM_SHUFFLE(0, 1, 2, 3)), signs(1, 1, -1, -1));
+        flip(_mm256_permute4x64_pd(v, _MM_SHUFFLE(0, 1, 2, 3)), 0.0, 0.0, -0.0, -0.0);
     const __m256d vj =
-        _mm256_mul_pd(_mm256_permute4x64_pd(v, _MM_SHUFFLE(1, 0, 3, 2)), signs(-1, 1, 1, -1));
+        flip(_mm256_permute4x64_pd(v, _MM_SHUFFLE(1, 0, 3, 2)), -0.0, 0.0, 0.0, -0.0);
     const __m256d vk =
-        _mm256_mul_pd(_mm256_permute4x64_pd(v, _MM_SHUFFLE(2, 3, 0, 1)), signs(1, -1, 1, -1));
+        flip(_mm256_permute4x64_pd(v, _MM_SHUFFLE(2, 3, 0, 1)), 0.0, -0.0, 0.0, -0.0);
     __m256d r = _mm256_mul_pd(lane<3>(q), v);
     r = _mm256_fmadd_pd(lane<0>(q), vi, r);
     r = _mm256_fmadd_pd(lane<1>(q), vj, r);
@@ -127,14 +127,14 @@ FOURVEO_RIG_TARGET void rotorBlendAvx2(const KernelData &d, std::size_t begin, s
             moved = _mm256_fmadd_pd(
                 w, apply(d.affine + 20 * std::size_t(inf.joint), cx, cy, cz, cw), moved);
         }
-        const __m256d n2 = _mm256_mul_pd(broadcastSum(_mm256_mul_pd(left, left)),
-                                         broadcastSum(_mm256_mul_pd(right, right)));
-        if (!(_mm256_cvtsd_f64(n2) > 1e-24)) {
+        const double n2 = _mm256_cvtsd_f64(broadcastSum(_mm256_mul_pd(left, left))) *
+                          _mm256_cvtsd_f64(broadcastSum(_mm256_mul_pd(right, right)));
+        if (!(n2 > 1e-24)) {
             // Opposite rotations in equal parts (R and −R) have no blend: the heaviest wins.
             left = l0;
             right = r0;
         } else {
-            left = _mm256_div_pd(left, _mm256_sqrt_pd(n2)); // qL·x·qR scales by |qL| |qR|
+            left = _mm256_mul_pd(left, _mm256_set1_pd(1.0 / std::sqrt(n2))); // by |qL| |qR|
         }
         const __m256d local = _mm256_sub_pd(_mm256_loadu_pd(p), _mm256_loadu_pd(c));
         const __m256d rotated = rightMultiply(leftMultiply(left, local), right);

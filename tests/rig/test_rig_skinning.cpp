@@ -383,6 +383,26 @@ private slots:
         QVERIFY(worst < 1e-4);
     }
 
+    void centresOfRotation_refuseBadWeightsWithoutChangingTheOutput() {
+        const CandyWrapper c;
+        std::vector<Vec4> centres(3, Vec4::Constant(5.0));
+        const std::vector<Vec4> before = centres;
+        std::string error;
+        SkinWeights nan = c.weights;
+        nan.entries[nan.offsets[40]].weight = std::nan("");
+        QVERIFY(!computeCentresOfRotation(c.mesh, nan, centres, 0, kCentreSigma, &error));
+        QCOMPARE(error, std::string("vertex 40: weight of joint ") +
+                            std::to_string(nan.entries[nan.offsets[40]].joint) + " is NaN");
+        SkinWeights past = c.weights;
+        past.offsets.push_back(past.offsets.back() + 1);
+        past.entries.push_back({0, 1.0});
+        QVERIFY(!computeCentresOfRotation(c.mesh, past, centres, 0, kCentreSigma, &error));
+        QCOMPARE(error, "vertex " + std::to_string(c.mesh.vertexCount()) +
+                            ": has weights but the mesh has only " +
+                            std::to_string(c.mesh.vertexCount()) + " vertices");
+        QVERIFY(centres == before);
+    }
+
     void bind_refusesBadWeightsAndMatricesWithoutChangingTheBinding() {
         std::mt19937 rng(7);
         const RandomSkin s = randomSkin(rng, 10, 3);

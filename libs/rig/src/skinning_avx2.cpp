@@ -29,11 +29,6 @@ FOURVEO_RIG_TARGET inline __m256d apply(const double *m, __m256d x, __m256d y, _
     return _mm256_fmadd_pd(_mm256_loadu_pd(m + 12), w, r);
 }
 
-FOURVEO_RIG_TARGET inline double horizontalSum(__m256d v) {
-    __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
-    return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
-}
-
 // The sum of the four lanes, in every lane.
 FOURVEO_RIG_TARGET inline __m256d broadcastSum(__m256d v) {
     const __m256d halves = _mm256_add_pd(v, _mm256_permute2f128_pd(v, v, 1));

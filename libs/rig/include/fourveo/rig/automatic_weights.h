@@ -64,8 +64,9 @@ bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, S
 
 /// Maya's closest distance: each vertex takes the maxInfluences nearest joints (a joint's
 /// distance is that of its nearest bone segment), weighted by (1 / d)^dropoff and normalised; a
-/// vertex on a bone (d below 1e-9 of the mesh's size) goes wholly to it. Refuses only no bones,
-/// non-finite bone ends, a tetrahedron index past the mesh, maxInfluences < 1 or a dropoff ≤ 0.
+/// vertex on a bone (d below 1e-9 of the mesh's size) goes wholly to it. It needs no
+/// tetrahedra (any boundary, open or not). Refuses only: no bones, non-finite bone ends or
+/// positions, maxInfluences < 1, a dropoff ≤ 0.
 bool closestDistanceWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones,
                             SkinWeights &out, int maxInfluences = kDefaultMaxInfluences,
                             double dropoff = 4.0, std::string *error = nullptr);

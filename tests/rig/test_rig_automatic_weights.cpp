@@ -3,6 +3,7 @@
 // closest-distance fallback.
 #include "rig_test_meshes.h"
 
+#include <fourveo/math/rotor4.h>
 #include <fourveo/rig/automatic_weights.h>
 
 #include <QTest>
@@ -67,6 +68,56 @@ TetMesh4 joined(TetMesh4 a, const TetMesh4 &b) {
 class RigAutomaticWeightsTest : public QObject {
     Q_OBJECT
 private slots:
+    void cotangentLaplacian_isSymmetricWithZeroRowsAndExactOnLinearFunctions() {
+        // A box with a jittered, non-axis-aligned embedding: rotate it into general position in
+        // 4D so that the intrinsic computation is what is tested.
+        TetMesh4 mesh = gridBox({4, 4, 4, 4}, Vec4(1.0, 0.7, 0.6, 0.5));
+        const Mat4 r =
+            (Rotor4::fromPlaneAngle(Plane::XW, 0.3) * Rotor4::fromPlaneAngle(Plane::YZ, -0.7) *
+             Rotor4::fromPlaneAngle(Plane::XY, 1.1))
+                .toMatrix();
+        for (Vec4 &p : mesh.positions)
+            p = r * p + Vec4(0.3, -2.0, 1.0, 0.5);
+        Eigen::SparseMatrix<double> l;
+        std::vector<double> mass;
+        QVERIFY(cotangentLaplacian(mesh, l, &mass));
+        QCOMPARE(l.rows(), Eigen::Index(mesh.vertexCount()));
+        const Eigen::SparseMatrix<double> lt = l.transpose();
+        QVERIFY((l - lt).norm() < 1e-12);
+        const Eigen::VectorXd ones = Eigen::VectorXd::Ones(l.rows());
+        QVERIFY((l * ones).cwiseAbs().maxCoeff() < 1e-12);
+        // The lumped masses add up to the boundary's 3-volume: 2 Σ over the 4 axes of the
+        // product of the other three sides.
+        const Vec4 side(2.0, 1.4, 1.2, 1.0);
+        double area = 0.0;
+        for (int a = 0; a < 4; ++a)
+            area += 2.0 * side.prod() / side[a];
+        double total = 0.0;
+        for (double m : mass)
+            total += m;
+        QVERIFY(std::abs(total - area) < 1e-9);
+        // Linear precision: inside a flat facet (not on its border) L applied to any linear
+        // function of the position vanishes.
+        const Vec4 g(0.4, -1.3, 0.8, 2.0);
+        Eigen::VectorXd f(l.rows());
+        for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
+            f[Eigen::Index(v)] = g.dot(mesh.positions[v]);
+        const Eigen::VectorXd lf = l * f;
+        const Mat4 back = r.transpose();
+        int inside = 0;
+        for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+            const Vec4 q = back * (mesh.positions[v] - Vec4(0.3, -2.0, 1.0, 0.5));
+            int onFaces = 0;
+            for (int a = 0; a < 4; ++a)
+                onFaces += std::abs(std::abs(q[a]) - 0.5 * side[a]) < 1e-9;
+            if (onFaces != 1)
+                continue; // on a ridge of the box: the boundary bends there
+            ++inside;
+            QVERIFY(std::abs(lf[Eigen::Index(v)]) < 1e-10);
+        }
+        QVERIFY(inside > 0);
+    }
+
     void boneHeat_weightsSumToOneAndFollowTheChain() {
         const TetMesh4 mesh = limb();
         SkinWeights w;

@@ -138,7 +138,48 @@ double cotangentWeight(const Vec4 &pi, const Vec4 &pj, const Vec4 &pk, const Vec
     return length * dot / std::sqrt(sin2) / 6.0;
 }
 
+// The triplets of −L (each edge's cotangent weight w_ij at ij and ji as −w, at ii and jj as
+// +w; setFromTriplets adds them up) and the lumped mass of every vertex.
+void stiffnessTriplets(const TetMesh4 &mesh, std::vector<Eigen::Triplet<double>> &triplets,
+                       std::vector<double> &mass) {
+    triplets.reserve(triplets.size() + mesh.tetCount() * 24 + mesh.vertexCount());
+    for (const Tet &t : mesh.tets) {
+        const Vec4 &p0 = mesh.positions[t[0]];
+        const double vol =
+            cross4(mesh.positions[t[1]] - p0, mesh.positions[t[2]] - p0, mesh.positions[t[3]] - p0)
+                .norm() /
+            6.0;
+        for (Index v : t)
+            mass[v] += 0.25 * vol;
+        for (const auto &e : kEdges) {
+            const Index i = t[e[0]], j = t[e[1]];
+            const double w = cotangentWeight(mesh.positions[i], mesh.positions[j],
+                                             mesh.positions[t[e[2]]], mesh.positions[t[e[3]]]);
+            triplets.emplace_back(i, j, -w);
+            triplets.emplace_back(j, i, -w);
+            triplets.emplace_back(i, i, w);
+            triplets.emplace_back(j, j, w);
+        }
+    }
+}
+
 } // namespace
+
+bool cotangentLaplacian(const TetMesh4 &mesh, Eigen::SparseMatrix<double> &laplacian,
+                        std::vector<double> *lumpedMass, std::string *error) {
+    if (!checkMesh(mesh, true, error))
+        return false;
+    std::vector<double> mass(mesh.vertexCount(), 0.0);
+    std::vector<Eigen::Triplet<double>> triplets;
+    stiffnessTriplets(mesh, triplets, mass);
+    const auto n = static_cast<Eigen::Index>(mesh.vertexCount());
+    Eigen::SparseMatrix<double> minusL(n, n);
+    minusL.setFromTriplets(triplets.begin(), triplets.end());
+    laplacian = -minusL;
+    if (lumpedMass)
+        *lumpedMass = std::move(mass);
+    return true;
+}
 
 bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, SkinWeights &out,
                      const BoneHeatOptions &options, const WeightsProgress &progress,
@@ -171,25 +212,7 @@ bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, S
     // Mass and the cotangent stiffness, as triplets of −L.
     std::vector<double> mass(n, 0.0);
     std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(mesh.tetCount() * 24 + n);
-    for (const Tet &t : mesh.tets) {
-        const Vec4 &p0 = mesh.positions[t[0]];
-        const double vol =
-            cross4(mesh.positions[t[1]] - p0, mesh.positions[t[2]] - p0, mesh.positions[t[3]] - p0)
-                .norm() /
-            6.0;
-        for (Index v : t)
-            mass[v] += 0.25 * vol;
-        for (const auto &e : kEdges) {
-            const Index i = t[e[0]], j = t[e[1]];
-            const double w = cotangentWeight(mesh.positions[i], mesh.positions[j],
-                                             mesh.positions[t[e[2]]], mesh.positions[t[e[3]]]);
-            triplets.emplace_back(i, j, -w);
-            triplets.emplace_back(j, i, -w);
-            triplets.emplace_back(i, i, w);
-            triplets.emplace_back(j, j, w);
-        }
-    }
+    stiffnessTriplets(mesh, triplets, mass);
     if (!report(0.1))
         return false;
 

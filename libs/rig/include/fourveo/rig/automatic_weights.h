@@ -34,9 +34,12 @@
 #include <fourveo/mesh/tetmesh4.h>
 #include <fourveo/rig/skin_weights.h>
 
+#include <Eigen/SparseCore>
+
 #include <functional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace fourveo::rig {
 
@@ -55,6 +58,14 @@ struct BoneHeatOptions {
     double pruneBelow = 1e-3; ///< weights below this are dropped (the heaviest always stays)
     int threads = 0;          ///< for the visibility tests; 0: every core
 };
+
+/// The cotangent Laplacian L of the boundary tetrahedra as defined above (L_ij = (1/6) Σ l_kl
+/// cot θ_kl, L_ii = −Σ_j L_ij; symmetric, rows summing to 0, and L f = 0 at a vertex inside a
+/// flat part of the boundary for f linear), and optionally the lumped mass of every vertex.
+/// Refuses (unchanged) a tetrahedron with an index past the mesh or a repeated vertex, or a
+/// non-finite position.
+bool cotangentLaplacian(const TetMesh4 &mesh, Eigen::SparseMatrix<double> &laplacian,
+                        std::vector<double> *lumpedMass = nullptr, std::string *error = nullptr);
 
 /// Bone heat weights for every vertex of `mesh`. `progress` may be empty. On cancel returns false
 /// with error "cancelled" and leaves `out` unchanged.

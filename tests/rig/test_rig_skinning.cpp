@@ -248,6 +248,7 @@ private slots:
         for (int j = 0; j < 5; ++j) {
             SkinningPalette other = palette;
             other.rotors[j] = -other.rotors[j]; // (qL, qR) → (−qL, −qR): the same rotation
+            alignRotorSigns(other);
             QVERIFY(skinRotorBlend(binding, other, s.rest, flipped));
             QVERIFY(maxDistance(reference, flipped) < 1e-12);
         }
@@ -255,6 +256,7 @@ private slots:
         // shows that the test above can fail.
         SkinningPalette wrong = palette;
         wrong.rotors[0].head<4>() = -wrong.rotors[0].head<4>();
+        alignRotorSigns(wrong);
         QVERIFY(skinRotorBlend(binding, wrong, s.rest, flipped));
         QVERIFY(maxDistance(reference, flipped) > 1e-3);
     }
@@ -283,13 +285,21 @@ private slots:
         QVERIFY(std::abs(rotorLoss) < 0.02);
     }
 
+    void simdAndPortableKernels_agreeToRounding_data() {
+        // 9 joints: the AVX2 kernel reads the palette's pair sign table; 150: more joints than
+        // the table serves, the kernel takes dot products.
+        QTest::addColumn<int>("joints");
+        QTest::newRow("sign table") << 9;
+        QTest::newRow("dot products") << int(kMaxPairSignJoints + 22);
+    }
     void simdAndPortableKernels_agreeToRounding() {
         if (!skinningUsesSimd())
             QSKIP("this CPU has no AVX2 + FMA: only the portable loops run");
+        QFETCH(int, joints);
         std::mt19937 rng(9);
-        const RandomSkin s = randomSkin(rng, 5000, 9);
-        const std::vector<Mat5> bind = randomRigidMatrices(rng, 9);
-        const std::vector<Mat5> world = randomRigidMatrices(rng, 9);
+        const RandomSkin s = randomSkin(rng, 5000, static_cast<JointIndex>(joints));
+        const std::vector<Mat5> bind = randomRigidMatrices(rng, std::size_t(joints));
+        const std::vector<Mat5> world = randomRigidMatrices(rng, std::size_t(joints));
         std::vector<Vec4> centres;
         for (std::size_t v = 0; v < s.rest.size(); ++v)
             centres.push_back(randomVec(rng, 2.0));
@@ -297,17 +307,26 @@ private slots:
         QVERIFY(bindSkin(s.weights, bind, s.rest.size(), centres, binding));
         SkinningPalette palette;
         QVERIFY(updateSkinningPalette(binding, world, palette));
+        QCOMPARE(palette.pairSigns.empty(), std::size_t(joints) > kMaxPairSignJoints);
         for (bool rotor : {false, true}) {
             std::vector<Vec4> simd(s.rest.size()), portable(s.rest.size());
-            auto run = [&](std::vector<Vec4> &out) {
-                return rotor ? skinRotorBlend(binding, palette, s.rest, out)
-                             : skinLinearBlend(binding, palette, s.rest, out);
+            auto run = [&](const SkinningPalette &p, std::vector<Vec4> &out) {
+                return rotor ? skinRotorBlend(binding, p, s.rest, out)
+                             : skinLinearBlend(binding, p, s.rest, out);
             };
-            QVERIFY(run(simd));
+            QVERIFY(run(palette, simd));
             setSkinningSimd(false);
-            QVERIFY(run(portable));
+            QVERIFY(run(palette, portable));
             setSkinningSimd(true);
             QVERIFY(maxDistance(simd, portable) < 1e-12);
+            // And the SIMD kernel ignores the sign of any joint's pair.
+            for (int j = 0; j < joints; j += 17) {
+                SkinningPalette other = palette;
+                other.rotors[std::size_t(j)] = -other.rotors[std::size_t(j)];
+                alignRotorSigns(other);
+                QVERIFY(run(other, portable));
+                QVERIFY(maxDistance(simd, portable) < 1e-12);
+            }
         }
     }
 

@@ -33,7 +33,9 @@ detail::KernelData kernelData(const SkinBinding &binding, const SkinningPalette 
             palette.rotors.empty() ? nullptr : palette.rotors[0].data(),
             binding.centres().empty() ? nullptr : binding.centres()[0].data(),
             rest.empty() ? nullptr : rest[0].data(),
-            out.empty() ? nullptr : out[0].data()};
+            out.empty() ? nullptr : out[0].data(),
+            palette.pairSigns.empty() ? nullptr : palette.pairSigns.data(),
+            palette.rotors.size()};
 }
 
 // Vertices per block handed to a thread: large enough that the hand-out costs nothing next to
@@ -54,7 +56,10 @@ bool checkSizes(const SkinBinding &binding, const SkinningPalette &palette,
                 std::span<const Vec4> rest, std::span<Vec4> out, std::string *error) {
     if (palette.affine.size() != binding.jointCount() ||
         palette.rotors.size() != binding.jointCount() ||
-        palette.stretch.size() != binding.jointCount()) {
+        palette.stretch.size() != binding.jointCount() ||
+        palette.pairSigns.size() != (binding.jointCount() <= kMaxPairSignJoints
+                                         ? binding.jointCount() * binding.jointCount()
+                                         : 0)) {
         setError(error, "the palette has " + std::to_string(palette.affine.size()) +
                             " joints, the binding " + std::to_string(binding.jointCount()));
         return false;
@@ -228,7 +233,21 @@ bool updateSkinningPalette(const SkinBinding &binding, std::span<const Mat5> wor
         palette.stretch[j] = p;
         palette.anyStretch = palette.anyStretch || stretched;
     }
+    alignRotorSigns(palette);
     return true;
+}
+
+void alignRotorSigns(SkinningPalette &palette) {
+    const std::size_t n = palette.rotors.size();
+    if (n > kMaxPairSignJoints) {
+        palette.pairSigns.clear();
+        return;
+    }
+    palette.pairSigns.resize(n * n);
+    for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = 0; b < n; ++b)
+            palette.pairSigns[a * n + b] =
+                palette.rotors[b].dot(palette.rotors[a]) < 0.0 ? -0.0 : 0.0;
 }
 
 bool skinLinearBlend(const SkinBinding &binding, const SkinningPalette &palette,

@@ -93,8 +93,9 @@ FOURVEO_RIG_TARGET void linearBlendAvx2(const KernelData &d, std::size_t begin, 
     }
 }
 
-FOURVEO_RIG_TARGET void rotorBlendAvx2(const KernelData &d, std::size_t begin, std::size_t end) {
-    const __m256d signBit = _mm256_set1_pd(-0.0);
+// kTable: the pair signs come from the palette's table instead of a dot product per influence.
+template <bool kTable>
+FOURVEO_RIG_TARGET void rotorBlendRange(const KernelData &d, std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
         const double *p = d.rest + 4 * i;
         const double *c = d.centres ? d.centres + 4 * i : p;
@@ -115,8 +116,14 @@ FOURVEO_RIG_TARGET void rotorBlendAvx2(const KernelData &d, std::size_t begin, s
             const __m256d w = _mm256_set1_pd(inf.weight);
             // The whole pair flips when qL·qL0 + qR·qR0 < 0, never one quaternion of it: the
             // weight takes the sign of the dot product (no branch to mispredict).
-            const __m256d dot = broadcastSum(_mm256_fmadd_pd(l, l0, _mm256_mul_pd(r, r0)));
-            const __m256d ws = _mm256_xor_pd(w, _mm256_and_pd(dot, signBit));
+            __m256d ws;
+            if constexpr (kTable) {
+                ws = _mm256_xor_pd(
+                    w, _mm256_broadcast_sd(d.pairSigns + first.joint * d.jointCount + inf.joint));
+            } else {
+                const __m256d dot = broadcastSum(_mm256_fmadd_pd(l, l0, _mm256_mul_pd(r, r0)));
+                ws = _mm256_xor_pd(w, _mm256_and_pd(dot, _mm256_set1_pd(-0.0)));
+            }
             left = _mm256_fmadd_pd(ws, l, left);
             right = _mm256_fmadd_pd(ws, r, right);
             moved = _mm256_fmadd_pd(
@@ -135,6 +142,13 @@ FOURVEO_RIG_TARGET void rotorBlendAvx2(const KernelData &d, std::size_t begin, s
         const __m256d rotated = rightMultiply(leftMultiply(left, local), right);
         _mm256_storeu_pd(d.out + 4 * i, _mm256_add_pd(rotated, moved));
     }
+}
+
+FOURVEO_RIG_TARGET void rotorBlendAvx2(const KernelData &d, std::size_t begin, std::size_t end) {
+    if (d.pairSigns)
+        rotorBlendRange<true>(d, begin, end);
+    else
+        rotorBlendRange<false>(d, begin, end);
 }
 
 #else

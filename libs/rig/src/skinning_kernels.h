@@ -14,11 +14,13 @@ namespace fourveo::rig::detail {
 struct KernelData {
     const std::uint32_t *offsets;
     const Influence *entries;
-    const double *affine;  ///< 20 doubles per joint: the 4×5 top rows of S_j, column-major
-    const double *rotors;  ///< 8 doubles per joint: qL (x, y, z, w), qR (x, y, z, w)
-    const double *centres; ///< 4 per vertex, or null: the rest position is the centre
-    const double *rest;    ///< 4 per vertex
-    double *out;           ///< 4 per vertex
+    const double *affine;    ///< 20 doubles per joint: the 4×5 top rows of S_j, column-major
+    const double *rotors;    ///< 8 doubles per joint: qL (x, y, z, w), qR (x, y, z, w)
+    const double *centres;   ///< 4 per vertex, or null: the rest position is the centre
+    const double *rest;      ///< 4 per vertex
+    double *out;             ///< 4 per vertex
+    const double *pairSigns; ///< jointCount² sign masks (SkinningPalette::pairSigns), or null
+    std::size_t jointCount;
 };
 
 /// True when the CPU runs the AVX2 + FMA kernels.

@@ -73,7 +73,18 @@ struct SkinningPalette {
     std::vector<RotorCoeffs> rotors; ///< the rotation Q_j of S_j's polar decomposition
     std::vector<Mat4> stretch;       ///< P_j (identity when S_j has no scale)
     bool anyStretch = false;         ///< some P_j differs from I by more than 1e-12
+    /// The sign alignment of every joint pair, for palettes of at most kMaxPairSignJoints
+    /// joints (else empty): pairSigns[a · J + b] is −0.0 when rotor b is flipped against rotor
+    /// a (rotors[b] · rotors[a] < 0), +0.0 otherwise, so that the AVX2 kernel's per-influence
+    /// sign is one XOR instead of a dot product. alignRotorSigns() recomputes it; call it
+    /// after editing `rotors`.
+    std::vector<double> pairSigns;
 };
+
+inline constexpr std::size_t kMaxPairSignJoints = 128;
+
+/// Recomputes palette.pairSigns from palette.rotors (updateSkinningPalette() calls it).
+void alignRotorSigns(SkinningPalette &palette);
 
 /// Fills `palette` for the joints' current world matrices. Refuses (palette unchanged) a count
 /// other than binding.jointCount() or a matrix that is not finite and affine.

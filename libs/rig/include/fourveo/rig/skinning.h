@@ -23,9 +23,10 @@
 // the formula above when no joint scales (the stretch is skipped then, P_j = I).
 //
 // Per frame: updateSkinningPalette() computes the per-joint data once (S_j, its rotor and
-// stretch), then skinLinearBlend() or skinRotorBlend() run over chunks of vertices on the mesh
-// library's thread pool (parallel_for.h), writing into the caller's output array. Once the
-// palette has its size, a frame allocates nothing.
+// stretch, and for up to 128 joints the sign alignment of every pair of rotors), then
+// skinLinearBlend() or skinRotorBlend() run over chunks of vertices on the mesh library's thread
+// pool (parallel_for.h), writing into the caller's output array. Once the palette has its size,
+// a frame allocates nothing.
 #include <fourveo/math/types.h>
 #include <fourveo/rig/skin_weights.h>
 

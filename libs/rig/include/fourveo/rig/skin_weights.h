@@ -61,9 +61,9 @@ bool buildSkinWeights(const std::vector<std::vector<Influence>> &perVertex, int 
 /// that is not valid apart from the sum and the order.
 bool normalizeWeights(SkinWeights &weights, std::string *error = nullptr);
 
-/// Drops the influences lighter than `threshold` and renormalises; a vertex keeps at least its
-/// heaviest influence even when that is below the threshold. Refuses an invalid table
-/// (validate() with the table's own joint indices) or a threshold that is negative or NaN.
+/// Drops the influences lighter than `threshold` (compared after normalising) and renormalises;
+/// a vertex keeps at least its heaviest influence even when that is below the threshold. Refuses
+/// (unchanged) what normalizeWeights() refuses, or a threshold that is negative or NaN.
 bool pruneWeights(SkinWeights &weights, double threshold, std::string *error = nullptr);
 
 /// Mirrors the weights across the hyperplane n·x = d: vertex i takes the weights of the vertex

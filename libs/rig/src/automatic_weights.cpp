@@ -163,6 +163,71 @@ void stiffnessTriplets(const TetMesh4 &mesh, std::vector<Eigen::Triplet<double>>
     }
 }
 
+// A fill-reducing order for a sparse symmetric matrix whose unknowns sit at `positions`:
+// recursive coordinate bisection (median along the widest side of the box), the vertices of the
+// upper half adjacent to the lower half as the separator, numbered last (George's nested
+// dissection with geometric separators). Returns the new index of every unknown.
+std::vector<Index> nestedDissection(const std::vector<Vec4> &positions,
+                                    const Eigen::SparseMatrix<double> &a) {
+    const std::size_t n = positions.size();
+    std::vector<Index> order; // old indices in elimination order
+    order.reserve(n);
+    std::vector<std::uint32_t> stamp(n, 0);
+    std::uint32_t nextStamp = 0;
+    std::vector<Index> all(n);
+    for (std::size_t v = 0; v < n; ++v)
+        all[v] = static_cast<Index>(v);
+    // An explicit stack of tasks: a range to dissect, or a separator to emit after both halves.
+    struct Task {
+        std::vector<Index> vertices;
+        bool emit = false;
+    };
+    std::vector<Task> stack;
+    stack.push_back({std::move(all), false});
+    while (!stack.empty()) {
+        Task task = std::move(stack.back());
+        stack.pop_back();
+        std::vector<Index> &s = task.vertices;
+        if (task.emit || s.size() <= 64) {
+            order.insert(order.end(), s.begin(), s.end());
+            continue;
+        }
+        Vec4 lo = positions[s[0]], hi = lo;
+        for (Index v : s) {
+            lo = lo.cwiseMin(positions[v]);
+            hi = hi.cwiseMax(positions[v]);
+        }
+        int axis = 0;
+        (hi - lo).maxCoeff(&axis);
+        const std::size_t mid = s.size() / 2;
+        std::nth_element(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(mid), s.end(),
+                         [&](Index x, Index y) {
+                             return positions[x][axis] < positions[y][axis] ||
+                                    (positions[x][axis] == positions[y][axis] && x < y);
+                         });
+        ++nextStamp; // marks the lower half
+        for (std::size_t k = 0; k < mid; ++k)
+            stamp[s[k]] = nextStamp;
+        std::vector<Index> lower(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(mid));
+        std::vector<Index> upper, separator;
+        for (std::size_t k = mid; k < s.size(); ++k) {
+            const Index v = s[k];
+            bool touches = false;
+            for (Eigen::SparseMatrix<double>::InnerIterator it(a, v); it && !touches; ++it)
+                touches = stamp[static_cast<std::size_t>(it.row())] == nextStamp;
+            (touches ? separator : upper).push_back(v);
+        }
+        // Emitted last: the separator, after both halves (the stack pops in reverse).
+        stack.push_back({std::move(separator), true});
+        stack.push_back({std::move(upper), false});
+        stack.push_back({std::move(lower), false});
+    }
+    std::vector<Index> renumber(n);
+    for (std::size_t k = 0; k < n; ++k)
+        renumber[order[k]] = static_cast<Index>(k);
+    return renumber;
+}
+
 } // namespace
 
 bool cotangentLaplacian(const TetMesh4 &mesh, Eigen::SparseMatrix<double> &laplacian,
@@ -273,10 +338,19 @@ bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, S
     // (−L + M H): a vertex in no tetrahedron (mass 0) is decoupled and takes its bone's weight.
     for (std::size_t v = 0; v < n; ++v)
         triplets.emplace_back(v, v, mass[v] > 0.0 ? mass[v] * heat[v] : 1.0);
+    // The unknowns are renumbered by a nested dissection of the vertex positions before the
+    // factorisation: on these 3-manifolds it fills the factor far less than Eigen's AMD.
     Eigen::SparseMatrix<double> a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
     a.setFromTriplets(triplets.begin(), triplets.end());
+    const std::vector<Index> renumber = nestedDissection(mesh.positions, a);
+    for (auto &t : triplets)
+        t = Eigen::Triplet<double>(renumber[static_cast<std::size_t>(t.row())],
+                                   renumber[static_cast<std::size_t>(t.col())], t.value());
+    a.setFromTriplets(triplets.begin(), triplets.end());
     triplets = {};
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower,
+                          Eigen::NaturalOrdering<Eigen::SparseMatrix<double>::StorageIndex>>
+        solver(a);
     if (solver.info() != Eigen::Success) {
         setError(error, "the heat equation's factorisation failed (the boundary's Laplacian is "
                         "degenerate)");
@@ -299,7 +373,8 @@ bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, S
             const auto &near = nearest[v];
             const double share =
                 double(std::count(near.begin(), near.end(), joint)) / double(near.size());
-            rhs[static_cast<Eigen::Index>(v)] = (mass[v] > 0.0 ? mass[v] * heat[v] : 1.0) * share;
+            rhs[static_cast<Eigen::Index>(renumber[v])] =
+                (mass[v] > 0.0 ? mass[v] * heat[v] : 1.0) * share;
         }
         const Eigen::VectorXd w = solver.solve(rhs);
         if (solver.info() != Eigen::Success || !w.allFinite()) {
@@ -307,7 +382,7 @@ bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, S
             return false;
         }
         for (std::size_t v = 0; v < n; ++v) {
-            const double x = std::clamp(w[static_cast<Eigen::Index>(v)], 0.0, 1.0);
+            const double x = std::clamp(w[static_cast<Eigen::Index>(renumber[v])], 0.0, 1.0);
             if (x > 0.0)
                 lists[v].push_back({joint, x});
         }

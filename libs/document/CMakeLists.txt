@@ -8,5 +8,5 @@ fourveo_add_library(document
         # QObject headers, listed so AUTOMOC finds them outside src/.
         include/fourveo/document/scene.h
         include/fourveo/document/selection_model.h
-    PUBLIC_LIBS fourveo_math fourveo_mesh fourveo_anim Qt6::Core Qt6::Gui)
+    PUBLIC_LIBS fourveo_math fourveo_mesh fourveo_anim fourveo_rig Qt6::Core Qt6::Gui)
 set_target_properties(fourveo_document PROPERTIES AUTOMOC ON)

@@ -414,8 +414,8 @@ private slots:
             << R"({"format": "blender", "version": 1})"
             << ":1: /format: expected \"fourveo-scene\" (not a Fourveo scene)";
         QTest::newRow("newer version")
-            << R"({"format": "fourveo-scene", "version": 2, "time": {}, "nodes": []})"
-            << ":1: /version: version 2 is newer than this program reads (up to 1)";
+            << R"({"format": "fourveo-scene", "version": 3, "time": {}, "nodes": []})"
+            << ":1: /version: version 3 is newer than this program reads (up to 2)";
         QTest::newRow("wrong type of value")
             << head +
                    R"("nodes": [{"id": 1, "name": "a", "type": "group", "parent": null, "attributes": {"tx": "far"}}]})"

@@ -6,6 +6,7 @@
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene_file.h>
+#include <fourveo/document/skin_commands.h>
 #include <fourveo/document/value_commands.h>
 
 #include <fourveo/anim/curve.h>
@@ -37,13 +38,14 @@ public:
         : m_scene(scene)
         , m_rng(seed) {}
 
-    int pushes = 0;       ///< edits that went on the stack (valid commands, no-ops included)
-    int refused = 0;      ///< invalid ones (unknown keys, cycles, ...), which must change nothing
-    int kinds[25] = {};   ///< tries per kind of edit
-    int applied[25] = {}; ///< valid pushes per kind of edit
+    int pushes = 0;  ///< edits that went on the stack (valid commands, no-ops included)
+    int refused = 0; ///< invalid ones (unknown keys, cycles, ...), which must change nothing
+    static constexpr int kKinds = 32;
+    int kinds[kKinds] = {};   ///< tries per kind of edit
+    int applied[kKinds] = {}; ///< valid pushes per kind of edit
 
     void step() {
-        const int kind = uniform(0, 24);
+        const int kind = uniform(0, kKinds - 1);
         m_kind = kind;
         ++kinds[kind];
         switch (kind) {
@@ -224,6 +226,83 @@ public:
             stack->endMacro();
             break;
         }
+        case 25: {
+            // Create a joint under a joint, a group or the root (or, refused, a shape).
+            const int where = uniform(0, 4);
+            const NodeId parent = where == 0   ? kNoNode
+                                  : where == 1 ? anyOf(NodeType::Group)
+                                  : where == 2 ? anyOf(NodeType::Shape4)
+                                               : anyOf(NodeType::Joint4);
+            // Placed along y, as the Joint Tool would: one step (a macro), like case 23.
+            QUndoStack *stack = m_scene.undoStack();
+            stack->beginMacro("create joint");
+            auto *add = new AddNodeCommand(m_scene, NodeType::Joint4, "j", parent);
+            const NodeId id = add->nodeId();
+            push(add);
+            if (m_scene.node(id))
+                m_scene.push(new SetAttributeCommand(m_scene, id, Channel::Ty, real(0.2, 1.5)));
+            stack->endMacro();
+            break;
+        }
+        case 26: {
+            JointAttributes attributes;
+            for (double &angle : attributes.orient)
+                angle = uniform(0, 2) ? 0.0 : real(-90, 90);
+            attributes.radius = uniform(0, 5) ? real(0.1, 1) : 0.0; // 0 is refused
+            push(new SetJointAttributesCommand(m_scene, anyOf(NodeType::Joint4), attributes));
+            break;
+        }
+        case 27: {
+            // Bind Skin: the weights first, then the command (refused for a non-shape).
+            std::vector<NodeId> joints;
+            for (int i = uniform(1, 3); i > 0; --i)
+                joints.push_back(anyOf(NodeType::Joint4));
+            std::sort(joints.begin(), joints.end());
+            joints.erase(std::unique(joints.begin(), joints.end()), joints.end());
+            const NodeId shape = uniform(0, 5) ? anyOf(NodeType::Shape4) : anyNode();
+            SkinPtr skin;
+            if (!prepareBindSkin(m_scene, shape, joints,
+                                 uniform(0, 1) ? SkinMethod::Linear : SkinMethod::Rotor,
+                                 uniform(1, 4), skin)) {
+                ++refused;
+                break;
+            }
+            push(new BindSkinCommand(m_scene, shape, skin));
+            break;
+        }
+        case 28:
+            push(new UnbindSkinCommand(m_scene, uniform(0, 3) ? anySkinned() : anyNode()));
+            break;
+        case 29:
+            if (uniform(0, 1))
+                push(new SetSkinMethodCommand(
+                    m_scene, anySkinned(), uniform(0, 1) ? SkinMethod::Linear : SkinMethod::Rotor));
+            else
+                push(new SetSkinMaxInfluencesCommand(m_scene, anySkinned(), uniform(0, 4)));
+            break;
+        case 30: {
+            // New weights over the skin's joints; now and then a negative one (refused).
+            const NodeId shape = anySkinned();
+            const Node *node = m_scene.node(shape);
+            if (!node || !node->skin()) {
+                push(new SetSkinWeightsCommand(m_scene, shape, {}));
+                break;
+            }
+            const SkinData &data = node->skin()->data();
+            std::vector<std::vector<rig::Influence>> perVertex(data.weights.vertexCount());
+            for (auto &row : perVertex)
+                for (std::size_t j = 0; j < data.joints.size(); ++j)
+                    row.push_back({rig::JointIndex(j), real(0.05, 1)});
+            rig::SkinWeights weights;
+            rig::buildSkinWeights(perVertex, data.weights.maxInfluences, weights);
+            if (uniform(0, 4) == 0 && !weights.entries.empty())
+                weights.entries.front().weight = -0.5;
+            push(new SetSkinWeightsCommand(m_scene, shape, weights));
+            break;
+        }
+        case 31:
+            push(new GoToBindPoseCommand(m_scene, uniform(0, 4) ? anySkinned() : anyNode()));
+            break;
         }
     }
 
@@ -252,6 +331,16 @@ private:
         std::vector<NodeId> found;
         for (const Node *node : m_scene.nodes())
             if (node->type() == type)
+                found.push_back(node->id());
+        if (found.empty())
+            return anyNode();
+        return found[std::size_t(uniform(0, int(found.size()) - 1))];
+    }
+    /// A shape with a skin when there is one, else any node.
+    NodeId anySkinned() {
+        std::vector<NodeId> found;
+        for (const Node *node : m_scene.nodes())
+            if (node->skin())
                 found.push_back(node->id());
         if (found.empty())
             return anyNode();
@@ -329,7 +418,7 @@ class TestDocumentRandom : public QObject {
         QVERIFY(stack->index() > initialIndex);
         // Every kind of edit was made, not only tried (the fixed seeds are chosen so; a soak
         // seed may miss a rare one, like a look-at when every camera sits under a scale).
-        for (int kind = 0; kind < 24 && seed < 1000; ++kind)
+        for (int kind = 0; kind < RandomEditor::kKinds && seed < 1000; ++kind)
             QVERIFY2(editor.applied[kind] > 0, qPrintable(QString("kind %1").arg(kind)));
 
         while (stack->index() > initialIndex) {

@@ -16,7 +16,6 @@
 #include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/export_dialog.h>
 #include <fourveo/ui/graph_editor.h>
-#include <fourveo/ui/script_editor.h>
 #include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/ui/make_4d_dialog.h>
 #include <fourveo/ui/mesh_files.h>
@@ -25,6 +24,7 @@
 #include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences_dialog.h>
+#include <fourveo/ui/script_editor.h>
 #include <fourveo/ui/shortcuts_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
@@ -50,8 +50,8 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QSettings>
-#include <QStandardPaths>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
@@ -125,6 +125,7 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
         case doc::NodeType::Camera4:
             return studioIcon(QStringLiteral("camera4d"));
         case doc::NodeType::Group:
+        case doc::NodeType::Joint4: // no joint icon yet: a transform without geometry
             return studioIcon(QStringLiteral("group-node"));
         case doc::NodeType::Object3:
             return studioIcon(QStringLiteral("object3d"));
@@ -167,8 +168,8 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     connect(m_timeline, &ui::TimelinePanel::editRefused, this, &MainWindow::showRefusal);
     // Maya's Script Editor (Windows > General Editors > Script Editor): closed at first, a
     // floating window when opened, as Maya's is; Python loads on the first run.
-    m_scriptEditor = new ui::ScriptEditor(
-        m_scene, [this] { return m_session.filePath().toStdString(); });
+    m_scriptEditor =
+        new ui::ScriptEditor(m_scene, [this] { return m_session.filePath().toStdString(); });
     QDockWidget *scriptDock = addPanel(tr("Script Editor"), QStringLiteral("scriptEditor"),
                                        m_scriptEditor, Qt::BottomDockWidgetArea);
     scriptDock->setFloating(true);
@@ -220,9 +221,8 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
 MainWindow::~MainWindow() = default;
 
 bool MainWindow::runStartupScript() {
-    const QString folder =
-        QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) +
-        QStringLiteral("/scripts");
+    const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) +
+                           QStringLiteral("/scripts");
     const QString startup = folder + QStringLiteral("/userSetup.py");
     if (!QFileInfo::exists(startup))
         return true;

@@ -120,6 +120,8 @@ bool nodeHasChannel(NodeType type, Channel channel) {
         }
     case NodeType::Camera4:
         return isTranslate(i) || isRotate(i) || channel == Channel::EyeDistance;
+    case NodeType::Joint4:
+        return isTranslate(i) || isRotate(i) || isScale(i) || channel == Channel::Visibility;
     }
     return false;
 }

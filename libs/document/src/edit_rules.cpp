@@ -18,6 +18,9 @@ namespace fourveo::doc {
 bool canParent(const Node &parent, NodeType childType) {
     if (parent.id() == kNoNode) // the root
         return true;
+    // A skeleton hangs from the root, a group or another joint (not from a shape or camera).
+    if (childType == NodeType::Joint4)
+        return parent.type() == NodeType::Group || parent.type() == NodeType::Joint4;
     const bool parentIs3d = parent.type() == NodeType::Object3;
     const bool childIs3d = childType == NodeType::Object3;
     return parentIs3d == childIs3d;
@@ -115,8 +118,13 @@ Rotor4 stableRotor(const Rotor4 &rotor) {
     return isFixedPoint(stable) ? stable : rotor;
 }
 
-bool writeLocalTransform(const Node &node, const Mat5 &local, double frame, Animation &animation,
-                         std::string &error) {
+bool writeLocalTransform(const Node &node, const Mat5 &localMatrix, double frame,
+                         Animation &animation, std::string &error) {
+    // A joint's local matrix is T·orient·R·S: the channels hold T·R·S with the orient taken out.
+    Mat5 local = localMatrix;
+    if (node.type() == NodeType::Joint4)
+        local.topLeftCorner<4, 4>() =
+            node.joint().orientRotor().toMatrix().transpose() * localMatrix.topLeftCorner<4, 4>();
     TransformComponents c;
     if (!decomposeTransform(local, c)) {
         error = message(QT_TRANSLATE_NOOP("fourveo::doc", "%1: the transform is singular"),

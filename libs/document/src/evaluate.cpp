@@ -3,6 +3,7 @@
 #include <fourveo/document/scene.h>
 
 #include <fourveo/math/transform.h>
+#include <fourveo/rig/skinning.h>
 
 #include <algorithm>
 
@@ -13,6 +14,39 @@ const EvaluatedNode *EvaluatedScene::find(NodeId id) const {
                                      [](const EvaluatedNode &n, NodeId v) { return n.id < v; });
     return it != nodes.end() && it->id == id ? &*it : nullptr;
 }
+
+namespace {
+
+// The skinned mesh of `skin` with the joints where `nodes` has them, or null when the skin
+// cannot deform this frame (not prepared, or a joint missing from the scene).
+Mesh4Ptr skinnedMesh(const Scene &scene, const SharedMesh4 &rest, const Skin &skin,
+                     const std::vector<EvaluatedNode> &nodes) {
+    if (!skin.isPrepared() || skin.binding().vertexCount() != rest.mesh().vertexCount())
+        return nullptr;
+    const SkinData &data = skin.data();
+    std::vector<Mat5> world(data.joints.size());
+    for (std::size_t j = 0; j < data.joints.size(); ++j) {
+        const Node *joint = scene.node(data.joints[j]);
+        if (!joint || joint->id() == kNoNode || joint->type() != NodeType::Joint4)
+            return nullptr;
+        world[j] = nodes[joint->slot()].world;
+    }
+    rig::SkinningPalette palette;
+    if (!rig::updateSkinningPalette(skin.binding(), world, palette))
+        return nullptr;
+    // Same topology and attributes, new positions. The normals would be those of the rest pose:
+    // they are dropped, and whoever needs them computes them from the deformed positions.
+    TetMesh4 deformed = rest.mesh();
+    deformed.normals.clear();
+    const bool ok =
+        data.method == SkinMethod::Rotor
+            ? rig::skinRotorBlend(skin.binding(), palette, skin.restPositions(), deformed.positions)
+            : rig::skinLinearBlend(skin.binding(), palette, skin.restPositions(),
+                                   deformed.positions);
+    return ok ? makeMesh4(std::move(deformed)) : nullptr;
+}
+
+} // namespace
 
 EvaluatedScene evaluate(const Scene &scene, double frame) {
     EvaluatedScene out;
@@ -42,6 +76,7 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
             slot.color = shape.color;
             slot.displayMode = shape.displayMode;
             slot.marker = shape.marker;
+            slot.skinned = false;
         }
         ++shapeCount;
     };
@@ -52,6 +87,8 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
 
     // Depth first from the root, so a parent is done before its children and the shape lists
     // come out in tree order. The stack holds nodes still to visit.
+    // Skinned shapes, by their index in out.shapes: deformed once every joint is posed.
+    std::vector<std::pair<std::size_t, const Node *>> skinned;
     std::vector<const Node *> pending;
     pending.reserve(64);
     const Node &root = scene.root();
@@ -83,10 +120,13 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
         case NodeType::Shape4: {
             const auto mode =
                 static_cast<DisplayMode>(int(node.valueAt(Channel::DisplayMode, frame)));
-            if (e.visible && node.mesh4() && mode != DisplayMode::Hidden)
+            if (e.visible && node.mesh4() && mode != DisplayMode::Hidden) {
+                if (node.skin())
+                    skinned.emplace_back(shapeCount, &node);
                 addShape({e.id, nullptr, e.world, color(), mode,
                           node.valueAt(Channel::Marker, frame) >= 0.5},
                          node.mesh4());
+            }
             break;
         }
         case NodeType::Object3:
@@ -105,12 +145,21 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
             }
             break;
         case NodeType::Group:
+        case NodeType::Joint4: // a transform without geometry
             break;
         }
         for (std::size_t i = node.childCount(); i-- > 0;)
             pending.push_back(node.child(i));
     }
     out.shapes.resize(shapeCount);
+    for (const auto &[index, node] : skinned) {
+        if (Mesh4Ptr mesh = skinnedMesh(scene, *node->mesh4(), *node->skin(), out.nodes)) {
+            EvaluatedShape &shape = out.shapes[index];
+            shape.mesh = std::move(mesh);
+            shape.world = Mat5::Identity();
+            shape.skinned = true;
+        }
+    }
 }
 
 } // namespace fourveo::doc

@@ -4,6 +4,7 @@
 #include <fourveo/anim/rotor_track.h>
 #include <fourveo/math/rotor4.h>
 #include <fourveo/math/transform.h>
+#include <fourveo/rig/joint.h>
 
 #include <algorithm>
 
@@ -82,6 +83,13 @@ bool sameAnimation(const Animation &a, const Animation &b) {
     return true;
 }
 
+Rotor4 JointAttributes::orientRotor() const {
+    PlaneAngles angles;
+    for (int k = 0; k < kPlaneCount; ++k)
+        angles[k] = degToRad(orient[std::size_t(k)]);
+    return Rotor4::fromPlaneAngles(angles);
+}
+
 Node::Node(NodeId id, NodeType type, std::string name)
     : m_id(id)
     , m_type(type)
@@ -144,6 +152,8 @@ Mat5 Node::localMatrix(double frame) const {
     auto at = [&](Channel c) { return valueAt(c, frame); };
     const Vec4 t(at(Channel::Tx), at(Channel::Ty), at(Channel::Tz), at(Channel::Tw));
     const Vec4 s(at(Channel::Sx), at(Channel::Sy), at(Channel::Sz), at(Channel::Sw));
+    if (m_type == NodeType::Joint4)
+        return rig::jointLocalMatrix({t, m_joint.orientRotor(), orientationAt(frame), s});
     ShearCoefficients h;
     for (int k = 0; k < kPlaneCount; ++k)
         h[k] = at(channelAt(channelIndex(Channel::Hxy) + k));

@@ -30,6 +30,8 @@ std::string defaultName(NodeType type) {
         return "object";
     case NodeType::Camera4:
         return "camera";
+    case NodeType::Joint4:
+        return "joint";
     }
     return "node";
 }
@@ -141,8 +143,31 @@ ImportMeshCommand::ImportMeshCommand(Scene &scene, TriMesh3 mesh, const std::str
 DeleteNodesCommand::DeleteNodesCommand(Scene &scene, std::vector<NodeId> ids)
     : SceneCommand(scene, commandText(QT_TRANSLATE_NOOP("fourveo::doc::Commands", "Delete"))) {
     std::string error;
-    if (!topMostNodes(scene, ids, m_ids, error))
+    if (!topMostNodes(scene, ids, m_ids, error)) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "delete: %1"), {error}));
+        return;
+    }
+    // A skin that stays must keep its joints: deleting one would leave it naming a node that
+    // is gone (and a file that does not load).
+    auto deleted = [&](const Node &node) {
+        for (NodeId id : m_ids)
+            if (scene.node(id)->isAncestorOf(node))
+                return true;
+        return false;
+    };
+    for (const Node *shape : scene.nodes()) {
+        if (!shape->skin() || deleted(*shape))
+            continue;
+        for (NodeId joint : shape->skin()->data().joints) {
+            const Node *j = scene.node(joint);
+            if (j && deleted(*j)) {
+                fail(message(QT_TRANSLATE_NOOP("fourveo::doc",
+                                               "delete: %1 moves the skin of %2; unbind it first"),
+                             {j->name(), shape->name()}));
+                return;
+            }
+        }
+    }
 }
 
 DeleteNodesCommand::~DeleteNodesCommand() = default;

@@ -169,6 +169,9 @@ std::unique_ptr<Node> SceneEditor::cloneSubtree(Scene &scene, const Node &node) 
     copy->m_shape = node.m_shape;
     copy->m_mesh4 = node.m_mesh4;
     copy->m_mesh3 = node.m_mesh3;
+    copy->m_joint = node.m_joint;
+    // A copied skin still names the original joints: the copy moves with the same skeleton.
+    copy->m_skin = node.m_skin;
     for (const auto &child : node.m_children) {
         auto childCopy = cloneSubtree(scene, *child);
         childCopy->m_parent = copy.get();
@@ -290,6 +293,22 @@ void SceneEditor::setShape(Scene &scene, NodeId id, ShapeSpec spec, Mesh4Ptr mes
     Node &node = mutableNode(scene, id);
     setShapeOf(node, std::move(spec), std::move(mesh));
     emit scene.changed({ChangeEvent::Kind::ShapeChanged, id, std::nullopt});
+}
+
+void SceneEditor::setJoint(Scene &scene, NodeId id, const JointAttributes &joint) {
+    Node &node = mutableNode(scene, id);
+    if (node.m_joint == joint)
+        return;
+    node.m_joint = joint;
+    emit scene.changed({ChangeEvent::Kind::JointChanged, id, std::nullopt});
+}
+
+void SceneEditor::setSkin(Scene &scene, NodeId id, SkinPtr skin) {
+    Node &node = mutableNode(scene, id);
+    if (node.m_skin == skin)
+        return;
+    node.m_skin = std::move(skin);
+    emit scene.changed({ChangeEvent::Kind::SkinChanged, id, std::nullopt});
 }
 
 void SceneEditor::setActiveCamera(Scene &scene, NodeId camera) {

@@ -18,6 +18,8 @@ public:
     static void setShapeOf(Node &node, ShapeSpec spec, Mesh4Ptr mesh);
     static void setMesh3Of(Node &node, Mesh3Ptr mesh) { node.m_mesh3 = std::move(mesh); }
     static void setNameOf(Node &node, std::string name) { node.m_name = std::move(name); }
+    static void setJointOf(Node &node, const JointAttributes &joint) { node.m_joint = joint; }
+    static void setSkinOf(Node &node, SkinPtr skin) { node.m_skin = std::move(skin); }
     /// A deep copy of `node` and its subtree with fresh ids from `scene` (and unique names for
     /// the top node); curves and meshes are shared.
     static std::unique_ptr<Node> cloneSubtree(Scene &scene, const Node &node);
@@ -37,6 +39,9 @@ public:
     static void setName(Scene &scene, NodeId id, std::string name);
     static void setAnimation(Scene &scene, NodeId id, const Animation &animation);
     static void setShape(Scene &scene, NodeId id, ShapeSpec spec, Mesh4Ptr mesh);
+    /// Emit JointChanged / SkinChanged.
+    static void setJoint(Scene &scene, NodeId id, const JointAttributes &joint);
+    static void setSkin(Scene &scene, NodeId id, SkinPtr skin);
     static void setActiveCamera(Scene &scene, NodeId camera);
     static void setTimeSettings(Scene &scene, const TimeSettings &settings);
 

@@ -71,6 +71,8 @@ struct NodeRecord {
     NodeId id = kNoNode;
     NodeId parent = kNoNode;
     std::unique_ptr<Node> node;
+    Node *built = nullptr; ///< the node, also once the scene owns it
+    QJsonValue skin;       ///< read once every node is in the scene (it names joints)
 };
 
 class Reader {
@@ -125,6 +127,11 @@ private:
                         Eigen::Quaterniond &out);
     bool readShape(const QJsonObject &object, const std::string &pointer, Node &node);
     bool readMesh3(const QJsonValue &value, const std::string &pointer, Node &node);
+    bool readJoint(const QJsonValue &value, const std::string &pointer, Node &node);
+    bool readSkin(const QJsonValue &value, const std::string &pointer, Node &node);
+    bool numbers(const QJsonValue &value, const std::string &pointer, std::size_t count,
+                 double *out);
+    bool readAffine(const QJsonValue &value, const std::string &pointer, Mat5 &out);
     bool buildTree(std::vector<NodeRecord> &records);
     bool readViews(const QJsonValue &value, SceneViews &out);
     bool readViewport(const QJsonValue &value, const std::string &pointer, ViewportView &out);
@@ -135,6 +142,7 @@ private:
     Scene &m_scene;
     std::vector<std::string> *m_warnings;
     std::string m_error;
+    int m_version = 1;
 };
 
 bool Reader::onlyKeys(const QJsonObject &object, const std::string &pointer,
@@ -209,6 +217,7 @@ bool Reader::read(const QJsonObject &root) {
         return fail("/version", "version " + numberText(v) +
                                     " is newer than this program reads (up to " +
                                     std::to_string(kSceneFormatVersion) + ")");
+    m_version = int(v);
     if (!onlyKeys(root, "", {"format", "version", "time", "activeCamera", "nodes", "views"}))
         return false;
     if (!readTime(root))
@@ -226,6 +235,9 @@ bool Reader::read(const QJsonObject &root) {
             return false;
     if (!buildTree(records))
         return false;
+    for (NodeRecord &r : records)
+        if (!r.skin.isUndefined() && !readSkin(r.skin, r.pointer + "/skin", *r.built))
+            return false;
 
     NodeId camera = kNoNode;
     const QJsonValue active = root.value(QLatin1String("activeCamera"));
@@ -373,7 +385,7 @@ bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord 
     const QJsonObject object = value.toObject();
     if (!onlyKeys(object, p,
                   {"id", "name", "type", "parent", "attributes", "locked", "rotation", "shape",
-                   "mesh4", "mesh3"}))
+                   "mesh4", "mesh3", "joint", "skin"}))
         return false;
     if (!nodeId(object.value(QLatin1String("id")), p + "/id", record.id, false) ||
         !nodeId(object.value(QLatin1String("parent")), p + "/parent", record.parent, true))
@@ -386,7 +398,10 @@ bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord 
     const std::optional<NodeType> nodeType = nodeTypeFromName(type);
     if (!nodeType)
         return fail(p + "/type", "unknown node type " + quoted(type));
+    if (*nodeType == NodeType::Joint4 && m_version < 2)
+        return fail(p + "/type", "joint4 nodes need version 2 of the format");
     record.node = SceneEditor::createNode(record.id, *nodeType, name);
+    record.built = record.node.get();
     Node &node = *record.node;
 
     const QJsonValue attributes = object.value(QLatin1String("attributes"));
@@ -423,6 +438,229 @@ bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord 
     } else if (hasMesh3) {
         return fail(p + "/mesh3", "only 3D objects have one");
     }
+    const QJsonValue joint = object.value(QLatin1String("joint"));
+    if (!joint.isUndefined()) {
+        if (*nodeType != NodeType::Joint4)
+            return fail(p + "/joint", "only joints (joint4) have one");
+        if (!readJoint(joint, p + "/joint", node))
+            return false;
+    }
+    record.skin = object.value(QLatin1String("skin"));
+    if (!record.skin.isUndefined()) {
+        if (m_version < 2)
+            return fail(p + "/skin", "skins need version 2 of the format");
+        if (*nodeType != NodeType::Shape4)
+            return fail(p + "/skin", "a " + std::string(nodeTypeName(*nodeType)) +
+                                         " has no skin (only 4D shapes, shape4, have one)");
+    }
+    return true;
+}
+
+bool Reader::numbers(const QJsonValue &value, const std::string &p, std::size_t count,
+                     double *out) {
+    const QJsonArray a = value.toArray();
+    if (!value.isArray() || std::size_t(a.size()) != count)
+        return fail(p, "expected an array of " + std::to_string(count) + " numbers");
+    for (std::size_t k = 0; k < count; ++k) {
+        const QJsonValue v = a.at(qsizetype(k));
+        if (!v.isDouble() || !std::isfinite(v.toDouble()))
+            return fail(p + "/" + std::to_string(k), "expected a finite number");
+        out[k] = v.toDouble();
+    }
+    return true;
+}
+
+bool Reader::readAffine(const QJsonValue &value, const std::string &p, Mat5 &out) {
+    double m[20];
+    if (!numbers(value, p, 20, m))
+        return false;
+    out = Mat5::Identity();
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 5; ++c)
+            out(r, c) = m[r * 5 + c];
+    const double det = out.topLeftCorner<4, 4>().determinant();
+    if (!std::isfinite(det) || std::abs(det) <= 1e-12)
+        return fail(p, "the matrix is singular");
+    return true;
+}
+
+bool Reader::readJoint(const QJsonValue &value, const std::string &p, Node &node) {
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(object, p, {"orient", "radius"}))
+        return false;
+    JointAttributes joint;
+    const QJsonValue orient = object.value(QLatin1String("orient"));
+    if (!orient.isUndefined() && !numbers(orient, p + "/orient", 6, joint.orient.data()))
+        return false;
+    if (!number(object, p, "radius", joint.radius, false))
+        return false;
+    if (joint.radius <= 0.0)
+        return fail(p + "/radius", "expected a number > 0");
+    SceneEditor::setJointOf(node, joint);
+    return true;
+}
+
+bool Reader::readSkin(const QJsonValue &value, const std::string &p, Node &node) {
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(object, p,
+                  {"method", "maxInfluences", "joints", "geomBindMatrix", "bindMatrices",
+                   "bindPose", "weights"}))
+        return false;
+    SkinData data;
+    std::string methodName;
+    if (!string(object, p, "method", methodName))
+        return false;
+    const std::optional<SkinMethod> method = skinMethodFromName(methodName);
+    if (!method)
+        return fail(p + "/method", "expected linear or rotor");
+    data.method = *method;
+    double maxInfluences = rig::kDefaultMaxInfluences;
+    if (!number(object, p, "maxInfluences", maxInfluences, false))
+        return false;
+    if (maxInfluences < 1 || maxInfluences > 64 || maxInfluences != std::floor(maxInfluences))
+        return fail(p + "/maxInfluences", "expected a whole number from 1 to 64");
+    data.weights.maxInfluences = int(maxInfluences);
+
+    const QJsonValue joints = object.value(QLatin1String("joints"));
+    if (!joints.isArray())
+        return joints.isUndefined() ? fail(p + "/joints", "missing")
+                                    : expected(p + "/joints", "an array of node ids", joints);
+    const QJsonArray jointList = joints.toArray();
+    if (jointList.isEmpty())
+        return fail(p + "/joints", "a skin needs at least one joint");
+    for (qsizetype j = 0; j < jointList.size(); ++j) {
+        const std::string q = p + "/joints/" + std::to_string(j);
+        NodeId id = kNoNode;
+        if (!nodeId(jointList.at(j), q, id, false))
+            return false;
+        const Node *joint = m_scene.node(id);
+        if (!joint)
+            return fail(q, "unknown joint id " + std::to_string(id));
+        if (joint->type() != NodeType::Joint4)
+            return fail(q, "node " + std::to_string(id) + " is a " +
+                               std::string(nodeTypeName(joint->type())) + ", not a joint4");
+        if (std::find(data.joints.begin(), data.joints.end(), id) != data.joints.end())
+            return fail(q, "joint " + std::to_string(id) + " is listed twice");
+        data.joints.push_back(id);
+    }
+    const std::size_t jointCount = data.joints.size();
+
+    if (!object.contains(QLatin1String("geomBindMatrix")))
+        return fail(p + "/geomBindMatrix", "missing");
+    if (!readAffine(object.value(QLatin1String("geomBindMatrix")), p + "/geomBindMatrix",
+                    data.geomBindMatrix))
+        return false;
+    const QJsonValue bind = object.value(QLatin1String("bindMatrices"));
+    const QJsonArray bindList = bind.toArray();
+    if (!bind.isArray() || std::size_t(bindList.size()) != jointCount)
+        return fail(p + "/bindMatrices", "expected one matrix per joint");
+    data.bindMatrices.resize(jointCount);
+    for (std::size_t j = 0; j < jointCount; ++j)
+        if (!readAffine(bindList.at(qsizetype(j)), p + "/bindMatrices/" + std::to_string(j),
+                        data.bindMatrices[j]))
+            return false;
+    const QJsonValue pose = object.value(QLatin1String("bindPose"));
+    const QJsonArray poseList = pose.toArray();
+    if (!pose.isArray() || std::size_t(poseList.size()) != jointCount)
+        return fail(p + "/bindPose", "expected one pose per joint");
+    data.bindPose.resize(jointCount);
+    for (std::size_t j = 0; j < jointCount; ++j) {
+        const std::string q = p + "/bindPose/" + std::to_string(j);
+        const QJsonValue item = poseList.at(qsizetype(j));
+        if (!item.isObject())
+            return expected(q, "an object", item);
+        const QJsonObject o = item.toObject();
+        double *v = data.bindPose[j].values.data();
+        if (!onlyKeys(o, q, {"translate", "rotate", "scale", "rotor"}) ||
+            !numbers(o.value(QLatin1String("translate")), q + "/translate", 4, v) ||
+            !numbers(o.value(QLatin1String("rotate")), q + "/rotate", 6, v + 4) ||
+            !numbers(o.value(QLatin1String("scale")), q + "/scale", 4, v + 10))
+            return false;
+        const QJsonValue rotor = o.value(QLatin1String("rotor"));
+        if (!rotor.isUndefined()) {
+            if (!rotor.isObject())
+                return expected(q + "/rotor", "an object", rotor);
+            const QJsonObject r = rotor.toObject();
+            Eigen::Quaterniond left, right;
+            if (!onlyKeys(r, q + "/rotor", {"left", "right"}) ||
+                !readQuaternion(r.value(QLatin1String("left")), q + "/rotor/left", left) ||
+                !readQuaternion(r.value(QLatin1String("right")), q + "/rotor/right", right))
+                return false;
+            data.bindPose[j].rotor = Rotor4(left, right);
+        }
+    }
+
+    // Weights: one array per vertex, [joint index, weight, joint index, weight, ...].
+    const QJsonValue weights = object.value(QLatin1String("weights"));
+    if (!weights.isArray())
+        return weights.isUndefined() ? fail(p + "/weights", "missing")
+                                     : expected(p + "/weights", "an array", weights);
+    const QJsonArray rows = weights.toArray();
+    const TetMesh4 *mesh = node.mesh4() ? &node.mesh4()->mesh() : nullptr;
+    const std::size_t vertexCount = mesh ? mesh->vertexCount() : std::size_t(rows.size());
+    if (std::size_t(rows.size()) > vertexCount)
+        return fail(p + "/weights/" + std::to_string(vertexCount),
+                    "vertex " + std::to_string(vertexCount) + " is past the mesh (" +
+                        std::to_string(vertexCount) + " vertices)");
+    if (std::size_t(rows.size()) < vertexCount)
+        return fail(p + "/weights", "expected one entry per vertex (" +
+                                        std::to_string(vertexCount) + "), got " +
+                                        std::to_string(rows.size()));
+    rig::SkinWeights &table = data.weights;
+    table.offsets.assign(1, 0);
+    bool needsNormalising = false;
+    for (std::size_t v = 0; v < vertexCount; ++v) {
+        const std::string q = p + "/weights/" + std::to_string(v);
+        const QJsonValue row = rows.at(qsizetype(v));
+        const QJsonArray pairs = row.toArray();
+        if (!row.isArray() || pairs.isEmpty() || pairs.size() % 2 != 0)
+            return fail(q, "expected [joint, weight, ...] with at least one joint");
+        if (pairs.size() / 2 > table.maxInfluences)
+            return fail(q, "more influences than maxInfluences (" +
+                               std::to_string(table.maxInfluences) + ")");
+        const std::size_t first = table.entries.size();
+        double sum = 0.0;
+        for (qsizetype k = 0; k < pairs.size(); k += 2) {
+            const std::string qj = q + "/" + std::to_string(k);
+            const std::string qw = q + "/" + std::to_string(k + 1);
+            const double j = pairs.at(k).toDouble(-1.0);
+            if (!pairs.at(k).isDouble() || j < 0 || j != std::floor(j) || j >= double(jointCount))
+                return fail(qj, "expected a joint index below " + std::to_string(jointCount));
+            const QJsonValue wv = pairs.at(k + 1);
+            const double w = wv.toDouble();
+            if (!wv.isDouble() || !std::isfinite(w))
+                return fail(qw, "expected a finite weight");
+            if (w < 0.0)
+                return fail(qw, "negative weight");
+            for (std::size_t e = first; e < table.entries.size(); ++e)
+                if (table.entries[e].joint == rig::JointIndex(j))
+                    return fail(qj, "joint " + numberText(j) + " is listed twice");
+            table.entries.push_back({rig::JointIndex(j), w});
+            sum += w;
+        }
+        if (!(std::abs(sum - 1.0) <= 1e-6))
+            return fail(q, "the weights sum to " + std::to_string(sum) + ", not 1 (within 1e-6)");
+        for (std::size_t e = first + 1; e < table.entries.size(); ++e)
+            needsNormalising =
+                needsNormalising || table.entries[e].weight > table.entries[e - 1].weight;
+        needsNormalising = needsNormalising || std::abs(sum - 1.0) > 1e-9;
+        table.offsets.push_back(std::uint32_t(table.entries.size()));
+    }
+    std::string why;
+    // A table written by a tool that rounds (sums within 1e-6) or does not sort is made exact;
+    // one this program wrote is taken bit for bit, so its round trip gives the same bytes.
+    if (needsNormalising && !rig::normalizeWeights(table, &why))
+        return fail(p + "/weights", why);
+    SkinPtr skin;
+    if (!makeSkin(std::move(data), mesh, skin, &why))
+        return fail(p, why);
+    if (!mesh)
+        warn(p, "the shape has no mesh: the skin is kept but deforms nothing");
+    SceneEditor::setSkinOf(node, std::move(skin));
     return true;
 }
 

@@ -214,6 +214,96 @@ void writeMesh3(JsonWriter &w, const TriMesh3 &mesh) {
     w.endObject();
 }
 
+void writeNumbers(JsonWriter &w, std::initializer_list<double> numbers) {
+    w.beginArray(true);
+    for (double v : numbers)
+        w.value(v);
+    w.endArray();
+}
+
+/// The top four rows of an affine 5×5 matrix, row by row (the fifth row is 0 0 0 0 1).
+void writeAffine(JsonWriter &w, const Mat5 &m) {
+    w.beginArray(true);
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 5; ++c)
+            w.value(m(r, c));
+    w.endArray();
+}
+
+void writeJoint(JsonWriter &w, const Node &node) {
+    const JointAttributes &joint = node.joint();
+    w.setSubject(nodeSubject(node, QT_TRANSLATE_NOOP("fourveo::doc", "node '%1', joint")));
+    w.key("joint");
+    w.beginObject(true);
+    w.key("orient");
+    w.beginArray(true);
+    for (double angle : joint.orient)
+        w.value(angle);
+    w.endArray();
+    w.key("radius");
+    w.value(joint.radius);
+    w.endObject();
+}
+
+void writeSkin(JsonWriter &w, const Node &node) {
+    const SkinData &skin = node.skin()->data();
+    w.setSubject(nodeSubject(node, QT_TRANSLATE_NOOP("fourveo::doc", "node '%1', skin")));
+    w.key("skin");
+    w.beginObject();
+    w.key("method");
+    w.value(skinMethodName(skin.method));
+    w.key("maxInfluences");
+    w.value(std::uint64_t(skin.weights.maxInfluences));
+    w.key("joints");
+    w.beginArray(true);
+    for (NodeId joint : skin.joints)
+        w.value(std::uint64_t(joint));
+    w.endArray();
+    w.key("geomBindMatrix");
+    writeAffine(w, skin.geomBindMatrix);
+    w.key("bindMatrices");
+    w.beginArray();
+    for (const Mat5 &m : skin.bindMatrices)
+        writeAffine(w, m);
+    w.endArray();
+    w.key("bindPose");
+    w.beginArray();
+    for (const JointBindPose &pose : skin.bindPose) {
+        const auto &v = pose.values;
+        w.beginObject(true);
+        w.key("translate");
+        writeNumbers(w, {v[0], v[1], v[2], v[3]});
+        w.key("rotate");
+        writeNumbers(w, {v[4], v[5], v[6], v[7], v[8], v[9]});
+        w.key("scale");
+        writeNumbers(w, {v[10], v[11], v[12], v[13]});
+        if (pose.rotor) {
+            w.key("rotor");
+            w.beginObject(true);
+            w.key("left");
+            writeQuaternion(w, pose.rotor->left());
+            w.key("right");
+            writeQuaternion(w, pose.rotor->right());
+            w.endObject();
+        }
+        w.endObject();
+    }
+    w.endArray();
+    // One line per vertex: joint index (into "joints"), weight, joint index, weight, …
+    w.key("weights");
+    w.beginArray();
+    for (std::size_t v = 0; v < skin.weights.vertexCount(); ++v) {
+        w.beginArray(true);
+        for (const rig::Influence &influence : skin.weights.influences(v)) {
+            w.value(std::uint64_t(influence.joint));
+            w.value(influence.weight);
+        }
+        w.endArray();
+    }
+    w.endArray();
+    w.endObject();
+}
+
 void writeNode(JsonWriter &w, const Node &node) {
     w.setSubject(nodeSubject(node));
     w.beginObject();
@@ -231,6 +321,8 @@ void writeNode(JsonWriter &w, const Node &node) {
     writeAttributes(w, node);
     writeLocks(w, node);
     writeRotation(w, node);
+    if (node.type() == NodeType::Joint4)
+        writeJoint(w, node);
     if (node.type() == NodeType::Shape4) {
         if (node.shape().isImported()) {
             w.key("mesh4");
@@ -256,6 +348,8 @@ void writeNode(JsonWriter &w, const Node &node) {
             w.endObject();
             w.endObject();
         }
+        if (node.skin())
+            writeSkin(w, node);
     }
     w.setSubject(nodeSubject(node, QT_TRANSLATE_NOOP("fourveo::doc", "node '%1', mesh3")));
     if (node.type() == NodeType::Object3)

@@ -14,10 +14,12 @@ std::optional<Enum> fromName(const std::array<std::string_view, N> &names, std::
     return std::nullopt;
 }
 
-constexpr std::array<std::string_view, 4> kNodeTypeNames{"group", "shape4", "object3", "camera4"};
+constexpr std::array<std::string_view, 5> kNodeTypeNames{"group", "shape4", "object3", "camera4",
+                                                         "joint4"};
 constexpr std::array<std::string_view, 4> kDisplayModeNames{"slice", "projection", "both",
                                                             "hidden"};
 constexpr std::array<std::string_view, 2> kRotationModeNames{"euler", "rotor"};
+constexpr std::array<std::string_view, 2> kSkinMethodNames{"linear", "rotor"};
 
 } // namespace
 
@@ -38,6 +40,12 @@ std::string_view rotationModeName(RotationMode mode) {
 }
 std::optional<RotationMode> rotationModeFromName(std::string_view name) {
     return fromName<RotationMode>(kRotationModeNames, name);
+}
+std::string_view skinMethodName(SkinMethod method) {
+    return kSkinMethodNames[static_cast<std::size_t>(method)];
+}
+std::optional<SkinMethod> skinMethodFromName(std::string_view name) {
+    return fromName<SkinMethod>(kSkinMethodNames, name);
 }
 
 } // namespace fourveo::doc

@@ -141,6 +141,13 @@ ChangeShapeCommand::ChangeShapeCommand(Scene &scene, NodeId node, const ShapeSpe
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "change shape: a generator id is needed")));
         return;
     }
+    if (n->skin() && !(spec == n->shape())) {
+        // The weights and the bind pose belong to this mesh's vertices.
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc",
+                                       "change shape: %1 is bound to a skin; unbind it first"),
+                     {n->name()}));
+        return;
+    }
     if (spec == n->shape()) {
         setChange({node}, {ShapeState{spec, n->mesh4()}});
         return;

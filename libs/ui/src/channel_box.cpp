@@ -834,6 +834,8 @@ ChannelBox::ChannelBox(doc::Scene &scene, doc::SelectionModel &selection, QWidge
         case Kind::NodeReparented:
         case Kind::ActiveCameraChanged:
         case Kind::TimeSettingsChanged:
+        case Kind::JointChanged: // not shown in the channel box yet
+        case Kind::SkinChanged:
             return;
         }
     });

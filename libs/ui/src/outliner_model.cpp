@@ -43,6 +43,8 @@ QString typeLabel(doc::NodeType type) {
         return QCoreApplication::translate("fourveo::ui::OutlinerModel", "3D Object");
     case doc::NodeType::Camera4:
         return QCoreApplication::translate("fourveo::ui::OutlinerModel", "4D Camera");
+    case doc::NodeType::Joint4:
+        return QCoreApplication::translate("fourveo::ui::OutlinerModel", "Joint");
     }
     return {};
 }
@@ -64,6 +66,9 @@ QIcon typeIcon(doc::NodeType type) {
         break;
     case doc::NodeType::Camera4:
         pixmap = QStyle::SP_ComputerIcon;
+        break;
+    case doc::NodeType::Joint4:
+        pixmap = QStyle::SP_DirIcon;
         break;
     }
     return QApplication::style()->standardIcon(pixmap);
@@ -248,6 +253,8 @@ void OutlinerModel::onSceneChanged(const ChangeEvent &event) {
     case ChangeEvent::Kind::RotationChanged:
     case ChangeEvent::Kind::ShapeChanged:
     case ChangeEvent::Kind::TimeSettingsChanged:
+    case ChangeEvent::Kind::JointChanged:
+    case ChangeEvent::Kind::SkinChanged:
         return;
     }
 }

@@ -21,6 +21,8 @@ struct ChangeEvent {
         ShapeChanged,        ///< node: generator, parameters or mesh
         ActiveCameraChanged, ///< node: the new active camera (kNoNode for none)
         TimeSettingsChanged, ///< frame range or fps
+        JointChanged,        ///< node: a joint's orient or radius (JointAttributes)
+        SkinChanged,         ///< node: a 4D shape's skin was bound, unbound or edited
         SceneReset,          ///< everything changed (a file was loaded)
     };
     Kind kind;

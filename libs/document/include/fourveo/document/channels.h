@@ -86,7 +86,8 @@ double sanitizeCurveValue(Channel channel, double value);
 
 /// Which channels a node type has: groups the 4D transform and visibility; 4D shapes everything
 /// but the eye distance; 3D objects tx ty tz, rxy rxz ryz, sx sy sz, visibility and colour;
-/// cameras translate, rotate and the eye distance.
+/// cameras translate, rotate and the eye distance; joints translate, rotate, scale and visibility
+/// (their orient and radius are JointAttributes, node.h, not channels).
 bool nodeHasChannel(NodeType type, Channel channel);
 
 } // namespace fourveo::doc

@@ -29,11 +29,15 @@ using Color4 = std::array<double, 4>; ///< RGBA, 0..1
 
 struct EvaluatedShape {
     NodeId id = kNoNode;
+    /// The shape's mesh; for a skinned shape (`skinned`) the deformed mesh of this frame, made
+    /// for it, in world space: the skin's output ignores the shape's own transform after bind
+    /// (as Maya's skin cluster does), so `world` is then the identity.
     Mesh4Ptr mesh;
     Mat5 world = Mat5::Identity();
     Color4 color{1, 1, 1, 1};
     DisplayMode displayMode = DisplayMode::Slice;
     bool marker = true;
+    bool skinned = false; ///< `mesh` is the deformed mesh in world space (see above)
 };
 
 struct EvaluatedObject3 {

@@ -4,6 +4,7 @@
 #include <fourveo/document/channels.h>
 #include <fourveo/document/shape_source.h>
 #include <fourveo/document/shared_mesh.h>
+#include <fourveo/document/skin.h>
 #include <fourveo/document/types.h>
 
 #include <fourveo/math/types.h>
@@ -77,6 +78,17 @@ struct ShapeSpec {
     friend bool operator==(const ShapeSpec &, const ShapeSpec &) = default;
 };
 
+/// A joint's fixed attributes, not channels and never keyed (Maya's jointOrient and radius):
+/// the rest rotation between translate and rotate, as six plane angles in degrees in the fixed
+/// rotate order, and the size its bone is drawn at.
+struct JointAttributes {
+    std::array<double, 6> orient{}; ///< degrees, Plane order (xy xz xw yz yw zw)
+    double radius = 0.5;            ///< > 0
+    friend bool operator==(const JointAttributes &, const JointAttributes &) = default;
+    /// The orient as a rotor (Rotor4::fromPlaneAngles).
+    Rotor4 orientRotor() const;
+};
+
 class Node {
 public:
     ~Node();
@@ -113,7 +125,7 @@ public:
     const anim::RotorTrack *rotorTrack() const { return m_animation.rotorTrack.get(); }
 
     /// The local matrix T·R·H·S at `frame` (for a 3D object, its 3D transform embedded in 5x5
-    /// with w untouched; for a camera T·R).
+    /// with w untouched; for a camera T·R; for a joint T·orient·R·S, rig::jointLocalMatrix).
     Mat5 localMatrix(double frame) const;
     /// The rotation at `frame` as a rotor: the rotor track's (or its unkeyed orientation) in
     /// rotor mode while it has keys, else the six angle channels'.
@@ -125,6 +137,10 @@ public:
     const Mesh4Ptr &mesh4() const { return m_mesh4; }
     /// 3D objects: the imported mesh.
     const Mesh3Ptr &mesh3() const { return m_mesh3; }
+    /// Joints: orient and radius (defaults on other nodes).
+    const JointAttributes &joint() const { return m_joint; }
+    /// 4D shapes: the skin, or null when the shape is not bound.
+    const SkinPtr &skin() const { return m_skin; }
 
     /// The node's index in Scene::nodes() (and EvaluatedScene::nodes).
     std::uint32_t slot() const { return m_slot; }
@@ -142,6 +158,8 @@ private:
     ShapeSpec m_shape;
     Mesh4Ptr m_mesh4;
     Mesh3Ptr m_mesh3;
+    JointAttributes m_joint;
+    SkinPtr m_skin;
     std::uint32_t m_slot = 0; ///< index in the scene's id-ordered node list
 };
 

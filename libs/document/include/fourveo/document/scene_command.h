@@ -33,6 +33,7 @@ enum class CommandId : int {
     SetTimeSettings,
     SetActiveCamera,
     SetShownValues,
+    SetJointAttributes,
 };
 
 class SceneCommand : public QUndoCommand {

@@ -1,5 +1,5 @@
 #pragma once
-// .fourveo scene files: UTF-8 JSON, {"format": "fourveo-scene", "version": 1, ...}, described in
+// .fourveo scene files: UTF-8 JSON, {"format": "fourveo-scene", "version": 2, ...}, described in
 // docs/scene-format.md and docs/scene-format.schema.json.
 #include <string>
 #include <string_view>
@@ -10,7 +10,7 @@ namespace fourveo::doc {
 class Scene;
 
 /// The version this program writes. It reads every version from 1 up to this one.
-constexpr int kSceneFormatVersion = 1;
+constexpr int kSceneFormatVersion = 2;
 
 /// The file text: keys in a fixed order, numbers in shortest round-trip form, so writing a
 /// scene that was just read gives the same bytes. A number that is inf or NaN (JSON has none) is

@@ -17,6 +17,7 @@ enum class NodeType : std::uint8_t {
     Shape4,  ///< a 4D shape: a generated or imported TetMesh4
     Object3, ///< a 3D object (TriMesh3) in the 3D world, the view's hyperplane; 3D channels only
     Camera4, ///< a 4D camera: its world transform defines view space
+    Joint4, ///< a joint of a skeleton: T·orient·R·S, no geometry (docs/architecture.md, Rigging)
 };
 
 /// How a 4D shape is drawn in the viewport and exported.
@@ -27,7 +28,10 @@ constexpr int kDisplayModeCount = 4;
 /// interpolated by slerp). With an empty track a rotor-mode node uses its static Euler values.
 enum class RotationMode : std::uint8_t { Euler, Rotor };
 
-/// "group", "shape4", "object3", "camera4".
+/// How a skin blends its joints' skinning matrices (fourveo/rig/skinning.h).
+enum class SkinMethod : std::uint8_t { Linear, Rotor };
+
+/// "group", "shape4", "object3", "camera4", "joint4".
 std::string_view nodeTypeName(NodeType type);
 std::optional<NodeType> nodeTypeFromName(std::string_view name);
 /// "slice", "projection", "both", "hidden".
@@ -36,5 +40,8 @@ std::optional<DisplayMode> displayModeFromName(std::string_view name);
 /// "euler", "rotor".
 std::string_view rotationModeName(RotationMode mode);
 std::optional<RotationMode> rotationModeFromName(std::string_view name);
+/// "linear", "rotor".
+std::string_view skinMethodName(SkinMethod method);
+std::optional<SkinMethod> skinMethodFromName(std::string_view name);
 
 } // namespace fourveo::doc

@@ -22,7 +22,8 @@ add_executable(fourveo-cli
     src/scene_info.cpp
     src/command_export.cpp
     src/command_eval.cpp
-    src/command_from3d.cpp)
+    src/command_from3d.cpp
+    src/command_pose.cpp)
 target_link_libraries(fourveo-cli PRIVATE fourveo_cli_options fourveo_build_info fourveo_session fourveo_viz fourveo_mesh fourveo_modelling Qt6::Core Threads::Threads)
 fourveo_warnings(fourveo-cli)
 install(TARGETS fourveo-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -55,3 +55,9 @@ add_test(NAME cli_export_jobs_agree
         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export_jobs_agree
         -P ${CMAKE_CURRENT_SOURCE_DIR}/export_jobs_agree.cmake)
 set_tests_properties(cli_export_jobs_agree PROPERTIES LABELS "cli;threads" TIMEOUT 600)
+
+# pose: a skinned shape's deformed mesh in world space, checked against the joints' transforms.
+fourveo_add_test(cli_pose SOURCES pose_test.cpp cli_test_util.cpp LIBS Qt6::Core fourveo_math
+    LABELS cli rig)
+target_compile_definitions(test_cli_pose PRIVATE FOURVEO_CLI_PATH="$<TARGET_FILE:fourveo-cli>")
+add_dependencies(test_cli_pose fourveo-cli fourveo_formats_plugin)

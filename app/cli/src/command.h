@@ -8,7 +8,7 @@
 namespace fourveo::sdk {
 class PluginRegistry;
 struct ParameterSpec;
-}
+} // namespace fourveo::sdk
 
 namespace fourveo::cli {
 
@@ -25,9 +25,9 @@ private:
 
 struct Command {
     std::string name;
-    std::string summary;  ///< one line for the command list
-    std::string usage;    ///< e.g. "info MESH [--json]"
-    std::string details;  ///< paragraphs after the usage line
+    std::string summary; ///< one line for the command list
+    std::string usage;   ///< e.g. "info MESH [--json]"
+    std::string details; ///< paragraphs after the usage line
     std::vector<OptionSpec> options;
     int (*run)(Context &context, const Arguments &args);
     std::size_t minPositionals = 0;
@@ -54,5 +54,6 @@ Command pluginsCommand();
 Command exportCommand();
 Command evalCommand();
 Command from3dCommand();
+Command poseCommand();
 
 } // namespace fourveo::cli

@@ -28,39 +28,6 @@ std::string channelsOf(doc::NodeType type) {
     return list;
 }
 
-/// The node called `name`, or "#ID" for the node with that id. Null with a message when there
-/// is none or the name is not unique.
-const doc::Node *findNode(const doc::Scene &scene, const std::string &name, std::string *error) {
-    if (name.size() > 1 && name[0] == '#') {
-        double id = 0;
-        if (parseNumber(name.substr(1), id) && id >= 1 && id == static_cast<doc::NodeId>(id)) {
-            if (const doc::Node *node = scene.node(static_cast<doc::NodeId>(id));
-                node && node->id() != doc::kNoNode)
-                return node;
-        }
-        *error = "no node with id " + name.substr(1);
-        return nullptr;
-    }
-    std::vector<const doc::Node *> matches;
-    for (const doc::Node *node : scene.nodes())
-        if (node->name() == name)
-            matches.push_back(node);
-    if (matches.size() == 1)
-        return matches.front();
-    if (matches.empty()) {
-        std::string names;
-        for (const doc::Node *node : scene.nodes())
-            names += " " + node->name();
-        *error = "no node named '" + name + "' (nodes:" + names + ")";
-    } else {
-        std::string ids;
-        for (const doc::Node *node : matches)
-            ids += " #" + std::to_string(node->id());
-        *error = "several nodes are named '" + name + "': pick one by id:" + ids;
-    }
-    return nullptr;
-}
-
 int run(Context &context, const Arguments &args) {
     const auto nodeName = args.value("node");
     const auto channelName = args.value("channel");
@@ -81,7 +48,7 @@ int run(Context &context, const Arguments &args) {
     const doc::Scene &scene = *loaded.scene;
     if (!resolveFrames(args, scene, frames, &error))
         return usage(error);
-    const doc::Node *node = findNode(scene, *nodeName, &error);
+    const doc::Node *node = findSceneNode(scene, *nodeName, &error);
     if (!node)
         return usage(error);
     if (!node->hasChannel(*channel))

@@ -27,7 +27,7 @@ const std::vector<Command> &commands()
     static const std::vector<Command> list{shapesCommand(),  generateCommand(), infoCommand(),
                                            sliceCommand(),   projectCommand(),  convertCommand(),
                                            pluginsCommand(), exportCommand(), evalCommand(),
-                                           from3dCommand()};
+                                           from3dCommand(),  poseCommand()};
     return list;
 }
 

@@ -27,6 +27,38 @@ bool isScenePath(const std::string &path) {
         [](char a, char b) { return a == std::tolower(static_cast<unsigned char>(b)); });
 }
 
+const doc::Node *findSceneNode(const doc::Scene &scene, const std::string &name,
+                               std::string *error) {
+    if (name.size() > 1 && name[0] == '#') {
+        double id = 0;
+        if (parseNumber(name.substr(1), id) && id >= 1 && id == static_cast<doc::NodeId>(id)) {
+            if (const doc::Node *node = scene.node(static_cast<doc::NodeId>(id));
+                node && node->id() != doc::kNoNode)
+                return node;
+        }
+        *error = "no node with id " + name.substr(1);
+        return nullptr;
+    }
+    std::vector<const doc::Node *> matches;
+    for (const doc::Node *node : scene.nodes())
+        if (node->name() == name)
+            matches.push_back(node);
+    if (matches.size() == 1)
+        return matches.front();
+    if (matches.empty()) {
+        std::string names;
+        for (const doc::Node *node : scene.nodes())
+            names += " " + node->name();
+        *error = "no node named '" + name + "' (nodes:" + names + ")";
+    } else {
+        std::string ids;
+        for (const doc::Node *node : matches)
+            ids += " #" + std::to_string(node->id());
+        *error = "several nodes are named '" + name + "': pick one by id:" + ids;
+    }
+    return nullptr;
+}
+
 int loadSceneFile(Context &context, const std::string &command, const std::string &path,
                   LoadedScene &out) {
     out.source = std::make_unique<session::RegistryShapeSource>(context.registry());
@@ -43,12 +75,11 @@ int loadSceneFile(Context &context, const std::string &command, const std::strin
 }
 
 std::vector<OptionSpec> frameOptionSpecs() {
-    return {
-        {"frames", 'f', "SPEC",
-         "frames: 7, 1-10, 1-10x3, 1-10y3, 10-1x-1, 1-10:3, 1..10, lists; sub-frames 1-2x0.25"},
-        {"start", 's', "START", "first frame (with -e and -j instead of --frames)"},
-        {"end", 'e', "END", "last frame"},
-        {"step", 'j', "STEP", "every STEP-th frame from START (default 1)"}};
+    return {{"frames", 'f', "SPEC",
+             "frames: 7, 1-10, 1-10x3, 1-10y3, 10-1x-1, 1-10:3, 1..10, lists; sub-frames 1-2x0.25"},
+            {"start", 's', "START", "first frame (with -e and -j instead of --frames)"},
+            {"end", 'e', "END", "last frame"},
+            {"step", 'j', "STEP", "every STEP-th frame from START (default 1)"}};
 }
 
 namespace {
@@ -121,7 +152,8 @@ bool resolveFrames(const Arguments &args, const doc::Scene &scene, std::vector<d
     if (!args.has("start") && !args.has("end") &&
         (time.start > kFrameLimit || time.end < -kFrameLimit)) {
         *error = "the scene's range, " + formatNumber(time.start) + " to " +
-                 formatNumber(time.end) + ", lies beyond the frames a sequence numbers (-1e9 to "
+                 formatNumber(time.end) +
+                 ", lies beyond the frames a sequence numbers (-1e9 to "
                  "1e9); give the frames with --frames or -s/-e";
         return false;
     }

@@ -8,8 +8,9 @@
 #include <vector>
 
 namespace fourveo::doc {
+class Node;
 class Scene;
-}
+} // namespace fourveo::doc
 namespace fourveo::session {
 class RegistryShapeSource;
 }
@@ -33,6 +34,11 @@ bool isScenePath(const std::string &path);
 /// stderr as "WARNING: ...". Returns ExitOk, or ExitBadInput with the located message printed.
 int loadSceneFile(Context &context, const std::string &command, const std::string &path,
                   LoadedScene &out);
+
+/// The node called `name`, or "#ID" for the node with that id. Null with a message when there
+/// is none or the name is not unique (eval, pose).
+const doc::Node *findSceneNode(const doc::Scene &scene, const std::string &name,
+                               std::string *error);
 
 /// --frames, --start/-s, --end/-e, --step/-j.
 std::vector<OptionSpec> frameOptionSpecs();

@@ -162,4 +162,36 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
     }
 }
 
+bool shapeWorldMesh(const Scene &scene, const EvaluatedScene &frame, NodeId shape, TetMesh4 &out,
+                    bool *skinned) {
+    const Node *node = shape == kNoNode ? nullptr : scene.node(shape);
+    const EvaluatedNode *evaluated = frame.find(shape);
+    if (!node || node->type() != NodeType::Shape4 || !node->mesh4() || !evaluated ||
+        frame.nodes.size() != scene.nodeCount())
+        return false;
+    if (node->skin()) {
+        if (Mesh4Ptr mesh = skinnedMesh(scene, *node->mesh4(), *node->skin(), frame.nodes)) {
+            out = mesh->mesh();
+            if (skinned)
+                *skinned = true;
+            return true;
+        }
+    }
+    out = node->mesh4()->mesh();
+    const Mat5 &world = evaluated->world;
+    const Mat4 linear = world.topLeftCorner<4, 4>();
+    for (Vec4 &p : out.positions)
+        p = linear * p + world.topRightCorner<4, 1>();
+    if (!out.normals.empty()) {
+        const Mat4 normalMatrix = linear.inverse().transpose();
+        for (Vec4 &n : out.normals) {
+            const Vec4 m = normalMatrix * n;
+            n = m.norm() > 0 ? Vec4(m.normalized()) : n;
+        }
+    }
+    if (skinned)
+        *skinned = false;
+    return true;
+}
+
 } // namespace fourveo::doc

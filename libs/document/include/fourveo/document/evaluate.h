@@ -66,6 +66,14 @@ struct EvaluatedScene {
 };
 
 EvaluatedScene evaluate(const Scene &scene, double frame);
+
+/// The mesh of the 4D shape `shape` in world space as `frame` (an evaluate() of `scene`) poses
+/// it, whether the shape is visible or not: a skinned shape's deformed mesh (without normals,
+/// which would be the rest pose's), else its mesh under its world matrix (normals carried by
+/// the inverse transpose). False when `shape` is not a 4D shape with a mesh. `skinned` (when
+/// given) tells which of the two it was.
+bool shapeWorldMesh(const Scene &scene, const EvaluatedScene &frame, NodeId shape, TetMesh4 &out,
+                    bool *skinned = nullptr);
 /// The same into an existing value, reusing its storage (for playback loops).
 void evaluate(const Scene &scene, double frame, EvaluatedScene &out);
 

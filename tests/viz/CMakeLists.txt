@@ -2,7 +2,7 @@
 # and sequence paths. Real meshes come from fourveo_shapes_core through a test ShapeSource;
 # trimesh_measure (tests/mesh) measures what comes out.
 set(FOURVEO_VIZ_TEST_LIBS fourveo_viz fourveo_shapes_core)
-foreach(name frame_geometry obj_frame)
+foreach(name frame_geometry obj_frame skinned_export)
     fourveo_add_test(viz_${name}
         SOURCES test_viz_${name}.cpp ${PROJECT_SOURCE_DIR}/tests/mesh/trimesh_measure.cpp
         LIBS ${FOURVEO_VIZ_TEST_LIBS}

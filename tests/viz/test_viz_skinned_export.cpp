@@ -1,0 +1,113 @@
+// A skinned shape through the path of an export: evaluate() deforms it, the slicer cuts the
+// deformed mesh (in world space, the shape's world matrix not applied twice) and the OBJ frame
+// of a bent pose differs from the rest pose while its slice stays a closed, outward mesh.
+#include "trimesh_measure.h"
+
+#include <fourveo/viz/frame_geometry.h>
+#include <fourveo/viz/obj_frame.h>
+
+#include <fourveo/document/animation_commands.h>
+#include <fourveo/document/evaluate.h>
+#include <fourveo/document/node_commands.h>
+#include <fourveo/document/scene.h>
+#include <fourveo/document/skin_commands.h>
+#include <fourveo/document/value_commands.h>
+
+#include <fourveo/shapes/shapes.h>
+
+#include <QtTest>
+
+using namespace fourveo;
+using namespace fourveo::viz;
+using fourveo::test::measureTriMesh;
+using fourveo::test::TriMeshMeasure;
+
+namespace {
+
+doc::NodeId addJoint(doc::Scene &scene, const std::string &name, doc::NodeId parent, double ty) {
+    auto *add = new doc::AddNodeCommand(scene, doc::NodeType::Joint4, name, parent);
+    const doc::NodeId id = add->nodeId();
+    if (!scene.push(add) ||
+        !scene.push(new doc::SetAttributeCommand(scene, id, doc::Channel::Ty, ty)))
+        qFatal("joint");
+    return id;
+}
+
+struct Exported {
+    doc::EvaluatedScene evaluated;
+    FrameGeometry geometry;
+    std::string text;
+};
+
+Exported exportFrame(const doc::Scene &scene, double frame) {
+    Exported e;
+    e.evaluated = doc::evaluate(scene, frame);
+    FrameGeometryOptions options;
+    options.mode = GeometryMode::Slice;
+    e.geometry = computeFrameGeometry(e.evaluated, options);
+    const ObjNames names(scene);
+    MaterialLibrary materials;
+    materials.add(e.evaluated, names);
+    ObjFrameSettings settings;
+    settings.program = "Fourveo test";
+    settings.source = "skin.fourveo";
+    settings.view = "slice at view w = 0";
+    if (!appendObjFrame(e.text, scene, e.evaluated, e.geometry, names, materials, settings))
+        qFatal("obj frame");
+    return e;
+}
+
+} // namespace
+
+class TestVizSkinnedExport : public QObject {
+    Q_OBJECT
+
+private slots:
+    void aBentSkinnedShapeExportsDeformedAndClosed() {
+        doc::Scene scene;
+        auto *import = new doc::ImportMeshCommand(scene, shapes::makeHypercube(2.0), "leg");
+        const doc::NodeId leg = import->nodeId();
+        QVERIFY(scene.push(import));
+        // Moved and turned before the bind: the deformed mesh carries that placement itself.
+        QVERIFY(scene.push(new doc::SetAttributeCommand(scene, leg, doc::Channel::Tx, 0.5)));
+        QVERIFY(scene.push(new doc::SetAttributeCommand(scene, leg, doc::Channel::Rxz, 20.0)));
+        const doc::NodeId hip = addJoint(scene, "hip", doc::kNoNode, -1.0);
+        const doc::NodeId knee = addJoint(scene, "knee", hip, 1.0);
+        const doc::NodeId ankle = addJoint(scene, "ankle", knee, 1.0);
+        const Exported unbound = exportFrame(scene, 1.0);
+
+        doc::SkinPtr skin;
+        std::string note, error;
+        QVERIFY2(doc::prepareBindSkin(scene, leg, {hip, knee, ankle}, doc::SkinMethod::Rotor, 4,
+                                      skin, &note, &error),
+                 error.c_str());
+        QVERIFY(scene.push(new doc::BindSkinCommand(scene, leg, skin)));
+        QVERIFY(scene.push(new doc::SetKeysCommand(
+            scene, {{knee, doc::Channel::Rxy, 1.0, 0.0}, {knee, doc::Channel::Rxy, 10.0, 60.0}})));
+
+        // At the bind pose the export is the unbound shape's, to the last digit written.
+        const Exported rest = exportFrame(scene, 1.0);
+        QCOMPARE(rest.geometry.objects.size(), std::size_t(1));
+        QVERIFY(rest.evaluated.shapes[0].skinned);
+        const TriMeshMeasure restMeasure = measureTriMesh(rest.geometry.objects[0].mesh);
+        const TriMeshMeasure unboundMeasure = measureTriMesh(unbound.geometry.objects[0].mesh);
+        QVERIFY(restMeasure.outward());
+        QVERIFY(std::abs(restMeasure.volume - unboundMeasure.volume) <= 1e-9);
+
+        const Exported bent = exportFrame(scene, 10.0);
+        QVERIFY(bent.text != rest.text);
+        const TriMesh3 &slice = bent.geometry.objects[0].mesh;
+        QVERIFY(!slice.triangles.empty());
+        const TriMeshMeasure measure = measureTriMesh(slice);
+        QVERIFY2(measure.watertight, "the bent slice has open edges");
+        QVERIFY(measure.outward());
+        QVERIFY(std::abs(measure.volume - restMeasure.volume) > 1e-6);
+        // The vertex lines themselves moved.
+        QVERIFY(bent.text.find("\nv ") != std::string::npos);
+        QVERIFY(bent.text.substr(bent.text.find("\nv ")) !=
+                rest.text.substr(rest.text.find("\nv ")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestVizSkinnedExport)
+#include "test_viz_skinned_export.moc"

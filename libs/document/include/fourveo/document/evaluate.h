@@ -29,11 +29,15 @@ using Color4 = std::array<double, 4>; ///< RGBA, 0..1
 
 struct EvaluatedShape {
     NodeId id = kNoNode;
+    /// The shape's mesh; for a skinned shape (`skinned`) the deformed mesh of this frame, made
+    /// for it, in world space: the skin's output ignores the shape's own transform after bind
+    /// (as Maya's skin cluster does), so `world` is then the identity.
     Mesh4Ptr mesh;
     Mat5 world = Mat5::Identity();
     Color4 color{1, 1, 1, 1};
     DisplayMode displayMode = DisplayMode::Slice;
     bool marker = true;
+    bool skinned = false; ///< `mesh` is the deformed mesh in world space (see above)
 };
 
 struct EvaluatedObject3 {
@@ -62,6 +66,14 @@ struct EvaluatedScene {
 };
 
 EvaluatedScene evaluate(const Scene &scene, double frame);
+
+/// The mesh of the 4D shape `shape` in world space as `frame` (an evaluate() of `scene`) poses
+/// it, whether the shape is visible or not: a skinned shape's deformed mesh (without normals,
+/// which would be the rest pose's), else its mesh under its world matrix (normals carried by
+/// the inverse transpose). False when `shape` is not a 4D shape with a mesh. `skinned` (when
+/// given) tells which of the two it was.
+bool shapeWorldMesh(const Scene &scene, const EvaluatedScene &frame, NodeId shape, TetMesh4 &out,
+                    bool *skinned = nullptr);
 /// The same into an existing value, reusing its storage (for playback loops).
 void evaluate(const Scene &scene, double frame, EvaluatedScene &out);
 

@@ -96,6 +96,26 @@ private slots:
         QVERIFY((h * Vec4::UnitY() - Vec4::UnitY()).norm() < 1e-12);
     }
 
+    void simpleRotation_isAccurateForTinyAngles() {
+        // sqrt(1 − cos²) would turn by ~1e-8 here; the angle comes from atan2(sin, cos).
+        const Vec4 a(1, 0, 0, 0);
+        for (const double angle : {1e-13, 1e-10, 1e-7}) {
+            const Vec4 b(std::cos(angle), 0, 0, std::sin(angle));
+            const Mat4 r = simpleRotationBetween(a, b);
+            QVERIFY(isRotation(r));
+            QVERIFY2((r * a - b).norm() < 1e-15, qPrintable(QString::number((r * a - b).norm())));
+            QVERIFY(std::abs(r(3, 0) - std::sin(angle)) < 1e-16);
+        }
+        // A chain already at its goal, with the pole along its bend, stays where it is.
+        const Vec4 root(0, 0.5, 0, 0), middle(1.5, 0.5, 0, 0),
+            end(1.5 + std::cos(0.5), 0.5 + std::sin(0.5), 0, 0);
+        const Vec4 u = (end - root).normalized();
+        const Vec4 bend = (middle - root) - (middle - root).dot(u) * u;
+        const TwoBoneIkResult r = solveTwoBoneIk(root, middle, end, end, bend);
+        QVERIFY((r.rootDelta - Mat4::Identity()).cwiseAbs().maxCoeff() < 1e-14);
+        QVERIFY((r.middleDelta - Mat4::Identity()).cwiseAbs().maxCoeff() < 1e-14);
+    }
+
     void unreachableGoal_straightensTheChainTowardsIt() {
         const Vec4 root(0, 0, 0, 0), middle(1, 0, 0, 0), end(1, 1, 0, 0);
         const Vec4 goal(0, 0, 5, 5);

@@ -125,7 +125,8 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
         case doc::NodeType::Camera4:
             return studioIcon(QStringLiteral("camera4d"));
         case doc::NodeType::Group:
-        case doc::NodeType::Joint4: // no joint icon yet: a transform without geometry
+        case doc::NodeType::Joint4:    // no joint icon yet: a transform without geometry
+        case doc::NodeType::IkHandle4: // nor an IK handle one
             return studioIcon(QStringLiteral("group-node"));
         case doc::NodeType::Object3:
             return studioIcon(QStringLiteral("object3d"));

@@ -41,6 +41,11 @@ const std::array<ChannelInfo, kChannelCount> kChannels{{
     {"displayMode", "Display Mode", K::Enum, 0.0, 0.0, double(kDisplayModeCount - 1), false},
     {"marker", "Projected Marker", K::Bool, 1.0, 0.0, 1.0, false},
     {"eyeDistance", "Eye Distance", K::Distance, 2.0, 1e-3, kInf, true},
+    {"poleVectorX", "Pole Vector X", K::Distance, 0.0, -kInf, kInf, true},
+    {"poleVectorY", "Pole Vector Y", K::Distance, 1.0, -kInf, kInf, true},
+    {"poleVectorZ", "Pole Vector Z", K::Distance, 0.0, -kInf, kInf, true},
+    {"poleVectorW", "Pole Vector W", K::Distance, 0.0, -kInf, kInf, true},
+    {"ikBlend", "IK Blend", K::Factor, 1.0, 0.0, 1.0, true},
 }};
 
 constexpr bool isTranslate(int i) {
@@ -57,6 +62,9 @@ constexpr bool isShear(int i) {
 }
 constexpr bool isColor(int i) {
     return i >= channelIndex(Channel::ColorR) && i <= channelIndex(Channel::ColorA);
+}
+constexpr bool isIk(int i) {
+    return i >= channelIndex(Channel::PoleVectorX) && i <= channelIndex(Channel::IkBlend);
 }
 
 } // namespace
@@ -101,7 +109,7 @@ bool nodeHasChannel(NodeType type, Channel channel) {
         return isTranslate(i) || isRotate(i) || isScale(i) || isShear(i) ||
                channel == Channel::Visibility;
     case NodeType::Shape4:
-        return channel != Channel::EyeDistance;
+        return channel != Channel::EyeDistance && !isIk(i);
     case NodeType::Object3:
         switch (channel) {
         case Channel::Tx:
@@ -122,6 +130,9 @@ bool nodeHasChannel(NodeType type, Channel channel) {
         return isTranslate(i) || isRotate(i) || channel == Channel::EyeDistance;
     case NodeType::Joint4:
         return isTranslate(i) || isRotate(i) || isScale(i) || channel == Channel::Visibility;
+    case NodeType::IkHandle4:
+        return isTranslate(i) || isRotate(i) || isScale(i) || channel == Channel::Visibility ||
+               isIk(i);
     }
     return false;
 }

@@ -2,8 +2,10 @@
 
 #include <fourveo/document/scene.h>
 
+#include <fourveo/math/rotor4.h>
 #include <fourveo/math/transform.h>
 #include <fourveo/rig/skinning.h>
+#include <fourveo/rig/two_bone_ik.h>
 
 #include <algorithm>
 
@@ -44,6 +46,84 @@ Mesh4Ptr skinnedMesh(const Scene &scene, const SharedMesh4 &rest, const Skin &sk
             : rig::skinLinearBlend(skin.binding(), palette, skin.restPositions(),
                                    deformed.positions);
     return ok ? makeMesh4(std::move(deformed)) : nullptr;
+}
+
+// Pre-multiplies the world matrix of `node` and of everything below it by `m`.
+void transformSubtree(const Node &node, const Mat5 &m, std::vector<EvaluatedNode> &nodes) {
+    std::vector<const Node *> pending{&node};
+    while (!pending.empty()) {
+        const Node &n = *pending.back();
+        pending.pop_back();
+        Mat5 &world = nodes[n.slot()].world;
+        world = m * world;
+        for (std::size_t i = 0; i < n.childCount(); ++i)
+            pending.push_back(n.child(i));
+    }
+}
+
+// The rotation `rotation` about the point `pivot`, as a 5×5 affine matrix.
+Mat5 rotationAbout(const Mat4 &rotation, const Vec4 &pivot) {
+    Mat5 m = Mat5::Identity();
+    m.topLeftCorner<4, 4>() = rotation;
+    m.topRightCorner<4, 1>() = pivot - rotation * pivot;
+    return m;
+}
+
+Vec4 positionOf(const EvaluatedNode &node) {
+    return node.world.topRightCorner<4, 1>();
+}
+
+// The IK pass (docs/architecture.md, Rigging): each handle in id order turns its root and middle
+// joints, with everything below them, from the pose `nodes` holds (FK, and the handles before
+// it). True when some handle moved anything.
+bool solveIkHandles(const Scene &scene, double frame, std::vector<EvaluatedNode> &nodes) {
+    bool moved = false;
+    for (const Node *handle : scene.nodes()) {
+        if (handle->type() != NodeType::IkHandle4)
+            continue;
+        const IkHandleAttributes &ik = handle->ikHandle();
+        const Node *root = scene.node(ik.root);
+        const Node *end = scene.node(ik.end);
+        const Node *middle = end ? end->parent() : nullptr;
+        // The commands and the reader keep every chain whole; a broken one solves nothing.
+        if (!root || !end || !middle || middle->parent() != root ||
+            root->type() != NodeType::Joint4 || middle->type() != NodeType::Joint4 ||
+            end->type() != NodeType::Joint4)
+            continue;
+        const double blend = handle->valueAt(Channel::IkBlend, frame);
+        if (!(blend > 0.0))
+            continue; // exactly the FK pose
+        const Vec4 p = positionOf(nodes[root->slot()]);
+        const Vec4 m = positionOf(nodes[middle->slot()]);
+        const Vec4 e = positionOf(nodes[end->slot()]);
+        const Vec4 goal = positionOf(nodes[handle->slot()]);
+        const Vec4 pole(handle->valueAt(Channel::PoleVectorX, frame),
+                        handle->valueAt(Channel::PoleVectorY, frame),
+                        handle->valueAt(Channel::PoleVectorZ, frame),
+                        handle->valueAt(Channel::PoleVectorW, frame));
+        const rig::TwoBoneIkResult solved = rig::solveTwoBoneIk(p, m, e, goal, pole);
+        Mat4 rootDelta = solved.rootDelta;
+        Mat4 middleDelta = solved.middleDelta;
+        if (blend < 1.0) {
+            // Maya's ikBlend slerps each joint's local rotation from FK to IK. The root's local
+            // change is rootDelta; the middle's, seen from its parent, is rootDelta⁻¹ ·
+            // middleDelta · rootDelta. Each goes to its power `blend` (rig::blendFkIk from the
+            // identity), and the middle's is turned back into a world delta after the root's.
+            const Rotor4 identity;
+            const Mat4 rootPart =
+                rig::blendFkIk(identity, Rotor4::fromMatrix(rootDelta), blend).toMatrix();
+            const Mat4 middleLocal = rootDelta.transpose() * middleDelta * rootDelta;
+            const Mat4 middlePart =
+                rig::blendFkIk(identity, Rotor4::fromMatrix(middleLocal), blend).toMatrix();
+            rootDelta = rootPart;
+            middleDelta = rootPart * middlePart * rootPart.transpose();
+        }
+        transformSubtree(*root, rotationAbout(rootDelta, p), nodes);
+        transformSubtree(*middle, rotationAbout(middleDelta, positionOf(nodes[middle->slot()])),
+                         nodes);
+        moved = true;
+    }
+    return moved;
 }
 
 } // namespace
@@ -145,13 +225,21 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
             }
             break;
         case NodeType::Group:
-        case NodeType::Joint4: // a transform without geometry
+        case NodeType::Joint4:    // a transform without geometry
+        case NodeType::IkHandle4: // solved once every node has its FK world
             break;
         }
         for (std::size_t i = node.childCount(); i-- > 0;)
             pending.push_back(node.child(i));
     }
     out.shapes.resize(shapeCount);
+    // FK → IK → skin: the handles turn their chains, and what hangs below a chain follows.
+    if (solveIkHandles(scene, frame, out.nodes)) {
+        for (EvaluatedShape &shape : out.shapes)
+            shape.world = out.nodes[scene.node(shape.id)->slot()].world;
+        if (out.camera != kNoNode)
+            out.view = inverseAffine(out.nodes[scene.node(out.camera)->slot()].world);
+    }
     for (const auto &[index, node] : skinned) {
         if (Mesh4Ptr mesh = skinnedMesh(scene, *node->mesh4(), *node->skin(), out.nodes)) {
             EvaluatedShape &shape = out.shapes[index];

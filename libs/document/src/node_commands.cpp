@@ -1,5 +1,6 @@
 #include <fourveo/document/node_commands.h>
 
+#include <fourveo/document/ik_handle_commands.h>
 #include <fourveo/document/scene.h>
 
 #include "edit_rules.h"
@@ -32,6 +33,8 @@ std::string defaultName(NodeType type) {
         return "camera";
     case NodeType::Joint4:
         return "joint";
+    case NodeType::IkHandle4:
+        return "ikHandle";
     }
     return "node";
 }
@@ -51,6 +54,11 @@ AddNodeCommand::AddNodeCommand(Scene &scene, NodeType type, const std::string &n
     if (type == NodeType::Object3) {
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc",
                                        "add node: 3D objects are imported (ImportMeshCommand)")));
+        return;
+    }
+    if (type == NodeType::IkHandle4) {
+        fail(message(QT_TRANSLATE_NOOP(
+            "fourveo::doc", "add node: IK handles are made for a chain (CreateIkHandleCommand)")));
         return;
     }
     if (type != NodeType::Shape4 && !shape.isImported()) {
@@ -147,14 +155,28 @@ DeleteNodesCommand::DeleteNodesCommand(Scene &scene, std::vector<NodeId> ids)
         fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "delete: %1"), {error}));
         return;
     }
-    // A skin that stays must keep its joints: deleting one would leave it naming a node that
-    // is gone (and a file that does not load).
     auto deleted = [&](const Node &node) {
         for (NodeId id : m_ids)
             if (scene.node(id)->isAncestorOf(node))
                 return true;
         return false;
     };
+    // An IK handle goes with a joint of its chain, as in Maya (deleting the root or the middle
+    // deletes the end below it, so the end tells).
+    std::vector<NodeId> withHandles = m_ids;
+    for (const Node *handle : scene.nodes()) {
+        if (handle->type() != NodeType::IkHandle4 || deleted(*handle))
+            continue;
+        const Node *end = scene.node(handle->ikHandle().end);
+        if (end && deleted(*end))
+            withHandles.push_back(handle->id());
+    }
+    if (withHandles.size() != m_ids.size() && !topMostNodes(scene, withHandles, m_ids, error)) {
+        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "delete: %1"), {error}));
+        return;
+    }
+    // A skin that stays must keep its joints: deleting one would leave it naming a node that
+    // is gone (and a file that does not load).
     for (const Node *shape : scene.nodes()) {
         if (!shape->skin() || deleted(*shape))
             continue;
@@ -282,6 +304,17 @@ ReparentNodesCommand::ReparentNodesCommand(Scene &scene, std::vector<NodeId> ids
                          {std::string(nodeTypeName(node->type())), parent->name()}));
             return;
         }
+        // An IK chain stays root → middle → end: its middle and end joints keep their parents.
+        if (node->parentId() != newParent)
+            for (NodeId h : ikHandlesOnJoint(scene, id)) {
+                if (scene.node(h)->ikHandle().root == id)
+                    continue;
+                fail(message(QT_TRANSLATE_NOOP("fourveo::doc",
+                                               "parent: %1 is in the chain of the IK handle %2; "
+                                               "delete the handle first"),
+                             {node->name(), scene.node(h)->name()}));
+                return;
+            }
     }
     const double frame = scene.currentFrame();
     if (keepWorld) {

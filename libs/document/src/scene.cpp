@@ -172,6 +172,8 @@ std::unique_ptr<Node> SceneEditor::cloneSubtree(Scene &scene, const Node &node) 
     copy->m_joint = node.m_joint;
     // A copied skin still names the original joints: the copy moves with the same skeleton.
     copy->m_skin = node.m_skin;
+    // A copied IK handle drives the same chain.
+    copy->m_ikHandle = node.m_ikHandle;
     for (const auto &child : node.m_children) {
         auto childCopy = cloneSubtree(scene, *child);
         childCopy->m_parent = copy.get();

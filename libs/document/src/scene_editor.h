@@ -20,6 +20,7 @@ public:
     static void setNameOf(Node &node, std::string name) { node.m_name = std::move(name); }
     static void setJointOf(Node &node, const JointAttributes &joint) { node.m_joint = joint; }
     static void setSkinOf(Node &node, SkinPtr skin) { node.m_skin = std::move(skin); }
+    static void setIkHandleOf(Node &node, const IkHandleAttributes &ik) { node.m_ikHandle = ik; }
     /// A deep copy of `node` and its subtree with fresh ids from `scene` (and unique names for
     /// the top node); curves and meshes are shared.
     static std::unique_ptr<Node> cloneSubtree(Scene &scene, const Node &node);

@@ -73,6 +73,7 @@ struct NodeRecord {
     std::unique_ptr<Node> node;
     Node *built = nullptr; ///< the node, also once the scene owns it
     QJsonValue skin;       ///< read once every node is in the scene (it names joints)
+    QJsonValue ik;         ///< an IK handle's chain, likewise
 };
 
 class Reader {
@@ -129,6 +130,7 @@ private:
     bool readMesh3(const QJsonValue &value, const std::string &pointer, Node &node);
     bool readJoint(const QJsonValue &value, const std::string &pointer, Node &node);
     bool readSkin(const QJsonValue &value, const std::string &pointer, Node &node);
+    bool readIk(const QJsonValue &value, const std::string &pointer, Node &node);
     bool numbers(const QJsonValue &value, const std::string &pointer, std::size_t count,
                  double *out);
     bool readAffine(const QJsonValue &value, const std::string &pointer, Mat5 &out);
@@ -235,9 +237,12 @@ bool Reader::read(const QJsonObject &root) {
             return false;
     if (!buildTree(records))
         return false;
-    for (NodeRecord &r : records)
+    for (NodeRecord &r : records) {
         if (!r.skin.isUndefined() && !readSkin(r.skin, r.pointer + "/skin", *r.built))
             return false;
+        if (r.built->type() == NodeType::IkHandle4 && !readIk(r.ik, r.pointer + "/ik", *r.built))
+            return false;
+    }
 
     NodeId camera = kNoNode;
     const QJsonValue active = root.value(QLatin1String("activeCamera"));
@@ -385,7 +390,7 @@ bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord 
     const QJsonObject object = value.toObject();
     if (!onlyKeys(object, p,
                   {"id", "name", "type", "parent", "attributes", "locked", "rotation", "shape",
-                   "mesh4", "mesh3", "joint", "skin"}))
+                   "mesh4", "mesh3", "joint", "skin", "ik"}))
         return false;
     if (!nodeId(object.value(QLatin1String("id")), p + "/id", record.id, false) ||
         !nodeId(object.value(QLatin1String("parent")), p + "/parent", record.parent, true))
@@ -400,6 +405,8 @@ bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord 
         return fail(p + "/type", "unknown node type " + quoted(type));
     if (*nodeType == NodeType::Joint4 && m_version < 2)
         return fail(p + "/type", "joint4 nodes need version 2 of the format");
+    if (*nodeType == NodeType::IkHandle4 && m_version < 2)
+        return fail(p + "/type", "ikHandle4 nodes need version 2 of the format");
     record.node = SceneEditor::createNode(record.id, *nodeType, name);
     record.built = record.node.get();
     Node &node = *record.node;
@@ -445,6 +452,9 @@ bool Reader::readNode(const QJsonValue &value, const std::string &p, NodeRecord 
         if (!readJoint(joint, p + "/joint", node))
             return false;
     }
+    record.ik = object.value(QLatin1String("ik"));
+    if (!record.ik.isUndefined() && *nodeType != NodeType::IkHandle4)
+        return fail(p + "/ik", "only IK handles (ikHandle4) have one");
     record.skin = object.value(QLatin1String("skin"));
     if (!record.skin.isUndefined()) {
         if (m_version < 2)
@@ -661,6 +671,40 @@ bool Reader::readSkin(const QJsonValue &value, const std::string &p, Node &node)
     if (!mesh)
         warn(p, "the shape has no mesh: the skin is kept but deforms nothing");
     SceneEditor::setSkinOf(node, std::move(skin));
+    return true;
+}
+
+bool Reader::readIk(const QJsonValue &value, const std::string &p, Node &node) {
+    if (value.isUndefined())
+        return fail(p, "missing (an IK handle names its root and end joints)");
+    if (!value.isObject())
+        return expected(p, "an object", value);
+    const QJsonObject object = value.toObject();
+    if (!onlyKeys(object, p, {"root", "end"}))
+        return false;
+    IkHandleAttributes ik;
+    if (!nodeId(object.value(QLatin1String("root")), p + "/root", ik.root, false) ||
+        !nodeId(object.value(QLatin1String("end")), p + "/end", ik.end, false))
+        return false;
+    for (const auto &[key, id] : {std::pair{"/root", ik.root}, std::pair{"/end", ik.end}}) {
+        const Node *joint = m_scene.node(id);
+        if (!joint)
+            return fail(p + key, "unknown joint id " + std::to_string(id));
+        if (joint->type() != NodeType::Joint4)
+            return fail(p + key, "node " + std::to_string(id) + " is a " +
+                                     std::string(nodeTypeName(joint->type())) + ", not a joint4");
+    }
+    const Node *middle = m_scene.node(ik.end)->parent();
+    if (ik.root == ik.end || !middle || middle->id() == kNoNode ||
+        middle->type() != NodeType::Joint4)
+        return fail(p + "/end", "joint " + std::to_string(ik.end) +
+                                    " does not hang from a middle joint (the chain must be root "
+                                    "→ middle → end)");
+    if (middle->id() == ik.root || middle->parentId() != ik.root)
+        return fail(p + "/root", "the middle joint " + std::to_string(middle->id()) +
+                                     " does not hang from joint " + std::to_string(ik.root) +
+                                     " (the chain must be root → middle → end)");
+    SceneEditor::setIkHandleOf(node, ik);
     return true;
 }
 

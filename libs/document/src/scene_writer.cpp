@@ -245,6 +245,16 @@ void writeJoint(JsonWriter &w, const Node &node) {
     w.endObject();
 }
 
+void writeIk(JsonWriter &w, const Node &node) {
+    w.key("ik");
+    w.beginObject(true);
+    w.key("root");
+    w.value(std::uint64_t(node.ikHandle().root));
+    w.key("end");
+    w.value(std::uint64_t(node.ikHandle().end));
+    w.endObject();
+}
+
 void writeSkin(JsonWriter &w, const Node &node) {
     const SkinData &skin = node.skin()->data();
     w.setSubject(nodeSubject(node, QT_TRANSLATE_NOOP("fourveo::doc", "node '%1', skin")));
@@ -323,6 +333,8 @@ void writeNode(JsonWriter &w, const Node &node) {
     writeRotation(w, node);
     if (node.type() == NodeType::Joint4)
         writeJoint(w, node);
+    if (node.type() == NodeType::IkHandle4)
+        writeIk(w, node);
     if (node.type() == NodeType::Shape4) {
         if (node.shape().isImported()) {
             w.key("mesh4");

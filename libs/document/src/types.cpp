@@ -14,8 +14,8 @@ std::optional<Enum> fromName(const std::array<std::string_view, N> &names, std::
     return std::nullopt;
 }
 
-constexpr std::array<std::string_view, 5> kNodeTypeNames{"group", "shape4", "object3", "camera4",
-                                                         "joint4"};
+constexpr std::array<std::string_view, 6> kNodeTypeNames{"group",   "shape4", "object3",
+                                                         "camera4", "joint4", "ikHandle4"};
 constexpr std::array<std::string_view, 4> kDisplayModeNames{"slice", "projection", "both",
                                                             "hidden"};
 constexpr std::array<std::string_view, 2> kRotationModeNames{"euler", "rotor"};

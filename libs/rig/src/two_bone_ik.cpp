@@ -27,7 +27,7 @@ Mat4 simpleRotationBetween(const Vec4 &from, const Vec4 &to, const Vec4 &hint) {
         return Mat4::Identity();
     const Vec4 a = from / nf;
     const Vec4 b = to / nt;
-    const double c = std::clamp(a.dot(b), -1.0, 1.0);
+    double c = std::clamp(a.dot(b), -1.0, 1.0);
     Vec4 e2 = b - c * a;
     double s = e2.norm();
     if (s <= 1e-15) {
@@ -40,8 +40,13 @@ Mat4 simpleRotationBetween(const Vec4 &from, const Vec4 &to, const Vec4 &hint) {
         s = 0.0;
         return Mat4::Identity() - 2.0 * (a * a.transpose() + e2 * e2.transpose());
     }
+    // The angle from both its cosine and its sine: sqrt(1 − c²) alone loses half the digits
+    // of a small angle (1e-16 off in c is 1.5e-8 off in the angle), and a chain already at its
+    // goal would turn by that much.
+    const double angle = std::atan2(s, c);
     e2 /= s;
-    s = std::sqrt(std::max(0.0, 1.0 - c * c)); // sin of the angle, consistent with c
+    c = std::cos(angle);
+    s = std::sin(angle);
     // In the plane (a, e2): a → c·a + s·e2, e2 → −s·a + c·e2; the orthogonal plane stays fixed.
     return Mat4::Identity() + (c - 1.0) * (a * a.transpose() + e2 * e2.transpose()) +
            s * (e2 * a.transpose() - a * e2.transpose());

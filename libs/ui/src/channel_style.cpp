@@ -38,6 +38,11 @@ const char *const kLabels[doc::kChannelCount] = {
     QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Display Mode"),
     QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Projected Marker"),
     QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Eye Distance"),
+    QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Pole Vector X"),
+    QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Pole Vector Y"),
+    QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Pole Vector Z"),
+    QT_TRANSLATE_NOOP("fourveo::ui::Channels", "Pole Vector W"),
+    QT_TRANSLATE_NOOP("fourveo::ui::Channels", "IK Blend"),
 };
 
 const QColor kRed(230, 70, 70), kGreen(90, 200, 90), kBlue(80, 130, 240), kYellow(230, 200, 60),
@@ -57,23 +62,27 @@ QColor channelColor(doc::Channel channel) {
     case C::Ryz:
     case C::Hyz:
     case C::ColorR:
+    case C::PoleVectorX:
         return kRed;
     case C::Ty:
     case C::Sy:
     case C::Rxz:
     case C::Hxz:
     case C::ColorG:
+    case C::PoleVectorY:
         return kGreen;
     case C::Tz:
     case C::Sz:
     case C::Rxy:
     case C::Hxy:
     case C::ColorB:
+    case C::PoleVectorZ:
         return kBlue;
     case C::Tw:
     case C::Sw:
     case C::Rxw:
     case C::Hxw:
+    case C::PoleVectorW:
         return kYellow;
     case C::Rzw:
     case C::Hzw:
@@ -86,6 +95,7 @@ QColor channelColor(doc::Channel channel) {
     case C::DisplayMode:
     case C::Marker:
     case C::EyeDistance:
+    case C::IkBlend:
         return kGrey;
     }
     return kGrey;

@@ -45,6 +45,8 @@ QString typeLabel(doc::NodeType type) {
         return QCoreApplication::translate("fourveo::ui::OutlinerModel", "4D Camera");
     case doc::NodeType::Joint4:
         return QCoreApplication::translate("fourveo::ui::OutlinerModel", "Joint");
+    case doc::NodeType::IkHandle4:
+        return QCoreApplication::translate("fourveo::ui::OutlinerModel", "IK Handle");
     }
     return {};
 }
@@ -69,6 +71,9 @@ QIcon typeIcon(doc::NodeType type) {
         break;
     case doc::NodeType::Joint4:
         pixmap = QStyle::SP_DirIcon;
+        break;
+    case doc::NodeType::IkHandle4:
+        pixmap = QStyle::SP_FileIcon;
         break;
     }
     return QApplication::style()->standardIcon(pixmap);

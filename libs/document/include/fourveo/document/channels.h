@@ -37,8 +37,13 @@ enum class Channel : std::uint8_t {
     DisplayMode, ///< index of fourveo::doc::DisplayMode
     Marker,      ///< projected marker shown, 0 or 1
     EyeDistance, ///< camera: perspective eye at view w = d
+    PoleVectorX,
+    PoleVectorY,
+    PoleVectorZ,
+    PoleVectorW, ///< IK handle: the pole vector, world space, relative to the root joint
+    IkBlend,     ///< IK handle: 0 the FK pose, 1 the IK solve, slerped between
 };
-constexpr int kChannelCount = 28;
+constexpr int kChannelCount = 33;
 /// The six plane-rotation channels in plane order (xy xz xw yz yw zw), the order of the rotate
 /// order of docs/conventions.md and of math's planes: the one list of them.
 inline constexpr Channel kRotationChannels[6] = {Channel::Rxy, Channel::Rxz, Channel::Rxw,
@@ -87,7 +92,9 @@ double sanitizeCurveValue(Channel channel, double value);
 /// Which channels a node type has: groups the 4D transform and visibility; 4D shapes everything
 /// but the eye distance; 3D objects tx ty tz, rxy rxz ryz, sx sy sz, visibility and colour;
 /// cameras translate, rotate and the eye distance; joints translate, rotate, scale and visibility
-/// (their orient and radius are JointAttributes, node.h, not channels).
+/// (their orient and radius are JointAttributes, node.h, not channels); IK handles translate,
+/// rotate, scale, visibility, the pole vector and the IK blend (their joints are
+/// IkHandleAttributes, node.h). Only IK handles have the pole vector and the blend.
 bool nodeHasChannel(NodeType type, Channel channel);
 
 } // namespace fourveo::doc

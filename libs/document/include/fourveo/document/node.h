@@ -89,6 +89,18 @@ struct JointAttributes {
     Rotor4 orientRotor() const;
 };
 
+/// An IK handle's chain (Maya's ikHandle with the rotate-plane solver): the root joint and the
+/// end joint by node id; the middle joint is the end's parent, whose parent is the root. Set
+/// when the handle is made (CreateIkHandleCommand) and never changed; the commands keep the
+/// chain whole (deleting one of its joints deletes the handle, reparenting the middle or the
+/// end away is refused), so a handle in the scene always names a root → middle → end chain.
+/// The goal is the handle's world position, the pole vector and the blend are its channels.
+struct IkHandleAttributes {
+    NodeId root = kNoNode;
+    NodeId end = kNoNode;
+    friend bool operator==(const IkHandleAttributes &, const IkHandleAttributes &) = default;
+};
+
 class Node {
 public:
     ~Node();
@@ -141,6 +153,8 @@ public:
     const JointAttributes &joint() const { return m_joint; }
     /// 4D shapes: the skin, or null when the shape is not bound.
     const SkinPtr &skin() const { return m_skin; }
+    /// IK handles: the chain's root and end joints (kNoNode on other nodes).
+    const IkHandleAttributes &ikHandle() const { return m_ikHandle; }
 
     /// The node's index in Scene::nodes() (and EvaluatedScene::nodes).
     std::uint32_t slot() const { return m_slot; }
@@ -160,6 +174,7 @@ private:
     Mesh3Ptr m_mesh3;
     JointAttributes m_joint;
     SkinPtr m_skin;
+    IkHandleAttributes m_ikHandle;
     std::uint32_t m_slot = 0; ///< index in the scene's id-ordered node list
 };
 

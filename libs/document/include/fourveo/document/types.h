@@ -18,6 +18,7 @@ enum class NodeType : std::uint8_t {
     Object3, ///< a 3D object (TriMesh3) in the 3D world, the view's hyperplane; 3D channels only
     Camera4, ///< a 4D camera: its world transform defines view space
     Joint4, ///< a joint of a skeleton: T·orient·R·S, no geometry (docs/architecture.md, Rigging)
+    IkHandle4, ///< a two-bone IK handle: its world position is the goal of a joint chain (node.h)
 };
 
 /// How a 4D shape is drawn in the viewport and exported.
@@ -31,7 +32,7 @@ enum class RotationMode : std::uint8_t { Euler, Rotor };
 /// How a skin blends its joints' skinning matrices (fourveo/rig/skinning.h).
 enum class SkinMethod : std::uint8_t { Linear, Rotor };
 
-/// "group", "shape4", "object3", "camera4", "joint4".
+/// "group", "shape4", "object3", "camera4", "joint4", "ikHandle4".
 std::string_view nodeTypeName(NodeType type);
 std::optional<NodeType> nodeTypeFromName(std::string_view name);
 /// "slice", "projection", "both", "hidden".

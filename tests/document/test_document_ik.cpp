@@ -317,6 +317,24 @@ private slots:
         QCOMPARE(scene.nodeCount(), std::size_t(0));
         stack->undo();
         QCOMPARE(scene.nodeCount(), std::size_t(5));
+
+        // A handle deleted with its chain takes its subtree, and a chain in there takes its
+        // own handle: a group under the handle holding a second arm.
+        auto *group = new AddNodeCommand(scene, NodeType::Group, "carried", other);
+        const NodeId carried = group->nodeId();
+        QVERIFY(scene.push(group));
+        const NodeId a = addJoint(scene, "a", carried, Channel::Tx, 0.0);
+        const NodeId b = addJoint(scene, "b", a, Channel::Tx, 1.0);
+        const NodeId c = addJoint(scene, "c", b, Channel::Tx, 1.0);
+        const NodeId inner = createHandle(scene, a, c);
+        const int before = stack->count();
+        QVERIFY(scene.push(new DeleteNodesCommand(scene, {arm.hand})));
+        QCOMPARE(stack->count(), before + 1);
+        QVERIFY(!scene.node(other) && !scene.node(carried) && !scene.node(inner));
+        QCOMPARE(scene.nodeCount(), std::size_t(3)); // the shoulder, the elbow, the wrist
+        stack->undo();
+        QCOMPARE(scene.node(inner)->ikHandle(), (IkHandleAttributes{a, c}));
+        QCOMPARE(scene.node(carried)->parentId(), other);
     }
 
     void reparentingTheMiddleOrTheEndIsRefused() {

@@ -4,6 +4,7 @@
 
 #include <fourveo/document/actions.h>
 #include <fourveo/document/animation_commands.h>
+#include <fourveo/document/ik_handle_commands.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene_file.h>
 #include <fourveo/document/skin_commands.h>
@@ -40,7 +41,7 @@ public:
 
     int pushes = 0;  ///< edits that went on the stack (valid commands, no-ops included)
     int refused = 0; ///< invalid ones (unknown keys, cycles, ...), which must change nothing
-    static constexpr int kKinds = 32;
+    static constexpr int kKinds = 34;
     int kinds[kKinds] = {};   ///< tries per kind of edit
     int applied[kKinds] = {}; ///< valid pushes per kind of edit
 
@@ -303,7 +304,57 @@ public:
         case 31:
             push(new GoToBindPoseCommand(m_scene, uniform(0, 4) ? anySkinned() : anyNode()));
             break;
+        case 32: {
+            // Create IK Handle on a joint with a parent and a grandparent joint (or, refused,
+            // on whatever two nodes come up).
+            std::vector<NodeId> ends;
+            for (const Node *node : m_scene.nodes())
+                if (ikChainError(m_scene, node->parent() ? node->parent()->parentId() : kNoNode,
+                                 node->id(), "")
+                        .empty())
+                    ends.push_back(node->id());
+            if (ends.empty() || uniform(0, 4) == 0) {
+                push(new CreateIkHandleCommand(m_scene, anyNode(), anyNode()));
+                break;
+            }
+            const NodeId end = ends[std::size_t(uniform(0, int(ends.size()) - 1))];
+            push(new CreateIkHandleCommand(m_scene, m_scene.node(end)->parent()->parentId(), end,
+                                           uniform(0, 1) ? "arm" : ""));
+            break;
         }
+        case 33: {
+            // The handle's goal, pole vector or blend: static values or keys.
+            const NodeId handle = anyOf(NodeType::IkHandle4);
+            const Channel first = uniform(0, 1) ? Channel::Tx : Channel::PoleVectorX;
+            if (uniform(0, 2) == 0) {
+                push(new SetKeysCommand(m_scene, {{handle, Channel::IkBlend, double(uniform(1, 20)),
+                                                   uniform(0, 5) ? real(0, 1) : 2.0}}));
+                break;
+            }
+            std::vector<ChannelRef> targets;
+            std::vector<double> values;
+            for (int k = 0; k < 4; ++k) {
+                targets.push_back({handle, channelAt(channelIndex(first) + k)});
+                values.push_back(real(-3, 3));
+            }
+            targets.push_back({handle, Channel::IkBlend});
+            values.push_back(real(0, 1));
+            push(new SetAttributeCommand(m_scene, targets, values));
+            break;
+        }
+        }
+        // The commands keep every IK chain whole, whatever was done to its joints.
+        for (const Node *node : m_scene.nodes())
+            if (node->type() == NodeType::IkHandle4) {
+                const std::string broken =
+                    ikChainError(m_scene, node->ikHandle().root, node->ikHandle().end, "chain");
+                if (!broken.empty())
+                    qFatal("after kind %d (%s): %s %llu (%llu, %llu): %s", m_kind,
+                           qPrintable(m_scene.undoStack()->text(m_scene.undoStack()->index() - 1)),
+                           node->name().c_str(), (unsigned long long)node->id(),
+                           (unsigned long long)node->ikHandle().root,
+                           (unsigned long long)node->ikHandle().end, broken.c_str());
+            }
     }
 
 private:

@@ -162,18 +162,27 @@ DeleteNodesCommand::DeleteNodesCommand(Scene &scene, std::vector<NodeId> ids)
         return false;
     };
     // An IK handle goes with a joint of its chain, as in Maya (deleting the root or the middle
-    // deletes the end below it, so the end tells).
-    std::vector<NodeId> withHandles = m_ids;
-    for (const Node *handle : scene.nodes()) {
-        if (handle->type() != NodeType::IkHandle4 || deleted(*handle))
-            continue;
-        const Node *end = scene.node(handle->ikHandle().end);
-        if (end && deleted(*end))
-            withHandles.push_back(handle->id());
+    // deletes the end below it, so the end tells). A handle deleted so takes its own subtree,
+    // which may hold another handle's chain: repeat until nothing more goes.
+    const std::size_t given = m_ids.size();
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (const Node *handle : scene.nodes()) {
+            if (handle->type() != NodeType::IkHandle4 || deleted(*handle))
+                continue;
+            const Node *end = scene.node(handle->ikHandle().end);
+            if (end && deleted(*end)) {
+                m_ids.push_back(handle->id());
+                grew = true;
+            }
+        }
     }
-    if (withHandles.size() != m_ids.size() && !topMostNodes(scene, withHandles, m_ids, error)) {
-        fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "delete: %1"), {error}));
-        return;
+    if (m_ids.size() != given) {
+        const std::vector<NodeId> withHandles = m_ids;
+        if (!topMostNodes(scene, withHandles, m_ids, error)) {
+            fail(message(QT_TRANSLATE_NOOP("fourveo::doc", "delete: %1"), {error}));
+            return;
+        }
     }
     // A skin that stays must keep its joints: deleting one would leave it naming a node that
     // is gone (and a file that does not load).

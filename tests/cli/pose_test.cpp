@@ -1,7 +1,7 @@
 // fourveo-cli pose: the posed mesh of a skinned shape (the version-2 fixture of the document
 // tests: a pentachoron bound to a hip and a knee joint, the knee keyed from rxy 0 at frame 1 to
-// 90 at frame 10) checked vertex by vertex against the joints' transforms; an unskinned shape
-// under its world matrix; and the refusals.
+// 90 at frame 10) checked vertex by vertex against the joints' transforms; the same skin
+// following a two-bone IK handle; an unskinned shape under its world matrix; and the refusals.
 #include "cli_test_util.h"
 
 #include <fourveo/math/transform.h>
@@ -12,6 +12,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using fourveo::Mat5;
@@ -142,6 +143,52 @@ private slots:
         for (std::size_t v = 0; v < out.size(); ++v)
             QVERIFY2((out[v] - apply(world, m_rest[v])).cwiseAbs().maxCoeff() <= 1e-9,
                      printable(out[v]));
+    }
+
+    void aSkinnedShapeFollowsAnIkHandle() {
+        // The fixture with an ankle under the knee and an IK handle on hip → knee → ankle whose
+        // goal pulls the ankle away from the FK pose (frame 1: the knee is at rxy 0).
+        QJsonObject scene = QJsonDocument::fromJson(readAll(kFixture)).object();
+        QJsonArray nodes = scene.value("nodes").toArray();
+        nodes.append(QJsonObject{{"id", 5},
+                                 {"name", "ankle"},
+                                 {"type", "joint4"},
+                                 {"parent", 3},
+                                 {"attributes", QJsonObject{{"ty", 1}}}});
+        auto withHandle = [&](double blend) {
+            QJsonArray all = nodes;
+            all.append(QJsonObject{
+                {"id", 6},
+                {"name", "legIk"},
+                {"type", "ikHandle4"},
+                {"parent", QJsonValue::Null},
+                {"attributes",
+                 QJsonObject{{"tx", 0.8}, {"ty", 1.1}, {"tw", 0.6}, {"ikBlend", blend}}},
+                {"ik", QJsonObject{{"root", 2}, {"end", 5}}}});
+            QJsonObject copy = scene;
+            copy.insert("nodes", all);
+            const QString path = m_dir.filePath(QString("ik-%1.fourveo").arg(blend));
+            writeText(path, QJsonDocument(copy).toJson());
+            const QString posed = m_dir.filePath(QString("ik-%1.4do").arg(blend));
+            const Run run = cli({"pose", path, "--node", "leg", "--frame", "1", "-o", posed});
+            if (run.exitCode != 0)
+                qFatal("pose: %s", qPrintable(run.err));
+            return vertices(readAll(posed));
+        };
+        const std::vector<Vec4> ik = withHandle(1.0), fk = withHandle(0.0);
+        QCOMPARE(ik.size(), m_rest.size());
+        QCOMPARE(fk.size(), m_rest.size());
+        // Blend 0 is the FK pose, here the bind pose: the rest mesh under the bind matrix.
+        const Mat5 geomBind = translation(Vec4(0.5, 0, 0, 0));
+        for (std::size_t v = 0; v < fk.size(); ++v)
+            QVERIFY((fk[v] - apply(geomBind, m_rest[v])).cwiseAbs().maxCoeff() <= 1e-12);
+        // The IK pose moves the mesh; the vertices wholly on the hip (0, 1, 4) move rigidly.
+        double moved = 0.0;
+        for (std::size_t v = 0; v < ik.size(); ++v)
+            moved = std::max(moved, (ik[v] - fk[v]).norm());
+        QVERIFY2(moved > 0.1, qPrintable(QString::number(moved)));
+        for (const auto &[a, b] : {std::pair{0, 1}, std::pair{0, 4}, std::pair{1, 4}})
+            QVERIFY(std::abs((ik[a] - ik[b]).norm() - (fk[a] - fk[b]).norm()) <= 1e-9);
     }
 
     void refusalsExitNonZeroWithAMessage() {

@@ -76,7 +76,8 @@ Command evalCommand() {
             "evaluates it: the curve's value (clamped to the channel's range) or the static\n"
             "value. Channels by their file names (docs/scene-format.md): tx ty tz tw, rxy rxz rxw\n"
             "ryz ryw rzw (degrees), sx sy sz sw, hxy ... hzw, visibility, colorR colorG colorB\n"
-            "colorA, displayMode (0 slice, 1 projection, 2 both, 3 hidden), marker, eyeDistance.",
+            "colorA, displayMode (0 slice, 1 projection, 2 both, 3 hidden), marker, eyeDistance,\n"
+            "poleVectorX poleVectorY poleVectorZ poleVectorW, ikBlend (IK handles).",
             options,
             &run,
             1,

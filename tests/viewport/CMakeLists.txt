@@ -18,3 +18,13 @@ target_include_directories(test_viewport_handles PRIVATE ${PROJECT_SOURCE_DIR}/t
 set_tests_properties(viewport_handles PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
     TIMEOUT 120)
+
+# Joints drawn as bones, picked and moved by the handles; the Joint Tool's placing mode (gl).
+fourveo_add_test(viewport_joints
+    SOURCES test_viewport_joints.cpp
+    LIBS fourveo_viewport fourveo_shapes_core Qt6::Widgets
+    LABELS gl)
+target_include_directories(test_viewport_joints PRIVATE ${PROJECT_SOURCE_DIR}/tests/viz)
+set_tests_properties(viewport_joints PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+    TIMEOUT 120)

@@ -16,7 +16,7 @@ foreach(name camera3 picking render_buffers)
 endforeach()
 # Overlays: projected markers, transform handles and the axis indicator, handle drag maths,
 # rings seen edge-on.
-foreach(name markers handles handle_drag edge_on_ring)
+foreach(name markers handles handle_drag edge_on_ring joints)
     fourveo_add_test(viz_${name} SOURCES test_viz_${name}.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
 endforeach()
 # The OBJ sequence engine of `fourveo-cli export`.

@@ -96,6 +96,11 @@ void ViewportPrivate::buildScene() {
         batches[selected] = std::make_unique<ObjectBatch>(*effects, root, graph.opaque,
                                                           graph.translucent, float(selected));
     markerBatch = std::make_unique<MarkerBatch>(*effects, root, graph.opaque);
+    // Joints show through the shapes they move, as the handles do (Maya's joints in X-ray).
+    jointVertices = std::make_unique<VertexBuffer>(root, VertexLayout{viz::kSolidStride, true});
+    jointMaterial = makeMaterial(*effects, EffectKind::Solid, root);
+    jointMesh = std::make_unique<GpuMesh>(root, *jointVertices, Primitive::Triangles,
+                                          jointMaterial.material, graph.onTop, false);
     auto *cone = new Qt3DExtras::QConeMesh(root);
     cone->setBottomRadius(0.35f);
     cone->setTopRadius(0.0f);
@@ -149,6 +154,7 @@ void ViewportPrivate::sync() {
     doc::evaluate(scene, scene.currentFrame(), evaluated);
     syncObjects();
     syncMarkers();
+    syncJoints();
     syncHandles();
     syncIndicator();
     updateHeadsUp();
@@ -296,6 +302,14 @@ void ViewportPrivate::syncMarkers() {
     markerBatch->upload(markers);
 }
 
+void ViewportPrivate::syncJoints() {
+    viz::computeJoints(
+        scene, evaluated, [this](doc::NodeId id) { return selection.isSelected(id); }, joints);
+    viz::buildJointTriangles(joints, jointScratch);
+    jointVertices->set(jointScratch);
+    jointMesh->setVertexCount(jointVertices->count());
+}
+
 double ViewportPrivate::handleSize(const Vec3 &origin) const {
     const double depth = std::max(camera.depthOf(origin), camera.nearPlane);
     return handlePixels * camera.worldPerPixel(depth, windowHeight());
@@ -306,7 +320,8 @@ void ViewportPrivate::syncHandles() {
     handles = {};
     handleAxes.reset();
     handleNode = doc::kNoNode;
-    if (tool != viz::Tool::Select && node != doc::kNoNode && selection.isSelected(node)) {
+    if (!placing && tool != viz::Tool::Select && node != doc::kNoNode &&
+        selection.isSelected(node)) {
         // The move tool's arrows follow its axis orientation; rings and scale handles are the
         // node's own.
         handleAxes =

@@ -77,10 +77,22 @@ double ViewportPrivate::windowHeight() const {
 }
 
 void ViewportPrivate::setTool(viz::Tool t) {
+    setPlacing(false); // choosing a tool ends the Joint Tool, as in Maya
     tool = t;
     hover = {};
     syncHandles();
     updateHeadsUp();
+}
+
+void ViewportPrivate::setPlacing(bool on) {
+    if (placing == on)
+        return;
+    placing = on;
+    hover = {};
+    syncHandles();
+    updateHeadsUp();
+    if (!on)
+        emit q.placingEnded();
 }
 
 Viewport::Viewport(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent)
@@ -141,6 +153,22 @@ void Viewport::setTool(viz::Tool tool) {
 }
 viz::Tool Viewport::tool() const {
     return d->tool;
+}
+
+void Viewport::setPlacing(bool on) {
+    d->setPlacing(on);
+}
+bool Viewport::placing() const {
+    return d->placing;
+}
+
+std::optional<Vec4> Viewport::hyperplanePoint(const QPointF &pos) const {
+    return viz::hyperplanePoint(d->camera, d->evaluated.view, pos.x(), pos.y(), d->windowWidth(),
+                                d->windowHeight());
+}
+
+const viz::JointDrawing &Viewport::joints() const {
+    return d->joints;
 }
 
 void Viewport::setMoveAxis(viz::AxisOrientation orientation) {
@@ -237,7 +265,7 @@ QString Viewport::headsUpText() const {
     const double offset = std::abs(d->hyperplaneOffset()) < 0.005 ? 0.0 : d->hyperplaneOffset();
     // The tool comes first: it and the turn of a ring drag are what changes under the user's
     // hand, and a narrow viewport cuts off the end of the line.
-    QString tool = hudWord(toolName(d->tool));
+    QString tool = d->placing ? tr("joint tool") : hudWord(toolName(d->tool));
     if (d->tool == viz::Tool::Translate) // the move tool's axis orientation, as Maya names it
         tool = tr("%1 (%2)").arg(tool, d->moveAxis == viz::AxisOrientation::World
                                            ? tr("world", "move axis orientation")

@@ -177,7 +177,12 @@ void ViewportPrivate::clickSelect(const QPointF &pos, Qt::KeyboardModifiers modi
     for (const viz::Marker &m : markers)
         spheres.push_back({m.id, m.position, m.radius});
     const viz::Ray ray = camera.rayThrough(pos.x(), pos.y(), windowWidth(), windowHeight());
-    const auto hit = viz::pick(ray, frame, spheres);
+    // Joints are drawn on top of everything: one under the cursor wins over what is in front.
+    std::vector<viz::PickSphere> jointSpheres;
+    viz::appendJointPickSpheres(joints, jointSpheres);
+    auto hit = viz::pick(ray, {}, jointSpheres);
+    if (!hit)
+        hit = viz::pick(ray, frame, spheres);
     if (modifiers & Qt::ShiftModifier) {
         if (hit)
             selection.toggle(hit->id);
@@ -409,6 +414,10 @@ void ViewportPrivate::mousePress(QMouseEvent *event) {
         showMoveAxisMenu(pos);
         return; // the menu takes the rest of the press
     }
+    if (placing) {
+        gesture = Gesture::Click; // placed on release, when the mouse stayed put
+        return;
+    }
     const HandlePick pick = pickHandle(pos);
     if (pick.kind != HandlePick::Kind::None) {
         startHandleDrag(pick, pos);
@@ -467,8 +476,14 @@ void ViewportPrivate::mouseRelease(QMouseEvent *event) {
     drag.reset();
     if (ended == Gesture::Click) {
         const QPointF moved = event->position() - pressPos;
-        if (std::hypot(moved.x(), moved.y()) <= kClickSlop)
+        if (std::hypot(moved.x(), moved.y()) > kClickSlop) {
+            // a drag that is no click: nothing
+        } else if (placing && (event->modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier) {
+            if (const auto point = q.hyperplanePoint(event->position()))
+                emit q.pointPlaced(*point);
+        } else if (!placing) {
             clickSelect(event->position(), event->modifiers());
+        }
     }
     if (ended == Gesture::Handle) {
         active = {};
@@ -506,6 +521,12 @@ bool ViewportPrivate::key(QKeyEvent *event) {
         lastCameraKeyFrame = scene.currentFrame();
         return repeat;
     };
+    if (placing && mods == Qt::NoModifier &&
+        (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter ||
+         event->key() == Qt::Key_Escape)) {
+        setPlacing(false); // the chain is done
+        return true;
+    }
     switch (event->key()) {
     case Qt::Key_Q:
         setTool(viz::Tool::Select);

@@ -13,6 +13,7 @@
 #include <fourveo/document/evaluate.h>
 #include <fourveo/math/rotor4.h>
 #include <fourveo/viz/handle_drag.h>
+#include <fourveo/viz/joints.h>
 #include <fourveo/viz/markers.h>
 #include <fourveo/viz/render_buffers.h>
 
@@ -104,6 +105,8 @@ struct ViewportPrivate {
     void sync();
     void syncObjects();
     void syncMarkers();
+    /// The joints and bones (joints.h), drawn on top of the objects as the handles are.
+    void syncJoints();
     void syncHandles();
     /// The lines of the turn indicator (edge_on_ring.h) into lineScratch.
     void pushTurnIndicator();
@@ -130,6 +133,7 @@ struct ViewportPrivate {
     double windowWidth() const;
     double windowHeight() const;
     void setTool(viz::Tool tool);
+    void setPlacing(bool on);
 
     // ---- 4D navigation (navigation4d.cpp) ----
     doc::NodeId ensureCamera();
@@ -154,6 +158,7 @@ struct ViewportPrivate {
     viz::Tool tool = viz::Tool::Select;
     viz::AxisOrientation moveAxis = viz::AxisOrientation::Object;
     bool markersVisible = true;
+    bool placing = false; ///< the Joint Tool's mode (Viewport::setPlacing)
     bool autoKey = false;
     viz::KeymapPreset keymapPreset = viz::KeymapPreset::Maya;
     double handlePixels = 110.0;
@@ -189,6 +194,12 @@ struct ViewportPrivate {
 
     std::vector<viz::Marker> markers;
     std::unique_ptr<MarkerBatch> markerBatch;
+
+    viz::JointDrawing joints;
+    std::unique_ptr<VertexBuffer> jointVertices;
+    std::unique_ptr<GpuMesh> jointMesh;
+    Material jointMaterial;
+    std::vector<float> jointScratch;
 
     viz::HandleSet handles;
     std::optional<viz::NodeAxes> handleAxes;

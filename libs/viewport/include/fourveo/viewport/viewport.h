@@ -13,6 +13,7 @@
 #include <fourveo/viz/edge_on_ring.h>
 #include <fourveo/viz/frame_geometry.h>
 #include <fourveo/viz/handles.h>
+#include <fourveo/viz/joints.h>
 #include <fourveo/viz/navigation.h>
 
 #include <QImage>
@@ -65,6 +66,17 @@ public:
     /// Handle length on screen, in pixels (+ and − multiply it by 1.25).
     void setHandlePixels(double pixels);
     double handlePixels() const;
+
+    /// Placing points, the Joint Tool's mode (Create > Joint Tool): a left click without
+    /// modifiers places instead of selecting, emitting pointPlaced with the world point under the
+    /// cursor on the view's hyperplane (viz::hyperplanePoint); Alt navigates as always. Enter
+    /// or Esc in the viewport, and choosing a tool (Q W E R, setTool), end it: placingEnded.
+    void setPlacing(bool on);
+    bool placing() const;
+    /// The point a click at `pos` (render window pixels) would place.
+    std::optional<Vec4> hyperplanePoint(const QPointF &pos) const;
+    /// The joints and bones drawn at the last sync (joints.h).
+    const viz::JointDrawing &joints() const;
 
     viz::Camera3 camera() const;
     void setCamera(const viz::Camera3 &camera);
@@ -129,6 +141,10 @@ signals:
     /// Something an edit did that the picture does not show: the 4D camera that 4D navigation
     /// created in a scene without one. For the status bar.
     void announced(const QString &message);
+    /// Placing (setPlacing): a click placed this world point.
+    void pointPlaced(const fourveo::Vec4 &world);
+    /// Placing ended in this viewport (Enter, Esc, a tool chosen, setPlacing(false)).
+    void placingEnded();
 
 protected:
     void resizeEvent(QResizeEvent *event) override;

@@ -110,7 +110,7 @@ void SetJointAttributesCommand::setValue(const NodeId &node, const JointAttribut
 
 bool prepareBindSkin(const Scene &scene, NodeId shape, const std::vector<NodeId> &joints,
                      SkinMethod method, int maxInfluences, SkinPtr &out, std::string *note,
-                     std::string *error) {
+                     std::string *error, const rig::WeightsProgress &progress) {
     auto refuse = [&](const std::string &what) {
         if (error)
             *error = message(QT_TRANSLATE_NOOP("fourveo::doc", "bind skin: %1"), {what});
@@ -172,7 +172,16 @@ bool prepareBindSkin(const Scene &scene, NodeId shape, const std::vector<NodeId>
     rig::BoneHeatOptions options;
     options.maxInfluences = maxInfluences;
     std::string heatError;
-    if (!rig::boneHeatWeights(world, bones, data.weights, options, {}, &heatError)) {
+    bool cancelled = false;
+    rig::WeightsProgress watched;
+    if (progress)
+        watched = [&](double fraction) {
+            cancelled = cancelled || !progress(fraction);
+            return !cancelled;
+        };
+    if (!rig::boneHeatWeights(world, bones, data.weights, options, watched, &heatError)) {
+        if (cancelled)
+            return refuse(message(QT_TRANSLATE_NOOP("fourveo::doc", "cancelled")));
         if (!rig::closestDistanceWeights(world, bones, data.weights, maxInfluences, 4.0, &why))
             return refuse(why);
         if (note)

@@ -9,6 +9,8 @@
 #include <fourveo/document/scene_command.h>
 #include <fourveo/document/skin.h>
 
+#include <fourveo/rig/automatic_weights.h>
+
 #include <string>
 #include <vector>
 
@@ -33,9 +35,13 @@ protected:
 /// (rig::closestDistanceWeights): `note` then says why. Refuses (with `error`, `out` unchanged)
 /// a shape that is not a 4D shape with a mesh, no joints, a joint listed twice, a node that is
 /// not a joint, maxInfluences < 1.
+/// `progress` (may be empty) is bone heat's (rig::WeightsProgress: the fraction done, from the
+/// calling thread); when it returns false the bind is cancelled: no closest-distance fallback,
+/// false with the error "bind skin: cancelled", `out` unchanged.
 bool prepareBindSkin(const Scene &scene, NodeId shape, const std::vector<NodeId> &joints,
                      SkinMethod method, int maxInfluences, SkinPtr &out,
-                     std::string *note = nullptr, std::string *error = nullptr);
+                     std::string *note = nullptr, std::string *error = nullptr,
+                     const rig::WeightsProgress &progress = {});
 
 /// The base of the skin edits: swaps a shape's skin pointer.
 class SkinCommand : public ChangeValue<NodeId, SkinPtr> {

@@ -28,3 +28,13 @@ add_dependencies(test_studio_faults fourveo_shapes_plugin fourveo_formats_plugin
 set_tests_properties(studio_faults PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
     TIMEOUT 180)
+# Rigging as a rigger meets it: the Joint Tool's clicks, the joints in the outliner, the Skin
+# menu (Bind Skin, Unbind Skin, Go to Bind Pose) and its refusals in the status bar.
+fourveo_add_test(studio_rigging
+    SOURCES test_studio_rigging.cpp studio_test_util.cpp
+    LIBS fourveo_studio_window
+    LABELS gl)
+add_dependencies(test_studio_rigging fourveo_shapes_plugin fourveo_formats_plugin)
+set_tests_properties(studio_rigging PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+    TIMEOUT 180)

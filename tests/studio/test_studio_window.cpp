@@ -963,8 +963,8 @@ private slots:
         QStringList titles;
         for (QAction *top : german.menuBar()->actions())
             titles << plain(top->text());
-        QCOMPARE(titles, QStringList({"Datei", "Bearbeiten", "Erstellen", "Animieren", "Ansicht",
-                                      "Fenster", "Hilfe"}));
+        QCOMPARE(titles, QStringList({"Datei", "Bearbeiten", "Erstellen", "Animieren", "Skin",
+                                      "Ansicht", "Fenster", "Hilfe"}));
         QVERIFY(menuAction(german, "Datei", "Speichern"));
         // The document's undo-step names and refusals are German too.
         menuAction(german, "Erstellen", "Hypercube")->trigger();

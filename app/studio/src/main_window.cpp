@@ -24,6 +24,7 @@
 #include <fourveo/ui/outliner_panel.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences_dialog.h>
+#include <fourveo/ui/rigging.h>
 #include <fourveo/ui/script_editor.h>
 #include <fourveo/ui/shortcuts_dialog.h>
 #include <fourveo/ui/timeline_panel.h>
@@ -125,8 +126,9 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
         case doc::NodeType::Camera4:
             return studioIcon(QStringLiteral("camera4d"));
         case doc::NodeType::Group:
-        case doc::NodeType::Joint4: // no joint icon yet: a transform without geometry
             return studioIcon(QStringLiteral("group-node"));
+        case doc::NodeType::Joint4:
+            return studioIcon(QStringLiteral("joint"));
         case doc::NodeType::Object3:
             return studioIcon(QStringLiteral("object3d"));
         }
@@ -187,6 +189,10 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
             v->setAutoKey(on);
         m_channels->setAutoKey(on);
     });
+    m_jointTool = new ui::JointTool(m_scene, m_selection, this);
+    connect(m_jointTool, &ui::JointTool::statusChanged, this,
+            [this](const QString &text) { statusBar()->showMessage(text); });
+    connect(m_jointTool, &ui::JointTool::editRefused, this, &MainWindow::showRefusal);
     buildMenus();
     setMoveAxis(m_settings.value(QLatin1String(kMoveAxisKey)).toString() == QLatin1String("world")
                     ? viz::AxisOrientation::World
@@ -258,6 +264,7 @@ void MainWindow::buildMenus() {
     buildEditMenu();
     buildCreateMenu();
     buildAnimateMenu();
+    buildSkinMenu();
     buildViewMenu();
     buildWindowsMenu();
     buildHelpMenu();
@@ -272,6 +279,10 @@ void MainWindow::applyShortcuts(ui::KeymapChoice keymap) {
 }
 
 void MainWindow::watchViewport(viewport::Viewport *source) {
+    // The Joint Tool: a click places a joint, Enter, Esc or another tool end the chain.
+    connect(source, &viewport::Viewport::pointPlaced, this,
+            [this](const Vec4 &world) { m_jointTool->place(world); });
+    connect(source, &viewport::Viewport::placingEnded, this, &MainWindow::endJointTool);
     connect(source, &viewport::Viewport::announced, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
     // The tool is global, as in Maya: Q W E R in one viewport set it in all of them; so is the
@@ -302,6 +313,7 @@ void MainWindow::newViewport() {
     v->setGridVisible(first->gridVisible());
     v->setAutoKey(first->autoKey());
     v->setKeymap(first->keymap());
+    v->setPlacing(m_jointTool->isActive());
     m_panes.push_back(pane);
     m_viewports.push_back(v);
     watchViewport(v);
@@ -568,6 +580,20 @@ void MainWindow::buildCreateMenu() {
     create->addAction(studioIcon(QStringLiteral("group-node")),
                       tr("&Group", "Create menu: a new, empty group node"), this,
                       [add] { add(doc::NodeType::Group, "group", {}); });
+    // Maya's Joint Tool: clicks in a viewport build a chain of joints on its hyperplane.
+    create->addSeparator();
+    m_jointToolAction = create->addAction(studioIcon(QStringLiteral("joint")), tr("&Joint Tool"));
+    m_jointToolAction->setObjectName(QStringLiteral("jointToolAction"));
+    m_jointToolAction->setCheckable(true);
+    m_jointToolAction->setStatusTip(
+        tr("Each click in a viewport places a joint on its hyperplane, under the one before; "
+           "Enter or Esc ends the chain"));
+    connect(m_jointToolAction, &QAction::triggered, this, [this](bool on) {
+        if (on)
+            startJointTool();
+        else
+            endJointTool();
+    });
     // A 3D prop: a triangle mesh through the importers of 3D formats (it lives in the view's
     // hyperplane and takes only 3D channels).
     const auto importers = m_plugins.importers();
@@ -659,6 +685,88 @@ void MainWindow::buildAnimateMenu() {
         animate->addAction(a);
     }
     setKey->setShortcutContext(Qt::ApplicationShortcut);
+}
+
+void MainWindow::startJointTool() {
+    m_jointToolAction->setChecked(true);
+    for (auto *v : m_viewports)
+        v->setPlacing(true);
+    m_jointTool->start(); // its status text goes to the status bar
+    if (!m_viewports.empty())
+        m_viewports.front()->setFocus();
+}
+
+void MainWindow::endJointTool() {
+    if (!m_jointTool->isActive())
+        return;
+    m_jointTool->finish();
+    for (auto *v : m_viewports)
+        v->setPlacing(false); // each one's placingEnded comes back here and finds it done
+    m_jointToolAction->setChecked(false);
+    statusBar()->showMessage(tr("Joint Tool: the chain is done"));
+}
+
+void MainWindow::runBindSkin() {
+    ui::BindSkinOptions options;
+    options.method =
+        m_settings.value(QStringLiteral("skin/bindMethod")).toString() == QLatin1String("rotor")
+            ? doc::SkinMethod::Rotor
+            : doc::SkinMethod::Linear;
+    options.maxInfluences = m_settings.value(QStringLiteral("skin/maxInfluences"), 4).toInt();
+    QString note, error;
+    if (!ui::bindSkin(m_scene, m_selection, options, this, &note, &error)) {
+        showRefusal(error);
+        return;
+    }
+    const doc::Node *shape = m_scene.node(m_selection.current());
+    statusBar()->showMessage(!note.isEmpty()
+                                 ? note
+                                 : tr("Bound %1 with bone heat weights")
+                                       .arg(shape ? fromStd(shape->name()) : QString()));
+}
+
+void MainWindow::buildSkinMenu() {
+    // Maya's Skin menu (the Rigging menu set): Bind Skin with its option box, Unbind, Bind Pose.
+    QMenu *skin = menuBar()->addMenu(tr("&Skin"));
+    QAction *bind = skin->addAction(tr("&Bind Skin"), this, &MainWindow::runBindSkin);
+    bind->setObjectName(QStringLiteral("bindSkinAction"));
+    bind->setStatusTip(tr("Binds the selected 4D shape to the selected joints and the joints "
+                          "below them, with automatic (bone heat) weights"));
+    QAction *options = skin->addAction(tr("Bind Skin &Options..."), this, [this] {
+        ui::BindSkinOptions current;
+        current.method =
+            m_settings.value(QStringLiteral("skin/bindMethod")).toString() == QLatin1String("rotor")
+                ? doc::SkinMethod::Rotor
+                : doc::SkinMethod::Linear;
+        current.maxInfluences = m_settings.value(QStringLiteral("skin/maxInfluences"), 4).toInt();
+        ui::BindSkinOptionsDialog dialog(current, this);
+        if (dialog.exec() != QDialog::Accepted)
+            return;
+        const ui::BindSkinOptions chosen = dialog.options();
+        m_settings.setValue(QStringLiteral("skin/bindMethod"),
+                            chosen.method == doc::SkinMethod::Rotor ? QStringLiteral("rotor")
+                                                                    : QStringLiteral("linear"));
+        m_settings.setValue(QStringLiteral("skin/maxInfluences"), chosen.maxInfluences);
+        runBindSkin();
+    });
+    options->setObjectName(QStringLiteral("bindSkinOptionsAction"));
+    options->setStatusTip(tr("The skinning method and the most joints a vertex follows, then "
+                             "Bind Skin"));
+    QAction *unbind = skin->addAction(tr("&Unbind Skin"), this, [this] {
+        QString error;
+        if (!ui::unbindSkin(m_scene, m_selection, &error))
+            showRefusal(error);
+    });
+    unbind->setStatusTip(tr("Removes the skin of the selected 4D shapes (or of the shapes the "
+                            "selected joints move): they show their rest shape again"));
+    skin->addSeparator();
+    QAction *bindPose = skin->addAction(tr("Go to Bind &Pose"), this, [this] {
+        QString error;
+        if (!ui::goToBindPose(m_scene, m_selection, &error))
+            showRefusal(error);
+    });
+    bindPose->setStatusTip(tr("Puts the joints of the selected skins back as they were at Bind "
+                              "Skin"));
 }
 
 void MainWindow::buildViewMenu() {

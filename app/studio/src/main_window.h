@@ -41,6 +41,7 @@ class ViewportPane;
 
 namespace fourveo::ui {
 class ChannelBox;
+class JointTool;
 struct ShortcutEntry;
 class ShortcutsDialog;
 class OutlinerPanel;
@@ -106,6 +107,13 @@ private:
     void buildEditMenu();
     void buildCreateMenu();
     void buildAnimateMenu();
+    /// Skin: Bind Skin (and its option box), Unbind Skin, Go to Bind Pose.
+    void buildSkinMenu();
+    /// Create > Joint Tool on: every viewport places joints on its hyperplane.
+    void startJointTool();
+    /// Ends the chain: the viewports select again.
+    void endJointTool();
+    void runBindSkin();
     void buildViewMenu();
     void buildWindowsMenu();
     void buildHelpMenu();
@@ -160,6 +168,8 @@ private:
     ui::ChannelBox *m_channels = nullptr;
     ui::TimelinePanel *m_timeline = nullptr;
     QAction *m_autoKey = nullptr;
+    ui::JointTool *m_jointTool = nullptr;
+    QAction *m_jointToolAction = nullptr;
     QComboBox *m_moveAxis = nullptr; ///< the tools bar's "Move Axis" chooser
 };
 

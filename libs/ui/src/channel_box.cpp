@@ -1,5 +1,6 @@
 #include <fourveo/ui/channel_box.h>
 
+#include "channel_box_rig.h"
 #include "channel_box_shape.h"
 #include "locale_number.h"
 #include "number_field_keys.h"
@@ -205,6 +206,7 @@ struct ChannelBox::Private {
     QLabel *others = nullptr;  ///< "and 2 more": the other selected nodes edits also go to
     QTableWidget *table = nullptr;
     ShapeParameterEditor *shape = nullptr;
+    RigAttributeEditor *rig = nullptr;
     QLabel *error = nullptr;
     QMenu *menu = nullptr;
     QAction *setKeyAction = nullptr;
@@ -231,6 +233,7 @@ void ChannelBox::Private::showNode() {
     updateName();
     refreshAll();
     shape->setNode(node ? node->id() : doc::kNoNode);
+    rig->setNode(node ? node->id() : doc::kNoNode);
 }
 
 void ChannelBox::Private::buildRows(const doc::Node *node) {
@@ -763,6 +766,8 @@ ChannelBox::ChannelBox(doc::Scene &scene, doc::SelectionModel &selection, QWidge
 
     d->shape = new ShapeParameterEditor(scene, this);
     layout->addWidget(d->shape);
+    d->rig = new RigAttributeEditor(scene, this);
+    layout->addWidget(d->rig);
 
     d->error = new QLabel(this);
     d->error->setObjectName(QStringLiteral("error"));
@@ -834,8 +839,11 @@ ChannelBox::ChannelBox(doc::Scene &scene, doc::SelectionModel &selection, QWidge
         case Kind::NodeReparented:
         case Kind::ActiveCameraChanged:
         case Kind::TimeSettingsChanged:
-        case Kind::JointChanged: // not shown in the channel box yet
+            return;
+        case Kind::JointChanged:
         case Kind::SkinChanged:
+            if (current)
+                d->rig->refresh();
             return;
         }
     });
@@ -848,6 +856,9 @@ ChannelBox::ChannelBox(doc::Scene &scene, doc::SelectionModel &selection, QWidge
     connect(d->shape, &ShapeParameterEditor::editRefused, this,
             [this](const QString &message) { d->setError(message); });
     connect(d->shape, &ShapeParameterEditor::edited, this, [this] { d->clearError(); });
+    connect(d->rig, &RigAttributeEditor::editRefused, this,
+            [this](const QString &message) { d->setError(message); });
+    connect(d->rig, &RigAttributeEditor::edited, this, [this] { d->clearError(); });
 
     d->showNode();
 }

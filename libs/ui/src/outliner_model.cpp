@@ -5,6 +5,7 @@
 #include <fourveo/document/change_event.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
+#include <fourveo/document/skin.h>
 #include <fourveo/document/value_commands.h>
 
 #include <QApplication>
@@ -68,7 +69,7 @@ QIcon typeIcon(doc::NodeType type) {
         pixmap = QStyle::SP_ComputerIcon;
         break;
     case doc::NodeType::Joint4:
-        pixmap = QStyle::SP_DirIcon;
+        pixmap = QStyle::SP_ArrowRight;
         break;
     }
     return QApplication::style()->standardIcon(pixmap);
@@ -254,8 +255,13 @@ void OutlinerModel::onSceneChanged(const ChangeEvent &event) {
     case ChangeEvent::Kind::ShapeChanged:
     case ChangeEvent::Kind::TimeSettingsChanged:
     case ChangeEvent::Kind::JointChanged:
-    case ChangeEvent::Kind::SkinChanged:
         return;
+    case ChangeEvent::Kind::SkinChanged: {
+        const QModelIndex index = indexOf(event.node);
+        if (index.isValid())
+            emit dataChanged(index, index, {Qt::DisplayRole, Qt::ToolTipRole});
+        return;
+    }
     }
 }
 
@@ -327,6 +333,12 @@ QVariant OutlinerModel::data(const QModelIndex &index, int role) const {
         return {};
     switch (role) {
     case Qt::DisplayRole:
+        // A skinned shape says so after its name, as Maya's outliner lists the skinCluster
+        // beside the geometry it deforms; renaming edits the name alone (EditRole).
+        if (node->skin())
+            return QCoreApplication::translate("fourveo::ui::OutlinerModel", "%1 [skin]")
+                .arg(QString::fromStdString(node->name()));
+        return QString::fromStdString(node->name());
     case Qt::EditRole:
         return QString::fromStdString(node->name());
     case Qt::DecorationRole:
@@ -335,6 +347,13 @@ QVariant OutlinerModel::data(const QModelIndex &index, int role) const {
                 return icon;
         return typeIcon(node->type());
     case Qt::ToolTipRole:
+        if (node->skin())
+            return QCoreApplication::translate("fourveo::ui::OutlinerModel",
+                                               "4D Shape, skinned to %n joint(s) (%1)", nullptr,
+                                               int(node->skin()->data().joints.size()))
+                .arg(node->skin()->data().method == doc::SkinMethod::Rotor
+                         ? QCoreApplication::translate("fourveo::ui::OutlinerModel", "rotor blend")
+                         : QCoreApplication::translate("fourveo::ui::OutlinerModel", "linear"));
         return typeLabel(node->type());
     case Qt::CheckStateRole:
         if (!node->hasChannel(Channel::Visibility))

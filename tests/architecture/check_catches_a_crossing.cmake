@@ -2,8 +2,8 @@
 # Runs tools/check-layers.py on a copy of docs/architecture.md whose libs/document row does not
 # list QtGui, and expects it to report the document's Qt Gui include and link.
 file(READ "${SOURCE_DIR}/docs/architecture.md" table)
-string(REPLACE "| `libs/document` | `fourveo_document` | `fourveo_mesh`, `fourveo_anim`, QtCore, QtGui |"
-               "| `libs/document` | `fourveo_document` | `fourveo_mesh`, `fourveo_anim`, QtCore |"
+string(REPLACE "| `libs/document` | `fourveo_document` | `fourveo_mesh`, `fourveo_anim`, `fourveo_rig`, QtCore, QtGui |"
+               "| `libs/document` | `fourveo_document` | `fourveo_mesh`, `fourveo_anim`, `fourveo_rig`, QtCore |"
                changed "${table}")
 if(changed STREQUAL table)
     message(FATAL_ERROR "docs/architecture.md has no libs/document row listing QtGui to take away")

@@ -5,6 +5,7 @@
 #include "ui_test_util.h"
 
 #include <fourveo/document/evaluate.h>
+#include <fourveo/document/keying.h>
 #include <fourveo/document/node.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
@@ -13,11 +14,14 @@
 #include <fourveo/document/skin_commands.h>
 #include <fourveo/document/value_commands.h>
 #include <fourveo/ui/channel_box.h>
+#include <fourveo/ui/channel_style.h>
+#include <fourveo/ui/graph_editor.h>
 #include <fourveo/ui/outliner_model.h>
 #include <fourveo/ui/rigging.h>
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QListWidget>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QUndoStack>
@@ -305,6 +309,28 @@ private slots:
         QCOMPARE(scene.node(rig.shape)->skin()->data().weights.maxInfluences, 1);
         scene.undoStack()->undo();
         QCOMPARE(maxInfluences->value(), 4);
+    }
+
+    void setKeyKeysAJointAndTheGraphEditorListsItsChannels() {
+        Scene scene;
+        SelectionModel selection(scene);
+        ui::JointTool tool(scene, selection);
+        tool.start();
+        QVERIFY(tool.place(Vec4(0, 1, 0, 0)));
+        const NodeId joint = selection.current();
+        ui::GraphEditor editor(scene, selection);
+        QCOMPARE(editor.channelList()->count(), 0);
+        std::string error;
+        QVERIFY(setTransformKeys(scene, {joint}, 1, &error));
+        QVERIFY(scene.node(joint)->curve(Channel::Ty));
+        QVERIFY(scene.node(joint)->curve(Channel::Rxw));
+        QStringList items;
+        for (int i = 0; i < editor.channelList()->count(); ++i)
+            items << editor.channelList()->item(i)->text();
+        const QString name = QString::fromStdString(scene.node(joint)->name());
+        QVERIFY2(items.contains(name + "." + ui::channelLabel(Channel::Ty)),
+                 qPrintable(items.join(", ")));
+        QVERIFY(items.contains(name + "." + ui::channelLabel(Channel::Rxw)));
     }
 
     void theOutlinerMarksASkinnedShape() {

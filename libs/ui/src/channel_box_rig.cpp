@@ -100,7 +100,8 @@ void RigAttributeEditor::refresh() {
     } else if (skinned) {
         setTitle(tr("Skin"));
         const doc::SkinData &data = node->skin()->data();
-        m_joints->setText(tr("%n joint(s)", nullptr, int(data.joints.size())));
+        const int count = int(data.joints.size());
+        m_joints->setText(count == 1 ? tr("1 joint") : tr("%1 joints").arg(count));
         const QSignalBlocker blockMethod(m_method);
         m_method->setCurrentIndex(data.method == doc::SkinMethod::Rotor ? 1 : 0);
         const QSignalBlocker blockMax(m_maxInfluences);

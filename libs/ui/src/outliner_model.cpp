@@ -347,13 +347,20 @@ QVariant OutlinerModel::data(const QModelIndex &index, int role) const {
                 return icon;
         return typeIcon(node->type());
     case Qt::ToolTipRole:
-        if (node->skin())
-            return QCoreApplication::translate("fourveo::ui::OutlinerModel",
-                                               "4D Shape, skinned to %n joint(s) (%1)", nullptr,
-                                               int(node->skin()->data().joints.size()))
-                .arg(node->skin()->data().method == doc::SkinMethod::Rotor
-                         ? QCoreApplication::translate("fourveo::ui::OutlinerModel", "rotor blend")
-                         : QCoreApplication::translate("fourveo::ui::OutlinerModel", "linear"));
+        if (node->skin()) {
+            const int count = int(node->skin()->data().joints.size());
+            const QString method =
+                node->skin()->data().method == doc::SkinMethod::Rotor
+                    ? QCoreApplication::translate("fourveo::ui::OutlinerModel", "rotor blend")
+                    : QCoreApplication::translate("fourveo::ui::OutlinerModel", "linear");
+            return count == 1 ? QCoreApplication::translate("fourveo::ui::OutlinerModel",
+                                                            "4D Shape, skinned to 1 joint (%1)")
+                                    .arg(method)
+                              : QCoreApplication::translate("fourveo::ui::OutlinerModel",
+                                                            "4D Shape, skinned to %1 joints (%2)")
+                                    .arg(count)
+                                    .arg(method);
+        }
         return typeLabel(node->type());
     case Qt::CheckStateRole:
         if (!node->hasChannel(Channel::Visibility))

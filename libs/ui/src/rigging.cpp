@@ -121,7 +121,8 @@ bool JointTool::place(const Vec4 &world, QString *error) {
 
     QUndoStack *stack = m_scene.undoStack();
     stack->beginMacro(tr("Joint Tool"));
-    auto *add = new doc::AddNodeCommand(m_scene, doc::NodeType::Joint4, "joint", parent);
+    // Maya's names: joint1, joint2, ... (the document numbers on from the first free one).
+    auto *add = new doc::AddNodeCommand(m_scene, doc::NodeType::Joint4, "joint1", parent);
     const doc::NodeId id = add->nodeId();
     std::string why;
     bool ok = m_scene.push(add, &why);

@@ -46,6 +46,7 @@ c_size = ctypes.c_size_t
 c_double = ctypes.c_double
 double_p = ctypes.POINTER(ctypes.c_double)
 node_p = ctypes.POINTER(ctypes.c_uint64)
+uint32_p = ctypes.POINTER(ctypes.c_uint32)
 
 progress_function = ctypes.CFUNCTYPE(c_int, c_size, c_size, ctypes.c_void_p)
 
@@ -110,6 +111,23 @@ _PROTOTYPES = {
     "fv_scene_export": (
         c_int, [scene_p, c_str, c_str, c_str, c_int, progress_function, ctypes.c_void_p]
     ),
+    "fv_joint_attributes": (c_int, [scene_p, node_id, double_p, double_p]),
+    "fv_joint_set_attributes": (c_int, [scene_p, node_id, double_p, c_double]),
+    "fv_node_bind_skin": (c_int, [scene_p, node_id, node_p, c_size, c_str, c_int]),
+    "fv_last_note": (c_str, []),
+    "fv_node_unbind_skin": (c_int, [scene_p, node_id]),
+    "fv_node_go_to_bind_pose": (c_int, [scene_p, node_id]),
+    "fv_node_skin_joints": (c_size, [scene_p, node_id, node_p, c_size]),
+    "fv_node_skin_method": (c_str, [scene_p, node_id]),
+    "fv_node_set_skin_method": (c_int, [scene_p, node_id, c_str]),
+    "fv_node_skin_max_influences": (c_int, [scene_p, node_id]),
+    "fv_node_set_skin_max_influences": (c_int, [scene_p, node_id, c_int]),
+    "fv_node_skin_weight_sizes": (
+        c_int, [scene_p, node_id, ctypes.POINTER(c_size), ctypes.POINTER(c_size)]
+    ),
+    "fv_node_skin_weights": (c_int, [scene_p, node_id, uint32_p, uint32_p, double_p]),
+    "fv_node_set_skin_weights": (c_int, [scene_p, node_id, uint32_p, c_size, uint32_p, double_p]),
+    "fv_scene_posed_mesh": (ctypes.c_void_p, [scene_p, node_id, c_double]),
     "fv_mesh_generate": (ctypes.c_void_p, [c_str, ctypes.POINTER(c_str), double_p, c_size]),
     "fv_mesh_read": (ctypes.c_void_p, [c_str]),
     "fv_mesh_write": (c_int, [ctypes.c_void_p, c_str]),

@@ -4,7 +4,7 @@ import contextlib
 import ctypes
 
 from . import _library as _c
-from .geometry import Geometry
+from .geometry import Geometry, Mesh
 
 def scene():
     """The scene open in the studio, for scripts run in its Script Editor (Maya's scripts see
@@ -147,6 +147,18 @@ class Scene:
     def create_group(self, name=None, parent=None):
         return self._create("group", name, parent)
 
+    def create_joint(self, name=None, parent=None, translate=None, radius=None):
+        """A 4D joint (Maya's joint): under `parent` (a joint or group, None for the top), at
+        `translate` (x, y, z, w) in its parent's space, with a display `radius`. One undo step.
+        """
+        with self.undo_chunk("Create Joint"):
+            joint = self._create("joint4", name, parent)
+            for channel, value in zip(("tx", "ty", "tz", "tw"), translate or ()):
+                joint.set(channel, value)
+            if radius is not None:
+                joint.radius = radius
+        return joint
+
     def create_camera(self, name=None, parent=None):
         """A 4D camera; the scene's first becomes its active camera."""
         return self._create("camera4", name, parent)
@@ -278,7 +290,7 @@ class Node:
 
     @property
     def type(self):
-        """"group", "shape4", "object3" or "camera4"."""
+        """"group", "shape4", "object3", "camera4" or "joint4"."""
         return self._text(_c.lib.fv_node_type)
 
     @property
@@ -422,6 +434,141 @@ class Node:
 
     def reparent(self, parent=None, keep_world=True):
         self.scene.reparent([self], parent, keep_world)
+
+    # --- joints ----------------------------------------------------------------------------
+    def _joint_attributes(self):
+        orient = (ctypes.c_double * 6)()
+        radius = ctypes.c_double()
+        _c.check(_c.lib.fv_joint_attributes(self.scene._handle, self.id, orient, radius))
+        return tuple(orient), radius.value
+
+    @property
+    def joint_orient(self):
+        """A joint's fixed rest rotation (Maya's jointOrient): six plane angles in degrees,
+        xy xz xw yz yw zw, applied between its translate and its rotate."""
+        return self._joint_attributes()[0]
+
+    @joint_orient.setter
+    def joint_orient(self, angles):
+        values = [float(a) for a in angles]
+        if len(values) != 6:
+            raise _c.FourveoError("joint_orient: six plane angles are needed (xy xz xw yz yw zw)")
+        _c.check(
+            _c.lib.fv_joint_set_attributes(
+                self.scene._handle, self.id, (ctypes.c_double * 6)(*values),
+                self._joint_attributes()[1],
+            )
+        )
+
+    @property
+    def radius(self):
+        """A joint's display radius."""
+        return self._joint_attributes()[1]
+
+    @radius.setter
+    def radius(self, value):
+        orient = (ctypes.c_double * 6)(*self._joint_attributes()[0])
+        _c.check(_c.lib.fv_joint_set_attributes(self.scene._handle, self.id, orient, float(value)))
+
+    # --- skins -----------------------------------------------------------------------------
+    def bind_skin(self, joints, method="linear", max_influences=4):
+        """Maya's Bind Skin on this 4D shape: binds it to `joints` at the current frame with
+        automatic weights (bone heat; closest distance where bone heat cannot weight the mesh),
+        `method` "linear" or "rotor". Returns None, or the message saying why closest distance
+        was used. One undo step."""
+        ids = [_node_id(j) for j in joints]
+        status = _c.lib.fv_node_bind_skin(
+            self.scene._handle, self.id, (ctypes.c_uint64 * len(ids))(*ids), len(ids),
+            _c.encode(method), int(max_influences),
+        )
+        _c.check(status)
+        return _c.decode(_c.lib.fv_last_note()) if status == 1 else None
+
+    def unbind_skin(self):
+        _c.check(_c.lib.fv_node_unbind_skin(self.scene._handle, self.id))
+
+    def go_to_bind_pose(self):
+        """Sets the skin's joints back to their values at bind time (keys where animated)."""
+        _c.check(_c.lib.fv_node_go_to_bind_pose(self.scene._handle, self.id))
+
+    @property
+    def skin_joints(self):
+        """The joints of the shape's skin in weight order; [] without a skin."""
+        count = _c.lib.fv_node_skin_joints(self.scene._handle, self.id, None, 0)
+        if count == 0:
+            if self.type != "shape4":
+                raise _c.error()
+            return []
+        ids = (ctypes.c_uint64 * count)()
+        _c.lib.fv_node_skin_joints(self.scene._handle, self.id, ids, count)
+        return [Node(self.scene, i) for i in ids]
+
+    @property
+    def skin_method(self):
+        """"linear" or "rotor" (rotor blend keeps the volume where linear blend collapses)."""
+        return self._text(_c.lib.fv_node_skin_method)
+
+    @skin_method.setter
+    def skin_method(self, method):
+        _c.check(_c.lib.fv_node_set_skin_method(self.scene._handle, self.id, _c.encode(method)))
+
+    @property
+    def skin_max_influences(self):
+        count = _c.lib.fv_node_skin_max_influences(self.scene._handle, self.id)
+        _c.check(count)
+        return count
+
+    @skin_max_influences.setter
+    def skin_max_influences(self, count):
+        _c.check(
+            _c.lib.fv_node_set_skin_max_influences(self.scene._handle, self.id, int(count))
+        )
+
+    def skin_weights(self):
+        """Per vertex, its influences heaviest first as (joint, weight) pairs summing to 1."""
+        vertices, entries = ctypes.c_size_t(), ctypes.c_size_t()
+        _c.check(_c.lib.fv_node_skin_weight_sizes(self.scene._handle, self.id, vertices, entries))
+        offsets = (ctypes.c_uint32 * (vertices.value + 1))()
+        joints = (ctypes.c_uint32 * max(entries.value, 1))()
+        weights = (ctypes.c_double * max(entries.value, 1))()
+        _c.check(_c.lib.fv_node_skin_weights(self.scene._handle, self.id, offsets, joints, weights))
+        nodes = self.skin_joints
+        return [
+            [(nodes[joints[i]], weights[i]) for i in range(offsets[v], offsets[v + 1])]
+            for v in range(vertices.value)
+        ]
+
+    def set_skin_weights(self, rows):
+        """Replaces the weights: one list per vertex of (joint, weight) pairs, the joint a Node
+        of the skin or its index in skin_joints. Each vertex's are sorted, capped at
+        skin_max_influences and renormalised. One undo step."""
+        index = {joint.id: i for i, joint in enumerate(self.skin_joints)}
+        offsets, joints, weights = [0], [], []
+        for row in rows:
+            for joint, weight in row:
+                if isinstance(joint, Node):
+                    if joint.id not in index:
+                        raise _c.FourveoError(f"set_skin_weights: {joint.name} is not a joint of the skin")
+                    joint = index[joint.id]
+                joints.append(int(joint))
+                weights.append(float(weight))
+            offsets.append(len(joints))
+        n = max(len(joints), 1)
+        _c.check(
+            _c.lib.fv_node_set_skin_weights(
+                self.scene._handle, self.id, (ctypes.c_uint32 * len(offsets))(*offsets),
+                len(offsets) - 1, (ctypes.c_uint32 * n)(*joints), (ctypes.c_double * n)(*weights),
+            )
+        )
+
+    def posed_mesh(self, frame=None):
+        """The 4D shape as the scene poses it at `frame` (default: the current frame), in world
+        space, skinned shapes deformed: a fourveo.Mesh (fourveo-cli pose)."""
+        frame = self.scene.current_frame if frame is None else float(frame)
+        handle = _c.lib.fv_scene_posed_mesh(self.scene._handle, self.id, frame)
+        if not handle:
+            raise _c.error()
+        return Mesh(handle)
 
 
 def _node_id(node):

@@ -377,5 +377,87 @@ class GeometryArrays(unittest.TestCase):
         self.assertEqual(a.__array_interface__["data"][0], b.__array_interface__["data"][0])
 
 
+class Rigging(unittest.TestCase):
+    """Joints, Bind Skin and the weights through the package, against what the document does."""
+
+    def rigged(self):
+        scene = fourveo.new_scene()
+        bar = scene.create_shape("hypercube", name="bar", size=2.0)
+        root = scene.create_joint("root", translate=(0.0, -1.0, 0.0, 0.0))
+        tip = scene.create_joint("tip", parent=root, translate=(0.0, 2.0, 0.0, 0.0))
+        return scene, bar, root, tip
+
+    def test_a_joint_is_one_undo_step_with_its_translate_and_attributes(self):
+        scene = fourveo.new_scene()
+        joint = scene.create_joint("hip", translate=(1.0, 2.0, 3.0, 4.0), radius=0.25)
+        self.assertEqual((scene.undo_count, scene.undo_index), (1, 1))
+        self.assertEqual(joint.type, "joint4")
+        self.assertEqual([joint.get(c) for c in ("tx", "ty", "tz", "tw")], [1.0, 2.0, 3.0, 4.0])
+        self.assertEqual(joint.radius, 0.25)
+        joint.joint_orient = (0, 0, 90, 0, 0, 0)
+        self.assertEqual(joint.joint_orient, (0.0, 0.0, 90.0, 0.0, 0.0, 0.0))
+        self.assertEqual((scene.undo_count, scene.undo_index), (2, 2))
+        with self.assertRaisesRegex(fourveo.FourveoError, "radius"):
+            joint.radius = -1.0
+        self.assertEqual(joint.radius, 0.25)
+        scene.undo()
+        self.assertEqual(joint.joint_orient, (0.0,) * 6)
+
+    def test_bind_skin_gives_weights_summing_to_1_and_the_bind_pose_gives_back_the_mesh(self):
+        scene, bar, root, tip = self.rigged()
+        rest = bar.posed_mesh().positions.tolist()
+        steps = scene.undo_count
+        bar.bind_skin([root, tip], method="rotor")
+        self.assertEqual((scene.undo_count, scene.undo_index), (steps + 1, steps + 1))
+        self.assertEqual(bar.skin_joints, [root, tip])
+        self.assertEqual(bar.skin_method, "rotor")
+        self.assertEqual(bar.skin_max_influences, 4)
+        rows = bar.skin_weights()
+        self.assertEqual(len(rows), 16)
+        for row in rows:
+            self.assertAlmostEqual(sum(w for _, w in row), 1.0, places=12)
+            self.assertTrue(all(j in (root, tip) for j, _ in row))
+        for a, b in zip(bar.posed_mesh().positions.tolist(), rest):
+            for x, y in zip(a, b):
+                self.assertAlmostEqual(x, y, places=12)
+        scene.undo()
+        self.assertEqual(bar.skin_joints, [])
+
+    def test_a_vertex_bound_wholly_to_one_joint_moves_rigidly_with_it(self):
+        scene, bar, root, tip = self.rigged()
+        bar.bind_skin([root, tip])
+        bar.set_skin_weights([[(root, 1.0)]] * 16)
+        self.assertEqual({len(r) for r in bar.skin_weights()}, {1})
+        before = bar.posed_mesh().positions.tolist()
+        root.set("tw", 3.0)
+        after = bar.posed_mesh().positions.tolist()
+        for a, b in zip(before, after):
+            self.assertAlmostEqual(b[3] - a[3], 3.0, places=12)
+            self.assertEqual(a[:3], b[:3])
+        bar.go_to_bind_pose()
+        self.assertEqual(root.get("tw"), 0.0)
+
+    def test_refused_weights_change_nothing_and_say_why(self):
+        scene, bar, root, tip = self.rigged()
+        bar.bind_skin([root, tip])
+        before = bar.skin_weights()
+        steps = (scene.undo_count, scene.undo_index)
+        for rows, message in (
+            ([[(root, -1.0)]] * 16, "negative"),
+            ([[(root, float("nan"))]] * 16, "not finite|NaN"),
+            ([[(5, 1.0)]] * 16, "joint"),
+            ([[(root, 1.0)]] * 17, "vert"),
+        ):
+            with self.assertRaisesRegex(fourveo.FourveoError, message):
+                bar.set_skin_weights(rows)
+        self.assertEqual(bar.skin_weights(), before)
+        self.assertEqual((scene.undo_count, scene.undo_index), steps)
+        with self.assertRaisesRegex(fourveo.FourveoError, "linear or rotor"):
+            bar.skin_method = "dual quaternion"
+        group = scene.create_group("g")
+        with self.assertRaisesRegex(fourveo.FourveoError, "only a 4D shape"):
+            group.bind_skin([root])
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -68,7 +68,7 @@ fv_node_id fv_scene_create(fv_scene *scene, const char *type, const char *name, 
     const std::optional<doc::NodeType> nodeType = creatableType(type ? type : "");
     if (!nodeType)
         return fail("create: '" + std::string(type ? type : "") +
-                        "' is no type to create (group, shape4 or camera4; 3D objects and "
+                        "' is no type to create (group, shape4, camera4 or joint4; 3D objects and "
                         "4D meshes come from files)",
                     fv_node_id(0));
     doc::ShapeSpec shape;

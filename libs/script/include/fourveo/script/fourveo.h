@@ -214,6 +214,53 @@ typedef int (*fv_progress)(size_t done, size_t total, void *user);
 FV_API int fv_scene_export(fv_scene *scene, const char *output, const char *frames,
                            const char *mode, int jobs, fv_progress progress, void *user);
 
+/* --- rigging ---------------------------------------------------------------------------- */
+/* Joints are nodes of type "joint4" (fv_scene_create), keyed like any node (tx ... rzw, sx ...).
+ * Every edit below is one undo step; a refused one returns -1 and changes nothing. */
+/* A joint's orient (six plane angles in degrees, xy xz xw yz yw zw) and display radius. */
+FV_API int fv_joint_attributes(const fv_scene *scene, fv_node_id joint, double *orient,
+                               double *radius);
+FV_API int fv_joint_set_attributes(fv_scene *scene, fv_node_id joint, const double *orient,
+                                   double radius);
+/* Bind Skin: binds a 4D shape to `count` joints at the current frame with automatic weights
+ * (bone heat, else closest distance), `method` "linear" or "rotor" (NULL: linear) and at most
+ * `max_influences` joints per vertex (0: 4). Returns 0, or 1 when bone heat could not weight
+ * the mesh and closest distance did (fv_last_note says why), -1 on an error. */
+FV_API int fv_node_bind_skin(fv_scene *scene, fv_node_id shape, const fv_node_id *joints,
+                             size_t count, const char *method, int max_influences);
+/* What the last call that returned a note said (Bind Skin's fallback); "" otherwise. */
+FV_API const char *fv_last_note(void);
+FV_API int fv_node_unbind_skin(fv_scene *scene, fv_node_id shape);
+/* Sets the skin's joints back to their channel values at bind time (keys where animated). */
+FV_API int fv_node_go_to_bind_pose(fv_scene *scene, fv_node_id shape);
+/* The skin's joints in their weight order (at most `capacity` into `out`); returns how many
+ * there are, 0 for a shape without a skin (and for a node that is not one, the error set). */
+FV_API size_t fv_node_skin_joints(const fv_scene *scene, fv_node_id shape, fv_node_id *out,
+                                  size_t capacity);
+/* "linear" or "rotor"; NULL without a skin. */
+FV_API const char *fv_node_skin_method(const fv_scene *scene, fv_node_id shape);
+FV_API int fv_node_set_skin_method(fv_scene *scene, fv_node_id shape, const char *method);
+/* The most joints a vertex follows, -1 without a skin. Lowering it keeps each vertex's heaviest
+ * and renormalises them. */
+FV_API int fv_node_skin_max_influences(const fv_scene *scene, fv_node_id shape);
+FV_API int fv_node_set_skin_max_influences(fv_scene *scene, fv_node_id shape, int count);
+/* The weights as compressed rows: vertex v's influences are entries offsets[v] ..
+ * offsets[v + 1] - 1, each a joint (an index into fv_node_skin_joints) and a weight, heaviest
+ * first, summing to 1. fv_node_skin_weight_sizes gives the vertex and entry counts to size the
+ * arrays (offsets: vertices + 1) that fv_node_skin_weights fills. */
+FV_API int fv_node_skin_weight_sizes(const fv_scene *scene, fv_node_id shape, size_t *vertices,
+                                     size_t *entries);
+FV_API int fv_node_skin_weights(const fv_scene *scene, fv_node_id shape, uint32_t *offsets,
+                                uint32_t *joints, double *weights);
+/* Replaces the weights (the same rows; each vertex's sorted and renormalised as the skin
+ * requires). Refused: a joint index past the skin's joints, a negative, NaN or infinite weight,
+ * a vertex whose weights sum to 0, other than one row per vertex of the mesh. */
+FV_API int fv_node_set_skin_weights(fv_scene *scene, fv_node_id shape, const uint32_t *offsets,
+                                    size_t vertices, const uint32_t *joints, const double *weights);
+/* The 4D shape as the scene poses it at `frame`, in world space (skinned: deformed), as a new
+ * mesh (fourveo-cli pose). */
+FV_API fv_mesh *fv_scene_posed_mesh(const fv_scene *scene, fv_node_id shape, double frame);
+
 /* --- meshes on their own ----------------------------------------------------------------- */
 /* A 4D mesh from a shape generator with `count` parameters by name, or NULL. */
 FV_API fv_mesh *fv_mesh_generate(const char *generator, const char *const *parameter_names,

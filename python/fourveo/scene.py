@@ -548,7 +548,9 @@ class Node:
             for joint, weight in row:
                 if isinstance(joint, Node):
                     if joint.id not in index:
-                        raise _c.FourveoError(f"set_skin_weights: {joint.name} is not a joint of the skin")
+                        raise _c.FourveoError(
+                            f"set_skin_weights: {joint.name} is not a joint of the skin"
+                        )
                     joint = index[joint.id]
                 joints.append(int(joint))
                 weights.append(float(weight))

@@ -5,6 +5,7 @@
 // it here and run `fourveo-make-demo-scenes resources/scenes`.
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
+#include <fourveo/document/skin_commands.h>
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/session/registry_shape_source.h>
 
@@ -13,6 +14,8 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -202,6 +205,80 @@ std::string shapeGallery() {
 
 } // namespace
 
+/// A curve through (time, value) keys with Maya's clamped auto tangents (recomputed on load),
+/// constant outside them.
+std::string smooth(const std::vector<std::pair<double, double>> &keys) {
+    const std::string tangent = R"({"type": "auto", "x": 1, "y": 0})";
+    std::string text = R"({"value": )" + num(keys.front().second) +
+                       R"(, "curve": {"weighted": false, "preInfinity": "constant", )"
+                       R"("postInfinity": "constant", "keys": [)";
+    for (std::size_t i = 0; i < keys.size(); ++i)
+        text += (i ? ", " : "") + std::string(R"({"time": )") + num(keys[i].first) +
+                R"(, "value": )" + num(keys[i].second) + R"(, "in": )" + tangent + R"(, "out": )" +
+                tangent + "}";
+    return text + "]}}";
+}
+
+/// The rigging demo (issue 18): a 4D tentacle, a spherinder (a ball in xyz times a segment in w)
+/// stretched along y, on a chain of six joints up its length. Each joint swings through the yw
+/// plane (the tentacle leans out of the 3D world, so its cross-section thins and slides) and the
+/// xw plane (the cross-section turns between x and w and changes shape), a quarter period later
+/// at each joint so the bend travels up the tentacle like a wave; the skin is rotor blend with
+/// automatic weights, made in main() with the document's Bind Skin at frame 1, the rest pose.
+std::string hyperTentacle() {
+    std::string nodes = node(1, "tentacle", "shape4", 0,
+                             R"("ty": 2, "sy": 5, "colorR": 0.85, "colorG": 0.3, "colorB": 0.55)",
+                             R"(, "shape": {"generator": "spherinder", "parameters": )"
+                             R"({"radius": 0.4, "height": 0.6, "segments": 32}})");
+    constexpr int kJoints = 6;
+    for (int j = 0; j < kJoints; ++j) {
+        const double swing = j == 0 ? 0.0 : 12.0 + 3.0 * j; // degrees, more towards the tip
+        const double phase = 10.0 * j;                      // frames
+        auto wave = [&](double amplitude, double shift) {
+            std::vector<std::pair<double, double>> keys{{1, 0}};
+            for (int k = 1; k <= 4; ++k)
+                keys.emplace_back(1 + phase + shift + 30.0 * k - 15.0,
+                                  amplitude * (k % 2 ? 1.0 : -1.0));
+            keys.emplace_back(180, 0);
+            return smooth(keys);
+        };
+        std::string attributes = R"("ty": )" + num(j == 0 ? 0.0 : 0.8);
+        if (swing > 0)
+            attributes += R"(, "ryw": )" + wave(swing, 0) + R"(, "rxw": )" + wave(swing, 15) +
+                          R"(, "rxy": )" + wave(0.5 * swing, 7);
+        nodes +=
+            ", " + node(2 + j, "joint" + std::to_string(j + 1), "joint4", j == 0 ? 0 : 1 + j,
+                        attributes, R"(, "joint": {"orient": [0, 0, 0, 0, 0, 0], "radius": 0.2})");
+    }
+    std::string text = scene(1, 180, nodes);
+    // Joints need version 2 of the format.
+    text.replace(text.find(R"("version": 1)"), 12, R"("version": 2)");
+    return text;
+}
+
+/// Bind Skin on the tentacle, as the studio's Skin menu does it: every joint, rotor blend, at
+/// most 4 influences, automatic weights at the current frame (1, the rest pose).
+bool bindTentacle(fourveo::doc::Scene &scene, std::string *error) {
+    using namespace fourveo::doc;
+    NodeId shape = kNoNode;
+    std::vector<NodeId> joints;
+    for (const Node *node : scene.nodes()) {
+        if (node->name() == "tentacle")
+            shape = node->id();
+        else if (node->type() == NodeType::Joint4)
+            joints.push_back(node->id());
+    }
+    SkinPtr skin;
+    std::string note;
+    if (!prepareBindSkin(scene, shape, joints, SkinMethod::Rotor, 4, skin, &note, error))
+        return false;
+    if (!note.empty()) {
+        *error = "bone heat fell back to closest distance: " + note;
+        return false; // the demo shows bone heat; a fallback here is a regression
+    }
+    return scene.push(new BindSkinCommand(scene, shape, skin), error);
+}
+
 int main(int argc, char **argv) {
     QCoreApplication app(argc, argv);
     if (argc != 2) {
@@ -215,7 +292,8 @@ int main(int argc, char **argv) {
     for (const auto &[name, text] :
          {std::pair<std::string, std::string>{"passing-through.fourveo", passingThrough()},
           {"hypergrid.fourveo", hypergrid()},
-          {"shape-gallery.fourveo", shapeGallery()}}) {
+          {"shape-gallery.fourveo", shapeGallery()},
+          {"hyper-tentacle.fourveo", hyperTentacle()}}) {
         fourveo::doc::Scene scene;
         scene.setShapeSource(&source);
         std::string error;
@@ -227,6 +305,10 @@ int main(int argc, char **argv) {
         for (const auto &w : warnings) {
             std::cerr << name << ": " << w << "\n";
             return 1; // a demo scene must load without a missing generator
+        }
+        if (name == "hyper-tentacle.fourveo" && !bindTentacle(scene, &error)) {
+            std::cerr << name << ": " << error << "\n";
+            return 1;
         }
         if (!fourveo::doc::saveScene(scene, out + "/" + name, &error)) {
             std::cerr << error << "\n";

@@ -4,7 +4,9 @@
 #include <fourveo/document/evaluate.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_file.h>
+#include <fourveo/document/skin.h>
 #include <fourveo/mesh/file_io.h>
+#include <fourveo/mesh/validate.h>
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/session/registry_shape_source.h>
 #include <fourveo/viz/frame_geometry.h>
@@ -156,8 +158,8 @@ private slots:
         p.start(QStringLiteral(FOURVEO_MAKE_SCENES_PATH), {dir.path()});
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 0);
-        for (const char *name :
-             {"passing-through.fourveo", "hypergrid.fourveo", "shape-gallery.fourveo"}) {
+        for (const char *name : {"passing-through.fourveo", "hypergrid.fourveo",
+                                 "shape-gallery.fourveo", "hyper-tentacle.fourveo"}) {
             std::string made, committed, error;
             QVERIFY2(readFile(dir.filePath(name).toStdString(), made, &error), error.c_str());
             QVERIFY2(readFile(sceneDir() + name, committed, &error), error.c_str());
@@ -170,6 +172,7 @@ private slots:
         QTest::newRow("passing-through") << "passing-through.fourveo";
         QTest::newRow("hypergrid") << "hypergrid.fourveo";
         QTest::newRow("shape-gallery") << "shape-gallery.fourveo";
+        QTest::newRow("hyper-tentacle") << "hyper-tentacle.fourveo";
     }
     void eachDemoSceneLoadsAndSavesToTheSameBytes() {
         QFETCH(QString, name);
@@ -180,6 +183,69 @@ private slots:
         std::string text, error;
         QVERIFY(readFile(path, text, &error));
         QVERIFY(doc::serializeScene(loaded.scene) == text);
+    }
+
+    // The rigging demo: a rotor-blend skinned tentacle on a chain of at least five joints,
+    // swinging through xw and yw. As it bends its cross-section with the 3D world changes shape,
+    // and the posed 4D mesh stays closed and outward and keeps its 4-volume (rotor blend).
+    void theHyperTentacleBendsItsCrossSectionAndKeepsItsVolume() {
+        Loaded l(sceneDir() + "hyper-tentacle.fourveo");
+        QVERIFY2(l.ok, l.error.c_str());
+        const doc::Node *tentacle = byName(l.scene, "tentacle");
+        QVERIFY(tentacle && tentacle->mesh4() && tentacle->skin());
+        QCOMPARE(tentacle->skin()->data().method, doc::SkinMethod::Rotor);
+        QVERIFY(tentacle->skin()->data().joints.size() >= 5);
+        for (const doc::NodeId joint : tentacle->skin()->data().joints) {
+            const doc::Node *j = l.scene.node(joint);
+            QVERIFY(j && j->type() == doc::NodeType::Joint4);
+        }
+        const doc::Node *bent = byName(l.scene, "joint4");
+        QVERIFY(bent && bent->curve(doc::Channel::Rxw) && bent->curve(doc::Channel::Ryw));
+
+        auto posed = [&](double frame) {
+            TetMesh4 mesh;
+            const doc::EvaluatedScene evaluated = doc::evaluate(l.scene, frame);
+            bool skinned = false;
+            if (!doc::shapeWorldMesh(l.scene, evaluated, tentacle->id(), mesh, &skinned) ||
+                !skinned)
+                mesh = {};
+            return mesh;
+        };
+        auto section = [&](double frame) {
+            const viz::FrameGeometry geometry =
+                viz::computeFrameGeometry(doc::evaluate(l.scene, frame), {});
+            std::vector<Vec3> points;
+            for (const viz::ObjectGeometry &object : geometry.objects)
+                if (object.id == tentacle->id())
+                    points = object.mesh.positions;
+            return points;
+        };
+        const TetMesh4 rest = posed(1);
+        const MeshReport restReport = validateMesh(rest);
+        QVERIFY(restReport.valid());
+        const std::vector<Vec3> restSection = section(1);
+        QVERIFY(!restSection.empty());
+        for (const double frame : {40.0, 80.0, 120.0, 160.0}) {
+            const TetMesh4 mesh = posed(frame);
+            QCOMPARE(mesh.vertexCount(), rest.vertexCount());
+            const MeshReport report = validateMesh(mesh);
+            QVERIFY2(report.closed && report.oriented && report.outward,
+                     qPrintable(QString("frame %1").arg(frame)));
+            QVERIFY2(std::abs(report.volume / restReport.volume - 1.0) < 0.03,
+                     qPrintable(QString("frame %1: volume %2 of %3")
+                                    .arg(frame)
+                                    .arg(report.volume)
+                                    .arg(restReport.volume)));
+            // The cross-section is another shape: its vertex count or its extent changes.
+            const std::vector<Vec3> cut = section(frame);
+            double restTop = -1e300, top = -1e300;
+            for (const Vec3 &p : restSection)
+                restTop = std::max(restTop, p.y());
+            for (const Vec3 &p : cut)
+                top = std::max(top, p.y());
+            QVERIFY2(cut.size() != restSection.size() || std::abs(top - restTop) > 0.05,
+                     qPrintable(QString("frame %1").arg(frame)));
+        }
     }
 
     void passingThroughHasItsCast() {

@@ -43,6 +43,7 @@ foreach(path
         usr/share/man/man1/fourveo-viewer.1.gz
         usr/share/fourveo/scenes/passing-through.fourveo
         usr/share/fourveo/scenes/shape-gallery.fourveo
+        usr/share/fourveo/scenes/hyper-tentacle.fourveo
         usr/share/fourveo/demo/hypercube-demo.sh
         usr/share/fourveo/blender/fourveo_import.py
         usr/share/doc/fourveo/copyright usr/share/doc/fourveo/changelog.gz

@@ -48,7 +48,7 @@ private slots:
     void everyCommandHasHelp_data() {
         QTest::addColumn<QString>("command");
         for (const char *c :
-             {"shapes", "generate", "info", "slice", "project", "convert", "plugins"})
+             {"shapes", "generate", "info", "slice", "project", "convert", "plugins", "pose"})
             QTest::newRow(c) << QString(c);
     }
     void everyCommandHasHelp() {

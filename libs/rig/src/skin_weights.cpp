@@ -32,6 +32,22 @@ std::string numberText(double x) {
     return buffer;
 }
 
+// The checks every weight passes, whether the table is validated or built: finite, not
+// negative. Says which vertex and joint when it fails.
+bool checkWeight(std::size_t v, const Influence &inf, std::string *error) {
+    const std::string joint = "joint " + std::to_string(inf.joint);
+    if (!std::isfinite(inf.weight)) {
+        setError(error, vertexText(v) + "weight of " + joint + " is " + numberText(inf.weight));
+        return false;
+    }
+    if (inf.weight < 0.0) {
+        setError(error, vertexText(v) + "weight of " + joint + " is negative (" +
+                            numberText(inf.weight) + ")");
+        return false;
+    }
+    return true;
+}
+
 // Heaviest first; equal weights by joint index, so the order is a function of the set.
 bool heavierFirst(const Influence &a, const Influence &b) {
     return a.weight > b.weight || (a.weight == b.weight && a.joint < b.joint);
@@ -122,16 +138,8 @@ bool validateStructure(const SkinWeights &w, std::size_t vertexCount, std::size_
                                     std::to_string(jointCount) + " joints)");
                 return false;
             }
-            if (!std::isfinite(inf.weight)) {
-                setError(error,
-                         vertexText(v) + "weight of " + joint + " is " + numberText(inf.weight));
+            if (!checkWeight(v, inf, error))
                 return false;
-            }
-            if (inf.weight < 0.0) {
-                setError(error, vertexText(v) + "weight of " + joint + " is negative (" +
-                                    numberText(inf.weight) + ")");
-                return false;
-            }
             for (std::size_t k2 = 0; k2 < k; ++k2) {
                 if (row[k2].joint == inf.joint) {
                     setError(error, vertexText(v) + joint + " is listed twice");
@@ -189,17 +197,8 @@ bool buildSkinWeights(const std::vector<std::vector<Influence>> &perVertex, int 
         row = perVertex[v];
         bool positive = false;
         for (const Influence &inf : row) {
-            const std::string joint = "joint " + std::to_string(inf.joint);
-            if (!std::isfinite(inf.weight)) {
-                setError(error,
-                         vertexText(v) + "weight of " + joint + " is " + numberText(inf.weight));
+            if (!checkWeight(v, inf, error))
                 return false;
-            }
-            if (inf.weight < 0.0) {
-                setError(error, vertexText(v) + "weight of " + joint + " is negative (" +
-                                    numberText(inf.weight) + ")");
-                return false;
-            }
             positive = positive || inf.weight > 0.0;
         }
         if (!positive) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <memory>
 #include <thread>
 
 namespace fourveo::detail {
@@ -64,13 +65,20 @@ void sortByKey(std::vector<FaceEntry> &entries) {
     }
 }
 
+// One block's stars (matchFaces): `size` entries at `data`.
+struct StarBlock {
+    std::uint32_t *data;
+    std::size_t size;
+    std::uint32_t &operator[](std::size_t i) const { return data[i]; }
+};
+
 // Matches the faces whose smallest vertex lies in [first, last), using the star of each vertex:
 // vertex v's star is star[offsets[v] - base, offsets[v + 1] - base), and an entry (t << 1) | 0
 // there says v is t's smallest vertex (the smallest of the three faces through it), (t << 1) | 1
 // that v is its second smallest (the smallest of the face opposite the smallest).
 void matchRange(const TetMesh4 &mesh, const std::vector<std::uint32_t> &offsets,
-                const std::vector<std::uint32_t> &star, std::uint32_t base, std::size_t first,
-                std::size_t last, bool wantPairs, FaceMatch &result) {
+                const StarBlock &star, std::uint32_t base, std::size_t first, std::size_t last,
+                bool wantPairs, FaceMatch &result) {
     std::vector<FaceEntry> entries;
     entries.reserve(64);
     // A star entry gives two faces on average and a closed surface pairs them: reserving one
@@ -160,7 +168,10 @@ FaceMatch matchFaces(const TetMesh4 &mesh, const std::vector<std::uint8_t> &skip
     const std::uint32_t blockEntries = std::max(std::uint32_t(1) << 19, offsets[nv] / 4 + 1);
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     std::vector<FaceMatch> parts;
-    std::vector<std::uint32_t> star;
+    // Every entry of a block's star is written before it is read: no zeroing (a vector's would
+    // touch the memory once more), one allocation for the largest block.
+    std::unique_ptr<std::uint32_t[]> starMemory;
+    std::size_t starCapacity = 0;
     std::vector<std::uint32_t> cursor;
     for (std::size_t blockFirst = 0; blockFirst < nv;) {
         const std::uint32_t base = offsets[blockFirst];
@@ -169,7 +180,13 @@ FaceMatch matchFaces(const TetMesh4 &mesh, const std::vector<std::uint8_t> &skip
                              offsets.end(), base + blockEntries) -
             offsets.begin() - 1);
         blockLast = std::clamp(blockLast, blockFirst + 1, nv); // one vertex at least
-        star.assign(offsets[blockLast] - base, 0);
+        const std::size_t starSize = offsets[blockLast] - base;
+        if (starSize > starCapacity) {
+            starMemory.reset(); // the old block's memory first, so the two are never both held
+            starMemory.reset(new std::uint32_t[starSize]);
+            starCapacity = starSize;
+        }
+        const StarBlock star{starMemory.get(), starSize};
         cursor.assign(offsets.begin() + static_cast<std::ptrdiff_t>(blockFirst),
                       offsets.begin() + static_cast<std::ptrdiff_t>(blockLast));
         for (std::size_t t = 0; t < nt; ++t) {
@@ -182,13 +199,12 @@ FaceMatch matchFaces(const TetMesh4 &mesh, const std::vector<std::uint8_t> &skip
 
         // The vertex ranges are independent; split them between threads and merge in order so
         // the result does not depend on the thread count.
-        const std::size_t threads = star.size() < (1u << 16) ? 1 : std::min<std::size_t>(hw, 8);
+        const std::size_t threads = star.size < (1u << 16) ? 1 : std::min<std::size_t>(hw, 8);
         std::vector<std::size_t> bounds(threads + 1, blockLast);
         bounds[0] = blockFirst;
         for (std::size_t i = 1; i < threads; ++i) {
             // Balance by star size, not by vertex count.
-            const std::uint32_t target =
-                base + static_cast<std::uint32_t>(star.size() * i / threads);
+            const std::uint32_t target = base + static_cast<std::uint32_t>(star.size * i / threads);
             bounds[i] = static_cast<std::size_t>(
                 std::lower_bound(offsets.begin() + static_cast<std::ptrdiff_t>(blockFirst),
                                  offsets.begin() + static_cast<std::ptrdiff_t>(blockLast), target) -

@@ -128,27 +128,32 @@ MeshReport validateMesh(const TetMesh4 &mesh, double degenerateTolerance) {
 
     std::vector<std::uint8_t> state =
         detail::classifyTets(mesh, degenerateTolerance, &report.volume);
-    std::vector<std::uint8_t> skip(state.size(), 0);
+    // The tetrahedra face matching leaves out; empty (none) in the common case, which spares a
+    // byte per tetrahedron of fresh memory.
+    std::vector<std::uint8_t> skip;
     for (std::size_t t = 0; t < state.size(); ++t) {
+        if (state[t] == 0)
+            continue;
+        bool skipped = true;
         if (state[t] == 1) {
             ++report.invalidIndices;
-            skip[t] = 1;
-        } else if (state[t] == 2) {
+        } else {
             ++report.degenerateTets;
             // A flat tetrahedron with distinct vertices still joins the surface: its faces take
             // part in matching. Repeated vertices have no proper faces.
             const Tet &k = mesh.tets[t];
-            skip[t] = (k[0] == k[1] || k[0] == k[2] || k[0] == k[3] || k[1] == k[2] ||
-                       k[1] == k[3] || k[2] == k[3])
-                          ? 1
-                          : 0;
+            skipped = k[0] == k[1] || k[0] == k[2] || k[0] == k[3] || k[1] == k[2] ||
+                      k[1] == k[3] || k[2] == k[3];
+            // Flat tetrahedra with distinct vertices are not summed by classifyTets; their
+            // share of the volume is (nearly) zero but add it for an exact total.
+            if (!skipped)
+                report.volume += mesh.signedVolumeTerm(t);
         }
-    }
-    // Flat tetrahedra with distinct vertices are not summed by classifyTets; their share of the
-    // volume is (nearly) zero but add it for an exact total.
-    for (std::size_t t = 0; t < state.size(); ++t) {
-        if (state[t] == 2 && skip[t] == 0)
-            report.volume += mesh.signedVolumeTerm(t);
+        if (skipped) {
+            if (skip.empty())
+                skip.assign(state.size(), 0);
+            skip[t] = 1;
+        }
     }
 
     const detail::FaceMatch faces = detail::matchFaces(mesh, skip, false);

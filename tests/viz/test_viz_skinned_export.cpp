@@ -1,10 +1,12 @@
 // A skinned shape through the path of an export: evaluate() deforms it, the slicer cuts the
 // deformed mesh (in world space, the shape's world matrix not applied twice) and the OBJ frame
-// of a bent pose differs from the rest pose while its slice stays a closed, outward mesh.
+// of a bent pose differs from the rest pose while its slice stays a closed, outward mesh; the
+// USD layer samples the same deformed slice at each frame.
 #include "trimesh_measure.h"
 
 #include <fourveo/viz/frame_geometry.h>
 #include <fourveo/viz/obj_frame.h>
+#include <fourveo/viz/usd_export.h>
 
 #include <fourveo/document/animation_commands.h>
 #include <fourveo/document/evaluate.h>
@@ -16,6 +18,8 @@
 #include <fourveo/shapes/shapes.h>
 
 #include <QtTest>
+
+#include <cstdio>
 
 using namespace fourveo;
 using namespace fourveo::viz;
@@ -55,6 +59,22 @@ Exported exportFrame(const doc::Scene &scene, double frame) {
     if (!appendObjFrame(e.text, scene, e.evaluated, e.geometry, names, materials, settings))
         qFatal("obj frame");
     return e;
+}
+
+// The extent a .usda layer gives its first mesh at `frame`: min then max, or empty.
+std::vector<double> usdExtentAt(const std::string &usda, int frame) {
+    const std::size_t samples = usda.find("extent.timeSamples");
+    if (samples == std::string::npos)
+        return {};
+    const std::string key = "\n            " + std::to_string(frame) + ": [(";
+    const std::size_t at = usda.find(key, samples);
+    if (at == std::string::npos)
+        return {};
+    std::vector<double> v(6);
+    if (std::sscanf(usda.c_str() + at + key.size(), "%lf, %lf, %lf), (%lf, %lf, %lf", &v[0], &v[1],
+                    &v[2], &v[3], &v[4], &v[5]) != 6)
+        return {};
+    return v;
 }
 
 } // namespace
@@ -106,6 +126,50 @@ private slots:
         QVERIFY(bent.text.find("\nv ") != std::string::npos);
         QVERIFY(bent.text.substr(bent.text.find("\nv ")) !=
                 rest.text.substr(rest.text.find("\nv ")));
+    }
+    // USD samples the deformed slice at each frame: the extent written at the bent frame is the
+    // bounds of that frame's slice (to float precision), and differs from the rest pose's.
+    void aSkinnedShapesUsdSamplesFollowTheDeformation() {
+        doc::Scene scene;
+        auto *import = new doc::ImportMeshCommand(scene, shapes::makeHypercube(2.0), "leg");
+        const doc::NodeId leg = import->nodeId();
+        QVERIFY(scene.push(import));
+        const doc::NodeId hip = addJoint(scene, "hip", doc::kNoNode, -1.0);
+        const doc::NodeId knee = addJoint(scene, "knee", hip, 1.0);
+        doc::SkinPtr skin;
+        std::string note, error;
+        QVERIFY2(doc::prepareBindSkin(scene, leg, {hip, knee}, doc::SkinMethod::Linear, 4, skin,
+                                      &note, &error),
+                 error.c_str());
+        QVERIFY(scene.push(new doc::BindSkinCommand(scene, leg, skin)));
+        QVERIFY(scene.push(new doc::SetKeysCommand(
+            scene, {{knee, doc::Channel::Rxy, 1.0, 0.0}, {knee, doc::Channel::Rxy, 10.0, 50.0}})));
+
+        UsdExportSettings settings;
+        settings.frames = {1.0, 10.0};
+        settings.geometry.mode = GeometryMode::Slice;
+        settings.program = "Fourveo test";
+        const std::string usda = formatUsda(scene, settings, nullptr, &error);
+        QVERIFY2(!usda.empty(), error.c_str());
+        const std::vector<double> rest = usdExtentAt(usda, 1), bent = usdExtentAt(usda, 10);
+        QCOMPARE(rest.size(), std::size_t(6));
+        QCOMPARE(bent.size(), std::size_t(6));
+        QVERIFY(rest != bent);
+
+        const Exported frame10 = exportFrame(scene, 10.0);
+        QCOMPARE(frame10.geometry.objects.size(), std::size_t(1));
+        const TriMesh3 &slice = frame10.geometry.objects[0].mesh;
+        QVERIFY(!slice.positions.empty());
+        Vec3 lo = slice.positions[0], hi = lo;
+        for (const Vec3 &p : slice.positions) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        for (int a = 0; a < 3; ++a) {
+            QVERIFY2(std::abs(bent[a] - lo[a]) <= 1e-5, qPrintable(QString::number(bent[a])));
+            QVERIFY2(std::abs(bent[3 + a] - hi[a]) <= 1e-5,
+                     qPrintable(QString::number(bent[3 + a])));
+        }
     }
 };
 

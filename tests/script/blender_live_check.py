@@ -9,6 +9,9 @@
 #                                           hidden, as OUT_DIR/obj_####.png
 #   reload PACKAGE_DIR SCENE                the link follows the file when it changes, and a
 #                                           broken or missing file keeps the previous mesh
+#   skinned PACKAGE_DIR SCENE OBJ_DIR       link the skinned SCENE, compare its meshes at frames
+#                                           1, 60 and 120 with the OBJ export in OBJ_DIR
+#                                           (tentacle.####.obj), check that they bend
 #   timing PACKAGE_DIR SCENE...             frame-change times (printed, not asserted)
 import os
 import sys
@@ -73,21 +76,14 @@ def mesh_of(obj):
     return positions, triangles
 
 
-def step_link(package_dir, scene_path, obj_dir, blend):
-    enable_addon(package_dir)
+def compare_with_export(collection, obj_dir, prefix, frames):
+    """At each frame, every linked object's mesh is fourveo-cli export's OBJ of that frame
+    (OBJ_DIR/PREFIX.####.obj): positions to 1e-6, the same triangles, its one material kept."""
     scene = bpy.context.scene
-    bpy.data.objects.remove(bpy.data.objects["Cube"])  # the factory scene's cube
-    result = bpy.ops.import_scene.fourveo_scene(filepath=scene_path)
-    check(result == {"FINISHED"}, "File > Import > Fourveo Scene links the scene")
-    collection = live_collection()
-    names = sorted(o.name for o in collection.objects)
-    check(names == ["ground", "hypercube", "hypersphere"],
-          f"one object per Fourveo shape and 3D object ({names})")
     materials = {o.name: o.data.materials[0] for o in collection.objects}
-    material_count = len(bpy.data.materials)
-    for frame in FRAMES:
+    for frame in frames:
         scene.frame_set(frame)
-        exported = read_obj(os.path.join(obj_dir, "pt.%04d.obj" % frame))
+        exported = read_obj(os.path.join(obj_dir, "%s.%04d.obj" % (prefix, frame)))
         for obj in collection.objects:
             positions, triangles = mesh_of(obj)
             want_positions, want_triangles = exported.get(obj.name, ([], []))
@@ -101,6 +97,41 @@ def step_link(package_dir, scene_path, obj_dir, blend):
                   f"frame {frame}: {obj.name} has the export's {len(want_triangles)} triangles")
             check(obj.data.materials[0] == materials[obj.name] and len(obj.data.materials) == 1,
                   f"frame {frame}: {obj.name} keeps its one material")
+
+
+def step_skinned(package_dir, scene_path, obj_dir):
+    """The skinned hyper-tentacle linked live: the add-on shows the deformed cross-section the
+    export writes, frame by frame, and it bends (its vertices differ between the frames)."""
+    enable_addon(package_dir)
+    bpy.data.objects.remove(bpy.data.objects["Cube"])
+    check(bpy.ops.import_scene.fourveo_scene(filepath=scene_path) == {"FINISHED"},
+          "the skinned scene links")
+    collection = live_collection()
+    names = sorted(o.name for o in collection.objects)
+    check("tentacle" in names, f"the tentacle is linked ({names})")
+    frames = (1, 60, 120)
+    compare_with_export(collection, obj_dir, "tentacle", frames)
+    tentacle = collection.objects["tentacle"]
+    shapes = []
+    for frame in frames:
+        bpy.context.scene.frame_set(frame)
+        shapes.append(mesh_of(tentacle)[0])
+    check(shapes[0] != shapes[1] and shapes[1] != shapes[2],
+          "the tentacle's cross-section changes as the chain bends")
+
+
+def step_link(package_dir, scene_path, obj_dir, blend):
+    enable_addon(package_dir)
+    scene = bpy.context.scene
+    bpy.data.objects.remove(bpy.data.objects["Cube"])  # the factory scene's cube
+    result = bpy.ops.import_scene.fourveo_scene(filepath=scene_path)
+    check(result == {"FINISHED"}, "File > Import > Fourveo Scene links the scene")
+    collection = live_collection()
+    names = sorted(o.name for o in collection.objects)
+    check(names == ["ground", "hypercube", "hypersphere"],
+          f"one object per Fourveo shape and 3D object ({names})")
+    material_count = len(bpy.data.materials)
+    compare_with_export(collection, obj_dir, "pt", FRAMES)
     meshes_before = len(bpy.data.meshes)
     for frame in range(1, 61, 7):
         scene.frame_set(frame)
@@ -246,4 +277,4 @@ def step_timing(package_dir, *scenes):
 
 
 {"link": step_link, "objrender": step_objrender, "reload": step_reload,
- "timing": step_timing}[STEP](*ARGS)
+ "skinned": step_skinned, "timing": step_timing}[STEP](*ARGS)

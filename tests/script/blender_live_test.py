@@ -11,9 +11,11 @@ in a temporary directory, so the add-on's installation never touches the real on
 3. objrender: the same frames rendered from the exported OBJ files with Blender's own importer;
    each pair differs by less than 1% (mean absolute pixel difference), and the three frames
    differ from one another.
-4. reload: the link follows the file when it is saved again; a broken or deleted file keeps the
+4. skinned: hyper-tentacle.fourveo linked; at frames 1, 60 and 120 the skinned tentacle's mesh
+   equals the OBJ export's, and it bends from frame to frame.
+5. reload: the link follows the file when it is saved again; a broken or deleted file keeps the
    previous mesh and says where the file is wrong.
-5. timing: frame-change times of hypergrid.fourveo and of a 1,053,696-tetrahedron hypersphere.
+6. timing: frame-change times of hypergrid.fourveo and of a 1,053,696-tetrahedron hypersphere.
 
     blender_live_test.py SOURCE_DIR PACKAGE_DIR FOURVEO_CLI
 """
@@ -144,6 +146,13 @@ def main():
                   f"({100 * difference:.2f}%)")
             if verdict == "FAIL":
                 sys.exit(1)
+
+        tentacle = os.path.join(scenes, "hyper-tentacle.fourveo")
+        tentacle_dir = os.path.join(work, "tentacle")
+        subprocess.run([cli, "export", tentacle, "-o",
+                        os.path.join(tentacle_dir, "tentacle.####.obj"), "--frames", "1,60,120"],
+                       check=True, capture_output=True)
+        run(base + ["skinned", package, tentacle, tentacle_dir], env, "the skinned step")
 
         copy = os.path.join(work, "pt.fourveo")
         shutil.copyfile(scene, copy)

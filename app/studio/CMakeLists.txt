@@ -23,6 +23,7 @@ file(GLOB_RECURSE FOURVEO_TRANSLATED_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/libs/ui/*.cpp ${PROJECT_SOURCE_DIR}/libs/ui/*.h
     ${PROJECT_SOURCE_DIR}/libs/viewport/src/*.cpp
     ${PROJECT_SOURCE_DIR}/libs/document/src/*.cpp
+    ${PROJECT_SOURCE_DIR}/libs/rig/src/*.cpp
     ${PROJECT_SOURCE_DIR}/libs/session/src/*.cpp
     ${PROJECT_SOURCE_DIR}/libs/viz/src/*.cpp
     ${PROJECT_SOURCE_DIR}/libs/modelling/src/operators.cpp

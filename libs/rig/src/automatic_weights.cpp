@@ -1,5 +1,6 @@
 #include <fourveo/rig/automatic_weights.h>
 
+#include "rig_text.h"
 #include "tet_bvh.h"
 
 #include <fourveo/math/vector4.h>
@@ -17,10 +18,7 @@ namespace fourveo::rig {
 
 namespace {
 
-void setError(std::string *error, std::string message) {
-    if (error)
-        *error = std::move(message);
-}
+using detail::setRigError;
 
 Vec4 closestPointOnSegment(const BoneSegment &bone, const Vec4 &x) {
     const Vec4 d = bone.end - bone.start;
@@ -33,13 +31,14 @@ Vec4 closestPointOnSegment(const BoneSegment &bone, const Vec4 &x) {
 
 bool checkBones(std::span<const BoneSegment> bones, std::string *error) {
     if (bones.empty()) {
-        setError(error, "there are no bones");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "there are no bones"));
         return false;
     }
     for (std::size_t b = 0; b < bones.size(); ++b) {
         if (!bones[b].start.allFinite() || !bones[b].end.allFinite()) {
-            setError(error, "bone " + std::to_string(b) + " (joint " +
-                                std::to_string(bones[b].joint) + ") has non-finite ends");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig", "bone %1 (joint %2) has non-finite ends"),
+                        {std::to_string(b), std::to_string(bones[b].joint)});
             return false;
         }
     }
@@ -49,7 +48,9 @@ bool checkBones(std::span<const BoneSegment> bones, std::string *error) {
 bool checkMesh(const TetMesh4 &mesh, bool checkTets, std::string *error) {
     for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
         if (!mesh.positions[v].allFinite()) {
-            setError(error, "vertex " + std::to_string(v) + " has a non-finite position");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1 has a non-finite position"),
+                        {std::to_string(v)});
             return false;
         }
     }
@@ -59,14 +60,18 @@ bool checkMesh(const TetMesh4 &mesh, bool checkTets, std::string *error) {
         const Tet &tet = mesh.tets[t];
         for (int k = 0; k < 4; ++k) {
             if (tet[k] >= mesh.vertexCount()) {
-                setError(error, "tetrahedron " + std::to_string(t) + ": vertex " +
-                                    std::to_string(tet[k]) + " is past the mesh");
+                setRigError(
+                    error,
+                    QT_TRANSLATE_NOOP("fourveo::rig", "tetrahedron %1: vertex %2 is past the mesh"),
+                    {std::to_string(t), std::to_string(tet[k])});
                 return false;
             }
             for (int k2 = 0; k2 < k; ++k2) {
                 if (tet[k] == tet[k2]) {
-                    setError(error, "tetrahedron " + std::to_string(t) + " repeats vertex " +
-                                        std::to_string(tet[k]));
+                    setRigError(
+                        error,
+                        QT_TRANSLATE_NOOP("fourveo::rig", "tetrahedron %1 repeats vertex %2"),
+                        {std::to_string(t), std::to_string(tet[k])});
                     return false;
                 }
             }
@@ -78,7 +83,7 @@ bool checkMesh(const TetMesh4 &mesh, bool checkTets, std::string *error) {
 // Every triangle of a closed 3-manifold boundary belongs to exactly two tetrahedra.
 bool checkClosedManifold(const TetMesh4 &mesh, std::string *error) {
     if (mesh.tets.empty()) {
-        setError(error, "the boundary has no tetrahedra");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "the boundary has no tetrahedra"));
         return false;
     }
     std::vector<std::array<Index, 3>> faces;
@@ -99,10 +104,12 @@ bool checkClosedManifold(const TetMesh4 &mesh, std::string *error) {
         while (j < faces.size() && faces[j] == faces[i])
             ++j;
         if (j - i != 2) {
-            setError(error, "the boundary is not a closed manifold: triangle (" +
-                                std::to_string(faces[i][0]) + ", " + std::to_string(faces[i][1]) +
-                                ", " + std::to_string(faces[i][2]) + ") belongs to " +
-                                std::to_string(j - i) + " tetrahedra instead of 2");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig",
+                                          "the boundary is not a closed manifold: triangle "
+                                          "(%1, %2, %3) belongs to %4 tetrahedra instead of 2"),
+                        {std::to_string(faces[i][0]), std::to_string(faces[i][1]),
+                         std::to_string(faces[i][2]), std::to_string(j - i)});
             return false;
         }
         i = j;
@@ -251,7 +258,7 @@ bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, S
                      std::string *error) {
     auto report = [&](double fraction) {
         if (progress && !progress(fraction)) {
-            setError(error, "cancelled");
+            setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "cancelled"));
             return false;
         }
         return true;
@@ -259,12 +266,13 @@ bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, S
     if (!report(0.0))
         return false;
     if (options.maxInfluences < 1) {
-        setError(error,
-                 "maximum influences " + std::to_string(options.maxInfluences) + " is below 1");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "maximum influences %1 is below 1"),
+                    {std::to_string(options.maxInfluences)});
         return false;
     }
     if (!(options.pruneBelow >= 0.0)) {
-        setError(error, "the prune threshold is negative or NaN");
+        setRigError(error,
+                    QT_TRANSLATE_NOOP("fourveo::rig", "the prune threshold is negative or NaN"));
         return false;
     }
     if (!checkBones(bones, error) || !checkMesh(mesh, true, error) ||
@@ -325,9 +333,12 @@ bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, S
         });
         for (std::size_t v = begin; v < end; ++v) {
             if (nearest[v].empty()) {
-                setError(error, "vertex " + std::to_string(v) +
-                                    " sees no bone (every segment to a bone crosses the "
-                                    "boundary): bone heat needs the bones inside the solid");
+                setRigError(error,
+                            QT_TRANSLATE_NOOP("fourveo::rig",
+                                              "vertex %1 sees no bone (every segment to a bone "
+                                              "crosses the boundary): bone heat needs the bones "
+                                              "inside the solid"),
+                            {std::to_string(v)});
                 return false;
             }
         }
@@ -352,8 +363,9 @@ bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, S
                           Eigen::NaturalOrdering<Eigen::SparseMatrix<double>::StorageIndex>>
         solver(a);
     if (solver.info() != Eigen::Success) {
-        setError(error, "the heat equation's factorisation failed (the boundary's Laplacian is "
-                        "degenerate)");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig",
+                                             "the heat equation's factorisation failed (the "
+                                             "boundary's Laplacian is degenerate)"));
         return false;
     }
     if (!report(0.8))
@@ -378,7 +390,10 @@ bool boneHeatWeights(const TetMesh4 &mesh, std::span<const BoneSegment> bones, S
         }
         const Eigen::VectorXd w = solver.solve(rhs);
         if (solver.info() != Eigen::Success || !w.allFinite()) {
-            setError(error, "the heat equation's solve failed for joint " + std::to_string(joint));
+            setRigError(
+                error,
+                QT_TRANSLATE_NOOP("fourveo::rig", "the heat equation's solve failed for joint %1"),
+                {std::to_string(joint)});
             return false;
         }
         for (std::size_t v = 0; v < n; ++v) {
@@ -416,11 +431,12 @@ bool closestDistanceWeights(const TetMesh4 &mesh, std::span<const BoneSegment> b
                             SkinWeights &out, int maxInfluences, double dropoff,
                             std::string *error) {
     if (maxInfluences < 1) {
-        setError(error, "maximum influences " + std::to_string(maxInfluences) + " is below 1");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "maximum influences %1 is below 1"),
+                    {std::to_string(maxInfluences)});
         return false;
     }
     if (!(dropoff > 0.0) || !std::isfinite(dropoff)) {
-        setError(error, "the dropoff must be positive");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "the dropoff must be positive"));
         return false;
     }
     if (!checkBones(bones, error) || !checkMesh(mesh, false, error))

@@ -1,5 +1,7 @@
 #include <fourveo/rig/centres_of_rotation.h>
 
+#include "rig_text.h"
+
 #include <fourveo/math/vector4.h>
 #include <fourveo/mesh/parallel_for.h>
 
@@ -37,8 +39,9 @@ bool computeCentresOfRotation(const TetMesh4 &mesh, const SkinWeights &weights,
                               std::vector<Vec4> &centres, int threads, double sigma,
                               std::string *error) {
     if (!(sigma > 0.0) || !std::isfinite(sigma)) {
-        if (error)
-            *error = "the similarity width sigma must be positive";
+        detail::setRigError(
+            error,
+            QT_TRANSLATE_NOOP("fourveo::rig", "the similarity width sigma must be positive"));
         return false;
     }
     JointIndex maxJoint = 0;
@@ -49,9 +52,10 @@ bool computeCentresOfRotation(const TetMesh4 &mesh, const SkinWeights &weights,
     for (std::size_t t = 0; t < mesh.tetCount(); ++t) {
         for (Index v : mesh.tets[t]) {
             if (v >= mesh.vertexCount()) {
-                if (error)
-                    *error = "tetrahedron " + std::to_string(t) + ": vertex " + std::to_string(v) +
-                             " is past the mesh";
+                detail::setRigError(
+                    error,
+                    QT_TRANSLATE_NOOP("fourveo::rig", "tetrahedron %1: vertex %2 is past the mesh"),
+                    {std::to_string(t), std::to_string(v)});
                 return false;
             }
         }

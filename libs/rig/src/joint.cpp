@@ -1,5 +1,7 @@
 #include <fourveo/rig/joint.h>
 
+#include "rig_text.h"
+
 #include <fourveo/math/transform.h>
 
 namespace fourveo::rig {
@@ -20,16 +22,17 @@ Mat5 jointLocalMatrix(const Vec4 &translate, const Rotor4 &orient, const PlaneAn
 bool jointWorldMatrices(std::span<const std::int32_t> parents, std::span<const Mat5> local,
                         std::vector<Mat5> &world, std::string *error) {
     if (parents.size() != local.size()) {
-        if (error)
-            *error = std::to_string(parents.size()) + " parents for " +
-                     std::to_string(local.size()) + " local matrices";
+        detail::setRigError(error,
+                            QT_TRANSLATE_NOOP("fourveo::rig", "%1 parents for %2 local matrices"),
+                            {std::to_string(parents.size()), std::to_string(local.size())});
         return false;
     }
     for (std::size_t j = 0; j < parents.size(); ++j) {
         if (parents[j] < -1 || parents[j] >= static_cast<std::int32_t>(j)) {
-            if (error)
-                *error = "joint " + std::to_string(j) + ": parent " + std::to_string(parents[j]) +
-                         " does not come before it";
+            detail::setRigError(
+                error,
+                QT_TRANSLATE_NOOP("fourveo::rig", "joint %1: parent %2 does not come before it"),
+                {std::to_string(j), std::to_string(parents[j])});
             return false;
         }
     }

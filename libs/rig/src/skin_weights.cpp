@@ -1,6 +1,7 @@
 #include <fourveo/rig/skin_weights.h>
 
 #include "kd_tree.h"
+#include "rig_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,14 +14,7 @@ namespace {
 
 constexpr double kSumTolerance = 1e-9;
 
-void setError(std::string *error, std::string message) {
-    if (error)
-        *error = std::move(message);
-}
-
-std::string vertexText(std::size_t v) {
-    return "vertex " + std::to_string(v) + ": ";
-}
+using detail::setRigError;
 
 std::string numberText(double x) {
     if (std::isnan(x))
@@ -35,14 +29,16 @@ std::string numberText(double x) {
 // The checks every weight passes, whether the table is validated or built: finite, not
 // negative. Says which vertex and joint when it fails.
 bool checkWeight(std::size_t v, const Influence &inf, std::string *error) {
-    const std::string joint = "joint " + std::to_string(inf.joint);
     if (!std::isfinite(inf.weight)) {
-        setError(error, vertexText(v) + "weight of " + joint + " is " + numberText(inf.weight));
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: weight of joint %2 is %3"),
+                    {std::to_string(v), std::to_string(inf.joint), numberText(inf.weight)});
         return false;
     }
     if (inf.weight < 0.0) {
-        setError(error, vertexText(v) + "weight of " + joint + " is negative (" +
-                            numberText(inf.weight) + ")");
+        setRigError(
+            error,
+            QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: weight of joint %2 is negative (%3)"),
+            {std::to_string(v), std::to_string(inf.joint), numberText(inf.weight)});
         return false;
     }
     return true;
@@ -82,74 +78,94 @@ void tidyRow(std::vector<Influence> &row, std::size_t keep) {
 bool validateStructure(const SkinWeights &w, std::size_t vertexCount, std::size_t jointCount,
                        bool checkJoints, std::string *error) {
     if (w.maxInfluences < 1) {
-        setError(error, "maximum influences " + std::to_string(w.maxInfluences) + " is below 1");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "maximum influences %1 is below 1"),
+                    {std::to_string(w.maxInfluences)});
         return false;
     }
     if (w.offsets.empty()) {
         if (vertexCount != 0 || !w.entries.empty()) {
-            setError(error, "the weights have no rows but the mesh has " +
-                                std::to_string(vertexCount) + " vertices");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig",
+                                          "the weights have no rows but the mesh has %1 vertices"),
+                        {std::to_string(vertexCount)});
             return false;
         }
         return true;
     }
     if (w.offsets.front() != 0 || w.offsets.back() != w.entries.size()) {
-        setError(error, "the offsets do not span the entries (first " +
-                            std::to_string(w.offsets.front()) + ", last " +
-                            std::to_string(w.offsets.back()) + ", entries " +
-                            std::to_string(w.entries.size()) + ")");
+        setRigError(error,
+                    QT_TRANSLATE_NOOP("fourveo::rig",
+                                      "the offsets do not span the entries (first %1, last %2, "
+                                      "entries %3)"),
+                    {std::to_string(w.offsets.front()), std::to_string(w.offsets.back()),
+                     std::to_string(w.entries.size())});
         return false;
     }
     const std::size_t rows = w.offsets.size() - 1;
     for (std::size_t v = 0; v < rows; ++v) {
         if (w.offsets[v + 1] < w.offsets[v]) {
-            setError(error, vertexText(v) + "offsets decrease");
+            setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: offsets decrease"),
+                        {std::to_string(v)});
             return false;
         }
     }
     if (rows > vertexCount) {
-        setError(error, vertexText(vertexCount) + "has weights but the mesh has only " +
-                            std::to_string(vertexCount) + " vertices");
+        setRigError(error,
+                    QT_TRANSLATE_NOOP("fourveo::rig",
+                                      "vertex %1: has weights but the mesh has only %1 vertices"),
+                    {std::to_string(vertexCount)});
         return false;
     }
     if (rows < vertexCount) {
-        setError(error, vertexText(rows) + "has no weights (the table has " + std::to_string(rows) +
-                            " rows)");
+        setRigError(
+            error,
+            QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: has no weights (the table has %1 rows)"),
+            {std::to_string(rows)});
         return false;
     }
     for (std::size_t v = 0; v < rows; ++v) {
         const auto row = w.influences(v);
         if (row.empty()) {
-            setError(error, vertexText(v) + "has no influences");
+            setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: has no influences"),
+                        {std::to_string(v)});
             return false;
         }
         if (row.size() > static_cast<std::size_t>(w.maxInfluences)) {
-            setError(error, vertexText(v) + "has " + std::to_string(row.size()) +
-                                " influences, more than the maximum " +
-                                std::to_string(w.maxInfluences));
+            setRigError(
+                error,
+                QT_TRANSLATE_NOOP("fourveo::rig",
+                                  "vertex %1: has %2 influences, more than the maximum %3"),
+                {std::to_string(v), std::to_string(row.size()), std::to_string(w.maxInfluences)});
             return false;
         }
         double sum = 0.0;
         for (std::size_t k = 0; k < row.size(); ++k) {
             const Influence &inf = row[k];
-            const std::string joint = "joint " + std::to_string(inf.joint);
             if (checkJoints && inf.joint >= jointCount) {
-                setError(error, vertexText(v) + joint + " is unknown (the skeleton has " +
-                                    std::to_string(jointCount) + " joints)");
+                setRigError(
+                    error,
+                    QT_TRANSLATE_NOOP(
+                        "fourveo::rig",
+                        "vertex %1: joint %2 is unknown (the skeleton has %3 joints)"),
+                    {std::to_string(v), std::to_string(inf.joint), std::to_string(jointCount)});
                 return false;
             }
             if (!checkWeight(v, inf, error))
                 return false;
             for (std::size_t k2 = 0; k2 < k; ++k2) {
                 if (row[k2].joint == inf.joint) {
-                    setError(error, vertexText(v) + joint + " is listed twice");
+                    setRigError(
+                        error,
+                        QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: joint %2 is listed twice"),
+                        {std::to_string(v), std::to_string(inf.joint)});
                     return false;
                 }
             }
             sum += inf.weight;
         }
         if (!(sum > 0.0)) {
-            setError(error, vertexText(v) + "weights sum to 0");
+            setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: weights sum to 0"),
+                        {std::to_string(v)});
             return false;
         }
     }
@@ -168,14 +184,20 @@ bool SkinWeights::validate(std::size_t vertexCount, std::size_t jointCount,
         for (std::size_t k = 0; k < row.size(); ++k) {
             sum += row[k].weight;
             if (k > 0 && row[k].weight > row[k - 1].weight) {
-                setError(error, vertexText(v) + "weights are not sorted heaviest first (joint " +
-                                    std::to_string(row[k].joint) + " after joint " +
-                                    std::to_string(row[k - 1].joint) + ")");
+                setRigError(
+                    error,
+                    QT_TRANSLATE_NOOP("fourveo::rig",
+                                      "vertex %1: weights are not sorted heaviest first (joint "
+                                      "%2 after joint %3)"),
+                    {std::to_string(v), std::to_string(row[k].joint),
+                     std::to_string(row[k - 1].joint)});
                 return false;
             }
         }
         if (std::abs(sum - 1.0) > kSumTolerance) {
-            setError(error, vertexText(v) + "weights sum to " + numberText(sum) + ", not 1");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: weights sum to %2, not 1"),
+                        {std::to_string(v), numberText(sum)});
             return false;
         }
     }
@@ -185,7 +207,8 @@ bool SkinWeights::validate(std::size_t vertexCount, std::size_t jointCount,
 bool buildSkinWeights(const std::vector<std::vector<Influence>> &perVertex, int maxInfluences,
                       SkinWeights &out, std::string *error) {
     if (maxInfluences < 1) {
-        setError(error, "maximum influences " + std::to_string(maxInfluences) + " is below 1");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "maximum influences %1 is below 1"),
+                    {std::to_string(maxInfluences)});
         return false;
     }
     SkinWeights result;
@@ -202,7 +225,9 @@ bool buildSkinWeights(const std::vector<std::vector<Influence>> &perVertex, int 
             positive = positive || inf.weight > 0.0;
         }
         if (!positive) {
-            setError(error, vertexText(v) + "has no positive weight");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: has no positive weight"),
+                        {std::to_string(v)});
             return false;
         }
         tidyRow(row, static_cast<std::size_t>(maxInfluences));
@@ -252,7 +277,9 @@ bool normalizeWeights(SkinWeights &weights, std::string *error) {
 
 bool pruneWeights(SkinWeights &weights, double threshold, std::string *error) {
     if (!(threshold >= 0.0)) {
-        setError(error, "prune threshold " + numberText(threshold) + " is negative or NaN");
+        setRigError(error,
+                    QT_TRANSLATE_NOOP("fourveo::rig", "prune threshold %1 is negative or NaN"),
+                    {numberText(threshold)});
         return false;
     }
     if (!validateStructure(weights, weights.vertexCount(), 0, false, error))
@@ -266,16 +293,19 @@ bool mirrorWeights(const SkinWeights &weights, std::span<const Vec4> positions, 
                    std::string *error) {
     const double n2 = normal.squaredNorm();
     if (!(n2 > 0.0) || !std::isfinite(n2) || !std::isfinite(offset)) {
-        setError(error, "the mirror plane's normal is zero or not finite");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig",
+                                             "the mirror plane's normal is zero or not finite"));
         return false;
     }
     if (!weights.validate(positions.size(), jointMirror.size(), error))
         return false;
     for (std::size_t j = 0; j < jointMirror.size(); ++j) {
         if (jointMirror[j] >= jointMirror.size()) {
-            setError(error, "joint " + std::to_string(j) + " mirrors to joint " +
-                                std::to_string(jointMirror[j]) + ", past the " +
-                                std::to_string(jointMirror.size()) + " joints");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig",
+                                          "joint %1 mirrors to joint %2, past the %3 joints"),
+                        {std::to_string(j), std::to_string(jointMirror[j]),
+                         std::to_string(jointMirror.size())});
             return false;
         }
     }

@@ -1,5 +1,6 @@
 #include <fourveo/rig/skinning.h>
 
+#include "rig_text.h"
 #include "skinning_kernels.h"
 
 #include <fourveo/math/rotor4.h>
@@ -42,10 +43,7 @@ detail::KernelData kernelData(const SkinBinding &binding, const SkinningPalette 
 // the work (a block is ~50 µs of linear blend), small enough to balance two loaded cores.
 constexpr std::size_t kGrain = 8192;
 
-void setError(std::string *error, std::string message) {
-    if (error)
-        *error = std::move(message);
-}
+using detail::setRigError;
 
 bool isFiniteAffine(const Mat5 &m) {
     return m.allFinite() && m(4, 0) == 0.0 && m(4, 1) == 0.0 && m(4, 2) == 0.0 && m(4, 3) == 0.0 &&
@@ -60,14 +58,17 @@ bool checkSizes(const SkinBinding &binding, const SkinningPalette &palette,
         palette.pairSigns.size() != (binding.jointCount() <= kMaxPairSignJoints
                                          ? binding.jointCount() * binding.jointCount()
                                          : 0)) {
-        setError(error, "the palette has " + std::to_string(palette.affine.size()) +
-                            " joints, the binding " + std::to_string(binding.jointCount()));
+        setRigError(error,
+                    QT_TRANSLATE_NOOP("fourveo::rig", "the palette has %1 joints, the binding %2"),
+                    {std::to_string(palette.affine.size()), std::to_string(binding.jointCount())});
         return false;
     }
     if (rest.size() != binding.vertexCount() || out.size() != binding.vertexCount()) {
-        setError(error, "skinning " + std::to_string(rest.size()) + " vertices into " +
-                            std::to_string(out.size()) + " for a binding of " +
-                            std::to_string(binding.vertexCount()));
+        setRigError(
+            error,
+            QT_TRANSLATE_NOOP("fourveo::rig", "skinning %1 vertices into %2 for a binding of %3"),
+            {std::to_string(rest.size()), std::to_string(out.size()),
+             std::to_string(binding.vertexCount())});
         return false;
     }
     return true;
@@ -163,15 +164,19 @@ bool bindSkin(const SkinWeights &weights, std::span<const Mat5> bindWorld, std::
     std::vector<Mat5> inverse(bindWorld.size());
     for (std::size_t j = 0; j < bindWorld.size(); ++j) {
         const Mat5 &b = bindWorld[j];
-        const std::string joint = "joint " + std::to_string(j) + ": ";
         if (!isFiniteAffine(b)) {
-            setError(error, joint + "bind matrix is not finite and affine");
+            setRigError(
+                error,
+                QT_TRANSLATE_NOOP("fourveo::rig", "joint %1: bind matrix is not finite and affine"),
+                {std::to_string(j)});
             return false;
         }
         const Mat4 linear = b.topLeftCorner<4, 4>();
         const double scale = linear.cwiseAbs().maxCoeff();
         if (!(std::abs(linear.determinant()) > 1e-14 * scale * scale * scale * scale)) {
-            setError(error, joint + "bind matrix is singular");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig", "joint %1: bind matrix is singular"),
+                        {std::to_string(j)});
             return false;
         }
         const Mat4 inv = linear.inverse();
@@ -181,14 +186,17 @@ bool bindSkin(const SkinWeights &weights, std::span<const Mat5> bindWorld, std::
     }
     if (!centres.empty()) {
         if (centres.size() != vertexCount) {
-            setError(error, std::to_string(centres.size()) + " centres of rotation for " +
-                                std::to_string(vertexCount) + " vertices");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig", "%1 centres of rotation for %2 vertices"),
+                        {std::to_string(centres.size()), std::to_string(vertexCount)});
             return false;
         }
         for (std::size_t v = 0; v < centres.size(); ++v) {
             if (!centres[v].allFinite()) {
-                setError(error,
-                         "vertex " + std::to_string(v) + ": centre of rotation is not finite");
+                setRigError(error,
+                            QT_TRANSLATE_NOOP("fourveo::rig",
+                                              "vertex %1: centre of rotation is not finite"),
+                            {std::to_string(v)});
                 return false;
             }
         }
@@ -203,14 +211,18 @@ bool bindSkin(const SkinWeights &weights, std::span<const Mat5> bindWorld, std::
 bool updateSkinningPalette(const SkinBinding &binding, std::span<const Mat5> world,
                            SkinningPalette &palette, std::string *error) {
     if (world.size() != binding.jointCount()) {
-        setError(error, std::to_string(world.size()) + " joint matrices for a binding of " +
-                            std::to_string(binding.jointCount()) + " joints");
+        setRigError(
+            error,
+            QT_TRANSLATE_NOOP("fourveo::rig", "%1 joint matrices for a binding of %2 joints"),
+            {std::to_string(world.size()), std::to_string(binding.jointCount())});
         return false;
     }
     for (std::size_t j = 0; j < world.size(); ++j) {
         if (!isFiniteAffine(world[j])) {
-            setError(error,
-                     "joint " + std::to_string(j) + ": world matrix is not finite and affine");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig",
+                                          "joint %1: world matrix is not finite and affine"),
+                        {std::to_string(j)});
             return false;
         }
     }

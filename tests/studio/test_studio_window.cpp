@@ -372,7 +372,7 @@ private slots:
         for (const char *row :
              {"Set Key: S", "Delete: Del", "Undo: Ctrl+Z", "Move tool: W",
               "Move tool's axis orientation: Object or World (a menu): W held + click",
-              "Tumble: Alt+LMB drag", "[ / ]"})
+              "Tumble: Alt+LMB drag", "[ / ]", "End the chain (the tool ends): Return or Esc"})
             QVERIFY2(all.join('\n').contains(row), row);
         QTest::keyClicks(dialog->searchField(), "key");
         const QStringList found = dialog->shownRows();

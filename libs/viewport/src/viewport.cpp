@@ -346,6 +346,12 @@ std::vector<Viewport::Binding> Viewport::bindings() const {
     b.push_back({tools, withModifiers(Qt::ControlModifier, tr("drag")), tr("Snap a handle drag")});
     b.push_back({tools, tr("Drag across a ring seen as a line"),
                  tr("Turn in its plane (+ and - beside it show which way)")});
+    // Create > Joint Tool's keys, as in Maya: the clicks place the chain, Enter ends it.
+    const QString rigging = tr("Joint Tool");
+    b.push_back({rigging, tr("Click"),
+                 tr("Place a joint on the viewport's hyperplane, under the last one")});
+    b.push_back({rigging, tr("%1 or %2").arg(keyName(Qt::Key_Return), keyName(Qt::Key_Escape)),
+                 tr("End the chain (the tool ends)")});
     b.push_back(
         {navigation, withModifiers(shiftAlt, lmb), tr("Turn in xw (left/right), yw (up/down)")});
     b.push_back({navigation, withModifiers(shiftAlt, rmb), tr("Turn in zw (left/right)")});

@@ -1,14 +1,19 @@
 #pragma once
 // Shared by the document tests: a ShapeSource over fourveo_shapes_core and small helpers.
+#include <fourveo/document/evaluate.h>
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene.h>
 #include <fourveo/document/shape_source.h>
 
 #include <fourveo/shapes/shapes.h>
 
+#include <QFile>
 #include <QtTest>
 
+#include <algorithm>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace fourveo::doc::test {
 
@@ -67,7 +72,40 @@ inline QByteArray printable(const Mat5 &m) {
     return text;
 }
 
+/// The evaluated shape `id`, or null.
+inline const EvaluatedShape *findShape(const EvaluatedScene &e, NodeId id) {
+    for (const EvaluatedShape &s : e.shapes)
+        if (s.id == id)
+            return &s;
+    return nullptr;
+}
+
+/// The largest coordinate difference between two position lists of the same length.
+inline double maxDistance(const std::vector<Vec4> &a, const std::vector<Vec4> &b) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        d = std::max(d, (a[i] - b[i]).cwiseAbs().maxCoeff());
+    return d;
+}
+
+/// A whole file as text; the test stops when it cannot be read.
+inline std::string readText(const std::string &path) {
+    QFile file(QString::fromStdString(path));
+    if (!file.open(QIODevice::ReadOnly))
+        qFatal("cannot read %s", path.c_str());
+    return file.readAll().toStdString();
+}
+
 } // namespace fourveo::doc::test
+
+/// The undo stack's count(), index() and cleanIndex() at once, as Krita's undo tests check them
+/// after every step.
+#define CHECK_STACK(stack, expectedCount, expectedIndex, expectedClean)                            \
+    do {                                                                                           \
+        QCOMPARE((stack)->count(), (expectedCount));                                               \
+        QCOMPARE((stack)->index(), (expectedIndex));                                               \
+        QCOMPARE((stack)->cleanIndex(), (expectedClean));                                          \
+    } while (false)
 
 #define FOURVEO_COMPARE_MAT5(actual, expected, tolerance)                                          \
     QVERIFY2(::fourveo::doc::test::near((actual), (expected), (tolerance)),                        \

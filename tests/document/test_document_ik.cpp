@@ -5,6 +5,7 @@
 // the end at the goal, bone lengths kept, the bend in the pole's plane, blend 0 exactly FK, out
 // of reach straight towards the goal, a skinned mesh following), and scene format version 2
 // (round trip, the IK fixture, the schema, located errors).
+#include "../support/joint_builders.h"
 #include "document_test_util.h"
 #include "schema_check.h"
 
@@ -29,28 +30,22 @@
 
 using namespace fourveo;
 using namespace fourveo::doc;
-
-#define CHECK_STACK(stack, expectedCount, expectedIndex, expectedClean)                            \
-    do {                                                                                           \
-        QCOMPARE((stack)->count(), (expectedCount));                                               \
-        QCOMPARE((stack)->index(), (expectedIndex));                                               \
-        QCOMPARE((stack)->cleanIndex(), (expectedClean));                                          \
-    } while (false)
+using fourveo::doc::test::findShape;
+using fourveo::doc::test::maxDistance;
+using fourveo::doc::test::readText;
 
 namespace {
 
 const std::string kFixture = FOURVEO_SOURCE_DIR "/tests/document/fixtures/scene-v2-ik.fourveo";
 
+// A joint moved along one translate channel (Tx .. Tw).
 NodeId addJoint(Scene &scene, const std::string &name, NodeId parent, Channel channel,
                 double value) {
-    auto *add = new AddNodeCommand(scene, NodeType::Joint4, name, parent);
-    const NodeId id = add->nodeId();
-    std::string error;
-    if (!scene.push(add, &error))
-        qFatal("add joint: %s", error.c_str());
-    if (value != 0.0 && !scene.push(new SetAttributeCommand(scene, id, channel, value), &error))
-        qFatal("set: %s", error.c_str());
-    return id;
+    if (channel > Channel::Tw)
+        qFatal("addJoint: %d is not a translate channel", int(channel));
+    Vec4 t = Vec4::Zero();
+    t[static_cast<int>(channel) - static_cast<int>(Channel::Tx)] = value;
+    return fourveo::test_support::addJointAt(scene, name, parent, t);
 }
 
 /// An arm: shoulder at (0, 0.5, 0, 0) → elbow (+1.5 in x) → wrist (+1 in x, bent by the elbow's
@@ -96,27 +91,6 @@ void setVector(Scene &scene, NodeId node, Channel first, const Vec4 &v) {
 
 Vec4 position(const EvaluatedScene &e, NodeId id) {
     return e.find(id)->world.topRightCorner<4, 1>();
-}
-
-const EvaluatedShape *findShape(const EvaluatedScene &e, NodeId id) {
-    for (const EvaluatedShape &s : e.shapes)
-        if (s.id == id)
-            return &s;
-    return nullptr;
-}
-
-double maxDistance(const std::vector<Vec4> &a, const std::vector<Vec4> &b) {
-    double d = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        d = std::max(d, (a[i] - b[i]).cwiseAbs().maxCoeff());
-    return d;
-}
-
-std::string readText(const std::string &path) {
-    QFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::ReadOnly))
-        qFatal("cannot read %s", path.c_str());
-    return file.readAll().toStdString();
 }
 
 /// Every node of `a` has, bit for bit, the world matrix it has in `b` (which may have more).

@@ -2,6 +2,7 @@
 // with automatic weights, the skin edits and Go to Bind Pose as undo steps (count, index and
 // clean index after every step), refusals that change nothing, scene format version 2 (round
 // trips, the v2 fixture, located errors) and skinning inside evaluate().
+#include "../support/joint_builders.h"
 #include "document_test_util.h"
 #include "schema_check.h"
 
@@ -26,13 +27,9 @@
 
 using namespace fourveo;
 using namespace fourveo::doc;
-
-#define CHECK_STACK(stack, expectedCount, expectedIndex, expectedClean)                            \
-    do {                                                                                           \
-        QCOMPARE((stack)->count(), (expectedCount));                                               \
-        QCOMPARE((stack)->index(), (expectedIndex));                                               \
-        QCOMPARE((stack)->cleanIndex(), (expectedClean));                                          \
-    } while (false)
+using fourveo::doc::test::findShape;
+using fourveo::doc::test::maxDistance;
+using fourveo::doc::test::readText;
 
 namespace {
 
@@ -44,14 +41,7 @@ bool pushed(Scene &scene, std::string *error, Args &&...args) {
 }
 
 NodeId addJoint(Scene &scene, const std::string &name, NodeId parent, double ty) {
-    auto *add = new AddNodeCommand(scene, NodeType::Joint4, name, parent);
-    const NodeId id = add->nodeId();
-    std::string error;
-    if (!scene.push(add, &error))
-        qFatal("add joint: %s", error.c_str());
-    if (ty != 0.0 && !scene.push(new SetAttributeCommand(scene, id, Channel::Ty, ty), &error))
-        qFatal("ty: %s", error.c_str());
-    return id;
+    return fourveo::test_support::addJointAt(scene, name, parent, Vec4(0.0, ty, 0.0, 0.0));
 }
 
 /// A hypercube of size 2 ([-1, 1]^4) moved by tx = 0.5, and a chain hip (y = -1) → knee
@@ -105,27 +95,6 @@ rig::SkinWeights rigidWeights(std::size_t vertexCount, rig::JointIndex all, std:
 
 Vec4 apply(const Mat5 &m, const Vec4 &p) {
     return m.topLeftCorner<4, 4>() * p + m.topRightCorner<4, 1>();
-}
-
-const EvaluatedShape *findShape(const EvaluatedScene &e, NodeId id) {
-    for (const EvaluatedShape &s : e.shapes)
-        if (s.id == id)
-            return &s;
-    return nullptr;
-}
-
-double maxDistance(const std::vector<Vec4> &a, const std::vector<Vec4> &b) {
-    double d = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        d = std::max(d, (a[i] - b[i]).cwiseAbs().maxCoeff());
-    return d;
-}
-
-std::string readText(const std::string &path) {
-    QFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::ReadOnly))
-        qFatal("cannot read %s", path.c_str());
-    return file.readAll().toStdString();
 }
 
 } // namespace

@@ -18,13 +18,6 @@
 using namespace fourveo;
 using namespace fourveo::doc;
 
-#define CHECK_STACK(stack, expectedCount, expectedIndex, expectedClean)                            \
-    do {                                                                                           \
-        QCOMPARE((stack)->count(), (expectedCount));                                               \
-        QCOMPARE((stack)->index(), (expectedIndex));                                               \
-        QCOMPARE((stack)->cleanIndex(), (expectedClean));                                          \
-    } while (false)
-
 class TestDocumentUndo : public QObject {
     Q_OBJECT
 

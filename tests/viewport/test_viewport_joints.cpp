@@ -1,6 +1,7 @@
 // Joints in the viewport under GL: drawn as bones (the joint in its marker colour, the bone in
 // the bone colour, the selected in the selection colour), picked by a click even inside a
 // shape's slice, moved by the transform handles as one undo step; the Joint Tool's placing mode.
+#include "../support/joint_builders.h"
 #include "viewport_fixture.h"
 
 #include <fourveo/document/node.h>
@@ -17,18 +18,7 @@ using namespace fourveo::viewport::test;
 namespace {
 
 doc::NodeId addJoint(doc::Scene &scene, doc::NodeId parent, const Vec4 &t) {
-    auto *add = new doc::AddNodeCommand(scene, doc::NodeType::Joint4, "joint", parent);
-    const doc::NodeId id = add->nodeId();
-    std::string error;
-    if (!scene.push(add, &error))
-        qFatal("add joint: %s", error.c_str());
-    const doc::Channel channels[] = {doc::Channel::Tx, doc::Channel::Ty, doc::Channel::Tz,
-                                     doc::Channel::Tw};
-    for (int i = 0; i < 4; ++i)
-        if (t[i] != 0.0 &&
-            !scene.push(new doc::SetAttributeCommand(scene, id, channels[i], t[i]), &error))
-            qFatal("translate: %s", error.c_str());
-    return id;
+    return fourveo::test_support::addJointAt(scene, "joint", parent, t);
 }
 
 QColor toColour(const doc::Color4 &c) {

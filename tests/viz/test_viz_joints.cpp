@@ -1,6 +1,7 @@
 // Joints drawn as 4D bones (joints.h): a joint an octahedron at its projected world position, a
 // bone from each joint to each child joint, the selection colour on the selected, and joints
 // pickable as spheres.
+#include "../support/joint_builders.h"
 #include "viz_test_util.h"
 
 #include <fourveo/document/evaluate.h>
@@ -20,18 +21,7 @@ namespace {
 
 doc::NodeId addJoint(doc::Scene &scene, const std::string &name, doc::NodeId parent,
                      const Vec4 &t) {
-    auto *add = new doc::AddNodeCommand(scene, doc::NodeType::Joint4, name, parent);
-    const doc::NodeId id = add->nodeId();
-    std::string error;
-    if (!scene.push(add, &error))
-        qFatal("add joint: %s", error.c_str());
-    const doc::Channel channels[] = {doc::Channel::Tx, doc::Channel::Ty, doc::Channel::Tz,
-                                     doc::Channel::Tw};
-    for (int i = 0; i < 4; ++i)
-        if (t[i] != 0.0 &&
-            !scene.push(new doc::SetAttributeCommand(scene, id, channels[i], t[i]), &error))
-            qFatal("translate: %s", error.c_str());
-    return id;
+    return fourveo::test_support::addJointAt(scene, name, parent, t);
 }
 
 bool near(const Vec3 &a, const Vec3 &b, double eps = 1e-12) {

@@ -2,6 +2,7 @@
 // deformed mesh (in world space, the shape's world matrix not applied twice) and the OBJ frame
 // of a bent pose differs from the rest pose while its slice stays a closed, outward mesh; the
 // USD layer samples the same deformed slice at each frame.
+#include "../support/joint_builders.h"
 #include "trimesh_measure.h"
 
 #include <fourveo/viz/frame_geometry.h>
@@ -29,12 +30,7 @@ using fourveo::test::TriMeshMeasure;
 namespace {
 
 doc::NodeId addJoint(doc::Scene &scene, const std::string &name, doc::NodeId parent, double ty) {
-    auto *add = new doc::AddNodeCommand(scene, doc::NodeType::Joint4, name, parent);
-    const doc::NodeId id = add->nodeId();
-    if (!scene.push(add) ||
-        !scene.push(new doc::SetAttributeCommand(scene, id, doc::Channel::Ty, ty)))
-        qFatal("joint");
-    return id;
+    return fourveo::test_support::addJointAt(scene, name, parent, Vec4(0.0, ty, 0.0, 0.0));
 }
 
 struct Exported {

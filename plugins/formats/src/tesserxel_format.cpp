@@ -11,6 +11,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 #include <system_error>
 #include <vector>
@@ -104,6 +105,49 @@ inline bool startsWithKeyword(const char *&p, const char *end, char keyword) {
 // parse). Anything else (a negative or bad index, a '+', too few or many fields, a number that is
 // not finite) returns false with nothing read, and the general path reads the line or says what is
 // wrong with it.
+
+// The value of eight decimal digits d0 … d7 (d0 first in memory), given as the bytes of `v`
+// with '0' taken off each: pairs, then fours, then the eight combined by three multiplications
+// instead of eight steps of value * 10 + digit.
+inline std::uint64_t eightDigitsValue(std::uint64_t v) {
+    v = v * 10 + (v >> 8); // byte 2k: 10 d(2k) + d(2k+1)
+    v = (((v & 0x000000FF000000FFull) * (100 + (1000000ull << 32))) +
+         (((v >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >>
+        32;
+    return v & 0xFFFFFFFFull;
+}
+
+// The decimal digits at `p`, at most kMaxDigits of them, into `value`; returns where they end.
+// Indices are most of a large file and the byte-by-byte loop was the parse's largest cost, so
+// where eight bytes are left the digits are found and valued eight at a time.
+constexpr std::ptrdiff_t kMaxDigits = 11;
+inline const char *readDigits(const char *p, const char *end, std::uint64_t &value) {
+    value = 0;
+    const char *digits = p;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    if (end - p >= 8) {
+        std::uint64_t bytes;
+        std::memcpy(&bytes, p, 8);
+        const std::uint64_t t = bytes - 0x3030303030303030ull;
+        // A byte's high bit says "not a digit": below '0' it wrapped, above '9' adding 0x76
+        // reaches 0x80. A borrow or carry only goes to the bytes after the first non-digit,
+        // which are not looked at.
+        const std::uint64_t notDigit = ((t + 0x7676767676767676ull) | t) & 0x8080808080808080ull;
+        if (notDigit != 0) {
+            const int n = __builtin_ctzll(notDigit) >> 3;
+            if (n > 0)
+                value = eightDigitsValue(t << (8 * (8 - n))); // as if led by 8 - n zeros
+            return p + n;
+        }
+        value = eightDigitsValue(t);
+        p += 8;
+    }
+#endif
+    while (p < end && static_cast<unsigned>(*p - '0') <= 9 && p - digits < kMaxDigits)
+        value = value * 10 + static_cast<unsigned>(*p++ - '0');
+    return p;
+}
+
 bool readTetLine(std::string_view line, std::size_t vertexCount, Tet &tet) {
     const char *p = line.data();
     const char *end = p + line.size();
@@ -114,8 +158,7 @@ bool readTetLine(std::string_view line, std::size_t vertexCount, Tet &tet) {
             ++p;
         const char *digits = p;
         std::uint64_t value = 0;
-        while (p < end && static_cast<unsigned>(*p - '0') <= 9 && p - digits < 11)
-            value = value * 10 + static_cast<unsigned>(*p++ - '0');
+        p = readDigits(p, end, value);
         if (p == digits || (p < end && !isBlank(*p)) || value == 0 || value > vertexCount)
             return false;
         tet[i] = static_cast<Index>(value - 1);

@@ -238,8 +238,8 @@ private slots:
                     text += " " + std::to_string(v - n); // general: counted from the end
                 else if (i % 3 == 1)
                     text += " " + std::to_string(v + 1) + "/1/1"; // general: a corner
-                else
-                    text += "  " + std::to_string(v + 1); // fast
+                else // fast, led by 0 to 12 zeros: 1 to 14 digits, read 8 at a time or not
+                    text += "  " + std::string((i + v) % 13, '0') + std::to_string(v + 1);
             }
             text += i % 2 ? "\n" : "#\n";
         }

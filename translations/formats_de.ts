@@ -131,7 +131,7 @@
         <translation>Als #-Zeilen an den Anfang der Datei geschrieben; leer: Programm und Version</translation>
     </message>
     <message>
-        <location filename="../plugins/formats/src/tesserxel_format.cpp" line="+19"/>
+        <location filename="../plugins/formats/src/tesserxel_format.cpp" line="+23"/>
         <source>tesserxel 4D OBJ tetrahedral mesh (rename tesserxel&apos;s .obj files to .obj4)</source>
         <translation>tesserxel-4D-OBJ-Tetraedernetz (benennen Sie die .obj-Dateien von tesserxel in .obj4 um)</translation>
     </message>
@@ -166,7 +166,7 @@
         <translation>t verweist auf Eckpunkt %1, aber erst %2 bisher definiert</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+161"/>
         <source>v takes 4 coordinates (x y z w; w = 0 may be left out), found %1</source>
         <translation>v nimmt 4 Koordinaten (x y z w; w = 0 darf fehlen), gefunden: %1</translation>
     </message>
@@ -396,7 +396,7 @@
         <translation>%1: interner Fehler: der in Tetraeder zerlegte Rand ist ungültig (%2 entartete Tetraeder, %3 ungepaarte Flächen, %4 falsch orientierte Flächen, 4-Volumen %5)</translation>
     </message>
     <message>
-        <location filename="../plugins/formats/src/tet_text_export.cpp" line="+28"/>
+        <location filename="../plugins/formats/src/tet_text_export.cpp" line="+29"/>
         <source>vertex %1 has a coordinate that is not a finite number</source>
         <translation>Eckpunkt %1 hat eine Koordinate, die keine endliche Zahl ist</translation>
     </message>

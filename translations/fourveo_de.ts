@@ -5,6 +5,7 @@
     <name>fourveo::doc</name>
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="+100"/>
+        <location filename="../libs/document/src/skin_commands.cpp" line="+205"/>
         <source>%1: no node %2</source>
         <translation>%1: Kein Knoten %2</translation>
     </message>
@@ -204,9 +205,14 @@
         <translation>Ausrichten: %1</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/node_commands.cpp" line="+50"/>
+        <location filename="../libs/document/src/node_commands.cpp" line="+55"/>
         <source>add node: 3D objects are imported (ImportMeshCommand)</source>
         <translation>Knoten hinzufügen: 3D-Objekte werden importiert (ImportMeshCommand)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>add node: IK handles are made for a chain (CreateIkHandleCommand)</source>
+        <translation>Knoten hinzufügen: IK-Griffe werden für eine Kette angelegt (CreateIkHandleCommand)</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -240,11 +246,17 @@
     </message>
     <message>
         <location line="+52"/>
+        <location line="+28"/>
         <source>delete: %1</source>
         <translation>Löschen: %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+12"/>
+        <source>delete: %1 moves the skin of %2; unbind it first</source>
+        <translation>Löschen: %1 bewegt die Skin von %2; lösen Sie sie zuerst</translation>
+    </message>
+    <message>
+        <location line="+38"/>
         <source>duplicate: %1</source>
         <translation>Duplizieren: %1</translation>
     </message>
@@ -260,13 +272,13 @@
     </message>
     <message>
         <location line="+24"/>
-        <location line="+35"/>
+        <location line="+46"/>
         <location line="+4"/>
         <source>parent: %1</source>
         <translation>Unterordnen: %1</translation>
     </message>
     <message>
-        <location line="-34"/>
+        <location line="-45"/>
         <source>parent: no node %1</source>
         <translation>Unterordnen: Kein Knoten %1</translation>
     </message>
@@ -279,6 +291,11 @@
         <location line="+5"/>
         <source>parent: a %1 cannot go under %2</source>
         <translation>Unterordnen: Ein Knoten vom Typ %1 kann %2 nicht untergeordnet werden</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>parent: %1 is in the chain of the IK handle %2; delete the handle first</source>
+        <translation>Unterordnen: %1 gehört zur Kette des IK-Griffs %2; löschen Sie zuerst den Griff</translation>
     </message>
     <message>
         <location filename="../libs/document/src/value_commands.cpp" line="+48"/>
@@ -330,7 +347,12 @@
         <translation>Form ändern: Eine Generator-ID wird benötigt</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+5"/>
+        <source>change shape: %1 is bound to a skin; unbind it first</source>
+        <translation>Form ändern: %1 ist an eine Skin gebunden; lösen Sie sie zuerst</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>change shape: no shape source</source>
         <translation>Form ändern: Keine Formquelle</translation>
     </message>
@@ -350,17 +372,18 @@
         <translation>Aktive Kamera: %1 ist keine Kamera</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/edit_rules.cpp" line="+30"/>
+        <location filename="../libs/document/src/edit_rules.cpp" line="+33"/>
         <source>no nodes given</source>
         <translation>Keine Knoten angegeben</translation>
     </message>
     <message>
         <location line="+5"/>
+        <location filename="../libs/document/src/skin_commands.cpp" line="-83"/>
         <source>no node %1</source>
         <translation>Kein Knoten %1</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+92"/>
         <source>%1: the transform is singular</source>
         <translation>%1: Die Transformation ist singulär</translation>
     </message>
@@ -429,7 +452,17 @@
         <translation>Knoten &apos;%1&apos;, Rotationsschlüssel</translation>
     </message>
     <message>
-        <location line="+98"/>
+        <location line="+93"/>
+        <source>node &apos;%1&apos;, joint</source>
+        <translation>Knoten &apos;%1&apos;, Gelenk</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>node &apos;%1&apos;, skin</source>
+        <translation>Knoten &apos;%1&apos;, Skin</translation>
+    </message>
+    <message>
+        <location line="+84"/>
         <source>node &apos;%1&apos;, mesh4</source>
         <translation>Knoten &apos;%1&apos;, mesh4</translation>
     </message>
@@ -439,7 +472,7 @@
         <translation>Knoten &apos;%1&apos;, Parameter %2</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>node &apos;%1&apos;, mesh3</source>
         <translation>Knoten &apos;%1&apos;, mesh3</translation>
     </message>
@@ -457,6 +490,178 @@
         <location line="+35"/>
         <source>%1: %2, which is not a finite number; a scene file holds finite numbers only, so nothing was written</source>
         <translation>%1: %2, und das ist keine endliche Zahl; eine Szenendatei enthält nur endliche Zahlen, darum wurde nichts geschrieben</translation>
+    </message>
+    <message>
+        <location filename="../libs/document/src/ik_handle_commands.cpp" line="+29"/>
+        <source>%1: no joint %2</source>
+        <translation>%1: kein Gelenk %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: %2 is a %3, not a joint4</source>
+        <translation>%1: %2 ist ein %3, kein joint4</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: the end joint %2 does not hang from a middle joint (the chain must be root → middle → end)</source>
+        <translation>%1: Das Endgelenk %2 hängt an keinem mittleren Gelenk (die Kette muss Wurzel → Mitte → Ende sein)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: the middle joint %2 hangs from %3, not from the root joint %4 (the chain must be root → middle → end)</source>
+        <translation>%1: Das mittlere Gelenk %2 hängt an %3, nicht am Wurzelgelenk %4 (die Kette muss Wurzel → Mitte → Ende sein)</translation>
+    </message>
+    <message>
+        <location filename="../libs/document/src/skin.cpp" line="+39"/>
+        <source>a skin needs at least one joint</source>
+        <translation>Eine Skin braucht mindestens ein Gelenk</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>joint %1 is listed twice</source>
+        <translation>Gelenk %1 ist zweimal aufgeführt</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 bind matrices for %2 joints</source>
+        <translation>%1 Bindungsmatrizen für %2 Gelenke</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 bind poses for %2 joints</source>
+        <translation>%1 Bindungsposen für %2 Gelenke</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>joint %1: the bind matrix is not a finite, invertible affine matrix</source>
+        <translation>Gelenk %1: Die Bindungsmatrix ist keine endliche, invertierbare affine Matrix</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>joint %1: a bind pose value is not finite</source>
+        <translation>Gelenk %1: Ein Wert der Bindungspose ist nicht endlich</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the shape&apos;s bind matrix is not a finite, invertible affine matrix</source>
+        <translation>Die Bindungsmatrix der Form ist keine endliche, invertierbare affine Matrix</translation>
+    </message>
+    <message>
+        <location filename="../libs/document/src/skin_commands.cpp" line="-80"/>
+        <source>no joints given</source>
+        <translation>Keine Gelenke angegeben</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no joint %1</source>
+        <translation>Kein Gelenk %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 is a %2, not a joint4</source>
+        <translation>%1 ist ein %2, kein joint4</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 is listed twice</source>
+        <translation>%1 ist zweimal aufgeführt</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>joint attributes: %1 is not a joint4</source>
+        <translation>Gelenkattribute: %1 ist kein joint4</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>joint attributes: %1: an orient angle is not finite</source>
+        <translation>Gelenkattribute: %1: Ein Ausrichtungswinkel ist nicht endlich</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>joint attributes: %1: the radius must be a number &gt; 0</source>
+        <translation>Gelenkattribute: %1: Der Radius muss eine Zahl &gt; 0 sein</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <location line="+126"/>
+        <source>bind skin: %1</source>
+        <translation>Skin binden: %1</translation>
+    </message>
+    <message>
+        <location line="-117"/>
+        <source>%1 is a %2; only a 4D shape (shape4) has a skin</source>
+        <translation>%1 ist ein %2; nur eine 4D-Form (shape4) hat eine Skin</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 has no mesh</source>
+        <translation>%1 hat kein Netz</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the maximum influences must be at least 1</source>
+        <translation>Die maximalen Einflüsse müssen mindestens 1 sein</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>bind skin: %1: bone heat weights failed (%2); closest distance weights instead</source>
+        <translation>Skin binden: %1: Gewichte durch Knochenwärme fehlgeschlagen (%2); stattdessen Gewichte nach nächster Entfernung</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1: %2 is a %3; only a 4D shape (shape4) has a skin</source>
+        <translation>%1: %2 ist ein %3; nur eine 4D-Form (shape4) hat eine Skin</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: %2 has no skin</source>
+        <translation>%1: %2 hat keine Skin</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>bind skin: no skin given</source>
+        <translation>Skin binden: Keine Skin angegeben</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>bind skin: the skin&apos;s weights do not fit %1&apos;s mesh</source>
+        <translation>Skin binden: Die Gewichte der Skin passen nicht zum Netz von %1</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>skin weights: %1: %2</source>
+        <translation>Skin-Gewichte: %1: %2</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>skinning method: %1: %2</source>
+        <translation>Skinning-Methode: %1: %2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>max influences: expected at least 1</source>
+        <translation>Max. Einflüsse: mindestens 1 erwartet</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>max influences: %1: %2</source>
+        <translation>Max. Einflüsse: %1: %2</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>go to bind pose: %1 has no skin</source>
+        <translation>Zur Bindungspose: %1 hat keine Skin</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+27"/>
+        <source>go to bind pose: %1</source>
+        <translation>Zur Bindungspose: %1</translation>
     </message>
 </context>
 <context>
@@ -569,12 +774,12 @@
         <translation>Ausrichten</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/node_commands.cpp" line="-209"/>
+        <location filename="../libs/document/src/node_commands.cpp" line="-269"/>
         <source>Add %1</source>
         <translation>%1 hinzufügen</translation>
     </message>
     <message>
-        <location line="+75"/>
+        <location line="+80"/>
         <source>Import 4D Mesh</source>
         <translation>4D-Netz importieren</translation>
     </message>
@@ -589,7 +794,7 @@
         <translation>Löschen</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+77"/>
         <source>Duplicate</source>
         <translation>Duplizieren</translation>
     </message>
@@ -605,7 +810,7 @@
     </message>
     <message>
         <location filename="../libs/document/src/animation_commands.cpp" line="-622"/>
-        <location filename="../libs/document/src/value_commands.cpp" line="-169"/>
+        <location filename="../libs/document/src/value_commands.cpp" line="-176"/>
         <source>Set %1</source>
         <translation>%1 setzen</translation>
     </message>
@@ -625,7 +830,7 @@
         <translation>Form ändern</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+49"/>
         <source>Set Frame Range</source>
         <translation>Bildbereich festlegen</translation>
     </message>
@@ -633,6 +838,41 @@
         <location line="+22"/>
         <source>Set Active Camera</source>
         <translation>Aktive Kamera festlegen</translation>
+    </message>
+    <message>
+        <location filename="../libs/document/src/skin_commands.cpp" line="-316"/>
+        <source>Joint Attributes</source>
+        <translation>Gelenkattribute</translation>
+    </message>
+    <message>
+        <location line="+154"/>
+        <source>Bind Skin</source>
+        <translation>Skin binden</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Unbind Skin</source>
+        <translation>Skin lösen</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Set Skin Weights</source>
+        <translation>Skin-Gewichte setzen</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Skinning Method</source>
+        <translation>Skinning-Methode</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Max Influences</source>
+        <translation>Max. Einflüsse</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>Go to Bind Pose</source>
+        <translation>Zur Bindungspose</translation>
     </message>
 </context>
 <context>
@@ -770,6 +1010,228 @@
     </message>
 </context>
 <context>
+    <name>fourveo::rig</name>
+    <message>
+        <location filename="../libs/rig/src/automatic_weights.cpp" line="+34"/>
+        <source>there are no bones</source>
+        <translation>Es gibt keine Knochen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>bone %1 (joint %2) has non-finite ends</source>
+        <translation>Knochen %1 (Gelenk %2) hat nicht endliche Enden</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>vertex %1 has a non-finite position</source>
+        <translation>Eckpunkt %1 hat eine nicht endliche Position</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <location filename="../libs/rig/src/centres_of_rotation.cpp" line="+57"/>
+        <source>tetrahedron %1: vertex %2 is past the mesh</source>
+        <translation>Tetraeder %1: Eckpunkt %2 liegt hinter dem Netz</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>tetrahedron %1 repeats vertex %2</source>
+        <translation>Tetraeder %1 wiederholt Eckpunkt %2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>the boundary has no tetrahedra</source>
+        <translation>Der Rand hat keine Tetraeder</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>the boundary is not a closed manifold: triangle (%1, %2, %3) belongs to %4 tetrahedra instead of 2</source>
+        <translation>Der Rand ist keine geschlossene Mannigfaltigkeit: Dreieck (%1, %2, %3) gehört zu %4 statt 2 Tetraedern</translation>
+    </message>
+    <message>
+        <location line="+153"/>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+165"/>
+        <location filename="../libs/rig/src/skin_weights.cpp" line="+81"/>
+        <location line="+129"/>
+        <source>maximum influences %1 is below 1</source>
+        <translation>Maximale Einflüsse %1 liegt unter 1</translation>
+    </message>
+    <message>
+        <location line="-159"/>
+        <source>the prune threshold is negative or NaN</source>
+        <translation>Die Schwelle zum Entfernen ist negativ oder NaN</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>vertex %1 sees no bone (every segment to a bone crosses the boundary): bone heat needs the bones inside the solid</source>
+        <translation>Eckpunkt %1 sieht keinen Knochen (jede Strecke zu einem Knochen kreuzt den Rand): Knochenwärme braucht die Knochen im Inneren des Körpers</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>the heat equation&apos;s factorisation failed (the boundary&apos;s Laplacian is degenerate)</source>
+        <translation>Die Faktorisierung der Wärmegleichung ist fehlgeschlagen (der Laplace-Operator des Randes ist entartet)</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>the heat equation&apos;s solve failed for joint %1</source>
+        <translation>Das Lösen der Wärmegleichung ist für Gelenk %1 fehlgeschlagen</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>the dropoff must be positive</source>
+        <translation>Der Abfall muss positiv sein</translation>
+    </message>
+    <message>
+        <location filename="../libs/rig/src/centres_of_rotation.cpp" line="-13"/>
+        <source>the similarity width sigma must be positive</source>
+        <translation>Die Ähnlichkeitsbreite Sigma muss positiv sein</translation>
+    </message>
+    <message>
+        <location filename="../libs/rig/src/joint.cpp" line="+26"/>
+        <source>%1 parents for %2 local matrices</source>
+        <translation>%1 Eltern für %2 lokale Matrizen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>joint %1: parent %2 does not come before it</source>
+        <translation>Gelenk %1: Elternteil %2 steht nicht davor</translation>
+    </message>
+    <message>
+        <location filename="../libs/rig/src/skin_weights.cpp" line="-177"/>
+        <source>vertex %1: weight of joint %2 is %3</source>
+        <translation>Eckpunkt %1: Gewicht von Gelenk %2 ist %3</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>vertex %1: weight of joint %2 is negative (%3)</source>
+        <translation>Eckpunkt %1: Gewicht von Gelenk %2 ist negativ (%3)</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>the weights have no rows but the mesh has %1 vertices</source>
+        <translation>Die Gewichte haben keine Zeilen, aber das Netz hat %1 Eckpunkte</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>the offsets do not span the entries (first %1, last %2, entries %3)</source>
+        <translation>Die Versätze umfassen die Einträge nicht (erster %1, letzter %2, Einträge %3)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>vertex %1: offsets decrease</source>
+        <translation>Eckpunkt %1: Die Versätze nehmen ab</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>vertex %1: has weights but the mesh has only %1 vertices</source>
+        <translation>Eckpunkt %1: hat Gewichte, aber das Netz hat nur %1 Eckpunkte</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>vertex %1: has no weights (the table has %1 rows)</source>
+        <translation>Eckpunkt %1: hat keine Gewichte (die Tabelle hat %1 Zeilen)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>vertex %1: has no influences</source>
+        <translation>Eckpunkt %1: hat keine Einflüsse</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>vertex %1: has %2 influences, more than the maximum %3</source>
+        <translation>Eckpunkt %1: hat %2 Einflüsse, mehr als das Maximum %3</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>vertex %1: joint %2 is unknown (the skeleton has %3 joints)</source>
+        <translation>Eckpunkt %1: Gelenk %2 ist unbekannt (das Skelett hat %3 Gelenke)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>vertex %1: joint %2 is listed twice</source>
+        <translation>Eckpunkt %1: Gelenk %2 ist zweimal aufgeführt</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>vertex %1: weights sum to 0</source>
+        <translation>Eckpunkt %1: Die Gewichte ergeben zusammen 0</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>vertex %1: weights are not sorted heaviest first (joint %2 after joint %3)</source>
+        <translation>Eckpunkt %1: Die Gewichte sind nicht absteigend sortiert (Gelenk %2 nach Gelenk %3)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>vertex %1: weights sum to %2, not 1</source>
+        <translation>Eckpunkt %1: Die Gewichte ergeben zusammen %2, nicht 1</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>vertex %1: has no positive weight</source>
+        <translation>Eckpunkt %1: hat kein positives Gewicht</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>prune threshold %1 is negative or NaN</source>
+        <translation>Schwelle zum Entfernen %1 ist negativ oder NaN</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>the mirror plane&apos;s normal is zero or not finite</source>
+        <translation>Die Normale der Spiegelebene ist null oder nicht endlich</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>joint %1 mirrors to joint %2, past the %3 joints</source>
+        <translation>Gelenk %1 wird auf Gelenk %2 gespiegelt, hinter den %3 Gelenken</translation>
+    </message>
+    <message>
+        <location filename="../libs/rig/src/skinning.cpp" line="+62"/>
+        <source>the palette has %1 joints, the binding %2</source>
+        <translation>Die Palette hat %1 Gelenke, die Bindung %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>skinning %1 vertices into %2 for a binding of %3</source>
+        <translation>Skinning von %1 Eckpunkten in %2 für eine Bindung von %3</translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>joint %1: bind matrix is not finite and affine</source>
+        <translation>Gelenk %1: Die Bindungsmatrix ist nicht endlich und affin</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>joint %1: bind matrix is singular</source>
+        <translation>Gelenk %1: Die Bindungsmatrix ist singulär</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1 centres of rotation for %2 vertices</source>
+        <translation>%1 Drehzentren für %2 Eckpunkte</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>vertex %1: centre of rotation is not finite</source>
+        <translation>Eckpunkt %1: Das Drehzentrum ist nicht endlich</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>%1 joint matrices for a binding of %2 joints</source>
+        <translation>%1 Gelenkmatrizen für eine Bindung von %2 Gelenken</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>joint %1: world matrix is not finite and affine</source>
+        <translation>Gelenk %1: Die Weltmatrix ist nicht endlich und affin</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::session::DocumentSession</name>
     <message>
         <location filename="../libs/session/src/document_session.cpp" line="+131"/>
@@ -803,12 +1265,12 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+113"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+114"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+32"/>
         <source>Attribute Editor</source>
         <translation>Attribut-Editor</translation>
     </message>
@@ -844,12 +1306,12 @@
     </message>
     <message>
         <location line="-5"/>
-        <location line="+15"/>
+        <location line="+19"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location line="-21"/>
+        <location line="-25"/>
         <source>Script Editor</source>
         <translation>Skript-Editor</translation>
     </message>
@@ -859,18 +1321,18 @@
         <translation>Ein Skript läuft (Esc hält es an)</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+26"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+109"/>
-        <location line="+369"/>
+        <location line="+114"/>
+        <location line="+465"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-297"/>
+        <location line="-393"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -931,18 +1393,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+407"/>
+        <location line="+503"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-406"/>
-        <location line="+428"/>
+        <location line="-502"/>
+        <location line="+524"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-422"/>
+        <location line="-518"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -963,13 +1425,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+359"/>
+        <location line="+455"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-361"/>
+        <location line="-457"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -1025,7 +1487,17 @@
         <translation>&amp;Gruppe</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+4"/>
+        <source>&amp;Joint Tool</source>
+        <translation>&amp;Gelenkwerkzeug</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Each click in a viewport places a joint on its hyperplane, under the one before; Enter or Esc ends the chain</source>
+        <translation>Jeder Klick in ein Ansichtsfenster setzt ein Gelenk auf dessen Hyperebene, unter das vorige; Eingabe oder Esc beendet die Kette</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>3D &amp;Object from File...</source>
         <translation>3D-&amp;Objekt aus Datei...</translation>
     </message>
@@ -1101,7 +1573,62 @@
         <translation>&amp;Euler-Filter</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+43"/>
+        <source>Joint Tool: the chain is done</source>
+        <translation>Gelenkwerkzeug: Die Kette ist fertig</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Bound %1 with bone heat weights</source>
+        <translation>%1 mit Gewichten durch Knochenwärme gebunden</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Skin</source>
+        <translation>&amp;Skin</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Bind Skin</source>
+        <translation>Skin &amp;binden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Binds the selected 4D shape to the selected joints and the joints below them, with automatic (bone heat) weights</source>
+        <translation>Bindet die ausgewählte 4D-Form an die ausgewählten Gelenke und die Gelenke darunter, mit automatischen Gewichten (Knochenwärme)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Bind Skin &amp;Options...</source>
+        <translation>&amp;Optionen für Skin binden...</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>The skinning method and the most joints a vertex follows, then Bind Skin</source>
+        <translation>Die Skinning-Methode und die meisten Gelenke, denen ein Eckpunkt folgt, dann Skin binden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Unbind Skin</source>
+        <translation>Skin &amp;lösen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Removes the skin of the selected 4D shapes (or of the shapes the selected joints move): they show their rest shape again</source>
+        <translation>Entfernt die Skin der ausgewählten 4D-Formen (oder der Formen, die die ausgewählten Gelenke bewegen): Sie zeigen wieder ihre Ruheform</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Go to Bind &amp;Pose</source>
+        <translation>Zur Bindungs&amp;pose</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Puts the joints of the selected skins back as they were at Bind Skin</source>
+        <translation>Setzt die Gelenke der ausgewählten Skins zurück, wie sie beim Binden der Skin waren</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1294,9 +1821,52 @@
     </message>
 </context>
 <context>
+    <name>fourveo::ui::BindSkinOptionsDialog</name>
+    <message>
+        <location filename="../libs/ui/src/rigging.cpp" line="+292"/>
+        <source>Bind Skin Options</source>
+        <translation>Optionen für Skin binden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Linear (classic linear)</source>
+        <translation>Linear (klassisch linear)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Rotor blend (dual quaternion)</source>
+        <translation>Rotor-Überblendung (duale Quaternionen)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How the joints&apos; movements blend at a vertex: linear blends the matrices (volume may shrink at bends), rotor blend the rotations</source>
+        <translation>Wie sich die Bewegungen der Gelenke an einem Eckpunkt mischen: linear mischt die Matrizen (an Knicken kann Volumen schwinden), die Rotor-Überblendung die Drehungen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The most joints a vertex follows</source>
+        <translation>Die meisten Gelenke, denen ein Eckpunkt folgt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Skinning &amp;method:</source>
+        <translation>Skinning-&amp;Methode:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max &amp;influences:</source>
+        <translation>Max. &amp;Einflüsse:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Bind Skin</source>
+        <translation>Skin binden</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::ui::ChannelBox</name>
     <message>
-        <location filename="../libs/ui/src/channel_box.cpp" line="+262"/>
+        <location filename="../libs/ui/src/channel_box.cpp" line="+265"/>
         <source>Color</source>
         <translation>Farbe</translation>
     </message>
@@ -1344,7 +1914,7 @@
         <translation>Keine Auswahl</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+43"/>
         <source>Set Key</source>
         <translation>Schlüssel setzen</translation>
     </message>
@@ -1512,6 +2082,31 @@
         <location line="+1"/>
         <source>Eye Distance</source>
         <translation>Augenabstand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pole Vector X</source>
+        <translation>Polvektor X</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pole Vector Y</source>
+        <translation>Polvektor Y</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pole Vector Z</source>
+        <translation>Polvektor Z</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pole Vector W</source>
+        <translation>Polvektor W</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>IK Blend</source>
+        <translation>IK-Überblendung</translation>
     </message>
 </context>
 <context>
@@ -1955,6 +2550,44 @@
     </message>
 </context>
 <context>
+    <name>fourveo::ui::JointTool</name>
+    <message>
+        <location filename="../libs/ui/src/rigging.cpp" line="-194"/>
+        <source>Joint Tool: the tool is not active</source>
+        <translation>Gelenkwerkzeug: Das Werkzeug ist nicht aktiv</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Joint Tool: the point is not finite</source>
+        <translation>Gelenkwerkzeug: Der Punkt ist nicht endlich</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Joint Tool: %1 cannot be inverted (scaled to 0?)</source>
+        <translation>Gelenkwerkzeug: %1 kann nicht invertiert werden (auf 0 skaliert?)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Joint Tool</source>
+        <translation>Gelenkwerkzeug</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Joint Tool: %1</source>
+        <translation>Gelenkwerkzeug: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Joint Tool: click in a viewport to place the first joint on its hyperplane (Enter or Esc ends the chain)</source>
+        <translation>Gelenkwerkzeug: In ein Ansichtsfenster klicken, um das erste Gelenk auf dessen Hyperebene zu setzen (Eingabe oder Esc beendet die Kette)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Joint Tool: %1 placed; click to place the next joint under it (Enter or Esc ends the chain, Ctrl+Z takes the last joint back)</source>
+        <translation>Gelenkwerkzeug: %1 gesetzt; klicken, um das nächste Gelenk darunter zu setzen (Eingabe oder Esc beendet die Kette, Strg+Z nimmt das letzte Gelenk zurück)</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::ui::Make4dDialog</name>
     <message>
         <location filename="../libs/ui/src/make_4d_dialog.cpp" line="+65"/>
@@ -2096,7 +2729,7 @@
 <context>
     <name>fourveo::ui::OutlinerModel</name>
     <message>
-        <location filename="../libs/ui/src/outliner_model.cpp" line="+39"/>
+        <location filename="../libs/ui/src/outliner_model.cpp" line="+40"/>
         <source>Group</source>
         <translation>Gruppe</translation>
     </message>
@@ -2116,12 +2749,47 @@
         <translation>4D-Kamera</translation>
     </message>
     <message>
-        <location line="+239"/>
+        <location line="+2"/>
+        <source>Joint</source>
+        <translation>Gelenk</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>IK Handle</source>
+        <translation>IK-Griff</translation>
+    </message>
+    <message>
+        <location line="+252"/>
         <source>Cannot change the visibility: %1</source>
         <translation>Sichtbarkeit kann nicht geändert werden: %1</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="+42"/>
+        <source>%1 [skin]</source>
+        <translation>%1 [Skin]</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>rotor blend</source>
+        <translation>Rotor-Überblendung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>linear</source>
+        <translation>linear</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>4D Shape, skinned to 1 joint (%1)</source>
+        <translation>4D-Form, an 1 Gelenk gebunden (%1)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>4D Shape, skinned to %1 joints (%2)</source>
+        <translation>4D-Form, an %1 Gelenke gebunden (%2)</translation>
+    </message>
+    <message>
+        <location line="+36"/>
         <source>A node needs a name.</source>
         <translation>Ein Knoten braucht einen Namen.</translation>
     </message>
@@ -2400,6 +3068,112 @@
     </message>
 </context>
 <context>
+    <name>fourveo::ui::RigAttributeEditor</name>
+    <message>
+        <location filename="../libs/ui/src/channel_box_rig.cpp" line="+47"/>
+        <source>Joint Orient %1</source>
+        <translation>Gelenkausrichtung %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The size the joint is drawn at (a joint radius of 0.5 is the size of a projected marker)</source>
+        <translation>Die Größe, in der das Gelenk gezeichnet wird (ein Gelenkradius von 0,5 ist die Größe einer projizierten Markierung)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Radius</source>
+        <translation>Radius</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Influences</source>
+        <translation>Einflüsse</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Linear</source>
+        <translation>Linear</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Rotor blend</source>
+        <translation>Rotor-Überblendung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Skinning method</source>
+        <translation>Skinning-Methode</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Max influences</source>
+        <translation>Max. Einflüsse</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Joint</source>
+        <translation>Gelenk</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Skin</source>
+        <translation>Skin</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>1 joint</source>
+        <translation>1 Gelenk</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 joints</source>
+        <translation>%1 Gelenke</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::ui::Rigging</name>
+    <message>
+        <location filename="../libs/ui/src/rigging.cpp" line="+32"/>
+        <source>Bind Skin: select the root joint of a skeleton (or some of its joints) and one 4D shape</source>
+        <translation>Skin binden: Wählen Sie das Wurzelgelenk eines Skeletts (oder einige seiner Gelenke) und eine 4D-Form aus</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Computing the weights of %1 (bone heat)...</source>
+        <translation>Die Gewichte von %1 werden berechnet (Knochenwärme)...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bind Skin</source>
+        <translation>Skin binden</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>Unbind Skin: select a skinned 4D shape or a joint that moves one</source>
+        <translation>Skin lösen: Wählen Sie eine gebundene 4D-Form oder ein Gelenk aus, das eine bewegt</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Unbind Skin</source>
+        <translation>Skin lösen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Go to Bind Pose: select a skinned 4D shape or a joint that moves one</source>
+        <translation>Zur Bindungspose: Wählen Sie eine gebundene 4D-Form oder ein Gelenk aus, das eine bewegt</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Go to Bind Pose</source>
+        <translation>Zur Bindungspose</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::ui::ScriptEditor</name>
     <message>
         <location filename="../libs/ui/src/script_editor.cpp" line="+65"/>
@@ -2667,7 +3441,7 @@
         <translation>beides</translation>
     </message>
     <message>
-        <location line="+184"/>
+        <location line="+212"/>
         <source>persp</source>
         <translation>persp.</translation>
     </message>
@@ -2754,12 +3528,17 @@
         <translation>MMT ziehen</translation>
     </message>
     <message>
-        <location line="-256"/>
+        <location line="-284"/>
         <source>move</source>
         <translation>verschieben</translation>
     </message>
     <message>
-        <location line="+209"/>
+        <location line="+235"/>
+        <source>joint tool</source>
+        <translation>Gelenkwerkzeug</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -2818,11 +3597,12 @@
     </message>
     <message>
         <location line="+3"/>
+        <location line="+16"/>
         <source>Click</source>
         <translation>Klick</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-16"/>
         <source>Select an object (its slice, projection or marker)</source>
         <translation>Ein Objekt auswählen (seinen Schnitt, seine Projektion oder Markierung)</translation>
     </message>
@@ -2890,6 +3670,26 @@
         <location line="+1"/>
         <source>Turn in its plane (+ and - beside it show which way)</source>
         <translation>In seiner Ebene drehen (+ und - daneben zeigen die Richtung)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Joint Tool</source>
+        <translation>Gelenkwerkzeug</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Place a joint on the viewport&apos;s hyperplane, under the last one</source>
+        <translation>Ein Gelenk auf die Hyperebene des Ansichtsfensters setzen, unter das letzte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 or %2</source>
+        <translation>%1 oder %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>End the chain (the tool ends)</source>
+        <translation>Die Kette beenden (das Werkzeug endet)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2982,7 +3782,7 @@
         <translation>%1 drehen (%2)</translation>
     </message>
     <message>
-        <location filename="../libs/viewport/src/viewport_input.cpp" line="+341"/>
+        <location filename="../libs/viewport/src/viewport_input.cpp" line="+346"/>
         <source>%1 %2%3°</source>
         <translation>%1 %2%3°</translation>
     </message>

@@ -13,6 +13,7 @@
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/document/value_commands.h>
+#include <fourveo/rig/skin_weights.h>
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/session/document_session.h>
 #include <fourveo/session/registry_shape_source.h>
@@ -37,6 +38,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
@@ -222,6 +224,23 @@ private slots:
         });
         QVERIFY(!m_window->importFile(*importer, bad));
         QCOMPARE(shown, bad + QStringLiteral(":3: v-Koordinate '4x' ist keine Zahl"));
+    }
+
+    void riggingSpeaksGerman() {
+        // The Skin menu and its refusal in the status bar are the studio's own strings.
+        QAction *bind = menuAction(*m_window, "Skin", "Skin binden");
+        QVERIFY(bind);
+        bind->trigger();
+        QCOMPARE(m_window->statusBar()->currentMessage(),
+                 QStringLiteral("Skin binden: Wählen Sie das Wurzelgelenk eines Skeletts (oder "
+                                "einige seiner Gelenke) und eine 4D-Form aus"));
+        // The rig library has no Qt: its messages come through the engine's translator, with
+        // their German in the studio's catalogue (context fourveo::rig).
+        rig::SkinWeights weights;
+        std::string error;
+        QVERIFY(!rig::buildSkinWeights({{{0, -0.5}}}, 4, weights, &error));
+        QCOMPARE(QString::fromStdString(error),
+                 QStringLiteral("Eckpunkt 0: Gewicht von Gelenk 0 ist negativ (-0.5)"));
     }
 
     // --- Key names -----------------------------------------------------------------------------

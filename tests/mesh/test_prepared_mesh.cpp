@@ -1,9 +1,12 @@
 // PreparedMesh: the reordering keeps geometry and every attribute consistent, unique edges are
 // numbered once, smoothness per edge, and the chunk tables (owned ranges, foreign lists, local
-// indices, bounding boxes) describe the mesh exactly.
+// indices, bounding boxes) describe the mesh exactly, and a pose (withPositions) shares the
+// topology and slices as the posed mesh prepared from scratch.
 #include "prepared_mesh_data.h"
+#include "slice_test_util.h"
 
 #include <fourveo/math/vector4.h>
+#include <fourveo/mesh/prepared_bounds.h>
 #include <fourveo/mesh/prepared_mesh.h>
 #include <fourveo/mesh/slice.h>
 #include <fourveo/mesh/validate.h>
@@ -37,6 +40,20 @@ Vec4 centroid(const TetMesh4 &m, std::size_t t) {
 }
 std::int32_t materialOf(const Vec4 &c) {
     return static_cast<std::int32_t>(std::lround(100 * (c.sum() + 8)));
+}
+
+/// A smooth bend of the hypersphere, stronger with `amount`: y curls the xy plane and the yw
+/// plane, as a skinned tentacle does, and x stretches (no rigid motion, which would keep the
+/// shape of every box).
+Vec4 bent(const Vec4 &p, double amount) {
+    const double a = amount * p.y(), b = 0.6 * amount * p.y() * p.y();
+    Vec4 q(std::cos(a) * p.x() - std::sin(a) * p.y(), std::sin(a) * p.x() + std::cos(a) * p.y(),
+           p.z(), p.w());
+    const double y = q.y();
+    q.y() = std::cos(b) * y - std::sin(b) * q.w();
+    q.w() = std::sin(b) * y + std::cos(b) * q.w();
+    q.x() *= 1.0 + 0.3 * amount;
+    return q;
 }
 
 } // namespace
@@ -206,6 +223,90 @@ private slots:
         const MeshReport report = validateMesh(m);
         QVERIFY(report.closed && report.oriented && report.invalidIndices == 0);
         QVERIFY(slice(prepared, Mat5::Identity()).triangles.size() > 0);
+    }
+
+    void aPoseSharesTheTopologyAndSlicesAsThePosedMeshPreparedAfresh() {
+        TetMesh4 rest = shapes::makeHypersphere(1.0, 6);
+        for (const Vec4 &p : rest.positions)
+            rest.texcoords.push_back(tagOf(p));
+        const PreparedMesh prepared(rest);
+        std::mt19937 rng(4);
+        for (const double amount : {0.0, 0.4, 1.1, 2.5}) {
+            TetMesh4 posed = rest;
+            for (Vec4 &p : posed.positions)
+                p = bent(p, amount);
+            posed.normals.clear();
+            const PreparedMesh pose = prepared.withPositions(posed.positions);
+            const PreparedMeshData &d = pose.data(), &r = prepared.data();
+            // The topology is the rest preparation's own tables, not a copy.
+            QCOMPARE(d.localTetVertices.data(), r.localTetVertices.data());
+            QCOMPARE(d.localTetEdges.data(), r.localTetEdges.data());
+            QCOMPARE(d.foreignVertices.data(), r.foreignVertices.data());
+            QCOMPARE(d.edges.data(), r.edges.data());
+            QVERIFY(d.mesh.tets == r.mesh.tets);
+            QVERIFY(d.mesh.texcoords == r.mesh.texcoords);
+            QVERIFY(d.mesh.normals.empty());
+            // Positions in the prepared order, and each chunk's box exactly its vertices' box.
+            for (std::size_t v = 0; v < d.mesh.vertexCount(); ++v)
+                QVERIFY(d.mesh.positions[v] == posed.positions[r.sourceVertex[v]]);
+            for (const MeshChunk &ch : d.chunks) {
+                Vec4 lo = Vec4::Constant(INFINITY), hi = Vec4::Constant(-INFINITY);
+                for (Index t = ch.tetBegin; t < ch.tetEnd; ++t)
+                    for (Index v : d.mesh.tets[t]) {
+                        lo = lo.cwiseMin(d.mesh.positions[v]);
+                        hi = hi.cwiseMax(d.mesh.positions[v]);
+                    }
+                for (int a = 0; a < 4; ++a) {
+                    QCOMPARE(ch.box.lo[a], lo[a]);
+                    QCOMPARE(ch.box.hi[a], hi[a]);
+                }
+            }
+            const PreparedMesh fresh(posed);
+            Vec4 lo, hi, freshLo, freshHi;
+            preparedBounds(pose, lo, hi);
+            preparedBounds(fresh, freshLo, freshHi);
+            QVERIFY(lo == freshLo && hi == freshHi);
+            // Slices under turned views, with and without normals and texcoords, at several
+            // hyperplanes: the same triangles, bit for bit, in another order.
+            for (int k = 0; k < 4; ++k) {
+                Mat5 view = Mat5::Identity();
+                view.topLeftCorner<4, 4>() = test::randomRotation(rng);
+                view(3, 4) = 0.1 * k;
+                SliceOptions options;
+                options.w = 0.15 * (k - 1);
+                options.normals = k % 2 == 0;
+                options.threads = k % 3;
+                const TriMesh3 a = slice(pose, view, options), b = slice(fresh, view, options);
+                QVERIFY(!a.triangles.empty());
+                QCOMPARE(a.positions.size(), b.positions.size());
+                QCOMPARE(a.triangles.size(), b.triangles.size());
+                const auto ca = test::canonicalTriangles(a), cb = test::canonicalTriangles(b);
+                const double difference = test::canonicalDifference(ca, cb);
+                QVERIFY2(difference == 0.0, qPrintable(QString("bend %1 view %2: differs by %3")
+                                                           .arg(amount)
+                                                           .arg(k)
+                                                           .arg(difference)));
+            }
+        }
+    }
+
+    void aPoseOfAnotherVertexCountIsEmptyAndOneWithNaNDropsItsTetrahedra() {
+        const TetMesh4 rest = shapes::makeHypercube(2.0);
+        const PreparedMesh prepared(rest);
+        std::vector<Vec4> fewer(rest.positions.begin(), rest.positions.end() - 1);
+        QCOMPARE(prepared.withPositions(fewer).mesh().tetCount(), std::size_t(0));
+        std::vector<Vec4> broken = rest.positions;
+        broken[3] = Vec4(0, std::nan(""), 0, 0);
+        TetMesh4 posed = rest;
+        posed.positions = broken;
+        const PreparedMesh pose = prepared.withPositions(broken), fresh(posed);
+        QVERIFY(pose.droppedTetCount() > 0);
+        QCOMPARE(pose.mesh().tetCount(), fresh.mesh().tetCount());
+        QVERIFY(test::canonicalTriangles(slice(pose, Mat5::Identity())) ==
+                test::canonicalTriangles(slice(fresh, Mat5::Identity())));
+        // Its vertex order is still told against the rest mesh: a later pose of it fits.
+        const PreparedMesh again = pose.withPositions(rest.positions);
+        QCOMPARE(again.mesh().vertexCount(), rest.vertexCount());
     }
 
     void emptyMeshPreparesToNothing() {

@@ -167,7 +167,8 @@ void permute(std::vector<T> &values, const std::vector<Index> &oldOfNew) {
 
 /// Reorders tetrahedra along the curve and vertices by first appearance in that order
 /// (unused vertices last, in their old order); every attribute, cell and polyline follows.
-void reorder(TetMesh4 &m) {
+/// Returns the old id of every new vertex.
+std::vector<Index> reorder(TetMesh4 &m) {
     const std::vector<std::uint32_t> tetOrder = curveOrder(m);
     const std::size_t nv = m.positions.size();
     std::vector<Index> newVertex(nv, kNone);
@@ -208,6 +209,7 @@ void reorder(TetMesh4 &m) {
         t = newTet[t];
     for (std::size_t c = 0; c + 1 < m.cellOffsets.size(); ++c)
         std::sort(m.cellTets.begin() + m.cellOffsets[c], m.cellTets.begin() + m.cellOffsets[c + 1]);
+    return oldVertex;
 }
 
 /// Numbers the unique edges by first appearance (tetrahedron order, then slot order), returns
@@ -352,12 +354,18 @@ void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &t
     const std::size_t nt = m.tets.size();
     const std::size_t chunkCount = (nt + kChunkTets - 1) / kChunkTets;
     d.chunks.assign(chunkCount, {});
-    d.localTetVertices.resize(nt);
-    d.localTetEdges.resize(nt);
-    d.foreignVertices.clear();
-    d.foreignEdges.clear();
-    d.foreignEdgeOwner.clear();
-    d.localEdgeEnds.clear();
+    auto &localTetVertices = d.localTetVertices.edit();
+    auto &localTetEdges = d.localTetEdges.edit();
+    auto &foreignVertices = d.foreignVertices.edit();
+    auto &foreignEdges = d.foreignEdges.edit();
+    auto &foreignEdgeOwner = d.foreignEdgeOwner.edit();
+    auto &localEdgeEnds = d.localEdgeEnds.edit();
+    localTetVertices.resize(nt);
+    localTetEdges.resize(nt);
+    foreignVertices.clear();
+    foreignEdges.clear();
+    foreignEdgeOwner.clear();
+    localEdgeEnds.clear();
 
     // Owned ranges: by first-appearance numbering, the ids first used in chunk c are the ones
     // between the largest id used before c and the largest id used up to c.
@@ -384,9 +392,9 @@ void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &t
     for (std::size_t c = 0; c < chunkCount; ++c) {
         MeshChunk &ch = d.chunks[c];
         const Index stamp = static_cast<Index>(c);
-        ch.foreignVertexBegin = static_cast<Index>(d.foreignVertices.size());
-        ch.foreignEdgeBegin = static_cast<Index>(d.foreignEdges.size());
-        ch.localEdgeBegin = static_cast<Index>(d.localEdgeEnds.size());
+        ch.foreignVertexBegin = static_cast<Index>(foreignVertices.size());
+        ch.foreignEdgeBegin = static_cast<Index>(foreignEdges.size());
+        ch.localEdgeBegin = static_cast<Index>(localEdgeEnds.size());
         const Index ownedV = ch.ownedVertexCount(), ownedE = ch.ownedEdgeCount();
         for (Index t = ch.tetBegin; t < ch.tetEnd; ++t) {
             for (int j = 0; j < 4; ++j) {
@@ -395,13 +403,13 @@ void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &t
                 if (v < ch.vertexBegin) {
                     if (vertexStamp[v] != stamp) {
                         vertexStamp[v] = stamp;
-                        vertexLocal[v] = ownedV + static_cast<Index>(d.foreignVertices.size() -
+                        vertexLocal[v] = ownedV + static_cast<Index>(foreignVertices.size() -
                                                                      ch.foreignVertexBegin);
-                        d.foreignVertices.push_back(v);
+                        foreignVertices.push_back(v);
                     }
                     local = vertexLocal[v];
                 }
-                d.localTetVertices[t][j] = static_cast<std::uint16_t>(local);
+                localTetVertices[t][j] = static_cast<std::uint16_t>(local);
             }
             for (int s = 0; s < 6; ++s) {
                 const Index e = tetEdges[t][s];
@@ -409,71 +417,144 @@ void buildChunks(PreparedMeshData &d, const std::vector<std::array<Index, 6>> &t
                 if (e < ch.edgeBegin) {
                     if (edgeStamp[e] != stamp) {
                         edgeStamp[e] = stamp;
-                        edgeLocal[e] = ownedE + static_cast<Index>(d.foreignEdges.size() -
-                                                                   ch.foreignEdgeBegin);
-                        d.foreignEdges.push_back(e);
+                        edgeLocal[e] =
+                            ownedE + static_cast<Index>(foreignEdges.size() - ch.foreignEdgeBegin);
+                        foreignEdges.push_back(e);
                         // The owner is the chunk whose owned range holds e.
                         const auto it = std::upper_bound(
                             d.chunks.begin(), d.chunks.begin() + static_cast<std::ptrdiff_t>(c), e,
                             [](Index id, const MeshChunk &k) { return id < k.edgeEnd; });
-                        d.foreignEdgeOwner.push_back(static_cast<Index>(it - d.chunks.begin()));
+                        foreignEdgeOwner.push_back(static_cast<Index>(it - d.chunks.begin()));
                     }
                     local = edgeLocal[e];
                 }
-                d.localTetEdges[t][s] = static_cast<std::uint16_t>(local);
-                if (ch.localEdgeBegin + local >= d.localEdgeEnds.size())
-                    d.localEdgeEnds.resize(ch.localEdgeBegin + local + 1);
-                d.localEdgeEnds[ch.localEdgeBegin + local] = {
-                    d.localTetVertices[t][kEdgeSlot[s][0]], d.localTetVertices[t][kEdgeSlot[s][1]]};
+                localTetEdges[t][s] = static_cast<std::uint16_t>(local);
+                if (ch.localEdgeBegin + local >= localEdgeEnds.size())
+                    localEdgeEnds.resize(ch.localEdgeBegin + local + 1);
+                localEdgeEnds[ch.localEdgeBegin + local] = {localTetVertices[t][kEdgeSlot[s][0]],
+                                                            localTetVertices[t][kEdgeSlot[s][1]]};
             }
         }
-        ch.foreignVertexEnd = static_cast<Index>(d.foreignVertices.size());
-        ch.foreignEdgeEnd = static_cast<Index>(d.foreignEdges.size());
+        ch.foreignVertexEnd = static_cast<Index>(foreignVertices.size());
+        ch.foreignEdgeEnd = static_cast<Index>(foreignEdges.size());
         d.maxLocalVertices = std::max(d.maxLocalVertices, ch.localVertexCount());
         d.maxLocalEdges = std::max(d.maxLocalEdges, ch.localEdgeCount());
-
-        BoxBuilder box;
-        for (Index l = 0; l < ch.localVertexCount(); ++l)
-            box.add(m.positions[d.globalVertex(ch, l)]);
-        ch.box = box.box();
     }
 
-    BoxBuilder all;
-    for (const Tet &k : m.tets)
-        for (Index v : k)
-            all.add(m.positions[v]);
-    d.bounds = nt ? all.box() : Box4{};
     d.blocks.resize((nt + kBlockTets - 1) / kBlockTets);
     d.blockHasSliver.resize(d.blocks.size());
-    for (std::size_t b = 0; b < d.blocks.size(); ++b) {
-        BoxBuilder box;
-        for (std::size_t t = b * kBlockTets; t < std::min(nt, (b + 1) * kBlockTets); ++t)
-            for (Index v : m.tets[t])
+}
+
+} // namespace
+
+bool isSliver(const TetMesh4 &m, std::size_t t) {
+    const Tet &k = m.tets[t];
+    double longest = 0;
+    for (const auto &slot : kEdgeSlot)
+        longest = std::max(longest, (m.positions[k[slot[1]]] - m.positions[k[slot[0]]]).norm());
+    const double volume = m.tetNormal(t).norm();
+    return !(volume >= kSliverQuality * longest * longest * longest) || longest == 0;
+}
+
+namespace {
+
+bool blockHasSliver(const TetMesh4 &m, std::size_t b) {
+    const std::size_t end = std::min(m.tets.size(), (b + 1) * kBlockTets);
+    bool sliver = false;
+    for (std::size_t t = b * kBlockTets; t < end; ++t)
+        sliver |= isSliver(m, t);
+    return sliver;
+}
+
+/// Everything that depends on the positions and not only on the tetrahedra: the box of every
+/// chunk, the bounds and, when `blocks` is sized, the box and sliver flag of every block.
+/// Chunk by chunk on every core (each writes only its own entries); the bounds are the union of
+/// the chunk boxes (every vertex a tetrahedron uses is a local vertex of its chunk), so the
+/// result is the same on any number of threads.
+void computeBoxes(PreparedMeshData &d) {
+    const TetMesh4 &m = d.mesh;
+    const std::size_t nt = m.tets.size();
+    parallelFor(hardwareThreads(), d.chunks.size(), 16, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t c = begin; c < end; ++c) {
+            MeshChunk &ch = d.chunks[c];
+            BoxBuilder box;
+            for (Index v = ch.vertexBegin; v < ch.vertexEnd; ++v)
                 box.add(m.positions[v]);
-        d.blocks[b] = box.box();
-        std::uint8_t sliver = 0;
-        for (std::size_t t = b * kBlockTets; t < std::min(nt, (b + 1) * kBlockTets); ++t) {
-            const Tet &k = m.tets[t];
-            double longest = 0;
-            for (const auto &slot : kEdgeSlot)
-                longest =
-                    std::max(longest, (m.positions[k[slot[1]]] - m.positions[k[slot[0]]]).norm());
-            const double volume = m.tetNormal(t).norm();
-            sliver |= !(volume >= kSliverQuality * longest * longest * longest) || longest == 0;
+            for (Index f = ch.foreignVertexBegin; f < ch.foreignVertexEnd; ++f)
+                box.add(m.positions[d.foreignVertices[f]]);
+            ch.box = box.box();
+            if (d.blocks.empty())
+                continue;
+            for (std::size_t b = ch.tetBegin / kBlockTets; b * kBlockTets < ch.tetEnd; ++b) {
+                BoxBuilder block;
+                for (std::size_t t = b * kBlockTets; t < std::min(nt, (b + 1) * kBlockTets); ++t)
+                    for (Index v : m.tets[t])
+                        block.add(m.positions[v]);
+                d.blocks[b] = block.box();
+                d.blockHasSliver[b] = blockHasSliver(m, b);
+            }
         }
-        d.blockHasSliver[b] = sliver;
+    });
+    BoxBuilder all;
+    for (const MeshChunk &ch : d.chunks) {
+        all.lo = all.lo.cwiseMin(Vec4(ch.box.lo[0], ch.box.lo[1], ch.box.lo[2], ch.box.lo[3]));
+        all.hi = all.hi.cwiseMax(Vec4(ch.box.hi[0], ch.box.hi[1], ch.box.hi[2], ch.box.hi[3]));
     }
+    d.bounds = nt ? all.box() : Box4{};
 }
 
 } // namespace
 
 void buildPreparedMesh(TetMesh4 input, PreparedMeshData &d) {
     d.droppedTets = sanitize(input);
-    reorder(input);
+    d.sourceVertex.edit() = reorder(input);
     d.mesh = std::move(input);
-    d.edges.clear();
-    const std::vector<std::array<Index, 6>> tetEdges = buildEdges(d.mesh, d.edges, d.edgeMinCos);
+    d.edges.edit().clear();
+    const std::vector<std::array<Index, 6>> tetEdges =
+        buildEdges(d.mesh, d.edges.edit(), d.edgeMinCos);
     buildChunks(d, tetEdges);
+    computeBoxes(d);
+}
+
+void reposePreparedMesh(const PreparedMeshData &t, const Vec4 *positions, PreparedMeshData &d) {
+    // The tetrahedra and every attribute but the normals (which belong to the old positions)
+    // are the same; positions go to mesh()'s order.
+    const TetMesh4 &m = t.mesh;
+    d.mesh.tets = m.tets;
+    d.mesh.tetColors = m.tetColors;
+    d.mesh.tetMaterial = m.tetMaterial;
+    d.mesh.materials = m.materials;
+    d.mesh.materialLibraries = m.materialLibraries;
+    d.mesh.texcoords = m.texcoords;
+    d.mesh.colors = m.colors;
+    d.mesh.cellOffsets = m.cellOffsets;
+    d.mesh.cellTets = m.cellTets;
+    d.mesh.polylineOffsets = m.polylineOffsets;
+    d.mesh.polylineVertices = m.polylineVertices;
+    d.mesh.normals.clear();
+    const std::size_t nv = t.sourceVertex.size();
+    d.mesh.positions.resize(nv);
+    const Index *source = t.sourceVertex.data();
+    parallelFor(hardwareThreads(), nv, 1 << 14, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v)
+            d.mesh.positions[v] = positions[source[v]];
+    });
+    d.sourceVertex = t.sourceVertex;
+    d.edges = t.edges;
+    d.edgeMinCos.clear(); // read only with vertex normals, which a pose has none of
+    d.chunks = t.chunks;
+    d.blocks.clear(); // see PreparedMeshData::blocks
+    d.blockHasSliver.clear();
+    d.localTetVertices = t.localTetVertices;
+    d.localTetEdges = t.localTetEdges;
+    d.localEdgeEnds = t.localEdgeEnds;
+    d.foreignVertices = t.foreignVertices;
+    d.foreignEdges = t.foreignEdges;
+    d.foreignEdgeOwner = t.foreignEdgeOwner;
+    d.maxLocalVertices = t.maxLocalVertices;
+    d.maxLocalEdges = t.maxLocalEdges;
+    d.droppedTets = t.droppedTets;
+    computeBoxes(d);
 }
 
 } // namespace detail
@@ -484,6 +565,30 @@ PreparedMesh::PreparedMesh()
 PreparedMesh::PreparedMesh(TetMesh4 mesh)
     : m_data(std::make_unique<PreparedMeshData>()) {
     detail::buildPreparedMesh(std::move(mesh), *m_data);
+}
+
+PreparedMesh PreparedMesh::withPositions(std::span<const Vec4> positions) const {
+    const PreparedMeshData &d = *m_data;
+    PreparedMesh out;
+    if (positions.size() != d.sourceVertex.size())
+        return out; // not a pose of this mesh: nothing to slice
+    const bool finite = std::all_of(positions.begin(), positions.end(),
+                                    [](const Vec4 &p) { return p.allFinite(); });
+    if (finite) {
+        detail::reposePreparedMesh(d, positions.data(), *out.m_data);
+        return out;
+    }
+    // A vertex that is no point drops the tetrahedra around it, which changes the topology:
+    // that pose is prepared from scratch (from mesh(), whose tetrahedra are already in order).
+    TetMesh4 mesh = d.mesh;
+    mesh.normals.clear();
+    for (std::size_t v = 0; v < positions.size(); ++v)
+        mesh.positions[v] = positions[d.sourceVertex[v]];
+    PreparedMesh fresh(std::move(mesh));
+    // Its vertex order is told against mesh(); against the input mesh for later poses.
+    for (Index &v : fresh.m_data->sourceVertex.edit())
+        v = d.sourceVertex[v];
+    return fresh;
 }
 
 PreparedMesh::~PreparedMesh() = default;

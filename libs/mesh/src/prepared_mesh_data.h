@@ -8,6 +8,12 @@
 // a chunk uses (vertices and edges first seen in an earlier chunk) is listed as "foreign".
 // Inside a chunk, a tetrahedron refers to its vertices and edges by 16-bit local indices: owned
 // ones first (id − begin), then the foreign ones in list order.
+//
+// Topology and geometry: the tables that follow from the tetrahedra alone (edges, local tables,
+// foreign lists, the vertex order) are SharedArrays, so that a mesh with the same tetrahedra and
+// other positions (a skinned pose, PreparedMesh::withPositions) shares them instead of rebuilding
+// them; what depends on the positions (the reordered positions, the boxes, the sliver flags, the
+// crease cosines) is each mesh's own.
 #include <fourveo/mesh/tetmesh4.h>
 
 #include <array>
@@ -25,6 +31,26 @@ struct ScratchDeleter {
     void operator()(ProjectionData *p) const { destroy(p); }
 };
 } // namespace detail
+
+/// A read-only array that copies share (a std::shared_ptr to one vector): the topology tables of
+/// a prepared mesh, which withPositions hands on to every pose of it. Only the code that prepares
+/// a mesh writes into it (edit()), before anything shares it.
+template <typename T>
+class SharedArray {
+public:
+    const T &operator[](std::size_t i) const { return (*m_values)[i]; }
+    const T *data() const { return m_values->data(); }
+    std::size_t size() const { return m_values->size(); }
+    bool empty() const { return m_values->empty(); }
+    auto begin() const { return m_values->cbegin(); }
+    auto end() const { return m_values->cend(); }
+    const std::vector<T> &values() const { return *m_values; }
+    /// While preparing only: the vector to fill.
+    std::vector<T> &edit() { return *m_values; }
+
+private:
+    std::shared_ptr<std::vector<T>> m_values = std::make_shared<std::vector<T>>();
+};
 
 /// Edge slots of a tetrahedron: slot s joins local vertices kEdgeSlot[s][0] < kEdgeSlot[s][1].
 inline constexpr std::array<std::array<int, 2>, 6> kEdgeSlot = {
@@ -67,26 +93,35 @@ struct MeshChunk {
 
 struct PreparedMeshData {
     TetMesh4 mesh; ///< reordered
+    /// The vertex of the input mesh that mesh() vertex v is (new → old): how withPositions puts
+    /// the positions of a pose, given in the input's order, into mesh()'s.
+    SharedArray<Index> sourceVertex;
 
-    std::vector<std::array<Index, 2>> edges; ///< endpoints of every unique edge (smaller id first)
+    SharedArray<std::array<Index, 2>> edges; ///< endpoints of every unique edge (smaller id first)
     /// Smallest cosine between the outward unit normals of any two tetrahedra around the edge
     /// (1 when fewer than two non-degenerate tetrahedra use it): the edge is smooth for crease
-    /// angle α when edgeMinCos ≥ cos α.
+    /// angle α when edgeMinCos ≥ cos α. Only read for meshes with vertex normals (smooth slice
+    /// normals); empty for a pose made by withPositions, which has none.
     std::vector<float> edgeMinCos;
 
     Box4 bounds; ///< of every vertex used by a tetrahedron
     std::vector<MeshChunk> chunks;
-    std::vector<Box4> blocks; ///< block b holds tetrahedra [b·kBlockTets, (b + 1)·kBlockTets)
+    /// Block b holds tetrahedra [b·kBlockTets, (b + 1)·kBlockTets). Empty for a pose
+    /// (withPositions): a box per block costs a pass over every tetrahedron each frame, more than
+    /// the classifying it saves, so the slicer classifies every tetrahedron of the chunks whose
+    /// box meets the hyperplane (the same cut tetrahedra: a box only ever rules out uncut ones).
+    std::vector<Box4> blocks;
     /// Per block: 1 when it holds a sliver (3-volume below kSliverQuality·(longest edge)³), whose
-    /// cross-sections can have zero area anywhere, so the slicer tests all of them.
+    /// cross-sections can have zero area anywhere, so the slicer tests all of them. Empty with
+    /// `blocks`: the slicer then tests the blocks it cuts itself (blockHasSliver below).
     std::vector<std::uint8_t> blockHasSliver;
-    std::vector<std::array<std::uint16_t, 4>> localTetVertices; ///< per tetrahedron, chunk-local
-    std::vector<std::array<std::uint16_t, 6>> localTetEdges;    ///< per tetrahedron, chunk-local
+    SharedArray<std::array<std::uint16_t, 4>> localTetVertices; ///< per tetrahedron, chunk-local
+    SharedArray<std::array<std::uint16_t, 6>> localTetEdges;    ///< per tetrahedron, chunk-local
     /// The two local vertices of every chunk-local edge (chunk.localEdgeBegin + local edge).
-    std::vector<std::array<std::uint16_t, 2>> localEdgeEnds;
-    std::vector<Index> foreignVertices;  ///< global vertex ids
-    std::vector<Index> foreignEdges;     ///< global edge ids
-    std::vector<Index> foreignEdgeOwner; ///< the chunk that owns foreignEdges[i]
+    SharedArray<std::array<std::uint16_t, 2>> localEdgeEnds;
+    SharedArray<Index> foreignVertices;  ///< global vertex ids
+    SharedArray<Index> foreignEdges;     ///< global edge ids
+    SharedArray<Index> foreignEdgeOwner; ///< the chunk that owns foreignEdges[i]
     Index maxLocalVertices = 0;
     Index maxLocalEdges = 0;
     /// Tetrahedra dropped while preparing because they referred past the vertex array.
@@ -114,6 +149,14 @@ struct PreparedMeshData {
 namespace detail {
 /// Builds everything above from a mesh (prepared_mesh.cpp).
 void buildPreparedMesh(TetMesh4 input, PreparedMeshData &out);
+/// Whether tetrahedron t of `mesh` is a sliver (see kSliverQuality; blockHasSliver is the OR
+/// over a block's tetrahedra).
+bool isSliver(const TetMesh4 &mesh, std::size_t t);
+/// `out` as `topology` with other positions (in the order of the mesh `topology` was prepared
+/// from; there are as many as sourceVertex holds, all finite): the topology shared, the rest
+/// computed afresh, and the normals dropped (prepared_mesh.cpp).
+void reposePreparedMesh(const PreparedMeshData &topology, const Vec4 *positions,
+                        PreparedMeshData &out);
 } // namespace detail
 
 } // namespace fourveo

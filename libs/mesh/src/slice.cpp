@@ -332,11 +332,14 @@ void cutChunkWith(const PreparedMeshData &d, const SliceParams &P, SliceScratch 
     const auto *ltv = d.localTetVertices.data();
     std::uint32_t *cut = ws.cutTets.data();
     std::uint32_t cutCount = 0;
+    // A pose (withPositions) has no block boxes: every block is classified, and each cut
+    // tetrahedron tested for a sliver itself (below).
+    const bool blockBoxes = !d.blocks.empty();
     for (Index b0 = ch.tetBegin; b0 < ch.tetEnd; b0 += kBlockTets) {
-        if (!P.boxTest.meets(d.blocks[b0 / kBlockTets]))
+        if (blockBoxes && !P.boxTest.meets(d.blocks[b0 / kBlockTets]))
             continue;
         const Index b1 = std::min<Index>(ch.tetEnd, b0 + kBlockTets);
-        const std::uint32_t sliver = d.blockHasSliver[b0 / kBlockTets] ? 16u : 0u;
+        const std::uint32_t sliver = blockBoxes && d.blockHasSliver[b0 / kBlockTets] ? 16u : 0u;
         for (Index t = b0; t < b1; ++t) {
             const auto &v = ltv[t];
             const unsigned mask = up[v[0]] | (up[v[1]] << 1) | (up[v[2]] << 2) | (up[v[3]] << 3);
@@ -344,6 +347,14 @@ void cutChunkWith(const PreparedMeshData &d, const SliceParams &P, SliceScratch 
             cutCount += (mask - 1u) < 14u; // 1..14: the tetrahedron meets the hyperplane
         }
     }
+    // The sliver test of a pose, per cut tetrahedron: a block flag would cost the test of every
+    // tetrahedron of the block, and only a sliver's own polygons can have zero area away from
+    // its vertices (near them every polygon is tested anyway, see kNearVertex), so the triangles
+    // kept are the ones the prepared flags would keep.
+    if (!blockBoxes)
+        for (std::uint32_t c = 0; c < cutCount; ++c)
+            if (isSliver(d.mesh, ch.tetBegin + (cut[c] >> 5)))
+                cut[c] |= 16u;
     if (cutCount == 0)
         return;
 

@@ -12,6 +12,7 @@
 #include <fourveo/mesh/tetmesh4.h>
 
 #include <memory>
+#include <span>
 
 namespace fourveo {
 
@@ -26,6 +27,18 @@ public:
     /// A moved-from PreparedMesh may only be assigned to or destroyed.
     PreparedMesh(PreparedMesh &&) noexcept;
     PreparedMesh &operator=(PreparedMesh &&) noexcept;
+
+    /// The same mesh in another pose: `positions` are new positions for the vertices of the mesh
+    /// this one was prepared from, in that mesh's order (a skinned frame of it). The topology
+    /// (tetrahedron and vertex order, edges, chunks and their local tables) is shared with this
+    /// one, not rebuilt; only what depends on the positions is computed: the boxes of chunks and
+    /// blocks, the sliver flags and the bounds. Slices and projections of the result are those of
+    /// the posed mesh prepared from scratch, up to the order of their vertices and triangles
+    /// (which follows this mesh's order). The normals are dropped (they were the old pose's);
+    /// every other attribute is kept. A position that is not finite makes the pose prepared from
+    /// scratch (its tetrahedra are dropped); a count other than the vertex count gives an empty
+    /// mesh. Cheap, and safe to call from several threads at once.
+    PreparedMesh withPositions(std::span<const Vec4> positions) const;
 
     /// The reordered mesh (same geometry and attributes as the input, other index order; cells,
     /// polylines and per-tetrahedron data follow).

@@ -2,7 +2,7 @@
 # and sequence paths. Real meshes come from fourveo_shapes_core through a test ShapeSource;
 # trimesh_measure (tests/mesh) measures what comes out.
 set(FOURVEO_VIZ_TEST_LIBS fourveo_viz fourveo_shapes_core)
-foreach(name frame_geometry obj_frame skinned_export)
+foreach(name frame_geometry obj_frame skinned_export skinned_frame)
     fourveo_add_test(viz_${name}
         SOURCES test_viz_${name}.cpp ${PROJECT_SOURCE_DIR}/tests/mesh/trimesh_measure.cpp
         LIBS ${FOURVEO_VIZ_TEST_LIBS}
@@ -28,6 +28,6 @@ fourveo_add_test(viz_sequence_export
 fourveo_add_test(viz_usd_export SOURCES test_viz_usd_export.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
 # Label threads (the tsan preset): the frame pipeline's pieces that run on several threads
 # without GL (shapes side by side, render buffers split, centroids at once) and the sequence
-# export's jobs.
+# export's jobs, and a skinned shape evaluated and sliced on two threads at once.
 set_property(TEST viz_frame_geometry viz_render_buffers viz_markers viz_sequence_export
-    APPEND PROPERTY LABELS threads)
+    viz_skinned_frame APPEND PROPERTY LABELS threads)

@@ -21,8 +21,9 @@ namespace {
 
 // The skinned mesh of `skin` with the joints where `nodes` has them, or null when the skin
 // cannot deform this frame (not prepared, or a joint missing from the scene).
-Mesh4Ptr skinnedMesh(const Scene &scene, const SharedMesh4 &rest, const Skin &skin,
+Mesh4Ptr skinnedMesh(const Scene &scene, const Mesh4Ptr &restPtr, const Skin &skin,
                      const std::vector<EvaluatedNode> &nodes) {
+    const SharedMesh4 &rest = *restPtr;
     if (!skin.isPrepared() || skin.binding().vertexCount() != rest.mesh().vertexCount())
         return nullptr;
     const SkinData &data = skin.data();
@@ -45,7 +46,9 @@ Mesh4Ptr skinnedMesh(const Scene &scene, const SharedMesh4 &rest, const Skin &sk
             ? rig::skinRotorBlend(skin.binding(), palette, skin.restPositions(), deformed.positions)
             : rig::skinLinearBlend(skin.binding(), palette, skin.restPositions(),
                                    deformed.positions);
-    return ok ? makeMesh4(std::move(deformed)) : nullptr;
+    // A pose of the rest mesh: its PreparedMesh keeps the rest's prepared topology and only
+    // computes the boxes of these positions (SharedMesh4, PreparedMesh::withPositions).
+    return ok ? std::make_shared<const SharedMesh4>(std::move(deformed), restPtr) : nullptr;
 }
 
 // Pre-multiplies the world matrix of `node` and of everything below it by `m`.
@@ -241,7 +244,7 @@ void evaluate(const Scene &scene, double frame, EvaluatedScene &out) {
             out.view = inverseAffine(out.nodes[scene.node(out.camera)->slot()].world);
     }
     for (const auto &[index, node] : skinned) {
-        if (Mesh4Ptr mesh = skinnedMesh(scene, *node->mesh4(), *node->skin(), out.nodes)) {
+        if (Mesh4Ptr mesh = skinnedMesh(scene, node->mesh4(), *node->skin(), out.nodes)) {
             EvaluatedShape &shape = out.shapes[index];
             shape.mesh = std::move(mesh);
             shape.world = Mat5::Identity();
@@ -258,7 +261,7 @@ bool shapeWorldMesh(const Scene &scene, const EvaluatedScene &frame, NodeId shap
         frame.nodes.size() != scene.nodeCount())
         return false;
     if (node->skin()) {
-        if (Mesh4Ptr mesh = skinnedMesh(scene, *node->mesh4(), *node->skin(), frame.nodes)) {
+        if (Mesh4Ptr mesh = skinnedMesh(scene, node->mesh4(), *node->skin(), frame.nodes)) {
             out = mesh->mesh();
             if (skinned)
                 *skinned = true;

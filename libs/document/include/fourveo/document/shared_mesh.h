@@ -16,6 +16,11 @@ namespace fourveo::doc {
 class SharedMesh4 {
 public:
     explicit SharedMesh4(TetMesh4 mesh);
+    /// A pose of `topology`: `mesh` has its tetrahedra and attributes and other positions (a
+    /// skinned frame; see evaluate.h). Its PreparedMesh is then topology's with these positions
+    /// (PreparedMesh::withPositions): the prepared topology is kept, built once for the rest
+    /// mesh, and only the boxes are computed per pose.
+    SharedMesh4(TetMesh4 mesh, std::shared_ptr<const SharedMesh4> topology);
     ~SharedMesh4();
     SharedMesh4(const SharedMesh4 &) = delete;
     SharedMesh4 &operator=(const SharedMesh4 &) = delete;
@@ -30,6 +35,7 @@ public:
 
 private:
     TetMesh4 m_mesh;
+    std::shared_ptr<const SharedMesh4> m_topology; ///< the mesh this one is a pose of, if any
     mutable std::once_flag m_preparedOnce;
     mutable std::shared_ptr<const PreparedMesh> m_prepared;
 };

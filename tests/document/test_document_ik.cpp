@@ -207,6 +207,34 @@ private slots:
         QCOMPARE(scene.node(handle)->ikHandle(), (IkHandleAttributes{arm.shoulder, arm.wrist}));
     }
 
+    // A straight chain has no bend to take the pole from: it gets the world axis most across
+    // the chain, so a chain along y (a tentacle, a leg) does not get a pole along itself.
+    void aStraightChainGetsAPoleAcrossIt_data() {
+        QTest::addColumn<int>("along");
+        QTest::addColumn<int>("poleAxis");
+        QTest::newRow("along x: pole y") << 0 << 1;
+        QTest::newRow("along y: pole x") << 1 << 0;
+        QTest::newRow("along w: pole y") << 3 << 1;
+    }
+    void aStraightChainGetsAPoleAcrossIt() {
+        QFETCH(int, along);
+        QFETCH(int, poleAxis);
+        Scene scene;
+        const Channel offset = channelAt(channelIndex(Channel::Tx) + along);
+        const NodeId root = addJoint(scene, "root", kNoNode, Channel::Tx, 0.0);
+        const NodeId middle = addJoint(scene, "middle", root, offset, 1.0);
+        const NodeId end = addJoint(scene, "end", middle, offset, 1.0);
+        const EvaluatedScene fk = evaluate(scene, 1.0);
+        const Node *h = scene.node(createHandle(scene, root, end));
+        const Vec4 pole(h->value(Channel::PoleVectorX), h->value(Channel::PoleVectorY),
+                        h->value(Channel::PoleVectorZ), h->value(Channel::PoleVectorW));
+        QCOMPARE(pole, Vec4(Vec4::Unit(poleAxis)));
+        // Still nothing moves: the straight chain solves to itself.
+        const EvaluatedScene ik = evaluate(scene, 1.0);
+        for (const NodeId j : {root, middle, end})
+            FOURVEO_COMPARE_MAT5(ik.find(j)->world, fk.find(j)->world, 1e-12);
+    }
+
     void createIkHandleRefusesWhatIsNotAChain() {
         Scene scene;
         scene.setShapeSource(&test::shapeSource());

@@ -9,6 +9,7 @@
 #include <QCoreApplication>
 
 #include <algorithm>
+#include <cmath>
 
 namespace fourveo::doc {
 
@@ -95,6 +96,16 @@ CreateIkHandleCommand::CreateIkHandleCommand(Scene &scene, NodeId root, NodeId e
     if (reachLength > 0.0)
         bend -= bend.dot(reach / reachLength) * (reach / reachLength);
     const double scale = std::max((m - p).norm(), (e - m).norm());
+    if (reachLength > 0.0 && !(bend.norm() > 1e-9 * scale)) {
+        // A straight chain has no bend: the world axis most across it (y first, the default),
+        // made orthogonal to it, so the pole never lies along the chain (a tentacle along y).
+        const Vec4 along = reach / reachLength;
+        int best = 1;
+        for (const int axis : {1, 0, 2, 3})
+            if (std::abs(along[axis]) < std::abs(along[best]) - 1e-12)
+                best = axis;
+        bend = Vec4::Unit(best) - along[best] * along;
+    }
     if (reachLength > 0.0 && bend.norm() > 1e-9 * scale) {
         bend.normalize();
         for (int k = 0; k < 4; ++k)

@@ -31,7 +31,8 @@ std::vector<NodeId> ikHandlesOnJoint(const Scene &scene, NodeId joint);
 /// of the scene, named `name` (made unique; "ikHandle" when empty). It is placed where the end
 /// joint is at the scene's current frame (its FK world position, Scene::worldMatrix), with the
 /// pole vector along the chain's current bend (the middle's offset from the root, orthogonal to
-/// the root → end line, normalised; (0, 1, 0, 0) for a straight chain) and a blend of 1, so
+/// the root → end line, normalised; for a straight chain the world axis most across it, y
+/// first, made orthogonal to it) and a blend of 1, so
 /// making it leaves the pose as it was. Refused (one located message, nothing changed) when the
 /// chain is not root → middle → end joints or a joint is missing.
 class CreateIkHandleCommand : public AddNodeCommand {

@@ -225,6 +225,10 @@ std::string smooth(const std::vector<std::pair<double, double>> &keys) {
 /// xw plane (the cross-section turns between x and w and changes shape), a quarter period later
 /// at each joint so the bend travels up the tentacle like a wave; the skin is rotor blend with
 /// automatic weights, made in main() with the document's Bind Skin at frame 1, the rest pose.
+/// An IK handle on the last two bones (joint4 → joint5 → joint6) has its goal beside the tip's
+/// path, bending them in the xy plane (pole along x): its ikBlend goes 0 → 1 → 0, so the tip
+/// swings with the wave, reaches for the goal (frames 85 to 95) and lets go again, while the
+/// joints below keep swinging through xw and yw.
 std::string hyperTentacle() {
     std::string nodes = node(1, "tentacle", "shape4", 0,
                              R"("ty": 2, "sy": 5, "colorR": 0.85, "colorG": 0.3, "colorB": 0.55)",
@@ -250,8 +254,13 @@ std::string hyperTentacle() {
             ", " + node(2 + j, "joint" + std::to_string(j + 1), "joint4", j == 0 ? 0 : 1 + j,
                         attributes, R"(, "joint": {"orient": [0, 0, 0, 0, 0, 0], "radius": 0.2})");
     }
+    nodes += ", " + node(2 + kJoints, "tentacleIk", "ikHandle4", 0,
+                         R"("tx": 0.35, "ty": 3.68, "tz": 0.2, "tw": 0.58, "poleVectorX": 1, )"
+                         R"("poleVectorY": 0, "ikBlend": )" +
+                             smooth({{1, 0}, {55, 0}, {85, 1}, {95, 1}, {125, 0}}),
+                         R"(, "ik": {"root": 5, "end": 7})");
     std::string text = scene(1, 180, nodes);
-    // Joints need version 2 of the format.
+    // Joints and IK handles need version 2 of the format.
     text.replace(text.find(R"("version": 1)"), 12, R"("version": 2)");
     return text;
 }

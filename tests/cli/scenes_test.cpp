@@ -248,6 +248,48 @@ private slots:
         }
     }
 
+    // The demo's IK handle on the last two bones: FK while ikBlend is 0 (the tip swings with the
+    // wave), the tip at the goal while it is 1 (frames 85 to 95, the goal within reach all the
+    // while), and FK again at the end; the joints below swing through xw and yw all along.
+    void theHyperTentaclesTipReachesForTheIkGoalWhileIkBlendIsOne() {
+        Loaded l(sceneDir() + "hyper-tentacle.fourveo");
+        QVERIFY2(l.ok, l.error.c_str());
+        const doc::Node *ik = byName(l.scene, "tentacleIk");
+        const doc::Node *root = byName(l.scene, "joint4");
+        const doc::Node *tip = byName(l.scene, "joint6");
+        QVERIFY(ik && root && tip);
+        QCOMPARE(ik->type(), doc::NodeType::IkHandle4);
+        QCOMPARE(ik->ikHandle().root, root->id());
+        QCOMPARE(ik->ikHandle().end, tip->id());
+        QVERIFY(ik->curve(doc::Channel::IkBlend));
+        QCOMPARE(ik->valueAt(doc::Channel::IkBlend, 1), 0.0);
+        QCOMPARE(ik->valueAt(doc::Channel::IkBlend, 95), 1.0);
+        QCOMPARE(ik->valueAt(doc::Channel::IkBlend, 180), 0.0);
+        auto world = [&](const doc::EvaluatedScene &e, const doc::Node *node) {
+            return Vec4(e.find(node->id())->world.topRightCorner<4, 1>());
+        };
+        for (double frame = 1; frame <= 180; frame += 1) {
+            const double blend = ik->valueAt(doc::Channel::IkBlend, frame);
+            QVERIFY2(blend >= 0.0 && blend <= 1.0, qPrintable(QString::number(frame)));
+            const doc::EvaluatedScene e = doc::evaluate(l.scene, frame);
+            const Vec4 goal = world(e, ik);
+            const Vec4 fk = l.scene.worldMatrix(tip->id(), frame).topRightCorner<4, 1>();
+            if (blend == 1.0) {
+                QVERIFY2((world(e, tip) - goal).norm() < 1e-9,
+                         qPrintable(QString("frame %1: %2 from the goal")
+                                        .arg(frame)
+                                        .arg((world(e, tip) - goal).norm())));
+                QVERIFY((fk - goal).norm() > 0.1); // the FK pose alone is elsewhere
+            } else if (blend == 0.0) {
+                QVERIFY((world(e, tip) - fk).norm() < 1e-12);
+            }
+        }
+        // The tentacle swings through both planes under the IK (the chain below the handle).
+        const doc::Node *bent = byName(l.scene, "joint3");
+        QVERIFY(bent && bent->curve(doc::Channel::Rxw) && bent->curve(doc::Channel::Ryw));
+        QVERIFY(bent->valueAt(doc::Channel::Ryw, 95) != 0.0);
+    }
+
     void passingThroughHasItsCast() {
         Loaded l(sceneDir() + "passing-through.fourveo");
         QVERIFY(l.ok);

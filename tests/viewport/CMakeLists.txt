@@ -28,3 +28,13 @@ target_include_directories(test_viewport_joints PRIVATE ${PROJECT_SOURCE_DIR}/te
 set_tests_properties(viewport_joints PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
     TIMEOUT 120)
+
+# IK handles drawn (goal, root line, pole), picked, and the goal dragged with the chain following.
+fourveo_add_test(viewport_ik
+    SOURCES test_viewport_ik.cpp
+    LIBS fourveo_viewport fourveo_shapes_core Qt6::Widgets
+    LABELS gl)
+target_include_directories(test_viewport_ik PRIVATE ${PROJECT_SOURCE_DIR}/tests/viz)
+set_tests_properties(viewport_ik PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+    TIMEOUT 120)

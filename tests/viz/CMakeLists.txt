@@ -15,8 +15,8 @@ foreach(name camera3 picking render_buffers)
     fourveo_add_test(viz_${name} SOURCES test_viz_${name}.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
 endforeach()
 # Overlays: projected markers, transform handles and the axis indicator, handle drag maths,
-# rings seen edge-on.
-foreach(name markers handles handle_drag edge_on_ring joints)
+# rings seen edge-on, joints and IK handles.
+foreach(name markers handles handle_drag edge_on_ring joints ik_handles)
     fourveo_add_test(viz_${name} SOURCES test_viz_${name}.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
 endforeach()
 # The OBJ sequence engine of `fourveo-cli export`.

@@ -101,6 +101,10 @@ void ViewportPrivate::buildScene() {
     jointMaterial = makeMaterial(*effects, EffectKind::Solid, root);
     jointMesh = std::make_unique<GpuMesh>(root, *jointVertices, Primitive::Triangles,
                                           jointMaterial.material, graph.onTop, false);
+    ikVertices = std::make_unique<VertexBuffer>(root, kLineLayout);
+    ikMaterial = makeMaterial(*effects, EffectKind::WideLines, root);
+    ikLines = std::make_unique<GpuMesh>(root, *ikVertices, Primitive::Lines, ikMaterial.material,
+                                        graph.onTop, false);
     auto *cone = new Qt3DExtras::QConeMesh(root);
     cone->setBottomRadius(0.35f);
     cone->setTopRadius(0.0f);
@@ -155,6 +159,7 @@ void ViewportPrivate::sync() {
     syncObjects();
     syncMarkers();
     syncJoints();
+    syncIkHandles();
     syncHandles();
     syncIndicator();
     updateHeadsUp();
@@ -308,6 +313,14 @@ void ViewportPrivate::syncJoints() {
     viz::buildJointTriangles(joints, jointScratch);
     jointVertices->set(jointScratch);
     jointMesh->setVertexCount(jointVertices->count());
+}
+
+void ViewportPrivate::syncIkHandles() {
+    viz::computeIkHandles(
+        scene, evaluated, [this](doc::NodeId id) { return selection.isSelected(id); }, ikHandles);
+    viz::buildIkHandleLines(ikHandles, ikScratch);
+    ikVertices->set(ikScratch);
+    ikLines->setVertexCount(ikVertices->count());
 }
 
 double ViewportPrivate::handleSize(const Vec3 &origin) const {

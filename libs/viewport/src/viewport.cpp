@@ -171,6 +171,10 @@ const viz::JointDrawing &Viewport::joints() const {
     return d->joints;
 }
 
+const std::vector<viz::IkHandleMarker> &Viewport::ikHandles() const {
+    return d->ikHandles;
+}
+
 void Viewport::setMoveAxis(viz::AxisOrientation orientation) {
     d->moveAxis = orientation;
     d->syncHandles();

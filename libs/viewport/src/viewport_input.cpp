@@ -177,9 +177,11 @@ void ViewportPrivate::clickSelect(const QPointF &pos, Qt::KeyboardModifiers modi
     for (const viz::Marker &m : markers)
         spheres.push_back({m.id, m.position, m.radius});
     const viz::Ray ray = camera.rayThrough(pos.x(), pos.y(), windowWidth(), windowHeight());
-    // Joints are drawn on top of everything: one under the cursor wins over what is in front.
+    // Joints and IK goals are drawn on top of everything: one under the cursor wins over what
+    // is in front.
     std::vector<viz::PickSphere> jointSpheres;
     viz::appendJointPickSpheres(joints, jointSpheres);
+    viz::appendIkHandlePickSpheres(ikHandles, jointSpheres);
     auto hit = viz::pick(ray, {}, jointSpheres);
     if (!hit)
         hit = viz::pick(ray, frame, spheres);

@@ -107,6 +107,8 @@ struct ViewportPrivate {
     void syncMarkers();
     /// The joints and bones (joints.h), drawn on top of the objects as the handles are.
     void syncJoints();
+    /// The IK handles' goals, root lines and pole vectors (ik_handles.h), on top as joints are.
+    void syncIkHandles();
     void syncHandles();
     /// The lines of the turn indicator (edge_on_ring.h) into lineScratch.
     void pushTurnIndicator();
@@ -200,6 +202,12 @@ struct ViewportPrivate {
     std::unique_ptr<GpuMesh> jointMesh;
     Material jointMaterial;
     std::vector<float> jointScratch;
+
+    std::vector<viz::IkHandleMarker> ikHandles;
+    std::unique_ptr<VertexBuffer> ikVertices;
+    std::unique_ptr<GpuMesh> ikLines;
+    Material ikMaterial;
+    std::vector<float> ikScratch;
 
     viz::HandleSet handles;
     std::optional<viz::NodeAxes> handleAxes;

@@ -13,6 +13,7 @@
 #include <fourveo/viz/edge_on_ring.h>
 #include <fourveo/viz/frame_geometry.h>
 #include <fourveo/viz/handles.h>
+#include <fourveo/viz/ik_handles.h>
 #include <fourveo/viz/joints.h>
 #include <fourveo/viz/navigation.h>
 
@@ -77,6 +78,8 @@ public:
     std::optional<Vec4> hyperplanePoint(const QPointF &pos) const;
     /// The joints and bones drawn at the last sync (joints.h).
     const viz::JointDrawing &joints() const;
+    /// The IK handles drawn at the last sync (ik_handles.h).
+    const std::vector<viz::IkHandleMarker> &ikHandles() const;
 
     viz::Camera3 camera() const;
     void setCamera(const viz::Camera3 &camera);

@@ -38,3 +38,13 @@ add_dependencies(test_studio_rigging fourveo_shapes_plugin fourveo_formats_plugi
 set_tests_properties(studio_rigging PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
     TIMEOUT 180)
+# IK as a rigger meets it: Skin > Create IK Handle by clicking the joints, the handle in the
+# outliner with its icon, its goal dragged with the chain following, refusals in the status bar.
+fourveo_add_test(studio_ik
+    SOURCES test_studio_ik.cpp studio_test_util.cpp
+    LIBS fourveo_studio_window
+    LABELS gl)
+add_dependencies(test_studio_ik fourveo_shapes_plugin fourveo_formats_plugin)
+set_tests_properties(studio_ik PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+    TIMEOUT 180)

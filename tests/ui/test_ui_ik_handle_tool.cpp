@@ -156,6 +156,10 @@ private slots:
         const std::vector<NodeId> handles = handlesOf(scene);
         QCOMPARE(handles.size(), std::size_t(1));
         QCOMPARE(scene.node(handles[0])->ikHandle(), (IkHandleAttributes{rig.knee, rig.toe}));
+        // The handle is the selection and the current node (what the move tool and the channel
+        // box take), though the pick came from inside the click's own selection change.
+        QCOMPARE(selection.selected(), std::vector<NodeId>{handles[0]});
+        QCOMPARE(selection.current(), handles[0]);
         QVERIFY((goalOf(*scene.node(handles[0])) -
                  position(evaluate(scene, scene.currentFrame()), rig.toe))
                     .norm() < 1e-12);

@@ -16,6 +16,7 @@
 #include <fourveo/ui/channel_box.h>
 #include <fourveo/ui/export_dialog.h>
 #include <fourveo/ui/graph_editor.h>
+#include <fourveo/ui/ik_handle_tool.h>
 #include <fourveo/ui/keymap_shortcuts.h>
 #include <fourveo/ui/make_4d_dialog.h>
 #include <fourveo/ui/mesh_files.h>
@@ -126,8 +127,9 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
         case doc::NodeType::Camera4:
             return studioIcon(QStringLiteral("camera4d"));
         case doc::NodeType::Group:
-        case doc::NodeType::IkHandle4: // no IK handle icon yet: drawn as a transform
             return studioIcon(QStringLiteral("group-node"));
+        case doc::NodeType::IkHandle4:
+            return studioIcon(QStringLiteral("ik-handle"));
         case doc::NodeType::Joint4:
             return studioIcon(QStringLiteral("joint"));
         case doc::NodeType::Object3:
@@ -194,6 +196,10 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     connect(m_jointTool, &ui::JointTool::statusChanged, this,
             [this](const QString &text) { statusBar()->showMessage(text); });
     connect(m_jointTool, &ui::JointTool::editRefused, this, &MainWindow::showRefusal);
+    m_ikHandleTool = new ui::IkHandleTool(m_scene, m_selection, this);
+    connect(m_ikHandleTool, &ui::IkHandleTool::statusChanged, this,
+            [this](const QString &text) { statusBar()->showMessage(text); });
+    connect(m_ikHandleTool, &ui::IkHandleTool::editRefused, this, &MainWindow::showRefusal);
     buildMenus();
     setMoveAxis(m_settings.value(QLatin1String(kMoveAxisKey)).toString() == QLatin1String("world")
                     ? viz::AxisOrientation::World
@@ -689,6 +695,7 @@ void MainWindow::buildAnimateMenu() {
 }
 
 void MainWindow::startJointTool() {
+    m_ikHandleTool->finish(); // the joints it places would be picked as a chain's joints
     m_jointToolAction->setChecked(true);
     for (auto *v : m_viewports)
         v->setPlacing(true);
@@ -768,6 +775,29 @@ void MainWindow::buildSkinMenu() {
     });
     bindPose->setStatusTip(tr("Puts the joints of the selected skins back as they were at Bind "
                               "Skin"));
+    skin->addSeparator();
+    // Maya's Skeleton > Create IK Handle: two selected joints make it at once, else click them.
+    m_ikHandleAction =
+        skin->addAction(studioIcon(QStringLiteral("ik-handle")), tr("Create &IK Handle"));
+    m_ikHandleAction->setObjectName(QStringLiteral("createIkHandleAction"));
+    m_ikHandleAction->setCheckable(true);
+    m_ikHandleAction->setStatusTip(tr("Click the start joint, then the end joint two bones below "
+                                      "it (or select both first): the chain follows the handle"));
+    connect(m_ikHandleTool, &ui::IkHandleTool::activeChanged, m_ikHandleAction,
+            &QAction::setChecked);
+    connect(m_ikHandleAction, &QAction::triggered, this, [this](bool on) {
+        if (!on) {
+            m_ikHandleTool->finish();
+            statusBar()->showMessage(tr("Create IK Handle: no handle made"));
+            return;
+        }
+        endJointTool();
+        // Clicks pick joints: the select tool, so a click never lands on a move handle.
+        for (auto *v : m_viewports)
+            v->setTool(viz::Tool::Select);
+        m_ikHandleTool->start();
+        m_ikHandleAction->setChecked(m_ikHandleTool->isActive());
+    });
 }
 
 void MainWindow::buildViewMenu() {

@@ -41,6 +41,7 @@ class ViewportPane;
 
 namespace fourveo::ui {
 class ChannelBox;
+class IkHandleTool;
 class JointTool;
 struct ShortcutEntry;
 class ShortcutsDialog;
@@ -170,6 +171,8 @@ private:
     QAction *m_autoKey = nullptr;
     ui::JointTool *m_jointTool = nullptr;
     QAction *m_jointToolAction = nullptr;
+    ui::IkHandleTool *m_ikHandleTool = nullptr;
+    QAction *m_ikHandleAction = nullptr;
     QComboBox *m_moveAxis = nullptr; ///< the tools bar's "Move Axis" chooser
 };
 

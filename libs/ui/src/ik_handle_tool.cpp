@@ -64,8 +64,11 @@ IkHandleTool::IkHandleTool(doc::Scene &scene, doc::SelectionModel &selection, QO
     : QObject(parent)
     , m_scene(scene)
     , m_selection(selection) {
-    connect(&m_selection, &doc::SelectionModel::selectionChanged, this,
-            &IkHandleTool::onSelectionChanged);
+    // The current node changes last in every selection edit (setSelection, select, toggle):
+    // picking then, and selecting the new handle from there, leaves no half-done edit of the
+    // selection behind (a pick on selectionChanged would have its current node reset after).
+    connect(&m_selection, &doc::SelectionModel::currentChanged, this,
+            &IkHandleTool::onCurrentChanged);
 }
 
 bool IkHandleTool::start() {
@@ -141,11 +144,11 @@ bool IkHandleTool::make(doc::NodeId root, doc::NodeId end) {
     return true;
 }
 
-void IkHandleTool::onSelectionChanged() {
-    if (!m_active || m_selecting || m_selection.selected().empty())
+void IkHandleTool::onCurrentChanged(doc::NodeId current) {
+    if (!m_active || m_selecting || !m_selection.isSelected(current))
         return;
-    // A click selects one joint; Shift+click adds one: either way the newest is the pick.
-    pick(m_selection.selected().back());
+    // A click selects one joint; Shift+click adds one: either way it becomes the current node.
+    pick(current);
 }
 
 QString IkHandleTool::statusText() const {

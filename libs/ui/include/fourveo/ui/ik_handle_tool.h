@@ -62,7 +62,7 @@ signals:
     void created(fourveo::doc::NodeId handle);
 
 private:
-    void onSelectionChanged();
+    void onCurrentChanged(doc::NodeId current);
     bool make(doc::NodeId root, doc::NodeId end);
     void setActive(bool on);
 

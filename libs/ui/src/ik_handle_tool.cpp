@@ -6,6 +6,7 @@
 #include <fourveo/document/selection_model.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fourveo::ui {

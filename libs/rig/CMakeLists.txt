@@ -11,4 +11,5 @@ fourveo_add_library(rig
         src/two_bone_ik.cpp
         src/tet_bvh.cpp
         src/automatic_weights.cpp
+        src/weight_paint.cpp
     PUBLIC_LIBS fourveo_mesh)

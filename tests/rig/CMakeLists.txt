@@ -8,3 +8,4 @@ fourveo_add_test(rig_skinning_threads SOURCES test_rig_skinning_threads.cpp
 fourveo_add_test(rig_two_bone_ik SOURCES test_rig_two_bone_ik.cpp LIBS fourveo_rig LABELS rig)
 fourveo_add_test(rig_automatic_weights SOURCES test_rig_automatic_weights.cpp LIBS fourveo_rig
     LABELS rig threads)
+fourveo_add_test(rig_weight_paint SOURCES test_rig_weight_paint.cpp LIBS fourveo_rig LABELS rig)

@@ -47,23 +47,51 @@ GeometryMode modeOf(doc::DisplayMode mode) {
     return GeometryMode::Slice;
 }
 
+/// A copy of `mesh` carrying `values` in its texture coordinates' u: the per-vertex attribute the
+/// slicer interpolates along cut edges and the projector carries, so the heat needs no path of
+/// its own through them.
+PreparedMesh heatCarrier(const TetMesh4 &mesh, const std::vector<double> &values) {
+    TetMesh4 copy = mesh;
+    copy.texcoords.resize(copy.positions.size());
+    for (std::size_t v = 0; v < values.size(); ++v)
+        copy.texcoords[v] = Vec3(values[v], 0.0, 0.0);
+    return PreparedMesh(std::move(copy));
+}
+
+/// The heat colour of every position of `mesh` from its carried u, which is then dropped.
+void takeHeat(TriMesh3 &mesh, std::vector<doc::Color4> &colors) {
+    colors.resize(mesh.texcoords.size());
+    for (std::size_t i = 0; i < colors.size(); ++i)
+        colors[i] = heatColor(mesh.texcoords[i].x());
+    mesh.texcoords.clear();
+}
+
 void shapeGeometry(const doc::EvaluatedScene &scene, const doc::EvaluatedShape &shape,
                    const FrameGeometryOptions &options, ObjectGeometry &out) {
     out.id = shape.id;
     out.is3D = false;
     out.color = shape.color;
     out.mode = options.mode ? *options.mode : modeOf(shape.displayMode);
-    const PreparedMesh &prepared = shape.mesh->preparedMesh();
+    out.colors.clear();
+    out.sectionColors.clear();
+    const bool heated = options.heat && options.heat->shape == shape.id &&
+                        options.heat->values.size() == shape.mesh->mesh().vertexCount();
+    std::optional<PreparedMesh> carrier;
+    if (heated)
+        carrier.emplace(heatCarrier(shape.mesh->mesh(), options.heat->values));
+    const PreparedMesh &prepared = heated ? *carrier : shape.mesh->preparedMesh();
     const Mat5 objectToView = scene.view * shape.world;
 
     SliceOptions slicing;
     slicing.w = 0.0;
     slicing.normals = options.normals;
-    slicing.texcoords = options.texcoords;
+    slicing.texcoords = options.texcoords || heated;
     slicing.threads = options.threads;
     if (out.mode == GeometryMode::Slice) {
         slice(prepared, objectToView, slicing, out.mesh);
         out.section.clear();
+        if (heated)
+            takeHeat(out.mesh, out.colors);
         return;
     }
     ProjectionOptions projection;
@@ -84,6 +112,10 @@ void shapeGeometry(const doc::EvaluatedScene &scene, const doc::EvaluatedShape &
         slice(prepared, objectToView, slicing, out.section);
     else
         out.section.clear();
+    if (heated) {
+        takeHeat(out.mesh, out.colors);
+        takeHeat(out.section, out.sectionColors);
+    }
 }
 
 } // namespace
@@ -172,6 +204,8 @@ void computeFrameGeometry(const doc::EvaluatedScene &scene, const FrameGeometryO
         g.color = object.color;
         transformMesh3(*object.mesh, object.transform, g.mesh);
         g.section.clear();
+        g.colors.clear();
+        g.sectionColors.clear();
     }
 }
 

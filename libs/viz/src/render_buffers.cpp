@@ -95,6 +95,10 @@ void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
     }
 
     const std::array<float, 4> color = toFloat(object.color);
+    // Per-position colours (the heat of Paint Skin Weights) replace the object's where present.
+    const std::vector<doc::Color4> &own =
+        solid == &object.section ? object.sectionColors : object.colors;
+    const bool perVertex = solid && !own.empty() && own.size() == nv;
     out.solidVertices.resize(corners.size() * kSolidStride);
     float *dst = out.solidVertices.data();
     for (std::size_t v = 0; v < corners.size(); ++v) {
@@ -113,7 +117,7 @@ void buildSolid(const ObjectGeometry &object, ObjectBuffers &out) {
             std::copy(dst - kSolidStride, dst - kSolidStride + 3, dst);
             dst += 3;
         }
-        dst = putColor(dst, color);
+        dst = putColor(dst, perVertex ? toFloat(own[p]) : color);
     }
 }
 
@@ -204,14 +208,17 @@ void buildProjection(const ObjectGeometry &object, const RenderBufferOptions &op
     }
 
     const bool cue = options.depthCue && mesh.w.size() == nv;
+    // Heat colours are the colours themselves: no depth cue over them (it would shift the ramp).
+    const bool perVertex = object.colors.size() == nv && nv > 0;
     const std::array<float, 4> base = toFloat(object.color);
     out.projectionVertices.resize(std::size_t(used) * kLineStride);
     parallelRanges(used, threads, [&](std::size_t, std::size_t b, std::size_t e) {
         float *dst = out.projectionVertices.data() + b * kLineStride;
         for (std::size_t i = b; i < e; ++i) {
             dst = putVec3(dst, mesh.positions[i]);
-            dst = putColor(dst,
-                           cue ? toFloat(depthCueColor(object.color, mesh.w[i], options)) : base);
+            dst = putColor(dst, perVertex ? toFloat(object.colors[i])
+                                : cue     ? toFloat(depthCueColor(object.color, mesh.w[i], options))
+                                          : base);
         }
     });
 }

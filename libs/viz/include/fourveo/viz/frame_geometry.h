@@ -6,7 +6,9 @@
 
 #include <fourveo/mesh/projection.h>
 #include <fourveo/mesh/tetmesh4.h>
+#include <fourveo/viz/weight_heat.h>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -38,6 +40,10 @@ struct FrameGeometryOptions {
     /// Threads for one mesh's slice; 1 when frames are computed side by side. The geometry never
     /// depends on it.
     int threads = 1;
+    /// Paint Skin Weights: this shape (when its mesh has as many vertices as there are values)
+    /// gets per-vertex heat colours (ObjectGeometry::colors, sectionColors) from the values,
+    /// interpolated along cut edges as the slicer interpolates texture coordinates.
+    std::shared_ptr<const VertexHeat> heat;
 };
 
 struct ObjectGeometry {
@@ -52,6 +58,10 @@ struct ObjectGeometry {
     /// and drawn without sorting the other out (and the projection's lists stay the mesh's whole
     /// topology, TriMesh3::topologyKey). Empty in the other modes.
     TriMesh3 section;
+    /// Per position of `mesh` and of `section`: colours drawn instead of `color` (the heat of
+    /// FrameGeometryOptions::heat); empty for the object's colour.
+    std::vector<doc::Color4> colors;
+    std::vector<doc::Color4> sectionColors;
 
     bool empty() const { return mesh.empty() && section.empty(); }
 };

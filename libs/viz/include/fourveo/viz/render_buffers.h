@@ -4,14 +4,16 @@
 //
 // - solid: lit, opaque triangles (a slice, the cross-section of a "both" view (its
 //   ObjectGeometry::section), a 3D object).
-//   Vertex = position xyz, normal xyz, colour rgba (kSolidStride floats). Per-corner normals
-//   from TriMesh3::normals/triangleNormals; a (position, normal) pair used by several corners
-//   is one vertex; flat face normals (one vertex per corner) when the mesh has none.
+//   Vertex = position xyz, normal xyz, colour rgba (kSolidStride floats; the object's colour,
+//   or its per-position ObjectGeometry::colors / sectionColors when it has them). Per-corner
+//   normals from TriMesh3::normals/triangleNormals; a (position, normal) pair used by several
+//   corners is one vertex; flat face normals (one vertex per corner) when the mesh has none.
 // - projection: the vertices of a projection, position xyz and colour rgba (kLineStride
 //   floats), shared by `lineIndices` (feature edges, pairs) and `faceIndices` (translucent cell
 //   faces, triples). The colour is the object's colour shifted with the vertex's view w (the
 //   depth cue): towards red above the 3D world (w > 0), towards blue below, unchanged at w = 0,
-//   so it reads like the projected markers. The vertex alpha is the object's; the material of
+//   so it reads like the projected markers. Per-position ObjectGeometry::colors (the heat of
+//   Paint Skin Weights) replace the cued colour. The vertex alpha is the object's; the material of
 //   the translucent faces scales it by kProjectionFaceAlpha (lines and faces share vertices).
 //   Faces are unlit and ignore the mesh's normals, so a viewport in projection mode computes its
 //   frame geometry with FrameGeometryOptions::normals off (no per-face normals to make).

@@ -68,6 +68,33 @@ private slots:
                  (std::vector<std::uint32_t>{4, 5, 6}));
     }
 
+    void brushHitIsOnTheCrossSectionInWorldSpace() {
+        // The tesseract moved by 2 in world x, seen through a view shifted by 0.5 in w: the
+        // section is the cube [1, 3] × [−1, 1]², and a ray down −z through x = 2, y = 0.5 meets
+        // it at z = 1, which is the world point (2, 0.5, 1, −view w shift).
+        const auto scene = sceneFromNodes(hypercube(1, "cube", R"("tx": 2)"));
+        doc::EvaluatedScene evaluated = doc::evaluate(*scene, 1);
+        evaluated.view = Mat5::Identity();
+        evaluated.view(3, 4) = 0.5; // view w = world w + 0.5: the hyperplane is world w = −0.5
+        const Ray down{Vec3(2, 0.5, 10), Vec3(0, 0, -1)};
+        for (const GeometryMode mode : {GeometryMode::Slice, GeometryMode::Both}) {
+            FrameGeometryOptions options;
+            options.mode = mode;
+            const auto hit =
+                brushHit(down, computeFrameGeometry(evaluated, options), evaluated.view);
+            QVERIFY(hit);
+            QCOMPARE(hit->shape, doc::NodeId(1));
+            QVERIFY((hit->point - Vec3(2, 0.5, 1)).norm() < 1e-9);
+            QVERIFY((hit->world - Vec4(2, 0.5, 1, -0.5)).norm() < 1e-9);
+        }
+        // A projection alone is no cross-section; a ray beside the shape meets nothing.
+        FrameGeometryOptions projection;
+        projection.mode = GeometryMode::Projection;
+        QVERIFY(!brushHit(down, computeFrameGeometry(evaluated, projection), evaluated.view));
+        QVERIFY(!brushHit({Vec3(6, 0, 10), Vec3(0, 0, -1)}, computeFrameGeometry(evaluated),
+                          evaluated.view));
+    }
+
     void heatRampIsBlackRedWhiteAtZeroHalfAndOne() {
         QVERIFY(near(heatColor(0.0), {0, 0, 0, 1}));
         QVERIFY(near(heatColor(0.25), {0, 0, 1, 1}));

@@ -1,5 +1,8 @@
 #include <fourveo/viz/skin_brush.h>
 
+#include <fourveo/math/transform.h>
+#include <fourveo/viz/picking.h>
+
 #include <cmath>
 
 namespace fourveo::viz {
@@ -32,6 +35,31 @@ std::vector<std::uint32_t> brushVertices(const TetMesh4 &mesh, const Mat5 &objec
         if (taken[v])
             out.push_back(std::uint32_t(v));
     return out;
+}
+
+std::optional<BrushHit> brushHit(const Ray &ray, const FrameGeometry &geometry, const Mat5 &view) {
+    std::optional<BrushHit> best;
+    double nearest = 0.0;
+    for (const ObjectGeometry &object : geometry.objects) {
+        if (object.is3D || object.mode == GeometryMode::Projection)
+            continue;
+        const TriMesh3 &section = object.mode == GeometryMode::Slice ? object.mesh : object.section;
+        for (const auto &t : section.triangles) {
+            const auto hit = intersectTriangle(ray, section.positions[t[0]],
+                                               section.positions[t[1]], section.positions[t[2]]);
+            if (!hit || *hit <= 0.0 || (best && *hit >= nearest))
+                continue;
+            nearest = *hit;
+            best = BrushHit{object.id, ray.at(*hit), Vec4::Zero()};
+        }
+    }
+    if (!best)
+        return best;
+    const Vec3 &p = best->point;
+    best->world = transformPoint(inverseAffine(view), Vec4(p.x(), p.y(), p.z(), 0.0));
+    if (!best->world.allFinite())
+        return std::nullopt;
+    return best;
 }
 
 } // namespace fourveo::viz

@@ -126,6 +126,11 @@ void ViewportPrivate::buildScene() {
     for (int i = 0; i < 4; ++i)
         tips.push_back(makeTip(*this, graph.onTop));
 
+    brushVertices = std::make_unique<VertexBuffer>(root, kLineLayout);
+    brushMaterial = makeMaterial(*effects, EffectKind::WideLines, root);
+    brushLines = std::make_unique<GpuMesh>(root, *brushVertices, Primitive::Lines,
+                                           brushMaterial.material, graph.onTop, false);
+
     indicatorVertices = std::make_unique<VertexBuffer>(root, kLineLayout);
     indicatorMaterial = makeMaterial(*effects, EffectKind::WideLines, root);
     indicatorLines = std::make_unique<GpuMesh>(root, *indicatorVertices, Primitive::Lines,
@@ -156,6 +161,7 @@ void ViewportPrivate::sync() {
     syncMarkers();
     syncJoints();
     syncHandles();
+    syncBrush();
     syncIndicator();
     updateHeadsUp();
 }
@@ -197,11 +203,14 @@ void ViewportPrivate::syncObjects() {
             : s.displayMode == doc::DisplayMode::Projection ? viz::GeometryMode::Projection
             : s.displayMode == doc::DisplayMode::Both       ? viz::GeometryMode::Both
                                                             : viz::GeometryMode::Slice;
-        if (isNew || allStale || v.mesh4 != s.mesh || v.world != s.world || v.mode != m) {
+        const viz::VertexHeat *h = heat && heat->shape == s.id ? heat.get() : nullptr;
+        if (isNew || allStale || v.mesh4 != s.mesh || v.world != s.world || v.mode != m ||
+            v.heat != h) {
             stale.shapes.push_back(s);
             v.mesh4 = s.mesh;
             v.world = s.world;
             v.mode = m;
+            v.heat = h;
             v.color = {-1, -1, -1, -1}; // new geometry: new buffers
         }
     }
@@ -236,6 +245,7 @@ void ViewportPrivate::syncObjects() {
     options.texcoords = false;
     options.projectionFaceNormals = false;
     options.dropDegenerateFaces = false;
+    options.heat = heat;
     if (!stale.shapes.empty() || !stale.objects.empty())
         viz::computeFrameGeometry(stale, options, computed);
     else
@@ -320,7 +330,7 @@ void ViewportPrivate::syncHandles() {
     handles = {};
     handleAxes.reset();
     handleNode = doc::kNoNode;
-    if (!placing && tool != viz::Tool::Select && node != doc::kNoNode &&
+    if (!placing && !brushRadius && tool != viz::Tool::Select && node != doc::kNoNode &&
         selection.isSelected(node)) {
         // The move tool's arrows follow its axis orientation; rings and scale handles are the
         // node's own.
@@ -420,6 +430,30 @@ void ViewportPrivate::pushTurnIndicator() {
         pushLine(lineScratch, world(t.arrowTip), world(t.arrowTip + kBarb * (c * back - s * side)),
                  color);
     }
+}
+
+void ViewportPrivate::syncBrush() {
+    lineScratch.clear();
+    if (brushRadius && brushCentre) {
+        // The 4D ball's section by the hyperplane is a ball of the same radius around the point
+        // on the cross-section: drawn as its outline seen from the camera.
+        const Eigen::Matrix3d turn = camera.viewMatrix().topLeftCorner<3, 3>();
+        const Vec3 right = turn.row(0).transpose(), up = turn.row(1).transpose();
+        constexpr int kSegments = 48;
+        const doc::Color4 color{1.0, 0.85, 0.2, 1.0};
+        const auto at = [&](int k) {
+            const double a = 2.0 * M_PI * k / kSegments;
+            return Vec3(*brushCentre + *brushRadius * (std::cos(a) * right + std::sin(a) * up));
+        };
+        for (int k = 0; k < kSegments; ++k)
+            pushLine(lineScratch, at(k), at(k + 1), color);
+        // A short cross at the centre marks the point the dab is measured from.
+        const double tick = 0.15 * *brushRadius;
+        pushLine(lineScratch, *brushCentre - tick * right, *brushCentre + tick * right, color);
+        pushLine(lineScratch, *brushCentre - tick * up, *brushCentre + tick * up, color);
+    }
+    brushVertices->set(lineScratch);
+    brushLines->setVertexCount(brushVertices->count());
 }
 
 void ViewportPrivate::syncIndicator() {

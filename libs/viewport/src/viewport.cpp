@@ -77,7 +77,8 @@ double ViewportPrivate::windowHeight() const {
 }
 
 void ViewportPrivate::setTool(viz::Tool t) {
-    setPlacing(false); // choosing a tool ends the Joint Tool, as in Maya
+    setPlacing(false);      // choosing a tool ends the Joint Tool, as in Maya
+    setBrush(std::nullopt); // and Paint Skin Weights
     tool = t;
     hover = {};
     syncHandles();
@@ -93,6 +94,20 @@ void ViewportPrivate::setPlacing(bool on) {
     updateHeadsUp();
     if (!on)
         emit q.placingEnded();
+}
+
+void ViewportPrivate::setBrush(std::optional<double> radius) {
+    if (radius && !(std::isfinite(*radius) && *radius > 0))
+        radius.reset();
+    const bool wasOn = brushRadius.has_value();
+    brushRadius = radius;
+    if (!radius)
+        brushCentre.reset();
+    syncBrush();
+    syncHandles(); // no transform handles while painting
+    updateHeadsUp();
+    if (wasOn && !radius)
+        emit q.brushEnded();
 }
 
 Viewport::Viewport(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent)
@@ -160,6 +175,23 @@ void Viewport::setPlacing(bool on) {
 }
 bool Viewport::placing() const {
     return d->placing;
+}
+
+void Viewport::setBrush(std::optional<double> radius) {
+    d->setBrush(radius);
+}
+std::optional<double> Viewport::brush() const {
+    return d->brushRadius;
+}
+void Viewport::setVertexHeat(std::shared_ptr<const viz::VertexHeat> heat) {
+    d->heat = std::move(heat);
+    d->scheduleSync();
+}
+std::optional<Vec3> Viewport::brushOutline() const {
+    return d->brushRadius ? d->brushCentre : std::nullopt;
+}
+bool Viewport::brushDabAt(const QPointF &pos, bool strokeStart) {
+    return d->brushAt(pos, true, strokeStart);
 }
 
 std::optional<Vec4> Viewport::hyperplanePoint(const QPointF &pos) const {
@@ -265,7 +297,9 @@ QString Viewport::headsUpText() const {
     const double offset = std::abs(d->hyperplaneOffset()) < 0.005 ? 0.0 : d->hyperplaneOffset();
     // The tool comes first: it and the turn of a ring drag are what changes under the user's
     // hand, and a narrow viewport cuts off the end of the line.
-    QString tool = d->placing ? tr("joint tool") : hudWord(toolName(d->tool));
+    QString tool = d->placing       ? tr("joint tool")
+                   : d->brushRadius ? tr("paint skin weights")
+                                    : hudWord(toolName(d->tool));
     if (d->tool == viz::Tool::Translate) // the move tool's axis orientation, as Maya names it
         tool = tr("%1 (%2)").arg(tool, d->moveAxis == viz::AxisOrientation::World
                                            ? tr("world", "move axis orientation")

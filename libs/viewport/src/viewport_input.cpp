@@ -8,6 +8,7 @@
 #include <fourveo/document/scene.h>
 #include <fourveo/document/selection_model.h>
 #include <fourveo/viz/picking.h>
+#include <fourveo/viz/skin_brush.h>
 
 #include <QActionGroup>
 #include <QKeyEvent>
@@ -387,6 +388,23 @@ void ViewportPrivate::showMoveAxisMenu(const QPointF &pos) {
     menu->popup(window->mapToGlobal(pos.toPoint()));
 }
 
+bool ViewportPrivate::brushAt(const QPointF &pos, bool dab, bool strokeStart) {
+    if (!brushRadius)
+        return false;
+    const viz::Ray r = camera.rayThrough(pos.x(), pos.y(), windowWidth(), windowHeight());
+    const auto hit = viz::brushHit(r, frame, evaluated.view);
+    const std::optional<Vec3> centre =
+        hit ? std::optional<Vec3>(hit->point) : std::optional<Vec3>();
+    if (centre != brushCentre) {
+        brushCentre = centre;
+        syncBrush();
+    }
+    if (!hit || !dab)
+        return false;
+    emit q.brushDab(hit->shape, hit->world, strokeStart);
+    return true;
+}
+
 // ---- events -------------------------------------------------------------------------------
 
 void ViewportPrivate::mousePress(QMouseEvent *event) {
@@ -418,6 +436,12 @@ void ViewportPrivate::mousePress(QMouseEvent *event) {
         gesture = Gesture::Click; // placed on release, when the mouse stayed put
         return;
     }
+    if (brushRadius) {
+        // A stroke starts even off the shape: dabs begin where the drag reaches it.
+        gesture = Gesture::Paint;
+        brushAt(pos, mods == Qt::NoModifier, true);
+        return;
+    }
     const HandlePick pick = pickHandle(pos);
     if (pick.kind != HandlePick::Kind::None) {
         startHandleDrag(pick, pos);
@@ -433,6 +457,10 @@ void ViewportPrivate::mouseMove(QMouseEvent *event) {
     lastPos = pos;
     switch (gesture) {
     case Gesture::None: {
+        if (brushRadius) {
+            brushAt(pos, false, false);
+            return;
+        }
         const HandlePick pick = pickHandle(pos);
         if (!(pick == hover)) {
             hover = pick;
@@ -441,6 +469,9 @@ void ViewportPrivate::mouseMove(QMouseEvent *event) {
         return;
     }
     case Gesture::Click:
+        return;
+    case Gesture::Paint:
+        brushAt(pos, (event->modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier, false);
         return;
     case Gesture::Navigate:
         viz::applyDrag(camera, viz::keymap(keymapPreset), navAction, step.x(), step.y(),
@@ -485,6 +516,8 @@ void ViewportPrivate::mouseRelease(QMouseEvent *event) {
             clickSelect(event->position(), event->modifiers());
         }
     }
+    if (ended == Gesture::Paint)
+        emit q.brushStrokeEnded();
     if (ended == Gesture::Handle) {
         active = {};
         dragEdgeOn.reset();
@@ -525,6 +558,10 @@ bool ViewportPrivate::key(QKeyEvent *event) {
         (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter ||
          event->key() == Qt::Key_Escape)) {
         setPlacing(false); // the chain is done
+        return true;
+    }
+    if (brushRadius && mods == Qt::NoModifier && event->key() == Qt::Key_Escape) {
+        setBrush(std::nullopt);
         return true;
     }
     switch (event->key()) {

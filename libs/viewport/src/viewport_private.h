@@ -71,7 +71,8 @@ struct ObjectView {
     Eigen::Matrix4d transform = Eigen::Matrix4d::Zero();
     viz::GeometryMode mode = viz::GeometryMode::Slice;
     doc::Color4 color{-1, -1, -1, -1};
-    std::size_t frameIndex = 0; ///< where its geometry is in ViewportPrivate::frame
+    const viz::VertexHeat *heat = nullptr; ///< the heat its geometry was computed with
+    std::size_t frameIndex = 0;            ///< where its geometry is in ViewportPrivate::frame
     bool seen = false;
     bool selected = false; ///< in which batch it is drawn
 };
@@ -108,6 +109,11 @@ struct ViewportPrivate {
     /// The joints and bones (joints.h), drawn on top of the objects as the handles are.
     void syncJoints();
     void syncHandles();
+    /// The brush outline of painting at brushCentre (or none).
+    void syncBrush();
+    /// Painting: the outline follows `pos`; a dab there when `dab`.
+    bool brushAt(const QPointF &pos, bool dab, bool strokeStart);
+    void setBrush(std::optional<double> radius);
     /// The lines of the turn indicator (edge_on_ring.h) into lineScratch.
     void pushTurnIndicator();
     void syncIndicator();
@@ -158,7 +164,10 @@ struct ViewportPrivate {
     viz::Tool tool = viz::Tool::Select;
     viz::AxisOrientation moveAxis = viz::AxisOrientation::Object;
     bool markersVisible = true;
-    bool placing = false; ///< the Joint Tool's mode (Viewport::setPlacing)
+    bool placing = false;              ///< the Joint Tool's mode (Viewport::setPlacing)
+    std::optional<double> brushRadius; ///< Paint Skin Weights' mode (Viewport::setBrush)
+    std::shared_ptr<const viz::VertexHeat> heat;
+    std::optional<Vec3> brushCentre; ///< where the outline is drawn
     bool autoKey = false;
     viz::KeymapPreset keymapPreset = viz::KeymapPreset::Maya;
     double handlePixels = 110.0;
@@ -210,6 +219,10 @@ struct ViewportPrivate {
     std::vector<std::unique_ptr<HandleTip>> tips;
     std::vector<float> lineScratch;
 
+    std::unique_ptr<VertexBuffer> brushVertices;
+    std::unique_ptr<GpuMesh> brushLines;
+    Material brushMaterial;
+
     std::unique_ptr<VertexBuffer> gridVertices;
     std::unique_ptr<GpuMesh> grid;
     Material gridMaterial;
@@ -221,7 +234,7 @@ struct ViewportPrivate {
     bool syncPending = false;
 
     // The gesture in progress.
-    enum class Gesture { None, Click, Navigate, Handle, Navigate4D };
+    enum class Gesture { None, Click, Navigate, Handle, Navigate4D, Paint };
     Gesture gesture = Gesture::None;
     Qt::MouseButton gestureButton = Qt::NoButton;
     viz::NavAction navAction = viz::NavAction::None;

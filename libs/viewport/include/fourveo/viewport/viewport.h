@@ -15,6 +15,7 @@
 #include <fourveo/viz/handles.h>
 #include <fourveo/viz/joints.h>
 #include <fourveo/viz/navigation.h>
+#include <fourveo/viz/weight_heat.h>
 
 #include <QImage>
 #include <QWidget>
@@ -77,6 +78,22 @@ public:
     std::optional<Vec4> hyperplanePoint(const QPointF &pos) const;
     /// The joints and bones drawn at the last sync (joints.h).
     const viz::JointDrawing &joints() const;
+
+    /// Painting, the Paint Skin Weights Tool's mode: with a radius, a left press without
+    /// modifiers over a 4D shape's cross-section starts a stroke and emits brushDab at the 4D
+    /// world point under the cursor (viz::brushHit), each move of the drag over it another, and
+    /// the release brushStrokeEnded. The brush outline (the ball's section by the hyperplane, a
+    /// circle of that radius facing the camera) follows the cursor over cross-sections. Alt still
+    /// navigates. Esc in the viewport and choosing a tool end it: brushEnded. Nullopt: off.
+    void setBrush(std::optional<double> radius);
+    std::optional<double> brush() const;
+    /// Heat colours on one shape (FrameGeometryOptions::heat); null for none.
+    void setVertexHeat(std::shared_ptr<const viz::VertexHeat> heat);
+    /// Where the brush outline is drawn now (the 3D world), nullopt when it is hidden.
+    std::optional<Vec3> brushOutline() const;
+    /// A dab at `pos` (render window pixels), as a press there does; false when it meets no
+    /// cross-section.
+    bool brushDabAt(const QPointF &pos, bool strokeStart);
 
     viz::Camera3 camera() const;
     void setCamera(const viz::Camera3 &camera);
@@ -145,6 +162,12 @@ signals:
     void pointPlaced(const fourveo::Vec4 &world);
     /// Placing ended in this viewport (Enter, Esc, a tool chosen, setPlacing(false)).
     void placingEnded();
+    /// Painting (setBrush): a dab on `shape` at this world point; strokeStart for the press.
+    void brushDab(fourveo::doc::NodeId shape, const fourveo::Vec4 &world, bool strokeStart);
+    /// Painting: the button was released (the stroke is over).
+    void brushStrokeEnded();
+    /// Painting ended in this viewport (Esc, a tool chosen, setBrush(nullopt)).
+    void brushEnded();
 
 protected:
     void resizeEvent(QResizeEvent *event) override;

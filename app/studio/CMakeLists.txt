@@ -3,6 +3,7 @@
 # window is a static library of its own so tests/studio can drive it as a user would.
 add_library(fourveo_studio_window STATIC
     src/main_window.cpp src/main_window.h
+    src/paint_weights_controller.cpp src/paint_weights_controller.h
     src/translations.cpp src/translations.h
     src/svg_icon_engine.cpp src/svg_icon_engine.h
     ${PROJECT_SOURCE_DIR}/resources/studio.qrc)

@@ -1,4 +1,5 @@
 #include "main_window.h"
+#include "paint_weights_controller.h"
 #include "svg_icon_engine.h"
 
 #include <fourveo/document/actions.h>
@@ -22,6 +23,7 @@
 #include <fourveo/ui/node_edit_actions.h>
 #include <fourveo/ui/outliner_model.h>
 #include <fourveo/ui/outliner_panel.h>
+#include <fourveo/ui/paint_skin_weights.h>
 #include <fourveo/ui/plugin_manager_dialog.h>
 #include <fourveo/ui/preferences_dialog.h>
 #include <fourveo/ui/rigging.h>
@@ -194,6 +196,23 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
     connect(m_jointTool, &ui::JointTool::statusChanged, this,
             [this](const QString &text) { statusBar()->showMessage(text); });
     connect(m_jointTool, &ui::JointTool::editRefused, this, &MainWindow::showRefusal);
+    m_paintWeights = new PaintWeightsController(
+        m_scene, m_selection, [this] { return m_viewports; }, this);
+    connect(m_paintWeights, &PaintWeightsController::status, this,
+            [this](const QString &text) { statusBar()->showMessage(text); });
+    connect(m_paintWeights, &PaintWeightsController::refused, this, &MainWindow::showRefusal);
+    // Maya's Tool Settings: a tab behind the Attribute Editor, brought forward by the tool.
+    QDockWidget *toolDock =
+        addPanel(tr("Tool Settings"), QStringLiteral("toolSettings"),
+                 new ui::PaintSkinWeightsPanel(m_paintWeights->tool()), Qt::RightDockWidgetArea);
+    tabifyDockWidget(channelsDock, toolDock);
+    channelsDock->raise();
+    connect(m_paintWeights, &PaintWeightsController::activeChanged, this, [toolDock](bool on) {
+        if (on) {
+            toolDock->show();
+            toolDock->raise();
+        }
+    });
     buildMenus();
     setMoveAxis(m_settings.value(QLatin1String(kMoveAxisKey)).toString() == QLatin1String("world")
                     ? viz::AxisOrientation::World
@@ -284,6 +303,7 @@ void MainWindow::watchViewport(viewport::Viewport *source) {
     connect(source, &viewport::Viewport::pointPlaced, this,
             [this](const Vec4 &world) { m_jointTool->place(world); });
     connect(source, &viewport::Viewport::placingEnded, this, &MainWindow::endJointTool);
+    m_paintWeights->watch(source);
     connect(source, &viewport::Viewport::announced, this,
             [this](const QString &message) { statusBar()->showMessage(message); });
     // The tool is global, as in Maya: Q W E R in one viewport set it in all of them; so is the
@@ -689,6 +709,7 @@ void MainWindow::buildAnimateMenu() {
 }
 
 void MainWindow::startJointTool() {
+    m_paintWeights->finish(); // one tool at a time
     m_jointToolAction->setChecked(true);
     for (auto *v : m_viewports)
         v->setPlacing(true);
@@ -768,6 +789,14 @@ void MainWindow::buildSkinMenu() {
     });
     bindPose->setStatusTip(tr("Puts the joints of the selected skins back as they were at Bind "
                               "Skin"));
+    skin->addSeparator();
+    QAction *paint = skin->addAction(tr("Paint Skin &Weights Tool"), this, [this] {
+        endJointTool(); // one tool at a time
+        m_paintWeights->start();
+    });
+    paint->setObjectName(QStringLiteral("paintSkinWeightsAction"));
+    paint->setStatusTip(tr("Paints the selected skinned shape's weights with a brush on its "
+                           "cross-section (Tool Settings: the joint, operation, value, radius)"));
 }
 
 void MainWindow::buildViewMenu() {

@@ -55,6 +55,8 @@ class ScriptEditor;
 
 namespace fourveo::studio {
 
+class PaintWeightsController;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -170,7 +172,8 @@ private:
     QAction *m_autoKey = nullptr;
     ui::JointTool *m_jointTool = nullptr;
     QAction *m_jointToolAction = nullptr;
-    QComboBox *m_moveAxis = nullptr; ///< the tools bar's "Move Axis" chooser
+    PaintWeightsController *m_paintWeights = nullptr; ///< Skin > Paint Skin Weights Tool
+    QComboBox *m_moveAxis = nullptr;                  ///< the tools bar's "Move Axis" chooser
 };
 
 } // namespace fourveo::studio

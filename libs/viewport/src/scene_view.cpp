@@ -266,7 +266,9 @@ void ViewportPrivate::syncObjects() {
     auto place = [&](doc::NodeId id, const doc::Color4 &color) {
         ObjectView &v = *objects[id];
         order.push_back(&v);
-        const bool selected = selection.isSelected(id);
+        // A shape showing heat colours is drawn as unselected: the selection's tint would shift
+        // the ramp (Maya's weight painting shows the colours alone too).
+        const bool selected = selection.isSelected(id) && !(heat && heat->shape == id);
         const auto f = fresh.find(id);
         viz::ObjectGeometry &g = frame.objects[placed];
         std::swap(g,

@@ -153,8 +153,11 @@ bool PaintSkinWeightsTool::dab(const Vec4 &world, QString *error) {
     const doc::Node *node = skinnedShape(m_scene, m_shape);
     if (!node)
         return refuse(tr("Paint Skin Weights: the tool is not active"), error);
-    if (!world.allFinite())
+    if (!world.allFinite()) {
+        m_stroke.reset(); // as every refusal: nothing of the stroke reaches the document
+        updateHeat();
         return refuse(tr("Paint Skin Weights: the point is not finite"), error);
+    }
     if (!m_stroke) {
         // The shape as it is posed now, in world space, and the view's hyperplane: the stroke
         // paints what the viewports show.

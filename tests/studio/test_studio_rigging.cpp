@@ -1,7 +1,8 @@
 // Rigging in the studio as a rigger meets it: Create > Joint Tool and clicks in a viewport build
 // a chain (Enter ends it, each joint one undo step); the outliner shows joints with the joint
 // icon; Skin > Bind Skin on the chain and a 4D shape binds it (one step), rotating a joint then
-// moves the mesh, Go to Bind Pose and Unbind Skin undo that; refusals go to the status bar.
+// moves the mesh, Go to Bind Pose and Unbind Skin undo that; refusals go to the status bar;
+// Skin > Paint Skin Weights Tool paints a mouse stroke as one undo step, Esc ends it.
 #include "main_window.h"
 #include "studio_test_util.h"
 
@@ -14,9 +15,13 @@
 #include <fourveo/ui/graph_editor.h>
 #include <fourveo/ui/outliner_model.h>
 #include <fourveo/ui/outliner_panel.h>
+#include <fourveo/ui/paint_skin_weights.h>
 #include <fourveo/viewport/viewport.h>
 
 #include <QAction>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QListWidget>
 #include <QStatusBar>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -159,6 +164,79 @@ private slots:
         QVERIFY(!m_scene->node(shape)->skin());
         m_scene->undoStack()->undo();
         QVERIFY(m_scene->node(shape)->skin());
+    }
+
+    void paintSkinWeightsToolPaintsAStrokeAsOneUndoStepAndEscEndsIt() {
+        // A cube bound to a chain along y.
+        menuAction(*m_window, "Create", "Hypercube")->trigger();
+        const doc::NodeId shape = m_selection->current();
+        menuAction(*m_window, "Create", "Joint Tool")->trigger();
+        viewport::Viewport *v = m_window->viewport(0); // slice mode
+        for (double y : {-0.9, 0.0, 0.9})
+            emit v->pointPlaced(Vec4(0, y, 0, 0));
+        QTest::keyClick(v->renderWindow(), Qt::Key_Escape);
+        const std::vector<doc::NodeId> joints = jointsOf(*m_scene);
+        m_selection->setSelection({joints[0], shape});
+        menuAction(*m_window, "Skin", "Bind Skin")->trigger();
+        QVERIFY(m_scene->node(shape)->skin());
+        const rig::SkinWeights before = m_scene->node(shape)->skin()->data().weights;
+
+        // Without a skinned shape selected: refused in the status bar, no brush.
+        m_selection->clear();
+        menuAction(*m_window, "Skin", "Paint Skin Weights Tool")->trigger();
+        QVERIFY2(m_window->statusBar()->currentMessage().startsWith("Paint Skin Weights:"),
+                 qPrintable(m_window->statusBar()->currentMessage()));
+        QVERIFY(!v->brush());
+
+        m_selection->setSelection({shape});
+        menuAction(*m_window, "Skin", "Paint Skin Weights Tool")->trigger();
+        QVERIFY(v->brush());
+        QVERIFY(m_window->viewport(1)->brush());
+        QVERIFY(m_window->statusBar()->currentMessage().startsWith("Paint Skin Weights on"));
+        auto *dock = m_window->findChild<QDockWidget *>("toolSettings");
+        QVERIFY(dock && dock->isVisible());
+        auto *panel = m_window->findChild<ui::PaintSkinWeightsPanel *>();
+        QVERIFY(panel && panel->isEnabled());
+        QCOMPARE(panel->jointList()->count(), 3);
+        // Selecting an influence (as in the outliner) chooses it.
+        m_selection->select(joints[1]);
+        QCOMPARE(panel->jointList()->currentRow(), 1);
+        // The cube's vertices are its corners: a radius that reaches them from a face's middle.
+        panel->radiusField()->setValue(2.0);
+        QCOMPARE(*v->brush(), 2.0);
+
+        // The heat of the chosen joint is on the slice.
+        v->syncNow();
+        QCOMPARE(v->frameGeometry().objects.size(), std::size_t(1));
+        QVERIFY(!v->frameGeometry().objects[0].colors.empty());
+
+        // A stroke with the mouse over the middle of the cube: one undo step.
+        const auto centre = v->toWindow(Vec3(0, 0, 0));
+        QVERIFY(centre);
+        const QPoint at = centre->toPoint();
+        const int steps = m_scene->undoStack()->count();
+        QTest::mouseMove(v->renderWindow(), at);
+        QVERIFY(v->brushOutline());
+        QTest::mousePress(v->renderWindow(), Qt::LeftButton, {}, at);
+        QTest::mouseMove(v->renderWindow(), at + QPoint(6, 4));
+        QTest::mouseMove(v->renderWindow(), at + QPoint(12, 8));
+        QCOMPARE(m_scene->undoStack()->count(), steps); // not before the release
+        QTest::mouseRelease(v->renderWindow(), Qt::LeftButton, {}, at + QPoint(12, 8));
+        QCOMPARE(m_scene->undoStack()->count(), steps + 1);
+        QCOMPARE(m_scene->undoStack()->undoText(), QString("Paint Skin Weights"));
+        const rig::SkinWeights painted = m_scene->node(shape)->skin()->data().weights;
+        QVERIFY(painted != before);
+        QVERIFY(painted.validate(painted.vertexCount(), joints.size()));
+
+        // Esc in the viewport ends the tool everywhere: no brush, no heat.
+        QTest::keyClick(v->renderWindow(), Qt::Key_Escape);
+        QVERIFY(!v->brush());
+        QVERIFY(!m_window->viewport(1)->brush());
+        QVERIFY(!panel->isEnabled());
+        v->syncNow();
+        QVERIFY(v->frameGeometry().objects[0].colors.empty());
+        m_scene->undoStack()->undo();
+        QCOMPARE(m_scene->node(shape)->skin()->data().weights, before);
     }
 };
 

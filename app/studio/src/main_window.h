@@ -56,6 +56,8 @@ class ScriptEditor;
 
 namespace fourveo::studio {
 
+class PaintWeightsController;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -173,7 +175,8 @@ private:
     QAction *m_jointToolAction = nullptr;
     ui::IkHandleTool *m_ikHandleTool = nullptr;
     QAction *m_ikHandleAction = nullptr;
-    QComboBox *m_moveAxis = nullptr; ///< the tools bar's "Move Axis" chooser
+    PaintWeightsController *m_paintWeights = nullptr; ///< Skin > Paint Skin Weights Tool
+    QComboBox *m_moveAxis = nullptr;                  ///< the tools bar's "Move Axis" chooser
 };
 
 } // namespace fourveo::studio

@@ -16,6 +16,7 @@
 #include <fourveo/viz/ik_handles.h>
 #include <fourveo/viz/joints.h>
 #include <fourveo/viz/navigation.h>
+#include <fourveo/viz/weight_heat.h>
 
 #include <QImage>
 #include <QWidget>
@@ -80,6 +81,22 @@ public:
     const viz::JointDrawing &joints() const;
     /// The IK handles drawn at the last sync (ik_handles.h).
     const std::vector<viz::IkHandleMarker> &ikHandles() const;
+
+    /// Painting, the Paint Skin Weights Tool's mode: with a radius, a left press without
+    /// modifiers over a 4D shape's cross-section starts a stroke and emits brushDab at the 4D
+    /// world point under the cursor (viz::brushHit), each move of the drag over it another, and
+    /// the release brushStrokeEnded. The brush outline (the ball's section by the hyperplane, a
+    /// circle of that radius facing the camera) follows the cursor over cross-sections. Alt still
+    /// navigates. Esc in the viewport and choosing a tool end it: brushEnded. Nullopt: off.
+    void setBrush(std::optional<double> radius);
+    std::optional<double> brush() const;
+    /// Heat colours on one shape (FrameGeometryOptions::heat); null for none.
+    void setVertexHeat(std::shared_ptr<const viz::VertexHeat> heat);
+    /// Where the brush outline is drawn now (the 3D world), nullopt when it is hidden.
+    std::optional<Vec3> brushOutline() const;
+    /// A dab at `pos` (render window pixels), as a press there does; false when it meets no
+    /// cross-section.
+    bool brushDabAt(const QPointF &pos, bool strokeStart);
 
     viz::Camera3 camera() const;
     void setCamera(const viz::Camera3 &camera);
@@ -148,6 +165,12 @@ signals:
     void pointPlaced(const fourveo::Vec4 &world);
     /// Placing ended in this viewport (Enter, Esc, a tool chosen, setPlacing(false)).
     void placingEnded();
+    /// Painting (setBrush): a dab on `shape` at this world point; strokeStart for the press.
+    void brushDab(fourveo::doc::NodeId shape, const fourveo::Vec4 &world, bool strokeStart);
+    /// Painting: the button was released (the stroke is over).
+    void brushStrokeEnded();
+    /// Painting ended in this viewport (Esc, a tool chosen, setBrush(nullopt)).
+    void brushEnded();
 
 protected:
     void resizeEvent(QResizeEvent *event) override;

@@ -233,6 +233,166 @@ private slots:
             !mirrorWeights(w, p, Vec4::Zero(), 0.0, std::vector<JointIndex>{1, 0}, out, &error));
         QCOMPARE(out, w);
     }
+
+    void normalizeAndPrune_onListedVerticesKeepEveryOtherRowBitForBit() {
+        // Thirds summing to 0.9999999999 validate (within 1e-9) but are not exactly 1.
+        SkinWeights w;
+        w.offsets = {0, 3, 6};
+        w.entries = {{0, 0.3333333333}, {1, 0.3333333333}, {2, 0.3333333333},
+                     {0, 0.3333333333}, {1, 0.3333333333}, {2, 0.3333333333}};
+        QVERIFY(w.validate(2, 3));
+        const std::vector<std::uint32_t> first{0};
+        SkinWeights n = w;
+        QVERIFY(normalizeWeights(n, first));
+        double sum = 0.0;
+        for (const Influence &inf : n.influences(0))
+            sum += inf.weight;
+        QVERIFY(std::abs(sum - 1.0) < 1e-15);
+        for (const Influence &inf : n.influences(0))
+            QVERIFY(std::abs(inf.weight - 1.0 / 3.0) < 1e-15);
+        QVERIFY(
+            std::equal(n.influences(1).begin(), n.influences(1).end(), w.influences(1).begin()));
+
+        SkinWeights p = threeVertices();
+        const std::vector<std::uint32_t> last{2};
+        QVERIFY(pruneWeights(p, 0.25, last));
+        QCOMPARE(p.influences(2).size(), std::size_t(2)); // 0.2 goes: 0.5, 0.3 → 0.625, 0.375
+        QCOMPARE(p.influences(2)[0].weight, 0.5 / 0.8);
+        QCOMPARE(p.influences(2)[1].weight, 0.3 / 0.8);
+        QCOMPARE(p.influences(1).size(), std::size_t(2)); // 0.25 is not below 0.25: kept
+        QCOMPARE(p.influences(1)[1].weight, 0.25);
+
+        std::string error;
+        SkinWeights before = p;
+        const std::vector<std::uint32_t> past{3};
+        QVERIFY(!pruneWeights(p, 0.1, past, &error));
+        QCOMPARE(error, std::string("vertex 3: is past the table's 3 vertices"));
+        QVERIFY(!normalizeWeights(p, past, &error));
+        QCOMPARE(p, before);
+    }
+
+    void setInfluenceWeight_rescalesTheOthersSoTheRowSumsToOne() {
+        SkinWeights w = threeVertices(); // vertex 2: joint 2 0.5, 1 0.3, 0 0.2
+        QVERIFY(setInfluenceWeight(w, 3, 2, 0, 0.6));
+        const auto row = w.influences(2);
+        QCOMPARE(row.size(), std::size_t(3));
+        QCOMPARE(row[0].joint, 0u);
+        QCOMPARE(row[0].weight, 0.6);
+        QCOMPARE(row[1].joint, 2u);
+        QCOMPARE(row[1].weight, 0.5 * 0.4 / 0.8); // 0.25
+        QCOMPARE(row[2].joint, 1u);
+        QCOMPARE(row[2].weight, 0.3 * 0.4 / 0.8); // 0.15
+        QVERIFY(w.validate(3, 3));
+        // Weight 0 removes the joint; a new joint becomes an influence.
+        QVERIFY(setInfluenceWeight(w, 3, 1, 0, 0.0));
+        QCOMPARE(w.influences(1).size(), std::size_t(1));
+        QCOMPARE(w.influences(1)[0].joint, 1u);
+        QCOMPARE(w.influences(1)[0].weight, 1.0);
+        QVERIFY(setInfluenceWeight(w, 3, 1, 2, 0.25));
+        QCOMPARE(w.influences(1)[0].joint, 1u);
+        QCOMPARE(w.influences(1)[0].weight, 0.75);
+        QCOMPARE(w.influences(1)[1].joint, 2u);
+        QCOMPARE(w.influences(1)[1].weight, 0.25);
+        // Weight 1: the joint alone.
+        QVERIFY(setInfluenceWeight(w, 3, 2, 1, 1.0));
+        QCOMPARE(w.influences(2).size(), std::size_t(1));
+        QCOMPARE(w.influences(2)[0].joint, 1u);
+        QVERIFY(w.validate(3, 3));
+        // The rows it did not touch stay as they were.
+        QCOMPARE(w.influences(0)[0].weight, 1.0);
+    }
+
+    void setInfluenceWeight_makesRoomByDroppingTheLightestPastMaxInfluences() {
+        SkinWeights w;
+        QVERIFY(buildSkinWeights({{{0, 0.5}, {1, 0.3}, {2, 0.2}}}, 3, w));
+        QVERIFY(setInfluenceWeight(w, 4, 0, 3, 0.2));
+        const auto row = w.influences(0);
+        QCOMPARE(row.size(), std::size_t(3));
+        QCOMPARE(row[0].joint, 0u);
+        QCOMPARE(row[0].weight, 0.5 * 0.8 / 0.8);
+        QCOMPARE(row[1].joint, 1u);
+        QCOMPARE(row[2].joint, 3u);
+        QCOMPARE(row[2].weight, 0.2);
+        QVERIFY(w.validate(1, 4));
+    }
+
+    void setInfluenceWeight_refusesWithoutChangingTheTable() {
+        SkinWeights w = threeVertices();
+        const SkinWeights before = w;
+        std::string error;
+        QVERIFY(!setInfluenceWeight(w, 3, 0, 0, 0.5, &error));
+        QCOMPARE(error, std::string("vertex 0: joint 0 is its only influence: there is no other "
+                                    "joint to take the rest of the weight"));
+        QVERIFY(!setInfluenceWeight(w, 3, 1, 0, 1.5, &error));
+        QCOMPARE(error, std::string("vertex 1: weight 1.5 is outside 0 to 1"));
+        QVERIFY(!setInfluenceWeight(w, 3, 1, 0, std::nan(""), &error));
+        QVERIFY(!setInfluenceWeight(w, 3, 1, 3, 0.5, &error));
+        QCOMPARE(error, std::string("vertex 1: joint 3 is unknown (the skeleton has 3 joints)"));
+        QVERIFY(!setInfluenceWeight(w, 3, 3, 0, 0.5, &error));
+        QCOMPARE(w, before);
+    }
+
+    void mirrorSide_positiveToNegativeChangesOnlyTheNegativeSide() {
+        // x = −1 and −2 receive from +1 and +2; the vertex on the plane and the positive side
+        // keep theirs. Joints 0 (left, x < 0) and 1 (right) swap, 2 stays.
+        const std::vector<Vec4> p{
+            {-1, 0, 0, 0}, {-2, 0, 0, 0}, {1, 0, 0, 0}, {2, 0, 0, 0}, {0, 1, 0, 0}};
+        SkinWeights w;
+        QVERIFY(buildSkinWeights(
+            {{{2, 1.0}}, {{2, 1.0}}, {{1, 0.8}, {2, 0.2}}, {{1, 1.0}}, {{0, 0.6}, {2, 0.4}}}, 4,
+            w));
+        const std::vector<JointIndex> swap{1, 0, 2};
+        const std::vector<std::uint32_t> all{0, 1, 2, 3, 4};
+        SkinWeights m;
+        std::size_t mirrored = 0;
+        QVERIFY(mirrorWeights(w, p, Vec4(1, 0, 0, 0), 0.0, swap,
+                              MirrorDirection::PositiveToNegative, all, m, &mirrored));
+        QCOMPARE(mirrored, std::size_t(2));
+        QCOMPARE(m.influences(0)[0], (Influence{0, 0.8}));
+        QCOMPARE(m.influences(0)[1], (Influence{2, 0.2}));
+        QCOMPARE(m.influences(1)[0], (Influence{0, 1.0}));
+        for (std::size_t v = 2; v < 5; ++v)
+            QVERIFY(std::equal(m.influences(v).begin(), m.influences(v).end(),
+                               w.influences(v).begin(), w.influences(v).end()));
+        // The reverse, on vertex 3 only: it takes vertex 1's (joint 2).
+        const std::vector<std::uint32_t> three{3};
+        QVERIFY(mirrorWeights(w, p, Vec4(1, 0, 0, 0), 0.0, swap,
+                              MirrorDirection::NegativeToPositive, three, m, &mirrored));
+        QCOMPARE(mirrored, std::size_t(1));
+        QCOMPARE(m.influences(3)[0], (Influence{2, 1.0}));
+        QCOMPARE(m.influences(2)[0], (Influence{1, 0.8}));
+    }
+
+    void mirrorSide_refusesWhenNothingReceivesOrNothingGives() {
+        const std::vector<Vec4> p{{1, 0, 0, 0}, {2, 0, 0, 0}};
+        SkinWeights w;
+        QVERIFY(buildSkinWeights({{{0, 1.0}}, {{1, 1.0}}}, 4, w));
+        const std::vector<JointIndex> identity{0, 1};
+        const std::vector<std::uint32_t> all{0, 1};
+        SkinWeights out = w;
+        std::string error;
+        QVERIFY(!mirrorWeights(w, p, Vec4(1, 0, 0, 0), 0.0, identity,
+                               MirrorDirection::PositiveToNegative, all, out, nullptr, &error));
+        QCOMPARE(error, std::string("mirror: no vertex on the negative side to mirror onto"));
+        QVERIFY(!mirrorWeights(w, p, Vec4(0, 1, 0, 0), 0.0, identity,
+                               MirrorDirection::PositiveToNegative, all, out, nullptr, &error));
+        QCOMPARE(error, std::string("mirror: no vertex on the negative side to mirror onto"));
+        QVERIFY(!mirrorWeights(w, p, Vec4(1, 0, 0, 0), 0.0, identity,
+                               MirrorDirection::NegativeToPositive, all, out, nullptr, &error));
+        QCOMPARE(error, std::string("mirror: no vertex on the negative side to take the weights "
+                                    "from"));
+        QCOMPARE(out, w);
+    }
+
+    void mirrorJointMap_pairsTwinsWithinToleranceAndKeepsTheRest() {
+        const std::vector<Vec4> joints{
+            {0, 0, 0, 0}, {-1, 1, 0, 0}, {1.0005, 1, 0, 0}, {3, 0, 0, 0}, {0, 0, 0, 2}};
+        const std::vector<JointIndex> map = mirrorJointMap(joints, Vec4(1, 0, 0, 0), 0.0, 0.01);
+        QCOMPARE(map, (std::vector<JointIndex>{0, 2, 1, 3, 4}));
+        // Across w = 0 nothing pairs but the joints on the plane, which map to themselves.
+        const std::vector<JointIndex> wMap = mirrorJointMap(joints, Vec4(0, 0, 0, 1), 0.0, 0.01);
+        QCOMPARE(wMap, (std::vector<JointIndex>{0, 1, 2, 3, 4}));
+    }
 };
 
 QTEST_APPLESS_MAIN(RigSkinWeightsTest)

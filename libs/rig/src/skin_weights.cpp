@@ -261,9 +261,43 @@ bool pruneWeights(SkinWeights &weights, double threshold, std::string *error) {
     return true;
 }
 
-bool mirrorWeights(const SkinWeights &weights, std::span<const Vec4> positions, const Vec4 &normal,
-                   double offset, std::span<const JointIndex> jointMirror, SkinWeights &out,
+namespace {
+
+bool checkVertices(const SkinWeights &weights, std::span<const std::uint32_t> vertices,
                    std::string *error) {
+    for (std::uint32_t v : vertices) {
+        if (v >= weights.vertexCount()) {
+            setError(error, vertexText(v) + "is past the table's " +
+                                std::to_string(weights.vertexCount()) + " vertices");
+            return false;
+        }
+    }
+    return true;
+}
+
+// `weights` with the rows of `vertices` taken from `edited` (same vertex count).
+SkinWeights withRowsFrom(const SkinWeights &weights, const SkinWeights &edited,
+                         std::span<const std::uint32_t> vertices) {
+    std::vector<bool> take(weights.vertexCount(), false);
+    for (std::uint32_t v : vertices)
+        take[v] = true;
+    SkinWeights result;
+    result.maxInfluences = weights.maxInfluences;
+    if (weights.offsets.empty())
+        return result;
+    result.offsets.reserve(weights.offsets.size());
+    result.entries.reserve(weights.entries.size());
+    result.offsets.push_back(0);
+    for (std::size_t v = 0; v < weights.vertexCount(); ++v) {
+        const auto row = take[v] ? edited.influences(v) : weights.influences(v);
+        result.entries.insert(result.entries.end(), row.begin(), row.end());
+        result.offsets.push_back(static_cast<std::uint32_t>(result.entries.size()));
+    }
+    return result;
+}
+
+bool checkMirror(const SkinWeights &weights, std::span<const Vec4> positions, const Vec4 &normal,
+                 double offset, std::span<const JointIndex> jointMirror, std::string *error) {
     const double n2 = normal.squaredNorm();
     if (!(n2 > 0.0) || !std::isfinite(n2) || !std::isfinite(offset)) {
         setError(error, "the mirror plane's normal is zero or not finite");
@@ -279,6 +313,208 @@ bool mirrorWeights(const SkinWeights &weights, std::span<const Vec4> positions, 
             return false;
         }
     }
+    return true;
+}
+
+Vec4 mirrorImage(const Vec4 &x, const Vec4 &normal, double offset) {
+    return x - (2.0 * (normal.dot(x) - offset) / normal.squaredNorm()) * normal;
+}
+
+// Vertex `source`'s influences with each joint mapped through jointMirror, tidied.
+void mirroredRow(const SkinWeights &weights, std::size_t source,
+                 std::span<const JointIndex> jointMirror, std::vector<Influence> &row) {
+    row.clear();
+    for (const Influence &inf : weights.influences(source))
+        row.push_back({jointMirror[inf.joint], inf.weight});
+    tidyRow(row, static_cast<std::size_t>(weights.maxInfluences));
+}
+
+} // namespace
+
+bool normalizeWeights(SkinWeights &weights, std::span<const std::uint32_t> vertices,
+                      std::string *error) {
+    if (!validateStructure(weights, weights.vertexCount(), 0, false, error) ||
+        !checkVertices(weights, vertices, error))
+        return false;
+    weights = withRowsFrom(weights, retidied(weights, 0.0), vertices);
+    return true;
+}
+
+bool pruneWeights(SkinWeights &weights, double threshold, std::span<const std::uint32_t> vertices,
+                  std::string *error) {
+    if (!(threshold >= 0.0)) {
+        setError(error, "prune threshold " + numberText(threshold) + " is negative or NaN");
+        return false;
+    }
+    if (!validateStructure(weights, weights.vertexCount(), 0, false, error) ||
+        !checkVertices(weights, vertices, error))
+        return false;
+    weights = withRowsFrom(weights, retidied(weights, threshold), vertices);
+    return true;
+}
+
+bool setInfluenceWeight(SkinWeights &weights, std::size_t jointCount, std::size_t vertex,
+                        JointIndex joint, double weight, std::string *error) {
+    if (!weights.validate(weights.vertexCount(), jointCount, error))
+        return false;
+    if (vertex >= weights.vertexCount()) {
+        setError(error, vertexText(vertex) + "is past the table's " +
+                            std::to_string(weights.vertexCount()) + " vertices");
+        return false;
+    }
+    if (joint >= jointCount) {
+        setError(error, vertexText(vertex) + "joint " + std::to_string(joint) +
+                            " is unknown (the skeleton has " + std::to_string(jointCount) +
+                            " joints)");
+        return false;
+    }
+    if (!(weight >= 0.0 && weight <= 1.0)) {
+        setError(error, vertexText(vertex) + "weight " + numberText(weight) + " is outside 0 to 1");
+        return false;
+    }
+    // The others, heaviest first, lose their lightest when the new joint needs the room.
+    std::vector<Influence> others;
+    for (const Influence &inf : weights.influences(vertex))
+        if (inf.joint != joint)
+            others.push_back(inf);
+    const std::size_t room = static_cast<std::size_t>(weights.maxInfluences) - 1;
+    if (weight > 0.0 && others.size() > room)
+        others.resize(room);
+    double othersSum = 0.0;
+    for (const Influence &inf : others)
+        othersSum += inf.weight;
+    if (weight < 1.0 && !(othersSum > 0.0)) {
+        setError(error, vertexText(vertex) + "joint " + std::to_string(joint) +
+                            " is its only influence: there is no other joint to take the rest "
+                            "of the weight");
+        return false;
+    }
+    std::vector<Influence> row;
+    if (weight > 0.0)
+        row.push_back({joint, weight});
+    if (weight < 1.0)
+        for (const Influence &inf : others)
+            row.push_back({inf.joint, inf.weight * (1.0 - weight) / othersSum});
+    std::sort(row.begin(), row.end(), heavierFirst);
+    SkinWeights result;
+    result.maxInfluences = weights.maxInfluences;
+    result.offsets.reserve(weights.offsets.size());
+    result.entries.reserve(weights.entries.size() + 1);
+    result.offsets.push_back(0);
+    for (std::size_t v = 0; v < weights.vertexCount(); ++v) {
+        if (v == vertex) {
+            result.entries.insert(result.entries.end(), row.begin(), row.end());
+        } else {
+            const auto kept = weights.influences(v);
+            result.entries.insert(result.entries.end(), kept.begin(), kept.end());
+        }
+        result.offsets.push_back(static_cast<std::uint32_t>(result.entries.size()));
+    }
+    weights = std::move(result);
+    return true;
+}
+
+bool mirrorWeights(const SkinWeights &weights, std::span<const Vec4> positions, const Vec4 &normal,
+                   double offset, std::span<const JointIndex> jointMirror,
+                   MirrorDirection direction, std::span<const std::uint32_t> targets,
+                   SkinWeights &out, std::size_t *mirrored, std::string *error) {
+    if (!checkMirror(weights, positions, normal, offset, jointMirror, error))
+        return false;
+    for (std::uint32_t v : targets) {
+        if (v >= positions.size()) {
+            setError(error, vertexText(v) + "is past the mesh's " +
+                                std::to_string(positions.size()) + " vertices");
+            return false;
+        }
+    }
+    // Signed distance to the plane, positive on the giving side.
+    const double sign = direction == MirrorDirection::PositiveToNegative ? 1.0 : -1.0;
+    const double length = std::sqrt(normal.squaredNorm());
+    constexpr double kOnPlane = 1e-9;
+    auto side = [&](const Vec4 &x) { return sign * (normal.dot(x) - offset) / length; };
+    const char *giving = sign > 0 ? "positive" : "negative";
+    const char *receiving = sign > 0 ? "negative" : "positive";
+    std::vector<Vec4> sources;
+    std::vector<std::uint32_t> sourceIndex;
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+        if (side(positions[v]) >= -kOnPlane) {
+            sources.push_back(positions[v]);
+            sourceIndex.push_back(static_cast<std::uint32_t>(v));
+        }
+    }
+    std::vector<std::uint32_t> receivers;
+    for (std::uint32_t v : targets)
+        if (side(positions[v]) < -kOnPlane)
+            receivers.push_back(v);
+    std::sort(receivers.begin(), receivers.end());
+    receivers.erase(std::unique(receivers.begin(), receivers.end()), receivers.end());
+    if (receivers.empty()) {
+        setError(error,
+                 std::string("mirror: no vertex on the ") + receiving + " side to mirror onto");
+        return false;
+    }
+    if (sources.empty()) {
+        setError(error, std::string("mirror: no vertex on the ") + giving +
+                            " side to take the weights from");
+        return false;
+    }
+    const detail::KdTree4 tree(sources);
+    std::vector<std::vector<Influence>> rows(receivers.size());
+    for (std::size_t k = 0; k < receivers.size(); ++k) {
+        const std::uint32_t source =
+            sourceIndex[tree.nearest(mirrorImage(positions[receivers[k]], normal, offset))];
+        mirroredRow(weights, source, jointMirror, rows[k]);
+    }
+    SkinWeights result;
+    result.maxInfluences = weights.maxInfluences;
+    result.offsets.reserve(weights.offsets.size());
+    result.entries.reserve(weights.entries.size());
+    result.offsets.push_back(0);
+    std::size_t next = 0;
+    for (std::size_t v = 0; v < weights.vertexCount(); ++v) {
+        if (next < receivers.size() && receivers[next] == v) {
+            result.entries.insert(result.entries.end(), rows[next].begin(), rows[next].end());
+            ++next;
+        } else {
+            const auto kept = weights.influences(v);
+            result.entries.insert(result.entries.end(), kept.begin(), kept.end());
+        }
+        result.offsets.push_back(static_cast<std::uint32_t>(result.entries.size()));
+    }
+    if (mirrored)
+        *mirrored = receivers.size();
+    out = std::move(result);
+    return true;
+}
+
+std::vector<JointIndex> mirrorJointMap(std::span<const Vec4> jointPositions, const Vec4 &normal,
+                                       double offset, double tolerance) {
+    std::vector<JointIndex> map(jointPositions.size());
+    for (std::size_t j = 0; j < map.size(); ++j)
+        map[j] = static_cast<JointIndex>(j);
+    const double n2 = normal.squaredNorm();
+    if (!(n2 > 0.0) || !std::isfinite(n2) || !std::isfinite(offset))
+        return map;
+    for (std::size_t j = 0; j < map.size(); ++j) {
+        const Vec4 image = mirrorImage(jointPositions[j], normal, offset);
+        double best = tolerance;
+        for (std::size_t k = 0; k < map.size(); ++k) {
+            const double d = (jointPositions[k] - image).norm();
+            if (d <= best && (d < best || k == j)) {
+                best = d;
+                map[j] = static_cast<JointIndex>(k);
+            }
+        }
+    }
+    return map;
+}
+
+bool mirrorWeights(const SkinWeights &weights, std::span<const Vec4> positions, const Vec4 &normal,
+                   double offset, std::span<const JointIndex> jointMirror, SkinWeights &out,
+                   std::string *error) {
+    if (!checkMirror(weights, positions, normal, offset, jointMirror, error))
+        return false;
+    const double n2 = normal.squaredNorm();
     SkinWeights result;
     result.maxInfluences = weights.maxInfluences;
     if (!positions.empty()) {

@@ -66,6 +66,50 @@ bool normalizeWeights(SkinWeights &weights, std::string *error = nullptr);
 /// (unchanged) what normalizeWeights() refuses, or a threshold that is negative or NaN.
 bool pruneWeights(SkinWeights &weights, double threshold, std::string *error = nullptr);
 
+/// normalizeWeights() on the listed vertices only (any order, repeats allowed); every other row
+/// is kept bit for bit. Refuses (unchanged) what normalizeWeights() refuses and a vertex past the
+/// table.
+bool normalizeWeights(SkinWeights &weights, std::span<const std::uint32_t> vertices,
+                      std::string *error = nullptr);
+/// pruneWeights() on the listed vertices only; every other row is kept bit for bit. Refuses
+/// (unchanged) what pruneWeights() refuses and a vertex past the table.
+bool pruneWeights(SkinWeights &weights, double threshold, std::span<const std::uint32_t> vertices,
+                  std::string *error = nullptr);
+
+/// Maya's Component Editor cell: gives `vertex` the weight `weight` (in [0, 1]) for `joint` and
+/// rescales its other influences in proportion so the row sums to 1 again; the row is re-sorted
+/// heaviest first. A joint the vertex did not follow becomes an influence; when that would pass
+/// maxInfluences the lightest of the others go first. Weight 1 leaves the joint alone, weight 0
+/// removes it. Refuses (unchanged) a table that does not validate against `jointCount`, a vertex
+/// or joint past it, a weight outside [0, 1] or NaN, and a weight below 1 on a vertex with no
+/// other influence to take the rest ("vertex 3: joint 1 is its only influence ...").
+bool setInfluenceWeight(SkinWeights &weights, std::size_t jointCount, std::size_t vertex,
+                        JointIndex joint, double weight, std::string *error = nullptr);
+
+/// Which side of the mirror plane gives its weights (Maya's Mirror Skin Weights direction).
+enum class MirrorDirection {
+    PositiveToNegative, ///< vertices with n·x < d take the weights of those with n·x ≥ d
+    NegativeToPositive, ///< vertices with n·x > d take the weights of those with n·x ≤ d
+};
+
+/// Mirrors one side onto the other, as Maya does: each of `targets` that lies strictly on the
+/// receiving side (a vertex within 1e-9 of the plane counts as on it, hence on the giving side)
+/// takes the weights of the giving side's vertex nearest to its mirror image, each joint j
+/// replaced by jointMirror[j]; every other row is kept bit for bit. `mirrored` (when given) is
+/// the number of rows that took weights. Refuses, leaving `out` unchanged, what the whole-table
+/// mirrorWeights() refuses, a target past the table, no target on the receiving side and no
+/// vertex on the giving side ("mirror: no vertex on the negative side to mirror onto").
+bool mirrorWeights(const SkinWeights &weights, std::span<const Vec4> positions, const Vec4 &normal,
+                   double offset, std::span<const JointIndex> jointMirror,
+                   MirrorDirection direction, std::span<const std::uint32_t> targets,
+                   SkinWeights &out, std::size_t *mirrored = nullptr, std::string *error = nullptr);
+
+/// Each joint's counterpart across the plane n·x = d: the joint whose position lies nearest to
+/// its mirror image, when within `tolerance`, else the joint itself (one on the plane, or one
+/// with no twin). A zero or non-finite normal maps every joint to itself.
+std::vector<JointIndex> mirrorJointMap(std::span<const Vec4> jointPositions, const Vec4 &normal,
+                                       double offset, double tolerance);
+
 /// Mirrors the weights across the hyperplane n·x = d: vertex i takes the weights of the vertex
 /// nearest to its mirror image x_i − 2 (n·x_i − d) n / |n|², each joint j replaced by
 /// jointMirror[j] (a left joint by its right twin; a joint on the plane maps to itself). Vertices

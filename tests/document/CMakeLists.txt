@@ -19,6 +19,8 @@ fourveo_add_test(document_keying SOURCES test_document_keying.cpp
     LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document)
 fourveo_add_test(document_skin SOURCES test_document_skin.cpp
     LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document rig)
+fourveo_add_test(document_skin_weights SOURCES test_document_skin_weights.cpp
+    LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document rig)
 fourveo_add_test(document_ik SOURCES test_document_ik.cpp
     LIBS ${FOURVEO_DOCUMENT_TEST_LIBS} LABELS document rig)
 fourveo_add_test(document_channel_edit SOURCES test_document_channel_edit.cpp

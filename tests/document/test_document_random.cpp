@@ -8,6 +8,7 @@
 #include <fourveo/document/node_commands.h>
 #include <fourveo/document/scene_file.h>
 #include <fourveo/document/skin_commands.h>
+#include <fourveo/document/skin_weight_edits.h>
 #include <fourveo/document/value_commands.h>
 
 #include <fourveo/anim/curve.h>
@@ -41,7 +42,7 @@ public:
 
     int pushes = 0;  ///< edits that went on the stack (valid commands, no-ops included)
     int refused = 0; ///< invalid ones (unknown keys, cycles, ...), which must change nothing
-    static constexpr int kKinds = 34;
+    static constexpr int kKinds = 35;
     int kinds[kKinds] = {};   ///< tries per kind of edit
     int applied[kKinds] = {}; ///< valid pushes per kind of edit
 
@@ -340,6 +341,46 @@ public:
             targets.push_back({handle, Channel::IkBlend});
             values.push_back(real(0, 1));
             push(new SetAttributeCommand(m_scene, targets, values));
+            break;
+        }
+        case 34: {
+            // The weight tools (skin_weight_edits.h) on some vertices or on all; a node without
+            // a skin, an unknown vertex or nothing to change is refused.
+            const NodeId shape = uniform(0, 4) ? anySkinned() : anyNode();
+            const Node *node = m_scene.node(shape);
+            const std::size_t count =
+                node && node->skin() ? node->skin()->data().weights.vertexCount() : 0;
+            const std::size_t joints =
+                node && node->skin() ? node->skin()->data().joints.size() : 1;
+            std::vector<std::uint32_t> vertices;
+            for (int i = uniform(0, 3); i > 0; --i)
+                vertices.push_back(std::uint32_t(uniform(0, int(count) + 1)));
+            bool ok = false;
+            switch (uniform(0, 3)) {
+            case 0:
+                ok = setSkinWeight(m_scene, shape, std::uint32_t(uniform(0, int(count))),
+                                   std::size_t(uniform(0, int(joints))),
+                                   uniform(0, 5) ? real(0, 1) : 1.5);
+                break;
+            case 1:
+                ok = normalizeSkinWeights(m_scene, shape, vertices);
+                break;
+            case 2:
+                ok = pruneSkinWeights(m_scene, shape, real(0, 0.5), vertices);
+                break;
+            default:
+                ok = mirrorSkinWeights(m_scene, shape, uniform(0, 3),
+                                       uniform(0, 1) ? rig::MirrorDirection::PositiveToNegative
+                                                     : rig::MirrorDirection::NegativeToPositive,
+                                       vertices);
+                break;
+            }
+            if (ok) {
+                ++pushes;
+                ++applied[m_kind];
+            } else {
+                ++refused;
+            }
             break;
         }
         }

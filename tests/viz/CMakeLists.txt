@@ -11,7 +11,7 @@ foreach(name frame_geometry obj_frame skinned_export)
 endforeach()
 fourveo_add_test(viz_frame_set SOURCES test_viz_frame_set.cpp LIBS fourveo_viz LABELS viz)
 # The viewport's GL-free parts: 3D camera and navigation, picking, GPU buffers.
-foreach(name camera3 picking render_buffers)
+foreach(name camera3 picking render_buffers vertex_pick)
     fourveo_add_test(viz_${name} SOURCES test_viz_${name}.cpp LIBS ${FOURVEO_VIZ_TEST_LIBS} LABELS viz)
 endforeach()
 # Overlays: projected markers, transform handles and the axis indicator, handle drag maths,

@@ -9,11 +9,13 @@
 #include <fourveo/document/scene.h>
 #include <fourveo/document/scene_views.h>
 #include <fourveo/document/selection_model.h>
+#include <fourveo/document/skin_weight_edits.h>
 #include <fourveo/parameters/parameters.h>
 #include <fourveo/sdk/interfaces.h>
 #include <fourveo/sdk/plugin_registry.h>
 #include <fourveo/session/document_session.h>
 #include <fourveo/ui/channel_box.h>
+#include <fourveo/ui/component_editor.h>
 #include <fourveo/ui/export_dialog.h>
 #include <fourveo/ui/graph_editor.h>
 #include <fourveo/ui/keymap_shortcuts.h>
@@ -27,6 +29,7 @@
 #include <fourveo/ui/rigging.h>
 #include <fourveo/ui/script_editor.h>
 #include <fourveo/ui/shortcuts_dialog.h>
+#include <fourveo/ui/skin_weight_tools.h>
 #include <fourveo/ui/timeline_panel.h>
 #include <fourveo/viewport/viewport.h>
 #include <fourveo/viewport/viewport_pane.h>
@@ -182,6 +185,16 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
         statusBar()->showMessage(running ? tr("Running a script (Esc stops it)") : tr("Ready"));
     });
 
+    // Maya's Component Editor (Windows > General Editors): a floating window, closed at first.
+    auto *components = new ui::ComponentEditor(m_scene, m_selection);
+    QDockWidget *componentsDock =
+        addPanel(tr("Component Editor"), QStringLiteral("componentEditor"), components,
+                 Qt::RightDockWidgetArea);
+    componentsDock->setFloating(true);
+    componentsDock->resize(520, 300);
+    componentsDock->hide();
+    connect(components, &ui::ComponentEditor::editRefused, this, &MainWindow::showRefusal);
+
     m_autoKey = new QAction(tr("&Auto Key"), this);
     m_autoKey->setCheckable(true);
     m_autoKey->setToolTip(tr("Edits key the animated channels they change at the current frame"));
@@ -293,6 +306,9 @@ void MainWindow::watchViewport(viewport::Viewport *source) {
         for (auto *v : m_viewports)
             if (v->tool() != t)
                 v->setTool(t);
+        for (auto *v : m_viewports) // vertex selection too, as Maya's component mode
+            if (v->vertexMode() != source->vertexMode())
+                v->setVertexMode(source->vertexMode());
         for (const auto &[action, tool] : m_toolActions)
             if (tool == t)
                 action->setChecked(true);
@@ -545,6 +561,23 @@ void MainWindow::buildEditMenu() {
     QAction *hide = nodeEdits->action(Kind::ToggleVisibility);
     edit->addAction(hide);
     m_keyed[int(ui::StudioAction::Hide)] = hide;
+    // Maya's Select > Vertices (F9) and the object/component toggle (F8), for every viewport.
+    QAction *vertices = edit->addAction(tr("Select &Vertices"), this, [this] {
+        for (auto *v : m_viewports)
+            v->setVertexMode(true);
+    });
+    vertices->setObjectName(QStringLiteral("selectVerticesAction"));
+    vertices->setShortcut(QKeySequence(Qt::Key_F9));
+    vertices->setStatusTip(tr("Clicks and drags in the viewports select vertices of the 4D "
+                              "shapes' cross-sections"));
+    QAction *objects = edit->addAction(tr("Object / Vertex &Selection"), this, [this] {
+        const bool on = !m_viewports.front()->vertexMode();
+        for (auto *v : m_viewports)
+            v->setVertexMode(on);
+    });
+    objects->setShortcut(QKeySequence(Qt::Key_F8));
+    for (QAction *a : {vertices, objects})
+        a->setShortcutContext(Qt::ApplicationShortcut); // from a viewport's window too
     for (QAction *a : {undo, redo, remove, duplicate, group, ungroup, selectAll, hide})
         a->setShortcutContext(Qt::ApplicationShortcut);
     edit->addSeparator();
@@ -726,6 +759,59 @@ void MainWindow::runBindSkin() {
                                        .arg(shape ? fromStd(shape->name()) : QString()));
 }
 
+void MainWindow::buildSkinWeightActions(QMenu *skin) {
+    // Maya's Skin menu weight tools: on the selected vertices, or on the selected shape's skin.
+    skin->addSeparator();
+    auto report = [this](bool ok, const QString &done, const QString &error) {
+        if (ok)
+            statusBar()->showMessage(done);
+        else
+            showRefusal(error);
+    };
+    QAction *normalize = skin->addAction(tr("&Normalize Weights"), this, [this, report] {
+        QString done, error;
+        report(ui::normalizeSelectedWeights(m_scene, m_selection, &done, &error), done, error);
+    });
+    normalize->setObjectName(QStringLiteral("normalizeWeightsAction"));
+    normalize->setStatusTip(tr("Rescales the weights of the selected vertices (or of the whole "
+                               "skin) to sum 1"));
+    QAction *prune = skin->addAction(tr("P&rune Small Weights..."), this, [this, report] {
+        ui::PruneWeightsDialog dialog(
+            m_settings.value(QStringLiteral("skin/pruneThreshold"), doc::kDefaultPruneThreshold)
+                .toDouble(),
+            this);
+        if (dialog.exec() != QDialog::Accepted)
+            return;
+        m_settings.setValue(QStringLiteral("skin/pruneThreshold"), dialog.threshold());
+        QString done, error;
+        report(ui::pruneSelectedWeights(m_scene, m_selection, dialog.threshold(), &done, &error),
+               done, error);
+    });
+    prune->setObjectName(QStringLiteral("pruneWeightsAction"));
+    prune->setStatusTip(tr("Drops the weights below a threshold and renormalises"));
+    QAction *mirror = skin->addAction(tr("&Mirror Skin Weights..."), this, [this, report] {
+        ui::MirrorWeightsOptions options;
+        options.axis = m_settings.value(QStringLiteral("skin/mirrorAxis"), 0).toInt();
+        options.direction =
+            m_settings.value(QStringLiteral("skin/mirrorNegativeToPositive"), false).toBool()
+                ? rig::MirrorDirection::NegativeToPositive
+                : rig::MirrorDirection::PositiveToNegative;
+        ui::MirrorWeightsDialog dialog(options, this);
+        if (dialog.exec() != QDialog::Accepted)
+            return;
+        options = dialog.options();
+        m_settings.setValue(QStringLiteral("skin/mirrorAxis"), options.axis);
+        m_settings.setValue(QStringLiteral("skin/mirrorNegativeToPositive"),
+                            options.direction == rig::MirrorDirection::NegativeToPositive);
+        QString done, error;
+        report(ui::mirrorSelectedWeights(m_scene, m_selection, options, &done, &error), done,
+               error);
+    });
+    mirror->setObjectName(QStringLiteral("mirrorWeightsAction"));
+    mirror->setStatusTip(tr("Copies the weights of one side of a hyperplane onto the other, "
+                            "each joint taking its twin"));
+}
+
 void MainWindow::buildSkinMenu() {
     // Maya's Skin menu (the Rigging menu set): Bind Skin with its option box, Unbind, Bind Pose.
     QMenu *skin = menuBar()->addMenu(tr("&Skin"));
@@ -768,6 +854,7 @@ void MainWindow::buildSkinMenu() {
     });
     bindPose->setStatusTip(tr("Puts the joints of the selected skins back as they were at Bind "
                               "Skin"));
+    buildSkinWeightActions(skin);
 }
 
 void MainWindow::buildViewMenu() {

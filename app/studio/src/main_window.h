@@ -109,6 +109,7 @@ private:
     void buildAnimateMenu();
     /// Skin: Bind Skin (and its option box), Unbind Skin, Go to Bind Pose.
     void buildSkinMenu();
+    void buildSkinWeightActions(QMenu *skin);
     /// Create > Joint Tool on: every viewport places joints on its hyperplane.
     void startJointTool();
     /// Ends the chain: the viewports select again.

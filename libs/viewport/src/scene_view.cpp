@@ -96,6 +96,8 @@ void ViewportPrivate::buildScene() {
         batches[selected] = std::make_unique<ObjectBatch>(*effects, root, graph.opaque,
                                                           graph.translucent, float(selected));
     markerBatch = std::make_unique<MarkerBatch>(*effects, root, graph.opaque);
+    // Selected vertices show through their shape, as Maya draws components.
+    vertexMarkerBatch = std::make_unique<MarkerBatch>(*effects, root, graph.onTop);
     // Joints show through the shapes they move, as the handles do (Maya's joints in X-ray).
     jointVertices = std::make_unique<VertexBuffer>(root, VertexLayout{viz::kSolidStride, true});
     jointMaterial = makeMaterial(*effects, EffectKind::Solid, root);
@@ -154,6 +156,7 @@ void ViewportPrivate::sync() {
     doc::evaluate(scene, scene.currentFrame(), evaluated);
     syncObjects();
     syncMarkers();
+    syncVertexMarkers();
     syncJoints();
     syncHandles();
     syncIndicator();
@@ -320,7 +323,7 @@ void ViewportPrivate::syncHandles() {
     handles = {};
     handleAxes.reset();
     handleNode = doc::kNoNode;
-    if (!placing && tool != viz::Tool::Select && node != doc::kNoNode &&
+    if (!placing && !vertexMode && tool != viz::Tool::Select && node != doc::kNoNode &&
         selection.isSelected(node)) {
         // The move tool's arrows follow its axis orientation; rings and scale handles are the
         // node's own.

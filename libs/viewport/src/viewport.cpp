@@ -13,6 +13,7 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QLocale>
+#include <QRubberBand>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -67,7 +68,7 @@ ViewportPrivate::ViewportPrivate(Viewport &q, doc::Scene &scene, doc::SelectionM
     bufferOptions.depthCueStrength = 0.5;
 }
 
-ViewportPrivate::~ViewportPrivate() = default;
+ViewportPrivate::~ViewportPrivate() = default; // vertex_select.cpp's QRubberBand: included
 
 double ViewportPrivate::windowWidth() const {
     return std::max(1, window ? window->width() : 1);
@@ -78,6 +79,8 @@ double ViewportPrivate::windowHeight() const {
 
 void ViewportPrivate::setTool(viz::Tool t) {
     setPlacing(false); // choosing a tool ends the Joint Tool, as in Maya
+    if (t != viz::Tool::Select)
+        setVertexMode(false); // the transform tools move objects
     tool = t;
     hover = {};
     syncHandles();
@@ -88,6 +91,8 @@ void ViewportPrivate::setPlacing(bool on) {
     if (placing == on)
         return;
     placing = on;
+    if (on)
+        setVertexMode(false);
     hover = {};
     syncHandles();
     updateHeadsUp();
@@ -124,6 +129,8 @@ Viewport::Viewport(doc::Scene &scene, doc::SelectionModel &selection, QWidget *p
     connect(&selection, &doc::SelectionModel::selectionChanged, this,
             [this] { d->scheduleSync(); });
     connect(&selection, &doc::SelectionModel::currentChanged, this, [this] { d->scheduleSync(); });
+    connect(&selection, &doc::SelectionModel::vertexSelectionChanged, this,
+            [this] { d->scheduleSync(); });
     d->sync();
 }
 
@@ -160,6 +167,16 @@ void Viewport::setPlacing(bool on) {
 }
 bool Viewport::placing() const {
     return d->placing;
+}
+
+void Viewport::setVertexMode(bool on) {
+    d->setVertexMode(on);
+}
+bool Viewport::vertexMode() const {
+    return d->vertexMode;
+}
+const std::vector<viz::Marker> &Viewport::vertexMarkers() const {
+    return d->vertexMarkers;
 }
 
 std::optional<Vec4> Viewport::hyperplanePoint(const QPointF &pos) const {
@@ -265,7 +282,9 @@ QString Viewport::headsUpText() const {
     const double offset = std::abs(d->hyperplaneOffset()) < 0.005 ? 0.0 : d->hyperplaneOffset();
     // The tool comes first: it and the turn of a ring drag are what changes under the user's
     // hand, and a narrow viewport cuts off the end of the line.
-    QString tool = d->placing ? tr("joint tool") : hudWord(toolName(d->tool));
+    QString tool = d->placing      ? tr("joint tool")
+                   : d->vertexMode ? tr("select vertices")
+                                   : hudWord(toolName(d->tool));
     if (d->tool == viz::Tool::Translate) // the move tool's axis orientation, as Maya names it
         tool = tr("%1 (%2)").arg(tool, d->moveAxis == viz::AxisOrientation::World
                                            ? tr("world", "move axis orientation")
@@ -336,6 +355,13 @@ std::vector<Viewport::Binding> Viewport::bindings() const {
     b.push_back({select, withModifiers(Qt::ShiftModifier, tr("click")),
                  tr("Add to or take from the selection")});
     b.push_back({select, tr("Click on empty space"), tr("Clear the selection")});
+    b.push_back({select, keyName(Qt::Key_F9),
+                 tr("Vertex selection: click a cross-section to select a 4D vertex")});
+    b.push_back({select, keyName(Qt::Key_F8), tr("Object / vertex selection")});
+    b.push_back({select, tr("Drag (vertex selection)"),
+                 tr("Select the vertices of the cut tetrahedra in the rectangle")});
+    b.push_back({select, withModifiers(Qt::ControlModifier, tr("click or drag (vertex selection)")),
+                 tr("Take vertices from the selection")});
     b.push_back({tools, keyName(Qt::Key_Q), tr("Select tool")});
     b.push_back({tools, keyName(Qt::Key_W), tr("Move tool")});
     b.push_back({tools, tr("%1 held + click").arg(keyName(Qt::Key_W)),

@@ -414,8 +414,8 @@ void ViewportPrivate::mousePress(QMouseEvent *event) {
         showMoveAxisMenu(pos);
         return; // the menu takes the rest of the press
     }
-    if (placing) {
-        gesture = Gesture::Click; // placed on release, when the mouse stayed put
+    if (placing || vertexMode) {
+        gesture = Gesture::Click; // placed or picked on release; a vertex-mode drag is a box
         return;
     }
     const HandlePick pick = pickHandle(pos);
@@ -441,6 +441,8 @@ void ViewportPrivate::mouseMove(QMouseEvent *event) {
         return;
     }
     case Gesture::Click:
+        if (vertexMode)
+            showVertexRectangle(pressPos, pos, true);
         return;
     case Gesture::Navigate:
         viz::applyDrag(camera, viz::keymap(keymapPreset), navAction, step.x(), step.y(),
@@ -476,7 +478,13 @@ void ViewportPrivate::mouseRelease(QMouseEvent *event) {
     drag.reset();
     if (ended == Gesture::Click) {
         const QPointF moved = event->position() - pressPos;
-        if (std::hypot(moved.x(), moved.y()) > kClickSlop) {
+        if (vertexMode) {
+            showVertexRectangle(pressPos, event->position(), false);
+            if (std::hypot(moved.x(), moved.y()) > kClickSlop)
+                vertexRectangle(pressPos, event->position(), event->modifiers());
+            else
+                vertexClick(event->position(), event->modifiers());
+        } else if (std::hypot(moved.x(), moved.y()) > kClickSlop) {
             // a drag that is no click: nothing
         } else if (placing && (event->modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier) {
             if (const auto point = q.hyperplanePoint(event->position()))
@@ -528,6 +536,12 @@ bool ViewportPrivate::key(QKeyEvent *event) {
         return true;
     }
     switch (event->key()) {
+    case Qt::Key_F8: // Maya: object / component mode
+        setVertexMode(!vertexMode);
+        return true;
+    case Qt::Key_F9: // Maya: vertex selection
+        setVertexMode(true);
+        return true;
     case Qt::Key_Q:
         setTool(viz::Tool::Select);
         return true;

@@ -26,6 +26,7 @@
 #include <vector>
 
 class QLabel;
+class QRubberBand;
 
 namespace Qt3DCore {
 class QEntity;
@@ -127,6 +128,13 @@ struct ViewportPrivate {
     std::optional<viz::EdgeOnRing> edgeOnRing(int plane) const;
     HandlePick pickHandle(const QPointF &pos) const;
     void clickSelect(const QPointF &pos, Qt::KeyboardModifiers modifiers);
+    // ---- vertex selection (vertex_select.cpp) ----
+    void setVertexMode(bool on);
+    void vertexClick(const QPointF &pos, Qt::KeyboardModifiers modifiers);
+    void vertexRectangle(const QPointF &from, const QPointF &to, Qt::KeyboardModifiers modifiers);
+    /// The drag rectangle on screen while a vertex-mode drag is under way (hidden: nullptr rect).
+    void showVertexRectangle(const QPointF &from, const QPointF &to, bool shown);
+    void syncVertexMarkers();
     void startHandleDrag(const HandlePick &pick, const QPointF &pos);
     void moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers modifiers);
     viz::Ray3 ray3(const QPointF &pos) const;
@@ -158,7 +166,8 @@ struct ViewportPrivate {
     viz::Tool tool = viz::Tool::Select;
     viz::AxisOrientation moveAxis = viz::AxisOrientation::Object;
     bool markersVisible = true;
-    bool placing = false; ///< the Joint Tool's mode (Viewport::setPlacing)
+    bool placing = false;    ///< the Joint Tool's mode (Viewport::setPlacing)
+    bool vertexMode = false; ///< vertex selection (Viewport::setVertexMode)
     bool autoKey = false;
     viz::KeymapPreset keymapPreset = viz::KeymapPreset::Maya;
     double handlePixels = 110.0;
@@ -194,6 +203,11 @@ struct ViewportPrivate {
 
     std::vector<viz::Marker> markers;
     std::unique_ptr<MarkerBatch> markerBatch;
+    std::vector<viz::Marker> vertexMarkers; ///< the selected vertices, drawn on top
+    std::unique_ptr<MarkerBatch> vertexMarkerBatch;
+    /// A vertex-mode drag's rectangle: a top-level band, since the render window is native and
+    /// would hide a child widget over it.
+    std::unique_ptr<QRubberBand> vertexBand;
 
     viz::JointDrawing joints;
     std::unique_ptr<VertexBuffer> jointVertices;

@@ -14,6 +14,7 @@
 #include <fourveo/viz/frame_geometry.h>
 #include <fourveo/viz/handles.h>
 #include <fourveo/viz/joints.h>
+#include <fourveo/viz/markers.h>
 #include <fourveo/viz/navigation.h>
 
 #include <QImage>
@@ -73,6 +74,17 @@ public:
     /// or Esc in the viewport, and choosing a tool (Q W E R, setTool), end it: placingEnded.
     void setPlacing(bool on);
     bool placing() const;
+    /// Vertex selection (Maya's component mode; F9 on, F8 toggles, W E R and the Joint Tool
+    /// end it): a click on a 4D shape's cross-section selects the vertex of the cut tetrahedron
+    /// under the cursor nearest in 4D to the hit point (viz::pickSectionVertex), Shift+click
+    /// toggles it, Ctrl+click deselects it, a click on nothing clears the vertices; a drag
+    /// rectangle selects the vertices of every cut tetrahedron whose cross-section lies in it
+    /// (Shift adds, Ctrl removes). The selection is the SelectionModel's vertex selection, drawn
+    /// as small orange markers at the vertices' projected positions. Handles are hidden.
+    void setVertexMode(bool on);
+    bool vertexMode() const;
+    /// The selected vertices' markers drawn at the last sync (vertex_pick.h).
+    const std::vector<viz::Marker> &vertexMarkers() const;
     /// The point a click at `pos` (render window pixels) would place.
     std::optional<Vec4> hyperplanePoint(const QPointF &pos) const;
     /// The joints and bones drawn at the last sync (joints.h).

@@ -380,8 +380,25 @@ void ViewportPrivate::syncHandles() {
         }
         pushTurnIndicator();
     }
+    pushVertexRectangle();
     handleLineVertices->set(lineScratch);
     handleLines->setVertexCount(handleLineVertices->count());
+}
+
+void ViewportPrivate::pushVertexRectangle() {
+    if (!vertexRect)
+        return;
+    const double w = windowWidth(), h = windowHeight();
+    const QPointF &a = vertexRect->first, &b = vertexRect->second;
+    auto world = [&](double x, double y) {
+        const viz::Ray r = camera.rayThrough(x, y, w, h);
+        return Vec3(r.origin + r.direction * (2.0 * camera.nearPlane));
+    };
+    const Vec3 corners[] = {world(a.x(), a.y()), world(b.x(), a.y()), world(b.x(), b.y()),
+                            world(a.x(), b.y())};
+    constexpr doc::Color4 kRectangle{0.95, 0.95, 0.95, 1.0};
+    for (int k = 0; k < 4; ++k)
+        pushLine(lineScratch, corners[k], corners[(k + 1) % 4], kRectangle);
 }
 
 void ViewportPrivate::pushTurnIndicator() {

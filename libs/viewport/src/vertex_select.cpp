@@ -7,8 +7,6 @@
 #include <fourveo/viz/picking.h>
 #include <fourveo/viz/vertex_pick.h>
 
-#include <QRubberBand>
-
 #include <algorithm>
 #include <iterator>
 
@@ -129,18 +127,13 @@ void ViewportPrivate::vertexRectangle(const QPointF &from, const QPointF &to,
 }
 
 void ViewportPrivate::showVertexRectangle(const QPointF &from, const QPointF &to, bool shown) {
-    if (!shown) {
-        if (vertexBand)
-            vertexBand->hide();
+    if (shown)
+        vertexRect.emplace(from, to);
+    else if (!vertexRect)
         return;
-    }
-    if (!vertexBand) {
-        vertexBand = std::make_unique<QRubberBand>(QRubberBand::Rectangle);
-        vertexBand->setObjectName(QStringLiteral("vertexRectangle"));
-    }
-    const QPoint a = window->mapToGlobal(from.toPoint()), b = window->mapToGlobal(to.toPoint());
-    vertexBand->setGeometry(QRect(a, b).normalized());
-    vertexBand->show();
+    else
+        vertexRect.reset();
+    syncHandles();
 }
 
 void ViewportPrivate::syncVertexMarkers() {

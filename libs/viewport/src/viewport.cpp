@@ -13,7 +13,6 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QLocale>
-#include <QRubberBand>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -68,7 +67,7 @@ ViewportPrivate::ViewportPrivate(Viewport &q, doc::Scene &scene, doc::SelectionM
     bufferOptions.depthCueStrength = 0.5;
 }
 
-ViewportPrivate::~ViewportPrivate() = default; // vertex_select.cpp's QRubberBand: included
+ViewportPrivate::~ViewportPrivate() = default;
 
 double ViewportPrivate::windowWidth() const {
     return std::max(1, window ? window->width() : 1);

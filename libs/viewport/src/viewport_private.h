@@ -26,7 +26,6 @@
 #include <vector>
 
 class QLabel;
-class QRubberBand;
 
 namespace Qt3DCore {
 class QEntity;
@@ -132,8 +131,10 @@ struct ViewportPrivate {
     void setVertexMode(bool on);
     void vertexClick(const QPointF &pos, Qt::KeyboardModifiers modifiers);
     void vertexRectangle(const QPointF &from, const QPointF &to, Qt::KeyboardModifiers modifiers);
-    /// The drag rectangle on screen while a vertex-mode drag is under way (hidden: nullptr rect).
+    /// The drag rectangle on screen while a vertex-mode drag is under way, or hidden.
     void showVertexRectangle(const QPointF &from, const QPointF &to, bool shown);
+    /// Its four sides into lineScratch, just behind the near plane (drawn on top).
+    void pushVertexRectangle();
     void syncVertexMarkers();
     void startHandleDrag(const HandlePick &pick, const QPointF &pos);
     void moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers modifiers);
@@ -205,9 +206,9 @@ struct ViewportPrivate {
     std::unique_ptr<MarkerBatch> markerBatch;
     std::vector<viz::Marker> vertexMarkers; ///< the selected vertices, drawn on top
     std::unique_ptr<MarkerBatch> vertexMarkerBatch;
-    /// A vertex-mode drag's rectangle: a top-level band, since the render window is native and
-    /// would hide a child widget over it.
-    std::unique_ptr<QRubberBand> vertexBand;
+    /// A vertex-mode drag's rectangle (render window pixels), drawn with the handle lines: a
+    /// widget over the native render window would not show.
+    std::optional<std::pair<QPointF, QPointF>> vertexRect;
 
     viz::JointDrawing joints;
     std::unique_ptr<VertexBuffer> jointVertices;

@@ -40,8 +40,8 @@ std::vector<std::uint32_t> sectionVerticesInRectangle(const TetMesh4 &mesh,
 /// The colour of a selected vertex's marker (Maya draws selected vertices in a light colour
 /// over the shape): orange, apart from the axis colours and the markers' red, blue and white.
 constexpr doc::Color4 kVertexMarkerColor{1.0, 0.55, 0.0, 1.0};
-/// The radius of a selected vertex's marker: a third of a projected marker's.
-constexpr double kVertexMarkerRadius = kMarkerMaxRadius / 3.0;
+/// The radius of a selected vertex's marker: a fifth of a projected marker's.
+constexpr double kVertexMarkerRadius = kMarkerMaxRadius / 5.0;
 
 /// One marker per listed vertex (those past the mesh skipped), at the vertex's view x, y, z:
 /// projected parallel to the hyperplane, as the projected markers are. `id` is `shape`.

@@ -21,6 +21,7 @@ namespace {
 /// Maya shows three decimals; the editor takes four (a finer weight is a script's job).
 constexpr int kShownDecimals = 3;
 constexpr int kEditDecimals = 4;
+constexpr int kWeightRole = ComponentEditor::kWeightRole;
 
 /// A weight cell's editor: a spin box from 0 to 1 in steps of 0.05.
 class WeightDelegate : public QStyledItemDelegate {
@@ -37,13 +38,13 @@ public:
         return box;
     }
     void setEditorData(QWidget *editor, const QModelIndex &index) const override {
-        static_cast<QDoubleSpinBox *>(editor)->setValue(index.data(Qt::EditRole).toDouble());
+        static_cast<QDoubleSpinBox *>(editor)->setValue(index.data(kWeightRole).toDouble());
     }
     void setModelData(QWidget *editor, QAbstractItemModel *model,
                       const QModelIndex &index) const override {
         auto *box = static_cast<QDoubleSpinBox *>(editor);
         box->interpretText();
-        model->setData(index, box->value(), Qt::EditRole);
+        model->setData(index, box->value(), kWeightRole);
     }
 };
 
@@ -144,7 +145,7 @@ void ComponentEditor::refresh() {
                     weights[inf.joint] = inf.weight;
         for (int c = 0; c < int(weights.size()); ++c) {
             auto *item = new QTableWidgetItem;
-            item->setData(Qt::EditRole, weights[std::size_t(c)]);
+            item->setData(kWeightRole, weights[std::size_t(c)]);
             // Blank where the joint does not move the vertex, as Maya leaves zeros dim.
             item->setData(Qt::DisplayRole,
                           weights[std::size_t(c)] > 0.0
@@ -168,7 +169,7 @@ void ComponentEditor::onItemChanged(QTableWidgetItem *item) {
     if (row < 0 || row >= int(m_vertices.size()))
         return;
     bool ok = false;
-    const double weight = item->data(Qt::EditRole).toDouble(&ok);
+    const double weight = item->data(kWeightRole).toDouble(&ok);
     std::string why;
     if (!ok || !doc::setSkinWeight(m_scene, m_shape, m_vertices[std::size_t(row)],
                                    std::size_t(column), weight, &why))

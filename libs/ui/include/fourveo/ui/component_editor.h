@@ -30,6 +30,10 @@ class ComponentEditor : public QWidget {
 public:
     ComponentEditor(doc::Scene &scene, doc::SelectionModel &selection, QWidget *parent = nullptr);
 
+    /// A cell's weight as a number; its display text is "0.250", or blank for 0 (a
+    /// QTableWidgetItem keeps the edit and display roles as one value). Setting it edits.
+    static constexpr int kWeightRole = Qt::UserRole;
+
     QTableWidget *table() const { return m_table; }
     /// The line above the table: what it shows, or what to select.
     QLabel *caption() const { return m_caption; }

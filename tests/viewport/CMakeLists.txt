@@ -28,3 +28,13 @@ target_include_directories(test_viewport_joints PRIVATE ${PROJECT_SOURCE_DIR}/te
 set_tests_properties(viewport_joints PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
     TIMEOUT 120)
+
+# Vertex selection: clicks and rectangles on cross-sections, markers, the mode's keys (gl).
+fourveo_add_test(viewport_vertex_select
+    SOURCES test_viewport_vertex_select.cpp
+    LIBS fourveo_viewport fourveo_shapes_core Qt6::Widgets
+    LABELS gl)
+target_include_directories(test_viewport_vertex_select PRIVATE ${PROJECT_SOURCE_DIR}/tests/viz)
+set_tests_properties(viewport_vertex_select PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT3D_RENDERER=opengl;FOURVEO_PLUGIN_PATH=;LC_ALL=C"
+    TIMEOUT 120)

@@ -96,6 +96,8 @@ void ViewportPrivate::buildScene() {
         batches[selected] = std::make_unique<ObjectBatch>(*effects, root, graph.opaque,
                                                           graph.translucent, float(selected));
     markerBatch = std::make_unique<MarkerBatch>(*effects, root, graph.opaque);
+    // Selected vertices show through their shape, as Maya draws components.
+    vertexMarkerBatch = std::make_unique<MarkerBatch>(*effects, root, graph.onTop);
     // Joints show through the shapes they move, as the handles do (Maya's joints in X-ray).
     jointVertices = std::make_unique<VertexBuffer>(root, VertexLayout{viz::kSolidStride, true});
     jointMaterial = makeMaterial(*effects, EffectKind::Solid, root);
@@ -163,6 +165,7 @@ void ViewportPrivate::sync() {
     doc::evaluate(scene, scene.currentFrame(), evaluated);
     syncObjects();
     syncMarkers();
+    syncVertexMarkers();
     syncJoints();
     syncIkHandles();
     syncHandles();
@@ -345,8 +348,8 @@ void ViewportPrivate::syncHandles() {
     handles = {};
     handleAxes.reset();
     handleNode = doc::kNoNode;
-    if (!placing && !brushRadius && tool != viz::Tool::Select && node != doc::kNoNode &&
-        selection.isSelected(node)) {
+    if (!placing && !brushRadius && !vertexMode && tool != viz::Tool::Select &&
+        node != doc::kNoNode && selection.isSelected(node)) {
         // The move tool's arrows follow its axis orientation; rings and scale handles are the
         // node's own.
         handleAxes =
@@ -402,8 +405,25 @@ void ViewportPrivate::syncHandles() {
         }
         pushTurnIndicator();
     }
+    pushVertexRectangle();
     handleLineVertices->set(lineScratch);
     handleLines->setVertexCount(handleLineVertices->count());
+}
+
+void ViewportPrivate::pushVertexRectangle() {
+    if (!vertexRect)
+        return;
+    const double w = windowWidth(), h = windowHeight();
+    const QPointF &a = vertexRect->first, &b = vertexRect->second;
+    auto world = [&](double x, double y) {
+        const viz::Ray r = camera.rayThrough(x, y, w, h);
+        return Vec3(r.origin + r.direction * (2.0 * camera.nearPlane));
+    };
+    const Vec3 corners[] = {world(a.x(), a.y()), world(b.x(), a.y()), world(b.x(), b.y()),
+                            world(a.x(), b.y())};
+    constexpr doc::Color4 kRectangle{0.95, 0.95, 0.95, 1.0};
+    for (int k = 0; k < 4; ++k)
+        pushLine(lineScratch, corners[k], corners[(k + 1) % 4], kRectangle);
 }
 
 void ViewportPrivate::pushTurnIndicator() {

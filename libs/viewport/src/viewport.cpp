@@ -79,6 +79,8 @@ double ViewportPrivate::windowHeight() const {
 void ViewportPrivate::setTool(viz::Tool t) {
     setPlacing(false);      // choosing a tool ends the Joint Tool, as in Maya
     setBrush(std::nullopt); // and Paint Skin Weights
+    if (t != viz::Tool::Select)
+        setVertexMode(false); // the transform tools move objects
     tool = t;
     hover = {};
     syncHandles();
@@ -89,6 +91,8 @@ void ViewportPrivate::setPlacing(bool on) {
     if (placing == on)
         return;
     placing = on;
+    if (on)
+        setVertexMode(false);
     hover = {};
     syncHandles();
     updateHeadsUp();
@@ -100,6 +104,8 @@ void ViewportPrivate::setBrush(std::optional<double> radius) {
     if (radius && !(std::isfinite(*radius) && *radius > 0))
         radius.reset();
     const bool wasOn = brushRadius.has_value();
+    if (radius)
+        setVertexMode(false); // one mode at a time: vertex selection ends
     brushRadius = radius;
     if (!radius)
         brushCentre.reset();
@@ -139,6 +145,8 @@ Viewport::Viewport(doc::Scene &scene, doc::SelectionModel &selection, QWidget *p
     connect(&selection, &doc::SelectionModel::selectionChanged, this,
             [this] { d->scheduleSync(); });
     connect(&selection, &doc::SelectionModel::currentChanged, this, [this] { d->scheduleSync(); });
+    connect(&selection, &doc::SelectionModel::vertexSelectionChanged, this,
+            [this] { d->scheduleSync(); });
     d->sync();
 }
 
@@ -192,6 +200,15 @@ std::optional<Vec3> Viewport::brushOutline() const {
 }
 bool Viewport::brushDabAt(const QPointF &pos, bool strokeStart) {
     return d->brushAt(pos, true, strokeStart);
+}
+void Viewport::setVertexMode(bool on) {
+    d->setVertexMode(on);
+}
+bool Viewport::vertexMode() const {
+    return d->vertexMode;
+}
+const std::vector<viz::Marker> &Viewport::vertexMarkers() const {
+    return d->vertexMarkers;
 }
 
 std::optional<Vec4> Viewport::hyperplanePoint(const QPointF &pos) const {
@@ -303,6 +320,7 @@ QString Viewport::headsUpText() const {
     // hand, and a narrow viewport cuts off the end of the line.
     QString tool = d->placing       ? tr("joint tool")
                    : d->brushRadius ? tr("paint skin weights")
+                   : d->vertexMode  ? tr("select vertices")
                                     : hudWord(toolName(d->tool));
     if (d->tool == viz::Tool::Translate) // the move tool's axis orientation, as Maya names it
         tool = tr("%1 (%2)").arg(tool, d->moveAxis == viz::AxisOrientation::World
@@ -374,6 +392,13 @@ std::vector<Viewport::Binding> Viewport::bindings() const {
     b.push_back({select, withModifiers(Qt::ShiftModifier, tr("click")),
                  tr("Add to or take from the selection")});
     b.push_back({select, tr("Click on empty space"), tr("Clear the selection")});
+    b.push_back({select, keyName(Qt::Key_F9),
+                 tr("Vertex selection: click a cross-section to select a 4D vertex")});
+    b.push_back({select, keyName(Qt::Key_F8), tr("Object / vertex selection")});
+    b.push_back({select, tr("Drag (vertex selection)"),
+                 tr("Select the vertices of the cut tetrahedra in the rectangle")});
+    b.push_back({select, withModifiers(Qt::ControlModifier, tr("click or drag (vertex selection)")),
+                 tr("Take vertices from the selection")});
     b.push_back({tools, keyName(Qt::Key_Q), tr("Select tool")});
     b.push_back({tools, keyName(Qt::Key_W), tr("Move tool")});
     b.push_back({tools, tr("%1 held + click").arg(keyName(Qt::Key_W)),

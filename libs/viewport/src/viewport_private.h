@@ -135,6 +135,15 @@ struct ViewportPrivate {
     std::optional<viz::EdgeOnRing> edgeOnRing(int plane) const;
     HandlePick pickHandle(const QPointF &pos) const;
     void clickSelect(const QPointF &pos, Qt::KeyboardModifiers modifiers);
+    // ---- vertex selection (vertex_select.cpp) ----
+    void setVertexMode(bool on);
+    void vertexClick(const QPointF &pos, Qt::KeyboardModifiers modifiers);
+    void vertexRectangle(const QPointF &from, const QPointF &to, Qt::KeyboardModifiers modifiers);
+    /// The drag rectangle on screen while a vertex-mode drag is under way, or hidden.
+    void showVertexRectangle(const QPointF &from, const QPointF &to, bool shown);
+    /// Its four sides into lineScratch, just behind the near plane (drawn on top).
+    void pushVertexRectangle();
+    void syncVertexMarkers();
     void startHandleDrag(const HandlePick &pick, const QPointF &pos);
     void moveHandleDrag(const QPointF &pos, Qt::KeyboardModifiers modifiers);
     viz::Ray3 ray3(const QPointF &pos) const;
@@ -170,6 +179,7 @@ struct ViewportPrivate {
     std::optional<double> brushRadius; ///< Paint Skin Weights' mode (Viewport::setBrush)
     std::shared_ptr<const viz::VertexHeat> heat;
     std::optional<Vec3> brushCentre; ///< where the outline is drawn
+    bool vertexMode = false;         ///< vertex selection (Viewport::setVertexMode)
     bool autoKey = false;
     viz::KeymapPreset keymapPreset = viz::KeymapPreset::Maya;
     double handlePixels = 110.0;
@@ -205,6 +215,11 @@ struct ViewportPrivate {
 
     std::vector<viz::Marker> markers;
     std::unique_ptr<MarkerBatch> markerBatch;
+    std::vector<viz::Marker> vertexMarkers; ///< the selected vertices, drawn on top
+    std::unique_ptr<MarkerBatch> vertexMarkerBatch;
+    /// A vertex-mode drag's rectangle (render window pixels), drawn with the handle lines: a
+    /// widget over the native render window would not show.
+    std::optional<std::pair<QPointF, QPointF>> vertexRect;
 
     viz::JointDrawing joints;
     std::unique_ptr<VertexBuffer> jointVertices;

@@ -24,7 +24,7 @@
 using namespace fourveo;
 using namespace fourveo::doc;
 
-#define CHECK_STACK(stack, expectedCount, expectedIndex)                                           \
+#define CHECK_COUNT_AND_INDEX(stack, expectedCount, expectedIndex)                                 \
     do {                                                                                           \
         QCOMPARE((stack)->count(), (expectedCount));                                               \
         QCOMPARE((stack)->index(), (expectedIndex));                                               \
@@ -106,7 +106,7 @@ private slots:
         selection.setSelection({rig.ankle, rig.hip});
         QVERIFY(tool.start());
         QVERIFY(!tool.isActive());
-        CHECK_STACK(stack, base + 1, base + 1);
+        CHECK_COUNT_AND_INDEX(stack, base + 1, base + 1);
         QCOMPARE(stack->text(base), QStringLiteral("Create IK Handle"));
         const std::vector<NodeId> handles = handlesOf(scene);
         QCOMPARE(handles.size(), std::size_t(1));
@@ -125,10 +125,10 @@ private slots:
         QCOMPARE(selection.selected(), std::vector<NodeId>{handles[0]});
 
         stack->undo();
-        CHECK_STACK(stack, base + 1, base);
+        CHECK_COUNT_AND_INDEX(stack, base + 1, base);
         QVERIFY(handlesOf(scene).empty());
         stack->redo();
-        CHECK_STACK(stack, base + 1, base + 1);
+        CHECK_COUNT_AND_INDEX(stack, base + 1, base + 1);
         QCOMPARE(handlesOf(scene), handles);
     }
 
@@ -149,10 +149,10 @@ private slots:
         QCOMPARE(tool.startJoint(), rig.knee);
         QVERIFY(status.last().at(0).toString().contains(
             QString::fromStdString(scene.node(rig.knee)->name())));
-        CHECK_STACK(stack, base, base);
+        CHECK_COUNT_AND_INDEX(stack, base, base);
         selection.setSelection({rig.toe});
         QVERIFY(!tool.isActive());
-        CHECK_STACK(stack, base + 1, base + 1);
+        CHECK_COUNT_AND_INDEX(stack, base + 1, base + 1);
         const std::vector<NodeId> handles = handlesOf(scene);
         QCOMPARE(handles.size(), std::size_t(1));
         QCOMPARE(scene.node(handles[0])->ikHandle(), (IkHandleAttributes{rig.knee, rig.toe}));
@@ -166,7 +166,7 @@ private slots:
         // Further selections once the handle is made pick nothing.
         selection.setSelection({rig.hip});
         selection.setSelection({rig.ankle});
-        CHECK_STACK(stack, base + 1, base + 1);
+        CHECK_COUNT_AND_INDEX(stack, base + 1, base + 1);
     }
 
     void oneSelectedJointIsTheStartAndShiftClickAddsTheEnd() {
@@ -179,7 +179,7 @@ private slots:
         QVERIFY(!tool.start());
         QCOMPARE(tool.startJoint(), rig.hip);
         selection.toggle(rig.ankle); // Shift+click: the newest selected joint is the pick
-        CHECK_STACK(scene.undoStack(), base + 1, base + 1);
+        CHECK_COUNT_AND_INDEX(scene.undoStack(), base + 1, base + 1);
         QCOMPARE(scene.node(handlesOf(scene).at(0))->ikHandle(),
                  (IkHandleAttributes{rig.hip, rig.ankle}));
     }
@@ -220,7 +220,7 @@ private slots:
         QCOMPARE(refused.count(), 1);
         QVERIFY2(refused.last().at(0).toString().contains("not a two-bone chain"),
                  qPrintable(refused.last().at(0).toString()));
-        CHECK_STACK(stack, base, base);
+        CHECK_COUNT_AND_INDEX(stack, base, base);
 
         // Clicked one after the other: refused, and the tool waits for a new start joint.
         selection.clear();
@@ -232,7 +232,7 @@ private slots:
                  qPrintable(refused.last().at(0).toString()));
         QVERIFY(tool.isActive());
         QCOMPARE(tool.startJoint(), kNoNode);
-        CHECK_STACK(stack, base, base);
+        CHECK_COUNT_AND_INDEX(stack, base, base);
         QVERIFY(handlesOf(scene).empty());
         QVERIFY(samePose(before, evaluate(scene, scene.currentFrame())));
     }
@@ -245,7 +245,7 @@ private slots:
         QString error;
         QVERIFY(!ui::createIkHandle(scene, selection, rig.hip, rig.toe, &error));
         QVERIFY2(error.startsWith("create IK handle:"), qPrintable(error));
-        CHECK_STACK(scene.undoStack(), base, base);
+        CHECK_COUNT_AND_INDEX(scene.undoStack(), base, base);
         QVERIFY(handlesOf(scene).empty());
     }
 
@@ -263,7 +263,7 @@ private slots:
         QVERIFY(!tool.isActive());
         QCOMPARE(active.count(), 2);
         selection.setSelection({rig.ankle});
-        CHECK_STACK(scene.undoStack(), base, base);
+        CHECK_COUNT_AND_INDEX(scene.undoStack(), base, base);
     }
 
     // What already worked for any node works for the handle: the channel box lists its goal,

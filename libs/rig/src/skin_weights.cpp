@@ -294,8 +294,10 @@ bool checkVertices(const SkinWeights &weights, std::span<const std::uint32_t> ve
                    std::string *error) {
     for (std::uint32_t v : vertices) {
         if (v >= weights.vertexCount()) {
-            setError(error, vertexText(v) + "is past the table's " +
-                                std::to_string(weights.vertexCount()) + " vertices");
+            setRigError(
+                error,
+                QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: is past the table's %2 vertices"),
+                {std::to_string(v), std::to_string(weights.vertexCount())});
             return false;
         }
     }
@@ -373,7 +375,9 @@ bool normalizeWeights(SkinWeights &weights, std::span<const std::uint32_t> verti
 bool pruneWeights(SkinWeights &weights, double threshold, std::span<const std::uint32_t> vertices,
                   std::string *error) {
     if (!(threshold >= 0.0)) {
-        setError(error, "prune threshold " + numberText(threshold) + " is negative or NaN");
+        setRigError(error,
+                    QT_TRANSLATE_NOOP("fourveo::rig", "prune threshold %1 is negative or NaN"),
+                    {numberText(threshold)});
         return false;
     }
     if (!validateStructure(weights, weights.vertexCount(), 0, false, error) ||
@@ -388,18 +392,23 @@ bool setInfluenceWeight(SkinWeights &weights, std::size_t jointCount, std::size_
     if (!weights.validate(weights.vertexCount(), jointCount, error))
         return false;
     if (vertex >= weights.vertexCount()) {
-        setError(error, vertexText(vertex) + "is past the table's " +
-                            std::to_string(weights.vertexCount()) + " vertices");
+        setRigError(error,
+                    QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: is past the table's %2 vertices"),
+                    {std::to_string(vertex), std::to_string(weights.vertexCount())});
         return false;
     }
     if (joint >= jointCount) {
-        setError(error, vertexText(vertex) + "joint " + std::to_string(joint) +
-                            " is unknown (the skeleton has " + std::to_string(jointCount) +
-                            " joints)");
+        setRigError(
+            error,
+            QT_TRANSLATE_NOOP("fourveo::rig",
+                              "vertex %1: joint %2 is unknown (the skeleton has %3 joints)"),
+            {std::to_string(vertex), std::to_string(joint), std::to_string(jointCount)});
         return false;
     }
     if (!(weight >= 0.0 && weight <= 1.0)) {
-        setError(error, vertexText(vertex) + "weight " + numberText(weight) + " is outside 0 to 1");
+        setRigError(error,
+                    QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: weight %2 is outside 0 to 1"),
+                    {std::to_string(vertex), numberText(weight)});
         return false;
     }
     // The others, heaviest first, lose their lightest when the new joint needs the room.
@@ -414,9 +423,12 @@ bool setInfluenceWeight(SkinWeights &weights, std::size_t jointCount, std::size_
     for (const Influence &inf : others)
         othersSum += inf.weight;
     if (weight < 1.0 && !(othersSum > 0.0)) {
-        setError(error, vertexText(vertex) + "joint " + std::to_string(joint) +
-                            " is its only influence: there is no other joint to take the rest "
-                            "of the weight");
+        setRigError(
+            error,
+            QT_TRANSLATE_NOOP("fourveo::rig",
+                              "vertex %1: joint %2 is its only influence: there is no other "
+                              "joint to take the rest of the weight"),
+            {std::to_string(vertex), std::to_string(joint)});
         return false;
     }
     std::vector<Influence> row;
@@ -452,8 +464,10 @@ bool mirrorWeights(const SkinWeights &weights, std::span<const Vec4> positions, 
         return false;
     for (std::uint32_t v : targets) {
         if (v >= positions.size()) {
-            setError(error, vertexText(v) + "is past the mesh's " +
-                                std::to_string(positions.size()) + " vertices");
+            setRigError(
+                error,
+                QT_TRANSLATE_NOOP("fourveo::rig", "vertex %1: is past the mesh's %2 vertices"),
+                {std::to_string(v), std::to_string(positions.size())});
             return false;
         }
     }
@@ -462,8 +476,6 @@ bool mirrorWeights(const SkinWeights &weights, std::span<const Vec4> positions, 
     const double length = std::sqrt(normal.squaredNorm());
     constexpr double kOnPlane = 1e-9;
     auto side = [&](const Vec4 &x) { return sign * (normal.dot(x) - offset) / length; };
-    const char *giving = sign > 0 ? "positive" : "negative";
-    const char *receiving = sign > 0 ? "negative" : "positive";
     std::vector<Vec4> sources;
     std::vector<std::uint32_t> sourceIndex;
     for (std::size_t v = 0; v < positions.size(); ++v) {
@@ -479,13 +491,21 @@ bool mirrorWeights(const SkinWeights &weights, std::span<const Vec4> positions, 
     std::sort(receivers.begin(), receivers.end());
     receivers.erase(std::unique(receivers.begin(), receivers.end()), receivers.end());
     if (receivers.empty()) {
-        setError(error,
-                 std::string("mirror: no vertex on the ") + receiving + " side to mirror onto");
+        setRigError(
+            error,
+            sign > 0 ? QT_TRANSLATE_NOOP("fourveo::rig",
+                                         "mirror: no vertex on the negative side to mirror onto")
+                     : QT_TRANSLATE_NOOP("fourveo::rig",
+                                         "mirror: no vertex on the positive side to mirror onto"));
         return false;
     }
     if (sources.empty()) {
-        setError(error, std::string("mirror: no vertex on the ") + giving +
-                            " side to take the weights from");
+        setRigError(error, sign > 0 ? QT_TRANSLATE_NOOP("fourveo::rig",
+                                                        "mirror: no vertex on the positive side to "
+                                                        "take the weights from")
+                                    : QT_TRANSLATE_NOOP("fourveo::rig",
+                                                        "mirror: no vertex on the negative side to "
+                                                        "take the weights from"));
         return false;
     }
     const detail::KdTree4 tree(sources);

@@ -1,5 +1,7 @@
 #include <fourveo/rig/weight_paint.h>
 
+#include "rig_text.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,10 +9,7 @@ namespace fourveo::rig {
 
 namespace {
 
-void setError(std::string *error, std::string message) {
-    if (error)
-        *error = std::move(message);
-}
+using detail::setRigError;
 
 // Heaviest first; equal weights by joint index, as the table keeps them (skin_weights.cpp).
 bool heavierFirst(const Influence &a, const Influence &b) {
@@ -124,33 +123,40 @@ bool paintWeights(const SkinWeights &in, std::span<const std::uint32_t> vertices
                   SkinWeights &out, std::string *error) {
     std::string why;
     if (!in.validate(in.vertexCount(), jointCount, &why)) {
-        setError(error, "paint weights: " + why);
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig", "paint weights: %1"), {why});
         return false;
     }
     const bool smooth = dab.operation == PaintOperation::Smooth;
     if (!smooth && dab.joint >= jointCount) {
-        setError(error, "paint weights: joint " + std::to_string(dab.joint) + " is past the " +
-                            std::to_string(jointCount) + " joints");
+        setRigError(
+            error,
+            QT_TRANSLATE_NOOP("fourveo::rig", "paint weights: joint %1 is past the %2 joints"),
+            {std::to_string(dab.joint), std::to_string(jointCount)});
         return false;
     }
     if (!smooth && !inUnitRange(dab.value)) {
-        setError(error, "paint weights: the value is not in [0, 1]");
+        setRigError(error,
+                    QT_TRANSLATE_NOOP("fourveo::rig", "paint weights: the value is not in [0, 1]"));
         return false;
     }
     if (!inUnitRange(dab.opacity)) {
-        setError(error, "paint weights: the opacity is not in [0, 1]");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig",
+                                             "paint weights: the opacity is not in [0, 1]"));
         return false;
     }
     if (smooth && neighbours.vertexCount() != in.vertexCount()) {
-        setError(error, "paint weights: the neighbours are of another mesh");
+        setRigError(error, QT_TRANSLATE_NOOP("fourveo::rig",
+                                             "paint weights: the neighbours are of another mesh"));
         return false;
     }
     const std::size_t n = in.vertexCount();
     std::vector<char> painted(n, 0);
     for (const std::uint32_t v : vertices) {
         if (v >= n) {
-            setError(error, "paint weights: vertex " + std::to_string(v) + " is past the " +
-                                std::to_string(n) + " vertices");
+            setRigError(error,
+                        QT_TRANSLATE_NOOP("fourveo::rig",
+                                          "paint weights: vertex %1 is past the %2 vertices"),
+                        {std::to_string(v), std::to_string(n)});
             return false;
         }
         painted[v] = 1;

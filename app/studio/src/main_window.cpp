@@ -52,6 +52,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStandardPaths>
@@ -202,10 +203,14 @@ MainWindow::MainWindow(doc::Scene &scene, doc::SelectionModel &selection,
             [this](const QString &text) { statusBar()->showMessage(text); });
     connect(m_paintWeights, &PaintWeightsController::refused, this, &MainWindow::showRefusal);
     // Maya's Tool Settings: a tab behind the Attribute Editor, brought forward by the tool.
-    QDockWidget *toolDock =
-        addPanel(tr("Tool Settings"), QStringLiteral("toolSettings"),
-                 new ui::PaintSkinWeightsPanel(m_paintWeights->tool()), Qt::RightDockWidgetArea);
+    // In a scroll area, as Maya's: its controls must not widen the column it shares.
+    auto *toolScroll = new QScrollArea;
+    toolScroll->setWidgetResizable(true);
+    toolScroll->setWidget(new ui::PaintSkinWeightsPanel(m_paintWeights->tool()));
+    QDockWidget *toolDock = addPanel(tr("Tool Settings"), QStringLiteral("toolSettings"),
+                                     toolScroll, Qt::RightDockWidgetArea);
     tabifyDockWidget(channelsDock, toolDock);
+    toolDock->hide(); // until the tool is on: a third tab would widen the column
     channelsDock->raise();
     connect(m_paintWeights, &PaintWeightsController::activeChanged, this, [toolDock](bool on) {
         if (on) {

@@ -30,6 +30,8 @@ PaintSkinWeightsPanel::PaintSkinWeightsPanel(PaintSkinWeightsTool &tool, QWidget
     m_radius->setObjectName(QStringLiteral("paintRadius"));
     m_opacity->setObjectName(QStringLiteral("paintOpacity"));
 
+    // Wrapped: a long line would widen the dock column it shares with the Attribute Editor.
+    m_shape->setWordWrap(true);
     m_operation->addItem(tr("Replace"), int(rig::PaintOperation::Replace));
     m_operation->addItem(tr("Add"), int(rig::PaintOperation::Add));
     m_operation->addItem(tr("Smooth"), int(rig::PaintOperation::Smooth));

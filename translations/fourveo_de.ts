@@ -492,7 +492,7 @@
         <translation>%1: %2, und das ist keine endliche Zahl; eine Szenendatei enthält nur endliche Zahlen, darum wurde nichts geschrieben</translation>
     </message>
     <message>
-        <location filename="../libs/document/src/ik_handle_commands.cpp" line="+29"/>
+        <location filename="../libs/document/src/ik_handle_commands.cpp" line="+30"/>
         <source>%1: no joint %2</source>
         <translation>%1: kein Gelenk %2</translation>
     </message>
@@ -619,6 +619,7 @@
     </message>
     <message>
         <location line="+7"/>
+        <location filename="../libs/document/src/skin_weight_edits.cpp" line="+35"/>
         <source>%1: %2 has no skin</source>
         <translation>%1: %2 hat keine Skin</translation>
     </message>
@@ -662,6 +663,39 @@
         <location line="+27"/>
         <source>go to bind pose: %1</source>
         <translation>Zur Bindungspose: %1</translation>
+    </message>
+    <message>
+        <location filename="../libs/document/src/skin_weight_edits.cpp" line="-4"/>
+        <source>%1: select a skinned 4D shape</source>
+        <translation>%1: Wählen Sie eine gebundene 4D-Form aus</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>%1: %2: nothing to change</source>
+        <translation>%1: %2: Nichts zu ändern</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <location line="+23"/>
+        <location line="+17"/>
+        <location line="+46"/>
+        <source>%1: %2: %3</source>
+        <translation>%1: %2: %3</translation>
+    </message>
+    <message>
+        <location line="-42"/>
+        <source>%1: %2: no weight is below %3</source>
+        <translation>%1: %2: Kein Gewicht liegt unter %3</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>%1: axis %2 is not 0 to 3</source>
+        <translation>%1: Achse %2 liegt nicht zwischen 0 und 3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: %2 has no mesh to find counterparts in</source>
+        <translation>%1: %2 hat kein Netz, in dem Gegenstücke zu finden wären</translation>
     </message>
 </context>
 <context>
@@ -873,6 +907,26 @@
         <location line="+36"/>
         <source>Go to Bind Pose</source>
         <translation>Zur Bindungspose</translation>
+    </message>
+    <message>
+        <location filename="../libs/document/src/skin_weight_edits.cpp" line="-59"/>
+        <source>Skin Weight %1[%2] %3 = %4</source>
+        <translation>Skin-Gewicht %1[%2] %3 = %4</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Normalize Weights</source>
+        <translation>Gewichte normalisieren</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Prune Small Weights</source>
+        <translation>Kleine Gewichte entfernen</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>Mirror Skin Weights</source>
+        <translation>Skin-Gewichte spiegeln</translation>
     </message>
 </context>
 <context>
@@ -1147,11 +1201,12 @@
     </message>
     <message>
         <location line="+11"/>
+        <location line="+256"/>
         <source>vertex %1: joint %2 is unknown (the skeleton has %3 joints)</source>
         <translation>Eckpunkt %1: Gelenk %2 ist unbekannt (das Skelett hat %3 Gelenke)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="-244"/>
         <source>vertex %1: joint %2 is listed twice</source>
         <translation>Eckpunkt %1: Gelenk %2 ist zweimal aufgeführt</translation>
     </message>
@@ -1177,11 +1232,18 @@
     </message>
     <message>
         <location line="+52"/>
+        <location line="+98"/>
         <source>prune threshold %1 is negative or NaN</source>
         <translation>Schwelle zum Entfernen %1 ist negativ oder NaN</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="-80"/>
+        <location line="+97"/>
+        <source>vertex %1: is past the table&apos;s %2 vertices</source>
+        <translation>Eckpunkt %1: liegt hinter den %2 Eckpunkten der Tabelle</translation>
+    </message>
+    <message>
+        <location line="-64"/>
         <source>the mirror plane&apos;s normal is zero or not finite</source>
         <translation>Die Normale der Spiegelebene ist null oder nicht endlich</translation>
     </message>
@@ -1189,6 +1251,41 @@
         <location line="+9"/>
         <source>joint %1 mirrors to joint %2, past the %3 joints</source>
         <translation>Gelenk %1 wird auf Gelenk %2 gespiegelt, hinter den %3 Gelenken</translation>
+    </message>
+    <message>
+        <location line="+69"/>
+        <source>vertex %1: weight %2 is outside 0 to 1</source>
+        <translation>Eckpunkt %1: Gewicht %2 liegt außerhalb von 0 bis 1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>vertex %1: joint %2 is its only influence: there is no other joint to take the rest of the weight</source>
+        <translation>Eckpunkt %1: Gelenk %2 ist sein einziger Einfluss: Kein anderes Gelenk kann den Rest des Gewichts übernehmen</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>vertex %1: is past the mesh&apos;s %2 vertices</source>
+        <translation>Eckpunkt %1: liegt hinter den %2 Eckpunkten des Netzes</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>mirror: no vertex on the negative side to mirror onto</source>
+        <translation>Spiegeln: Kein Eckpunkt auf der negativen Seite, auf den gespiegelt werden kann</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>mirror: no vertex on the positive side to mirror onto</source>
+        <translation>Spiegeln: Kein Eckpunkt auf der positiven Seite, auf den gespiegelt werden kann</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>mirror: no vertex on the positive side to take the weights from</source>
+        <translation>Spiegeln: Kein Eckpunkt auf der positiven Seite, von dem die Gewichte kommen könnten</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>mirror: no vertex on the negative side to take the weights from</source>
+        <translation>Spiegeln: Kein Eckpunkt auf der negativen Seite, von dem die Gewichte kommen könnten</translation>
     </message>
     <message>
         <location filename="../libs/rig/src/skinning.cpp" line="+62"/>
@@ -1230,6 +1327,36 @@
         <source>joint %1: world matrix is not finite and affine</source>
         <translation>Gelenk %1: Die Weltmatrix ist nicht endlich und affin</translation>
     </message>
+    <message>
+        <location filename="../libs/rig/src/weight_paint.cpp" line="+126"/>
+        <source>paint weights: %1</source>
+        <translation>Gewichte malen: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>paint weights: joint %1 is past the %2 joints</source>
+        <translation>Gewichte malen: Gelenk %1 liegt hinter den %2 Gelenken</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>paint weights: the value is not in [0, 1]</source>
+        <translation>Gewichte malen: Der Wert liegt nicht in [0, 1]</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>paint weights: the opacity is not in [0, 1]</source>
+        <translation>Gewichte malen: Die Deckkraft liegt nicht in [0, 1]</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>paint weights: the neighbours are of another mesh</source>
+        <translation>Gewichte malen: Die Nachbarn gehören zu einem anderen Netz</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>paint weights: vertex %1 is past the %2 vertices</source>
+        <translation>Gewichte malen: Eckpunkt %1 liegt hinter den %2 Eckpunkten</translation>
+    </message>
 </context>
 <context>
     <name>fourveo::session::DocumentSession</name>
@@ -1265,12 +1392,12 @@
 <context>
     <name>fourveo::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/src/main_window.cpp" line="+114"/>
+        <location filename="../app/studio/src/main_window.cpp" line="+121"/>
         <source>Outliner</source>
         <translation>Outliner</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>Attribute Editor</source>
         <translation>Attribut-Editor</translation>
     </message>
@@ -1295,7 +1422,7 @@
         <translation>Zeitleiste</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+32"/>
         <source>&amp;Auto Key</source>
         <translation>&amp;Automatisch schlüsseln</translation>
     </message>
@@ -1305,13 +1432,13 @@
         <translation>Änderungen setzen Keys auf die animierten Kanäle, die sie am aktuellen Frame ändern</translation>
     </message>
     <message>
-        <location line="-5"/>
-        <location line="+19"/>
+        <location line="-15"/>
+        <location line="+54"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location line="-25"/>
+        <location line="-60"/>
         <source>Script Editor</source>
         <translation>Skript-Editor</translation>
     </message>
@@ -1321,18 +1448,28 @@
         <translation>Ein Skript läuft (Esc hält es an)</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+6"/>
+        <source>Component Editor</source>
+        <translation>Komponenten-Editor</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>Tool Settings</source>
+        <translation>Werkzeugeinstellungen</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+114"/>
-        <location line="+465"/>
+        <location line="+118"/>
+        <location line="+568"/>
         <source>Viewport %1</source>
         <translation>Ansichtsfenster %1</translation>
     </message>
     <message>
-        <location line="-393"/>
+        <location line="-496"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -1393,18 +1530,18 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+503"/>
+        <location line="+606"/>
         <source>Open Scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location line="-502"/>
-        <location line="+524"/>
+        <location line="-605"/>
+        <location line="+627"/>
         <source>Fourveo scenes (*.fourveo)</source>
         <translation>Fourveo-Szenen (*.fourveo)</translation>
     </message>
     <message>
-        <location line="-518"/>
+        <location line="-621"/>
         <source>Open &amp;Recent</source>
         <translation>Zuletzt &amp;geöffnet</translation>
     </message>
@@ -1425,13 +1562,13 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+455"/>
+        <location line="+558"/>
         <location line="+9"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="-457"/>
+        <location line="-560"/>
         <source>&amp;Export...</source>
         <translation>&amp;Exportieren...</translation>
     </message>
@@ -1461,7 +1598,22 @@
         <translation>&amp;Alles auswählen</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+11"/>
+        <source>Select &amp;Vertices</source>
+        <translation>&amp;Eckpunkte auswählen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Clicks and drags in the viewports select vertices of the 4D shapes&apos; cross-sections</source>
+        <translation>Klicks und Ziehen in den Ansichtsfenstern wählen Eckpunkte der Querschnitte der 4D-Formen aus</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Object / Vertex &amp;Selection</source>
+        <translation>Objekt- / Eckpunkt-&amp;Auswahl</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>&amp;Preferences...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
@@ -1573,7 +1725,7 @@
         <translation>&amp;Euler-Filter</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+45"/>
         <source>Joint Tool: the chain is done</source>
         <translation>Gelenkwerkzeug: Die Kette ist fertig</translation>
     </message>
@@ -1581,6 +1733,36 @@
         <location line="+18"/>
         <source>Bound %1 with bone heat weights</source>
         <translation>%1 mit Gewichten durch Knochenwärme gebunden</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&amp;Normalize Weights</source>
+        <translation>Gewichte &amp;normalisieren</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Rescales the weights of the selected vertices (or of the whole skin) to sum 1</source>
+        <translation>Skaliert die Gewichte der ausgewählten Eckpunkte (oder der ganzen Skin) so, dass sie zusammen 1 ergeben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>P&amp;rune Small Weights...</source>
+        <translation>Kleine Gewichte ent&amp;fernen...</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Drops the weights below a threshold and renormalises</source>
+        <translation>Entfernt die Gewichte unter einer Schwelle und normalisiert neu</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Mirror Skin Weights...</source>
+        <translation>Skin-Gewichte &amp;spiegeln...</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Copies the weights of one side of a hyperplane onto the other, each joint taking its twin</source>
+        <translation>Kopiert die Gewichte einer Seite einer Hyperebene auf die andere, jedes Gelenk übernimmt sein Gegenstück</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -1629,6 +1811,31 @@
     </message>
     <message>
         <location line="+5"/>
+        <source>Create &amp;IK Handle</source>
+        <translation>&amp;IK-Griff erstellen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Click the start joint, then the end joint two bones below it (or select both first): the chain follows the handle</source>
+        <translation>Klicken Sie auf das Startgelenk, dann auf das Endgelenk zwei Knochen darunter (oder wählen Sie zuerst beide aus): Die Kette folgt dem Griff</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Create IK Handle: no handle made</source>
+        <translation>IK-Griff erstellen: Kein Griff erstellt</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Paint Skin &amp;Weights Tool</source>
+        <translation>Werkzeug Skin-&amp;Gewichte malen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Paints the selected skinned shape&apos;s weights with a brush on its cross-section (Tool Settings: the joint, operation, value, radius)</source>
+        <translation>Malt die Gewichte der ausgewählten gebundenen Form mit einem Pinsel auf ihrem Querschnitt (Werkzeugeinstellungen: Gelenk, Operation, Wert, Radius)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1818,6 +2025,14 @@
         <location line="+1"/>
         <source>%1 has unsaved changes. Save them?</source>
         <translation>%1 enthält ungespeicherte Änderungen. Sollen sie gespeichert werden?</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::studio::PaintWeightsController</name>
+    <message>
+        <location filename="../app/studio/src/paint_weights_controller.cpp" line="+30"/>
+        <source>Paint Skin Weights: done</source>
+        <translation>Skin-Gewichte malen: fertig</translation>
     </message>
 </context>
 <context>
@@ -2107,6 +2322,37 @@
         <location line="+1"/>
         <source>IK Blend</source>
         <translation>IK-Überblendung</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::ui::ComponentEditor</name>
+    <message>
+        <location filename="../libs/ui/src/component_editor.cpp" line="+114"/>
+        <source>%1 has no skin: bind it to joints first (Skin &gt; Bind Skin)</source>
+        <translation>%1 hat keine Skin: Binden Sie sie zuerst an Gelenke (Skin &gt; Skin binden)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Select vertices of a skinned 4D shape (F9 in a viewport, then click or drag on its cross-section)</source>
+        <translation>Wählen Sie Eckpunkte einer gebundenen 4D-Form aus (F9 in einem Ansichtsfenster, dann auf ihren Querschnitt klicken oder ziehen)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+9"/>
+        <source>%1: %n selected vertices; a weight typed in rescales the vertex&apos;s other weights so they sum to 1</source>
+        <translation>
+            <numerusform>%1: %n ausgewählter Eckpunkt; ein eingegebenes Gewicht skaliert die anderen Gewichte des Eckpunkts, sodass sie zusammen 1 ergeben</numerusform>
+            <numerusform>%1: %n ausgewählte Eckpunkte; ein eingegebenes Gewicht skaliert die anderen Gewichte des Eckpunkts, sodass sie zusammen 1 ergeben</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>%1 of %2: %3</source>
+        <translation>%1 von %2: %3</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Component Editor: not a number</source>
+        <translation>Komponenten-Editor: keine Zahl</translation>
     </message>
 </context>
 <context>
@@ -2550,6 +2796,39 @@
     </message>
 </context>
 <context>
+    <name>fourveo::ui::IkHandleTool</name>
+    <message>
+        <location filename="../libs/ui/src/ik_handle_tool.cpp" line="+81"/>
+        <source>Create IK Handle: %1 and %2 are not a two-bone chain (select a joint and the joint two bones below it)</source>
+        <translation>IK-Griff erstellen: %1 und %2 sind keine Kette aus zwei Knochen (wählen Sie ein Gelenk und das Gelenk zwei Knochen darunter aus)</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>Create IK Handle: %1 is not two bones below %2 (or above it); click a start joint again</source>
+        <translation>IK-Griff erstellen: %1 liegt nicht zwei Knochen unter %2 (oder darüber); klicken Sie erneut auf ein Startgelenk</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Create IK Handle: %1</source>
+        <translation>IK-Griff erstellen: %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Created %1 on %2 → %3: move it with the move tool (W) to pull the chain</source>
+        <translation>%1 auf %2 → %3 erstellt: Verschieben Sie ihn mit dem Verschiebewerkzeug (W), um die Kette zu ziehen</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Create IK Handle: click the start joint of the chain</source>
+        <translation>IK-Griff erstellen: Klicken Sie auf das Startgelenk der Kette</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Create IK Handle: start joint %1; click the end joint two bones below it</source>
+        <translation>IK-Griff erstellen: Startgelenk %1; klicken Sie auf das Endgelenk zwei Knochen darunter</translation>
+    </message>
+</context>
+<context>
     <name>fourveo::ui::JointTool</name>
     <message>
         <location filename="../libs/ui/src/rigging.cpp" line="-194"/>
@@ -2661,6 +2940,64 @@
         <location line="+1"/>
         <source>4D meshes (%1)</source>
         <translation>4D-Netze (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::ui::MirrorWeightsDialog</name>
+    <message>
+        <location filename="../libs/ui/src/skin_weight_tools.cpp" line="+158"/>
+        <source>Mirror Skin Weights Options</source>
+        <translation>Optionen für Skin-Gewichte spiegeln</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>x = 0 (the yzw hyperplane)</source>
+        <translation>x = 0 (die yzw-Hyperebene)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>y = 0 (the xzw hyperplane)</source>
+        <translation>y = 0 (die xzw-Hyperebene)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>z = 0 (the xyw hyperplane)</source>
+        <translation>z = 0 (die xyw-Hyperebene)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>w = 0 (the xyz hyperplane)</source>
+        <translation>w = 0 (die xyz-Hyperebene)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The world hyperplane of the bind pose the weights are mirrored across; each joint takes its twin across it</source>
+        <translation>Die Welt-Hyperebene der Bindungspose, an der die Gewichte gespiegelt werden; jedes Gelenk übernimmt sein Gegenstück jenseits davon</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Mirror &amp;across:</source>
+        <translation>Spiegeln &amp;an:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Direction:</source>
+        <translation>&amp;Richtung:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Mirror</source>
+        <translation>Spiegeln</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Positive to negative (+%1 to -%1)</source>
+        <translation>Positiv nach negativ (+%1 nach -%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Negative to positive (-%1 to +%1)</source>
+        <translation>Negativ nach positiv (-%1 nach +%1)</translation>
     </message>
 </context>
 <context>
@@ -2821,6 +3158,113 @@
         <location filename="../libs/ui/src/outliner_panel.cpp" line="+84"/>
         <source>Rename</source>
         <translation>Umbenennen</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::ui::PaintSkinWeightsPanel</name>
+    <message>
+        <location filename="../libs/ui/src/paint_skin_weights_panel.cpp" line="+35"/>
+        <source>Replace</source>
+        <translation>Ersetzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add</source>
+        <translation>Hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smooth</source>
+        <translation>Glätten</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Replace: the weight painted. Add: the weight added by each dab.</source>
+        <translation>Ersetzen: das gemalte Gewicht. Hinzufügen: das Gewicht, das jeder Tupfer hinzufügt.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The brush&apos;s radius in 4D: the vertices of the cross-section&apos;s tetrahedra this close to the point under the cursor are painted.</source>
+        <translation>Der Radius des Pinsels in 4D: Die Eckpunkte der Tetraeder des Querschnitts, die so nah am Punkt unter dem Mauszeiger liegen, werden bemalt.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How far each dab goes toward the value (1: all the way).</source>
+        <translation>Wie weit jeder Tupfer zum Wert hin geht (1: ganz).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Paint operation:</source>
+        <translation>Maloperation:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Value:</source>
+        <translation>Wert:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Radius:</source>
+        <translation>Radius:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Opacity:</source>
+        <translation>Deckkraft:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Influences:</source>
+        <translation>Einflüsse:</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>Painting %1</source>
+        <translation>%1 wird bemalt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select a skinned shape and choose Skin &gt; Paint Skin Weights Tool.</source>
+        <translation>Wählen Sie eine gebundene Form aus und dann Skin &gt; Werkzeug Skin-Gewichte malen.</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::ui::PaintSkinWeightsTool</name>
+    <message>
+        <location filename="../libs/ui/src/paint_skin_weights.cpp" line="+54"/>
+        <source>Paint Skin Weights: select one skinned 4D shape (Skin &gt; Bind Skin makes one)</source>
+        <translation>Skin-Gewichte malen: Wählen Sie eine gebundene 4D-Form aus (Skin &gt; Skin binden erstellt eine)</translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>Paint Skin Weights: the tool is not active</source>
+        <translation>Skin-Gewichte malen: Das Werkzeug ist nicht aktiv</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Paint Skin Weights: the point is not finite</source>
+        <translation>Skin-Gewichte malen: Der Punkt ist nicht endlich</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Paint Skin Weights: %1 has no mesh</source>
+        <translation>Skin-Gewichte malen: %1 hat kein Netz</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location line="+17"/>
+        <source>Paint Skin Weights: %1</source>
+        <translation>Skin-Gewichte malen: %1</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>Paint Skin Weights</source>
+        <translation>Skin-Gewichte malen</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>Paint Skin Weights on %1: drag over its cross-section to paint %2 (Esc ends the tool)</source>
+        <translation>Skin-Gewichte auf %1 malen: Über ihren Querschnitt ziehen, um %2 zu malen (Esc beendet das Werkzeug)</translation>
     </message>
 </context>
 <context>
@@ -3037,6 +3481,29 @@
         <location line="+1"/>
         <source>Language</source>
         <translation>Sprache</translation>
+    </message>
+</context>
+<context>
+    <name>fourveo::ui::PruneWeightsDialog</name>
+    <message>
+        <location filename="../libs/ui/src/skin_weight_tools.cpp" line="-51"/>
+        <source>Prune Small Weights Options</source>
+        <translation>Optionen für Kleine Gewichte entfernen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Weights below this go; each vertex keeps at least its heaviest joint, and its weights are rescaled to sum 1</source>
+        <translation>Gewichte darunter entfallen; jeder Eckpunkt behält mindestens sein schwerstes Gelenk, und seine Gewichte werden so skaliert, dass sie zusammen 1 ergeben</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Prune &amp;below:</source>
+        <translation>Entfernen &amp;unter:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Prune</source>
+        <translation>Entfernen</translation>
     </message>
 </context>
 <context>
@@ -3274,6 +3741,60 @@
     </message>
 </context>
 <context>
+    <name>fourveo::ui::SkinWeightTools</name>
+    <message numerus="yes">
+        <location filename="../libs/ui/src/skin_weight_tools.cpp" line="-110"/>
+        <source>%n vertices of %1</source>
+        <translation>
+            <numerusform>%n Eckpunkt von %1</numerusform>
+            <numerusform>%n Eckpunkte von %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>%1: select a skinned 4D shape or some of its vertices</source>
+        <translation>%1: Wählen Sie eine gebundene 4D-Form oder einige ihrer Eckpunkte aus</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: select one skinned 4D shape, not %2</source>
+        <translation>%1: Wählen Sie eine gebundene 4D-Form aus, nicht %2</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Normalize Weights</source>
+        <translation>Gewichte normalisieren</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Normalized the weights of %1</source>
+        <translation>Die Gewichte von %1 normalisiert</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Prune Small Weights</source>
+        <translation>Kleine Gewichte entfernen</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Pruned the weights below %1 of %2</source>
+        <translation>Die Gewichte unter %1 von %2 entfernt</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Mirror Skin Weights</source>
+        <translation>Skin-Gewichte spiegeln</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+9"/>
+        <source>Mirrored the weights of %n vertices of %1</source>
+        <translation>
+            <numerusform>Die Gewichte von %n Eckpunkt von %1 gespiegelt</numerusform>
+            <numerusform>Die Gewichte von %n Eckpunkten von %1 gespiegelt</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>fourveo::ui::TimeSlider</name>
     <message>
         <location filename="../libs/ui/src/timeline_time_slider.cpp" line="+48"/>
@@ -3441,7 +3962,7 @@
         <translation>beides</translation>
     </message>
     <message>
-        <location line="+212"/>
+        <location line="+265"/>
         <source>persp</source>
         <translation>persp.</translation>
     </message>
@@ -3451,7 +3972,7 @@
         <translation>parallel</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+24"/>
         <source> · auto-key</source>
         <translation> · automatisch schlüsseln</translation>
     </message>
@@ -3491,12 +4012,12 @@
         <translation>Klick</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+17"/>
         <source>drag</source>
         <translation>ziehen</translation>
     </message>
     <message>
-        <location line="-25"/>
+        <location line="-32"/>
         <source>Tumble</source>
         <translation>Drehen</translation>
     </message>
@@ -3528,17 +4049,27 @@
         <translation>MMT ziehen</translation>
     </message>
     <message>
-        <location line="-284"/>
+        <location line="-340"/>
         <source>move</source>
         <translation>verschieben</translation>
     </message>
     <message>
-        <location line="+235"/>
+        <location line="+288"/>
         <source>joint tool</source>
         <translation>Gelenkwerkzeug</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <source>paint skin weights</source>
+        <translation>Skin-Gewichte malen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>select vertices</source>
+        <translation>Eckpunkte auswählen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -3597,12 +4128,12 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+16"/>
+        <location line="+23"/>
         <source>Click</source>
         <translation>Klick</translation>
     </message>
     <message>
-        <location line="-16"/>
+        <location line="-23"/>
         <source>Select an object (its slice, projection or marker)</source>
         <translation>Ein Objekt auswählen (seinen Schnitt, seine Projektion oder Markierung)</translation>
     </message>
@@ -3620,6 +4151,36 @@
         <location line="+0"/>
         <source>Clear the selection</source>
         <translation>Auswahl aufheben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Vertex selection: click a cross-section to select a 4D vertex</source>
+        <translation>Eckpunktauswahl: Auf einen Querschnitt klicken, um einen 4D-Eckpunkt auszuwählen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Object / vertex selection</source>
+        <translation>Objekt- / Eckpunktauswahl</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag (vertex selection)</source>
+        <translation>Ziehen (Eckpunktauswahl)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select the vertices of the cut tetrahedra in the rectangle</source>
+        <translation>Die Eckpunkte der geschnittenen Tetraeder im Rechteck auswählen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>click or drag (vertex selection)</source>
+        <translation>klicken oder ziehen (Eckpunktauswahl)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Take vertices from the selection</source>
+        <translation>Eckpunkte aus der Auswahl nehmen</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3782,7 +4343,7 @@
         <translation>%1 drehen (%2)</translation>
     </message>
     <message>
-        <location filename="../libs/viewport/src/viewport_input.cpp" line="+346"/>
+        <location filename="../libs/viewport/src/viewport_input.cpp" line="+349"/>
         <source>%1 %2%3°</source>
         <translation>%1 %2%3°</translation>
     </message>

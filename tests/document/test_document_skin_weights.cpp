@@ -2,6 +2,7 @@
 // other weights rescaled to sum 1), Normalize, Prune and Mirror on the selected vertices or on
 // the whole skin, with the exact weights and the undo stack's count and index after each step,
 // and refusals that push nothing; the selection model's vertex selection.
+#include "../support/joint_builders.h"
 #include "document_test_util.h"
 
 #include <fourveo/document/node_commands.h>
@@ -29,12 +30,7 @@ struct Rig {
 };
 
 NodeId addJoint(Scene &scene, const std::string &name, NodeId parent, double tx) {
-    auto *add = new AddNodeCommand(scene, NodeType::Joint4, name, parent);
-    const NodeId id = add->nodeId();
-    if (!scene.push(add) ||
-        (tx != 0.0 && !scene.push(new SetAttributeCommand(scene, id, Channel::Tx, tx))))
-        qFatal("joint %s", name.c_str());
-    return id;
+    return fourveo::test_support::addJointAt(scene, name, parent, Vec4(tx, 0.0, 0.0, 0.0));
 }
 
 Rig makeBoundRig(Scene &scene) {

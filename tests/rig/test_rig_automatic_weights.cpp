@@ -2,6 +2,7 @@
 // symmetry, respect visibility, refuse open boundaries and blind vertices, cancel cleanly) and the
 // closest-distance fallback.
 #include "rig_test_meshes.h"
+#include "rig_test_weights.h"
 
 #include <fourveo/math/rotor4.h>
 #include <fourveo/rig/automatic_weights.h>
@@ -16,6 +17,7 @@ using namespace fourveo;
 using namespace fourveo::rig;
 using fourveo::rig::test::gridBox;
 using fourveo::rig::test::mirrorMapX;
+using fourveo::rig::test::sumsToOne;
 
 namespace {
 
@@ -24,17 +26,6 @@ double weightOf(const SkinWeights &w, std::size_t v, JointIndex joint) {
         if (inf.joint == joint)
             return inf.weight;
     return 0.0;
-}
-
-bool sumsToOne(const SkinWeights &w) {
-    for (std::size_t v = 0; v < w.vertexCount(); ++v) {
-        double sum = 0.0;
-        for (const Influence &inf : w.influences(v))
-            sum += inf.weight;
-        if (std::abs(sum - 1.0) > 1e-12)
-            return false;
-    }
-    return true;
 }
 
 // A 4 × 1 × 1 × 1 box along x and a chain of two bones along its axis, symmetric under x → −x

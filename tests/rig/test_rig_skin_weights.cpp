@@ -3,6 +3,8 @@
 // without changing their output.
 #include <fourveo/rig/skin_weights.h>
 
+#include "rig_test_weights.h"
+
 #include <QTest>
 
 #include <cmath>
@@ -11,19 +13,9 @@
 
 using namespace fourveo;
 using namespace fourveo::rig;
+using fourveo::rig::test::sumsToOne;
 
 namespace {
-
-bool sumsToOne(const SkinWeights &w, double tolerance = 1e-12) {
-    for (std::size_t v = 0; v < w.vertexCount(); ++v) {
-        double sum = 0.0;
-        for (const Influence &inf : w.influences(v))
-            sum += inf.weight;
-        if (std::abs(sum - 1.0) > tolerance)
-            return false;
-    }
-    return true;
-}
 
 SkinWeights threeVertices() {
     SkinWeights w;

@@ -5,6 +5,7 @@
 #include <fourveo/rig/weight_paint.h>
 
 #include "rig_test_meshes.h"
+#include "rig_test_weights.h"
 
 #include <QTest>
 
@@ -12,19 +13,9 @@
 
 using namespace fourveo;
 using namespace fourveo::rig;
+using fourveo::rig::test::sumsToOne;
 
 namespace {
-
-bool sumsToOne(const SkinWeights &w, double tolerance = 1e-12) {
-    for (std::size_t v = 0; v < w.vertexCount(); ++v) {
-        double sum = 0.0;
-        for (const Influence &inf : w.influences(v))
-            sum += inf.weight;
-        if (std::abs(sum - 1.0) > tolerance)
-            return false;
-    }
-    return true;
-}
 
 SkinWeights table(const std::vector<std::vector<Influence>> &rows, int maxInfluences = 4) {
     SkinWeights w;

@@ -3,6 +3,7 @@
 // weights to sum 1 as one undo step, and the table follows undo, redo, renames and frame
 // changes; a refused edit changes nothing and is reported. And the Skin menu's weight tools on
 // the selection (skin_weight_tools.h) with their option boxes.
+#include "../support/joint_builders.h"
 #include "ui_test_util.h"
 
 #include <fourveo/document/node.h>
@@ -35,12 +36,7 @@ struct Rig {
 };
 
 NodeId addJoint(Scene &scene, const std::string &name, NodeId parent, double tx) {
-    auto *add = new AddNodeCommand(scene, NodeType::Joint4, name, parent);
-    const NodeId id = add->nodeId();
-    if (!scene.push(add) ||
-        (tx != 0.0 && !scene.push(new SetAttributeCommand(scene, id, Channel::Tx, tx))))
-        qFatal("joint %s", name.c_str());
-    return id;
+    return fourveo::test_support::addJointAt(scene, name, parent, Vec4(tx, 0.0, 0.0, 0.0));
 }
 
 Rig makeRig(Scene &scene) {

@@ -1,6 +1,7 @@
 // IK handles in the viewport under GL: the goal's cross and the line from the root joint drawn
 // on top, picked by a click even inside a shape's slice, and the goal moved by the move handle as
 // one undo step with the chain following it (the end joint at the goal).
+#include "../support/joint_builders.h"
 #include "viewport_fixture.h"
 
 #include <fourveo/document/evaluate.h>
@@ -18,18 +19,7 @@ using namespace fourveo::viewport::test;
 namespace {
 
 doc::NodeId addJoint(doc::Scene &scene, doc::NodeId parent, const Vec4 &t) {
-    auto *add = new doc::AddNodeCommand(scene, doc::NodeType::Joint4, "joint", parent);
-    const doc::NodeId id = add->nodeId();
-    std::string error;
-    if (!scene.push(add, &error))
-        qFatal("add joint: %s", error.c_str());
-    for (int i = 0; i < 4; ++i)
-        if (t[i] != 0.0 &&
-            !scene.push(new doc::SetAttributeCommand(scene, id,
-                                                     doc::Channel(int(doc::Channel::Tx) + i), t[i]),
-                        &error))
-            qFatal("translate: %s", error.c_str());
-    return id;
+    return fourveo::test_support::addJointAt(scene, "joint", parent, t);
 }
 
 struct Rig {

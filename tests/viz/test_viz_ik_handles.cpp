@@ -1,6 +1,7 @@
 // IK handles drawn in the viewports (ik_handles.h): a cross at the goal, a line from the root
 // joint to the goal and the pole vector from the root, projected as joints are; the selection
 // colour on the selected; the goal pickable as a sphere.
+#include "../support/joint_builders.h"
 #include "viz_test_util.h"
 
 #include <fourveo/document/evaluate.h>
@@ -19,18 +20,7 @@ using namespace fourveo::viz;
 namespace {
 
 doc::NodeId addJoint(doc::Scene &scene, doc::NodeId parent, const Vec4 &t) {
-    auto *add = new doc::AddNodeCommand(scene, doc::NodeType::Joint4, "joint", parent);
-    const doc::NodeId id = add->nodeId();
-    std::string error;
-    if (!scene.push(add, &error))
-        qFatal("add joint: %s", error.c_str());
-    for (int i = 0; i < 4; ++i)
-        if (t[i] != 0.0 &&
-            !scene.push(new doc::SetAttributeCommand(scene, id,
-                                                     doc::Channel(int(doc::Channel::Tx) + i), t[i]),
-                        &error))
-            qFatal("translate: %s", error.c_str());
-    return id;
+    return fourveo::test_support::addJointAt(scene, "joint", parent, t);
 }
 
 void set(doc::Scene &scene, doc::NodeId id, doc::Channel channel, double value) {

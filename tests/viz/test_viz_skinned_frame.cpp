@@ -3,6 +3,7 @@
 // of the rest mesh, PreparedMesh::withPositions) is the slice of the same deformed mesh prepared
 // from scratch, triangle for triangle and bit for bit, and evaluating and slicing the same
 // frames on two threads at once gives the same geometry.
+#include "../support/joint_builders.h"
 #include "slice_test_util.h"
 
 #include <fourveo/viz/frame_geometry.h>
@@ -28,12 +29,7 @@ using namespace fourveo::viz;
 namespace {
 
 doc::NodeId addJoint(doc::Scene &scene, const std::string &name, doc::NodeId parent, double ty) {
-    auto *add = new doc::AddNodeCommand(scene, doc::NodeType::Joint4, name, parent);
-    const doc::NodeId id = add->nodeId();
-    if (!scene.push(add) ||
-        !scene.push(new doc::SetAttributeCommand(scene, id, doc::Channel::Ty, ty)))
-        qFatal("joint");
-    return id;
+    return fourveo::test_support::addJointAt(scene, name, parent, Vec4(0.0, ty, 0.0, 0.0));
 }
 
 /// A hypersphere stretched along y (10 368 tetrahedra, 11 chunks) bound with bone heat to a
